@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(rayrobust VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RAYROBUST_WERROR "Treat warnings as errors" OFF)
+option(RAYROBUST_TESTS "Build the test suite" ON)
+option(RAYROBUST_LIBFUZZER "Build fuzz targets against libFuzzer (clang only)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(FloatingPointModel)  # rayrobust::fp_model, the kernels' floating-point contract
+include(Warnings)            # rayrobust::warnings
+include(BuildInfo)           # rayrobust_build_info.hpp: compiler, flags, git commit
+
+find_package(CGAL REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(oracle)
+add_subdirectory(src/rayrobust/verify)
+add_subdirectory(src/cli)
+add_subdirectory(fuzz)
+if(RAYROBUST_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+add_subdirectory(reports)

@@ -1,0 +1,72 @@
+// What an oracle says about one ray and one triangle, in plain types that both
+// oracles (CGAL and Boost.Multiprecision) produce and the verifier reads.
+//
+// Semantics (DESIGN.md): the ray is {p + t u : t > 0}, u of any length; the triangle
+// is closed. Inputs are doubles read exactly; float cases are widened losslessly.
+#pragma once
+
+#include <array>
+#include <climits>
+#include <string>
+
+namespace rayrobust::oracle {
+
+enum class Decision { miss, hit, boundary };
+
+// Why an answer is on the boundary (either kernel answer is accepted there).
+enum class BoundaryKind {
+  none,
+  edge,        // the exact hit point is on an edge (one barycentric is zero)
+  vertex,      // ... on a vertex (two are zero)
+  coplanar,    // the ray lies in the triangle's plane and meets the triangle
+  origin,      // the origin lies on the triangle: t* = 0, excluded by t > 0
+  degenerate,  // the triangle has zero area: no interior at all
+};
+
+const char* to_string(Decision d);
+const char* to_string(BoundaryKind k);
+
+// Margin bucket of an exactly zero margin.
+inline constexpr int zero_margin_bucket = INT_MIN;
+
+// The exact verdict.
+//
+// Margin: a signed, scale-free distance from the decision boundary, positive on the
+// hit side. With b = the minimum exact barycentric of the line's plane hit,
+// s = |u.n| / (|u| |n|) the sine of the angle between ray and plane, and
+// o = |n.(v0 - p)| / (|n| L) the origin's distance to the plane relative to the
+// longest edge L:
+//   hit (b > 0, t > 0):            margin = +min(b, o, s)
+//   miss, plane hit outside:       margin = -min(|b|, s)          (t > 0)
+//   miss, plane hit behind:        margin = -min(max(o, |b| if b < 0), s)   (t < 0)
+//   miss, parallel off the plane:  margin = -o
+//   boundary, coplanar miss:       margin = 0
+// The bucket is floor(log2 |margin|), computed exactly (sqrt terms through their
+// squares); the double `margin` is for display only.
+struct TriangleVerdict {
+  Decision decision = Decision::miss;
+  BoundaryKind boundary = BoundaryKind::none;
+  int margin_bucket = zero_margin_bucket;
+  double margin = 0;
+  // Exact t correctly rounded (round to nearest, ties to even), for hits and for
+  // boundary answers that have a point (edge, vertex, origin); NaN otherwise.
+  double t_double = 0;
+  float t_float = 0;
+  // Barycentrics of the plane hit (b0, b1, b2 for v0, v1, v2), rounded to double.
+  std::array<double, 3> barycentric{};
+  // True when the interval filter decided everything asked for, without exact
+  // rational arithmetic.
+  bool filter_decided = false;
+  // Filled only when asked for: exact t and barycentrics as reduced "p/q" strings.
+  std::string t_exact;
+  std::array<std::string, 3> barycentric_exact;
+};
+
+// What the caller needs beyond the decision and margin.
+struct Request {
+  bool t_double = true;  // the correctly rounded double t (forces exact arithmetic on hits)
+  bool t_float = true;   // the correctly rounded float t
+  bool exact_strings = false;
+};
+
+}  // namespace rayrobust::oracle

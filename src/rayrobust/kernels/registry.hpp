@@ -1,0 +1,64 @@
+// The one list of kernel variants, named `family.variant`. The CLI, campaigns, fuzz
+// targets, tests and the report all read it, so a variant is added in one line.
+// Deliberately wrong variants sit in a list of their own: they never enter the
+// default campaign, and each names the claim the verifier must find broken.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "rayrobust/kernels/triangle.hpp"
+#include "rayrobust/kernels/triangle_wrong.hpp"
+
+namespace rayrobust::kernels {
+
+template <class T>
+using TriangleKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
+
+struct TriangleVariant {
+  std::string_view name;
+  TriangleKernel<float> kernel_float;
+  TriangleKernel<double> kernel_double;
+  std::span<const Claim> claims;
+  // For deliberately wrong variants: the correct variant it imitates, its
+  // defect, and the claim (of the imitated variant) the verifier must find broken.
+  std::string_view imitates{};
+  std::string_view defect{};
+  std::string_view breaks{};
+
+  template <class T>
+  constexpr TriangleKernel<T> kernel() const {
+    if constexpr (std::is_same_v<T, float>) {
+      return kernel_float;
+    } else {
+      return kernel_double;
+    }
+  }
+  constexpr bool deliberately_wrong() const { return !imitates.empty(); }
+};
+
+#define RAYROBUST_BOTH(f) &f<float>, &f<double>
+
+inline constexpr TriangleVariant triangle_variants[] = {
+    {"triangle.buss", RAYROBUST_BOTH(buss), buss_claims},
+    {"triangle.moller_trumbore", RAYROBUST_BOTH(moller_trumbore), moller_trumbore_claims},
+    {"triangle.woop_watertight", RAYROBUST_BOTH(woop_watertight), woop_watertight_claims},
+};
+
+inline constexpr TriangleVariant triangle_wrong_variants[] = {
+    {"triangle.wrong.buss_sign_error", RAYROBUST_BOTH(wrong::buss_sign_error), buss_claims,
+     "triangle.buss", "u_gamma computed with the wrong sign", "generic_decisions"},
+    {"triangle.wrong.buss_no_parallel_check", RAYROBUST_BOTH(wrong::buss_no_parallel_check),
+     buss_claims, "triangle.buss", "no test for u.n == 0; rejections written as x < 0",
+     "finite_output"},
+    {"triangle.wrong.moller_trumbore_no_t_check",
+     RAYROBUST_BOTH(wrong::moller_trumbore_no_t_check), moller_trumbore_claims,
+     "triangle.moller_trumbore", "the t > 0 test forgotten", "generic_decisions"},
+    {"triangle.wrong.woop_strict_edge", RAYROBUST_BOTH(wrong::woop_strict_edge),
+     woop_watertight_claims, "triangle.woop_watertight",
+     "strict <= 0 instead of < 0 on the edge opposite v2", "watertight"},
+};
+
+#undef RAYROBUST_BOTH
+
+}  // namespace rayrobust::kernels

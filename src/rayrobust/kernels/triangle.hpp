@@ -1,0 +1,177 @@
+// Ray-triangle kernels, for any scalar T (float and double are registered).
+//
+// Contract shared by every kernel here: the ray is {o + t d : t > 0} with d of any
+// length; the triangle is closed. The result says whether the ray hits (the
+// decision) and, if so, where (t and barycentrics b0, b1, b2 with respect to
+// v0, v1, v2): a wrong decision and an inaccurate t are different severities.
+// No epsilon is applied: epsilon policies are a separate layer.
+//
+// Kernels:
+//  - buss: the seed's method (S. R. Buss, "3D Computer Graphics", 2003, ch. on ray
+//    tracing): hit the plane, then barycentrics from precomputed u_beta, u_gamma.
+//  - moller_trumbore: T. Moller, B. Trumbore, "Fast, Minimum Storage Ray/Triangle
+//    Intersection", JGT 1997.
+//  - woop_watertight: S. Woop, C. Benthin, I. Wald, "Watertight Ray/Triangle
+//    Intersection", JCGT 2(1), 2013; structured as in pbrt-v4's IntersectTriangle.
+//
+// Known failure modes (measured, not claimed): buss and moller_trumbore decide
+// each triangle on its own rounded barycentrics, so a ray through a shared edge can
+// be rejected by both triangles (a leak); all three lose t accuracy far from the
+// origin, and near-parallel rays amplify the rounding of the plane hit.
+#pragma once
+
+#include <cmath>
+
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/geom/triangle.hpp"
+#include "rayrobust/kernels/claim.hpp"
+
+namespace rayrobust::kernels {
+
+template <class T>
+struct TriangleHit {
+  bool hit = false;
+  T t{};
+  T b0{}, b1{}, b2{};
+};
+
+// ---------------------------------------------------------------------------
+// Buss: plane hit, then barycentric coordinates by dot products with the
+// precomputed vectors u_beta and u_gamma (the seed, slides 12-16).
+template <class T>
+struct BussTriangle {
+  geom::Vec3<T> v0, n, u_beta, u_gamma;
+  T d;  // plane: x . n = d
+};
+
+template <class T>
+constexpr BussTriangle<T> buss_precompute(const geom::Triangle<T>& tri) {
+  const auto e1 = tri.v1 - tri.v0;
+  const auto e2 = tri.v2 - tri.v0;
+  const auto n = cross(e1, e2);
+  const T a = dot(e1, e1), b = dot(e1, e2), c = dot(e2, e2);
+  const T det = a * c - b * b;  // Gram determinant; zero only for degenerate triangles
+  const T A = a / det, B = b / det, C = c / det;
+  return {tri.v0, n, C * e1 - B * e2, A * e2 - B * e1, dot(n, tri.v0)};
+}
+
+template <class T>
+constexpr TriangleHit<T> buss_intersect(const geom::Ray<T>& ray, const BussTriangle<T>& pre) {
+  const T denom = dot(ray.direction, pre.n);
+  if (denom == T(0)) return {};  // parallel to the plane: the seed reports no hit
+  const T t = (pre.d - dot(ray.origin, pre.n)) / denom;
+  if (!(t > T(0))) return {};  // written so that a NaN t is a miss
+  const auto q = ray.origin + t * ray.direction;
+  const auto r = q - pre.v0;
+  const T beta = dot(pre.u_beta, r);
+  const T gamma = dot(pre.u_gamma, r);
+  const T alpha = T(1) - beta - gamma;
+  if (!(alpha >= T(0) && beta >= T(0) && gamma >= T(0))) return {};
+  return {true, t, alpha, beta, gamma};
+}
+
+template <class T>
+constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+  return buss_intersect(ray, buss_precompute(tri));
+}
+
+// ---------------------------------------------------------------------------
+// Moller-Trumbore: Cramer's rule on o + t d = v0 + b1 e1 + b2 e2, with the
+// determinant as a scalar triple product; no plane equation is stored.
+template <class T>
+constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+  const auto e1 = tri.v1 - tri.v0;
+  const auto e2 = tri.v2 - tri.v0;
+  const auto pvec = cross(ray.direction, e2);
+  const T det = dot(e1, pvec);
+  if (det == T(0)) return {};  // ray parallel to the plane (or a degenerate triangle)
+  const T inv_det = T(1) / det;
+  const auto tvec = ray.origin - tri.v0;
+  const T b1 = dot(tvec, pvec) * inv_det;
+  if (!(b1 >= T(0) && b1 <= T(1))) return {};
+  const auto qvec = cross(tvec, e1);
+  const T b2 = dot(ray.direction, qvec) * inv_det;
+  if (!(b2 >= T(0) && b1 + b2 <= T(1))) return {};
+  const T t = dot(e2, qvec) * inv_det;
+  if (!(t > T(0))) return {};
+  return {true, t, T(1) - b1 - b2, b1, b2};
+}
+
+// ---------------------------------------------------------------------------
+// Woop-Benthin-Wald watertight test.
+//
+// Watertightness argument (JCGT 2013, sec. 3): after translating by the origin,
+// permuting so that the largest direction component is z, and shearing so the ray
+// becomes the +z axis, each edge function is the 2D determinant of the edge's two
+// transformed vertices. A vertex is transformed the same way in every triangle
+// that uses it, and a*b - c*d computed as fl(fl(a b) - fl(c d)) is exactly
+// antisymmetric in its two vertices, so a shared edge gets the same edge function
+// with opposite signs in its two triangles. Rounding is monotone, so the computed
+// sign is never flipped, only possibly lost to zero; at zero the determinant is
+// recomputed with its sign exact (in double for float, by error-free products for
+// double). Hence the axis lies in one of the two triangles or on their common edge,
+// which both accept.
+// Precondition of the claim: the transformed coordinates and their products neither
+// overflow nor become subnormal (then the exact fallback is no longer exact).
+template <class T>
+constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                         bool strict_last_edge = false) {
+  using geom::Vec3;
+  // Degenerate triangles have no interior and are rejected (pbrt-v4 does the same).
+  const auto area = cross(tri.v2 - tri.v0, tri.v1 - tri.v0);
+  if (dot(area, area) == T(0)) return {};
+
+  // Translate to the ray origin; permute so that z is the largest direction component.
+  const std::size_t kz = geom::max_dimension(ray.direction);
+  const std::size_t kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  const Vec3<T> d = geom::permute(ray.direction, kx, ky, kz);
+  Vec3<T> p0 = geom::permute(tri.v0 - ray.origin, kx, ky, kz);
+  Vec3<T> p1 = geom::permute(tri.v1 - ray.origin, kx, ky, kz);
+  Vec3<T> p2 = geom::permute(tri.v2 - ray.origin, kx, ky, kz);
+
+  // Shear x and y so that the ray direction becomes (0, 0, 1).
+  const T sx = -d.x / d.z, sy = -d.y / d.z, sz = T(1) / d.z;
+  for (Vec3<T>* p : {&p0, &p1, &p2}) {
+    p->x = p->x + sx * p->z;
+    p->y = p->y + sy * p->z;
+  }
+
+  // Edge functions; e_i is the edge opposite vertex i.
+  T e0 = p1.x * p2.y - p1.y * p2.x;
+  T e1 = p2.x * p0.y - p2.y * p0.x;
+  T e2 = p0.x * p1.y - p0.y * p1.x;
+  // A zero edge function may be a lost sign: recompute with the sign exact.
+  if (e0 == T(0) || e1 == T(0) || e2 == T(0)) {
+    e0 = fp::difference_of_products_exact(p1.x, p2.y, p1.y, p2.x);
+    e1 = fp::difference_of_products_exact(p2.x, p0.y, p2.y, p0.x);
+    e2 = fp::difference_of_products_exact(p0.x, p1.y, p0.y, p1.x);
+  }
+
+  // Inside iff no two edge functions have opposite signs (zero is on the edge).
+  const bool e2_outside_low = strict_last_edge ? e2 <= T(0) : e2 < T(0);
+  const bool e2_outside_high = strict_last_edge ? e2 >= T(0) : e2 > T(0);
+  if ((e0 < T(0) || e1 < T(0) || e2_outside_low) && (e0 > T(0) || e1 > T(0) || e2_outside_high))
+    return {};
+  const T det = e0 + e1 + e2;
+  if (det == T(0)) return {};  // the ray lies in the triangle's plane
+
+  // Scaled hit distance: t = t_scaled / det, tested for t > 0 without dividing.
+  p0.z = sz * p0.z;
+  p1.z = sz * p1.z;
+  p2.z = sz * p2.z;
+  const T t_scaled = e0 * p0.z + e1 * p1.z + e2 * p2.z;
+  if (det < T(0) ? !(t_scaled < T(0)) : !(t_scaled > T(0))) return {};
+
+  const T inv_det = T(1) / det;
+  return {true, t_scaled * inv_det, e0 * inv_det, e1 * inv_det, e2 * inv_det};
+}
+
+// Claims, checked by property tests, fuzz targets and every campaign.
+inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_decisions};
+inline constexpr Claim moller_trumbore_claims[] = {claims::finite_output,
+                                                   claims::generic_decisions};
+inline constexpr Claim woop_watertight_claims[] = {claims::finite_output,
+                                                   claims::generic_decisions, claims::watertight};
+
+}  // namespace rayrobust::kernels
