@@ -1,0 +1,1 @@
+rayrobust_add_test(triangle_oracle_mp_test SOURCES triangle_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)

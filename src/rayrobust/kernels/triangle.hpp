@@ -114,9 +114,9 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // which both accept.
 // Precondition of the claim: the transformed coordinates and their products neither
 // overflow nor become subnormal (then the exact fallback is no longer exact).
-template <class T>
-constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
-                                         bool strict_last_edge = false) {
+// `strict_last_edge` exists only for the deliberately wrong variant woop_strict_edge.
+template <class T, bool strict_last_edge = false>
+constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
   using geom::Vec3;
   // Degenerate triangles have no interior and are rejected (pbrt-v4 does the same).
   const auto area = cross(tri.v2 - tri.v0, tri.v1 - tri.v0);

@@ -50,7 +50,7 @@ constexpr TriangleHit<T> moller_trumbore_no_t_check(const geom::Ray<T>& ray,
 // through that edge is rejected by both triangles that share it.
 template <class T>
 constexpr TriangleHit<T> woop_strict_edge(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
-  return woop_watertight(ray, tri, /*strict_last_edge=*/true);
+  return woop_watertight<T, /*strict_last_edge=*/true>(ray, tri);
 }
 
 }  // namespace rayrobust::kernels::wrong

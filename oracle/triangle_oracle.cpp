@@ -1,0 +1,271 @@
+// The primary ray-triangle oracle. One decision procedure, `resolve`, is written
+// once over a number type N and run first on CGAL::Interval_nt (the filter); where
+// an interval cannot settle a sign, a margin bucket or a rounding, it reports so and
+// the whole case is redone on exact GMP rationals. The rate of those fallbacks is a
+// figure of the report.
+#include "oracle/triangle_oracle.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/intersections.h>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "oracle/exact_rounding.hpp"
+#include "rayrobust/geom/vec3.hpp"
+
+namespace rayrobust::oracle {
+namespace {
+
+using Interval = CGAL::Interval_nt<false>;
+using Rational = mpq_class;
+using geom::Vec3;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// floor(x / 2) for any integer x.
+int floor_half(int x) { return x >= 0 ? x / 2 : -((-x + 1) / 2); }
+
+// --- What each number type can tell, or not ------------------------------------
+std::optional<int> sign_of(const Rational& x) { return sgn(x); }
+std::optional<int> sign_of(const Interval& x) {
+  if (x.inf() > 0) return 1;
+  if (x.sup() < 0) return -1;
+  if (x.inf() == 0 && x.sup() == 0) return 0;
+  return std::nullopt;
+}
+
+// floor(log2 x) for x > 0.
+std::optional<int> bucket_of(const Rational& x) { return floor_log2(x); }
+std::optional<int> bucket_of(const Interval& x) {
+  if (!(x.inf() > 0) || !std::isfinite(x.sup())) return std::nullopt;
+  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
+  if (lo != hi) return std::nullopt;
+  return lo;
+}
+
+double approx(const Rational& x) { return x.get_d(); }
+double approx(const Interval& x) { return 0.5 * x.inf() + 0.5 * x.sup(); }
+
+Rational min_of(const Rational& a, const Rational& b) { return a < b ? a : b; }
+Interval min_of(const Interval& a, const Interval& b) {
+  return Interval(std::min(a.inf(), b.inf()), std::min(a.sup(), b.sup()));
+}
+Rational max_of(const Rational& a, const Rational& b) { return a < b ? b : a; }
+Interval max_of(const Interval& a, const Interval& b) {
+  return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
+}
+Rational abs_of(const Rational& a) { return abs(a); }
+Interval abs_of(const Interval& a) { return CGAL::abs(a); }
+
+// Correct rounding of t: always for rationals; for an interval, only when both ends
+// round to the same value (rounding is monotone), or the interval is a point.
+std::optional<double> t_as_double(const Rational& t) { return round_to_double(t); }
+std::optional<float> t_as_float(const Rational& t) { return round_to_float(t); }
+std::optional<double> t_as_double(const Interval& t) {
+  if (t.inf() == t.sup()) return t.inf();
+  return std::nullopt;
+}
+std::optional<float> t_as_float(const Interval& t) {
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // the filter rounds upwards
+  const float lo = static_cast<float>(t.inf()), hi = static_cast<float>(t.sup());
+  if (lo == hi && std::isfinite(t.inf()) && std::isfinite(t.sup())) return lo;
+  return std::nullopt;
+}
+
+// --- The exact quantities -------------------------------------------------------
+template <class N>
+struct Quantities {
+  Vec3<N> n;   // (v1 - v0) x (v2 - v0)
+  N volume[3]; // V_i = u . ((v_j - p) x (v_k - p)), i, j, k cyclic (Pluecker)
+  N sum;       // V0 + V1 + V2 = u . n
+  N num;       // n . (v0 - p); t = num / sum
+  N u2, n2, longest_edge2;
+};
+
+template <class N>
+Vec3<N> lift(const Vec3<double>& v) {
+  return {N(v.x), N(v.y), N(v.z)};
+}
+
+template <class N>
+Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Triangle<double>& tri) {
+  const Vec3<N> p = lift<N>(ray.origin), u = lift<N>(ray.direction);
+  const Vec3<N> v[3] = {lift<N>(tri.v0), lift<N>(tri.v1), lift<N>(tri.v2)};
+  Quantities<N> q;
+  const Vec3<N> a[3] = {v[0] - p, v[1] - p, v[2] - p};
+  for (int i = 0; i < 3; ++i) q.volume[i] = dot(u, cross(a[(i + 1) % 3], a[(i + 2) % 3]));
+  q.sum = q.volume[0] + q.volume[1] + q.volume[2];
+  const Vec3<N> e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  q.n = cross(e[0], v[2] - v[0]);
+  q.num = dot(q.n, a[0]);
+  q.u2 = dot(u, u);
+  q.n2 = dot(q.n, q.n);
+  q.longest_edge2 = max_of(max_of(dot(e[0], e[0]), dot(e[1], e[1])), dot(e[2], e[2]));
+  return q;
+}
+
+// Rays in the triangle's plane, and zero directions: CGAL's exact predicates.
+bool coplanar_ray_meets(const geom::Ray<double>& ray, const geom::Triangle<double>& tri) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const auto pt = [](const Vec3<double>& v) { return K::Point_3(v.x, v.y, v.z); };
+  const K::Triangle_3 t(pt(tri.v0), pt(tri.v1), pt(tri.v2));
+  const auto& d = ray.direction;
+  if (d.x == 0 && d.y == 0 && d.z == 0) return t.has_on(pt(ray.origin));
+  return CGAL::do_intersect(K::Ray_3(pt(ray.origin), K::Vector_3(d.x, d.y, d.z)), t);
+}
+
+// The decision procedure (verdict.hpp states it); false when N cannot settle it.
+// `out` must be freshly constructed.
+template <class N>
+bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
+             const Quantities<N>& q, const Request& request, TriangleVerdict& out) {
+  out.t_double = nan;
+  out.t_float = std::numeric_limits<float>::quiet_NaN();
+  out.barycentric = {nan, nan, nan};
+
+  // Degenerate triangle: n == 0.
+  const auto nx = sign_of(q.n.x), ny = sign_of(q.n.y), nz = sign_of(q.n.z);
+  if (!nx || !ny || !nz) return false;
+  if (*nx == 0 && *ny == 0 && *nz == 0) {
+    out.decision = Decision::boundary;
+    out.boundary = BoundaryKind::degenerate;
+    return true;
+  }
+
+  const auto s_sum = sign_of(q.sum), s_num = sign_of(q.num);
+  if (!s_sum || !s_num) return false;
+
+  // o: the origin's distance to the plane relative to the longest edge (squared).
+  const auto bucket_o = [&]() -> std::optional<int> {
+    const auto b = bucket_of(q.num * q.num / (q.n2 * q.longest_edge2));
+    return b ? std::optional<int>(floor_half(*b)) : std::nullopt;
+  };
+
+  if (*s_sum == 0) {  // parallel to the plane
+    if (*s_num != 0) {
+      const auto bo = bucket_o();
+      if (!bo) return false;
+      out.decision = Decision::miss;
+      out.margin_bucket = *bo;
+      out.margin = -std::sqrt(approx(q.num * q.num / (q.n2 * q.longest_edge2)));
+      return true;
+    }
+    const bool zero_direction =
+        ray.direction.x == 0 && ray.direction.y == 0 && ray.direction.z == 0;
+    if (coplanar_ray_meets(ray, tri)) {
+      out.decision = Decision::boundary;
+      out.boundary = zero_direction ? BoundaryKind::degenerate : BoundaryKind::coplanar;
+    }
+    return true;  // a coplanar miss: margin zero
+  }
+
+  // Barycentrics of the plane hit and their signs.
+  N b[3] = {q.volume[0] / q.sum, q.volume[1] / q.sum, q.volume[2] / q.sum};
+  int zeros = 0, s_min = 1;
+  for (int i = 0; i < 3; ++i) {
+    const auto s = sign_of(q.volume[i]);
+    if (!s) return false;
+    const int sb = *s * *s_sum;
+    zeros += (sb == 0);
+    s_min = std::min(s_min, sb);
+    out.barycentric[i] = approx(b[i]);
+  }
+  const N b_min = min_of(min_of(b[0], b[1]), b[2]);
+  const auto bucket_b = [&]() { return bucket_of(abs_of(b_min)); };
+  const auto bucket_s = [&]() -> std::optional<int> {
+    const auto bs = bucket_of(q.sum * q.sum / (q.u2 * q.n2));
+    return bs ? std::optional<int>(floor_half(*bs)) : std::nullopt;
+  };
+  const double approx_b = std::abs(approx(b_min));
+  const double approx_s = std::sqrt(approx(q.sum * q.sum / (q.u2 * q.n2)));
+  const double approx_o = std::sqrt(approx(q.num * q.num / (q.n2 * q.longest_edge2)));
+  const int s_t = *s_num * *s_sum;
+
+  std::optional<int> bucket;
+  bool has_point = false;
+  if (s_t > 0 && s_min > 0) {
+    out.decision = Decision::hit;
+    const auto bb = bucket_b(), bo = bucket_o(), bs = bucket_s();
+    if (bb && bo && bs) bucket = std::min({*bb, *bo, *bs});
+    out.margin = std::min({approx_b, approx_o, approx_s});
+    has_point = true;
+  } else if (s_t >= 0 && s_min == 0) {
+    out.decision = Decision::boundary;
+    out.boundary = s_t == 0 ? BoundaryKind::origin
+                            : (zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge);
+    bucket = zero_margin_bucket;
+    has_point = true;
+  } else if (s_t >= 0) {  // plane hit (or the origin) outside the triangle
+    out.decision = Decision::miss;
+    const auto bb = bucket_b(), bs = bucket_s();
+    if (bb && bs) bucket = std::min(*bb, *bs);
+    out.margin = -std::min(approx_b, approx_s);
+  } else {  // the plane is behind the origin
+    out.decision = Decision::miss;
+    auto violated = bucket_o();
+    double approx_violated = approx_o;
+    if (s_min < 0 && violated) {
+      const auto bb = bucket_b();
+      violated = bb ? std::optional<int>(std::max(*violated, *bb)) : std::nullopt;
+      approx_violated = std::max(approx_violated, approx_b);
+    }
+    const auto bs = bucket_s();
+    if (violated && bs) bucket = std::min(*violated, *bs);
+    out.margin = -std::min(approx_violated, approx_s);
+  }
+  if (!bucket) return false;
+  out.margin_bucket = *bucket;
+
+  if (has_point) {
+    const N t = q.num / q.sum;
+    if (request.t_double) {
+      const auto td = t_as_double(t);
+      if (!td) return false;
+      out.t_double = *td;
+    }
+    if (request.t_float) {
+      const auto tf = t_as_float(t);
+      if (!tf) return false;
+      out.t_float = *tf;
+    }
+  }
+  return true;
+}
+
+std::string exact_string(const Rational& x) { return x.get_str(); }
+
+}  // namespace
+
+TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
+                               const Request& request) {
+  if (!request.exact_strings) {
+    TriangleVerdict filtered;
+    CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
+    if (resolve(ray, tri, quantities<Interval>(ray, tri), request, filtered)) {
+      filtered.filter_decided = true;
+      return filtered;
+    }
+  }
+  TriangleVerdict verdict;
+  const auto q = quantities<Rational>(ray, tri);
+  resolve(ray, tri, q, request, verdict);
+  if (request.exact_strings) {
+    const bool has_point = verdict.decision == Decision::hit ||
+                           verdict.boundary == BoundaryKind::edge ||
+                           verdict.boundary == BoundaryKind::vertex ||
+                           verdict.boundary == BoundaryKind::origin;
+    if (has_point) verdict.t_exact = exact_string(Rational(q.num / q.sum));
+    if (sgn(q.sum) != 0 && verdict.boundary != BoundaryKind::degenerate) {
+      for (int i = 0; i < 3; ++i)
+        verdict.barycentric_exact[i] = exact_string(Rational(q.volume[i] / q.sum));
+    }
+  }
+  return verdict;
+}
+
+}  // namespace rayrobust::oracle

@@ -1,0 +1,344 @@
+// The Boost.Multiprecision ray-triangle oracle (see triangle_oracle_mp.hpp).
+//
+// Method. Every double is m * 2^e with an integer m; with E the smallest such e over the
+// fifteen coordinates, the case scaled by 2^-E has integer coordinates only. Every
+// quantity of the contract is homogeneous of degree zero in that scaling (t = num / S
+// and b_i = V_i / S are ratios of cubics, s2 and o2 ratios of sextics), so the whole
+// verdict is computed on cpp_int: no rational normalisation (gcd) is ever needed except
+// for the optional exact strings.
+#include "oracle/triangle_oracle_mp.hpp"
+
+#include <boost/multiprecision/cpp_int.hpp>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace rayrobust::oracle::mp {
+namespace {
+
+using Int = boost::multiprecision::cpp_int;
+
+struct IVec {
+  Int x, y, z;
+};
+
+IVec operator-(const IVec& a, const IVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+IVec cross(const IVec& a, const IVec& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+Int dot(const IVec& a, const IVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+bool is_zero(const IVec& a) { return a.x.is_zero() && a.y.is_zero() && a.z.is_zero(); }
+
+const Int& component(const IVec& a, int i) { return i == 0 ? a.x : (i == 1 ? a.y : a.z); }
+
+// ---- exact reading of the input -----------------------------------------------------
+
+// x = m * 2^e exactly, m odd (or x == 0, m == 0).
+struct Dyadic {
+  std::int64_t m = 0;
+  long e = 0;
+};
+
+Dyadic decompose(double x) {
+  if (x == 0) return {};
+  int e = 0;
+  const double f = std::frexp(x, &e);  // |f| in [0.5, 1), exact (also for subnormals)
+  auto m = static_cast<std::int64_t>(std::ldexp(f, 53));  // |m| < 2^53, exact
+  const int tz = std::countr_zero(static_cast<std::uint64_t>(m < 0 ? -m : m));
+  return {m >> tz, static_cast<long>(e) - 53 + tz};  // m has tz zero low bits: exact
+}
+
+// ---- exact bucket arithmetic -------------------------------------------------------
+
+Int shifted(const Int& a, long s) {  // a * 2^s, s >= 0
+  return a << static_cast<unsigned long>(s);
+}
+
+// The integer e with 2^e <= a / b < 2^(e + 1), for a, b > 0.
+long floor_log2(const Int& a, const Int& b) {
+  const long e = static_cast<long>(boost::multiprecision::msb(a)) -
+                 static_cast<long>(boost::multiprecision::msb(b));
+  // Now 2^(e-1) < a / b < 2^(e+1); it is 2^e or more iff a >= b * 2^e.
+  const bool below = e >= 0 ? a < shifted(b, e) : shifted(a, -e) < b;
+  return below ? e - 1 : e;
+}
+
+// floor(x / 2), also for negative x (C++20: >> on a negative value is arithmetic).
+long floor_half(long x) { return x >> 1; }
+
+// ---- correct rounding --------------------------------------------------------------
+
+// (-1)^negative * (a / b) * 2^scale rounded to nearest, ties to even, into T, with
+// gradual underflow and overflow to infinity as IEEE 754 does; a >= 0, b > 0. Computed
+// directly from the integers: never through another floating-point format.
+template <class T>
+T round_quotient(bool negative, const Int& a, const Int& b, long scale = 0) {
+  using L = std::numeric_limits<T>;
+  constexpr long precision = L::digits;          // 53, 24 (with the hidden bit)
+  constexpr long emin = L::min_exponent - 1;     // -1022, -126: smallest normal exponent
+  constexpr long emax = L::max_exponent - 1;     // 1023, 127
+  T magnitude = 0;
+  if (!a.is_zero()) {
+    const long e = floor_log2(a, b) + scale;  // 2^e <= |x| < 2^(e+1)
+    if (e > emax) {
+      magnitude = L::infinity();
+    } else {
+      // Weight of the last mantissa bit; fixed at the subnormal quantum below emin.
+      const long q = std::max(e, emin) - (precision - 1);
+      // mantissa = round(a / b * 2^(scale - q)), at most `precision` bits before rounding.
+      const long s = scale - q;
+      const Int num = s >= 0 ? shifted(a, s) : a;
+      const Int den = s >= 0 ? b : shifted(b, -s);
+      Int mantissa, remainder;
+      boost::multiprecision::divide_qr(num, den, mantissa, remainder);
+      remainder <<= 1;
+      const int c = remainder.compare(den);
+      if (c > 0 || (c == 0 && boost::multiprecision::bit_test(mantissa, 0))) ++mantissa;
+      // mantissa <= 2^precision: exact in T; ldexp is exact for representable results,
+      // and gives infinity when rounding carried past the largest finite value.
+      magnitude = std::ldexp(static_cast<T>(mantissa.convert_to<std::uint64_t>()),
+                             static_cast<int>(q));
+    }
+  }
+  return negative ? -magnitude : magnitude;
+}
+
+// Signed ratio a / b rounded to T.
+template <class T>
+T round_ratio(const Int& a, const Int& b) {
+  return round_quotient<T>(a.sign() * b.sign() < 0, abs(a), abs(b));
+}
+
+// sqrt(a / b) for display, a, b > 0: a / b = r * 4^k with r in [1, 4) rounded to double,
+// then sqrt(r) * 2^k. Equals sqrt(double(a / b)) whenever a / b is a normal double, and
+// stays accurate beyond the double range.
+double sqrt_ratio(const Int& a, const Int& b) {
+  const long k = floor_half(floor_log2(a, b));
+  const double r = round_quotient<double>(false, a, b, -2 * k);
+  const long kk = std::clamp(k, -100000L, 100000L);
+  return std::ldexp(std::sqrt(r), static_cast<int>(kk));
+}
+
+// ---- exact strings -----------------------------------------------------------------
+
+std::string fraction(const Int& p, const Int& q) {  // q != 0
+  Int g = boost::multiprecision::gcd(abs(p), abs(q));
+  Int num = p / g, den = q / g;
+  if (den.sign() < 0) {
+    num = -num;
+    den = -den;
+  }
+  if (den == 1) return num.str();
+  return num.str() + "/" + den.str();
+}
+
+// ---- rays in the triangle's plane ----------------------------------------------------
+
+struct I2 {
+  Int x, y;
+};
+
+I2 operator-(const I2& a, const I2& b) { return {a.x - b.x, a.y - b.y}; }
+Int cross2(const I2& a, const I2& b) { return a.x * b.y - a.y * b.x; }
+Int dot2(const I2& a, const I2& b) { return a.x * b.x + a.y * b.y; }
+
+// Does the closed ray {p + t d : t >= 0}, d != 0, meet the closed segment [a, b]?
+bool ray_meets_segment(const I2& p, const I2& d, const I2& a, const I2& b) {
+  const I2 pa = a - p, pb = b - p;
+  const int oa = cross2(d, pa).sign(), ob = cross2(d, pb).sign();
+  if (oa * ob > 0) return false;  // both ends strictly on one side of the line
+  if (oa == 0 && ob == 0) {       // the segment lies on the ray's line
+    return dot2(d, pa).sign() >= 0 || dot2(d, pb).sign() >= 0;
+  }
+  // One crossing point p + t d of the line with the segment:
+  // t cross(d, b - a) = cross(a - p, b - a), where cross(d, b - a) = cross(d, pb) -
+  // cross(d, pa) != 0 (the two are not both zero and not of one strict sign).
+  const I2 ab = b - a;
+  return cross2(pa, ab).sign() * cross2(d, ab).sign() >= 0;
+}
+
+// The ray p + t u lies in the plane of the non-degenerate triangle (u . n == 0 and
+// n . (v0 - p) == 0): does the closed ray from p meet the closed triangle? In 2D after
+// dropping the coordinate of n's largest component (the projection is then one to one
+// on the plane and keeps the triangle non-degenerate).
+bool coplanar_meets(const IVec& p, const IVec& u, const IVec& v0, const IVec& v1, const IVec& v2,
+                    const IVec& n) {
+  const Int ax = abs(n.x), ay = abs(n.y), az = abs(n.z);
+  const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+  const int i = (drop + 1) % 3, j = (drop + 2) % 3;
+  auto project = [&](const IVec& v) { return I2{component(v, i), component(v, j)}; };
+  const I2 P = project(p), d = project(u), A = project(v0), B = project(v1), C = project(v2);
+
+  const int s0 = cross2(B - A, P - A).sign();
+  const int s1 = cross2(C - B, P - B).sign();
+  const int s2 = cross2(A - C, P - C).sign();
+  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return true;
+  if (d.x.is_zero() && d.y.is_zero()) return false;  // u == 0: the ray is {p}
+  // p is outside a convex closed set: the ray meets it iff it meets its boundary.
+  return ray_meets_segment(P, d, A, B) || ray_meets_segment(P, d, B, C) ||
+         ray_meets_segment(P, d, C, A);
+}
+
+}  // namespace
+
+TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
+                               const Request& request) {
+  const std::array<const geom::Vec3<double>*, 5> points = {&ray.origin, &ray.direction, &tri.v0,
+                                                           &tri.v1, &tri.v2};
+  for (const auto* v : points) {
+    if (!geom::all_finite(*v)) {
+      throw std::invalid_argument("rayrobust::oracle::mp::judge_triangle: non-finite input");
+    }
+  }
+
+  // Exact integer coordinates of the case scaled by 2^-E.
+  std::array<Dyadic, 15> d{};
+  long e_min = std::numeric_limits<long>::max();
+  for (std::size_t k = 0; k < 15; ++k) {
+    d[k] = decompose((*points[k / 3])[k % 3]);
+    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
+  }
+  std::array<IVec, 5> w;
+  for (std::size_t k = 0; k < 15; ++k) {
+    Int value = d[k].m == 0 ? Int(0) : shifted(Int(d[k].m), d[k].e - e_min);
+    IVec& v = w[k / 3];
+    (k % 3 == 0 ? v.x : (k % 3 == 1 ? v.y : v.z)) = std::move(value);
+  }
+  const IVec &p = w[0], &u = w[1], &v0 = w[2], &v1 = w[3], &v2 = w[4];
+
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  TriangleVerdict verdict;
+  verdict.filter_decided = false;
+  verdict.t_double = nan;
+  verdict.t_float = std::numeric_limits<float>::quiet_NaN();
+  verdict.barycentric = {nan, nan, nan};
+  verdict.margin_bucket = zero_margin_bucket;
+  verdict.margin = 0;
+
+  const IVec e01 = v1 - v0, e02 = v2 - v0;
+  const IVec n = cross(e01, e02);
+  if (is_zero(n)) {
+    verdict.decision = Decision::boundary;
+    verdict.boundary = BoundaryKind::degenerate;
+    return verdict;
+  }
+
+  const IVec a = v0 - p;
+  const Int num = dot(n, a);  // t = num / S
+  const Int S = dot(u, n);
+  const Int nn = dot(n, n);
+
+  // o2 = num^2 / (|n|^2 L2): its bucket and its display value.
+  auto o_terms = [&] {
+    const IVec e12 = v2 - v1;
+    const Int L2 = std::max({dot(e01, e01), dot(e02, e02), dot(e12, e12)});
+    return std::pair<Int, Int>{num * num, nn * L2};
+  };
+
+  if (S.is_zero()) {  // parallel to the plane (or u == 0)
+    if (!num.is_zero()) {
+      const auto [o_num, o_den] = o_terms();
+      verdict.decision = Decision::miss;
+      verdict.margin_bucket = static_cast<int>(floor_half(floor_log2(o_num, o_den)));
+      verdict.margin = -sqrt_ratio(o_num, o_den);
+    } else {
+      verdict.decision = coplanar_meets(p, u, v0, v1, v2, n) ? Decision::boundary : Decision::miss;
+      verdict.boundary =
+          verdict.decision == Decision::boundary ? BoundaryKind::coplanar : BoundaryKind::none;
+    }
+    return verdict;
+  }
+
+  // Signed volumes; V0 + V1 + V2 == S.
+  const IVec pb = v1 - p, pc = v2 - p;
+  std::array<Int, 3> V;
+  V[0] = dot(u, cross(pb, pc));
+  V[1] = dot(u, cross(pc, a));
+  V[2] = S - V[0] - V[1];
+
+  for (int k = 0; k < 3; ++k) verdict.barycentric[k] = round_ratio<double>(V[k], S);
+  if (request.exact_strings) {
+    for (int k = 0; k < 3; ++k) verdict.barycentric_exact[k] = fraction(V[k], S);
+  }
+
+  // Signs relative to S > 0: b_i has the sign of sS * V_i, t that of sS * num.
+  const int sS = S.sign();
+  const Int absS = abs(S);
+  int kmin = 0, zeros = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (V[k].is_zero()) ++zeros;
+    // b_k < b_kmin  <=>  sS * V_k < sS * V_kmin
+    if (sS * V[k].compare(V[kmin]) < 0) kmin = k;
+  }
+  const int b_sign = sS * V[kmin].sign();
+  const int t_sign = sS * num.sign();
+
+  auto bucket_b = [&] { return floor_log2(abs(V[kmin]), absS); };
+  auto abs_b = [&] { return round_quotient<double>(false, abs(V[kmin]), absS); };
+  auto s_terms = [&] { return std::pair<Int, Int>{S * S, dot(u, u) * nn}; };
+  auto bucket_of = [](const std::pair<Int, Int>& x) {
+    return floor_half(floor_log2(x.first, x.second));
+  };
+  auto value_of = [](const std::pair<Int, Int>& x) { return sqrt_ratio(x.first, x.second); };
+
+  bool has_point = false;
+  if (t_sign > 0) {
+    if (b_sign > 0) {
+      const auto o = o_terms(), s = s_terms();
+      verdict.decision = Decision::hit;
+      verdict.margin_bucket = static_cast<int>(std::min({bucket_b(), bucket_of(o), bucket_of(s)}));
+      verdict.margin = std::min({abs_b(), value_of(o), value_of(s)});
+    } else if (b_sign == 0) {
+      verdict.decision = Decision::boundary;
+      verdict.boundary = zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge;
+    } else {
+      const auto s = s_terms();
+      verdict.decision = Decision::miss;
+      verdict.margin_bucket = static_cast<int>(std::min(bucket_b(), bucket_of(s)));
+      verdict.margin = -std::min(abs_b(), value_of(s));
+    }
+    has_point = verdict.decision != Decision::miss;
+  } else if (t_sign == 0) {
+    if (b_sign >= 0) {
+      verdict.decision = Decision::boundary;
+      verdict.boundary = BoundaryKind::origin;
+      has_point = true;
+    } else {
+      const auto s = s_terms();
+      verdict.decision = Decision::miss;
+      verdict.margin_bucket = static_cast<int>(std::min(bucket_b(), bucket_of(s)));
+      verdict.margin = -std::min(abs_b(), value_of(s));
+    }
+  } else {  // behind the origin: o is violated, and |b| too when b < 0
+    const auto o = o_terms(), s = s_terms();
+    long violated = bucket_of(o);
+    double violated_value = value_of(o);
+    if (b_sign < 0) {
+      violated = std::max(violated, bucket_b());
+      violated_value = std::max(violated_value, abs_b());
+    }
+    verdict.decision = Decision::miss;
+    verdict.margin_bucket = static_cast<int>(std::min(violated, bucket_of(s)));
+    verdict.margin = -std::min(violated_value, value_of(s));
+  }
+
+  if (has_point) {
+    // t = num / S >= 0 (exactly 0 for the origin kind).
+    const Int abs_num = abs(num);
+    if (request.t_double) verdict.t_double = round_quotient<double>(false, abs_num, absS);
+    if (request.t_float) verdict.t_float = round_quotient<float>(false, abs_num, absS);
+    if (request.exact_strings) verdict.t_exact = fraction(num, S);
+  }
+  return verdict;
+}
+
+}  // namespace rayrobust::oracle::mp

@@ -1,0 +1,26 @@
+#include "oracle/verdict.hpp"
+
+namespace rayrobust::oracle {
+
+const char* to_string(Decision d) {
+  switch (d) {
+    case Decision::miss: return "miss";
+    case Decision::hit: return "hit";
+    case Decision::boundary: return "boundary";
+  }
+  return "?";
+}
+
+const char* to_string(BoundaryKind k) {
+  switch (k) {
+    case BoundaryKind::none: return "none";
+    case BoundaryKind::edge: return "edge";
+    case BoundaryKind::vertex: return "vertex";
+    case BoundaryKind::coplanar: return "coplanar";
+    case BoundaryKind::origin: return "origin";
+    case BoundaryKind::degenerate: return "degenerate";
+  }
+  return "?";
+}
+
+}  // namespace rayrobust::oracle

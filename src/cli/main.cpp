@@ -1,0 +1,272 @@
+// rayrobust: the command line. Verbs: list, run, report, replay.
+// Errors are one line on stderr and exit status 2; files are written whole or not
+// at all (to a temporary name, then renamed).
+#include <fnmatch.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "oracle/triangle_oracle.hpp"
+#include "rayrobust/verify/campaign.hpp"
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/report_md.hpp"
+#include "rayrobust/verify/triangle_check.hpp"
+
+namespace fs = std::filesystem;
+using namespace rayrobust;
+
+namespace {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The default campaign's size: about a minute on 2 cores here.
+constexpr std::uint64_t default_cases = 20000;
+
+std::vector<std::string> split_globs(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+bool matches(const std::vector<std::string>& globs, std::string_view name) {
+  for (const auto& g : globs)
+    if (fnmatch(g.c_str(), std::string(name).c_str(), 0) == 0) return true;
+  return false;
+}
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("write failed: " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("cannot read " + path.string());
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UsageError(path.string() + " is not valid JSON: " + e.what());
+  }
+}
+
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  void operator()(std::uint64_t done, std::uint64_t total) {
+    if (!enabled_) return;
+    const int width = 40;
+    const int filled = total ? int(width * done / total) : width;
+    std::fprintf(stderr, "\r[%.*s%*s] %llu/%llu cases", filled,
+                 "########################################", width - filled, "",
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total));
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+};
+
+int cmd_list() {
+  std::cout << "kernels (family.variant, each in float and double):\n";
+  for (const auto* v : verify::all_variants(false)) std::cout << "  " << v->name << "\n";
+  std::cout << "deliberately wrong variants (only with --include-wrong or by name):\n";
+  for (const auto& v : kernels::triangle_wrong_variants)
+    std::cout << "  " << v.name << "  [" << v.defect << "; must break " << v.breaks << "]\n";
+  std::cout << "classes (triangle):\n";
+  for (auto c : verify::triangle_classes) std::cout << "  " << c << "\n";
+  return 0;
+}
+
+struct RunOptions {
+  std::string kernels = "*", classes = "*", out = "reports/out";
+  std::uint64_t cases = default_cases, seed = 1;
+  unsigned threads = 0;
+  bool include_wrong = false, quiet = false;
+};
+
+int cmd_run(const RunOptions& o) {
+  verify::CampaignConfig cfg;
+  cfg.seed = o.seed;
+  cfg.cases_per_class = o.cases;
+  cfg.threads = o.threads;
+  const auto kglobs = split_globs(o.kernels), cglobs = split_globs(o.classes);
+  for (const auto* v : verify::all_variants(true)) {
+    // Wrong variants only when asked for: by --include-wrong or by a glob naming them.
+    const bool wanted = matches(kglobs, v->name);
+    const bool explicit_wrong = o.kernels.find("wrong") != std::string::npos;
+    if (wanted && (!v->deliberately_wrong() || o.include_wrong || explicit_wrong))
+      cfg.kernels.push_back(v);
+  }
+  if (cfg.kernels.empty()) throw UsageError("no kernel matches --kernels \"" + o.kernels + "\" (see rayrobust list)");
+  for (auto c : verify::triangle_classes)
+    if (matches(cglobs, c)) cfg.classes.emplace_back(c);
+  if (cfg.classes.empty()) throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
+  if (o.cases == 0) throw UsageError("--cases must be at least 1");
+  ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
+  cfg.progress = [&](std::uint64_t d, std::uint64_t t) { bar(d, t); };
+  const auto result = verify::run_campaign(cfg);
+  const fs::path path = fs::path(o.out) / "results.json";
+  write_atomically(path, verify::results_json(cfg, result).dump(1) + "\n");
+  std::uint64_t broken = 0;
+  for (const auto& c : result.claims) broken += c.broken ? 1 : 0;
+  std::cerr << "rayrobust: " << result.tallies.size() << " tallies, " << broken
+            << " broken claims, " << result.wall_seconds << " s; wrote " << path.string() << "\n";
+  return 0;
+}
+
+int cmd_report(const std::string& dir) {
+  const fs::path in = fs::path(dir) / "results.json";
+  const auto results = read_json(in);
+  std::string md;
+  try {
+    md = verify::report_markdown(results);
+  } catch (const verify::ResultsFormatError& e) {
+    throw UsageError(in.string() + ": " + e.what());
+  }
+  const fs::path out = fs::path(dir) / "report.md";
+  write_atomically(out, md);
+  std::cout << out.string() << "\n";
+  return 0;
+}
+
+template <class T>
+void print_replay(const verify::TriangleCase<T>& c) {
+  const auto truth = verify::judge(c, /*exact_strings=*/true);
+  if (!truth.input_finite) {
+    std::cout << "input has non-finite coordinates: no exact answer exists\n";
+  } else {
+    std::cout << "exact: " << (truth.must_hit ? "hit" : truth.may_hit ? "boundary" : "miss")
+              << ", margin " << truth.margin << " (bucket " << verify::bucket_key(truth.margin_bucket)
+              << ")";
+    if (std::isfinite(truth.template t<T>())) std::cout << ", t = " << verify::hex(truth.template t<T>()) << " (" << truth.template t<T>() << ")";
+    std::cout << "\n";
+    for (std::size_t i = 0; i < truth.count; ++i) {
+      const auto& v = truth.verdicts[i];
+      std::cout << "  triangle " << i << ": " << oracle::to_string(v.decision);
+      if (v.boundary != oracle::BoundaryKind::none) std::cout << " (" << oracle::to_string(v.boundary) << ")";
+      if (!v.t_exact.empty()) std::cout << ", t = " << v.t_exact;
+      if (!v.barycentric_exact[0].empty())
+        std::cout << ", barycentric = (" << v.barycentric_exact[0] << ", " << v.barycentric_exact[1]
+                  << ", " << v.barycentric_exact[2] << ")";
+      std::cout << "\n";
+    }
+  }
+  for (const auto* v : verify::all_variants(true)) {
+    const auto a = verify::run_kernel(v->template kernel<T>(), c);
+    std::cout << (v->deliberately_wrong() ? "  " : "") << v->name << ": ";
+    if (a.hit) {
+      std::cout << "hit triangle " << a.triangle << ", t = " << verify::hex(a.t) << " (" << a.t << ")";
+    } else {
+      std::cout << "miss";
+    }
+    if (truth.input_finite) {
+      const auto r = verify::classify(truth, a);
+      std::cout << "  -> " << verify::to_string(r.outcome);
+      if (r.outcome == verify::Outcome::correct_hit) std::cout << ", " << r.ulp_error << " ulp";
+    }
+    std::cout << "\n";
+  }
+}
+
+int cmd_replay(const std::string& file, std::uint64_t seed, const std::string& cls,
+               std::int64_t index, const std::string& scalar) {
+  std::variant<verify::TriangleCase<float>, verify::TriangleCase<double>> c;
+  if (!file.empty()) {
+    auto j = read_json(file);
+    if (j.is_object() && j.contains("input")) j = j["input"];  // a worst-case record
+    try {
+      c = verify::case_from_json(j).triangle_case;
+    } catch (const verify::CaseFormatError& e) {
+      throw UsageError(file + ": " + e.what());
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError(file + ": " + e.what());
+    }
+  } else {
+    if (cls.empty() || index < 0) throw UsageError("replay needs CASE.json, or --class and --index (with --seed)");
+    if (!verify::is_triangle_class(cls)) throw UsageError("unknown class \"" + cls + "\" (see rayrobust list)");
+    if (scalar == "float") c = verify::generate_triangle_case<float>(seed, cls, std::uint64_t(index));
+    else if (scalar == "double") c = verify::generate_triangle_case<double>(seed, cls, std::uint64_t(index));
+    else throw UsageError("--scalar must be float or double");
+  }
+  std::visit([](const auto& tc) {
+    std::cout << verify::case_to_json(tc, {}).at("ray").dump() << "\n";
+    print_replay(tc);
+  }, c);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rayrobust: where, how often and how badly float ray intersection kernels are wrong"};
+  app.require_subcommand(1);
+  app.add_subcommand("list", "kernel variants and case classes");
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "run a campaign and write DIR/results.json");
+  run_cmd->add_option("--kernels", run.kernels, "comma-separated globs of kernel names")->capture_default_str();
+  run_cmd->add_option("--classes", run.classes, "comma-separated globs of class names")->capture_default_str();
+  run_cmd->add_option("--cases", run.cases, "cases per class and scalar")->capture_default_str();
+  run_cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str();
+  run_cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
+  run_cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
+  run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
+
+  std::string report_dir = "reports/out";
+  auto* report_cmd = app.add_subcommand("report", "write DIR/report.md from DIR/results.json");
+  report_cmd->add_option("dir", report_dir, "results directory")->capture_default_str();
+
+  std::string replay_file, replay_class, replay_scalar = "double";
+  std::uint64_t replay_seed = 1;
+  std::int64_t replay_index = -1;
+  auto* replay_cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
+  replay_cmd->add_option("case", replay_file, "a case JSON file (or a worst-case record)");
+  replay_cmd->add_option("--seed", replay_seed, "regenerate a campaign case: seed");
+  replay_cmd->add_option("--class", replay_class, "... class");
+  replay_cmd->add_option("--index", replay_index, "... index");
+  replay_cmd->add_option("--scalar", replay_scalar, "... scalar (float or double)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rayrobust: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("list")) return cmd_list();
+    if (run_cmd->parsed()) return cmd_run(run);
+    if (report_cmd->parsed()) return cmd_report(report_dir);
+    if (replay_cmd->parsed())
+      return cmd_replay(replay_file, replay_seed, replay_class, replay_index, replay_scalar);
+  } catch (const UsageError& e) {
+    std::cerr << "rayrobust: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rayrobust: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}

@@ -1,0 +1,72 @@
+// Campaigns: every selected kernel, in float and double, over every selected class,
+// on cases 0..N-1 of each class. Work is cut into fixed chunks, run on any number of
+// threads and merged in chunk order, so the results never depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/verify/tally.hpp"
+
+namespace rayrobust::verify {
+
+struct CampaignConfig {
+  std::uint64_t seed = 1;
+  std::uint64_t cases_per_class = 20000;
+  unsigned threads = 0;  // 0: hardware concurrency
+  std::vector<const kernels::TriangleVariant*> kernels;
+  std::vector<std::string> classes;
+  std::vector<std::string> scalars = {"float", "double"};
+  // Index range [first_case, first_case + cases_per_class): shards split this.
+  std::uint64_t first_case = 0;
+  std::uint64_t chunk = 1024;
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+};
+
+struct OracleStats {
+  std::string scalar, cls;
+  std::uint64_t cases = 0, filter_decided = 0;
+  double seconds = 0;  // timing: kept out of the results proper
+};
+
+struct KernelTiming {
+  std::string kernel, scalar, cls;
+  double seconds = 0;
+  std::uint64_t cases = 0;
+};
+
+struct ClaimResult {
+  std::string kernel, scalar, claim, statement;
+  std::uint64_t tried = 0, broken = 0;
+  nlohmann::json counterexample;  // null when held or none kept
+};
+
+struct CampaignResult {
+  std::vector<Tally> tallies;
+  std::vector<OracleStats> oracle;
+  std::vector<KernelTiming> kernel_timings;
+  std::vector<ClaimResult> claims;
+  double wall_seconds = 0;
+};
+
+// Every registered variant (correct ones, then, if asked, the deliberately wrong).
+std::vector<const kernels::TriangleVariant*> all_variants(bool include_wrong);
+const kernels::TriangleVariant* find_variant(std::string_view name);
+
+CampaignResult run_campaign(const CampaignConfig& config);
+
+// Claims of each variant, evaluated on the tallies.
+std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
+                                         const std::vector<const kernels::TriangleVariant*>& kernels);
+
+// results.json: everything but `timings` depends only on the configuration.
+nlohmann::json results_json(const CampaignConfig& config, const CampaignResult& result);
+
+// What every results file records about the build and the machine.
+nlohmann::json environment_json();
+
+}  // namespace rayrobust::verify

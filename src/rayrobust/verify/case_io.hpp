@@ -1,0 +1,42 @@
+// Cases as JSON with hexadecimal floats (%a), so a case replays bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <variant>
+
+#include "rayrobust/verify/triangle_case.hpp"
+
+namespace rayrobust::verify {
+
+struct CaseFormatError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+template <fp::Scalar T>
+std::string hex(T x);
+// Parses a whole string as a T (hex or decimal, "inf", "nan"); throws CaseFormatError.
+template <fp::Scalar T>
+T parse_scalar(const std::string& s);
+
+struct CaseOrigin {
+  std::uint64_t seed = 0;
+  std::string cls;
+  std::uint64_t index = 0;
+};
+
+template <fp::Scalar T>
+nlohmann::json case_to_json(const TriangleCase<T>& c, const CaseOrigin& origin);
+
+struct LoadedCase {
+  std::string family, scalar;
+  CaseOrigin origin;
+  std::variant<TriangleCase<float>, TriangleCase<double>> triangle_case;
+};
+
+// Throws CaseFormatError naming the first problem found.
+LoadedCase case_from_json(const nlohmann::json& j);
+
+}  // namespace rayrobust::verify

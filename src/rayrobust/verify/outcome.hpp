@@ -1,0 +1,53 @@
+// Outcomes of one case for one kernel, and the order of their severity.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "rayrobust/kernels/claim.hpp"
+
+namespace rayrobust::verify {
+
+enum class Outcome : std::uint8_t {
+  correct_hit,
+  correct_miss,
+  false_hit,
+  false_miss,
+  boundary,   // the exact answer is on the boundary: either answer is accepted
+  nonfinite,  // a hit with NaN or infinite t or barycentrics, from finite input
+  leak,       // a mesh case: the ray meets the mesh's interior, the kernel hits nothing
+};
+
+inline constexpr std::size_t outcome_count = 7;
+inline constexpr std::array<std::string_view, outcome_count> outcome_names = {
+    "correct_hit", "correct_miss", "false_hit", "false_miss", "boundary", "nonfinite", "leak"};
+
+constexpr std::string_view to_string(Outcome o) { return outcome_names[static_cast<std::size_t>(o)]; }
+
+// The claim artefact an outcome counts as (0 for accepted outcomes).
+constexpr unsigned artefact_of(Outcome o) {
+  switch (o) {
+    case Outcome::false_hit: return kernels::false_hit;
+    case Outcome::false_miss: return kernels::false_miss;
+    case Outcome::nonfinite: return kernels::nonfinite;
+    case Outcome::leak: return kernels::leak;
+    default: return 0;
+  }
+}
+
+// Severity rank for keeping the worst cases: higher is worse.
+constexpr int severity_rank(Outcome o) {
+  switch (o) {
+    case Outcome::nonfinite: return 4;
+    case Outcome::leak: return 3;
+    case Outcome::false_hit:
+    case Outcome::false_miss: return 2;
+    case Outcome::correct_hit: return 1;  // ranked by t error
+    default: return 0;
+  }
+}
+
+using OutcomeCounts = std::array<std::uint64_t, outcome_count>;
+
+}  // namespace rayrobust::verify

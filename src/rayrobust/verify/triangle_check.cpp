@@ -1,0 +1,123 @@
+#include "rayrobust/verify/triangle_check.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "oracle/triangle_oracle.hpp"
+
+namespace rayrobust::verify {
+
+std::int64_t margin_key(int sign, int bucket) {
+  if (sign == 0) return 0;
+  // Positive margins grow with the bucket, negative ones shrink: offset so that
+  // every positive key exceeds every negative one.
+  constexpr std::int64_t offset = std::int64_t(1) << 40;
+  return sign > 0 ? offset + bucket : -offset - bucket;
+}
+
+namespace {
+template <class T>
+bool finite_case(const TriangleCase<T>& c) {
+  if (!geom::all_finite(c.ray.origin) || !geom::all_finite(c.ray.direction)) return false;
+  for (const auto& t : c.mesh())
+    if (!geom::all_finite(t.v0) || !geom::all_finite(t.v1) || !geom::all_finite(t.v2)) return false;
+  return true;
+}
+
+int sign_of(oracle::Decision d) {
+  return d == oracle::Decision::hit ? 1 : (d == oracle::Decision::miss ? -1 : 0);
+}
+
+bool has_point(const oracle::TriangleVerdict& v) {
+  return v.decision == oracle::Decision::hit || v.boundary == oracle::BoundaryKind::edge ||
+         v.boundary == oracle::BoundaryKind::vertex || v.boundary == oracle::BoundaryKind::origin;
+}
+}  // namespace
+
+template <fp::Scalar T>
+TriangleTruth judge(const TriangleCase<T>& c, bool exact_strings) {
+  TriangleTruth truth;
+  truth.count = c.count;
+  if (!finite_case(c)) {
+    truth.input_finite = false;
+    return truth;
+  }
+  oracle::Request request;
+  request.t_double = std::is_same_v<T, double>;
+  request.t_float = std::is_same_v<T, float>;
+  request.exact_strings = exact_strings;
+  const auto ray = geom::convert<double>(c.ray);
+  int boundary_points = 0;
+  bool any_hit = false, first = true;
+  truth.t_double = std::numeric_limits<double>::infinity();
+  truth.t_float = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < c.count; ++i) {
+    auto& v = truth.verdicts[i];
+    v = oracle::judge_triangle(ray, geom::convert<double>(c.triangles[i]), request);
+    truth.filter_decided = truth.filter_decided && v.filter_decided;
+    any_hit = any_hit || v.decision == oracle::Decision::hit;
+    truth.may_hit = truth.may_hit || v.decision == oracle::Decision::boundary;
+    if (v.decision == oracle::Decision::boundary && has_point(v) &&
+        v.boundary != oracle::BoundaryKind::origin)
+      ++boundary_points;
+    if (has_point(v)) {
+      if (v.t_double < truth.t_double) truth.t_double = v.t_double;
+      if (v.t_float < truth.t_float) truth.t_float = v.t_float;
+    }
+    const int s = sign_of(v.decision);
+    if (first || margin_key(s, v.margin_bucket) > margin_key(truth.margin_sign, truth.margin_bucket)) {
+      truth.margin_sign = s;
+      truth.margin_bucket = v.margin_bucket;
+      truth.margin = v.margin;
+      first = false;
+    }
+  }
+  // In a mesh, a point on an edge or vertex that two triangles report is interior
+  // to the mesh (the generators keep the mesh's outer rim far from the ray).
+  truth.must_hit = any_hit || (c.count > 1 && boundary_points >= 2);
+  if (truth.must_hit) {
+    truth.margin_sign = truth.margin_sign < 0 ? 0 : truth.margin_sign;
+  }
+  return truth;
+}
+
+template <fp::Scalar T>
+KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase<T>& c) {
+  KernelAnswer<T> best;
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const auto h = kernel(c.ray, c.triangles[i]);
+    // A NaN t never compares less, so a non-finite hit is kept only when it is the
+    // first; it is still reported below.
+    if (h.hit && (!best.hit || h.t < best.t || std::isnan(h.t))) {
+      best = {true, h.t, h.b0, h.b1, h.b2, static_cast<int>(i)};
+      if (std::isnan(h.t)) break;
+    }
+  }
+  return best;
+}
+
+template <fp::Scalar T>
+CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& a) {
+  using std::isfinite;
+  if (a.hit && !(isfinite(a.t) && isfinite(a.b0) && isfinite(a.b1) && isfinite(a.b2)))
+    return {Outcome::nonfinite};
+  const bool mesh = truth.count > 1;
+  if (truth.must_hit) {
+    if (!a.hit) return {mesh ? Outcome::leak : Outcome::false_miss};
+    if (!std::isfinite(truth.template t<T>())) return {Outcome::correct_hit};
+    return {Outcome::correct_hit, fp::ulp_distance(a.t, truth.template t<T>())};
+  }
+  if (truth.may_hit) return {Outcome::boundary};
+  return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
+}
+
+template TriangleTruth judge<float>(const TriangleCase<float>&, bool);
+template TriangleTruth judge<double>(const TriangleCase<double>&, bool);
+template KernelAnswer<float> run_kernel<float>(kernels::TriangleKernel<float>,
+                                               const TriangleCase<float>&);
+template KernelAnswer<double> run_kernel<double>(kernels::TriangleKernel<double>,
+                                                 const TriangleCase<double>&);
+template CaseResult classify<float>(const TriangleTruth&, const KernelAnswer<float>&);
+template CaseResult classify<double>(const TriangleTruth&, const KernelAnswer<double>&);
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,69 @@
+// The checker: runs one kernel and the oracle on one case and says what happened.
+// The oracle's verdicts are computed once per case and shared by every kernel.
+#pragma once
+
+#include <climits>
+#include <cstdint>
+#include <vector>
+
+#include "oracle/verdict.hpp"
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/verify/outcome.hpp"
+#include "rayrobust/verify/triangle_case.hpp"
+
+namespace rayrobust::verify {
+
+// The exact answer for a whole case (one triangle, or a mesh seen as one surface).
+struct TriangleTruth {
+  std::array<oracle::TriangleVerdict, max_mesh_triangles> verdicts;
+  std::size_t count = 0;
+  bool must_hit = false;  // a triangle is hit, or the point is on an edge or vertex shared by two
+  bool may_hit = false;   // some answer is on a boundary
+  double t_double = 0;    // the nearest exact t (hit or boundary point), correctly rounded
+  float t_float = 0;
+  // Signed margin of the case: for meshes, the largest of the triangles' margins
+  // (compared by sign, then bucket), so a point near a shared edge has the small
+  // margin of its distance from that edge.
+  int margin_sign = 0;
+  int margin_bucket = oracle::zero_margin_bucket;
+  double margin = 0;
+  bool filter_decided = true;  // every verdict decided by the interval filter
+  bool input_finite = true;    // false: non-finite input, no exact answer exists
+
+  template <class T>
+  T t() const {
+    if constexpr (std::is_same_v<T, float>) {
+      return t_float;
+    } else {
+      return t_double;
+    }
+  }
+};
+
+template <fp::Scalar T>
+TriangleTruth judge(const TriangleCase<T>& c, bool exact_strings = false);
+
+// What a kernel said about a whole case: the nearest of its hits on the mesh.
+template <fp::Scalar T>
+struct KernelAnswer {
+  bool hit = false;
+  T t{}, b0{}, b1{}, b2{};
+  int triangle = -1;
+};
+
+template <fp::Scalar T>
+KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase<T>& c);
+
+struct CaseResult {
+  Outcome outcome = Outcome::correct_miss;
+  std::uint64_t ulp_error = 0;  // for correct hits
+};
+
+template <fp::Scalar T>
+CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& answer);
+
+// The sign of a margin bucket comparison key: orders margins from most negative to
+// most positive, with exact boundaries (zero) in the middle.
+std::int64_t margin_key(int sign, int bucket);
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,359 @@
+// Generators of ray-triangle cases. Every case is built in double and rounded once
+// to the campaign's scalar; the oracle judges the rounded case, so rounding never
+// falsifies a result, it only moves a case within the margin distribution.
+//
+// Classes that must reach margins far below the scalar's rounding (near_edge,
+// near_vertex, parallel_plane, shared_edge, shared_vertex) draw half their cases
+// from an *exact* stratum: short dyadic coordinates, the aimed-at feature through
+// the coordinate origin and an axis-aligned ray, so that an offset of 2^-60 is
+// represented exactly even in float. The other half is *general*: arbitrary
+// orientations, rounded, as a renderer would see them.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "rayrobust/geom/vec3.hpp"
+#include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/triangle_case.hpp"
+
+namespace rayrobust::verify {
+namespace {
+
+using geom::Vec3;
+using V = Vec3<double>;
+using Blueprint = TriangleCase<double>;
+
+double length(const V& v) { return std::sqrt(dot(v, v)); }
+V normalized(const V& v) { return (1.0 / length(v)) * v; }
+
+V random_in_cube(CounterRng& rng) {
+  return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+}
+
+V random_unit(CounterRng& rng) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V v = random_in_cube(rng);
+    const double l2 = dot(v, v);
+    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
+  }
+  return {0, 0, 1};
+}
+
+// A random orthonormal frame (x, y, z).
+std::array<V, 3> random_frame(CounterRng& rng) {
+  const V z = random_unit(rng);
+  V x = cross(z, random_unit(rng));
+  if (dot(x, x) < 1e-6) x = cross(z, V{1, 0, 0});
+  if (dot(x, x) < 1e-6) x = cross(z, V{0, 1, 0});
+  x = normalized(x);
+  return {x, cross(z, x), z};
+}
+
+V in_frame(const std::array<V, 3>& f, double a, double b, double c) {
+  return a * f[0] + b * f[1] + c * f[2];
+}
+
+// Shape quality: area relative to the longest edge squared (equilateral: 0.43).
+double quality(const V& a, const V& b, const V& c) {
+  const double longest = std::max({dot(b - a, b - a), dot(c - b, c - b), dot(a - c, a - c)});
+  return 0.5 * length(cross(b - a, c - a)) / longest;
+}
+
+geom::Triangle<double> random_triangle(CounterRng& rng, const V& centre, double size) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V a = centre + size * random_in_cube(rng);
+    const V b = centre + size * random_in_cube(rng);
+    const V c = centre + size * random_in_cube(rng);
+    if (quality(a, b, c) > 0.05) return {a, b, c};
+  }
+  return {centre, centre + V{size, 0, 0}, centre + V{0, size, 0}};
+}
+
+V lattice_point(CounterRng& rng, int range) {
+  return {double(rng.integer(-range, range)), double(rng.integer(-range, range)),
+          double(rng.integer(-range, range))};
+}
+
+// An offset 2^m * (odd / 16) with m uniform in [-60, 0]: the knife-edge sampled as
+// densely, per binade, as the bulk. Exactly representable in float.
+double knife_edge_offset(CounterRng& rng) {
+  const int m = static_cast<int>(rng.integer(-60, 0));
+  return std::ldexp(double(2 * rng.integer(0, 7) + 1), m - 4);
+}
+
+// Exact symmetries: a permutation of the axes and sign flips, applied to every
+// point and the direction, keep an exact case exact and remove the axis bias.
+void apply_symmetry(CounterRng& rng, Blueprint& bp) {
+  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  const auto& p = perms[rng.integer(0, 5)];
+  const V s{rng.sign(), rng.sign(), rng.sign()};
+  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  bp.ray.origin = map(bp.ray.origin);
+  bp.ray.direction = map(bp.ray.direction);
+  for (std::size_t i = 0; i < bp.count; ++i)
+    bp.triangles[i] = {map(bp.triangles[i].v0), map(bp.triangles[i].v1), map(bp.triangles[i].v2)};
+}
+
+// The exact stratum's ray: along +z or -z through (dx, dy), starting beyond every
+// vertex (lattice coordinates stay within +-range).
+geom::Ray<double> axis_ray(CounterRng& rng, double dx, double dy, int range) {
+  const double side = rng.sign();
+  const double start = -side * double(range + rng.integer(1, 8));
+  const double speed = std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3)));
+  return {{dx, dy, start}, {0, 0, side * speed}};
+}
+
+// A ray from a random point around `aim` towards it (or, rarely, away from it).
+geom::Ray<double> ray_towards(CounterRng& rng, const V& aim, const V& from_dir, double size) {
+  const V origin = aim + (size * rng.uniform(0.5, 4)) * from_dir;
+  V direction = std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))) * (aim - origin);
+  if (rng.chance(0.1)) direction = -direction;
+  return {origin, direction};
+}
+
+// Projected (xy) orientation of a lattice triangle: the exact stratum needs the
+// axis ray to cross it transversally.
+double xy_cross(const V& a, const V& b, const V& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+Blueprint generic(CounterRng& rng) {
+  Blueprint bp;
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  bp.triangles[0] = tri;
+  const double b1 = rng.uniform(-0.25, 1.25), b2 = rng.uniform(-0.25, 1.25);
+  const V aim = tri.v0 + b1 * (tri.v1 - tri.v0) + b2 * (tri.v2 - tri.v0);
+  bp.ray = ray_towards(rng, aim, random_unit(rng), size);
+  return bp;
+}
+
+// Exact stratum for near_edge / shared_edge: edge a b through the coordinate origin
+// along a lattice vector w; returns the offset direction perpendicular to w in xy.
+struct ExactEdge {
+  V a, b, c;
+  V perpendicular;
+};
+ExactEdge exact_edge(CounterRng& rng) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V w = lattice_point(rng, 4);
+    if (w.x == 0 && w.y == 0) continue;  // the edge must not be along the ray
+    const V a = -double(rng.integer(1, 3)) * w, b = double(rng.integer(1, 3)) * w;
+    const V c = lattice_point(rng, 12);
+    if (std::abs(xy_cross(a, b, c)) < 4) continue;
+    return {a, b, c, V{-w.y, w.x, 0}};
+  }
+  return {{-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 1, 0}};
+}
+
+Blueprint near_edge(CounterRng& rng) {
+  Blueprint bp;
+  const double delta = rng.chance(0.1) ? 0.0 : knife_edge_offset(rng);
+  if (rng.chance(0.5)) {
+    const auto e = exact_edge(rng);
+    bp.triangles[0] = {e.a, e.b, e.c};
+    const double side = rng.sign();
+    bp.ray = axis_ray(rng, side * delta * e.perpendicular.x, side * delta * e.perpendicular.y, 24);
+    apply_symmetry(rng, bp);
+    return bp;
+  }
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  bp.triangles[0] = tri;
+  const int i = static_cast<int>(rng.integer(0, 2));
+  const V vi = tri.vertex(i), vj = tri.vertex((i + 1) % 3), vk = tri.vertex((i + 2) % 3);
+  const V p = vi + rng.uniform(0.05, 0.95) * (vj - vi);
+  const V n = cross(vj - vi, vk - vi);
+  V inward = normalized(cross(n, vj - vi));  // in the plane, towards vk
+  const V aim = p + (rng.sign() * delta * length(vj - vi)) * inward;
+  V from = normalized(n);
+  from = normalized(rng.sign() * from + 0.8 * random_unit(rng));
+  bp.ray = ray_towards(rng, aim, from, size);
+  return bp;
+}
+
+Blueprint near_vertex(CounterRng& rng) {
+  Blueprint bp;
+  const double delta = rng.chance(0.1) ? 0.0 : knife_edge_offset(rng);
+  if (rng.chance(0.5)) {
+    for (int tries = 0; tries < 64; ++tries) {
+      const V b = lattice_point(rng, 12), c = lattice_point(rng, 12);
+      if (std::abs(xy_cross(V{}, b, c)) < 4) continue;
+      bp.triangles[0] = {V{}, b, c};
+      break;
+    }
+    const V q{double(rng.integer(-8, 8)), double(rng.integer(-8, 8)), 0};
+    bp.ray = axis_ray(rng, delta * q.x, delta * q.y, 24);
+    apply_symmetry(rng, bp);
+    return bp;
+  }
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  bp.triangles[0] = tri;
+  const V n = normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
+  const V v = tri.vertex(static_cast<int>(rng.integer(0, 2)));
+  V in_plane = random_unit(rng);
+  in_plane = normalized(in_plane - dot(in_plane, n) * n);
+  const V aim = v + (delta * size) * in_plane;
+  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * n + 0.8 * random_unit(rng)), size);
+  return bp;
+}
+
+Blueprint parallel_plane(CounterRng& rng) {
+  Blueprint bp;
+  const int k = static_cast<int>(rng.integer(0, 60));
+  const double tilt = std::ldexp(double(2 * rng.integer(0, 7) + 1), -k - 4);
+  const double mode = rng.uniform();  // exactly parallel / origin in the plane / tilted
+  if (rng.chance(0.5)) {
+    // Exact: the triangle in z = 0, the origin at height h, hitting z = 0 at t = 1.
+    for (int tries = 0; tries < 64; ++tries) {
+      const V a{double(rng.integer(-12, 12)), double(rng.integer(-12, 12)), 0};
+      const V b{double(rng.integer(-12, 12)), double(rng.integer(-12, 12)), 0};
+      const V c{double(rng.integer(-12, 12)), double(rng.integer(-12, 12)), 0};
+      if (std::abs(xy_cross(a, b, c)) < 8) continue;
+      bp.triangles[0] = {a, b, c};
+      break;
+    }
+    const V aim{double(rng.integer(-12, 12)), double(rng.integer(-12, 12)), 0};
+    const V run{double(rng.integer(-16, 16)), double(rng.integer(-16, 16)), 0};
+    const V reach = (run.x == 0 && run.y == 0) ? V{16, 1, 0} : run;
+    const double h = mode < 0.1 ? 0.0 : tilt * 16;  // 0: the origin is in the plane
+    const double dz = mode < 0.2 ? 0.0 : -h;         // 0: exactly parallel
+    bp.ray = {{aim.x - reach.x, aim.y - reach.y, h}, {reach.x, reach.y, dz}};
+    apply_symmetry(rng, bp);
+    return bp;
+  }
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  bp.triangles[0] = tri;
+  const V n = normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
+  const double b1 = rng.uniform(-0.25, 1.25), b2 = rng.uniform(-0.25, 1.25);
+  const V aim = tri.v0 + b1 * (tri.v1 - tri.v0) + b2 * (tri.v2 - tri.v0);
+  if (mode < 0.2) {  // exactly in-plane directions: an edge vector, origin at a vertex
+    bp.ray = {tri.v0, tri.v1 - tri.v2};
+    if (mode >= 0.1) bp.ray.origin = tri.v0 + (size * tilt) * n;
+    return bp;
+  }
+  V w = random_unit(rng);
+  w = normalized(w - dot(w, n) * n);
+  const V direction = w + (rng.sign() * tilt) * n;
+  bp.ray = {aim - (size * rng.uniform(0.5, 4)) * direction, direction};
+  return bp;
+}
+
+Blueprint far_origin(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  const auto& t = bp.triangles[0];
+  const double size = std::sqrt(std::max({dot(t.v1 - t.v0, t.v1 - t.v0),
+                                          dot(t.v2 - t.v1, t.v2 - t.v1),
+                                          dot(t.v0 - t.v2, t.v0 - t.v2)}));
+  const V shift = (std::pow(10.0, rng.uniform(1, 8)) * size) * random_unit(rng);
+  bp.ray.origin = bp.ray.origin + shift;
+  bp.triangles[0] = {t.v0 + shift, t.v1 + shift, t.v2 + shift};
+  return bp;
+}
+
+Blueprint shared_edge(CounterRng& rng) {
+  Blueprint bp;
+  bp.count = 2;
+  const double delta = rng.chance(0.25) ? 0.0 : knife_edge_offset(rng);
+  const double side = rng.sign();
+  if (rng.chance(0.5)) {
+    const auto e = exact_edge(rng);
+    // d on the other side of the edge in the xy projection, so that A = (a, b, c)
+    // and B = (b, a, d) form a consistently oriented two-triangle mesh.
+    V d = e.c;
+    for (int tries = 0; tries < 64; ++tries) {
+      d = lattice_point(rng, 12);
+      if (xy_cross(e.a, e.b, d) * xy_cross(e.a, e.b, e.c) <= -16) break;
+    }
+    bp.triangles[0] = {e.a, e.b, e.c};
+    bp.triangles[1] = {e.b, e.a, d};
+    bp.ray = axis_ray(rng, side * delta * e.perpendicular.x, side * delta * e.perpendicular.y, 24);
+    apply_symmetry(rng, bp);
+    return bp;
+  }
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const auto f = random_frame(rng);
+  const V centre = size * random_in_cube(rng);
+  const auto local = [&](double x, double y, double z) { return centre + size * in_frame(f, x, y, z); };
+  const V a = local(-rng.uniform(0.3, 1), 0, 0), b = local(rng.uniform(0.3, 1), 0, 0);
+  const V c = local(rng.uniform(-1, 1), rng.uniform(0.3, 1), rng.uniform(-0.7, 0.7));
+  const V d = local(rng.uniform(-1, 1), -rng.uniform(0.3, 1), rng.uniform(-0.7, 0.7));
+  bp.triangles[0] = {a, b, c};
+  bp.triangles[1] = {b, a, d};
+  const V aim = a + rng.uniform(0.1, 0.9) * (b - a) + (side * delta * size) * f[1];
+  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * f[2] + 0.6 * random_unit(rng)), size);
+  return bp;
+}
+
+Blueprint shared_vertex(CounterRng& rng) {
+  Blueprint bp;
+  const auto n = static_cast<std::size_t>(rng.integer(3, max_mesh_triangles));
+  bp.count = n;
+  const double delta = rng.chance(0.25) ? 0.0 : knife_edge_offset(rng);
+  const bool exact = rng.chance(0.5);
+  // Rim vertices by increasing angle around the centre, gaps below pi.
+  std::array<V, max_mesh_triangles> rim;
+  const double phase = rng.uniform(0, 2 * std::numbers::pi);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle = phase + 2 * std::numbers::pi * (double(i) + rng.uniform(-0.2, 0.2)) / double(n);
+    const double radius = rng.uniform(0.5, 1), height = rng.uniform(-0.6, 0.6);
+    rim[i] = {radius * std::cos(angle), radius * std::sin(angle), height};
+    if (exact) rim[i] = {std::round(12 * rim[i].x), std::round(12 * rim[i].y), std::round(12 * rim[i].z)};
+  }
+  if (exact) {
+    for (std::size_t i = 0; i < n; ++i) bp.triangles[i] = {V{}, rim[i], rim[(i + 1) % n]};
+    const V q{double(rng.integer(-8, 8)), double(rng.integer(-8, 8)), 0};
+    bp.ray = axis_ray(rng, delta * q.x, delta * q.y, 24);
+    apply_symmetry(rng, bp);
+    return bp;
+  }
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const auto f = random_frame(rng);
+  const V centre = size * random_in_cube(rng);
+  const auto world = [&](const V& l) { return centre + size * in_frame(f, l.x, l.y, l.z); };
+  for (std::size_t i = 0; i < n; ++i)
+    bp.triangles[i] = {centre, world(rim[i]), world(rim[(i + 1) % n])};
+  const double angle = rng.uniform(0, 2 * std::numbers::pi);
+  const V aim = centre + (delta * size) * in_frame(f, std::cos(angle), std::sin(angle), 0);
+  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * f[2] + 0.5 * random_unit(rng)), size);
+  return bp;
+}
+
+}  // namespace
+
+bool is_triangle_class(std::string_view name) {
+  for (auto c : triangle_classes)
+    if (c == name) return true;
+  return false;
+}
+
+template <fp::Scalar T>
+TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
+                                       std::uint64_t index) {
+  CounterRng rng(seed, "triangle", cls, index);
+  Blueprint bp;
+  if (cls == "generic") bp = generic(rng);
+  else if (cls == "near_edge") bp = near_edge(rng);
+  else if (cls == "near_vertex") bp = near_vertex(rng);
+  else if (cls == "parallel_plane") bp = parallel_plane(rng);
+  else if (cls == "far_origin") bp = far_origin(rng);
+  else if (cls == "shared_edge") bp = shared_edge(rng);
+  else if (cls == "shared_vertex") bp = shared_vertex(rng);
+  else throw std::invalid_argument("unknown triangle class: " + std::string(cls));
+  TriangleCase<T> out;
+  out.ray = geom::convert<T>(bp.ray);
+  out.count = bp.count;
+  for (std::size_t i = 0; i < bp.count; ++i) out.triangles[i] = geom::convert<T>(bp.triangles[i]);
+  return out;
+}
+
+template TriangleCase<float> generate_triangle_case<float>(std::uint64_t, std::string_view,
+                                                           std::uint64_t);
+template TriangleCase<double> generate_triangle_case<double>(std::uint64_t, std::string_view,
+                                                             std::uint64_t);
+
+}  // namespace rayrobust::verify
