@@ -139,6 +139,7 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
 
   const auto s_sum = sign_of(q.sum), s_num = sign_of(q.num);
   if (!s_sum || !s_num) return false;
+  out.facing = *s_sum;
 
   // o: the origin's distance to the plane relative to the longest edge (squared).
   const auto bucket_o = [&]() -> std::optional<int> {
@@ -245,9 +246,26 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
                                const Request& request) {
   if (!request.exact_strings) {
     TriangleVerdict filtered;
-    CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
-    if (resolve(ray, tri, quantities<Interval>(ray, tri), request, filtered)) {
-      filtered.filter_decided = true;
+    Request interval_request = request;
+    interval_request.t_double = false;  // a double interval never pins a double rounding
+    bool decided;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
+      decided = resolve(ray, tri, quantities<Interval>(ray, tri), interval_request, filtered);
+    }
+    if (decided) {
+      const bool has_point = filtered.decision == Decision::hit ||
+                             filtered.boundary == BoundaryKind::edge ||
+                             filtered.boundary == BoundaryKind::vertex;
+      filtered.filter_decided = !(request.t_double && has_point);
+      if (request.t_double && filtered.boundary == BoundaryKind::origin) filtered.t_double = 0;
+      if (request.t_double && has_point) {
+        // Only t is left: t = n.(v0 - p) / u.n, exactly, then rounded once.
+        const auto p = lift<Rational>(ray.origin), u = lift<Rational>(ray.direction);
+        const auto v0 = lift<Rational>(tri.v0);
+        const auto n = cross(lift<Rational>(tri.v1) - v0, lift<Rational>(tri.v2) - v0);
+        filtered.t_double = round_to_double(Rational(dot(n, v0 - p) / dot(u, n)));
+      }
       return filtered;
     }
   }

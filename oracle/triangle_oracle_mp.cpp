@@ -236,6 +236,7 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
   const Int num = dot(n, a);  // t = num / S
   const Int S = dot(u, n);
   const Int nn = dot(n, n);
+  verdict.facing = S.sign();  // 0 when parallel (and, above, when degenerate)
 
   // o2 = num^2 / (|n|^2 L2): its bucket and its display value.
   auto o_terms = [&] {

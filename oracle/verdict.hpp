@@ -46,6 +46,9 @@ inline constexpr int zero_margin_bucket = INT_MIN;
 struct TriangleVerdict {
   Decision decision = Decision::miss;
   BoundaryKind boundary = BoundaryKind::none;
+  // Sign of u . n, n = (v1 - v0) x (v2 - v0): which side the ray comes from (0 when
+  // parallel or degenerate). Meshes use it to tell a leak from a silhouette.
+  int facing = 0;
   int margin_bucket = zero_margin_bucket;
   double margin = 0;
   // Exact t correctly rounded (round to nearest, ties to even), for hits and for

@@ -27,7 +27,7 @@ struct UsageError : std::runtime_error {
 };
 
 // The default campaign's size: about a minute on 2 cores here.
-constexpr std::uint64_t default_cases = 20000;
+constexpr std::uint64_t default_cases = verify::default_cases_per_class;
 
 std::vector<std::string> split_globs(const std::string& s) {
   std::vector<std::string> out;
@@ -97,7 +97,7 @@ int cmd_list() {
 
 struct RunOptions {
   std::string kernels = "*", classes = "*", out = "reports/out";
-  std::uint64_t cases = default_cases, seed = 1;
+  std::uint64_t cases = default_cases, seed = verify::default_seed;
   unsigned threads = 0;
   bool include_wrong = false, quiet = false;
 };

@@ -1,0 +1,1 @@
+rayrobust_add_test(triangle_test SOURCES triangle_test.cpp)

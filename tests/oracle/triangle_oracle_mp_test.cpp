@@ -75,6 +75,7 @@ TEST(TriangleOracleMp, InteriorHitWithExactThird) {
   // b = 1/3 -> -2; s2 = 9/11 -> floor(-1/2) = -1; o2 = 1/2 (L2 = 2) -> -1.
   EXPECT_EQ(v.margin_bucket, -2);
   EXPECT_EQ(v.margin, 1.0 / 3.0);
+  EXPECT_EQ(v.facing, -1);  // u . n = -3
 }
 
 TEST(TriangleOracleMp, InteriorHitOnSkewedTriangle) {
@@ -118,6 +119,7 @@ TEST(TriangleOracleMp, MissBehindOnSkewedTriangle) {
   EXPECT_EQ(v.barycentric_exact[2], "321/1000");
   // b > 0, t = -241/250: only o is violated. min(B_o = -2, B_s = -1).
   EXPECT_EQ(v.margin_bucket, -2);
+  EXPECT_EQ(v.facing, -1);  // u . n = -62.5 (n = (15, 13, 6))
   EXPECT_NEAR(v.margin, -0.3720128195824221, 1e-15);
 }
 
@@ -218,6 +220,7 @@ TEST(TriangleOracleMp, CoplanarRayMeetingTheTriangle) {
     EXPECT_EQ(v.boundary, BoundaryKind::coplanar);
     EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
     EXPECT_EQ(v.margin, 0.0);
+    EXPECT_EQ(v.facing, 0);
     expect_no_t(v);
     expect_no_barycentric(v);
   }
@@ -275,6 +278,7 @@ TEST(TriangleOracleMp, DegenerateTriangle) {
     const auto v = judge({0, 0, 1}, {0, 0, -1}, tri);
     EXPECT_EQ(v.decision, Decision::boundary);
     EXPECT_EQ(v.boundary, BoundaryKind::degenerate);
+    EXPECT_EQ(v.facing, 0);
     EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
     EXPECT_EQ(v.margin, 0.0);
     expect_no_t(v);
@@ -291,6 +295,7 @@ TEST(TriangleOracleMp, ExactlyParallelOffThePlane) {
   EXPECT_EQ(v.decision, Decision::miss);
   EXPECT_EQ(v.boundary, BoundaryKind::none);
   EXPECT_EQ(v.margin_bucket, -6);
+  EXPECT_EQ(v.facing, 0);
   EXPECT_DOUBLE_EQ(v.margin, -p2(-5) / std::sqrt(2.0));
   expect_no_t(v);
   expect_no_barycentric(v);
@@ -510,6 +515,7 @@ Q3 cross(const Q3& a, const Q3& b) {
 struct Reference {
   Decision decision = Decision::miss;
   BoundaryKind boundary = BoundaryKind::none;
+  int facing = 0;
   std::optional<Q> margin2;  // the exact margin squared, when not zero
   std::optional<Q> t;
   std::optional<std::array<Q, 3>> b;
@@ -549,6 +555,7 @@ Reference reference_judge(const V& pd, const V& ud, const Triangle<double>& tri)
     return r;
   }
   const Q S = dot(u, n), num = dot(n, v[0] - p);
+  r.facing = S > 0 ? 1 : (S < 0 ? -1 : 0);
   Q L2 = 0;
   for (int i = 0; i < 3; ++i) {
     const Q3 e = v[(i + 1) % 3] - v[i];
@@ -619,11 +626,14 @@ struct Case {
 // 6: rays in the triangle's plane. Exact for the grid styles, approximate (which is as
 // good) for the others.
 Case random_case() {
-  const int style = *rc::gen::inRange(0, 7);
+  const int style = *rc::gen::weightedElement<int>(
+      {{1, 0}, {1, 1}, {1, 2}, {1, 3}, {1, 4}, {3, 5}, {2, 6}});
   const auto gen = coordinate(style >= 4 ? *rc::gen::inRange(0, 4) : style);
   auto vec = [&] { return V{*gen, *gen, *gen}; };
   Case c{vec(), vec(), {vec(), vec(), vec()}};
-  const auto weight = rc::gen::map(rc::gen::inRange(-2, 7), [](int k) { return k / 4.0; });
+  const auto weight = *rc::gen::inRange(0, 2) == 0  // grid weights (edges, vertices) or interior
+      ? rc::gen::map(rc::gen::inRange(-1, 6), [](int k) { return k / 4.0; })
+      : rc::gen::map(rc::gen::inRange(1, 1 << 20), [](int k) { return std::ldexp(k, -21); });
   auto at = [&](double w1, double w2) {  // v0 + w1 (v1 - v0) + w2 (v2 - v0)
     const auto& t = c.tri;
     return t.v0 + (w1 * (t.v1 - t.v0) + w2 * (t.v2 - t.v0));
@@ -635,7 +645,7 @@ Case random_case() {
     if (*rc::gen::inRange(0, 3) != 0) c.p.z = z;
   } else if (style == 5) {
     const V target = at(*weight, *weight);
-    const double s = *rc::gen::element(-1.0, 0.0, 0.5, 1.0, 2.0);
+    const double s = *rc::gen::element(-1.0, 0.0, 0.5, 1.0, 2.0, 3.0);
     c.p = target - s * c.u;
   } else if (style == 6) {
     c.p = at(*weight, *weight);
@@ -651,6 +661,7 @@ void check_against_reference(const Case& c) {
   RC_TAG(static_cast<int>(r.decision), static_cast<int>(r.boundary));
   RC_ASSERT(v.decision == r.decision);
   RC_ASSERT(v.boundary == r.boundary);
+  RC_ASSERT(v.facing == r.facing);
   RC_ASSERT(!v.filter_decided);
   if (r.margin2) {  // 4^B <= margin^2 < 4^(B+1), B the bucket
     const long B = v.margin_bucket;
@@ -694,8 +705,10 @@ RC_GTEST_PROP(TriangleOracleMpProperty, AgreesWithAPlainRationalReading, ()) {
 RC_GTEST_PROP(TriangleOracleMpProperty, InvariantUnderExactSymmetries, ()) {
   const Case c = random_case();
   const auto base = rayrobust::oracle::mp::judge_triangle(Ray<double>{c.p, c.u}, c.tri, all);
-  auto same = [&](const TriangleVerdict& v, std::array<int, 3> perm) {
+  // perm: where each barycentric comes from; flip: whether the facing sign flips.
+  auto same = [&](const TriangleVerdict& v, std::array<int, 3> perm, bool flip) {
     RC_ASSERT(v.decision == base.decision);
+    RC_ASSERT(v.facing == (flip ? -base.facing : base.facing));
     RC_ASSERT(v.boundary == base.boundary);
     RC_ASSERT(v.margin_bucket == base.margin_bucket);
     RC_ASSERT(v.margin == base.margin);
@@ -708,13 +721,13 @@ RC_GTEST_PROP(TriangleOracleMpProperty, InvariantUnderExactSymmetries, ()) {
   auto run = [&](V p, V u, Triangle<double> t) {
     return rayrobust::oracle::mp::judge_triangle(Ray<double>{p, u}, t, all);
   };
-  same(run(c.p, c.u, {b, d, a}), {1, 2, 0});
-  same(run(c.p, c.u, {a, d, b}), {0, 2, 1});
+  same(run(c.p, c.u, {b, d, a}), {1, 2, 0}, false);
+  same(run(c.p, c.u, {a, d, b}), {0, 2, 1}, true);
   auto mirror = [](V x) { return V{-x.x, x.y, x.z}; };
-  same(run(mirror(c.p), mirror(c.u), {mirror(a), mirror(b), mirror(d)}), {0, 1, 2});
+  same(run(mirror(c.p), mirror(c.u), {mirror(a), mirror(b), mirror(d)}), {0, 1, 2}, true);
   const int k = *rc::gen::inRange(-40, 41);
   auto scale = [k](V x) { return V{std::ldexp(x.x, k), std::ldexp(x.y, k), std::ldexp(x.z, k)}; };
-  same(run(scale(c.p), scale(c.u), {scale(a), scale(b), scale(d)}), {0, 1, 2});
+  same(run(scale(c.p), scale(c.u), {scale(a), scale(b), scale(d)}), {0, 1, 2}, false);
   // Scaling u alone by 2^k scales t by 2^-k and keeps the rest.
   const auto w = run(c.p, scale(c.u), c.tri);
   RC_ASSERT(w.decision == base.decision);

@@ -14,9 +14,14 @@
 
 namespace rayrobust::verify {
 
+// The default campaign: seed 1, every correct kernel, every class, both scalars, and
+// this many cases per class and scalar (about a minute on 2 cores).
+inline constexpr std::uint64_t default_seed = 1;
+inline constexpr std::uint64_t default_cases_per_class = 200000;
+
 struct CampaignConfig {
-  std::uint64_t seed = 1;
-  std::uint64_t cases_per_class = 20000;
+  std::uint64_t seed = default_seed;
+  std::uint64_t cases_per_class = default_cases_per_class;
   unsigned threads = 0;  // 0: hardware concurrency
   std::vector<const kernels::TriangleVariant*> kernels;
   std::vector<std::string> classes;

@@ -64,6 +64,7 @@ TriangleTruth judge(const TriangleCase<T>& c, bool exact_strings) {
       if (v.t_double < truth.t_double) truth.t_double = v.t_double;
       if (v.t_float < truth.t_float) truth.t_float = v.t_float;
     }
+    if (v.facing * truth.verdicts[0].facing < 0) truth.silhouette = true;
     const int s = sign_of(v.decision);
     if (first || margin_key(s, v.margin_bucket) > margin_key(truth.margin_sign, truth.margin_bucket)) {
       truth.margin_sign = s;
@@ -103,7 +104,7 @@ CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& a) {
     return {Outcome::nonfinite};
   const bool mesh = truth.count > 1;
   if (truth.must_hit) {
-    if (!a.hit) return {mesh ? Outcome::leak : Outcome::false_miss};
+    if (!a.hit) return {mesh && !truth.silhouette ? Outcome::leak : Outcome::false_miss};
     if (!std::isfinite(truth.template t<T>())) return {Outcome::correct_hit};
     return {Outcome::correct_hit, fp::ulp_distance(a.t, truth.template t<T>())};
   }

@@ -19,6 +19,10 @@ struct TriangleTruth {
   std::size_t count = 0;
   bool must_hit = false;  // a triangle is hit, or the point is on an edge or vertex shared by two
   bool may_hit = false;   // some answer is on a boundary
+  // The mesh folds over as seen from the ray (its triangles face the ray with
+  // different signs): the shared edge is a silhouette, and a miss there is a false
+  // miss at the mesh's outline, not a leak through its surface.
+  bool silhouette = false;
   double t_double = 0;    // the nearest exact t (hit or boundary point), correctly rounded
   float t_float = 0;
   // Signed margin of the case: for meshes, the largest of the triangles' margins
