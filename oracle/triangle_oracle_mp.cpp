@@ -4,15 +4,17 @@
 // fifteen coordinates, the case scaled by 2^-E has integer coordinates only. Every
 // quantity of the contract is homogeneous of degree zero in that scaling (t = num / S
 // and b_i = V_i / S are ratios of cubics, s2 and o2 ratios of sextics), so the whole
-// verdict is computed on cpp_int: no rational normalisation (gcd) is ever needed except
-// for the optional exact strings.
+// verdict is computed on integers: signs, floor_log2 by bit lengths and one comparison,
+// correct rounding by one integer division. No rational normalisation (gcd) is needed
+// except for the optional exact strings. The integers are a fixed-width cpp_int when a
+// bit-length bound proves it cannot overflow (the common case, no allocation), else
+// the unbounded cpp_int.
 #include "oracle/triangle_oracle_mp.hpp"
-
-#include <boost/multiprecision/cpp_int.hpp>
 
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -22,23 +24,46 @@
 namespace rayrobust::oracle::mp {
 namespace {
 
-using Int = boost::multiprecision::cpp_int;
+namespace bmp = boost::multiprecision;
 
+// The arbitrary-precision integer, and a fixed-width one (no allocation) used whenever
+// a bound on the bit lengths proves it cannot overflow (see judge_triangle).
+// Expression templates off: every expression is a plain integer (simpler generic code).
+using BigInt = bmp::number<bmp::cpp_int_backend<>, bmp::et_off>;
+inline constexpr unsigned fixed_bits = 1024;
+using FixedInt = bmp::number<
+    bmp::cpp_int_backend<fixed_bits, fixed_bits, bmp::signed_magnitude, bmp::unchecked, void>,
+    bmp::et_off>;
+
+template <class Int>
 struct IVec {
   Int x, y, z;
 };
 
-IVec operator-(const IVec& a, const IVec& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class Int>
+IVec<Int> operator-(const IVec<Int>& a, const IVec<Int>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 
-IVec cross(const IVec& a, const IVec& b) {
+template <class Int>
+IVec<Int> cross(const IVec<Int>& a, const IVec<Int>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-Int dot(const IVec& a, const IVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class Int>
+Int dot(const IVec<Int>& a, const IVec<Int>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
-bool is_zero(const IVec& a) { return a.x.is_zero() && a.y.is_zero() && a.z.is_zero(); }
+template <class Int>
+bool is_zero(const IVec<Int>& a) {
+  return a.x.is_zero() && a.y.is_zero() && a.z.is_zero();
+}
 
-const Int& component(const IVec& a, int i) { return i == 0 ? a.x : (i == 1 ? a.y : a.z); }
+template <class Int>
+const Int& component(const IVec<Int>& a, int i) {
+  return i == 0 ? a.x : (i == 1 ? a.y : a.z);
+}
 
 // ---- exact reading of the input -----------------------------------------------------
 
@@ -59,11 +84,13 @@ Dyadic decompose(double x) {
 
 // ---- exact bucket arithmetic -------------------------------------------------------
 
+template <class Int>
 Int shifted(const Int& a, long s) {  // a * 2^s, s >= 0
   return a << static_cast<unsigned long>(s);
 }
 
 // The integer e with 2^e <= a / b < 2^(e + 1), for a, b > 0.
+template <class Int>
 long floor_log2(const Int& a, const Int& b) {
   const long e = static_cast<long>(boost::multiprecision::msb(a)) -
                  static_cast<long>(boost::multiprecision::msb(b));
@@ -80,12 +107,12 @@ long floor_half(long x) { return x >> 1; }
 // (-1)^negative * (a / b) * 2^scale rounded to nearest, ties to even, into T, with
 // gradual underflow and overflow to infinity as IEEE 754 does; a >= 0, b > 0. Computed
 // directly from the integers: never through another floating-point format.
-template <class T>
+template <class T, class Int>
 T round_quotient(bool negative, const Int& a, const Int& b, long scale = 0) {
   using L = std::numeric_limits<T>;
-  constexpr long precision = L::digits;          // 53, 24 (with the hidden bit)
-  constexpr long emin = L::min_exponent - 1;     // -1022, -126: smallest normal exponent
-  constexpr long emax = L::max_exponent - 1;     // 1023, 127
+  constexpr long precision = L::digits;       // 53, 24 (with the hidden bit)
+  constexpr long emin = L::min_exponent - 1;  // -1022, -126: smallest normal exponent
+  constexpr long emax = L::max_exponent - 1;  // 1023, 127
   T magnitude = 0;
   if (!a.is_zero()) {
     const long e = floor_log2(a, b) + scale;  // 2^e <= |x| < 2^(e+1)
@@ -105,7 +132,7 @@ T round_quotient(bool negative, const Int& a, const Int& b, long scale = 0) {
       if (c > 0 || (c == 0 && boost::multiprecision::bit_test(mantissa, 0))) ++mantissa;
       // mantissa <= 2^precision: exact in T; ldexp is exact for representable results,
       // and gives infinity when rounding carried past the largest finite value.
-      magnitude = std::ldexp(static_cast<T>(mantissa.convert_to<std::uint64_t>()),
+      magnitude = std::ldexp(static_cast<T>(mantissa.template convert_to<std::uint64_t>()),
                              static_cast<int>(q));
     }
   }
@@ -113,7 +140,7 @@ T round_quotient(bool negative, const Int& a, const Int& b, long scale = 0) {
 }
 
 // Signed ratio a / b rounded to T.
-template <class T>
+template <class T, class Int>
 T round_ratio(const Int& a, const Int& b) {
   return round_quotient<T>(a.sign() * b.sign() < 0, abs(a), abs(b));
 }
@@ -121,6 +148,7 @@ T round_ratio(const Int& a, const Int& b) {
 // sqrt(a / b) for display, a, b > 0: a / b = r * 4^k with r in [1, 4) rounded to double,
 // then sqrt(r) * 2^k. Equals sqrt(double(a / b)) whenever a / b is a normal double, and
 // stays accurate beyond the double range.
+template <class Int>
 double sqrt_ratio(const Int& a, const Int& b) {
   const long k = floor_half(floor_log2(a, b));
   const double r = round_quotient<double>(false, a, b, -2 * k);
@@ -130,6 +158,7 @@ double sqrt_ratio(const Int& a, const Int& b) {
 
 // ---- exact strings -----------------------------------------------------------------
 
+template <class Int>
 std::string fraction(const Int& p, const Int& q) {  // q != 0
   Int g = boost::multiprecision::gcd(abs(p), abs(q));
   Int num = p / g, den = q / g;
@@ -143,17 +172,28 @@ std::string fraction(const Int& p, const Int& q) {  // q != 0
 
 // ---- rays in the triangle's plane ----------------------------------------------------
 
+template <class Int>
 struct I2 {
   Int x, y;
 };
 
-I2 operator-(const I2& a, const I2& b) { return {a.x - b.x, a.y - b.y}; }
-Int cross2(const I2& a, const I2& b) { return a.x * b.y - a.y * b.x; }
-Int dot2(const I2& a, const I2& b) { return a.x * b.x + a.y * b.y; }
+template <class Int>
+I2<Int> operator-(const I2<Int>& a, const I2<Int>& b) {
+  return {a.x - b.x, a.y - b.y};
+}
+template <class Int>
+Int cross2(const I2<Int>& a, const I2<Int>& b) {
+  return a.x * b.y - a.y * b.x;
+}
+template <class Int>
+Int dot2(const I2<Int>& a, const I2<Int>& b) {
+  return a.x * b.x + a.y * b.y;
+}
 
 // Does the closed ray {p + t d : t >= 0}, d != 0, meet the closed segment [a, b]?
-bool ray_meets_segment(const I2& p, const I2& d, const I2& a, const I2& b) {
-  const I2 pa = a - p, pb = b - p;
+template <class Int>
+bool ray_meets_segment(const I2<Int>& p, const I2<Int>& d, const I2<Int>& a, const I2<Int>& b) {
+  const I2<Int> pa = a - p, pb = b - p;
   const int oa = cross2(d, pa).sign(), ob = cross2(d, pb).sign();
   if (oa * ob > 0) return false;  // both ends strictly on one side of the line
   if (oa == 0 && ob == 0) {       // the segment lies on the ray's line
@@ -162,7 +202,7 @@ bool ray_meets_segment(const I2& p, const I2& d, const I2& a, const I2& b) {
   // One crossing point p + t d of the line with the segment:
   // t cross(d, b - a) = cross(a - p, b - a), where cross(d, b - a) = cross(d, pb) -
   // cross(d, pa) != 0 (the two are not both zero and not of one strict sign).
-  const I2 ab = b - a;
+  const I2<Int> ab = b - a;
   return cross2(pa, ab).sign() * cross2(d, ab).sign() >= 0;
 }
 
@@ -170,13 +210,14 @@ bool ray_meets_segment(const I2& p, const I2& d, const I2& a, const I2& b) {
 // n . (v0 - p) == 0): does the closed ray from p meet the closed triangle? In 2D after
 // dropping the coordinate of n's largest component (the projection is then one to one
 // on the plane and keeps the triangle non-degenerate).
-bool coplanar_meets(const IVec& p, const IVec& u, const IVec& v0, const IVec& v1, const IVec& v2,
-                    const IVec& n) {
+template <class Int>
+bool coplanar_meets(const IVec<Int>& p, const IVec<Int>& u, const IVec<Int>& v0,
+                    const IVec<Int>& v1, const IVec<Int>& v2, const IVec<Int>& n) {
   const Int ax = abs(n.x), ay = abs(n.y), az = abs(n.z);
   const int drop = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
   const int i = (drop + 1) % 3, j = (drop + 2) % 3;
-  auto project = [&](const IVec& v) { return I2{component(v, i), component(v, j)}; };
-  const I2 P = project(p), d = project(u), A = project(v0), B = project(v1), C = project(v2);
+  auto project = [&](const IVec<Int>& v) { return I2<Int>{component(v, i), component(v, j)}; };
+  const I2<Int> P = project(p), d = project(u), A = project(v0), B = project(v1), C = project(v2);
 
   const int s0 = cross2(B - A, P - A).sign();
   const int s1 = cross2(C - B, P - B).sign();
@@ -188,32 +229,16 @@ bool coplanar_meets(const IVec& p, const IVec& u, const IVec& v0, const IVec& v1
          ray_meets_segment(P, d, C, A);
 }
 
-}  // namespace
-
-TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
-                               const Request& request) {
-  const std::array<const geom::Vec3<double>*, 5> points = {&ray.origin, &ray.direction, &tri.v0,
-                                                           &tri.v1, &tri.v2};
-  for (const auto* v : points) {
-    if (!geom::all_finite(*v)) {
-      throw std::invalid_argument("rayrobust::oracle::mp::judge_triangle: non-finite input");
-    }
-  }
-
-  // Exact integer coordinates of the case scaled by 2^-E.
-  std::array<Dyadic, 15> d{};
-  long e_min = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < 15; ++k) {
-    d[k] = decompose((*points[k / 3])[k % 3]);
-    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
-  }
-  std::array<IVec, 5> w;
+// The verdict from the integer coordinates: all of the contract's arithmetic.
+template <class Int>
+TriangleVerdict judge_exact(const std::array<Dyadic, 15>& d, long e_min, const Request& request) {
+  std::array<IVec<Int>, 5> w;
   for (std::size_t k = 0; k < 15; ++k) {
     Int value = d[k].m == 0 ? Int(0) : shifted(Int(d[k].m), d[k].e - e_min);
-    IVec& v = w[k / 3];
+    IVec<Int>& v = w[k / 3];
     (k % 3 == 0 ? v.x : (k % 3 == 1 ? v.y : v.z)) = std::move(value);
   }
-  const IVec &p = w[0], &u = w[1], &v0 = w[2], &v1 = w[3], &v2 = w[4];
+  const IVec<Int>&p = w[0], &u = w[1], &v0 = w[2], &v1 = w[3], &v2 = w[4];
 
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   TriangleVerdict verdict;
@@ -224,15 +249,15 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
   verdict.margin_bucket = zero_margin_bucket;
   verdict.margin = 0;
 
-  const IVec e01 = v1 - v0, e02 = v2 - v0;
-  const IVec n = cross(e01, e02);
+  const IVec<Int> e01 = v1 - v0, e02 = v2 - v0;
+  const IVec<Int> n = cross(e01, e02);
   if (is_zero(n)) {
     verdict.decision = Decision::boundary;
     verdict.boundary = BoundaryKind::degenerate;
     return verdict;
   }
 
-  const IVec a = v0 - p;
+  const IVec<Int> a = v0 - p;
   const Int num = dot(n, a);  // t = num / S
   const Int S = dot(u, n);
   const Int nn = dot(n, n);
@@ -240,7 +265,7 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
 
   // o2 = num^2 / (|n|^2 L2): its bucket and its display value.
   auto o_terms = [&] {
-    const IVec e12 = v2 - v1;
+    const IVec<Int> e12 = v2 - v1;
     const Int L2 = std::max({dot(e01, e01), dot(e02, e02), dot(e12, e12)});
     return std::pair<Int, Int>{num * num, nn * L2};
   };
@@ -260,7 +285,7 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
   }
 
   // Signed volumes; V0 + V1 + V2 == S.
-  const IVec pb = v1 - p, pc = v2 - p;
+  const IVec<Int> pb = v1 - p, pc = v2 - p;
   std::array<Int, 3> V;
   V[0] = dot(u, cross(pb, pc));
   V[1] = dot(u, cross(pc, a));
@@ -340,6 +365,42 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
     if (request.exact_strings) verdict.t_exact = fraction(num, S);
   }
   return verdict;
+}
+
+}  // namespace
+
+TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
+                               const Request& request) {
+  const std::array<const geom::Vec3<double>*, 5> points = {&ray.origin, &ray.direction, &tri.v0,
+                                                           &tri.v1, &tri.v2};
+  for (const auto* v : points) {
+    if (!geom::all_finite(*v)) {
+      throw std::invalid_argument("rayrobust::oracle::mp::judge_triangle: non-finite input");
+    }
+  }
+
+  // Every coordinate as m 2^e; the case scaled by 2^-e_min has integer coordinates.
+  std::array<Dyadic, 15> d{};
+  long e_min = std::numeric_limits<long>::max();
+  for (std::size_t k = 0; k < 15; ++k) {
+    d[k] = decompose((*points[k / 3])[k % 3]);
+    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
+  }
+
+  // Bit bound: every integer coordinate is below 2^B. Differences are below 2^(B+1),
+  // n and the cross products below 2^(2B+3), num, S and V_i below 2^(3B+6), the four
+  // sextics of s2 and o2 below 2^(6B+12); floor_log2 and the rounding shift an operand
+  // by at most the other's length plus 55 bits, and the coplanar test stays below
+  // 2^(2B+4). So 6B + 80 bits are enough for every intermediate.
+  long B = 0;
+  for (const Dyadic& x : d) {
+    if (x.m == 0) continue;
+    const long bits = std::bit_width(static_cast<std::uint64_t>(x.m < 0 ? -x.m : x.m));
+    B = std::max(B, bits + (x.e - e_min));
+  }
+  if (6 * B + 80 <= static_cast<long>(fixed_bits) - 8)
+    return judge_exact<FixedInt>(d, e_min, request);
+  return judge_exact<BigInt>(d, e_min, request);
 }
 
 }  // namespace rayrobust::oracle::mp

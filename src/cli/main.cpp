@@ -220,12 +220,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.add_subcommand("list", "kernel variants and case classes");
 
+  // CLI11 2.1 reads "-1" into an unsigned option as 2^64-1 (strtoull wraps): refuse a sign.
+  const CLI::Validator not_negative(
+      [](std::string& v) { return v.find('-') == std::string::npos ? std::string() : std::string("must not be negative"); },
+      "NONNEGATIVE");
+
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "run a campaign and write DIR/results.json");
   run_cmd->add_option("--kernels", run.kernels, "comma-separated globs of kernel names")->capture_default_str();
   run_cmd->add_option("--classes", run.classes, "comma-separated globs of class names")->capture_default_str();
-  run_cmd->add_option("--cases", run.cases, "cases per class and scalar")->capture_default_str();
-  run_cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str();
+  run_cmd->add_option("--cases", run.cases, "cases per class and scalar")->capture_default_str()->check(not_negative);
+  run_cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str()->check(not_negative);
   run_cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
   run_cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
   run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants");
@@ -240,7 +245,7 @@ int main(int argc, char** argv) {
   std::int64_t replay_index = -1;
   auto* replay_cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
   replay_cmd->add_option("case", replay_file, "a case JSON file (or a worst-case record)");
-  replay_cmd->add_option("--seed", replay_seed, "regenerate a campaign case: seed");
+  replay_cmd->add_option("--seed", replay_seed, "regenerate a campaign case: seed")->check(not_negative);
   replay_cmd->add_option("--class", replay_class, "... class");
   replay_cmd->add_option("--index", replay_index, "... index");
   replay_cmd->add_option("--scalar", replay_scalar, "... scalar (float or double)");

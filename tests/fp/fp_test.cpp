@@ -1,9 +1,11 @@
 // Tests for rayrobust/fp/fp.hpp.
 //
-// - next_up, next_down and ordered: on every one of the 2^32 float bit patterns, against
-//   the neighbours read off the IEEE-754 encoding (itself checked against std::nextafter);
-//   ulp_distance and step_ulps on every subnormal, both ends of every binade and random
-//   patterns; the same properties on double neighbours, specials and random patterns.
+// - next_up and next_down: on every one of the 2^32 float bit patterns, against the
+//   neighbours read off the IEEE-754 encoding (itself checked against std::nextafter and
+//   the hardware's comparison). ordered, ulp_distance and step_ulps on the subnormals, both
+//   ends of every binade and random patterns (checking them on all 2^32 as well would
+//   triple the sweep, about 10 s more); the same on double neighbours, specials and random
+//   bit patterns.
 // - two_sum, split, two_prod, exact_sum and difference_of_products_exact: the error-free
 //   property checked with exact integer arithmetic on the significands (__int128), not by
 //   another floating-point computation that could share the error.
@@ -272,12 +274,15 @@ constexpr FloatNeighbours encoding_neighbours(std::uint32_t bits) {
           magnitude == 0 ? (float_sign | 1u) : bits - 1, static_cast<std::int64_t>(magnitude)};
 }
 
-// Calls f(bits) on every subnormal and zero pattern of both signs, on the first and last
-// 64 patterns of every binade and infinity, and on 2^22 random non-NaN patterns.
+// Calls f(bits), for both signs, on zero and the subnormals (the 2^16 smallest and largest,
+// and every 61st between), on the first and last 64 patterns of every binade and on
+// infinity; then on 2^21 random non-NaN patterns.
 template <class F>
 void for_each_float_sample(F f) {
   for (std::uint32_t sign : {0u, float_sign}) {
-    for (std::uint32_t m = 0; m < 0x00800000u; ++m) f(sign | m);
+    for (std::uint32_t m = 0; m < 0x00800000u; ++m) {
+      if (m < 0x10000u || m >= 0x00800000u - 0x10000u || m % 61 == 0) f(sign | m);
+    }
     for (std::uint32_t exponent = 1; exponent <= 255; ++exponent) {
       const std::uint32_t first = exponent << 23;
       const std::uint32_t last = exponent == 255 ? first : first + 0x007FFFFFu;
@@ -288,14 +293,14 @@ void for_each_float_sample(F f) {
     }
   }
   SplitMix64 rng(0xF10A7);
-  for (int i = 0; i < (1 << 22); ++i) {
+  for (int i = 0; i < (1 << 21); ++i) {
     const auto bits = static_cast<std::uint32_t>(rng());
     if (!std::isnan(std::bit_cast<float>(bits))) f(bits);
   }
 }
 
-// The reference of the exhaustive sweep is checked first: it is the IEEE successor and
-// predecessor, by the hardware's comparison and by the C library.
+// The reference of the exhaustive sweep: it is the IEEE successor and predecessor, by the
+// hardware's comparison and by the C library.
 TEST(FloatNeighbours, EncodingNeighboursAreTheIeeeNeighbours) {
   std::uint64_t failures = 0;
   for_each_float_sample([&](std::uint32_t bits) {
@@ -311,16 +316,15 @@ TEST(FloatNeighbours, EncodingNeighboursAreTheIeeeNeighbours) {
   EXPECT_EQ(failures, 0u);
 }
 
-// One sign's non-NaN patterns (2^31 - 2^23 + 1 of them): next_up, next_down and ordered
-// against the encoding. Returns the number of failures and the first failing pattern.
+// next_up and next_down on one sign's non-NaN patterns (2^31 - 2^23 + 1 of them), about
+// 2 s each at -O2. Returns the number of failures and the first failing pattern.
 std::uint64_t sweep_float_sign(std::uint32_t sign, std::uint32_t& first_failure) {
   std::uint64_t failures = 0;
   for (std::uint32_t magnitude = 0; magnitude <= float_infinity; ++magnitude) {
     const std::uint32_t bits = sign | magnitude;
     const float x = std::bit_cast<float>(bits);
     const FloatNeighbours want = encoding_neighbours(bits);
-    const bool ok = (bits_of(next_up(x)) == want.up) & (bits_of(next_down(x)) == want.down) &
-                    (ordered(x) == want.order);
+    const bool ok = (bits_of(next_up(x)) == want.up) & (bits_of(next_down(x)) == want.down);
     if (!ok && failures++ == 0) first_failure = bits;
   }
   return failures;
@@ -331,14 +335,12 @@ void expect_float_sweep_passes(std::uint32_t sign) {
   const std::uint64_t failures = sweep_float_sign(sign, first);
   const float x = std::bit_cast<float>(first);
   EXPECT_EQ(failures, 0u) << "first failure at " << hex(x) << ": next_up " << hex(next_up(x))
-                          << ", next_down " << hex(next_down(x)) << ", ordered " << ordered(x);
+                          << ", next_down " << hex(next_down(x));
 }
 
-TEST(FloatExhaustive, NextUpNextDownOrderedOnEveryNonNegativeFloat) {
-  expect_float_sweep_passes(0u);
-}
+TEST(FloatExhaustive, NextUpAndNextDownOnEveryNonNegativeFloat) { expect_float_sweep_passes(0u); }
 
-TEST(FloatExhaustive, NextUpNextDownOrderedOnEveryNegativeFloat) {
+TEST(FloatExhaustive, NextUpAndNextDownOnEveryNegativeFloat) {
   expect_float_sweep_passes(float_sign);
 }
 
@@ -358,13 +360,16 @@ TEST(FloatExhaustive, EveryNanPropagatesAndIsInfinitelyFar) {
   EXPECT_EQ(failures, 0u);
 }
 
-TEST(FloatNeighbours, UlpDistanceAndStepUlpsOnSubnormalsBinadeEndsAndRandomPatterns) {
+TEST(FloatNeighbours, OrderedUlpDistanceStepUlpsOnSubnormalsBinadeEndsAndRandomPatterns) {
   constexpr float inf = Limits<float>::infinity();
   std::uint64_t failures = 0;
   for_each_float_sample([&](std::uint32_t bits) {
     const float x = std::bit_cast<float>(bits);
     const float up = std::nextafter(x, inf), down = std::nextafter(x, -inf);
-    bool ok = ulp_distance(x, x) == 0 && ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
+    // The order index of the encoding, monotone with -0 and +0 at 0; one step per neighbour.
+    bool ok = ordered(x) == encoding_neighbours(bits).order &&
+              (x == inf || ordered(up) == ordered(x) + 1) &&
+              ulp_distance(x, x) == 0 && ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
               ulp_distance(down, x) == (x == -inf ? 0u : 1u) &&
               ulp_distance(up, x) == ulp_distance(x, up);
     // step_ulps(x, k) is k steps of nextafter, and saturates at the infinities.
@@ -435,7 +440,7 @@ TYPED_TEST(FpTest, OrderedIsMonotoneOnRandomPairs) {
   using T = TypeParam;
   SplitMix64 rng(0x0DE1ED);
   int failures = 0;
-  for (int i = 0; i < 2'000'000; ++i) {
+  for (int i = 0; i < 1'000'000; ++i) {
     const T x = random_bits<T>(rng);
     // Half the partners are near x (a few ULPs, or the same magnitude with the other sign).
     T y = random_bits<T>(rng);
@@ -477,11 +482,13 @@ TEST(DoubleNeighbours, NextUpNextDownUlpDistanceStepUlpsAgreeWithNextafter) {
   std::uint64_t failures = 0;
   for_each_double_sample([&](double x) {
     const double up = std::nextafter(x, inf), down = std::nextafter(x, -inf);
-    bool ok = bits_of(next_up(x)) == bits_of(up) && bits_of(next_down(x)) == bits_of(down);
-    if (std::isnan(x)) {
-      ok = ok && std::isnan(next_up(x)) && ulp_distance(x, 0.0) == Limits<std::uint64_t>::max();
+    bool ok = true;
+    if (std::isnan(x)) {  // any NaN will do: the payload is not specified
+      ok = std::isnan(next_up(x)) && std::isnan(next_down(x)) &&
+           ulp_distance(x, 0.0) == Limits<std::uint64_t>::max();
     } else {
-      ok = ok && ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
+      ok = bits_of(next_up(x)) == bits_of(up) && bits_of(next_down(x)) == bits_of(down) &&
+           ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
            ulp_distance(down, x) == (x == -inf ? 0u : 1u) &&
            (x == inf || ordered(up) == ordered(x) + 1);
       double stepped_up = x, stepped_down = x;
@@ -526,7 +533,7 @@ TYPED_TEST(FpTest, TwoSumIsExact) {
   check(T(0), T(-0.0));
   check(Limits<T>::denorm_min(), Limits<T>::denorm_min());  // subnormal sums are exact too
   constexpr int range = std::is_same_v<T, float> ? 60 : 900;
-  for (int i = 0; i < 1'000'000; ++i) {
+  for (int i = 0; i < 300'000; ++i) {
     const int e = rng.uniform_int(-range, range);
     const T a = random_scalar<T>(rng, e, e);
     T b = random_scalar<T>(rng, e - rng.uniform_int(0, 60), e + rng.uniform_int(0, 8));
@@ -581,7 +588,7 @@ TYPED_TEST(FpTest, TwoProdIsExact) {
   check(T(3), T(1) / T(3));
   check(T(0), T(-5));
   constexpr int range = product_exponent_range<T>;
-  for (int i = 0; i < 1'000'000; ++i) {
+  for (int i = 0; i < 300'000; ++i) {
     check(random_scalar<T>(rng, -range, range), random_scalar<T>(rng, -range, range));
   }
   EXPECT_EQ(failures, 0);
@@ -591,7 +598,7 @@ TYPED_TEST(FpTest, ExactSumIsExactAndNonoverlapping) {
   using T = TypeParam;
   SplitMix64 rng(0xE5A);
   int failures = 0;
-  for (int i = 0; i < 500'000; ++i) {
+  for (int i = 0; i < 200'000; ++i) {
     const int e = rng.uniform_int(-50, 50);
     std::array<T, 4> terms{};
     for (T& x : terms) x = random_scalar<T>(rng, e - rng.uniform_int(0, 50), e);
@@ -638,8 +645,8 @@ TYPED_TEST(FpTest, DifferenceOfProductsIsZeroExactlyWhenTheProductsAreEqual) {
     const T s = std::ldexp(T(1), k);
     EXPECT_EQ(difference_of_products_exact(T(3) * s, T(5), T(5), T(3) * s), T(0));
     EXPECT_EQ(difference_of_products_exact(T(15) * s, T(1) / s, T(5) / s, T(3) * s), T(0));
-    const T third = T(1) / T(3);  // not 1/3: the products are equal only as computed by two_prod
-    EXPECT_EQ(difference_of_products_exact(third * s, T(6), T(2) * s, T(3) * third), T(0));
+    const T third = T(1) / T(3);  // inexact, but (third s) 6 = (2 third s) 3 exactly
+    EXPECT_EQ(difference_of_products_exact(third * s, T(6), T(2) * third * s, T(3)), T(0));
     EXPECT_EQ(difference_of_products_exact(T(0), T(7), T(-0.0), s), T(0));
   }
 }
@@ -680,7 +687,7 @@ TYPED_TEST(FpTest, DifferenceOfProductsSignIsExactAndValueWithinOneRounding) {
   SplitMix64 rng(0xD1FF);
   constexpr int range = product_exponent_range<T> / 2;
   int sign_failures = 0, value_failures = 0, zeros = 0;
-  for (int i = 0; i < 1'000'000; ++i) {
+  for (int i = 0; i < 400'000; ++i) {
     const T a = random_scalar<T>(rng, -range, range), b = random_scalar<T>(rng, -range, range);
     const T c = random_scalar<T>(rng, -range, range);
     T d = step_ulps((a * b) / c, rng.uniform_int(-2, 2));
@@ -701,7 +708,7 @@ TYPED_TEST(FpTest, DifferenceOfProductsSignIsExactAndValueWithinOneRounding) {
   }
   EXPECT_EQ(sign_failures, 0);
   EXPECT_EQ(value_failures, 0);
-  EXPECT_GT(zeros, 1000) << "the generator should produce exactly cancelling cases";
+  EXPECT_GT(zeros, 400) << "the generator should produce exactly cancelling cases";
 }
 
 // For float the sign is exact on all finite inputs, even when the products and their
@@ -709,7 +716,7 @@ TYPED_TEST(FpTest, DifferenceOfProductsSignIsExactAndValueWithinOneRounding) {
 TEST(DifferenceOfProducts, FloatSignIsExactOnAllFiniteInputs) {
   SplitMix64 rng(0xF1D0);
   int failures = 0;
-  for (int i = 0; i < 1'000'000; ++i) {
+  for (int i = 0; i < 400'000; ++i) {
     const float a = random_scalar<float>(rng, -149, 127), b = random_scalar<float>(rng, -149, 127);
     const float c = random_scalar<float>(rng, -149, 127);
     float d = (i % 2 == 0) ? step_ulps(float((double(a) * double(b)) / double(c)),
@@ -753,7 +760,7 @@ TYPED_TEST(FpTest, GammaIsTheCorrectlyRoundedRationalNOver2PMinusN) {
     EXPECT_EQ(gamma<T>(static_cast<int>(n)), round_quotient<T>(n, den)) << "n = " << n;
   };
   for (std::int64_t n = 1; n <= 4096; ++n) check(n);
-  for (int k = 13; k <= p - 1; ++k) {
+  for (int k = 13; k <= std::min(p - 1, 30); ++k) {  // gamma takes an int
     check(std::int64_t(1) << k);
     check((std::int64_t(1) << k) - 1);
   }

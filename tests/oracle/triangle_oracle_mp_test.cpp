@@ -208,12 +208,12 @@ TEST(TriangleOracleMp, ExactlyOnVertex) {
 }
 
 TEST(TriangleOracleMp, CoplanarRayMeetingTheTriangle) {
-  for (const auto& [p, u] : {std::pair<V, V>{{-1, 0.25, 0}, {1, 0, 0}},    // crosses it
-                             std::pair<V, V>{{0.25, 0.25, 0}, {1, 0, 0}},  // starts inside
-                             std::pair<V, V>{{1, -1, 0}, {0, 1, 0}},       // touches v1 only
-                             std::pair<V, V>{{-2, 0, 0}, {3, 0, 0}},       // along edge v0 v1
-                             std::pair<V, V>{{2, -1, 0}, {-1, 1, 0}},      // along v1 v2
-                             std::pair<V, V>{{0.5, 0, 0}, {0, -1, 0}},     // leaves from an edge
+  for (const auto& [p, u] : {std::pair<V, V>{{-1, 0.25, 0}, {1, 0, 0}},       // crosses it
+                             std::pair<V, V>{{0.25, 0.25, 0}, {1, 0, 0}},     // starts inside
+                             std::pair<V, V>{{1, -1, 0}, {0, 1, 0}},          // touches v1 only
+                             std::pair<V, V>{{-2, 0, 0}, {3, 0, 0}},          // along edge v0 v1
+                             std::pair<V, V>{{2, -1, 0}, {-1, 1, 0}},         // along v1 v2
+                             std::pair<V, V>{{0.5, 0, 0}, {0, -1, 0}},        // leaves from an edge
                              std::pair<V, V>{{0.25, 0.25, 0}, {0, 0, 0}}}) {  // u = 0, p inside
     const auto v = judge(p, u);
     EXPECT_EQ(v.decision, Decision::boundary) << p.x << " " << p.y << " " << u.x << " " << u.y;
@@ -246,10 +246,31 @@ TEST(TriangleOracleMp, CoplanarRayMissingTheTriangle) {
   }
 }
 
+TEST(TriangleOracleMp, CoplanarWithWideCoordinateSpread) {
+  // Rays in a plane z = const whose coordinates span 2^-2 .. 2^58: p + u is not a double,
+  // so any test that builds a second point of the ray in floating point goes wrong. The
+  // exact answers were checked with Python's fractions (t-interval of the ray inside the
+  // three edge half-planes).
+  const double z = 0x1.8p+1;
+  auto v = judge({0x1.3c60aeff286f8p+57, -0x1.c57bafb72c1f8p+58, z}, {0x1.8p-1, -0x1p-1, 0},
+                 {{0x1.19397f1bb22a4p+57, -0x1.9319021d47f7ep+58, z},
+                  {-0x1p-2, -0x1.caa7135d4bec1p+42, z},
+                  {-0x1p+1, 0x1p-2, z}});
+  EXPECT_EQ(v.decision, Decision::miss);  // the inside t-interval is empty
+  EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
+  v = judge({-0x1.19c4e50cbeccap+55, 0x1.3p-1, z}, {0x1.8p-1, 0, 0},
+            {{-0x1.c2d4475cc2de7p+54, 0x1p-2, z},
+             {-0x1.b067d6aa4d5d3p+14, 0x1.8p-1, z},
+             {0x1.2d0ec4cdea54ap+38, -0x1p-1, z}});
+  EXPECT_EQ(v.decision, Decision::boundary);  // inside for t in about [3.97e16, 5.29e16]
+  EXPECT_EQ(v.boundary, BoundaryKind::coplanar);
+}
+
 TEST(TriangleOracleMp, OriginOnTheTriangle) {
-  for (const auto& [p, u] : {std::pair<V, V>{{0.25, 0.25, 0}, {0, 0, 1}},  // interior
-                             std::pair<V, V>{{0.5, 0, 0}, {1, 2, 3}},       // on an edge
-                             std::pair<V, V>{{0, 1, 0}, {-1, 0, -1}}}) {    // on a vertex
+  for (const auto& [p, u] : {std::pair<V, V>{{0.25, 0.25, 0}, {0, 0, 1}},         // interior
+                             std::pair<V, V>{{0.5, 0, 0}, {1, 2, 3}},             // on an edge
+                             std::pair<V, V>{{0, 1, 0}, {-1, 0, -1}},             // on a vertex
+                             std::pair<V, V>{{0.25, 0.5, 0}, {-1, 1, -0.25}}}) {  // slanted
     const auto v = judge(p, u);
     EXPECT_EQ(v.decision, Decision::boundary);
     EXPECT_EQ(v.boundary, BoundaryKind::origin);
@@ -272,7 +293,8 @@ TEST(TriangleOracleMp, OriginInThePlaneOutsideIsAMiss) {
 
 TEST(TriangleOracleMp, DegenerateTriangle) {
   for (const Triangle<double>& tri :
-       {Triangle<double>{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, Triangle<double>{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}},
+       {Triangle<double>{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}},
+        Triangle<double>{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}},
         Triangle<double>{{0, 0, 0}, {0, 0, 0}, {5, -1, 2}},
         Triangle<double>{{p2(-1074), 0, 0}, {2 * p2(-1074), 0, 0}, {p2(1000), 0, 0}}}) {
     const auto v = judge({0, 0, 1}, {0, 0, -1}, tri);
@@ -307,8 +329,8 @@ TEST(TriangleOracleMp, ExactlyParallelOffThePlane) {
 }
 
 TEST(TriangleOracleMp, ExactStringsOnlyWhenAsked) {
-  const auto v = rayrobust::oracle::mp::judge_triangle(Ray<double>{{0, 0, 1}, {1, 1, -3}},
-                                                       unit_tri, Request{});
+  const auto v = rayrobust::oracle::mp::judge_triangle(Ray<double>{{0, 0, 1}, {1, 1, -3}}, unit_tri,
+                                                       Request{});
   EXPECT_EQ(v.decision, Decision::hit);
   EXPECT_EQ(v.t_exact, "");
   EXPECT_EQ(v.barycentric_exact[0], "");
@@ -386,17 +408,17 @@ TEST(TriangleOracleMp, RoundsTInFloatSubnormalRange) {
 
 TEST(TriangleOracleMp, RoundsTInDoubleSubnormalRange) {
   const double q = std::numeric_limits<double>::denorm_min();  // 2^-1074
-  EXPECT_EQ(bits(judge_t(q, 0, 2).t_double), bits(0.0));           // 1/2 quantum: tie -> 0
-  EXPECT_EQ(judge_t(3 * q, 0, 2).t_double, 2 * q);                  // 3/2: tie -> 2
-  EXPECT_EQ(judge_t(5 * q, 0, 2).t_double, 2 * q);                  // 5/2: tie -> 2
-  EXPECT_EQ(judge_t(7 * q, 0, 2).t_double, 4 * q);                  // 7/2: tie -> 4
-  EXPECT_EQ(judge_t(q, 0, 0.75).t_double, q);                       // 4/3 -> 1
-  EXPECT_EQ(bits(judge_t(q, 0, 3).t_double), bits(0.0));           // 1/3 -> 0
-  EXPECT_EQ(judge_t(2 * q, 0, 3).t_double, q);                      // 2/3 -> 1
-  EXPECT_EQ(judge_t(q, -p2(-1074), 2).t_double, q);                 // 2/2 -> 1
+  EXPECT_EQ(bits(judge_t(q, 0, 2).t_double), bits(0.0));       // 1/2 quantum: tie -> 0
+  EXPECT_EQ(judge_t(3 * q, 0, 2).t_double, 2 * q);             // 3/2: tie -> 2
+  EXPECT_EQ(judge_t(5 * q, 0, 2).t_double, 2 * q);             // 5/2: tie -> 2
+  EXPECT_EQ(judge_t(7 * q, 0, 2).t_double, 4 * q);             // 7/2: tie -> 4
+  EXPECT_EQ(judge_t(q, 0, 0.75).t_double, q);                  // 4/3 -> 1
+  EXPECT_EQ(bits(judge_t(q, 0, 3).t_double), bits(0.0));       // 1/3 -> 0
+  EXPECT_EQ(judge_t(2 * q, 0, 3).t_double, q);                 // 2/3 -> 1
+  EXPECT_EQ(judge_t(q, -p2(-1074), 2).t_double, q);            // 2/2 -> 1
   const double dmin = std::numeric_limits<double>::min();
-  EXPECT_EQ(judge_t(dmin, q, 1).t_double, dmin - q);                // exact subnormal
-  EXPECT_EQ(judge_t(2 * dmin - q, 0, 2).t_double, dmin);            // largest sub + 1/2: -> min
+  EXPECT_EQ(judge_t(dmin, q, 1).t_double, dmin - q);      // exact subnormal
+  EXPECT_EQ(judge_t(2 * dmin - q, 0, 2).t_double, dmin);  // largest sub + 1/2: -> min
   // The hit stays a hit even when t underflows to zero.
   const auto v = judge_t(q, 0, p2(100));
   EXPECT_EQ(v.decision, Decision::hit);
@@ -464,12 +486,12 @@ template <class T>
 // Random doubles over much of the exponent range, and dyadic neighbours of float and
 // double midpoints (where rounding goes wrong).
 rc::Gen<double> wide_double() {
-  return rc::gen::map(
-      rc::gen::tuple(rc::gen::inRange<std::int64_t>(-(std::int64_t{1} << 53) + 1, std::int64_t{1} << 53),
-                     rc::gen::inRange(-1130, 971)),  // |x| < 2^1024
-      [](const std::tuple<std::int64_t, int>& t) {
-        return std::ldexp(static_cast<double>(std::get<0>(t)), std::get<1>(t));
-      });
+  return rc::gen::map(rc::gen::tuple(rc::gen::inRange<std::int64_t>(-(std::int64_t{1} << 53) + 1,
+                                                                    std::int64_t{1} << 53),
+                                     rc::gen::inRange(-1130, 971)),  // |x| < 2^1024
+                      [](const std::tuple<std::int64_t, int>& t) {
+                        return std::ldexp(static_cast<double>(std::get<0>(t)), std::get<1>(t));
+                      });
 }
 
 RC_GTEST_PROP(TriangleOracleMpProperty, TIsCorrectlyRoundedToDoubleAndFloat, ()) {
@@ -483,7 +505,8 @@ RC_GTEST_PROP(TriangleOracleMpProperty, TIsCorrectlyRoundedToDoubleAndFloat, ())
                                *rc::gen::inRange(-172, 104));
     const double half_ulp = (static_cast<double>(std::nextafter(f, 1e30f)) - f) / 2;
     c = f + half_ulp;
-    pz = *rc::gen::element(0.0, p2(*rc::gen::inRange(-1074, -60)), -p2(*rc::gen::inRange(-1074, -60)));
+    pz = *rc::gen::element(0.0, p2(*rc::gen::inRange(-1074, -60)),
+                           -p2(*rc::gen::inRange(-1074, -60)));
     pz = std::ldexp(pz, std::ilogb(c) + 60);
     d = *rc::gen::element(1.0, 0.5, 2.0, 3.0);
   }
@@ -602,15 +625,17 @@ Reference reference_judge(const V& pd, const V& ud, const Triangle<double>& tri)
 // and coplanar rays, degenerate triangles), random doubles of mixed magnitude.
 rc::Gen<double> coordinate(int style) {
   switch (style) {
-    case 0: return rc::gen::map(rc::gen::inRange(-3, 4), [](int k) { return double(k); });
-    case 1: return rc::gen::map(rc::gen::inRange(-40, 41), [](int k) { return k / 8.0; });
+    case 0:
+      return rc::gen::map(rc::gen::inRange(-3, 4), [](int k) { return double(k); });
+    case 1:
+      return rc::gen::map(rc::gen::inRange(-40, 41), [](int k) { return k / 8.0; });
     case 2:
-      return rc::gen::map(
-          rc::gen::tuple(rc::gen::inRange<std::int64_t>(-(std::int64_t{1} << 53) + 1, std::int64_t{1} << 53),
-                         rc::gen::inRange(-60, 10)),
-          [](const std::tuple<std::int64_t, int>& t) {
-            return std::ldexp(static_cast<double>(std::get<0>(t)), std::get<1>(t));
-          });
+      return rc::gen::map(rc::gen::tuple(rc::gen::inRange<std::int64_t>(
+                                             -(std::int64_t{1} << 53) + 1, std::int64_t{1} << 53),
+                                         rc::gen::inRange(-60, 10)),
+                          [](const std::tuple<std::int64_t, int>& t) {
+                            return std::ldexp(static_cast<double>(std::get<0>(t)), std::get<1>(t));
+                          });
     default:
       return rc::gen::oneOf(coordinate(0), coordinate(1), coordinate(2));
   }
@@ -626,14 +651,15 @@ struct Case {
 // 6: rays in the triangle's plane. Exact for the grid styles, approximate (which is as
 // good) for the others.
 Case random_case() {
-  const int style = *rc::gen::weightedElement<int>(
-      {{1, 0}, {1, 1}, {1, 2}, {1, 3}, {1, 4}, {3, 5}, {2, 6}});
+  const int style =
+      *rc::gen::weightedElement<int>({{1, 0}, {1, 1}, {1, 2}, {1, 3}, {1, 4}, {3, 5}, {2, 6}});
   const auto gen = coordinate(style >= 4 ? *rc::gen::inRange(0, 4) : style);
   auto vec = [&] { return V{*gen, *gen, *gen}; };
   Case c{vec(), vec(), {vec(), vec(), vec()}};
-  const auto weight = *rc::gen::inRange(0, 2) == 0  // grid weights (edges, vertices) or interior
-      ? rc::gen::map(rc::gen::inRange(-1, 6), [](int k) { return k / 4.0; })
-      : rc::gen::map(rc::gen::inRange(1, 1 << 20), [](int k) { return std::ldexp(k, -21); });
+  const auto weight =
+      *rc::gen::inRange(0, 2) == 0  // grid weights (edges, vertices) or interior
+          ? rc::gen::map(rc::gen::inRange(-1, 6), [](int k) { return k / 4.0; })
+          : rc::gen::map(rc::gen::inRange(1, 1 << 20), [](int k) { return std::ldexp(k, -21); });
   auto at = [&](double w1, double w2) {  // v0 + w1 (v1 - v0) + w2 (v2 - v0)
     const auto& t = c.tri;
     return t.v0 + (w1 * (t.v1 - t.v0) + w2 * (t.v2 - t.v0));
@@ -696,8 +722,14 @@ void check_against_reference(const Case& c) {
   }
 }
 
+V scaled(const V& x, int k) { return {std::ldexp(x.x, k), std::ldexp(x.y, k), std::ldexp(x.z, k)}; }
+
 RC_GTEST_PROP(TriangleOracleMpProperty, AgreesWithAPlainRationalReading, ()) {
-  check_against_reference(random_case());
+  Case c = random_case();
+  // Scaling u apart from the points widens the integers past the oracle's fixed-width
+  // path, so both integer types meet every branch.
+  c.u = scaled(c.u, *rc::gen::element(0, 0, 200, -200));
+  check_against_reference(c);
 }
 
 // Exact symmetries: relabelling the vertices, mirroring, and scaling by 2^k change
@@ -715,7 +747,8 @@ RC_GTEST_PROP(TriangleOracleMpProperty, InvariantUnderExactSymmetries, ()) {
     RC_ASSERT(v.t_exact == base.t_exact);
     RC_ASSERT(bits(v.t_double) == bits(base.t_double));
     RC_ASSERT(bits(v.t_float) == bits(base.t_float));
-    for (int k = 0; k < 3; ++k) RC_ASSERT(v.barycentric_exact[k] == base.barycentric_exact[perm[k]]);
+    for (int k = 0; k < 3; ++k)
+      RC_ASSERT(v.barycentric_exact[k] == base.barycentric_exact[perm[k]]);
   };
   const auto& [a, b, d] = c.tri;
   auto run = [&](V p, V u, Triangle<double> t) {
@@ -726,14 +759,25 @@ RC_GTEST_PROP(TriangleOracleMpProperty, InvariantUnderExactSymmetries, ()) {
   auto mirror = [](V x) { return V{-x.x, x.y, x.z}; };
   same(run(mirror(c.p), mirror(c.u), {mirror(a), mirror(b), mirror(d)}), {0, 1, 2}, true);
   const int k = *rc::gen::inRange(-40, 41);
-  auto scale = [k](V x) { return V{std::ldexp(x.x, k), std::ldexp(x.y, k), std::ldexp(x.z, k)}; };
+  auto scale = [k](V x) { return scaled(x, k); };
   same(run(scale(c.p), scale(c.u), {scale(a), scale(b), scale(d)}), {0, 1, 2}, false);
-  // Scaling u alone by 2^k scales t by 2^-k and keeps the rest.
-  const auto w = run(c.p, scale(c.u), c.tri);
+  // Scaling u alone by 2^j scales t by 2^-j and keeps the rest (|j| large enough to
+  // cross from the fixed-width integers to the unbounded ones).
+  const int j = *rc::gen::inRange(-300, 301);
+  const auto w = run(c.p, scaled(c.u, j), c.tri);
   RC_ASSERT(w.decision == base.decision);
   RC_ASSERT(w.boundary == base.boundary);
+  RC_ASSERT(w.facing == base.facing);
   RC_ASSERT(w.margin_bucket == base.margin_bucket);
+  RC_ASSERT(w.margin == base.margin);
   for (int i = 0; i < 3; ++i) RC_ASSERT(w.barycentric_exact[i] == base.barycentric_exact[i]);
+  // Rounding commutes with the scaling when both values are well inside the normal range.
+  const double lo = 2 * std::numeric_limits<double>::min(),
+               hi = std::numeric_limits<double>::max() / 2;
+  const double expected = std::ldexp(base.t_double, -j);
+  if (base.t_double >= lo && base.t_double <= hi && expected >= lo && expected <= hi) {
+    RC_ASSERT(w.t_double == expected);
+  }
 }
 
 }  // namespace

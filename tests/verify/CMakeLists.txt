@@ -1,0 +1,1 @@
+rayrobust_add_test(campaign_test SOURCES campaign_test.cpp LIBS rayrobust_verify)

@@ -49,7 +49,10 @@ template <Scalar T>
 constexpr std::uint64_t ulp_distance(T a, T b) {
   if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<std::uint64_t>::max();
   const std::int64_t ia = ordered(a), ib = ordered(b);
-  return ia > ib ? static_cast<std::uint64_t>(ia - ib) : static_cast<std::uint64_t>(ib - ia);
+  // Subtract in unsigned arithmetic: for double, ia - ib overflows int64 across zero (from
+  // -2 vs 2 on), while the distance itself, at most 2 ordered(inf), fits in 64 bits.
+  const auto ua = static_cast<std::uint64_t>(ia), ub = static_cast<std::uint64_t>(ib);
+  return ia > ib ? ua - ub : ub - ua;
 }
 
 // The next representable value above / below x (pbrt-v4's NextFloatUp/Down):
@@ -135,13 +138,22 @@ constexpr std::array<T, N> exact_sum(const std::array<T, N>& terms) {
 }
 
 // a*b - c*d, with its sign exact and its value within one rounding, barring
-// overflow and underflow of the products. Used where pbrt-v4 falls back to
-// double precision: here the fallback works for double too.
+// overflow and underflow of the products (for float, the sign is exact for all finite
+// inputs). Used where pbrt-v4 falls back to double precision: here the fallback works
+// for double too.
 template <Scalar T>
 constexpr T difference_of_products_exact(T a, T b, T c, T d) {
   if constexpr (std::is_same_v<T, float>) {
-    // float products are exact in double (24 + 24 < 53 bits): one rounding.
-    return static_cast<float>(double(a) * double(b) - double(c) * double(d));
+    // float products are exact in double (24 + 24 < 53 bits, and no float product
+    // leaves double's normal range), so the double difference has the exact sign.
+    const double difference = double(a) * double(b) - double(c) * double(d);
+    const float rounded = static_cast<float>(difference);
+    // A difference below float's subnormals (from normal products as large as 2^-104)
+    // would round to zero and lose its sign: return the smallest float of that sign.
+    if (rounded == 0.0f && difference != 0.0)
+      return difference > 0.0 ? std::numeric_limits<float>::denorm_min()
+                              : -std::numeric_limits<float>::denorm_min();
+    return rounded;
   } else {
     const auto ab = two_prod(a, b);
     const auto cd = two_prod(c, d);

@@ -42,10 +42,14 @@ struct UnitResult {
   std::vector<double> kernel_seconds;
 };
 
+// JSON has no NaN or infinity: such numbers are written as null (the hex strings
+// beside them keep the exact bits).
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
 template <class T>
 nlohmann::json answer_json(const KernelAnswer<T>& a) {
   if (!a.hit) return {{"hit", false}};
-  return {{"hit", true}, {"t", hex(a.t)}, {"t_decimal", static_cast<double>(a.t)},
+  return {{"hit", true}, {"t", hex(a.t)}, {"t_decimal", number(static_cast<double>(a.t))},
           {"barycentric", {hex(a.b0), hex(a.b1), hex(a.b2)}}, {"triangle", a.triangle}};
 }
 
@@ -59,7 +63,7 @@ nlohmann::json truth_json(const TriangleTruth& t, bool is_float) {
   }
   nlohmann::json j = {{"must_hit", t.must_hit},
                       {"may_hit", t.may_hit},
-                      {"margin", t.margin},
+                      {"margin", number(t.margin)},
                       {"margin_bucket", bucket_key(t.margin_bucket)},
                       {"verdicts", verdicts}};
   const double tt = is_float ? double(t.t_float) : t.t_double;

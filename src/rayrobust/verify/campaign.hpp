@@ -11,6 +11,7 @@
 
 #include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/verify/tally.hpp"
+#include "rayrobust/verify/triangle_case.hpp"
 
 namespace rayrobust::verify {
 

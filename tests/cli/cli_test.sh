@@ -1,0 +1,380 @@
+#!/usr/bin/env bash
+# Tests of the rayrobust command line: listing, usage errors (one line on stderr,
+# exit status 2), nothing half-written, determinism across thread counts, replay
+# and report. Usage: cli_test.sh RAYROBUST WORKDIR
+# Each check prints "ok - ..." or "not ok - ..."; the exit status is 1 if any failed.
+set -u
+
+if [ $# -ne 2 ]; then
+  echo "usage: $0 RAYROBUST WORKDIR" >&2
+  exit 2
+fi
+RR=$1
+WORK=$2
+PY=/usr/bin/python3
+
+rm -rf "$WORK"
+mkdir -p "$WORK" || exit 2
+
+failures=0
+checks=0
+
+pass() { checks=$((checks + 1)); echo "ok - $1"; }
+fail() {
+  checks=$((checks + 1)); failures=$((failures + 1)); echo "not ok - $1"
+  shift
+  for line in "$@"; do echo "#   $line"; done
+}
+
+# run_rr NAME ARGS...: runs rayrobust, leaves stdout, stderr and status in
+# $WORK/NAME.out, $WORK/NAME.err and $rc.
+rc=0
+run_rr() {
+  local name=$1
+  shift
+  "$RR" "$@" >"$WORK/$name.out" 2>"$WORK/$name.err"
+  rc=$?
+}
+
+# The file holds exactly one line: not empty, newline-terminated, no second line.
+one_line() {
+  local f=$1
+  [ -s "$f" ] && [ "$(wc -l <"$f")" -eq 1 ] && [ -z "$(tail -c 1 "$f" | tr -d '\n')" ] &&
+    grep -q '[^[:space:]]' "$f"
+}
+
+# expect_usage_error DESCRIPTION ARGS...: exit status exactly 2, stderr exactly one
+# line, nothing on stdout.
+n_err=0
+expect_usage_error() {
+  local what=$1
+  shift
+  n_err=$((n_err + 1))
+  local name="err$n_err"
+  run_rr "$name" "$@"
+  local err="$WORK/$name.err" out="$WORK/$name.out"
+  if [ "$rc" -eq 2 ] && one_line "$err" && [ ! -s "$out" ]; then
+    pass "$what: exit 2, one line on stderr ($(head -c 100 "$err" | head -n 1))"
+  else
+    fail "$what: expected exit 2, one line on stderr and no stdout" \
+      "args: $*" "exit status: $rc" "stderr lines: $(wc -l <"$err")" \
+      "stderr: $(head -c 400 "$err" | tr '\n' '~')" "stdout bytes: $(wc -c <"$out")"
+  fi
+}
+
+# json_without_timings FILE: the results JSON with the top-level "timings" removed,
+# keys sorted, on stdout.
+json_without_timings() {
+  "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    d = json.load(f)
+d.pop("timings", None)
+print(json.dumps(d, sort_keys=True))
+' "$1"
+}
+
+# ---------------------------------------------------------------------------------
+# list
+run_rr list list
+if [ "$rc" -eq 0 ]; then pass "list exits 0"; else fail "list exits 0" "exit status: $rc"; fi
+for name in triangle.buss triangle.moller_trumbore triangle.woop_watertight \
+  generic near_edge near_vertex parallel_plane far_origin shared_edge shared_vertex; do
+  if grep -Eq "^[[:space:]]+${name//./\\.}([[:space:]]|\$)" "$WORK/list.out"; then
+    pass "list names $name"
+  else
+    fail "list names $name" "stdout: $(tr '\n' '~' <"$WORK/list.out")"
+  fi
+done
+if grep -q '^classes' "$WORK/list.out"; then pass "list has a classes section"; else fail "list has a classes section"; fi
+# Every kernel name in the listing, correct and deliberately wrong, for the replay checks.
+mapfile -t all_kernels < <(grep -Eo '^[[:space:]]+triangle\.[A-Za-z0-9_.]+' "$WORK/list.out" | sed 's/^[[:space:]]*//')
+if [ "${#all_kernels[@]}" -ge 3 ]; then
+  pass "list names ${#all_kernels[@]} kernel variants"
+else
+  fail "list names at least 3 kernel variants" "found: ${all_kernels[*]:-none}"
+fi
+
+# ---------------------------------------------------------------------------------
+# usage errors
+expect_usage_error "no verb" 
+expect_usage_error "unknown top-level flag" --bogus
+expect_usage_error "unknown verb" frobnicate
+expect_usage_error "unknown run flag" run --bogus -o "$WORK/never"
+expect_usage_error "unknown list flag" list --bogus
+expect_usage_error "run --cases abc" run --cases abc -o "$WORK/never"
+expect_usage_error "run --cases 0" run --cases 0 -o "$WORK/never"
+expect_usage_error "run --cases -1" run --cases -1 -o "$WORK/never"
+expect_usage_error "run --seed -1" run --seed -1 --cases 1 -o "$WORK/never"
+expect_usage_error "run --threads abc" run --threads abc -o "$WORK/never"
+expect_usage_error "run --kernels nosuch" run --kernels nosuch -o "$WORK/never"
+expect_usage_error "run --classes nosuch" run --classes nosuch -o "$WORK/never"
+if [ ! -e "$WORK/never/results.json" ]; then
+  pass "failed runs wrote no results.json"
+else
+  fail "failed runs wrote no results.json"
+fi
+
+# Case files for replay. A valid float case, then broken variants of it.
+good_case="$WORK/good_case.json"
+cat >"$good_case" <<'EOF'
+{
+ "family": "triangle",
+ "scalar": "float",
+ "ray": {"origin": ["0x1p-2", "0x1p-2", "0x1p+0"], "direction": ["0x0p+0", "0x0p+0", "-0x1p+0"]},
+ "triangles": [[["0x0p+0", "0x0p+0", "0x0p+0"], ["0x1p+0", "0x0p+0", "0x0p+0"], ["0x0p+0", "0x1p+0", "0x0p+0"]]]
+}
+EOF
+# derive NAME PYTHON-STATEMENT: $WORK/NAME.json is the good case edited by the statement on d.
+derive() {
+  "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    d = json.load(f)
+exec(sys.argv[3])
+with open(sys.argv[2], "w") as f:
+    json.dump(d, f)
+' "$good_case" "$WORK/$1.json" "$2"
+}
+derive missing_ray 'del d["ray"]'
+derive missing_triangles 'del d["triangles"]'
+derive missing_scalar 'del d["scalar"]'
+derive bad_number 'd["ray"]["origin"][0] = "0x1.zzp+0"'
+derive not_float 'd["ray"]["origin"][0] = "0x1.0000001p+0"'
+derive bad_scalar 'd["scalar"] = "quad"'
+derive short_vector 'd["ray"]["direction"] = ["0x1p+0", "0x1p+0"]'
+derive bool_coordinate 'd["triangles"][0][1][0] = True'
+derive inexact_json_number 'd["triangles"][0][1][0] = 0.1'
+printf 'this is not JSON\n' >"$WORK/not_json.json"
+printf '' >"$WORK/empty_file.json"
+printf '[1, 2, 3]\n' >"$WORK/array.json"
+
+run_rr good_case replay "$good_case"
+if [ "$rc" -eq 0 ] && grep -q '^exact: hit' "$WORK/good_case.out"; then
+  pass "replay of a hand-written case exits 0 with an exact hit"
+else
+  fail "replay of a hand-written case exits 0 with an exact hit" "exit status: $rc" \
+    "stderr: $(head -c 400 "$WORK/good_case.err")"
+fi
+
+expect_usage_error "replay of a missing file" replay "$WORK/no_such_case.json"
+expect_usage_error "replay of a non-JSON file" replay "$WORK/not_json.json"
+expect_usage_error "replay of an empty file" replay "$WORK/empty_file.json"
+expect_usage_error "replay of a JSON array" replay "$WORK/array.json"
+expect_usage_error "replay of a case without \"ray\"" replay "$WORK/missing_ray.json"
+expect_usage_error "replay of a case without \"triangles\"" replay "$WORK/missing_triangles.json"
+expect_usage_error "replay of a case without \"scalar\"" replay "$WORK/missing_scalar.json"
+expect_usage_error "replay of a case with 0x1.zzp+0" replay "$WORK/bad_number.json"
+expect_usage_error "replay of a float case with a value not representable in float" replay "$WORK/not_float.json"
+expect_usage_error "replay of a case with scalar \"quad\"" replay "$WORK/bad_scalar.json"
+expect_usage_error "replay of a case with a 2-vector" replay "$WORK/short_vector.json"
+expect_usage_error "replay of a case with a boolean coordinate" replay "$WORK/bool_coordinate.json"
+expect_usage_error "replay of a float case with the JSON number 0.1" replay "$WORK/inexact_json_number.json"
+expect_usage_error "replay with neither file nor --class/--index" replay
+expect_usage_error "replay --class nosuch" replay --class nosuch --index 1
+expect_usage_error "replay --scalar quad" replay --class generic --index 1 --scalar quad
+expect_usage_error "replay --index abc" replay --class generic --index abc
+
+mkdir -p "$WORK/empty_dir"
+expect_usage_error "report of a directory without results.json" report "$WORK/empty_dir"
+expect_usage_error "report of a missing directory" report "$WORK/no_such_dir"
+mkdir -p "$WORK/bad_results" "$WORK/bad_schema"
+printf '{"schema_version": 1, "tallies": [' >"$WORK/bad_results/results.json"
+expect_usage_error "report of a truncated results.json" report "$WORK/bad_results"
+printf '{"tallies": []}\n' >"$WORK/bad_schema/results.json"
+expect_usage_error "report of a results.json without schema_version" report "$WORK/bad_schema"
+if [ ! -e "$WORK/empty_dir/report.md" ] && [ ! -e "$WORK/bad_results/report.md" ] &&
+  [ ! -e "$WORK/bad_schema/report.md" ]; then
+  pass "failed reports wrote no report.md"
+else
+  fail "failed reports wrote no report.md"
+fi
+
+# ---------------------------------------------------------------------------------
+# a small campaign, its report, and nothing half-written
+small="$WORK/small"
+run_rr small_run run --seed 3 --cases 100 --classes 'generic,shared_edge' --threads 2 -q -o "$small"
+if [ "$rc" -eq 0 ] && [ -s "$small/results.json" ]; then
+  pass "run writes results.json"
+else
+  fail "run writes results.json" "exit status: $rc" "stderr: $(head -c 400 "$WORK/small_run.err")"
+fi
+run_rr small_report report "$small"
+if [ "$rc" -eq 0 ] && [ -s "$small/report.md" ]; then
+  pass "report writes report.md"
+else
+  fail "report writes report.md" "exit status: $rc" "stderr: $(head -c 400 "$WORK/small_report.err")"
+fi
+for heading in '## Family `triangle`' '## Claims'; do
+  if grep -qF -- "$heading" "$small/report.md" 2>/dev/null; then
+    pass "report.md contains \"$heading\""
+  else
+    fail "report.md contains \"$heading\""
+  fi
+done
+
+# A report on a malformed results.json leaves the existing report.md as it was.
+cp "$small/report.md" "$WORK/report_before.md"
+cp "$small/results.json" "$WORK/results_good.json"
+head -c 2000 "$WORK/results_good.json" >"$small/results.json"
+expect_usage_error "report of a truncated results.json beside an existing report.md" report "$small"
+if cmp -s "$WORK/report_before.md" "$small/report.md"; then
+  pass "report.md unchanged after a report on a truncated results.json"
+else
+  fail "report.md unchanged after a report on a truncated results.json"
+fi
+"$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    d = json.load(f)
+del d["tallies"][0]["outcomes"]
+with open(sys.argv[2], "w") as f:
+    json.dump(d, f)
+' "$WORK/results_good.json" "$small/results.json"
+expect_usage_error "report of a results.json with a tally missing \"outcomes\"" report "$small"
+if cmp -s "$WORK/report_before.md" "$small/report.md"; then
+  pass "report.md unchanged after a report on a structurally malformed results.json"
+else
+  fail "report.md unchanged after a report on a structurally malformed results.json"
+fi
+if [ -z "$(find "$small" -name '*.tmp')" ]; then
+  pass "no temporary files left behind by failed reports"
+else
+  fail "no temporary files left behind by failed reports" "$(find "$small" -name '*.tmp')"
+fi
+
+# A run that fails with a usage error leaves an existing results.json as it was.
+cp "$WORK/results_good.json" "$small/results.json"
+for bad in "--kernels nosuch" "--classes nosuch" "--cases 0" "--cases abc" "--bogus"; do
+  # shellcheck disable=SC2086
+  expect_usage_error "run $bad over an existing results.json" run $bad -q -o "$small"
+  if cmp -s "$WORK/results_good.json" "$small/results.json"; then
+    pass "results.json unchanged after run $bad"
+  else
+    fail "results.json unchanged after run $bad"
+  fi
+done
+
+# ---------------------------------------------------------------------------------
+# determinism: the thread count changes nothing outside "timings"; the seed does
+run_rr det1 run --seed 7 --cases 3000 --threads 1 -q -o "$WORK/A"
+rc1=$rc
+run_rr det2 run --seed 7 --cases 3000 --threads 2 -q -o "$WORK/B"
+rc2=$rc
+run_rr det3 run --seed 8 --cases 3000 --threads 2 -q -o "$WORK/C"
+rc3=$rc
+if [ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && [ "$rc3" -eq 0 ]; then
+  pass "determinism runs exit 0"
+else
+  fail "determinism runs exit 0" "exit status: $rc1 $rc2 $rc3" \
+    "stderr: $(cat "$WORK/det1.err" "$WORK/det2.err" "$WORK/det3.err" | head -c 600)"
+fi
+json_without_timings "$WORK/A/results.json" >"$WORK/A.notimings" 2>"$WORK/A.pyerr"
+pa=$?
+json_without_timings "$WORK/B/results.json" >"$WORK/B.notimings" 2>"$WORK/B.pyerr"
+pb=$?
+if [ "$pa" -eq 0 ] && [ "$pb" -eq 0 ] && [ -s "$WORK/A.notimings" ] &&
+  cmp -s "$WORK/A.notimings" "$WORK/B.notimings"; then
+  pass "--threads 1 and --threads 2 give the same results.json outside \"timings\""
+else
+  fail "--threads 1 and --threads 2 give the same results.json outside \"timings\"" \
+    "python: $pa $pb $(cat "$WORK/A.pyerr" "$WORK/B.pyerr" | head -c 300)"
+fi
+if "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    t = json.load(f)["timings"]
+assert isinstance(t, dict) and "wall_seconds" in t
+' "$WORK/A/results.json" 2>/dev/null; then
+  pass "results.json keeps timings under \"timings\""
+else
+  fail "results.json keeps timings under \"timings\""
+fi
+if "$PY" -c '
+import json, sys
+def tallies(p):
+    with open(p) as f:
+        return json.load(f)["tallies"]
+sys.exit(0 if tallies(sys.argv[1]) != tallies(sys.argv[2]) else 1)
+' "$WORK/A/results.json" "$WORK/C/results.json"; then
+  pass "--seed 7 and --seed 8 give different tallies"
+else
+  fail "--seed 7 and --seed 8 give different tallies"
+fi
+
+# ---------------------------------------------------------------------------------
+# replay
+run_rr replay_gen replay --seed 1 --class near_edge --index 5 --scalar float
+if [ "$rc" -eq 0 ]; then pass "replay --seed 1 --class near_edge --index 5 --scalar float exits 0"; else
+  fail "replay --seed 1 --class near_edge --index 5 --scalar float exits 0" "exit status: $rc" \
+    "stderr: $(head -c 400 "$WORK/replay_gen.err")"
+fi
+if [ "$(grep -c '^exact: ' "$WORK/replay_gen.out")" -eq 1 ]; then
+  pass "replay prints one \"exact:\" line"
+else
+  fail "replay prints one \"exact:\" line" "stdout: $(head -c 600 "$WORK/replay_gen.out" | tr '\n' '~')"
+fi
+for k in "${all_kernels[@]}"; do
+  n=$(grep -cE "^[[:space:]]*${k//./\\.}: " "$WORK/replay_gen.out")
+  if [ "$n" -eq 1 ]; then pass "replay prints one line for $k"; else
+    fail "replay prints one line for $k" "lines: $n"
+  fi
+done
+# The same case twice gives the same output.
+run_rr replay_gen2 replay --seed 1 --class near_edge --index 5 --scalar float
+if cmp -s "$WORK/replay_gen.out" "$WORK/replay_gen2.out"; then
+  pass "replay is deterministic"
+else
+  fail "replay is deterministic"
+fi
+
+# A worst-case record from a results.json replays, and says what the campaign said.
+worst="$WORK/worst_case.json"
+if "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    d = json.load(f)
+for t in d["tallies"]:
+    if t["worst"]:
+        with open(sys.argv[2], "w") as f:
+            json.dump(t["worst"][0]["case"], f, indent=1)
+        print(t["worst"][0]["case"]["kernel"], t["worst"][0]["case"]["outcome"])
+        break
+else:
+    sys.exit(1)
+' "$WORK/A/results.json" "$worst" >"$WORK/worst_kernel.txt"; then
+  read -r worst_kernel worst_outcome <"$WORK/worst_kernel.txt"
+  run_rr replay_worst replay "$worst"
+  if [ "$rc" -eq 0 ] && grep -q '^exact: ' "$WORK/replay_worst.out"; then
+    pass "a worst-case record from results.json replays with exit 0"
+  else
+    fail "a worst-case record from results.json replays with exit 0" "exit status: $rc" \
+      "stderr: $(head -c 400 "$WORK/replay_worst.err")"
+  fi
+  if grep -qE "^[[:space:]]*${worst_kernel//./\\.}: .*-> ${worst_outcome}(,|\$)" "$WORK/replay_worst.out"; then
+    pass "the replayed worst case gives $worst_kernel the campaign's outcome ($worst_outcome)"
+  else
+    fail "the replayed worst case gives $worst_kernel the campaign's outcome ($worst_outcome)" \
+      "stdout: $(head -c 800 "$WORK/replay_worst.out" | tr '\n' '~')"
+  fi
+  # Its input object alone replays too.
+  "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    d = json.load(f)
+with open(sys.argv[2], "w") as f:
+    json.dump(d["input"], f)
+' "$worst" "$WORK/worst_input.json"
+  run_rr replay_input replay "$WORK/worst_input.json"
+  if [ "$rc" -eq 0 ] && cmp -s "$WORK/replay_worst.out" "$WORK/replay_input.out"; then
+    pass "the record's \"input\" alone replays the same"
+  else
+    fail "the record's \"input\" alone replays the same" "exit status: $rc"
+  fi
+else
+  fail "results.json of the determinism run has a worst case to replay"
+fi
+
+# ---------------------------------------------------------------------------------
+echo "# $checks checks, $failures failed"
+[ "$failures" -eq 0 ]

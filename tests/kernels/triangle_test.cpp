@@ -1,0 +1,679 @@
+// Tests for rayrobust/kernels/triangle.hpp, triangle_wrong.hpp and registry.hpp.
+//
+// Hand-made cases use dyadic coordinates (small integers times powers of two), so the
+// exact answers are known and, where every operation of a kernel is exact, checked
+// bit for bit. Every correct variant in the registry is run on every case, for float and
+// double. The watertightness claim is tried on exact shared-edge and shared-vertex cases
+// and on generated ones; each deliberately wrong variant is shown breaking its claim.
+#include "rayrobust/kernels/triangle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <map>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/kernels/triangle_wrong.hpp"
+
+namespace rayrobust::kernels {
+namespace {
+
+using geom::Ray;
+using geom::Triangle;
+using geom::Vec3;
+
+template <class T>
+constexpr Vec3<T> vec(double x, double y, double z) {
+  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
+}
+
+template <class T>
+std::string hex(T x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%a", static_cast<double>(x));
+  return buffer;
+}
+
+template <class T>
+std::string hex(const Vec3<T>& v) {
+  return "(" + hex(v.x) + ", " + hex(v.y) + ", " + hex(v.z) + ")";
+}
+
+// The whole case in hexadecimal floats, so that a failure can be replayed bit for bit.
+template <class T>
+std::string describe(const Ray<T>& ray, const Triangle<T>& tri) {
+  return "ray " + hex(ray.origin) + " + t " + hex(ray.direction) + ", triangle " + hex(tri.v0) +
+         " " + hex(tri.v1) + " " + hex(tri.v2);
+}
+
+template <class T>
+std::string describe(const TriangleHit<T>& hit) {
+  if (!hit.hit) return "miss";
+  return "hit t = " + hex(hit.t) + ", b = (" + hex(hit.b0) + ", " + hex(hit.b1) + ", " +
+         hex(hit.b2) + ")";
+}
+
+template <class T>
+bool finite(const TriangleHit<T>& hit) {
+  return std::isfinite(hit.t) && std::isfinite(hit.b0) && std::isfinite(hit.b1) &&
+         std::isfinite(hit.b2);
+}
+
+template <class T>
+Vec3<T> point_at(const Triangle<T>& tri, std::array<double, 3> b) {
+  return vec<T>(b[0] * double(tri.v0.x) + b[1] * double(tri.v1.x) + b[2] * double(tri.v2.x),
+                b[0] * double(tri.v0.y) + b[1] * double(tri.v1.y) + b[2] * double(tri.v2.y),
+                b[0] * double(tri.v0.z) + b[1] * double(tri.v1.z) + b[2] * double(tri.v2.z));
+}
+
+// A hit at t with barycentrics b, each within max_ulps (0: bit for bit).
+template <class T>
+::testing::AssertionResult hits_at(const TriangleHit<T>& hit, T t, std::array<T, 3> b,
+                                   std::uint64_t max_ulps) {
+  if (!hit.hit) return ::testing::AssertionFailure() << "miss";
+  const bool ok = fp::ulp_distance(hit.t, t) <= max_ulps &&
+                  fp::ulp_distance(hit.b0, b[0]) <= max_ulps &&
+                  fp::ulp_distance(hit.b1, b[1]) <= max_ulps &&
+                  fp::ulp_distance(hit.b2, b[2]) <= max_ulps;
+  if (ok) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << describe(hit) << ", expected t = " << hex(t) << ", b = (" << hex(b[0]) << ", "
+         << hex(b[1]) << ", " << hex(b[2]) << ") within " << max_ulps << " ULPs";
+}
+
+template <class T>
+::testing::AssertionResult misses(const TriangleHit<T>& hit) {
+  if (!hit.hit) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << describe(hit);
+}
+
+template <class T>
+class TriangleKernelTest : public ::testing::Test {};
+
+struct ScalarNames {
+  template <class T>
+  static std::string GetName(int) {
+    return fp::scalar_name<T>;
+  }
+};
+
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(TriangleKernelTest, Scalars, ScalarNames);
+
+// Runs body(name, kernel) for every correct registered variant, with the name in the trace.
+template <class T, class Body>
+void for_each_correct_kernel(Body body) {
+  for (const TriangleVariant& variant : triangle_variants) {
+    SCOPED_TRACE(std::string(variant.name));
+    body(variant.name, variant.kernel<T>());
+  }
+}
+
+// The cases. Axis-aligned: v0 v1 v2 in the plane z = 0; every kernel computes it exactly.
+template <class T>
+constexpr Triangle<T> axis_triangle{vec<T>(0, 0, 0), vec<T>(4, 0, 0), vec<T>(0, 4, 0)};
+
+// Tilted: the plane x + y/2 + z/4 = 1, no coordinate axis in it. The point with barycentrics
+// (1/4, 1/4, 1/2) is (1/4, 1/2, 2); a ray with t = 2 reaches it from (0, 0, 3).
+template <class T>
+constexpr Triangle<T> tilted_triangle{vec<T>(1, 0, 0), vec<T>(0, 2, 0), vec<T>(0, 0, 4)};
+template <class T>
+constexpr Vec3<T> tilted_direction = vec<T>(0.125, 0.25, -0.5);
+
+// Where rounding is unavoidable (buss divides by the Gram determinant 84, the others
+// by 2D or 3D determinants) the answers are still within a few ULPs of the exact ones.
+constexpr std::uint64_t few_ulps = 2;
+
+TYPED_TEST(TriangleKernelTest, AxisAlignedInteriorHitIsExact) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(1, 2, 3), vec<T>(0, 0, -1)};
+  for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+    EXPECT_TRUE(hits_at(kernel(ray, axis_triangle<T>), T(3), {T(0.25), T(0.25), T(0.5)}, 0));
+  });
+}
+
+TYPED_TEST(TriangleKernelTest, TiltedInteriorHitIsWithinAFewUlps) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(0, 0, 3), tilted_direction<T>};
+  for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+    EXPECT_TRUE(hits_at(kernel(ray, tilted_triangle<T>), T(2), {T(0.25), T(0.25), T(0.5)},
+                        few_ulps))
+        << describe(ray, tilted_triangle<T>);
+  });
+}
+
+TYPED_TEST(TriangleKernelTest, HitPointIsTheBarycentricCombination) {
+  using T = TypeParam;
+  const Triangle<T>& tri = tilted_triangle<T>;
+  for (const auto& b : {std::array<double, 3>{0.5, 0.25, 0.25}, {0.125, 0.75, 0.125},
+                        {0.0625, 0.0625, 0.875}, {1.0 / 3, 1.0 / 3, 1.0 / 3}}) {
+    const Vec3<T> q = point_at(tri, b);
+    const Ray<T> ray{q - T(2) * tilted_direction<T>, tilted_direction<T>};
+    for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+      const TriangleHit<T> hit = kernel(ray, tri);
+      ASSERT_TRUE(hit.hit) << describe(ray, tri);
+      // 1/3 is not dyadic, so allow for the rounding of q itself.
+      constexpr T tolerance = 16 * std::numeric_limits<T>::epsilon();
+      EXPECT_NEAR(hit.b0, b[0], tolerance);
+      EXPECT_NEAR(hit.b1, b[1], tolerance);
+      EXPECT_NEAR(hit.b2, b[2], tolerance);
+      EXPECT_NEAR(hit.t, T(2), 8 * tolerance);
+    });
+  }
+}
+
+// A point beyond each edge (b_i = -1/4), and beyond each vertex (b_i = 5/4).
+TYPED_TEST(TriangleKernelTest, MissesOutsideEveryEdgeAndVertex) {
+  using T = TypeParam;
+  const Triangle<T>& tri = tilted_triangle<T>;
+  for (int i = 0; i < 3; ++i) {
+    for (const double bi : {-0.25, 1.25}) {
+      std::array<double, 3> b{};
+      for (int j = 0; j < 3; ++j) b[j] = j == i ? bi : (1 - bi) / 2;
+      const Vec3<T> q = point_at(tri, b);
+      const Ray<T> ray{q - T(2) * tilted_direction<T>, tilted_direction<T>};
+      for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+        EXPECT_TRUE(misses(kernel(ray, tri))) << "b" << i << " = " << bi << ": "
+                                              << describe(ray, tri);
+      });
+    }
+  }
+}
+
+TYPED_TEST(TriangleKernelTest, MissesWhenPointingAway) {
+  using T = TypeParam;
+  // The interior point (1/4, 1/2, 2) lies at t = -2 behind the origin.
+  const Ray<T> ray{vec<T>(0.25, 0.5, 2) + T(2) * tilted_direction<T>, tilted_direction<T>};
+  const Ray<T> axis_ray{vec<T>(1, 2, 3), vec<T>(0, 0, 1)};
+  for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+    EXPECT_TRUE(misses(kernel(ray, tilted_triangle<T>)));
+    EXPECT_TRUE(misses(kernel(axis_ray, axis_triangle<T>)));
+  });
+}
+
+// Directions exactly parallel to the plane (an edge vector, so u.n == 0 exactly).
+TYPED_TEST(TriangleKernelTest, ParallelRayMissesAndStaysFinite) {
+  using T = TypeParam;
+  const Triangle<T>& tri = tilted_triangle<T>;
+  const Vec3<T> along_edge = tri.v1 - tri.v0;  // (-1, 2, 0)
+  const Ray<T> above{vec<T>(1, 1, 1), along_edge};
+  const Ray<T> below{vec<T>(0, 0, 0), along_edge};
+  const Ray<T> axis_above{vec<T>(-1, 1, 1), vec<T>(1, 0, 0)};
+  // In the plane and across the triangle: exactly, the ray meets it (a segment), but no
+  // kernel here handles coplanar rays; whatever it answers must be finite.
+  const Ray<T> in_plane{vec<T>(-1, 1, 0), vec<T>(1, 0, 0)};
+  for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+    EXPECT_TRUE(misses(kernel(above, tri)));
+    EXPECT_TRUE(misses(kernel(below, tri)));
+    EXPECT_TRUE(misses(kernel(axis_above, axis_triangle<T>)));
+    const TriangleHit<T> coplanar = kernel(in_plane, axis_triangle<T>);
+    EXPECT_TRUE(!coplanar.hit || finite(coplanar)) << describe(coplanar);
+  });
+}
+
+TYPED_TEST(TriangleKernelTest, DegenerateTrianglesAreMissedWithoutNonFiniteOutput) {
+  using T = TypeParam;
+  const std::array<Triangle<T>, 4> degenerate{{
+      {vec<T>(0, 0, 0), vec<T>(1, 1, 1), vec<T>(2, 2, 2)},  // collinear
+      {vec<T>(0, 0, 0), vec<T>(4, 0, 0), vec<T>(1, 0, 0)},  // collinear, in the plane z = 0
+      {vec<T>(1, 1, 1), vec<T>(1, 1, 1), vec<T>(0, 4, 0)},  // two vertices coincide
+      {vec<T>(1, 1, 1), vec<T>(1, 1, 1), vec<T>(1, 1, 1)},  // a point
+  }};
+  // Each ray passes exactly through a point of the degenerate triangle.
+  const std::array<Ray<T>, 4> rays{{
+      {vec<T>(1, 1, 0), vec<T>(0, 0, 1)},
+      {vec<T>(2, 0, 1), vec<T>(0, 0, -1)},
+      {vec<T>(1, 1, 2), vec<T>(0, 0, -1)},
+      {vec<T>(0, 0, 0), vec<T>(1, 1, 1)},
+  }};
+  for (std::size_t i = 0; i < degenerate.size(); ++i) {
+    for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+      EXPECT_TRUE(misses(kernel(rays[i], degenerate[i]))) << describe(rays[i], degenerate[i]);
+    });
+  }
+}
+
+// t is measured in units of the direction: scaling u by 2^k scales t by 2^-k exactly (each
+// kernel's arithmetic scales exactly), and by 3 within a few ULPs; barycentrics stay put.
+TYPED_TEST(TriangleKernelTest, TScalesInverselyWithTheDirection) {
+  using T = TypeParam;
+  const Ray<T> unit_ray{vec<T>(0, 0, 3), tilted_direction<T>};
+  for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+    const TriangleHit<T> reference = kernel(unit_ray, tilted_triangle<T>);
+    ASSERT_TRUE(reference.hit);
+    for (int k = -6; k <= 6; ++k) {
+      const T scale = std::ldexp(T(1), k);
+      const Ray<T> scaled{unit_ray.origin, scale * unit_ray.direction};
+      EXPECT_TRUE(hits_at(kernel(scaled, tilted_triangle<T>), std::ldexp(reference.t, -k),
+                          {reference.b0, reference.b1, reference.b2}, 0))
+          << "scale 2^" << k;
+    }
+    const Ray<T> times_three{unit_ray.origin, T(3) * unit_ray.direction};
+    EXPECT_TRUE(hits_at(kernel(times_three, tilted_triangle<T>), T(2) / T(3),
+                        {T(0.25), T(0.25), T(0.5)}, few_ulps));
+  });
+}
+
+// Triangles are two-sided: from behind, and with the winding reversed, the same hit.
+TYPED_TEST(TriangleKernelTest, HitsFromBothSides) {
+  using T = TypeParam;
+  const Triangle<T>& tri = tilted_triangle<T>;
+  const Triangle<T> reversed{tri.v0, tri.v2, tri.v1};
+  const Vec3<T> q = vec<T>(0.25, 0.5, 2);
+  const Ray<T> front{q - T(2) * tilted_direction<T>, tilted_direction<T>};
+  const Ray<T> back{q + T(2) * tilted_direction<T>, -tilted_direction<T>};
+  const std::array<T, 3> b{T(0.25), T(0.25), T(0.5)};
+  for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+    EXPECT_TRUE(hits_at(kernel(front, tri), T(2), b, few_ulps));
+    EXPECT_TRUE(hits_at(kernel(back, tri), T(2), b, few_ulps));
+    EXPECT_TRUE(hits_at(kernel(front, reversed), T(2), {b[0], b[2], b[1]}, few_ulps));
+    EXPECT_TRUE(hits_at(kernel(back, reversed), T(2), {b[0], b[2], b[1]}, few_ulps));
+    const Ray<T> axis_back{vec<T>(1, 2, -3), vec<T>(0, 0, 1)};
+    EXPECT_TRUE(hits_at(kernel(axis_back, axis_triangle<T>), T(3), {T(0.25), T(0.25), T(0.5)}, 0));
+  });
+}
+
+// ---------------------------------------------------------------------------
+// Watertightness (woop_watertight's claim), exact cases.
+
+// A = (a, b, c) and B = (b, a, d): the shared edge is v0 v1 in both, the edge whose edge
+// function is e2. The ray runs down the z axis through the point (1/4, 1/4) of the edge
+// y = x, so every transformed coordinate is an exact difference and e2 is exactly 0.
+template <class T>
+struct SharedEdge {
+  Vec3<T> a = vec<T>(-1, -1, 0), b = vec<T>(1, 1, 0);
+  Vec3<T> c = vec<T>(1, -1, 0.5), d = vec<T>(-1, 1, -0.5);
+  Triangle<T> first{a, b, c}, second{b, a, d};
+  Ray<T> ray{vec<T>(0.25, 0.25, 5), vec<T>(0, 0, -1)};
+};
+
+TYPED_TEST(TriangleKernelTest, WoopHitsARayExactlyThroughASharedEdge) {
+  using T = TypeParam;
+  const SharedEdge<T> mesh;
+  const TriangleHit<T> first = woop_watertight(mesh.ray, mesh.first);
+  const TriangleHit<T> second = woop_watertight(mesh.ray, mesh.second);
+  EXPECT_TRUE(first.hit || second.hit) << "leak: " << describe(mesh.ray, mesh.first);
+  // On the edge itself both accept, with the same t and b2 = 0.
+  EXPECT_TRUE(hits_at(first, T(5), {T(0.375), T(0.625), T(0)}, 0));
+  EXPECT_TRUE(hits_at(second, T(5), {T(0.625), T(0.375), T(0)}, 0));
+}
+
+// A closed fan of six triangles around the vertex c; rays exactly through c, along an
+// axis and (for woop, with rounded shear) obliquely.
+template <class T>
+std::array<Triangle<T>, 6> fan_around(const Vec3<T>& c) {
+  const std::array<Vec3<T>, 6> ring{vec<T>(2, 0, 0.5), vec<T>(1, 2, 0),   vec<T>(-1, 2, -0.5),
+                                    vec<T>(-2, 0, 0),  vec<T>(-1, -2, 1), vec<T>(1, -2, 0.25)};
+  std::array<Triangle<T>, 6> fan{};
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    fan[i] = {c, c + ring[i], c + ring[(i + 1) % ring.size()]};
+  }
+  return fan;
+}
+
+TYPED_TEST(TriangleKernelTest, WoopHitsARayExactlyThroughASharedVertex) {
+  using T = TypeParam;
+  const Vec3<T> c = vec<T>(0.5, -0.25, 1);
+  const auto fan = fan_around(c);
+  for (const Vec3<T>& direction : {vec<T>(0, 0, -1), vec<T>(0.125, -0.25, -1),
+                                   vec<T>(-0.75, 0.375, -1), vec<T>(0.5, 0.5, 1)}) {
+    const Ray<T> ray{c - T(4) * direction, direction};  // exact: the ray passes through c
+    int hits = 0;
+    for (const Triangle<T>& tri : fan) {
+      const TriangleHit<T> hit = woop_watertight(ray, tri);
+      hits += hit.hit;
+      EXPECT_TRUE(!hit.hit || finite(hit)) << describe(hit);
+    }
+    EXPECT_GE(hits, 1) << "leak through the shared vertex: " << describe(ray, fan[0]);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Watertightness, generated cases (as pbrt-v4's Triangle.Watertight): a ray aimed, after
+// rounding, at a shared edge or vertex of a planar patch passes within rounding distance of
+// it, so exactly it crosses the patch; a watertight kernel must hit some triangle.
+
+class Uniform {
+ public:
+  explicit Uniform(std::uint64_t seed) : engine_(seed) {}
+  double operator()(double lo, double hi) {
+    return lo + (hi - lo) * std::ldexp(static_cast<double>(engine_() >> 11), -53);
+  }
+
+ private:
+  std::mt19937_64 engine_;  // fully specified by the standard: the same stream everywhere
+};
+
+struct Frame {  // an orthonormal basis (u, v) of a random plane, and a transversal direction
+  std::array<double, 3> u, v, direction;
+};
+
+Frame random_frame(Uniform& uniform) {
+  const double theta = uniform(0, 2 * std::numbers::pi), phi = uniform(0.3, 2.8), psi = uniform(0, 2 * std::numbers::pi);
+  const std::array<double, 3> n{std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta),
+                                std::cos(phi)};
+  // u: any unit vector orthogonal to n; v = n x u.
+  std::array<double, 3> u{-n[1], n[0], 0};
+  const double u_length = std::hypot(u[0], u[1]);
+  u = {u[0] / u_length, u[1] / u_length, 0};
+  const std::array<double, 3> v{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
+                                n[0] * u[1] - n[1] * u[0]};
+  // A direction at least ~20 degrees away from the plane, of random length and sense.
+  const double tilt = uniform(0.35, 1.0), length = uniform(0.25, 4);
+  const double scale = uniform(0, 1) < 0.5 ? -length : length;
+  const double in_plane = std::sqrt(1 - tilt * tilt);
+  std::array<double, 3> direction{};
+  for (int i = 0; i < 3; ++i) {
+    direction[i] = scale * (tilt * n[i] + in_plane * (std::cos(psi) * u[i] + std::sin(psi) * v[i]));
+  }
+  return {u, v, direction};
+}
+
+template <class T>
+Vec3<T> on_plane(const std::array<double, 3>& origin, const Frame& f, double x, double y) {
+  return vec<T>(origin[0] + x * f.u[0] + y * f.v[0], origin[1] + x * f.u[1] + y * f.v[1],
+                origin[2] + x * f.u[2] + y * f.v[2]);
+}
+
+template <class T>
+Ray<T> ray_towards(const Vec3<T>& target, const Frame& f, double t) {
+  const Vec3<T> direction = vec<T>(f.direction[0], f.direction[1], f.direction[2]);
+  return {target - static_cast<T>(t) * direction, direction};
+}
+
+// A generated patch: triangles that share an edge or a vertex, and a ray aimed at it.
+template <class T>
+struct Patch {
+  std::array<Triangle<T>, 8> triangles{};
+  std::size_t count = 0;
+  Ray<T> ray;
+};
+
+// A planar convex quad a c b d split along a b into A = (a, b, c) and B = (b, a, d); the
+// ray is aimed at a point of a b, rounded: on the edge or within ULPs of it.
+template <class T>
+Patch<T> shared_edge_patch(Uniform& uniform) {
+  const Frame f = random_frame(uniform);
+  const std::array<double, 3> center{uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)};
+  // One draw per declaration: the order of draws is then fixed on every compiler.
+  const double half = uniform(0.5, 2);
+  const double a_y = uniform(-0.2, 0.2), b_y = uniform(-0.2, 0.2);
+  const double c_x = uniform(-0.5, 0.5), c_y = uniform(0.8, 2);
+  const double d_x = uniform(-0.5, 0.5), d_y = -uniform(0.8, 2);
+  const Vec3<T> a = on_plane<T>(center, f, -half, a_y), b = on_plane<T>(center, f, half, b_y);
+  const Vec3<T> c = on_plane<T>(center, f, c_x, c_y), d = on_plane<T>(center, f, d_x, d_y);
+  const T s = static_cast<T>(uniform(0.1, 0.9));
+  return {{{{a, b, c}, {b, a, d}}}, 2, ray_towards(a + s * (b - a), f, uniform(0.5, 8))};
+}
+
+// A closed planar fan of 3 to 8 triangles around c (gaps below 180 degrees, so c is
+// interior); the ray is aimed at c, rounded.
+template <class T>
+Patch<T> shared_vertex_patch(Uniform& uniform) {
+  const Frame f = random_frame(uniform);
+  const std::array<double, 3> center{uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)};
+  const auto n = static_cast<std::size_t>(uniform(3, 9));
+  const double start = uniform(0, 2 * std::numbers::pi);
+  std::array<Vec3<T>, 8> ring{};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = start + 2 * std::numbers::pi * (double(k) + uniform(-0.2, 0.2)) / double(n);
+    const double radius = uniform(0.5, 2);
+    ring[k] = on_plane<T>(center, f, radius * std::cos(angle), radius * std::sin(angle));
+  }
+  const Vec3<T> c = on_plane<T>(center, f, 0, 0);
+  Patch<T> patch{{}, n, ray_towards(c, f, uniform(0.5, 8))};
+  for (std::size_t k = 0; k < n; ++k) patch.triangles[k] = {c, ring[k], ring[(k + 1) % n]};
+  return patch;
+}
+
+bool claims_watertight(const TriangleVariant& v) {
+  for (const Claim& claim : v.claims) {
+    if (claim.name == claims::watertight.name) return true;
+  }
+  return false;
+}
+
+constexpr int generated_patches = 20'000;
+
+// Runs every registered variant, correct and wrong, on the same generated patches and
+// counts the leaks (the ray hits no triangle). Variants claiming watertightness must
+// never leak; the others must leak at least once, or the patches are not on the
+// knife-edge and the test proves nothing.
+template <class T>
+std::map<std::string_view, int> expect_watertight_claims_hold(Patch<T> (*generate)(Uniform&),
+                                                              std::uint64_t seed) {
+  std::vector<const TriangleVariant*> variants;
+  for (const TriangleVariant& v : triangle_variants) variants.push_back(&v);
+  for (const TriangleVariant& v : triangle_wrong_variants) variants.push_back(&v);
+  std::vector<int> leaks(variants.size(), 0);
+  Uniform uniform(seed);
+  for (int i = 0; i < generated_patches; ++i) {
+    const Patch<T> patch = generate(uniform);
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      bool hit = false;
+      for (std::size_t j = 0; j < patch.count && !hit; ++j) {
+        hit = variants[k]->kernel<T>()(patch.ray, patch.triangles[j]).hit;
+      }
+      const bool claimed = claims_watertight(*variants[k]) && !variants[k]->deliberately_wrong();
+      if (!hit && claimed && leaks[k] < 5) {
+        ADD_FAILURE() << variants[k]->name << " leaks: "
+                      << describe(patch.ray, patch.triangles[0]) << ", then "
+                      << describe(patch.ray, patch.triangles[1]);
+      }
+      leaks[k] += !hit;
+    }
+  }
+  std::map<std::string_view, int> leaks_by_name;
+  int unclaimed_leaks = 0;
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    const bool claimed = claims_watertight(*variants[k]) && !variants[k]->deliberately_wrong();
+    if (claimed) {
+      EXPECT_EQ(leaks[k], 0) << variants[k]->name;
+    }
+    if (!claimed && !variants[k]->deliberately_wrong()) unclaimed_leaks += leaks[k];
+    ::testing::Test::RecordProperty(std::string(variants[k]->name) + ".leaks", leaks[k]);
+    leaks_by_name[variants[k]->name] = leaks[k];
+  }
+  EXPECT_GT(unclaimed_leaks, 0) << "no kernel leaked: the generated rays miss the knife-edge";
+  return leaks_by_name;
+}
+
+TYPED_TEST(TriangleKernelTest, WatertightKernelsNeverLeakThroughGeneratedSharedEdges) {
+  expect_watertight_claims_hold<TypeParam>(&shared_edge_patch<TypeParam>, 0x5EED0001);
+}
+
+TYPED_TEST(TriangleKernelTest, WatertightKernelsNeverLeakThroughGeneratedSharedVertices) {
+  const auto leaks =
+      expect_watertight_claims_hold<TypeParam>(&shared_vertex_patch<TypeParam>, 0x5EED0002);
+  // At a shared vertex two edge functions of each triangle are near zero, and often exactly
+  // zero: a wrong variant that breaks watertightness is caught here.
+  for (const TriangleVariant& v : triangle_wrong_variants) {
+    if (v.breaks == claims::watertight.name) {
+      EXPECT_GT(leaks.at(v.name), 0) << v.name;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The deliberately wrong variants, each caught on a case built for its defect.
+
+TYPED_TEST(TriangleKernelTest, WoopStrictEdgeLeaksThroughTheSharedEdge) {
+  using T = TypeParam;
+  const SharedEdge<T> mesh;
+  EXPECT_TRUE(misses(wrong::woop_strict_edge(mesh.ray, mesh.first)));
+  EXPECT_TRUE(misses(wrong::woop_strict_edge(mesh.ray, mesh.second)));
+  // Away from that edge it is the correct kernel.
+  EXPECT_TRUE(hits_at(wrong::woop_strict_edge(Ray<T>{vec<T>(1, 2, 3), vec<T>(0, 0, -1)},
+                                              axis_triangle<T>),
+                      T(3), {T(0.25), T(0.25), T(0.5)}, 0));
+}
+
+TYPED_TEST(TriangleKernelTest, BussNoParallelCheckReturnsANonFiniteHit) {
+  using T = TypeParam;
+  const Triangle<T>& tri = axis_triangle<T>;  // normal (0, 0, 16)
+  const Ray<T> in_plane{vec<T>(-1, 1, 0), vec<T>(1, 0, 0)};  // t = 0 / 0 = NaN
+  const Ray<T> below{vec<T>(1, 1, -1), vec<T>(1, 0, 0)};     // t = 16 / 0 = +inf
+  for (const Ray<T>& ray : {in_plane, below}) {
+    const TriangleHit<T> wrong_hit = wrong::buss_no_parallel_check(ray, tri);
+    EXPECT_TRUE(wrong_hit.hit && !finite(wrong_hit)) << describe(wrong_hit);
+    EXPECT_TRUE(misses(buss(ray, tri)));
+  }
+}
+
+TYPED_TEST(TriangleKernelTest, MollerTrumboreNoTCheckHitsATriangleBehindTheOrigin) {
+  using T = TypeParam;
+  const Triangle<T> behind{vec<T>(0, 0, -1), vec<T>(4, 0, -1), vec<T>(0, 4, -1)};
+  const Ray<T> ray{vec<T>(1, 2, 0), vec<T>(0, 0, 1)};
+  const TriangleHit<T> wrong_hit = wrong::moller_trumbore_no_t_check(ray, behind);
+  EXPECT_TRUE(hits_at(wrong_hit, T(-1), {T(0.25), T(0.25), T(0.5)}, 0));
+  EXPECT_TRUE(misses(moller_trumbore(ray, behind)));
+  // In front, it agrees with the correct kernel.
+  const Ray<T> toward{vec<T>(1, 2, 0), vec<T>(0, 0, -1)};
+  EXPECT_TRUE(hits_at(wrong::moller_trumbore_no_t_check(toward, behind), T(1),
+                      {T(0.25), T(0.25), T(0.5)}, 0));
+}
+
+TYPED_TEST(TriangleKernelTest, BussSignErrorMisclassifiesObviousPoints) {
+  using T = TypeParam;
+  const Triangle<T>& tri = axis_triangle<T>;
+  // Interior, b = (1/4, 1/4, 1/2): the flipped gamma is -1/2, a false miss.
+  const Ray<T> interior{vec<T>(1, 2, 3), vec<T>(0, 0, -1)};
+  EXPECT_TRUE(misses(wrong::buss_sign_error(interior, tri)));
+  EXPECT_TRUE(buss(interior, tri).hit);
+  // Exterior, b = (3/4, 1/2, -1/4): the flipped gamma is 1/4 and alpha 1/4, a false hit.
+  const Ray<T> exterior{vec<T>(2, -1, 3), vec<T>(0, 0, -1)};
+  EXPECT_TRUE(wrong::buss_sign_error(exterior, tri).hit);
+  EXPECT_TRUE(misses(buss(exterior, tri)));
+}
+
+// ---------------------------------------------------------------------------
+// The registry.
+
+const TriangleVariant* find_variant(std::string_view name) {
+  for (const TriangleVariant& v : triangle_variants) {
+    if (v.name == name) return &v;
+  }
+  return nullptr;
+}
+
+bool is_family_dot_variant(std::string_view name) {
+  const auto dot = name.find('.');
+  if (dot == std::string_view::npos || dot == 0 || name.back() == '.') return false;
+  if (name.find("..") != std::string_view::npos) return false;
+  for (char ch : name) {
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '.'))
+      return false;
+  }
+  return true;
+}
+
+std::string_view family_of(std::string_view name) { return name.substr(0, name.find('.')); }
+
+TEST(TriangleRegistry, NamesAreUniqueFamilyDotVariant) {
+  std::set<std::string_view> names;
+  for (const auto& list : {std::span<const TriangleVariant>(triangle_variants),
+                           std::span<const TriangleVariant>(triangle_wrong_variants)}) {
+    for (const TriangleVariant& v : list) {
+      EXPECT_TRUE(is_family_dot_variant(v.name)) << v.name;
+      EXPECT_EQ(family_of(v.name), "triangle") << v.name;
+      EXPECT_TRUE(names.insert(v.name).second) << "duplicate " << v.name;
+    }
+  }
+}
+
+TEST(TriangleRegistry, EveryVariantHasBothKernelsAndClaims) {
+  for (const auto& list : {std::span<const TriangleVariant>(triangle_variants),
+                           std::span<const TriangleVariant>(triangle_wrong_variants)}) {
+    for (const TriangleVariant& v : list) {
+      SCOPED_TRACE(std::string(v.name));
+      EXPECT_NE(v.kernel_float, nullptr);
+      EXPECT_NE(v.kernel_double, nullptr);
+      EXPECT_EQ(v.kernel<float>(), v.kernel_float);
+      EXPECT_EQ(v.kernel<double>(), v.kernel_double);
+      EXPECT_FALSE(v.claims.empty());
+      std::set<std::string_view> claim_names;
+      for (const Claim& claim : v.claims) {
+        EXPECT_TRUE(claim_names.insert(claim.name).second) << "duplicate claim " << claim.name;
+        EXPECT_FALSE(claim.statement.empty());
+        EXPECT_FALSE(claim.classes.empty());
+        EXPECT_NE(claim.forbidden, 0u);
+      }
+      EXPECT_TRUE(claim_names.count(claims::finite_output.name)) << "every kernel promises finite output";
+    }
+  }
+}
+
+TEST(TriangleRegistry, CorrectVariantsAreNotMarkedWrong) {
+  for (const TriangleVariant& v : triangle_variants) {
+    EXPECT_FALSE(v.deliberately_wrong()) << v.name;
+    EXPECT_TRUE(v.defect.empty() && v.breaks.empty()) << v.name;
+  }
+}
+
+TEST(TriangleRegistry, EveryWrongVariantImitatesACorrectOneAndBreaksOneOfItsClaims) {
+  for (const TriangleVariant& v : triangle_wrong_variants) {
+    SCOPED_TRACE(std::string(v.name));
+    EXPECT_TRUE(v.deliberately_wrong());
+    EXPECT_FALSE(v.defect.empty());
+    const TriangleVariant* imitated = find_variant(v.imitates);
+    ASSERT_NE(imitated, nullptr) << "imitates unknown variant " << v.imitates;
+    EXPECT_EQ(family_of(v.name), family_of(imitated->name));
+    bool breaks_a_claim = false;
+    for (const Claim& claim : imitated->claims) breaks_a_claim = breaks_a_claim || claim.name == v.breaks;
+    EXPECT_TRUE(breaks_a_claim) << v.breaks << " is not a claim of " << imitated->name;
+  }
+}
+
+// Each wrong variant has a pinned witness, a case on which it answers differently from the
+// variant it imitates; a new wrong variant without one fails here.
+template <class T>
+struct Witness {
+  std::string_view variant;
+  Ray<T> ray;
+  Triangle<T> tri;
+};
+
+template <class T>
+std::array<Witness<T>, 4> witnesses() {
+  const SharedEdge<T> mesh;
+  return {{
+      {"triangle.wrong.buss_sign_error", {vec<T>(1, 2, 3), vec<T>(0, 0, -1)}, axis_triangle<T>},
+      {"triangle.wrong.buss_no_parallel_check", {vec<T>(1, 1, -1), vec<T>(1, 0, 0)},
+       axis_triangle<T>},
+      {"triangle.wrong.moller_trumbore_no_t_check", {vec<T>(1, 2, 3), vec<T>(0, 0, 1)},
+       axis_triangle<T>},
+      {"triangle.wrong.woop_strict_edge", mesh.ray, mesh.first},
+  }};
+}
+
+TYPED_TEST(TriangleKernelTest, EveryWrongVariantDisagreesWithItsImitationOnAWitness) {
+  using T = TypeParam;
+  const auto pinned = witnesses<T>();
+  for (const TriangleVariant& v : triangle_wrong_variants) {
+    SCOPED_TRACE(std::string(v.name));
+    const Witness<T>* witness = nullptr;
+    for (const Witness<T>& w : pinned) {
+      if (w.variant == v.name) witness = &w;
+    }
+    ASSERT_NE(witness, nullptr) << "no witness pinned for this variant";
+    const TriangleVariant* imitated = find_variant(v.imitates);
+    ASSERT_NE(imitated, nullptr);
+    const TriangleHit<T> wrong_answer = v.kernel<T>()(witness->ray, witness->tri);
+    const TriangleHit<T> right_answer = imitated->kernel<T>()(witness->ray, witness->tri);
+    EXPECT_NE(wrong_answer.hit, right_answer.hit)
+        << describe(witness->ray, witness->tri) << ": " << describe(wrong_answer) << " vs "
+        << describe(right_answer);
+  }
+}
+
+}  // namespace
+}  // namespace rayrobust::kernels

@@ -1,0 +1,85 @@
+// The two oracles, written independently (CGAL + GMP + MPFR; Boost.Multiprecision
+// alone), agree on every decision, boundary kind, facing, margin bucket, correctly
+// rounded t and exact t, on adversarial cases: every generated class (exact strata
+// included, so exact degeneracies occur), ULP neighbours of them, and raw bit
+// patterns restricted to finite values.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+#include "oracle/triangle_oracle.hpp"
+#include "oracle/triangle_oracle_mp.hpp"
+#include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/triangle_case.hpp"
+
+namespace ro = rayrobust::oracle;
+namespace rv = rayrobust::verify;
+namespace rg = rayrobust::geom;
+
+namespace {
+
+bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tri) {
+  ro::Request exact;
+  exact.exact_strings = true;
+  const ro::Request fast;  // the filtered path of the primary oracle
+  const auto a = ro::judge_triangle(ray, tri, exact);
+  const auto f = ro::judge_triangle(ray, tri, fast);
+  const auto b = ro::mp::judge_triangle(ray, tri, exact);
+  rv::TriangleCase<double> c;
+  c.ray = ray;
+  c.triangles[0] = tri;
+  RC_LOG() << rv::case_to_json(c, {}).dump() << "\n";
+  for (const auto* v : {&f, &b}) {
+    RC_ASSERT(a.decision == v->decision);
+    RC_ASSERT(a.boundary == v->boundary);
+    RC_ASSERT(a.facing == v->facing);
+    RC_ASSERT(a.margin_bucket == v->margin_bucket);
+    RC_ASSERT(same(a.t_double, v->t_double));
+    RC_ASSERT(same(a.t_float, v->t_float));
+  }
+  RC_ASSERT(a.t_exact == b.t_exact);
+  RC_ASSERT(a.barycentric_exact == b.barycentric_exact);
+  RC_CLASSIFY(a.decision == ro::Decision::boundary, "boundary");
+  RC_CLASSIFY(a.decision == ro::Decision::hit, "hit");
+}
+
+template <class T>
+void check_generated(std::uint64_t seed, std::size_t cls_index, std::uint64_t index, int nudge) {
+  const auto cls = rv::triangle_classes[cls_index % std::size(rv::triangle_classes)];
+  auto c = rv::generate_triangle_case<T>(seed, cls, index);
+  if (nudge) {
+    rv::CounterRng rng(seed, "agreement", cls, index);
+    for (int i = 0; i < 3; ++i) c.ray.origin[i] = rv::ulp_neighbour(rng, c.ray.origin[i], nudge);
+  }
+  RC_TAG(std::string(cls));
+  for (const auto& t : c.mesh()) expect_agreement(rg::convert<double>(c.ray), rg::convert<double>(t));
+}
+
+}  // namespace
+
+RC_GTEST_PROP(OracleAgreement, GeneratedFloatCases, ()) {
+  check_generated<float>(*rc::gen::arbitrary<std::uint32_t>(), *rc::gen::inRange<std::size_t>(0, 7),
+                         *rc::gen::inRange<std::uint64_t>(0, 1u << 20), *rc::gen::inRange(0, 4));
+}
+
+RC_GTEST_PROP(OracleAgreement, GeneratedDoubleCases, ()) {
+  check_generated<double>(*rc::gen::arbitrary<std::uint32_t>(), *rc::gen::inRange<std::size_t>(0, 7),
+                          *rc::gen::inRange<std::uint64_t>(0, 1u << 20), *rc::gen::inRange(0, 4));
+}
+
+// Raw bit patterns: any finite double, subnormals and huge values included.
+RC_GTEST_PROP(OracleAgreement, RawFiniteBitPatterns, ()) {
+  rv::CounterRng rng(*rc::gen::arbitrary<std::uint64_t>(), "agreement", "raw", 0);
+  const auto value = [&] {
+    for (;;) {
+      const double x = rv::raw_bits<double>(rng);
+      if (std::isfinite(x)) return x;
+    }
+  };
+  const auto vec = [&] { return rg::Vec3<double>{value(), value(), value()}; };
+  expect_agreement({vec(), vec()}, {vec(), vec(), vec()});
+}

@@ -1,0 +1,107 @@
+// Properties of campaigns: determinism under any thread count and any split of the
+// index range, detection of known artefacts, and the deliberately wrong variants
+// flagged by the default campaign.
+#include "rayrobust/verify/campaign.hpp"
+#include "rayrobust/verify/triangle_case.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <string>
+
+namespace rv = rayrobust::verify;
+
+namespace {
+
+nlohmann::json without_timings(nlohmann::json j) {
+  j.erase("timings");
+  return j;
+}
+
+rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases) {
+  rv::CampaignConfig cfg;
+  cfg.seed = seed;
+  cfg.cases_per_class = cases;
+  cfg.kernels = rv::all_variants(true);
+  for (auto c : rv::triangle_classes) cfg.classes.emplace_back(c);
+  return cfg;
+}
+
+}  // namespace
+
+RC_GTEST_PROP(Campaign, ResultsDoNotDependOnThreadsOrChunks, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto cases = *rc::gen::inRange<std::uint64_t>(1, 400);
+  auto a = small_config(seed, cases);
+  a.threads = 1;
+  a.chunk = *rc::gen::inRange<std::uint64_t>(1, 500);
+  auto b = a;
+  b.threads = *rc::gen::inRange(2u, 5u);
+  b.chunk = *rc::gen::inRange<std::uint64_t>(1, 500);
+  RC_ASSERT(without_timings(rv::results_json(a, rv::run_campaign(a))) ==
+            without_timings(rv::results_json(b, rv::run_campaign(b))));
+}
+
+RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto cases = *rc::gen::inRange<std::uint64_t>(2, 300);
+  const auto split = *rc::gen::inRange<std::uint64_t>(1, cases);
+  auto whole = small_config(seed, cases);
+  auto first = whole, second = whole;
+  first.cases_per_class = split;
+  second.first_case = split;
+  second.cases_per_class = cases - split;
+  const auto w = rv::run_campaign(whole);
+  const auto f = rv::run_campaign(first);
+  const auto s = rv::run_campaign(second);
+  RC_ASSERT(w.tallies.size() == f.tallies.size());
+  for (std::size_t i = 0; i < w.tallies.size(); ++i) {
+    auto merged = f.tallies[i];
+    merged.merge(s.tallies[i]);
+    RC_ASSERT(merged.to_json() == w.tallies[i].to_json());
+  }
+}
+
+// Detection works: the verifier finds Moller-Trumbore's wrong decisions near edges.
+RC_GTEST_PROP(Campaign, FindsMollerTrumboreErrorsNearEdges, ()) {
+  auto cfg = small_config(*rc::gen::arbitrary<std::uint64_t>(), 3000);
+  cfg.kernels = {rv::find_variant("triangle.moller_trumbore")};
+  cfg.classes = {"near_edge"};
+  cfg.scalars = {*rc::gen::element<std::string>("float", "double")};
+  const auto r = rv::run_campaign(cfg);
+  const auto& o = r.tallies.at(0).outcomes;
+  RC_TAG(cfg.scalars[0]);
+  RC_ASSERT(o[std::size_t(rv::Outcome::false_hit)] + o[std::size_t(rv::Outcome::false_miss)] > 0u);
+}
+
+// The watertight claim on its own generated meshes, case by case.
+RC_GTEST_PROP(Campaign, WoopIsWatertightOnSharedEdgesAndVertices, ()) {
+  auto cfg = small_config(*rc::gen::arbitrary<std::uint64_t>(), 500);
+  cfg.kernels = {rv::find_variant("triangle.woop_watertight")};
+  cfg.classes = {"shared_edge", "shared_vertex"};
+  cfg.first_case = *rc::gen::inRange<std::uint64_t>(0, 1u << 30);
+  const auto r = rv::run_campaign(cfg);
+  for (const auto& t : r.tallies) RC_ASSERT(t.outcomes[std::size_t(rv::Outcome::leak)] == 0u);
+}
+
+// Every deliberately wrong variant breaks the claim it names, in the default
+// campaign (default seed, every class, both scalars; fewer cases per class than the
+// default run so the suite stays quick), while the variant it imitates keeps it.
+TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
+  auto cfg = small_config(rv::default_seed, 20000);
+  const auto r = rv::run_campaign(cfg);
+  for (const auto& wrong : rayrobust::kernels::triangle_wrong_variants) {
+    std::uint64_t broken_wrong = 0, broken_original = 0, tried_original = 0;
+    for (const auto& c : r.claims) {
+      if (c.claim != wrong.breaks) continue;
+      if (c.kernel == wrong.name) broken_wrong += c.broken;
+      if (c.kernel == wrong.imitates) {
+        broken_original += c.broken;
+        tried_original += c.tried;
+      }
+    }
+    EXPECT_GT(broken_wrong, 0u) << wrong.name << " was not flagged by claim " << wrong.breaks;
+    EXPECT_GT(tried_original, 0u) << wrong.imitates;
+    EXPECT_EQ(broken_original, 0u) << wrong.imitates << " breaks " << wrong.breaks << " too";
+  }
+}
