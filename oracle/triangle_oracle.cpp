@@ -5,7 +5,7 @@
 // figure of the report.
 #include "oracle/triangle_oracle.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/intersections.h>
 #include <gmpxx.h>
@@ -109,9 +109,11 @@ Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Triangle<doub
   return q;
 }
 
-// Rays in the triangle's plane, and zero directions: CGAL's exact predicates.
+// Rays in the triangle's plane, and zero directions: CGAL's exact predicates on an
+// exact-construction kernel (with Epick, the ray's second point p + u would be
+// rounded, and the answer with it).
 bool coplanar_ray_meets(const geom::Ray<double>& ray, const geom::Triangle<double>& tri) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using K = CGAL::Exact_predicates_exact_constructions_kernel;
   const auto pt = [](const Vec3<double>& v) { return K::Point_3(v.x, v.y, v.z); };
   const K::Triangle_3 t(pt(tri.v0), pt(tri.v1), pt(tri.v2));
   const auto& d = ray.direction;
@@ -195,7 +197,7 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
     if (bb && bo && bs) bucket = std::min({*bb, *bo, *bs});
     out.margin = std::min({approx_b, approx_o, approx_s});
     has_point = true;
-  } else if (s_t >= 0 && s_min == 0) {
+  } else if (s_t >= 0 && s_min >= 0) {  // on an edge or vertex, or the origin on the triangle
     out.decision = Decision::boundary;
     out.boundary = s_t == 0 ? BoundaryKind::origin
                             : (zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge);

@@ -278,8 +278,11 @@ TriangleVerdict judge_exact(const std::array<Dyadic, 15>& d, long e_min, const R
       verdict.margin = -sqrt_ratio(o_num, o_den);
     } else {
       verdict.decision = coplanar_meets(p, u, v0, v1, v2, n) ? Decision::boundary : Decision::miss;
-      verdict.boundary =
-          verdict.decision == Decision::boundary ? BoundaryKind::coplanar : BoundaryKind::none;
+      // A zero direction makes the "ray" the point p: a degenerate ray, not a coplanar one.
+      const bool zero_direction = u.x.is_zero() && u.y.is_zero() && u.z.is_zero();
+      verdict.boundary = verdict.decision != Decision::boundary ? BoundaryKind::none
+                         : zero_direction                       ? BoundaryKind::degenerate
+                                                                : BoundaryKind::coplanar;
     }
     return verdict;
   }

@@ -334,14 +334,16 @@ if "$PY" -c '
 import json, sys
 with open(sys.argv[1]) as f:
     d = json.load(f)
+# The most severe worst case of any tally (a leak or a wrong decision if there is one).
+best = None
 for t in d["tallies"]:
-    if t["worst"]:
-        with open(sys.argv[2], "w") as f:
-            json.dump(t["worst"][0]["case"], f, indent=1)
-        print(t["worst"][0]["case"]["kernel"], t["worst"][0]["case"]["outcome"])
-        break
-else:
+    if t["worst"] and (best is None or t["worst"][0]["rank"] > best["rank"]):
+        best = t["worst"][0]
+if best is None:
     sys.exit(1)
+with open(sys.argv[2], "w") as f:
+    json.dump(best["case"], f, indent=1)
+print(best["case"]["kernel"], best["case"]["outcome"])
 ' "$WORK/A/results.json" "$worst" >"$WORK/worst_kernel.txt"; then
   read -r worst_kernel worst_outcome <"$WORK/worst_kernel.txt"
   run_rr replay_worst replay "$worst"

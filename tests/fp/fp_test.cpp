@@ -324,7 +324,7 @@ std::uint64_t sweep_float_sign(std::uint32_t sign, std::uint32_t& first_failure)
     const std::uint32_t bits = sign | magnitude;
     const float x = std::bit_cast<float>(bits);
     const FloatNeighbours want = encoding_neighbours(bits);
-    const bool ok = (bits_of(next_up(x)) == want.up) & (bits_of(next_down(x)) == want.down);
+    const bool ok = bits_of(next_up(x)) == want.up && bits_of(next_down(x)) == want.down;
     if (!ok && failures++ == 0) first_failure = bits;
   }
   return failures;
@@ -368,8 +368,8 @@ TEST(FloatNeighbours, OrderedUlpDistanceStepUlpsOnSubnormalsBinadeEndsAndRandomP
     const float up = std::nextafter(x, inf), down = std::nextafter(x, -inf);
     // The order index of the encoding, monotone with -0 and +0 at 0; one step per neighbour.
     bool ok = ordered(x) == encoding_neighbours(bits).order &&
-              (x == inf || ordered(up) == ordered(x) + 1) &&
-              ulp_distance(x, x) == 0 && ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
+              (x == inf || ordered(up) == ordered(x) + 1) && ulp_distance(x, x) == 0 &&
+              ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
               ulp_distance(down, x) == (x == -inf ? 0u : 1u) &&
               ulp_distance(up, x) == ulp_distance(x, up);
     // step_ulps(x, k) is k steps of nextafter, and saturates at the infinities.
@@ -518,8 +518,8 @@ TYPED_TEST(FpTest, TwoSumIsExact) {
   int failures = 0;
   auto check = [&](T a, T b) {
     const auto [hi, lo] = two_sum(a, b);
-    const bool ok = hi == a + b && exactly_equal({to_dyadic(a), to_dyadic(b)},
-                                                 {to_dyadic(hi), to_dyadic(lo)}) &&
+    const bool ok = hi == a + b &&
+                    exactly_equal({to_dyadic(a), to_dyadic(b)}, {to_dyadic(hi), to_dyadic(lo)}) &&
                     hi + lo == hi;  // |lo| <= ulp(hi) / 2: lo re-rounds away
     if (!ok && failures++ < 5)
       ADD_FAILURE() << "two_sum(" << hex(a) << ", " << hex(b) << ") = " << hex(hi) << " + "
@@ -604,10 +604,9 @@ TYPED_TEST(FpTest, ExactSumIsExactAndNonoverlapping) {
     for (T& x : terms) x = random_scalar<T>(rng, e - rng.uniform_int(0, 50), e);
     if (i % 2 == 0) terms[2] = -(terms[0] + terms[1]);  // heavy cancellation
     const auto e4 = exact_sum(terms);
-    bool ok = exactly_equal({to_dyadic(terms[0]), to_dyadic(terms[1]), to_dyadic(terms[2]),
-                             to_dyadic(terms[3])},
-                            {to_dyadic(e4[0]), to_dyadic(e4[1]), to_dyadic(e4[2]),
-                             to_dyadic(e4[3])});
+    bool ok = exactly_equal(
+        {to_dyadic(terms[0]), to_dyadic(terms[1]), to_dyadic(terms[2]), to_dyadic(terms[3])},
+        {to_dyadic(e4[0]), to_dyadic(e4[1]), to_dyadic(e4[2]), to_dyadic(e4[3])});
     // Nonoverlapping, smallest first (zeros aside): each nonzero component's highest bit lies
     // below the lowest bit of the next nonzero one.
     int previous_top = INT_MIN;
@@ -699,12 +698,12 @@ TYPED_TEST(FpTest, DifferenceOfProductsSignIsExactAndValueWithinOneRounding) {
     const int exact_sign = exact_sign_of_difference_of_products(a, b, c, d);
     zeros += exact_sign == 0;
     if (sign_of(r) != exact_sign && sign_failures++ < 5)
-      ADD_FAILURE() << "sign of " << hex(a) << " * " << hex(b) << " - " << hex(c) << " * "
-                    << hex(d) << ": got " << hex(r) << ", exact sign " << exact_sign;
+      ADD_FAILURE() << "sign of " << hex(a) << " * " << hex(b) << " - " << hex(c) << " * " << hex(d)
+                    << ": got " << hex(r) << ", exact sign " << exact_sign;
     const T nearest = rounded_difference_of_products(a, b, c, d);
     if (ulp_distance(r, nearest) > 1 && value_failures++ < 5)
-      ADD_FAILURE() << hex(a) << " * " << hex(b) << " - " << hex(c) << " * " << hex(d)
-                    << ": got " << hex(r) << ", correctly rounded " << hex(nearest);
+      ADD_FAILURE() << hex(a) << " * " << hex(b) << " - " << hex(c) << " * " << hex(d) << ": got "
+                    << hex(r) << ", correctly rounded " << hex(nearest);
   }
   EXPECT_EQ(sign_failures, 0);
   EXPECT_EQ(value_failures, 0);
@@ -719,9 +718,9 @@ TEST(DifferenceOfProducts, FloatSignIsExactOnAllFiniteInputs) {
   for (int i = 0; i < 400'000; ++i) {
     const float a = random_scalar<float>(rng, -149, 127), b = random_scalar<float>(rng, -149, 127);
     const float c = random_scalar<float>(rng, -149, 127);
-    float d = (i % 2 == 0) ? step_ulps(float((double(a) * double(b)) / double(c)),
-                                       rng.uniform_int(-2, 2))
-                           : random_scalar<float>(rng, -149, 127);
+    float d = (i % 2 == 0)
+                  ? step_ulps(float((double(a) * double(b)) / double(c)), rng.uniform_int(-2, 2))
+                  : random_scalar<float>(rng, -149, 127);
     if (!std::isfinite(d)) d = Limits<float>::max();
     const float r = difference_of_products_exact(a, b, c, d);
     const int exact = exact_sign_of_difference_of_products(a, b, c, d);
@@ -785,8 +784,8 @@ TYPED_TEST(FpTest, GammaBoundsTheErrorOfARecursiveSum) {
     for (int i = 0; i < n; ++i) base = std::min(base, to_dyadic(terms[i]).exponent);
     Int128 error = scaled(to_dyadic(sum), base);
     for (int i = 0; i < n; ++i) error -= scaled(to_dyadic(terms[i]), base);
-    const long double abs_error = std::ldexp(static_cast<long double>(error < 0 ? -error : error),
-                                             base);
+    const long double abs_error =
+        std::ldexp(static_cast<long double>(error < 0 ? -error : error), base);
     ASSERT_LE(abs_error, static_cast<long double>(gamma<T>(n - 1)) * magnitude) << "n = " << n;
   }
 }

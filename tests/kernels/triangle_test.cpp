@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <map>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <random>
 #include <set>
@@ -80,10 +80,9 @@ template <class T>
 ::testing::AssertionResult hits_at(const TriangleHit<T>& hit, T t, std::array<T, 3> b,
                                    std::uint64_t max_ulps) {
   if (!hit.hit) return ::testing::AssertionFailure() << "miss";
-  const bool ok = fp::ulp_distance(hit.t, t) <= max_ulps &&
-                  fp::ulp_distance(hit.b0, b[0]) <= max_ulps &&
-                  fp::ulp_distance(hit.b1, b[1]) <= max_ulps &&
-                  fp::ulp_distance(hit.b2, b[2]) <= max_ulps;
+  const bool ok =
+      fp::ulp_distance(hit.t, t) <= max_ulps && fp::ulp_distance(hit.b0, b[0]) <= max_ulps &&
+      fp::ulp_distance(hit.b1, b[1]) <= max_ulps && fp::ulp_distance(hit.b2, b[2]) <= max_ulps;
   if (ok) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
          << describe(hit) << ", expected t = " << hex(t) << ", b = (" << hex(b[0]) << ", "
@@ -129,9 +128,10 @@ constexpr Triangle<T> tilted_triangle{vec<T>(1, 0, 0), vec<T>(0, 2, 0), vec<T>(0
 template <class T>
 constexpr Vec3<T> tilted_direction = vec<T>(0.125, 0.25, -0.5);
 
-// Where rounding is unavoidable (buss divides by the Gram determinant 84, the others
-// by 2D or 3D determinants) the answers are still within a few ULPs of the exact ones.
-constexpr std::uint64_t few_ulps = 2;
+// Where rounding is unavoidable (buss divides by the Gram determinant 84, the others by
+// 2D or 3D determinants, and t = 2/3 below is not dyadic) the answers are still within two
+// ULPs of the exact ones.
+constexpr std::uint64_t two_ulps = 2;
 
 TYPED_TEST(TriangleKernelTest, AxisAlignedInteriorHitIsExact) {
   using T = TypeParam;
@@ -141,12 +141,12 @@ TYPED_TEST(TriangleKernelTest, AxisAlignedInteriorHitIsExact) {
   });
 }
 
-TYPED_TEST(TriangleKernelTest, TiltedInteriorHitIsWithinAFewUlps) {
+TYPED_TEST(TriangleKernelTest, TiltedInteriorHitIsWithinTwoUlps) {
   using T = TypeParam;
   const Ray<T> ray{vec<T>(0, 0, 3), tilted_direction<T>};
   for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
-    EXPECT_TRUE(hits_at(kernel(ray, tilted_triangle<T>), T(2), {T(0.25), T(0.25), T(0.5)},
-                        few_ulps))
+    EXPECT_TRUE(
+        hits_at(kernel(ray, tilted_triangle<T>), T(2), {T(0.25), T(0.25), T(0.5)}, two_ulps))
         << describe(ray, tilted_triangle<T>);
   });
 }
@@ -154,8 +154,10 @@ TYPED_TEST(TriangleKernelTest, TiltedInteriorHitIsWithinAFewUlps) {
 TYPED_TEST(TriangleKernelTest, HitPointIsTheBarycentricCombination) {
   using T = TypeParam;
   const Triangle<T>& tri = tilted_triangle<T>;
-  for (const auto& b : {std::array<double, 3>{0.5, 0.25, 0.25}, {0.125, 0.75, 0.125},
-                        {0.0625, 0.0625, 0.875}, {1.0 / 3, 1.0 / 3, 1.0 / 3}}) {
+  for (const auto& b : {std::array<double, 3>{0.5, 0.25, 0.25},
+                        {0.125, 0.75, 0.125},
+                        {0.0625, 0.0625, 0.875},
+                        {1.0 / 3, 1.0 / 3, 1.0 / 3}}) {
     const Vec3<T> q = point_at(tri, b);
     const Ray<T> ray{q - T(2) * tilted_direction<T>, tilted_direction<T>};
     for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
@@ -182,8 +184,8 @@ TYPED_TEST(TriangleKernelTest, MissesOutsideEveryEdgeAndVertex) {
       const Vec3<T> q = point_at(tri, b);
       const Ray<T> ray{q - T(2) * tilted_direction<T>, tilted_direction<T>};
       for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
-        EXPECT_TRUE(misses(kernel(ray, tri))) << "b" << i << " = " << bi << ": "
-                                              << describe(ray, tri);
+        EXPECT_TRUE(misses(kernel(ray, tri)))
+            << "b" << i << " = " << bi << ": " << describe(ray, tri);
       });
     }
   }
@@ -243,7 +245,7 @@ TYPED_TEST(TriangleKernelTest, DegenerateTrianglesAreMissedWithoutNonFiniteOutpu
 }
 
 // t is measured in units of the direction: scaling u by 2^k scales t by 2^-k exactly (each
-// kernel's arithmetic scales exactly), and by 3 within a few ULPs; barycentrics stay put.
+// kernel's arithmetic scales exactly), and by 3 within two ULPs; barycentrics stay put.
 TYPED_TEST(TriangleKernelTest, TScalesInverselyWithTheDirection) {
   using T = TypeParam;
   const Ray<T> unit_ray{vec<T>(0, 0, 3), tilted_direction<T>};
@@ -259,7 +261,7 @@ TYPED_TEST(TriangleKernelTest, TScalesInverselyWithTheDirection) {
     }
     const Ray<T> times_three{unit_ray.origin, T(3) * unit_ray.direction};
     EXPECT_TRUE(hits_at(kernel(times_three, tilted_triangle<T>), T(2) / T(3),
-                        {T(0.25), T(0.25), T(0.5)}, few_ulps));
+                        {T(0.25), T(0.25), T(0.5)}, two_ulps));
   });
 }
 
@@ -273,10 +275,10 @@ TYPED_TEST(TriangleKernelTest, HitsFromBothSides) {
   const Ray<T> back{q + T(2) * tilted_direction<T>, -tilted_direction<T>};
   const std::array<T, 3> b{T(0.25), T(0.25), T(0.5)};
   for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
-    EXPECT_TRUE(hits_at(kernel(front, tri), T(2), b, few_ulps));
-    EXPECT_TRUE(hits_at(kernel(back, tri), T(2), b, few_ulps));
-    EXPECT_TRUE(hits_at(kernel(front, reversed), T(2), {b[0], b[2], b[1]}, few_ulps));
-    EXPECT_TRUE(hits_at(kernel(back, reversed), T(2), {b[0], b[2], b[1]}, few_ulps));
+    EXPECT_TRUE(hits_at(kernel(front, tri), T(2), b, two_ulps));
+    EXPECT_TRUE(hits_at(kernel(back, tri), T(2), b, two_ulps));
+    EXPECT_TRUE(hits_at(kernel(front, reversed), T(2), {b[0], b[2], b[1]}, two_ulps));
+    EXPECT_TRUE(hits_at(kernel(back, reversed), T(2), {b[0], b[2], b[1]}, two_ulps));
     const Ray<T> axis_back{vec<T>(1, 2, -3), vec<T>(0, 0, 1)};
     EXPECT_TRUE(hits_at(kernel(axis_back, axis_triangle<T>), T(3), {T(0.25), T(0.25), T(0.5)}, 0));
   });
@@ -358,7 +360,8 @@ struct Frame {  // an orthonormal basis (u, v) of a random plane, and a transver
 };
 
 Frame random_frame(Uniform& uniform) {
-  const double theta = uniform(0, 2 * std::numbers::pi), phi = uniform(0.3, 2.8), psi = uniform(0, 2 * std::numbers::pi);
+  const double theta = uniform(0, 2 * std::numbers::pi), phi = uniform(0.3, 2.8),
+               psi = uniform(0, 2 * std::numbers::pi);
   const std::array<double, 3> n{std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta),
                                 std::cos(phi)};
   // u: any unit vector orthogonal to n; v = n x u.
@@ -425,7 +428,8 @@ Patch<T> shared_vertex_patch(Uniform& uniform) {
   const double start = uniform(0, 2 * std::numbers::pi);
   std::array<Vec3<T>, 8> ring{};
   for (std::size_t k = 0; k < n; ++k) {
-    const double angle = start + 2 * std::numbers::pi * (double(k) + uniform(-0.2, 0.2)) / double(n);
+    const double angle =
+        start + 2 * std::numbers::pi * (double(k) + uniform(-0.2, 0.2)) / double(n);
     const double radius = uniform(0.5, 2);
     ring[k] = on_plane<T>(center, f, radius * std::cos(angle), radius * std::sin(angle));
   }
@@ -465,9 +469,8 @@ std::map<std::string_view, int> expect_watertight_claims_hold(Patch<T> (*generat
       }
       const bool claimed = claims_watertight(*variants[k]) && !variants[k]->deliberately_wrong();
       if (!hit && claimed && leaks[k] < 5) {
-        ADD_FAILURE() << variants[k]->name << " leaks: "
-                      << describe(patch.ray, patch.triangles[0]) << ", then "
-                      << describe(patch.ray, patch.triangles[1]);
+        ADD_FAILURE() << variants[k]->name << " leaks: " << describe(patch.ray, patch.triangles[0])
+                      << ", then " << describe(patch.ray, patch.triangles[1]);
       }
       leaks[k] += !hit;
     }
@@ -512,14 +515,14 @@ TYPED_TEST(TriangleKernelTest, WoopStrictEdgeLeaksThroughTheSharedEdge) {
   EXPECT_TRUE(misses(wrong::woop_strict_edge(mesh.ray, mesh.first)));
   EXPECT_TRUE(misses(wrong::woop_strict_edge(mesh.ray, mesh.second)));
   // Away from that edge it is the correct kernel.
-  EXPECT_TRUE(hits_at(wrong::woop_strict_edge(Ray<T>{vec<T>(1, 2, 3), vec<T>(0, 0, -1)},
-                                              axis_triangle<T>),
-                      T(3), {T(0.25), T(0.25), T(0.5)}, 0));
+  EXPECT_TRUE(
+      hits_at(wrong::woop_strict_edge(Ray<T>{vec<T>(1, 2, 3), vec<T>(0, 0, -1)}, axis_triangle<T>),
+              T(3), {T(0.25), T(0.25), T(0.5)}, 0));
 }
 
 TYPED_TEST(TriangleKernelTest, BussNoParallelCheckReturnsANonFiniteHit) {
   using T = TypeParam;
-  const Triangle<T>& tri = axis_triangle<T>;  // normal (0, 0, 16)
+  const Triangle<T>& tri = axis_triangle<T>;                 // normal (0, 0, 16)
   const Ray<T> in_plane{vec<T>(-1, 1, 0), vec<T>(1, 0, 0)};  // t = 0 / 0 = NaN
   const Ray<T> below{vec<T>(1, 1, -1), vec<T>(1, 0, 0)};     // t = 16 / 0 = +inf
   for (const Ray<T>& ray : {in_plane, below}) {
@@ -607,7 +610,8 @@ TEST(TriangleRegistry, EveryVariantHasBothKernelsAndClaims) {
         EXPECT_FALSE(claim.classes.empty());
         EXPECT_NE(claim.forbidden, 0u);
       }
-      EXPECT_TRUE(claim_names.count(claims::finite_output.name)) << "every kernel promises finite output";
+      EXPECT_TRUE(claim_names.count(claims::finite_output.name))
+          << "every kernel promises finite output";
     }
   }
 }
@@ -628,7 +632,8 @@ TEST(TriangleRegistry, EveryWrongVariantImitatesACorrectOneAndBreaksOneOfItsClai
     ASSERT_NE(imitated, nullptr) << "imitates unknown variant " << v.imitates;
     EXPECT_EQ(family_of(v.name), family_of(imitated->name));
     bool breaks_a_claim = false;
-    for (const Claim& claim : imitated->claims) breaks_a_claim = breaks_a_claim || claim.name == v.breaks;
+    for (const Claim& claim : imitated->claims)
+      breaks_a_claim = breaks_a_claim || claim.name == v.breaks;
     EXPECT_TRUE(breaks_a_claim) << v.breaks << " is not a claim of " << imitated->name;
   }
 }
@@ -647,9 +652,11 @@ std::array<Witness<T>, 4> witnesses() {
   const SharedEdge<T> mesh;
   return {{
       {"triangle.wrong.buss_sign_error", {vec<T>(1, 2, 3), vec<T>(0, 0, -1)}, axis_triangle<T>},
-      {"triangle.wrong.buss_no_parallel_check", {vec<T>(1, 1, -1), vec<T>(1, 0, 0)},
+      {"triangle.wrong.buss_no_parallel_check",
+       {vec<T>(1, 1, -1), vec<T>(1, 0, 0)},
        axis_triangle<T>},
-      {"triangle.wrong.moller_trumbore_no_t_check", {vec<T>(1, 2, 3), vec<T>(0, 0, 1)},
+      {"triangle.wrong.moller_trumbore_no_t_check",
+       {vec<T>(1, 2, 3), vec<T>(0, 0, 1)},
        axis_triangle<T>},
       {"triangle.wrong.woop_strict_edge", mesh.ray, mesh.first},
   }};

@@ -83,3 +83,17 @@ RC_GTEST_PROP(OracleAgreement, RawFiniteBitPatterns, ()) {
   const auto vec = [&] { return rg::Vec3<double>{value(), value(), value()}; };
   expect_agreement({vec(), vec()}, {vec(), vec(), vec()});
 }
+
+// Exact degeneracies at any scale: the ray in the triangle's plane (z = c), or its
+// origin on that plane, with coordinates log-uniform over 2^-60 .. 2^60.
+RC_GTEST_PROP(OracleAgreement, CoplanarAndOriginOnPlaneAtWideSpread, ()) {
+  rv::CounterRng rng(*rc::gen::arbitrary<std::uint64_t>(), "agreement", "coplanar", 0);
+  const double c = rv::short_dyadic(rng, 4, -2);
+  const auto coord = [&] { return rv::log_uniform(rng, -60, 60, true); };
+  const auto in_plane = [&] { return rg::Vec3<double>{coord(), coord(), c}; };
+  const bool origin_only = *rc::gen::arbitrary<bool>();
+  const rg::Vec3<double> u = origin_only ? rg::Vec3<double>{coord(), coord(), coord()}
+                                         : rg::Vec3<double>{coord(), coord(), 0};
+  RC_TAG(origin_only ? "origin on the plane" : "ray in the plane");
+  expect_agreement({in_plane(), u}, {in_plane(), in_plane(), in_plane()});
+}

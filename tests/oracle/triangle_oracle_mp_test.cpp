@@ -207,14 +207,21 @@ TEST(TriangleOracleMp, ExactlyOnVertex) {
   EXPECT_EQ(v.t_exact, "1");
 }
 
+// A zero direction makes the "ray" the single point p: a degenerate ray.
+TEST(TriangleOracleMp, ZeroDirectionInsideIsADegenerateBoundary) {
+  const auto v = judge({0.25, 0.25, 0}, {0, 0, 0});
+  EXPECT_EQ(v.decision, Decision::boundary);
+  EXPECT_EQ(v.boundary, BoundaryKind::degenerate);
+  EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
+}
+
 TEST(TriangleOracleMp, CoplanarRayMeetingTheTriangle) {
   for (const auto& [p, u] : {std::pair<V, V>{{-1, 0.25, 0}, {1, 0, 0}},       // crosses it
                              std::pair<V, V>{{0.25, 0.25, 0}, {1, 0, 0}},     // starts inside
                              std::pair<V, V>{{1, -1, 0}, {0, 1, 0}},          // touches v1 only
                              std::pair<V, V>{{-2, 0, 0}, {3, 0, 0}},          // along edge v0 v1
                              std::pair<V, V>{{2, -1, 0}, {-1, 1, 0}},         // along v1 v2
-                             std::pair<V, V>{{0.5, 0, 0}, {0, -1, 0}},        // leaves from an edge
-                             std::pair<V, V>{{0.25, 0.25, 0}, {0, 0, 0}}}) {  // u = 0, p inside
+                             std::pair<V, V>{{0.5, 0, 0}, {0, -1, 0}}}) {     // leaves from an edge
     const auto v = judge(p, u);
     EXPECT_EQ(v.decision, Decision::boundary) << p.x << " " << p.y << " " << u.x << " " << u.y;
     EXPECT_EQ(v.boundary, BoundaryKind::coplanar);
@@ -590,7 +597,8 @@ Reference reference_judge(const V& pd, const V& ud, const Triangle<double>& tri)
       r.margin2 = o2;
     } else if (reference_coplanar_meets(p, u, v, n)) {
       r.decision = Decision::boundary;
-      r.boundary = BoundaryKind::coplanar;
+      r.boundary = (u.x == 0 && u.y == 0 && u.z == 0) ? BoundaryKind::degenerate
+                                                         : BoundaryKind::coplanar;
     }
     return r;
   }

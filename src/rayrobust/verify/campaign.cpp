@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "rayrobust/verify/case_io.hpp"
@@ -128,24 +129,50 @@ UnitResult run_unit(const CampaignConfig& cfg, const Unit& u) {
 
 CampaignResult run_campaign(const CampaignConfig& cfg) {
   const auto start = Clock::now();
-  std::vector<Unit> units;
-  for (std::size_t s = 0; s < cfg.scalars.size(); ++s)
-    for (std::size_t c = 0; c < cfg.classes.size(); ++c)
-      for (std::uint64_t b = cfg.first_case; b < cfg.first_case + cfg.cases_per_class; b += cfg.chunk)
-        units.push_back({s, c, b, std::min(b + cfg.chunk, cfg.first_case + cfg.cases_per_class)});
+  // Units are (scalar, class, chunk), numbered so that unit i is computed from i
+  // alone. Each thread merges its units into its own accumulator per (scalar,
+  // class) group; accumulators merge at the end. Tally merging is commutative and
+  // associative (counts add; the worst lists keep a total order), so the result does
+  // not depend on which thread ran which unit, and memory does not grow with N.
+  const std::uint64_t chunk = std::max<std::uint64_t>(1, cfg.chunk);
+  const std::uint64_t chunks = (cfg.cases_per_class + chunk - 1) / chunk;
+  const std::size_t groups = cfg.scalars.size() * cfg.classes.size();
+  const std::uint64_t unit_count = chunks * groups;
+  const auto unit = [&](std::uint64_t i) {
+    const std::size_t g = static_cast<std::size_t>(i / chunks);
+    const std::uint64_t b = cfg.first_case + (i % chunks) * chunk;
+    return Unit{g / cfg.classes.size(), g % cfg.classes.size(), b,
+                std::min(b + chunk, cfg.first_case + cfg.cases_per_class)};
+  };
+  using Accumulator = std::vector<std::optional<UnitResult>>;  // one per group
+  const auto absorb = [](std::optional<UnitResult>& acc, UnitResult&& r) {
+    if (!acc) {
+      acc = std::move(r);
+      return;
+    }
+    acc->oracle.cases += r.oracle.cases;
+    acc->oracle.filter_decided += r.oracle.filter_decided;
+    acc->oracle.seconds += r.oracle.seconds;
+    for (std::size_t k = 0; k < r.tallies.size(); ++k) {
+      acc->tallies[k].merge(r.tallies[k]);
+      acc->kernel_seconds[k] += r.kernel_seconds[k];
+    }
+  };
 
-  std::vector<UnitResult> results(units.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::uint64_t> done{0};
-  const std::uint64_t total = cfg.cases_per_class * cfg.classes.size() * cfg.scalars.size();
+  const unsigned threads =
+      cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<Accumulator> per_thread(threads, Accumulator(groups));
+  std::atomic<std::uint64_t> next{0}, done{0};
+  const std::uint64_t total = cfg.cases_per_class * groups;
   std::mutex progress_mutex;
   std::exception_ptr failure;
-  const auto worker = [&] {
+  const auto worker = [&](unsigned t) {
     try {
-      for (std::size_t i; (i = next.fetch_add(1)) < units.size();) {
-        const auto& u = units[i];
-        results[i] = cfg.scalars[u.scalar_index] == "float" ? run_unit<float>(cfg, u)
-                                                            : run_unit<double>(cfg, u);
+      for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
+        const Unit u = unit(i);
+        auto r = cfg.scalars[u.scalar_index] == "float" ? run_unit<float>(cfg, u)
+                                                        : run_unit<double>(cfg, u);
+        absorb(per_thread[t][u.scalar_index * cfg.classes.size() + u.class_index], std::move(r));
         const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
         if (cfg.progress) {
           std::lock_guard lock(progress_mutex);
@@ -155,43 +182,27 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     } catch (...) {
       std::lock_guard lock(progress_mutex);
       if (!failure) failure = std::current_exception();
-      next = units.size();
+      next = unit_count;
     }
   };
-  const unsigned threads = cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 
-  // Merge in unit order: (scalar, class) groups are contiguous.
   CampaignResult out;
-  std::map<std::tuple<std::size_t, std::size_t>, std::size_t> group_of;
-  for (std::size_t i = 0; i < units.size(); ++i) {
-    const auto key = std::make_tuple(units[i].scalar_index, units[i].class_index);
-    auto& r = results[i];
-    const auto found = group_of.find(key);
-    if (found == group_of.end()) {
-      group_of[key] = out.oracle.size();
-      out.oracle.push_back(r.oracle);
-      for (std::size_t k = 0; k < r.tallies.size(); ++k) {
-        out.kernel_timings.push_back({r.tallies[k].kernel, r.tallies[k].scalar, r.tallies[k].cls,
-                                      r.kernel_seconds[k], r.tallies[k].cases});
-        out.tallies.push_back(std::move(r.tallies[k]));
-      }
-      continue;
-    }
-    const std::size_t g = found->second;
-    auto& o = out.oracle[g];
-    o.cases += r.oracle.cases;
-    o.filter_decided += r.oracle.filter_decided;
-    o.seconds += r.oracle.seconds;
-    const std::size_t nk = r.tallies.size();
-    for (std::size_t k = 0; k < nk; ++k) {
-      out.tallies[g * nk + k].merge(r.tallies[k]);
-      out.kernel_timings[g * nk + k].seconds += r.kernel_seconds[k];
-      out.kernel_timings[g * nk + k].cases += r.tallies[k].cases;
+  for (std::size_t g = 0; g < groups; ++g) {
+    std::optional<UnitResult> acc;
+    for (auto& thread_acc : per_thread)
+      if (thread_acc[g]) absorb(acc, std::move(*thread_acc[g]));
+    if (!acc) continue;
+    out.oracle.push_back(acc->oracle);
+    for (std::size_t k = 0; k < acc->tallies.size(); ++k) {
+      out.kernel_timings.push_back({acc->tallies[k].kernel, acc->tallies[k].scalar,
+                                    acc->tallies[k].cls, acc->kernel_seconds[k],
+                                    acc->tallies[k].cases});
+      out.tallies.push_back(std::move(acc->tallies[k]));
     }
   }
   out.claims = evaluate_claims(out.tallies, cfg.kernels);

@@ -1,0 +1,271 @@
+// The Markdown report against a committed results file (tests/data/small_results.json,
+// from `rayrobust run --cases 200 --classes generic,shared_edge --kernels 'triangle.*'
+// --include-wrong`): every tally's row carries exactly the file's numbers, every claim's
+// row its verdict, and files this version cannot read are refused with
+// ResultsFormatError.
+#include "rayrobust/verify/report_md.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#ifndef RAYROBUST_TEST_DATA
+#error "RAYROBUST_TEST_DATA must name the directory of test data"
+#endif
+
+namespace rv = rayrobust::verify;
+
+namespace {
+
+nlohmann::json load_small_results() {
+  const std::string path = std::string(RAYROBUST_TEST_DATA) + "/small_results.json";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return nlohmann::json::parse(in);
+}
+
+const nlohmann::json& small_results() {
+  static const nlohmann::json j = load_small_results();
+  return j;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(' ');
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(' ') - b + 1);
+}
+
+// The cells of a table row "| a | b \| c | d |": split on unescaped '|', unescape
+// "\|", trim; the empty pieces before the first and after the last '|' are dropped.
+std::vector<std::string> cells_of(const std::string& row) {
+  std::vector<std::string> cells;
+  std::string cur;
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') {
+      cur += '|';
+      ++i;
+    } else if (row[i] == '|') {
+      cells.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += row[i];
+    }
+  }
+  cells.push_back(trim(cur));
+  if (!cells.empty() && cells.front().empty()) cells.erase(cells.begin());
+  if (!cells.empty() && cells.back().empty()) cells.pop_back();
+  return cells;
+}
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+// The tables of the sections whose heading starts with `heading_prefix`, one per section.
+std::vector<Table> tables_under(const std::string& md, const std::string& heading_prefix,
+                                std::vector<std::string>* headings = nullptr) {
+  std::vector<Table> out;
+  const auto lines = lines_of(md);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].rfind(heading_prefix, 0) != 0) continue;
+    if (headings) headings->push_back(lines[i]);
+    std::size_t k = i + 1;
+    while (k < lines.size() && lines[k].empty()) ++k;
+    Table t;
+    if (k < lines.size() && lines[k].rfind("|", 0) == 0) {
+      t.header = cells_of(lines[k]);
+      k += 2;  // header and the |---| separator
+      for (; k < lines.size() && lines[k].rfind("|", 0) == 0; ++k) t.rows.push_back(cells_of(lines[k]));
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::size_t column(const Table& t, const std::string& name) {
+  for (std::size_t i = 0; i < t.header.size(); ++i)
+    if (t.header[i] == name) return i;
+  ADD_FAILURE() << "no column \"" << name << "\"";
+  return 0;
+}
+
+// A count cell: "0", or "N (x%)" with N > 0. Returns N, or -1 if the cell is malformed.
+long long count_in(const std::string& cell) {
+  static const std::regex form(R"(^(0|[1-9][0-9]*) \([0-9.e+-]+%\)$)");
+  if (cell == "0") return 0;
+  std::smatch m;
+  if (!std::regex_match(cell, m, form)) return -1;
+  return std::stoll(m[1].str());
+}
+
+std::uint64_t outcome(const nlohmann::json& tally, const char* name) {
+  return tally.at("outcomes").at(name).get<std::uint64_t>();
+}
+
+TEST(ReportMarkdown, TestDataIsNotVacuous) {
+  const auto& r = small_results();
+  ASSERT_EQ(r.at("schema_version"), 1);
+  ASSERT_FALSE(r.at("tallies").empty());
+  std::uint64_t false_hits = 0, false_misses = 0, leaks = 0, broken_claims = 0, held_claims = 0;
+  for (const auto& t : r.at("tallies")) {
+    false_hits += outcome(t, "false_hit");
+    false_misses += outcome(t, "false_miss");
+    leaks += outcome(t, "leak");
+  }
+  for (const auto& c : r.at("claims")) (c.at("held").get<bool>() ? held_claims : broken_claims) += 1;
+  EXPECT_GT(false_hits, 0u);
+  EXPECT_GT(false_misses, 0u);
+  EXPECT_GT(leaks, 0u);
+  EXPECT_GT(broken_claims, 0u);
+  EXPECT_GT(held_claims, 0u);
+}
+
+TEST(ReportMarkdown, EveryTallyRowCarriesTheFilesNumbers) {
+  const auto& r = small_results();
+  const std::string md = rv::report_markdown(r);
+  std::vector<std::string> headings;
+  const auto tables = tables_under(md, "## Family `", &headings);
+  ASSERT_FALSE(tables.empty()) << md;
+
+  // Each family appears once, with a table.
+  std::map<std::string, int> families;
+  for (const auto& t : r.at("tallies")) {
+    const auto kernel = t.at("kernel").get<std::string>();
+    families[kernel.substr(0, kernel.find('.'))] = 0;
+  }
+  ASSERT_EQ(headings.size(), families.size());
+  for (const auto& h : headings) {
+    const auto name = h.substr(std::string("## Family `").size());
+    ASSERT_FALSE(name.empty());
+    EXPECT_EQ(families.count(name.substr(0, name.size() - 1)), 1u) << h;
+  }
+
+  // (class, `kernel`, scalar) -> the row's cells, each key exactly once.
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<std::string>> rows;
+  std::size_t n_rows = 0;
+  const Table& t0 = tables.front();
+  for (const auto& table : tables) {
+    ASSERT_EQ(table.header, t0.header);
+    for (const auto& row : table.rows) {
+      ASSERT_EQ(row.size(), table.header.size()) << "a row with the wrong number of cells";
+      ++n_rows;
+      const auto key = std::make_tuple(row[column(table, "class")], row[column(table, "kernel")],
+                                       row[column(table, "scalar")]);
+      EXPECT_TRUE(rows.emplace(key, row).second) << "two rows for one (class, kernel, scalar)";
+    }
+  }
+  EXPECT_EQ(n_rows, r.at("tallies").size());
+
+  const std::size_t c_cases = column(t0, "cases"), c_fh = column(t0, "false hit"),
+                    c_fm = column(t0, "false miss"), c_leak = column(t0, "leak"),
+                    c_nf = column(t0, "non-finite"), c_bd = column(t0, "boundary");
+  for (const auto& t : r.at("tallies")) {
+    const auto key = std::make_tuple(t.at("class").get<std::string>(),
+                                     "`" + t.at("kernel").get<std::string>() + "`",
+                                     t.at("scalar").get<std::string>());
+    SCOPED_TRACE(std::get<0>(key) + " " + std::get<1>(key) + " " + std::get<2>(key));
+    const auto found = rows.find(key);
+    ASSERT_NE(found, rows.end()) << "no row for this tally";
+    const auto& row = found->second;
+    EXPECT_EQ(row[c_cases], std::to_string(t.at("cases").get<std::uint64_t>()));
+    EXPECT_EQ(count_in(row[c_fh]), static_cast<long long>(outcome(t, "false_hit"))) << row[c_fh];
+    EXPECT_EQ(count_in(row[c_fm]), static_cast<long long>(outcome(t, "false_miss"))) << row[c_fm];
+    EXPECT_EQ(count_in(row[c_leak]), static_cast<long long>(outcome(t, "leak"))) << row[c_leak];
+    EXPECT_EQ(count_in(row[c_nf]), static_cast<long long>(outcome(t, "nonfinite"))) << row[c_nf];
+    EXPECT_EQ(count_in(row[c_bd]), static_cast<long long>(outcome(t, "boundary"))) << row[c_bd];
+  }
+}
+
+TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
+  const auto& r = small_results();
+  const std::string md = rv::report_markdown(r);
+  const auto tables = tables_under(md, "## Claims");
+  ASSERT_EQ(tables.size(), 1u) << md;
+  const Table& t = tables.front();
+  ASSERT_EQ(t.rows.size(), r.at("claims").size());
+  const std::size_t c_kernel = column(t, "kernel"), c_scalar = column(t, "scalar"),
+                    c_claim = column(t, "claim"), c_held = column(t, "held"),
+                    c_tried = column(t, "cases tried"), c_broken = column(t, "broken");
+
+  // (`kernel`, scalar, claim name) -> row, each key exactly once.
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<std::string>> rows;
+  for (const auto& row : t.rows) {
+    ASSERT_EQ(row.size(), t.header.size()) << "a row with the wrong number of cells";
+    const auto& claim = row[c_claim];
+    const auto colon = claim.find(": ");
+    ASSERT_NE(colon, std::string::npos) << claim;
+    const auto key = std::make_tuple(row[c_kernel], row[c_scalar], claim.substr(0, colon));
+    EXPECT_TRUE(rows.emplace(key, row).second) << "two rows for one claim";
+  }
+  for (const auto& c : r.at("claims")) {
+    const auto name = c.at("claim").get<std::string>();
+    const auto key = std::make_tuple("`" + c.at("kernel").get<std::string>() + "`",
+                                     c.at("scalar").get<std::string>(), name);
+    SCOPED_TRACE(std::get<0>(key) + " " + std::get<1>(key) + " " + name);
+    const auto found = rows.find(key);
+    ASSERT_NE(found, rows.end()) << "no row for this claim";
+    const auto& row = found->second;
+    EXPECT_EQ(row[c_claim], name + ": " + c.at("statement").get<std::string>());
+    EXPECT_EQ(row[c_held], c.at("held").get<bool>() ? "held" : "**broken**");
+    EXPECT_EQ(row[c_tried], std::to_string(c.at("tried").get<std::uint64_t>()));
+    EXPECT_EQ(row[c_broken], std::to_string(c.at("broken").get<std::uint64_t>()));
+  }
+}
+
+TEST(ReportMarkdown, IsAFunctionOfTheFile) {
+  const auto& r = small_results();
+  EXPECT_EQ(rv::report_markdown(r), rv::report_markdown(r));
+  // Timings do not enter the report.
+  auto other = r;
+  other.erase("timings");
+  EXPECT_EQ(rv::report_markdown(other), rv::report_markdown(r));
+}
+
+TEST(ReportMarkdown, RefusesAFileWithoutSchemaVersion) {
+  auto j = small_results();
+  j.erase("schema_version");
+  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+}
+
+TEST(ReportMarkdown, RefusesAnotherSchemaVersion) {
+  auto j = small_results();
+  j["schema_version"] = 2;
+  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  j["schema_version"] = "1";
+  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+}
+
+TEST(ReportMarkdown, RefusesATallyWithoutOutcomes) {
+  auto j = small_results();
+  ASSERT_FALSE(j.at("tallies").empty());
+  j["tallies"][0].erase("outcomes");
+  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+}
+
+TEST(ReportMarkdown, RefusesOtherMalformedFiles) {
+  EXPECT_THROW(rv::report_markdown(nlohmann::json::array()), rv::ResultsFormatError);
+  EXPECT_THROW(rv::report_markdown(nlohmann::json()), rv::ResultsFormatError);
+  EXPECT_THROW(rv::report_markdown(nlohmann::json{{"schema_version", 1}}), rv::ResultsFormatError);
+  auto j = small_results();
+  j["tallies"][0]["outcomes"]["leak"] = "many";
+  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  j = small_results();
+  j["claims"][0].erase("held");
+  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+}
+
+}  // namespace
