@@ -14,7 +14,7 @@ function(rayrobust_fuzz_target name corpus)
   endif()
   add_executable(${name}_replay replay_main.cpp $<TARGET_OBJECTS:${name}_body>)
   target_include_directories(${name}_replay PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name}_replay PRIVATE rayrobust_verify rayrobust_oracle_mp)
+  target_link_libraries(${name}_replay PRIVATE rayrobust_verify rayrobust_oracle_mp rayrobust::warnings)
   if(RAYROBUST_TESTS)
     add_test(NAME fuzz_corpus_${name}
              COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})

@@ -1,6 +1,7 @@
 // Replays fuzz inputs without libFuzzer (any compiler): each argument is a file or
 // a directory of files, fed to LLVMFuzzerTestOneInput. ctest runs it on the corpus
 // so every committed input, every crash once found, is rechecked on every run.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>

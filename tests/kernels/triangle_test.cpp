@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <random>
@@ -284,6 +285,26 @@ TYPED_TEST(TriangleKernelTest, HitsFromBothSides) {
   });
 }
 
+// Triangles are closed sets: a ray exactly through an edge or a vertex hits. On the
+// axis-aligned triangle every kernel computes the barycentrics exactly, zeros included.
+TYPED_TEST(TriangleKernelTest, HitsExactlyOnEdgesAndVertices) {
+  using T = TypeParam;
+  const std::array<std::array<T, 3>, 6> boundary{{
+      {T(1), T(0), T(0)},
+      {T(0), T(1), T(0)},
+      {T(0), T(0), T(1)},  // vertices
+      {T(0), T(0.5), T(0.5)},
+      {T(0.5), T(0), T(0.5)},
+      {T(0.5), T(0.5), T(0)},  // edge midpoints
+  }};
+  for (const auto& b : boundary) {
+    const Ray<T> ray{vec<T>(4 * double(b[1]), 4 * double(b[2]), 3), vec<T>(0, 0, -1)};
+    for_each_correct_kernel<T>([&](std::string_view, TriangleKernel<T> kernel) {
+      EXPECT_TRUE(hits_at(kernel(ray, axis_triangle<T>), T(3), b, 0));
+    });
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Watertightness (woop_watertight's claim), exact cases.
 
@@ -307,6 +328,26 @@ TYPED_TEST(TriangleKernelTest, WoopHitsARayExactlyThroughASharedEdge) {
   // On the edge itself both accept, with the same t and b2 = 0.
   EXPECT_TRUE(hits_at(first, T(5), {T(0.375), T(0.625), T(0)}, 0));
   EXPECT_TRUE(hits_at(second, T(5), {T(0.625), T(0.375), T(0)}, 0));
+}
+
+// With m = 2^p - 1, a = m 2^-p and c = (m - 1) 2^-p, the edge v0 = (a, c), v1 = (-1, -a)
+// has the edge function c - a^2 = -2^-2p exactly, but fl(a^2) == c, so the fast path
+// computes 0. The ray down the z axis passes about 2^-2p from the edge, outside A and inside
+// B: woop must recover the sign exactly and hit B only (the fast path alone hits both).
+TYPED_TEST(TriangleKernelTest, WoopRecoversAnEdgeSignLostToRounding) {
+  using T = TypeParam;
+  constexpr int p = std::numeric_limits<T>::digits;
+  const T m = std::ldexp(T(1), p) - T(1);
+  const T a = std::ldexp(m, -p), c = std::ldexp(m - T(1), -p);
+  const Vec3<T> v0{a, c, T(0)}, v1{T(-1), -a, T(0)};
+  ASSERT_EQ(v0.x * v1.y - v0.y * v1.x, T(0)) << "the fast edge function should cancel";
+  const Triangle<T> first{v0, v1, vec<T>(1, -1, 0)}, second{v1, v0, vec<T>(-1, 1, 0)};
+  const Ray<T> ray{vec<T>(0, 0, 1), vec<T>(0, 0, -1)};
+  EXPECT_TRUE(misses(woop_watertight(ray, first)));
+  const TriangleHit<T> hit = woop_watertight(ray, second);
+  ASSERT_TRUE(hit.hit);
+  EXPECT_GT(hit.b2, T(0));
+  EXPECT_EQ(hit.t, T(1));
 }
 
 // A closed fan of six triangles around the vertex c; rays exactly through c, along an
