@@ -25,13 +25,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+if(RAYROBUST_TESTS)
+  enable_testing()  # before fuzz/, which registers its corpus replays
+endif()
+
 add_subdirectory(src)
 add_subdirectory(oracle)
 add_subdirectory(src/rayrobust/verify)
 add_subdirectory(src/cli)
 add_subdirectory(fuzz)
 if(RAYROBUST_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 add_subdirectory(reports)

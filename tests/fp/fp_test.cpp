@@ -1,11 +1,10 @@
 // Tests for rayrobust/fp/fp.hpp.
 //
-// - next_up and next_down: on every one of the 2^32 float bit patterns, against the
-//   neighbours read off the IEEE-754 encoding (itself checked against std::nextafter and
-//   the hardware's comparison). ordered, ulp_distance and step_ulps on the subnormals, both
-//   ends of every binade and random patterns (checking them on all 2^32 as well would
-//   triple the sweep, about 10 s more); the same on double neighbours, specials and random
-//   bit patterns.
+// - next_up, next_down, ordered and ulp_distance(x, next_up(x)) == 1: on every one of the
+//   2^32 float bit patterns, against the neighbours and order read off the IEEE-754
+//   encoding (itself checked against std::nextafter and the hardware's comparison);
+//   step_ulps and ulp_distance in general on the subnormals, both ends of every binade and
+//   random patterns; the same properties on double neighbours, specials and random bits.
 // - two_sum, split, two_prod, exact_sum and difference_of_products_exact: the error-free
 //   property checked with exact integer arithmetic on the significands (__int128), not by
 //   another floating-point computation that could share the error.
@@ -316,32 +315,46 @@ TEST(FloatNeighbours, EncodingNeighboursAreTheIeeeNeighbours) {
   EXPECT_EQ(failures, 0u);
 }
 
-// next_up and next_down on one sign's non-NaN patterns (2^31 - 2^23 + 1 of them), about
-// 2 s each at -O2. Returns the number of failures and the first failing pattern.
-std::uint64_t sweep_float_sign(std::uint32_t sign, std::uint32_t& first_failure) {
+// next_up, next_down, ordered and ulp_distance on the 2^31 - 2^23 - 1 floats of one sign
+// strictly between zero and infinity, where the neighbours are the adjacent patterns
+// (about 3 s at -O2). Returns the number of failures and the first failing pattern.
+template <bool negative>
+std::uint64_t sweep_finite_nonzero_floats(std::uint32_t& first_failure) {
   std::uint64_t failures = 0;
-  for (std::uint32_t magnitude = 0; magnitude <= float_infinity; ++magnitude) {
-    const std::uint32_t bits = sign | magnitude;
+  for (std::uint32_t magnitude = 1; magnitude < float_infinity; ++magnitude) {
+    const std::uint32_t bits = (negative ? float_sign : 0u) | magnitude;
     const float x = std::bit_cast<float>(bits);
-    const FloatNeighbours want = encoding_neighbours(bits);
-    const bool ok = bits_of(next_up(x)) == want.up && bits_of(next_down(x)) == want.down;
+    const std::uint32_t up = negative ? bits - 1 : bits + 1, down = negative ? bits + 1 : bits - 1;
+    const std::int64_t order = negative ? -std::int64_t(magnitude) : std::int64_t(magnitude);
+    const bool ok = bits_of(next_up(x)) == up && bits_of(next_down(x)) == down &&
+                    ordered(x) == order && ulp_distance(x, std::bit_cast<float>(up)) == 1;
     if (!ok && failures++ == 0) first_failure = bits;
   }
   return failures;
 }
 
-void expect_float_sweep_passes(std::uint32_t sign) {
+template <bool negative>
+void expect_sweep_passes() {
   std::uint32_t first = 0;
-  const std::uint64_t failures = sweep_float_sign(sign, first);
+  const std::uint64_t failures = sweep_finite_nonzero_floats<negative>(first);
   const float x = std::bit_cast<float>(first);
   EXPECT_EQ(failures, 0u) << "first failure at " << hex(x) << ": next_up " << hex(next_up(x))
-                          << ", next_down " << hex(next_down(x));
+                          << ", next_down " << hex(next_down(x)) << ", ordered " << ordered(x);
 }
 
-TEST(FloatExhaustive, NextUpAndNextDownOnEveryNonNegativeFloat) { expect_float_sweep_passes(0u); }
+TEST(FloatExhaustive, EveryPositiveFloat) { expect_sweep_passes<false>(); }
 
-TEST(FloatExhaustive, NextUpAndNextDownOnEveryNegativeFloat) {
-  expect_float_sweep_passes(float_sign);
+TEST(FloatExhaustive, EveryNegativeFloat) { expect_sweep_passes<true>(); }
+
+TEST(FloatExhaustive, ZerosAndInfinities) {
+  for (std::uint32_t bits : {0u, float_sign, float_infinity, float_sign | float_infinity}) {
+    const float x = std::bit_cast<float>(bits);
+    const FloatNeighbours want = encoding_neighbours(bits);
+    EXPECT_EQ(bits_of(next_up(x)), want.up) << hex(x);
+    EXPECT_EQ(bits_of(next_down(x)), want.down) << hex(x);
+    EXPECT_EQ(ordered(x), want.order) << hex(x);
+    EXPECT_EQ(ulp_distance(x, std::bit_cast<float>(want.up)), bits == float_infinity ? 0u : 1u);
+  }
 }
 
 TEST(FloatExhaustive, EveryNanPropagatesAndIsInfinitelyFar) {
@@ -360,7 +373,7 @@ TEST(FloatExhaustive, EveryNanPropagatesAndIsInfinitelyFar) {
   EXPECT_EQ(failures, 0u);
 }
 
-TEST(FloatNeighbours, OrderedUlpDistanceStepUlpsOnSubnormalsBinadeEndsAndRandomPatterns) {
+TEST(FloatNeighbours, UlpDistanceAndStepUlpsAgreeWithNextafter) {
   constexpr float inf = Limits<float>::infinity();
   std::uint64_t failures = 0;
   for_each_float_sample([&](std::uint32_t bits) {

@@ -36,6 +36,18 @@ struct TriangleHit {
   T b0{}, b1{}, b2{};
 };
 
+// Finite input can still overflow (coordinates near the largest float, or a
+// determinant near the subnormal range): a hit whose t or barycentrics are not
+// finite cannot be used by a renderer, so every kernel reports it as a miss. This is
+// what makes the finite_output claim true (found by fuzzing, pinned in
+// fuzz/corpus/triangle/).
+template <class T>
+constexpr TriangleHit<T> finite_or_miss(const TriangleHit<T>& h) {
+  using std::isfinite;
+  if (!(isfinite(h.t) && isfinite(h.b0) && isfinite(h.b1) && isfinite(h.b2))) return {};
+  return h;
+}
+
 // ---------------------------------------------------------------------------
 // Buss: plane hit, then barycentric coordinates by dot products with the
 // precomputed vectors u_beta and u_gamma (the seed, slides 12-16).
@@ -68,7 +80,7 @@ constexpr TriangleHit<T> buss_intersect(const geom::Ray<T>& ray, const BussTrian
   const T gamma = dot(pre.u_gamma, r);
   const T alpha = T(1) - beta - gamma;
   if (!(alpha >= T(0) && beta >= T(0) && gamma >= T(0))) return {};
-  return {true, t, alpha, beta, gamma};
+  return finite_or_miss<T>({true, t, alpha, beta, gamma});
 }
 
 template <class T>
@@ -95,7 +107,7 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   if (!(b2 >= T(0) && b1 + b2 <= T(1))) return {};
   const T t = dot(e2, qvec) * inv_det;
   if (!(t > T(0))) return {};
-  return {true, t, T(1) - b1 - b2, b1, b2};
+  return finite_or_miss<T>({true, t, T(1) - b1 - b2, b1, b2});
 }
 
 // ---------------------------------------------------------------------------
@@ -164,7 +176,9 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   if (det < T(0) ? !(t_scaled < T(0)) : !(t_scaled > T(0))) return {};
 
   const T inv_det = T(1) / det;
-  return {true, t_scaled * inv_det, e0 * inv_det, e1 * inv_det, e2 * inv_det};
+  // A determinant near the subnormal range overflows 1/det although the input is
+  // finite (found by fuzzing: fuzz/corpus/triangle/woop_subnormal_determinant).
+  return finite_or_miss<T>({true, t_scaled * inv_det, e0 * inv_det, e1 * inv_det, e2 * inv_det});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.
