@@ -13,7 +13,6 @@ option(RAYROBUST_LIBFUZZER "Build fuzz targets against libFuzzer (clang only)" O
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FloatingPointModel)  # rayrobust::fp_model, the kernels' floating-point contract
 include(Warnings)            # rayrobust::warnings
-include(BuildInfo)           # rayrobust_build_info.hpp: compiler, flags, git commit
 
 find_package(CGAL REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -24,6 +23,7 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+include(BuildInfo)  # rayrobust_build_info.hpp: compiler, flags, versions, git commit (after the packages)
 
 if(RAYROBUST_TESTS)
   enable_testing()  # before fuzz/, which registers its corpus replays
