@@ -119,10 +119,22 @@ double xy_cross(const V& a, const V& b, const V& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-Blueprint generic(CounterRng& rng) {
-  Blueprint bp;
+// The general strata's triangle: a size log-uniform in [1/8, 8), placed near the
+// coordinate origin, with its unit normal.
+struct Placed {
+  double size;
+  geom::Triangle<double> tri;
+  V normal;
+};
+Placed random_placed_triangle(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
   const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  return {size, tri, normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0))};
+}
+
+Blueprint generic(CounterRng& rng) {
+  Blueprint bp;
+  const auto [size, tri, n] = random_placed_triangle(rng);
   bp.triangles[0] = tri;
   const double b1 = rng.uniform(-0.25, 1.25), b2 = rng.uniform(-0.25, 1.25);
   const V aim = tri.v0 + b1 * (tri.v1 - tri.v0) + b2 * (tri.v2 - tri.v0);
@@ -159,17 +171,14 @@ Blueprint near_edge(CounterRng& rng) {
     apply_symmetry(rng, bp);
     return bp;
   }
-  const double size = std::exp2(rng.uniform(-3, 3));
-  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  const auto [size, tri, n] = random_placed_triangle(rng);
   bp.triangles[0] = tri;
   const int i = static_cast<int>(rng.integer(0, 2));
-  const V vi = tri.vertex(i), vj = tri.vertex((i + 1) % 3), vk = tri.vertex((i + 2) % 3);
+  const V vi = tri.vertex(i), vj = tri.vertex((i + 1) % 3);
   const V p = vi + rng.uniform(0.05, 0.95) * (vj - vi);
-  const V n = cross(vj - vi, vk - vi);
-  V inward = normalized(cross(n, vj - vi));  // in the plane, towards vk
+  const V inward = normalized(cross(n, vj - vi));  // in the plane, towards the third vertex
   const V aim = p + (rng.sign() * delta * length(vj - vi)) * inward;
-  V from = normalized(n);
-  from = normalized(rng.sign() * from + 0.8 * random_unit(rng));
+  const V from = normalized(rng.sign() * n + 0.8 * random_unit(rng));
   bp.ray = ray_towards(rng, aim, from, size);
   return bp;
 }
@@ -189,10 +198,8 @@ Blueprint near_vertex(CounterRng& rng) {
     apply_symmetry(rng, bp);
     return bp;
   }
-  const double size = std::exp2(rng.uniform(-3, 3));
-  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  const auto [size, tri, n] = random_placed_triangle(rng);
   bp.triangles[0] = tri;
-  const V n = normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
   const V v = tri.vertex(static_cast<int>(rng.integer(0, 2)));
   V in_plane = random_unit(rng);
   in_plane = normalized(in_plane - dot(in_plane, n) * n);
@@ -225,10 +232,8 @@ Blueprint parallel_plane(CounterRng& rng) {
     apply_symmetry(rng, bp);
     return bp;
   }
-  const double size = std::exp2(rng.uniform(-3, 3));
-  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  const auto [size, tri, n] = random_placed_triangle(rng);
   bp.triangles[0] = tri;
-  const V n = normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
   const double b1 = rng.uniform(-0.25, 1.25), b2 = rng.uniform(-0.25, 1.25);
   const V aim = tri.v0 + b1 * (tri.v1 - tri.v0) + b2 * (tri.v2 - tri.v0);
   if (mode < 0.2) {  // exactly in-plane directions: an edge vector, origin at a vertex
