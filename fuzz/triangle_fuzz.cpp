@@ -22,7 +22,7 @@
 #include "fuzz/fuzz_counters.hpp"
 #include "oracle/triangle_oracle.hpp"
 #include "oracle/triangle_oracle_mp.hpp"
-#include "rayrobust/verify/campaign.hpp"
+#include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
 
@@ -94,7 +94,7 @@ void check(const verify::TriangleCase<T>& c, bool structured) {
   auto& counters = fuzz::counters();
   ++counters.cases;
   // Kernels must survive anything; non-finite input has no exact answer.
-  for (const auto* v : verify::all_variants(false)) (void)verify::run_kernel(v->template kernel<T>(), c);
+  for (const auto& v : kernels::triangle_variants) (void)verify::run_kernel(v.template kernel<T>(), c);
   const auto truth = verify::judge(c);
   if (!truth.input_finite) {
     ++counters.nonfinite_input;
@@ -102,7 +102,8 @@ void check(const verify::TriangleCase<T>& c, bool structured) {
   }
   for (std::size_t i = 0; i < c.count; ++i)
     cross_check(geom::convert<double>(c.ray), geom::convert<double>(c.triangles[i]));
-  for (const auto* v : verify::all_variants(false)) {
+  for (const auto& variant : kernels::triangle_variants) {
+    const auto* v = &variant;
     const auto answer = verify::run_kernel(v->template kernel<T>(), c);
     const auto result = verify::classify(truth, answer);
     ++counters.outcomes[static_cast<std::size_t>(result.outcome)];

@@ -19,6 +19,7 @@ const char* to_string(BoundaryKind k) {
     case BoundaryKind::coplanar: return "coplanar";
     case BoundaryKind::origin: return "origin";
     case BoundaryKind::degenerate: return "degenerate";
+    case BoundaryKind::tangent: return "tangent";
   }
   return "?";
 }

@@ -20,7 +20,8 @@ enum class BoundaryKind {
   vertex,      // ... on a vertex (two are zero)
   coplanar,    // the ray lies in the triangle's plane and meets the triangle
   origin,      // the origin lies on the triangle: t* = 0, excluded by t > 0
-  degenerate,  // the triangle has zero area: no interior at all
+  degenerate,  // the triangle has zero area (a sphere zero radius, a ray zero direction)
+  tangent,     // the ray touches a quadric surface at one point (a double root)
 };
 
 const char* to_string(Decision d);

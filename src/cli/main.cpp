@@ -11,11 +11,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "oracle/triangle_oracle.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/report_md.hpp"
-#include "rayrobust/verify/triangle_check.hpp"
+#include "rayrobust/verify/family.hpp"
 
 namespace fs = std::filesystem;
 using namespace rayrobust;
@@ -85,13 +84,17 @@ class ProgressBar {
 };
 
 int cmd_list() {
-  std::cout << "kernels (family.variant, each in float and double):\n";
-  for (const auto* v : verify::all_variants(false)) std::cout << "  " << v->name << "\n";
-  std::cout << "deliberately wrong variants (only with --include-wrong or by name):\n";
-  for (const auto& v : kernels::triangle_wrong_variants)
-    std::cout << "  " << v.name << "  [" << v.defect << "; must break " << v.breaks << "]\n";
-  std::cout << "classes (triangle):\n";
-  for (auto c : verify::triangle_classes) std::cout << "  " << c << "\n";
+  for (const auto* family : verify::families()) {
+    std::cout << "family " << family->name() << "\n  kernels (each in float and double):\n";
+    for (const auto& v : family->variants())
+      if (!v.deliberately_wrong()) std::cout << "    " << v.name << "\n";
+    std::cout << "  deliberately wrong variants (only with --include-wrong or by name):\n";
+    for (const auto& v : family->variants())
+      if (v.deliberately_wrong())
+        std::cout << "    " << v.name << "  [" << v.defect << "; must break " << v.breaks << "]\n";
+    std::cout << "  classes:\n";
+    for (auto c : family->classes()) std::cout << "    " << c << "\n";
+  }
   return 0;
 }
 
@@ -108,16 +111,21 @@ int cmd_run(const RunOptions& o) {
   cfg.cases_per_class = o.cases;
   cfg.threads = o.threads;
   const auto kglobs = split_globs(o.kernels), cglobs = split_globs(o.classes);
-  for (const auto* v : verify::all_variants(true)) {
+  for (const auto& v : verify::all_variants(true)) {
     // Wrong variants only when asked for: by --include-wrong or by a glob naming them.
-    const bool wanted = matches(kglobs, v->name);
+    const bool wanted = matches(kglobs, v.name);
     const bool explicit_wrong = o.kernels.find("wrong") != std::string::npos;
-    if (wanted && (!v->deliberately_wrong() || o.include_wrong || explicit_wrong))
-      cfg.kernels.push_back(v);
+    if (wanted && (!v.deliberately_wrong() || o.include_wrong || explicit_wrong))
+      cfg.kernels.emplace_back(v.name);
   }
   if (cfg.kernels.empty()) throw UsageError("no kernel matches --kernels \"" + o.kernels + "\" (see rayrobust list)");
-  for (auto c : verify::triangle_classes)
-    if (matches(cglobs, c)) cfg.classes.emplace_back(c);
+  std::vector<std::string> known_classes;
+  for (const auto* f : verify::families())
+    for (auto c : f->classes())
+      if (std::find(known_classes.begin(), known_classes.end(), c) == known_classes.end())
+        known_classes.emplace_back(c);
+  for (const auto& c : known_classes)
+    if (matches(cglobs, c)) cfg.classes.push_back(c);
   if (cfg.classes.empty()) throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
   if (o.cases == 0) throw UsageError("--cases must be at least 1");
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
@@ -147,69 +155,35 @@ int cmd_report(const std::string& dir) {
   return 0;
 }
 
-template <class T>
-void print_replay(const verify::TriangleCase<T>& c) {
-  const auto truth = verify::judge(c, /*exact_strings=*/true);
-  if (!truth.input_finite) {
-    std::cout << "input has non-finite coordinates: no exact answer exists\n";
-  } else {
-    std::cout << "exact: " << (truth.must_hit ? "hit" : truth.may_hit ? "boundary" : "miss")
-              << ", margin " << truth.margin << " (bucket " << verify::bucket_key(truth.margin_bucket)
-              << ")";
-    if (std::isfinite(truth.template t<T>())) std::cout << ", t = " << verify::hex(truth.template t<T>()) << " (" << truth.template t<T>() << ")";
-    std::cout << "\n";
-    for (std::size_t i = 0; i < truth.count; ++i) {
-      const auto& v = truth.verdicts[i];
-      std::cout << "  triangle " << i << ": " << oracle::to_string(v.decision);
-      if (v.boundary != oracle::BoundaryKind::none) std::cout << " (" << oracle::to_string(v.boundary) << ")";
-      if (!v.t_exact.empty()) std::cout << ", t = " << v.t_exact;
-      if (!v.barycentric_exact[0].empty())
-        std::cout << ", barycentric = (" << v.barycentric_exact[0] << ", " << v.barycentric_exact[1]
-                  << ", " << v.barycentric_exact[2] << ")";
-      std::cout << "\n";
-    }
-  }
-  for (const auto* v : verify::all_variants(true)) {
-    const auto a = verify::run_kernel(v->template kernel<T>(), c);
-    std::cout << (v->deliberately_wrong() ? "  " : "") << v->name << ": ";
-    if (a.hit) {
-      std::cout << "hit triangle " << a.triangle << ", t = " << verify::hex(a.t) << " (" << a.t << ")";
-    } else {
-      std::cout << "miss";
-    }
-    if (truth.input_finite) {
-      const auto r = verify::classify(truth, a);
-      std::cout << "  -> " << verify::to_string(r.outcome);
-      if (r.outcome == verify::Outcome::correct_hit) std::cout << ", " << r.ulp_error << " ulp";
-    }
-    std::cout << "\n";
-  }
-}
-
-int cmd_replay(const std::string& file, std::uint64_t seed, const std::string& cls,
-               std::int64_t index, const std::string& scalar) {
-  std::variant<verify::TriangleCase<float>, verify::TriangleCase<double>> c;
+int cmd_replay(const std::string& file, const std::string& family_name, std::uint64_t seed,
+               const std::string& cls, std::int64_t index, const std::string& scalar) {
+  nlohmann::json case_file;
   if (!file.empty()) {
-    auto j = read_json(file);
-    if (j.is_object() && j.contains("input")) j = j["input"];  // a worst-case record
-    try {
-      c = verify::case_from_json(j).triangle_case;
-    } catch (const verify::CaseFormatError& e) {
-      throw UsageError(file + ": " + e.what());
-    } catch (const nlohmann::json::exception& e) {
-      throw UsageError(file + ": " + e.what());
-    }
+    case_file = read_json(file);
+    if (case_file.is_object() && case_file.contains("input")) case_file = case_file["input"];  // a worst-case record
   } else {
     if (cls.empty() || index < 0) throw UsageError("replay needs CASE.json, or --class and --index (with --seed)");
-    if (!verify::is_triangle_class(cls)) throw UsageError("unknown class \"" + cls + "\" (see rayrobust list)");
-    if (scalar == "float") c = verify::generate_triangle_case<float>(seed, cls, std::uint64_t(index));
-    else if (scalar == "double") c = verify::generate_triangle_case<double>(seed, cls, std::uint64_t(index));
-    else throw UsageError("--scalar must be float or double");
+    const auto* family = verify::find_family(family_name);
+    if (!family) throw UsageError("unknown family \"" + family_name + "\" (see rayrobust list)");
+    if (!family->has_class(cls)) throw UsageError("family " + family_name + " has no class \"" + cls + "\" (see rayrobust list)");
+    if (scalar != "float" && scalar != "double") throw UsageError("--scalar must be float or double");
+    case_file = family->case_json(seed, cls, std::uint64_t(index), scalar);
   }
-  std::visit([](const auto& tc) {
-    std::cout << verify::case_to_json(tc, {}).at("ray").dump() << "\n";
-    print_replay(tc);
-  }, c);
+  const std::string name = case_file.is_object() && case_file.contains("family") && case_file["family"].is_string()
+                               ? case_file["family"].get<std::string>()
+                               : std::string("triangle");
+  const auto* family = verify::find_family(name);
+  const std::string where = file.empty() ? std::string("generated case") : file;
+  if (!family) throw UsageError(where + ": unknown family \"" + name + "\"");
+  std::ostringstream out;  // printed only when the whole case was read
+  try {
+    family->replay(case_file, out);
+  } catch (const verify::CaseFormatError& e) {
+    throw UsageError(where + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(where + ": " + e.what());
+  }
+  std::cout << out.str();
   return 0;
 }
 
@@ -240,11 +214,12 @@ int main(int argc, char** argv) {
   auto* report_cmd = app.add_subcommand("report", "write DIR/report.md from DIR/results.json");
   report_cmd->add_option("dir", report_dir, "results directory")->capture_default_str();
 
-  std::string replay_file, replay_class, replay_scalar = "double";
+  std::string replay_file, replay_class, replay_scalar = "double", replay_family = "triangle";
   std::uint64_t replay_seed = 1;
   std::int64_t replay_index = -1;
   auto* replay_cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
   replay_cmd->add_option("case", replay_file, "a case JSON file (or a worst-case record)");
+  replay_cmd->add_option("--family", replay_family, "regenerate a campaign case: family")->capture_default_str();
   replay_cmd->add_option("--seed", replay_seed, "regenerate a campaign case: seed")->check(not_negative);
   replay_cmd->add_option("--class", replay_class, "... class");
   replay_cmd->add_option("--index", replay_index, "... index");
@@ -265,7 +240,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return cmd_run(run);
     if (report_cmd->parsed()) return cmd_report(report_dir);
     if (replay_cmd->parsed())
-      return cmd_replay(replay_file, replay_seed, replay_class, replay_index, replay_scalar);
+      return cmd_replay(replay_file, replay_family, replay_seed, replay_class, replay_index, replay_scalar);
   } catch (const UsageError& e) {
     std::cerr << "rayrobust: error: " << e.what() << "\n";
     return 2;

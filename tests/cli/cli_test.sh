@@ -86,7 +86,7 @@ for name in triangle.buss triangle.moller_trumbore triangle.woop_watertight \
     fail "list names $name" "stdout: $(tr '\n' '~' <"$WORK/list.out")"
   fi
 done
-if grep -q '^classes' "$WORK/list.out"; then pass "list has a classes section"; else fail "list has a classes section"; fi
+if grep -q '^  classes' "$WORK/list.out"; then pass "list has a classes section"; else fail "list has a classes section"; fi
 # Every kernel name in the listing, correct and deliberately wrong, for the replay checks.
 mapfile -t all_kernels < <(grep -Eo '^[[:space:]]+triangle\.[A-Za-z0-9_.]+' "$WORK/list.out" | sed 's/^[[:space:]]*//')
 if [ "${#all_kernels[@]}" -ge 3 ]; then

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 namespace rv = rayrobust::verify;
@@ -22,8 +23,11 @@ rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases) {
   rv::CampaignConfig cfg;
   cfg.seed = seed;
   cfg.cases_per_class = cases;
-  cfg.kernels = rv::all_variants(true);
-  for (auto c : rv::triangle_classes) cfg.classes.emplace_back(c);
+  for (const auto& v : rv::all_variants(true)) cfg.kernels.emplace_back(v.name);
+  for (const auto* f : rv::families())
+    for (auto c : f->classes())
+      if (std::find(cfg.classes.begin(), cfg.classes.end(), c) == cfg.classes.end())
+        cfg.classes.emplace_back(c);
   return cfg;
 }
 
@@ -65,7 +69,7 @@ RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
 // Detection works: the verifier finds Moller-Trumbore's wrong decisions near edges.
 RC_GTEST_PROP(Campaign, FindsMollerTrumboreErrorsNearEdges, ()) {
   auto cfg = small_config(*rc::gen::arbitrary<std::uint64_t>(), 3000);
-  cfg.kernels = {rv::find_variant("triangle.moller_trumbore")};
+  cfg.kernels = {"triangle.moller_trumbore"};
   cfg.classes = {"near_edge"};
   cfg.scalars = {*rc::gen::element<std::string>("float", "double")};
   const auto r = rv::run_campaign(cfg);
@@ -77,7 +81,7 @@ RC_GTEST_PROP(Campaign, FindsMollerTrumboreErrorsNearEdges, ()) {
 // The watertight claim on its own generated meshes, case by case.
 RC_GTEST_PROP(Campaign, WoopIsWatertightOnSharedEdgesAndVertices, ()) {
   auto cfg = small_config(*rc::gen::arbitrary<std::uint64_t>(), 500);
-  cfg.kernels = {rv::find_variant("triangle.woop_watertight")};
+  cfg.kernels = {"triangle.woop_watertight"};
   cfg.classes = {"shared_edge", "shared_vertex"};
   cfg.first_case = *rc::gen::inRange<std::uint64_t>(0, 1u << 30);
   const auto r = rv::run_campaign(cfg);
@@ -90,7 +94,8 @@ RC_GTEST_PROP(Campaign, WoopIsWatertightOnSharedEdgesAndVertices, ()) {
 TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
   auto cfg = small_config(rv::default_seed, 20000);
   const auto r = rv::run_campaign(cfg);
-  for (const auto& wrong : rayrobust::kernels::triangle_wrong_variants) {
+  for (const auto& wrong : rv::all_variants(true)) {
+    if (!wrong.deliberately_wrong()) continue;
     std::uint64_t broken_wrong = 0, broken_original = 0, tried_original = 0;
     for (const auto& c : r.claims) {
       if (c.claim != wrong.breaks) continue;

@@ -6,19 +6,16 @@
 
 #include <span>
 #include <string_view>
+#include <type_traits>
 
 #include "rayrobust/kernels/triangle.hpp"
 #include "rayrobust/kernels/triangle_wrong.hpp"
 
 namespace rayrobust::kernels {
 
-template <class T>
-using TriangleKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
-
-struct TriangleVariant {
+// What every variant states about itself, whatever its family.
+struct VariantInfo {
   std::string_view name;
-  TriangleKernel<float> kernel_float;
-  TriangleKernel<double> kernel_double;
   std::span<const Claim> claims;
   // For deliberately wrong variants: the correct variant it imitates, its
   // defect, and the claim (of the imitated variant) the verifier must find broken.
@@ -26,8 +23,23 @@ struct TriangleVariant {
   std::string_view defect{};
   std::string_view breaks{};
 
+  constexpr bool deliberately_wrong() const { return !imitates.empty(); }
+  constexpr std::string_view family() const { return name.substr(0, name.find('.')); }
+};
+
+// A variant of one family: its kernel for float and for double, and its info.
+template <template <class> class KernelPtr>
+struct Variant {
+  std::string_view name;
+  KernelPtr<float> kernel_float;
+  KernelPtr<double> kernel_double;
+  std::span<const Claim> claims;
+  std::string_view imitates{};
+  std::string_view defect{};
+  std::string_view breaks{};
+
   template <class T>
-  constexpr TriangleKernel<T> kernel() const {
+  constexpr KernelPtr<T> kernel() const {
     if constexpr (std::is_same_v<T, float>) {
       return kernel_float;
     } else {
@@ -35,7 +47,12 @@ struct TriangleVariant {
     }
   }
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
+  constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks}; }
 };
+
+template <class T>
+using TriangleKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
+using TriangleVariant = Variant<TriangleKernel>;
 
 #define RAYROBUST_BOTH(f) &f<float>, &f<double>
 

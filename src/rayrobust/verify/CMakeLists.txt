@@ -1,7 +1,8 @@
 # The verifier: generators, checker, tallies, campaigns. Links the oracle (the
 # judge) and the header-only kernels (the judged).
 add_library(rayrobust_verify STATIC
-  triangle_generators.cpp triangle_check.cpp tally.cpp case_io.cpp campaign.cpp report_md.cpp)
+  family.cpp triangle_family.cpp triangle_generators.cpp triangle_check.cpp tally.cpp case_io.cpp
+  campaign.cpp report_md.cpp)
 target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_oracle

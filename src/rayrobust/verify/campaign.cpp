@@ -14,116 +14,21 @@
 
 namespace rayrobust::verify {
 
-std::vector<const kernels::TriangleVariant*> all_variants(bool include_wrong) {
-  std::vector<const kernels::TriangleVariant*> out;
-  for (const auto& v : kernels::triangle_variants) out.push_back(&v);
-  if (include_wrong)
-    for (const auto& v : kernels::triangle_wrong_variants) out.push_back(&v);
-  return out;
-}
-
-const kernels::TriangleVariant* find_variant(std::string_view name) {
-  for (const auto* v : all_variants(true))
-    if (v->name == name) return v;
-  return nullptr;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A (family, scalar, class) group and the selected variants of that family.
+struct Group {
+  const Family* family;
+  std::string scalar, cls;
+  std::vector<std::string> kernels;
+};
+
 struct Unit {
-  std::size_t scalar_index, class_index;
+  std::size_t group;
   std::uint64_t begin, end;
 };
-
-struct UnitResult {
-  std::vector<Tally> tallies;  // one per kernel
-  OracleStats oracle;
-  std::vector<double> kernel_seconds;
-};
-
-// JSON has no NaN or infinity: such numbers are written as null (the hex strings
-// beside them keep the exact bits).
-nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-template <class T>
-nlohmann::json answer_json(const KernelAnswer<T>& a) {
-  if (!a.hit) return {{"hit", false}};
-  return {{"hit", true}, {"t", hex(a.t)}, {"t_decimal", number(static_cast<double>(a.t))},
-          {"barycentric", {hex(a.b0), hex(a.b1), hex(a.b2)}}, {"triangle", a.triangle}};
-}
-
-nlohmann::json truth_json(const TriangleTruth& t, bool is_float) {
-  nlohmann::json verdicts = nlohmann::json::array();
-  for (std::size_t i = 0; i < t.count; ++i) {
-    const auto& v = t.verdicts[i];
-    verdicts.push_back({{"decision", oracle::to_string(v.decision)},
-                        {"boundary", oracle::to_string(v.boundary)},
-                        {"margin_bucket", bucket_key(v.margin_bucket)}});
-  }
-  nlohmann::json j = {{"must_hit", t.must_hit},
-                      {"may_hit", t.may_hit},
-                      {"margin", number(t.margin)},
-                      {"margin_bucket", bucket_key(t.margin_bucket)},
-                      {"verdicts", verdicts}};
-  const double tt = is_float ? double(t.t_float) : t.t_double;
-  if (std::isfinite(tt)) j["t"] = is_float ? hex(t.t_float) : hex(t.t_double);
-  return j;
-}
-
-template <class T>
-UnitResult run_unit(const CampaignConfig& cfg, const Unit& u) {
-  const std::string& cls = cfg.classes[u.class_index];
-  const std::size_t n = u.end - u.begin;
-  UnitResult r;
-  r.oracle = {std::string(fp::scalar_name<T>), cls, n, 0, 0};
-  std::vector<TriangleCase<T>> cases(n);
-  for (std::size_t i = 0; i < n; ++i) cases[i] = generate_triangle_case<T>(cfg.seed, cls, u.begin + i);
-
-  std::vector<TriangleTruth> truths(n);
-  const auto t0 = Clock::now();
-  for (std::size_t i = 0; i < n; ++i) truths[i] = judge(cases[i]);
-  r.oracle.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  for (const auto& t : truths) r.oracle.filter_decided += t.filter_decided;
-
-  std::vector<KernelAnswer<T>> answers(n);
-  for (const auto* variant : cfg.kernels) {
-    const auto kernel = variant->template kernel<T>();
-    const auto k0 = Clock::now();
-    for (std::size_t i = 0; i < n; ++i) answers[i] = run_kernel(kernel, cases[i]);
-    r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
-
-    Tally tally;
-    tally.kernel = std::string(variant->name);
-    tally.scalar = fp::scalar_name<T>;
-    tally.cls = cls;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto res = classify(truths[i], answers[i]);
-      const auto& truth = truths[i];
-      tally.add(res.outcome, truth.margin_bucket, res.ulp_error);
-      const int rank = severity_rank(res.outcome);
-      if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
-      const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1)
-                                            : static_cast<std::int64_t>(truth.margin_bucket);
-      const std::uint64_t index = u.begin + i;
-      tally.offer(rank, subkey, index, [&] {
-        return nlohmann::json{
-            {"outcome", to_string(res.outcome)},
-            {"ulp_error", res.ulp_error},
-            {"kernel", variant->name},
-            {"input", case_to_json(cases[i], {cfg.seed, cls, index})},
-            {"kernel_answer", answer_json(answers[i])},
-            {"exact", truth_json(truth, std::is_same_v<T, float>)},
-            {"replay", "rayrobust replay --seed " + std::to_string(cfg.seed) + " --class " + cls +
-                           " --index " + std::to_string(index) + " --scalar " +
-                           fp::scalar_name<T>}};
-      });
-    }
-    r.tallies.push_back(std::move(tally));
-  }
-  return r;
-}
 
 }  // namespace
 
@@ -134,14 +39,24 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
   // class) group; accumulators merge at the end. Tally merging is commutative and
   // associative (counts add; the worst lists keep a total order), so the result does
   // not depend on which thread ran which unit, and memory does not grow with N.
+  std::vector<Group> group_list;
+  for (const auto* family : families()) {
+    std::vector<std::string> selected;
+    for (const auto& v : family->variants())
+      if (std::find(cfg.kernels.begin(), cfg.kernels.end(), v.name) != cfg.kernels.end())
+        selected.emplace_back(v.name);
+    if (selected.empty()) continue;
+    for (const auto& scalar : cfg.scalars)
+      for (const auto& cls : cfg.classes)
+        if (family->has_class(cls)) group_list.push_back({family, scalar, cls, selected});
+  }
   const std::uint64_t chunk = std::max<std::uint64_t>(1, cfg.chunk);
   const std::uint64_t chunks = (cfg.cases_per_class + chunk - 1) / chunk;
-  const std::size_t groups = cfg.scalars.size() * cfg.classes.size();
+  const std::size_t groups = group_list.size();
   const std::uint64_t unit_count = chunks * groups;
   const auto unit = [&](std::uint64_t i) {
-    const std::size_t g = static_cast<std::size_t>(i / chunks);
     const std::uint64_t b = cfg.first_case + (i % chunks) * chunk;
-    return Unit{g / cfg.classes.size(), g % cfg.classes.size(), b,
+    return Unit{static_cast<std::size_t>(i / chunks), b,
                 std::min(b + chunk, cfg.first_case + cfg.cases_per_class)};
   };
   using Accumulator = std::vector<std::optional<UnitResult>>;  // one per group
@@ -170,9 +85,9 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     try {
       for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
         const Unit u = unit(i);
-        auto r = cfg.scalars[u.scalar_index] == "float" ? run_unit<float>(cfg, u)
-                                                        : run_unit<double>(cfg, u);
-        absorb(per_thread[t][u.scalar_index * cfg.classes.size() + u.class_index], std::move(r));
+        const auto& g = group_list[u.group];
+        absorb(per_thread[t][u.group],
+               g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end, g.kernels));
         const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
         if (cfg.progress) {
           std::lock_guard lock(progress_mutex);
@@ -224,9 +139,11 @@ bool class_in(std::string_view classes, std::string_view cls) {
 }  // namespace
 
 std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
-                                         const std::vector<const kernels::TriangleVariant*>& kernels) {
+                                         const std::vector<std::string>& kernels) {
   std::vector<ClaimResult> out;
-  for (const auto* v : kernels) {
+  for (const auto& name : kernels) {
+    const auto* v = find_variant(name);
+    if (!v) continue;
     for (const char* scalar : {"float", "double"}) {
       for (const auto& claim : v->claims) {
         ClaimResult r{std::string(v->name), scalar, std::string(claim.name),
@@ -298,8 +215,11 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   j["first_case"] = cfg.first_case;
   j["environment"] = environment_json();
   nlohmann::json kernels_json = nlohmann::json::array();
-  for (const auto* v : cfg.kernels) {
-    nlohmann::json k = {{"name", v->name}, {"deliberately_wrong", v->deliberately_wrong()}};
+  for (const auto& name : cfg.kernels) {
+    const auto* v = find_variant(name);
+    if (!v) continue;
+    nlohmann::json k = {{"name", v->name}, {"family", v->family()},
+                        {"deliberately_wrong", v->deliberately_wrong()}};
     if (v->deliberately_wrong())
       k.update({{"imitates", v->imitates}, {"defect", v->defect}, {"breaks", v->breaks}});
     kernels_json.push_back(k);
@@ -312,7 +232,7 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   j["tallies"] = tallies;
   nlohmann::json oracle = nlohmann::json::array();
   for (const auto& o : r.oracle)
-    oracle.push_back({{"family", "triangle"}, {"scalar", o.scalar}, {"class", o.cls},
+    oracle.push_back({{"family", o.family}, {"scalar", o.scalar}, {"class", o.cls},
                       {"cases", o.cases}, {"filter_decided", o.filter_decided},
                       {"exact_fallbacks", o.cases - o.filter_decided}});
   j["oracle"] = oracle;
@@ -328,7 +248,7 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   timings["threads"] = cfg.threads ? cfg.threads : std::thread::hardware_concurrency();
   nlohmann::json ot = nlohmann::json::array();
   for (const auto& o : r.oracle)
-    ot.push_back({{"scalar", o.scalar}, {"class", o.cls},
+    ot.push_back({{"family", o.family}, {"scalar", o.scalar}, {"class", o.cls},
                   {"ns_per_case", o.cases ? 1e9 * o.seconds / double(o.cases) : 0.0}});
   timings["oracle"] = ot;
   nlohmann::json kt = nlohmann::json::array();

@@ -9,9 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/tally.hpp"
-#include "rayrobust/verify/triangle_case.hpp"
 
 namespace rayrobust::verify {
 
@@ -24,19 +23,13 @@ struct CampaignConfig {
   std::uint64_t seed = default_seed;
   std::uint64_t cases_per_class = default_cases_per_class;
   unsigned threads = 0;  // 0: hardware concurrency
-  std::vector<const kernels::TriangleVariant*> kernels;
-  std::vector<std::string> classes;
+  std::vector<std::string> kernels;  // variant names, any families
+  std::vector<std::string> classes;  // each family runs those it has
   std::vector<std::string> scalars = {"float", "double"};
   // Index range [first_case, first_case + cases_per_class): shards split this.
   std::uint64_t first_case = 0;
   std::uint64_t chunk = 1024;
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
-};
-
-struct OracleStats {
-  std::string scalar, cls;
-  std::uint64_t cases = 0, filter_decided = 0;
-  double seconds = 0;  // timing: kept out of the results proper
 };
 
 struct KernelTiming {
@@ -59,15 +52,11 @@ struct CampaignResult {
   double wall_seconds = 0;
 };
 
-// Every registered variant (correct ones, then, if asked, the deliberately wrong).
-std::vector<const kernels::TriangleVariant*> all_variants(bool include_wrong);
-const kernels::TriangleVariant* find_variant(std::string_view name);
-
 CampaignResult run_campaign(const CampaignConfig& config);
 
 // Claims of each variant, evaluated on the tallies.
 std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
-                                         const std::vector<const kernels::TriangleVariant*>& kernels);
+                                         const std::vector<std::string>& kernels);
 
 // results.json: everything but `timings` depends only on the configuration.
 nlohmann::json results_json(const CampaignConfig& config, const CampaignResult& result);

@@ -1,0 +1,40 @@
+#include "rayrobust/verify/family.hpp"
+
+#include <algorithm>
+
+namespace rayrobust::verify {
+
+const Family& triangle_family();
+
+bool Family::has_class(std::string_view cls) const {
+  const auto c = classes();
+  return std::find(c.begin(), c.end(), cls) != c.end();
+}
+
+std::span<const Family* const> families() {
+  static const Family* const list[] = {&triangle_family()};
+  return list;
+}
+
+const Family* find_family(std::string_view name) {
+  for (const auto* f : families())
+    if (f->name() == name) return f;
+  return nullptr;
+}
+
+std::vector<kernels::VariantInfo> all_variants(bool include_wrong) {
+  std::vector<kernels::VariantInfo> out;
+  for (const auto* f : families())
+    for (const auto& v : f->variants())
+      if (include_wrong || !v.deliberately_wrong()) out.push_back(v);
+  return out;
+}
+
+const kernels::VariantInfo* find_variant(std::string_view name) {
+  static const auto every = all_variants(true);
+  for (const auto& v : every)
+    if (v.name == name) return &v;
+  return nullptr;
+}
+
+}  // namespace rayrobust::verify

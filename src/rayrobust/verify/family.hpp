@@ -1,0 +1,62 @@
+// A kernel family (triangle, sphere, ...) as the campaign, the CLI and the fuzz
+// targets see it: its classes, its variants, and how to run and judge a chunk of its
+// cases. Each family is a set of traits plugged into one template
+// (family_impl.hpp), so adding a family is a header, an oracle, a generator and a
+// line in families().
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/verify/tally.hpp"
+
+namespace rayrobust::verify {
+
+struct OracleStats {
+  std::string family, scalar, cls;
+  std::uint64_t cases = 0, filter_decided = 0;
+  double seconds = 0;  // timing: kept out of the results proper
+};
+
+struct UnitResult {
+  std::vector<Tally> tallies;  // one per selected variant, in the order asked
+  OracleStats oracle;
+  std::vector<double> kernel_seconds;
+};
+
+class Family {
+ public:
+  virtual ~Family() = default;
+  virtual std::string_view name() const = 0;
+  virtual std::span<const std::string_view> classes() const = 0;
+  // Correct variants first, then the deliberately wrong ones.
+  virtual std::vector<kernels::VariantInfo> variants() const = 0;
+  // Cases [begin, end) of class `cls` in `scalar` ("float" or "double"), judged
+  // once by the oracle and run through each named variant of this family.
+  virtual UnitResult run_unit(std::uint64_t seed, const std::string& scalar, const std::string& cls,
+                              std::uint64_t begin, std::uint64_t end,
+                              const std::vector<std::string>& variant_names) const = 0;
+  // Case `index` of a campaign, as a replayable case file.
+  virtual nlohmann::json case_json(std::uint64_t seed, const std::string& cls, std::uint64_t index,
+                                   const std::string& scalar) const = 0;
+  // Every variant on one case beside the exact answer; throws CaseFormatError.
+  virtual void replay(const nlohmann::json& case_file, std::ostream& out) const = 0;
+
+  bool has_class(std::string_view cls) const;
+};
+
+// Every family, in report order.
+std::span<const Family* const> families();
+const Family* find_family(std::string_view name);
+
+// Every variant of every family (correct ones, then, if asked, the wrong ones).
+std::vector<kernels::VariantInfo> all_variants(bool include_wrong);
+const kernels::VariantInfo* find_variant(std::string_view name);
+
+}  // namespace rayrobust::verify

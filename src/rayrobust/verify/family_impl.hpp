@@ -1,0 +1,137 @@
+// The one implementation of Family, over a family's traits:
+//   Traits::name, Traits::classes, Traits::variants, Traits::wrong_variants
+//   Traits::Case<T>, Traits::Truth, Traits::Answer<T>
+//   Traits::generate<T>(seed, cls, index) -> Case<T>
+//   Traits::judge<T>(case, exact_strings) -> Truth   (Truth has margin_bucket, filter_decided)
+//   Traits::run<T>(variant, case) -> Answer<T>
+//   Traits::classify<T>(truth, answer) -> CaseResult
+//   Traits::case_to_json<T>(case, origin), Traits::case_from_json(json) -> variant of cases
+//   Traits::truth_json<T>(truth), Traits::answer_json<T>(answer)
+//   Traits::describe<T>(case, truth, out): the exact answer, in words, for replay
+#pragma once
+
+#include <chrono>
+#include <ostream>
+#include <variant>
+
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/family.hpp"
+#include "rayrobust/verify/outcome.hpp"
+
+namespace rayrobust::verify {
+
+template <class Traits>
+class FamilyImpl final : public Family {
+ public:
+  std::string_view name() const override { return Traits::name; }
+  std::span<const std::string_view> classes() const override { return Traits::classes; }
+
+  std::vector<kernels::VariantInfo> variants() const override {
+    std::vector<kernels::VariantInfo> out;
+    for (const auto& v : Traits::variants) out.push_back(v.info());
+    for (const auto& v : Traits::wrong_variants) out.push_back(v.info());
+    return out;
+  }
+
+  UnitResult run_unit(std::uint64_t seed, const std::string& scalar, const std::string& cls,
+                      std::uint64_t begin, std::uint64_t end,
+                      const std::vector<std::string>& names) const override {
+    return scalar == "float" ? run<float>(seed, cls, begin, end, names)
+                             : run<double>(seed, cls, begin, end, names);
+  }
+
+  nlohmann::json case_json(std::uint64_t seed, const std::string& cls, std::uint64_t index,
+                           const std::string& scalar) const override {
+    if (scalar == "float")
+      return Traits::case_to_json(Traits::template generate<float>(seed, cls, index), {seed, cls, index});
+    return Traits::case_to_json(Traits::template generate<double>(seed, cls, index), {seed, cls, index});
+  }
+
+  void replay(const nlohmann::json& file, std::ostream& out) const override {
+    std::visit([&](const auto& c) { replay_case(c, out); }, Traits::case_from_json(file));
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  static const auto* variant(std::string_view name) {
+    for (const auto& v : Traits::variants)
+      if (v.name == name) return &v;
+    for (const auto& v : Traits::wrong_variants)
+      if (v.name == name) return &v;
+    return static_cast<decltype(&Traits::variants[0])>(nullptr);
+  }
+
+  template <class T>
+  static UnitResult run(std::uint64_t seed, const std::string& cls, std::uint64_t begin,
+                        std::uint64_t end, const std::vector<std::string>& names) {
+    const std::size_t n = end - begin;
+    UnitResult r;
+    r.oracle = {std::string(Traits::name), std::string(fp::scalar_name<T>), cls, n, 0, 0};
+    std::vector<typename Traits::template Case<T>> cases(n);
+    for (std::size_t i = 0; i < n; ++i) cases[i] = Traits::template generate<T>(seed, cls, begin + i);
+
+    std::vector<typename Traits::Truth> truths(n);
+    const auto t0 = Clock::now();
+    for (std::size_t i = 0; i < n; ++i) truths[i] = Traits::judge(cases[i], false);
+    r.oracle.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    for (const auto& t : truths) r.oracle.filter_decided += t.filter_decided;
+
+    std::vector<typename Traits::template Answer<T>> answers(n);
+    for (const auto& name : names) {
+      const auto* v = variant(name);
+      const auto k0 = Clock::now();
+      for (std::size_t i = 0; i < n; ++i) answers[i] = Traits::run(*v, cases[i]);
+      r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
+
+      Tally tally;
+      tally.kernel = name;
+      tally.scalar = fp::scalar_name<T>;
+      tally.cls = cls;
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto res = Traits::classify(truths[i], answers[i]);
+        tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error);
+        const int rank = severity_rank(res.outcome);
+        if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
+        const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1)
+                                              : static_cast<std::int64_t>(truths[i].margin_bucket);
+        const std::uint64_t index = begin + i;
+        tally.offer(rank, subkey, index, [&] {
+          return nlohmann::json{
+              {"outcome", to_string(res.outcome)},
+              {"ulp_error", res.ulp_error},
+              {"kernel", name},
+              {"input", Traits::case_to_json(cases[i], {seed, cls, index})},
+              {"kernel_answer", Traits::answer_json(answers[i])},
+              {"exact", Traits::template truth_json<T>(truths[i])},
+              {"replay", "rayrobust replay --family " + std::string(Traits::name) + " --seed " +
+                             std::to_string(seed) + " --class " + cls + " --index " +
+                             std::to_string(index) + " --scalar " + fp::scalar_name<T>}};
+        });
+      }
+      r.tallies.push_back(std::move(tally));
+    }
+    return r;
+  }
+
+  template <class T>
+  static void replay_case(const typename Traits::template Case<T>& c, std::ostream& out) {
+    out << Traits::case_to_json(c, {}).dump() << "\n";
+    const auto truth = Traits::judge(c, true);
+    Traits::describe(c, truth, out);
+    const auto show = [&](const auto& v) {
+      const auto a = Traits::run(v, c);
+      out << (v.deliberately_wrong() ? "  " : "") << v.name << ": " << Traits::answer_json(a).dump();
+      if (truth.input_finite) {
+        const auto r = Traits::classify(truth, a);
+        out << "  -> " << to_string(r.outcome);
+        if (r.outcome == Outcome::correct_hit) out << ", " << r.ulp_error << " ulp";
+      }
+      out << "\n";
+    };
+    for (const auto& v : Traits::variants) show(v);
+    for (const auto& v : Traits::wrong_variants) show(v);
+  }
+};
+
+}  // namespace rayrobust::verify
