@@ -23,3 +23,4 @@ function(rayrobust_fuzz_target name corpus)
 endfunction()
 
 rayrobust_fuzz_target(triangle_fuzz triangle)
+rayrobust_fuzz_target(sphere_fuzz sphere)

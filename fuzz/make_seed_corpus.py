@@ -40,3 +40,34 @@ for double in (False, True):
         for index in (0, 1, 2):
             structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0))
+
+# Sphere: ray origin, direction, centre, radius (see fuzz/sphere_fuzz.cpp).
+sphere_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "sphere")
+os.makedirs(sphere_dir, exist_ok=True)
+
+def sphere_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(sphere_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def sphere_structured(name, double, cls, seed, index, steps=(0,) * 7):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<7b", *steps)
+    open(os.path.join(sphere_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+for double in (False, True):
+    s = "double" if double else "float"
+    sphere_raw(f"raw_hit_{s}", double, [0, 0, -2, 0, 0, 1, 0, 0, 0, 1])
+    sphere_raw(f"raw_inside_{s}", double, [0, 0, 0, 0, 0, 1, 0, 0, 0, 1])
+    sphere_raw(f"raw_tangent_{s}", double, [0, 1, -2, 0, 0, 1, 0, 0, 0, 1])
+    sphere_raw(f"raw_on_surface_{s}", double, [3, 4, 0, -1, 0, 0, 0, 0, 0, 5])
+    sphere_raw(f"raw_behind_{s}", double, [0, 0, 2, 0, 0, 1, 0, 0, 0, 1])
+    sphere_raw(f"raw_zero_radius_{s}", double, [0, 0, -2, 0, 0, 1, 0, 0, 0, 0])
+    sphere_raw(f"raw_zero_direction_{s}", double, [0, 0, -2, 0, 0, 0, 0, 0, 0, 1])
+    sphere_raw(f"raw_far_{s}", double, [0, 0, -1e7, 0, 0, 1, 0, 0, 0, 1])
+    sphere_raw(f"raw_huge_{s}", double, [0, 0, -1e300 if double else -1e38, 0, 0, 1, 0, 0, 0, 1])
+    sphere_raw(f"raw_subnormal_{s}", double, [0, 0, -2e-310 if double else -2e-40, 0, 0, 1, 0, 0, 0, 1e-310 if double else 1e-40])
+    sphere_raw(f"raw_nan_{s}", double, [nan, 0, -2, 0, 0, 1, 0, 0, 0, 1])
+    for cls in range(5):
+        for index in (0, 1, 2):
+            sphere_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        sphere_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, -1))

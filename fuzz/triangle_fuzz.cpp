@@ -10,8 +10,9 @@
 //   structured: a generated campaign case (class, index from the bytes), then the
 //        ray's origin and direction moved by signed ULP steps read from the bytes:
 //        near-degenerate cases with the mesh untouched.
-// It aborts only on a broken claim, an oracle disagreement, or a crash; everything
-// else is counted.
+// It aborts only on a broken claim (raw bytes: the claims over every class;
+// structured: also the generated class's claims), an oracle disagreement, or a
+// crash; everything else is counted.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -19,7 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "fuzz/fuzz_counters.hpp"
+#include "fuzz/fuzz_common.hpp"
 #include "oracle/triangle_oracle.hpp"
 #include "oracle/triangle_oracle_mp.hpp"
 #include "rayrobust/kernels/registry.hpp"
@@ -30,40 +31,21 @@ namespace {
 
 using namespace rayrobust;
 
-class Bytes {
- public:
-  Bytes(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
-  template <class U>
-  U take() {
-    U v{};
-    std::uint8_t buf[sizeof(U)] = {};
-    for (std::size_t i = 0; i < sizeof(U) && pos_ < n_; ++i) buf[i] = d_[pos_++];
-    std::memcpy(&v, buf, sizeof(U));
-    return v;
-  }
-
- private:
-  const std::uint8_t* d_;
-  std::size_t n_, pos_ = 0;
-};
-
-[[noreturn]] void fail(const char* what, const nlohmann::json& detail) {
-  std::fprintf(stderr, "rayrobust fuzz: %s\n%s\n", what, detail.dump(1).c_str());
-  std::abort();
-}
+using fuzz::Bytes;
+using fuzz::fail;
 
 template <class T>
-verify::TriangleCase<T> decode(Bytes& in, std::uint8_t head, bool& structured) {
-  structured = head & 2;
+verify::TriangleCase<T> decode(Bytes& in, std::uint8_t head, std::string_view& cls) {
+  cls = {};
   verify::TriangleCase<T> c;
-  if (!structured) {
+  if (!(head & 2)) {
     auto vec = [&] { return geom::Vec3<T>{in.take<T>(), in.take<T>(), in.take<T>()}; };
     c.ray = {vec(), vec()};
     c.count = (head & 4) ? 2 : 1;
     for (std::size_t i = 0; i < c.count; ++i) c.triangles[i] = {vec(), vec(), vec()};
     return c;
   }
-  const auto cls = verify::triangle_classes[in.take<std::uint8_t>() % std::size(verify::triangle_classes)];
+  cls = verify::triangle_classes[in.take<std::uint8_t>() % std::size(verify::triangle_classes)];
   c = verify::generate_triangle_case<T>(in.take<std::uint32_t>(), cls, in.take<std::uint16_t>());
   for (int i = 0; i < 3; ++i) c.ray.origin[i] = fp::step_ulps(c.ray.origin[i], in.take<std::int8_t>());
   for (int i = 0; i < 3; ++i) c.ray.direction[i] = fp::step_ulps(c.ray.direction[i], in.take<std::int8_t>());
@@ -90,7 +72,7 @@ void cross_check(const geom::Ray<double>& ray, const geom::Triangle<double>& tri
 }
 
 template <class T>
-void check(const verify::TriangleCase<T>& c, bool structured) {
+void check(const verify::TriangleCase<T>& c, std::string_view cls) {
   auto& counters = fuzz::counters();
   ++counters.cases;
   // Kernels must survive anything; non-finite input has no exact answer.
@@ -102,20 +84,11 @@ void check(const verify::TriangleCase<T>& c, bool structured) {
   }
   for (std::size_t i = 0; i < c.count; ++i)
     cross_check(geom::convert<double>(c.ray), geom::convert<double>(c.triangles[i]));
-  for (const auto& variant : kernels::triangle_variants) {
-    const auto* v = &variant;
-    const auto answer = verify::run_kernel(v->template kernel<T>(), c);
-    const auto result = verify::classify(truth, answer);
-    ++counters.outcomes[static_cast<std::size_t>(result.outcome)];
-    const bool claims_finite = true;  // every correct variant claims finite_output
-    if (claims_finite && result.outcome == verify::Outcome::nonfinite)
-      fail("claim finite_output broken", {{"kernel", v->name}, {"case", verify::case_to_json(c, {})}});
-    // Watertightness is claimed for meshes the generators build (the outer rim far
-    // from the ray) and only the ray moved.
-    bool watertight = false;
-    for (const auto& claim : v->claims) watertight = watertight || claim.name == "watertight";
-    if (watertight && structured && c.count > 1 && result.outcome == verify::Outcome::leak)
-      fail("claim watertight broken", {{"kernel", v->name}, {"case", verify::case_to_json(c, {})}});
+  // Structured cases keep their class's claims (the mesh untouched, only the ray
+  // nudged: the watertight claim applies to shared_edge and shared_vertex).
+  for (const auto& v : kernels::triangle_variants) {
+    const auto result = verify::classify(truth, verify::run_kernel(v.template kernel<T>(), c));
+    fuzz::check_claims(v, cls, result.outcome, truth.margin_bucket, verify::case_to_json(c, {}));
   }
 }
 
@@ -124,13 +97,13 @@ void check(const verify::TriangleCase<T>& c, bool structured) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   Bytes in(data + 1, size - 1);
-  bool structured = false;
+  std::string_view cls;
   if (data[0] & 1) {
-    const auto c = decode<double>(in, data[0], structured);
-    check(c, structured);
+    const auto c = decode<double>(in, data[0], cls);
+    check(c, cls);
   } else {
-    const auto c = decode<float>(in, data[0], structured);
-    check(c, structured);
+    const auto c = decode<float>(in, data[0], cls);
+    check(c, cls);
   }
   return 0;
 }

@@ -8,7 +8,7 @@
 // correct rounding by one integer division. No rational normalisation (gcd) is needed
 // except for the optional exact strings. The integers are a fixed-width cpp_int when a
 // bit-length bound proves it cannot overflow (the common case, no allocation), else
-// the unbounded cpp_int.
+// the unbounded cpp_int. The shared integer helpers are in oracle/mp_exact.hpp.
 #include "oracle/triangle_oracle_mp.hpp"
 
 #include <algorithm>
@@ -21,19 +21,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "oracle/mp_exact.hpp"
+
 namespace rayrobust::oracle::mp {
 namespace {
 
-namespace bmp = boost::multiprecision;
-
-// The arbitrary-precision integer, and a fixed-width one (no allocation) used whenever
-// a bound on the bit lengths proves it cannot overflow (see judge_triangle).
-// Expression templates off: every expression is a plain integer (simpler generic code).
-using BigInt = bmp::number<bmp::cpp_int_backend<>, bmp::et_off>;
-inline constexpr unsigned fixed_bits = 1024;
-using FixedInt = bmp::number<
-    bmp::cpp_int_backend<fixed_bits, fixed_bits, bmp::signed_magnitude, bmp::unchecked, void>,
-    bmp::et_off>;
+using namespace detail;  // oracle/mp_exact.hpp
 
 template <class Int>
 struct IVec {
@@ -63,111 +56,6 @@ bool is_zero(const IVec<Int>& a) {
 template <class Int>
 const Int& component(const IVec<Int>& a, int i) {
   return i == 0 ? a.x : (i == 1 ? a.y : a.z);
-}
-
-// ---- exact reading of the input -----------------------------------------------------
-
-// x = m * 2^e exactly, m odd (or x == 0, m == 0).
-struct Dyadic {
-  std::int64_t m = 0;
-  long e = 0;
-};
-
-Dyadic decompose(double x) {
-  if (x == 0) return {};
-  int e = 0;
-  const double f = std::frexp(x, &e);  // |f| in [0.5, 1), exact (also for subnormals)
-  auto m = static_cast<std::int64_t>(std::ldexp(f, 53));  // |m| < 2^53, exact
-  const int tz = std::countr_zero(static_cast<std::uint64_t>(m < 0 ? -m : m));
-  return {m >> tz, static_cast<long>(e) - 53 + tz};  // m has tz zero low bits: exact
-}
-
-// ---- exact bucket arithmetic -------------------------------------------------------
-
-template <class Int>
-Int shifted(const Int& a, long s) {  // a * 2^s, s >= 0
-  return a << static_cast<unsigned long>(s);
-}
-
-// The integer e with 2^e <= a / b < 2^(e + 1), for a, b > 0.
-template <class Int>
-long floor_log2(const Int& a, const Int& b) {
-  const long e = static_cast<long>(boost::multiprecision::msb(a)) -
-                 static_cast<long>(boost::multiprecision::msb(b));
-  // Now 2^(e-1) < a / b < 2^(e+1); it is 2^e or more iff a >= b * 2^e.
-  const bool below = e >= 0 ? a < shifted(b, e) : shifted(a, -e) < b;
-  return below ? e - 1 : e;
-}
-
-// floor(x / 2), also for negative x (C++20: >> on a negative value is arithmetic).
-long floor_half(long x) { return x >> 1; }
-
-// ---- correct rounding --------------------------------------------------------------
-
-// (-1)^negative * (a / b) * 2^scale rounded to nearest, ties to even, into T, with
-// gradual underflow and overflow to infinity as IEEE 754 does; a >= 0, b > 0. Computed
-// directly from the integers: never through another floating-point format.
-template <class T, class Int>
-T round_quotient(bool negative, const Int& a, const Int& b, long scale = 0) {
-  using L = std::numeric_limits<T>;
-  constexpr long precision = L::digits;       // 53, 24 (with the hidden bit)
-  constexpr long emin = L::min_exponent - 1;  // -1022, -126: smallest normal exponent
-  constexpr long emax = L::max_exponent - 1;  // 1023, 127
-  T magnitude = 0;
-  if (!a.is_zero()) {
-    const long e = floor_log2(a, b) + scale;  // 2^e <= |x| < 2^(e+1)
-    if (e > emax) {
-      magnitude = L::infinity();
-    } else {
-      // Weight of the last mantissa bit; fixed at the subnormal quantum below emin.
-      const long q = std::max(e, emin) - (precision - 1);
-      // mantissa = round(a / b * 2^(scale - q)), at most `precision` bits before rounding.
-      const long s = scale - q;
-      const Int num = s >= 0 ? shifted(a, s) : a;
-      const Int den = s >= 0 ? b : shifted(b, -s);
-      Int mantissa, remainder;
-      boost::multiprecision::divide_qr(num, den, mantissa, remainder);
-      remainder <<= 1;
-      const int c = remainder.compare(den);
-      if (c > 0 || (c == 0 && boost::multiprecision::bit_test(mantissa, 0))) ++mantissa;
-      // mantissa <= 2^precision: exact in T; ldexp is exact for representable results,
-      // and gives infinity when rounding carried past the largest finite value.
-      magnitude = std::ldexp(static_cast<T>(mantissa.template convert_to<std::uint64_t>()),
-                             static_cast<int>(q));
-    }
-  }
-  return negative ? -magnitude : magnitude;
-}
-
-// Signed ratio a / b rounded to T.
-template <class T, class Int>
-T round_ratio(const Int& a, const Int& b) {
-  return round_quotient<T>(a.sign() * b.sign() < 0, abs(a), abs(b));
-}
-
-// sqrt(a / b) for display, a, b > 0: a / b = r * 4^k with r in [1, 4) rounded to double,
-// then sqrt(r) * 2^k. Equals sqrt(double(a / b)) whenever a / b is a normal double, and
-// stays accurate beyond the double range.
-template <class Int>
-double sqrt_ratio(const Int& a, const Int& b) {
-  const long k = floor_half(floor_log2(a, b));
-  const double r = round_quotient<double>(false, a, b, -2 * k);
-  const long kk = std::clamp(k, -100000L, 100000L);
-  return std::ldexp(std::sqrt(r), static_cast<int>(kk));
-}
-
-// ---- exact strings -----------------------------------------------------------------
-
-template <class Int>
-std::string fraction(const Int& p, const Int& q) {  // q != 0
-  Int g = boost::multiprecision::gcd(abs(p), abs(q));
-  Int num = p / g, den = q / g;
-  if (den.sign() < 0) {
-    num = -num;
-    den = -den;
-  }
-  if (den == 1) return num.str();
-  return num.str() + "/" + den.str();
 }
 
 // ---- rays in the triangle's plane ----------------------------------------------------

@@ -40,6 +40,25 @@ inline constexpr Claim generic_decisions{
 inline constexpr Claim watertight{
     "watertight", "no ray through a shared edge or shared vertex passes between the triangles",
     leak, "shared_edge,shared_vertex"};
+
+// Sphere kernels: a ray starting inside the sphere hits its far side. The margin is the
+// origin's normalised depth (r^2 - |p - c|^2) / r^2 (oracle/sphere_verdict.hpp).
+inline constexpr Claim inside_origin{
+    "inside_origin", "no false miss when the ray starts inside, |margin| >= 2^-10", false_miss,
+    "inside_origin", -10};
+
+// Sphere kernels: with the origin outside and the sphere ahead, the answer is the near
+// root, not the far one. The margin is the smaller of the normalised discriminant
+// 1 - (d / r)^2, d the distance from the centre to the line, and (|p - c|^2 - r^2) / r^2.
+// Not claimed for far_origin and extreme_scale: there the quadratic's discriminant
+// loses all its digits (far origins) or underflows (tiny scales), the computed roots
+// merge, and even correct kernels return a t nearer the far root. The campaign
+// measures that (first run: every sphere kernel in float, naive and press in double).
+inline constexpr Claim nearest_root{
+    "nearest_root",
+    "never the far root when the near one is ahead, on generic, grazing and inside_origin "
+    "cases with |margin| >= 2^-10",
+    wrong_root, "generic,grazing,inside_origin", -10};
 }  // namespace claims
 
 }  // namespace rayrobust::kernels

@@ -1,7 +1,8 @@
 # The verifier: generators, checker, tallies, campaigns. Links the oracle (the
 # judge) and the header-only kernels (the judged).
 add_library(rayrobust_verify STATIC
-  family.cpp triangle_family.cpp triangle_generators.cpp triangle_check.cpp tally.cpp case_io.cpp
+  family.cpp triangle_family.cpp triangle_generators.cpp triangle_check.cpp
+  sphere_family.cpp sphere_generators.cpp sphere_check.cpp tally.cpp case_io.cpp
   campaign.cpp report_md.cpp)
 target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@
 
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
+#include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace rayrobust::verify {
@@ -125,19 +126,6 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
   return out;
 }
 
-namespace {
-bool class_in(std::string_view classes, std::string_view cls) {
-  if (classes == "*") return true;
-  while (!classes.empty()) {
-    const auto comma = classes.find(',');
-    if (classes.substr(0, comma) == cls) return true;
-    if (comma == std::string_view::npos) break;
-    classes.remove_prefix(comma + 1);
-  }
-  return false;
-}
-}  // namespace
-
 std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
                                          const std::vector<std::string>& kernels) {
   std::vector<ClaimResult> out;
@@ -150,7 +138,7 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
                       std::string(claim.statement), 0, 0, nullptr};
         bool any = false;
         for (const auto& t : tallies) {
-          if (t.kernel != v->name || t.scalar != scalar || !class_in(claim.classes, t.cls)) continue;
+          if (t.kernel != v->name || t.scalar != scalar || !claim_covers_class(claim.classes, t.cls)) continue;
           any = true;
           for (const auto& [bucket, counts] : t.by_bucket) {
             if (bucket < claim.min_margin_log2) continue;

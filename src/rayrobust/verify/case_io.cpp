@@ -29,13 +29,12 @@ T parse_scalar(const std::string& s) {
   return x;
 }
 
-namespace {
-template <class T>
+template <fp::Scalar T>
 nlohmann::json vec_json(const geom::Vec3<T>& v) {
   return nlohmann::json::array({hex(v.x), hex(v.y), hex(v.z)});
 }
 
-template <class T>
+template <fp::Scalar T>
 geom::Vec3<T> vec_from(const nlohmann::json& j, const std::string& what) {
   if (!j.is_array() || j.size() != 3)
     throw CaseFormatError(what + " must be an array of 3 numbers");
@@ -52,12 +51,51 @@ geom::Vec3<T> vec_from(const nlohmann::json& j, const std::string& what) {
   return v;
 }
 
+template <fp::Scalar T>
+nlohmann::json ray_json(const geom::Ray<T>& r) {
+  return {{"origin", vec_json(r.origin)}, {"direction", vec_json(r.direction)}};
+}
+
+template <fp::Scalar T>
+geom::Ray<T> ray_from(const nlohmann::json& j) {
+  if (!j.contains("ray") || !j["ray"].is_object()) throw CaseFormatError("missing object \"ray\"");
+  return {vec_from<T>(j["ray"].value("origin", nlohmann::json()), "ray.origin"),
+          vec_from<T>(j["ray"].value("direction", nlohmann::json()), "ray.direction")};
+}
+
+template <fp::Scalar T>
+T scalar_from(const nlohmann::json& j, const std::string& what) {
+  if (j.is_string()) return parse_scalar<T>(j.get<std::string>());
+  if (j.is_number()) return parse_scalar<T>(hex(j.get<double>()));
+  throw CaseFormatError(what + " is not a number");
+}
+
+CaseHeader case_header(const nlohmann::json& j) {
+  if (!j.is_object()) throw CaseFormatError("a case must be a JSON object");
+  CaseHeader h;
+  h.family = j.value("family", std::string("triangle"));
+  if (!j.contains("scalar") || !j["scalar"].is_string())
+    throw CaseFormatError("missing \"scalar\" (\"float\" or \"double\")");
+  h.scalar = j["scalar"].get<std::string>();
+  if (h.scalar != "float" && h.scalar != "double")
+    throw CaseFormatError("scalar must be \"float\" or \"double\", not \"" + h.scalar + "\"");
+  h.origin.seed = j.value("seed", std::uint64_t(0));
+  h.origin.cls = j.value("class", std::string());
+  h.origin.index = j.value("index", std::uint64_t(0));
+  return h;
+}
+
+template <fp::Scalar T>
+nlohmann::json case_json_header(std::string_view family, const CaseOrigin& origin) {
+  return {{"family", family}, {"scalar", fp::scalar_name<T>}, {"seed", origin.seed},
+          {"class", origin.cls}, {"index", origin.index}};
+}
+
+namespace {
 template <class T>
 TriangleCase<T> triangle_case_from(const nlohmann::json& j) {
   TriangleCase<T> c;
-  if (!j.contains("ray") || !j["ray"].is_object()) throw CaseFormatError("missing object \"ray\"");
-  c.ray.origin = vec_from<T>(j["ray"].value("origin", nlohmann::json()), "ray.origin");
-  c.ray.direction = vec_from<T>(j["ray"].value("direction", nlohmann::json()), "ray.direction");
+  c.ray = ray_from<T>(j);
   if (!j.contains("triangles") || !j["triangles"].is_array() || j["triangles"].empty() ||
       j["triangles"].size() > max_mesh_triangles)
     throw CaseFormatError("\"triangles\" must be an array of 1 to " +
@@ -78,32 +116,23 @@ template <fp::Scalar T>
 nlohmann::json case_to_json(const TriangleCase<T>& c, const CaseOrigin& origin) {
   nlohmann::json tris = nlohmann::json::array();
   for (const auto& t : c.mesh()) tris.push_back({vec_json(t.v0), vec_json(t.v1), vec_json(t.v2)});
-  return {{"family", "triangle"},
-          {"scalar", fp::scalar_name<T>},
-          {"seed", origin.seed},
-          {"class", origin.cls},
-          {"index", origin.index},
-          {"ray", {{"origin", vec_json(c.ray.origin)}, {"direction", vec_json(c.ray.direction)}}},
-          {"triangles", tris}};
+  auto j = case_json_header<T>("triangle", origin);
+  j["ray"] = ray_json(c.ray);
+  j["triangles"] = tris;
+  return j;
 }
 
 LoadedCase case_from_json(const nlohmann::json& j) {
-  if (!j.is_object()) throw CaseFormatError("a case must be a JSON object");
+  const auto h = case_header(j);
+  if (h.family != "triangle") throw CaseFormatError("not a triangle case: family \"" + h.family + "\"");
   LoadedCase out;
-  out.family = j.value("family", std::string("triangle"));
-  if (out.family != "triangle") throw CaseFormatError("unknown family \"" + out.family + "\"");
-  if (!j.contains("scalar") || !j["scalar"].is_string())
-    throw CaseFormatError("missing \"scalar\" (\"float\" or \"double\")");
-  out.scalar = j["scalar"].get<std::string>();
-  out.origin.seed = j.value("seed", std::uint64_t(0));
-  out.origin.cls = j.value("class", std::string());
-  out.origin.index = j.value("index", std::uint64_t(0));
+  out.family = h.family;
+  out.scalar = h.scalar;
+  out.origin = h.origin;
   if (out.scalar == "float") {
     out.triangle_case = triangle_case_from<float>(j);
-  } else if (out.scalar == "double") {
-    out.triangle_case = triangle_case_from<double>(j);
   } else {
-    throw CaseFormatError("scalar must be \"float\" or \"double\", not \"" + out.scalar + "\"");
+    out.triangle_case = triangle_case_from<double>(j);
   }
   return out;
 }
@@ -115,4 +144,17 @@ template double parse_scalar<double>(const std::string&);
 template nlohmann::json case_to_json<float>(const TriangleCase<float>&, const CaseOrigin&);
 template nlohmann::json case_to_json<double>(const TriangleCase<double>&, const CaseOrigin&);
 
+}  // namespace rayrobust::verify
+
+namespace rayrobust::verify {
+#define RAYROBUST_CASE_IO(T)                                                             \
+  template nlohmann::json vec_json<T>(const geom::Vec3<T>&);                             \
+  template geom::Vec3<T> vec_from<T>(const nlohmann::json&, const std::string&);         \
+  template nlohmann::json ray_json<T>(const geom::Ray<T>&);                              \
+  template geom::Ray<T> ray_from<T>(const nlohmann::json&);                              \
+  template T scalar_from<T>(const nlohmann::json&, const std::string&);                  \
+  template nlohmann::json case_json_header<T>(std::string_view, const CaseOrigin&);
+RAYROBUST_CASE_IO(float)
+RAYROBUST_CASE_IO(double)
+#undef RAYROBUST_CASE_IO
 }  // namespace rayrobust::verify

@@ -27,6 +27,25 @@ struct CaseOrigin {
   std::uint64_t index = 0;
 };
 
+// Building blocks every family's case files share.
+struct CaseHeader {
+  std::string family, scalar;
+  CaseOrigin origin;
+};
+CaseHeader case_header(const nlohmann::json& j);  // validates "scalar"
+template <fp::Scalar T>
+nlohmann::json case_json_header(std::string_view family, const CaseOrigin& origin);
+template <fp::Scalar T>
+nlohmann::json vec_json(const geom::Vec3<T>& v);
+template <fp::Scalar T>
+geom::Vec3<T> vec_from(const nlohmann::json& j, const std::string& what);
+template <fp::Scalar T>
+nlohmann::json ray_json(const geom::Ray<T>& r);
+template <fp::Scalar T>
+geom::Ray<T> ray_from(const nlohmann::json& case_file);  // its "ray" object
+template <fp::Scalar T>
+T scalar_from(const nlohmann::json& j, const std::string& what);
+
 template <fp::Scalar T>
 nlohmann::json case_to_json(const TriangleCase<T>& c, const CaseOrigin& origin);
 

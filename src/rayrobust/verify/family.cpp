@@ -5,6 +5,7 @@
 namespace rayrobust::verify {
 
 const Family& triangle_family();
+const Family& sphere_family();
 
 bool Family::has_class(std::string_view cls) const {
   const auto c = classes();
@@ -12,7 +13,7 @@ bool Family::has_class(std::string_view cls) const {
 }
 
 std::span<const Family* const> families() {
-  static const Family* const list[] = {&triangle_family()};
+  static const Family* const list[] = {&triangle_family(), &sphere_family()};
   return list;
 }
 

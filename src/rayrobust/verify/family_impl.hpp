@@ -17,6 +17,7 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/outcome.hpp"
+#include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
 
@@ -90,7 +91,7 @@ class FamilyImpl final : public Family {
       tally.cls = cls;
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Traits::classify(truths[i], answers[i]);
-        tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error);
+        tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
         const int rank = severity_rank(res.outcome);
         if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
         const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1)

@@ -17,11 +17,13 @@ enum class Outcome : std::uint8_t {
   boundary,   // the exact answer is on the boundary: either answer is accepted
   nonfinite,  // a hit with NaN or infinite t or barycentrics, from finite input
   leak,       // a mesh case: the ray meets the mesh's interior, the kernel hits nothing
+  wrong_root, // a hit at the wrong intersection (e.g. the far side of a sphere)
 };
 
-inline constexpr std::size_t outcome_count = 7;
+inline constexpr std::size_t outcome_count = 8;
 inline constexpr std::array<std::string_view, outcome_count> outcome_names = {
-    "correct_hit", "correct_miss", "false_hit", "false_miss", "boundary", "nonfinite", "leak"};
+    "correct_hit", "correct_miss", "false_hit", "false_miss",
+    "boundary",    "nonfinite",    "leak",      "wrong_root"};
 
 constexpr std::string_view to_string(Outcome o) { return outcome_names[static_cast<std::size_t>(o)]; }
 
@@ -32,6 +34,7 @@ constexpr unsigned artefact_of(Outcome o) {
     case Outcome::false_miss: return kernels::false_miss;
     case Outcome::nonfinite: return kernels::nonfinite;
     case Outcome::leak: return kernels::leak;
+    case Outcome::wrong_root: return kernels::wrong_root;
     default: return 0;
   }
 }
@@ -42,12 +45,19 @@ constexpr int severity_rank(Outcome o) {
     case Outcome::nonfinite: return 4;
     case Outcome::leak: return 3;
     case Outcome::false_hit:
-    case Outcome::false_miss: return 2;
+    case Outcome::false_miss:
+    case Outcome::wrong_root: return 2;
     case Outcome::correct_hit: return 1;  // ranked by t error
     default: return 0;
   }
 }
 
 using OutcomeCounts = std::array<std::uint64_t, outcome_count>;
+
+// What the checker says of one case for one kernel.
+struct CaseResult {
+  Outcome outcome = Outcome::correct_miss;
+  std::uint64_t ulp_error = 0;  // for correct hits
+};
 
 }  // namespace rayrobust::verify

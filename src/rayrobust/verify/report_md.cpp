@@ -80,9 +80,9 @@ std::string report_markdown(const nlohmann::json& r) {
 
     for (const auto& [family, list] : by_family) {
       md << "## Family `" << family << "`\n\n";
-      md << "| class | kernel | scalar | cases | false hit | false miss | leak | non-finite | "
-            "boundary | t error p50 | p99 | max | certainty radius |\n";
-      md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+      md << "| class | kernel | scalar | cases | false hit | false miss | leak | wrong root | "
+            "non-finite | boundary | t error p50 | p99 | max | certainty radius |\n";
+      md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
       std::vector<const Tally*> sorted = list;
       std::stable_sort(sorted.begin(), sorted.end(), [&](const Tally* a, const Tally* b) {
         return std::tie(a->cls, a->kernel, a->scalar) < std::tie(b->cls, b->kernel, b->scalar);
@@ -93,12 +93,41 @@ std::string report_markdown(const nlohmann::json& r) {
            << " | " << rate(o[size_t(Outcome::false_hit)], t->cases) << " | "
            << rate(o[size_t(Outcome::false_miss)], t->cases) << " | "
            << rate(o[size_t(Outcome::leak)], t->cases) << " | "
+           << rate(o[size_t(Outcome::wrong_root)], t->cases) << " | "
            << rate(o[size_t(Outcome::nonfinite)], t->cases) << " | "
            << rate(o[size_t(Outcome::boundary)], t->cases) << " | " << ulp_quantile(*t, 0.5)
            << " | " << ulp_quantile(*t, 0.99) << " | " << t->ulp_max << " | "
            << certainty_radius(*t) << " |\n";
       }
       md << "\n";
+
+      // t error against distance: far_origin's strata are the decades 10^k.
+      bool any_strata = false;
+      for (const Tally* t : sorted) any_strata = any_strata || (t->cls == "far_origin" && !t->strata.empty());
+      if (any_strata) {
+        md << "### `" << family << "`: t error (ULPs, p99 / max) against distance from the origin "
+              "(`far_origin`, in sizes of the primitive)\n\n| kernel | scalar |";
+        for (int d = 1; d <= 8; ++d) md << " 10^" << d << " |";
+        md << "\n|---|---|";
+        for (int d = 1; d <= 8; ++d) md << "---:|";
+        md << "\n";
+        for (const Tally* t : sorted) {
+          if (t->cls != "far_origin") continue;
+          md << "| `" << t->kernel << "` | " << t->scalar << " |";
+          for (int d = 1; d <= 8; ++d) {
+            const auto it = t->strata.find(d);
+            if (it == t->strata.end() || it->second.ulp_histogram.empty()) {
+              md << " no hits |";
+              continue;
+            }
+            Tally one;
+            one.ulp_histogram = it->second.ulp_histogram;
+            md << " " << ulp_quantile(one, 0.99) << " / " << it->second.ulp_max << " |";
+          }
+          md << "\n";
+        }
+        md << "\n";
+      }
     }
 
     md << "## Claims\n\n| kernel | scalar | claim | held | cases tried | broken |\n|---|---|---|---|---:|---:|\n";

@@ -23,14 +23,23 @@ std::string ulp_bin_label(int bin) {
   return std::to_string(lo) + "-" + std::to_string(2 * lo - 1);
 }
 
-void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error) {
+void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum) {
   const auto k = static_cast<std::size_t>(o);
+  const int bin = static_cast<int>(std::bit_width(ulp_error));
   ++cases;
   ++outcomes[k];
   ++by_bucket[margin_bucket][k];
   if (o == Outcome::correct_hit) {
-    ++ulp_histogram[static_cast<int>(std::bit_width(ulp_error))];
+    ++ulp_histogram[bin];
     ulp_max = std::max(ulp_max, ulp_error);
+  }
+  if (stratum != 0) {
+    auto& s = strata[stratum];
+    ++s.outcomes[k];
+    if (o == Outcome::correct_hit) {
+      ++s.ulp_histogram[bin];
+      s.ulp_max = std::max(s.ulp_max, ulp_error);
+    }
   }
 }
 
@@ -54,6 +63,12 @@ void Tally::merge(const Tally& o) {
     for (std::size_t i = 0; i < outcome_count; ++i) by_bucket[b][i] += counts[i];
   for (const auto& [bin, n] : o.ulp_histogram) ulp_histogram[bin] += n;
   ulp_max = std::max(ulp_max, o.ulp_max);
+  for (const auto& [key, st] : o.strata) {
+    auto& mine = strata[key];
+    for (std::size_t i = 0; i < outcome_count; ++i) mine.outcomes[i] += st.outcomes[i];
+    for (const auto& [bin, n] : st.ulp_histogram) mine.ulp_histogram[bin] += n;
+    mine.ulp_max = std::max(mine.ulp_max, st.ulp_max);
+  }
   for (const auto& c : o.worst) offer(c.rank, c.subkey, c.index, [&] { return c.record; });
 }
 
@@ -63,11 +78,24 @@ nlohmann::json counts_json(const OutcomeCounts& c) {
   for (std::size_t i = 0; i < outcome_count; ++i) j[std::string(outcome_names[i])] = c[i];
   return j;
 }
+// Files from before an outcome existed simply lack its key: zero.
 OutcomeCounts counts_from(const nlohmann::json& j) {
   OutcomeCounts c{};
-  for (std::size_t i = 0; i < outcome_count; ++i)
-    c[i] = j.at(std::string(outcome_names[i])).get<std::uint64_t>();
+  for (std::size_t i = 0; i < outcome_count; ++i) {
+    const std::string key(outcome_names[i]);
+    c[i] = j.contains(key) || i < 7 ? j.at(key).get<std::uint64_t>() : 0;
+  }
   return c;
+}
+nlohmann::json histogram_json(const std::map<int, std::uint64_t>& h) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [bin, n] : h) out.push_back({{"bin", bin}, {"ulps", ulp_bin_label(bin)}, {"count", n}});
+  return out;
+}
+std::map<int, std::uint64_t> histogram_from(const nlohmann::json& j) {
+  std::map<int, std::uint64_t> h;
+  for (const auto& e : j) h[e.at("bin").get<int>()] = e.at("count").get<std::uint64_t>();
+  return h;
 }
 }  // namespace
 
@@ -82,11 +110,13 @@ nlohmann::json Tally::to_json() const {
   for (const auto& [b, counts] : by_bucket)
     buckets.push_back({{"bucket", bucket_key(b)}, {"outcomes", counts_json(counts)}});
   j["margin_buckets"] = buckets;
-  nlohmann::json hist = nlohmann::json::array();
-  for (const auto& [bin, n] : ulp_histogram)
-    hist.push_back({{"bin", bin}, {"ulps", ulp_bin_label(bin)}, {"count", n}});
-  j["ulp_histogram"] = hist;
+  j["ulp_histogram"] = histogram_json(ulp_histogram);
   j["ulp_max"] = ulp_max;
+  nlohmann::json st = nlohmann::json::array();
+  for (const auto& [key, s] : strata)
+    st.push_back({{"stratum", key}, {"outcomes", counts_json(s.outcomes)},
+                  {"ulp_histogram", histogram_json(s.ulp_histogram)}, {"ulp_max", s.ulp_max}});
+  j["strata"] = st;
   nlohmann::json w = nlohmann::json::array();
   for (const auto& c : worst)
     w.push_back({{"rank", c.rank}, {"subkey", c.subkey}, {"index", c.index}, {"case", c.record}});
@@ -103,9 +133,13 @@ Tally Tally::from_json(const nlohmann::json& j) {
   t.outcomes = counts_from(j.at("outcomes"));
   for (const auto& b : j.at("margin_buckets"))
     t.by_bucket[bucket_from_key(b.at("bucket").get<std::string>())] = counts_from(b.at("outcomes"));
-  for (const auto& h : j.at("ulp_histogram"))
-    t.ulp_histogram[h.at("bin").get<int>()] = h.at("count").get<std::uint64_t>();
+  t.ulp_histogram = histogram_from(j.at("ulp_histogram"));
   t.ulp_max = j.at("ulp_max").get<std::uint64_t>();
+  if (j.contains("strata"))
+    for (const auto& s : j.at("strata"))
+      t.strata[s.at("stratum").get<int>()] = {counts_from(s.at("outcomes")),
+                                              histogram_from(s.at("ulp_histogram")),
+                                              s.at("ulp_max").get<std::uint64_t>()};
   for (const auto& w : j.at("worst"))
     t.worst.push_back({w.at("rank").get<int>(), w.at("subkey").get<std::int64_t>(),
                        w.at("index").get<std::uint64_t>(), w.at("case")});

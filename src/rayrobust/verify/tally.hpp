@@ -36,11 +36,20 @@ struct Tally {
   std::map<int, OutcomeCounts> by_bucket;          // margin bucket -> counts
   std::map<int, std::uint64_t> ulp_histogram;      // bit_width(ulp error) -> count
   std::uint64_t ulp_max = 0;
+  // Per stratum (e.g. far_origin's distance decade, 10^k): outcome counts and the
+  // t error histogram, so growth with distance can be read off one tally.
+  struct Stratum {
+    OutcomeCounts outcomes{};
+    std::map<int, std::uint64_t> ulp_histogram;
+    std::uint64_t ulp_max = 0;
+  };
+  std::map<int, Stratum> strata;
   std::vector<WorstCase> worst;                    // at most worst_kept, worst first
 
   static constexpr std::size_t worst_kept = 5;
 
-  void add(Outcome o, int margin_bucket, std::uint64_t ulp_error);
+  // `stratum` 0 means the case belongs to no stratum.
+  void add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum = 0);
   // Offers a case to the worst list; `record` is built only if the case is kept.
   void offer(int rank, std::int64_t subkey, std::uint64_t index,
              const std::function<nlohmann::json()>& record);

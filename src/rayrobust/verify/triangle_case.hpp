@@ -30,7 +30,7 @@ inline constexpr std::string_view triangle_classes[] = {
     "near_edge",      // aim a point exactly on an edge, moved off it by 2^-60 .. 2^0
     "near_vertex",    // the same at a vertex
     "parallel_plane", // direction within 2^-60 .. 2^0 of the plane; exactly parallel too
-    "far_origin",     // a generic case translated by 10^1 .. 10^8 times its size
+    "far_origin",     // a generic case translated by 10^1 .. 10^8 times its size (strata)
     "shared_edge",    // two triangles sharing an edge, the ray at or near it
     "shared_vertex",  // a closed fan of 3 to 8 triangles, the ray at or near its centre
 };

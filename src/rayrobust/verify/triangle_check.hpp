@@ -58,11 +58,6 @@ struct KernelAnswer {
 template <fp::Scalar T>
 KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase<T>& c);
 
-struct CaseResult {
-  Outcome outcome = Outcome::correct_miss;
-  std::uint64_t ulp_error = 0;  // for correct hits
-};
-
 template <fp::Scalar T>
 CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& answer);
 

@@ -15,6 +15,7 @@
 
 #include "rayrobust/geom/vec3.hpp"
 #include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/strata.hpp"
 #include "rayrobust/verify/triangle_case.hpp"
 
 namespace rayrobust::verify {
@@ -248,13 +249,13 @@ Blueprint parallel_plane(CounterRng& rng) {
   return bp;
 }
 
-Blueprint far_origin(CounterRng& rng) {
+Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   Blueprint bp = generic(rng);
   const auto& t = bp.triangles[0];
   const double size = std::sqrt(std::max({dot(t.v1 - t.v0, t.v1 - t.v0),
                                           dot(t.v2 - t.v1, t.v2 - t.v1),
                                           dot(t.v0 - t.v2, t.v0 - t.v2)}));
-  const V shift = (std::pow(10.0, rng.uniform(1, 8)) * size) * random_unit(rng);
+  const V shift = (std::pow(10.0, far_origin_decade(index)) * size) * random_unit(rng);
   bp.ray.origin = bp.ray.origin + shift;
   bp.triangles[0] = {t.v0 + shift, t.v1 + shift, t.v2 + shift};
   return bp;
@@ -345,7 +346,7 @@ TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
   else if (cls == "near_edge") bp = near_edge(rng);
   else if (cls == "near_vertex") bp = near_vertex(rng);
   else if (cls == "parallel_plane") bp = parallel_plane(rng);
-  else if (cls == "far_origin") bp = far_origin(rng);
+  else if (cls == "far_origin") bp = far_origin(rng, index);
   else if (cls == "shared_edge") bp = shared_edge(rng);
   else if (cls == "shared_vertex") bp = shared_vertex(rng);
   else throw std::invalid_argument("unknown triangle class: " + std::string(cls));

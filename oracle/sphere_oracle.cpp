@@ -1,0 +1,409 @@
+// The primary ray-sphere oracle. One decision procedure, `resolve`, is written once
+// over a number type N and run first on CGAL::Interval_nt (the filter); where an
+// interval cannot settle a sign or a margin bucket the whole case is redone exactly.
+// The exact numbers are dyadic rationals m 2^e (GMP integers): every input is one, and
+// a, h, k, r^2 and h^2 - a k are sums of their products, so no gcd is ever needed; the
+// quotients D, O, X, Z are kept as pairs of integers. The roots X -+ sqrt(Z) are
+// rounded from the intervals when both ends agree (floats, or exact point intervals),
+// otherwise exactly (QuadraticSurd: an MPFR candidate fixed up by exact comparisons
+// with midpoints). Contract in oracle/sphere_verdict.hpp.
+#include "oracle/sphere_oracle.hpp"
+
+#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "oracle/exact_rounding.hpp"
+#include "rayrobust/geom/vec3.hpp"
+
+namespace rayrobust::oracle {
+namespace {
+
+using Interval = CGAL::Interval_nt<false>;
+using geom::Vec3;
+
+// --- Dyadic rationals, exactly ---------------------------------------------------------
+struct Dyadic {
+  mpz_class m;  // the value is m 2^e
+  long e = 0;
+
+  Dyadic() = default;
+  Dyadic(mpz_class mantissa, long exponent) : m(std::move(mantissa)), e(exponent) {}
+  // Exact; trailing zero bits are dropped to keep the integers short.
+  explicit Dyadic(double x) {
+    if (x == 0) return;
+    int exponent;
+    const double f = std::frexp(x, &exponent);  // |f| in [1/2, 1)
+    const double integer = std::ldexp(f, 53);   // exact, |integer| < 2^53
+    const int zeros =
+        std::countr_zero(static_cast<std::uint64_t>(static_cast<std::int64_t>(std::abs(integer))));
+    m = mpz_class(std::ldexp(integer, -zeros));
+    e = static_cast<long>(exponent) - 53 + zeros;
+  }
+};
+
+// a and b as integers over a common exponent: (a', b', e) with a = a' 2^e, b = b' 2^e.
+Dyadic shifted(const Dyadic& a, long e) {  // e <= a.e
+  return {a.m << static_cast<mp_bitcnt_t>(a.e - e), e};
+}
+Dyadic operator+(const Dyadic& a, const Dyadic& b) {
+  if (sgn(a.m) == 0) return b;
+  if (sgn(b.m) == 0) return a;
+  if (a.e >= b.e) return {mpz_class(shifted(a, b.e).m + b.m), b.e};
+  return {mpz_class(a.m + shifted(b, a.e).m), a.e};
+}
+Dyadic operator-(const Dyadic& a) { return {mpz_class(-a.m), a.e}; }
+Dyadic operator-(const Dyadic& a, const Dyadic& b) { return a + (-b); }
+Dyadic operator*(const Dyadic& a, const Dyadic& b) { return {mpz_class(a.m * b.m), a.e + b.e}; }
+
+// num / den for dyadics, den > 0, as a fraction of integers n / d (d > 0).
+struct Fraction {
+  mpz_class n, d;
+};
+Fraction fraction(const Dyadic& num, const Dyadic& den) {
+  Fraction f{num.m, den.m};
+  const long e = num.e - den.e;
+  if (e >= 0) {
+    f.n <<= static_cast<mp_bitcnt_t>(e);
+  } else {
+    f.d <<= static_cast<mp_bitcnt_t>(-e);
+  }
+  return f;
+}
+
+constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
+constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
+
+// --- What each number type can tell, or not ----------------------------------------
+// An interval with an infinite (overflowed) or NaN end tells nothing.
+bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
+
+std::optional<int> sign_of(const Dyadic& x) { return sgn(x.m); }
+std::optional<int> sign_of(const Interval& x) {
+  if (!finite(x)) return std::nullopt;
+  if (x.inf() > 0) return 1;
+  if (x.sup() < 0) return -1;
+  if (x.inf() == 0 && x.sup() == 0) return 0;
+  return std::nullopt;
+}
+
+// floor(log2 |num / den|) for num != 0, den > 0 (exactly known to be).
+std::optional<int> bucket_of(const Interval& num, const Interval& den) {
+  const Interval x = CGAL::abs(num / den);
+  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
+  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
+  if (lo != hi) return std::nullopt;
+  return lo;
+}
+std::optional<int> bucket_of(const Dyadic& num, const Dyadic& den) {
+  // 2^(bn-1) <= |n| < 2^bn and 2^(bd-1) <= d < 2^bd: log2(|n| / d) is in (b-1, b+1).
+  const mpz_class n = abs(num.m);
+  const mpz_class& d = den.m;
+  const long b = static_cast<long>(mpz_sizeinbase(n.get_mpz_t(), 2)) -
+                 static_cast<long>(mpz_sizeinbase(d.get_mpz_t(), 2));
+  const bool below = b >= 0 ? n < mpz_class(d << static_cast<mp_bitcnt_t>(b))
+                            : mpz_class(n << static_cast<mp_bitcnt_t>(-b)) < d;
+  return static_cast<int>((below ? b - 1 : b) + num.e - den.e);
+}
+
+// num / den for display.
+double approx(const Interval& num, const Interval& den) {
+  const Interval x = num / den;
+  return 0.5 * x.inf() + 0.5 * x.sup();
+}
+double approx(const Dyadic& num, const Dyadic& den) {
+  long en, ed;
+  const double fn = mpz_get_d_2exp(&en, num.m.get_mpz_t());
+  const double fd = mpz_get_d_2exp(&ed, den.m.get_mpz_t());
+  const long e = std::clamp(en - ed + num.e - den.e, -100000L, 100000L);
+  return std::ldexp(fn / fd, static_cast<int>(e));
+}
+
+// --- The exact quantities (sphere_verdict.hpp) ---------------------------------------
+template <class N>
+struct Quantities {
+  N a, h, k, r2;
+  N delta;  // h^2 - a k = a^2 Z
+};
+
+template <class N>
+Vec3<N> lift(const Vec3<double>& v) {
+  return {N(v.x), N(v.y), N(v.z)};
+}
+
+template <class N>
+Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere) {
+  const Vec3<N> u = lift<N>(ray.direction);
+  const Vec3<N> f = lift<N>(ray.origin) - lift<N>(sphere.centre);
+  Quantities<N> q;
+  q.a = dot(u, u);
+  q.h = dot(u, f);
+  q.r2 = N(sphere.radius) * N(sphere.radius);
+  q.k = dot(f, f) - q.r2;
+  q.delta = q.h * q.h - q.a * q.k;
+  return q;
+}
+
+// Which value a t (or the other root) is.
+enum class Root { none, zero, x, twice_x, near, far };  // near X - sqrt(Z), far X + sqrt(Z)
+
+struct Plan {
+  Root t = Root::none, other = Root::none;
+};
+
+// The decision procedure (first match, sphere_verdict.hpp) for a non-degenerate
+// case; false when N cannot settle it. `out` must be freshly constructed.
+template <class N>
+bool resolve(const Quantities<N>& q, SphereVerdict& out, Plan& plan) {
+  const auto s_delta = sign_of(q.delta);  // sign of D (a r^2 > 0)
+  if (!s_delta) return false;
+  const N ar2 = q.a * q.r2;  // D = delta / (a r^2)
+  if (*s_delta < 0) {
+    const auto b = bucket_of(q.delta, ar2);
+    if (!b) return false;
+    out.decision = Decision::miss;
+    out.margin_bucket = *b;
+    out.margin = -std::abs(approx(q.delta, ar2));
+    return true;
+  }
+  const auto s_k = sign_of(q.k);  // sign of O = k / r^2
+  if (!s_k) return false;
+  if (*s_k == 0) {
+    out.decision = Decision::boundary;
+    out.boundary = BoundaryKind::origin;
+    plan = {Root::zero, Root::twice_x};  // roots 0 and -2h/a = 2X
+    return true;
+  }
+  const auto s_h = sign_of(q.h);
+  if (!s_h) return false;
+  if (*s_delta == 0) {
+    plan.other = Root::x;
+    if (*s_h < 0) {
+      out.decision = Decision::boundary;
+      out.boundary = BoundaryKind::tangent;
+      plan.t = Root::x;
+      return true;
+    }
+    const auto b = bucket_of(q.k, q.r2);
+    if (!b) return false;
+    out.decision = Decision::miss;  // tangent behind the origin
+    out.margin_bucket = *b;
+    out.margin = -std::abs(approx(q.k, q.r2));
+    return true;
+  }
+  if (*s_k < 0) {  // inside: the far root
+    const auto b = bucket_of(q.k, q.r2);
+    if (!b) return false;
+    out.decision = Decision::hit;
+    out.root = 2;
+    out.margin_bucket = *b;
+    out.margin = std::abs(approx(q.k, q.r2));
+    plan = {Root::far, Root::near};
+    return true;
+  }
+  if (*s_h < 0) {  // outside, approaching: the near root; min(D, O) has the min bucket
+    const auto bd = bucket_of(q.delta, ar2), bo = bucket_of(q.k, q.r2);
+    if (!bd || !bo) return false;
+    out.decision = Decision::hit;
+    out.root = 1;
+    out.margin_bucket = std::min(*bd, *bo);
+    out.margin = std::min(approx(q.delta, ar2), approx(q.k, q.r2));
+    plan = {Root::near, Root::far};
+    return true;
+  }
+  // Outside, receding: both roots are negative. The contract names no "other" root
+  // here; we give the far one, X + sqrt(Z), the root nearest t = 0 (the one a t > 0
+  // test would mistake).
+  const auto b = bucket_of(q.k, q.r2);
+  if (!b) return false;
+  out.decision = Decision::miss;
+  out.margin_bucket = *b;
+  out.margin = -approx(q.k, q.r2);
+  plan.other = Root::far;
+  return true;
+}
+
+// --- Roots from the intervals ---------------------------------------------------------
+// Under directed rounding. The cancelling root (sign(X) = -s) as
+// (X^2 - Z) / (X - s sqrt(Z)), with X^2 - Z = k / a: no cancellation left.
+Interval root_interval(const Quantities<Interval>& q, Root which) {
+  const Interval x = -q.h / q.a;
+  switch (which) {
+    case Root::none:
+    case Root::zero:
+      return Interval(0);
+    case Root::x:
+      return x;
+    case Root::twice_x:
+      return 2 * x;
+    case Root::near:
+    case Root::far:
+      break;
+  }
+  const int s = which == Root::far ? 1 : -1;
+  const Interval sqrt_z = CGAL::sqrt(q.delta) / q.a;
+  const int sx = x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : 0);
+  if (sx == 0 || sx == s) return x + s * sqrt_z;
+  return (q.k / q.a) / (x - s * sqrt_z);
+}
+
+// Correct rounding from an enclosure: a double only from an exact point; a float when
+// both ends round (to nearest) to the same float, and, for zero, its sign is known.
+std::optional<double> as_double(const Interval& x) {
+  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
+  return x.inf() == 0 ? 0.0 : x.inf();  // an exact zero is +0
+}
+std::optional<float> as_float(const Interval& x) {
+  if (!finite(x)) return std::nullopt;
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
+  if (lo != hi) return std::nullopt;
+  if (lo != 0) return lo;
+  if (x.inf() > 0 || (x.inf() == 0 && x.sup() == 0)) return 0.0f;
+  if (x.sup() < 0) return -0.0f;
+  return std::nullopt;
+}
+
+// --- Roots, exactly -------------------------------------------------------------------
+// X = -h / a and Z = delta / a^2 (Z >= 0).
+class ExactRoots {
+ public:
+  explicit ExactRoots(const Quantities<Dyadic>& q) : surd_(make_surd(q)) {}
+
+  const QuadraticSurd& surd() const { return surd_; }
+
+  double to_double(Root which) const {
+    switch (which) {
+      case Root::none:
+        return nan_double;
+      case Root::zero:
+        return 0.0;
+      case Root::x:
+        return surd_.to_double(1);  // Z = 0
+      case Root::twice_x:
+        return round_to_double(mpq_class(2 * surd_.x()));
+      case Root::near:
+        return surd_.to_double(-1);
+      case Root::far:
+        return surd_.to_double(1);
+    }
+    return nan_double;
+  }
+  float to_float(Root which) const {
+    switch (which) {
+      case Root::none:
+        return nan_float;
+      case Root::zero:
+        return 0.0f;
+      case Root::x:
+        return surd_.to_float(1);
+      case Root::twice_x:
+        return round_to_float(mpq_class(2 * surd_.x()));
+      case Root::near:
+        return surd_.to_float(-1);
+      case Root::far:
+        return surd_.to_float(1);
+    }
+    return nan_float;
+  }
+
+ private:
+  static QuadraticSurd make_surd(const Quantities<Dyadic>& q) {
+    Fraction x = fraction(-q.h, q.a), z = fraction(q.delta, q.a * q.a);
+    return QuadraticSurd(std::move(x.n), std::move(x.d), std::move(z.n), std::move(z.d));
+  }
+  QuadraticSurd surd_;
+};
+
+void fill_exactly(const Plan& plan, const Request& request, const ExactRoots& roots,
+                  SphereVerdict& out) {
+  if (plan.t != Root::none && request.t_double) out.t_double = roots.to_double(plan.t);
+  if (plan.t != Root::none && request.t_float) out.t_float = roots.to_float(plan.t);
+  if (plan.other != Root::none) {
+    out.other_double = roots.to_double(plan.other);
+    out.other_float = roots.to_float(plan.other);
+  }
+}
+
+SphereVerdict fresh() {
+  SphereVerdict v;
+  v.t_double = v.other_double = nan_double;
+  v.t_float = v.other_float = nan_float;
+  return v;
+}
+
+}  // namespace
+
+SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
+                           const Request& request) {
+  const auto& u = ray.direction;
+  if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0)) {
+    SphereVerdict v = fresh();
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    v.filter_decided = !request.exact_strings;  // no arithmetic at all
+    return v;
+  }
+
+  if (!request.exact_strings) {
+    SphereVerdict v = fresh();
+    Plan plan;
+    bool decided;
+    // The enclosures of the values asked for (empty when not asked for).
+    std::optional<Interval> t_enclosure, other_enclosure;
+    const bool want_t = request.t_double || request.t_float;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
+      const auto q = quantities<Interval>(ray, sphere);
+      decided = resolve(q, v, plan);
+      if (decided && want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
+      if (decided && plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
+    }
+    if (decided) {
+      std::optional<ExactRoots> exact;
+      const auto roots = [&]() -> ExactRoots& {
+        if (!exact) exact.emplace(quantities<Dyadic>(ray, sphere));
+        return *exact;
+      };
+      if (t_enclosure && request.t_double) {
+        const auto d = as_double(*t_enclosure);
+        v.t_double = d ? *d : roots().to_double(plan.t);
+      }
+      if (t_enclosure && request.t_float) {
+        const auto f = as_float(*t_enclosure);
+        v.t_float = f ? *f : roots().to_float(plan.t);
+      }
+      if (other_enclosure) {
+        const auto d = as_double(*other_enclosure);
+        v.other_double = d ? *d : roots().to_double(plan.other);
+        const auto f = as_float(*other_enclosure);
+        v.other_float = f ? *f : roots().to_float(plan.other);
+      }
+      v.filter_decided = !exact;
+      return v;
+    }
+  }
+
+  SphereVerdict v = fresh();
+  Plan plan;
+  const auto q = quantities<Dyadic>(ray, sphere);
+  resolve(q, v, plan);
+  if (plan.other != Root::none) {  // Z >= 0 (every t has an other root)
+    const ExactRoots roots(q);
+    fill_exactly(plan, request, roots, v);
+    if (request.exact_strings) {
+      v.x_exact = roots.surd().x().get_str();
+      v.z_exact = roots.surd().z().get_str();
+    }
+  }
+  return v;
+}
+
+}  // namespace rayrobust::oracle

@@ -1,0 +1,191 @@
+// The Boost.Multiprecision ray-sphere oracle (see sphere_oracle_mp.hpp; the contract is
+// oracle/sphere_verdict.hpp).
+//
+// Method. As in triangle_oracle_mp.cpp: every double is m * 2^e with an integer m; scaled
+// by 2^-E, E the smallest e over the ten coordinates, the case has integer coordinates.
+// a = u.u, h = u.f, k = f.f - r^2 and the discriminant Q = h^2 - a k are then integers
+// (all of degree two or four), and every quantity of the contract is of degree zero:
+//   D = Q / (a r^2),  O = k / r^2,  X = -h / a,  Z = Q / a^2,  X -+ sqrt(Z) = (-h -+ sqrt Q) / a.
+// Signs and buckets come from the integers; the roots are rounded exactly by
+// detail::round_root (integer square roots and exact comparisons, no floating point
+// between the exact value and the result).
+#include "oracle/sphere_oracle_mp.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+#include "oracle/mp_exact.hpp"
+
+namespace rayrobust::oracle::mp {
+namespace {
+
+using namespace detail;  // oracle/mp_exact.hpp
+
+template <class Int>
+struct IVec {
+  Int x, y, z;
+};
+
+template <class Int>
+Int dot(const IVec<Int>& a, const IVec<Int>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// The verdict from the integer coordinates: p, u, c (three each), then r.
+template <class Int>
+SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Request& request) {
+  std::array<Int, 10> w;
+  for (std::size_t k = 0; k < 10; ++k) {
+    w[k] = d[k].m == 0 ? Int(0) : shifted(Int(d[k].m), d[k].e - e_min);
+  }
+  const IVec<Int> u{w[3], w[4], w[5]};
+  const IVec<Int> f{w[0] - w[6], w[1] - w[7], w[2] - w[8]};  // p - c
+  const Int r2 = w[9] * w[9];
+
+  const Int a = dot(u, u);          // > 0
+  const Int h = dot(u, f);          // b = 2h
+  const Int k = dot(f, f) - r2;     // sign of O
+  const Int disc = h * h - a * k;   // sign of D; Z = disc / a^2
+  const Int ar2 = a * r2;
+
+  SphereVerdict verdict;
+  verdict.decision = Decision::miss;
+  verdict.boundary = BoundaryKind::none;
+  verdict.margin_bucket = zero_margin_bucket;
+  verdict.margin = 0;
+  verdict.t_double = verdict.other_double = std::numeric_limits<double>::quiet_NaN();
+  verdict.t_float = verdict.other_float = std::numeric_limits<float>::quiet_NaN();
+
+  auto bucket = [](const Int& num, const Int& den) {  // floor(log2 |num| / den), num != 0
+    return static_cast<int>(floor_log2(Int(abs(num)), den));
+  };
+  auto value = [](const Int& num, const Int& den) {  // |num| / den for display
+    return round_quotient<double>(false, Int(abs(num)), den);
+  };
+
+  if (disc.sign() < 0) {  // D < 0: the line misses the sphere; Z < 0, no roots
+    verdict.margin_bucket = bucket(disc, ar2);
+    verdict.margin = -value(disc, ar2);
+    return verdict;
+  }
+
+  // Z >= 0 from here on: both roots are real.
+  if (request.exact_strings) {
+    verdict.x_exact = fraction(Int(-h), a);
+    verdict.z_exact = fraction(disc, Int(a * a));
+  }
+  const Int A = -h;  // roots (A -+ sqrt(disc)) / a
+  enum class Root { near, far, x, twice_x, zero };
+  auto set = [&](Root t, Root other) {
+    auto rounded = [&]<class T>(Root which) -> T {
+      switch (which) {
+        case Root::near: return round_root<T>(A, -1, disc, a);
+        case Root::far: return round_root<T>(A, +1, disc, a);
+        case Root::x: return round_quotient<T>(A.sign() < 0, Int(abs(A)), a);
+        case Root::twice_x: return round_quotient<T>(A.sign() < 0, Int(abs(A)), a, 1);
+        case Root::zero: break;
+      }
+      return T(0);
+    };
+    // The Request flags gate t only: the contract gives the other root whenever Z >= 0.
+    const bool has_t = verdict.decision != Decision::miss;
+    if (has_t && request.t_double) verdict.t_double = rounded.template operator()<double>(t);
+    if (has_t && request.t_float) verdict.t_float = rounded.template operator()<float>(t);
+    verdict.other_double = rounded.template operator()<double>(other);
+    verdict.other_float = rounded.template operator()<float>(other);
+  };
+
+  if (k.is_zero()) {  // O == 0: the origin is on the sphere; the roots are 0 and 2X
+    verdict.decision = Decision::boundary;
+    verdict.boundary = BoundaryKind::origin;
+    set(Root::zero, Root::twice_x);
+  } else if (disc.is_zero()) {  // D == 0: the line touches the sphere at t = X
+    if (h.sign() < 0) {
+      verdict.decision = Decision::boundary;
+      verdict.boundary = BoundaryKind::tangent;
+    } else {  // touching behind the origin
+      verdict.margin_bucket = bucket(k, r2);
+      verdict.margin = -value(k, r2);
+    }
+    set(Root::x, Root::x);
+  } else if (k.sign() < 0) {  // inside: the far root is the only positive one
+    verdict.decision = Decision::hit;
+    verdict.root = 2;
+    verdict.margin_bucket = bucket(k, r2);
+    verdict.margin = value(k, r2);
+    set(Root::far, Root::near);
+  } else if (h.sign() < 0) {  // outside, moving towards it: both roots positive
+    verdict.decision = Decision::hit;
+    verdict.root = 1;
+    // floor(log2) is monotone: the bucket of min(D, O) is the smaller bucket.
+    verdict.margin_bucket = std::min(bucket(disc, ar2), bucket(k, r2));
+    verdict.margin = std::min(value(disc, ar2), value(k, r2));
+    set(Root::near, Root::far);
+  } else {  // outside, moving away: both roots negative
+    verdict.margin_bucket = bucket(k, r2);
+    verdict.margin = -value(k, r2);
+    // No t. The contract names no other root here: the far root X + sqrt(Z), the one
+    // nearest t = 0 (the root a faulty t > 0 test would take), as the primary does.
+    set(Root::far, Root::far);
+  }
+  return verdict;
+}
+
+}  // namespace
+
+SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
+                           const Request& request) {
+  if (!geom::all_finite(ray.origin) || !geom::all_finite(ray.direction) ||
+      !geom::all_finite(sphere.centre) || !std::isfinite(sphere.radius)) {
+    throw std::invalid_argument("rayrobust::oracle::mp::judge_sphere: non-finite input");
+  }
+
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  constexpr float nanf = std::numeric_limits<float>::quiet_NaN();
+  const auto& u = ray.direction;
+  if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0)) {
+    SphereVerdict verdict;
+    verdict.decision = Decision::boundary;
+    verdict.boundary = BoundaryKind::degenerate;
+    verdict.margin_bucket = zero_margin_bucket;
+    verdict.margin = 0;
+    verdict.t_double = verdict.other_double = nan;
+    verdict.t_float = verdict.other_float = nanf;
+    return verdict;
+  }
+
+  const std::array<double, 10> x = {ray.origin.x,     ray.origin.y,     ray.origin.z,
+                                    u.x,              u.y,              u.z,
+                                    sphere.centre.x,  sphere.centre.y,  sphere.centre.z,
+                                    sphere.radius};
+  std::array<Dyadic, 10> d{};
+  long e_min = std::numeric_limits<long>::max();
+  for (std::size_t k = 0; k < 10; ++k) {
+    d[k] = decompose(x[k]);
+    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
+  }
+
+  // Bit bound: every integer coordinate is below 2^B. Then f < 2^(B+1), a < 2^(2B+2),
+  // |h| < 2^(2B+3), |k| < 2^(2B+4), |Q| < 2^(4B+7). A nonzero root is above 2^-(4B+7)
+  // (|A^2 - Q| >= 1 when it cancels) and below 2^(2B+5), so round_root shifts Q by at
+  // most 2 (4B + 59) bits: its integers stay below 2^(12B+127), and the exponent search
+  // and the buckets below that. 12B + 160 bits are enough for every intermediate.
+  long B = 0;
+  for (const Dyadic& v : d) {
+    if (v.m == 0) continue;
+    const long bits = std::bit_width(static_cast<std::uint64_t>(v.m < 0 ? -v.m : v.m));
+    B = std::max(B, bits + (v.e - e_min));
+  }
+  SphereVerdict verdict = 12 * B + 160 <= static_cast<long>(fixed_bits) - 8
+                              ? judge_exact<FixedInt>(d, e_min, request)
+                              : judge_exact<BigInt>(d, e_min, request);
+  verdict.filter_decided = false;
+  return verdict;
+}
+
+}  // namespace rayrobust::oracle::mp

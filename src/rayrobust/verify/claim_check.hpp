@@ -1,0 +1,31 @@
+// Whether one judged case breaks a claim: the outcome is forbidden by the claim, the
+// case's class is one the claim speaks of, and its margin is at least the claim's.
+// Campaigns evaluate claims on tallies (campaign.cpp); fuzz targets, case by case,
+// with this.
+#pragma once
+
+#include <string_view>
+
+#include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/verify/outcome.hpp"
+
+namespace rayrobust::verify {
+
+constexpr bool claim_covers_class(std::string_view classes, std::string_view cls) {
+  if (classes == "*") return true;
+  while (!classes.empty()) {
+    const auto comma = classes.find(',');
+    if (classes.substr(0, comma) == cls) return true;
+    if (comma == std::string_view::npos) break;
+    classes.remove_prefix(comma + 1);
+  }
+  return false;
+}
+
+constexpr bool breaks_claim(const kernels::Claim& claim, std::string_view cls, Outcome outcome,
+                            int margin_bucket) {
+  return (artefact_of(outcome) & claim.forbidden) && claim_covers_class(claim.classes, cls) &&
+         margin_bucket >= claim.min_margin_log2;
+}
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,50 @@
+#include <cmath>
+
+#include "oracle/sphere_oracle.hpp"
+#include "rayrobust/verify/sphere_case.hpp"
+
+namespace rayrobust::verify {
+
+template <fp::Scalar T>
+SphereTruth judge(const SphereCase<T>& c, bool exact_strings) {
+  SphereTruth truth;
+  if (!geom::all_finite(c.ray.origin) || !geom::all_finite(c.ray.direction) ||
+      !geom::all_finite(c.sphere.centre) || !std::isfinite(c.sphere.radius)) {
+    truth.input_finite = false;
+    return truth;
+  }
+  oracle::Request request;
+  request.t_double = std::is_same_v<T, double>;
+  request.t_float = std::is_same_v<T, float>;
+  request.exact_strings = exact_strings;
+  truth.verdict = oracle::judge_sphere(geom::convert<double>(c.ray), geom::convert<double>(c.sphere), request);
+  truth.margin_bucket = truth.verdict.margin_bucket;
+  truth.filter_decided = truth.verdict.filter_decided;
+  return truth;
+}
+
+template <fp::Scalar T>
+CaseResult classify(const SphereTruth& truth, const kernels::SphereHit<T>& a) {
+  if (a.hit && !std::isfinite(a.t)) return {Outcome::nonfinite};
+  switch (truth.verdict.decision) {
+    case oracle::Decision::boundary:
+      return {Outcome::boundary};
+    case oracle::Decision::miss:
+      return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
+    case oracle::Decision::hit: {
+      if (!a.hit) return {Outcome::false_miss};
+      const auto error = fp::ulp_distance(a.t, truth.template t<T>());
+      const T other = truth.template other<T>();
+      if (std::isfinite(other) && fp::ulp_distance(a.t, other) < error) return {Outcome::wrong_root};
+      return {Outcome::correct_hit, error};
+    }
+  }
+  return {Outcome::correct_miss};
+}
+
+template SphereTruth judge<float>(const SphereCase<float>&, bool);
+template SphereTruth judge<double>(const SphereCase<double>&, bool);
+template CaseResult classify<float>(const SphereTruth&, const kernels::SphereHit<float>&);
+template CaseResult classify<double>(const SphereTruth&, const kernels::SphereHit<double>&);
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,318 @@
+// The two sphere oracles, written independently (CGAL interval filter + GMP + MPFR;
+// Boost.Multiprecision alone), agree on every decision, boundary kind, root, margin
+// bucket, correctly rounded t and other root (bit for bit, signed zeros included) and
+// exact X and Z, on adversarial cases: rays aimed at tangency (offset exactly r, and
+// r (1 +- 2^-k) for k up to 60), origins exactly on the surface (lattice points of
+// spheres) and one ulp off it, origins inside, spheres far away (1e1..1e15), extreme
+// magnitudes (log-uniform over 2^-500..2^500) and raw finite bit patterns. The primary
+// runs twice: through its filter (default request) and exactly (exact strings).
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "oracle/sphere_oracle.hpp"
+#include "oracle/sphere_oracle_mp.hpp"
+
+namespace ro = rayrobust::oracle;
+namespace rg = rayrobust::geom;
+
+namespace {
+
+using V = rg::Vec3<double>;
+
+struct Case {
+  V p, u, c;
+  double r = 1;
+};
+
+std::string hex(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
+
+std::string describe(const Case& k) {
+  std::string s = "p=(" + hex(k.p.x) + ", " + hex(k.p.y) + ", " + hex(k.p.z) + ") u=(" +
+                  hex(k.u.x) + ", " + hex(k.u.y) + ", " + hex(k.u.z) + ") c=(" + hex(k.c.x) +
+                  ", " + hex(k.c.y) + ", " + hex(k.c.z) + ") r=" + hex(k.r);
+  return s;
+}
+
+// Bit-identical, or both NaN.
+bool same(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool same(float a, float b) {
+  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+}
+
+void expect_agreement(const Case& k) {
+  RC_PRE(rg::all_finite(k.p) && rg::all_finite(k.u) && rg::all_finite(k.c) && std::isfinite(k.r));
+  const rg::Ray<double> ray{k.p, k.u};
+  const rg::Sphere<double> sphere{k.c, k.r};
+  ro::Request exact;
+  exact.exact_strings = true;
+  const ro::Request fast;  // the primary's filtered path
+  RC_LOG() << describe(k) << "\n";
+  const auto a = ro::judge_sphere(ray, sphere, exact);
+  const auto f = ro::judge_sphere(ray, sphere, fast);
+  const auto b = ro::mp::judge_sphere(ray, sphere, exact);
+  for (const auto* v : {&f, &a}) {
+    RC_ASSERT(b.decision == v->decision);
+    RC_ASSERT(b.boundary == v->boundary);
+    RC_ASSERT(b.root == v->root);
+    RC_ASSERT(b.margin_bucket == v->margin_bucket);
+    RC_ASSERT(same(b.t_double, v->t_double));
+    RC_ASSERT(same(b.t_float, v->t_float));
+    RC_ASSERT(same(b.other_double, v->other_double));
+    RC_ASSERT(same(b.other_float, v->other_float));
+  }
+  RC_ASSERT(a.x_exact == b.x_exact);
+  RC_ASSERT(a.z_exact == b.z_exact);
+  RC_ASSERT(f.x_exact.empty() && f.z_exact.empty());
+  RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary) +
+         (b.root ? "/root" + std::to_string(b.root) : std::string()));
+}
+
+// ---- generators ----------------------------------------------------------------------
+
+double p2(int k) { return std::ldexp(1.0, k); }
+
+// Uniform over [lo, hi) at every RapidCheck size (gen::inRange narrows its range at
+// small sizes, which would starve the far ends: large exponents, large offsets).
+template <class T>
+T uniform(T lo, T hi) {
+  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
+}
+
+// A double m 2^e with a random mantissa of up to `bits` bits, e in [lo, hi].
+double dyadic(int bits, int lo, int hi) {
+  const auto m = uniform<std::int64_t>(1, std::int64_t{1} << bits);
+  return std::ldexp(static_cast<double>(m), uniform(lo, hi + 1) - bits);
+}
+
+double signed_(double x) { return *rc::gen::element(0, 1) ? -x : x; }
+
+// Unit-ish magnitudes: small exact grids (exact sums stay exact) and full mantissas.
+double unitish() {
+  switch (uniform(0, 3)) {
+    case 0: return *rc::gen::element(1.0, 0.5, 0.75, 2.0, 3.0, 5.0, 0.375);
+    case 1: return dyadic(8, -1, 2);
+    default: return dyadic(53, -1, 2);
+  }
+}
+
+double small_coordinate() {
+  switch (uniform(0, 3)) {
+    case 0: return 0.0;
+    case 1: return static_cast<double>(uniform(-8, 9)) / 4;
+    default: return signed_(dyadic(53, -4, 4));
+  }
+}
+
+V small_vector() { return {small_coordinate(), small_coordinate(), small_coordinate()}; }
+
+// Assign (x, y, z) given along the axes (i, j, l), a permutation of (0, 1, 2).
+V along(const std::array<int, 3>& axes, double x, double y, double z) {
+  V v;
+  v[axes[0]] = x;
+  v[axes[1]] = y;
+  v[axes[2]] = z;
+  return v;
+}
+
+std::array<int, 3> random_axes() {
+  return *rc::gen::element(std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 1},
+                           std::array<int, 3>{1, 0, 2}, std::array<int, 3>{1, 2, 0},
+                           std::array<int, 3>{2, 0, 1}, std::array<int, 3>{2, 1, 0});
+}
+
+// r (1 + sign 2^-k), rounded to the nearest double (exact while k is small).
+double perturbed(double r, int sign, int k) { return sign == 0 ? r : r * (1 + sign * p2(-k)); }
+
+// Rays aimed at tangency: the line at distance exactly r from the centre, or
+// r (1 +- 2^-k), along an axis or along a Pythagorean direction; starting before or
+// after the tangent point (tangent behind), u of any length.
+Case tangency_case() {
+  Case k;
+  k.r = unitish();
+  const int sign = *rc::gen::element(-1, 0, 0, 1);
+  const int bits = uniform(1, 61);
+  const double L = signed_(*rc::gen::element(1.0, 2.0, 0.5, 3.0, 1e3, 1.0 + p2(-30)));
+  const auto axes = random_axes();
+  k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
+  const double scale_u = *rc::gen::element(1.0, 2.0, 0.25, 3.0, p2(40), p2(-40), 0.1);
+  switch (uniform(0, 3)) {
+    case 0: {  // along an axis, offset along another
+      const V offset = along(axes, 0, perturbed(k.r, sign, bits), 0);
+      const V dir = along(axes, 1, 0, 0);
+      k.u = scale_u * dir;
+      k.p = k.c + (offset - L * dir);
+      break;
+    }
+    case 1: {  // offset in two axes: |offset|^2 = r^2 (1 - 2^-i)^2 + r^2 4^-j
+      const int i = uniform(1, 54), j = uniform(1, 61);
+      const double x = *rc::gen::element(0, 1) ? k.r : k.r - k.r * p2(-i);
+      const V offset = along(axes, 0, x, k.r * p2(-j));
+      const V dir = along(axes, 0, 0, 1);
+      k.u = scale_u * dir;
+      k.p = k.c + (offset - L * dir);
+      break;
+    }
+    default: {  // Pythagorean: u = (a, b) in a plane, offset (-b, a) m with r = c m
+      const auto t = *rc::gen::element(std::array<double, 3>{3, 4, 5}, std::array<double, 3>{5, 12, 13},
+                                       std::array<double, 3>{8, 15, 17}, std::array<double, 3>{20, 21, 29});
+      const double m = *rc::gen::element(1.0, 0.5, 3.0, 0.375, 1.0 / 1024);
+      k.r = t[2] * m;
+      const double s = sign == 0 ? 1 : 1 + sign * p2(-bits);
+      const V offset = along(axes, -t[1] * m * s, t[0] * m * s, 0);
+      const V dir = along(axes, t[0], t[1], 0);
+      k.u = scale_u * dir;
+      k.p = k.c + (offset - L * dir);
+      break;
+    }
+  }
+  if (uniform(0, 4) == 0) k.u = -k.u;  // away from the sphere
+  return k;
+}
+
+// Origins exactly on the surface: lattice points of integer spheres, scaled by a power
+// of two, any direction (radial, along the tangent plane, random); sometimes one ulp off.
+Case surface_case() {
+  Case k;
+  const auto t = *rc::gen::element(std::array<double, 4>{3, 4, 0, 5}, std::array<double, 4>{1, 2, 2, 3},
+                                   std::array<double, 4>{2, 3, 6, 7}, std::array<double, 4>{1, 4, 8, 9},
+                                   std::array<double, 4>{4, 4, 7, 9}, std::array<double, 4>{2, 6, 9, 11},
+                                   std::array<double, 4>{0, 0, 1, 1});
+  const auto axes = random_axes();
+  const double m = p2(*rc::gen::element(0, 0, -1, 3, -30, 200, -200, 500, -500));
+  V v = along(axes, signed_(t[0]) * m, signed_(t[1]) * m, signed_(t[2]) * m);
+  k.r = t[3] * m;
+  k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : m * V{*rc::gen::element(0.0, 1.0, -2.0, 0.5), 0, 3};
+  k.p = k.c + v;
+  switch (uniform(0, 4)) {
+    case 0: k.u = signed_(1.0) * v; break;                        // radial, in or out
+    case 1: k.u = V{-v.y, v.x, 0}; break;                        // h = 0 if v.z == 0
+    case 2: k.u = cross(v, V{1, 2, 3}); break;                    // in the tangent plane
+    default: k.u = small_vector(); break;
+  }
+  if (uniform(0, 3) == 0) {  // one ulp in or out, in one coordinate
+    const int i = uniform(0, 3);
+    k.p[i] = std::nextafter(k.p[i], signed_(1.0) * std::numeric_limits<double>::infinity());
+  }
+  return k;
+}
+
+// Origins inside (or on) the sphere: centre plus a fraction of r per coordinate.
+Case inside_case() {
+  Case k;
+  k.r = unitish();
+  k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
+  const auto frac = rc::gen::map(rc::gen::resize(rc::kNominalSize, rc::gen::inRange(-4, 5)),
+                                 [](int x) { return x / 8.0; });
+  V off{*frac, *frac, *frac};
+  if (*rc::gen::element(0, 1)) off = V{signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1))};
+  k.p = k.c + k.r * off;
+  k.u = small_vector();
+  if (*rc::gen::element(0, 1)) k.u = (k.c - k.p) + k.r * V{*frac, *frac, *frac};
+  return k;
+}
+
+// Spheres far away, 1e1..1e15, aimed at (and near tangency of) from near the origin.
+Case far_case() {
+  Case k;
+  const double dist = std::pow(10.0, uniform(1, 16));
+  const auto axes = random_axes();
+  k.r = *rc::gen::element(1.0, 0.5, unitish(), dist * 1e-3, dist * 0.5);
+  switch (uniform(0, 3)) {
+    case 0: {  // on an axis, exact tangency or r (1 +- 2^-k) offsets
+      k.c = along(axes, dist, 0, 0);
+      const int sign = *rc::gen::element(-1, 0, 1);
+      k.p = along(axes, 0, perturbed(k.r, sign, uniform(1, 61)), 0);
+      k.u = along(axes, signed_(1.0) * *rc::gen::element(1.0, 3.0, 1e-10), 0, 0);
+      break;
+    }
+    case 1: {  // aimed from near the origin at a point about r from the centre
+      k.c = dist * V{signed_(unitish()), signed_(unitish()), signed_(unitish())};
+      k.p = small_vector();
+      const auto frac = rc::gen::map(rc::gen::resize(rc::kNominalSize, rc::gen::inRange(-8, 9)),
+                                     [](int x) { return x / 8.0; });
+      k.u = (k.c + k.r * V{*frac, *frac, *frac}) - k.p;
+      break;
+    }
+    default: {  // random direction
+      k.c = dist * V{signed_(unitish()), signed_(unitish()), signed_(unitish())};
+      k.p = small_vector();
+      k.u = small_vector();
+      break;
+    }
+  }
+  return k;
+}
+
+// Log-uniform magnitudes over 2^-500..2^500: independent coordinates, or a unit-ish
+// case of another class scaled exactly by 2^s (u by its own 2^t).
+double extreme() {
+  if (uniform(0, 8) == 0) return 0.0;
+  return signed_(std::ldexp(dyadic(53, 0, 0), uniform(-500, 501)));
+}
+
+Case extreme_case() {
+  Case k;
+  if (*rc::gen::element(0, 1)) {
+    k.p = {extreme(), extreme(), extreme()};
+    k.u = {extreme(), extreme(), extreme()};
+    k.c = {extreme(), extreme(), extreme()};
+    k.r = extreme();
+    if (*rc::gen::element(0, 1)) k.c = k.p + V{extreme(), extreme(), extreme()};  // mixed scales
+    return k;
+  }
+  k = *rc::gen::element(0, 1, 2) == 0 ? tangency_case() : (*rc::gen::element(0, 1) ? surface_case() : inside_case());
+  const int s = uniform(-500, 501), t = uniform(-500, 501);
+  auto sc = [](const V& v, int e) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
+  k.p = sc(k.p, s);
+  k.c = sc(k.c, s);
+  k.r = std::ldexp(k.r, s);
+  k.u = sc(k.u, t);
+  return k;
+}
+
+// Raw finite bit patterns (subnormals, the extremes of the range); some coordinates
+// shared so that the integers are not all of one scale.
+double raw() {
+  for (;;) {
+    const double x = std::bit_cast<double>(*rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
+    if (std::isfinite(x)) return x;
+  }
+}
+
+Case raw_case() {
+  Case k{{raw(), raw(), raw()}, {raw(), raw(), raw()}, {raw(), raw(), raw()}, raw()};
+  switch (uniform(0, 4)) {
+    case 0: k.c = k.p; break;        // origin at the centre: inside
+    case 1: k.r = std::abs(k.p.x - k.c.x); break;  // the origin near the surface
+    default: break;
+  }
+  return k;
+}
+
+}  // namespace
+
+RC_GTEST_PROP(SphereOracleAgreement, AimedAtTangency, ()) { expect_agreement(tangency_case()); }
+
+RC_GTEST_PROP(SphereOracleAgreement, OriginOnTheSurface, ()) { expect_agreement(surface_case()); }
+
+RC_GTEST_PROP(SphereOracleAgreement, OriginInside, ()) { expect_agreement(inside_case()); }
+
+RC_GTEST_PROP(SphereOracleAgreement, FarSpheres, ()) { expect_agreement(far_case()); }
+
+RC_GTEST_PROP(SphereOracleAgreement, ExtremeMagnitudes, ()) { expect_agreement(extreme_case()); }
+
+RC_GTEST_PROP(SphereOracleAgreement, RawFiniteBitPatterns, ()) { expect_agreement(raw_case()); }
