@@ -38,9 +38,12 @@ struct SphereVerdict {
   // for misses and degenerate cases.
   double t_double = 0;
   float t_float = 0;
-  // The other root, correctly rounded, whenever Z >= 0 and the case is not degenerate
-  // (for hits: the root the answer is not; for tangents: X again); NaN otherwise.
-  // A kernel whose t is nearer to it than to t has hit the wrong root.
+  // The other root, correctly rounded, whenever Z >= 0 and the case is not degenerate,
+  // whatever the request; NaN otherwise. For hits: the root the answer is not; for
+  // tangents and tangents behind: X; for the origin on the surface: 2X (the root that
+  // is not 0); for a sphere behind: the far root X + sqrt(Z), the one nearest t = 0,
+  // which a broken t > 0 test would return. A kernel whose t is nearer to it than to
+  // t has hit the wrong root. A negative radius acts as |r| (only r^2 is read).
   double other_double = 0;
   float other_float = 0;
   bool filter_decided = false;
