@@ -1,0 +1,2 @@
+// Anchors the rayrobust_oracle_mp library; the helpers live in mp_exact.hpp.
+#include "oracle/mp_exact.hpp"

@@ -1,0 +1,34 @@
+// The ray-triangle variants (see registry.hpp).
+#pragma once
+
+#include "rayrobust/kernels/triangle.hpp"
+#include "rayrobust/kernels/triangle_wrong.hpp"
+#include "rayrobust/kernels/variant.hpp"
+
+namespace rayrobust::kernels {
+
+template <class T>
+using TriangleKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
+using TriangleVariant = Variant<TriangleKernel>;
+
+inline constexpr TriangleVariant triangle_variants[] = {
+    {"triangle.buss", RAYROBUST_BOTH(buss), buss_claims},
+    {"triangle.moller_trumbore", RAYROBUST_BOTH(moller_trumbore), moller_trumbore_claims},
+    {"triangle.woop_watertight", RAYROBUST_BOTH(woop_watertight), woop_watertight_claims},
+};
+
+inline constexpr TriangleVariant triangle_wrong_variants[] = {
+    {"triangle.wrong.buss_sign_error", RAYROBUST_BOTH(wrong::buss_sign_error), buss_claims,
+     "triangle.buss", "u_gamma computed with the wrong sign", "generic_decisions"},
+    {"triangle.wrong.buss_no_parallel_check", RAYROBUST_BOTH(wrong::buss_no_parallel_check),
+     buss_claims, "triangle.buss", "no test for u.n == 0; rejections written as x < 0",
+     "finite_output"},
+    {"triangle.wrong.moller_trumbore_no_t_check",
+     RAYROBUST_BOTH(wrong::moller_trumbore_no_t_check), moller_trumbore_claims,
+     "triangle.moller_trumbore", "the t > 0 test forgotten", "generic_decisions"},
+    {"triangle.wrong.woop_strict_edge", RAYROBUST_BOTH(wrong::woop_strict_edge),
+     woop_watertight_claims, "triangle.woop_watertight",
+     "strict <= 0 instead of < 0 on the edge opposite v2", "watertight"},
+};
+
+}  // namespace rayrobust::kernels
