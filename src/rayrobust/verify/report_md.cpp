@@ -23,7 +23,8 @@ std::string rate(std::uint64_t n, std::uint64_t of) {
   return buf;
 }
 
-// The ULP error below which a fraction q of the correct hits lie.
+// An upper bound, within 12.5%, on the ULP error below which a fraction q of the
+// correct hits lie (the top of the histogram bin that reaches q).
 std::string ulp_quantile(const Tally& t, double q) {
   std::uint64_t total = 0;
   for (const auto& [bin, n] : t.ulp_histogram) total += n;
@@ -31,7 +32,10 @@ std::string ulp_quantile(const Tally& t, double q) {
   std::uint64_t seen = 0;
   for (const auto& [bin, n] : t.ulp_histogram) {
     seen += n;
-    if (double(seen) >= q * double(total)) return bin <= 1 ? std::to_string(bin) : "<" + std::to_string(std::uint64_t(1) << bin);
+    if (double(seen) >= q * double(total)) {
+      const auto hi = std::min(ulp_bin_high(bin), t.ulp_max);
+      return (bin < 8 ? "" : "<=") + std::to_string(hi);
+    }
   }
   return "-";
 }
@@ -122,6 +126,7 @@ std::string report_markdown(const nlohmann::json& r) {
             }
             Tally one;
             one.ulp_histogram = it->second.ulp_histogram;
+            one.ulp_max = it->second.ulp_max;
             md << " " << ulp_quantile(one, 0.99) << " / " << it->second.ulp_max << " |";
           }
           md << "\n";

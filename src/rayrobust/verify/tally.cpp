@@ -16,16 +16,35 @@ int bucket_from_key(const std::string& key) {
   return key == "zero" ? oracle::zero_margin_bucket : std::stoi(key);
 }
 
+// Log-linear bins (as HDR histograms do): errors below 8 ULPs exactly, above that
+// 8 bins per octave, so any quantile read from the histogram is within 12.5%.
+int ulp_bin(std::uint64_t ulps) {
+  if (ulps < 8) return static_cast<int>(ulps);
+  const int width = static_cast<int>(std::bit_width(ulps));  // 2^(width-1) <= ulps < 2^width
+  return (width << 3) | static_cast<int>((ulps >> (width - 4)) & 7);
+}
+
+std::uint64_t ulp_bin_low(int bin) {
+  if (bin < 8) return static_cast<std::uint64_t>(bin);
+  const int width = bin >> 3;
+  return (std::uint64_t(8) | std::uint64_t(bin & 7)) << (width - 4);
+}
+
+std::uint64_t ulp_bin_high(int bin) {
+  if (bin < 8) return static_cast<std::uint64_t>(bin);
+  const int width = bin >> 3;
+  const std::uint64_t step = std::uint64_t(1) << (width - 4);
+  return ulp_bin_low(bin) + (step - 1);
+}
+
 std::string ulp_bin_label(int bin) {
-  if (bin <= 1) return std::to_string(bin);
-  if (bin >= 64) return "2^63+";
-  const std::uint64_t lo = std::uint64_t(1) << (bin - 1);
-  return std::to_string(lo) + "-" + std::to_string(2 * lo - 1);
+  const auto lo = ulp_bin_low(bin), hi = ulp_bin_high(bin);
+  return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
 }
 
 void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum) {
   const auto k = static_cast<std::size_t>(o);
-  const int bin = static_cast<int>(std::bit_width(ulp_error));
+  const int bin = ulp_bin(ulp_error);
   ++cases;
   ++outcomes[k];
   ++by_bucket[margin_bucket][k];

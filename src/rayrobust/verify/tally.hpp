@@ -34,7 +34,7 @@ struct Tally {
   std::uint64_t cases = 0;
   OutcomeCounts outcomes{};
   std::map<int, OutcomeCounts> by_bucket;          // margin bucket -> counts
-  std::map<int, std::uint64_t> ulp_histogram;      // bit_width(ulp error) -> count
+  std::map<int, std::uint64_t> ulp_histogram;      // ulp_bin(ulp error) -> count
   std::uint64_t ulp_max = 0;
   // Per stratum (e.g. far_origin's distance decade, 10^k): outcome counts and the
   // t error histogram, so growth with distance can be read off one tally.
@@ -62,7 +62,10 @@ struct Tally {
 // JSON keys of margin buckets: the integer, or "zero" for an exact boundary.
 std::string bucket_key(int bucket);
 int bucket_from_key(const std::string& key);
-// ULP histogram bins: "0", "1", "2-3", "4-7", ...
-std::string ulp_bin_label(int bin);
+// ULP histogram bins: exact below 8, then 8 log-linear bins per octave.
+int ulp_bin(std::uint64_t ulps);
+std::uint64_t ulp_bin_low(int bin);
+std::uint64_t ulp_bin_high(int bin);
+std::string ulp_bin_label(int bin);  // "5", or "96-103"
 
 }  // namespace rayrobust::verify

@@ -1,0 +1,57 @@
+// Tallies: the ULP histogram's bins, and merging.
+#include "rayrobust/verify/tally.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+namespace rv = rayrobust::verify;
+
+TEST(UlpBins, EveryValueLiesInItsBinAndBinsAreOrdered) {
+  int previous = -1;
+  for (std::uint64_t v = 0; v < (1u << 20); ++v) {
+    const int b = rv::ulp_bin(v);
+    ASSERT_LE(rv::ulp_bin_low(b), v);
+    ASSERT_GE(rv::ulp_bin_high(b), v);
+    ASSERT_GE(b, previous);  // monotone
+    previous = b;
+  }
+}
+
+RC_GTEST_PROP(UlpBins, BinsAreWithinAnEighthAtAnyMagnitude, (std::uint64_t v)) {
+  const int b = rv::ulp_bin(v);
+  RC_ASSERT(rv::ulp_bin_low(b) <= v);
+  RC_ASSERT(rv::ulp_bin_high(b) >= v);
+  // Relative width of a bin: at most 1/8 of its lower end.
+  RC_ASSERT(rv::ulp_bin_high(b) - rv::ulp_bin_low(b) <= rv::ulp_bin_low(b) / 8);
+}
+
+TEST(UlpBins, LargestValuesDoNotOverflow) {
+  const std::uint64_t max = ~std::uint64_t(0);
+  const int b = rv::ulp_bin(max);
+  EXPECT_EQ(rv::ulp_bin_high(b), max);
+  EXPECT_LE(rv::ulp_bin_low(b), max);
+}
+
+RC_GTEST_PROP(Tally, MergeIsCommutative, ()) {
+  const auto build = [](std::uint64_t first) {
+    rv::Tally t;
+    t.kernel = "k.v";
+    t.scalar = "float";
+    t.cls = "generic";
+    for (std::uint64_t i = first; i < first + 50; ++i) {
+      const auto outcome = static_cast<rv::Outcome>(i % rv::outcome_count);
+      t.add(outcome, static_cast<int>(i % 7) - 3, i * 977, static_cast<int>(i % 3));
+      t.offer(rv::severity_rank(outcome), static_cast<std::int64_t>(i % 5), i,
+              [&] { return nlohmann::json{{"outcome", "x"}, {"index", i}}; });
+    }
+    return t;
+  };
+  const auto a0 = *rc::gen::inRange<std::uint64_t>(0, 1000);
+  const auto b0 = *rc::gen::inRange<std::uint64_t>(1000, 2000);
+  auto ab = build(a0);
+  ab.merge(build(b0));
+  auto ba = build(b0);
+  ba.merge(build(a0));
+  RC_ASSERT(ab.to_json() == ba.to_json());
+  RC_ASSERT(rv::Tally::from_json(ab.to_json()).to_json() == ab.to_json());
+}
