@@ -326,10 +326,8 @@ void fill_exactly(const Plan& plan, const Request& request, const ExactRoots& ro
                   SphereVerdict& out) {
   if (plan.t != Root::none && request.t_double) out.t_double = roots.to_double(plan.t);
   if (plan.t != Root::none && request.t_float) out.t_float = roots.to_float(plan.t);
-  if (plan.other != Root::none) {
-    out.other_double = roots.to_double(plan.other);
-    out.other_float = roots.to_float(plan.other);
-  }
+  if (plan.other != Root::none && request.t_double) out.other_double = roots.to_double(plan.other);
+  if (plan.other != Root::none && request.t_float) out.other_float = roots.to_float(plan.other);
 }
 
 SphereVerdict fresh() {
@@ -380,9 +378,11 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
         const auto f = as_float(*t_enclosure);
         v.t_float = f ? *f : roots().to_float(plan.t);
       }
-      if (other_enclosure) {
+      if (other_enclosure && request.t_double) {
         const auto d = as_double(*other_enclosure);
         v.other_double = d ? *d : roots().to_double(plan.other);
+      }
+      if (other_enclosure && request.t_float) {
         const auto f = as_float(*other_enclosure);
         v.other_float = f ? *f : roots().to_float(plan.other);
       }

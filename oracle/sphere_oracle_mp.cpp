@@ -92,12 +92,12 @@ SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Req
       }
       return T(0);
     };
-    // The Request flags gate t only: the contract gives the other root whenever Z >= 0.
+    // The Request's scalars gate t and the other root alike.
     const bool has_t = verdict.decision != Decision::miss;
     if (has_t && request.t_double) verdict.t_double = rounded.template operator()<double>(t);
     if (has_t && request.t_float) verdict.t_float = rounded.template operator()<float>(t);
-    verdict.other_double = rounded.template operator()<double>(other);
-    verdict.other_float = rounded.template operator()<float>(other);
+    if (request.t_double) verdict.other_double = rounded.template operator()<double>(other);
+    if (request.t_float) verdict.other_float = rounded.template operator()<float>(other);
   };
 
   if (k.is_zero()) {  // O == 0: the origin is on the sphere; the roots are 0 and 2X

@@ -39,7 +39,7 @@ struct SphereVerdict {
   double t_double = 0;
   float t_float = 0;
   // The other root, correctly rounded, whenever Z >= 0 and the case is not degenerate,
-  // whatever the request; NaN otherwise. For hits: the root the answer is not; for
+  // for the scalars the request asks t for; NaN otherwise. For hits: the root the answer is not; for
   // tangents and tangents behind: X; for the origin on the surface: 2X (the root that
   // is not 0); for a sphere behind: the far root X + sqrt(Z), the one nearest t = 0,
   // which a broken t > 0 test would return. A kernel whose t is nearer to it than to

@@ -487,18 +487,19 @@ TEST(SphereOracleMp, ExactStringsOnlyWhenAsked) {
   EXPECT_EQ(v.x_exact, "");
   EXPECT_EQ(v.z_exact, "");
   EXPECT_FALSE(std::isnan(v.t_double));
-  // Without t_double there is no t_double (NaN); the other root does not depend on the
-  // Request (the contract gives it whenever Z >= 0).
+  // Without t_double there is neither t_double nor other_double (NaN): the request's
+  // scalars gate t and the other root alike.
   v = judge({0, 0.5, -2}, {0, 0, 1}, {0, 0, 0}, 1,
             Request{.t_double = false, .t_float = true, .exact_strings = false});
   EXPECT_TRUE(std::isnan(v.t_double));
-  EXPECT_TRUE(is_nearest<double>(2, 1, Q(3) / 4, v.other_double));
+  EXPECT_TRUE(std::isnan(v.other_double));
   EXPECT_FALSE(std::isnan(v.t_float));
+  EXPECT_TRUE(is_nearest<float>(2, 1, Q(3) / 4, v.other_float));
   v = judge({0, 0.5, -2}, {0, 0, 1}, {0, 0, 0}, 1,
             Request{.t_double = false, .t_float = false, .exact_strings = false});
   EXPECT_TRUE(std::isnan(v.t_double));
   EXPECT_TRUE(std::isnan(v.t_float));
-  EXPECT_TRUE(is_nearest<float>(2, 1, Q(3) / 4, v.other_float));
+  EXPECT_TRUE(std::isnan(v.other_float));
   EXPECT_EQ(v.decision, Decision::hit);
   EXPECT_EQ(v.margin_bucket, -1);
 }

@@ -383,7 +383,8 @@ TEST_P(SphereOracle, OnlyTheRequestedTIsFilled) {
   const auto v = ro::judge_sphere({{0, 0.5, -2}, {0, 0, 1}}, {{0, 0, 0}, 1}, request);
   EXPECT_TRUE(std::isnan(v.t_double));
   EXPECT_FALSE(std::isnan(v.t_float));
-  EXPECT_FALSE(std::isnan(v.other_double));  // always, when Z >= 0
+  EXPECT_TRUE(std::isnan(v.other_double));  // the request's scalars gate the other root too
+  EXPECT_FALSE(std::isnan(v.other_float));
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPaths, SphereOracle, testing::Values(false, true),
