@@ -320,6 +320,22 @@ for k in "${all_kernels[@]}"; do
     fail "replay prints one line for $k" "lines: $n"
   fi
 done
+# Every family's generated cases replay, with an exact line and its kernels' lines.
+mapfile -t families < <(grep -Eo '^family [a-z_]+' "$WORK/list.out" | cut -d' ' -f2)
+for fam in "${families[@]}"; do
+  cls=$(awk -v f="$fam" '$1 == "family" {cur = $2} cur == f && /^  classes:/ {getline; print $1; exit}' "$WORK/list.out")
+  run_rr "replay_$fam" replay --family "$fam" --seed 2 --class "$cls" --index 3 --scalar double
+  first_kernel=$(grep -Eo "^[[:space:]]+${fam}\.[a-z_]+" "$WORK/list.out" | head -n 1 | tr -d ' ')
+  if [ "$rc" -eq 0 ] && grep -q '^exact: ' "$WORK/replay_$fam.out" &&
+     grep -qE "^${first_kernel//./\\.}: " "$WORK/replay_$fam.out"; then
+    pass "replay --family $fam --class $cls works"
+  else
+    fail "replay --family $fam --class $cls works" "exit status: $rc" "stdout: $(head -c 400 "$WORK/replay_$fam.out" | tr '\n' '~')"
+  fi
+done
+expect_usage_error "replay of an unknown family" replay --family nosuch --class generic --index 0
+expect_usage_error "replay of a class the family lacks" replay --family sphere --class shared_edge --index 0
+
 # The same case twice gives the same output.
 run_rr replay_gen2 replay --seed 1 --class near_edge --index 5 --scalar float
 if cmp -s "$WORK/replay_gen.out" "$WORK/replay_gen2.out"; then
