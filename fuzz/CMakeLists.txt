@@ -24,3 +24,7 @@ endfunction()
 
 rayrobust_fuzz_target(triangle_fuzz triangle)
 rayrobust_fuzz_target(sphere_fuzz sphere)
+rayrobust_fuzz_target(cylinder_fuzz cylinder)
+rayrobust_fuzz_target(plane_fuzz plane)
+rayrobust_fuzz_target(quadric_fuzz quadric)
+rayrobust_fuzz_target(convex_fuzz convex)

@@ -71,3 +71,155 @@ for double in (False, True):
         for index in (0, 1, 2):
             sphere_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         sphere_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, -1))
+
+# Cylinder: ray origin, direction, base, axis, radius (see fuzz/cylinder_fuzz.cpp).
+cylinder_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "cylinder")
+os.makedirs(cylinder_dir, exist_ok=True)
+
+def cylinder_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(cylinder_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def cylinder_structured(name, double, cls, seed, index, steps=(0,) * 7):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<7b", *steps)
+    open(os.path.join(cylinder_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+cyl = [0, 0, 0, 0, 0, 2, 1]  # base, axis, radius: |x, y| <= 1, 0 <= z <= 2
+for double in (False, True):
+    s = "double" if double else "float"
+    cylinder_raw(f"raw_side_{s}", double, [-3, 0, 1, 1, 0, 0] + cyl)
+    cylinder_raw(f"raw_cap_{s}", double, [0, 0, -1, 0, 0, 1] + cyl)
+    cylinder_raw(f"raw_inside_{s}", double, [0, 0, 1, 1, 0, 0] + cyl)
+    cylinder_raw(f"raw_above_{s}", double, [-3, 0, 3, 1, 0, 0] + cyl)
+    cylinder_raw(f"raw_diagonal_past_{s}", double, [-3, 0, -3, 1, 0, 0.5] + cyl)
+    cylinder_raw(f"raw_tangent_{s}", double, [1, -3, 1, 0, 1, 0] + cyl)
+    cylinder_raw(f"raw_in_cap_plane_{s}", double, [-3, 0, 2, 1, 0, 0] + cyl)
+    cylinder_raw(f"raw_on_side_surface_{s}", double, [1, 0, -1, 0, 0, 1] + cyl)
+    cylinder_raw(f"raw_through_rim_{s}", double, [-2, 0, 3, 1, 0, -1] + cyl)
+    cylinder_raw(f"raw_origin_on_cap_{s}", double, [0, 0, 0, 1, 0, 1] + cyl)
+    cylinder_raw(f"raw_zero_axis_{s}", double, [-3, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1])
+    cylinder_raw(f"raw_far_{s}", double, [-1e7, 0, 1, 1, 0, 0] + cyl)
+    cylinder_raw(f"raw_huge_{s}", double, [-1e300 if double else -1e38, 0, 1, 1, 0, 0] + cyl)
+    cylinder_raw(f"raw_subnormal_{s}", double, [-3e-310 if double else -3e-40, 0, 1e-310 if double else 1e-40, 1, 0, 0,
+                                                 0, 0, 0, 0, 0, 2e-310 if double else 2e-40, 1e-310 if double else 1e-40])
+    cylinder_raw(f"raw_nan_{s}", double, [nan, 0, 1, 1, 0, 0] + cyl)
+    for cls in range(7):
+        for index in (0, 1, 2):
+            cylinder_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        cylinder_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, -1))
+
+# Plane and line (one target): ray origin, direction, plane normal, offset (see
+# fuzz/plane_fuzz.cpp).
+plane_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "plane")
+os.makedirs(plane_dir, exist_ok=True)
+
+def plane_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(plane_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def plane_structured(name, double, line, cls, seed, index, steps=(0,) * 7):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<7b", *steps)
+    head = (1 if double else 0) | 2 | (4 if line else 0)
+    open(os.path.join(plane_dir, name), "wb").write(bytes([head]) + body)
+
+for double in (False, True):
+    s = "double" if double else "float"
+    plane_raw(f"raw_ahead_{s}", double, [0, 0, 0, 0, 0, 1, 0, 0, 1, 2])
+    plane_raw(f"raw_behind_{s}", double, [0, 0, 0, 0, 0, -1, 0, 0, 1, 2])
+    plane_raw(f"raw_parallel_{s}", double, [0, 0, 0, 1, 0, 0, 0, 0, 1, 2])
+    plane_raw(f"raw_coplanar_{s}", double, [0, 0, 2, 1, 0, 0, 0, 0, 1, 2])
+    plane_raw(f"raw_origin_in_plane_{s}", double, [0, 0, 2, 0, 1, 1, 0, 0, 1, 2])
+    plane_raw(f"raw_zero_normal_{s}", double, [0, 0, 0, 0, 0, 1, 0, 0, 0, 2])
+    plane_raw(f"raw_zero_direction_{s}", double, [0, 0, 0, 0, 0, 0, 0, 0, 1, 2])
+    plane_raw(f"raw_nearly_parallel_{s}", double, [0, 0, 0, 1, 0, 2 ** -60, 0, 0, 1, 1])
+    plane_raw(f"raw_t_overflow_{s}", double, [0, 0, 0, 0, 0, 2 ** -20, 0, 0, 1, 1e300 if double else 1e38])
+    plane_raw(f"raw_t_underflow_{s}", double, [0, 0, 0, 0, 0, 2 ** 80, 0, 0, 1, 1e-300 if double else 1e-37])
+    plane_raw(f"raw_subnormal_{s}", double, [0, 0, 0, 0, 0, 1e-310 if double else 1e-40, 0, 0, 1e-310 if double else 1e-40, 1])
+    plane_raw(f"raw_nan_{s}", double, [nan, 0, 0, 0, 0, 1, 0, 0, 1, 2])
+    for line in (False, True):
+        f = "line" if line else "plane"
+        for cls in range(4):
+            for index in (0, 1, 2):
+                plane_structured(f"structured_{f}_c{cls}_i{index}_{s}", double, line, cls, 1, index)
+            plane_structured(f"structured_{f}_c{cls}_nudged_{s}", double, line, cls, 7, 3, (1, -1, 2, -2, 1, 0, -1))
+
+# Quadric: ray origin, direction, then A..K (see fuzz/quadric_fuzz.cpp).
+quadric_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "quadric")
+os.makedirs(quadric_dir, exist_ok=True)
+
+def quadric_raw(name, double, ray, coefficients):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in list(ray) + list(coefficients))
+    open(os.path.join(quadric_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def quadric_structured(name, double, cls, seed, index, steps=(0,) * 16):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<16b", *steps)
+    open(os.path.join(quadric_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+unit_sphere = [1, 1, 1, 0, 0, 0, 0, 0, 0, -1]
+plane_z = [0, 0, 0, 0, 0, 0, 0, 0, 1, 0]
+cone = [1, 1, -1, 0, 0, 0, 0, 0, 0, 0]
+cylinder = [1, 1, 0, 0, 0, 0, 0, 0, 0, -1]
+paraboloid = [1, 1, 0, 0, 0, 0, 0, 0, -1, 0]
+for double in (False, True):
+    s = "double" if double else "float"
+    quadric_raw(f"raw_sphere_hit_{s}", double, [0, 0, -2, 0, 0, 1], unit_sphere)
+    quadric_raw(f"raw_sphere_inside_{s}", double, [0, 0, 0, 0, 0, 1], unit_sphere)
+    quadric_raw(f"raw_tangent_{s}", double, [0, 1, -2, 0, 0, 1], unit_sphere)
+    quadric_raw(f"raw_origin_on_surface_{s}", double, [0, 0, -1, 0, 0, 1], unit_sphere)
+    quadric_raw(f"raw_plane_linear_{s}", double, [0, 0, -2, 0, 0, 1], plane_z)
+    quadric_raw(f"raw_plane_parallel_{s}", double, [0, 0, -2, 1, 0, 0], plane_z)
+    quadric_raw(f"raw_ray_in_plane_{s}", double, [0, 0, 0, 1, 0, 0], plane_z)
+    quadric_raw(f"raw_cone_generator_{s}", double, [0, 0, -1, 3, 4, 5], cone)
+    quadric_raw(f"raw_cylinder_axis_{s}", double, [0, 0, 0, 0, 0, 1], cylinder)
+    quadric_raw(f"raw_paraboloid_tiny_a_{s}", double, [0, 0, -1, 2.0 ** -40, 0, 1], paraboloid)
+    quadric_raw(f"raw_zero_direction_{s}", double, [0, 0, -2, 0, 0, 0], unit_sphere)
+    quadric_raw(f"raw_zero_quadric_{s}", double, [0, 0, -2, 0, 0, 1], [0] * 10)
+    quadric_raw(f"raw_huge_{s}", double, [0, 0, -2, 0, 0, 1], [1e300 if double else 1e38] * 3 + [0] * 6 + [-1])
+    quadric_raw(f"raw_subnormal_{s}", double, [0, 0, -2, 0, 0, 1], [1e-310 if double else 1e-40] * 3 + [0] * 6 + [-1e-310 if double else -1e-40])
+    quadric_raw(f"raw_nan_{s}", double, [nan, 0, -2, 0, 0, 1], unit_sphere)
+    for cls in range(6):
+        for index in (0, 1, 2):
+            quadric_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        quadric_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, -1) + (1, 0) * 4 + (-1,))
+
+# Convex polyhedron: face count, ray origin, direction, then per face normal and offset
+# (see fuzz/convex_fuzz.cpp).
+convex_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "convex")
+os.makedirs(convex_dir, exist_ok=True)
+
+def convex_raw(name, double, ray, faces):
+    fmt = "<d" if double else "<f"
+    coords = list(ray) + [x for f in faces for x in f]
+    body = bytes([len(faces)]) + b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(convex_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def convex_structured(name, double, cls, seed, index, steps=(0,) * 7):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<7b", *steps)
+    open(os.path.join(convex_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+unit_box = [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [-1, 0, 0, 1], [0, -1, 0, 1], [0, 0, -1, 1]]
+for double in (False, True):
+    s = "double" if double else "float"
+    convex_raw(f"raw_enter_{s}", double, [-3, 0.25, 0.5, 1, 0, 0], unit_box)
+    convex_raw(f"raw_inside_{s}", double, [0, 0, 0, 0, 0, 1], unit_box)
+    convex_raw(f"raw_behind_{s}", double, [3, 0, 0, 1, 0, 0], unit_box)
+    convex_raw(f"raw_parallel_outside_{s}", double, [-3, 2, 0, 1, 0, 0], unit_box)
+    convex_raw(f"raw_coplanar_{s}", double, [-3, 1, 0, 1, 0, 0], unit_box)
+    convex_raw(f"raw_edge_graze_{s}", double, [-2, 0, 0, 1, 0, 1], unit_box)
+    convex_raw(f"raw_vertex_graze_{s}", double, [-2, 0, 2, 1, 1, -1], unit_box)
+    convex_raw(f"raw_origin_on_face_{s}", double, [1, 0, 0, -1, 0, 0], unit_box)
+    convex_raw(f"raw_unbounded_{s}", double, [0, 0, 0, 0, 0, -1], [[0, 0, 1, 1]])
+    convex_raw(f"raw_empty_{s}", double, [0, 0, 0, 0, 0, 1], [[0, 0, 0, -1]])
+    convex_raw(f"raw_no_faces_{s}", double, [0, 0, 0, 0, 0, 1], [])
+    convex_raw(f"raw_zero_direction_{s}", double, [0, 0, 0, 0, 0, 0], unit_box)
+    convex_raw(f"raw_nan_{s}", double, [nan, 0, 0, 1, 0, 0], unit_box)
+    convex_raw(f"raw_inf_{s}", double, [-3, 0, 0, inf, 0, 0], unit_box)
+    convex_raw(f"raw_subnormal_direction_{s}", double, [-3, 0, 0, 5e-324 if double else 1e-45, 0, 0], unit_box)
+    convex_raw(f"raw_huge_{s}", double, [-1e300 if double else -1e38, 0, 0, 1, 0, 0], unit_box)
+    for cls in range(7):
+        for index in (0, 1, 2):
+            convex_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        convex_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, 1))

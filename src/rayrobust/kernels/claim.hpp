@@ -59,6 +59,47 @@ inline constexpr Claim nearest_root{
     "never the far root when the near one is ahead, on generic, grazing and inside_origin "
     "cases with |margin| >= 2^-10",
     wrong_root, "generic,grazing,inside_origin", -10};
+// Ray-plane and line-plane kernels: decisions away from the generic class, where the
+// margin (oracle/plane_verdict.hpp) is the sine of the angle between u and the plane
+// (and, for the ray, the origin's relative distance to the plane). Not claimed for
+// extreme_scale: subnormal coordinates underflow u.n to zero (parallel: a false miss)
+// and t overflows (reported as a miss).
+inline constexpr Claim plane_decisions{
+    "plane_decisions",
+    "no false hit or false miss on parallel_plane and far_origin cases with |margin| >= 2^-10",
+    false_hit | false_miss, "parallel_plane,far_origin", -10};
+
+// Ray-plane and line-plane kernels: a hit is at the plane's intersection, i.e. its t is
+// within a factor of two of the exact t* (the checker's wrong_root: the sign wrong, or
+// a different point such as the mirror plane's). At |margin| >= 2^-10 t's relative error
+// is about 3 epsilon 2^10 from u.n, plus the cancellation in d - p.n, which these
+// classes bound by keeping the origin off the plane (at least a tenth of its distance
+// from the plane's point of reference, or exactly on it); the line's margin does not
+// measure that, so the claim is scoped to these classes.
+inline constexpr Claim plane_point{
+    "plane_point",
+    "a hit's t is within a factor of 2 of the exact t on generic, parallel_plane and "
+    "far_origin cases with |margin| >= 2^-10",
+    wrong_root, "generic,parallel_plane,far_origin", -10};
+// Convex polyhedron kernels: rays in, or near, the plane of a face (parallel_plane) are
+// decided as well as any other once their margin (which includes the sine of the angle
+// between the ray and each deciding face, oracle/convex_verdict.hpp) is 2^-10 or more;
+// an exactly parallel face with the origin off its plane must impose nothing or reject
+// the whole line, never divide by zero.
+inline constexpr Claim parallel_decisions{
+    "parallel_decisions",
+    "no false hit or false miss on parallel_plane cases with |margin| >= 2^-10",
+    false_hit | false_miss, "parallel_plane", -10};
+// Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
+// a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
+// against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to
+// nothing and the far root is returned), and rays along a cylinder (a == b == 0). The
+// margin is as in oracle/quadric_verdict.hpp. Claimed by quadric.stable only: the
+// textbook roots break it (first run: about a tenth of the class is a wrong root).
+inline constexpr Claim degenerate_directions{
+    "degenerate_directions",
+    "no false hit, false miss or wrong root on degenerate cases with |margin| >= 2^-10",
+    false_hit | false_miss | wrong_root, "degenerate", -10};
 }  // namespace claims
 
 }  // namespace rayrobust::kernels

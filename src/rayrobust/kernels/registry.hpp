@@ -7,3 +7,7 @@
 
 #include "rayrobust/kernels/sphere_variants.hpp"
 #include "rayrobust/kernels/triangle_variants.hpp"
+#include "rayrobust/kernels/plane_variants.hpp"
+#include "rayrobust/kernels/convex_variants.hpp"
+#include "rayrobust/kernels/quadric_variants.hpp"
+#include "rayrobust/kernels/cylinder_variants.hpp"

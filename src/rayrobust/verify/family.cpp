@@ -6,6 +6,11 @@ namespace rayrobust::verify {
 
 const Family& triangle_family();
 const Family& sphere_family();
+const Family& plane_family();
+const Family& line_family();
+const Family& quadric_family();
+const Family& convex_family();
+const Family& cylinder_family();
 
 bool Family::has_class(std::string_view cls) const {
   const auto c = classes();
@@ -13,7 +18,8 @@ bool Family::has_class(std::string_view cls) const {
 }
 
 std::span<const Family* const> families() {
-  static const Family* const list[] = {&triangle_family(), &sphere_family()};
+  static const Family* const list[] = {&triangle_family(), &sphere_family(), &plane_family(),
+                                       &line_family(), &quadric_family(), &convex_family(), &cylinder_family()};
   return list;
 }
 

@@ -1,0 +1,436 @@
+// The primary ray-convex polyhedron oracle. One decision procedure, `resolve`, is
+// written once over a number type N and run first on CGAL::Interval_nt (the filter);
+// where an interval cannot settle a sign, a comparison of two alphas, a rank or a
+// margin bucket, the whole case is redone on GMP rationals (mpq_class), which settle
+// everything. t is rounded from its interval when both ends round to the same value,
+// otherwise exactly from the rational alpha. Contract in oracle/convex_verdict.hpp.
+#include "oracle/convex_oracle.hpp"
+
+#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "oracle/exact_rounding.hpp"
+#include "rayrobust/geom/vec3.hpp"
+
+namespace rayrobust::oracle {
+namespace {
+
+using Interval = CGAL::Interval_nt<false>;
+using geom::Vec3;
+constexpr std::size_t max_faces = geom::ConvexPolyhedron<double>::max_faces;
+constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
+constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
+
+// --- What each number type can tell, or not -------------------------------------------
+bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
+
+std::optional<int> sign_of(const mpq_class& x) { return sgn(x); }
+std::optional<int> sign_of(const Interval& x) {
+  if (!finite(x)) return std::nullopt;
+  if (x.inf() > 0) return 1;
+  if (x.sup() < 0) return -1;
+  if (x.inf() == 0 && x.sup() == 0) return 0;
+  return std::nullopt;
+}
+
+Interval magnitude(const Interval& x) { return CGAL::abs(x); }
+mpq_class magnitude(const mpq_class& x) { return abs(x); }
+
+// floor(log2 |num / den|), num != 0 and den > 0 known exactly.
+std::optional<int> bucket_of(const Interval& num, const Interval& den) {
+  const Interval x = CGAL::abs(num / den);
+  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
+  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
+  if (lo != hi) return std::nullopt;
+  return lo;
+}
+std::optional<int> bucket_of(const mpq_class& num, const mpq_class& den) {
+  return floor_log2(mpq_class(abs(num) / den));
+}
+
+double approx(const Interval& num, const Interval& den) {
+  const Interval x = CGAL::abs(num / den);
+  return 0.5 * x.inf() + 0.5 * x.sup();
+}
+double approx(const mpq_class& num, const mpq_class& den) {
+  return mpq_class(abs(num) / den).get_d();
+}
+
+// --- The faces, lifted to N -----------------------------------------------------------
+template <class N>
+Vec3<N> lift(const Vec3<double>& v) {
+  return {N(v.x), N(v.y), N(v.z)};
+}
+
+template <class N>
+struct Lifted {
+  std::size_t count = 0;
+  std::array<Vec3<N>, max_faces> n;
+  std::array<N, max_faces> s, g, w, nn;  // u.n, d - p.n, |d| + sum |p_k n_k|, n.n
+  std::array<bool, max_faces> real{};    // n != 0
+  N uu;
+};
+
+template <class N>
+Lifted<N> lifted(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<double>& poly) {
+  Lifted<N> q;
+  q.count = std::min(poly.count, max_faces);
+  const Vec3<N> p = lift<N>(ray.origin), u = lift<N>(ray.direction);
+  q.uu = dot(u, u);
+  for (std::size_t i = 0; i < q.count; ++i) {
+    const auto& n = poly.normal[i];
+    q.real[i] = n.x != 0 || n.y != 0 || n.z != 0;
+    q.n[i] = lift<N>(n);
+    const N pn = dot(p, q.n[i]), d(poly.offset[i]);
+    q.s[i] = dot(u, q.n[i]);
+    q.g[i] = d - pn;
+    q.w[i] = magnitude(d) + magnitude(p.x * q.n[i].x) + magnitude(p.y * q.n[i].y) +
+             magnitude(p.z * q.n[i].z);
+    q.nn[i] = dot(q.n[i], q.n[i]);
+  }
+  return q;
+}
+
+// Which value t (or the other end) is.
+enum class End { none, zero, lo, hi };
+
+struct Plan {
+  End t = End::none, other = End::none;
+  int f = -1, b = -1;
+};
+
+// The margin: min (or max) of terms, kept as a bucket and a display value.
+struct Margin {
+  bool set = false;
+  int bucket = zero_margin_bucket;
+  double value = 0;
+  void min_with(int b, double v) {
+    if (!set || b < bucket) bucket = b;
+    value = set ? std::min(value, v) : v;
+    set = true;
+  }
+  void max_with(int b, double v) {
+    if (!set || b > bucket) bucket = b;
+    value = set ? std::max(value, v) : v;
+    set = true;
+  }
+};
+
+#define RAYROBUST_TRY(var, expr) \
+  const auto var = (expr);       \
+  if (!var) return false
+
+// The rank (1, 2 or 3) of the nonzero normals in `active`; nullopt if N cannot tell.
+template <class N>
+std::optional<int> rank_of(const Lifted<N>& q, const std::array<int, max_faces>& active, int k) {
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b)
+      for (int c = b + 1; c < k; ++c) {
+        const auto sd = sign_of(dot(q.n[active[a]], cross(q.n[active[b]], q.n[active[c]])));
+        if (!sd) return std::nullopt;
+        if (*sd != 0) return 3;
+      }
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b) {
+      const Vec3<N> c = cross(q.n[active[a]], q.n[active[b]]);
+      for (std::size_t j = 0; j < 3; ++j) {
+        const auto sc = sign_of(c[j]);
+        if (!sc) return std::nullopt;
+        if (*sc != 0) return 2;
+      }
+    }
+  return 1;
+}
+
+// The decision procedure (first match, convex_verdict.hpp) for u != 0; false when N
+// cannot settle it. `out` must be freshly constructed.
+template <class N>
+bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
+  std::array<int, max_faces> ss{}, sg{};
+  for (std::size_t i = 0; i < q.count; ++i) {
+    RAYROBUST_TRY(a, sign_of(q.s[i]));
+    RAYROBUST_TRY(c, sign_of(q.g[i]));
+    ss[i] = *a;
+    sg[i] = *c;
+  }
+  // lo, hi and the smallest indices attaining them.
+  int f = -1, b = -1;
+  N lo(0), hi(0);
+  for (std::size_t i = 0; i < q.count; ++i) {
+    if (ss[i] == 0) continue;
+    const N alpha = q.g[i] / q.s[i];
+    if (ss[i] < 0) {
+      if (f >= 0) {
+        RAYROBUST_TRY(c, sign_of(alpha - lo));
+        if (*c <= 0) continue;
+      }
+      f = static_cast<int>(i);
+      lo = alpha;
+    } else {
+      if (b >= 0) {
+        RAYROBUST_TRY(c, sign_of(alpha - hi));
+        if (*c >= 0) continue;
+      }
+      b = static_cast<int>(i);
+      hi = alpha;
+    }
+  }
+  plan.f = f;
+  plan.b = b;
+  bool violated = false, coplanar = false, origin_in = true, origin_on = false;
+  for (std::size_t i = 0; i < q.count; ++i) {
+    violated |= ss[i] == 0 && sg[i] < 0;
+    coplanar |= q.real[i] && ss[i] == 0 && sg[i] == 0;
+    origin_in &= sg[i] >= 0;
+    origin_on |= q.real[i] && sg[i] == 0;
+  }
+  int lo_vs_hi = -1;  // sign of lo - hi; -1 when either is infinite
+  if (f >= 0 && b >= 0) {
+    RAYROBUST_TRY(c, sign_of(lo - hi));
+    lo_vs_hi = *c;
+  }
+  int hi_sign = 1;
+  if (b >= 0) {
+    RAYROBUST_TRY(c, sign_of(hi));
+    hi_sign = *c;
+  }
+  const auto sine = [&](int i) -> std::optional<int> {  // bucket of sine_i
+    const auto bs = bucket_of(q.s[i] * q.s[i], q.uu * q.nn[i]);
+    if (!bs) return std::nullopt;
+    return *bs >> 1;  // floor(floor(log2 sine^2) / 2): arithmetic shift
+  };
+  const auto sine_value = [&](int i) { return std::sqrt(approx(q.s[i] * q.s[i], q.uu * q.nn[i])); };
+  Margin m;
+  // gap = (hi - lo) / (|lo| + |hi|), or 1.
+  const auto add_gap = [&]() -> bool {
+    if (f < 0 || b < 0) {
+      m.min_with(0, 1);
+      return true;
+    }
+    const N num = hi - lo, den = magnitude(lo) + magnitude(hi);
+    RAYROBUST_TRY(bg, bucket_of(num, den));
+    m.min_with(*bg, approx(num, den));
+    return true;
+  };
+  const auto add_slack = [&](int i) -> bool {
+    RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
+    m.min_with(*bs, approx(q.g[i], q.w[i]));
+    return true;
+  };
+  const auto add_sine = [&](int i) -> bool {
+    RAYROBUST_TRY(bs, sine(i));
+    m.min_with(*bs, sine_value(i));
+    return true;
+  };
+
+  if (coplanar && !violated && lo_vs_hi <= 0 && hi_sign > 0) {
+    out.decision = Decision::boundary;
+    out.boundary = BoundaryKind::coplanar;
+    return true;
+  }
+  if (origin_in && origin_on) {
+    out.decision = Decision::boundary;
+    out.boundary = BoundaryKind::origin;
+    plan.t = End::zero;
+    return true;
+  }
+  if (violated) {
+    for (std::size_t i = 0; i < q.count; ++i) {
+      if (ss[i] != 0 || sg[i] >= 0) continue;
+      RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
+      m.max_with(*bs, approx(q.g[i], q.w[i]));
+    }
+    out.decision = Decision::miss;
+    out.margin_bucket = m.bucket;
+    out.margin = -m.value;
+    return true;
+  }
+  if (lo_vs_hi > 0) {
+    if (!add_gap() || !add_sine(f) || !add_sine(b)) return false;
+    out.decision = Decision::miss;
+    out.margin_bucket = m.bucket;
+    out.margin = -m.value;
+    return true;
+  }
+  if (hi_sign < 0) {
+    if (!add_slack(b)) return false;
+    out.decision = Decision::miss;
+    out.margin_bucket = m.bucket;
+    out.margin = -m.value;
+    return true;
+  }
+  if (lo_vs_hi == 0) {
+    std::array<int, max_faces> active{};
+    int k = 0;
+    for (std::size_t i = 0; i < q.count; ++i) {
+      if (ss[i] == 0) continue;
+      RAYROBUST_TRY(c, sign_of(q.g[i] / q.s[i] - lo));
+      if (*c == 0) active[k++] = static_cast<int>(i);
+    }
+    RAYROBUST_TRY(rank, rank_of(q, active, k));
+    out.decision = Decision::boundary;
+    out.boundary = *rank == 3 ? BoundaryKind::vertex
+                              : (*rank == 2 ? BoundaryKind::edge : BoundaryKind::degenerate);
+    plan.t = End::lo;
+    return true;
+  }
+  int lo_sign = -1;
+  if (f >= 0) {
+    RAYROBUST_TRY(c, sign_of(lo));
+    lo_sign = *c;
+  }
+  if (lo_sign > 0) {
+    if (!add_gap() || !add_slack(f) || !add_sine(f)) return false;
+    if (b >= 0 && (!add_slack(b) || !add_sine(b))) return false;
+    for (std::size_t i = 0; i < q.count; ++i) {
+      if (!q.real[i]) continue;
+      Margin larger;  // max(slack_i, sine_i), the zero ones left out
+      if (sg[i] != 0) {
+        RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
+        larger.max_with(*bs, approx(q.g[i], q.w[i]));
+      }
+      if (ss[i] != 0) {
+        RAYROBUST_TRY(bs, sine(static_cast<int>(i)));
+        larger.max_with(*bs, sine_value(static_cast<int>(i)));
+      }
+      m.min_with(larger.bucket, larger.value);
+    }
+    out.decision = Decision::hit;
+    out.entering = true;
+    out.face = f;
+    out.margin_bucket = m.bucket;
+    out.margin = m.value;
+    plan.t = End::lo;
+    if (b >= 0) plan.other = End::hi;
+    return true;
+  }
+  // The origin is strictly inside.
+  for (std::size_t i = 0; i < q.count; ++i)
+    if (q.real[i] && !add_slack(static_cast<int>(i))) return false;
+  if (!m.set) m.min_with(0, 1);
+  out.margin_bucket = m.bucket;
+  if (b < 0) {
+    out.decision = Decision::miss;
+    out.margin = -m.value;
+    return true;
+  }
+  out.decision = Decision::hit;
+  out.face = b;
+  out.margin = m.value;
+  plan.t = End::hi;
+  if (f >= 0) plan.other = End::lo;
+  return true;
+}
+
+#undef RAYROBUST_TRY
+
+// --- t ----------------------------------------------------------------------------------
+mpq_class exact_alpha(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<double>& poly,
+                      int i) {
+  const Vec3<mpq_class> p = lift<mpq_class>(ray.origin), u = lift<mpq_class>(ray.direction);
+  const Vec3<mpq_class> n = lift<mpq_class>(poly.normal[static_cast<std::size_t>(i)]);
+  return mpq_class((mpq_class(poly.offset[static_cast<std::size_t>(i)]) - dot(p, n)) / dot(u, n));
+}
+
+std::optional<double> as_double(const Interval& x) {
+  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
+  return x.inf() == 0 ? 0.0 : x.inf();
+}
+std::optional<float> as_float(const Interval& x) {
+  if (!finite(x)) return std::nullopt;
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
+  if (lo != hi || lo == 0) return std::nullopt;  // a zero alpha is a boundary: never here
+  return lo;
+}
+
+int face_of(const Plan& plan, End e) { return e == End::lo ? plan.f : plan.b; }
+
+ConvexVerdict fresh() {
+  ConvexVerdict v;
+  v.t_double = v.other_double = nan_double;
+  v.t_float = v.other_float = nan_float;
+  return v;
+}
+
+}  // namespace
+
+ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<double>& poly,
+                           const Request& request) {
+  const auto& u = ray.direction;
+  if (u.x == 0 && u.y == 0 && u.z == 0) {
+    ConvexVerdict v = fresh();
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    v.filter_decided = !request.exact_strings;
+    return v;
+  }
+
+  // Rounds the value `e` stands for, from its interval when that settles it.
+  const auto fill = [&](ConvexVerdict& v, const Plan& plan, const Lifted<Interval>* q) {
+    bool exact = false;
+    const auto round = [&](End e, double& d, float& fl, bool want_d, bool want_f) {
+      if (e == End::none) return;
+      if (e == End::zero) {
+        if (want_d) d = 0.0;
+        if (want_f) fl = 0.0f;
+        return;
+      }
+      const int i = face_of(plan, e);
+      std::optional<double> dd;
+      std::optional<float> ff;
+      if (q) {
+        CGAL::Protect_FPU_rounding<true> protect;
+        const Interval alpha = q->g[static_cast<std::size_t>(i)] / q->s[static_cast<std::size_t>(i)];
+        dd = as_double(alpha);
+        ff = as_float(alpha);
+      }
+      if ((want_d && !dd) || (want_f && !ff)) {
+        exact = true;
+        const mpq_class a = exact_alpha(ray, poly, i);
+        if (want_d && !dd) dd = round_to_double(a);
+        if (want_f && !ff) ff = round_to_float(a);
+      }
+      if (want_d) d = *dd;
+      if (want_f) fl = *ff;
+    };
+    round(plan.t, v.t_double, v.t_float, request.t_double, request.t_float);
+    if (v.decision == Decision::hit) round(plan.other, v.other_double, v.other_float, true, true);
+    return exact;
+  };
+
+  if (!request.exact_strings) {
+    ConvexVerdict v = fresh();
+    Plan plan;
+    bool decided;
+    Lifted<Interval> q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      q = lifted<Interval>(ray, poly);
+      decided = resolve(q, v, plan);
+    }
+    if (decided) {
+      v.filter_decided = !fill(v, plan, &q);
+      return v;
+    }
+  }
+
+  ConvexVerdict v = fresh();
+  Plan plan;
+  const auto q = lifted<mpq_class>(ray, poly);
+  resolve(q, v, plan);
+  fill(v, plan, nullptr);
+  if (request.exact_strings) {
+    if (plan.f >= 0) v.lo_exact = exact_alpha(ray, poly, plan.f).get_str();
+    if (plan.b >= 0) v.hi_exact = exact_alpha(ray, poly, plan.b).get_str();
+  }
+  return v;
+}
+
+}  // namespace rayrobust::oracle

@@ -1,0 +1,294 @@
+// The Boost.Multiprecision ray-cylinder oracle (see cylinder_oracle_mp.hpp; the contract
+// is oracle/cylinder_verdict.hpp).
+//
+// Method: every input double is read as an exact rational (an integer times a power of
+// two). The clip of cylinder_verdict.hpp is computed on a list of candidate ends, each a
+// rational or a side root (-B -+ sqrt(Delta)) / A; two ends are compared by the sign of
+// an integer combination K + s sqrt(W) (detail::sign_of_sum). Roots and buckets of
+// numbers P + Q sqrt(Z) are rounded from the integer form (A' + s sqrt(W')) / a'
+// (detail::round_root, detail::floor_log2_root): integers only between the exact value
+// and the result.
+#include "oracle/cylinder_oracle_mp.hpp"
+
+#include <algorithm>
+#include <boost/multiprecision/cpp_int.hpp>
+#include <climits>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "oracle/mp_exact.hpp"
+
+namespace rayrobust::oracle::mp {
+namespace {
+
+using namespace detail;  // oracle/mp_exact.hpp
+using Rat = bmp::number<bmp::cpp_rational_backend, bmp::et_off>;
+
+Rat exact(double x) {
+  const Dyadic d = decompose(x);
+  if (d.m == 0) return Rat(0);
+  if (d.e >= 0) return Rat(shifted(BigInt(d.m), d.e));
+  return Rat(BigInt(d.m), shifted(BigInt(1), -d.e));
+}
+
+struct V {
+  Rat x, y, z;
+};
+V sub(const V& a, const V& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V add(const V& a, const V& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V scale(const Rat& s, const V& a) { return {s * a.x, s * a.y, s * a.z}; }
+Rat dot(const V& a, const V& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V cross(const V& a, const V& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+V lift(const geom::Vec3<double>& v) { return {exact(v.x), exact(v.y), exact(v.z)}; }
+
+int sign(const Rat& x) { return x.sign(); }
+
+// P + s sqrt(W) for rationals P, W >= 0, as (A + s sqrt(Wi)) / a with integers.
+struct IntSurd {
+  BigInt A, W, a;
+  int s;
+};
+IntSurd integer_form(const Rat& p, int s, const Rat& w) {
+  const BigInt pn = numerator(p), pd = denominator(p), wn = numerator(w), wd = denominator(w);
+  return {BigInt(pn * wd), BigInt(pd * pd * wn * wd), BigInt(pd * wd), s};
+}
+int surd_sign(const Rat& p, int s, const Rat& w) {
+  const IntSurd v = integer_form(p, s, w);
+  return sign_of_sum(v.A, v.s, v.W);
+}
+// floor(log2 |P + Q sqrt(Z)|), nonzero.
+int surd_log2(const Rat& p, const Rat& q, const Rat& z) {
+  const int sq = q.sign();
+  IntSurd v = integer_form(p, sq == 0 ? 1 : sq, Rat(q * q * z));
+  const int sg = sign_of_sum(v.A, v.s, v.W);
+  if (sg < 0) {
+    v.A = -v.A;
+    v.s = -v.s;
+  }
+  return static_cast<int>(floor_log2_root(v.A, v.s, v.W, v.a));
+}
+int log2_abs(const Rat& x) { return static_cast<int>(floor_log2(BigInt(abs(numerator(x))), BigInt(denominator(x)))); }
+double to_display(const Rat& x) { return round_ratio<double>(BigInt(numerator(x)), BigInt(denominator(x))); }
+
+template <class T>
+T round_rational(const Rat& x) {
+  return round_ratio<T>(BigInt(numerator(x)), BigInt(denominator(x)));
+}
+template <class T>
+T round_surd(const Rat& x, int s, const Rat& z) {
+  const IntSurd v = integer_form(x, s, z);
+  return round_root<T>(v.A, v.s, v.W, v.a);
+}
+
+// One end of an interval of the line: a rational (cap plane `part` 1 or 2) or the side
+// root X + sigma sqrt(Z) (part 0).
+struct End {
+  int part;
+  Rat value;  // caps
+  int sigma;  // side
+};
+
+class Judge {
+ public:
+  Judge(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl) {
+    const V u = lift(ray.direction), w = lift(cyl.axis), f = sub(lift(ray.origin), lift(cyl.base));
+    ww = dot(w, w);
+    uu = dot(u, u);
+    uw = dot(u, w);
+    fw = dot(f, w);
+    const Rat r = exact(cyl.radius);
+    r2ww = r * r * ww;
+    m = cross(f, w);
+    n = cross(u, w);
+    A = dot(n, n);
+    B = dot(m, n);
+    C = dot(m, m) - r2ww;
+    Delta = B * B - A * C;
+    if (A.sign() > 0) {
+      X = -B / A;
+      Z = Delta / (A * A);
+    }
+  }
+
+  // sign(a - b)
+  int compare(const End& a, const End& b) const {
+    if (a.part != 0 && b.part != 0) return sign(a.value - b.value);
+    if (a.part == 0 && b.part == 0) return Z.sign() == 0 ? 0 : (a.sigma > b.sigma) - (a.sigma < b.sigma);
+    if (a.part == 0) return surd_sign(Rat(X - b.value), a.sigma, Z);
+    return -surd_sign(Rat(X - a.value), b.sigma, Z);
+  }
+  int sign_of(const End& e) const { return compare(e, End{1, Rat(0), 0}); }
+
+  template <class T>
+  T round(const End& e) const {
+    return e.part == 0 ? round_surd<T>(X, e.sigma, Z) : round_rational<T>(e.value);
+  }
+
+  // Margin terms: floor(log2) and a display value.
+  struct Term {
+    int bucket;
+    double value;
+  };
+  std::vector<Term> terms;
+  void rational_term(const Rat& x) { terms.push_back({log2_abs(x), std::abs(to_display(x))}); }
+  void origin_term(int part) {
+    if (part == 0) rational_term(Rat(-C / r2ww));
+    else rational_term(part == 1 ? Rat(fw / ww) : Rat((ww - fw) / ww));
+  }
+  void axial_terms(int sigma) {
+    const Rat p = (fw + X * uw) / ww, q = Rat(sigma) * uw / ww;
+    for (const auto& [pp, qq] : {std::pair<Rat, Rat>{p, q}, std::pair<Rat, Rat>{Rat(1 - p), Rat(-q)}}) {
+      const double d = to_display(pp) + to_display(qq) * std::sqrt(std::max(0.0, to_display(Z)));
+      terms.push_back({surd_log2(pp, qq, Z), std::abs(d)});
+    }
+  }
+  void radial_term(const Rat& t) {
+    const V v = add(m, scale(t, n));
+    rational_term(Rat((r2ww - dot(v, v)) / r2ww));
+  }
+  void quality_terms(const End& e) {
+    if (e.part == 0) {
+      rational_term(Rat(Delta / (A * r2ww)));
+      axial_terms(e.sigma);
+      return;
+    }
+    const Rat s2 = uw * uw / (uu * ww);
+    terms.push_back({log2_abs(s2) >> 1, std::sqrt(to_display(s2))});
+    radial_term(e.value);
+  }
+  void close(CylinderVerdict& v, int sign_of_margin) const {
+    v.margin_bucket = INT_MAX;
+    double value = std::numeric_limits<double>::infinity();
+    for (const Term& t : terms) {
+      v.margin_bucket = std::min(v.margin_bucket, t.bucket);
+      value = std::min(value, t.value);
+    }
+    v.margin = sign_of_margin * value;
+  }
+
+  Rat ww, uu, uw, fw, r2ww, A, B, C, Delta, X, Z;
+  V m, n;
+};
+
+}  // namespace
+
+CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl,
+                               const Request& request) {
+  if (!geom::all_finite(ray.origin) || !geom::all_finite(ray.direction) || !geom::all_finite(cyl.base) ||
+      !geom::all_finite(cyl.axis) || !std::isfinite(cyl.radius)) {
+    throw std::invalid_argument("rayrobust::oracle::mp::judge_cylinder: non-finite input");
+  }
+  CylinderVerdict v;
+  v.t_double = v.other_double = std::numeric_limits<double>::quiet_NaN();
+  v.t_float = v.other_float = std::numeric_limits<float>::quiet_NaN();
+  v.margin_bucket = zero_margin_bucket;
+  const auto zero = [](const geom::Vec3<double>& x) { return x.x == 0 && x.y == 0 && x.z == 0; };
+  if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction)) {
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    return v;
+  }
+  Judge j(ray, cyl);
+  if (request.exact_strings && j.A.sign() > 0 && j.Delta.sign() >= 0) {
+    v.x_exact = j.X.str();
+    v.z_exact = j.Z.str();
+  }
+
+  // Each constraint: every t, no t, or an interval [front, back].
+  std::vector<End> fronts, backs;
+  bool slab_none = false, side_none = false, in_surface = false;
+  if (j.uw.sign() != 0) {
+    const End t0{1, Rat(-j.fw / j.uw), 0}, t1{2, Rat((j.ww - j.fw) / j.uw), 0};
+    fronts.push_back(j.uw.sign() > 0 ? t0 : t1);
+    backs.push_back(j.uw.sign() > 0 ? t1 : t0);
+  } else {
+    const int lo = j.fw.sign(), hi = Rat(j.ww - j.fw).sign();
+    slab_none = lo < 0 || hi < 0;
+    in_surface = !slab_none && (lo == 0 || hi == 0);
+  }
+  if (j.A.sign() > 0) {
+    side_none = j.Delta.sign() < 0;
+    if (!side_none) {
+      fronts.push_back({0, Rat(0), -1});
+      backs.push_back({0, Rat(0), 1});
+    }
+  } else {
+    side_none = j.C.sign() > 0;
+    in_surface = in_surface || j.C.sign() == 0;
+  }
+  const auto finish_miss = [&] {
+    v.decision = Decision::miss;
+    j.close(v, -1);
+    return v;
+  };
+  if (side_none || slab_none) {
+    if (side_none) j.rational_term(j.A.sign() > 0 ? Rat(j.Delta / (j.A * j.r2ww)) : Rat(j.C / j.r2ww));
+    if (slab_none) j.origin_term(1), j.origin_term(2);
+    return finish_miss();
+  }
+  // fmax: the latest front end; ties (the rim) remembered. Likewise bmin.
+  std::size_t fi = 0, bi = 0;
+  bool front_tie = false, back_tie = false;
+  for (std::size_t k = 1; k < fronts.size(); ++k) {
+    const int c = j.compare(fronts[k], fronts[fi]);
+    front_tie = c == 0;
+    if (c > 0) fi = k;
+  }
+  for (std::size_t k = 1; k < backs.size(); ++k) {
+    const int c = j.compare(backs[k], backs[bi]);
+    back_tie = c == 0;
+    if (c < 0) bi = k;
+  }
+  const End& fmax = fronts[fi];
+  const End& bmin = backs[bi];
+  const int gap = j.compare(fmax, bmin);
+  if (gap > 0) {
+    j.axial_terms(-1);
+    j.axial_terms(1);
+    j.radial_term(fronts[0].value);
+    j.radial_term(backs[0].value);
+    return finish_miss();
+  }
+  const int sf = j.sign_of(fmax), sb = j.sign_of(bmin);
+  if (sb < 0) {
+    for (const End& e : backs)
+      if (j.compare(e, bmin) == 0) j.origin_term(e.part);
+    return finish_miss();
+  }
+  const auto boundary = [&](BoundaryKind kind, const End* at) {
+    v.decision = Decision::boundary;
+    v.boundary = kind;
+    if (request.t_double) v.t_double = at ? j.round<double>(*at) : 0.0;
+    if (request.t_float) v.t_float = at ? j.round<float>(*at) : 0.0f;
+    return v;
+  };
+  if (sf == 0 || sb == 0 || (in_surface && sf < 0)) return boundary(BoundaryKind::origin, nullptr);
+  if (in_surface) return boundary(BoundaryKind::coplanar, &fmax);
+  if (gap == 0)
+    return boundary(j.A.sign() > 0 && j.Z.sign() == 0 ? BoundaryKind::tangent : BoundaryKind::edge, &fmax);
+  const bool entering = sf > 0;
+  if (entering ? front_tie : back_tie) return boundary(BoundaryKind::edge, entering ? &fmax : &bmin);
+  const End& at = entering ? fmax : bmin;
+  const End& other = entering ? bmin : fmax;
+  j.quality_terms(at);
+  if (entering) {
+    j.origin_term(at.part);
+  } else {
+    for (int part : {0, 1, 2}) j.origin_term(part);
+  }
+  v.decision = Decision::hit;
+  v.part = at.part;
+  j.close(v, 1);
+  if (request.t_double) v.t_double = j.round<double>(at);
+  if (request.t_float) v.t_float = j.round<float>(at);
+  v.other_double = j.round<double>(other);
+  v.other_float = j.round<float>(other);
+  return v;
+}
+
+}  // namespace rayrobust::oracle::mp

@@ -1,0 +1,373 @@
+// The primary ray-quadric oracle. One decision procedure, `resolve`, is written once
+// over a number type N and run first on CGAL::Interval_nt (the filter); where an
+// interval cannot settle a sign or a margin bucket the whole case is redone with exact
+// GMP rationals. Roots are rounded from the intervals when both ends agree (floats, or
+// exact point intervals), otherwise exactly (QuadraticSurd for X -+ sqrt(Z), MPFR for
+// rationals). Contract in oracle/quadric_verdict.hpp.
+#include "oracle/quadric_oracle.hpp"
+
+#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "oracle/exact_rounding.hpp"
+#include "rayrobust/geom/vec3.hpp"
+
+namespace rayrobust::oracle {
+namespace {
+
+using Interval = CGAL::Interval_nt<false>;
+using geom::Vec3;
+
+constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
+constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
+
+// --- What each number type can tell, or not ------------------------------------------
+bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
+
+std::optional<int> sign_of(const mpq_class& x) { return sgn(x); }
+std::optional<int> sign_of(const Interval& x) {
+  if (!finite(x)) return std::nullopt;
+  if (x.inf() > 0) return 1;
+  if (x.sup() < 0) return -1;
+  if (x.inf() == 0 && x.sup() == 0) return 0;
+  return std::nullopt;
+}
+
+Interval magnitude(const Interval& x) { return CGAL::abs(x); }
+mpq_class magnitude(const mpq_class& x) { return abs(x); }
+
+// floor(log2 |num / den|), num != 0 and den > 0 known exactly.
+std::optional<int> bucket_of(const Interval& num, const Interval& den) {
+  const Interval x = CGAL::abs(num / den);
+  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
+  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
+  if (lo != hi) return std::nullopt;
+  return lo;
+}
+std::optional<int> bucket_of(const mpq_class& num, const mpq_class& den) {
+  return floor_log2(mpq_class(num / den));
+}
+
+double approx(const Interval& num, const Interval& den) {
+  const Interval x = num / den;
+  return 0.5 * x.inf() + 0.5 * x.sup();
+}
+double approx(const mpq_class& num, const mpq_class& den) {
+  return round_to_double(mpq_class(num / den));
+}
+
+// --- The exact quantities (quadric_verdict.hpp) --------------------------------------
+template <class N>
+struct Quantities {
+  N a, b, c, disc;
+  N s_b, s_c;     // sums of |monomials| of b and c
+  N disc_scale;   // b^2 + 4 |a c|
+};
+
+template <class N>
+Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric) {
+  const N px(ray.origin.x), py(ray.origin.y), pz(ray.origin.z);
+  const N ux(ray.direction.x), uy(ray.direction.y), uz(ray.direction.z);
+  const N A(quadric.A), B(quadric.B), C(quadric.C), D(quadric.D), E(quadric.E), F(quadric.F);
+  const N G(quadric.G), H(quadric.H), J(quadric.J), K(quadric.K);
+  Quantities<N> q;
+  q.a = A * ux * ux + B * uy * uy + C * uz * uz + D * ux * uy + E * ux * uz + F * uy * uz;
+  const N b_terms[] = {2 * A * px * ux, 2 * B * py * uy, 2 * C * pz * uz, D * px * uy,
+                       D * py * ux,     E * px * uz,     E * pz * ux,     F * py * uz,
+                       F * pz * uy,     G * ux,          H * uy,          J * uz};
+  const N c_terms[] = {A * px * px, B * py * py, C * pz * pz, D * px * py, E * px * pz,
+                       F * py * pz, G * px,      H * py,      J * pz,      K};
+  q.b = N(0);
+  q.s_b = N(0);
+  for (const N& t : b_terms) {
+    q.b = q.b + t;
+    q.s_b = q.s_b + magnitude(t);
+  }
+  q.c = N(0);
+  q.s_c = N(0);
+  for (const N& t : c_terms) {
+    q.c = q.c + t;
+    q.s_c = q.s_c + magnitude(t);
+  }
+  const N four_ac = 4 * q.a * q.c;
+  q.disc = q.b * q.b - four_ac;
+  q.disc_scale = q.b * q.b + magnitude(four_ac);
+  return q;
+}
+
+// Which value a t (or the other root) is.
+enum class Root { none, zero, x, minus_b_over_a, linear, near, far };
+
+struct Plan {
+  Root t = Root::none, other = Root::none;
+};
+
+// The decision procedure (first match, quadric_verdict.hpp) once u != 0; false when N
+// cannot settle it. `out` must be freshly constructed.
+template <class N>
+bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
+  const auto sa = sign_of(q.a), sb = sign_of(q.b), sc = sign_of(q.c);
+  if (!sa || !sb || !sc) return false;
+  const auto set_margin = [&](int sign, std::optional<int> bucket, double value) {
+    out.margin_bucket = *bucket;
+    out.margin = sign * std::abs(value);
+  };
+  if (*sa == 0 && *sb == 0 && *sc == 0) {
+    out.decision = Decision::boundary;
+    out.boundary = BoundaryKind::coplanar;
+    return true;
+  }
+  if (*sc == 0) {
+    out.decision = Decision::boundary;
+    out.boundary = BoundaryKind::origin;
+    plan = {Root::zero, *sa != 0 ? Root::minus_b_over_a : Root::none};
+    return true;
+  }
+  const auto bo = bucket_of(q.c, q.s_c);
+  if (!bo) return false;
+  const double o = approx(q.c, q.s_c);
+  if (*sa == 0 && *sb == 0) {
+    out.decision = Decision::miss;
+    set_margin(-1, bo, o);
+    return true;
+  }
+  if (*sa == 0) {  // linear
+    const auto bl = bucket_of(q.b, q.s_b);
+    if (!bl) return false;
+    const bool ahead = *sb != *sc;  // -c / b > 0
+    out.decision = ahead ? Decision::hit : Decision::miss;
+    out.root = ahead ? 1 : 0;
+    const bool o_smaller = *bo <= *bl;
+    set_margin(ahead ? 1 : -1, o_smaller ? bo : bl, o_smaller ? o : approx(q.b, q.s_b));
+    plan = ahead ? Plan{Root::linear, Root::none} : Plan{Root::none, Root::linear};
+    return true;
+  }
+  const auto sd = sign_of(q.disc);
+  if (!sd) return false;
+  if (*sd < 0) {
+    const auto bn = bucket_of(q.disc, q.disc_scale);
+    if (!bn) return false;
+    out.decision = Decision::miss;
+    set_margin(-1, bn, approx(q.disc, q.disc_scale));
+    return true;
+  }
+  const int sx = -*sb * *sa;  // sign of X = -b / 2a
+  if (*sd == 0) {
+    plan.other = Root::x;
+    if (sx > 0) {
+      out.decision = Decision::boundary;
+      out.boundary = BoundaryKind::tangent;
+      plan.t = Root::x;
+      return true;
+    }
+    out.decision = Decision::miss;
+    set_margin(-1, bo, o);
+    return true;
+  }
+  if (*sc * *sa < 0) {  // a root on each side of the origin
+    out.decision = Decision::hit;
+    out.root = 2;
+    set_margin(1, bo, o);
+    plan = {Root::far, Root::near};
+    return true;
+  }
+  if (sx > 0) {  // both roots ahead
+    const auto bn = bucket_of(q.disc, q.disc_scale);
+    if (!bn) return false;
+    out.decision = Decision::hit;
+    out.root = 1;
+    const bool n_smaller = *bn < *bo;
+    set_margin(1, n_smaller ? bn : bo, n_smaller ? approx(q.disc, q.disc_scale) : o);
+    plan = {Root::near, Root::far};
+    return true;
+  }
+  out.decision = Decision::miss;  // both roots behind
+  set_margin(-1, bo, o);
+  plan.other = Root::far;
+  return true;
+}
+
+// --- Roots from the intervals --------------------------------------------------------
+// The Press form: q = -(b + sign(b) sqrt(disc)) / 2, roots q / a and c / q, neither
+// cancelling; which is the smaller is read from the enclosures.
+std::optional<Interval> root_interval(const Quantities<Interval>& q, Root which) {
+  switch (which) {
+    case Root::none:
+    case Root::zero:
+      return Interval(0);
+    case Root::x:
+      return -q.b / (2 * q.a);
+    case Root::minus_b_over_a:
+      return -q.b / q.a;
+    case Root::linear:
+      return -q.c / q.b;
+    case Root::near:
+    case Root::far:
+      break;
+  }
+  const auto sb = sign_of(q.b);
+  if (!sb || *sb == 0) return std::nullopt;
+  const Interval s = CGAL::sqrt(q.disc);
+  const Interval h = -(q.b + (*sb < 0 ? -s : s)) / 2;
+  const Interval r1 = h / q.a, r2 = q.c / h;
+  if (!finite(r1) || !finite(r2)) return std::nullopt;
+  const bool r1_smaller = r1.sup() < r2.inf();
+  if (!r1_smaller && !(r2.sup() < r1.inf())) return std::nullopt;
+  const Interval& smaller = r1_smaller ? r1 : r2;
+  const Interval& larger = r1_smaller ? r2 : r1;
+  return which == Root::near ? smaller : larger;
+}
+
+std::optional<double> as_double(const Interval& x) {
+  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
+  return x.inf() == 0 ? 0.0 : x.inf();
+}
+std::optional<float> as_float(const Interval& x) {
+  if (!finite(x)) return std::nullopt;
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
+  if (lo != hi) return std::nullopt;
+  if (lo != 0) return lo;
+  if (x.inf() > 0 || (x.inf() == 0 && x.sup() == 0)) return 0.0f;
+  if (x.sup() < 0) return -0.0f;
+  return std::nullopt;
+}
+
+// --- Roots, exactly ------------------------------------------------------------------
+class ExactRoots {
+ public:
+  explicit ExactRoots(const Quantities<mpq_class>& q) : q_(q) {}
+
+  template <class T>
+  T rounded(Root which) const {
+    switch (which) {
+      case Root::none:
+        return std::numeric_limits<T>::quiet_NaN();
+      case Root::zero:
+        return T(0);
+      case Root::x:
+        return round<T>(mpq_class(-q_.b / (2 * q_.a)));
+      case Root::minus_b_over_a:
+        return round<T>(mpq_class(-q_.b / q_.a));
+      case Root::linear:
+        return round<T>(mpq_class(-q_.c / q_.b));
+      case Root::near:
+      case Root::far:
+        break;
+    }
+    if (!surd_) {
+      surd_.emplace(mpq_class(-q_.b / (2 * q_.a)), mpq_class(q_.disc / (4 * q_.a * q_.a)));
+    }
+    const int s = which == Root::far ? 1 : -1;
+    if constexpr (std::is_same_v<T, float>) {
+      return surd_->to_float(s);
+    } else {
+      return surd_->to_double(s);
+    }
+  }
+
+ private:
+  template <class T>
+  static T round(const mpq_class& x) {
+    if constexpr (std::is_same_v<T, float>) {
+      return round_to_float(x);
+    } else {
+      return round_to_double(x);
+    }
+  }
+  const Quantities<mpq_class>& q_;
+  mutable std::optional<QuadraticSurd> surd_;
+};
+
+QuadricVerdict fresh() {
+  QuadricVerdict v;
+  v.t_double = v.other_double = nan_double;
+  v.t_float = v.other_float = nan_float;
+  return v;
+}
+
+}  // namespace
+
+QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric,
+                             const Request& request) {
+  const auto& u = ray.direction;
+  if (u.x == 0 && u.y == 0 && u.z == 0) {
+    QuadricVerdict v = fresh();
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    v.filter_decided = !request.exact_strings;
+    return v;
+  }
+  const bool want_t = request.t_double || request.t_float;
+
+  if (!request.exact_strings) {
+    QuadricVerdict v = fresh();
+    Plan plan;
+    bool decided;
+    std::optional<Interval> t_enclosure, other_enclosure;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      const auto q = quantities<Interval>(ray, quadric);
+      decided = resolve(q, v, plan);
+      if (decided && want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
+      if (decided && plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
+    }
+    if (decided) {
+      std::optional<Quantities<mpq_class>> exact_q;
+      std::optional<ExactRoots> exact;
+      const auto roots = [&]() -> ExactRoots& {
+        if (!exact) {
+          exact_q.emplace(quantities<mpq_class>(ray, quadric));
+          exact.emplace(*exact_q);
+        }
+        return *exact;
+      };
+      const auto fill = [&]<class T>(Root which, const std::optional<Interval>& enclosure) -> T {
+        std::optional<T> quick;
+        if (enclosure) {
+          if constexpr (std::is_same_v<T, float>) {
+            quick = as_float(*enclosure);
+          } else {
+            quick = as_double(*enclosure);
+          }
+        }
+        return quick ? *quick : roots().template rounded<T>(which);
+      };
+      if (plan.t != Root::none && request.t_double)
+        v.t_double = fill.template operator()<double>(plan.t, t_enclosure);
+      if (plan.t != Root::none && request.t_float)
+        v.t_float = fill.template operator()<float>(plan.t, t_enclosure);
+      if (plan.other != Root::none) {
+        v.other_double = fill.template operator()<double>(plan.other, other_enclosure);
+        v.other_float = fill.template operator()<float>(plan.other, other_enclosure);
+      }
+      v.filter_decided = !exact;
+      return v;
+    }
+  }
+
+  QuadricVerdict v = fresh();
+  Plan plan;
+  const auto q = quantities<mpq_class>(ray, quadric);
+  resolve(q, v, plan);
+  const ExactRoots roots(q);
+  if (plan.t != Root::none && request.t_double) v.t_double = roots.rounded<double>(plan.t);
+  if (plan.t != Root::none && request.t_float) v.t_float = roots.rounded<float>(plan.t);
+  if (plan.other != Root::none) {
+    v.other_double = roots.rounded<double>(plan.other);
+    v.other_float = roots.rounded<float>(plan.other);
+  }
+  if (request.exact_strings) {
+    v.a_exact = q.a.get_str();
+    v.b_exact = q.b.get_str();
+    v.c_exact = q.c.get_str();
+  }
+  return v;
+}
+
+}  // namespace rayrobust::oracle

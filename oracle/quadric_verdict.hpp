@@ -1,0 +1,66 @@
+// What an oracle says about one ray and one quadric. Both quadric oracles (primary:
+// CGAL interval filter + GMP + MPFR; independent: Boost.Multiprecision) produce it.
+//
+// Inputs are doubles read exactly (float cases widened losslessly). Ray p + t u, t > 0;
+// surface f(x) = 0 (geom/quadric.hpp). Exactly, as rationals:
+//   a = f2(u), b = grad f(p) . u, c = f(p);   f(p + t u) = a t^2 + b t + c,
+//   disc = b^2 - 4 a c; for a != 0 the roots are X -+ sqrt(Z), X = -b / 2a,
+//   Z = disc / 4a^2 (root 1 is X - sqrt(Z), the smaller; root 2 is X + sqrt(Z)).
+// Scales: S_b and S_c are the sums of the absolute values of the monomials of b and c
+// when expanded in the inputs (S_c = |A| px^2 + |B| py^2 + ... + |D px py| + ... +
+// |G px| + ... + |K|; S_b likewise for the 2 A px ux, D (px uy + py ux), ..., G ux
+// terms). They are what the rounding error of a floating-point a, b, c is relative to.
+// Scale-free quantities (invariant under scaling the coefficients and under scaling u):
+//   N = disc / (b^2 + 4 |a c|)   normalised discriminant, in [-1, 1] (a != 0, c != 0);
+//   O = c / S_c                  the origin's relative distance from the surface;
+//   L = b / S_b                  how far the ray is from running along f = c (a == 0).
+// Decision (first match):
+//   u == 0                  -> boundary, degenerate; margin zero.
+//   a == b == c == 0        -> boundary, coplanar (the whole ray lies in the surface).
+//   c == 0                  -> boundary, origin (on the surface); t = 0.
+//   a == b == 0             -> miss (f is a nonzero constant along the ray); margin -|O|.
+//   a == 0                  -> linear, the root -c / b: hit (root 1) if it is > 0, else
+//                              miss; margin +-min(|O|, |L|).
+//   disc < 0                -> miss; margin N (< 0).
+//   disc == 0, X > 0        -> boundary, tangent; t = X.
+//   disc == 0, X <= 0       -> miss (tangent behind); margin -|O|.
+//   c / a < 0               -> hit, root 2 (one root on each side of the origin: for a
+//                              closed quadric the origin is inside); margin +|O| (N = 1).
+//   c / a > 0, X > 0        -> hit, root 1; margin +min(N, |O|).
+//   c / a > 0, X < 0        -> miss (both roots behind); margin -|O|.
+// The bucket is floor(log2 |margin|) computed exactly (zero_margin_bucket for zero).
+// The closeness of a to zero is not part of the margin: a nearly vanishing a moves the
+// far root to infinity but barely moves the near one (class `degenerate` measures it).
+#pragma once
+
+#include <string>
+
+#include "oracle/verdict.hpp"
+
+namespace rayrobust::oracle {
+
+struct QuadricVerdict {
+  Decision decision = Decision::miss;
+  BoundaryKind boundary = BoundaryKind::none;  // degenerate, coplanar, origin or tangent
+  int root = 0;  // for hits: 1 (X - sqrt(Z), or the linear root), 2 (X + sqrt(Z))
+  int margin_bucket = zero_margin_bucket;
+  double margin = 0;  // display only
+  // The answer's t correctly rounded (hits: its root; tangent: X; origin: 0), NaN for
+  // misses, coplanar and degenerate cases.
+  double t_double = 0;
+  float t_float = 0;
+  // The other root, correctly rounded, NaN when there is none: for hits of root 1 of a
+  // quadratic, root 2; for hits of root 2, root 1; for tangents (also behind), X; for
+  // an origin on the surface, -b / a when a != 0; for a quadratic miss with real
+  // roots, root 2 (the root nearest t = 0); for a linear miss, the linear root. A
+  // linear hit has no other root. A kernel whose t is nearer to it than to t has hit
+  // the wrong root.
+  double other_double = 0;
+  float other_float = 0;
+  bool filter_decided = false;
+  // Filled only when exact strings are requested: a, b, c as reduced fractions ("p/q",
+  // or "p" when q == 1), unless the case is degenerate.
+  std::string a_exact, b_exact, c_exact;
+};
+
+}  // namespace rayrobust::oracle

@@ -1,0 +1,267 @@
+// Generators of ray-convex polyhedron cases, built in double and rounded once to the
+// scalar (the oracle judges the rounded case). near_edge, near_vertex, parallel_plane
+// and inside_origin use an exact stratum: lattice polyhedra (boxes, octahedral faces,
+// random integer half-spaces) built around a dyadic point q that lies exactly on one,
+// two or three chosen planes (a face, an edge, a vertex) and strictly inside the
+// others, with integer directions, so exact grazes, exactly parallel rays and origins
+// exactly on a face occur (also after rounding to float), and offsets of 2^-60 .. 2^0
+// from them.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/convex_case.hpp"
+#include "rayrobust/verify/strata.hpp"
+
+namespace rayrobust::verify {
+namespace {
+
+using geom::Vec3;
+using V = Vec3<double>;
+using Blueprint = ConvexCase<double>;
+
+V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
+
+V unit(CounterRng& rng) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V v = cube(rng);
+    const double l2 = dot(v, v);
+    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
+  }
+  return {0, 0, 1};
+}
+
+V integer_vector(CounterRng& rng, int range) {
+  return {static_cast<double>(rng.integer(-range, range)), static_cast<double>(rng.integer(-range, range)),
+          static_cast<double>(rng.integer(-range, range))};
+}
+
+bool is_zero(const V& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
+
+double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
+
+void add_face(Blueprint& bp, const V& n, double d) {
+  if (bp.poly.count >= bp.poly.normal.size()) return;
+  bp.poly.normal[bp.poly.count] = n;
+  bp.poly.offset[bp.poly.count] = d;
+  ++bp.poly.count;
+}
+
+// Face order matters to incremental kernels (convex.wrong.seed_printed): shuffle it.
+void shuffle_faces(CounterRng& rng, Blueprint& bp) {
+  for (std::size_t i = bp.poly.count; i > 1; --i) {
+    const auto j = static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(i) - 1));
+    std::swap(bp.poly.normal[i - 1], bp.poly.normal[j]);
+    std::swap(bp.poly.offset[i - 1], bp.poly.offset[j]);
+  }
+}
+
+// A random polyhedron of 4..16 faces containing the ball of radius size / 2 about c
+// (unbounded when its normals do not surround c).
+void random_poly(CounterRng& rng, Blueprint& bp, const V& c, double size) {
+  const auto k = rng.integer(4, 16);
+  for (std::int64_t i = 0; i < k; ++i) {
+    const V n = std::exp2(rng.uniform(-2, 2)) * unit(rng);
+    add_face(bp, n, dot(n, c) + size * std::sqrt(dot(n, n)) * rng.uniform(0.5, 1));
+  }
+}
+
+Blueprint generic(CounterRng& rng) {
+  Blueprint bp;
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const V c = (2 * size) * cube(rng);
+  random_poly(rng, bp, c, size);
+  const V origin = c + (size * rng.uniform(2, 6)) * unit(rng);
+  const V aim = c + (1.3 * size) * cube(rng);
+  V direction = speed(rng) * (aim - origin);
+  if (rng.chance(0.1)) direction = -direction;
+  bp.ray = {origin, direction};
+  return bp;
+}
+
+// A lattice polyhedron whose planes 0..tight-1 pass exactly through the dyadic point q
+// (returned) and whose other planes hold q strictly inside: q is on a face (tight 1), an
+// edge (2) or a vertex (3). Modes: a box, octahedral normals (+-1, +-1, +-1), random
+// integer normals. The tight normals are bp.poly.normal[0 .. tight-1] until shuffled.
+V lattice_poly(CounterRng& rng, Blueprint& bp, int tight) {
+  const V q{short_dyadic(rng, 6, -3), short_dyadic(rng, 6, -3), short_dyadic(rng, 6, -3)};
+  const auto slack = [&] { return std::ldexp(static_cast<double>(rng.integer(1, 16)), -2); };
+  const auto add_through_q = [&](const V& n) { add_face(bp, n, dot(n, q)); };
+  const auto add_beside_q = [&](const V& n) { add_face(bp, n, dot(n, q) + slack()); };
+  const auto mode = rng.integer(0, 2);
+  if (mode == 0) {  // box: the tight faces on distinct axes, then the other four or five
+    std::array<int, 3> axes{0, 1, 2};
+    for (int i = 2; i > 0; --i) std::swap(axes[static_cast<std::size_t>(i)], axes[static_cast<std::size_t>(rng.integer(0, i))]);
+    std::array<double, 3> sign{rng.sign(), rng.sign(), rng.sign()};
+    for (int i = 0; i < tight; ++i) {
+      V n{};
+      n[static_cast<std::size_t>(axes[static_cast<std::size_t>(i)])] = sign[static_cast<std::size_t>(i)];
+      add_through_q(n);
+    }
+    for (int i = 0; i < 3; ++i) {
+      V n{};
+      n[static_cast<std::size_t>(axes[static_cast<std::size_t>(i)])] = sign[static_cast<std::size_t>(i)];
+      if (i >= tight) add_beside_q(n);
+      add_beside_q(-n);
+    }
+    return q;
+  }
+  std::array<V, 3> t{};
+  for (int tries = 0;; ++tries) {
+    for (int i = 0; i < tight; ++i) {
+      t[static_cast<std::size_t>(i)] =
+          mode == 1 ? V{rng.sign(), rng.sign(), rng.sign()} : integer_vector(rng, 3);
+    }
+    bool ok = !is_zero(t[0]);
+    if (tight >= 2) ok = ok && !is_zero(cross(t[0], t[1]));
+    if (tight >= 3) ok = ok && dot(t[2], cross(t[0], t[1])) != 0;
+    if (ok || tries > 100) break;
+  }
+  for (int i = 0; i < tight; ++i) add_through_q(t[static_cast<std::size_t>(i)]);
+  if (mode == 1) {
+    for (double x : {-1.0, 1.0})
+      for (double y : {-1.0, 1.0})
+        for (double z : {-1.0, 1.0}) {
+          const V n{x, y, z};
+          bool is_tight = false;
+          for (int i = 0; i < tight; ++i) is_tight = is_tight || n == t[static_cast<std::size_t>(i)];
+          if (!is_tight) add_beside_q(n);
+        }
+  } else {
+    const auto extra = rng.integer(5, 12);
+    for (std::int64_t i = 0; i < extra; ++i) {
+      const V n = integer_vector(rng, 3);
+      if (!is_zero(n)) add_beside_q(n);
+    }
+  }
+  return q;
+}
+
+// An integer direction whose line touches the cone of the tight planes at q only:
+// some tight face is entered and another left at q (min n_i.u < 0 < max n_i.u).
+V grazing_direction(CounterRng& rng, const std::array<V, 3>& n, int tight) {
+  V u{1, 0, 0};
+  for (int tries = 0; tries < 200; ++tries) {
+    u = integer_vector(rng, 4);
+    double lo = 0, hi = 0;
+    bool zero = false;
+    for (int i = 0; i < tight; ++i) {
+      const double s = dot(u, n[static_cast<std::size_t>(i)]);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+      zero = zero || s == 0;
+    }
+    if (lo < 0 && hi > 0 && !zero) break;
+  }
+  return u;
+}
+
+// near_edge (tight 2) and near_vertex (tight 3): the grazing line through q, exactly
+// (one case in eight) or moved by 2^-k (k in 0..60) in a random direction.
+Blueprint near_feature(CounterRng& rng, int tight) {
+  Blueprint bp;
+  const V q = lattice_poly(rng, bp, tight);
+  const std::array<V, 3> n{bp.poly.normal[0], bp.poly.normal[1], bp.poly.normal[2]};
+  const V u = grazing_direction(rng, n, tight);
+  const double distance = std::ldexp(1.0, static_cast<int>(rng.integer(0, 3)));
+  V origin = q - distance * u;
+  if (!rng.chance(0.125)) origin = origin + std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * unit(rng);
+  bp.ray = {origin, speed(rng) * u};
+  shuffle_faces(rng, bp);
+  return bp;
+}
+
+// A ray along the plane of face 0 through q: exactly in it, exactly parallel off it
+// (the origin moved by 2^-m along the normal, either side), or tilted by 2^-k.
+Blueprint parallel_plane(CounterRng& rng) {
+  Blueprint bp;
+  const V q = lattice_poly(rng, bp, 1);
+  const V n = bp.poly.normal[0];
+  V w{};
+  for (int tries = 0; tries < 64 && is_zero(w); ++tries) w = cross(n, integer_vector(rng, 3));
+  if (is_zero(w)) w = cross(n, V{n.y + 1, n.z - 1, n.x + 2});
+  const double distance = std::ldexp(1.0, static_cast<int>(rng.integer(0, 3)));
+  V origin = q - distance * w;
+  if (!rng.chance(0.3)) origin = origin + (rng.sign() * std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)))) * n;
+  V u = w;
+  if (rng.chance(0.5)) u = u + (rng.sign() * std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)))) * n;
+  bp.ray = {origin, speed(rng) * u};
+  shuffle_faces(rng, bp);
+  return bp;
+}
+
+Blueprint inside_origin(CounterRng& rng) {
+  const double mode = rng.uniform();
+  if (mode < 0.4) {  // anywhere in the inscribed ball of a random polyhedron
+    Blueprint bp;
+    const double size = std::exp2(rng.uniform(-3, 3));
+    const V c = (2 * size) * cube(rng);
+    random_poly(rng, bp, c, size);
+    bp.ray = {c + (0.5 * size * rng.uniform()) * unit(rng), speed(rng) * unit(rng)};
+    return bp;
+  }
+  // 2^-m inside face 0 of a lattice polyhedron, or exactly on it.
+  Blueprint bp;
+  const V q = lattice_poly(rng, bp, 1);
+  const V n = bp.poly.normal[0];
+  const V origin = mode < 0.85 ? q - std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * n : q;
+  bp.ray = {origin, speed(rng) * unit(rng)};
+  shuffle_faces(rng, bp);
+  return bp;
+}
+
+Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
+  Blueprint bp;
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const V c = (2 * size) * cube(rng);
+  random_poly(rng, bp, c, size);
+  const V origin = c + (std::pow(10.0, far_origin_decade(index)) * size) * unit(rng);
+  const V aim = c + (1.2 * size) * cube(rng);
+  bp.ray = {origin, speed(rng) * (aim - origin)};
+  return bp;
+}
+
+// Positions (origin, offsets through them) scaled by 2^e, directions by 2^e, normals by
+// 2^m: t is unchanged, so only the arithmetic's range is tested.
+template <class T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const bool subnormal = rng.chance(0.1);
+  const int e = subnormal ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
+                          : static_cast<int>(rng.integer(-60, 60));
+  const int m = subnormal ? 0 : static_cast<int>(rng.integer(-20, 20));
+  const auto scale = [](const V& v, int k) { return V{std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)}; };
+  bp.ray = {scale(bp.ray.origin, e), scale(bp.ray.direction, e)};
+  for (std::size_t i = 0; i < bp.poly.count; ++i) {
+    bp.poly.normal[i] = scale(bp.poly.normal[i], m);
+    bp.poly.offset[i] = std::ldexp(bp.poly.offset[i], e + m);
+  }
+  return bp;
+}
+
+}  // namespace
+
+template <fp::Scalar T>
+ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  CounterRng rng(seed, "convex", cls, index);
+  Blueprint bp;
+  if (cls == "generic") bp = generic(rng);
+  else if (cls == "parallel_plane") bp = parallel_plane(rng);
+  else if (cls == "near_edge") bp = near_feature(rng, 2);
+  else if (cls == "near_vertex") bp = near_feature(rng, 3);
+  else if (cls == "inside_origin") bp = inside_origin(rng);
+  else if (cls == "far_origin") bp = far_origin(rng, index);
+  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
+  else throw std::invalid_argument("unknown convex class: " + std::string(cls));
+  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.poly)};
+}
+
+template ConvexCase<float> generate_convex_case<float>(std::uint64_t, std::string_view, std::uint64_t);
+template ConvexCase<double> generate_convex_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+
+}  // namespace rayrobust::verify

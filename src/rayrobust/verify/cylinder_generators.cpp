@@ -1,0 +1,229 @@
+// Generators of ray-cylinder cases, built in double and rounded once to the scalar (the
+// oracle judges the rounded case). `grazing`, `parallel_plane`, `near_edge` and
+// `inside_origin` draw half their cases from an exact stratum: the axis-aligned
+// cylinder of radius 5 2^e and height 8 2^e, rays along coordinate axes, rim points
+// (3, 4) 2^e, origins on lattice points of the surface, under exact symmetries (axis
+// permutations and sign flips), so that exact tangents, rays in a cap's plane, rays
+// through the rim and origins on the surface occur.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/cylinder_case.hpp"
+#include "rayrobust/verify/strata.hpp"
+
+namespace rayrobust::verify {
+namespace {
+
+using geom::Vec3;
+using V = Vec3<double>;
+using Blueprint = CylinderCase<double>;
+
+V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
+
+V unit(CounterRng& rng) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V v = cube(rng);
+    const double l2 = dot(v, v);
+    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
+  }
+  return {0, 0, 1};
+}
+
+// A unit vector perpendicular to the unit vector u.
+V perpendicular(CounterRng& rng, const V& u) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V w = cross(u, unit(rng));
+    const double l2 = dot(w, w);
+    if (l2 > 1e-4) return (1.0 / std::sqrt(l2)) * w;
+  }
+  return std::abs(u.x) < 0.9 ? V{0, -u.z, u.y} : V{-u.z, 0, u.x};
+}
+
+double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
+double p2(int k) { return std::ldexp(1.0, k); }
+
+// Exact symmetries (axis permutation and sign flips) of the whole case.
+void symmetry(CounterRng& rng, Blueprint& bp) {
+  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  const auto& p = perms[rng.integer(0, 5)];
+  const V s{rng.sign(), rng.sign(), rng.sign()};
+  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.cylinder = {map(bp.cylinder.base), map(bp.cylinder.axis), bp.cylinder.radius};
+}
+
+// The exact frame: base 0, axis (0, 0, 8) 2^e, radius 5 2^e.
+struct Frame {
+  double scale;
+  geom::Cylinder<double> cylinder() const { return {{0, 0, 0}, {0, 0, 8 * scale}, 5 * scale}; }
+};
+Frame frame(CounterRng& rng) { return {p2(static_cast<int>(rng.integer(-4, 4)))}; }
+
+// A random cylinder, its unit axis and a perpendicular unit vector.
+struct Placed {
+  geom::Cylinder<double> cylinder;
+  V axis_unit, across;
+  double size;
+  V centre() const { return cylinder.base + 0.5 * cylinder.axis; }
+  V point(double axial, double radial, const V& dir) const {  // base + axial w + radial dir
+    return cylinder.base + axial * cylinder.axis + radial * dir;
+  }
+};
+Placed random_cylinder(CounterRng& rng) {
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const V axis_unit = unit(rng);
+  const V axis = (size * rng.uniform(0.5, 2)) * axis_unit;
+  const V base = (2 * size) * cube(rng) - 0.5 * axis;
+  return {{base, axis, size * rng.uniform(0.25, 1)}, axis_unit, perpendicular(rng, axis_unit), size};
+}
+
+Blueprint generic(CounterRng& rng) {
+  const Placed c = random_cylinder(rng);
+  const V origin = c.centre() + (c.size * rng.uniform(2, 6)) * unit(rng);
+  const V aim = c.centre() + rng.uniform(-0.7, 0.7) * c.cylinder.axis + (1.3 * c.cylinder.radius) * cube(rng);
+  V direction = speed(rng) * (aim - origin);
+  if (rng.chance(0.1)) direction = -direction;
+  return {{origin, direction}, c.cylinder};
+}
+
+Blueprint grazing(CounterRng& rng) {
+  const int k = static_cast<int>(rng.integer(0, 60));
+  const double side = rng.sign();  // +1: outside (miss side), -1: inside (hit side)
+  if (rng.chance(0.5)) {
+    // Exact: the line x = 5 (1 + side 2^-k) 2^e in a plane tangent to the side (exactly
+    // tangent one time in ten, or when 2^-k is below the double's resolution).
+    const Frame fr = frame(rng);
+    const double x = rng.chance(0.1) ? 5.0 : 5.0 + side * 5.0 * p2(-k);
+    const double z = 8 * rng.uniform(0.1, 0.9);
+    const double tilt = rng.chance(0.5) ? 0.0 : short_dyadic(rng, 3, -4);
+    Blueprint bp{{{x * fr.scale, -20 * fr.scale, z * fr.scale}, {0, speed(rng), tilt}}, fr.cylinder()};
+    symmetry(rng, bp);
+    return bp;
+  }
+  // General: the line at distance r sqrt(1 + side 2^-k) from the axis (D = -side 2^-k),
+  // its closest point to the axis between the caps.
+  const Placed c = random_cylinder(rng);
+  const V e2 = cross(c.axis_unit, c.across);
+  const double d = c.cylinder.radius * std::sqrt(1 + side * p2(-k));
+  const V closest = c.point(rng.uniform(0.2, 0.8), d, c.across);
+  const double tilt = rng.uniform(-0.3, 0.3);
+  const V direction = std::sqrt(1 - tilt * tilt) * e2 + tilt * c.axis_unit;
+  return {{closest - (c.size * rng.uniform(2, 6)) * direction, speed(rng) * direction}, c.cylinder};
+}
+
+Blueprint parallel_plane(CounterRng& rng) {
+  const int k = static_cast<int>(rng.integer(0, 60));
+  if (rng.chance(0.5)) {
+    // Exact: along y at height z0 (a cap plane, or 2^-k off it), rising by 0 or 2^-j.
+    const Frame fr = frame(rng);
+    const double cap = rng.chance(0.5) ? 0.0 : 8.0;
+    const double mode = rng.uniform();
+    const double z0 = mode < 0.4 ? cap : cap + rng.sign() * 8 * p2(-std::min(k, 50));
+    const double dz = rng.chance(0.4) ? 0.0 : rng.sign() * p2(-k);
+    const double x0 = 0.5 * static_cast<double>(rng.integer(-12, 12));
+    Blueprint bp{{{x0 * fr.scale, -20 * fr.scale, z0 * fr.scale}, {0, speed(rng), dz}}, fr.cylinder()};
+    symmetry(rng, bp);
+    return bp;
+  }
+  // General: crossing a cap plane at angle asin(+-2^-k), near or in the disc.
+  const Placed c = random_cylinder(rng);
+  const double sine = rng.sign() * p2(-k);
+  const V direction = std::sqrt(1 - sine * sine) * c.across + sine * c.axis_unit;
+  const V crossing = c.point(rng.chance(0.5) ? 0.0 : 1.0, c.cylinder.radius * rng.uniform(0, 1.2),
+                             perpendicular(rng, c.axis_unit));
+  return {{crossing - (c.size * rng.uniform(2, 6)) * direction, speed(rng) * direction}, c.cylinder};
+}
+
+Blueprint near_edge(CounterRng& rng) {
+  const int k = static_cast<int>(rng.integer(1, 60));
+  if (rng.chance(0.5)) {
+    // Exact: through the rim point (3, 4, 0 or 8) 2^e from 2^j d, d a small integer
+    // vector; then, half the time, the origin moved by 2^-k 2^e in one coordinate.
+    const Frame fr = frame(rng);
+    const V rim{3, 4, rng.chance(0.5) ? 0.0 : 8.0};
+    V d{};
+    while (d == V{}) {
+      d = {static_cast<double>(rng.integer(-3, 3)), static_cast<double>(rng.integer(-3, 3)),
+           static_cast<double>(rng.integer(-3, 3))};
+    }
+    V origin = rim - p2(static_cast<int>(rng.integer(0, 3))) * d;
+    if (rng.chance(0.5)) origin[static_cast<std::size_t>(rng.integer(0, 2))] += rng.sign() * p2(-std::min(k, 48));
+    Blueprint bp{{fr.scale * origin, speed(rng) * d}, fr.cylinder()};
+    symmetry(rng, bp);
+    return bp;
+  }
+  // General: aimed at a rim point, the origin then moved by 2^-k sizes.
+  const Placed c = random_cylinder(rng);
+  const V rim = c.point(rng.chance(0.5) ? 0.0 : 1.0, c.cylinder.radius, perpendicular(rng, c.axis_unit));
+  const V direction = unit(rng);
+  const V origin = rim - (c.size * rng.uniform(2, 6)) * direction + (c.size * p2(-k)) * unit(rng);
+  return {{origin, speed(rng) * direction}, c.cylinder};
+}
+
+Blueprint inside_origin(CounterRng& rng) {
+  const double mode = rng.uniform();
+  if (mode < 0.15) {
+    // Exactly on the surface: (3, 4, z) on the side, or (x, y, 0 or 8) on a cap.
+    const Frame fr = frame(rng);
+    const V on = rng.chance(0.5) ? V{3, 4, static_cast<double>(rng.integer(0, 8))}
+                                 : V{static_cast<double>(rng.integer(-3, 3)),
+                                     static_cast<double>(rng.integer(-3, 3)), rng.chance(0.5) ? 0.0 : 8.0};
+    Blueprint bp{{fr.scale * on, speed(rng) * unit(rng)}, fr.cylinder()};
+    symmetry(rng, bp);
+    return bp;
+  }
+  const Placed c = random_cylinder(rng);
+  double axial = rng.uniform(0, 1), radial = rng.uniform(0, 1);
+  if (mode < 0.6) {  // near the surface from inside: the side, or a cap
+    const double near = 1 - p2(-static_cast<int>(rng.integer(1, 60)));
+    if (rng.chance(0.5)) radial = near;
+    else axial = rng.chance(0.5) ? near : 1 - near;
+  }
+  const V origin = c.point(axial, c.cylinder.radius * radial, perpendicular(rng, c.axis_unit));
+  return {{origin, speed(rng) * unit(rng)}, c.cylinder};
+}
+
+Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
+  const Placed c = random_cylinder(rng);
+  const double distance = std::pow(10.0, far_origin_decade(index)) * c.size;
+  const V origin = c.centre() + distance * unit(rng);
+  const V aim = c.centre() + rng.uniform(-0.6, 0.6) * c.cylinder.axis + (1.2 * c.cylinder.radius) * cube(rng);
+  return {{origin, speed(rng) * (aim - origin)}, c.cylinder};
+}
+
+template <class T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int e = rng.chance(0.1) ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
+                                : static_cast<int>(rng.integer(-60, 60));
+  const auto scale = [&](const V& v) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
+  bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
+  bp.cylinder = {scale(bp.cylinder.base), scale(bp.cylinder.axis), std::ldexp(bp.cylinder.radius, e)};
+  return bp;
+}
+
+}  // namespace
+
+template <fp::Scalar T>
+CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  CounterRng rng(seed, "cylinder", cls, index);
+  Blueprint bp;
+  if (cls == "generic") bp = generic(rng);
+  else if (cls == "grazing") bp = grazing(rng);
+  else if (cls == "parallel_plane") bp = parallel_plane(rng);
+  else if (cls == "near_edge") bp = near_edge(rng);
+  else if (cls == "inside_origin") bp = inside_origin(rng);
+  else if (cls == "far_origin") bp = far_origin(rng, index);
+  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
+  else throw std::invalid_argument("unknown cylinder class: " + std::string(cls));
+  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.cylinder)};
+}
+
+template CylinderCase<float> generate_cylinder_case<float>(std::uint64_t, std::string_view, std::uint64_t);
+template CylinderCase<double> generate_cylinder_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+
+}  // namespace rayrobust::verify

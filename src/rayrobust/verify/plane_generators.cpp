@@ -1,0 +1,169 @@
+// Generators of ray-plane and line-plane cases, built in double and rounded once to the
+// scalar (the oracle judges the rounded case). The plane is given by a reference point
+// q and a normal n of any length, offset d = n.q rounded. `parallel_plane` draws half
+// its cases from an exact stratum (an axis normal, dyadic coordinates, directions with
+// an exact 2^-k component along the normal) so that exactly parallel rays, origins
+// exactly in the plane and sines far below the scalar's rounding occur exactly, also in
+// float.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/plane_case.hpp"
+#include "rayrobust/verify/strata.hpp"
+
+namespace rayrobust::verify {
+namespace {
+
+using geom::Vec3;
+using V = Vec3<double>;
+using Blueprint = PlaneCase<double>;
+
+V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
+
+V unit(CounterRng& rng) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V v = cube(rng);
+    const double l2 = dot(v, v);
+    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
+  }
+  return {0, 0, 1};
+}
+
+// A unit vector perpendicular to the unit vector n.
+V perpendicular(CounterRng& rng, const V& n) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V w = cross(n, unit(rng));
+    const double l2 = dot(w, w);
+    if (l2 > 1e-4) return (1.0 / std::sqrt(l2)) * w;
+  }
+  return std::abs(n.x) < 0.9 ? V{0, -n.z, n.y} : V{-n.z, 0, n.x};
+}
+
+// A unit vector at least 0.1 out of the plane of the unit normal n: the origin placed
+// along it is never within a tenth of its distance of the plane (see plane_point).
+V off_plane(CounterRng& rng, const V& n) {
+  for (int tries = 0; tries < 64; ++tries) {
+    const V w = unit(rng);
+    if (std::abs(dot(w, n)) >= 0.1) return w;
+  }
+  return n;
+}
+
+double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
+
+struct Placed {
+  V q, n, unit_normal;
+  double size;
+  geom::Plane<double> plane() const { return {n, dot(n, q)}; }
+};
+Placed random_plane(CounterRng& rng) {
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const V unit_normal = unit(rng);
+  return {(2 * size) * cube(rng), std::exp2(rng.uniform(-3, 3)) * unit_normal, unit_normal, size};
+}
+
+// From `origin`, towards a point near q (either side of the plane, or on it).
+Blueprint aimed(CounterRng& rng, const Placed& pl, const V& origin) {
+  const V aim = pl.q + pl.size * cube(rng);
+  V direction = speed(rng) * (aim - origin);
+  if (rng.chance(0.1)) direction = -direction;
+  return {{origin, direction}, pl.plane()};
+}
+
+Blueprint generic(CounterRng& rng) {
+  const Placed pl = random_plane(rng);
+  return aimed(rng, pl, pl.q + (pl.size * rng.uniform(1, 4)) * off_plane(rng, pl.unit_normal));
+}
+
+// Exact symmetries (axis permutation and sign flips) of the whole case: x.n is
+// preserved, so d is unchanged.
+void symmetry(CounterRng& rng, Blueprint& bp) {
+  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  const auto& p = perms[rng.integer(0, 5)];
+  const V s{rng.sign(), rng.sign(), rng.sign()};
+  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.plane.normal = map(bp.plane.normal);
+}
+
+Blueprint parallel_plane(CounterRng& rng) {
+  const int k = static_cast<int>(rng.integer(0, 60));
+  const double side = rng.sign();  // which way u leans out of the plane
+  const double sine = std::ldexp(1.0, -k);
+  if (rng.chance(0.5)) {
+    // Exact: the plane z = z0 (normal (0, 0, m)), the origin at height h above it, u
+    // leaning 2^-k out of it; all short dyadics, so every product is exact in float.
+    const double scale = std::ldexp(1.0, static_cast<int>(rng.integer(-4, 4)));
+    const auto grid = [&] { return static_cast<double>(rng.integer(-16, 16)) / 4 * scale; };
+    const double m = std::ldexp(rng.chance(0.5) ? 1.0 : 3.0, static_cast<int>(rng.integer(-3, 3)));
+    const double z0 = grid();
+    const double mode = rng.uniform();
+    // 10%: exactly parallel; 5% of those, and 5% more, with the origin in the plane.
+    const double h = mode < 0.05 || mode > 0.95
+                         ? 0.0
+                         : rng.sign() * static_cast<double>(rng.integer(1, 16)) / 4 * scale;
+    const double lean = mode < 0.1 ? 0.0 : side * sine;
+    const V in_plane = rng.chance(0.5) ? V{1, 0, 0} : V{0.75, 0.5, 0};
+    Blueprint bp{{{grid(), grid(), z0 + h}, speed(rng) * (in_plane + V{0, 0, lean})},
+                 {{0, 0, m}, m * z0}};
+    symmetry(rng, bp);
+    return bp;
+  }
+  // General: u at the angle asin(2^-k) to a random plane, the origin 0.5 .. 4 sizes off
+  // it, anywhere along it.
+  const Placed pl = random_plane(rng);
+  const V along = perpendicular(rng, pl.unit_normal);
+  const double cosine = std::sqrt((1 - sine) * (1 + sine));
+  const V u = cosine * along + (side * sine) * pl.unit_normal;
+  const V origin = pl.q + (rng.sign() * pl.size * rng.uniform(0.5, 4)) * pl.unit_normal +
+                   (pl.size * rng.uniform(-2, 2)) * perpendicular(rng, pl.unit_normal);
+  return {{origin, speed(rng) * u}, pl.plane()};
+}
+
+Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
+  const Placed pl = random_plane(rng);
+  const double distance = std::pow(10.0, far_origin_decade(index)) * pl.size;
+  return aimed(rng, pl, pl.q + distance * off_plane(rng, pl.unit_normal));
+}
+
+template <class T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  // Space by 2^e, the direction by 2^eu, the normal by 2^en (d by 2^(e + en)): mostly
+  // 2^-60 .. 2^60; one case in ten with space and direction in the scalar's subnormals.
+  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const auto draw = [&] { return static_cast<int>(rng.integer(-60, 60)); };
+  const bool subnormal = rng.chance(0.1);
+  const int e = subnormal ? static_cast<int>(rng.integer(subnormal_low + 4,
+                                                         std::numeric_limits<T>::min_exponent))
+                          : draw();
+  const int eu = subnormal ? e : draw(), en = subnormal ? 0 : draw();
+  const auto scale = [](const V& v, int s) { return V{std::ldexp(v.x, s), std::ldexp(v.y, s), std::ldexp(v.z, s)}; };
+  bp.ray = {scale(bp.ray.origin, e), scale(bp.ray.direction, eu)};
+  bp.plane = {scale(bp.plane.normal, en), std::ldexp(bp.plane.offset, e + en)};
+  return bp;
+}
+
+}  // namespace
+
+template <fp::Scalar T>
+PlaneCase<T> generate_plane_case(std::string_view family, std::uint64_t seed, std::string_view cls,
+                                 std::uint64_t index) {
+  CounterRng rng(seed, family, cls, index);
+  Blueprint bp;
+  if (cls == "generic") bp = generic(rng);
+  else if (cls == "parallel_plane") bp = parallel_plane(rng);
+  else if (cls == "far_origin") bp = far_origin(rng, index);
+  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
+  else throw std::invalid_argument("unknown plane class: " + std::string(cls));
+  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.plane)};
+}
+
+template PlaneCase<float> generate_plane_case<float>(std::string_view, std::uint64_t, std::string_view, std::uint64_t);
+template PlaneCase<double> generate_plane_case<double>(std::string_view, std::uint64_t, std::string_view, std::uint64_t);
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,149 @@
+// Tests for rayrobust/kernels/convex.hpp and convex_wrong.hpp, on hand-made cases
+// whose arithmetic is exact (small dyadic boxes and octahedra, axis rays): the answers
+// are checked bit for bit, for float and double. Each deliberately wrong variant is
+// shown misbehaving on a pinned case.
+#include "rayrobust/kernels/convex.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/kernels/convex_wrong.hpp"
+
+namespace rayrobust::kernels {
+namespace {
+
+using geom::ConvexPolyhedron;
+using geom::Ray;
+using geom::Vec3;
+
+template <class T>
+constexpr Vec3<T> vec(double x, double y, double z) {
+  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
+}
+
+// The box [lo, hi]^3 with faces in the order +x, +y, +z, -x, -y, -z (front faces of a
+// ray along +x come after its back face: the order the seed's misprint cannot handle).
+template <class T>
+ConvexPolyhedron<T> box(double lo, double hi) {
+  ConvexPolyhedron<T> p;
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3<T> n{};
+    n[static_cast<std::size_t>(axis)] = T(1);
+    p.normal[p.count] = n;
+    p.offset[p.count++] = static_cast<T>(hi);
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3<T> n{};
+    n[static_cast<std::size_t>(axis)] = T(-1);
+    p.normal[p.count] = n;
+    p.offset[p.count++] = static_cast<T>(-lo);
+  }
+  return p;
+}
+
+template <class T>
+class ConvexKernelTest : public ::testing::Test {};
+
+struct ScalarNames {
+  template <class T>
+  static std::string GetName(int) {
+    return fp::scalar_name<T>;
+  }
+};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(ConvexKernelTest, Scalars, ScalarNames);
+
+TYPED_TEST(ConvexKernelTest, EntersThroughTheNearFace) {
+  using T = TypeParam;
+  const auto p = box<T>(-1, 1);
+  const auto hit = convex_kay_kajiya(Ray<T>{vec<T>(-3, 0.25, 0.5), vec<T>(2, 0, 0)}, p);
+  ASSERT_TRUE(hit.hit);
+  EXPECT_EQ(hit.t, T(1));
+  EXPECT_EQ(hit.face, 3);  // -x
+}
+
+TYPED_TEST(ConvexKernelTest, LeavesFromInside) {
+  using T = TypeParam;
+  const auto hit = convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 0.5)}, box<T>(-1, 1));
+  ASSERT_TRUE(hit.hit);
+  EXPECT_EQ(hit.t, T(2));
+  EXPECT_EQ(hit.face, 2);  // +z
+}
+
+TYPED_TEST(ConvexKernelTest, MissesBehindBesideAndParallelOutside) {
+  using T = TypeParam;
+  const auto p = box<T>(-1, 1);
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(3, 0, 0), vec<T>(1, 0, 0)}, p).hit);   // behind
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(-3, 0, 0), vec<T>(1, 2, 0)}, p).hit);  // beside
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(-3, 2, 0), vec<T>(1, 0, 0)}, p).hit);  // parallel
+}
+
+TYPED_TEST(ConvexKernelTest, UnboundedAndEmptyPolyhedra) {
+  using T = TypeParam;
+  ConvexPolyhedron<T> half;  // z <= 1
+  half.normal[0] = vec<T>(0, 0, 1);
+  half.offset[0] = T(1);
+  half.count = 1;
+  const auto in = convex_kay_kajiya(Ray<T>{vec<T>(0, 0, -3), vec<T>(0, 0, 1)}, half);
+  ASSERT_TRUE(in.hit);  // from inside, it leaves at z = 1
+  EXPECT_EQ(in.t, T(4));
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, -1)}, half).hit);  // never leaves
+  ConvexPolyhedron<T> empty = half;
+  empty.normal[1] = vec<T>(0, 0, 0);
+  empty.offset[1] = T(-1);  // 0 <= -1: nothing
+  empty.count = 2;
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, empty).hit);
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, ConvexPolyhedron<T>{}).hit);
+}
+
+TYPED_TEST(ConvexKernelTest, NonFiniteInputIsAMissAndTinyDirectionsDoNotOverflow) {
+  using T = TypeParam;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(-3, 0, 0), Vec3<T>{nan, 0, 0}}, box<T>(-1, 1)).hit);
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  const auto h = convex_kay_kajiya(Ray<T>{vec<T>(-3, 0, 0), Vec3<T>{tiny, 0, 0}}, box<T>(-1, 1));
+  EXPECT_TRUE(!h.hit || std::isfinite(h.t));
+}
+
+TYPED_TEST(ConvexKernelTest, SeedPrintedAcceptsALineThatLeavesBeforeItEnters) {
+  using T = TypeParam;
+  // Along +x and +y at once, beside the box's corner: it enters the x slab at t = 1 and
+  // leaves the y slab at t = 0.5 (face +y before face -x in the list).
+  const Ray<T> ray{vec<T>(-2, 0.5, 0), vec<T>(1, 1, 0)};
+  const auto p = box<T>(-1, 1);
+  EXPECT_FALSE(convex_kay_kajiya(ray, p).hit);
+  // The seed's form rejects it only when a front face comes after: reorder to
+  // +y, -x, ... and the misprint takes the front alpha.
+  ConvexPolyhedron<T> q = p;
+  std::swap(q.normal[0], q.normal[1]);  // +y first
+  std::swap(q.offset[0], q.offset[1]);
+  std::swap(q.normal[1], q.normal[3]);  // then -x
+  std::swap(q.offset[1], q.offset[3]);
+  EXPECT_FALSE(convex_kay_kajiya(ray, q).hit);
+  ConvexPolyhedron<T> front_first = p;
+  std::swap(front_first.normal[0], front_first.normal[3]);  // -x first
+  std::swap(front_first.offset[0], front_first.offset[3]);
+  EXPECT_FALSE(convex_kay_kajiya(ray, front_first).hit);
+  EXPECT_TRUE(wrong::convex_seed_printed(ray, front_first).hit);
+}
+
+TYPED_TEST(ConvexKernelTest, ParallelAsFrontDividesByZero) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(-3, 0.25, 0.5), vec<T>(1, 0, 0)};
+  const auto p = box<T>(-1, 1);
+  EXPECT_TRUE(convex_kay_kajiya(ray, p).hit);
+  EXPECT_FALSE(wrong::convex_parallel_as_front(ray, p).hit);  // +y: alpha = 0.75 / +0
+}
+
+TYPED_TEST(ConvexKernelTest, OutsideOnlyMissesFromInside) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(0, 0, 0), vec<T>(1, 0, 0)};
+  EXPECT_TRUE(convex_kay_kajiya(ray, box<T>(-1, 1)).hit);
+  EXPECT_FALSE(wrong::convex_outside_only(ray, box<T>(-1, 1)).hit);
+}
+
+}  // namespace
+}  // namespace rayrobust::kernels

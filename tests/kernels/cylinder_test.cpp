@@ -1,0 +1,139 @@
+// Tests for rayrobust/kernels/cylinder.hpp and cylinder_wrong.hpp.
+//
+// Hand-made cases use small dyadic coordinates, so every operation of the kernel is
+// exact and the answers are checked bit for bit: the cylinder of radius 1 around the z
+// axis between z = 0 and z = 2 (base 0, axis (0, 0, 2)), for float and double. Each
+// deliberately wrong variant is shown misbehaving on a pinned case.
+#include "rayrobust/kernels/cylinder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/kernels/cylinder_wrong.hpp"
+
+namespace rayrobust::kernels {
+namespace {
+
+using geom::Cylinder;
+using geom::Ray;
+using geom::Vec3;
+
+template <class T>
+constexpr Vec3<T> vec(double x, double y, double z) {
+  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
+}
+
+template <class T>
+constexpr Cylinder<T> unit_cylinder{vec<T>(0, 0, 0), vec<T>(0, 0, 2), T(1)};
+
+template <class T>
+::testing::AssertionResult hits_at(const CylinderHit<T>& hit, T t, int part) {
+  if (!hit.hit) return ::testing::AssertionFailure() << "miss, expected t = " << t;
+  if (hit.t != t || hit.part != part)
+    return ::testing::AssertionFailure() << "hit t = " << hit.t << " part " << hit.part << ", expected t = " << t
+                                         << " part " << part;
+  return ::testing::AssertionSuccess();
+}
+
+template <class T>
+::testing::AssertionResult misses(const CylinderHit<T>& hit) {
+  if (!hit.hit) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "hit t = " << hit.t << " part " << hit.part;
+}
+
+template <class T>
+class CylinderKernelTest : public ::testing::Test {};
+
+struct ScalarNames {
+  template <class T>
+  static std::string GetName(int) {
+    return fp::scalar_name<T>;
+  }
+};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(CylinderKernelTest, Scalars, ScalarNames);
+
+TYPED_TEST(CylinderKernelTest, EntersThroughTheSideAndTheCaps) {
+  using T = TypeParam;
+  const auto& c = unit_cylinder<T>;
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(4, 0, 0)}, c), T(0.5), cylinder_side));
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, -1), vec<T>(0, 0, 1)}, c), T(1), cylinder_base_cap));
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0.5, 0, 5), vec<T>(0, 0, -1)}, c), T(3), cylinder_top_cap));
+  // Oblique through the top cap: z = 4 - t reaches 2 at t = 2, at x = 0.5.
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(-0.5, 0, 4), vec<T>(0.5, 0, -1)}, c), T(2), cylinder_top_cap));
+}
+
+TYPED_TEST(CylinderKernelTest, OriginInsideLeaves) {
+  using T = TypeParam;
+  const auto& c = unit_cylinder<T>;
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c), T(1), cylinder_side));
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 1), vec<T>(0, 0, 1)}, c), T(1), cylinder_top_cap));
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 1.5), vec<T>(0, 0, -0.5)}, c), T(3), cylinder_base_cap));
+}
+
+TYPED_TEST(CylinderKernelTest, MissesBesideAboveBehindAndDiagonally) {
+  using T = TypeParam;
+  const auto& c = unit_cylinder<T>;
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 2, 1), vec<T>(1, 0, 0)}, c)));   // beside
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c)));   // above
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(-1, 0, 0)}, c)));  // behind
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(2, 0, 1), vec<T>(0, 0, 1)}, c)));    // parallel outside
+  // Through the infinite cylinder for t in [2, 4], the slab for t in [6, 10].
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c)));
+}
+
+TYPED_TEST(CylinderKernelTest, TangentAndSurfaceContacts) {
+  using T = TypeParam;
+  const auto& c = unit_cylinder<T>;
+  // The line x = 1 touches the side at t = 3 (discriminant exactly 0).
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(1, -3, 1), vec<T>(0, 1, 0)}, c), T(3), cylinder_side));
+  // From a point on the side, pointing in: the far side; pointing out: a miss.
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(1, 0, 1), vec<T>(-1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(1, 0, 1), vec<T>(1, 0, 0)}, c)));
+  // From a point on the base cap, pointing in: the top cap.
+  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, c), T(2), cylinder_top_cap));
+}
+
+TYPED_TEST(CylinderKernelTest, DegenerateAndNaNInputIsMissedOrFinite) {
+  using T = TypeParam;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const Ray<T> ray{vec<T>(-3, 0, 1), vec<T>(1, 0, 0)};
+  EXPECT_TRUE(misses(cylinder_slab<T>({ray.origin, vec<T>(0, 0, 0)}, unit_cylinder<T>)));
+  EXPECT_TRUE(misses(cylinder_slab<T>({Vec3<T>{nan, T(0), T(1)}, ray.direction}, unit_cylinder<T>)));
+  EXPECT_TRUE(misses(cylinder_slab<T>({ray.origin, Vec3<T>{T(1), nan, T(0)}}, unit_cylinder<T>)));
+  EXPECT_TRUE(misses(cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 2), nan})));
+  EXPECT_TRUE(misses(cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), Vec3<T>{T(0), T(0), nan}, T(1)})));
+  const auto flat = cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 0), T(1)});
+  EXPECT_TRUE(!flat.hit || std::isfinite(flat.t));
+  // t beyond the largest T: a miss.
+  const int k = std::is_same_v<T, float> ? 60 : 500, m = std::is_same_v<T, float> ? 70 : 530;
+  const Ray<T> slow{{-std::ldexp(T(2), k), T(0), T(0)}, {std::ldexp(T(1), -m), T(0), T(0)}};
+  const Cylinder<T> big{{T(0), T(0), -std::ldexp(T(1), k)}, {T(0), T(0), std::ldexp(T(2), k)}, std::ldexp(T(1), k)};
+  const auto h = cylinder_slab<T>(slow, big);
+  EXPECT_TRUE(!h.hit || std::isfinite(h.t));
+}
+
+TYPED_TEST(CylinderKernelTest, WrongVariantsMisbehaveOnPinnedCases) {
+  using T = TypeParam;
+  const auto& c = unit_cylinder<T>;
+  // Above the top cap: the infinite cylinder is hit.
+  EXPECT_TRUE(hits_at(wrong::cylinder_infinite<T>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+  // The side before the slab: the seed's back test lets it through at fmax = 6.
+  EXPECT_TRUE(hits_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c), T(6),
+                      cylinder_base_cap));
+  // From outside, the far side.
+  EXPECT_TRUE(hits_at(wrong::cylinder_exit_point<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(4), cylinder_side));
+  // From inside, nothing.
+  EXPECT_TRUE(misses(wrong::cylinder_no_inside<T>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c)));
+  // And each is right where its defect does not matter.
+  EXPECT_TRUE(hits_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(hits_at(wrong::cylinder_no_inside<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+}
+
+}  // namespace
+}  // namespace rayrobust::kernels
