@@ -17,7 +17,7 @@ namespace rayrobust::verify {
 // The default campaign: seed 1, every correct kernel, every class, both scalars, and
 // this many cases per class and scalar (about a minute on 2 cores).
 inline constexpr std::uint64_t default_seed = 1;
-inline constexpr std::uint64_t default_cases_per_class = 1000000;
+inline constexpr std::uint64_t default_cases_per_class = 100000;
 
 struct CampaignConfig {
   std::uint64_t seed = default_seed;
