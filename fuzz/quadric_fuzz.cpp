@@ -47,8 +47,15 @@ verify::QuadricCase<T> decode(fuzz::Bytes& in, std::uint8_t head, std::string_vi
   auto c = verify::generate_quadric_case<T>(in.take<std::uint32_t>(), cls, in.take<std::uint16_t>());
   for (int i = 0; i < 3; ++i) c.ray.origin[i] = fp::step_ulps(c.ray.origin[i], in.take<std::int8_t>());
   for (int i = 0; i < 3; ++i) c.ray.direction[i] = fp::step_ulps(c.ray.direction[i], in.take<std::int8_t>());
-  for (std::size_t i = 0; i < geom::Quadric<T>::size; ++i)
-    c.quadric[i] = fp::step_ulps(c.quadric[i], in.take<std::int8_t>());
+  // Nudged coefficients make a surface the class's generator never draws (a == 0
+  // becomes a == 2 denorm_min, say): the case keeps only the claims over every class.
+  bool surface_moved = false;
+  for (std::size_t i = 0; i < geom::Quadric<T>::size; ++i) {
+    const auto k = in.take<std::int8_t>();
+    surface_moved = surface_moved || k != 0;
+    c.quadric[i] = fp::step_ulps(c.quadric[i], k);
+  }
+  if (surface_moved) cls = {};
   return c;
 }
 

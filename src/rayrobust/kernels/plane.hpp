@@ -12,11 +12,11 @@
 // applied: epsilon policies are a separate layer.
 //
 // Kernels:
-//  - plane_ray (plane.buss): the seed: t = g / s, then t > 0.
+//  - plane_ray (plane.ray): the seed: t = g / s, then t > 0.
 //  - plane_ray_signs (plane.signs): the decision from the signs of g and s before
 //    dividing, so a quotient that underflows to zero (g tiny, s huge) is still a hit
 //    (at t = 0 rounded, the nearest float to a positive t below the smallest one).
-//  - line_plane (line.buss): t = g / s for any t.
+//  - line_plane (line.plane): t = g / s for any t.
 //
 // Claims (at the end): finite_output, generic_decisions, plane_decisions and plane_point
 // for all three.

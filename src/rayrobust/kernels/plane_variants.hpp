@@ -12,28 +12,28 @@ using PlaneKernel = PlaneHit<T> (*)(const geom::Ray<T>&, const geom::Plane<T>&);
 using PlaneVariant = Variant<PlaneKernel>;
 
 inline constexpr PlaneVariant plane_variants[] = {
-    {"plane.buss", RAYROBUST_BOTH(plane_ray), plane_ray_claims},
+    {"plane.ray", RAYROBUST_BOTH(plane_ray), plane_ray_claims},
     {"plane.signs", RAYROBUST_BOTH(plane_ray_signs), plane_ray_signs_claims},
 };
 
 inline constexpr PlaneVariant plane_wrong_variants[] = {
     {"plane.wrong.stray_branch", RAYROBUST_BOTH(wrong::plane_stray_branch), plane_ray_claims,
-     "plane.buss", "the seed's stray hit in the alpha < 0 branch: a hit behind the origin",
+     "plane.ray", "the seed's stray hit in the alpha < 0 branch: a hit behind the origin",
      "generic_decisions"},
     {"plane.wrong.no_parallel_check", RAYROBUST_BOTH(wrong::plane_no_parallel_check),
-     plane_ray_claims, "plane.buss",
+     plane_ray_claims, "plane.ray",
      "no u.n == 0 test and no finite guard: a parallel ray hits at t = inf", "finite_output"},
 };
 
 inline constexpr PlaneVariant line_variants[] = {
-    {"line.buss", RAYROBUST_BOTH(line_plane), line_plane_claims},
+    {"line.plane", RAYROBUST_BOTH(line_plane), line_plane_claims},
 };
 
 inline constexpr PlaneVariant line_wrong_variants[] = {
-    {"line.wrong.as_ray", RAYROBUST_BOTH(wrong::line_as_ray), line_plane_claims, "line.buss",
+    {"line.wrong.as_ray", RAYROBUST_BOTH(wrong::line_as_ray), line_plane_claims, "line.plane",
      "the line treated as a ray: t < 0 rejected", "generic_decisions"},
     {"line.wrong.offset_sign", RAYROBUST_BOTH(wrong::line_offset_sign), line_plane_claims,
-     "line.buss", "the offset's sign flipped: the mirror plane x.n = -d is hit", "plane_point"},
+     "line.plane", "the offset's sign flipped: the mirror plane x.n = -d is hit", "plane_point"},
 };
 
 }  // namespace rayrobust::kernels
