@@ -26,16 +26,8 @@ struct ConvexTraits {
     return generate_convex_case<T>(seed, cls, index);
   }
   template <class T>
-  static Truth judge(const Case<T>& c, bool exact_strings) {
-    return verify::judge(c, exact_strings);
-  }
-  template <class T>
   static Answer<T> run(const kernels::ConvexVariant& v, const Case<T>& c) {
     return v.template kernel<T>()(c.ray, c.poly);
-  }
-  template <class T>
-  static CaseResult classify(const Truth& t, const Answer<T>& a) {
-    return verify::classify(t, a);
   }
   template <class T>
   static nlohmann::json case_to_json(const Case<T>& c, const CaseOrigin& o) {

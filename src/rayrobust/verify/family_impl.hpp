@@ -2,9 +2,10 @@
 //   Traits::name, Traits::classes, Traits::variants, Traits::wrong_variants
 //   Traits::Case<T>, Traits::Truth, Traits::Answer<T>
 //   Traits::generate<T>(seed, cls, index) -> Case<T>
-//   Traits::judge<T>(case, exact_strings) -> Truth   (Truth has margin_bucket, filter_decided)
 //   Traits::run<T>(variant, case) -> Answer<T>
-//   Traits::classify<T>(truth, answer) -> CaseResult
+//   judge(case, exact_strings) -> Truth and classify(truth, answer) -> CaseResult, free
+//   functions found by argument-dependent lookup (Truth has margin_bucket and
+//   filter_decided); a family whose judge needs more declares Traits::judge instead.
 //   Traits::case_to_json<T>(case, origin), Traits::case_from_json(json) -> variant of cases
 //   Traits::truth_json<T>(truth), Traits::answer_json<T>(answer)
 //   Traits::describe<T>(case, truth, out): the exact answer, in words, for replay
@@ -55,6 +56,15 @@ class FamilyImpl final : public Family {
  private:
   using Clock = std::chrono::steady_clock;
 
+  template <class C>
+  static auto judge_case(const C& c, bool exact_strings) {
+    if constexpr (requires { Traits::judge(c, exact_strings); }) {
+      return Traits::judge(c, exact_strings);
+    } else {
+      return judge(c, exact_strings);
+    }
+  }
+
   static const auto* variant(std::string_view name) {
     for (const auto& v : Traits::variants)
       if (v.name == name) return &v;
@@ -74,7 +84,7 @@ class FamilyImpl final : public Family {
 
     std::vector<typename Traits::Truth> truths(n);
     const auto t0 = Clock::now();
-    for (std::size_t i = 0; i < n; ++i) truths[i] = Traits::judge(cases[i], false);
+    for (std::size_t i = 0; i < n; ++i) truths[i] = judge_case(cases[i], false);
     r.oracle.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     for (const auto& t : truths) r.oracle.filter_decided += t.filter_decided;
 
@@ -90,7 +100,7 @@ class FamilyImpl final : public Family {
       tally.scalar = fp::scalar_name<T>;
       tally.cls = cls;
       for (std::size_t i = 0; i < n; ++i) {
-        const auto res = Traits::classify(truths[i], answers[i]);
+        const auto res = classify(truths[i], answers[i]);
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
         const int rank = severity_rank(res.outcome);
         if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
@@ -118,13 +128,13 @@ class FamilyImpl final : public Family {
   template <class T>
   static void replay_case(const typename Traits::template Case<T>& c, std::ostream& out) {
     out << Traits::case_to_json(c, {}).dump() << "\n";
-    const auto truth = Traits::judge(c, true);
+    const auto truth = judge_case(c, true);
     Traits::describe(c, truth, out);
     const auto show = [&](const auto& v) {
       const auto a = Traits::run(v, c);
       out << (v.deliberately_wrong() ? "  " : "") << v.name << ": " << Traits::answer_json(a).dump();
       if (truth.input_finite) {
-        const auto r = Traits::classify(truth, a);
+        const auto r = classify(truth, a);
         out << "  -> " << to_string(r.outcome);
         if (r.outcome == Outcome::correct_hit) out << ", " << r.ulp_error << " ulp";
       }

@@ -50,10 +50,6 @@ struct PlaneTraits {
     return v.template kernel<T>()(c.ray, c.plane);
   }
   template <class T>
-  static CaseResult classify(const Truth& t, const Answer<T>& a) {
-    return verify::classify(t, a);
-  }
-  template <class T>
   static nlohmann::json case_to_json(const Case<T>& c, const CaseOrigin& o) {
     auto j = case_json_header<T>(name, o);
     j["ray"] = ray_json(c.ray);

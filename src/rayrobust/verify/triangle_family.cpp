@@ -25,16 +25,8 @@ struct TriangleTraits {
     return generate_triangle_case<T>(seed, cls, index);
   }
   template <class T>
-  static Truth judge(const Case<T>& c, bool exact_strings) {
-    return verify::judge(c, exact_strings);
-  }
-  template <class T>
   static Answer<T> run(const kernels::TriangleVariant& v, const Case<T>& c) {
     return run_kernel(v.template kernel<T>(), c);
-  }
-  template <class T>
-  static CaseResult classify(const Truth& t, const Answer<T>& a) {
-    return verify::classify(t, a);
   }
   template <class T>
   static nlohmann::json case_to_json(const Case<T>& c, const CaseOrigin& o) {
