@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/recommend.hpp"
 #include "rayrobust/verify/report_md.hpp"
 #include "rayrobust/verify/family.hpp"
 
@@ -95,12 +97,26 @@ int cmd_list() {
     std::cout << "  classes:\n";
     for (auto c : family->classes()) std::cout << "    " << c << "\n";
   }
+  std::cout << "policies (swept over their grids; --policies):\n";
+  for (const auto k : policy::all_kinds) {
+    std::cout << "  " << policy::name(k);
+    if (policy::has_parameter(k)) {
+      std::cout << "  [float:";
+      for (double v : policy::grid(k, true)) std::cout << " " << policy::param_label({k, v});
+      std::cout << "; double:";
+      for (double v : policy::grid(k, false)) std::cout << " " << policy::param_label({k, v});
+      std::cout << "]";
+    }
+    if (policy::deliberately_wrong(k)) std::cout << "  [deliberately wrong; must break no_self_hit]";
+    std::cout << "\n";
+  }
   return 0;
 }
 
 struct RunOptions {
-  std::string kernels = "*", classes = "*", out = "reports/out";
+  std::string kernels = "*", classes = "*", policies = "*", out = "reports/out";
   std::uint64_t cases = default_cases, seed = verify::default_seed;
+  std::uint64_t policy_cases = verify::default_policy_cases;
   unsigned threads = 0;
   bool include_wrong = false, quiet = false;
 };
@@ -128,6 +144,17 @@ int cmd_run(const RunOptions& o) {
     if (matches(cglobs, c)) cfg.classes.push_back(c);
   if (cfg.classes.empty()) throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
   if (o.cases == 0) throw UsageError("--cases must be at least 1");
+  if (o.policies != "none") {
+    const auto pglobs = split_globs(o.policies);
+    for (const auto& name : verify::all_policies(true)) {
+      const bool wrong = name.find("wrong") != std::string::npos;
+      if (matches(pglobs, name) && (!wrong || o.include_wrong || o.policies.find("wrong") != std::string::npos))
+        cfg.policies.push_back(name);
+    }
+    if (cfg.policies.empty())
+      throw UsageError("no policy matches --policies \"" + o.policies + "\" (see rayrobust list, or use none)");
+  }
+  cfg.policy_cases = o.policy_cases;
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
   cfg.progress = [&](std::uint64_t d, std::uint64_t t) { bar(d, t); };
   const auto result = verify::run_campaign(cfg);
@@ -152,6 +179,46 @@ int cmd_report(const std::string& dir) {
   const fs::path out = fs::path(dir) / "report.md";
   write_atomically(out, md);
   std::cout << out.string() << "\n";
+  return 0;
+}
+
+int cmd_recommend(const std::string& dir, const std::string& kernel, const std::string& scale) {
+  const fs::path in = fs::path(dir) / "results.json";
+  const auto results = read_json(in);
+  verify::RecommendOptions opt;
+  opt.kernel = kernel;
+  if (!scale.empty()) {
+    // A scale is 2^k: accept "2^-20", "-20" or a power of two such as 0.0625.
+    std::string s = scale.rfind("2^", 0) == 0 ? scale.substr(2) : scale;
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      int k = 0;
+      if (scale.rfind("2^", 0) == 0 || (v == std::floor(v) && std::abs(v) <= 64 && s.find('.') == std::string::npos))
+        k = int(v);
+      else if (v > 0 && std::frexp(v, &k) == 0.5)
+        k = k - 1;
+      else
+        throw std::invalid_argument(s);
+      opt.scale_log2 = k;
+    } catch (const std::exception&) {
+      throw UsageError("--scale must be a power of two: 2^k, k, or its value (\"" + scale + "\")");
+    }
+  }
+  std::vector<verify::Recommendation> recs;
+  try {
+    recs = verify::recommend(results, opt);
+  } catch (const verify::ResultsFormatError& e) {
+    throw UsageError(in.string() + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(in.string() + ": " + e.what());
+  }
+  if (recs.empty())
+    throw UsageError(in.string() + ": no secondary-ray results" + (kernel.empty() ? "" : " for " + kernel) +
+                     (opt.scale_log2 ? " at scale 2^" + std::to_string(*opt.scale_log2) : "") +
+                     " (run with the secondary class and policies)");
+  std::cout << verify::recommend_markdown(recs);
   return 0;
 }
 
@@ -207,12 +274,25 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str()->check(not_negative);
   run_cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
   run_cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
-  run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants");
+  run_cmd->add_option("--policies", run.policies, "comma-separated globs of policy names, or none")
+      ->capture_default_str();
+  run_cmd->add_option("--policy-cases", run.policy_cases,
+                      "cases per class and scalar that every policy point runs (and the secondary class has)")
+      ->capture_default_str()
+      ->check(not_negative);
+  run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants (and policies)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
 
   std::string report_dir = "reports/out";
   auto* report_cmd = app.add_subcommand("report", "write DIR/report.md from DIR/results.json");
   report_cmd->add_option("dir", report_dir, "results directory")->capture_default_str();
+
+  std::string recommend_dir = "reports/out", recommend_kernel, recommend_scale;
+  auto* recommend_cmd = app.add_subcommand(
+      "recommend", "per kernel and policy: the smallest parameter with no self-hit, and what it costs");
+  recommend_cmd->add_option("dir", recommend_dir, "results directory")->capture_default_str();
+  recommend_cmd->add_option("--kernel", recommend_kernel, "only this kernel variant");
+  recommend_cmd->add_option("--scale", recommend_scale, "only this scene scale (2^k, from 2^-20 to 2^30)");
 
   std::string replay_file, replay_class, replay_scalar = "double", replay_family = "triangle";
   std::uint64_t replay_seed = 1;
@@ -239,6 +319,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return cmd_list();
     if (run_cmd->parsed()) return cmd_run(run);
     if (report_cmd->parsed()) return cmd_report(report_dir);
+    if (recommend_cmd->parsed()) return cmd_recommend(recommend_dir, recommend_kernel, recommend_scale);
     if (replay_cmd->parsed())
       return cmd_replay(replay_file, replay_family, replay_seed, replay_class, replay_index, replay_scalar);
   } catch (const UsageError& e) {

@@ -77,6 +77,14 @@ constexpr T next_down(T x) {
   return std::isnan(x) ? x : std::bit_cast<T>(b);
 }
 
+// The inverse of ordered(): the value with that ordered index (0 gives +0).
+template <Scalar T>
+constexpr T from_ordered(std::int64_t i) {
+  using B = Bits<T>;
+  constexpr B sign = B(1) << (sizeof(B) * 8 - 1);
+  return i >= 0 ? std::bit_cast<T>(static_cast<B>(i)) : std::bit_cast<T>(static_cast<B>(-i) | sign);
+}
+
 // Steps x by k representable values (k may be negative), saturating at infinities.
 template <Scalar T>
 constexpr T step_ulps(T x, std::int64_t k) {

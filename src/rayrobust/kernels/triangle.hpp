@@ -4,7 +4,9 @@
 // length; the triangle is closed. The result says whether the ray hits (the
 // decision) and, if so, where (t and barycentrics b0, b1, b2 with respect to
 // v0, v1, v2): a wrong decision and an inaccurate t are different severities.
-// No epsilon is applied: epsilon policies are a separate layer.
+// No epsilon is applied by default; each kernel also takes Bounds (kernels/bounds.hpp):
+// a hit needs t > t_min, and a barycentric coordinate down to -edge is accepted. With
+// the default Bounds{} the code path is the exact contract's (x >= -0 is x >= 0).
 //
 // Kernels:
 //  - buss: the seed's method (S. R. Buss, "3D Computer Graphics", 2003, ch. on ray
@@ -25,6 +27,7 @@
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/geom/triangle.hpp"
+#include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
 
 namespace rayrobust::kernels {
@@ -69,30 +72,39 @@ constexpr BussTriangle<T> buss_precompute(const geom::Triangle<T>& tri) {
 }
 
 template <class T>
-constexpr TriangleHit<T> buss_intersect(const geom::Ray<T>& ray, const BussTriangle<T>& pre) {
+constexpr TriangleHit<T> buss_intersect(const geom::Ray<T>& ray, const BussTriangle<T>& pre,
+                                        const Bounds<T>& bounds = {}) {
   const T denom = dot(ray.direction, pre.n);
   if (denom == T(0)) return {};  // parallel to the plane: the seed reports no hit
   const T t = (pre.d - dot(ray.origin, pre.n)) / denom;
-  if (!(t > T(0))) return {};  // written so that a NaN t is a miss
+  if (!(t > bounds.t_min)) return {};  // written so that a NaN t is a miss
   const auto q = ray.origin + t * ray.direction;
   const auto r = q - pre.v0;
   const T beta = dot(pre.u_beta, r);
   const T gamma = dot(pre.u_gamma, r);
   const T alpha = T(1) - beta - gamma;
-  if (!(alpha >= T(0) && beta >= T(0) && gamma >= T(0))) return {};
+  const T low = -bounds.edge;
+  if (!(alpha >= low && beta >= low && gamma >= low)) return {};
   return finite_or_miss<T>({true, t, alpha, beta, gamma});
 }
 
 template <class T>
+constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                              const Bounds<T>& bounds) {
+  return buss_intersect(ray, buss_precompute(tri), bounds);
+}
+template <class T>
 constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
-  return buss_intersect(ray, buss_precompute(tri));
+  return buss(ray, tri, Bounds<T>{});
 }
 
 // ---------------------------------------------------------------------------
 // Moller-Trumbore: Cramer's rule on o + t d = v0 + b1 e1 + b2 e2, with the
 // determinant as a scalar triple product; no plane equation is stored.
 template <class T>
-constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                         const Bounds<T>& bounds) {
+  const T low = -bounds.edge, high = T(1) + bounds.edge;
   const auto e1 = tri.v1 - tri.v0;
   const auto e2 = tri.v2 - tri.v0;
   const auto pvec = cross(ray.direction, e2);
@@ -101,13 +113,17 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   const T inv_det = T(1) / det;
   const auto tvec = ray.origin - tri.v0;
   const T b1 = dot(tvec, pvec) * inv_det;
-  if (!(b1 >= T(0) && b1 <= T(1))) return {};
+  if (!(b1 >= low && b1 <= high)) return {};
   const auto qvec = cross(tvec, e1);
   const T b2 = dot(ray.direction, qvec) * inv_det;
-  if (!(b2 >= T(0) && b1 + b2 <= T(1))) return {};
+  if (!(b2 >= low && b1 + b2 <= high)) return {};
   const T t = dot(e2, qvec) * inv_det;
-  if (!(t > T(0))) return {};
+  if (!(t > bounds.t_min)) return {};
   return finite_or_miss<T>({true, t, T(1) - b1 - b2, b1, b2});
+}
+template <class T>
+constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+  return moller_trumbore(ray, tri, Bounds<T>{});
 }
 
 // ---------------------------------------------------------------------------
@@ -127,8 +143,13 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // Precondition of the claim: the transformed coordinates and their products neither
 // overflow nor become subnormal (then the exact fallback is no longer exact).
 // `strict_last_edge` exists only for the deliberately wrong variant woop_strict_edge.
+//
+// Bounds: with an edge tolerance the sign test becomes e_i / det >= -edge for all i
+// (the barycentric form; watertightness is kept, since it only accepts more); t_min
+// is tested as t_scaled / det > t_min without dividing, as the t > 0 test.
 template <class T, bool strict_last_edge = false>
-constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                         const Bounds<T>& bounds) {
   using geom::Vec3;
   // Degenerate triangles have no interior and are rejected (pbrt-v4 does the same).
   const auto area = cross(tri.v2 - tri.v0, tri.v1 - tri.v0);
@@ -163,22 +184,34 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   // Inside iff no two edge functions have opposite signs (zero is on the edge).
   const bool e2_outside_low = strict_last_edge ? e2 <= T(0) : e2 < T(0);
   const bool e2_outside_high = strict_last_edge ? e2 >= T(0) : e2 > T(0);
-  if ((e0 < T(0) || e1 < T(0) || e2_outside_low) && (e0 > T(0) || e1 > T(0) || e2_outside_high))
-    return {};
   const T det = e0 + e1 + e2;
-  if (det == T(0)) return {};  // the ray lies in the triangle's plane
+  if (bounds.edge > T(0)) {
+    if (det == T(0)) return {};
+    const T low = -bounds.edge * (det < T(0) ? -det : det);
+    const T s = det < T(0) ? T(-1) : T(1);
+    if (!(s * e0 >= low && s * e1 >= low && s * e2 >= low)) return {};
+  } else {
+    if ((e0 < T(0) || e1 < T(0) || e2_outside_low) && (e0 > T(0) || e1 > T(0) || e2_outside_high))
+      return {};
+    if (det == T(0)) return {};  // the ray lies in the triangle's plane
+  }
 
   // Scaled hit distance: t = t_scaled / det, tested for t > 0 without dividing.
   p0.z = sz * p0.z;
   p1.z = sz * p1.z;
   p2.z = sz * p2.z;
   const T t_scaled = e0 * p0.z + e1 * p1.z + e2 * p2.z;
-  if (det < T(0) ? !(t_scaled < T(0)) : !(t_scaled > T(0))) return {};
+  const T t_min_scaled = bounds.t_min * det;
+  if (det < T(0) ? !(t_scaled < t_min_scaled) : !(t_scaled > t_min_scaled)) return {};
 
   const T inv_det = T(1) / det;
   // A determinant near the subnormal range overflows 1/det although the input is
   // finite (found by fuzzing: fuzz/corpus/triangle/woop_subnormal_determinant).
   return finite_or_miss<T>({true, t_scaled * inv_det, e0 * inv_det, e1 * inv_det, e2 * inv_det});
+}
+template <class T, bool strict_last_edge = false>
+constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+  return woop_watertight<T, strict_last_edge>(ray, tri, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.

@@ -10,11 +10,21 @@ namespace rayrobust::kernels {
 template <class T>
 using TriangleKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
 using TriangleVariant = Variant<TriangleKernel>;
+template <class T>
+using TriangleBoundedKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&,
+                                                 const Bounds<T>&);
 
 inline constexpr TriangleVariant triangle_variants[] = {
     {"triangle.buss", RAYROBUST_BOTH(buss), buss_claims},
     {"triangle.moller_trumbore", RAYROBUST_BOTH(moller_trumbore), moller_trumbore_claims},
     {"triangle.woop_watertight", RAYROBUST_BOTH(woop_watertight), woop_watertight_claims},
+};
+
+// The same kernels taking Bounds (t_min, edge tolerance): what epsilon policies run.
+inline constexpr Variant<TriangleBoundedKernel> triangle_bounded_variants[] = {
+    {"triangle.buss", RAYROBUST_BOTH(buss), {}},
+    {"triangle.moller_trumbore", RAYROBUST_BOTH(moller_trumbore), {}},
+    {"triangle.woop_watertight", RAYROBUST_BOTH(woop_watertight), {}},
 };
 
 inline constexpr TriangleVariant triangle_wrong_variants[] = {

@@ -1,13 +1,13 @@
 # The verifier: generators, checker, tallies, campaigns. Links the oracle (the
 # judge) and the header-only kernels (the judged).
-add_library(rayrobust_verify STATIC family.cpp tally.cpp case_io.cpp campaign.cpp report_md.cpp)
+add_library(rayrobust_verify STATIC family.cpp tally.cpp case_io.cpp campaign.cpp report_md.cpp recommend.cpp)
 target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_oracle
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE rayrobust::warnings)
 
 # One line per family: its traits, generators and checker.
-target_sources(rayrobust_verify PRIVATE triangle_family.cpp triangle_generators.cpp triangle_check.cpp)
+target_sources(rayrobust_verify PRIVATE triangle_family.cpp triangle_generators.cpp triangle_check.cpp triangle_secondary.cpp)
 target_sources(rayrobust_verify PRIVATE sphere_family.cpp sphere_generators.cpp sphere_check.cpp)
 target_sources(rayrobust_verify PRIVATE plane_family.cpp plane_generators.cpp plane_check.cpp)
 target_sources(rayrobust_verify PRIVATE quadric_family.cpp quadric_generators.cpp quadric_check.cpp)

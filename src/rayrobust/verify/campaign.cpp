@@ -11,6 +11,8 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
 #include "rayrobust/verify/claim_check.hpp"
+#include "rayrobust/verify/strata.hpp"
+#include "rayrobust/verify/triangle_secondary.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace rayrobust::verify {
@@ -24,6 +26,7 @@ struct Group {
   const Family* family;
   std::string scalar, cls;
   std::vector<std::string> kernels;
+  std::uint64_t cases;  // cases of this group: [first_case, first_case + cases)
 };
 
 struct Unit {
@@ -40,6 +43,14 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
   // class) group; accumulators merge at the end. Tally merging is commutative and
   // associative (counts add; the worst lists keep a total order), so the result does
   // not depend on which thread ran which unit, and memory does not grow with N.
+  std::vector<policy::Kind> kinds;
+  for (const auto& name : cfg.policies) {
+    policy::Kind k;
+    if (!policy::parse(name, k)) throw std::invalid_argument("unknown policy \"" + name + "\"");
+    kinds.push_back(k);
+  }
+  // Policy points run on indices below policy_end; the secondary class has only those.
+  const std::uint64_t policy_end = cfg.first_case + std::min(cfg.policy_cases, cfg.cases_per_class);
   std::vector<Group> group_list;
   for (const auto* family : families()) {
     std::vector<std::string> selected;
@@ -48,17 +59,31 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
         selected.emplace_back(v.name);
     if (selected.empty()) continue;
     for (const auto& scalar : cfg.scalars)
-      for (const auto& cls : cfg.classes)
-        if (family->has_class(cls)) group_list.push_back({family, scalar, cls, selected});
+      for (const auto& cls : cfg.classes) {
+        if (!family->has_class(cls)) continue;
+        if (cls == "secondary") {
+          if (kinds.empty() || family->policies(cls, scalar, kinds).empty()) continue;
+          group_list.push_back({family, scalar, cls, selected, policy_end - cfg.first_case});
+        } else {
+          group_list.push_back({family, scalar, cls, selected, cfg.cases_per_class});
+        }
+      }
   }
   const std::uint64_t chunk = std::max<std::uint64_t>(1, cfg.chunk);
-  const std::uint64_t chunks = (cfg.cases_per_class + chunk - 1) / chunk;
   const std::size_t groups = group_list.size();
-  const std::uint64_t unit_count = chunks * groups;
+  // Units: each group's chunks, group after group (unit i is a function of i alone).
+  std::vector<std::uint64_t> first_unit(groups + 1, 0);
+  std::uint64_t total = 0;
+  for (std::size_t g = 0; g < groups; ++g) {
+    first_unit[g + 1] = first_unit[g] + (group_list[g].cases + chunk - 1) / chunk;
+    total += group_list[g].cases;
+  }
+  const std::uint64_t unit_count = first_unit[groups];
   const auto unit = [&](std::uint64_t i) {
-    const std::uint64_t b = cfg.first_case + (i % chunks) * chunk;
-    return Unit{static_cast<std::size_t>(i / chunks), b,
-                std::min(b + chunk, cfg.first_case + cfg.cases_per_class)};
+    const auto g = static_cast<std::size_t>(
+        std::upper_bound(first_unit.begin(), first_unit.end(), i) - first_unit.begin() - 1);
+    const std::uint64_t b = cfg.first_case + (i - first_unit[g]) * chunk;
+    return Unit{g, b, std::min(b + chunk, cfg.first_case + group_list[g].cases)};
   };
   using Accumulator = std::vector<std::optional<UnitResult>>;  // one per group
   const auto absorb = [](std::optional<UnitResult>& acc, UnitResult&& r) {
@@ -79,7 +104,6 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
       cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
   std::vector<Accumulator> per_thread(threads, Accumulator(groups));
   std::atomic<std::uint64_t> next{0}, done{0};
-  const std::uint64_t total = cfg.cases_per_class * groups;
   std::mutex progress_mutex;
   std::exception_ptr failure;
   const auto worker = [&](unsigned t) {
@@ -88,7 +112,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
         const Unit u = unit(i);
         const auto& g = group_list[u.group];
         absorb(per_thread[t][u.group],
-               g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end, g.kernels));
+               g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end, g.kernels, kinds,
+                                  policy_end));
         const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
         if (cfg.progress) {
           std::lock_guard lock(progress_mutex);
@@ -117,7 +142,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     for (std::size_t k = 0; k < acc->tallies.size(); ++k) {
       out.kernel_timings.push_back({acc->tallies[k].kernel, acc->tallies[k].scalar,
                                     acc->tallies[k].cls, acc->kernel_seconds[k],
-                                    acc->tallies[k].cases});
+                                    acc->tallies[k].cases, acc->tallies[k].policy,
+                                    acc->tallies[k].param});
       out.tallies.push_back(std::move(acc->tallies[k]));
     }
   }
@@ -135,10 +161,12 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
     for (const char* scalar : {"float", "double"}) {
       for (const auto& claim : v->claims) {
         ClaimResult r{std::string(v->name), scalar, std::string(claim.name),
-                      std::string(claim.statement), 0, 0, nullptr};
+                      std::string(claim.statement), "", 0, 0, nullptr};
         bool any = false;
         for (const auto& t : tallies) {
-          if (t.kernel != v->name || t.scalar != scalar || !claim_covers_class(claim.classes, t.cls)) continue;
+          if (t.kernel != v->name || t.scalar != scalar || t.policy != "none" ||
+              !claim_covers_class(claim.classes, t.cls))
+            continue;
           any = true;
           for (const auto& [bucket, counts] : t.by_bucket) {
             if (bucket < claim.min_margin_log2) continue;
@@ -166,6 +194,68 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
       }
     }
   }
+  // Policy claims: for each kernel and scalar run under the policy, over all its points.
+  for (const auto kind : policy::all_kinds) {
+    for (const auto& claim : policy::claims_of(kind)) {
+      std::map<std::pair<std::string, std::string>, ClaimResult> per;
+      for (const auto& t : tallies) {
+        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls)) continue;
+        auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
+        auto& r = it->second;
+        if (fresh)
+          r = {t.kernel, t.scalar, std::string(claim.name), std::string(claim.statement),
+               std::string(policy::name(kind)), 0, 0, nullptr};
+        for (const auto& [bucket, counts] : t.by_bucket) {
+          if (bucket < claim.min_margin_log2) continue;
+          for (std::size_t o = 0; o < outcome_count; ++o) {
+            r.tried += counts[o];
+            if (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) r.broken += counts[o];
+          }
+        }
+        if (r.broken && r.counterexample.is_null())
+          for (const auto& w : t.worst)
+            for (std::size_t o = 0; o < outcome_count; ++o)
+              if (w.record.at("outcome").get<std::string>() == outcome_names[o] &&
+                  (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) && r.counterexample.is_null())
+                r.counterexample = w.record;
+      }
+      // Kernels in the order asked, then scalars.
+      for (const auto& name : kernels)
+        for (const char* scalar : {"float", "double"}) {
+          const auto it = per.find({name, scalar});
+          if (it != per.end()) out.push_back(std::move(it->second));
+        }
+    }
+    for (const auto& claim : policy::counter_claims_of(kind)) {
+      std::map<std::pair<std::string, std::string>, ClaimResult> per;
+      for (const auto& t : tallies) {
+        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls)) continue;
+        auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
+        auto& r = it->second;
+        if (fresh)
+          r = {t.kernel, t.scalar, std::string(claim.name), std::string(claim.statement),
+               std::string(policy::name(kind)), 0, 0, nullptr};
+        const auto count = [&](std::string_view name) {
+          const auto c = t.counters.find(std::string(name));
+          return c == t.counters.end() ? std::uint64_t(0) : c->second;
+        };
+        r.tried += claim.tried.empty() ? t.cases : count(claim.tried);
+        r.broken += count(claim.broken);
+      }
+      for (const auto& name : kernels)
+        for (const char* scalar : {"float", "double"}) {
+          const auto it = per.find({name, scalar});
+          if (it != per.end()) out.push_back(std::move(it->second));
+        }
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> all_policies(bool include_wrong) {
+  std::vector<std::string> out;
+  for (const auto k : policy::all_kinds)
+    if (include_wrong || !policy::deliberately_wrong(k)) out.emplace_back(policy::name(k));
   return out;
 }
 
@@ -213,6 +303,33 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
     kernels_json.push_back(k);
   }
   j["kernels"] = kernels_json;
+  // Policies: the kinds swept, their grids per scalar, and the case counts.
+  nlohmann::json policies_json = nlohmann::json::array();
+  for (const auto& name : cfg.policies) {
+    policy::Kind k;
+    if (!policy::parse(name, k)) continue;
+    nlohmann::json pj = {{"name", name},
+                         {"has_parameter", policy::has_parameter(k)},
+                         {"deliberately_wrong", policy::deliberately_wrong(k)},
+                         {"grid", {{"float", policy::grid(k, true)}, {"double", policy::grid(k, false)}}}};
+    if (policy::deliberately_wrong(k))
+      pj.update({{"imitates", "offset_error_bound"},
+                 {"defect", "the offset along the wrong side of the normal"},
+                 {"breaks", "no_self_hit"}});
+    policies_json.push_back(pj);
+  }
+  j["policies"] = policies_json;
+  j["policy_cases"] = std::min(cfg.policy_cases, cfg.cases_per_class);
+  // What the strata keys mean, class by class.
+  nlohmann::json strata_json = nlohmann::json::object();
+  for (int d = 1; d <= far_origin_decades; ++d)
+    strata_json["far_origin"][std::to_string(d)] = {{"distance_log10", d}};
+  for (int k = 1; k <= secondary_strata; ++k) {
+    const auto st = secondary_stratum_info(k);
+    strata_json["secondary"][std::to_string(k)] = {{"scale_log2", st.scale_log2},
+                                                   {"distance_log2", st.distance_log2}};
+  }
+  j["strata"] = strata_json;
   j["classes"] = cfg.classes;
   j["scalars"] = cfg.scalars;
   nlohmann::json tallies = nlohmann::json::array();
@@ -226,7 +343,7 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   j["oracle"] = oracle;
   nlohmann::json claims = nlohmann::json::array();
   for (const auto& c : r.claims)
-    claims.push_back({{"kernel", c.kernel}, {"scalar", c.scalar}, {"claim", c.claim},
+    claims.push_back({{"kernel", c.kernel}, {"scalar", c.scalar}, {"policy", c.policy}, {"claim", c.claim},
                       {"statement", c.statement}, {"held", c.broken == 0}, {"tried", c.tried},
                       {"broken", c.broken}, {"counterexample", c.counterexample}});
   j["claims"] = claims;
@@ -241,7 +358,8 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   timings["oracle"] = ot;
   nlohmann::json kt = nlohmann::json::array();
   for (const auto& k : r.kernel_timings)
-    kt.push_back({{"kernel", k.kernel}, {"scalar", k.scalar}, {"class", k.cls},
+    kt.push_back({{"kernel", k.kernel}, {"scalar", k.scalar}, {"class", k.cls}, {"policy", k.policy},
+                  {"param", k.param},
                   {"ns_per_case", k.cases ? 1e9 * k.seconds / double(k.cases) : 0.0}});
   timings["kernels"] = kt;
   j["timings"] = timings;

@@ -18,6 +18,9 @@ namespace rayrobust::verify {
 // this many cases per class and scalar (about a minute on 2 cores).
 inline constexpr std::uint64_t default_seed = 1;
 inline constexpr std::uint64_t default_cases_per_class = 100000;
+// Policy sweeps run every point of every swept policy on the first this-many cases of
+// each class they apply to; the `secondary` class has this many cases in all.
+inline constexpr std::uint64_t default_policy_cases = 6000;
 
 struct CampaignConfig {
   std::uint64_t seed = default_seed;
@@ -26,6 +29,9 @@ struct CampaignConfig {
   std::vector<std::string> kernels;  // variant names, any families
   std::vector<std::string> classes;  // each family runs those it has
   std::vector<std::string> scalars = {"float", "double"};
+  // Policy kinds swept (policy::name); empty: none, and no `secondary` class.
+  std::vector<std::string> policies;
+  std::uint64_t policy_cases = default_policy_cases;
   // Index range [first_case, first_case + cases_per_class): shards split this.
   std::uint64_t first_case = 0;
   std::uint64_t chunk = 1024;
@@ -36,10 +42,13 @@ struct KernelTiming {
   std::string kernel, scalar, cls;
   double seconds = 0;
   std::uint64_t cases = 0;
+  std::string policy = "none";
+  double param = 0;
 };
 
 struct ClaimResult {
   std::string kernel, scalar, claim, statement;
+  std::string policy;  // "" for a kernel's own claim; a policy kind for a policy's
   std::uint64_t tried = 0, broken = 0;
   nlohmann::json counterexample;  // null when held or none kept
 };
@@ -55,8 +64,13 @@ struct CampaignResult {
 CampaignResult run_campaign(const CampaignConfig& config);
 
 // Claims of each variant, evaluated on the tallies.
+// Policy claims are evaluated for every kernel run under the policy.
 std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
                                          const std::vector<std::string>& kernels);
+
+// Every policy kind a campaign can sweep: the correct ones, then, if asked, the
+// deliberately wrong ones.
+std::vector<std::string> all_policies(bool include_wrong);
 
 // results.json: everything but `timings` depends only on the configuration.
 nlohmann::json results_json(const CampaignConfig& config, const CampaignResult& result);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/policy/policy.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::verify {
@@ -38,10 +39,19 @@ class Family {
   // Correct variants first, then the deliberately wrong ones.
   virtual std::vector<kernels::VariantInfo> variants() const = 0;
   // Cases [begin, end) of class `cls` in `scalar` ("float" or "double"), judged
-  // once by the oracle and run through each named variant of this family.
+  // once by the oracle and run through each named variant of this family, first with
+  // no policy, then, for the cases below `policy_cases`, under every point of each
+  // policy kind in `kinds` that applies to the class (policy::Kind's sweep grids). The
+  // `secondary` class has no policy-free run of its own: policy `none` is one of its
+  // points.
   virtual UnitResult run_unit(std::uint64_t seed, const std::string& scalar, const std::string& cls,
                               std::uint64_t begin, std::uint64_t end,
-                              const std::vector<std::string>& variant_names) const = 0;
+                              const std::vector<std::string>& variant_names,
+                              const std::vector<policy::Kind>& kinds = {},
+                              std::uint64_t policy_cases = 0) const = 0;
+  // The policy points run on class `cls` in `scalar` for the kinds asked, in order.
+  virtual std::vector<policy::Policy> policies(const std::string& cls, const std::string& scalar,
+                                               const std::vector<policy::Kind>& kinds) const = 0;
   // Case `index` of a campaign, as a replayable case file.
   virtual nlohmann::json case_json(std::uint64_t seed, const std::string& cls, std::uint64_t index,
                                    const std::string& scalar) const = 0;

@@ -36,25 +36,58 @@ class FamilyImpl final : public Family {
   }
 
   UnitResult run_unit(std::uint64_t seed, const std::string& scalar, const std::string& cls,
-                      std::uint64_t begin, std::uint64_t end,
-                      const std::vector<std::string>& names) const override {
-    return scalar == "float" ? run<float>(seed, cls, begin, end, names)
-                             : run<double>(seed, cls, begin, end, names);
+                      std::uint64_t begin, std::uint64_t end, const std::vector<std::string>& names,
+                      const std::vector<policy::Kind>& kinds,
+                      std::uint64_t policy_cases) const override {
+    const auto points = policies(cls, scalar, kinds);
+    if constexpr (has_secondary) {
+      if (cls == "secondary") return Traits::run_secondary(seed, scalar, begin, end, names, points);
+    }
+    return scalar == "float" ? run<float>(seed, cls, begin, end, names, points, policy_cases)
+                             : run<double>(seed, cls, begin, end, names, points, policy_cases);
+  }
+
+  std::vector<policy::Policy> policies(const std::string& cls, const std::string& scalar,
+                                       const std::vector<policy::Kind>& kinds) const override {
+    std::vector<policy::Kind> applicable;
+    for (const auto k : kinds) {
+      if constexpr (requires { Traits::policy_applies(k, cls); }) {
+        if (Traits::policy_applies(k, cls)) applicable.push_back(k);
+      }
+    }
+    return policy::sweep(applicable, scalar == "float");
   }
 
   nlohmann::json case_json(std::uint64_t seed, const std::string& cls, std::uint64_t index,
                            const std::string& scalar) const override {
+    if constexpr (has_secondary) {
+      if (cls == "secondary") return Traits::secondary_case_json(seed, index, scalar);
+    }
     if (scalar == "float")
       return Traits::case_to_json(Traits::template generate<float>(seed, cls, index), {seed, cls, index});
     return Traits::case_to_json(Traits::template generate<double>(seed, cls, index), {seed, cls, index});
   }
 
   void replay(const nlohmann::json& file, std::ostream& out) const override {
+    if constexpr (has_secondary) {
+      if (Traits::is_secondary_case(file)) return Traits::replay_secondary(file, out);
+    }
     std::visit([&](const auto& c) { replay_case(c, out); }, Traits::case_from_json(file));
   }
 
  private:
   using Clock = std::chrono::steady_clock;
+  static constexpr bool has_secondary = requires { Traits::secondary; };
+
+  static const auto* bounded_variant(std::string_view name) {
+    if constexpr (requires { Traits::bounded_variants; }) {
+      for (const auto& v : Traits::bounded_variants)
+        if (v.name == name) return &v;
+      return static_cast<decltype(&Traits::bounded_variants[0])>(nullptr);
+    } else {
+      return static_cast<const void*>(nullptr);
+    }
+  }
 
   template <class C>
   static auto judge_case(const C& c, bool exact_strings) {
@@ -75,7 +108,8 @@ class FamilyImpl final : public Family {
 
   template <class T>
   static UnitResult run(std::uint64_t seed, const std::string& cls, std::uint64_t begin,
-                        std::uint64_t end, const std::vector<std::string>& names) {
+                        std::uint64_t end, const std::vector<std::string>& names,
+                        const std::vector<policy::Policy>& points, std::uint64_t policy_cases) {
     const std::size_t n = end - begin;
     UnitResult r;
     r.oracle = {std::string(Traits::name), std::string(fp::scalar_name<T>), cls, n, 0, 0};
@@ -121,6 +155,46 @@ class FamilyImpl final : public Family {
         });
       }
       r.tallies.push_back(std::move(tally));
+    }
+    // Policy sweeps: the same cases and truths, the first policy_cases of the class.
+    if constexpr (requires { Traits::bounded_variants; }) {
+      const std::size_t m = begin < policy_cases ? std::min(end, policy_cases) - begin : 0;
+      for (const auto& name : names) {
+        const auto* bv = bounded_variant(name);
+        if (!bv || m == 0) continue;
+        for (const auto& p : points) {
+          Tally tally;
+          tally.kernel = name;
+          tally.scalar = fp::scalar_name<T>;
+          tally.cls = cls;
+          tally.policy = std::string(policy::name(p.kind));
+          tally.param = p.param;
+          tally.worst_limit = 1;
+          const auto k0 = Clock::now();
+          for (std::size_t i = 0; i < m; ++i) {
+            const auto a = Traits::run_bounded(*bv, cases[i], p);
+            const auto res = classify(truths[i], a);
+            tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
+            const int rank = severity_rank(res.outcome);
+            if (rank < 2) continue;
+            const std::uint64_t index = begin + i;
+            tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), index, [&] {
+              return nlohmann::json{
+                  {"outcome", to_string(res.outcome)},
+                  {"kernel", name},
+                  {"policy", policy::label(p)},
+                  {"input", Traits::case_to_json(cases[i], {seed, cls, index})},
+                  {"kernel_answer", Traits::answer_json(a)},
+                  {"exact", Traits::template truth_json<T>(truths[i])},
+                  {"replay", "rayrobust replay --family " + std::string(Traits::name) + " --seed " +
+                                 std::to_string(seed) + " --class " + cls + " --index " +
+                                 std::to_string(index) + " --scalar " + fp::scalar_name<T>}};
+            });
+          }
+          r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
+          r.tallies.push_back(std::move(tally));
+        }
+      }
     }
     return r;
   }

@@ -4,6 +4,8 @@
 #include <map>
 #include <sstream>
 
+#include "rayrobust/policy/policy.hpp"
+#include "rayrobust/verify/recommend.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::verify {
@@ -56,6 +58,127 @@ std::string certainty_radius(const Tally& t) {
   return "2^" + std::to_string(worst_bucket + 1);
 }
 
+std::string pct(std::uint64_t n, std::uint64_t of) {
+  if (of == 0) return "-";
+  if (n == 0) return "0";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g%%", 100.0 * double(n) / double(of));
+  return buf;
+}
+
+// Policies: primary-ray sweeps (false hit / false miss per grid value), secondary-ray
+// sweeps (self-hit / lost contact per grid value, and self-hit per scene scale), the
+// error-box counts, and the recommendations.
+std::string policies_markdown(const nlohmann::json& r, const std::vector<Tally>& tallies) {
+  std::ostringstream md;
+  bool any = false;
+  for (const auto& t : tallies) any = any || t.policy != "none" || t.cls == "secondary";
+  if (!any) return "";
+  md << "## Policies\n\nEvery point of a swept policy runs on the first "
+     << r.value("policy_cases", std::uint64_t(0))
+     << " cases of each class it applies to (the `secondary` class has that many in all).\n\n";
+  // Primary rays: group (kernel, scalar, class, policy) -> points in file order.
+  std::map<std::tuple<std::string, std::string, std::string, std::string>, std::vector<const Tally*>> primary, secondary;
+  std::vector<std::tuple<std::string, std::string, std::string, std::string>> p_order, s_order;
+  for (const auto& t : tallies) {
+    if (t.policy == "none" && t.cls != "secondary") continue;
+    auto key = std::make_tuple(t.kernel, t.scalar, t.cls, t.policy);
+    auto& m = t.cls == "secondary" ? secondary : primary;
+    auto& order = t.cls == "secondary" ? s_order : p_order;
+    if (!m.count(key)) order.push_back(key);
+    m[key].push_back(&t);
+  }
+  const auto label = [](const Tally& t) {
+    policy::Kind k = policy::Kind::none;
+    policy::parse(t.policy, k);
+    return policy::has_parameter(k) ? policy::param_label({k, t.param}) : std::string("-");
+  };
+  if (!primary.empty()) {
+    md << "### Primary rays: false hits / false misses (and leaks) by policy parameter\n\n"
+          "| kernel | scalar | class | policy | parameter: false hit / false miss / leak |\n|---|---|---|---|---|\n";
+    for (const auto& key : p_order) {
+      const auto& [kernel, scalar, cls, pol] = key;
+      md << "| `" << kernel << "` | " << scalar << " | " << cls << " | " << pol << " |";
+      for (const Tally* t : primary[key]) {
+        const auto& o = t->outcomes;
+        md << " " << label(*t) << ": " << pct(o[size_t(Outcome::false_hit)], t->cases) << " / "
+           << pct(o[size_t(Outcome::false_miss)], t->cases) << " / " << pct(o[size_t(Outcome::leak)], t->cases) << ";";
+      }
+      md << " |\n";
+    }
+    md << "\n";
+  }
+  if (!secondary.empty()) {
+    md << "### Secondary rays: self-hit / lost contact by policy parameter\n\n"
+          "Self-hit: of spawned rays; lost contact: of genuine contacts with the nearby surface.\n\n"
+          "| kernel | scalar | policy | parameter: self-hit / lost contact |\n|---|---|---|---|\n";
+    for (const auto& key : s_order) {
+      const auto& [kernel, scalar, cls, pol] = key;
+      md << "| `" << kernel << "` | " << scalar << " | " << pol << " |";
+      for (const Tally* t : secondary[key]) {
+        const auto& o = t->outcomes;
+        const auto contacts = o[size_t(Outcome::lost_contact)] + o[size_t(Outcome::correct_hit)];
+        md << " " << label(*t) << ": " << pct(o[size_t(Outcome::self_hit)], t->cases) << " / "
+           << pct(o[size_t(Outcome::lost_contact)], contacts) << ";";
+      }
+      md << " |\n";
+    }
+    md << "\n";
+    // Self-hit rate per scene scale, every point.
+    std::map<int, int> scale_of;
+    if (r.contains("strata") && r["strata"].contains("secondary"))
+      for (const auto& [key, v] : r["strata"]["secondary"].items())
+        scale_of[std::stoi(key)] = v.at("scale_log2").get<int>();
+    std::vector<int> scales;
+    for (const auto& [k, s] : scale_of)
+      if (std::find(scales.begin(), scales.end(), s) == scales.end()) scales.push_back(s);
+    std::sort(scales.begin(), scales.end());
+    md << "### Secondary rays: self-hit rate by scene scale\n\n| kernel | scalar | policy |";
+    for (int s : scales) md << " 2^" << s << " |";
+    md << "\n|---|---|---|";
+    for (std::size_t i = 0; i < scales.size(); ++i) md << "---:|";
+    md << "\n";
+    for (const auto& key : s_order)
+      for (const Tally* t : secondary[key]) {
+        md << "| `" << t->kernel << "` | " << t->scalar << " | " << policy::label({[&] {
+                policy::Kind k = policy::Kind::none;
+                policy::parse(t->policy, k);
+                return k;
+              }(), t->param}) << " |";
+        for (int s : scales) {
+          std::uint64_t n = 0, hits = 0;
+          for (const auto& [key2, st] : t->strata) {
+            if (scale_of.count(key2) == 0 || scale_of[key2] != s) continue;
+            for (auto c : st.outcomes) n += c;
+            hits += st.outcomes[size_t(Outcome::self_hit)];
+          }
+          md << " " << pct(hits, n) << " |";
+        }
+        md << "\n";
+      }
+    md << "\n";
+    // The error box of offset_error_bound: what it contains, exactly.
+    md << "### The error box of `offset_error_bound` (pbrt-v4's gamma(7) bound), checked exactly\n\n"
+          "| kernel | scalar | boxes | contain the exact hit point | meet the plane | offset origins not past the plane |\n"
+          "|---|---|---:|---:|---:|---:|\n";
+    for (const auto& key : s_order) {
+      if (std::get<3>(key) != "offset_error_bound") continue;
+      for (const Tally* t : secondary[key]) {
+        const auto get = [&](const char* k) {
+          const auto it = t->counters.find(k);
+          return it == t->counters.end() ? std::uint64_t(0) : it->second;
+        };
+        const auto n = get("bound_checked");
+        md << "| `" << t->kernel << "` | " << t->scalar << " | " << n << " | "
+           << get("bound_contains_exact_hit") << " (" << pct(get("bound_contains_exact_hit"), n) << ") | "
+           << n - get("bound_misses_plane") << " | " << get("origin_not_past_plane") << " |\n";
+      }
+    }
+    md << "\n### Recommendations (`rayrobust recommend`)\n\n" << recommend_markdown(recommend(r, {})) << "\n";
+  }
+  return md.str();
+}
+
 }  // namespace
 
 std::string report_markdown(const nlohmann::json& r) {
@@ -80,7 +203,9 @@ std::string report_markdown(const nlohmann::json& r) {
     std::vector<Tally> tallies;
     for (const auto& t : r.at("tallies")) tallies.push_back(Tally::from_json(t));
     std::map<std::string, std::vector<const Tally*>> by_family;
-    for (const auto& t : tallies) by_family[t.kernel.substr(0, t.kernel.find('.'))].push_back(&t);
+    for (const auto& t : tallies)
+      if (t.policy == "none" && t.cls != "secondary")
+        by_family[t.kernel.substr(0, t.kernel.find('.'))].push_back(&t);
 
     for (const auto& [family, list] : by_family) {
       md << "## Family `" << family << "`\n\n";
@@ -135,9 +260,13 @@ std::string report_markdown(const nlohmann::json& r) {
       }
     }
 
-    md << "## Claims\n\n| kernel | scalar | claim | held | cases tried | broken |\n|---|---|---|---|---:|---:|\n";
+    md << policies_markdown(r, tallies);
+
+    md << "## Claims\n\n| kernel | scalar | policy | claim | held | cases tried | broken |\n"
+          "|---|---|---|---|---|---:|---:|\n";
     for (const auto& c : r.at("claims"))
       md << "| `" << c.at("kernel").get<std::string>() << "` | " << c.at("scalar").get<std::string>()
+         << " | " << (c.value("policy", std::string()).empty() ? "-" : c.value("policy", std::string()))
          << " | " << c.at("claim").get<std::string>() << ": " << cell(c.at("statement").get<std::string>())
          << " | " << (c.at("held").get<bool>() ? "held" : "**broken**") << " | "
          << c.at("tried").get<std::uint64_t>() << " | " << c.at("broken").get<std::uint64_t>() << " |\n";
@@ -153,12 +282,13 @@ std::string report_markdown(const nlohmann::json& r) {
     md << "\n## Worst cases\n\n";
     for (const auto& t : tallies) {
       if (t.worst.empty()) continue;
+      if (t.policy != "none") continue;  // policy points keep one each, in results.json
       const auto& w = t.worst.front().record;
       md << "- `" << t.kernel << "` " << t.scalar << " " << t.cls << ": "
          << w.at("outcome").get<std::string>() << " at margin bucket "
-         << w.at("exact").at("margin_bucket").get<std::string>() << " (ulp error "
-         << w.at("ulp_error").get<std::uint64_t>() << "); replay: `" << w.at("replay").get<std::string>()
-         << "`\n";
+         << w.at("exact").at("margin_bucket").get<std::string>();
+      if (w.contains("ulp_error")) md << " (ulp error " << w.at("ulp_error").get<std::uint64_t>() << ")";
+      md << "; replay: `" << w.at("replay").get<std::string>() << "`\n";
     }
     return md.str();
   } catch (const nlohmann::json::exception& e) {

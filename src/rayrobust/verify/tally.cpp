@@ -9,10 +9,12 @@
 namespace rayrobust::verify {
 
 std::string bucket_key(int bucket) {
+  if (bucket == no_margin_bucket) return "none";
   return bucket == oracle::zero_margin_bucket ? "zero" : std::to_string(bucket);
 }
 
 int bucket_from_key(const std::string& key) {
+  if (key == "none") return no_margin_bucket;
   return key == "zero" ? oracle::zero_margin_bucket : std::stoi(key);
 }
 
@@ -65,17 +67,18 @@ void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int strat
 void Tally::offer(int rank, std::int64_t subkey, std::uint64_t index,
                   const std::function<nlohmann::json()>& record) {
   WorstCase c{rank, subkey, index, {}};
-  if (worst.size() >= worst_kept && !c.worse_than(worst.back())) return;
+  if (worst_limit == 0 || (worst.size() >= worst_limit && !c.worse_than(worst.back()))) return;
   c.record = record();
   worst.insert(std::upper_bound(worst.begin(), worst.end(), c,
                                 [](const WorstCase& a, const WorstCase& b) { return a.worse_than(b); }),
                std::move(c));
-  if (worst.size() > worst_kept) worst.pop_back();
+  if (worst.size() > worst_limit) worst.pop_back();
 }
 
 void Tally::merge(const Tally& o) {
-  if (kernel != o.kernel || scalar != o.scalar || cls != o.cls)
-    throw std::logic_error("merging tallies of different kernels, scalars or classes");
+  if (kernel != o.kernel || scalar != o.scalar || cls != o.cls || policy != o.policy ||
+      param != o.param)
+    throw std::logic_error("merging tallies of different kernels, scalars, classes or policies");
   cases += o.cases;
   for (std::size_t i = 0; i < outcome_count; ++i) outcomes[i] += o.outcomes[i];
   for (const auto& [b, counts] : o.by_bucket)
@@ -88,6 +91,7 @@ void Tally::merge(const Tally& o) {
     for (const auto& [bin, n] : st.ulp_histogram) mine.ulp_histogram[bin] += n;
     mine.ulp_max = std::max(mine.ulp_max, st.ulp_max);
   }
+  for (const auto& [name, n] : o.counters) counters[name] += n;
   for (const auto& c : o.worst) offer(c.rank, c.subkey, c.index, [&] { return c.record; });
 }
 
@@ -123,6 +127,8 @@ nlohmann::json Tally::to_json() const {
   j["kernel"] = kernel;
   j["scalar"] = scalar;
   j["class"] = cls;
+  j["policy"] = policy;
+  j["param"] = param;
   j["cases"] = cases;
   j["outcomes"] = counts_json(outcomes);
   nlohmann::json buckets = nlohmann::json::array();
@@ -139,6 +145,8 @@ nlohmann::json Tally::to_json() const {
   nlohmann::json w = nlohmann::json::array();
   for (const auto& c : worst)
     w.push_back({{"rank", c.rank}, {"subkey", c.subkey}, {"index", c.index}, {"case", c.record}});
+  if (!counters.empty()) j["counters"] = counters;
+  j["worst_limit"] = worst_limit;
   j["worst"] = w;
   return j;
 }
@@ -148,6 +156,8 @@ Tally Tally::from_json(const nlohmann::json& j) {
   t.kernel = j.at("kernel").get<std::string>();
   t.scalar = j.at("scalar").get<std::string>();
   t.cls = j.at("class").get<std::string>();
+  if (j.contains("policy")) t.policy = j.at("policy").get<std::string>();
+  if (j.contains("param")) t.param = j.at("param").get<double>();
   t.cases = j.at("cases").get<std::uint64_t>();
   t.outcomes = counts_from(j.at("outcomes"));
   for (const auto& b : j.at("margin_buckets"))
@@ -159,6 +169,9 @@ Tally Tally::from_json(const nlohmann::json& j) {
       t.strata[s.at("stratum").get<int>()] = {counts_from(s.at("outcomes")),
                                               histogram_from(s.at("ulp_histogram")),
                                               s.at("ulp_max").get<std::uint64_t>()};
+  if (j.contains("counters"))
+    t.counters = j.at("counters").get<std::map<std::string, std::uint64_t>>();
+  t.worst_limit = j.value("worst_limit", worst_kept);
   for (const auto& w : j.at("worst"))
     t.worst.push_back({w.at("rank").get<int>(), w.at("subkey").get<std::int64_t>(),
                        w.at("index").get<std::uint64_t>(), w.at("case")});

@@ -31,6 +31,10 @@ struct WorstCase {
 
 struct Tally {
   std::string kernel, scalar, cls;
+  // The epsilon policy the kernel ran under ("none", or a kind of
+  // src/rayrobust/policy/policy.hpp) and its swept parameter (0 when it has none).
+  std::string policy = "none";
+  double param = 0;
   std::uint64_t cases = 0;
   OutcomeCounts outcomes{};
   std::map<int, OutcomeCounts> by_bucket;          // margin bucket -> counts
@@ -44,9 +48,14 @@ struct Tally {
     std::uint64_t ulp_max = 0;
   };
   std::map<int, Stratum> strata;
-  std::vector<WorstCase> worst;                    // at most worst_kept, worst first
+  // Named counts beside the outcomes (secondary rays: origins on the wrong side, error
+  // boxes that contain the exact hit point, ...); they add like everything else.
+  std::map<std::string, std::uint64_t> counters;
+  std::vector<WorstCase> worst;                    // at most worst_limit, worst first
 
   static constexpr std::size_t worst_kept = 5;
+  // Policy sweeps keep one worst case per swept point: the file stays readable.
+  std::size_t worst_limit = worst_kept;
 
   // `stratum` 0 means the case belongs to no stratum.
   void add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum = 0);
@@ -59,7 +68,11 @@ struct Tally {
   static Tally from_json(const nlohmann::json& j);
 };
 
-// JSON keys of margin buckets: the integer, or "zero" for an exact boundary.
+// The bucket of cases that have no margin to measure (a secondary ray with no nearby
+// surface): key "none".
+inline constexpr int no_margin_bucket = 0x7fffffff;
+
+// JSON keys of margin buckets: the integer, "zero" for an exact boundary, "none".
 std::string bucket_key(int bucket);
 int bucket_from_key(const std::string& key);
 // ULP histogram bins: exact below 8, then 8 log-linear bins per octave.

@@ -84,17 +84,7 @@ TriangleTruth judge(const TriangleCase<T>& c, bool exact_strings) {
 
 template <fp::Scalar T>
 KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase<T>& c) {
-  KernelAnswer<T> best;
-  for (std::size_t i = 0; i < c.count; ++i) {
-    const auto h = kernel(c.ray, c.triangles[i]);
-    // A NaN t never compares less, so a non-finite hit is kept only when it is the
-    // first; it is still reported below.
-    if (h.hit && (!best.hit || h.t < best.t || std::isnan(h.t))) {
-      best = {true, h.t, h.b0, h.b1, h.b2, static_cast<int>(i)};
-      if (std::isnan(h.t)) break;
-    }
-  }
-  return best;
+  return run_kernel_with(kernel, c);
 }
 
 template <fp::Scalar T>

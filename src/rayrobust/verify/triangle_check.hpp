@@ -3,6 +3,7 @@
 #pragma once
 
 #include <climits>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -57,6 +58,23 @@ struct KernelAnswer {
 
 template <fp::Scalar T>
 KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase<T>& c);
+
+// The same with any callable kernel(ray, triangle) -> TriangleHit<T> (a bounded kernel
+// with its bounds bound).
+template <fp::Scalar T, class F>
+KernelAnswer<T> run_kernel_with(F&& kernel, const TriangleCase<T>& c) {
+  KernelAnswer<T> best;
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const auto h = kernel(c.ray, c.triangles[i]);
+    // A NaN t never compares less, so a non-finite hit is kept only when it is the
+    // first; it is still reported.
+    if (h.hit && (!best.hit || h.t < best.t || std::isnan(h.t))) {
+      best = {true, h.t, h.b0, h.b1, h.b2, static_cast<int>(i)};
+      if (std::isnan(h.t)) break;
+    }
+  }
+  return best;
+}
 
 template <fp::Scalar T>
 CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& answer);

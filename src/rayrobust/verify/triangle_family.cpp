@@ -1,19 +1,79 @@
 // The triangle family's traits for FamilyImpl.
+#include <algorithm>
 #include <cmath>
 
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family_impl.hpp"
 #include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
+#include "rayrobust/verify/triangle_secondary.hpp"
 
 namespace rayrobust::verify {
 namespace {
 
+// The generated classes, then `secondary` (triangle_secondary.hpp).
+constexpr std::string_view classes_with_secondary[] = {
+    triangle_classes[0], triangle_classes[1], triangle_classes[2], triangle_classes[3],
+    triangle_classes[4], triangle_classes[5], triangle_classes[6], "secondary"};
+static_assert(std::size(triangle_classes) == 7, "list the new class above");
+
 struct TriangleTraits {
   static constexpr std::string_view name = "triangle";
-  static constexpr auto& classes = triangle_classes;
+  static constexpr auto& classes = classes_with_secondary;
   static constexpr auto& variants = kernels::triangle_variants;
   static constexpr auto& wrong_variants = kernels::triangle_wrong_variants;
+  static constexpr auto& bounded_variants = kernels::triangle_bounded_variants;
+
+  // Primary rays: edge tolerances where cases sit at edges and vertices, t_min where
+  // origins come near the plane.
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    using policy::Kind;
+    if (cls == "secondary")
+      return std::find(std::begin(policy::secondary_kinds), std::end(policy::secondary_kinds), k) !=
+             std::end(policy::secondary_kinds);
+    if (k == Kind::edge_tolerance)
+      return cls == "near_edge" || cls == "near_vertex" || cls == "shared_edge" || cls == "shared_vertex";
+    if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "generic" || cls == "parallel_plane";
+    return false;
+  }
+  template <class T>
+  static KernelAnswer<T> run_bounded(const kernels::Variant<kernels::TriangleBoundedKernel>& v,
+                                     const TriangleCase<T>& c, const policy::Policy& p) {
+    kernels::Bounds<T> b;
+    if (p.kind == policy::Kind::edge_tolerance) b.edge = T(p.param);
+    if (p.kind == policy::Kind::tmin_abs) b.t_min = T(p.param);
+    if (p.kind == policy::Kind::tmin_rel) {
+      T m = std::max({std::abs(c.ray.origin.x), std::abs(c.ray.origin.y), std::abs(c.ray.origin.z)});
+      for (const auto& t : c.mesh())
+        for (const auto& v3 : {t.v0, t.v1, t.v2})
+          m = std::max({m, std::abs(v3.x), std::abs(v3.y), std::abs(v3.z)});
+      b.t_min = T(p.param) * m;
+    }
+    const auto k = v.template kernel<T>();
+    return run_kernel_with([&](const geom::Ray<T>& r, const geom::Triangle<T>& tri) { return k(r, tri, b); }, c);
+  }
+
+  static constexpr bool secondary = true;
+  static UnitResult run_secondary(std::uint64_t seed, const std::string& scalar, std::uint64_t begin,
+                                  std::uint64_t end, const std::vector<std::string>& names,
+                                  const std::vector<policy::Policy>& points) {
+    // Only correct variants have bounded forms; the wrong ones are not spawned from.
+    std::vector<std::string> bounded;
+    for (const auto& n : names)
+      for (const auto& v : bounded_variants)
+        if (v.name == n) bounded.push_back(n);
+    return run_triangle_secondary(seed, scalar, begin, end, bounded, points);
+  }
+  static nlohmann::json secondary_case_json(std::uint64_t seed, std::uint64_t index,
+                                            const std::string& scalar) {
+    const CaseOrigin o{seed, "secondary", index};
+    return scalar == "float" ? verify::secondary_case_json(generate_triangle_secondary<float>(seed, index), o)
+                             : verify::secondary_case_json(generate_triangle_secondary<double>(seed, index), o);
+  }
+  static bool is_secondary_case(const nlohmann::json& j) { return verify::is_secondary_case(j); }
+  static void replay_secondary(const nlohmann::json& j, std::ostream& out) {
+    replay_triangle_secondary(j, out);
+  }
   template <class T>
   using Case = TriangleCase<T>;
   using Truth = TriangleTruth;

@@ -1,0 +1,202 @@
+// Epsilon policies: how float ray code defends itself against its own rounding, as a
+// parameter a renderer picks. A Policy is a kind and, for the kinds that have one, a
+// parameter; each kind with a parameter is swept over a fixed grid, so one results
+// file holds the whole curve of what the parameter buys and costs.
+//
+// Kinds:
+//  - none: the exact contract (t > 0, closed primitive).
+//  - tmin_abs(eps): a hit needs t > eps (directions are unit length where t is a
+//    distance: secondary rays).
+//  - tmin_rel(eps): a hit needs t > eps * M, M the case's magnitude (the largest
+//    |coordinate| of the primitive and the ray origin).
+//  - edge_tolerance(eps): barycentric (or the family's analogue) tests accept down to
+//    -eps.
+//  - offset_ulp(s): the secondary ray's origin moved along the geometric normal by
+//    an integer number of ULPs, after C. Waechter, N. Binder, "A Fast and Robust Method
+//    for Avoiding Self-Intersection", Ray Tracing Gems, ch. 6, 2019; their constants
+//    are s = 256 (int_scale), float_scale = s 2^-24 = 1/65536, origin threshold 1/32.
+//  - offset_error_bound: the origin moved along the normal by the hit point's
+//    conservative rounding-error bound, then one more ULP away, as pbrt-v4's
+//    OffsetRayOrigin (M. Pharr, W. Jakob, G. Humphreys, "Physically Based Rendering",
+//    4th ed., sec. 6.8.6).
+//  - conservative: slab tests (boxes, the polyhedron's and cylinder's slabs) with the
+//    far distance scaled by 1 + 2 gamma(3) (T. Ize, "Robust BVH Ray Traversal", JCGT
+//    2(2), 2013).
+//  - wrong.offset_side: deliberately wrong: offset_error_bound's offset along the
+//    wrong side of the normal. The verifier must find its no_self_hit claim broken.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rayrobust/kernels/claim.hpp"
+
+namespace rayrobust::policy {
+
+enum class Kind {
+  none,
+  tmin_abs,
+  tmin_rel,
+  edge_tolerance,
+  offset_ulp,
+  offset_error_bound,
+  conservative,
+  wrong_offset_side,
+};
+
+inline constexpr std::array<Kind, 8> all_kinds = {
+    Kind::none,       Kind::tmin_abs,           Kind::tmin_rel,     Kind::edge_tolerance,
+    Kind::offset_ulp, Kind::offset_error_bound, Kind::conservative, Kind::wrong_offset_side};
+
+constexpr std::string_view name(Kind k) {
+  switch (k) {
+    case Kind::none: return "none";
+    case Kind::tmin_abs: return "tmin_abs";
+    case Kind::tmin_rel: return "tmin_rel";
+    case Kind::edge_tolerance: return "edge_tolerance";
+    case Kind::offset_ulp: return "offset_ulp";
+    case Kind::offset_error_bound: return "offset_error_bound";
+    case Kind::conservative: return "conservative";
+    case Kind::wrong_offset_side: return "wrong.offset_side";
+  }
+  return "?";
+}
+
+constexpr bool parse(std::string_view s, Kind& out) {
+  for (const Kind k : all_kinds)
+    if (name(k) == s) {
+      out = k;
+      return true;
+    }
+  return false;
+}
+
+constexpr bool has_parameter(Kind k) {
+  return k == Kind::tmin_abs || k == Kind::tmin_rel || k == Kind::edge_tolerance ||
+         k == Kind::offset_ulp;
+}
+constexpr bool deliberately_wrong(Kind k) { return k == Kind::wrong_offset_side; }
+// Policies that move the secondary ray's origin (and so read the hit point's
+// barycentric form and its normal); the others keep p = o + t d.
+constexpr bool offsets_origin(Kind k) {
+  return k == Kind::offset_ulp || k == Kind::offset_error_bound || k == Kind::wrong_offset_side;
+}
+
+struct Policy {
+  Kind kind = Kind::none;
+  double param = 0;  // 0 for kinds without a parameter
+
+  friend bool operator==(const Policy&, const Policy&) = default;
+};
+
+// The parameter as written in results and labels: "1e-04", "256".
+inline std::string param_label(const Policy& p) {
+  if (!has_parameter(p.kind)) return "";
+  char buf[32];
+  if (p.kind == Kind::offset_ulp)
+    std::snprintf(buf, sizeof buf, "%.0f", p.param);
+  else
+    std::snprintf(buf, sizeof buf, "%.0e", p.param);
+  return buf;
+}
+
+// "tmin_abs(1e-04)", "offset_error_bound".
+inline std::string label(const Policy& p) {
+  std::string s(name(p.kind));
+  if (has_parameter(p.kind)) s += "(" + param_label(p) + ")";
+  return s;
+}
+
+// The fixed sweep grid of a kind for a scalar ("float" or "double"): decades, and
+// powers of 4 for offset_ulp's integer scale around Waechter and Binder's 256.
+inline std::vector<double> grid(Kind k, bool is_float) {
+  std::vector<double> g;
+  const auto decades = [&](int from, int to, int step) {
+    for (int e = from; e >= to; e -= step) g.push_back(std::pow(10.0, e));
+  };
+  switch (k) {
+    case Kind::tmin_abs: is_float ? decades(-1, -8, 1) : decades(-1, -12, 1); break;
+    case Kind::tmin_rel: is_float ? decades(-1, -7, 1) : decades(-2, -14, 2); break;
+    case Kind::edge_tolerance: is_float ? decades(-2, -8, 1) : decades(-4, -16, 2); break;
+    case Kind::offset_ulp:
+      for (double s = 16; s <= 4096; s *= 4) g.push_back(s);
+      break;
+    default: g.push_back(0); break;
+  }
+  return g;
+}
+
+// Every point of the kinds asked for, in kind order then grid order.
+inline std::vector<Policy> sweep(std::span<const Kind> kinds, bool is_float) {
+  std::vector<Policy> out;
+  for (const Kind k : kinds)
+    for (const double v : grid(k, is_float)) out.push_back({k, v});
+  return out;
+}
+
+// Where policies apply. Primary rays: the kinds that change a kernel's decision.
+// Secondary rays (class `secondary`): the kinds a renderer uses when it spawns a ray.
+inline constexpr Kind primary_kinds[] = {Kind::tmin_abs, Kind::tmin_rel, Kind::edge_tolerance,
+                                         Kind::conservative};
+inline constexpr Kind secondary_kinds[] = {Kind::none,       Kind::tmin_abs,
+                                           Kind::tmin_rel,   Kind::offset_ulp,
+                                           Kind::offset_error_bound, Kind::wrong_offset_side};
+
+// Claims of policies, evaluated like kernel claims on the tallies of every kernel run
+// under the policy (src/rayrobust/verify/campaign.cpp).
+namespace claims {
+using kernels::Claim;
+// pbrt-v4's argument (PBR 4th ed., sec. 6.8.6): the error box contains the exact hit
+// point, so an origin moved past the box along the normal lies strictly on the side it
+// leaves for, and a ray pointing away from a plane cannot meet it. Flat primitives only:
+// the triangle family's `secondary` class.
+inline constexpr Claim no_self_hit{
+    "no_self_hit", "no secondary ray leaving a flat primitive hits it again (self-hit)",
+    kernels::self_hit, "secondary"};
+}  // namespace claims
+
+inline constexpr kernels::Claim offset_error_bound_claims[] = {claims::no_self_hit};
+
+// Claims on counts the secondary class keeps beside the outcomes (Tally::counters):
+// broken = the `broken` counter, tried = the `tried` counter (or the cases, if empty).
+struct CounterClaim {
+  std::string_view name, statement, classes, tried, broken;
+};
+namespace claims {
+// What the offset needs from the error box: that it reaches the surface. pbrt-v4's
+// gamma(7) bound covers the rounding of the barycentric interpolation, not the error of
+// the barycentrics themselves, so the box need not contain the exact hit point of the
+// ray (the verifier counts how often it does: bound_contains_exact_hit), only a point
+// of the plane.
+inline constexpr CounterClaim error_box_meets_plane{
+    "error_box_meets_plane",
+    "the error box around the barycentric hit point meets the triangle's plane", "secondary",
+    "bound_checked", "bound_misses_plane"};
+// The offset origin lies strictly on the side the secondary ray leaves for (exact).
+inline constexpr CounterClaim origin_past_plane{
+    "origin_past_plane",
+    "the offset origin lies strictly past the triangle's plane, on the side the ray leaves for",
+    "secondary", "", "origin_not_past_plane"};
+}  // namespace claims
+inline constexpr CounterClaim offset_error_bound_counter_claims[] = {claims::error_box_meets_plane,
+                                                                     claims::origin_past_plane};
+
+// The claims of a kind ("wrong.offset_side" imitates offset_error_bound and must break
+// no_self_hit).
+constexpr std::span<const kernels::Claim> claims_of(Kind k) {
+  if (k == Kind::offset_error_bound || k == Kind::wrong_offset_side)
+    return offset_error_bound_claims;
+  return {};
+}
+constexpr std::span<const CounterClaim> counter_claims_of(Kind k) {
+  if (k == Kind::offset_error_bound || k == Kind::wrong_offset_side)
+    return offset_error_bound_counter_claims;
+  return {};
+}
+
+}  // namespace rayrobust::policy
