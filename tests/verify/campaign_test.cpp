@@ -24,6 +24,8 @@ rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases) {
   cfg.seed = seed;
   cfg.cases_per_class = cases;
   for (const auto& v : rv::all_variants(true)) cfg.kernels.emplace_back(v.name);
+  cfg.policies = rv::all_policies(true);
+  cfg.policy_cases = cases;
   for (const auto* f : rv::families())
     for (auto c : f->classes())
       if (std::find(cfg.classes.begin(), cfg.classes.end(), c) == cfg.classes.end())
@@ -93,6 +95,7 @@ RC_GTEST_PROP(Campaign, WoopIsWatertightOnSharedEdgesAndVertices, ()) {
 // default run so the suite stays quick), while the variant it imitates keeps it.
 TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
   auto cfg = small_config(rv::default_seed, 20000);
+  cfg.policy_cases = 2000;
   const auto r = rv::run_campaign(cfg);
   for (const auto& wrong : rv::all_variants(true)) {
     if (!wrong.deliberately_wrong()) continue;
@@ -109,4 +112,21 @@ TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
     EXPECT_GT(tried_original, 0u) << wrong.imitates;
     EXPECT_EQ(broken_original, 0u) << wrong.imitates << " breaks " << wrong.breaks << " too";
   }
+  // The deliberately wrong policy (offset along the wrong side of the normal) breaks
+  // no_self_hit for every kernel and scalar; offset_error_bound, which it imitates, holds
+  // all its claims.
+  std::size_t wrong_claims = 0, right_claims = 0;
+  for (const auto& c : r.claims) {
+    if (c.policy == "wrong.offset_side" && c.claim == "no_self_hit") {
+      ++wrong_claims;
+      EXPECT_GT(c.broken, 0u) << c.kernel << " " << c.scalar;
+    }
+    if (c.policy == "offset_error_bound") {
+      ++right_claims;
+      EXPECT_GT(c.tried, 0u) << c.kernel << " " << c.scalar << " " << c.claim;
+      EXPECT_EQ(c.broken, 0u) << c.kernel << " " << c.scalar << " " << c.claim;
+    }
+  }
+  EXPECT_EQ(wrong_claims, 6u);   // three triangle kernels, two scalars
+  EXPECT_EQ(right_claims, 18u);  // and three claims each
 }

@@ -145,8 +145,8 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // `strict_last_edge` exists only for the deliberately wrong variant woop_strict_edge.
 //
 // Bounds: with an edge tolerance the sign test becomes e_i / det >= -edge for all i
-// (the barycentric form; watertightness is kept, since it only accepts more); t_min
-// is tested as t_scaled / det > t_min without dividing, as the t > 0 test.
+// (the barycentric form; watertightness is kept, since it only accepts more); t > 0 is
+// tested without dividing, as before, and t > t_min on the t returned.
 template <class T, bool strict_last_edge = false>
 constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
                                          const Bounds<T>& bounds) {
@@ -201,13 +201,14 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   p1.z = sz * p1.z;
   p2.z = sz * p2.z;
   const T t_scaled = e0 * p0.z + e1 * p1.z + e2 * p2.z;
-  const T t_min_scaled = bounds.t_min * det;
-  if (det < T(0) ? !(t_scaled < t_min_scaled) : !(t_scaled > t_min_scaled)) return {};
+  if (det < T(0) ? !(t_scaled < T(0)) : !(t_scaled > T(0))) return {};
 
   const T inv_det = T(1) / det;
+  const T t = t_scaled * inv_det;
+  if (bounds.t_min > T(0) && !(t > bounds.t_min)) return {};
   // A determinant near the subnormal range overflows 1/det although the input is
   // finite (found by fuzzing: fuzz/corpus/triangle/woop_subnormal_determinant).
-  return finite_or_miss<T>({true, t_scaled * inv_det, e0 * inv_det, e1 * inv_det, e2 * inv_det});
+  return finite_or_miss<T>({true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});
 }
 template <class T, bool strict_last_edge = false>
 constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {

@@ -49,8 +49,11 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     if (!policy::parse(name, k)) throw std::invalid_argument("unknown policy \"" + name + "\"");
     kinds.push_back(k);
   }
-  // Policy points run on indices below policy_end; the secondary class has only those.
-  const std::uint64_t policy_end = cfg.first_case + std::min(cfg.policy_cases, cfg.cases_per_class);
+  // Policy points run on the case indices below policy_cases (absolute, so shards of the
+  // index range split them as they split everything else); the secondary class has
+  // only those.
+  const std::uint64_t policy_end =
+      std::max(cfg.first_case, std::min(cfg.policy_cases, cfg.first_case + cfg.cases_per_class));
   std::vector<Group> group_list;
   for (const auto* family : families()) {
     std::vector<std::string> selected;
@@ -62,7 +65,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
       for (const auto& cls : cfg.classes) {
         if (!family->has_class(cls)) continue;
         if (cls == "secondary") {
-          if (kinds.empty() || family->policies(cls, scalar, kinds).empty()) continue;
+          if (kinds.empty() || family->policies(cls, scalar, kinds).empty() || policy_end == cfg.first_case)
+            continue;
           group_list.push_back({family, scalar, cls, selected, policy_end - cfg.first_case});
         } else {
           group_list.push_back({family, scalar, cls, selected, cfg.cases_per_class});
@@ -319,7 +323,7 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
     policies_json.push_back(pj);
   }
   j["policies"] = policies_json;
-  j["policy_cases"] = std::min(cfg.policy_cases, cfg.cases_per_class);
+  j["policy_cases"] = cfg.policy_cases;
   // What the strata keys mean, class by class.
   nlohmann::json strata_json = nlohmann::json::object();
   for (int d = 1; d <= far_origin_decades; ++d)

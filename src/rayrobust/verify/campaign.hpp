@@ -18,8 +18,8 @@ namespace rayrobust::verify {
 // this many cases per class and scalar (about a minute on 2 cores).
 inline constexpr std::uint64_t default_seed = 1;
 inline constexpr std::uint64_t default_cases_per_class = 100000;
-// Policy sweeps run every point of every swept policy on the first this-many cases of
-// each class they apply to; the `secondary` class has this many cases in all.
+// Policy sweeps run every point of every swept policy on the cases with index below
+// this, in each class they apply to; the `secondary` class has only those cases.
 inline constexpr std::uint64_t default_policy_cases = 6000;
 
 struct CampaignConfig {

@@ -161,7 +161,7 @@ class FamilyImpl final : public Family {
       const std::size_t m = begin < policy_cases ? std::min(end, policy_cases) - begin : 0;
       for (const auto& name : names) {
         const auto* bv = bounded_variant(name);
-        if (!bv || m == 0) continue;
+        if (!bv) continue;  // every unit emits the same tallies, empty or not: they merge by position
         for (const auto& p : points) {
           Tally tally;
           tally.kernel = name;
