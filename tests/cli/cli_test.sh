@@ -394,5 +394,25 @@ else
 fi
 
 # ---------------------------------------------------------------------------------
+# recommend: reads the determinism run's secondary-ray tallies
+run_rr rec1 recommend "$WORK/A"
+if [ "$rc" -eq 0 ] && grep -q "triangle.moller_trumbore | float | offset_error_bound | offset_error_bound | 0 / " "$WORK/rec1.out" &&
+   grep -q "tmin_abs" "$WORK/rec1.out"; then
+  pass "recommend names a clean offset_error_bound for moller_trumbore in float, and tmin_abs rows"
+else
+  fail "recommend names a clean offset_error_bound for moller_trumbore in float, and tmin_abs rows" \
+    "exit status: $rc" "stdout: $(head -c 600 "$WORK/rec1.out" | tr '\n' '~')" "stderr: $(cat "$WORK/rec1.err")"
+fi
+run_rr rec2 recommend "$WORK/A" --kernel triangle.woop_watertight --scale 2^-20
+if [ "$rc" -eq 0 ] && ! grep -q "moller_trumbore" "$WORK/rec2.out" && grep -q "woop_watertight" "$WORK/rec2.out"; then
+  pass "recommend --kernel --scale keeps only that kernel"
+else
+  fail "recommend --kernel --scale keeps only that kernel" "exit status: $rc"
+fi
+expect_usage_error "recommend --scale that is no power of two" recommend "$WORK/A" --scale 3.5
+expect_usage_error "recommend on a directory without results" recommend "$WORK/nothing_here"
+expect_usage_error "recommend for an unknown kernel" recommend "$WORK/A" --kernel triangle.nope
+expect_usage_error "run --policies matching nothing" run --policies bogus -o "$WORK/never"
+
 echo "# $checks checks, $failures failed"
 [ "$failures" -eq 0 ]

@@ -55,3 +55,38 @@ RC_GTEST_PROP(Tally, MergeIsCommutative, ()) {
   RC_ASSERT(ab.to_json() == ba.to_json());
   RC_ASSERT(rv::Tally::from_json(ab.to_json()).to_json() == ab.to_json());
 }
+
+// Policy tallies: the policy, its parameter, the counters and the worst-case limit
+// survive JSON; tallies of different policy points never merge.
+TEST(Tally, PolicyFieldsRoundTripAndGuardMerges) {
+  rv::Tally a;
+  a.kernel = "triangle.moller_trumbore";
+  a.scalar = "float";
+  a.cls = "secondary";
+  a.policy = "tmin_abs";
+  a.param = 1e-4;
+  a.worst_limit = 1;
+  a.add(rv::Outcome::self_hit, rv::no_margin_bucket, 0, 3);
+  a.add(rv::Outcome::lost_contact, -8, 0, 3);
+  a.counters["origin_not_past_plane"] = 2;
+  for (std::uint64_t i = 0; i < 3; ++i) a.offer(2, 0, i, [&] { return nlohmann::json{{"i", i}}; });
+  EXPECT_EQ(a.worst.size(), 1u);
+  const auto b = rv::Tally::from_json(a.to_json());
+  EXPECT_EQ(b.to_json(), a.to_json());
+  EXPECT_EQ(b.policy, "tmin_abs");
+  EXPECT_EQ(b.param, 1e-4);
+  EXPECT_EQ(b.worst_limit, 1u);
+  EXPECT_EQ(b.counters.at("origin_not_past_plane"), 2u);
+  EXPECT_EQ(b.by_bucket.count(rv::no_margin_bucket), 1u);
+  EXPECT_EQ(rv::bucket_from_key(rv::bucket_key(rv::no_margin_bucket)), rv::no_margin_bucket);
+  auto c = a;
+  c.merge(b);
+  EXPECT_EQ(c.counters.at("origin_not_past_plane"), 4u);
+  EXPECT_EQ(c.outcomes[std::size_t(rv::Outcome::self_hit)], 2u);
+  auto d = a;
+  d.param = 1e-5;
+  EXPECT_THROW(c.merge(d), std::logic_error);
+  d = a;
+  d.policy = "tmin_rel";
+  EXPECT_THROW(c.merge(d), std::logic_error);
+}
