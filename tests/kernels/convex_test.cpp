@@ -1,16 +1,22 @@
 // Tests for rayrobust/kernels/convex.hpp and convex_wrong.hpp, on hand-made cases
 // whose arithmetic is exact (small dyadic boxes and octahedra, axis rays): the answers
 // are checked bit for bit, for float and double. Each deliberately wrong variant is
-// shown misbehaving on a pinned case.
+// shown misbehaving on a pinned case. The Bounds of the kernel (t_min, face tolerance,
+// conservative slabs) are shown on pinned cases and tried as properties on the
+// campaign's own generated cases, every class.
 #include "rayrobust/kernels/convex.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/kernels/convex_wrong.hpp"
+#include "rayrobust/verify/convex_case.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -143,6 +149,140 @@ TYPED_TEST(ConvexKernelTest, OutsideOnlyMissesFromInside) {
   const Ray<T> ray{vec<T>(0, 0, 0), vec<T>(1, 0, 0)};
   EXPECT_TRUE(convex_kay_kajiya(ray, box<T>(-1, 1)).hit);
   EXPECT_FALSE(wrong::convex_outside_only(ray, box<T>(-1, 1)).hit);
+}
+
+// ---------------------------------------------------------------------------
+// Bounds on pinned cases.
+
+TYPED_TEST(ConvexKernelTest, TMinStartsTheRayLater) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(-3, 0, 0), vec<T>(1, 0, 0)};
+  const auto p = box<T>(-1, 1);
+  Bounds<T> b;
+  b.t_min = T(2);  // the ray starts on the entering face: inside, it leaves at t = 4
+  const auto leaves = convex_kay_kajiya(ray, p, b);
+  ASSERT_TRUE(leaves.hit);
+  EXPECT_EQ(leaves.t, T(4));
+  EXPECT_EQ(leaves.face, 0);  // +x
+  b.t_min = T(4);
+  EXPECT_FALSE(convex_kay_kajiya(ray, p, b).hit);
+}
+
+TYPED_TEST(ConvexKernelTest, FaceToleranceAcceptsARayJustOutsideAFace) {
+  using T = TypeParam;
+  // Parallel to the face y = 1, 2^-16 outside it: g = 1 - (1 + 2^-16) = -2^-16, and the
+  // tolerance is eps (1 + 1 + 2^-16), so eps = 2^-16 accepts it and 2^-18 does not.
+  const Ray<T> ray{vec<T>(-3, 1 + std::ldexp(1.0, -16), 0), vec<T>(1, 0, 0)};
+  const auto p = box<T>(-1, 1);
+  EXPECT_FALSE(convex_kay_kajiya(ray, p).hit);
+  EXPECT_FALSE(convex_kay_kajiya(ray, p, Bounds<T>{T(0), T(std::ldexp(1.0, -18))}).hit);
+  const auto h = convex_kay_kajiya(ray, p, Bounds<T>{T(0), T(std::ldexp(1.0, -16))});
+  ASSERT_TRUE(h.hit);
+  EXPECT_EQ(h.t, T(2));  // t is the plain entering alpha, not the widened one
+  EXPECT_EQ(h.face, 3);  // -x
+}
+
+TYPED_TEST(ConvexKernelTest, ConservativeFarScaleIsIzesFactor) {
+  using T = TypeParam;
+  EXPECT_EQ(far_scale(Bounds<T>{}), T(1));
+  Bounds<T> b;
+  b.conservative = true;
+  EXPECT_EQ(far_scale(b), T(1) + T(2) * fp::gamma<T>(3));
+  EXPECT_GT(far_scale(b), T(1));
+}
+
+// ---------------------------------------------------------------------------
+// Bounds as properties on generated cases: the campaign's generators (every class),
+// so the cases sit at the edges, vertices and parallel faces where bounds decide.
+
+template <class T>
+verify::ConvexCase<T> generated_case() {
+  static const std::vector<std::string_view> classes(std::begin(verify::convex_classes),
+                                                     std::end(verify::convex_classes));
+  const auto cls = *rc::gen::elementOf(classes);
+  RC_TAG(std::string(cls));
+  return verify::generate_convex_case<T>(*rc::gen::arbitrary<std::uint32_t>(), cls,
+                                         *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
+}
+
+template <class T>
+bool same_bits(const ConvexHit<T>& a, const ConvexHit<T>& b) {
+  return a.hit == b.hit && std::bit_cast<fp::Bits<T>>(a.t) == std::bit_cast<fp::Bits<T>>(b.t) &&
+         a.face == b.face;
+}
+
+template <class T>
+void default_bounds_is_plain() {
+  const auto c = generated_case<T>();
+  RC_ASSERT(
+      same_bits(convex_kay_kajiya(c.ray, c.poly, Bounds<T>{}), convex_kay_kajiya(c.ray, c.poly)));
+}
+
+// A hit without the policy is a hit with it, at the same t and face.
+template <class T>
+void conservative_only_adds_hits() {
+  const auto c = generated_case<T>();
+  const auto plain = convex_kay_kajiya(c.ray, c.poly);
+  Bounds<T> b;
+  b.conservative = true;
+  const auto h = convex_kay_kajiya(c.ray, c.poly, b);
+  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
+  if (plain.hit) RC_ASSERT(same_bits(h, plain));
+}
+
+// The same, and monotone in eps: a hit at eps is a hit at 100 eps.
+template <class T>
+void edge_tolerance_only_adds_hits() {
+  const auto c = generated_case<T>();
+  const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
+  const auto plain = convex_kay_kajiya(c.ray, c.poly);
+  const auto h = convex_kay_kajiya(c.ray, c.poly, Bounds<T>{T(0), eps});
+  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
+  if (plain.hit) RC_ASSERT(same_bits(h, plain));
+  if (h.hit)
+    RC_ASSERT(same_bits(convex_kay_kajiya(c.ray, c.poly, Bounds<T>{T(0), T(100) * eps}), h));
+}
+
+// The ray {t > t_min}: hits beyond t_min are kept bit for bit, every hit lies beyond
+// t_min, a plain hit at t <= t_min becomes the leaving point beyond t_min (or a miss),
+// and a plain miss stays a miss.
+template <class T>
+void t_min_keeps_exactly_the_hits_beyond_it() {
+  const auto c = generated_case<T>();
+  const auto plain = convex_kay_kajiya(c.ray, c.poly);
+  const T scale = plain.hit ? plain.t : T(1);
+  const T t_min = scale * T(*rc::gen::element(0.25, 0.5, 1.0, 2.0));
+  const auto h = convex_kay_kajiya(c.ray, c.poly, Bounds<T>{t_min, T(0)});
+  if (h.hit) RC_ASSERT(h.t > t_min);
+  if (!plain.hit) RC_ASSERT(!h.hit);
+  if (plain.hit && plain.t > t_min) RC_ASSERT(same_bits(h, plain));
+  RC_CLASSIFY(plain.hit && !(plain.t > t_min),
+              h.hit ? "replaced by the leaving point" : "rejected");
+}
+
+RC_GTEST_PROP(ConvexBounds, DefaultBoundsIsThePlainKernelFloat, ()) {
+  default_bounds_is_plain<float>();
+}
+RC_GTEST_PROP(ConvexBounds, DefaultBoundsIsThePlainKernelDouble, ()) {
+  default_bounds_is_plain<double>();
+}
+RC_GTEST_PROP(ConvexBounds, ConservativeOnlyAddsHitsFloat, ()) {
+  conservative_only_adds_hits<float>();
+}
+RC_GTEST_PROP(ConvexBounds, ConservativeOnlyAddsHitsDouble, ()) {
+  conservative_only_adds_hits<double>();
+}
+RC_GTEST_PROP(ConvexBounds, EdgeToleranceOnlyAddsHitsFloat, ()) {
+  edge_tolerance_only_adds_hits<float>();
+}
+RC_GTEST_PROP(ConvexBounds, EdgeToleranceOnlyAddsHitsDouble, ()) {
+  edge_tolerance_only_adds_hits<double>();
+}
+RC_GTEST_PROP(ConvexBounds, TMinKeepsExactlyTheHitsBeyondItFloat, ()) {
+  t_min_keeps_exactly_the_hits_beyond_it<float>();
+}
+RC_GTEST_PROP(ConvexBounds, TMinKeepsExactlyTheHitsBeyondItDouble, ()) {
+  t_min_keeps_exactly_the_hits_beyond_it<double>();
 }
 
 }  // namespace

@@ -3,17 +3,23 @@
 // Hand-made cases use small dyadic coordinates, so every operation of the kernel is
 // exact and the answers are checked bit for bit: the cylinder of radius 1 around the z
 // axis between z = 0 and z = 2 (base 0, axis (0, 0, 2)), for float and double. Each
-// deliberately wrong variant is shown misbehaving on a pinned case.
+// deliberately wrong variant is shown misbehaving on a pinned case. The Bounds of the
+// kernel (t_min, rim and cap tolerance, conservative slabs) are shown on pinned cases
+// and tried as properties on the campaign's own generated cases, every class.
 #include "rayrobust/kernels/cylinder.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/kernels/cylinder_wrong.hpp"
+#include "rayrobust/verify/cylinder_case.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -133,6 +139,139 @@ TYPED_TEST(CylinderKernelTest, WrongVariantsMisbehaveOnPinnedCases) {
   // And each is right where its defect does not matter.
   EXPECT_TRUE(hits_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
   EXPECT_TRUE(hits_at(wrong::cylinder_no_inside<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+}
+
+// ---------------------------------------------------------------------------
+// Bounds on pinned cases.
+
+TYPED_TEST(CylinderKernelTest, TMinStartsTheRayLater) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(-3, 0, 1), vec<T>(1, 0, 0)};
+  Bounds<T> b;
+  b.t_min = T(2);  // the ray starts on the side: inside, it leaves at t = 4
+  EXPECT_TRUE(hits_at(cylinder_slab<T>(ray, unit_cylinder<T>, b), T(4), cylinder_side));
+  b.t_min = T(4);
+  EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>, b)));
+}
+
+TYPED_TEST(CylinderKernelTest, RimToleranceGrowsTheRadiusAndReportsTheClosestApproach) {
+  using T = TypeParam;
+  // The line x = 1 + 2^-16 passes 2^-16 outside the side; the radius 1 + eps reaches it
+  // for eps = 2^-15, not for 2^-18. The discriminant is negative: t is -B / A = 3.
+  const Ray<T> ray{vec<T>(1 + std::ldexp(1.0, -16), -3, 1), vec<T>(0, 1, 0)};
+  EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>)));
+  EXPECT_TRUE(
+      misses(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -18))})));
+  EXPECT_TRUE(
+      hits_at(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -15))}),
+              T(3), cylinder_side));
+}
+
+TYPED_TEST(CylinderKernelTest, CapToleranceWidensTheSlabByEpsTimesTheLength) {
+  using T = TypeParam;
+  // Parallel to the top cap, 2^-16 above it (the length is 2): eps = 2^-16 moves the cap
+  // out by 2^-15 and accepts it, 2^-18 does not. t is the side's plain entering root.
+  const Ray<T> ray{vec<T>(-3, 0, 2 + std::ldexp(1.0, -16)), vec<T>(1, 0, 0)};
+  EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>)));
+  EXPECT_TRUE(
+      misses(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -18))})));
+  EXPECT_TRUE(
+      hits_at(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -16))}),
+              T(2), cylinder_side));
+}
+
+// ---------------------------------------------------------------------------
+// Bounds as properties on generated cases: the campaign's generators (every class),
+// so the cases graze the side, run along the caps and aim at the rim.
+
+template <class T>
+verify::CylinderCase<T> generated_case() {
+  static const std::vector<std::string_view> classes(std::begin(verify::cylinder_classes),
+                                                     std::end(verify::cylinder_classes));
+  const auto cls = *rc::gen::elementOf(classes);
+  RC_TAG(std::string(cls));
+  return verify::generate_cylinder_case<T>(*rc::gen::arbitrary<std::uint32_t>(), cls,
+                                           *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
+}
+
+template <class T>
+bool same_bits(const CylinderHit<T>& a, const CylinderHit<T>& b) {
+  return a.hit == b.hit && std::bit_cast<fp::Bits<T>>(a.t) == std::bit_cast<fp::Bits<T>>(b.t) &&
+         a.part == b.part;
+}
+
+template <class T>
+void default_bounds_is_plain() {
+  const auto c = generated_case<T>();
+  RC_ASSERT(same_bits(cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{}),
+                      cylinder_slab<T>(c.ray, c.cylinder)));
+}
+
+// A hit without the policy is a hit with it, at the same t and part.
+template <class T>
+void conservative_only_adds_hits() {
+  const auto c = generated_case<T>();
+  const auto plain = cylinder_slab<T>(c.ray, c.cylinder);
+  Bounds<T> b;
+  b.conservative = true;
+  const auto h = cylinder_slab<T>(c.ray, c.cylinder, b);
+  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
+  if (plain.hit) RC_ASSERT(same_bits(h, plain));
+}
+
+// The same, and monotone in eps: a hit at eps is a hit at 100 eps.
+template <class T>
+void edge_tolerance_only_adds_hits() {
+  const auto c = generated_case<T>();
+  const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
+  const auto plain = cylinder_slab<T>(c.ray, c.cylinder);
+  const auto h = cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{T(0), eps});
+  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
+  if (plain.hit) RC_ASSERT(same_bits(h, plain));
+  if (h.hit)
+    RC_ASSERT(same_bits(cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{T(0), T(100) * eps}), h));
+}
+
+// The ray {t > t_min}: hits beyond t_min are kept bit for bit, every hit lies beyond
+// t_min, a plain hit at t <= t_min becomes the leaving point beyond t_min (or a miss),
+// and a plain miss stays a miss.
+template <class T>
+void t_min_keeps_exactly_the_hits_beyond_it() {
+  const auto c = generated_case<T>();
+  const auto plain = cylinder_slab<T>(c.ray, c.cylinder);
+  const T scale = plain.hit ? plain.t : T(1);
+  const T t_min = scale * T(*rc::gen::element(0.25, 0.5, 1.0, 2.0));
+  const auto h = cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{t_min, T(0)});
+  if (h.hit) RC_ASSERT(h.t > t_min);
+  if (!plain.hit) RC_ASSERT(!h.hit);
+  if (plain.hit && plain.t > t_min) RC_ASSERT(same_bits(h, plain));
+  RC_CLASSIFY(plain.hit && !(plain.t > t_min),
+              h.hit ? "replaced by the leaving point" : "rejected");
+}
+
+RC_GTEST_PROP(CylinderBounds, DefaultBoundsIsThePlainKernelFloat, ()) {
+  default_bounds_is_plain<float>();
+}
+RC_GTEST_PROP(CylinderBounds, DefaultBoundsIsThePlainKernelDouble, ()) {
+  default_bounds_is_plain<double>();
+}
+RC_GTEST_PROP(CylinderBounds, ConservativeOnlyAddsHitsFloat, ()) {
+  conservative_only_adds_hits<float>();
+}
+RC_GTEST_PROP(CylinderBounds, ConservativeOnlyAddsHitsDouble, ()) {
+  conservative_only_adds_hits<double>();
+}
+RC_GTEST_PROP(CylinderBounds, EdgeToleranceOnlyAddsHitsFloat, ()) {
+  edge_tolerance_only_adds_hits<float>();
+}
+RC_GTEST_PROP(CylinderBounds, EdgeToleranceOnlyAddsHitsDouble, ()) {
+  edge_tolerance_only_adds_hits<double>();
+}
+RC_GTEST_PROP(CylinderBounds, TMinKeepsExactlyTheHitsBeyondItFloat, ()) {
+  t_min_keeps_exactly_the_hits_beyond_it<float>();
+}
+RC_GTEST_PROP(CylinderBounds, TMinKeepsExactlyTheHitsBeyondItDouble, ()) {
+  t_min_keeps_exactly_the_hits_beyond_it<double>();
 }
 
 }  // namespace

@@ -5,8 +5,10 @@
 // The result is the nearest t > 0 at which the ray meets the polyhedron's surface: where
 // it enters, or, when the origin is inside, where it leaves (an unbounded polyhedron the
 // ray never leaves is a miss), with the index of that face. Every comparison is written
-// so that a NaN is a miss; no epsilon is applied. The exact semantics every kernel is
-// judged by are in oracle/convex_verdict.hpp.
+// so that a NaN is a miss; no epsilon is applied by default. The kernel also takes
+// Bounds (t_min, a face tolerance, the conservative slab test: defined above the
+// kernel). The exact semantics every kernel is judged by are in
+// oracle/convex_verdict.hpp.
 //
 // Kernel:
 //  - kay_kajiya: the slab method of T. L. Kay, J. T. Kajiya, "Ray Tracing Complex
@@ -41,6 +43,7 @@
 
 #include "rayrobust/geom/convex.hpp"
 #include "rayrobust/geom/ray.hpp"
+#include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
 
 namespace rayrobust::kernels {
@@ -70,48 +73,93 @@ enum class ConvexDefect {
 };
 
 // ---------------------------------------------------------------------------
+// Bounds (kernels/bounds.hpp) change decisions only. Every comparison runs on each
+// face's reach, its alpha widened by the bounds; t and the face come from the plain
+// alphas (fmax, bmin), so a ray a tolerance accepts although fmax > bmin reports fmax,
+// where it crosses the last front face's plane.
+//  - edge = eps: face i accepts x.n_i <= d_i + eps (|d_i| + |p.n_i|). The gap g_i gains
+//    eps times the magnitude its rounding error scales with (the first failure mode
+//    above), so eps is a relative error, free of the coordinates' scale and of each
+//    face's normalisation. A front face's reach is then earlier and a back face's later
+//    by eps (|d_i| + |p.n_i|) / |s_i|; a parallel face accepts g_i >= -eps (|d_i| +
+//    |p.n_i|).
+//  - conservative: a back reach is multiplied by far_scale (Ize's 1 + 2 gamma(3))
+//    whenever it is compared with a front one. Ize's bound holds for axis-aligned faces
+//    (n_i = +-e_k: the dot products are exact and alpha carries two roundings); for
+//    general faces the dot products add roundings and g_i cancels, and the campaign
+//    measures what the factor buys.
+//  - t_min: the ray is {t > t_min}: a back face before t_min is a miss, and the hit is
+//    fmax if fmax > t_min, else bmin (the ray starts inside and leaves there).
+// With Bounds{} the reach is the alpha, the scale 1 and t_min 0: the exact contract's
+// code path and results, bit for bit.
+// Measured (campaign seed, first 6000 cases of a class): conservative removes the few
+// false misses at vertices and edges (float near_vertex 3 -> 0, double near_edge 3 -> 0)
+// and more than doubles the false hits there (float near_edge 69 -> 159); for parallel
+// faces it changes nothing, since their test has no far parameter.
 template <class T, ConvexDefect defect = ConvexDefect::none>
 constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
-                                         const geom::ConvexPolyhedron<T>& poly) {
+                                         const geom::ConvexPolyhedron<T>& poly,
+                                         const Bounds<T>& bounds) {
   const geom::Vec3<T>& p = ray.origin;
   const geom::Vec3<T>& u = ray.direction;
   constexpr T infinity = std::numeric_limits<T>::infinity();
-  T fmax = -infinity, bmin = infinity;
+  const T scale = far_scale(bounds);
+  T fmax = -infinity, bmin = infinity;               // the line's interval: t and face
+  T front_reach = -infinity, back_reach = infinity;  // the same widened: decisions
   int front = -1, back = -1;
   const std::size_t count = std::min(poly.count, poly.normal.size());
   for (std::size_t i = 0; i < count; ++i) {
     const T s = dot(u, poly.normal[i]);
+    const T pn = dot(p, poly.normal[i]);
     // d - p.n < 0 exactly when p.n > d, also in IEEE arithmetic (a rounded difference is
     // zero only for equal operands), so this is the seed's parallel test.
-    const T g = poly.offset[i] - dot(p, poly.normal[i]);
+    const T g = poly.offset[i] - pn;
+    const T tolerance =
+        bounds.edge > T(0) ? bounds.edge * (std::abs(poly.offset[i]) + std::abs(pn)) : T(0);
     const bool is_front = defect == ConvexDefect::parallel_as_front ? s <= T(0) : s < T(0);
     if (s == T(0) && !is_front) {
-      if (!(g >= T(0))) return {};  // the whole line is outside this face (or NaN)
+      if (!(g >= -tolerance)) return {};  // the whole line is outside this face (or NaN)
       continue;
     }
     const T alpha = g / s;
-    if (std::isnan(alpha)) return {};  // s or g NaN, or infinity / infinity
+    // s < 0: the tolerance makes the front reach earlier; s > 0: the back reach later.
+    const T reach = tolerance > T(0) ? (g + tolerance) / s : alpha;
+    if (std::isnan(alpha) || std::isnan(reach)) return {};  // s or g NaN, or inf / inf
     if (is_front) {
+      if (reach > front_reach) {
+        if (reach > back_reach * scale) return {};  // enters after leaving
+        front_reach = reach;
+      }
       if (alpha > fmax) {
-        if (alpha > bmin) return {};  // enters after leaving
         fmax = alpha;
         front = static_cast<int>(i);
       }
-    } else if (alpha < bmin) {
-      // The seed prints alpha > bmin here, which cannot hold inside alpha < bmin: a
-      // back face before the last front face then goes unchecked.
-      const bool leaves_first = defect == ConvexDefect::seed_printed ? alpha > bmin : alpha < fmax;
-      if (alpha < T(0) || leaves_first) return {};  // behind the origin, or before entering
-      bmin = alpha;
-      back = static_cast<int>(i);
+    } else {
+      if (reach < back_reach) {
+        // The seed prints alpha > bmin here, which cannot hold inside alpha < bmin: a
+        // back face before the last front face then goes unchecked.
+        const bool leaves_first =
+            defect == ConvexDefect::seed_printed ? reach > back_reach : reach * scale < front_reach;
+        if (reach < bounds.t_min || leaves_first) return {};  // behind the ray, or before entering
+        back_reach = reach;
+      }
+      if (alpha < bmin) {
+        bmin = alpha;
+        back = static_cast<int>(i);
+      }
     }
   }
   // Enter at fmax when it is ahead; otherwise the origin is inside and the ray leaves
   // at bmin (infinite for an unbounded polyhedron: finite_or_miss makes it a miss).
-  if (fmax > T(0)) return finite_or_miss(ConvexHit<T>{true, fmax, front});
-  if (defect != ConvexDefect::outside_only && bmin > T(0))
+  if (fmax > bounds.t_min) return finite_or_miss(ConvexHit<T>{true, fmax, front});
+  if (defect != ConvexDefect::outside_only && bmin > bounds.t_min)
     return finite_or_miss(ConvexHit<T>{true, bmin, back});
   return {};
+}
+template <class T, ConvexDefect defect = ConvexDefect::none>
+constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
+                                         const geom::ConvexPolyhedron<T>& poly) {
+  return convex_kay_kajiya<T, defect>(ray, poly, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.

@@ -10,9 +10,18 @@ namespace rayrobust::kernels {
 template <class T>
 using ConvexKernel = ConvexHit<T> (*)(const geom::Ray<T>&, const geom::ConvexPolyhedron<T>&);
 using ConvexVariant = Variant<ConvexKernel>;
+template <class T>
+using ConvexBoundedKernel = ConvexHit<T> (*)(const geom::Ray<T>&, const geom::ConvexPolyhedron<T>&,
+                                             const Bounds<T>&);
 
 inline constexpr ConvexVariant convex_variants[] = {
     {"convex.kay_kajiya", RAYROBUST_BOTH(convex_kay_kajiya), convex_kay_kajiya_claims},
+};
+
+// The same kernel taking Bounds (t_min, edge tolerance, conservative slabs): what
+// epsilon policies run. The wrong variants have no bounded form.
+inline constexpr Variant<ConvexBoundedKernel> convex_bounded_variants[] = {
+    {"convex.kay_kajiya", RAYROBUST_BOTH(convex_kay_kajiya), {}},
 };
 
 inline constexpr ConvexVariant convex_wrong_variants[] = {

@@ -6,8 +6,10 @@
 // is the nearest t > 0 at which the ray meets the solid's boundary: where it enters, or,
 // from an origin inside, where it leaves; `part` says which surface: the side, the base
 // cap ((x - a).w = 0) or the top cap ((x - a).w = w.w). Every comparison is written so
-// that a NaN is a miss. No epsilon is applied. The exact semantics every kernel is
-// judged by are in oracle/cylinder_verdict.hpp.
+// that a NaN is a miss. No epsilon is applied by default; the kernel also takes Bounds
+// (t_min, a rim and cap tolerance, the conservative slab test: defined above the
+// kernel). The exact semantics every kernel is judged by are in
+// oracle/cylinder_verdict.hpp.
 //
 // Algorithm (the seed, slide 23, figure X.5, after S. R. Buss, "3D Computer Graphics",
 // 2003): a finite cylinder is an infinite cylinder intersected with a slab, a convex set
@@ -42,11 +44,13 @@
 //  - A tiny u overflows t: such hits are misses (finite_or_miss).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "rayrobust/geom/cylinder.hpp"
 #include "rayrobust/geom/ray.hpp"
+#include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
 
 namespace rayrobust::kernels {
@@ -80,56 +84,98 @@ enum class CylinderDefect {
   no_inside,        // only fmax tried: an origin inside misses
 };
 
-// The front/back parameters folded in so far (the seed's incremental convex clip).
+// The front/back parameters folded in so far (the seed's incremental convex clip). Each
+// parameter comes twice: alpha, the exact contract's, which gives t and the part, and
+// its reach, widened by the Bounds, on which every decision is taken (with Bounds{} the
+// two are equal and scale is 1).
 template <class T, CylinderDefect defect>
 struct CylinderClip {
   T fmax = -std::numeric_limits<T>::infinity();
   T bmin = std::numeric_limits<T>::infinity();
+  T front_reach = -std::numeric_limits<T>::infinity();
+  T back_reach = std::numeric_limits<T>::infinity();
+  T scale = T(1);  // far_scale: a back reach is scaled when compared with a front one
+  T t_min = T(0);
   int front_part = cylinder_side, back_part = cylinder_side;
   bool empty = false;
 
   // `!(a <= b)` rather than `a > b`: a NaN parameter empties the clip.
-  constexpr void front(T alpha, int part) {
+  constexpr void front(T alpha, T reach, int part) {
+    if (!(reach <= front_reach)) {
+      if (!(reach <= back_reach * scale)) empty = true;
+      front_reach = reach;
+    }
     if (!(alpha <= fmax)) {
-      if (!(alpha <= bmin)) empty = true;
       fmax = alpha;
       front_part = part;
     }
   }
-  constexpr void back(T alpha, int part) {
-    if (!(alpha >= bmin)) {
+  constexpr void back(T alpha, T reach, int part) {
+    if (!(reach >= back_reach)) {
       // The seed prints `alpha > bmin` here, which never fires inside `alpha < bmin`:
       // the test that matters is alpha < fmax (a back surface before a front one).
-      const bool before_front = defect == CylinderDefect::seed_back_test ? alpha > bmin : alpha < fmax;
-      if (!(alpha >= T(0)) || before_front) empty = true;
+      const bool before_front = defect == CylinderDefect::seed_back_test
+                                    ? reach > back_reach
+                                    : reach * scale < front_reach;
+      if (!(reach >= t_min) || before_front) empty = true;
+      back_reach = reach;
+    }
+    if (!(alpha >= bmin)) {
       bmin = alpha;
       back_part = part;
     }
   }
 };
 
+// Bounds (kernels/bounds.hpp) change decisions only; t and the part come from the exact
+// contract's parameters (where the side's discriminant is negative but the tolerance
+// accepts, both side parameters are the point of closest approach, -B / A).
+//  - edge = eps: the solid grown by eps relative to its own size: the side test accepts
+//    |m + t n|^2 <= r^2 (1 + eps)^2 w.w (the radius r (1 + eps)), the slab
+//    -eps w.w <= s(t) <= (1 + eps) w.w (each cap plane moved out by eps |w|, eps times
+//    the cylinder's length). Free of the coordinates' scale and of |w|.
+//  - conservative: a back reach is multiplied by far_scale (Ize's 1 + 2 gamma(3))
+//    whenever it is compared with a front one. The slab parameters are Ize's (two
+//    roundings after the dot products); the side's roots carry more, so there it is a
+//    heuristic the campaign measures.
+//  - t_min: the ray is {t > t_min}: a back parameter before t_min is a miss, and the hit
+//    is fmax if fmax > t_min, else bmin (the ray starts inside and leaves there).
+// With Bounds{} the reach is the parameter, the scale 1 and t_min 0: the exact
+// contract's code path and results, bit for bit.
+// Measured (campaign seed, first 6000 cases of a class): conservative more than halves
+// the false misses at the rim (near_edge float 192 -> 87, double 76 -> 27) for more
+// false hits (256 -> 407, 80 -> 148) and wrong roots (43 -> 91, 16 -> 33). It changes
+// nothing for grazing and parallel_plane: their false misses come from the side's
+// discriminant and the ill-conditioned cap parameters, not from comparing near with far.
 template <class T, CylinderDefect defect = CylinderDefect::none>
-constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cylinder<T>& cylinder) {
+constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cylinder<T>& cylinder,
+                                       const Bounds<T>& bounds) {
   const geom::Vec3<T>& u = ray.direction;
   const geom::Vec3<T>& w = cylinder.axis;
   const geom::Vec3<T> f = ray.origin - cylinder.base;
   CylinderClip<T, defect> clip;
+  clip.scale = far_scale(bounds);
+  clip.t_min = bounds.t_min;
+  const bool tolerant = bounds.edge > T(0);
 
   // The slab 0 <= s(t) <= w.w, s(t) = f.w + t u.w.
   if constexpr (defect != CylinderDefect::ignore_slab) {
     const T ww = dot(w, w), uw = dot(u, w), fw = dot(f, w);
+    const T widen = tolerant ? bounds.edge * ww : T(0);  // the caps moved out, in s units
     if (uw == T(0)) {
-      if (!(fw >= T(0) && fw <= ww)) return {};  // parallel, outside the slab (or NaN)
+      if (!(fw >= -widen && fw <= ww + widen)) return {};  // parallel, outside the slab (or NaN)
     } else {
       const T t0 = -fw / uw, t1 = (ww - fw) / uw;
+      const T reach0 = tolerant ? (-widen - fw) / uw : t0;
+      const T reach1 = tolerant ? (ww + widen - fw) / uw : t1;
       // u.w > 0 crosses the base plane first; u.w < 0 (or NaN, then t0, t1 are NaN and
       // empty the clip) the top plane.
       if (uw > T(0)) {
-        clip.front(t0, cylinder_base_cap);
-        clip.back(t1, cylinder_top_cap);
+        clip.front(t0, reach0, cylinder_base_cap);
+        clip.back(t1, reach1, cylinder_top_cap);
       } else {
-        clip.front(t1, cylinder_top_cap);
-        clip.back(t0, cylinder_base_cap);
+        clip.front(t1, reach1, cylinder_top_cap);
+        clip.back(t0, reach0, cylinder_base_cap);
       }
       if (clip.empty) return {};
     }
@@ -138,29 +184,41 @@ constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cyli
   // The infinite cylinder |m + t n|^2 <= r^2 w.w: the cross products remove the axial
   // component without dividing by w.w.
   const geom::Vec3<T> m = cross(f, w), n = cross(u, w);
-  const T a = dot(n, n), b = dot(m, n);
-  const T c = dot(m, m) - cylinder.radius * cylinder.radius * dot(w, w);
+  const T a = dot(n, n), b = dot(m, n), mm = dot(m, m), ww = dot(w, w);
+  const T c = mm - cylinder.radius * cylinder.radius * ww;
+  const T grown_radius = cylinder.radius * (T(1) + bounds.edge);  // the rim tolerance
+  const T c_reach = tolerant ? mm - grown_radius * grown_radius * ww : c;
   if (a == T(0)) {
-    if (!(c <= T(0))) return {};  // parallel to the axis, outside the cylinder (or NaN)
+    if (!(c_reach <= T(0))) return {};  // parallel to the axis, outside the cylinder (or NaN)
   } else {
     const T discriminant = b * b - a * c;
-    if (!(discriminant >= T(0))) return {};  // the line misses the infinite cylinder
-    const T s = std::sqrt(discriminant);
-    // a > 0 and s >= 0: the first root is the smaller, also after rounding.
-    clip.front((-b - s) / a, cylinder_side);
-    clip.back((-b + s) / a, cylinder_side);
+    const T discriminant_reach = tolerant ? b * b - a * c_reach : discriminant;
+    if (!(discriminant_reach >= T(0))) return {};  // the line misses the infinite cylinder
+    // a > 0 and s >= 0: the first root is the smaller, also after rounding. Where only
+    // the grown radius reaches the line, both parameters are the closest approach.
+    const T s = std::sqrt(std::max(discriminant, T(0)));
+    const T s_reach = tolerant ? std::sqrt(discriminant_reach) : s;
+    clip.front((-b - s) / a, (-b - s_reach) / a, cylinder_side);
+    clip.back((-b + s) / a, (-b + s_reach) / a, cylinder_side);
     if (clip.empty) return {};
   }
 
   // The seed's final step: alpha = fmax > 0 ? fmax : bmin.
   if constexpr (defect == CylinderDefect::exit_point) {
-    if (clip.bmin > T(0)) return finite_or_miss(CylinderHit<T>{true, clip.bmin, clip.back_part});
+    if (clip.bmin > bounds.t_min)
+      return finite_or_miss(CylinderHit<T>{true, clip.bmin, clip.back_part});
     return {};
   }
-  if (clip.fmax > T(0)) return finite_or_miss(CylinderHit<T>{true, clip.fmax, clip.front_part});
+  if (clip.fmax > bounds.t_min)
+    return finite_or_miss(CylinderHit<T>{true, clip.fmax, clip.front_part});
   if constexpr (defect == CylinderDefect::no_inside) return {};
-  if (clip.bmin > T(0)) return finite_or_miss(CylinderHit<T>{true, clip.bmin, clip.back_part});
+  if (clip.bmin > bounds.t_min)
+    return finite_or_miss(CylinderHit<T>{true, clip.bmin, clip.back_part});
   return {};
+}
+template <class T, CylinderDefect defect = CylinderDefect::none>
+constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cylinder<T>& cylinder) {
+  return cylinder_slab<T, defect>(ray, cylinder, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign (claim.hpp; for

@@ -10,9 +10,18 @@ namespace rayrobust::kernels {
 template <class T>
 using CylinderKernel = CylinderHit<T> (*)(const geom::Ray<T>&, const geom::Cylinder<T>&);
 using CylinderVariant = Variant<CylinderKernel>;
+template <class T>
+using CylinderBoundedKernel = CylinderHit<T> (*)(const geom::Ray<T>&, const geom::Cylinder<T>&,
+                                                 const Bounds<T>&);
 
 inline constexpr CylinderVariant cylinder_variants[] = {
     {"cylinder.slab", RAYROBUST_BOTH(cylinder_slab), cylinder_slab_claims},
+};
+
+// The same kernel taking Bounds (t_min, edge tolerance, conservative slabs): what
+// epsilon policies run. The wrong variants have no bounded form.
+inline constexpr Variant<CylinderBoundedKernel> cylinder_bounded_variants[] = {
+    {"cylinder.slab", RAYROBUST_BOTH(cylinder_slab), {}},
 };
 
 inline constexpr CylinderVariant cylinder_wrong_variants[] = {

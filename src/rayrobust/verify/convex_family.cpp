@@ -15,11 +15,29 @@ struct ConvexTraits {
   static constexpr auto& classes = convex_classes;
   static constexpr auto& variants = kernels::convex_variants;
   static constexpr auto& wrong_variants = kernels::convex_wrong_variants;
+  static constexpr auto& bounded_variants = kernels::convex_bounded_variants;
+
   template <class T>
   using Case = ConvexCase<T>;
   using Truth = ConvexTruth;
   template <class T>
   using Answer = kernels::ConvexHit<T>;
+
+  // The slab policies (conservative far parameter, face tolerance) where decisions
+  // turn on nearly equal parameters: rays nearly parallel to a face, and aimed at edges
+  // and vertices, where the parameters of two faces meet.
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    if (k != policy::Kind::conservative && k != policy::Kind::edge_tolerance) return false;
+    return cls == "parallel_plane" || cls == "near_edge" || cls == "near_vertex";
+  }
+  template <class T>
+  static Answer<T> run_bounded(const kernels::Variant<kernels::ConvexBoundedKernel>& v,
+                               const Case<T>& c, const policy::Policy& p) {
+    kernels::Bounds<T> b;
+    b.conservative = p.kind == policy::Kind::conservative;
+    if (p.kind == policy::Kind::edge_tolerance) b.edge = T(p.param);
+    return v.template kernel<T>()(c.ray, c.poly, b);
+  }
 
   template <class T>
   static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {

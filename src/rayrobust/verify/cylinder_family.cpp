@@ -15,11 +15,29 @@ struct CylinderTraits {
   static constexpr auto& classes = cylinder_classes;
   static constexpr auto& variants = kernels::cylinder_variants;
   static constexpr auto& wrong_variants = kernels::cylinder_wrong_variants;
+  static constexpr auto& bounded_variants = kernels::cylinder_bounded_variants;
+
   template <class T>
   using Case = CylinderCase<T>;
   using Truth = CylinderTruth;
   template <class T>
   using Answer = kernels::CylinderHit<T>;
+
+  // The slab policies (conservative far parameter, rim and cap tolerance) where
+  // decisions turn on nearly equal parameters: rays grazing the side, nearly parallel
+  // to a cap, and aimed at the rim.
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    if (k != policy::Kind::conservative && k != policy::Kind::edge_tolerance) return false;
+    return cls == "grazing" || cls == "parallel_plane" || cls == "near_edge";
+  }
+  template <class T>
+  static Answer<T> run_bounded(const kernels::Variant<kernels::CylinderBoundedKernel>& v,
+                               const Case<T>& c, const policy::Policy& p) {
+    kernels::Bounds<T> b;
+    b.conservative = p.kind == policy::Kind::conservative;
+    if (p.kind == policy::Kind::edge_tolerance) b.edge = T(p.param);
+    return v.template kernel<T>()(c.ray, c.cylinder, b);
+  }
 
   template <class T>
   static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
