@@ -2,6 +2,7 @@
 // Errors are one line on stderr and exit status 2; files are written whole or not
 // at all (to a temporary name, then renamed).
 #include <fnmatch.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "rayrobust/verify/campaign.hpp"
@@ -167,18 +169,74 @@ int cmd_run(const RunOptions& o) {
   return 0;
 }
 
-int cmd_report(const std::string& dir) {
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs `python script plots.json outdir`; its progress goes to our stderr. Returns the
+// exit status (127: could not run it).
+int run_plotter(const std::string& python, const std::string& script, const fs::path& specs,
+                const fs::path& outdir) {
+  const pid_t pid = fork();
+  if (pid < 0) return 127;
+  if (pid == 0) {
+    const std::string a = specs.string(), b = outdir.string();
+    execl(python.c_str(), python.c_str(), script.c_str(), a.c_str(), b.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+int cmd_report(const std::string& dir, bool plots, const std::string& python) {
   const fs::path in = fs::path(dir) / "results.json";
   const auto results = read_json(in);
-  std::string md;
+  verify::ReportDoc doc;
   try {
-    md = verify::report_markdown(results);
+    doc = verify::build_report(results);
   } catch (const verify::ResultsFormatError& e) {
     throw UsageError(in.string() + ": " + e.what());
   }
-  const fs::path out = fs::path(dir) / "report.md";
-  write_atomically(out, md);
-  std::cout << out.string() << "\n";
+  // Plots: specifications out, PNG and SVG back; a missing plotter loses only images.
+  const fs::path plot_dir = fs::path(dir) / "plots";
+  std::map<std::string, bool> drawn;
+  std::map<std::string, std::string> png;
+  const auto images = doc.images();
+  fs::create_directories(plot_dir);
+  for (const auto* i : images)
+    for (const char* ext : {".png", ".svg"}) fs::remove(plot_dir / (i->name + ext));
+  if (plots && !images.empty()) {
+    nlohmann::json specs = nlohmann::json::array();
+    for (const auto* i : images) specs.push_back({{"name", i->name}, {"spec", i->spec}});
+    const fs::path spec_file = plot_dir / "plots.json";
+    write_atomically(spec_file, specs.dump() + "\n");
+    const std::string script = RAYROBUST_PLOT_SCRIPT;
+    int status = 127;
+    if (!fs::exists(python))
+      std::cerr << "rayrobust: plots skipped: no " << python << " (Debian's python3 with python3-matplotlib)\n";
+    else if (!fs::exists(script))
+      std::cerr << "rayrobust: plots skipped: the plotter " << script << " is missing\n";
+    else
+      status = run_plotter(python, script, spec_file, plot_dir);
+    if (status == 3)
+      std::cerr << "rayrobust: plots skipped: matplotlib is missing (install Debian's python3-matplotlib); "
+                   "the report is written without images\n";
+    else if (status != 0 && status != 127)
+      std::cerr << "rayrobust: some plots failed (plotter exit status " << status << "); the others are kept\n";
+  }
+  for (const auto* i : images) {
+    const auto p = plot_dir / (i->name + ".png");
+    drawn[i->name] = fs::exists(p) && fs::exists(plot_dir / (i->name + ".svg"));
+    if (drawn[i->name]) png[i->name] = read_file(p);
+  }
+  write_atomically(fs::path(dir) / "report.md", verify::render_markdown(doc, drawn));
+  const fs::path html = fs::path(dir) / "index.html";
+  write_atomically(html, verify::render_html(doc, png));
+  std::cout << html.string() << "\n";
   return 0;
 }
 
@@ -283,9 +341,14 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants (and policies)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
 
-  std::string report_dir = "reports/out";
-  auto* report_cmd = app.add_subcommand("report", "write DIR/report.md from DIR/results.json");
+  std::string report_dir = "reports/out", report_python = RAYROBUST_PYTHON;
+  bool report_no_plots = false;
+  auto* report_cmd = app.add_subcommand(
+      "report", "write DIR/index.html, DIR/report.md and DIR/plots/ from DIR/results.json");
   report_cmd->add_option("dir", report_dir, "results directory")->capture_default_str();
+  report_cmd->add_flag("--no-plots", report_no_plots, "write the report without drawing plots");
+  report_cmd->add_option("--python", report_python, "the Python interpreter that has matplotlib")
+      ->capture_default_str();
 
   std::string recommend_dir = "reports/out", recommend_kernel, recommend_scale;
   auto* recommend_cmd = app.add_subcommand(
@@ -318,7 +381,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("list")) return cmd_list();
     if (run_cmd->parsed()) return cmd_run(run);
-    if (report_cmd->parsed()) return cmd_report(report_dir);
+    if (report_cmd->parsed()) return cmd_report(report_dir, !report_no_plots, report_python);
     if (recommend_cmd->parsed()) return cmd_recommend(recommend_dir, recommend_kernel, recommend_scale);
     if (replay_cmd->parsed())
       return cmd_replay(replay_file, replay_family, replay_seed, replay_class, replay_index, replay_scalar);

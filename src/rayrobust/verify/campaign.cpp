@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
 #include "rayrobust/verify/claim_check.hpp"
+#include "rayrobust/verify/report_md.hpp"
 #include "rayrobust/verify/strata.hpp"
 #include "rayrobust/verify/triangle_secondary.hpp"
 #include "rayrobust_build_info.hpp"
@@ -291,7 +293,7 @@ nlohmann::json environment_json() {
 
 nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) {
   nlohmann::json j;
-  j["schema_version"] = 1;
+  j["schema_version"] = results_schema_version;
   j["seed"] = cfg.seed;
   j["cases_per_class"] = cfg.cases_per_class;
   j["first_case"] = cfg.first_case;
@@ -354,6 +356,12 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   // Timings vary run to run; everything above does not.
   nlohmann::json timings;
   timings["wall_seconds"] = r.wall_seconds;
+  {
+    const std::time_t now = std::time(nullptr);
+    char date[32];
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    timings["date"] = date;
+  }
   timings["threads"] = cfg.threads ? cfg.threads : std::thread::hardware_concurrency();
   nlohmann::json ot = nlohmann::json::array();
   for (const auto& o : r.oracle)

@@ -1,7 +1,10 @@
 #include "rayrobust/verify/report_md.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "rayrobust/policy/policy.hpp"
@@ -11,10 +14,8 @@
 namespace rayrobust::verify {
 namespace {
 
-// Table cells may not contain a bare '|'.
-std::string cell(std::string s) {
-  for (std::size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");
-  return s;
+std::string str(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string("-");
 }
 
 std::string rate(std::uint64_t n, std::uint64_t of) {
@@ -25,39 +26,6 @@ std::string rate(std::uint64_t n, std::uint64_t of) {
   return buf;
 }
 
-// An upper bound, within 12.5%, on the ULP error below which a fraction q of the
-// correct hits lie (the top of the histogram bin that reaches q).
-std::string ulp_quantile(const Tally& t, double q) {
-  std::uint64_t total = 0;
-  for (const auto& [bin, n] : t.ulp_histogram) total += n;
-  if (total == 0) return "-";
-  std::uint64_t seen = 0;
-  for (const auto& [bin, n] : t.ulp_histogram) {
-    seen += n;
-    if (double(seen) >= q * double(total)) {
-      const auto hi = std::min(ulp_bin_high(bin), t.ulp_max);
-      return (bin < 8 ? "" : "<=") + std::to_string(hi);
-    }
-  }
-  return "-";
-}
-
-// Certainty radius: the smallest 2^k beyond which the kernel was never wrong.
-std::string certainty_radius(const Tally& t) {
-  int worst_bucket = INT_MIN;
-  bool wrong_at_zero = false;
-  for (const auto& [bucket, counts] : t.by_bucket) {
-    std::uint64_t errors = 0;
-    for (std::size_t o = 0; o < outcome_count; ++o)
-      if (artefact_of(static_cast<Outcome>(o))) errors += counts[o];
-    if (!errors) continue;
-    if (bucket == INT_MIN) wrong_at_zero = true;
-    else worst_bucket = std::max(worst_bucket, bucket);
-  }
-  if (worst_bucket == INT_MIN) return wrong_at_zero ? "0 (wrong only on exact boundaries)" : "never wrong";
-  return "2^" + std::to_string(worst_bucket + 1);
-}
-
 std::string pct(std::uint64_t n, std::uint64_t of) {
   if (of == 0) return "-";
   if (n == 0) return "0";
@@ -66,234 +34,675 @@ std::string pct(std::uint64_t n, std::uint64_t of) {
   return buf;
 }
 
-// Policies: primary-ray sweeps (false hit / false miss per grid value), secondary-ray
-// sweeps (self-hit / lost contact per grid value, and self-hit per scene scale), the
-// error-box counts, and the recommendations.
-std::string policies_markdown(const nlohmann::json& r, const std::vector<Tally>& tallies) {
-  std::ostringstream md;
+std::string percent_value(double x) {
+  char buf[32];
+  if (x == 0) return "0";
+  if (x < 1e-4) std::snprintf(buf, sizeof buf, "%.1e%%", 100 * x);
+  else std::snprintf(buf, sizeof buf, "%.2g%%", 100 * x);
+  return buf;
+}
+
+// A rate with its 95% Clopper-Pearson interval: "12 (0.12%) [0.06, 0.21]%".
+std::string rate_ci(std::uint64_t n, std::uint64_t of) {
+  const auto r = clopper_pearson(n, of);
+  if (n == 0) return "0 [0, " + percent_value(r.hi) + "]";
+  return std::to_string(n) + ": " + percent_value(r.value()) + " [" + percent_value(r.lo) + ", " + percent_value(r.hi) + "]";
+}
+
+std::uint64_t hist_total(const std::map<int, std::uint64_t>& h) {
+  std::uint64_t total = 0;
+  for (const auto& [bin, n] : h) total += n;
+  return total;
+}
+
+// An upper bound, within 12.5%, on the ULP error below which a fraction q of the
+// correct hits lie (the top of the histogram bin that reaches q).
+std::string ulp_quantile(const std::map<int, std::uint64_t>& h, std::uint64_t max, double q) {
+  const auto total = hist_total(h);
+  if (total == 0) return "-";
+  std::uint64_t seen = 0;
+  for (const auto& [bin, n] : h) {
+    seen += n;
+    if (double(seen) >= q * double(total)) {
+      const auto hi = std::min(ulp_bin_high(bin), max);
+      return (bin < 8 ? "" : "<=") + std::to_string(hi);
+    }
+  }
+  return "-";
+}
+
+std::uint64_t errors_of(const OutcomeCounts& c) {
+  std::uint64_t e = 0;
+  for (std::size_t o = 0; o < outcome_count; ++o)
+    if (artefact_of(static_cast<Outcome>(o))) e += c[o];
+  return e;
+}
+
+// Certainty radius: the smallest 2^k beyond which the kernel was never wrong.
+std::string certainty_radius(const std::map<int, OutcomeCounts>& by_bucket) {
+  int worst_bucket = INT_MIN;
+  bool wrong_at_zero = false;
+  for (const auto& [bucket, counts] : by_bucket) {
+    if (!errors_of(counts) || bucket == no_margin_bucket) continue;
+    if (bucket == INT_MIN) wrong_at_zero = true;
+    else worst_bucket = std::max(worst_bucket, bucket);
+  }
+  if (worst_bucket == INT_MIN) return wrong_at_zero ? "0 (wrong only on exact boundaries)" : "never wrong";
+  return "2^" + std::to_string(worst_bucket + 1);
+}
+
+std::string family_of(const std::string& kernel) { return kernel.substr(0, kernel.find('.')); }
+
+std::string policy_label(const Tally& t) {
+  policy::Kind k = policy::Kind::none;
+  policy::parse(t.policy, k);
+  return policy::label({k, t.param});
+}
+
+// ns per test of (kernel, scalar) under no policy, from the file's timings.
+std::map<std::pair<std::string, std::string>, double> kernel_ns(const nlohmann::json& r,
+                                                                 const std::vector<Tally>& tallies) {
+  std::map<std::tuple<std::string, std::string, std::string>, std::uint64_t> cases;
+  for (const auto& t : tallies)
+    if (t.policy == "none") cases[{t.kernel, t.scalar, t.cls}] = t.cases;
+  std::map<std::pair<std::string, std::string>, std::pair<double, std::uint64_t>> acc;
+  if (r.contains("timings") && r["timings"].contains("kernels"))
+    for (const auto& k : r["timings"]["kernels"]) {
+      if (k.value("policy", std::string("none")) != "none") continue;
+      const auto key = std::make_tuple(str(k, "kernel"), str(k, "scalar"), str(k, "class"));
+      const auto it = cases.find(key);
+      if (it == cases.end() || !k.contains("ns_per_case") || !k["ns_per_case"].is_number()) continue;
+      auto& a = acc[{std::get<0>(key), std::get<1>(key)}];
+      a.first += k["ns_per_case"].get<double>() * double(it->second);
+      a.second += it->second;
+    }
+  std::map<std::pair<std::string, std::string>, double> out;
+  for (const auto& [key, a] : acc)
+    if (a.second) out[key] = a.first / double(a.second);
+  return out;
+}
+
+std::string ns_text(double ns) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ns < 10 ? "%.2f" : ns < 100 ? "%.1f" : "%.0f", ns);
+  return buf;
+}
+
+// ---------------------------------------------------------------------------
+struct Aggregate {
+  std::string kernel, scalar;
+  std::uint64_t cases = 0;
+  OutcomeCounts outcomes{};
+  std::map<int, OutcomeCounts> by_bucket;
+  std::map<int, std::uint64_t> hist;
+  std::uint64_t ulp_max = 0;
+  double ns = -1;
+};
+
+Section summary_section(const nlohmann::json& r, const std::vector<Tally>& tallies) {
+  Section s{"summary", "Summary", {}};
+  std::map<std::pair<std::string, std::string>, Aggregate> agg;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& t : tallies) {
+    if (t.policy != "none" || t.cls == "secondary") continue;
+    const auto key = std::make_pair(t.kernel, t.scalar);
+    if (!agg.count(key)) order.push_back(key);
+    auto& a = agg[key];
+    a.kernel = t.kernel;
+    a.scalar = t.scalar;
+    a.cases += t.cases;
+    for (std::size_t o = 0; o < outcome_count; ++o) a.outcomes[o] += t.outcomes[o];
+    for (const auto& [b, c] : t.by_bucket)
+      for (std::size_t o = 0; o < outcome_count; ++o) a.by_bucket[b][o] += c[o];
+    for (const auto& [bin, n] : t.ulp_histogram) a.hist[bin] += n;
+    a.ulp_max = std::max(a.ulp_max, t.ulp_max);
+  }
+  const auto ns = kernel_ns(r, tallies);
+  for (auto& [key, a] : agg) {
+    const auto it = ns.find(key);
+    if (it != ns.end()) a.ns = it->second;
+  }
+  std::vector<const Aggregate*> rows;
+  for (const auto& key : order) rows.push_back(&agg[key]);
+  std::set<std::string> wrong;
+  if (r.contains("kernels") && r["kernels"].is_array())
+    for (const auto& k : r["kernels"])
+      if (k.value("deliberately_wrong", false)) wrong.insert(str(k, "name"));
+  // Correct variants before deliberately wrong ones; within a family, safest first
+  // (fewest wrong answers per case), then fastest.
+  std::stable_sort(rows.begin(), rows.end(), [&](const Aggregate* a, const Aggregate* b) {
+    const bool wa = wrong.count(a->kernel) > 0, wb = wrong.count(b->kernel) > 0;
+    if (wa != wb) return wb;
+    const auto fa = family_of(a->kernel), fb = family_of(b->kernel);
+    if (fa != fb) return fa < fb;
+    const double ea = double(errors_of(a->outcomes)) / double(std::max<std::uint64_t>(1, a->cases));
+    const double eb = double(errors_of(b->outcomes)) / double(std::max<std::uint64_t>(1, b->cases));
+    if (ea != eb) return ea < eb;
+    return a->ns < b->ns;
+  });
+  s.blocks.push_back(Paragraph{
+      "Every kernel variant and scalar over every class it ran (no policy). Counts with their "
+      "rate and 95% Clopper-Pearson interval. *Certainty radius*: the smallest margin 2^k beyond "
+      "which the kernel was never wrong. t error in ULPs of the scalar, for agreeing hits (p50 and "
+      "p99 are upper bounds within 12.5%). Time per test: the kernel alone, measured in the same "
+      "run. Sorted within each family: safest first, then fastest."});
+  Table t{{"kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root", "non-finite",
+           "certainty radius", "t error p50", "p99", "max", "ns per test"},
+          {false, false, true, true, true, true, true, true, false, true, true, true, true},
+          {}};
+  nlohmann::json points = nlohmann::json::array();
+  for (const Aggregate* a : rows) {
+    const auto& o = a->outcomes;
+    t.rows.push_back({"`" + a->kernel + "`" + (wrong.count(a->kernel) ? " (wrong)" : ""), a->scalar, std::to_string(a->cases),
+                      rate_ci(o[size_t(Outcome::false_hit)], a->cases),
+                      rate_ci(o[size_t(Outcome::false_miss)], a->cases),
+                      rate_ci(o[size_t(Outcome::leak)], a->cases),
+                      rate_ci(o[size_t(Outcome::wrong_root)], a->cases),
+                      rate_ci(o[size_t(Outcome::nonfinite)], a->cases), certainty_radius(a->by_bucket),
+                      ulp_quantile(a->hist, a->ulp_max, 0.5), ulp_quantile(a->hist, a->ulp_max, 0.99),
+                      std::to_string(a->ulp_max), a->ns >= 0 ? ns_text(a->ns) : "-"});
+    points.push_back({{"label", a->kernel.substr(a->kernel.find('.') + 1) + " " + a->scalar},
+                      {"family", family_of(a->kernel)},
+                      {"scalar", a->scalar},
+                      {"ns", a->ns},
+                      {"error_rate", double(errors_of(o)) / double(std::max<std::uint64_t>(1, a->cases))}});
+  }
+  // The Pareto front within each family: no other variant is both faster and safer.
+  for (auto& p : points) {
+    bool dominated = false;
+    for (const auto& q : points)
+      if (&q != &p && q["family"] == p["family"] && q["ns"].get<double>() >= 0 &&
+          q["ns"].get<double>() <= p["ns"].get<double>() &&
+          q["error_rate"].get<double>() <= p["error_rate"].get<double>() &&
+          (q["ns"].get<double>() < p["ns"].get<double>() || q["error_rate"].get<double>() < p["error_rate"].get<double>()))
+        dominated = true;
+    p["pareto"] = !dominated && p["ns"].get<double>() >= 0;
+  }
+  s.blocks.push_back(t);
+  s.blocks.push_back(Image{"pareto", "robustness against speed: wrong answers per case against ns per test, "
+                                     "per family; the Pareto front is marked",
+                           {{"kind", "pareto"}, {"points", points}}});
+  return s;
+}
+
+Section family_section(const std::vector<Tally>& tallies) {
+  Section s{"families", "Per family", {}};
+  s.blocks.push_back(Paragraph{
+      "Outcomes per class, kernel and scalar, judged by the exact oracle. *boundary*: the exact "
+      "answer lies on an edge, a vertex, the plane or t = 0, where either answer is accepted. "
+      "*leak*: a ray through the interior of a mesh that the kernel lets through. The plots give "
+      "the error rate against the margin bucket (the exact, scale-free distance from the decision "
+      "boundary), one curve per variant and scalar."});
+  std::map<std::string, std::vector<const Tally*>> by_family;
+  for (const auto& t : tallies)
+    if (t.policy == "none" && t.cls != "secondary") by_family[family_of(t.kernel)].push_back(&t);
+  for (auto& [family, list] : by_family) {
+    std::stable_sort(list.begin(), list.end(), [](const Tally* a, const Tally* b) {
+      return std::tie(a->cls, a->kernel, a->scalar) < std::tie(b->cls, b->kernel, b->scalar);
+    });
+    s.blocks.push_back(Heading{"Family `" + family + "`"});
+    Table t{{"class", "kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
+             "non-finite", "boundary", "t error p50", "p99", "max", "certainty radius"},
+            {false, false, false, true, true, true, true, true, true, true, true, true, true, false},
+            {}};
+    nlohmann::json classes = nlohmann::json::object();
+    for (const Tally* x : list) {
+      const auto& o = x->outcomes;
+      t.rows.push_back({x->cls, "`" + x->kernel + "`", x->scalar, std::to_string(x->cases),
+                        rate(o[size_t(Outcome::false_hit)], x->cases), rate(o[size_t(Outcome::false_miss)], x->cases),
+                        rate(o[size_t(Outcome::leak)], x->cases), rate(o[size_t(Outcome::wrong_root)], x->cases),
+                        rate(o[size_t(Outcome::nonfinite)], x->cases), rate(o[size_t(Outcome::boundary)], x->cases),
+                        ulp_quantile(x->ulp_histogram, x->ulp_max, 0.5),
+                        ulp_quantile(x->ulp_histogram, x->ulp_max, 0.99), std::to_string(x->ulp_max),
+                        certainty_radius(x->by_bucket)});
+      nlohmann::json series = {{"label", x->kernel.substr(x->kernel.find('.') + 1) + " " + x->scalar},
+                               {"buckets", nlohmann::json::array()},
+                               {"rates", nlohmann::json::array()}};
+      for (const auto& [b, c] : x->by_bucket) {
+        if (b == INT_MIN || b == no_margin_bucket) continue;
+        std::uint64_t n = 0;
+        for (auto v : c) n += v;
+        if (!n) continue;
+        series["buckets"].push_back(b);
+        series["rates"].push_back(double(errors_of(c)) / double(n));
+      }
+      classes[x->cls].push_back(series);
+    }
+    s.blocks.push_back(t);
+    s.blocks.push_back(Image{"margin_" + family, "`" + family + "`: error rate against margin bucket log2|margin|, per class",
+                             {{"kind", "margin"}, {"family", family}, {"classes", classes}}});
+  }
+  return s;
+}
+
+Section maps_section(const nlohmann::json& r) {
+  Section s{"ulp-maps", "ULP-grid maps", {}};
+  s.blocks.push_back(Paragraph{
+      "After Kettner, Mehlhorn, Pion, Schirra and Yap, \"Classroom Examples of Robustness Problems "
+      "in Geometric Computations\" (2004/2008): a ray aimed near an edge, a vertex or tangent to a "
+      "sphere, its direction moved over a 256 x 256 grid of one-ULP steps; each cell is coloured by "
+      "the kernel's answer against the exact one, so the shape of each kernel's failure region shows."});
+  if (!r.contains("ulp_maps") || !r["ulp_maps"].is_array() || r["ulp_maps"].empty()) {
+    s.blocks.push_back(Paragraph{"This results file has no ULP-grid maps (the campaign ran with `--no-maps`, "
+                                 "or without a triangle or sphere kernel)."});
+    return s;
+  }
+  std::map<std::pair<std::string, std::string>, nlohmann::json> groups;
+  std::vector<std::pair<std::string, std::string>> order;
+  Table t{{"map", "kernel", "scalar", "cells", "false hit", "false miss", "wrong root", "boundary"},
+          {false, false, false, true, true, true, true, true},
+          {}};
+  for (const auto& m : r["ulp_maps"]) {
+    const auto key = std::make_pair(str(m, "map"), str(m, "scalar"));
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(m);
+    const auto& c = m.at("counts");
+    const auto cells = m.at("width").get<std::uint64_t>() * m.at("height").get<std::uint64_t>();
+    const auto get = [&](const char* k) { return c.value(k, std::uint64_t(0)); };
+    t.rows.push_back({str(m, "map"), "`" + str(m, "kernel") + "`", str(m, "scalar"), std::to_string(cells),
+                      rate(get("false_hit"), cells), rate(get("false_miss"), cells),
+                      rate(get("wrong_root"), cells), rate(get("boundary"), cells)});
+  }
+  s.blocks.push_back(t);
+  for (const auto& key : order)
+    s.blocks.push_back(Image{"ulpmap_" + key.first + "_" + key.second,
+                             "`" + key.first + "`, " + key.second + ": one cell per ULP step of the direction",
+                             {{"kind", "ulp_map"}, {"maps", groups[key]}}});
+  return s;
+}
+
+Section distance_section(const std::vector<Tally>& tallies) {
+  Section s{"distance", "Distance from the origin", {}};
+  s.blocks.push_back(Paragraph{
+      "t error (ULPs, p99 / max) against the distance from the coordinate origin in sizes of the "
+      "primitive (class `far_origin`, strata 10^1 .. 10^8), so the growth of the naive forms, or "
+      "its absence, shows."});
+  std::map<std::string, std::vector<const Tally*>> by_family;
+  for (const auto& t : tallies)
+    if (t.policy == "none" && t.cls == "far_origin" && !t.strata.empty()) by_family[family_of(t.kernel)].push_back(&t);
+  if (by_family.empty()) s.blocks.push_back(Paragraph{"This results file has no `far_origin` tallies."});
+  for (const auto& [family, list] : by_family) {
+    s.blocks.push_back(Heading{"Family `" + family + "`"});
+    Table t{{"kernel", "scalar"}, {false, false}, {}};
+    for (int d = 1; d <= 8; ++d) {
+      t.header.push_back("10^" + std::to_string(d));
+      t.numeric.push_back(true);
+    }
+    nlohmann::json series = nlohmann::json::array();
+    for (const Tally* x : list) {
+      std::vector<std::string> row{"`" + x->kernel + "`", x->scalar};
+      nlohmann::json sj = {{"label", x->kernel.substr(x->kernel.find('.') + 1) + " " + x->scalar},
+                           {"decades", nlohmann::json::array()}, {"p99", nlohmann::json::array()},
+                           {"max", nlohmann::json::array()}};
+      for (int d = 1; d <= 8; ++d) {
+        const auto it = x->strata.find(d);
+        if (it == x->strata.end() || it->second.ulp_histogram.empty()) {
+          row.push_back("no hits");
+          continue;
+        }
+        row.push_back(ulp_quantile(it->second.ulp_histogram, it->second.ulp_max, 0.99) + " / " +
+                      std::to_string(it->second.ulp_max));
+        // The plotted p99 is the bin's upper end (within 12.5%).
+        std::uint64_t seen = 0, p99 = 0;
+        const auto total = hist_total(it->second.ulp_histogram);
+        for (const auto& [bin, n] : it->second.ulp_histogram) {
+          seen += n;
+          if (double(seen) >= 0.99 * double(total)) {
+            p99 = std::min(ulp_bin_high(bin), it->second.ulp_max);
+            break;
+          }
+        }
+        sj["decades"].push_back(d);
+        sj["p99"].push_back(p99);
+        sj["max"].push_back(it->second.ulp_max);
+      }
+      t.rows.push_back(row);
+      series.push_back(sj);
+    }
+    s.blocks.push_back(t);
+    s.blocks.push_back(Image{"distance_" + family, "`" + family + "`: t error p99 (ULPs) against distance from the origin",
+                             {{"kind", "distance"}, {"family", family}, {"series", series}}});
+  }
+  return s;
+}
+
+Section policies_section(const nlohmann::json& r, const std::vector<Tally>& tallies) {
+  Section s{"policies", "Policies", {}};
   bool any = false;
   for (const auto& t : tallies) any = any || t.policy != "none" || t.cls == "secondary";
-  if (!any) return "";
-  md << "## Policies\n\nEvery point of a swept policy runs on the first "
-     << r.value("policy_cases", std::uint64_t(0))
-     << " cases of each class it applies to (the `secondary` class has that many in all).\n\n";
-  // Primary rays: group (kernel, scalar, class, policy) -> points in file order.
-  std::map<std::tuple<std::string, std::string, std::string, std::string>, std::vector<const Tally*>> primary, secondary;
-  std::vector<std::tuple<std::string, std::string, std::string, std::string>> p_order, s_order;
+  if (!any) {
+    s.blocks.push_back(Paragraph{"This results file has no policy sweeps (the campaign ran with `--policies none`)."});
+    return s;
+  }
+  s.blocks.push_back(Paragraph{"Every point of a swept policy runs on the cases with index below " +
+                               std::to_string(r.value("policy_cases", std::uint64_t(0))) +
+                               " of each class it applies to (the `secondary` class has only those)."});
+  using Key = std::tuple<std::string, std::string, std::string, std::string>;
+  std::map<Key, std::vector<const Tally*>> primary, secondary;
+  std::vector<Key> p_order, s_order;
   for (const auto& t : tallies) {
     if (t.policy == "none" && t.cls != "secondary") continue;
-    auto key = std::make_tuple(t.kernel, t.scalar, t.cls, t.policy);
+    Key key{t.kernel, t.scalar, t.cls, t.policy};
     auto& m = t.cls == "secondary" ? secondary : primary;
     auto& order = t.cls == "secondary" ? s_order : p_order;
     if (!m.count(key)) order.push_back(key);
     m[key].push_back(&t);
   }
-  const auto label = [](const Tally& t) {
+  const auto param = [](const Tally& t) {
     policy::Kind k = policy::Kind::none;
     policy::parse(t.policy, k);
     return policy::has_parameter(k) ? policy::param_label({k, t.param}) : std::string("-");
   };
   if (!primary.empty()) {
-    md << "### Primary rays: false hits / false misses (and leaks) by policy parameter\n\n"
-          "| kernel | scalar | class | policy | parameter: false hit / false miss / leak |\n|---|---|---|---|---|\n";
+    s.blocks.push_back(Heading{"Primary rays: false hit / false miss / leak by policy parameter"});
+    Table t{{"kernel", "scalar", "class", "policy", "parameter: false hit / false miss / leak"}, {}, {}};
+    std::map<std::string, nlohmann::json> curves;  // family -> series
     for (const auto& key : p_order) {
       const auto& [kernel, scalar, cls, pol] = key;
-      md << "| `" << kernel << "` | " << scalar << " | " << cls << " | " << pol << " |";
-      for (const Tally* t : primary[key]) {
-        const auto& o = t->outcomes;
-        md << " " << label(*t) << ": " << pct(o[size_t(Outcome::false_hit)], t->cases) << " / "
-           << pct(o[size_t(Outcome::false_miss)], t->cases) << " / " << pct(o[size_t(Outcome::leak)], t->cases) << ";";
+      std::string cells;
+      nlohmann::json series = {{"label", kernel.substr(kernel.find('.') + 1) + " " + scalar + " " + cls + " " + pol},
+                               {"params", nlohmann::json::array()}, {"false_hit", nlohmann::json::array()},
+                               {"false_miss", nlohmann::json::array()}};
+      for (const Tally* x : primary[key]) {
+        const auto& o = x->outcomes;
+        cells += param(*x) + ": " + pct(o[size_t(Outcome::false_hit)], x->cases) + " / " +
+                 pct(o[size_t(Outcome::false_miss)], x->cases) + " / " + pct(o[size_t(Outcome::leak)], x->cases) + "; ";
+        const double n = double(std::max<std::uint64_t>(1, x->cases));
+        series["params"].push_back(param(*x));
+        series["false_hit"].push_back(double(o[size_t(Outcome::false_hit)]) / n);
+        series["false_miss"].push_back(double(o[size_t(Outcome::false_miss)] + o[size_t(Outcome::leak)]) / n);
       }
-      md << " |\n";
+      t.rows.push_back({"`" + kernel + "`", scalar, cls, pol, cells});
+      curves[family_of(kernel)].push_back(series);
     }
-    md << "\n";
+    s.blocks.push_back(t);
+    for (const auto& [family, series] : curves)
+      s.blocks.push_back(Image{"policy_primary_" + family,
+                               "`" + family + "`, primary rays: false misses (and leaks) against false hits, one "
+                               "curve per kernel, scalar, class and policy, over its parameter",
+                               {{"kind", "policy_primary"}, {"series", series}}});
   }
   if (!secondary.empty()) {
-    md << "### Secondary rays: self-hit / lost contact by policy parameter\n\n"
-          "Self-hit: of spawned rays; lost contact: of genuine contacts with the nearby surface.\n\n"
-          "| kernel | scalar | policy | parameter: self-hit / lost contact |\n|---|---|---|---|\n";
-    for (const auto& key : s_order) {
-      const auto& [kernel, scalar, cls, pol] = key;
-      md << "| `" << kernel << "` | " << scalar << " | " << pol << " |";
-      for (const Tally* t : secondary[key]) {
-        const auto& o = t->outcomes;
-        const auto contacts = o[size_t(Outcome::lost_contact)] + o[size_t(Outcome::correct_hit)];
-        md << " " << label(*t) << ": " << pct(o[size_t(Outcome::self_hit)], t->cases) << " / "
-           << pct(o[size_t(Outcome::lost_contact)], contacts) << ";";
-      }
-      md << " |\n";
-    }
-    md << "\n";
-    // Self-hit rate per scene scale, every point.
     std::map<int, int> scale_of;
     if (r.contains("strata") && r["strata"].contains("secondary"))
       for (const auto& [key, v] : r["strata"]["secondary"].items())
         scale_of[std::stoi(key)] = v.at("scale_log2").get<int>();
     std::vector<int> scales;
-    for (const auto& [k, s] : scale_of)
-      if (std::find(scales.begin(), scales.end(), s) == scales.end()) scales.push_back(s);
+    for (const auto& [k, sc] : scale_of)
+      if (std::find(scales.begin(), scales.end(), sc) == scales.end()) scales.push_back(sc);
     std::sort(scales.begin(), scales.end());
-    md << "### Secondary rays: self-hit rate by scene scale\n\n| kernel | scalar | policy |";
-    for (int s : scales) md << " 2^" << s << " |";
-    md << "\n|---|---|---|";
-    for (std::size_t i = 0; i < scales.size(); ++i) md << "---:|";
-    md << "\n";
-    for (const auto& key : s_order)
-      for (const Tally* t : secondary[key]) {
-        md << "| `" << t->kernel << "` | " << t->scalar << " | " << policy::label({[&] {
-                policy::Kind k = policy::Kind::none;
-                policy::parse(t->policy, k);
-                return k;
-              }(), t->param}) << " |";
-        for (int s : scales) {
-          std::uint64_t n = 0, hits = 0;
-          for (const auto& [key2, st] : t->strata) {
-            if (scale_of.count(key2) == 0 || scale_of[key2] != s) continue;
+    s.blocks.push_back(Heading{"Secondary rays: self-hit / lost contact by policy parameter"});
+    s.blocks.push_back(Paragraph{"Self-hit: of spawned rays; lost contact: of genuine contacts with the nearby surface."});
+    Table t{{"kernel", "scalar", "policy", "parameter: self-hit / lost contact"}, {}, {}};
+    Table by_scale{{"kernel", "scalar", "policy"}, {false, false, false}, {}};
+    for (int sc : scales) {
+      by_scale.header.push_back("2^" + std::to_string(sc));
+      by_scale.numeric.push_back(true);
+    }
+    std::map<std::string, nlohmann::json> curves;  // scalar -> series
+    for (const auto& key : s_order) {
+      const auto& [kernel, scalar, cls, pol] = key;
+      std::string cells;
+      nlohmann::json series = {{"label", kernel.substr(kernel.find('.') + 1) + " " + pol},
+                               {"params", nlohmann::json::array()}, {"scales", nlohmann::json::object()}};
+      for (const Tally* x : secondary[key]) {
+        const auto& o = x->outcomes;
+        const auto contacts = o[size_t(Outcome::lost_contact)] + o[size_t(Outcome::correct_hit)];
+        cells += param(*x) + ": " + pct(o[size_t(Outcome::self_hit)], x->cases) + " / " +
+                 pct(o[size_t(Outcome::lost_contact)], contacts) + "; ";
+        std::vector<std::string> row{"`" + x->kernel + "`", x->scalar, policy_label(*x)};
+        series["params"].push_back(param(*x));
+        for (int sc : scales) {
+          std::uint64_t n = 0, hits = 0, lost = 0, contact = 0;
+          for (const auto& [k2, st] : x->strata) {
+            if (!scale_of.count(k2) || scale_of[k2] != sc) continue;
             for (auto c : st.outcomes) n += c;
             hits += st.outcomes[size_t(Outcome::self_hit)];
+            lost += st.outcomes[size_t(Outcome::lost_contact)];
+            contact += st.outcomes[size_t(Outcome::lost_contact)] + st.outcomes[size_t(Outcome::correct_hit)];
           }
-          md << " " << pct(hits, n) << " |";
+          row.push_back(pct(hits, n));
+          auto& per = series["scales"][std::to_string(sc)];
+          per["self_hit"].push_back(n ? double(hits) / double(n) : 0.0);
+          per["lost_contact"].push_back(contact ? double(lost) / double(contact) : 0.0);
         }
-        md << "\n";
+        by_scale.rows.push_back(row);
       }
-    md << "\n";
-    // The error box of offset_error_bound: what it contains, exactly.
-    md << "### The error box of `offset_error_bound` (pbrt-v4's gamma(7) bound), checked exactly\n\n"
-          "| kernel | scalar | boxes | contain the exact hit point | meet the plane | offset origins not past the plane |\n"
-          "|---|---|---:|---:|---:|---:|\n";
+      t.rows.push_back({"`" + kernel + "`", scalar, pol, cells});
+      curves[scalar].push_back(series);
+    }
+    s.blocks.push_back(t);
+    s.blocks.push_back(Heading{"Secondary rays: self-hit rate by scene scale"});
+    s.blocks.push_back(by_scale);
+    for (const auto& [scalar, series] : curves)
+      s.blocks.push_back(Image{"policy_secondary_" + scalar,
+                               scalar + ", secondary rays: self-hit rate against lost-contact rate per scene scale, "
+                                        "one curve per kernel and policy over its parameter",
+                               {{"kind", "policy_secondary"}, {"scales", scales}, {"series", series}}});
+    s.blocks.push_back(Heading{"The error box of `offset_error_bound` (pbrt-v4's gamma(7) bound), checked exactly"});
+    Table box{{"kernel", "scalar", "boxes", "contain the exact hit point", "meet the plane",
+               "offset origins not past the plane"},
+              {false, false, true, true, true, true},
+              {}};
     for (const auto& key : s_order) {
       if (std::get<3>(key) != "offset_error_bound") continue;
-      for (const Tally* t : secondary[key]) {
+      for (const Tally* x : secondary[key]) {
         const auto get = [&](const char* k) {
-          const auto it = t->counters.find(k);
-          return it == t->counters.end() ? std::uint64_t(0) : it->second;
+          const auto it = x->counters.find(k);
+          return it == x->counters.end() ? std::uint64_t(0) : it->second;
         };
         const auto n = get("bound_checked");
-        md << "| `" << t->kernel << "` | " << t->scalar << " | " << n << " | "
-           << get("bound_contains_exact_hit") << " (" << pct(get("bound_contains_exact_hit"), n) << ") | "
-           << n - get("bound_misses_plane") << " | " << get("origin_not_past_plane") << " |\n";
+        box.rows.push_back({"`" + x->kernel + "`", x->scalar, std::to_string(n),
+                            std::to_string(get("bound_contains_exact_hit")) + " (" + pct(get("bound_contains_exact_hit"), n) + ")",
+                            std::to_string(n - get("bound_misses_plane")), std::to_string(get("origin_not_past_plane"))});
       }
     }
-    md << "\n### Recommendations (`rayrobust recommend`)\n\n" << recommend_markdown(recommend(r, {})) << "\n";
+    s.blocks.push_back(box);
+    s.blocks.push_back(Heading{"Recommendations (`rayrobust recommend`)"});
+    const auto recs = recommend(r, {});
+    Table rt{{"kernel", "scalar", "policy", "recommendation", "self-hits (95% upper bound)", "lost contact"}, {}, {}};
+    List verdicts;
+    for (const auto& rec : recs) {
+      if (rec.chosen) {
+        const auto& p = rec.points[*rec.chosen];
+        rt.rows.push_back({"`" + rec.kernel + "`", rec.scalar, rec.policy, p.label,
+                           std::to_string(p.self_hit.count) + " / " + std::to_string(p.self_hit.n) + " (< " +
+                               percent_value(p.self_hit.hi) + ")",
+                           percent_value(p.lost_contact.value()) + " of " + std::to_string(p.lost_contact.n)});
+      } else {
+        rt.rows.push_back({"`" + rec.kernel + "`", rec.scalar, rec.policy, "**none works**", "-", "-"});
+      }
+      verdicts.items.push_back("`" + rec.kernel + "`, " + rec.scalar + ", " + rec.policy + ": " + rec.verdict + ".");
+    }
+    s.blocks.push_back(rt);
+    s.blocks.push_back(verdicts);
   }
-  return md.str();
+  return s;
+}
+
+Section claims_section(const nlohmann::json& r) {
+  Section s{"claims", "Claims", {}};
+  s.blocks.push_back(Paragraph{"Every claim of every kernel and policy, held or broken, with the count of cases that tried it."});
+  Table t{{"kernel", "scalar", "policy", "claim", "held", "cases tried", "broken"},
+          {false, false, false, false, false, true, true},
+          {}};
+  for (const auto& c : r.at("claims")) {
+    const auto pol = c.value("policy", std::string());
+    t.rows.push_back({"`" + c.at("kernel").get<std::string>() + "`", c.at("scalar").get<std::string>(),
+                      pol.empty() ? "-" : pol,
+                      c.at("claim").get<std::string>() + ": " + c.at("statement").get<std::string>(),
+                      c.at("held").get<bool>() ? "held" : "**broken**", std::to_string(c.at("tried").get<std::uint64_t>()),
+                      std::to_string(c.at("broken").get<std::uint64_t>())});
+  }
+  s.blocks.push_back(t);
+  return s;
+}
+
+// The hex-float coordinates of a case record's input, in one line.
+std::string coordinates(const nlohmann::json& input) {
+  std::string out;
+  for (const auto& [key, v] : input.items()) {
+    if (key == "family" || key == "scalar" || key == "seed" || key == "class" || key == "index") continue;
+    if (!out.empty()) out += "; ";
+    out += key + " " + v.dump();
+  }
+  return out;
+}
+
+Section worst_section(const std::vector<Tally>& tallies) {
+  Section s{"worst-cases", "Worst cases", {}};
+  s.blocks.push_back(Paragraph{"Per kernel and scalar, the most severe cases kept (non-finite, then leaks, then "
+                               "wrong decisions by margin, then t error), with the command that replays each and "
+                               "its hexadecimal coordinates."});
+  std::map<std::pair<std::string, std::string>, std::vector<WorstCase>> per;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& t : tallies) {
+    if (t.policy != "none" && t.cls != "secondary") continue;
+    const auto key = std::make_pair(t.kernel, t.scalar);
+    if (!per.count(key)) order.push_back(key);
+    for (const auto& w : t.worst) per[key].push_back(w);
+  }
+  Table tab{{"kernel", "scalar", "outcome", "margin bucket", "ulp error", "replay", "coordinates"}, {}, {}};
+  for (const auto& key : order) {
+    auto& list = per[key];
+    std::stable_sort(list.begin(), list.end(), [](const WorstCase& a, const WorstCase& b) {
+      if (a.rank != b.rank) return a.rank > b.rank;
+      return a.subkey > b.subkey;
+    });
+    for (std::size_t i = 0; i < list.size() && i < 3; ++i) {
+      const auto& w = list[i].record;
+      tab.rows.push_back({"`" + key.first + "`", key.second, str(w, "outcome"),
+                          w.contains("exact") ? str(w["exact"], "margin_bucket") : "-",
+                          w.contains("ulp_error") ? std::to_string(w["ulp_error"].get<std::uint64_t>()) : "-",
+                          "`" + str(w, "replay") + "`", w.contains("input") ? "`" + coordinates(w["input"]) + "`" : "-"});
+    }
+  }
+  s.blocks.push_back(tab);
+  return s;
+}
+
+Section oracle_section(const nlohmann::json& r) {
+  Section s{"oracle", "Oracle", {}};
+  s.blocks.push_back(Paragraph{"How often the interval filter decided alone and how often exact arithmetic took "
+                               "over, per family and class; the oracle's time per case (a timing)."});
+  std::map<std::tuple<std::string, std::string, std::string>, double> ns;
+  if (r.contains("timings") && r["timings"].contains("oracle"))
+    for (const auto& o : r["timings"]["oracle"])
+      if (o.contains("ns_per_case") && o["ns_per_case"].is_number())
+        ns[{str(o, "family"), str(o, "scalar"), str(o, "class")}] = o["ns_per_case"].get<double>();
+  Table t{{"family", "scalar", "class", "cases", "decided by the interval filter", "exact fallbacks", "ns per case"},
+          {false, false, false, true, true, true, true},
+          {}};
+  for (const auto& o : r.at("oracle")) {
+    const auto key = std::make_tuple(str(o, "family"), str(o, "scalar"), str(o, "class"));
+    const auto it = ns.find(key);
+    t.rows.push_back({str(o, "family"), str(o, "scalar"), str(o, "class"), std::to_string(o.at("cases").get<std::uint64_t>()),
+                      rate(o.at("filter_decided").get<std::uint64_t>(), o.at("cases").get<std::uint64_t>()),
+                      std::to_string(o.at("exact_fallbacks").get<std::uint64_t>()),
+                      it == ns.end() ? "-" : ns_text(it->second)});
+  }
+  s.blocks.push_back(t);
+  return s;
+}
+
+Section environment_section(const nlohmann::json& r) {
+  Section s{"environment", "Environment", {}};
+  const auto& env = r.at("environment");
+  Table t{{"what", "value"}, {}, {}};
+  t.rows.push_back({"compiler", str(env, "compiler")});
+  t.rows.push_back({"build type", str(env, "build_type")});
+  t.rows.push_back({"flags", "`" + str(env, "cxx_flags") + "`"});
+  t.rows.push_back({"kernel floating-point flags", "`" + str(env, "kernel_fp_flags") + "`"});
+  t.rows.push_back({"FMA", env.contains("fma_contraction") ? env["fma_contraction"].dump() : "-"});
+  t.rows.push_back({"CPU", str(env, "cpu")});
+  if (env.contains("libraries"))
+    for (const auto& [lib, v] : env["libraries"].items()) t.rows.push_back({lib, v.is_string() ? v.get<std::string>() : v.dump()});
+  t.rows.push_back({"git commit", str(env, "git_commit")});
+  t.rows.push_back({"seed", std::to_string(r.at("seed").get<std::uint64_t>())});
+  t.rows.push_back({"cases per class and scalar", std::to_string(r.at("cases_per_class").get<std::uint64_t>())});
+  t.rows.push_back({"policy cases", std::to_string(r.value("policy_cases", std::uint64_t(0)))});
+  if (r.contains("timings")) {
+    const auto& tm = r["timings"];
+    if (tm.contains("date")) t.rows.push_back({"date (a timing)", str(tm, "date")});
+    if (tm.contains("wall_seconds")) t.rows.push_back({"campaign wall time (a timing)", tm["wall_seconds"].dump() + " s"});
+    if (tm.contains("threads")) t.rows.push_back({"threads", tm["threads"].dump()});
+  }
+  s.blocks.push_back(t);
+  return s;
 }
 
 }  // namespace
 
-std::string report_markdown(const nlohmann::json& r) {
-  try {
-    if (!r.is_object() || r.value("schema_version", 0) != 1)
-      throw ResultsFormatError("not a rayrobust results file (schema_version 1 expected)");
-    std::ostringstream md;
-    md << "# rayrobust robustness report\n\n";
-    const auto& env = r.at("environment");
-    md << "Seed " << r.at("seed").get<std::uint64_t>() << ", " << r.at("cases_per_class").get<std::uint64_t>()
-       << " cases per class and scalar. Built with " << env.at("compiler").get<std::string>()
-       << " (" << env.at("cxx_flags").get<std::string>() << "; kernels: "
-       << env.at("kernel_fp_flags").get<std::string>() << ") at commit "
-       << env.at("git_commit").get<std::string>() << ", on " << env.at("cpu").get<std::string>()
-       << ".\n\n";
-    md << "Outcomes are judged by an exact oracle. *boundary*: the exact answer lies on an edge, "
-          "a vertex, the plane or t = 0, where either answer is accepted. *leak*: a ray through "
-          "the interior of a mesh (two triangles sharing an edge, a fan sharing a vertex) that "
-          "the kernel lets through. *certainty radius*: the smallest margin 2^k beyond which the "
-          "kernel was never wrong. t error is in ULPs of the scalar, for agreeing hits.\n\n";
+void validate_results(const nlohmann::json& r) {
+  if (!r.is_object()) throw ResultsFormatError("not a rayrobust results file: the top level is not an object");
+  if (!r.contains("schema_version"))
+    throw ResultsFormatError("not a rayrobust results file: no \"schema_version\"");
+  if (!r["schema_version"].is_number_integer())
+    throw ResultsFormatError("\"schema_version\" is not an integer");
+  const int v = r["schema_version"].get<int>();
+  if (v < results_schema_version)
+    throw ResultsFormatError("results file of schema version " + std::to_string(v) + ", older than this rayrobust (" +
+                             std::to_string(results_schema_version) + "): run the campaign again with `rayrobust run`");
+  if (v > results_schema_version)
+    throw ResultsFormatError("results file of schema version " + std::to_string(v) + ", newer than this rayrobust (" +
+                             std::to_string(results_schema_version) + ")");
+  for (const char* key : {"seed", "cases_per_class"})
+    if (!r.contains(key) || !r[key].is_number_unsigned())
+      throw ResultsFormatError(std::string("\"") + key + "\" is missing or not a non-negative integer");
+  for (const char* key : {"tallies", "claims", "oracle"})
+    if (!r.contains(key) || !r[key].is_array()) throw ResultsFormatError(std::string("\"") + key + "\" is missing or not an array");
+  if (!r.contains("environment") || !r["environment"].is_object())
+    throw ResultsFormatError("\"environment\" is missing or not an object");
+  std::size_t i = 0;
+  for (const auto& t : r["tallies"]) {
+    const std::string where = "tallies[" + std::to_string(i++) + "]";
+    if (!t.is_object()) throw ResultsFormatError(where + " is not an object");
+    for (const char* key : {"kernel", "scalar", "class"})
+      if (!t.contains(key) || !t[key].is_string()) throw ResultsFormatError(where + ": \"" + key + "\" is missing or not a string");
+    for (const char* key : {"outcomes", "margin_buckets", "ulp_histogram", "worst"})
+      if (!t.contains(key)) throw ResultsFormatError(where + ": \"" + key + "\" is missing");
+    if (!t["outcomes"].is_object()) throw ResultsFormatError(where + ": \"outcomes\" is not an object");
+    for (std::size_t o = 0; o < outcome_count; ++o)
+      if (!t["outcomes"].contains(std::string(outcome_names[o])) || !t["outcomes"][std::string(outcome_names[o])].is_number_unsigned())
+        throw ResultsFormatError(where + ": outcome \"" + std::string(outcome_names[o]) + "\" is missing or not a count");
+  }
+}
 
+ReportDoc build_report(const nlohmann::json& r) {
+  validate_results(r);
+  try {
+    ReportDoc doc;
+    doc.title = "rayrobust robustness report";
+    const auto& env = r.at("environment");
+    doc.preamble.push_back(Paragraph{
+        "Seed " + std::to_string(r.at("seed").get<std::uint64_t>()) + ", " +
+        std::to_string(r.at("cases_per_class").get<std::uint64_t>()) +
+        " cases per class and scalar; every answer judged by an exact oracle. Built with " + str(env, "compiler") +
+        " (kernels: `" + str(env, "kernel_fp_flags") + "`) at commit " + str(env, "git_commit") + ", on " +
+        str(env, "cpu") + "."});
     std::vector<Tally> tallies;
     for (const auto& t : r.at("tallies")) tallies.push_back(Tally::from_json(t));
-    std::map<std::string, std::vector<const Tally*>> by_family;
-    for (const auto& t : tallies)
-      if (t.policy == "none" && t.cls != "secondary")
-        by_family[t.kernel.substr(0, t.kernel.find('.'))].push_back(&t);
-
-    for (const auto& [family, list] : by_family) {
-      md << "## Family `" << family << "`\n\n";
-      md << "| class | kernel | scalar | cases | false hit | false miss | leak | wrong root | "
-            "non-finite | boundary | t error p50 | p99 | max | certainty radius |\n";
-      md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
-      std::vector<const Tally*> sorted = list;
-      std::stable_sort(sorted.begin(), sorted.end(), [&](const Tally* a, const Tally* b) {
-        return std::tie(a->cls, a->kernel, a->scalar) < std::tie(b->cls, b->kernel, b->scalar);
-      });
-      for (const Tally* t : sorted) {
-        const auto& o = t->outcomes;
-        md << "| " << t->cls << " | `" << t->kernel << "` | " << t->scalar << " | " << t->cases
-           << " | " << rate(o[size_t(Outcome::false_hit)], t->cases) << " | "
-           << rate(o[size_t(Outcome::false_miss)], t->cases) << " | "
-           << rate(o[size_t(Outcome::leak)], t->cases) << " | "
-           << rate(o[size_t(Outcome::wrong_root)], t->cases) << " | "
-           << rate(o[size_t(Outcome::nonfinite)], t->cases) << " | "
-           << rate(o[size_t(Outcome::boundary)], t->cases) << " | " << ulp_quantile(*t, 0.5)
-           << " | " << ulp_quantile(*t, 0.99) << " | " << t->ulp_max << " | "
-           << certainty_radius(*t) << " |\n";
-      }
-      md << "\n";
-
-      // t error against distance: far_origin's strata are the decades 10^k.
-      bool any_strata = false;
-      for (const Tally* t : sorted) any_strata = any_strata || (t->cls == "far_origin" && !t->strata.empty());
-      if (any_strata) {
-        md << "### `" << family << "`: t error (ULPs, p99 / max) against distance from the origin "
-              "(`far_origin`, in sizes of the primitive)\n\n| kernel | scalar |";
-        for (int d = 1; d <= 8; ++d) md << " 10^" << d << " |";
-        md << "\n|---|---|";
-        for (int d = 1; d <= 8; ++d) md << "---:|";
-        md << "\n";
-        for (const Tally* t : sorted) {
-          if (t->cls != "far_origin") continue;
-          md << "| `" << t->kernel << "` | " << t->scalar << " |";
-          for (int d = 1; d <= 8; ++d) {
-            const auto it = t->strata.find(d);
-            if (it == t->strata.end() || it->second.ulp_histogram.empty()) {
-              md << " no hits |";
-              continue;
-            }
-            Tally one;
-            one.ulp_histogram = it->second.ulp_histogram;
-            one.ulp_max = it->second.ulp_max;
-            md << " " << ulp_quantile(one, 0.99) << " / " << it->second.ulp_max << " |";
-          }
-          md << "\n";
-        }
-        md << "\n";
-      }
-    }
-
-    md << policies_markdown(r, tallies);
-
-    md << "## Claims\n\n| kernel | scalar | policy | claim | held | cases tried | broken |\n"
-          "|---|---|---|---|---|---:|---:|\n";
-    for (const auto& c : r.at("claims"))
-      md << "| `" << c.at("kernel").get<std::string>() << "` | " << c.at("scalar").get<std::string>()
-         << " | " << (c.value("policy", std::string()).empty() ? "-" : c.value("policy", std::string()))
-         << " | " << c.at("claim").get<std::string>() << ": " << cell(c.at("statement").get<std::string>())
-         << " | " << (c.at("held").get<bool>() ? "held" : "**broken**") << " | "
-         << c.at("tried").get<std::uint64_t>() << " | " << c.at("broken").get<std::uint64_t>() << " |\n";
-
-    md << "\n## Oracle\n\n| scalar | class | cases | decided by the interval filter | exact fallbacks |\n"
-          "|---|---|---:|---:|---:|\n";
-    for (const auto& o : r.at("oracle"))
-      md << "| " << o.at("scalar").get<std::string>() << " | " << o.at("class").get<std::string>()
-         << " | " << o.at("cases").get<std::uint64_t>() << " | "
-         << rate(o.at("filter_decided").get<std::uint64_t>(), o.at("cases").get<std::uint64_t>())
-         << " | " << o.at("exact_fallbacks").get<std::uint64_t>() << " |\n";
-
-    md << "\n## Worst cases\n\n";
-    for (const auto& t : tallies) {
-      if (t.worst.empty()) continue;
-      if (t.policy != "none") continue;  // policy points keep one each, in results.json
-      const auto& w = t.worst.front().record;
-      md << "- `" << t.kernel << "` " << t.scalar << " " << t.cls << ": "
-         << w.at("outcome").get<std::string>() << " at margin bucket "
-         << w.at("exact").at("margin_bucket").get<std::string>();
-      if (w.contains("ulp_error")) md << " (ulp error " << w.at("ulp_error").get<std::uint64_t>() << ")";
-      md << "; replay: `" << w.at("replay").get<std::string>() << "`\n";
-    }
-    return md.str();
+    doc.sections.push_back(summary_section(r, tallies));
+    doc.sections.push_back(family_section(tallies));
+    doc.sections.push_back(maps_section(r));
+    doc.sections.push_back(distance_section(tallies));
+    doc.sections.push_back(policies_section(r, tallies));
+    doc.sections.push_back(claims_section(r));
+    doc.sections.push_back(worst_section(tallies));
+    doc.sections.push_back(oracle_section(r));
+    doc.sections.push_back(environment_section(r));
+    return doc;
   } catch (const nlohmann::json::exception& e) {
     throw ResultsFormatError(std::string("malformed results file: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
+  } catch (const std::out_of_range& e) {
+    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
   }
+}
+
+std::string report_markdown(const nlohmann::json& results) {
+  return render_markdown(build_report(results), {});
 }
 
 }  // namespace rayrobust::verify

@@ -1,9 +1,14 @@
-// The Markdown robustness report, made from results.json alone (never from a live
-// campaign), so a report can be rebuilt, merged or compared from files.
+// The robustness report, made from results.json alone (never from a live campaign), so
+// a report can be rebuilt, merged or compared from files. build_report makes the
+// document (report_doc.hpp): nine sections, with the plots as specifications for the
+// plotter; render_markdown / render_html write it.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
+
+#include "rayrobust/verify/report_doc.hpp"
 
 namespace rayrobust::verify {
 
@@ -11,7 +16,15 @@ struct ResultsFormatError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws ResultsFormatError when the JSON is not a results file this version reads.
+// The results schema this version writes and reads (reports/results.schema.json).
+inline constexpr int results_schema_version = 2;
+
+// Throws ResultsFormatError, saying what is wrong, when the JSON is not a results file
+// this version reads.
+void validate_results(const nlohmann::json& results);
+ReportDoc build_report(const nlohmann::json& results);
+
+// The Markdown alone, without plots (tests, and reports where no plotter ran).
 std::string report_markdown(const nlohmann::json& results);
 
 }  // namespace rayrobust::verify

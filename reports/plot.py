@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""Draws the robustness report's plots from the specifications rayrobust writes.
+
+Usage: /usr/bin/python3 reports/plot.py PLOTS.json OUTDIR
+
+PLOTS.json is a list of {"name", "spec"}; each spec has a "kind" (pareto, margin,
+ulp_map, distance, policy_primary, policy_secondary) and the numbers to draw, all
+computed by rayrobust from results.json (this script computes nothing but layout).
+Writes OUTDIR/<name>.png and OUTDIR/<name>.svg, printing progress to stderr. Needs
+Debian's python3-matplotlib, which only Debian's own interpreter (/usr/bin/python3)
+sees; exit status 3 when it is missing.
+"""
+import json
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+except ImportError:
+    sys.stderr.write("matplotlib is missing: install Debian's python3-matplotlib\n")
+    sys.exit(3)
+
+# Byte-identical output for identical input: no dates, fixed SVG ids.
+plt.rcParams["svg.hashsalt"] = "rayrobust"
+plt.rcParams["font.size"] = 9
+PNG_META = {"Software": None}
+SVG_META = {"Date": None, "Creator": None}
+
+
+def save(fig, outdir, name):
+    fig.savefig(f"{outdir}/{name}.png", dpi=110, metadata=PNG_META, bbox_inches="tight")
+    fig.savefig(f"{outdir}/{name}.svg", metadata=SVG_META, bbox_inches="tight")
+    plt.close(fig)
+
+
+def pareto(spec):
+    fig, ax = plt.subplots(figsize=(8, 5))
+    families = sorted({p["family"] for p in spec["points"]})
+    cmap = plt.get_cmap("tab10")
+    for k, fam in enumerate(families):
+        pts = [p for p in spec["points"] if p["family"] == fam and p["ns"] >= 0]
+        if not pts:
+            continue
+        xs = [p["ns"] for p in pts]
+        ys = [max(p["error_rate"], 1e-7) for p in pts]
+        marker = ["o" if p["scalar"] == "float" else "s" for p in pts]
+        for x, y, m in zip(xs, ys, marker):
+            ax.scatter([x], [y], color=cmap(k % 10), marker=m, s=28)
+        front = sorted((p["ns"], max(p["error_rate"], 1e-7)) for p in pts if p["pareto"])
+        if front:
+            ax.plot([f[0] for f in front], [f[1] for f in front], color=cmap(k % 10), lw=1,
+                    label=f"{fam} (front)")
+            ax.scatter([f[0] for f in front], [f[1] for f in front], facecolors="none",
+                       edgecolors="black", s=70, lw=0.8)
+        for p in pts:
+            ax.annotate(p["label"], (p["ns"], max(p["error_rate"], 1e-7)), fontsize=6,
+                        xytext=(3, 2), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("ns per test (kernel alone)")
+    ax.set_ylabel("wrong answers per case (1e-7 = none)")
+    ax.set_title("Robustness against speed (circles float, squares double; ringed: Pareto front)")
+    ax.legend(fontsize=7)
+    return fig
+
+
+def margin(spec):
+    classes = spec["classes"]
+    names = list(classes.keys())
+    cols = min(3, len(names)) or 1
+    rows = (len(names) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.2 * rows), squeeze=False)
+    for i, cls in enumerate(names):
+        ax = axes[i // cols][i % cols]
+        for s in classes[cls]:
+            if s["buckets"]:
+                ax.plot(s["buckets"], [max(r, 1e-6) for r in s["rates"]], marker=".", lw=1, label=s["label"])
+        ax.set_yscale("log")
+        ax.set_ylim(5e-7, 1.5)
+        ax.set_title(cls)
+        ax.set_xlabel("margin bucket log2|margin|")
+        ax.set_ylabel("error rate (1e-6 = none)")
+        ax.legend(fontsize=5)
+    for j in range(len(names), rows * cols):
+        axes[j // cols][j % cols].axis("off")
+    fig.suptitle(f"{spec['family']}: error rate against margin")
+    return fig
+
+
+def ulp_map(spec):
+    maps = spec["maps"]
+    cols = min(3, len(maps)) or 1
+    rows = (len(maps) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.4 * rows), squeeze=False)
+    legend = maps[0]["legend"]
+    colours = {"correct_miss": "#e8e8e8", "correct_hit": "#8ab6d6", "false_hit": "#d62728",
+               "false_miss": "#ff9f1c", "boundary": "#2ca02c", "wrong_root": "#9467bd",
+               "nonfinite": "#000000"}
+    cmap = ListedColormap([colours.get(name, "#777777") for name in legend])
+    for i, m in enumerate(maps):
+        ax = axes[i // cols][i % cols]
+        w, h = m["width"], m["height"]
+        codes = m["codes"]
+        grid = [[int(codes[j * w + k]) for k in range(w)] for j in range(h)]
+        ax.imshow(grid, cmap=cmap, vmin=-0.5, vmax=len(legend) - 0.5, interpolation="nearest", origin="lower")
+        ax.set_title(m["kernel"], fontsize=8)
+        ax.set_xticks([])
+        ax.set_yticks([])
+    for j in range(len(maps), rows * cols):
+        axes[j // cols][j % cols].axis("off")
+    handles = [matplotlib.patches.Patch(color=colours.get(n, "#777777"), label=n) for n in legend]
+    fig.legend(handles=handles, loc="lower center", ncol=len(legend), fontsize=7)
+    fig.suptitle(f"{maps[0]['map']}, {maps[0]['scalar']}: 256 x 256 one-ULP steps of the direction")
+    return fig
+
+
+def distance(spec):
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for s in spec["series"]:
+        if s["decades"]:
+            ax.plot(s["decades"], [max(v, 0.5) for v in s["p99"]], marker="o", lw=1, label=s["label"])
+    ax.set_yscale("log")
+    ax.set_xlabel("distance from the origin: 10^k sizes of the primitive")
+    ax.set_ylabel("t error p99 (ULPs)")
+    ax.set_title(f"{spec['family']}: t error against distance (far_origin)")
+    ax.legend(fontsize=6, ncol=2)
+    return fig
+
+
+def policy_primary(spec):
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for s in spec["series"]:
+        ax.plot([max(v, 1e-6) for v in s["false_hit"]], [max(v, 1e-6) for v in s["false_miss"]],
+                marker=".", lw=1, label=s["label"])
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("false hit rate (1e-6 = none)")
+    ax.set_ylabel("false miss + leak rate (1e-6 = none)")
+    ax.set_title("Primary rays: what each policy parameter buys and costs")
+    ax.legend(fontsize=5, ncol=2)
+    return fig
+
+
+def policy_secondary(spec):
+    scales = spec["scales"]
+    cols = 3
+    rows = (len(scales) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.6 * rows), squeeze=False)
+    for i, sc in enumerate(scales):
+        ax = axes[i // cols][i % cols]
+        for s in spec["series"]:
+            per = s["scales"].get(str(sc))
+            if not per:
+                continue
+            ax.plot([max(v, 1e-5) for v in per["lost_contact"]], [max(v, 1e-5) for v in per["self_hit"]],
+                    marker=".", lw=1, label=s["label"])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(f"scene scale 2^{sc}")
+        ax.set_xlabel("lost contact rate (1e-5 = none)")
+        ax.set_ylabel("self-hit rate (1e-5 = none)")
+        if i == 0:
+            ax.legend(fontsize=5)
+    for j in range(len(scales), rows * cols):
+        axes[j // cols][j % cols].axis("off")
+    fig.suptitle("Secondary rays: self-hit against lost contact, per scene scale")
+    return fig
+
+
+KINDS = {"pareto": pareto, "margin": margin, "ulp_map": ulp_map, "distance": distance,
+         "policy_primary": policy_primary, "policy_secondary": policy_secondary}
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.stderr.write(__doc__)
+        return 2
+    with open(sys.argv[1]) as f:
+        plots = json.load(f)
+    failed = 0
+    for i, p in enumerate(plots):
+        sys.stderr.write(f"\rplots: {i + 1}/{len(plots)} {p['name']:<40}")
+        sys.stderr.flush()
+        kind = p["spec"].get("kind")
+        try:
+            save(KINDS[kind](p["spec"]), sys.argv[2], p["name"])
+        except Exception as e:  # one bad plot must not lose the others
+            failed += 1
+            sys.stderr.write(f"\nplot {p['name']} ({kind}) failed: {e}\n")
+    sys.stderr.write("\n")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
