@@ -1,6 +1,7 @@
 #include "oracle/secondary_oracle.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
 #include <array>
@@ -54,6 +55,42 @@ BoxCheck check_error_box(const geom::Ray<double>& ray, const geom::Triangle<doub
   }
   out.contains_hit = inside;
   return out;
+}
+
+int sphere_side(const geom::Sphere<double>& sphere, const geom::Vec3<double>& q) {
+  {
+    // The filter: |q - c|^2 - r^2 in interval arithmetic; its sign is certain unless the
+    // interval contains 0.
+    using Interval = CGAL::Interval_nt<false>;
+    CGAL::Protect_FPU_rounding<true> protect;
+    const Interval dx = Interval(q.x) - sphere.centre.x, dy = Interval(q.y) - sphere.centre.y,
+                   dz = Interval(q.z) - sphere.centre.z, r = Interval(sphere.radius);
+    const Interval v = dx * dx + dy * dy + dz * dz - r * r;
+    if (v.inf() > 0) return 1;
+    if (v.sup() < 0) return -1;
+  }
+  const RVec d = sub(exact(q), exact(sphere.centre));
+  const Rational r(sphere.radius);
+  return sgn(dot(d, d) - r * r);
+}
+
+bool error_box_meets_sphere(const geom::Sphere<double>& sphere, const geom::Vec3<double>& p,
+                            const geom::Vec3<double>& err) {
+  const RVec c = exact(sphere.centre), P = exact(p), E = exact(err);
+  const Rational r(sphere.radius);
+  // Per coordinate, over [lo, hi]: the nearest value to c_i is c_i clamped to the
+  // interval, the farthest one of the two ends.
+  Rational near_sq = 0, far_sq = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Rational lo = P[i] - E[i], hi = P[i] + E[i];
+    const Rational a = lo - c[i], b = hi - c[i];
+    const Rational nearest = sgn(a) > 0 ? a : (sgn(b) < 0 ? b : Rational(0));
+    near_sq += nearest * nearest;
+    const Rational a_sq = a * a, b_sq = b * b;
+    far_sq += a_sq > b_sq ? a_sq : b_sq;
+  }
+  const Rational r_sq = r * r;
+  return near_sq <= r_sq && r_sq <= far_sq;
 }
 
 }  // namespace rayrobust::oracle

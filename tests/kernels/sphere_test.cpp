@@ -5,22 +5,27 @@
 // that the five kernels agree with each other and with a long double reference; a case
 // far from the sphere shows what the Hearn-Baker discriminant buys. Each deliberately
 // wrong variant is shown misbehaving on a pinned case. Every kernel is run on every case,
-// for float and double.
+// for float and double. The bounded overloads (Bounds, t_min) are checked against the
+// plain ones bit for bit, and t_min against the roots the kernel itself computes
+// (RapidCheck properties).
 #include "rayrobust/kernels/sphere.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
 #include <string_view>
 
 #include "rayrobust/fp/fp.hpp"
+#include "rayrobust/kernels/sphere_variants.hpp"
 #include "rayrobust/kernels/sphere_wrong.hpp"
 
 namespace rayrobust::kernels {
@@ -433,6 +438,118 @@ TYPED_TEST(SphereKernelTest, BussSignErrorMissesEverySphereAhead) {
   }
   const Ray<T> outside{vec<T>(0, 0, -2), vec<T>(0, 0, 1)};
   EXPECT_TRUE(misses(wrong::sphere_buss_sign_error(outside, unit_sphere<T>)));
+}
+
+// ---------------------------------------------------------------------------
+// Bounds.
+
+// The seed's Buss test as it was before Bounds (alpha > a), to show that the bounded
+// form's alpha - a > t_min is the same decision at t_min = 0.
+template <class T>
+SphereHit<T> seed_buss(const Ray<T>& ray, const Sphere<T>& sphere) {
+  const Vec3<T>& u = ray.direction;
+  const Vec3<T> f = ray.origin - sphere.centre;
+  const T uu = dot(u, u);
+  const T alpha = -dot(f, u) / uu;
+  const Vec3<T> l = f + alpha * u;
+  const T b_sq = dot(l, l);
+  const T r_sq = sphere.radius * sphere.radius;
+  if (!(b_sq <= r_sq)) return {};
+  const T a = std::sqrt((r_sq - b_sq) / uu);
+  if (alpha > a) return finite_or_miss(SphereHit<T>{true, alpha - a});
+  if (alpha + a > T(0)) return finite_or_miss(SphereHit<T>{true, alpha + a});
+  return {};
+}
+
+// A ray and a sphere from RapidCheck: the origin within a few radii of a sphere at any
+// of the scales 2^-20 .. 2^20, sometimes inside, sometimes exactly on its surface along
+// an axis, the direction of any length; plus raw coordinates now and then.
+template <class T>
+rc::Gen<std::pair<Ray<T>, Sphere<T>>> ray_and_sphere() {
+  return rc::gen::exec([] {
+    const int e = *rc::gen::inRange(-20, 21);
+    const T s = std::ldexp(T(1), e);
+    const auto coord = [&](double lo, double hi) {
+      return static_cast<T>(s * (lo + (hi - lo) * *rc::gen::inRange(0, 1 << 20) / double(1 << 20)));
+    };
+    const Sphere<T> sphere{{coord(-8, 8), coord(-8, 8), coord(-8, 8)}, coord(0.25, 2)};
+    Vec3<T> o{coord(-4, 4), coord(-4, 4), coord(-4, 4)};
+    if (*rc::gen::inRange(0, 4) == 0) o = sphere.centre + Vec3<T>{sphere.radius, T(0), T(0)};
+    else o = sphere.centre + o;
+    Vec3<T> u{coord(-1, 1), coord(-1, 1), coord(-1, 1)};
+    if (*rc::gen::inRange(0, 8) == 0) u = (T(1) / s) * u;
+    return std::pair{Ray<T>{o, u}, sphere};
+  });
+}
+
+template <class T>
+bool same(const SphereHit<T>& a, const SphereHit<T>& b) {
+  return a.hit == b.hit && (!a.hit || std::memcmp(&a.t, &b.t, sizeof(T)) == 0);
+}
+
+template <class T>
+void bounded_default_is_plain() {
+  const auto [ray, sphere] = *ray_and_sphere<T>();
+  static_assert(std::size(sphere_variants) == std::size(sphere_bounded_variants));
+  for (std::size_t i = 0; i < std::size(sphere_variants); ++i) {
+    const auto& plain = sphere_variants[i];
+    const auto& bounded = sphere_bounded_variants[i];
+    RC_ASSERT(plain.name == bounded.name);
+    const auto a = plain.template kernel<T>()(ray, sphere);
+    const auto b = bounded.template kernel<T>()(ray, sphere, Bounds<T>{});
+    RC_ASSERT(same(a, b));
+  }
+  RC_ASSERT(same(sphere_buss(ray, sphere), seed_buss(ray, sphere)));
+}
+
+RC_GTEST_PROP(SphereBounds, DefaultBoundsAreThePlainKernelBitForBitFloat, ()) {
+  bounded_default_is_plain<float>();
+}
+RC_GTEST_PROP(SphereBounds, DefaultBoundsAreThePlainKernelBitForBitDouble, ()) {
+  bounded_default_is_plain<double>();
+}
+
+// t_min skips exactly the roots <= t_min: with t_min just below the kernel's root t1
+// the kernel returns t1 itself; with t_min = t1 it returns a later root t2 > t1 (the far
+// one) or nothing; with t_min = t2 nothing.
+template <class T>
+void t_min_skips_exactly_the_roots_at_or_below_it() {
+  const auto [ray, sphere] = *ray_and_sphere<T>();
+  RC_CLASSIFY(sphere_press(ray, sphere).hit, "press hits");
+  for (const auto& v : sphere_bounded_variants) {
+    const auto k = v.template kernel<T>();
+    const auto h1 = k(ray, sphere, Bounds<T>{});
+    if (!h1.hit) continue;
+    const T below = std::nextafter(h1.t, T(0));
+    RC_ASSERT(same(k(ray, sphere, Bounds<T>{below, T(0)}), h1));
+    const auto h2 = k(ray, sphere, Bounds<T>{h1.t, T(0)});
+    if (!h2.hit) continue;
+    RC_ASSERT(h2.t > h1.t);
+    RC_ASSERT(!k(ray, sphere, Bounds<T>{h2.t, T(0)}).hit);
+  }
+}
+
+RC_GTEST_PROP(SphereBounds, TMinSkipsExactlyTheRootsAtOrBelowItFloat, ()) {
+  t_min_skips_exactly_the_roots_at_or_below_it<float>();
+}
+RC_GTEST_PROP(SphereBounds, TMinSkipsExactlyTheRootsAtOrBelowItDouble, ()) {
+  t_min_skips_exactly_the_roots_at_or_below_it<double>();
+}
+
+// Exact: the roots of (0, 0, -2) + t (0, 0, 1) on the unit sphere are 1 and 3 in every
+// kernel's arithmetic. A t_min past the entering root takes the leaving one (a ray
+// spawned inside the sphere skips its spawn root), not a miss.
+TYPED_TEST(SphereKernelTest, TMinPastTheNearRootTakesTheFarOne) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(0, 0, -2), vec<T>(0, 0, 1)};
+  for (const auto& v : sphere_bounded_variants) {
+    SCOPED_TRACE(std::string(v.name));
+    const auto k = v.template kernel<T>();
+    EXPECT_TRUE(hits_at(k(ray, unit_sphere<T>, Bounds<T>{T(0.5), T(0)}), T(1), 0));
+    EXPECT_TRUE(hits_at(k(ray, unit_sphere<T>, Bounds<T>{T(1), T(0)}), T(3), 0));
+    EXPECT_TRUE(hits_at(k(ray, unit_sphere<T>, Bounds<T>{T(2.5), T(0)}), T(3), 0));
+    EXPECT_TRUE(misses(k(ray, unit_sphere<T>, Bounds<T>{T(3), T(0)})));
+  }
 }
 
 }  // namespace

@@ -3,3 +3,5 @@ rayrobust_add_test(campaign_test SOURCES campaign_test.cpp LIBS rayrobust_verify
 rayrobust_add_test(report_md_test SOURCES report_md_test.cpp LIBS rayrobust_verify)
 target_compile_definitions(report_md_test PRIVATE RAYROBUST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 rayrobust_add_test(tally_test SOURCES tally_test.cpp LIBS rayrobust_verify)
+rayrobust_add_test(sphere_secondary_test SOURCES sphere_secondary_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=200")
+rayrobust_add_test(claim_check_test SOURCES claim_check_test.cpp LIBS rayrobust_verify)

@@ -22,7 +22,9 @@ struct Claim {
   std::string_view name;
   std::string_view statement;
   unsigned forbidden;               // Artefact bits
-  std::string_view classes;         // comma-separated class names, or "*" for every class
+  // Comma-separated entries: a class name (that class of every family), "family:class"
+  // (that family's class only), or "*" for every class.
+  std::string_view classes;
   int min_margin_log2 = INT_MIN;    // INT_MIN: at every margin, exact boundary included
 };
 

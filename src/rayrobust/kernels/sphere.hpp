@@ -9,6 +9,13 @@
 // is a miss. No epsilon is applied: epsilon policies are a separate layer. The exact
 // semantics every kernel is judged by are in oracle/sphere_verdict.hpp.
 //
+// Bounds (kernels/bounds.hpp): each kernel also takes Bounds, of which it reads t_min
+// (a sphere has no edges): the result is then the nearest root with t > t_min, so a ray
+// leaving a sphere from inside with t_min past the spawn root returns the far root,
+// not a miss (t_min is part of the root selection, not a filter applied after it).
+// With the default Bounds{} every comparison is the t > 0 (t <= 0) of the contract,
+// and the plain overloads call the bounded ones with it: one code path.
+//
 // Notation: f = p - centre. The quadratic |f + t u|^2 = r^2 is a t^2 + b t + c = 0 with
 //   a = u.u,  b = 2 u.f,  c = f.f - r^2,  discriminant b^2 - 4 a c,
 // and the line's closest point to the centre is at alpha = -u.f / u.u, at distance |l|
@@ -71,6 +78,7 @@
 
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/geom/sphere.hpp"
+#include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
 
 namespace rayrobust::kernels {
@@ -92,13 +100,13 @@ constexpr SphereHit<T> finite_or_miss(const SphereHit<T>& h) {
   return h;
 }
 
-// The nearest of two roots t_near <= t_far that lies ahead. The far root is taken only
-// when the near one is known to be behind, so a NaN near root is a miss, and an infinite
-// near root is a miss rather than a far root.
+// The nearest of two roots t_near <= t_far that lies ahead (t > t_min). The far root is
+// taken only when the near one is known to be behind, so a NaN near root is a miss, and
+// an infinite near root is a miss rather than a far root.
 template <class T>
-constexpr SphereHit<T> nearest_ahead(T t_near, T t_far) {
-  if (t_near > T(0)) return finite_or_miss(SphereHit<T>{true, t_near});
-  if (t_near <= T(0) && t_far > T(0)) return finite_or_miss(SphereHit<T>{true, t_far});
+constexpr SphereHit<T> nearest_ahead(T t_near, T t_far, T t_min = T(0)) {
+  if (t_near > t_min) return finite_or_miss(SphereHit<T>{true, t_near});
+  if (t_near <= t_min && t_far > t_min) return finite_or_miss(SphereHit<T>{true, t_far});
   return {};
 }
 
@@ -107,7 +115,8 @@ constexpr SphereHit<T> nearest_ahead(T t_near, T t_far) {
 // slides 3-7). `alpha_sign_error` exists only for the deliberately wrong variant
 // wrong::sphere_buss_sign_error.
 template <class T, bool alpha_sign_error = false>
-constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
+constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
+                                   const Bounds<T>& bounds) {
   const geom::Vec3<T>& u = ray.direction;
   const geom::Vec3<T> f = ray.origin - sphere.centre;
   const T uu = dot(u, u);
@@ -122,11 +131,16 @@ constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T
   if (!(b_sq <= r_sq)) return {};  // the line passes outside the sphere (or NaN)
   // The seed's a = sqrt(r^2 - bSq) is the half chord as a length; in units of t:
   const T a = std::sqrt((r_sq - b_sq) / uu);
-  // alpha > a iff alpha - a > 0 in IEEE arithmetic (gradual underflow), so the entering
-  // hit is ahead whenever it is taken.
-  if (alpha > a) return finite_or_miss(SphereHit<T>{true, alpha - a});         // entering
-  if (alpha + a > T(0)) return finite_or_miss(SphereHit<T>{true, alpha + a});  // inside: leaving
+  // The seed tests alpha > a; that is alpha - a > 0 in IEEE arithmetic (gradual
+  // underflow: x - y rounds to 0 only if x == y; infinities and NaN also agree), so
+  // testing the root itself against t_min is the seed's test for t_min = 0.
+  if (alpha - a > bounds.t_min) return finite_or_miss(SphereHit<T>{true, alpha - a});  // entering
+  if (alpha + a > bounds.t_min) return finite_or_miss(SphereHit<T>{true, alpha + a});  // leaving
   return {};
+}
+template <class T, bool alpha_sign_error = false>
+constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
+  return sphere_buss<T, alpha_sign_error>(ray, sphere, Bounds<T>{});
 }
 
 // ---------------------------------------------------------------------------
@@ -166,50 +180,69 @@ constexpr SphereQuadratic<T> hearn_baker_quadratic(const geom::Ray<T>& ray,
 }
 
 template <class T>
-constexpr SphereHit<T> textbook_roots(const SphereQuadratic<T>& quad) {
+constexpr SphereHit<T> textbook_roots(const SphereQuadratic<T>& quad, T t_min = T(0)) {
   if (!(quad.discriminant >= T(0))) return {};  // no real root (or NaN); 0 is a tangent
   const T s = std::sqrt(quad.discriminant);
   const T two_a = T(2) * quad.a;
   // a > 0 and s >= 0, so the first root is the smaller one, also after rounding.
-  return nearest_ahead((-quad.b - s) / two_a, (-quad.b + s) / two_a);
+  return nearest_ahead((-quad.b - s) / two_a, (-quad.b + s) / two_a, t_min);
 }
 
 template <class T>
-constexpr SphereHit<T> press_roots(const SphereQuadratic<T>& quad) {
+constexpr SphereHit<T> press_roots(const SphereQuadratic<T>& quad, T t_min = T(0)) {
   if (!(quad.discriminant >= T(0))) return {};
   const T s = std::sqrt(quad.discriminant);
   // b and sign(b) sqrt(disc) have the same sign, so the sum never cancels; sign(0) = +1,
   // as Numerical Recipes' SIGN(1, b).
   const T q = -(quad.b + (quad.b < T(0) ? -s : s)) / T(2);
   // q == 0 only if b == 0 and disc == 0, hence c == 0: the double root t = 0 is not
-  // ahead (an origin on the surface moving along it).
+  // ahead (an origin on the surface moving along it), for any t_min >= 0.
   if (q == T(0)) return {};
   const T x1 = q / quad.a, x2 = quad.c / q;
   // The two roots come in either order (q / a is the larger one when b < 0).
-  return x1 <= x2 ? nearest_ahead(x1, x2) : nearest_ahead(x2, x1);
+  return x1 <= x2 ? nearest_ahead(x1, x2, t_min) : nearest_ahead(x2, x1, t_min);
 }
 
 // ---------------------------------------------------------------------------
 // The quadratic kernels.
 template <class T>
+constexpr SphereHit<T> sphere_naive(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
+                              const Bounds<T>& bounds) {
+  return textbook_roots(textbook_quadratic(ray, sphere), bounds.t_min);
+}
+template <class T>
 constexpr SphereHit<T> sphere_naive(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return textbook_roots(textbook_quadratic(ray, sphere));
+  return sphere_naive(ray, sphere, Bounds<T>{});
 }
 
+template <class T>
+constexpr SphereHit<T> sphere_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
+                              const Bounds<T>& bounds) {
+  return press_roots(textbook_quadratic(ray, sphere), bounds.t_min);
+}
 template <class T>
 constexpr SphereHit<T> sphere_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return press_roots(textbook_quadratic(ray, sphere));
+  return sphere_press(ray, sphere, Bounds<T>{});
 }
 
+template <class T>
+constexpr SphereHit<T> sphere_hearn_baker(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
+                              const Bounds<T>& bounds) {
+  return textbook_roots(hearn_baker_quadratic(ray, sphere), bounds.t_min);
+}
 template <class T>
 constexpr SphereHit<T> sphere_hearn_baker(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return textbook_roots(hearn_baker_quadratic(ray, sphere));
+  return sphere_hearn_baker(ray, sphere, Bounds<T>{});
 }
 
 template <class T>
-constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
-                                                const geom::Sphere<T>& sphere) {
-  return press_roots(hearn_baker_quadratic(ray, sphere));
+constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
+                              const Bounds<T>& bounds) {
+  return press_roots(hearn_baker_quadratic(ray, sphere), bounds.t_min);
+}
+template <class T>
+constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
+  return sphere_hearn_baker_press(ray, sphere, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.

@@ -10,6 +10,9 @@ namespace rayrobust::kernels {
 template <class T>
 using SphereKernel = SphereHit<T> (*)(const geom::Ray<T>&, const geom::Sphere<T>&);
 using SphereVariant = Variant<SphereKernel>;
+template <class T>
+using SphereBoundedKernel = SphereHit<T> (*)(const geom::Ray<T>&, const geom::Sphere<T>&,
+                                             const Bounds<T>&);
 
 inline constexpr SphereVariant sphere_variants[] = {
     {"sphere.buss", RAYROBUST_BOTH(sphere_buss), sphere_buss_claims},
@@ -18,6 +21,15 @@ inline constexpr SphereVariant sphere_variants[] = {
     {"sphere.hearn_baker", RAYROBUST_BOTH(sphere_hearn_baker), sphere_hearn_baker_claims},
     {"sphere.hearn_baker_press", RAYROBUST_BOTH(sphere_hearn_baker_press),
      sphere_hearn_baker_press_claims},
+};
+
+// The same kernels taking Bounds (t_min): what epsilon policies run.
+inline constexpr Variant<SphereBoundedKernel> sphere_bounded_variants[] = {
+    {"sphere.buss", RAYROBUST_BOTH(sphere_buss), {}},
+    {"sphere.naive", RAYROBUST_BOTH(sphere_naive), {}},
+    {"sphere.press", RAYROBUST_BOTH(sphere_press), {}},
+    {"sphere.hearn_baker", RAYROBUST_BOTH(sphere_hearn_baker), {}},
+    {"sphere.hearn_baker_press", RAYROBUST_BOTH(sphere_hearn_baker_press), {}},
 };
 
 inline constexpr SphereVariant sphere_wrong_variants[] = {

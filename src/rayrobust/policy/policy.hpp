@@ -154,10 +154,13 @@ using kernels::Claim;
 // pbrt-v4's argument (PBR 4th ed., sec. 6.8.6): the error box contains the exact hit
 // point, so an origin moved past the box along the normal lies strictly on the side it
 // leaves for, and a ray pointing away from a plane cannot meet it. Flat primitives only:
-// the triangle family's `secondary` class.
+// the triangle family's `secondary` class. On a sphere the argument does not carry over
+// (the offset is along the computed normal, the surface curves, and the kernel's own
+// root error near t = 0 can exceed the offset): its `secondary` class is measured, not
+// claimed.
 inline constexpr Claim no_self_hit{
     "no_self_hit", "no secondary ray leaving a flat primitive hits it again (self-hit)",
-    kernels::self_hit, "secondary"};
+    kernels::self_hit, "triangle:secondary"};
 }  // namespace claims
 
 inline constexpr kernels::Claim offset_error_bound_claims[] = {claims::no_self_hit};
@@ -175,16 +178,24 @@ namespace claims {
 // of the plane.
 inline constexpr CounterClaim error_box_meets_plane{
     "error_box_meets_plane",
-    "the error box around the barycentric hit point meets the triangle's plane", "secondary",
-    "bound_checked", "bound_misses_plane"};
+    "the error box around the barycentric hit point meets the triangle's plane",
+    "triangle:secondary", "bound_checked", "bound_misses_plane"};
 // The offset origin lies strictly on the side the secondary ray leaves for (exact).
 inline constexpr CounterClaim origin_past_plane{
     "origin_past_plane",
     "the offset origin lies strictly past the triangle's plane, on the side the ray leaves for",
-    "secondary", "", "origin_not_past_plane"};
+    "triangle:secondary", "", "origin_not_past_plane"};
+// The sphere's analogue of error_box_meets_plane: pbrt-v4's reprojection puts the point
+// within gamma(5) |p - c| of the surface in the sphere's frame, and the rounding of
+// c + p_local is bounded by the gamma(2) |p| term (verify/sphere_secondary.cpp), so the
+// box reaches the surface (exact check: oracle::error_box_meets_sphere).
+inline constexpr CounterClaim error_box_meets_sphere{
+    "error_box_meets_sphere",
+    "the error box around the reprojected sphere hit point meets the sphere's surface",
+    "sphere:secondary", "bound_checked", "bound_misses_sphere"};
 }  // namespace claims
-inline constexpr CounterClaim offset_error_bound_counter_claims[] = {claims::error_box_meets_plane,
-                                                                     claims::origin_past_plane};
+inline constexpr CounterClaim offset_error_bound_counter_claims[] = {
+    claims::error_box_meets_plane, claims::origin_past_plane, claims::error_box_meets_sphere};
 
 // The claims of a kind ("wrong.offset_side" imitates offset_error_bound and must break
 // no_self_hit).

@@ -12,7 +12,7 @@
 #include "rayrobust/verify/triangle_check.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/strata.hpp"
-#include "rayrobust/verify/triangle_secondary.hpp"
+#include "rayrobust/verify/secondary_strata.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace rayrobust::verify {
@@ -152,6 +152,11 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
   return out;
 }
 
+namespace {
+// A kernel's family: its name up to the first '.' ("sphere.press": "sphere").
+std::string_view family_of(std::string_view kernel) { return kernel.substr(0, kernel.find('.')); }
+}  // namespace
+
 std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
                                          const std::vector<std::string>& kernels) {
   std::vector<ClaimResult> out;
@@ -165,7 +170,7 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
         bool any = false;
         for (const auto& t : tallies) {
           if (t.kernel != v->name || t.scalar != scalar || t.policy != "none" ||
-              !claim_covers_class(claim.classes, t.cls))
+              !claim_covers_class(claim.classes, t.cls, v->family()))
             continue;
           any = true;
           for (const auto& [bucket, counts] : t.by_bucket) {
@@ -199,7 +204,8 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
     for (const auto& claim : policy::claims_of(kind)) {
       std::map<std::pair<std::string, std::string>, ClaimResult> per;
       for (const auto& t : tallies) {
-        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls)) continue;
+        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls, family_of(t.kernel)))
+          continue;
         auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
         auto& r = it->second;
         if (fresh)
@@ -229,7 +235,8 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
     for (const auto& claim : policy::counter_claims_of(kind)) {
       std::map<std::pair<std::string, std::string>, ClaimResult> per;
       for (const auto& t : tallies) {
-        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls)) continue;
+        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls, family_of(t.kernel)))
+          continue;
         auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
         auto& r = it->second;
         if (fresh)

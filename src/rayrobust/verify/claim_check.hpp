@@ -11,11 +11,20 @@
 
 namespace rayrobust::verify {
 
-constexpr bool claim_covers_class(std::string_view classes, std::string_view cls) {
+// Whether a claim's classes (kernels::Claim::classes: "cls", "family:cls" or "*") cover
+// class `cls` of family `family` (a "family:cls" entry never covers a class whose family
+// is not given).
+constexpr bool claim_covers_class(std::string_view classes, std::string_view cls,
+                                  std::string_view family = {}) {
   if (classes == "*") return true;
   while (!classes.empty()) {
     const auto comma = classes.find(',');
-    if (classes.substr(0, comma) == cls) return true;
+    const auto entry = classes.substr(0, comma);
+    const auto colon = entry.find(':');
+    if (colon == std::string_view::npos ? entry == cls
+                                        : !family.empty() && entry.substr(0, colon) == family &&
+                                              entry.substr(colon + 1) == cls)
+      return true;
     if (comma == std::string_view::npos) break;
     classes.remove_prefix(comma + 1);
   }

@@ -1,20 +1,61 @@
 // The sphere family's traits for FamilyImpl.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family_impl.hpp"
 #include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/sphere_case.hpp"
+#include "rayrobust/verify/sphere_secondary.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::verify {
 namespace {
 
+// The generated classes, then `secondary` (sphere_secondary.hpp).
+template <std::size_t... I>
+constexpr auto with_secondary(std::index_sequence<I...>) {
+  return std::array<std::string_view, sizeof...(I) + 1>{sphere_classes[I]..., "secondary"};
+}
+constexpr auto classes_with_secondary =
+    with_secondary(std::make_index_sequence<std::size(sphere_classes)>());
+
 struct SphereTraits {
   static constexpr std::string_view name = "sphere";
-  static constexpr auto& classes = sphere_classes;
+  static constexpr auto& classes = classes_with_secondary;
   static constexpr auto& variants = kernels::sphere_variants;
   static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;
+
+  // Policies apply to the secondary class only (primary sphere rays are not swept).
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    return cls == "secondary" &&
+           std::find(std::begin(policy::secondary_kinds), std::end(policy::secondary_kinds), k) !=
+               std::end(policy::secondary_kinds);
+  }
+  static constexpr bool secondary = true;
+  static UnitResult run_secondary(std::uint64_t seed, const std::string& scalar, std::uint64_t begin,
+                                  std::uint64_t end, const std::vector<std::string>& names,
+                                  const std::vector<policy::Policy>& points) {
+    // Only correct variants have bounded forms; the wrong ones are not spawned from.
+    std::vector<std::string> bounded;
+    for (const auto& n : names)
+      for (const auto& v : kernels::sphere_bounded_variants)
+        if (v.name == n) bounded.push_back(n);
+    return run_sphere_secondary(seed, scalar, begin, end, bounded, points);
+  }
+  static nlohmann::json secondary_case_json(std::uint64_t seed, std::uint64_t index,
+                                            const std::string& scalar) {
+    const CaseOrigin o{seed, "secondary", index};
+    return scalar == "float"
+               ? sphere_secondary_case_json(generate_sphere_secondary<float>(seed, index), o)
+               : sphere_secondary_case_json(generate_sphere_secondary<double>(seed, index), o);
+  }
+  static bool is_secondary_case(const nlohmann::json& j) { return is_sphere_secondary_case(j); }
+  static void replay_secondary(const nlohmann::json& j, std::ostream& out) {
+    replay_sphere_secondary(j, out);
+  }
   template <class T>
   using Case = SphereCase<T>;
   using Truth = SphereTruth;

@@ -29,6 +29,7 @@ std::string_view to_string(NearbyKind k) {
     case NearbyKind::parallel: return "parallel";
     case NearbyKind::corner: return "corner";
     case NearbyKind::shell: return "shell";
+    case NearbyKind::enclosing: return "enclosing";
   }
   return "?";
 }
@@ -193,7 +194,8 @@ TriangleSecondaryCase<T> generate_triangle_secondary(std::uint64_t seed, std::ui
       c.near_surface = round_tri<T>(b[0], b[1], b[2]);
       break;
     }
-    case NearbyKind::none: break;
+    case NearbyKind::none:
+    case NearbyKind::enclosing: break;  // not a triangle's
   }
   if (c.spawn == SpawnKind::shadow) {
     const V light = c.nearby == NearbyKind::corner

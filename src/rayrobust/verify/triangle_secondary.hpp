@@ -33,31 +33,10 @@
 #include "rayrobust/policy/policy.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family.hpp"
+#include "rayrobust/verify/secondary_strata.hpp"
 
 namespace rayrobust::verify {
 
-enum class SpawnKind { reflect, shadow, transmit };
-enum class NearbyKind { none, parallel, corner, shell };
-std::string_view to_string(SpawnKind k);
-std::string_view to_string(NearbyKind k);
-
-// Strata of the secondary class: case i has scale 2^secondary_scales[i mod 6] and sits
-// 2^secondary_distances[(i / 6) mod 3] scene sizes from the coordinate origin (0: within
-// one size of it).
-inline constexpr int secondary_scales[] = {-20, -10, 0, 10, 20, 30};
-inline constexpr int secondary_distances[] = {0, 8, 16};
-inline constexpr int secondary_deltas[] = {-2, -5, -8, -11, -14, -17, -20};  // log2(delta / scale)
-
-constexpr int secondary_stratum(std::uint64_t index) {
-  return 1 + static_cast<int>(index % 6) + 6 * static_cast<int>((index / 6) % 3);
-}
-struct SecondaryStratum {
-  int scale_log2, distance_log2;
-};
-constexpr SecondaryStratum secondary_stratum_info(int key) {
-  return {secondary_scales[(key - 1) % 6], secondary_distances[(key - 1) / 6]};
-}
-inline constexpr int secondary_strata = 18;
 
 template <fp::Scalar T>
 struct TriangleSecondaryCase {
