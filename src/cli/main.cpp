@@ -118,7 +118,7 @@ struct RunOptions {
   std::uint64_t cases = default_cases, seed = verify::default_seed;
   std::uint64_t policy_cases = verify::default_policy_cases;
   unsigned threads = 0;
-  bool include_wrong = false, quiet = false;
+  bool include_wrong = false, quiet = false, no_maps = false;
 };
 
 int cmd_run(const RunOptions& o) {
@@ -126,6 +126,7 @@ int cmd_run(const RunOptions& o) {
   cfg.seed = o.seed;
   cfg.cases_per_class = o.cases;
   cfg.threads = o.threads;
+  cfg.ulp_maps = !o.no_maps;
   const auto kglobs = split_globs(o.kernels), cglobs = split_globs(o.classes);
   for (const auto& v : verify::all_variants(true)) {
     // Wrong variants only when asked for: by --include-wrong or by a glob naming them.
@@ -163,7 +164,8 @@ int cmd_run(const RunOptions& o) {
   std::uint64_t broken = 0;
   for (const auto& c : result.claims) broken += c.broken ? 1 : 0;
   std::cerr << "rayrobust: " << result.tallies.size() << " tallies, " << broken
-            << " broken claims, " << result.wall_seconds << " s; wrote " << path.string() << "\n";
+            << " broken claims, " << result.ulp_maps.size() << " ULP maps (" << result.ulp_map_seconds
+            << " s), " << result.wall_seconds << " s; wrote " << path.string() << "\n";
   return 0;
 }
 
@@ -281,6 +283,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(not_negative);
   run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants (and policies)");
+  run_cmd->add_flag("--no-maps", run.no_maps, "skip the ULP-grid maps of the triangle and sphere kernels");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
 
   std::string report_dir = "reports/out";

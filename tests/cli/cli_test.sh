@@ -199,6 +199,26 @@ if [ "$rc" -eq 0 ] && [ -s "$small/results.json" ]; then
 else
   fail "run writes results.json" "exit status: $rc" "stderr: $(head -c 400 "$WORK/small_run.err")"
 fi
+# ULP maps: every correct triangle and sphere kernel, both scalars; none with --no-maps.
+ulp_map_count() {
+  "$PY" -c '
+import json, sys
+maps = json.load(open(sys.argv[1]))["ulp_maps"]
+assert all(len(m["codes"]) == m["width"] * m["height"] == 65536 for m in maps)
+print(len(maps))
+' "$1"
+}
+if [ "$(ulp_map_count "$small/results.json" 2>&1)" = 22 ]; then
+  pass "results.json holds 22 complete ULP maps"
+else
+  fail "results.json holds 22 complete ULP maps" "$(ulp_map_count "$small/results.json" 2>&1 | tail -n 1)"
+fi
+run_rr no_maps run --seed 3 --cases 1 --classes generic --policies none --no-maps -q -o "$WORK/no_maps"
+if [ "$rc" -eq 0 ] && [ "$(ulp_map_count "$WORK/no_maps/results.json" 2>&1)" = 0 ]; then
+  pass "run --no-maps writes no ULP maps"
+else
+  fail "run --no-maps writes no ULP maps" "exit status: $rc" "stderr: $(head -c 400 "$WORK/no_maps.err")"
+fi
 run_rr small_report report "$small"
 if [ "$rc" -eq 0 ] && [ -s "$small/report.md" ]; then
   pass "report writes report.md"

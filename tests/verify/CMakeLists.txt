@@ -4,3 +4,4 @@ rayrobust_add_test(report_md_test SOURCES report_md_test.cpp LIBS rayrobust_veri
 target_compile_definitions(report_md_test PRIVATE RAYROBUST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 rayrobust_add_test(tally_test SOURCES tally_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(secondary_test SOURCES secondary_test.cpp LIBS rayrobust_verify)
+rayrobust_add_test(ulp_maps_test SOURCES ulp_maps_test.cpp LIBS rayrobust_verify)

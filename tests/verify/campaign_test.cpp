@@ -26,6 +26,8 @@ rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases) {
   for (const auto& v : rv::all_variants(true)) cfg.kernels.emplace_back(v.name);
   cfg.policies = rv::all_policies(true);
   cfg.policy_cases = cases;
+  // The maps do not depend on the cases; ulp_maps_test checks them, once.
+  cfg.ulp_maps = false;
   for (const auto* f : rv::families())
     for (auto c : f->classes())
       if (std::find(cfg.classes.begin(), cfg.classes.end(), c) == cfg.classes.end())

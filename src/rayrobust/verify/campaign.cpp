@@ -152,6 +152,11 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     }
   }
   out.claims = evaluate_claims(out.tallies, cfg.kernels);
+  if (cfg.ulp_maps) {
+    const auto m0 = Clock::now();
+    out.ulp_maps = compute_ulp_maps(cfg.kernels, cfg.scalars, threads);
+    out.ulp_map_seconds = std::chrono::duration<double>(Clock::now() - m0).count();
+  }
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
 }
@@ -351,9 +356,13 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
                       {"statement", c.statement}, {"held", c.broken == 0}, {"tried", c.tried},
                       {"broken", c.broken}, {"counterexample", c.counterexample}});
   j["claims"] = claims;
+  nlohmann::json maps = nlohmann::json::array();
+  for (const auto& m : r.ulp_maps) maps.push_back(ulp_map_json(m));
+  j["ulp_maps"] = maps;
   // Timings vary run to run; everything above does not.
   nlohmann::json timings;
   timings["wall_seconds"] = r.wall_seconds;
+  timings["ulp_maps_seconds"] = r.ulp_map_seconds;
   timings["threads"] = cfg.threads ? cfg.threads : std::thread::hardware_concurrency();
   nlohmann::json ot = nlohmann::json::array();
   for (const auto& o : r.oracle)

@@ -11,6 +11,7 @@
 
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/tally.hpp"
+#include "rayrobust/verify/ulp_maps.hpp"
 
 namespace rayrobust::verify {
 
@@ -35,6 +36,8 @@ struct CampaignConfig {
   // Index range [first_case, first_case + cases_per_class): shards split this.
   std::uint64_t first_case = 0;
   std::uint64_t chunk = 1024;
+  // ULP-grid maps (ulp_maps.hpp) of the selected triangle and sphere kernels.
+  bool ulp_maps = true;
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
 };
 
@@ -58,7 +61,9 @@ struct CampaignResult {
   std::vector<OracleStats> oracle;
   std::vector<KernelTiming> kernel_timings;
   std::vector<ClaimResult> claims;
+  std::vector<UlpMap> ulp_maps;
   double wall_seconds = 0;
+  double ulp_map_seconds = 0;  // included in wall_seconds
 };
 
 CampaignResult run_campaign(const CampaignConfig& config);

@@ -9,6 +9,7 @@
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/geom/sphere.hpp"
 #include "rayrobust/kernels/sphere.hpp"
+#include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/outcome.hpp"
 
 namespace rayrobust::verify {
@@ -29,6 +30,10 @@ inline constexpr std::string_view sphere_classes[] = {
 
 template <fp::Scalar T>
 SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
+
+// A case as a replayable case file (case_io.hpp).
+template <fp::Scalar T>
+nlohmann::json case_to_json(const SphereCase<T>& c, const CaseOrigin& origin);
 
 struct SphereTruth {
   oracle::SphereVerdict verdict;

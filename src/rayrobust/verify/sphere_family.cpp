@@ -31,10 +31,7 @@ struct SphereTraits {
   }
   template <class T>
   static nlohmann::json case_to_json(const Case<T>& c, const CaseOrigin& o) {
-    auto j = case_json_header<T>("sphere", o);
-    j["ray"] = ray_json(c.ray);
-    j["sphere"] = {{"centre", vec_json(c.sphere.centre)}, {"radius", hex(c.sphere.radius)}};
-    return j;
+    return verify::case_to_json(c, o);
   }
   template <class T>
   static Case<T> case_from(const nlohmann::json& j) {
@@ -86,6 +83,16 @@ struct SphereTraits {
 };
 
 }  // namespace
+
+template <fp::Scalar T>
+nlohmann::json case_to_json(const SphereCase<T>& c, const CaseOrigin& o) {
+  auto j = case_json_header<T>("sphere", o);
+  j["ray"] = ray_json(c.ray);
+  j["sphere"] = {{"centre", vec_json(c.sphere.centre)}, {"radius", hex(c.sphere.radius)}};
+  return j;
+}
+template nlohmann::json case_to_json<float>(const SphereCase<float>&, const CaseOrigin&);
+template nlohmann::json case_to_json<double>(const SphereCase<double>&, const CaseOrigin&);
 
 const Family& sphere_family() {
   static const FamilyImpl<SphereTraits> family;

@@ -1,0 +1,259 @@
+#include "rayrobust/verify/ulp_maps.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/policy/offset.hpp"
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/sphere_case.hpp"
+#include "rayrobust/verify/triangle_check.hpp"
+
+namespace rayrobust::verify {
+
+namespace {
+
+using geom::Vec3;
+using Wide = long double;  // 64-bit significand on x86: aims are rounded once, to T
+
+// The configurations, as double constants rounded to the scalar mapped. They sit about
+// ten sizes from the coordinate origin: a kernel's rounding errors scale with its
+// coordinates, one direction step with the case's own size, so a failure band several
+// cells wide appears in float (at the origin it would be a cell or two).
+// Non-dyadic vertices, about 1.5 across, seen from about 5 away; from there the
+// corner at v2 spans about 73 degrees of the (ULP-scaled) grid.
+constexpr Vec3<double> triangle_v0{10.1, -6.3, 12.7};
+constexpr Vec3<double> triangle_v1{11.3, -6.9, 12.9};
+constexpr Vec3<double> triangle_v2{10.6, -5.2, 13.6};
+constexpr Vec3<double> triangle_origin{7.7, -9.3, 11.9};
+// triangle_edge aims at this fraction of the way from v0 to v1.
+constexpr Wide edge_fraction = 0.4L;
+// A sphere of radius 1.3 seen from about 13 radii.
+constexpr Vec3<double> sphere_centre{10.7, -3.3, 7.9};
+constexpr double sphere_radius = 1.3;
+constexpr Vec3<double> sphere_origin{-2.1, 5.9, 1.7};
+// The plane of tangency points is fixed by the origin, centre and this vector.
+constexpr Vec3<double> sphere_tangent_side{0.3, 1.0, 0.2};
+
+template <class U, class T>
+Vec3<U> to(const Vec3<T>& v) {
+  return geom::convert<U>(v);
+}
+
+Wide length(const Vec3<Wide>& v) { return std::sqrt(geom::dot(v, v)); }
+
+template <fp::Scalar T>
+Vec3<T> round_to(const Vec3<Wide>& v) {
+  return {static_cast<T>(v.x), static_cast<T>(v.y), static_cast<T>(v.z)};
+}
+
+template <fp::Scalar T>
+TriangleCase<T> triangle_base(std::string_view map) {
+  TriangleCase<T> c;
+  c.triangles[0] = {to<T>(triangle_v0), to<T>(triangle_v1), to<T>(triangle_v2)};
+  c.ray.origin = to<T>(triangle_origin);
+  const auto& t = c.triangles[0];
+  // The aim point from the rounded vertices, so it is on the edge (or is the vertex) of
+  // the triangle actually judged; the direction is rounded once.
+  const Vec3<Wide> aim = map == "triangle_edge"
+                             ? to<Wide>(t.v0) + edge_fraction * (to<Wide>(t.v1) - to<Wide>(t.v0))
+                             : to<Wide>(t.v2);
+  c.ray.direction = round_to<T>(aim - to<Wide>(c.ray.origin));
+  return c;
+}
+
+template <fp::Scalar T>
+SphereCase<T> sphere_base() {
+  SphereCase<T> c;
+  c.sphere = {to<T>(sphere_centre), static_cast<T>(sphere_radius)};
+  c.ray.origin = to<T>(sphere_origin);
+  // The unit tangent direction cos(a) f/|f| + sin(a) w, sin(a) = r/|f|, with w the unit
+  // vector perpendicular to f = centre - origin in the plane of f and the side vector.
+  const Vec3<Wide> f = to<Wide>(c.sphere.centre) - to<Wide>(c.ray.origin);
+  const Wide l = length(f), r = c.sphere.radius;
+  const Vec3<Wide> side = to<Wide>(sphere_tangent_side);
+  Vec3<Wide> w = side - (geom::dot(side, f) / (l * l)) * f;
+  w = (1 / length(w)) * w;
+  const Wide sin_a = r / l, cos_a = std::sqrt(1 - sin_a * sin_a);
+  c.ray.direction = round_to<T>((cos_a / l) * f + sin_a * w);
+  return c;
+}
+
+// The two components stepped: the other than the largest, in index order.
+struct Axes {
+  std::size_t i, j;
+};
+
+template <class T>
+Axes axes_of(const Vec3<T>& d) {
+  const std::size_t major = geom::max_dimension(d);
+  return {major == 0 ? 1u : 0u, major == 2 ? 1u : 2u};
+}
+
+template <class T>
+Vec3<T> stepped(Vec3<T> d, Axes a, int i, int j) {
+  d[a.i] = policy::step_ulps_fast(d[a.i], i - ulp_map_centre);
+  d[a.j] = policy::step_ulps_fast(d[a.j], j - ulp_map_centre);
+  return d;
+}
+
+char code_of(Outcome o) {
+  const auto it = std::find(ulp_map_legend.begin(), ulp_map_legend.end(), o);
+  if (it == ulp_map_legend.end())
+    throw std::logic_error("ulp map: outcome " + std::string(to_string(o)) + " has no code");
+  return static_cast<char>('0' + (it - ulp_map_legend.begin()));
+}
+
+template <fp::Scalar T>
+KernelAnswer<T> answer_of(const kernels::TriangleVariant& v, const TriangleCase<T>& c) {
+  return run_kernel(v.kernel<T>(), c);
+}
+template <fp::Scalar T>
+kernels::SphereHit<T> answer_of(const kernels::SphereVariant& v, const SphereCase<T>& c) {
+  return v.kernel<T>()(c.ray, c.sphere);
+}
+
+constexpr const char* axis_name(std::size_t k) { return k == 0 ? "x" : (k == 1 ? "y" : "z"); }
+
+// Row j of one map in one scalar, for every kernel: the cell judged once, each kernel
+// classified against that truth.
+template <class Case, class V>
+void map_row(const Case& base, Axes axes, const std::vector<const V*>& variants,
+             const std::vector<UlpMap*>& out, int j) {
+  for (int i = 0; i < ulp_map_size; ++i) {
+    Case c = base;
+    c.ray.direction = stepped(base.ray.direction, axes, i, j);
+    const auto truth = judge(c, false);
+    for (std::size_t k = 0; k < variants.size(); ++k)
+      out[k]->codes[std::size_t(j) * ulp_map_size + std::size_t(i)] =
+          code_of(classify(truth, answer_of(*variants[k], c)).outcome);
+  }
+}
+
+template <class V, std::size_t N, std::size_t M>
+std::vector<const V*> selected(const V (&correct)[N], const V (&wrong)[M],
+                               const std::vector<std::string>& kernels) {
+  std::vector<const V*> out;
+  const auto take = [&](const V& v) {
+    if (std::find(kernels.begin(), kernels.end(), v.name) != kernels.end()) out.push_back(&v);
+  };
+  for (const auto& v : correct) take(v);
+  for (const auto& v : wrong) take(v);
+  return out;
+}
+
+// One (map, scalar): computes row j of every kernel's map.
+using Job = std::function<void(int j)>;
+
+// Fills in the maps' descriptions (maps[first + k * stride] for kernel k); the job fills
+// in their codes.
+template <fp::Scalar T, class Case, class V>
+Job make_job(std::string_view map, const Case& base, const std::vector<const V*>& variants,
+             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
+  const Axes axes = axes_of(base.ray.direction);
+  const CaseOrigin origin{0, "ulp_map." + std::string(map),
+                          std::uint64_t(ulp_map_centre) * ulp_map_size + ulp_map_centre};
+  const auto ulp = [&](std::size_t k) {
+    const T d = base.ray.direction[k];
+    return hex(std::abs(fp::next_up(d) - d));
+  };
+  std::vector<UlpMap*> out;
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    UlpMap& m = maps[first + k * stride];
+    m.map = std::string(map);
+    m.kernel = std::string(variants[k]->name);
+    m.scalar = fp::scalar_name<T>;
+    m.codes.assign(std::size_t(ulp_map_size) * ulp_map_size, '?');
+    m.i_axis = axis_name(axes.i);
+    m.j_axis = axis_name(axes.j);
+    m.base_case = case_to_json(base, origin);
+    m.step = "cell (i, j): the ray direction's " + m.i_axis + " moved by i - 128 ULPs (one is " +
+             ulp(axes.i) + " at the base) and its " + m.j_axis + " by j - 128 ULPs (" +
+             ulp(axes.j) + "); the largest component fixed";
+    out.push_back(&m);
+  }
+  return [base, axes, variants, out](int j) { map_row(base, axes, variants, out, j); };
+}
+
+}  // namespace
+
+std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
+                                     const std::vector<std::string>& scalars, unsigned threads) {
+  const auto triangles =
+      selected(kernels::triangle_variants, kernels::triangle_wrong_variants, kernels);
+  const auto spheres = selected(kernels::sphere_variants, kernels::sphere_wrong_variants, kernels);
+  std::vector<UlpMap> maps;
+  std::vector<Job> jobs;
+  // Maps in (map, kernel, scalar) order: map m's block, kernel k, scalar s at
+  // block + k * scalars + s. Every map is allocated before any job is made, so the
+  // jobs' pointers stay valid.
+  std::size_t total = 0;
+  for (const auto map : ulp_map_names)
+    total += (map.starts_with("triangle") ? triangles.size() : spheres.size()) * scalars.size();
+  maps.resize(total);
+  std::size_t block = 0;
+  for (const auto map : ulp_map_names) {
+    const bool triangle = map.starts_with("triangle");
+    const std::size_t count = triangle ? triangles.size() : spheres.size();
+    if (count == 0) continue;
+    for (std::size_t s = 0; s < scalars.size(); ++s) {
+      const bool is_float = scalars[s] == "float";
+      const std::size_t first = block + s, stride = scalars.size();
+      if (triangle)
+        jobs.push_back(is_float ? make_job<float>(map, triangle_base<float>(map), triangles, maps,
+                                                  first, stride)
+                                : make_job<double>(map, triangle_base<double>(map), triangles, maps,
+                                                   first, stride));
+      else
+        jobs.push_back(
+            is_float ? make_job<float>(map, sphere_base<float>(), spheres, maps, first, stride)
+                     : make_job<double>(map, sphere_base<double>(), spheres, maps, first, stride));
+    }
+    block += count * scalars.size();
+  }
+
+  // Units are (job, row); each writes its own cells, so no merge is needed.
+  const std::uint64_t units = jobs.size() * std::uint64_t(ulp_map_size);
+  const unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::uint64_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    try {
+      for (std::uint64_t u; (u = next.fetch_add(1)) < units;)
+        jobs[u / ulp_map_size](static_cast<int>(u % ulp_map_size));
+    } catch (...) {
+      std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = units;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return maps;
+}
+
+nlohmann::json ulp_map_json(const UlpMap& m) {
+  nlohmann::json legend = nlohmann::json::array();
+  nlohmann::json counts = nlohmann::json::object();
+  for (std::size_t k = 0; k < ulp_map_legend.size(); ++k) {
+    const std::string name(to_string(ulp_map_legend[k]));
+    legend.push_back(name);
+    counts[name] = std::count(m.codes.begin(), m.codes.end(), char('0' + k));
+  }
+  return {{"map", m.map},          {"kernel", m.kernel},     {"scalar", m.scalar},
+          {"width", ulp_map_size}, {"height", ulp_map_size}, {"legend", legend},
+          {"codes", m.codes},      {"counts", counts},       {"base_case", m.base_case},
+          {"i_axis", m.i_axis},    {"j_axis", m.j_axis},     {"step", m.step}};
+}
+
+}  // namespace rayrobust::verify

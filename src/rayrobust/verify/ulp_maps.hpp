@@ -1,0 +1,61 @@
+// ULP-grid maps, after L. Kettner, K. Mehlhorn, S. Pion, S. Schirra, C. Yap,
+// "Classroom Examples of Robustness Problems in Geometric Computations", CGTA 40(1),
+// 2008: a ray aimed at a knife-edge (an edge, a vertex, a sphere's tangency) and its
+// direction moved over a 256 x 256 grid of one-ULP steps; each cell records the
+// kernel's answer against the exact one, so the shape of each kernel's failure region
+// is visible, not only its rate.
+//
+// The configurations are fixed constants (ulp_maps.cpp), not drawn from the campaign
+// seed: every campaign shows the same maps, and each was checked to have the exact
+// boundary cross its grid. Cell (i, j), i, j in [0, 256), is the base direction with
+// its two components other than the largest moved by i - 128 and j - 128 ULPs of
+// themselves (in index order: the first of the two is `i_axis`). Each cell is judged
+// once per scalar by the family's checker (judge / classify of triangle_check.hpp and
+// sphere_case.hpp, on a one-triangle or one-sphere case), and that truth is shared by
+// every kernel mapped.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rayrobust/verify/outcome.hpp"
+
+namespace rayrobust::verify {
+
+inline constexpr int ulp_map_size = 256;  // cells per side
+inline constexpr int ulp_map_centre = ulp_map_size / 2;
+
+// The maps, in the order results.json lists them.
+inline constexpr std::string_view ulp_map_names[] = {"triangle_edge", "triangle_vertex",
+                                                     "sphere_grazing"};
+
+// One digit per cell: the outcome's index in this legend.
+inline constexpr std::array<Outcome, 7> ulp_map_legend = {
+    Outcome::correct_miss, Outcome::correct_hit, Outcome::false_hit, Outcome::false_miss,
+    Outcome::boundary,     Outcome::wrong_root,  Outcome::nonfinite};
+
+struct UlpMap {
+  std::string map, kernel, scalar;
+  // ulp_map_size^2 digits, row-major: codes[j * size + i], row j = step j - 128.
+  std::string codes;
+  std::string i_axis, j_axis;  // "x", "y" or "z"
+  nlohmann::json base_case;    // cell (128, 128), a replayable case file
+  std::string step;            // what one step changes, in words
+};
+
+// Every map for the selected kernels of the triangle and sphere families (in the
+// order of their variant lists, correct then wrong) and each scalar, ordered by
+// (map, kernel, scalar). Rows are computed on `threads` threads (0: all cores); each
+// row is a pure function of its position, so the maps do not depend on the count.
+std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
+                                     const std::vector<std::string>& scalars, unsigned threads);
+
+// {"map", "kernel", "scalar", "width", "height", "legend", "codes", "counts",
+//  "base_case", "i_axis", "j_axis", "step"}.
+nlohmann::json ulp_map_json(const UlpMap& m);
+
+}  // namespace rayrobust::verify
