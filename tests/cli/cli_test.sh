@@ -219,13 +219,14 @@ if [ "$rc" -eq 0 ] && [ "$(ulp_map_count "$WORK/no_maps/results.json" 2>&1)" = 0
 else
   fail "run --no-maps writes no ULP maps" "exit status: $rc" "stderr: $(head -c 400 "$WORK/no_maps.err")"
 fi
-run_rr small_report report "$small"
-if [ "$rc" -eq 0 ] && [ -s "$small/report.md" ]; then
-  pass "report writes report.md"
+run_rr small_report report --no-plots "$small"
+if [ "$rc" -eq 0 ] && [ -s "$small/report.md" ] && [ -s "$small/index.html" ] &&
+   [ "$(cat "$WORK/small_report.out")" = "$small/index.html" ]; then
+  pass "report writes report.md and index.html, and prints the path of index.html"
 else
   fail "report writes report.md" "exit status: $rc" "stderr: $(head -c 400 "$WORK/small_report.err")"
 fi
-for heading in '## Family `triangle`' '## Claims'; do
+for heading in '### Family `triangle`' '## 6. Claims' '## 1. Summary'; do
   if grep -qF -- "$heading" "$small/report.md" 2>/dev/null; then
     pass "report.md contains \"$heading\""
   else

@@ -130,5 +130,7 @@ TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
     }
   }
   EXPECT_EQ(wrong_claims, 6u);   // three triangle kernels, two scalars
-  EXPECT_EQ(right_claims, 18u);  // and three claims each
+  // Triangle: three kernels, two scalars, three claims; sphere: five kernels, two
+  // scalars, one claim (error_box_meets_sphere).
+  EXPECT_EQ(right_claims, 18u + 10u);
 }

@@ -83,8 +83,9 @@ std::vector<Table> tables_under(const std::string& md, const std::string& headin
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].rfind(heading_prefix, 0) != 0) continue;
     if (headings) headings->push_back(lines[i]);
+    // The first table after the heading, before the next heading.
     std::size_t k = i + 1;
-    while (k < lines.size() && lines[k].empty()) ++k;
+    while (k < lines.size() && lines[k].rfind("|", 0) != 0 && lines[k].rfind("#", 0) != 0) ++k;
     Table t;
     if (k < lines.size() && lines[k].rfind("|", 0) == 0) {
       t.header = cells_of(lines[k]);
@@ -118,10 +119,13 @@ std::uint64_t outcome(const nlohmann::json& tally, const char* name) {
 
 TEST(ReportMarkdown, TestDataIsNotVacuous) {
   const auto& r = small_results();
-  ASSERT_EQ(r.at("schema_version"), 1);
+  ASSERT_EQ(r.at("schema_version"), rv::results_schema_version);
   ASSERT_FALSE(r.at("tallies").empty());
   std::uint64_t false_hits = 0, false_misses = 0, leaks = 0, broken_claims = 0, held_claims = 0;
+  std::uint64_t policy_tallies = 0, self_hits = 0;
   for (const auto& t : r.at("tallies")) {
+    policy_tallies += t.value("policy", std::string("none")) != "none";
+    self_hits += outcome(t, "self_hit");
     false_hits += outcome(t, "false_hit");
     false_misses += outcome(t, "false_miss");
     leaks += outcome(t, "leak");
@@ -132,24 +136,33 @@ TEST(ReportMarkdown, TestDataIsNotVacuous) {
   EXPECT_GT(leaks, 0u);
   EXPECT_GT(broken_claims, 0u);
   EXPECT_GT(held_claims, 0u);
+  EXPECT_GT(policy_tallies, 0u);
+  EXPECT_GT(self_hits, 0u);
+  EXPECT_FALSE(r.at("ulp_maps").empty());
+}
+
+// The tallies the family tables show: no policy, not the secondary class.
+bool in_family_tables(const nlohmann::json& t) {
+  return t.value("policy", std::string("none")) == "none" && t.at("class") != "secondary";
 }
 
 TEST(ReportMarkdown, EveryTallyRowCarriesTheFilesNumbers) {
   const auto& r = small_results();
   const std::string md = rv::report_markdown(r);
   std::vector<std::string> headings;
-  const auto tables = tables_under(md, "## Family `", &headings);
+  const auto tables = tables_under(md, "### Family `", &headings);
   ASSERT_FALSE(tables.empty()) << md;
 
   // Each family appears once, with a table.
   std::map<std::string, int> families;
   for (const auto& t : r.at("tallies")) {
+    if (!in_family_tables(t)) continue;
     const auto kernel = t.at("kernel").get<std::string>();
     families[kernel.substr(0, kernel.find('.'))] = 0;
   }
   ASSERT_EQ(headings.size(), families.size());
   for (const auto& h : headings) {
-    const auto name = h.substr(std::string("## Family `").size());
+    const auto name = h.substr(std::string("### Family `").size());
     ASSERT_FALSE(name.empty());
     EXPECT_EQ(families.count(name.substr(0, name.size() - 1)), 1u) << h;
   }
@@ -168,12 +181,15 @@ TEST(ReportMarkdown, EveryTallyRowCarriesTheFilesNumbers) {
       EXPECT_TRUE(rows.emplace(key, row).second) << "two rows for one (class, kernel, scalar)";
     }
   }
-  EXPECT_EQ(n_rows, r.at("tallies").size());
+  std::size_t shown = 0;
+  for (const auto& t : r.at("tallies")) shown += in_family_tables(t);
+  EXPECT_EQ(n_rows, shown);
 
   const std::size_t c_cases = column(t0, "cases"), c_fh = column(t0, "false hit"),
                     c_fm = column(t0, "false miss"), c_leak = column(t0, "leak"),
                     c_nf = column(t0, "non-finite"), c_bd = column(t0, "boundary");
   for (const auto& t : r.at("tallies")) {
+    if (!in_family_tables(t)) continue;
     const auto key = std::make_tuple(t.at("class").get<std::string>(),
                                      "`" + t.at("kernel").get<std::string>() + "`",
                                      t.at("scalar").get<std::string>());
@@ -193,28 +209,30 @@ TEST(ReportMarkdown, EveryTallyRowCarriesTheFilesNumbers) {
 TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
   const auto& r = small_results();
   const std::string md = rv::report_markdown(r);
-  const auto tables = tables_under(md, "## Claims");
+  const auto tables = tables_under(md, "## 6. Claims");
   ASSERT_EQ(tables.size(), 1u) << md;
   const Table& t = tables.front();
   ASSERT_EQ(t.rows.size(), r.at("claims").size());
   const std::size_t c_kernel = column(t, "kernel"), c_scalar = column(t, "scalar"),
                     c_claim = column(t, "claim"), c_held = column(t, "held"),
-                    c_tried = column(t, "cases tried"), c_broken = column(t, "broken");
+                    c_tried = column(t, "cases tried"), c_broken = column(t, "broken"),
+                    c_policy = column(t, "policy");
 
-  // (`kernel`, scalar, claim name) -> row, each key exactly once.
+  // (`kernel`, scalar, policy + claim name) -> row, each key exactly once.
   std::map<std::tuple<std::string, std::string, std::string>, std::vector<std::string>> rows;
   for (const auto& row : t.rows) {
     ASSERT_EQ(row.size(), t.header.size()) << "a row with the wrong number of cells";
     const auto& claim = row[c_claim];
     const auto colon = claim.find(": ");
     ASSERT_NE(colon, std::string::npos) << claim;
-    const auto key = std::make_tuple(row[c_kernel], row[c_scalar], claim.substr(0, colon));
+    const auto key = std::make_tuple(row[c_kernel], row[c_scalar], row[c_policy] + " " + claim.substr(0, colon));
     EXPECT_TRUE(rows.emplace(key, row).second) << "two rows for one claim";
   }
   for (const auto& c : r.at("claims")) {
     const auto name = c.at("claim").get<std::string>();
+    const auto policy = c.value("policy", std::string());
     const auto key = std::make_tuple("`" + c.at("kernel").get<std::string>() + "`",
-                                     c.at("scalar").get<std::string>(), name);
+                                     c.at("scalar").get<std::string>(), (policy.empty() ? "-" : policy) + " " + name);
     SCOPED_TRACE(std::get<0>(key) + " " + std::get<1>(key) + " " + name);
     const auto found = rows.find(key);
     ASSERT_NE(found, rows.end()) << "no row for this claim";
@@ -229,10 +247,28 @@ TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
 TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   const auto& r = small_results();
   EXPECT_EQ(rv::report_markdown(r), rv::report_markdown(r));
-  // Timings do not enter the report.
+  // Timings enter only the timing cells: ns per test (summary), ns per case (oracle) and
+  // the environment's timing rows. Two files that differ only in timings give reports
+  // that differ only there.
   auto other = r;
-  other.erase("timings");
-  EXPECT_EQ(rv::report_markdown(other), rv::report_markdown(r));
+  other["timings"]["date"] = "2000-01-01T00:00:00Z";
+  other["timings"]["wall_seconds"] = 12345.0;
+  for (auto& k : other["timings"]["kernels"]) k["ns_per_case"] = 1.5;
+  for (auto& o : other["timings"]["oracle"]) o["ns_per_case"] = 7.0;
+  const auto a = lines_of(rv::report_markdown(r)), b = lines_of(rv::report_markdown(other));
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t differing = 0;
+  const auto without_last_cell = [](const std::string& line) {
+    const auto end = line.find_last_of('|', line.size() - 2);
+    return line.substr(0, end);
+  };
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] == b[i]) continue;
+    ++differing;
+    const bool timing_row = a[i].rfind("| date", 0) == 0 || a[i].rfind("| campaign wall time", 0) == 0;
+    EXPECT_TRUE(timing_row || without_last_cell(a[i]) == without_last_cell(b[i])) << a[i] << "\n" << b[i];
+  }
+  EXPECT_GT(differing, 0u);  // the timings are shown
 }
 
 TEST(ReportMarkdown, RefusesAFileWithoutSchemaVersion) {
@@ -243,9 +279,9 @@ TEST(ReportMarkdown, RefusesAFileWithoutSchemaVersion) {
 
 TEST(ReportMarkdown, RefusesAnotherSchemaVersion) {
   auto j = small_results();
-  j["schema_version"] = 2;
+  j["schema_version"] = rv::results_schema_version + 1;
   EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
-  j["schema_version"] = "1";
+  j["schema_version"] = "2";
   EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
 }
 
@@ -269,3 +305,76 @@ TEST(ReportMarkdown, RefusesOtherMalformedFiles) {
 }
 
 }  // namespace
+
+// The nine sections, in order, whatever the file holds.
+TEST(ReportMarkdown, HasTheNineSectionsInOrder) {
+  const std::string md = rv::report_markdown(small_results());
+  const char* titles[] = {"## 1. Summary", "## 2. Per family", "## 3. ULP-grid maps", "## 4. Distance from the origin",
+                          "## 5. Policies", "## 6. Claims", "## 7. Worst cases", "## 8. Oracle", "## 9. Environment"};
+  std::size_t at = 0;
+  for (const char* t : titles) {
+    const auto found = md.find(std::string("\n") + t + "\n", at);
+    ASSERT_NE(found, std::string::npos) << t;
+    at = found + 1;
+  }
+}
+
+// The summary aggregates each kernel and scalar over its classes (no policy): its
+// counts are the sums of the file's tallies.
+TEST(ReportMarkdown, SummaryRowsAreTheSumsOfTheTallies) {
+  const auto& r = small_results();
+  const std::string md = rv::report_markdown(r);
+  const auto tables = tables_under(md, "## 1. Summary");
+  ASSERT_EQ(tables.size(), 1u);
+  const Table& t = tables.front();
+  std::map<std::pair<std::string, std::string>, std::array<std::uint64_t, 4>> sums;
+  for (const auto& x : r.at("tallies")) {
+    if (!in_family_tables(x)) continue;
+    auto& s = sums[{x.at("kernel").get<std::string>(), x.at("scalar").get<std::string>()}];
+    s[0] += x.at("cases").get<std::uint64_t>();
+    s[1] += outcome(x, "false_hit");
+    s[2] += outcome(x, "false_miss");
+    s[3] += outcome(x, "leak");
+  }
+  ASSERT_EQ(t.rows.size(), sums.size());
+  const auto c_kernel = column(t, "kernel"), c_scalar = column(t, "scalar"), c_cases = column(t, "cases"),
+             c_fh = column(t, "false hit"), c_fm = column(t, "false miss"), c_leak = column(t, "leak");
+  // A rate cell: "0 [0, x%]" or "N: x% [lo, hi]".
+  const auto count = [](const std::string& cell) { return std::stoull(cell.substr(0, cell.find_first_of(": "))); };
+  for (const auto& row : t.rows) {
+    std::string kernel = row[c_kernel];
+    kernel = kernel.substr(1, kernel.find('`', 1) - 1);
+    const auto it = sums.find({kernel, row[c_scalar]});
+    ASSERT_NE(it, sums.end()) << kernel;
+    EXPECT_EQ(row[c_cases], std::to_string(it->second[0])) << kernel;
+    EXPECT_EQ(count(row[c_fh]), it->second[1]) << kernel;
+    EXPECT_EQ(count(row[c_fm]), it->second[2]) << kernel;
+    EXPECT_EQ(count(row[c_leak]), it->second[3]) << kernel;
+  }
+}
+
+// Every map of the file is tabulated with its counts.
+TEST(ReportMarkdown, MapRowsCarryTheMapsCounts) {
+  const auto& r = small_results();
+  const std::string md = rv::report_markdown(r);
+  const auto tables = tables_under(md, "## 3. ULP-grid maps");
+  ASSERT_EQ(tables.size(), 1u);
+  ASSERT_EQ(tables[0].rows.size(), r.at("ulp_maps").size());
+  const auto c_fh = column(tables[0], "false hit"), c_fm = column(tables[0], "false miss");
+  for (std::size_t i = 0; i < tables[0].rows.size(); ++i) {
+    const auto& m = r.at("ulp_maps")[i];
+    EXPECT_EQ(count_in(tables[0].rows[i][c_fh]), static_cast<long long>(m.at("counts").value("false_hit", 0)));
+    EXPECT_EQ(count_in(tables[0].rows[i][c_fm]), static_cast<long long>(m.at("counts").value("false_miss", 0)));
+  }
+}
+
+TEST(ReportMarkdown, RefusesAnOldSchemaSayingSo) {
+  auto j = small_results();
+  j["schema_version"] = 1;
+  try {
+    rv::report_markdown(j);
+    FAIL() << "accepted schema version 1";
+  } catch (const rv::ResultsFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("older"), std::string::npos) << e.what();
+  }
+}

@@ -88,7 +88,10 @@ RC_GTEST_PROP(Secondary, CasesAreDeterministicAndReplayable, ()) {
   RC_ASSERT(a == b);
   std::ostringstream out;
   rv::replay_triangle_secondary(a, out);
-  RC_ASSERT(out.str().find("offset_error_bound") != std::string::npos);
+  // Every kernel's line: the policies it ran, or why nothing was spawned (a corner case
+  // aimed closer to the edge than the kernel resolves).
+  RC_ASSERT(out.str().find("offset_error_bound") != std::string::npos ||
+            out.str().find("the primary ray misses") != std::string::npos);
 }
 
 // The exact checks against an independent computation in Boost rationals.

@@ -322,7 +322,7 @@ Section distance_section(const std::vector<Tally>& tallies) {
     if (t.policy == "none" && t.cls == "far_origin" && !t.strata.empty()) by_family[family_of(t.kernel)].push_back(&t);
   if (by_family.empty()) s.blocks.push_back(Paragraph{"This results file has no `far_origin` tallies."});
   for (const auto& [family, list] : by_family) {
-    s.blocks.push_back(Heading{"Family `" + family + "`"});
+    s.blocks.push_back(Heading{"`" + family + "`: t error against distance"});
     Table t{{"kernel", "scalar"}, {false, false}, {}};
     for (int d = 1; d <= 8; ++d) {
       t.header.push_back("10^" + std::to_string(d));
