@@ -30,6 +30,7 @@ if(RAYROBUST_TESTS)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(src/rayrobust/fma)
 add_subdirectory(oracle)
 add_subdirectory(src/rayrobust/verify)
 add_subdirectory(src/cli)

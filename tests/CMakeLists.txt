@@ -19,6 +19,7 @@ function(rayrobust_add_test name)
 endfunction()
 
 add_subdirectory(fp)
+add_subdirectory(fma)
 add_subdirectory(kernels)
 add_subdirectory(oracle)
 add_subdirectory(verify)

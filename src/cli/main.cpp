@@ -1,7 +1,6 @@
 // rayrobust: the command line. Verbs: list, run, report, replay.
 // Errors are one line on stderr and exit status 2; files are written whole or not
 // at all (to a temporary name, then renamed).
-#include <fnmatch.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,10 +10,12 @@
 #include <iostream>
 #include <sstream>
 
+#include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/report_md.hpp"
 #include "rayrobust/verify/family.hpp"
+#include "rayrobust_build_info.hpp"
 
 namespace fs = std::filesystem;
 using namespace rayrobust;
@@ -27,20 +28,6 @@ struct UsageError : std::runtime_error {
 
 // The default campaign's size: about a minute on 2 cores here.
 constexpr std::uint64_t default_cases = verify::default_cases_per_class;
-
-std::vector<std::string> split_globs(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, ',');)
-    if (!part.empty()) out.push_back(part);
-  return out;
-}
-
-bool matches(const std::vector<std::string>& globs, std::string_view name) {
-  for (const auto& g : globs)
-    if (fnmatch(g.c_str(), std::string(name).c_str(), 0) == 0) return true;
-  return false;
-}
 
 void write_atomically(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path());
@@ -87,7 +74,13 @@ int cmd_list() {
   for (const auto* family : verify::families()) {
     std::cout << "family " << family->name() << "\n  kernels (each in float and double):\n";
     for (const auto& v : family->variants())
-      if (!v.deliberately_wrong()) std::cout << "    " << v.name << "\n";
+      if (!v.deliberately_wrong() && v.build.empty()) std::cout << "    " << v.name << "\n";
+    if (fma::available()) {
+      std::cout << "  FMA build of the same kernels (" << build_info::kernel_fma_fp_flags
+                << "; only with --fma or by name):\n";
+      for (const auto& v : family->variants())
+        if (v.build == fma::build_tag) std::cout << "    " << v.name << "  [FMA build]\n";
+    }
     std::cout << "  deliberately wrong variants (only with --include-wrong or by name):\n";
     for (const auto& v : family->variants())
       if (v.deliberately_wrong())
@@ -95,6 +88,7 @@ int cmd_list() {
     std::cout << "  classes:\n";
     for (auto c : family->classes()) std::cout << "    " << c << "\n";
   }
+  if (!fma::available()) std::cout << "no FMA build variants: " << fma::unavailable_reason() << "\n";
   return 0;
 }
 
@@ -102,7 +96,7 @@ struct RunOptions {
   std::string kernels = "*", classes = "*", out = "reports/out";
   std::uint64_t cases = default_cases, seed = verify::default_seed;
   unsigned threads = 0;
-  bool include_wrong = false, quiet = false;
+  bool include_wrong = false, include_fma = false, quiet = false;
 };
 
 int cmd_run(const RunOptions& o) {
@@ -110,22 +104,19 @@ int cmd_run(const RunOptions& o) {
   cfg.seed = o.seed;
   cfg.cases_per_class = o.cases;
   cfg.threads = o.threads;
-  const auto kglobs = split_globs(o.kernels), cglobs = split_globs(o.classes);
-  for (const auto& v : verify::all_variants(true)) {
-    // Wrong variants only when asked for: by --include-wrong or by a glob naming them.
-    const bool wanted = matches(kglobs, v.name);
-    const bool explicit_wrong = o.kernels.find("wrong") != std::string::npos;
-    if (wanted && (!v.deliberately_wrong() || o.include_wrong || explicit_wrong))
-      cfg.kernels.emplace_back(v.name);
+  try {
+    cfg.kernels = verify::select_kernels({o.kernels, o.include_wrong, o.include_fma});
+  } catch (const verify::SelectionError& e) {
+    throw UsageError(e.what());
   }
-  if (cfg.kernels.empty()) throw UsageError("no kernel matches --kernels \"" + o.kernels + "\" (see rayrobust list)");
+  const auto cglobs = verify::split_globs(o.classes);
   std::vector<std::string> known_classes;
   for (const auto* f : verify::families())
     for (auto c : f->classes())
       if (std::find(known_classes.begin(), known_classes.end(), c) == known_classes.end())
         known_classes.emplace_back(c);
   for (const auto& c : known_classes)
-    if (matches(cglobs, c)) cfg.classes.push_back(c);
+    if (verify::matches_any(cglobs, c)) cfg.classes.push_back(c);
   if (cfg.classes.empty()) throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
   if (o.cases == 0) throw UsageError("--cases must be at least 1");
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
@@ -208,6 +199,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
   run_cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
   run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants");
+  run_cmd->add_flag("--fma", run.include_fma,
+                    "also run the FMA build of the selected kernels (name@fma; needs a CPU with FMA)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
 
   std::string report_dir = "reports/out";

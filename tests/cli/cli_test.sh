@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Tests of the rayrobust command line: listing, usage errors (one line on stderr,
-# exit status 2), nothing half-written, determinism across thread counts, replay
-# and report. Usage: cli_test.sh RAYROBUST WORKDIR
+# exit status 2), nothing half-written, determinism across thread counts, replay,
+# report, and the FMA twins (offered only with FMA; RAYROBUST_NO_FMA=1 plays a CPU
+# without it). Usage: cli_test.sh RAYROBUST WORKDIR
 # Each check prints "ok - ..." or "not ok - ..."; the exit status is 1 if any failed.
 set -u
 
@@ -87,8 +88,8 @@ for name in triangle.buss triangle.moller_trumbore triangle.woop_watertight \
   fi
 done
 if grep -q '^  classes' "$WORK/list.out"; then pass "list has a classes section"; else fail "list has a classes section"; fi
-# Every kernel name in the listing, correct and deliberately wrong, for the replay checks.
-mapfile -t all_kernels < <(grep -Eo '^[[:space:]]+triangle\.[A-Za-z0-9_.]+' "$WORK/list.out" | sed 's/^[[:space:]]*//')
+# Every kernel name in the listing (correct, FMA twins, deliberately wrong), for the replay checks.
+mapfile -t all_kernels < <(grep -Eo '^[[:space:]]+triangle\.[A-Za-z0-9_.@]+' "$WORK/list.out" | sed 's/^[[:space:]]*//')
 if [ "${#all_kernels[@]}" -ge 3 ]; then
   pass "list names ${#all_kernels[@]} kernel variants"
 else
@@ -391,6 +392,51 @@ with open(sys.argv[2], "w") as f:
   fi
 else
   fail "results.json of the determinism run has a worst case to replay"
+fi
+
+# ---------------------------------------------------------------------------------
+# the FMA twins: never in the default campaign; offered, and run, only where the CPU has FMA
+if "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    kernels = json.load(f)["kernels"]
+sys.exit(0 if kernels and all(k["build"] == "" and "@fma" not in k["name"] for k in kernels) else 1)
+' "$WORK/A/results.json"; then
+  pass "the default campaign runs no FMA twin"
+else
+  fail "the default campaign runs no FMA twin"
+fi
+export RAYROBUST_NO_FMA=1
+run_rr list_no_fma list
+if [ "$rc" -eq 0 ] && ! grep -q '@fma' "$WORK/list_no_fma.out" &&
+  [ "$(tail -n 1 "$WORK/list_no_fma.out")" = "no FMA build variants: the FMA variants are refused here: RAYROBUST_NO_FMA is set" ]; then
+  pass "without FMA, list offers no twin and says why"
+else
+  fail "without FMA, list offers no twin and says why" "exit status: $rc" \
+    "last line: $(tail -n 1 "$WORK/list_no_fma.out")"
+fi
+expect_usage_error "run --fma without FMA" run --fma --cases 1 -q -o "$WORK/never"
+expect_usage_error "run --kernels '*@fma' without FMA" run --kernels '*@fma' --cases 1 -q -o "$WORK/never"
+unset RAYROBUST_NO_FMA
+if grep -q '@fma' "$WORK/list.out"; then
+  run_rr fma_run run --kernels 'triangle.woop*' --fma --classes shared_edge --cases 50 -q -o "$WORK/fma"
+  if [ "$rc" -eq 0 ] && "$PY" -c '
+import json, sys
+with open(sys.argv[1]) as f:
+    d = json.load(f)
+builds = {k["name"]: k["build"] for k in d["kernels"]}
+env = d["environment"]["fma_contraction"]
+assert builds == {"triangle.woop_watertight": "", "triangle.woop_watertight@fma": "fma"}, builds
+assert env["kernels"] is False and env["fma_variants"] is True and env["cpu_has_fma"] is True, env
+assert "-ffp-contract=fast" in env["fma_flags"] and "-mfma" in env["fma_flags"], env
+' "$WORK/fma/results.json"; then
+    pass "run --fma runs each selected kernel and its FMA twin, and records the FMA build"
+  else
+    fail "run --fma runs each selected kernel and its FMA twin, and records the FMA build" \
+      "exit status: $rc" "stderr: $(head -c 400 "$WORK/fma_run.err")"
+  fi
+else
+  pass "# SKIP the FMA twins are not offered here: $(tail -n 1 "$WORK/list.out")"
 fi
 
 # ---------------------------------------------------------------------------------

@@ -1,7 +1,8 @@
 // Properties of campaigns: determinism under any thread count and any split of the
 // index range, detection of known artefacts, and the deliberately wrong variants
-// flagged by the default campaign.
+// flagged by the default campaign; which kernels a campaign selects.
 #include "rayrobust/verify/campaign.hpp"
+#include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/triangle_case.hpp"
 
 #include <gtest/gtest.h>
@@ -109,4 +110,31 @@ TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
     EXPECT_GT(tried_original, 0u) << wrong.imitates;
     EXPECT_EQ(broken_original, 0u) << wrong.imitates << " breaks " << wrong.breaks << " too";
   }
+}
+
+// The default campaign runs the correct variants of the normal build only: neither the
+// deliberately wrong variants nor the FMA twins, which are selected only when asked for.
+TEST(Campaign, DefaultSelectionHasNoFmaTwin) {
+  const auto selected = rv::select_kernels({});
+  std::vector<std::string> correct;
+  for (const auto& v : rv::all_variants(false)) correct.emplace_back(v.name);
+  EXPECT_EQ(selected, correct);
+  for (const auto& name : selected) {
+    EXPECT_EQ(name.find(rayrobust::fma::name_suffix), std::string::npos) << name;
+    EXPECT_EQ(rv::find_variant(name)->build, "") << name;
+  }
+  EXPECT_EQ(rv::select_kernels({"triangle.*"}),
+            (std::vector<std::string>{"triangle.buss", "triangle.moller_trumbore",
+                                      "triangle.woop_watertight"}));
+  if (!rayrobust::fma::available()) {
+    EXPECT_THROW(rv::select_kernels({"*", false, true}), rv::SelectionError);
+    EXPECT_THROW(rv::select_kernels({"triangle.*@fma"}), rv::SelectionError);
+    GTEST_SKIP() << rayrobust::fma::unavailable_reason();
+  }
+  EXPECT_EQ(rv::select_kernels({"triangle.woop*", false, true}),
+            (std::vector<std::string>{"triangle.woop_watertight", "triangle.woop_watertight@fma"}));
+  EXPECT_EQ(rv::select_kernels({"triangle.*@fma"}),
+            (std::vector<std::string>{"triangle.buss@fma", "triangle.moller_trumbore@fma",
+                                      "triangle.woop_watertight@fma"}));
+  EXPECT_EQ(rv::find_variant("triangle.woop_watertight@fma")->build, rayrobust::fma::build_tag);
 }

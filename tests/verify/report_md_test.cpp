@@ -235,6 +235,21 @@ TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   EXPECT_EQ(rv::report_markdown(other), rv::report_markdown(r));
 }
 
+// A file with FMA twins (kernels of build "fma") names the FMA build's flags; one without
+// (like the committed file, written before the FMA build existed) does not.
+TEST(ReportMarkdown, NamesTheFmaBuildWhenTheFileHasTwins) {
+  auto j = small_results();
+  EXPECT_EQ(rv::report_markdown(j).find("FMA build"), std::string::npos);
+  j["environment"]["fma_contraction"] = {{"kernels", false},
+                                         {"fma_variants", true},
+                                         {"fma_flags", "-ffp-contract=fast -mfma"},
+                                         {"cpu_has_fma", true}};
+  j["kernels"].push_back({{"name", "triangle.buss@fma"}, {"family", "triangle"}, {"build", "fma"},
+                          {"deliberately_wrong", false}});
+  EXPECT_NE(rv::report_markdown(j).find("the FMA build (-ffp-contract=fast -mfma)"),
+            std::string::npos);
+}
+
 TEST(ReportMarkdown, RefusesAFileWithoutSchemaVersion) {
   auto j = small_results();
   j.erase("schema_version");

@@ -3,6 +3,10 @@
 // variant is added in one line of its family's kernels/<family>_variants.hpp.
 // Deliberately wrong variants sit in lists of their own: they never enter the
 // default campaign, and each names the claim the verifier must find broken.
+// Every correct variant also has an FMA twin, `family.name@fma`: the same kernel from a
+// second build with contraction and FMA instructions (src/rayrobust/fma/), offered by the
+// families when the CPU has FMA and run only when asked for. A family added here is also
+// added to the table in src/rayrobust/fma/fma_kernels.cpp.
 #pragma once
 
 #include "rayrobust/kernels/sphere_variants.hpp"

@@ -20,6 +20,9 @@ struct VariantInfo {
   std::string_view imitates{};
   std::string_view defect{};
   std::string_view breaks{};
+  // The build the kernels come from: "" for the normal one (the kernels' floating-point
+  // model, cmake/FloatingPointModel.cmake), "fma" for the FMA build (`name` ends in "@fma").
+  std::string_view build{};
 
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
   constexpr std::string_view family() const { return name.substr(0, name.find('.')); }
@@ -35,6 +38,7 @@ struct Variant {
   std::string_view imitates{};
   std::string_view defect{};
   std::string_view breaks{};
+  std::string_view build{};  // as in VariantInfo
 
   template <class T>
   constexpr KernelPtr<T> kernel() const {
@@ -45,7 +49,7 @@ struct Variant {
     }
   }
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
-  constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks}; }
+  constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks, build}; }
 };
 
 }  // namespace rayrobust::kernels

@@ -3,7 +3,7 @@
 add_library(rayrobust_verify STATIC family.cpp tally.cpp case_io.cpp campaign.cpp report_md.cpp)
 target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_oracle
+target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma rayrobust_oracle
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE rayrobust::warnings)
 
 # One line per family: its traits, generators and checker.

@@ -1,13 +1,17 @@
 #include "rayrobust/verify/campaign.hpp"
 
+#include <fnmatch.h>
+
 #include <atomic>
 #include <chrono>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 
+#include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
 #include "rayrobust/verify/claim_check.hpp"
@@ -32,6 +36,34 @@ struct Unit {
 };
 
 }  // namespace
+
+std::vector<std::string> split_globs(const std::string& globs) {
+  std::vector<std::string> out;
+  std::stringstream in(globs);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+bool matches_any(const std::vector<std::string>& globs, std::string_view name) {
+  const std::string n(name);
+  for (const auto& g : globs)
+    if (fnmatch(g.c_str(), n.c_str(), 0) == 0) return true;
+  return false;
+}
+
+std::vector<std::string> select_kernels(const KernelSelection& s) {
+  const bool want_wrong = s.include_wrong || s.globs.find("wrong") != std::string::npos;
+  const bool want_fma = s.include_fma || s.globs.find(fma::name_suffix) != std::string::npos;
+  if (want_fma && !fma::available()) throw SelectionError(fma::unavailable_reason());
+  const auto globs = split_globs(s.globs);
+  std::vector<std::string> out;
+  for (const auto& v : all_variants(want_wrong, want_fma))
+    if (matches_any(globs, v.name)) out.emplace_back(v.name);
+  if (out.empty())
+    throw SelectionError("no kernel matches --kernels \"" + s.globs + "\" (see rayrobust list)");
+  return out;
+}
 
 CampaignResult run_campaign(const CampaignConfig& cfg) {
   const auto start = Clock::now();
@@ -182,7 +214,12 @@ nlohmann::json environment_json() {
           {"build_type", build_info::build_type},
           {"cxx_flags", build_info::cxx_flags},
           {"kernel_fp_flags", build_info::kernel_fp_flags},
-          {"fma_contraction", false},
+          // The kernels above are never contracted; the FMA build (the @fma twins) is.
+          {"fma_contraction",
+           {{"kernels", false},
+            {"fma_variants", fma::built()},
+            {"fma_flags", build_info::kernel_fma_fp_flags},
+            {"cpu_has_fma", fma::cpu_has_fma()}}},
           {"cpu", cpu},
           {"git_commit", build_info::git_commit},
           {"libraries",
@@ -206,7 +243,7 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   for (const auto& name : cfg.kernels) {
     const auto* v = find_variant(name);
     if (!v) continue;
-    nlohmann::json k = {{"name", v->name}, {"family", v->family()},
+    nlohmann::json k = {{"name", v->name}, {"family", v->family()}, {"build", v->build},
                         {"deliberately_wrong", v->deliberately_wrong()}};
     if (v->deliberately_wrong())
       k.update({{"imitates", v->imitates}, {"defect", v->defect}, {"breaks", v->breaks}});

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rayrobust/verify/family.hpp"
@@ -31,6 +33,28 @@ struct CampaignConfig {
   std::uint64_t chunk = 1024;
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
 };
+
+// Comma-separated shell patterns ("triangle.*,sphere.naive") and whether a name matches one.
+std::vector<std::string> split_globs(const std::string& globs);
+bool matches_any(const std::vector<std::string>& globs, std::string_view name);
+
+// Which kernels a campaign runs. Deliberately wrong variants and FMA twins (`name@fma`) are
+// never in the default selection: the wrong ones only with include_wrong or when a pattern
+// contains "wrong", the twins only with include_fma or when a pattern contains "@fma".
+struct KernelSelection {
+  std::string globs = "*";
+  bool include_wrong = false;
+  bool include_fma = false;
+};
+
+// Thrown with a one-line message: nothing matches, or the FMA twins are asked for where
+// they cannot run (fma::unavailable_reason()).
+struct SelectionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The selected variant names, in all_variants order.
+std::vector<std::string> select_kernels(const KernelSelection& selection);
 
 struct KernelTiming {
   std::string kernel, scalar, cls;

@@ -29,16 +29,17 @@ const Family* find_family(std::string_view name) {
   return nullptr;
 }
 
-std::vector<kernels::VariantInfo> all_variants(bool include_wrong) {
+std::vector<kernels::VariantInfo> all_variants(bool include_wrong, bool include_fma) {
   std::vector<kernels::VariantInfo> out;
   for (const auto* f : families())
     for (const auto& v : f->variants())
-      if (include_wrong || !v.deliberately_wrong()) out.push_back(v);
+      if ((include_wrong || !v.deliberately_wrong()) && (include_fma || v.build.empty()))
+        out.push_back(v);
   return out;
 }
 
 const kernels::VariantInfo* find_variant(std::string_view name) {
-  static const auto every = all_variants(true);
+  static const auto every = all_variants(true, true);
   for (const auto& v : every)
     if (v.name == name) return &v;
   return nullptr;

@@ -35,7 +35,8 @@ class Family {
   virtual ~Family() = default;
   virtual std::string_view name() const = 0;
   virtual std::span<const std::string_view> classes() const = 0;
-  // Correct variants first, then the deliberately wrong ones.
+  // Correct variants first, then their FMA twins (`name@fma`, only where fma::available()),
+  // then the deliberately wrong ones.
   virtual std::vector<kernels::VariantInfo> variants() const = 0;
   // Cases [begin, end) of class `cls` in `scalar` ("float" or "double"), judged
   // once by the oracle and run through each named variant of this family.
@@ -55,8 +56,9 @@ class Family {
 std::span<const Family* const> families();
 const Family* find_family(std::string_view name);
 
-// Every variant of every family (correct ones, then, if asked, the wrong ones).
-std::vector<kernels::VariantInfo> all_variants(bool include_wrong);
+// Every variant of every family: the correct ones and, if asked, the FMA twins (where
+// available) and the deliberately wrong ones.
+std::vector<kernels::VariantInfo> all_variants(bool include_wrong, bool include_fma = false);
 const kernels::VariantInfo* find_variant(std::string_view name);
 
 }  // namespace rayrobust::verify

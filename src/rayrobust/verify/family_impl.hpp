@@ -1,5 +1,6 @@
 // The one implementation of Family, over a family's traits:
 //   Traits::name, Traits::classes, Traits::variants, Traits::wrong_variants
+//   (the FMA twins of Traits::variants come from fma::twins, fma/fma_twins.hpp)
 //   Traits::Case<T>, Traits::Truth, Traits::Answer<T>
 //   Traits::generate<T>(seed, cls, index) -> Case<T>
 //   Traits::run<T>(variant, case) -> Answer<T>
@@ -15,6 +16,7 @@
 #include <ostream>
 #include <variant>
 
+#include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/outcome.hpp"
@@ -31,6 +33,8 @@ class FamilyImpl final : public Family {
   std::vector<kernels::VariantInfo> variants() const override {
     std::vector<kernels::VariantInfo> out;
     for (const auto& v : Traits::variants) out.push_back(v.info());
+    if (fma::available())
+      for (const auto& v : fma_variants) out.push_back(v.info());
     for (const auto& v : Traits::wrong_variants) out.push_back(v.info());
     return out;
   }
@@ -55,6 +59,7 @@ class FamilyImpl final : public Family {
 
  private:
   using Clock = std::chrono::steady_clock;
+  static constexpr auto& fma_variants = fma::twins<Traits::variants>;
 
   template <class C>
   static auto judge_case(const C& c, bool exact_strings) {
@@ -68,6 +73,9 @@ class FamilyImpl final : public Family {
   static const auto* variant(std::string_view name) {
     for (const auto& v : Traits::variants)
       if (v.name == name) return &v;
+    if (fma::available())
+      for (const auto& v : fma_variants)
+        if (v.name == name) return &v;
     for (const auto& v : Traits::wrong_variants)
       if (v.name == name) return &v;
     return static_cast<decltype(&Traits::variants[0])>(nullptr);
@@ -141,6 +149,8 @@ class FamilyImpl final : public Family {
       out << "\n";
     };
     for (const auto& v : Traits::variants) show(v);
+    if (fma::available())
+      for (const auto& v : fma_variants) show(v);
     for (const auto& v : Traits::wrong_variants) show(v);
   }
 };

@@ -71,6 +71,14 @@ std::string report_markdown(const nlohmann::json& r) {
        << env.at("kernel_fp_flags").get<std::string>() << ") at commit "
        << env.at("git_commit").get<std::string>() << ", on " << env.at("cpu").get<std::string>()
        << ".\n\n";
+    // Results files from before the FMA build have no "build" per kernel.
+    bool fma_twins = false;
+    for (const auto& k : r.value("kernels", nlohmann::json::array()))
+      fma_twins = fma_twins || k.value("build", "") == "fma";
+    if (fma_twins)
+      md << "Kernels named `...@fma` are the same kernels from the FMA build ("
+         << env.at("fma_contraction").at("fma_flags").get<std::string>()
+         << "): compare each with its namesake.\n\n";
     md << "Outcomes are judged by an exact oracle. *boundary*: the exact answer lies on an edge, "
           "a vertex, the plane or t = 0, where either answer is accepted. *leak*: a ray through "
           "the interior of a mesh (two triangles sharing an edge, a fan sharing a vertex) that "
