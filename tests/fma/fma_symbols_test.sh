@@ -20,8 +20,9 @@ symbols=$("$NM" --defined-only "$OBJ") || { echo "not ok - $NM cannot read $OBJ"
 failures=0
 shared=$(printf '%s\n' "$symbols" | awk -v exported="$exported" '
   $2 ~ /^[a-z]$/ && $2 != "u" && $2 != "v" && $2 != "w" { next }  # local symbols
-  $3 ~ /19rayrobust_fma_build/ { next }
-  $3 == exported { next }
+  { name = $3; sub(/^__odr_asan\./, "", name) }  # ODR indicators of AddressSanitizer
+  name ~ /19rayrobust_fma_build/ { next }
+  name == exported { next }
   { print $2, $3 }')
 if [ -z "$shared" ]; then
   echo "ok - every global symbol of the FMA build is its own (or $exported)"

@@ -115,7 +115,9 @@ void expect_twins_differ() {
   ASSERT_EQ(naive.name, "sphere.naive");
   const int sphere_tries = cases_until_they_differ(
       naive.kernel<T>(), twins<kernels::sphere_variants>[1].template kernel<T>(), sphere_case<T>,
-      [](const kernels::SphereHit<T>& h) { return std::array{fp::Bits<T>(h.hit), bits(h.t)}; });
+      [](const kernels::SphereHit<T>& h) {
+        return std::array{fp::Bits<T>(h.hit), bits(h.t)};
+      });
   EXPECT_GT(sphere_tries, 0) << "sphere.naive and its FMA twin agree bit for bit";
   std::printf("%s: first difference after %d triangle and %d sphere cases\n", fp::scalar_name<T>,
               triangle_tries, sphere_tries);

@@ -61,7 +61,8 @@ struct Erase;
 
 template <auto kernel, class R, class... Args>
 struct Erase<kernel, R (*)(Args...)> {
-  static_assert(std::is_trivially_copyable_v<R> && (std::is_trivially_copyable_v<std::remove_cvref_t<Args>> && ...),
+  static_assert(std::is_trivially_copyable_v<R> &&
+                    (std::is_trivially_copyable_v<std::remove_cvref_t<Args>> && ...),
                 "kernel arguments and results cross the FMA boundary as bytes");
 
   static void call(void* result, const void* const* arguments) {
@@ -71,7 +72,8 @@ struct Erase<kernel, R (*)(Args...)> {
     }(std::index_sequence_for<Args...>{});
   }
 
-  static constexpr ErasedKernel erased{&call, ::rayrobust::fma::layout_of<R, std::remove_cvref_t<Args>...>};
+  static constexpr ErasedKernel erased{
+      &call, ::rayrobust::fma::layout_of<R, std::remove_cvref_t<Args>...>};
 };
 
 template <auto& list>

@@ -45,8 +45,7 @@ const ErasedKernel& resolve(std::string_view name, std::string_view scalar,
                             std::span<const std::size_t> layout);
 
 // The twin of list[I] in scalar T: a function of exactly the plain kernel's type.
-template <auto& list, std::size_t I, class T,
-          class Kernel = decltype(list[I].template kernel<T>())>
+template <auto& list, std::size_t I, class T, class Kernel = decltype(list[I].template kernel<T>())>
 struct Twin;
 
 template <auto& list, std::size_t I, class T, class R, class... Args>
@@ -74,9 +73,11 @@ template <auto& list>
 inline constexpr auto twins = []<std::size_t... I>(std::index_sequence<I...>) {
   using V = std::remove_cvref_t<decltype(list[0])>;
   return std::array<V, sizeof...(I)>{
-      V{std::string_view(twin_name<list, I>.data(), twin_name<list, I>.size()),
-        &Twin<list, I, float>::call, &Twin<list, I, double>::call, list[I].claims, {}, {}, {},
-        build_tag}...};
+      V{.name = std::string_view(twin_name<list, I>.data(), twin_name<list, I>.size()),
+        .kernel_float = &Twin<list, I, float>::call,
+        .kernel_double = &Twin<list, I, double>::call,
+        .claims = list[I].claims,
+        .build = build_tag}...};
 }(std::make_index_sequence<std::size(list)>{});
 
 }  // namespace rayrobust::fma

@@ -125,7 +125,10 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // double). Hence the axis lies in one of the two triangles or on their common edge,
 // which both accept.
 // Precondition of the claim: the transformed coordinates and their products neither
-// overflow nor become subnormal (then the exact fallback is no longer exact).
+// overflow nor become subnormal (then the exact fallback is no longer exact); and no
+// contraction (the kernels' floating-point model): fused, a*b - c*d is
+// fma(a, b, -fl(c d)), not antisymmetric, and the FMA build's woop_watertight@fma leaks
+// on shared edges in float (measured; README, "Comparing with the FMA build").
 // `strict_last_edge` exists only for the deliberately wrong variant woop_strict_edge.
 template <class T, bool strict_last_edge = false>
 constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
