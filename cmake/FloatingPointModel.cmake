@@ -17,10 +17,10 @@ list(JOIN RAYROBUST_FP_FLAGS " " RAYROBUST_FP_FLAGS_STRING)
 # results appear as the variants `<name>@fma`. x86-64 only. GCC contracts only when it
 # optimises at -O2 or more (at -O0 and -O1 no FMA is formed), so that unit is always
 # compiled at -O2, whatever the build type.
+# -ffp-contract=fast comes after -fno-fast-math, which clang reads as -ffp-contract=on.
 set(RAYROBUST_FMA_FP_FLAGS ${RAYROBUST_FP_FLAGS})
 list(REMOVE_ITEM RAYROBUST_FMA_FP_FLAGS -ffp-contract=off)
-list(PREPEND RAYROBUST_FMA_FP_FLAGS -ffp-contract=fast)
-list(APPEND RAYROBUST_FMA_FP_FLAGS -mfma -O2)
+list(APPEND RAYROBUST_FMA_FP_FLAGS -ffp-contract=fast -mfma -O2)
 set(_rayrobust_fma_supported OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   include(CheckCXXCompilerFlag)

@@ -44,12 +44,14 @@ std::string unavailable_reason();
 const ErasedKernel& resolve(std::string_view name, std::string_view scalar,
                             std::span<const std::size_t> layout);
 
-// The twin of list[I] in scalar T: a function of exactly the plain kernel's type.
-template <auto& list, std::size_t I, class T, class Kernel = decltype(list[I].template kernel<T>())>
+// Twin<Kernel>::call<list, I, T>, the twin of list[I] in scalar T: a function of exactly
+// the plain kernel's type, Kernel.
+template <class Kernel>
 struct Twin;
 
-template <auto& list, std::size_t I, class T, class R, class... Args>
-struct Twin<list, I, T, R (*)(Args...)> {
+template <class R, class... Args>
+struct Twin<R (*)(Args...)> {
+  template <auto& list, std::size_t I, class T>
   static R call(Args... args) {
     static const ErasedKernel& kernel =
         resolve(list[I].name, fp::scalar_name<T>, layout_of<R, std::remove_cvref_t<Args>...>);
@@ -59,6 +61,10 @@ struct Twin<list, I, T, R (*)(Args...)> {
     return result;
   }
 };
+
+template <auto& list, std::size_t I, class T>
+inline constexpr auto twin_kernel =
+    &Twin<decltype(list[I].template kernel<T>())>::template call<list, I, T>;
 
 // `family.name@fma`, stored for the program's lifetime.
 template <auto& list, std::size_t I>
@@ -74,8 +80,8 @@ inline constexpr auto twins = []<std::size_t... I>(std::index_sequence<I...>) {
   using V = std::remove_cvref_t<decltype(list[0])>;
   return std::array<V, sizeof...(I)>{
       V{.name = std::string_view(twin_name<list, I>.data(), twin_name<list, I>.size()),
-        .kernel_float = &Twin<list, I, float>::call,
-        .kernel_double = &Twin<list, I, double>::call,
+        .kernel_float = twin_kernel<list, I, float>,
+        .kernel_double = twin_kernel<list, I, double>,
         .claims = list[I].claims,
         .build = build_tag}...};
 }(std::make_index_sequence<std::size(list)>{});
