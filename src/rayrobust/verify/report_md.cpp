@@ -680,6 +680,14 @@ ReportDoc build_report(const nlohmann::json& r) {
         " cases per class and scalar; every answer judged by an exact oracle. Built with " + str(env, "compiler") +
         " (kernels: `" + str(env, "kernel_fp_flags") + "`) at commit " + str(env, "git_commit") + ", on " +
         str(env, "cpu") + "."});
+    // Results files from before the FMA build have no "build" per kernel.
+    bool fma_twins = false;
+    for (const auto& k : r.value("kernels", nlohmann::json::array()))
+      fma_twins = fma_twins || k.value("build", "") == "fma";
+    if (fma_twins)
+      doc.preamble.push_back(Paragraph{"Kernels named `...@fma` are the same kernels from the FMA build (" +
+                                       env.at("fma_contraction").at("fma_flags").get<std::string>() +
+                                       "): compare each with its namesake."});
     std::vector<Tally> tallies;
     for (const auto& t : r.at("tallies")) tallies.push_back(Tally::from_json(t));
     doc.sections.push_back(summary_section(r, tallies));
