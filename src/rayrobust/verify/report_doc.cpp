@@ -36,9 +36,13 @@ std::string escape_html(const std::string& s) {
 // The inline Markdown the builder uses (`code`, **bold**), as HTML.
 std::string inline_html(const std::string& s) {
   std::string out;
-  bool code = false, bold = false;
+  bool code = false, bold = false, em = false;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '`') {
+    if (!code && s[i] == '*' && s.compare(i, 2, "**") != 0 &&
+        (em || (i + 1 < s.size() && s[i + 1] != ' ' && s.find('*', i + 1) != std::string::npos))) {
+      out += em ? "</em>" : "<em>";
+      em = !em;
+    } else if (s[i] == '`') {
       out += code ? "</code>" : "<code>";
       code = !code;
     } else if (!code && s.compare(i, 2, "**") == 0) {
@@ -53,6 +57,7 @@ std::string inline_html(const std::string& s) {
     }
   }
   if (code) out += "</code>";
+  if (em) out += "</em>";
   if (bold) out += "</strong>";
   return out;
 }
