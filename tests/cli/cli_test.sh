@@ -227,6 +227,27 @@ if [ "$rc" -eq 0 ] && [ -s "$small/report.md" ] && [ -s "$small/index.html" ] &&
 else
   fail "report writes report.md" "exit status: $rc" "stderr: $(head -c 400 "$WORK/small_report.err")"
 fi
+# A missing plotting library: a clear message naming the package; Markdown and HTML are
+# still written, without images. The fake interpreter is Debian's with matplotlib hidden.
+mkdir -p "$WORK/shadow/matplotlib"
+echo 'raise ImportError("hidden by the test")' >"$WORK/shadow/matplotlib/__init__.py"
+printf '#!/bin/sh\nPYTHONPATH=%s exec /usr/bin/python3 "$@"\n' "$WORK/shadow" >"$WORK/fakepy"
+chmod +x "$WORK/fakepy"
+cp -r "$small" "$WORK/noplot"
+run_rr noplot report --python "$WORK/fakepy" "$WORK/noplot"
+if [ "$rc" -eq 0 ] && grep -q "python3-matplotlib" "$WORK/noplot.err" && [ -s "$WORK/noplot/index.html" ] &&
+   grep -q "Plot not drawn" "$WORK/noplot/report.md" && ! grep -q "<img" "$WORK/noplot/index.html"; then
+  pass "without matplotlib: the message names python3-matplotlib, report.md and index.html are written without images"
+else
+  fail "without matplotlib: the message names python3-matplotlib, report.md and index.html are written without images" \
+    "exit status: $rc" "stderr: $(head -c 400 "$WORK/noplot.err")"
+fi
+run_rr nopython report --python /nonexistent/python3 "$WORK/noplot"
+if [ "$rc" -eq 0 ] && grep -q "plots skipped" "$WORK/nopython.err" && [ -s "$WORK/noplot/index.html" ]; then
+  pass "without the interpreter: plots skipped, said on stderr, the report still written"
+else
+  fail "without the interpreter: plots skipped, said on stderr, the report still written" "exit status: $rc"
+fi
 for heading in '### Family `triangle`' '## 6. Claims' '## 1. Summary'; do
   if grep -qF -- "$heading" "$small/report.md" 2>/dev/null; then
     pass "report.md contains \"$heading\""
