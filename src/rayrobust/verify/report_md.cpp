@@ -480,8 +480,8 @@ Section policies_section(const nlohmann::json& r, const std::vector<Tally>& tall
                                         "one curve per kernel and policy over its parameter",
                                {{"kind", "policy_secondary"}, {"scales", scales}, {"series", series}}});
     s.blocks.push_back(Heading{"The error box of `offset_error_bound` (pbrt-v4's gamma(7) bound), checked exactly"});
-    Table box{{"kernel", "scalar", "boxes", "contain the exact hit point", "meet the plane",
-               "offset origins not past the plane"},
+    Table box{{"kernel", "scalar", "boxes", "contain the exact hit point", "meet the surface",
+               "offset origins not past the surface"},
               {false, false, true, true, true, true},
               {}};
     for (const auto& key : s_order) {
@@ -492,9 +492,14 @@ Section policies_section(const nlohmann::json& r, const std::vector<Tally>& tall
           return it == x->counters.end() ? std::uint64_t(0) : it->second;
         };
         const auto n = get("bound_checked");
+        // Triangles count the plane and the exact hit point; spheres the surface only.
+        const bool sphere = x->counters.count("bound_misses_sphere") > 0;
         box.rows.push_back({"`" + x->kernel + "`", x->scalar, std::to_string(n),
-                            std::to_string(get("bound_contains_exact_hit")) + " (" + pct(get("bound_contains_exact_hit"), n) + ")",
-                            std::to_string(n - get("bound_misses_plane")), std::to_string(get("origin_not_past_plane"))});
+                            sphere ? std::string("- (not checked)")
+                                   : std::to_string(get("bound_contains_exact_hit")) + " (" +
+                                         pct(get("bound_contains_exact_hit"), n) + ")",
+                            std::to_string(n - get(sphere ? "bound_misses_sphere" : "bound_misses_plane")),
+                            std::to_string(get(sphere ? "origin_not_past_surface" : "origin_not_past_plane"))});
       }
     }
     s.blocks.push_back(box);
