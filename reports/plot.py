@@ -71,7 +71,7 @@ def margin(spec):
     names = list(classes.keys())
     cols = min(3, len(names)) or 1
     rows = (len(names) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.2 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.2 * rows), squeeze=False, constrained_layout=True)
     for i, cls in enumerate(names):
         ax = axes[i // cols][i % cols]
         for s in classes[cls]:
@@ -93,7 +93,7 @@ def ulp_map(spec):
     maps = spec["maps"]
     cols = min(3, len(maps)) or 1
     rows = (len(maps) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.4 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.4 * rows), squeeze=False, constrained_layout=True)
     legend = maps[0]["legend"]
     colours = {"correct_miss": "#e8e8e8", "correct_hit": "#8ab6d6", "false_hit": "#d62728",
                "false_miss": "#ff9f1c", "boundary": "#2ca02c", "wrong_root": "#9467bd",
@@ -111,7 +111,7 @@ def ulp_map(spec):
     for j in range(len(maps), rows * cols):
         axes[j // cols][j % cols].axis("off")
     handles = [matplotlib.patches.Patch(color=colours.get(n, "#777777"), label=n) for n in legend]
-    fig.legend(handles=handles, loc="lower center", ncol=len(legend), fontsize=7)
+    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=len(legend), fontsize=7)
     fig.suptitle(f"{maps[0]['map']}, {maps[0]['scalar']}: 256 x 256 one-ULP steps of the direction")
     return fig
 
@@ -147,7 +147,7 @@ def policy_secondary(spec):
     scales = spec["scales"]
     cols = 3
     rows = (len(scales) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.6 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.6 * rows), squeeze=False, constrained_layout=True)
     for i, sc in enumerate(scales):
         ax = axes[i // cols][i % cols]
         for s in spec["series"]:
