@@ -13,7 +13,7 @@ mkdir -p "$(dirname "$out")"
 url="file://$(cd "$dir" && pwd)/index.html"
 "$chrome" --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1366,900 \
   --virtual-time-budget=10000 --screenshot="$out-top.png" "$url" >/dev/null 2>&1
-"$chrome" --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1366,12000 \
+"$chrome" --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1366,5000 \
   --virtual-time-budget=10000 --screenshot="$out-full.png" "$url" >/dev/null 2>&1
 echo "$out-top.png"
 echo "$out-full.png"
