@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
+#include <string>
 #include <string_view>
 
 namespace rayrobust::verify {
@@ -15,6 +17,10 @@ enum class SpawnKind { reflect, shadow, transmit };
 enum class NearbyKind { none, parallel, corner, shell, enclosing };
 std::string_view to_string(SpawnKind k);
 std::string_view to_string(NearbyKind k);  // defined in triangle_secondary.cpp
+// The kinds from their names in a case file; throw CaseFormatError (case_io.hpp) naming
+// the names allowed. A family accepts only the nearby kinds it generates.
+SpawnKind spawn_from_name(const std::string& name);
+NearbyKind nearby_from_name(const std::string& name, std::initializer_list<NearbyKind> allowed);
 
 // Strata of the secondary class: case i has scale 2^secondary_scales[i mod 6] and sits
 // 2^secondary_distances[(i / 6) mod 3] scene sizes from the coordinate origin (0: within

@@ -34,6 +34,21 @@ std::string_view to_string(NearbyKind k) {
   return "?";
 }
 
+SpawnKind spawn_from_name(const std::string& name) {
+  for (const auto k : {SpawnKind::reflect, SpawnKind::shadow, SpawnKind::transmit})
+    if (to_string(k) == name) return k;
+  throw CaseFormatError("\"spawn\" must be reflect, shadow or transmit");
+}
+
+NearbyKind nearby_from_name(const std::string& name, std::initializer_list<NearbyKind> allowed) {
+  std::string names = "none";
+  for (const auto k : allowed) names += std::string(", ") + std::string(to_string(k));
+  if (name == "none") return NearbyKind::none;
+  for (const auto k : allowed)
+    if (to_string(k) == name) return k;
+  throw CaseFormatError("\"nearby\" must be one of " + names);
+}
+
 namespace {
 
 using geom::Vec3;
@@ -382,18 +397,10 @@ TriangleSecondaryCase<T> secondary_from(const nlohmann::json& j) {
   };
   c.surface = tri("surface");
   c.primary = ray_from<T>(j);
-  const auto spawn_name = j.value("spawn", std::string());
-  if (spawn_name == "reflect") c.spawn = SpawnKind::reflect;
-  else if (spawn_name == "shadow") c.spawn = SpawnKind::shadow;
-  else if (spawn_name == "transmit") c.spawn = SpawnKind::transmit;
-  else throw CaseFormatError("\"spawn\" must be reflect, shadow or transmit");
+  c.spawn = spawn_from_name(j.value("spawn", std::string()));
   if (c.spawn == SpawnKind::shadow) c.light = vec_from<T>(j.at("light"), "light");
-  const auto nearby = j.value("nearby", std::string("none"));
-  if (nearby == "none") c.nearby = NearbyKind::none;
-  else if (nearby == "parallel") c.nearby = NearbyKind::parallel;
-  else if (nearby == "corner") c.nearby = NearbyKind::corner;
-  else if (nearby == "shell") c.nearby = NearbyKind::shell;
-  else throw CaseFormatError("\"nearby\" must be none, parallel, corner or shell");
+  c.nearby = nearby_from_name(j.value("nearby", std::string("none")),
+                              {NearbyKind::parallel, NearbyKind::corner, NearbyKind::shell});
   if (c.nearby != NearbyKind::none) c.near_surface = tri("near_surface");
   c.scale_log2 = j.value("scale_log2", 0);
   c.distance_log2 = j.value("distance_log2", 0);
