@@ -1,4 +1,4 @@
-# The verifier: generators, checker, tallies, campaigns. Links the oracle (the
+# The verifier: family specs, generators, campaigns, replay. Links the oracle (the
 # judge) and the header-only kernels (the judged).
 add_library(rayrobust_verify STATIC family.cpp tally.cpp case_io.cpp campaign.cpp report_md.cpp report_doc.cpp
             recommend.cpp ulp_maps.cpp)
@@ -7,10 +7,13 @@ target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${P
 target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma rayrobust_oracle
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE rayrobust::warnings)
 
-# One line per family: its traits, generators and checker.
-target_sources(rayrobust_verify PRIVATE triangle_family.cpp triangle_generators.cpp triangle_check.cpp triangle_secondary.cpp)
-target_sources(rayrobust_verify PRIVATE sphere_family.cpp sphere_generators.cpp sphere_check.cpp sphere_secondary.cpp)
-target_sources(rayrobust_verify PRIVATE plane_family.cpp plane_generators.cpp plane_check.cpp)
-target_sources(rayrobust_verify PRIVATE quadric_family.cpp quadric_generators.cpp quadric_check.cpp)
-target_sources(rayrobust_verify PRIVATE convex_family.cpp convex_generators.cpp convex_check.cpp)
-target_sources(rayrobust_verify PRIVATE cylinder_family.cpp cylinder_generators.cpp cylinder_check.cpp)
+# Secondary rays, over the surfaces of the triangle and the sphere.
+target_sources(rayrobust_verify PRIVATE triangle_secondary.cpp sphere_secondary.cpp)
+
+# One line per family: its spec's registration and its generators (families/).
+target_sources(rayrobust_verify PRIVATE families/triangle.cpp families/triangle_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/sphere.cpp families/sphere_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/plane.cpp families/plane_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/quadric.cpp families/quadric_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/convex.cpp families/convex_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/cylinder.cpp families/cylinder_generators.cpp)

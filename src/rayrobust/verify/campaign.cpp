@@ -14,7 +14,7 @@
 
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/triangle_check.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/report_md.hpp"
 #include "rayrobust/verify/strata.hpp"

@@ -91,58 +91,10 @@ nlohmann::json case_json_header(std::string_view family, const CaseOrigin& origi
           {"class", origin.cls}, {"index", origin.index}};
 }
 
-namespace {
-template <class T>
-TriangleCase<T> triangle_case_from(const nlohmann::json& j) {
-  TriangleCase<T> c;
-  c.ray = ray_from<T>(j);
-  if (!j.contains("triangles") || !j["triangles"].is_array() || j["triangles"].empty() ||
-      j["triangles"].size() > max_mesh_triangles)
-    throw CaseFormatError("\"triangles\" must be an array of 1 to " +
-                          std::to_string(max_mesh_triangles) + " triangles");
-  c.count = j["triangles"].size();
-  for (std::size_t i = 0; i < c.count; ++i) {
-    const auto& t = j["triangles"][i];
-    const std::string what = "triangles[" + std::to_string(i) + "]";
-    if (!t.is_array() || t.size() != 3) throw CaseFormatError(what + " must have 3 vertices");
-    c.triangles[i] = {vec_from<T>(t[0], what + "[0]"), vec_from<T>(t[1], what + "[1]"),
-                      vec_from<T>(t[2], what + "[2]")};
-  }
-  return c;
-}
-}  // namespace
-
-template <fp::Scalar T>
-nlohmann::json case_to_json(const TriangleCase<T>& c, const CaseOrigin& origin) {
-  nlohmann::json tris = nlohmann::json::array();
-  for (const auto& t : c.mesh()) tris.push_back({vec_json(t.v0), vec_json(t.v1), vec_json(t.v2)});
-  auto j = case_json_header<T>("triangle", origin);
-  j["ray"] = ray_json(c.ray);
-  j["triangles"] = tris;
-  return j;
-}
-
-LoadedCase case_from_json(const nlohmann::json& j) {
-  const auto h = case_header(j);
-  if (h.family != "triangle") throw CaseFormatError("not a triangle case: family \"" + h.family + "\"");
-  LoadedCase out;
-  out.family = h.family;
-  out.scalar = h.scalar;
-  out.origin = h.origin;
-  if (out.scalar == "float") {
-    out.triangle_case = triangle_case_from<float>(j);
-  } else {
-    out.triangle_case = triangle_case_from<double>(j);
-  }
-  return out;
-}
-
 template std::string hex<float>(float);
 template std::string hex<double>(double);
 template float parse_scalar<float>(const std::string&);
 template double parse_scalar<double>(const std::string&);
-template nlohmann::json case_to_json<float>(const TriangleCase<float>&, const CaseOrigin&);
-template nlohmann::json case_to_json<double>(const TriangleCase<double>&, const CaseOrigin&);
 
 }  // namespace rayrobust::verify
 

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-#include <variant>
 
-#include "rayrobust/verify/triangle_case.hpp"
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
 
 namespace rayrobust::verify {
 
@@ -45,17 +45,5 @@ template <fp::Scalar T>
 geom::Ray<T> ray_from(const nlohmann::json& case_file);  // its "ray" object
 template <fp::Scalar T>
 T scalar_from(const nlohmann::json& j, const std::string& what);
-
-template <fp::Scalar T>
-nlohmann::json case_to_json(const TriangleCase<T>& c, const CaseOrigin& origin);
-
-struct LoadedCase {
-  std::string family, scalar;
-  CaseOrigin origin;
-  std::variant<TriangleCase<float>, TriangleCase<double>> triangle_case;
-};
-
-// Throws CaseFormatError naming the first problem found.
-LoadedCase case_from_json(const nlohmann::json& j);
 
 }  // namespace rayrobust::verify

@@ -12,8 +12,8 @@
 #include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/policy/offset.hpp"
 #include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/sphere_case.hpp"
-#include "rayrobust/verify/triangle_check.hpp"
+#include "rayrobust/verify/families/sphere.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 
 namespace rayrobust::verify {
 

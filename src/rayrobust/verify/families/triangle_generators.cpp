@@ -16,7 +16,7 @@
 #include "rayrobust/geom/vec3.hpp"
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/strata.hpp"
-#include "rayrobust/verify/triangle_case.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 
 namespace rayrobust::verify {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/cylinder_case.hpp"
+#include "rayrobust/verify/families/cylinder.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {

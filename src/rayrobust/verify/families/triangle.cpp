@@ -1,9 +1,12 @@
-#include "rayrobust/verify/triangle_check.hpp"
+// The triangle family: the truth of a mesh, outcomes, case files and registration.
+#include "rayrobust/verify/families/triangle.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include "oracle/triangle_oracle.hpp"
+#include "rayrobust/verify/family_impl.hpp"
+#include "rayrobust/verify/triangle_secondary.hpp"
 
 namespace rayrobust::verify {
 
@@ -34,8 +37,8 @@ bool has_point(const oracle::TriangleVerdict& v) {
 }
 }  // namespace
 
-template <fp::Scalar T>
-TriangleTruth judge(const TriangleCase<T>& c, bool exact_strings) {
+template <class T>
+TriangleTruth TriangleSpec::judge(const TriangleCase<T>& c, bool exact_strings) {
   TriangleTruth truth;
   truth.count = c.count;
   if (!finite_case(c)) {
@@ -87,8 +90,8 @@ KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase
   return run_kernel_with(kernel, c);
 }
 
-template <fp::Scalar T>
-CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& a) {
+template <class T>
+CaseResult TriangleSpec::classify(const TriangleTruth& truth, const KernelAnswer<T>& a) {
   using std::isfinite;
   if (a.hit && !(isfinite(a.t) && isfinite(a.b0) && isfinite(a.b1) && isfinite(a.b2)))
     return {Outcome::nonfinite};
@@ -102,13 +105,78 @@ CaseResult classify(const TriangleTruth& truth, const KernelAnswer<T>& a) {
   return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
 }
 
-template TriangleTruth judge<float>(const TriangleCase<float>&, bool);
-template TriangleTruth judge<double>(const TriangleCase<double>&, bool);
+template TriangleTruth TriangleSpec::judge<float>(const TriangleCase<float>&, bool);
+template TriangleTruth TriangleSpec::judge<double>(const TriangleCase<double>&, bool);
 template KernelAnswer<float> run_kernel<float>(kernels::TriangleKernel<float>,
                                                const TriangleCase<float>&);
 template KernelAnswer<double> run_kernel<double>(kernels::TriangleKernel<double>,
                                                  const TriangleCase<double>&);
-template CaseResult classify<float>(const TriangleTruth&, const KernelAnswer<float>&);
-template CaseResult classify<double>(const TriangleTruth&, const KernelAnswer<double>&);
+template CaseResult TriangleSpec::classify<float>(const TriangleTruth&, const KernelAnswer<float>&);
+template CaseResult TriangleSpec::classify<double>(const TriangleTruth&, const KernelAnswer<double>&);
+
+namespace {
+template <class T>
+TriangleCase<T> triangle_case_from(const nlohmann::json& j) {
+  TriangleCase<T> c;
+  c.ray = ray_from<T>(j);
+  if (!j.contains("triangles") || !j["triangles"].is_array() || j["triangles"].empty() ||
+      j["triangles"].size() > max_mesh_triangles)
+    throw CaseFormatError("\"triangles\" must be an array of 1 to " +
+                          std::to_string(max_mesh_triangles) + " triangles");
+  c.count = j["triangles"].size();
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const auto& t = j["triangles"][i];
+    const std::string what = "triangles[" + std::to_string(i) + "]";
+    if (!t.is_array() || t.size() != 3) throw CaseFormatError(what + " must have 3 vertices");
+    c.triangles[i] = {vec_from<T>(t[0], what + "[0]"), vec_from<T>(t[1], what + "[1]"),
+                      vec_from<T>(t[2], what + "[2]")};
+  }
+  return c;
+}
+}  // namespace
+
+template <class T>
+nlohmann::json TriangleSpec::case_to_json(const TriangleCase<T>& c, const CaseOrigin& origin) {
+  nlohmann::json tris = nlohmann::json::array();
+  for (const auto& t : c.mesh()) tris.push_back({vec_json(t.v0), vec_json(t.v1), vec_json(t.v2)});
+  auto j = case_json_header<T>("triangle", origin);
+  j["ray"] = ray_json(c.ray);
+  j["triangles"] = tris;
+  return j;
+}
+template nlohmann::json TriangleSpec::case_to_json<float>(const TriangleCase<float>&, const CaseOrigin&);
+template nlohmann::json TriangleSpec::case_to_json<double>(const TriangleCase<double>&, const CaseOrigin&);
+
+std::variant<TriangleCase<float>, TriangleCase<double>> TriangleSpec::case_from_json(const nlohmann::json& j) {
+  if (case_header(j).scalar == "float") return triangle_case_from<float>(j);
+  return triangle_case_from<double>(j);
+}
+
+struct TriangleSpec::Secondary {
+  static UnitResult run_unit(std::uint64_t seed, const std::string& scalar, std::uint64_t begin,
+                             std::uint64_t end, const std::vector<std::string>& names,
+                             const std::vector<policy::Policy>& points) {
+    // Only correct variants have bounded forms; the wrong ones are not spawned from.
+    std::vector<std::string> bounded;
+    for (const auto& n : names)
+      for (const auto& v : bounded_variants)
+        if (v.name == n) bounded.push_back(n);
+    return run_triangle_secondary(seed, scalar, begin, end, bounded, points);
+  }
+  static nlohmann::json case_json(std::uint64_t seed, std::uint64_t index, const std::string& scalar) {
+    const CaseOrigin o{seed, "secondary", index};
+    return scalar == "float" ? secondary_case_json(generate_triangle_secondary<float>(seed, index), o)
+                             : secondary_case_json(generate_triangle_secondary<double>(seed, index), o);
+  }
+  static bool is_case(const nlohmann::json& j) { return is_secondary_case(j); }
+  static void replay(const nlohmann::json& j, std::ostream& out) { replay_triangle_secondary(j, out); }
+};
+
+static_assert(FamilySpec<TriangleSpec>);
+
+const Family& triangle_family() {
+  static const FamilyImpl<TriangleSpec> family;
+  return family;
+}
 
 }  // namespace rayrobust::verify

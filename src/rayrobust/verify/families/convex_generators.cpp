@@ -14,7 +14,7 @@
 #include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/convex_case.hpp"
+#include "rayrobust/verify/families/convex.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {

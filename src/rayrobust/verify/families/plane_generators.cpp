@@ -11,7 +11,7 @@
 #include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/plane_case.hpp"
+#include "rayrobust/verify/families/plane.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {

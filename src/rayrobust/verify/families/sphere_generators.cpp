@@ -8,7 +8,7 @@
 #include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/sphere_case.hpp"
+#include "rayrobust/verify/families/sphere.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {

@@ -21,7 +21,7 @@
 #include <string>
 
 #include "rayrobust/verify/counter_rng.hpp"
-#include "rayrobust/verify/quadric_case.hpp"
+#include "rayrobust/verify/families/quadric.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {

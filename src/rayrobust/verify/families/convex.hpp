@@ -1,0 +1,130 @@
+// The convex family: a ray and a convex polyhedron given as the intersection of up to 16
+// half-spaces (the seed's Kay-Kajiya method). Its cases, classes, generators and spec.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <string_view>
+
+#include "oracle/convex_oracle.hpp"
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/convex.hpp"
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/policy/policy.hpp"
+#include "rayrobust/verify/family_spec.hpp"
+#include "rayrobust/verify/primitive_spec.hpp"
+
+namespace rayrobust::verify {
+
+struct ConvexSpec;
+
+template <fp::Scalar T>
+struct ConvexCase {
+  using Spec = ConvexSpec;
+  geom::Ray<T> ray;
+  geom::ConvexPolyhedron<T> poly;
+};
+
+inline constexpr std::string_view convex_classes[] = {
+    "generic",         // random polyhedra of 4..16 faces, origin a few sizes away
+    "parallel_plane",  // rays 2^-60 .. 2^0 off a face's plane, exactly in it, parallel
+    "near_edge",       // lattice polyhedra, aimed 2^-60 .. 2^0 off a point on an edge
+    "near_vertex",     // ... off a vertex (exact hits on them included)
+    "inside_origin",   // the origin inside, 2^-60 .. 2^0 inside a face, or on it
+    "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
+    "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
+};
+
+template <fp::Scalar T>
+ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
+
+struct ConvexSpec : PrimitiveSpec<ConvexSpec> {
+  static constexpr std::string_view name = "convex";
+  static constexpr auto& classes = convex_classes;
+  static constexpr auto& variants = kernels::convex_variants;
+  static constexpr auto& wrong_variants = kernels::convex_wrong_variants;
+  static constexpr auto& bounded_variants = kernels::convex_bounded_variants;
+  template <class T>
+  using Case = ConvexCase<T>;
+  using Verdict = oracle::ConvexVerdict;
+  using Truth = PrimitiveTruth<Verdict, ConvexSpec>;
+  template <class T>
+  using Answer = kernels::ConvexHit<T>;
+
+  // The slab policies (conservative far parameter, face tolerance) where decisions
+  // turn on nearly equal parameters: rays nearly parallel to a face, and aimed at edges
+  // and vertices, where the parameters of two faces meet.
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    if (k != policy::Kind::conservative && k != policy::Kind::edge_tolerance) return false;
+    return cls == "parallel_plane" || cls == "near_edge" || cls == "near_vertex";
+  }
+
+  template <class T>
+  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
+    return generate_convex_case<T>(seed, cls, index);
+  }
+  template <class C>
+  static auto& primitive(C& c) {
+    return c.poly;
+  }
+  // The faces in use: `count`, clamped to the polyhedron's capacity (a case file or raw
+  // fuzz bytes may say more).
+  template <class P>
+  static std::size_t face_count(const P& p) {
+    return std::min(p.count, p.normal.size());
+  }
+  template <class P, class F>
+  static void fields(P& p, F&& f) {
+    for (std::size_t i = 0; i < face_count(p); ++i) {
+      f("normal", p.normal[i]);
+      f("offset", p.offset[i]);
+    }
+  }
+  static constexpr std::string_view other_key = "other_end";
+  // Faces are a top-level array of {normal, offset} objects.
+  static void require_primitive(const nlohmann::json& j) {
+    if (!j.contains("faces") || !j["faces"].is_array()) throw CaseFormatError("missing array \"faces\"");
+    if (j["faces"].size() > geom::ConvexPolyhedron<double>::max_faces)
+      throw CaseFormatError("more than 16 faces");
+  }
+  template <fp::Scalar T>
+  static void primitive_to_json(const geom::ConvexPolyhedron<T>& p, nlohmann::json& j) {
+    nlohmann::json faces = nlohmann::json::array();
+    for (std::size_t i = 0; i < face_count(p); ++i)
+      faces.push_back({{"normal", vec_json(p.normal[i])}, {"offset", hex(p.offset[i])}});
+    j["faces"] = faces;
+  }
+  template <fp::Scalar T>
+  static void primitive_from_json(const nlohmann::json& j, geom::ConvexPolyhedron<T>& p) {
+    for (const auto& f : j["faces"]) {
+      if (!f.is_object()) throw CaseFormatError("a face is not an object");
+      p.normal[p.count] = vec_from<T>(f.value("normal", nlohmann::json()), "faces.normal");
+      p.offset[p.count] = scalar_from<T>(f.value("offset", nlohmann::json()), "faces.offset");
+      ++p.count;
+    }
+  }
+  static Verdict oracle(const geom::Ray<double>& r, const geom::ConvexPolyhedron<double>& p,
+                        const oracle::Request& q) {
+    return oracle::judge_convex(r, p, q);
+  }
+  template <class A>
+  static void answer_extras_json(const A& a, nlohmann::json& j) {
+    j["face"] = a.face;
+  }
+  static void verdict_json(const Verdict& v, nlohmann::json& j) {
+    j["face"] = v.face;
+    j["entering"] = v.entering;
+  }
+  static void describe_decision(const Verdict& v, std::ostream& out) {
+    if (v.decision == oracle::Decision::hit)
+      out << (v.entering ? ", entering" : ", leaving (origin inside)") << " through face " << v.face;
+  }
+  static void describe_exact(const Verdict& v, std::ostream& out) {
+    if (!v.lo_exact.empty() || !v.hi_exact.empty())
+      out << "; the line is inside on [" << (v.lo_exact.empty() ? "-inf" : v.lo_exact) << ", "
+          << (v.hi_exact.empty() ? "+inf" : v.hi_exact) << "]";
+  }
+};
+
+}  // namespace rayrobust::verify

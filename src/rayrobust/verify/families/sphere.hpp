@@ -1,0 +1,89 @@
+// The sphere family: a ray and a sphere. Its cases, classes, generators and spec.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+#include <string_view>
+
+#include "oracle/sphere_oracle.hpp"
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/geom/sphere.hpp"
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/policy/policy.hpp"
+#include "rayrobust/verify/family_spec.hpp"
+#include "rayrobust/verify/primitive_spec.hpp"
+
+namespace rayrobust::verify {
+
+struct SphereSpec;
+
+template <fp::Scalar T>
+struct SphereCase {
+  using Spec = SphereSpec;
+  geom::Ray<T> ray;
+  geom::Sphere<T> sphere;
+};
+
+inline constexpr std::string_view sphere_classes[] = {
+    "generic",        // origin a few radii away, aim in or near the sphere
+    "grazing",        // normalised discriminant 2^-60 .. 2^0 either side, exact tangents
+    "inside_origin",  // the origin inside, near the surface from inside, exactly on it
+    "far_origin",     // the origin 10^1 .. 10^8 radii from the sphere (strata)
+    "extreme_scale",  // the case scaled by 2^-60 .. 2^60, and into the subnormals
+};
+
+template <fp::Scalar T>
+SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
+
+struct SphereSpec : PrimitiveSpec<SphereSpec> {
+  static constexpr std::string_view name = "sphere";
+  static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
+  static constexpr auto& variants = kernels::sphere_variants;
+  static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;
+  template <class T>
+  using Case = SphereCase<T>;
+  using Verdict = oracle::SphereVerdict;
+  using Truth = PrimitiveTruth<Verdict, SphereSpec>;
+  template <class T>
+  using Answer = kernels::SphereHit<T>;
+
+  // Policies apply to the secondary class only (primary sphere rays are not swept).
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    return cls == "secondary" && std::ranges::find(policy::secondary_kinds, k) !=
+                                     std::end(policy::secondary_kinds);
+  }
+
+  struct Secondary;  // families/sphere.cpp
+
+  template <class T>
+  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
+    return generate_sphere_case<T>(seed, cls, index);
+  }
+  template <class C>
+  static auto& primitive(C& c) {
+    return c.sphere;
+  }
+  static constexpr std::string_view primitive_key = "sphere";
+  static constexpr std::string_view other_key = "other_root";
+  template <class P, class F>
+  static void fields(P& s, F&& f) {
+    f("centre", s.centre);
+    f("radius", s.radius);
+  }
+  static Verdict oracle(const geom::Ray<double>& r, const geom::Sphere<double>& s,
+                        const oracle::Request& q) {
+    return oracle::judge_sphere(r, s, q);
+  }
+  static void verdict_json(const Verdict& v, nlohmann::json& j) { j["root"] = v.root; }
+  static void describe_decision(const Verdict& v, std::ostream& out) {
+    if (v.decision == oracle::Decision::hit)
+      out << ", root " << (v.root == 1 ? "near" : "far (origin inside)");
+  }
+  static void describe_exact(const Verdict& v, std::ostream& out) {
+    if (!v.x_exact.empty()) out << "; roots X -+ sqrt(Z), X = " << v.x_exact << ", Z = " << v.z_exact;
+  }
+};
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,235 @@
+// The triangle family: a ray and a triangle, or a ray and a small mesh (two triangles
+// sharing an edge, a fan sharing a vertex) for the leak classes. Its cases, classes,
+// generators, truth (the mesh seen as one surface) and spec.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <variant>
+
+#include "oracle/verdict.hpp"
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/geom/triangle.hpp"
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/policy/apply.hpp"
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/family_spec.hpp"
+#include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/outcome.hpp"
+#include "rayrobust/verify/primitive_spec.hpp"
+#include "rayrobust/verify/tally.hpp"
+
+namespace rayrobust::verify {
+
+
+inline constexpr std::size_t max_mesh_triangles = 8;
+
+struct TriangleSpec;
+
+template <fp::Scalar T>
+struct TriangleCase {
+  using Spec = TriangleSpec;
+  geom::Ray<T> ray;
+  std::array<geom::Triangle<T>, max_mesh_triangles> triangles{};
+  std::size_t count = 1;
+
+  std::span<const geom::Triangle<T>> mesh() const { return {triangles.data(), count}; }
+};
+
+// The classes of generated ray-triangle cases, in the order they are listed.
+inline constexpr std::string_view triangle_classes[] = {
+    "generic",        // origin within a few sizes of a random triangle, aim in or near it
+    "near_edge",      // aim a point exactly on an edge, moved off it by 2^-60 .. 2^0
+    "near_vertex",    // the same at a vertex
+    "parallel_plane", // direction within 2^-60 .. 2^0 of the plane; exactly parallel too
+    "far_origin",     // a generic case translated by 10^1 .. 10^8 times its size (strata)
+    "shared_edge",    // two triangles sharing an edge, the ray at or near it
+    "shared_vertex",  // a closed fan of 3 to 8 triangles, the ray at or near its centre
+};
+
+bool is_triangle_class(std::string_view name);
+
+// Case `index` of class `cls` for campaign seed `seed`: a pure function of the four.
+template <fp::Scalar T>
+TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
+                                       std::uint64_t index);
+
+
+
+// The exact answer for a whole case (one triangle, or a mesh seen as one surface).
+struct TriangleTruth {
+  using Spec = TriangleSpec;
+  std::array<oracle::TriangleVerdict, max_mesh_triangles> verdicts;
+  std::size_t count = 0;
+  bool must_hit = false;  // a triangle is hit, or the point is on an edge or vertex shared by two
+  bool may_hit = false;   // some answer is on a boundary
+  // The mesh folds over as seen from the ray (its triangles face the ray with
+  // different signs): the shared edge is a silhouette, and a miss there is a false
+  // miss at the mesh's outline, not a leak through its surface.
+  bool silhouette = false;
+  double t_double = 0;    // the nearest exact t (hit or boundary point), correctly rounded
+  float t_float = 0;
+  // Signed margin of the case: for meshes, the largest of the triangles' margins
+  // (compared by sign, then bucket), so a point near a shared edge has the small
+  // margin of its distance from that edge.
+  int margin_sign = 0;
+  int margin_bucket = oracle::zero_margin_bucket;
+  double margin = 0;
+  bool filter_decided = true;  // every verdict decided by the interval filter
+  bool input_finite = true;    // false: non-finite input, no exact answer exists
+
+  template <class T>
+  T t() const {
+    if constexpr (std::is_same_v<T, float>) {
+      return t_float;
+    } else {
+      return t_double;
+    }
+  }
+};
+
+
+// What a kernel said about a whole case: the nearest of its hits on the mesh.
+template <fp::Scalar T>
+struct KernelAnswer {
+  bool hit = false;
+  T t{}, b0{}, b1{}, b2{};
+  int triangle = -1;
+};
+
+template <fp::Scalar T>
+KernelAnswer<T> run_kernel(kernels::TriangleKernel<T> kernel, const TriangleCase<T>& c);
+
+// The same with any callable kernel(ray, triangle) -> TriangleHit<T> (a bounded kernel
+// with its bounds bound).
+template <fp::Scalar T, class F>
+KernelAnswer<T> run_kernel_with(F&& kernel, const TriangleCase<T>& c) {
+  KernelAnswer<T> best;
+  for (std::size_t i = 0; i < c.count; ++i) {
+    const auto h = kernel(c.ray, c.triangles[i]);
+    // A NaN t never compares less, so a non-finite hit is kept only when it is the
+    // first; it is still reported.
+    if (h.hit && (!best.hit || h.t < best.t || std::isnan(h.t))) {
+      best = {true, h.t, h.b0, h.b1, h.b2, static_cast<int>(i)};
+      if (std::isnan(h.t)) break;
+    }
+  }
+  return best;
+}
+
+
+// The sign of a margin bucket comparison key: orders margins from most negative to
+// most positive, with exact boundaries (zero) in the middle.
+std::int64_t margin_key(int sign, int bucket);
+
+
+struct TriangleSpec {
+  static constexpr std::string_view name = "triangle";
+  static constexpr auto& classes = with_secondary<triangle_classes>;  // verify/secondary/
+  static constexpr auto& variants = kernels::triangle_variants;
+  static constexpr auto& wrong_variants = kernels::triangle_wrong_variants;
+  static constexpr auto& bounded_variants = kernels::triangle_bounded_variants;
+
+  // Primary rays: edge tolerances where cases sit at edges and vertices, t_min where
+  // origins come near the plane.
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    using policy::Kind;
+    if (cls == "secondary")
+      return std::find(std::begin(policy::secondary_kinds), std::end(policy::secondary_kinds), k) !=
+             std::end(policy::secondary_kinds);
+    if (k == Kind::edge_tolerance)
+      return cls == "near_edge" || cls == "near_vertex" || cls == "shared_edge" || cls == "shared_vertex";
+    if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "generic" || cls == "parallel_plane";
+    return false;
+  }
+  template <class T>
+  static KernelAnswer<T> run_bounded(const kernels::Variant<kernels::TriangleBoundedKernel>& v,
+                                     const TriangleCase<T>& c, const policy::Policy& p) {
+    const auto b = policy::bounds_for<T>(p, [&] { return magnitude(c); });
+    const auto k = v.template kernel<T>();
+    return run_kernel_with([&](const geom::Ray<T>& r, const geom::Triangle<T>& tri) { return k(r, tri, b); }, c);
+  }
+  // The case's magnitude: the largest |coordinate| of the ray's origin and the mesh.
+  template <class T>
+  static T magnitude(const TriangleCase<T>& c) {
+    T m = std::max({std::abs(c.ray.origin.x), std::abs(c.ray.origin.y), std::abs(c.ray.origin.z)});
+    for (const auto& t : c.mesh())
+      for (const auto& v3 : {t.v0, t.v1, t.v2}) m = std::max({m, std::abs(v3.x), std::abs(v3.y), std::abs(v3.z)});
+    return m;
+  }
+
+  struct Secondary;  // families/triangle.cpp
+
+  template <class T>
+  using Case = TriangleCase<T>;
+  using Truth = TriangleTruth;
+  template <class T>
+  using Answer = KernelAnswer<T>;
+
+  template <class T>
+  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
+    return generate_triangle_case<T>(seed, cls, index);
+  }
+  template <class T>
+  static Answer<T> run(const kernels::TriangleVariant& v, const Case<T>& c) {
+    return run_kernel(v.template kernel<T>(), c);
+  }
+  template <class T>
+  static Truth judge(const Case<T>& c, bool exact_strings);  // families/triangle.cpp
+  template <class T>
+  static CaseResult classify(const Truth& truth, const Answer<T>& answer);
+  template <class T>
+  static nlohmann::json case_to_json(const Case<T>& c, const CaseOrigin& o);
+  static std::variant<Case<float>, Case<double>> case_from_json(const nlohmann::json& j);
+  template <class T>
+  static nlohmann::json answer_json(const Answer<T>& a) {
+    if (!a.hit) return {{"hit", false}};
+    return {{"hit", true}, {"t", hex(a.t)}, {"t_decimal", json_number(double(a.t))},
+            {"barycentric", {hex(a.b0), hex(a.b1), hex(a.b2)}}, {"triangle", a.triangle}};
+  }
+  template <class T>
+  static nlohmann::json truth_json(const Truth& t) {
+    nlohmann::json verdicts = nlohmann::json::array();
+    for (std::size_t i = 0; i < t.count; ++i) {
+      const auto& v = t.verdicts[i];
+      verdicts.push_back({{"decision", oracle::to_string(v.decision)},
+                          {"boundary", oracle::to_string(v.boundary)},
+                          {"margin_bucket", bucket_key(v.margin_bucket)}});
+    }
+    nlohmann::json j = {{"must_hit", t.must_hit},
+                        {"may_hit", t.may_hit},
+                        {"silhouette", t.silhouette},
+                        {"margin", json_number(t.margin)},
+                        {"margin_bucket", bucket_key(t.margin_bucket)},
+                        {"verdicts", verdicts}};
+    if (std::isfinite(t.template t<T>())) j["t"] = hex(t.template t<T>());
+    return j;
+  }
+  template <class T>
+  static void describe(const Case<T>&, const Truth& truth, std::ostream& out) {
+    if (!truth.input_finite) return describe_nonfinite_input(out);
+    out << "exact: " << (truth.must_hit ? "hit" : truth.may_hit ? "boundary" : "miss")
+        << ", margin " << truth.margin << " (bucket " << bucket_key(truth.margin_bucket) << ")";
+    if (std::isfinite(truth.template t<T>()))
+      out << ", t = " << hex(truth.template t<T>()) << " (" << truth.template t<T>() << ")";
+    out << "\n";
+    for (std::size_t i = 0; i < truth.count; ++i) {
+      const auto& v = truth.verdicts[i];
+      out << "  triangle " << i << ": " << oracle::to_string(v.decision);
+      if (v.boundary != oracle::BoundaryKind::none) out << " (" << oracle::to_string(v.boundary) << ")";
+      if (!v.t_exact.empty()) out << ", t = " << v.t_exact;
+      if (!v.barycentric_exact[0].empty())
+        out << ", barycentric = (" << v.barycentric_exact[0] << ", " << v.barycentric_exact[1]
+            << ", " << v.barycentric_exact[2] << ")";
+      out << "\n";
+    }
+  }
+};
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,96 @@
+// A family spec: everything the drivers (campaign and replay through FamilyImpl, the
+// ULP maps, the fuzz target template, the typed tests) need to know of one kernel
+// family, as one public struct of types and static functions, checked by the concept
+// below. Each family has one, in verify/families/<family>.hpp; a family is that header,
+// its generators, its oracle and a line in families() (family.cpp).
+//
+// Required:
+//   name, classes                      the family's name and its generated classes
+//   Case<T>, Truth, Answer<T>          one case in T; the exact answer (computed once per
+//                                      case, shared by every kernel); a kernel's answer
+//   variants, wrong_variants           the kernel lists (kernels/<family>_variants.hpp)
+//   generate<T>(seed, cls, index)      case `index` of class `cls`: a pure function
+//   judge(case, exact_strings)         the oracle's truth (exact strings for replay)
+//   run(variant, case)                 a variant's answer
+//   classify(truth, answer)            the outcome and the t error
+//   case_to_json(case, origin), case_from_json(json), answer_json(answer),
+//   truth_json<T>(truth), describe(case, truth, out)
+// Optional:
+//   bounded_variants, policy_applies(kind, cls), run_bounded(v, case, policy)
+//                                      the epsilon policies that apply, and how
+//   Surface                            the secondary-ray hook (verify/secondary/)
+#pragma once
+
+#include <array>
+#include <concepts>
+#include <utility>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/outcome.hpp"
+
+namespace rayrobust::verify {
+
+template <class S, class T>
+concept FamilySpecIn = requires(const typename S::template Case<T>& c,
+                                const typename S::template Answer<T>& a,
+                                const typename S::Truth& truth, const nlohmann::json& j,
+                                std::ostream& out) {
+  { S::template generate<T>(std::uint64_t{}, std::string{}, std::uint64_t{}) }
+      -> std::same_as<typename S::template Case<T>>;
+  { S::judge(c, bool{}) } -> std::same_as<typename S::Truth>;
+  { S::run(S::variants[0], c) } -> std::same_as<typename S::template Answer<T>>;
+  { S::classify(truth, a) } -> std::same_as<CaseResult>;
+  { S::case_to_json(c, CaseOrigin{}) } -> std::same_as<nlohmann::json>;
+  { S::answer_json(a) } -> std::same_as<nlohmann::json>;
+  { S::template truth_json<T>(truth) } -> std::same_as<nlohmann::json>;
+  S::describe(c, truth, out);
+};
+
+template <class S>
+concept FamilySpec = requires(const nlohmann::json& j) {
+  { S::name } -> std::convertible_to<std::string_view>;
+  { S::classes[0] } -> std::convertible_to<std::string_view>;
+  { S::variants[0].info() } -> std::same_as<kernels::VariantInfo>;
+  { S::wrong_variants[0].info() } -> std::same_as<kernels::VariantInfo>;
+  {
+    S::case_from_json(j)
+  } -> std::same_as<std::variant<typename S::template Case<float>, typename S::template Case<double>>>;
+  // The truth's scale-free margin bucket and the oracle's filter counter.
+  requires std::same_as<decltype(std::declval<typename S::Truth>().margin_bucket), int>;
+  requires std::same_as<decltype(std::declval<typename S::Truth>().filter_decided), bool>;
+  requires std::same_as<decltype(std::declval<typename S::Truth>().input_finite), bool>;
+} && FamilySpecIn<S, float> && FamilySpecIn<S, double>;
+
+}  // namespace rayrobust::verify
+
+namespace rayrobust::verify {
+
+// A family's generated classes, then `secondary`: the rays spawned from its kernels'
+// hit points (verify/secondary/), which have a driver of their own.
+template <auto& generated>
+inline constexpr auto with_secondary = []<std::size_t... I>(std::index_sequence<I...>) {
+  return std::array<std::string_view, sizeof...(I) + 1>{generated[I]..., "secondary"};
+}(std::make_index_sequence<std::size(generated)>{});
+
+// The free forms the drivers and tests call, found from the case's or the truth's Spec.
+template <class Case>
+auto judge(const Case& c, bool exact_strings = false) -> decltype(Case::Spec::judge(c, exact_strings)) {
+  return Case::Spec::judge(c, exact_strings);
+}
+template <class Truth, class Answer>
+auto classify(const Truth& truth, const Answer& a) -> decltype(Truth::Spec::classify(truth, a)) {
+  return Truth::Spec::classify(truth, a);
+}
+template <class Case>
+auto case_to_json(const Case& c, const CaseOrigin& origin)
+    -> decltype(Case::Spec::case_to_json(c, origin)) {
+  return Case::Spec::case_to_json(c, origin);
+}
+
+}  // namespace rayrobust::verify

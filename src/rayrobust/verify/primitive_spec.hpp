@@ -1,0 +1,258 @@
+// What the one-primitive families (a ray and a sphere, a plane, a quadric, a convex
+// polyhedron, a cylinder) share, written once: the truth over the oracle's verdict, the
+// finite-input guard, the request, the outcome of an answer, and the case, answer and
+// truth JSON. A family's spec derives from PrimitiveSpec<Spec> and gives only what is
+// its own:
+//   Case<T>                      with members `ray` and the primitive
+//   primitive(case)              the primitive of a case (const and non-const)
+//   primitive_key                the case file's key of the primitive's object
+//   fields(primitive, f)         f(name, member) for each Vec3 or scalar member, in order:
+//                                JSON in and out, the finite guard and tmin_rel's
+//                                magnitude all read them
+//   oracle(ray, primitive, request) -> Verdict   (doubles, read exactly)
+//   verdict_json(verdict, json)  the verdict's own fields (root, face, ...)
+//   describe_decision(verdict, out), describe_exact(verdict, out)
+// and may replace primitive_to_json / primitive_from_json (the polyhedron's faces),
+// answer_extras_json, judge_hit (the outcome of a hit answering a hit) or
+// unrepresentable_t_is_boundary.
+#pragma once
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <type_traits>
+#include <variant>
+
+#include "oracle/verdict.hpp"
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/policy/apply.hpp"
+#include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/outcome.hpp"
+#include "rayrobust/verify/tally.hpp"
+
+namespace rayrobust::verify {
+
+// The exact answer for a one-primitive case; Spec names the family that classifies it.
+template <class Verdict, class FamilySpec>
+struct PrimitiveTruth {
+  using Spec = FamilySpec;
+  Verdict verdict;
+  int margin_bucket = 0;
+  bool filter_decided = false;
+  bool input_finite = true;  // false: non-finite input, no exact answer exists
+
+  template <class T>
+  T t() const {
+    if constexpr (std::is_same_v<T, float>) {
+      return verdict.t_float;
+    } else {
+      return verdict.t_double;
+    }
+  }
+  template <class T>
+  T other() const {
+    if constexpr (std::is_same_v<T, float>) {
+      return verdict.other_float;
+    } else {
+      return verdict.other_double;
+    }
+  }
+};
+
+// The oracle request of a case in T: t correctly rounded to T only.
+template <fp::Scalar T>
+oracle::Request request_for(bool exact_strings) {
+  oracle::Request request;
+  request.t_double = std::is_same_v<T, double>;
+  request.t_float = std::is_same_v<T, float>;
+  request.exact_strings = exact_strings;
+  return request;
+}
+
+inline void describe_nonfinite_input(std::ostream& out) {
+  out << "input has non-finite coordinates: no exact answer exists\n";
+}
+
+// The scalar of a case.
+template <class Case>
+using scalar_of = std::remove_cvref_t<decltype(std::declval<Case>().ray.origin.x)>;
+
+template <class Spec>
+struct PrimitiveSpec {
+  // Visits every scalar of a primitive, in field order.
+  template <class P, class F>
+  static void for_each_scalar(P& prim, F&& f) {
+    Spec::fields(prim, [&](const char*, auto& member) {
+      if constexpr (requires { member.x; }) {
+        for (std::size_t i = 0; i < 3; ++i) f(member[i]);
+      } else {
+        f(member);
+      }
+    });
+  }
+
+  template <class C, class T = scalar_of<C>>
+  static bool finite(const C& c) {
+    bool ok = geom::all_finite(c.ray.origin) && geom::all_finite(c.ray.direction);
+    for_each_scalar(Spec::primitive(c), [&](const T& x) { ok = ok && std::isfinite(x); });
+    return ok;
+  }
+
+  template <class C, class T = scalar_of<C>>
+  static auto judge(const C& c, bool exact_strings) {
+    typename Spec::Truth truth;
+    if (!Spec::finite(c)) {
+      truth.input_finite = false;
+      return truth;
+    }
+    truth.verdict = Spec::oracle(geom::convert<double>(c.ray), geom::convert<double>(Spec::primitive(c)),
+                                 request_for<T>(exact_strings));
+    truth.margin_bucket = truth.verdict.margin_bucket;
+    truth.filter_decided = truth.verdict.filter_decided;
+    return truth;
+  }
+
+  // A hit answering a hit: a t nearer (in ULPs) to the other root, or the other end of
+  // the interval, than to the right one is a wrong root.
+  template <class Truth, fp::Scalar T>
+  static CaseResult judge_hit(const Truth& truth, T t) {
+    const auto error = fp::ulp_distance(t, truth.template t<T>());
+    const T other = truth.template other<T>();
+    if (std::isfinite(other) && fp::ulp_distance(t, other) < error) return {Outcome::wrong_root};
+    return {Outcome::correct_hit, error};
+  }
+  // A hit whose exact t rounds to infinity in T has no finite answer; families whose
+  // kernels then report a miss say so (either answer is accepted).
+  static constexpr bool unrepresentable_t_is_boundary = false;
+
+  template <class Truth, class Answer>
+  static CaseResult classify(const Truth& truth, const Answer& a) {
+    using T = decltype(a.t);
+    if (a.hit && !std::isfinite(a.t)) return {Outcome::nonfinite};
+    switch (truth.verdict.decision) {
+      case oracle::Decision::boundary: return {Outcome::boundary};
+      case oracle::Decision::miss: return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
+      case oracle::Decision::hit:
+        if (Spec::unrepresentable_t_is_boundary && !std::isfinite(truth.template t<T>()))
+          return {Outcome::boundary};
+        if (!a.hit) return {Outcome::false_miss};
+        return Spec::judge_hit(truth, a.t);
+    }
+    return {Outcome::correct_miss};
+  }
+
+  template <class V, class C, class T = scalar_of<C>>
+  static auto run(const V& v, const C& c) {
+    return v.template kernel<T>()(c.ray, Spec::primitive(c));
+  }
+  // The case's magnitude: the largest |coordinate| of the ray's origin and the
+  // primitive (what tmin_rel scales by).
+  template <class C, class T = scalar_of<C>>
+  static T magnitude(const C& c) {
+    T m = std::max({std::abs(c.ray.origin.x), std::abs(c.ray.origin.y), std::abs(c.ray.origin.z)});
+    for_each_scalar(Spec::primitive(c), [&](const T& x) { m = std::max(m, std::abs(x)); });
+    return m;
+  }
+  template <class V, class C, class T = scalar_of<C>>
+  static auto run_bounded(const V& v, const C& c, const policy::Policy& p) {
+    return v.template kernel<T>()(c.ray, Spec::primitive(c),
+                                  policy::bounds_for<T>(p, [&] { return Spec::magnitude(c); }));
+  }
+
+  // --- Case files --------------------------------------------------------------------
+  template <fp::Scalar T, class P>
+  static void primitive_to_json(const P& prim, nlohmann::json& j) {
+    nlohmann::json o = nlohmann::json::object();
+    Spec::fields(prim, [&](const char* name, const auto& member) {
+      if constexpr (requires { member.x; }) {
+        o[name] = vec_json(member);
+      } else {
+        o[name] = hex(member);
+      }
+    });
+    j[std::string(Spec::primitive_key)] = o;
+  }
+  // Checked before the ray is read, so a file missing both is told of the primitive.
+  static void require_primitive(const nlohmann::json& j) {
+    const std::string key(Spec::primitive_key);
+    if (!j.contains(key) || !j[key].is_object()) throw CaseFormatError("missing object \"" + key + "\"");
+  }
+  template <fp::Scalar T, class P>
+  static void primitive_from_json(const nlohmann::json& j, P& prim) {
+    const std::string key(Spec::primitive_key);
+    const auto& o = j[key];
+    Spec::fields(prim, [&](const char* name, auto& member) {
+      const auto& value = o.value(name, nlohmann::json());
+      if constexpr (requires { member.x; }) {
+        member = vec_from<T>(value, key + "." + name);
+      } else {
+        member = scalar_from<T>(value, key + "." + name);
+      }
+    });
+  }
+  template <class C, class T = scalar_of<C>>
+  static nlohmann::json case_to_json(const C& c, const CaseOrigin& o) {
+    auto j = case_json_header<T>(Spec::name, o);
+    j["ray"] = ray_json(c.ray);
+    Spec::template primitive_to_json<T>(Spec::primitive(c), j);
+    return j;
+  }
+  template <fp::Scalar T, class S = Spec>
+  static typename S::template Case<T> case_from(const nlohmann::json& j) {
+    Spec::require_primitive(j);
+    typename S::template Case<T> c{};
+    c.ray = ray_from<T>(j);
+    Spec::template primitive_from_json<T>(j, Spec::primitive(c));
+    return c;
+  }
+  template <class S = Spec>
+  static std::variant<typename S::template Case<float>, typename S::template Case<double>>
+  case_from_json(const nlohmann::json& j) {
+    if (case_header(j).scalar == "float") return case_from<float>(j);
+    return case_from<double>(j);
+  }
+
+  template <class Answer>
+  static void answer_extras_json(const Answer&, nlohmann::json&) {}
+  template <class Answer>
+  static nlohmann::json answer_json(const Answer& a) {
+    if (!a.hit) return {{"hit", false}};
+    nlohmann::json j = {{"hit", true}, {"t", hex(a.t)}, {"t_decimal", json_number(double(a.t))}};
+    Spec::answer_extras_json(a, j);
+    return j;
+  }
+
+  template <fp::Scalar T, class Truth>
+  static nlohmann::json truth_json(const Truth& t) {
+    const auto& v = t.verdict;
+    nlohmann::json j = {{"decision", oracle::to_string(v.decision)},
+                        {"boundary", oracle::to_string(v.boundary)},
+                        {"margin", json_number(v.margin)},
+                        {"margin_bucket", bucket_key(v.margin_bucket)}};
+    if (std::isfinite(t.template t<T>())) j["t"] = hex(t.template t<T>());
+    Spec::verdict_json(v, j);
+    if constexpr (requires { Spec::other_key; }) {
+      if (std::isfinite(t.template other<T>())) j[std::string(Spec::other_key)] = hex(t.template other<T>());
+    }
+    return j;
+  }
+
+  template <class C, class Truth, class T = scalar_of<C>>
+  static void describe(const C&, const Truth& truth, std::ostream& out) {
+    if (!truth.input_finite) return describe_nonfinite_input(out);
+    const auto& v = truth.verdict;
+    out << "exact: " << oracle::to_string(v.decision);
+    if (v.boundary != oracle::BoundaryKind::none) out << " (" << oracle::to_string(v.boundary) << ")";
+    Spec::describe_decision(v, out);
+    out << ", margin " << v.margin << " (bucket " << bucket_key(v.margin_bucket) << ")";
+    if (std::isfinite(truth.template t<T>()))
+      out << ", t = " << hex(truth.template t<T>()) << " (" << truth.template t<T>() << ")";
+    Spec::describe_exact(v, out);
+    out << "\n";
+  }
+};
+
+}  // namespace rayrobust::verify
