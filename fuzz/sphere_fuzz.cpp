@@ -1,97 +1,24 @@
-// libFuzzer target for ray-sphere: bytes -> a case, every correct kernel run and
-// judged by the oracle, the oracle cross-checked by the independent one.
-//
-// Decoding (first byte): bit 0 scalar (0 float, 1 double); bit 1: 0 raw bit
-// patterns (ray origin, direction, sphere centre, radius; missing bytes are 0), 1
-// structured (a generated case, class and index from the bytes, its ray origin,
-// direction and radius moved by signed ULP steps from the bytes). It aborts only on
-// a broken claim, an oracle disagreement or a crash; everything else is counted.
-#include <cmath>
-#include <cstdint>
-#include <iterator>
-
-#include "fuzz/fuzz_common.hpp"
-#include "oracle/sphere_oracle.hpp"
+// libFuzzer target for ray-sphere: fuzz/fuzz_target.hpp decodes, runs, judges and checks;
+// this file gives only what is the family's own. Structured cases also move the radius.
+#include "fuzz/fuzz_target.hpp"
 #include "oracle/sphere_oracle_mp.hpp"
-#include "rayrobust/kernels/registry.hpp"
-#include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/sphere_case.hpp"
+#include "rayrobust/verify/families/sphere.hpp"
 
-namespace {
+namespace rayrobust::fuzz {
 
-using namespace rayrobust;
-
-template <class T>
-nlohmann::json as_json(const verify::SphereCase<T>& c) {
-  auto j = verify::case_json_header<T>("sphere", {});
-  j["ray"] = verify::ray_json(c.ray);
-  j["sphere"] = {{"centre", verify::vec_json(c.sphere.centre)}, {"radius", verify::hex(c.sphere.radius)}};
-  return j;
-}
-
-template <class T>
-verify::SphereCase<T> decode(fuzz::Bytes& in, std::uint8_t head, std::string_view& cls) {
-  cls = {};
-  auto vec = [&] { return geom::Vec3<T>{in.take<T>(), in.take<T>(), in.take<T>()}; };
-  if (!(head & 2)) {
-    verify::SphereCase<T> c;
-    c.ray = {vec(), vec()};
-    c.sphere.centre = vec();
-    c.sphere.radius = in.take<T>();
-    return c;
+struct SphereFuzz : PrimitiveFuzz<verify::SphereSpec, SphereFuzz> {
+  template <class T>
+  static void nudge_primitive(verify::SphereCase<T>& c, Bytes& in, std::string_view&) {
+    nudge(c.sphere.radius, in);
   }
-  cls = verify::sphere_classes[in.take<std::uint8_t>() % std::size(verify::sphere_classes)];
-  auto c = verify::generate_sphere_case<T>(in.take<std::uint32_t>(), cls, in.take<std::uint16_t>());
-  for (int i = 0; i < 3; ++i) c.ray.origin[i] = fp::step_ulps(c.ray.origin[i], in.take<std::int8_t>());
-  for (int i = 0; i < 3; ++i) c.ray.direction[i] = fp::step_ulps(c.ray.direction[i], in.take<std::int8_t>());
-  c.sphere.radius = fp::step_ulps(c.sphere.radius, in.take<std::int8_t>());
-  return c;
-}
-
-void cross_check(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere, const nlohmann::json& case_json) {
-  oracle::Request request;
-  request.exact_strings = true;
-  const auto a = oracle::judge_sphere(ray, sphere, request);
-  const auto b = oracle::mp::judge_sphere(ray, sphere, request);
-  const auto same = [](double x, double y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
-  if (a.decision != b.decision || a.boundary != b.boundary || a.root != b.root ||
-      a.margin_bucket != b.margin_bucket || !same(a.t_double, b.t_double) ||
-      !same(a.t_float, b.t_float) || !same(a.other_double, b.other_double) ||
-      !same(a.other_float, b.other_float) || a.x_exact != b.x_exact || a.z_exact != b.z_exact)
-    fuzz::fail("the two sphere oracles disagree",
-               {{"case", case_json},
-                {"primary", {oracle::to_string(a.decision), oracle::to_string(a.boundary), a.root, a.margin_bucket, a.x_exact, a.z_exact}},
-                {"mp", {oracle::to_string(b.decision), oracle::to_string(b.boundary), b.root, b.margin_bucket, b.x_exact, b.z_exact}}});
-}
-
-template <class T>
-void check(const verify::SphereCase<T>& c, std::string_view cls) {
-  auto& counters = fuzz::counters();
-  ++counters.cases;
-  for (const auto& v : kernels::sphere_variants) (void)v.template kernel<T>()(c.ray, c.sphere);
-  const auto truth = verify::judge(c);
-  if (!truth.input_finite) {
-    ++counters.nonfinite_input;
-    return;
+  template <class>
+  static auto independent(const geom::Ray<double>& r, const geom::Sphere<double>& s, const oracle::Request& q) {
+    return oracle::mp::judge_sphere(r, s, q);
   }
-  const auto case_json = as_json(c);
-  cross_check(geom::convert<double>(c.ray), geom::convert<double>(c.sphere), case_json);
-  for (const auto& v : kernels::sphere_variants) {
-    const auto result = verify::classify(truth, v.template kernel<T>()(c.ray, c.sphere));
-    fuzz::check_claims(v, cls, result.outcome, truth.margin_bucket, case_json);
-  }
-}
+  static auto decided(const oracle::SphereVerdict& v) { return v.root; }
+  static auto exact_strings(const oracle::SphereVerdict& v) { return std::tuple(v.x_exact, v.z_exact); }
+};
 
-}  // namespace
+}  // namespace rayrobust::fuzz
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size == 0) return 0;
-  fuzz::Bytes in(data + 1, size - 1);
-  std::string_view cls;
-  if (data[0] & 1) {
-    check(decode<double>(in, data[0], cls), cls);
-  } else {
-    check(decode<float>(in, data[0], cls), cls);
-  }
-  return 0;
-}
+RAYROBUST_FUZZ_TARGET(rayrobust::fuzz::SphereFuzz)

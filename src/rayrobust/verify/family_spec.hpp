@@ -31,6 +31,7 @@
 #include <string_view>
 #include <variant>
 
+#include "rayrobust/kernels/variant.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/outcome.hpp"
 
@@ -77,6 +78,17 @@ template <auto& generated>
 inline constexpr auto with_secondary = []<std::size_t... I>(std::index_sequence<I...>) {
   return std::array<std::string_view, sizeof...(I) + 1>{generated[I]..., "secondary"};
 }(std::make_index_sequence<std::size(generated)>{});
+
+// The classes a family's generator draws: `generated_classes` where the spec adds
+// classes with drivers of their own (secondary), else all its classes.
+template <class S>
+constexpr auto& generated_classes() {
+  if constexpr (requires { S::generated_classes; }) {
+    return S::generated_classes;
+  } else {
+    return S::classes;
+  }
+}
 
 // The free forms the drivers and tests call, found from the case's or the truth's Spec.
 template <class Case>

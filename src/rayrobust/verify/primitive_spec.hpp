@@ -108,7 +108,8 @@ struct PrimitiveSpec {
       truth.input_finite = false;
       return truth;
     }
-    truth.verdict = Spec::oracle(geom::convert<double>(c.ray), geom::convert<double>(Spec::primitive(c)),
+    using geom::convert;  // and, by argument-dependent lookup, the primitive's
+    truth.verdict = Spec::oracle(convert<double>(c.ray), convert<double>(Spec::primitive(c)),
                                  request_for<T>(exact_strings));
     truth.margin_bucket = truth.verdict.margin_bucket;
     truth.filter_decided = truth.verdict.filter_decided;

@@ -39,6 +39,7 @@ SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std
 
 struct SphereSpec : PrimitiveSpec<SphereSpec> {
   static constexpr std::string_view name = "sphere";
+  static constexpr auto& generated_classes = sphere_classes;
   static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::sphere_variants;
   static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;

@@ -131,6 +131,7 @@ std::int64_t margin_key(int sign, int bucket);
 
 struct TriangleSpec {
   static constexpr std::string_view name = "triangle";
+  static constexpr auto& generated_classes = triangle_classes;
   static constexpr auto& classes = with_secondary<triangle_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::triangle_variants;
   static constexpr auto& wrong_variants = kernels::triangle_wrong_variants;
