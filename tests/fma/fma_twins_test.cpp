@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -15,6 +14,7 @@
 #include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/family.hpp"
+#include "support/kernel_support.hpp"
 
 namespace rayrobust::fma {
 namespace {
@@ -59,14 +59,14 @@ TEST(FmaTwins, EveryCorrectVariantHasAnFmaTwinWithItsClaims) {
 }
 
 // The plain and the FMA build of `kernel` on random cases from make_case, until their
-// answers differ in some bit of `answer_bits`; returns the number of cases tried, or 0.
-template <class Kernel, class MakeCase, class AnswerBits>
-int cases_until_they_differ(Kernel plain, Kernel twin, MakeCase make_case, AnswerBits answer_bits) {
+// answers differ in some bit; returns the number of cases tried, or 0.
+template <class Kernel, class MakeCase>
+int cases_until_they_differ(Kernel plain, Kernel twin, MakeCase make_case) {
   std::mt19937_64 rng(20240611);
   constexpr int max_tries = 100000;
   for (int i = 1; i <= max_tries; ++i) {
     const auto [ray, shape] = make_case(rng);
-    if (answer_bits(plain(ray, shape)) != answer_bits(twin(ray, shape))) return i;
+    if (!test::same_bits(plain(ray, shape), twin(ray, shape))) return i;
   }
   return 0;
 }
@@ -96,28 +96,17 @@ auto sphere_case(std::mt19937_64& rng) {
 }
 
 template <class T>
-auto bits(T x) {
-  return std::bit_cast<fp::Bits<T>>(x);
-}
-
-template <class T>
 void expect_twins_differ() {
   SCOPED_TRACE(fp::scalar_name<T>);
   const auto& mt = kernels::triangle_variants[1];
   ASSERT_EQ(mt.name, "triangle.moller_trumbore");
   const int triangle_tries = cases_until_they_differ(
-      mt.kernel<T>(), twins<kernels::triangle_variants>[1].template kernel<T>(), triangle_case<T>,
-      [](const kernels::TriangleHit<T>& h) {
-        return std::array{fp::Bits<T>(h.hit), bits(h.t), bits(h.b0), bits(h.b1), bits(h.b2)};
-      });
+      mt.kernel<T>(), twins<kernels::triangle_variants>[1].template kernel<T>(), triangle_case<T>);
   EXPECT_GT(triangle_tries, 0) << "moller_trumbore and its FMA twin agree bit for bit";
   const auto& naive = kernels::sphere_variants[1];
   ASSERT_EQ(naive.name, "sphere.naive");
   const int sphere_tries = cases_until_they_differ(
-      naive.kernel<T>(), twins<kernels::sphere_variants>[1].template kernel<T>(), sphere_case<T>,
-      [](const kernels::SphereHit<T>& h) {
-        return std::array{fp::Bits<T>(h.hit), bits(h.t)};
-      });
+      naive.kernel<T>(), twins<kernels::sphere_variants>[1].template kernel<T>(), sphere_case<T>);
   EXPECT_GT(sphere_tries, 0) << "sphere.naive and its FMA twin agree bit for bit";
   std::printf("%s: first difference after %d triangle and %d sphere cases\n", fp::scalar_name<T>,
               triangle_tries, sphere_tries);

@@ -20,10 +20,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <initializer_list>
 #include <limits>
 #include <string>
+
+#include "support/test_support.hpp"
 
 namespace rayrobust::fp {
 namespace {
@@ -37,17 +38,7 @@ using Limits = std::numeric_limits<T>;
 template <Scalar T>
 constexpr int digits = Limits<T>::digits;  // p: significand bits, hidden bit included
 
-template <Scalar T>
-std::string hex(T x) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%a", static_cast<double>(x));
-  return buffer;
-}
-
-template <Scalar T>
-Bits<T> bits_of(T x) {
-  return std::bit_cast<Bits<T>>(x);
-}
+using test::hex;
 
 // SplitMix64 (Steele, Lea, Flood, "Fast splittable pseudorandom number generators",
 // OOPSLA 2014): a fixed seed per test, so every failure replays.
@@ -238,17 +229,8 @@ T rounded_difference_of_products(T a, T b, T c, T d) {
 }
 
 template <class T>
-class FpTest : public ::testing::Test {};
-
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return scalar_name<T>;
-  }
-};
-
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(FpTest, Scalars, ScalarNames);
+using FpTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(FpTest, test::Scalars, test::ScalarNames);
 
 // ---------------------------------------------------------------------------
 // Float neighbours, exhaustively.
@@ -306,8 +288,8 @@ TEST(FloatNeighbours, EncodingNeighboursAreTheIeeeNeighbours) {
     const float x = std::bit_cast<float>(bits);
     const FloatNeighbours want = encoding_neighbours(bits);
     const float up = std::bit_cast<float>(want.up), down = std::bit_cast<float>(want.down);
-    const bool ok = want.up == bits_of(std::nextafter(x, Limits<float>::infinity())) &&
-                    want.down == bits_of(std::nextafter(x, -Limits<float>::infinity())) &&
+    const bool ok = want.up == test::bits(std::nextafter(x, Limits<float>::infinity())) &&
+                    want.down == test::bits(std::nextafter(x, -Limits<float>::infinity())) &&
                     (up > x || x == Limits<float>::infinity()) &&
                     (down < x || x == -Limits<float>::infinity());
     if (!ok && failures++ < 5) ADD_FAILURE() << "encoding neighbours wrong at " << hex(x);
@@ -326,7 +308,7 @@ std::uint64_t sweep_finite_nonzero_floats(std::uint32_t& first_failure) {
     const float x = std::bit_cast<float>(bits);
     const std::uint32_t up = negative ? bits - 1 : bits + 1, down = negative ? bits + 1 : bits - 1;
     const std::int64_t order = negative ? -std::int64_t(magnitude) : std::int64_t(magnitude);
-    const bool ok = bits_of(next_up(x)) == up && bits_of(next_down(x)) == down &&
+    const bool ok = test::bits(next_up(x)) == up && test::bits(next_down(x)) == down &&
                     ordered(x) == order && ulp_distance(x, std::bit_cast<float>(up)) == 1;
     if (!ok && failures++ == 0) first_failure = bits;
   }
@@ -350,8 +332,8 @@ TEST(FloatExhaustive, ZerosAndInfinities) {
   for (std::uint32_t bits : {0u, float_sign, float_infinity, float_sign | float_infinity}) {
     const float x = std::bit_cast<float>(bits);
     const FloatNeighbours want = encoding_neighbours(bits);
-    EXPECT_EQ(bits_of(next_up(x)), want.up) << hex(x);
-    EXPECT_EQ(bits_of(next_down(x)), want.down) << hex(x);
+    EXPECT_EQ(test::bits(next_up(x)), want.up) << hex(x);
+    EXPECT_EQ(test::bits(next_down(x)), want.down) << hex(x);
     EXPECT_EQ(ordered(x), want.order) << hex(x);
     EXPECT_EQ(ulp_distance(x, std::bit_cast<float>(want.up)), bits == float_infinity ? 0u : 1u);
   }
@@ -373,6 +355,22 @@ TEST(FloatExhaustive, EveryNanPropagatesAndIsInfinitelyFar) {
   EXPECT_EQ(failures, 0u);
 }
 
+// step_ulps(x, k) and step_ulps(x, -k) are k steps of std::nextafter up and down, for k
+// from 1 to max_steps: the infinities saturate, and zeros and subnormals are crossed.
+template <Scalar T>
+bool steps_like_nextafter(T x, std::int64_t max_steps) {
+  constexpr T inf = Limits<T>::infinity();
+  T stepped_up = x, stepped_down = x;
+  bool ok = true;
+  for (std::int64_t k = 1; k <= max_steps; ++k) {
+    stepped_up = std::nextafter(stepped_up, inf);
+    stepped_down = std::nextafter(stepped_down, -inf);
+    ok = ok && test::bits(step_ulps(x, k)) == test::bits(stepped_up) &&
+         test::bits(step_ulps(x, -k)) == test::bits(stepped_down);
+  }
+  return ok;
+}
+
 TEST(FloatNeighbours, UlpDistanceAndStepUlpsAgreeWithNextafter) {
   constexpr float inf = Limits<float>::infinity();
   std::uint64_t failures = 0;
@@ -385,14 +383,7 @@ TEST(FloatNeighbours, UlpDistanceAndStepUlpsAgreeWithNextafter) {
               ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
               ulp_distance(down, x) == (x == -inf ? 0u : 1u) &&
               ulp_distance(up, x) == ulp_distance(x, up);
-    // step_ulps(x, k) is k steps of nextafter, and saturates at the infinities.
-    float stepped_up = x, stepped_down = x;
-    for (std::int64_t k = 1; k <= 3; ++k) {
-      stepped_up = std::nextafter(stepped_up, inf);
-      stepped_down = std::nextafter(stepped_down, -inf);
-      ok = ok && bits_of(step_ulps(x, k)) == bits_of(stepped_up) &&
-           bits_of(step_ulps(x, -k)) == bits_of(stepped_down);
-    }
+    ok = ok && steps_like_nextafter(x, 3);
     if (!ok && failures++ < 5) ADD_FAILURE() << "at " << hex(x);
   });
   EXPECT_EQ(failures, 0u);
@@ -404,12 +395,12 @@ TEST(FloatNeighbours, UlpDistanceAndStepUlpsAgreeWithNextafter) {
 TYPED_TEST(FpTest, SpecialValuesStepAsIeeeSays) {
   using T = TypeParam;
   constexpr T inf = Limits<T>::infinity(), max = Limits<T>::max(), tiny = Limits<T>::denorm_min();
-  EXPECT_EQ(bits_of(next_up(T(-0.0))), bits_of(tiny));
-  EXPECT_EQ(bits_of(next_up(T(0))), bits_of(tiny));
-  EXPECT_EQ(bits_of(next_down(T(0))), bits_of(-tiny));
-  EXPECT_EQ(bits_of(next_down(T(-0.0))), bits_of(-tiny));
-  EXPECT_EQ(bits_of(next_up(-tiny)), bits_of(T(-0.0)));  // as std::nextafter
-  EXPECT_EQ(bits_of(next_down(tiny)), bits_of(T(0)));
+  EXPECT_EQ(test::bits(next_up(T(-0.0))), test::bits(tiny));
+  EXPECT_EQ(test::bits(next_up(T(0))), test::bits(tiny));
+  EXPECT_EQ(test::bits(next_down(T(0))), test::bits(-tiny));
+  EXPECT_EQ(test::bits(next_down(T(-0.0))), test::bits(-tiny));
+  EXPECT_EQ(test::bits(next_up(-tiny)), test::bits(T(-0.0)));  // as std::nextafter
+  EXPECT_EQ(test::bits(next_down(tiny)), test::bits(T(0)));
   EXPECT_EQ(next_up(inf), inf);
   EXPECT_EQ(next_down(-inf), -inf);
   EXPECT_EQ(next_up(max), inf);
@@ -500,17 +491,12 @@ TEST(DoubleNeighbours, NextUpNextDownUlpDistanceStepUlpsAgreeWithNextafter) {
       ok = std::isnan(next_up(x)) && std::isnan(next_down(x)) &&
            ulp_distance(x, 0.0) == Limits<std::uint64_t>::max();
     } else {
-      ok = bits_of(next_up(x)) == bits_of(up) && bits_of(next_down(x)) == bits_of(down) &&
+      ok = test::bits(next_up(x)) == test::bits(up) &&
+           test::bits(next_down(x)) == test::bits(down) &&
            ulp_distance(x, up) == (x == inf ? 0u : 1u) &&
            ulp_distance(down, x) == (x == -inf ? 0u : 1u) &&
            (x == inf || ordered(up) == ordered(x) + 1);
-      double stepped_up = x, stepped_down = x;
-      for (std::int64_t k = 1; k <= 4; ++k) {
-        stepped_up = std::nextafter(stepped_up, inf);
-        stepped_down = std::nextafter(stepped_down, -inf);
-        ok = ok && bits_of(step_ulps(x, k)) == bits_of(stepped_up) &&
-             bits_of(step_ulps(x, -k)) == bits_of(stepped_down);
-      }
+      ok = ok && steps_like_nextafter(x, 4);
     }
     if (!ok && failures++ < 5) ADD_FAILURE() << "at " << hex(x);
   });

@@ -9,14 +9,15 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <bit>
 #include <cmath>
-#include <string>
-#include <vector>
+#include <limits>
+#include <utility>
 
-#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/kernels/convex_variants.hpp"
 #include "rayrobust/kernels/convex_wrong.hpp"
 #include "rayrobust/verify/convex_case.hpp"
+#include "support/bounds_properties.hpp"
+#include "support/test_support.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -24,11 +25,7 @@ namespace {
 using geom::ConvexPolyhedron;
 using geom::Ray;
 using geom::Vec3;
-
-template <class T>
-constexpr Vec3<T> vec(double x, double y, double z) {
-  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
-}
+using test::vec;
 
 // The box [lo, hi]^3 with faces in the order +x, +y, +z, -x, -y, -z (front faces of a
 // ray along +x come after its back face: the order the seed's misprint cannot handle).
@@ -51,16 +48,8 @@ ConvexPolyhedron<T> box(double lo, double hi) {
 }
 
 template <class T>
-class ConvexKernelTest : public ::testing::Test {};
-
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return fp::scalar_name<T>;
-  }
-};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ConvexKernelTest, Scalars, ScalarNames);
+using ConvexKernelTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(ConvexKernelTest, test::Scalars, test::ScalarNames);
 
 TYPED_TEST(ConvexKernelTest, EntersThroughTheNearFace) {
   using T = TypeParam;
@@ -96,13 +85,15 @@ TYPED_TEST(ConvexKernelTest, UnboundedAndEmptyPolyhedra) {
   const auto in = convex_kay_kajiya(Ray<T>{vec<T>(0, 0, -3), vec<T>(0, 0, 1)}, half);
   ASSERT_TRUE(in.hit);  // from inside, it leaves at z = 1
   EXPECT_EQ(in.t, T(4));
-  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, -1)}, half).hit);  // never leaves
+  EXPECT_FALSE(
+      convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, -1)}, half).hit);  // never leaves
   ConvexPolyhedron<T> empty = half;
   empty.normal[1] = vec<T>(0, 0, 0);
   empty.offset[1] = T(-1);  // 0 <= -1: nothing
   empty.count = 2;
   EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, empty).hit);
-  EXPECT_FALSE(convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, ConvexPolyhedron<T>{}).hit);
+  EXPECT_FALSE(
+      convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, ConvexPolyhedron<T>{}).hit);
 }
 
 TYPED_TEST(ConvexKernelTest, NonFiniteInputIsAMissAndTinyDirectionsDoNotOverflow) {
@@ -195,95 +186,25 @@ TYPED_TEST(ConvexKernelTest, ConservativeFarScaleIsIzesFactor) {
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases sit at the edges, vertices and parallel faces where bounds decide.
 
-template <class T>
-verify::ConvexCase<T> generated_case() {
-  static const std::vector<std::string_view> classes(std::begin(verify::convex_classes),
-                                                     std::end(verify::convex_classes));
-  const auto cls = *rc::gen::elementOf(classes);
-  RC_TAG(std::string(cls));
-  return verify::generate_convex_case<T>(*rc::gen::arbitrary<std::uint32_t>(), cls,
-                                         *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
-}
+struct ConvexCases {
+  static constexpr const auto& plain = convex_variants;
+  static constexpr const auto& bounded = convex_bounded_variants;
+  template <class T>
+  static std::pair<Ray<T>, ConvexPolyhedron<T>> generate() {
+    const auto c = test::campaign_case(verify::convex_classes, verify::generate_convex_case<T>);
+    return {c.ray, c.poly};
+  }
+};
+using Properties = test::BoundsProperties<ConvexCases>;
 
-template <class T>
-bool same_bits(const ConvexHit<T>& a, const ConvexHit<T>& b) {
-  return a.hit == b.hit && std::bit_cast<fp::Bits<T>>(a.t) == std::bit_cast<fp::Bits<T>>(b.t) &&
-         a.face == b.face;
-}
-
-template <class T>
-void default_bounds_is_plain() {
-  const auto c = generated_case<T>();
-  RC_ASSERT(
-      same_bits(convex_kay_kajiya(c.ray, c.poly, Bounds<T>{}), convex_kay_kajiya(c.ray, c.poly)));
-}
-
-// A hit without the policy is a hit with it, at the same t and face.
-template <class T>
-void conservative_only_adds_hits() {
-  const auto c = generated_case<T>();
-  const auto plain = convex_kay_kajiya(c.ray, c.poly);
-  Bounds<T> b;
-  b.conservative = true;
-  const auto h = convex_kay_kajiya(c.ray, c.poly, b);
-  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
-  if (plain.hit) RC_ASSERT(same_bits(h, plain));
-}
-
-// The same, and monotone in eps: a hit at eps is a hit at 100 eps.
-template <class T>
-void edge_tolerance_only_adds_hits() {
-  const auto c = generated_case<T>();
-  const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
-  const auto plain = convex_kay_kajiya(c.ray, c.poly);
-  const auto h = convex_kay_kajiya(c.ray, c.poly, Bounds<T>{T(0), eps});
-  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
-  if (plain.hit) RC_ASSERT(same_bits(h, plain));
-  if (h.hit)
-    RC_ASSERT(same_bits(convex_kay_kajiya(c.ray, c.poly, Bounds<T>{T(0), T(100) * eps}), h));
-}
-
-// The ray {t > t_min}: hits beyond t_min are kept bit for bit, every hit lies beyond
-// t_min, a plain hit at t <= t_min becomes the leaving point beyond t_min (or a miss),
-// and a plain miss stays a miss.
-template <class T>
-void t_min_keeps_exactly_the_hits_beyond_it() {
-  const auto c = generated_case<T>();
-  const auto plain = convex_kay_kajiya(c.ray, c.poly);
-  const T scale = plain.hit ? plain.t : T(1);
-  const T t_min = scale * T(*rc::gen::element(0.25, 0.5, 1.0, 2.0));
-  const auto h = convex_kay_kajiya(c.ray, c.poly, Bounds<T>{t_min, T(0)});
-  if (h.hit) RC_ASSERT(h.t > t_min);
-  if (!plain.hit) RC_ASSERT(!h.hit);
-  if (plain.hit && plain.t > t_min) RC_ASSERT(same_bits(h, plain));
-  RC_CLASSIFY(plain.hit && !(plain.t > t_min),
-              h.hit ? "replaced by the leaving point" : "rejected");
-}
-
-RC_GTEST_PROP(ConvexBounds, DefaultBoundsIsThePlainKernelFloat, ()) {
-  default_bounds_is_plain<float>();
-}
-RC_GTEST_PROP(ConvexBounds, DefaultBoundsIsThePlainKernelDouble, ()) {
-  default_bounds_is_plain<double>();
-}
-RC_GTEST_PROP(ConvexBounds, ConservativeOnlyAddsHitsFloat, ()) {
-  conservative_only_adds_hits<float>();
-}
-RC_GTEST_PROP(ConvexBounds, ConservativeOnlyAddsHitsDouble, ()) {
-  conservative_only_adds_hits<double>();
-}
-RC_GTEST_PROP(ConvexBounds, EdgeToleranceOnlyAddsHitsFloat, ()) {
-  edge_tolerance_only_adds_hits<float>();
-}
-RC_GTEST_PROP(ConvexBounds, EdgeToleranceOnlyAddsHitsDouble, ()) {
-  edge_tolerance_only_adds_hits<double>();
-}
-RC_GTEST_PROP(ConvexBounds, TMinKeepsExactlyTheHitsBeyondItFloat, ()) {
-  t_min_keeps_exactly_the_hits_beyond_it<float>();
-}
-RC_GTEST_PROP(ConvexBounds, TMinKeepsExactlyTheHitsBeyondItDouble, ()) {
-  t_min_keeps_exactly_the_hits_beyond_it<double>();
-}
+RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, DefaultBoundsIsThePlainKernel,
+                              Properties::default_bounds_is_plain)
+RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, ConservativeOnlyAddsHits,
+                              Properties::conservative_only_adds_hits)
+RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, EdgeToleranceOnlyAddsHits,
+                              Properties::edge_tolerance_only_adds_hits)
+RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, TMinKeepsExactlyTheHitsBeyondIt,
+                              Properties::t_min_keeps_exactly_the_hits_beyond_it)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -11,15 +11,15 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <limits>
-#include <string>
-#include <vector>
+#include <utility>
 
-#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/kernels/cylinder_variants.hpp"
 #include "rayrobust/kernels/cylinder_wrong.hpp"
 #include "rayrobust/verify/cylinder_case.hpp"
+#include "support/bounds_properties.hpp"
+#include "support/kernel_support.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -27,59 +27,51 @@ namespace {
 using geom::Cylinder;
 using geom::Ray;
 using geom::Vec3;
-
-template <class T>
-constexpr Vec3<T> vec(double x, double y, double z) {
-  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
-}
+using test::hits_at;
+using test::misses;
+using test::vec;
 
 template <class T>
 constexpr Cylinder<T> unit_cylinder{vec<T>(0, 0, 0), vec<T>(0, 0, 2), T(1)};
 
+// A hit at t, bit for bit, on the given part.
 template <class T>
-::testing::AssertionResult hits_at(const CylinderHit<T>& hit, T t, int part) {
-  if (!hit.hit) return ::testing::AssertionFailure() << "miss, expected t = " << t;
-  if (hit.t != t || hit.part != part)
-    return ::testing::AssertionFailure() << "hit t = " << hit.t << " part " << hit.part << ", expected t = " << t
-                                         << " part " << part;
+::testing::AssertionResult hits_part_at(const CylinderHit<T>& hit, T t, int part) {
+  if (auto at_t = hits_at(hit, t); !at_t) return at_t << ", expected part " << part;
+  if (hit.part != part)
+    return ::testing::AssertionFailure() << test::describe(hit) << ", expected part " << part;
   return ::testing::AssertionSuccess();
 }
 
 template <class T>
-::testing::AssertionResult misses(const CylinderHit<T>& hit) {
-  if (!hit.hit) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "hit t = " << hit.t << " part " << hit.part;
-}
-
-template <class T>
-class CylinderKernelTest : public ::testing::Test {};
-
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return fp::scalar_name<T>;
-  }
-};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(CylinderKernelTest, Scalars, ScalarNames);
+using CylinderKernelTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(CylinderKernelTest, test::Scalars, test::ScalarNames);
 
 TYPED_TEST(CylinderKernelTest, EntersThroughTheSideAndTheCaps) {
   using T = TypeParam;
   const auto& c = unit_cylinder<T>;
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(4, 0, 0)}, c), T(0.5), cylinder_side));
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, -1), vec<T>(0, 0, 1)}, c), T(1), cylinder_base_cap));
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0.5, 0, 5), vec<T>(0, 0, -1)}, c), T(3), cylinder_top_cap));
+  EXPECT_TRUE(
+      hits_part_at(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(4, 0, 0)}, c), T(0.5),
+                           cylinder_side));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(0, 0, -1), vec<T>(0, 0, 1)}, c), T(1),
+                           cylinder_base_cap));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(0.5, 0, 5), vec<T>(0, 0, -1)}, c), T(3),
+                           cylinder_top_cap));
   // Oblique through the top cap: z = 4 - t reaches 2 at t = 2, at x = 0.5.
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(-0.5, 0, 4), vec<T>(0.5, 0, -1)}, c), T(2), cylinder_top_cap));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(-0.5, 0, 4), vec<T>(0.5, 0, -1)}, c), T(2),
+                           cylinder_top_cap));
 }
 
 TYPED_TEST(CylinderKernelTest, OriginInsideLeaves) {
   using T = TypeParam;
   const auto& c = unit_cylinder<T>;
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c), T(1), cylinder_side));
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 1), vec<T>(0, 0, 1)}, c), T(1), cylinder_top_cap));
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 1.5), vec<T>(0, 0, -0.5)}, c), T(3), cylinder_base_cap));
+  EXPECT_TRUE(
+      hits_part_at(cylinder_slab<T>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c), T(1), cylinder_side));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(0, 0, 1), vec<T>(0, 0, 1)}, c), T(1),
+                           cylinder_top_cap));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(0, 0, 1.5), vec<T>(0, 0, -0.5)}, c), T(3),
+                           cylinder_base_cap));
 }
 
 TYPED_TEST(CylinderKernelTest, MissesBesideAboveBehindAndDiagonally) {
@@ -88,7 +80,7 @@ TYPED_TEST(CylinderKernelTest, MissesBesideAboveBehindAndDiagonally) {
   EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 2, 1), vec<T>(1, 0, 0)}, c)));   // beside
   EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c)));   // above
   EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 0, 1), vec<T>(-1, 0, 0)}, c)));  // behind
-  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(2, 0, 1), vec<T>(0, 0, 1)}, c)));    // parallel outside
+  EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(2, 0, 1), vec<T>(0, 0, 1)}, c)));  // parallel outside
   // Through the infinite cylinder for t in [2, 4], the slab for t in [6, 10].
   EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c)));
 }
@@ -97,12 +89,15 @@ TYPED_TEST(CylinderKernelTest, TangentAndSurfaceContacts) {
   using T = TypeParam;
   const auto& c = unit_cylinder<T>;
   // The line x = 1 touches the side at t = 3 (discriminant exactly 0).
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(1, -3, 1), vec<T>(0, 1, 0)}, c), T(3), cylinder_side));
+  EXPECT_TRUE(
+      hits_part_at(cylinder_slab<T>({vec<T>(1, -3, 1), vec<T>(0, 1, 0)}, c), T(3), cylinder_side));
   // From a point on the side, pointing in: the far side; pointing out: a miss.
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(1, 0, 1), vec<T>(-1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(
+      hits_part_at(cylinder_slab<T>({vec<T>(1, 0, 1), vec<T>(-1, 0, 0)}, c), T(2), cylinder_side));
   EXPECT_TRUE(misses(cylinder_slab<T>({vec<T>(1, 0, 1), vec<T>(1, 0, 0)}, c)));
   // From a point on the base cap, pointing in: the top cap.
-  EXPECT_TRUE(hits_at(cylinder_slab<T>({vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, c), T(2), cylinder_top_cap));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>({vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, c), T(2),
+                           cylinder_top_cap));
 }
 
 TYPED_TEST(CylinderKernelTest, DegenerateAndNaNInputIsMissedOrFinite) {
@@ -110,16 +105,19 @@ TYPED_TEST(CylinderKernelTest, DegenerateAndNaNInputIsMissedOrFinite) {
   const T nan = std::numeric_limits<T>::quiet_NaN();
   const Ray<T> ray{vec<T>(-3, 0, 1), vec<T>(1, 0, 0)};
   EXPECT_TRUE(misses(cylinder_slab<T>({ray.origin, vec<T>(0, 0, 0)}, unit_cylinder<T>)));
-  EXPECT_TRUE(misses(cylinder_slab<T>({Vec3<T>{nan, T(0), T(1)}, ray.direction}, unit_cylinder<T>)));
+  EXPECT_TRUE(
+      misses(cylinder_slab<T>({Vec3<T>{nan, T(0), T(1)}, ray.direction}, unit_cylinder<T>)));
   EXPECT_TRUE(misses(cylinder_slab<T>({ray.origin, Vec3<T>{T(1), nan, T(0)}}, unit_cylinder<T>)));
   EXPECT_TRUE(misses(cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 2), nan})));
-  EXPECT_TRUE(misses(cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), Vec3<T>{T(0), T(0), nan}, T(1)})));
+  EXPECT_TRUE(
+      misses(cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), Vec3<T>{T(0), T(0), nan}, T(1)})));
   const auto flat = cylinder_slab<T>(ray, Cylinder<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 0), T(1)});
   EXPECT_TRUE(!flat.hit || std::isfinite(flat.t));
   // t beyond the largest T: a miss.
   const int k = std::is_same_v<T, float> ? 60 : 500, m = std::is_same_v<T, float> ? 70 : 530;
   const Ray<T> slow{{-std::ldexp(T(2), k), T(0), T(0)}, {std::ldexp(T(1), -m), T(0), T(0)}};
-  const Cylinder<T> big{{T(0), T(0), -std::ldexp(T(1), k)}, {T(0), T(0), std::ldexp(T(2), k)}, std::ldexp(T(1), k)};
+  const Cylinder<T> big{
+      {T(0), T(0), -std::ldexp(T(1), k)}, {T(0), T(0), std::ldexp(T(2), k)}, std::ldexp(T(1), k)};
   const auto h = cylinder_slab<T>(slow, big);
   EXPECT_TRUE(!h.hit || std::isfinite(h.t));
 }
@@ -128,17 +126,23 @@ TYPED_TEST(CylinderKernelTest, WrongVariantsMisbehaveOnPinnedCases) {
   using T = TypeParam;
   const auto& c = unit_cylinder<T>;
   // Above the top cap: the infinite cylinder is hit.
-  EXPECT_TRUE(hits_at(wrong::cylinder_infinite<T>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(hits_part_at(wrong::cylinder_infinite<T>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c),
+                           T(2), cylinder_side));
   // The side before the slab: the seed's back test lets it through at fmax = 6.
-  EXPECT_TRUE(hits_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c), T(6),
-                      cylinder_base_cap));
+  EXPECT_TRUE(
+      hits_part_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c),
+                   T(6), cylinder_base_cap));
   // From outside, the far side.
-  EXPECT_TRUE(hits_at(wrong::cylinder_exit_point<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(4), cylinder_side));
+  EXPECT_TRUE(hits_part_at(wrong::cylinder_exit_point<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c),
+                           T(4), cylinder_side));
   // From inside, nothing.
   EXPECT_TRUE(misses(wrong::cylinder_no_inside<T>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c)));
   // And each is right where its defect does not matter.
-  EXPECT_TRUE(hits_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
-  EXPECT_TRUE(hits_at(wrong::cylinder_no_inside<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2), cylinder_side));
+  EXPECT_TRUE(
+      hits_part_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2),
+                   cylinder_side));
+  EXPECT_TRUE(hits_part_at(wrong::cylinder_no_inside<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c),
+                           T(2), cylinder_side));
 }
 
 // ---------------------------------------------------------------------------
@@ -149,7 +153,7 @@ TYPED_TEST(CylinderKernelTest, TMinStartsTheRayLater) {
   const Ray<T> ray{vec<T>(-3, 0, 1), vec<T>(1, 0, 0)};
   Bounds<T> b;
   b.t_min = T(2);  // the ray starts on the side: inside, it leaves at t = 4
-  EXPECT_TRUE(hits_at(cylinder_slab<T>(ray, unit_cylinder<T>, b), T(4), cylinder_side));
+  EXPECT_TRUE(hits_part_at(cylinder_slab<T>(ray, unit_cylinder<T>, b), T(4), cylinder_side));
   b.t_min = T(4);
   EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>, b)));
 }
@@ -162,9 +166,9 @@ TYPED_TEST(CylinderKernelTest, RimToleranceGrowsTheRadiusAndReportsTheClosestApp
   EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>)));
   EXPECT_TRUE(
       misses(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -18))})));
-  EXPECT_TRUE(
-      hits_at(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -15))}),
-              T(3), cylinder_side));
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -15))}), T(3),
+      cylinder_side));
 }
 
 TYPED_TEST(CylinderKernelTest, CapToleranceWidensTheSlabByEpsTimesTheLength) {
@@ -175,104 +179,34 @@ TYPED_TEST(CylinderKernelTest, CapToleranceWidensTheSlabByEpsTimesTheLength) {
   EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>)));
   EXPECT_TRUE(
       misses(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -18))})));
-  EXPECT_TRUE(
-      hits_at(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -16))}),
-              T(2), cylinder_side));
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -16))}), T(2),
+      cylinder_side));
 }
 
 // ---------------------------------------------------------------------------
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases graze the side, run along the caps and aim at the rim.
 
-template <class T>
-verify::CylinderCase<T> generated_case() {
-  static const std::vector<std::string_view> classes(std::begin(verify::cylinder_classes),
-                                                     std::end(verify::cylinder_classes));
-  const auto cls = *rc::gen::elementOf(classes);
-  RC_TAG(std::string(cls));
-  return verify::generate_cylinder_case<T>(*rc::gen::arbitrary<std::uint32_t>(), cls,
-                                           *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
-}
+struct CylinderCases {
+  static constexpr const auto& plain = cylinder_variants;
+  static constexpr const auto& bounded = cylinder_bounded_variants;
+  template <class T>
+  static std::pair<Ray<T>, Cylinder<T>> generate() {
+    const auto c = test::campaign_case(verify::cylinder_classes, verify::generate_cylinder_case<T>);
+    return {c.ray, c.cylinder};
+  }
+};
+using Properties = test::BoundsProperties<CylinderCases>;
 
-template <class T>
-bool same_bits(const CylinderHit<T>& a, const CylinderHit<T>& b) {
-  return a.hit == b.hit && std::bit_cast<fp::Bits<T>>(a.t) == std::bit_cast<fp::Bits<T>>(b.t) &&
-         a.part == b.part;
-}
-
-template <class T>
-void default_bounds_is_plain() {
-  const auto c = generated_case<T>();
-  RC_ASSERT(same_bits(cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{}),
-                      cylinder_slab<T>(c.ray, c.cylinder)));
-}
-
-// A hit without the policy is a hit with it, at the same t and part.
-template <class T>
-void conservative_only_adds_hits() {
-  const auto c = generated_case<T>();
-  const auto plain = cylinder_slab<T>(c.ray, c.cylinder);
-  Bounds<T> b;
-  b.conservative = true;
-  const auto h = cylinder_slab<T>(c.ray, c.cylinder, b);
-  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
-  if (plain.hit) RC_ASSERT(same_bits(h, plain));
-}
-
-// The same, and monotone in eps: a hit at eps is a hit at 100 eps.
-template <class T>
-void edge_tolerance_only_adds_hits() {
-  const auto c = generated_case<T>();
-  const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
-  const auto plain = cylinder_slab<T>(c.ray, c.cylinder);
-  const auto h = cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{T(0), eps});
-  RC_CLASSIFY(h.hit && !plain.hit, "hit added");
-  if (plain.hit) RC_ASSERT(same_bits(h, plain));
-  if (h.hit)
-    RC_ASSERT(same_bits(cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{T(0), T(100) * eps}), h));
-}
-
-// The ray {t > t_min}: hits beyond t_min are kept bit for bit, every hit lies beyond
-// t_min, a plain hit at t <= t_min becomes the leaving point beyond t_min (or a miss),
-// and a plain miss stays a miss.
-template <class T>
-void t_min_keeps_exactly_the_hits_beyond_it() {
-  const auto c = generated_case<T>();
-  const auto plain = cylinder_slab<T>(c.ray, c.cylinder);
-  const T scale = plain.hit ? plain.t : T(1);
-  const T t_min = scale * T(*rc::gen::element(0.25, 0.5, 1.0, 2.0));
-  const auto h = cylinder_slab<T>(c.ray, c.cylinder, Bounds<T>{t_min, T(0)});
-  if (h.hit) RC_ASSERT(h.t > t_min);
-  if (!plain.hit) RC_ASSERT(!h.hit);
-  if (plain.hit && plain.t > t_min) RC_ASSERT(same_bits(h, plain));
-  RC_CLASSIFY(plain.hit && !(plain.t > t_min),
-              h.hit ? "replaced by the leaving point" : "rejected");
-}
-
-RC_GTEST_PROP(CylinderBounds, DefaultBoundsIsThePlainKernelFloat, ()) {
-  default_bounds_is_plain<float>();
-}
-RC_GTEST_PROP(CylinderBounds, DefaultBoundsIsThePlainKernelDouble, ()) {
-  default_bounds_is_plain<double>();
-}
-RC_GTEST_PROP(CylinderBounds, ConservativeOnlyAddsHitsFloat, ()) {
-  conservative_only_adds_hits<float>();
-}
-RC_GTEST_PROP(CylinderBounds, ConservativeOnlyAddsHitsDouble, ()) {
-  conservative_only_adds_hits<double>();
-}
-RC_GTEST_PROP(CylinderBounds, EdgeToleranceOnlyAddsHitsFloat, ()) {
-  edge_tolerance_only_adds_hits<float>();
-}
-RC_GTEST_PROP(CylinderBounds, EdgeToleranceOnlyAddsHitsDouble, ()) {
-  edge_tolerance_only_adds_hits<double>();
-}
-RC_GTEST_PROP(CylinderBounds, TMinKeepsExactlyTheHitsBeyondItFloat, ()) {
-  t_min_keeps_exactly_the_hits_beyond_it<float>();
-}
-RC_GTEST_PROP(CylinderBounds, TMinKeepsExactlyTheHitsBeyondItDouble, ()) {
-  t_min_keeps_exactly_the_hits_beyond_it<double>();
-}
+RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, DefaultBoundsIsThePlainKernel,
+                              Properties::default_bounds_is_plain)
+RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, ConservativeOnlyAddsHits,
+                              Properties::conservative_only_adds_hits)
+RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, EdgeToleranceOnlyAddsHits,
+                              Properties::edge_tolerance_only_adds_hits)
+RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, TMinKeepsExactlyTheHitsBeyondIt,
+                              Properties::t_min_keeps_exactly_the_hits_beyond_it)
 
 }  // namespace
 }  // namespace rayrobust::kernels

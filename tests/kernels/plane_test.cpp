@@ -7,13 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <limits>
-#include <string>
 
-#include "rayrobust/fp/fp.hpp"
 #include "rayrobust/kernels/plane_wrong.hpp"
+#include "support/kernel_support.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -21,40 +19,16 @@ namespace {
 using geom::Plane;
 using geom::Ray;
 using geom::Vec3;
-
-template <class T>
-constexpr Vec3<T> vec(double x, double y, double z) {
-  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
-}
+using test::hits_at;
+using test::misses;
+using test::vec;
 
 template <class T>
 using Kernel = PlaneHit<T> (*)(const Ray<T>&, const Plane<T>&);
 
 template <class T>
-::testing::AssertionResult hits_at(const PlaneHit<T>& hit, T t) {
-  if (!hit.hit) return ::testing::AssertionFailure() << "miss, expected t = " << t;
-  if (std::bit_cast<fp::Bits<T>>(hit.t) == std::bit_cast<fp::Bits<T>>(t))
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "hit t = " << hit.t << ", expected " << t;
-}
-
-template <class T>
-::testing::AssertionResult misses(const PlaneHit<T>& hit) {
-  if (!hit.hit) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "hit t = " << hit.t;
-}
-
-template <class T>
-class PlaneKernelTest : public ::testing::Test {};
-
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return fp::scalar_name<T>;
-  }
-};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(PlaneKernelTest, Scalars, ScalarNames);
+using PlaneKernelTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(PlaneKernelTest, test::Scalars, test::ScalarNames);
 
 // z = 2, with a normal of length 4 (offset 8).
 template <class T>
@@ -65,7 +39,7 @@ constexpr Kernel<T> ray_kernels[] = {&plane_ray<T>, &plane_ray_signs<T>};
 
 TYPED_TEST(PlaneKernelTest, RayAndLineHitAheadExactly) {
   using T = TypeParam;
-  const Ray<T> ray{vec<T>(1, -1, 0), vec<T>(0, 0, 4)};  // t = 2 / 4
+  const Ray<T> ray{vec<T>(1, -1, 0), vec<T>(0, 0, 4)};      // t = 2 / 4
   const Ray<T> oblique{vec<T>(0, 0, -2), vec<T>(3, 4, 2)};  // t = 2
   for (auto kernel : ray_kernels<T>) {
     EXPECT_TRUE(hits_at(kernel(ray, z_two<T>), T(0.5)));

@@ -15,6 +15,7 @@
 
 #include "rayrobust/kernels/quadric_variants.hpp"
 #include "rayrobust/kernels/quadric_wrong.hpp"
+#include "support/test_support.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -44,9 +45,8 @@ Quadric<T> plane_z() {  // z = 0
 }
 
 template <class T>
-class QuadricKernels : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(QuadricKernels, Scalars);
+using QuadricKernels = test::ScalarTest<T>;
+TYPED_TEST_SUITE(QuadricKernels, test::Scalars, test::ScalarNames);
 
 // Every correct variant gives `expected` (hit with t, or miss when t is NaN).
 template <class T>
@@ -68,8 +68,8 @@ TYPED_TEST(QuadricKernels, SphereFromOutsideInsideAndBehind) {
   using T = TypeParam;
   expect_all(ray<T>(0, 0, -2, 0, 0, 1), unit_sphere<T>(), 1);
   expect_all(ray<T>(0, 0, -4, 0, 0, 2), unit_sphere<T>(), 1.5);
-  expect_all(ray<T>(0, 0, 0, 0, 0, 1), unit_sphere<T>(), 1);   // inside: far side
-  expect_all(ray<T>(0, 0, 2, 0, 0, 1), unit_sphere<T>(), miss);  // behind
+  expect_all(ray<T>(0, 0, 0, 0, 0, 1), unit_sphere<T>(), 1);      // inside: far side
+  expect_all(ray<T>(0, 0, 2, 0, 0, 1), unit_sphere<T>(), miss);   // behind
   expect_all(ray<T>(0, 2, -2, 0, 0, 1), unit_sphere<T>(), miss);  // off to the side
 }
 
@@ -98,8 +98,8 @@ TYPED_TEST(QuadricKernels, HyperboloidOfTwoSheets) {
   Quadric<T> q;  // x^2 - y^2 - z^2 - 1
   q.A = T(1);
   q.B = q.C = q.K = T(-1);
-  expect_all(ray<T>(-3, 0, 0, 1, 0, 0), q, 2);  // a t^2 + b t + c = t^2 - 6t + 8
-  expect_all(ray<T>(0, 0, 0, 1, 0, 0), q, 1);   // between the sheets
+  expect_all(ray<T>(-3, 0, 0, 1, 0, 0), q, 2);    // a t^2 + b t + c = t^2 - 6t + 8
+  expect_all(ray<T>(0, 0, 0, 1, 0, 0), q, 1);     // between the sheets
   expect_all(ray<T>(0, 0, 0, 0, 1, 0), q, miss);  // a = -1, c = -1: no real root
 }
 
@@ -126,7 +126,7 @@ TYPED_TEST(QuadricKernels, ConeGeneratorAndCylinderAxis) {
     EXPECT_EQ(h.t, T(1) / T(10)) << v.name;
   }
   expect_all(ray<T>(3, 4, 5, 3, 4, 5), cone, miss);  // on the generator: in the surface
-  Quadric<T> cylinder;  // x^2 + y^2 - 1 along z: a == b == 0
+  Quadric<T> cylinder;                               // x^2 + y^2 - 1 along z: a == b == 0
   cylinder.A = cylinder.B = T(1);
   cylinder.K = T(-1);
   expect_all(ray<T>(0, 0, 0, 0, 0, 1), cylinder, miss);

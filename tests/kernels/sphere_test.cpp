@@ -17,8 +17,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -27,6 +25,8 @@
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/kernels/sphere_variants.hpp"
 #include "rayrobust/kernels/sphere_wrong.hpp"
+#include "support/bounds_properties.hpp"
+#include "support/kernel_support.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -34,50 +34,11 @@ namespace {
 using geom::Ray;
 using geom::Sphere;
 using geom::Vec3;
-
-template <class T>
-constexpr Vec3<T> vec(double x, double y, double z) {
-  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
-}
-
-template <class T>
-std::string hex(T x) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%a", static_cast<double>(x));
-  return buffer;
-}
-
-template <class T>
-std::string hex(const Vec3<T>& v) {
-  return "(" + hex(v.x) + ", " + hex(v.y) + ", " + hex(v.z) + ")";
-}
-
-// The whole case in hexadecimal floats, so that a failure can be replayed bit for bit.
-template <class T>
-std::string describe(const Ray<T>& ray, const Sphere<T>& sphere) {
-  return "ray " + hex(ray.origin) + " + t " + hex(ray.direction) + ", sphere " +
-         hex(sphere.centre) + " r " + hex(sphere.radius);
-}
-
-template <class T>
-std::string describe(const SphereHit<T>& hit) {
-  return hit.hit ? "hit t = " + hex(hit.t) : "miss";
-}
-
-// A hit at t within max_ulps (0: bit for bit).
-template <class T>
-::testing::AssertionResult hits_at(const SphereHit<T>& hit, T t, std::uint64_t max_ulps) {
-  if (!hit.hit) return ::testing::AssertionFailure() << "miss, expected t = " << hex(t);
-  if (fp::ulp_distance(hit.t, t) <= max_ulps) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << describe(hit) << ", expected t = " << hex(t) << " within " << max_ulps << " ULPs";
-}
-
-template <class T>
-::testing::AssertionResult misses(const SphereHit<T>& hit) {
-  if (!hit.hit) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << describe(hit);
-}
+using test::describe;
+using test::hits_at;
+using test::misses;
+using test::same_bits;
+using test::vec;
 
 template <class T>
 using SphereKernelFn = SphereHit<T> (*)(const Ray<T>&, const Sphere<T>&);
@@ -108,17 +69,8 @@ void for_each_correct_kernel(Body body) {
 }
 
 template <class T>
-class SphereKernelTest : public ::testing::Test {};
-
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return fp::scalar_name<T>;
-  }
-};
-
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(SphereKernelTest, Scalars, ScalarNames);
+using SphereKernelTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(SphereKernelTest, test::Scalars, test::ScalarNames);
 
 template <class T>
 constexpr Sphere<T> unit_sphere{vec<T>(0, 0, 0), T(1)};
@@ -474,8 +426,10 @@ rc::Gen<std::pair<Ray<T>, Sphere<T>>> ray_and_sphere() {
     };
     const Sphere<T> sphere{{coord(-8, 8), coord(-8, 8), coord(-8, 8)}, coord(0.25, 2)};
     Vec3<T> o{coord(-4, 4), coord(-4, 4), coord(-4, 4)};
-    if (*rc::gen::inRange(0, 4) == 0) o = sphere.centre + Vec3<T>{sphere.radius, T(0), T(0)};
-    else o = sphere.centre + o;
+    if (*rc::gen::inRange(0, 4) == 0)
+      o = sphere.centre + Vec3<T>{sphere.radius, T(0), T(0)};
+    else
+      o = sphere.centre + o;
     Vec3<T> u{coord(-1, 1), coord(-1, 1), coord(-1, 1)};
     if (*rc::gen::inRange(0, 8) == 0) u = (T(1) / s) * u;
     return std::pair{Ray<T>{o, u}, sphere};
@@ -483,31 +437,14 @@ rc::Gen<std::pair<Ray<T>, Sphere<T>>> ray_and_sphere() {
 }
 
 template <class T>
-bool same(const SphereHit<T>& a, const SphereHit<T>& b) {
-  return a.hit == b.hit && (!a.hit || std::memcmp(&a.t, &b.t, sizeof(T)) == 0);
-}
-
-template <class T>
 void bounded_default_is_plain() {
   const auto [ray, sphere] = *ray_and_sphere<T>();
-  static_assert(std::size(sphere_variants) == std::size(sphere_bounded_variants));
-  for (std::size_t i = 0; i < std::size(sphere_variants); ++i) {
-    const auto& plain = sphere_variants[i];
-    const auto& bounded = sphere_bounded_variants[i];
-    RC_ASSERT(plain.name == bounded.name);
-    const auto a = plain.template kernel<T>()(ray, sphere);
-    const auto b = bounded.template kernel<T>()(ray, sphere, Bounds<T>{});
-    RC_ASSERT(same(a, b));
-  }
-  RC_ASSERT(same(sphere_buss(ray, sphere), seed_buss(ray, sphere)));
+  test::default_bounds_is_plain(sphere_variants, sphere_bounded_variants, ray, sphere);
+  RC_ASSERT(same_bits(sphere_buss(ray, sphere), seed_buss(ray, sphere)));
 }
 
-RC_GTEST_PROP(SphereBounds, DefaultBoundsAreThePlainKernelBitForBitFloat, ()) {
-  bounded_default_is_plain<float>();
-}
-RC_GTEST_PROP(SphereBounds, DefaultBoundsAreThePlainKernelBitForBitDouble, ()) {
-  bounded_default_is_plain<double>();
-}
+RAYROBUST_RC_PROP_FOR_SCALARS(SphereBounds, DefaultBoundsAreThePlainKernelBitForBit,
+                              bounded_default_is_plain)
 
 // t_min skips exactly the roots <= t_min: with t_min just below the kernel's root t1
 // the kernel returns t1 itself; with t_min = t1 it returns a later root t2 > t1 (the far
@@ -521,7 +458,7 @@ void t_min_skips_exactly_the_roots_at_or_below_it() {
     const auto h1 = k(ray, sphere, Bounds<T>{});
     if (!h1.hit) continue;
     const T below = std::nextafter(h1.t, T(0));
-    RC_ASSERT(same(k(ray, sphere, Bounds<T>{below, T(0)}), h1));
+    RC_ASSERT(same_bits(k(ray, sphere, Bounds<T>{below, T(0)}), h1));
     const auto h2 = k(ray, sphere, Bounds<T>{h1.t, T(0)});
     if (!h2.hit) continue;
     RC_ASSERT(h2.t > h1.t);
@@ -529,12 +466,8 @@ void t_min_skips_exactly_the_roots_at_or_below_it() {
   }
 }
 
-RC_GTEST_PROP(SphereBounds, TMinSkipsExactlyTheRootsAtOrBelowItFloat, ()) {
-  t_min_skips_exactly_the_roots_at_or_below_it<float>();
-}
-RC_GTEST_PROP(SphereBounds, TMinSkipsExactlyTheRootsAtOrBelowItDouble, ()) {
-  t_min_skips_exactly_the_roots_at_or_below_it<double>();
-}
+RAYROBUST_RC_PROP_FOR_SCALARS(SphereBounds, TMinSkipsExactlyTheRootsAtOrBelowIt,
+                              t_min_skips_exactly_the_roots_at_or_below_it)
 
 // Exact: the roots of (0, 0, -2) + t (0, 0, 1) on the unit sphere are 1 and 3 in every
 // kernel's arithmetic. A t_min past the entering root takes the leaving one (a ray

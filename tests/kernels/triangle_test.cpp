@@ -12,7 +12,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -24,6 +23,7 @@
 
 #include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/kernels/triangle_wrong.hpp"
+#include "support/kernel_support.hpp"
 
 namespace rayrobust::kernels {
 namespace {
@@ -31,37 +31,10 @@ namespace {
 using geom::Ray;
 using geom::Triangle;
 using geom::Vec3;
-
-template <class T>
-constexpr Vec3<T> vec(double x, double y, double z) {
-  return {static_cast<T>(x), static_cast<T>(y), static_cast<T>(z)};
-}
-
-template <class T>
-std::string hex(T x) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%a", static_cast<double>(x));
-  return buffer;
-}
-
-template <class T>
-std::string hex(const Vec3<T>& v) {
-  return "(" + hex(v.x) + ", " + hex(v.y) + ", " + hex(v.z) + ")";
-}
-
-// The whole case in hexadecimal floats, so that a failure can be replayed bit for bit.
-template <class T>
-std::string describe(const Ray<T>& ray, const Triangle<T>& tri) {
-  return "ray " + hex(ray.origin) + " + t " + hex(ray.direction) + ", triangle " + hex(tri.v0) +
-         " " + hex(tri.v1) + " " + hex(tri.v2);
-}
-
-template <class T>
-std::string describe(const TriangleHit<T>& hit) {
-  if (!hit.hit) return "miss";
-  return "hit t = " + hex(hit.t) + ", b = (" + hex(hit.b0) + ", " + hex(hit.b1) + ", " +
-         hex(hit.b2) + ")";
-}
+using test::describe;
+using test::hex;
+using test::misses;
+using test::vec;
 
 template <class T>
 bool finite(const TriangleHit<T>& hit) {
@@ -76,13 +49,14 @@ Vec3<T> point_at(const Triangle<T>& tri, std::array<double, 3> b) {
                 b[0] * double(tri.v0.z) + b[1] * double(tri.v1.z) + b[2] * double(tri.v2.z));
 }
 
-// A hit at t with barycentrics b, each within max_ulps (0: bit for bit).
+// A hit at t with barycentrics b, each within max_ulps (0: t bit for bit, and each b_i
+// the same value: on an edge woop_watertight gives -0 for the zero barycentric).
 template <class T>
 ::testing::AssertionResult hits_at(const TriangleHit<T>& hit, T t, std::array<T, 3> b,
                                    std::uint64_t max_ulps) {
   if (!hit.hit) return ::testing::AssertionFailure() << "miss";
   const bool ok =
-      fp::ulp_distance(hit.t, t) <= max_ulps && fp::ulp_distance(hit.b0, b[0]) <= max_ulps &&
+      test::within_ulps(hit.t, t, max_ulps) && fp::ulp_distance(hit.b0, b[0]) <= max_ulps &&
       fp::ulp_distance(hit.b1, b[1]) <= max_ulps && fp::ulp_distance(hit.b2, b[2]) <= max_ulps;
   if (ok) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
@@ -91,23 +65,8 @@ template <class T>
 }
 
 template <class T>
-::testing::AssertionResult misses(const TriangleHit<T>& hit) {
-  if (!hit.hit) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << describe(hit);
-}
-
-template <class T>
-class TriangleKernelTest : public ::testing::Test {};
-
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return fp::scalar_name<T>;
-  }
-};
-
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(TriangleKernelTest, Scalars, ScalarNames);
+using TriangleKernelTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(TriangleKernelTest, test::Scalars, test::ScalarNames);
 
 // Runs body(name, kernel) for every correct registered variant, with the name in the trace.
 template <class T, class Body>

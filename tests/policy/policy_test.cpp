@@ -1,22 +1,24 @@
 // The policy layer: the spawn offsets (Waechter-Binder's integer-ULP offset and
 // pbrt-v4's error-bound offset), the sweep grids, and the kernels' Bounds (t_min and
 // edge tolerance), against the kernels without Bounds.
+#include "rayrobust/policy/policy.hpp"
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <bit>
 #include <cmath>
 
 #include "rayrobust/kernels/triangle_variants.hpp"
 #include "rayrobust/policy/offset.hpp"
-#include "rayrobust/policy/policy.hpp"
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/triangle_case.hpp"
+#include "support/bounds_properties.hpp"
 
 namespace rp = rayrobust::policy;
 namespace rk = rayrobust::kernels;
 namespace rv = rayrobust::verify;
 namespace rf = rayrobust::fp;
+namespace rt = rayrobust::test;
 using V = rayrobust::geom::Vec3<float>;
 
 TEST(OffsetUlp, WaechterBinderConstantsAwayFromTheOrigin) {
@@ -94,19 +96,14 @@ TEST(Policy, GridsLabelsAndParsing) {
 namespace {
 template <class T>
 void check_bounds(std::uint64_t seed, std::uint64_t index, double t_min, double edge) {
-  const auto cls = *rc::gen::element<std::string>("generic", "near_edge", "near_vertex", "parallel_plane");
+  const auto cls =
+      *rc::gen::element<std::string>("generic", "near_edge", "near_vertex", "parallel_plane");
   const auto c = rv::generate_triangle_case<T>(seed, cls, index);
+  rt::default_bounds_is_plain(rk::triangle_variants, rk::triangle_bounded_variants, c.ray,
+                              c.triangles[0]);
   for (std::size_t k = 0; k < std::size(rk::triangle_variants); ++k) {
-    const auto plain = rk::triangle_variants[k].template kernel<T>();
+    const auto a = rk::triangle_variants[k].template kernel<T>()(c.ray, c.triangles[0]);
     const auto bounded = rk::triangle_bounded_variants[k].template kernel<T>();
-    RC_ASSERT(rk::triangle_variants[k].name == rk::triangle_bounded_variants[k].name);
-    const auto a = plain(c.ray, c.triangles[0]);
-    const auto b = bounded(c.ray, c.triangles[0], rk::Bounds<T>{});
-    RC_ASSERT(a.hit == b.hit);
-    const auto bits = [](T x) { return std::bit_cast<rf::Bits<T>>(x); };
-    if (a.hit)
-      RC_ASSERT(bits(a.t) == bits(b.t) && bits(a.b0) == bits(b.b0) && bits(a.b1) == bits(b.b1) &&
-                bits(a.b2) == bits(b.b2));
     const auto m = bounded(c.ray, c.triangles[0], rk::Bounds<T>{T(t_min), T(0)});
     RC_ASSERT(m.hit == (a.hit && a.t > T(t_min)));
     if (m.hit) RC_ASSERT(m.t == a.t);

@@ -4,11 +4,14 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <bit>
 #include <cstdio>
 #include <string>
 
 #include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::test {
@@ -22,6 +25,18 @@ struct ScalarNames {
   }
 };
 
+// The fixture of a typed test over Scalars, which needs nothing of its own:
+//   template <class T> using SphereKernelTest = test::ScalarTest<T>;
+//   TYPED_TEST_SUITE(SphereKernelTest, test::Scalars, test::ScalarNames);
+template <class T>
+class ScalarTest : public ::testing::Test {};
+
+// The encoding of x: equal bits tell +0 from -0 and one NaN from another, == does not.
+template <fp::Scalar T>
+constexpr fp::Bits<T> bits(T x) {
+  return std::bit_cast<fp::Bits<T>>(x);
+}
+
 // %a of the value widened to double (exact for float).
 template <class T>
 std::string hex(T x) {
@@ -33,6 +48,10 @@ template <class T>
 std::string hex(const geom::Vec3<T>& v) {
   return "(" + hex(v.x) + ", " + hex(v.y) + ", " + hex(v.z) + ")";
 }
+template <class T>
+std::string hex(const geom::Ray<T>& ray) {
+  return hex(ray.origin) + " + t " + hex(ray.direction);
+}
 
 // A vector of T from doubles (the test's literals), each rounded to T.
 template <class T>
@@ -41,3 +60,9 @@ constexpr geom::Vec3<T> vec(double x, double y, double z) {
 }
 
 }  // namespace rayrobust::test
+
+// A RapidCheck property for both scalars: the tests Suite.Name##Float and Suite.Name##Double
+// run property<float>() and property<double>().
+#define RAYROBUST_RC_PROP_FOR_SCALARS(Suite, Name, property)   \
+  RC_GTEST_PROP(Suite, Name##Float, ()) { property<float>(); } \
+  RC_GTEST_PROP(Suite, Name##Double, ()) { property<double>(); }

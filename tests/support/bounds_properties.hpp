@@ -1,0 +1,112 @@
+// The properties every kernel with Bounds must have, written once for all families.
+// A family gives its variant lists (plain and bounded, in the same order) and a
+// generator of cases, as a struct:
+//   struct CylinderCases {
+//     static constexpr const auto& plain = cylinder_variants;
+//     static constexpr const auto& bounded = cylinder_bounded_variants;
+//     template <class T> static std::pair<Ray<T>, Cylinder<T>> generate();  // RapidCheck
+//   };
+// and instantiates the properties with RAYROBUST_RC_PROP_FOR_SCALARS, e.g.
+//   RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, ConservativeOnlyAddsHits,
+//                                 test::BoundsProperties<CylinderCases>::conservative_only_adds_hits)
+// Depends on fp/, geom/ and kernels/ only; the generator may come from anywhere.
+#pragma once
+
+#include <rapidcheck.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "rayrobust/kernels/bounds.hpp"
+#include "support/kernel_support.hpp"
+
+namespace rayrobust::test {
+
+// One case of a campaign class drawn by RapidCheck (the class tagged, so the distribution
+// is shown), from the campaign's own generator generate(seed, class, index).
+template <class Classes, class Generate>
+auto campaign_case(const Classes& classes, Generate generate) {
+  const auto cls = *rc::gen::elementOf(std::vector(std::begin(classes), std::end(classes)));
+  RC_TAG(std::string(cls));
+  return generate(*rc::gen::arbitrary<std::uint32_t>(), cls,
+                  *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
+}
+
+// For each pair, the bounded kernel with Bounds{} (the exact contract) is the plain kernel
+// bit for bit: the lists pair up name by name, and have the same length by their type.
+template <class T, class Plain, class Bounded, std::size_t n, class Shape>
+void default_bounds_is_plain(const Plain (&plain)[n], const Bounded (&bounded)[n],
+                             const geom::Ray<T>& ray, const Shape& shape) {
+  for (std::size_t i = 0; i < n; ++i) {
+    RC_ASSERT(plain[i].name == bounded[i].name);
+    RC_ASSERT(same_bits(plain[i].template kernel<T>()(ray, shape),
+                        bounded[i].template kernel<T>()(ray, shape, kernels::Bounds<T>{})));
+  }
+}
+
+template <class Family>
+struct BoundsProperties {
+  template <class T>
+  static void default_bounds_is_plain() {
+    const auto [ray, shape] = Family::template generate<T>();
+    test::default_bounds_is_plain(Family::plain, Family::bounded, ray, shape);
+  }
+
+  // A hit without the policy is a hit with it, bit for bit (the same t, and part or face).
+  template <class T>
+  static void conservative_only_adds_hits() {
+    const auto [ray, shape] = Family::template generate<T>();
+    for (std::size_t i = 0; i < std::size(Family::bounded); ++i) {
+      const auto kernel = Family::bounded[i].template kernel<T>();
+      const auto plain = Family::plain[i].template kernel<T>()(ray, shape);
+      kernels::Bounds<T> b;
+      b.conservative = true;
+      const auto h = kernel(ray, shape, b);
+      RC_CLASSIFY(h.hit && !plain.hit, "hit added");
+      if (plain.hit) RC_ASSERT(same_bits(h, plain));
+    }
+  }
+
+  // The same, and monotone in eps: a hit at eps is a hit at 100 eps.
+  template <class T>
+  static void edge_tolerance_only_adds_hits() {
+    const auto [ray, shape] = Family::template generate<T>();
+    const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
+    for (std::size_t i = 0; i < std::size(Family::bounded); ++i) {
+      const auto kernel = Family::bounded[i].template kernel<T>();
+      const auto plain = Family::plain[i].template kernel<T>()(ray, shape);
+      const auto h = kernel(ray, shape, kernels::Bounds<T>{T(0), eps});
+      RC_CLASSIFY(h.hit && !plain.hit, "hit added");
+      if (plain.hit) RC_ASSERT(same_bits(h, plain));
+      if (h.hit)
+        RC_ASSERT(same_bits(kernel(ray, shape, kernels::Bounds<T>{T(0), T(100) * eps}), h));
+    }
+  }
+
+  // For closed solids, the ray {t > t_min}: hits beyond t_min are kept bit for bit, every
+  // hit lies beyond t_min, a plain hit at t <= t_min becomes the leaving point beyond
+  // t_min (or a miss), and a plain miss stays a miss.
+  template <class T>
+  static void t_min_keeps_exactly_the_hits_beyond_it() {
+    const auto [ray, shape] = Family::template generate<T>();
+    const double fraction = *rc::gen::element(0.25, 0.5, 1.0, 2.0);
+    for (std::size_t i = 0; i < std::size(Family::bounded); ++i) {
+      const auto kernel = Family::bounded[i].template kernel<T>();
+      const auto plain = Family::plain[i].template kernel<T>()(ray, shape);
+      const T scale = plain.hit ? plain.t : T(1);
+      const T t_min = scale * T(fraction);
+      const auto h = kernel(ray, shape, kernels::Bounds<T>{t_min, T(0)});
+      if (h.hit) RC_ASSERT(h.t > t_min);
+      if (!plain.hit) RC_ASSERT(!h.hit);
+      if (plain.hit && plain.t > t_min) RC_ASSERT(same_bits(h, plain));
+      RC_CLASSIFY(plain.hit && !(plain.t > t_min),
+                  h.hit ? "replaced by the leaving point" : "rejected");
+    }
+  }
+};
+
+}  // namespace rayrobust::test
