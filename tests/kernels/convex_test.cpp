@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "rayrobust/kernels/convex_variants.hpp"
 #include "rayrobust/kernels/convex_wrong.hpp"
@@ -186,25 +185,10 @@ TYPED_TEST(ConvexKernelTest, ConservativeFarScaleIsIzesFactor) {
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases sit at the edges, vertices and parallel faces where bounds decide.
 
-struct ConvexCases {
-  static constexpr const auto& plain = convex_variants;
-  static constexpr const auto& bounded = convex_bounded_variants;
-  template <class T>
-  static std::pair<Ray<T>, ConvexPolyhedron<T>> generate() {
-    const auto c = test::campaign_case(verify::convex_classes, verify::generate_convex_case<T>);
-    return {c.ray, c.poly};
-  }
-};
-using Properties = test::BoundsProperties<ConvexCases>;
-
-RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, DefaultBoundsIsThePlainKernel,
-                              Properties::default_bounds_is_plain)
-RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, ConservativeOnlyAddsHits,
-                              Properties::conservative_only_adds_hits)
-RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, EdgeToleranceOnlyAddsHits,
-                              Properties::edge_tolerance_only_adds_hits)
-RAYROBUST_RC_PROP_FOR_SCALARS(ConvexBounds, TMinKeepsExactlyTheHitsBeyondIt,
-                              Properties::t_min_keeps_exactly_the_hits_beyond_it)
+using ConvexCases =
+    test::CampaignCases<convex_variants, convex_bounded_variants, verify::convex_classes,
+                        RAYROBUST_BOTH(verify::generate_convex_case)>;
+RAYROBUST_BOUNDS_PROPERTIES(ConvexBounds, ConvexCases)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -13,7 +13,6 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "rayrobust/kernels/cylinder_variants.hpp"
 #include "rayrobust/kernels/cylinder_wrong.hpp"
@@ -158,55 +157,42 @@ TYPED_TEST(CylinderKernelTest, TMinStartsTheRayLater) {
   EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>, b)));
 }
 
-TYPED_TEST(CylinderKernelTest, RimToleranceGrowsTheRadiusAndReportsTheClosestApproach) {
-  using T = TypeParam;
-  // The line x = 1 + 2^-16 passes 2^-16 outside the side; the radius 1 + eps reaches it
-  // for eps = 2^-15, not for 2^-18. The discriminant is negative: t is -B / A = 3.
-  const Ray<T> ray{vec<T>(1 + std::ldexp(1.0, -16), -3, 1), vec<T>(0, 1, 0)};
+// The ray misses the cylinder without a tolerance and with eps = 2^-18, and hits the side
+// at t with eps = 2^accepting_log2: the tolerance reaches exactly as far as it should.
+template <class T>
+void expect_accepted_only_from(const Ray<T>& ray, int accepting_log2, T t) {
   EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>)));
   EXPECT_TRUE(
       misses(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -18))})));
   EXPECT_TRUE(hits_part_at(
-      cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -15))}), T(3),
-      cylinder_side));
+      cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, accepting_log2))}),
+      t, cylinder_side));
+}
+
+TYPED_TEST(CylinderKernelTest, RimToleranceGrowsTheRadiusAndReportsTheClosestApproach) {
+  using T = TypeParam;
+  // The line x = 1 + 2^-16 passes 2^-16 outside the side; the radius 1 + eps reaches it
+  // for eps = 2^-15, not for 2^-18. The discriminant is negative: t is -B / A = 3.
+  expect_accepted_only_from(Ray<T>{vec<T>(1 + std::ldexp(1.0, -16), -3, 1), vec<T>(0, 1, 0)}, -15,
+                            T(3));
 }
 
 TYPED_TEST(CylinderKernelTest, CapToleranceWidensTheSlabByEpsTimesTheLength) {
   using T = TypeParam;
   // Parallel to the top cap, 2^-16 above it (the length is 2): eps = 2^-16 moves the cap
   // out by 2^-15 and accepts it, 2^-18 does not. t is the side's plain entering root.
-  const Ray<T> ray{vec<T>(-3, 0, 2 + std::ldexp(1.0, -16)), vec<T>(1, 0, 0)};
-  EXPECT_TRUE(misses(cylinder_slab<T>(ray, unit_cylinder<T>)));
-  EXPECT_TRUE(
-      misses(cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -18))})));
-  EXPECT_TRUE(hits_part_at(
-      cylinder_slab<T>(ray, unit_cylinder<T>, Bounds<T>{T(0), T(std::ldexp(1.0, -16))}), T(2),
-      cylinder_side));
+  expect_accepted_only_from(Ray<T>{vec<T>(-3, 0, 2 + std::ldexp(1.0, -16)), vec<T>(1, 0, 0)}, -16,
+                            T(2));
 }
 
 // ---------------------------------------------------------------------------
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases graze the side, run along the caps and aim at the rim.
 
-struct CylinderCases {
-  static constexpr const auto& plain = cylinder_variants;
-  static constexpr const auto& bounded = cylinder_bounded_variants;
-  template <class T>
-  static std::pair<Ray<T>, Cylinder<T>> generate() {
-    const auto c = test::campaign_case(verify::cylinder_classes, verify::generate_cylinder_case<T>);
-    return {c.ray, c.cylinder};
-  }
-};
-using Properties = test::BoundsProperties<CylinderCases>;
-
-RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, DefaultBoundsIsThePlainKernel,
-                              Properties::default_bounds_is_plain)
-RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, ConservativeOnlyAddsHits,
-                              Properties::conservative_only_adds_hits)
-RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, EdgeToleranceOnlyAddsHits,
-                              Properties::edge_tolerance_only_adds_hits)
-RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, TMinKeepsExactlyTheHitsBeyondIt,
-                              Properties::t_min_keeps_exactly_the_hits_beyond_it)
+using CylinderCases =
+    test::CampaignCases<cylinder_variants, cylinder_bounded_variants, verify::cylinder_classes,
+                        RAYROBUST_BOTH(verify::generate_cylinder_case)>;
+RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, CylinderCases)
 
 }  // namespace
 }  // namespace rayrobust::kernels

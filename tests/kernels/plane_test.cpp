@@ -18,7 +18,6 @@ namespace {
 
 using geom::Plane;
 using geom::Ray;
-using geom::Vec3;
 using test::hits_at;
 using test::misses;
 using test::vec;

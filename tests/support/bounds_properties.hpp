@@ -1,15 +1,10 @@
 // The properties every kernel with Bounds must have, written once for all families.
-// A family gives its variant lists (plain and bounded, in the same order) and a
-// generator of cases, as a struct:
-//   struct CylinderCases {
-//     static constexpr const auto& plain = cylinder_variants;
-//     static constexpr const auto& bounded = cylinder_bounded_variants;
-//     template <class T> static std::pair<Ray<T>, Cylinder<T>> generate();  // RapidCheck
-//   };
-// and instantiates the properties with RAYROBUST_RC_PROP_FOR_SCALARS, e.g.
-//   RAYROBUST_RC_PROP_FOR_SCALARS(CylinderBounds, ConservativeOnlyAddsHits,
-//                                 test::BoundsProperties<CylinderCases>::conservative_only_adds_hits)
-// Depends on fp/, geom/ and kernels/ only; the generator may come from anywhere.
+// A family gives its variant lists (plain and bounded, in the same order), its campaign
+// classes and generator, and instantiates them all, for float and double:
+//   using CylinderCases = test::CampaignCases<cylinder_variants, cylinder_bounded_variants,
+//       verify::cylinder_classes, RAYROBUST_BOTH(verify::generate_cylinder_case)>;
+//   RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, CylinderCases)
+// Depends on fp/, geom/ and kernels/ only; the generator is the caller's.
 #pragma once
 
 #include <rapidcheck.h>
@@ -19,6 +14,7 @@
 #include <cstdint>
 #include <iterator>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "rayrobust/kernels/bounds.hpp"
@@ -47,6 +43,23 @@ void default_bounds_is_plain(const Plain (&plain)[n], const Bounded (&bounded)[n
                         bounded[i].template kernel<T>()(ray, shape, kernels::Bounds<T>{})));
   }
 }
+
+// A family's variants and its cases as the campaign generates them, every class:
+// generate<T>() is a case {ray, shape} drawn by RapidCheck.
+template <const auto& plain_variants, const auto& bounded_variants, const auto& classes,
+          auto generate_float, auto generate_double>
+struct CampaignCases {
+  static constexpr const auto& plain = plain_variants;
+  static constexpr const auto& bounded = bounded_variants;
+  template <class T>
+  static auto generate() {
+    if constexpr (std::is_same_v<T, float>) {
+      return campaign_case(classes, generate_float);
+    } else {
+      return campaign_case(classes, generate_double);
+    }
+  }
+};
 
 template <class Family>
 struct BoundsProperties {
@@ -110,3 +123,19 @@ struct BoundsProperties {
 };
 
 }  // namespace rayrobust::test
+
+// The tests Suite.<Property>Float and Suite.<Property>Double, every property above, on the
+// cases of Family.
+#define RAYROBUST_BOUNDS_PROPERTIES(Suite, Family)                                \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
+      Suite, DefaultBoundsIsThePlainKernel,                                       \
+      ::rayrobust::test::BoundsProperties<Family>::default_bounds_is_plain)       \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
+      Suite, ConservativeOnlyAddsHits,                                            \
+      ::rayrobust::test::BoundsProperties<Family>::conservative_only_adds_hits)   \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
+      Suite, EdgeToleranceOnlyAddsHits,                                           \
+      ::rayrobust::test::BoundsProperties<Family>::edge_tolerance_only_adds_hits) \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
+      Suite, TMinKeepsExactlyTheHitsBeyondIt,                                     \
+      ::rayrobust::test::BoundsProperties<Family>::t_min_keeps_exactly_the_hits_beyond_it)
