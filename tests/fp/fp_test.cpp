@@ -511,15 +511,20 @@ TEST(DoubleNeighbours, NextUpNextDownUlpDistanceStepUlpsAgreeWithNextafter) {
 template <Scalar T>
 constexpr int product_exponent_range = std::is_same_v<T, float> ? 30 : 300;
 
+// hi + lo is the error-free form of the exact value: hi is the rounded result, hi + lo
+// equals the exact value, and |lo| <= ulp(hi) / 2 (lo re-rounds away).
+template <Scalar T>
+bool is_error_free(T hi, T lo, T rounded, std::initializer_list<Dyadic> exact) {
+  return hi == rounded && exactly_equal(exact, {to_dyadic(hi), to_dyadic(lo)}) && hi + lo == hi;
+}
+
 TYPED_TEST(FpTest, TwoSumIsExact) {
   using T = TypeParam;
   SplitMix64 rng(0x7A05);
   int failures = 0;
   auto check = [&](T a, T b) {
     const auto [hi, lo] = two_sum(a, b);
-    const bool ok = hi == a + b &&
-                    exactly_equal({to_dyadic(a), to_dyadic(b)}, {to_dyadic(hi), to_dyadic(lo)}) &&
-                    hi + lo == hi;  // |lo| <= ulp(hi) / 2: lo re-rounds away
+    const bool ok = is_error_free(hi, lo, a + b, {to_dyadic(a), to_dyadic(b)});
     if (!ok && failures++ < 5)
       ADD_FAILURE() << "two_sum(" << hex(a) << ", " << hex(b) << ") = " << hex(hi) << " + "
                     << hex(lo);
@@ -570,9 +575,7 @@ TYPED_TEST(FpTest, TwoProdIsExact) {
   int failures = 0;
   auto check = [&](T a, T b) {
     const auto [hi, lo] = two_prod(a, b);
-    bool ok = hi == a * b &&
-              exactly_equal({times(to_dyadic(a), to_dyadic(b))}, {to_dyadic(hi), to_dyadic(lo)}) &&
-              hi + lo == hi;
+    bool ok = is_error_free(hi, lo, a * b, {times(to_dyadic(a), to_dyadic(b))});
     if constexpr (std::is_same_v<T, float>) {
       // A second, independent witness: float products are exact in double.
       ok = ok && double(a) * double(b) == double(hi) + double(lo);

@@ -185,10 +185,8 @@ TYPED_TEST(ConvexKernelTest, ConservativeFarScaleIsIzesFactor) {
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases sit at the edges, vertices and parallel faces where bounds decide.
 
-using ConvexCases =
-    test::CampaignCases<convex_variants, convex_bounded_variants, verify::convex_classes,
-                        RAYROBUST_BOTH(verify::generate_convex_case)>;
-RAYROBUST_BOUNDS_PROPERTIES(ConvexBounds, ConvexCases)
+RAYROBUST_BOUNDS_PROPERTIES(ConvexBounds, convex_variants, convex_bounded_variants,
+                            verify::convex_classes, verify::generate_convex_case)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -1,9 +1,8 @@
 // The properties every kernel with Bounds must have, written once for all families.
 // A family gives its variant lists (plain and bounded, in the same order), its campaign
 // classes and generator, and instantiates them all, for float and double:
-//   using CylinderCases = test::CampaignCases<cylinder_variants, cylinder_bounded_variants,
-//       verify::cylinder_classes, RAYROBUST_BOTH(verify::generate_cylinder_case)>;
-//   RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, CylinderCases)
+//   RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, cylinder_bounded_variants,
+//                               verify::cylinder_classes, verify::generate_cylinder_case)
 // Depends on fp/, geom/ and kernels/ only; the generator is the caller's.
 #pragma once
 
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "rayrobust/kernels/bounds.hpp"
+#include "rayrobust/kernels/variant.hpp"
 #include "support/kernel_support.hpp"
 
 namespace rayrobust::test {
@@ -125,17 +125,19 @@ struct BoundsProperties {
 }  // namespace rayrobust::test
 
 // The tests Suite.<Property>Float and Suite.<Property>Double, every property above, on the
-// cases of Family.
-#define RAYROBUST_BOUNDS_PROPERTIES(Suite, Family)                                \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
-      Suite, DefaultBoundsIsThePlainKernel,                                       \
-      ::rayrobust::test::BoundsProperties<Family>::default_bounds_is_plain)       \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
-      Suite, ConservativeOnlyAddsHits,                                            \
-      ::rayrobust::test::BoundsProperties<Family>::conservative_only_adds_hits)   \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
-      Suite, EdgeToleranceOnlyAddsHits,                                           \
-      ::rayrobust::test::BoundsProperties<Family>::edge_tolerance_only_adds_hits) \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                  \
-      Suite, TMinKeepsExactlyTheHitsBeyondIt,                                     \
-      ::rayrobust::test::BoundsProperties<Family>::t_min_keeps_exactly_the_hits_beyond_it)
+// cases that generate(seed, class, index) gives for the campaign classes.
+#define RAYROBUST_BOUNDS_PROPERTIES(Suite, plain, bounded, classes, generate)              \
+  using Suite##Cases =                                                                     \
+      ::rayrobust::test::CampaignCases<plain, bounded, classes, RAYROBUST_BOTH(generate)>; \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
+      Suite, DefaultBoundsIsThePlainKernel,                                                \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::default_bounds_is_plain)          \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
+      Suite, ConservativeOnlyAddsHits,                                                     \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::conservative_only_adds_hits)      \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
+      Suite, EdgeToleranceOnlyAddsHits,                                                    \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::edge_tolerance_only_adds_hits)    \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
+      Suite, TMinKeepsExactlyTheHitsBeyondIt,                                              \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::t_min_keeps_exactly_the_hits_beyond_it)
