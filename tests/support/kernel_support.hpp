@@ -13,7 +13,6 @@
 #include "rayrobust/kernels/convex.hpp"
 #include "rayrobust/kernels/cylinder.hpp"
 #include "rayrobust/kernels/plane.hpp"
-#include "rayrobust/kernels/quadric.hpp"
 #include "rayrobust/kernels/sphere.hpp"
 #include "rayrobust/kernels/triangle.hpp"
 #include "support/test_support.hpp"
@@ -38,14 +37,6 @@ auto answer_bits(const kernels::TriangleHit<T>& h) {
 }
 template <class T>
 auto answer_bits(const kernels::SphereHit<T>& h) {
-  return std::tuple{h.hit, bits(h.t)};
-}
-template <class T>
-auto answer_bits(const kernels::PlaneHit<T>& h) {
-  return std::tuple{h.hit, bits(h.t)};
-}
-template <class T>
-auto answer_bits(const kernels::QuadricHit<T>& h) {
   return std::tuple{h.hit, bits(h.t)};
 }
 template <class T>
