@@ -16,8 +16,8 @@
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/recommend.hpp"
-#include "rayrobust/verify/report_md.hpp"
+#include "rayrobust/report/recommend.hpp"
+#include "rayrobust/report/report_md.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust_build_info.hpp"
 
@@ -188,10 +188,10 @@ int run_plotter(const std::string& python, const std::string& script, const fs::
 int cmd_report(const std::string& dir, bool plots, const std::string& python) {
   const fs::path in = fs::path(dir) / "results.json";
   const auto results = read_json(in);
-  verify::ReportDoc doc;
+  report::ReportDoc doc;
   try {
-    doc = verify::build_report(results);
-  } catch (const verify::ResultsFormatError& e) {
+    doc = report::build_report(results);
+  } catch (const report::ResultsFormatError& e) {
     throw UsageError(in.string() + ": " + e.what());
   }
   // Plots: specifications out, PNG and SVG back; a missing plotter loses only images.
@@ -226,9 +226,9 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
     drawn[i->name] = fs::exists(p) && fs::exists(plot_dir / (i->name + ".svg"));
     if (drawn[i->name]) png[i->name] = read_file(p);
   }
-  write_atomically(fs::path(dir) / "report.md", verify::render_markdown(doc, drawn));
+  write_atomically(fs::path(dir) / "report.md", report::render_markdown(doc, drawn));
   const fs::path html = fs::path(dir) / "index.html";
-  write_atomically(html, verify::render_html(doc, png));
+  write_atomically(html, report::render_html(doc, png));
   std::cout << html.string() << "\n";
   return 0;
 }
@@ -236,7 +236,7 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
 int cmd_recommend(const std::string& dir, const std::string& kernel, const std::string& scale) {
   const fs::path in = fs::path(dir) / "results.json";
   const auto results = read_json(in);
-  verify::RecommendOptions opt;
+  report::RecommendOptions opt;
   opt.kernel = kernel;
   if (!scale.empty()) {
     // A scale is 2^k: accept "2^-20", "-20" or a power of two such as 0.0625.
@@ -257,10 +257,10 @@ int cmd_recommend(const std::string& dir, const std::string& kernel, const std::
       throw UsageError("--scale must be a power of two: 2^k, k, or its value (\"" + scale + "\")");
     }
   }
-  std::vector<verify::Recommendation> recs;
+  std::vector<report::Recommendation> recs;
   try {
-    recs = verify::recommend(results, opt);
-  } catch (const verify::ResultsFormatError& e) {
+    recs = report::recommend(results, opt);
+  } catch (const report::ResultsFormatError& e) {
     throw UsageError(in.string() + ": " + e.what());
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(in.string() + ": " + e.what());
@@ -269,8 +269,15 @@ int cmd_recommend(const std::string& dir, const std::string& kernel, const std::
     throw UsageError(in.string() + ": no secondary-ray results" + (kernel.empty() ? "" : " for " + kernel) +
                      (opt.scale_log2 ? " at scale 2^" + std::to_string(*opt.scale_log2) : "") +
                      " (run with the secondary class and policies)");
-  std::cout << verify::recommend_markdown(recs);
+  std::cout << report::recommend_markdown(recs);
   return 0;
+}
+
+// "triangle, sphere, ...": the families, for messages.
+std::string family_names() {
+  std::string names;
+  for (const auto* f : verify::families()) names += (names.empty() ? "" : ", ") + std::string(f->name());
+  return names;
 }
 
 int cmd_replay(const std::string& file, const std::string& family_name, std::uint64_t seed,
@@ -280,19 +287,21 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
     case_file = read_json(file);
     if (case_file.is_object() && case_file.contains("input")) case_file = case_file["input"];  // a worst-case record
   } else {
-    if (cls.empty() || index < 0) throw UsageError("replay needs CASE.json, or --class and --index (with --seed)");
+    if (cls.empty() || index < 0)
+      throw UsageError("replay needs CASE.json, or --family, --class and --index (with --seed)");
+    if (family_name.empty()) throw UsageError("replay --class needs --family (" + family_names() + ")");
     const auto* family = verify::find_family(family_name);
     if (!family) throw UsageError("unknown family \"" + family_name + "\" (see rayrobust list)");
     if (!family->has_class(cls)) throw UsageError("family " + family_name + " has no class \"" + cls + "\" (see rayrobust list)");
     if (scalar != "float" && scalar != "double") throw UsageError("--scalar must be float or double");
     case_file = family->case_json(seed, cls, std::uint64_t(index), scalar);
   }
-  const std::string name = case_file.is_object() && case_file.contains("family") && case_file["family"].is_string()
-                               ? case_file["family"].get<std::string>()
-                               : std::string("triangle");
-  const auto* family = verify::find_family(name);
   const std::string where = file.empty() ? std::string("generated case") : file;
-  if (!family) throw UsageError(where + ": unknown family \"" + name + "\"");
+  if (!case_file.is_object() || !case_file.contains("family") || !case_file["family"].is_string())
+    throw UsageError(where + ": the case names no \"family\" (" + family_names() + ")");
+  const std::string name = case_file["family"].get<std::string>();
+  const auto* family = verify::find_family(name);
+  if (!family) throw UsageError(where + ": unknown family \"" + name + "\" (" + family_names() + ")");
   std::ostringstream out;  // printed only when the whole case was read
   try {
     family->replay(case_file, out);
@@ -353,12 +362,12 @@ int main(int argc, char** argv) {
   recommend_cmd->add_option("--kernel", recommend_kernel, "only this kernel variant");
   recommend_cmd->add_option("--scale", recommend_scale, "only this scene scale (2^k, from 2^-20 to 2^30)");
 
-  std::string replay_file, replay_class, replay_scalar = "double", replay_family = "triangle";
+  std::string replay_file, replay_class, replay_scalar = "double", replay_family;
   std::uint64_t replay_seed = 1;
   std::int64_t replay_index = -1;
   auto* replay_cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
   replay_cmd->add_option("case", replay_file, "a case JSON file (or a worst-case record)");
-  replay_cmd->add_option("--family", replay_family, "regenerate a campaign case: family")->capture_default_str();
+  replay_cmd->add_option("--family", replay_family, "regenerate a campaign case: family");
   replay_cmd->add_option("--seed", replay_seed, "regenerate a campaign case: seed")->check(not_negative);
   replay_cmd->add_option("--class", replay_class, "... class");
   replay_cmd->add_option("--index", replay_index, "... index");

@@ -138,6 +138,7 @@ with open(sys.argv[2], "w") as f:
 ' "$good_case" "$WORK/$1.json" "$2"
 }
 derive missing_ray 'del d["ray"]'
+derive missing_family 'del d["family"]'
 derive missing_triangles 'del d["triangles"]'
 derive missing_scalar 'del d["scalar"]'
 derive bad_number 'd["ray"]["origin"][0] = "0x1.zzp+0"'
@@ -172,9 +173,11 @@ expect_usage_error "replay of a case with a 2-vector" replay "$WORK/short_vector
 expect_usage_error "replay of a case with a boolean coordinate" replay "$WORK/bool_coordinate.json"
 expect_usage_error "replay of a float case with the JSON number 0.1" replay "$WORK/inexact_json_number.json"
 expect_usage_error "replay with neither file nor --class/--index" replay
-expect_usage_error "replay --class nosuch" replay --class nosuch --index 1
-expect_usage_error "replay --scalar quad" replay --class generic --index 1 --scalar quad
-expect_usage_error "replay --index abc" replay --class generic --index abc
+expect_usage_error "replay --class without --family" replay --class generic --index 1
+expect_usage_error "replay --class nosuch" replay --family triangle --class nosuch --index 1
+expect_usage_error "replay --scalar quad" replay --family triangle --class generic --index 1 --scalar quad
+expect_usage_error "replay --index abc" replay --family triangle --class generic --index abc
+expect_usage_error "replay of a case without \"family\"" replay "$WORK/missing_family.json"
 
 mkdir -p "$WORK/empty_dir"
 expect_usage_error "report of a directory without results.json" report "$WORK/empty_dir"
@@ -347,9 +350,9 @@ fi
 
 # ---------------------------------------------------------------------------------
 # replay
-run_rr replay_gen replay --seed 1 --class near_edge --index 5 --scalar float
-if [ "$rc" -eq 0 ]; then pass "replay --seed 1 --class near_edge --index 5 --scalar float exits 0"; else
-  fail "replay --seed 1 --class near_edge --index 5 --scalar float exits 0" "exit status: $rc" \
+run_rr replay_gen replay --family triangle --seed 1 --class near_edge --index 5 --scalar float
+if [ "$rc" -eq 0 ]; then pass "replay --family triangle --seed 1 --class near_edge --index 5 --scalar float exits 0"; else
+  fail "replay --family triangle --seed 1 --class near_edge --index 5 --scalar float exits 0" "exit status: $rc" \
     "stderr: $(head -c 400 "$WORK/replay_gen.err")"
 fi
 if [ "$(grep -c '^exact: ' "$WORK/replay_gen.out")" -eq 1 ]; then
@@ -380,7 +383,7 @@ expect_usage_error "replay of an unknown family" replay --family nosuch --class 
 expect_usage_error "replay of a class the family lacks" replay --family sphere --class shared_edge --index 0
 
 # The same case twice gives the same output.
-run_rr replay_gen2 replay --seed 1 --class near_edge --index 5 --scalar float
+run_rr replay_gen2 replay --family triangle --seed 1 --class near_edge --index 5 --scalar float
 if cmp -s "$WORK/replay_gen.out" "$WORK/replay_gen2.out"; then
   pass "replay is deterministic"
 else

@@ -14,7 +14,7 @@
 
 #include "rayrobust/kernels/convex_variants.hpp"
 #include "rayrobust/kernels/convex_wrong.hpp"
-#include "rayrobust/verify/convex_case.hpp"
+#include "rayrobust/verify/families/convex.hpp"
 #include "support/bounds_properties.hpp"
 #include "support/test_support.hpp"
 

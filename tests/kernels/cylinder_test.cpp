@@ -16,7 +16,7 @@
 
 #include "rayrobust/kernels/cylinder_variants.hpp"
 #include "rayrobust/kernels/cylinder_wrong.hpp"
-#include "rayrobust/verify/cylinder_case.hpp"
+#include "rayrobust/verify/families/cylinder.hpp"
 #include "support/bounds_properties.hpp"
 #include "support/kernel_support.hpp"
 

@@ -16,7 +16,7 @@
 #include "oracle/convex_oracle.hpp"
 #include "oracle/convex_oracle_mp.hpp"
 #include "rayrobust/fp/fp.hpp"
-#include "rayrobust/verify/convex_case.hpp"
+#include "rayrobust/verify/families/convex.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include "oracle/cylinder_oracle.hpp"
 #include "oracle/cylinder_oracle_mp.hpp"
 #include "rayrobust/fp/fp.hpp"
-#include "rayrobust/verify/cylinder_case.hpp"
+#include "rayrobust/verify/families/cylinder.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;

@@ -12,7 +12,7 @@
 #include "oracle/triangle_oracle_mp.hpp"
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/triangle_case.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rv = rayrobust::verify;

@@ -18,7 +18,7 @@
 
 #include "oracle/plane_oracle.hpp"
 #include "oracle/plane_oracle_mp.hpp"
-#include "rayrobust/verify/plane_case.hpp"
+#include "rayrobust/verify/families/plane.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;

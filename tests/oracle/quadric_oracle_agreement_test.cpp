@@ -19,7 +19,7 @@
 #include "oracle/quadric_oracle_mp.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/quadric_case.hpp"
+#include "rayrobust/verify/families/quadric.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;

@@ -11,7 +11,7 @@
 #include "rayrobust/kernels/triangle_variants.hpp"
 #include "rayrobust/policy/offset.hpp"
 #include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/triangle_case.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 #include "support/bounds_properties.hpp"
 
 namespace rp = rayrobust::policy;

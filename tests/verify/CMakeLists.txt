@@ -1,7 +1,5 @@
 # Each property runs whole campaigns over every family: 40 of them are plenty.
 rayrobust_add_test(campaign_test SOURCES campaign_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=40")
-rayrobust_add_test(report_md_test SOURCES report_md_test.cpp LIBS rayrobust_verify)
-target_compile_definitions(report_md_test PRIVATE RAYROBUST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 rayrobust_add_test(tally_test SOURCES tally_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(secondary_test SOURCES secondary_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(sphere_secondary_test SOURCES sphere_secondary_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=200")

@@ -3,7 +3,7 @@
 // flagged by the default campaign; which kernels a campaign selects.
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/fma/fma_twins.hpp"
-#include "rayrobust/verify/triangle_case.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

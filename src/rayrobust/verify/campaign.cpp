@@ -16,7 +16,6 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/claim_check.hpp"
-#include "rayrobust/verify/report_md.hpp"
 #include "rayrobust/verify/strata.hpp"
 #include "rayrobust/verify/secondary_strata.hpp"
 #include "rayrobust_build_info.hpp"

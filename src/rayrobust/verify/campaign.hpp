@@ -17,6 +17,10 @@
 
 namespace rayrobust::verify {
 
+// The schema of the results.json this version writes (reports/results.schema.json); the
+// report reads only this version.
+inline constexpr int results_schema_version = 2;
+
 // The default campaign: seed 1, every correct kernel, every class, both scalars, and
 // this many cases per class and scalar (about a minute on 2 cores).
 inline constexpr std::uint64_t default_seed = 1;

@@ -73,7 +73,9 @@ T scalar_from(const nlohmann::json& j, const std::string& what) {
 CaseHeader case_header(const nlohmann::json& j) {
   if (!j.is_object()) throw CaseFormatError("a case must be a JSON object");
   CaseHeader h;
-  h.family = j.value("family", std::string("triangle"));
+  if (!j.contains("family") || !j["family"].is_string())
+    throw CaseFormatError("missing \"family\" (a family name, see rayrobust list)");
+  h.family = j["family"].get<std::string>();
   if (!j.contains("scalar") || !j["scalar"].is_string())
     throw CaseFormatError("missing \"scalar\" (\"float\" or \"double\")");
   h.scalar = j["scalar"].get<std::string>();

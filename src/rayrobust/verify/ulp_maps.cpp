@@ -69,7 +69,7 @@ TriangleCase<T> triangle_base(std::string_view map) {
 }
 
 template <fp::Scalar T>
-SphereCase<T> sphere_base() {
+SphereCase<T> sphere_base(std::string_view) {
   SphereCase<T> c;
   c.sphere = {to<T>(sphere_centre), static_cast<T>(sphere_radius)};
   c.ray.origin = to<T>(sphere_origin);
@@ -110,41 +110,33 @@ char code_of(Outcome o) {
   return static_cast<char>('0' + (it - ulp_map_legend.begin()));
 }
 
-template <fp::Scalar T>
-KernelAnswer<T> answer_of(const kernels::TriangleVariant& v, const TriangleCase<T>& c) {
-  return run_kernel(v.kernel<T>(), c);
-}
-template <fp::Scalar T>
-kernels::SphereHit<T> answer_of(const kernels::SphereVariant& v, const SphereCase<T>& c) {
-  return v.kernel<T>()(c.ray, c.sphere);
-}
-
 constexpr const char* axis_name(std::size_t k) { return k == 0 ? "x" : (k == 1 ? "y" : "z"); }
 
 // Row j of one map in one scalar, for every kernel: the cell judged once, each kernel
 // classified against that truth.
-template <class Case, class V>
+template <class Spec, class Case, class V>
 void map_row(const Case& base, Axes axes, const std::vector<const V*>& variants,
              const std::vector<UlpMap*>& out, int j) {
   for (int i = 0; i < ulp_map_size; ++i) {
     Case c = base;
     c.ray.direction = stepped(base.ray.direction, axes, i, j);
-    const auto truth = judge(c, false);
+    const auto truth = Spec::judge(c, false);
     for (std::size_t k = 0; k < variants.size(); ++k)
       out[k]->codes[std::size_t(j) * ulp_map_size + std::size_t(i)] =
-          code_of(classify(truth, answer_of(*variants[k], c)).outcome);
+          code_of(Spec::classify(truth, Spec::run(*variants[k], c)).outcome);
   }
 }
 
-template <class V, std::size_t N, std::size_t M>
-std::vector<const V*> selected(const V (&correct)[N], const V (&wrong)[M],
-                               const std::vector<std::string>& kernels) {
+// The family's variants among `kernels`, correct ones first.
+template <class Spec>
+auto selected(const std::vector<std::string>& kernels) {
+  using V = std::remove_cvref_t<decltype(Spec::variants[0])>;
   std::vector<const V*> out;
   const auto take = [&](const V& v) {
     if (std::find(kernels.begin(), kernels.end(), v.name) != kernels.end()) out.push_back(&v);
   };
-  for (const auto& v : correct) take(v);
-  for (const auto& v : wrong) take(v);
+  for (const auto& v : Spec::variants) take(v);
+  for (const auto& v : Spec::wrong_variants) take(v);
   return out;
 }
 
@@ -153,7 +145,7 @@ using Job = std::function<void(int j)>;
 
 // Fills in the maps' descriptions (maps[first + k * stride] for kernel k); the job fills
 // in their codes.
-template <fp::Scalar T, class Case, class V>
+template <class Spec, fp::Scalar T, class Case, class V>
 Job make_job(std::string_view map, const Case& base, const std::vector<const V*>& variants,
              std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
   const Axes axes = axes_of(base.ray.direction);
@@ -172,49 +164,61 @@ Job make_job(std::string_view map, const Case& base, const std::vector<const V*>
     m.codes.assign(std::size_t(ulp_map_size) * ulp_map_size, '?');
     m.i_axis = axis_name(axes.i);
     m.j_axis = axis_name(axes.j);
-    m.base_case = case_to_json(base, origin);
+    m.base_case = Spec::case_to_json(base, origin);
     m.step = "cell (i, j): the ray direction's " + m.i_axis + " moved by i - 128 ULPs (one is " +
              ulp(axes.i) + " at the base) and its " + m.j_axis + " by j - 128 ULPs (" +
              ulp(axes.j) + "); the largest component fixed";
     out.push_back(&m);
   }
-  return [base, axes, variants, out](int j) { map_row(base, axes, variants, out, j); };
+  return [base, axes, variants, out](int j) { map_row<Spec>(base, axes, variants, out, j); };
 }
+
+// A map: its family and its base case (a function of the map's name and the scalar).
+struct MapKind {
+  std::string_view name;
+  std::size_t (*count)(const std::vector<std::string>& kernels);
+  Job (*make)(std::string_view map, bool is_float, const std::vector<std::string>& kernels,
+              std::vector<UlpMap>& maps, std::size_t first, std::size_t stride);
+};
+
+template <class Spec, auto& base_float, auto& base_double>
+constexpr MapKind map_kind(std::string_view name) {
+  return {name, [](const std::vector<std::string>& kernels) { return selected<Spec>(kernels).size(); },
+          [](std::string_view map, bool is_float, const std::vector<std::string>& kernels,
+             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
+            const auto variants = selected<Spec>(kernels);
+            return is_float ? make_job<Spec, float>(map, base_float(map), variants, maps, first, stride)
+                            : make_job<Spec, double>(map, base_double(map), variants, maps, first, stride);
+          }};
+}
+
+// In the order of ulp_map_names.
+constexpr MapKind map_kinds[] = {
+    map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_edge"),
+    map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_vertex"),
+    map_kind<SphereSpec, sphere_base<float>, sphere_base<double>>("sphere_grazing"),
+};
+static_assert(std::ranges::equal(map_kinds, ulp_map_names, {}, &MapKind::name),
+              "map_kinds lists ulp_map_names, in order");
 
 }  // namespace
 
 std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
                                      const std::vector<std::string>& scalars, unsigned threads) {
-  const auto triangles =
-      selected(kernels::triangle_variants, kernels::triangle_wrong_variants, kernels);
-  const auto spheres = selected(kernels::sphere_variants, kernels::sphere_wrong_variants, kernels);
   std::vector<UlpMap> maps;
   std::vector<Job> jobs;
   // Maps in (map, kernel, scalar) order: map m's block, kernel k, scalar s at
   // block + k * scalars + s. Every map is allocated before any job is made, so the
   // jobs' pointers stay valid.
   std::size_t total = 0;
-  for (const auto map : ulp_map_names)
-    total += (map.starts_with("triangle") ? triangles.size() : spheres.size()) * scalars.size();
+  for (const auto& kind : map_kinds) total += kind.count(kernels) * scalars.size();
   maps.resize(total);
   std::size_t block = 0;
-  for (const auto map : ulp_map_names) {
-    const bool triangle = map.starts_with("triangle");
-    const std::size_t count = triangle ? triangles.size() : spheres.size();
+  for (const auto& kind : map_kinds) {
+    const std::size_t count = kind.count(kernels);
     if (count == 0) continue;
-    for (std::size_t s = 0; s < scalars.size(); ++s) {
-      const bool is_float = scalars[s] == "float";
-      const std::size_t first = block + s, stride = scalars.size();
-      if (triangle)
-        jobs.push_back(is_float ? make_job<float>(map, triangle_base<float>(map), triangles, maps,
-                                                  first, stride)
-                                : make_job<double>(map, triangle_base<double>(map), triangles, maps,
-                                                   first, stride));
-      else
-        jobs.push_back(
-            is_float ? make_job<float>(map, sphere_base<float>(), spheres, maps, first, stride)
-                     : make_job<double>(map, sphere_base<double>(), spheres, maps, first, stride));
-    }
+    for (std::size_t s = 0; s < scalars.size(); ++s)
+      jobs.push_back(kind.make(kind.name, scalars[s] == "float", kernels, maps, block + s, scalars.size()));
     block += count * scalars.size();
   }
 

@@ -10,8 +10,8 @@
 // boundary cross its grid. Cell (i, j), i, j in [0, 256), is the base direction with
 // its two components other than the largest moved by i - 128 and j - 128 ULPs of
 // themselves (in index order: the first of the two is `i_axis`). Each cell is judged
-// once per scalar by the family's checker (judge / classify of triangle_check.hpp and
-// sphere_case.hpp, on a one-triangle or one-sphere case), and that truth is shared by
+// once per scalar by the family's spec (judge / classify of verify/families/, on a
+// one-triangle or one-sphere case), and that truth is shared by
 // every kernel mapped.
 #pragma once
 

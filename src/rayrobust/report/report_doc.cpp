@@ -1,8 +1,8 @@
-#include "rayrobust/verify/report_doc.hpp"
+#include "rayrobust/report/report_doc.hpp"
 
 #include <sstream>
 
-namespace rayrobust::verify {
+namespace rayrobust::report {
 
 std::vector<const Image*> ReportDoc::images() const {
   std::vector<const Image*> out;
@@ -215,4 +215,4 @@ std::string render_html(const ReportDoc& doc, const std::map<std::string, std::s
   return h.str();
 }
 
-}  // namespace rayrobust::verify
+}  // namespace rayrobust::report

@@ -1,4 +1,4 @@
-#include "rayrobust/verify/recommend.hpp"
+#include "rayrobust/report/recommend.hpp"
 
 #include <algorithm>
 #include <boost/math/special_functions/beta.hpp>
@@ -8,9 +8,13 @@
 #include <sstream>
 
 #include "rayrobust/policy/policy.hpp"
-#include "rayrobust/verify/report_md.hpp"
+#include "rayrobust/report/report_md.hpp"
+#include "rayrobust/verify/tally.hpp"
 
-namespace rayrobust::verify {
+namespace rayrobust::report {
+
+// The report reads what the verifier writes: its tallies, outcomes and schema.
+using namespace rayrobust::verify;
 
 Rate clopper_pearson(std::uint64_t k, std::uint64_t n, double confidence) {
   Rate r{k, n, 0, 1};
@@ -161,4 +165,4 @@ std::string recommend_markdown(const std::vector<Recommendation>& recs) {
   return md.str();
 }
 
-}  // namespace rayrobust::verify
+}  // namespace rayrobust::report

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace rayrobust::verify {
+namespace rayrobust::report {
 
 // A proportion k / n with its two-sided 95% Clopper-Pearson interval (Boost.Math's
 // inverse incomplete beta function); [0, 1] when n = 0.
@@ -53,4 +53,4 @@ std::vector<Recommendation> recommend(const nlohmann::json& results, const Recom
 // The recommendations as a Markdown section body (a table per scalar and the verdicts).
 std::string recommend_markdown(const std::vector<Recommendation>& recs);
 
-}  // namespace rayrobust::verify
+}  // namespace rayrobust::report

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-namespace rayrobust::verify {
+namespace rayrobust::report {
 
 // Inline text: `code` spans and **bold** are written in Markdown syntax and rendered
 // by both writers.
@@ -55,4 +55,4 @@ std::string render_html(const ReportDoc& doc, const std::map<std::string, std::s
 
 std::string base64(const std::string& bytes);
 
-}  // namespace rayrobust::verify
+}  // namespace rayrobust::report

@@ -3,7 +3,9 @@
 // --include-wrong`): every tally's row carries exactly the file's numbers, every claim's
 // row its verdict, and files this version cannot read are refused with
 // ResultsFormatError.
-#include "rayrobust/verify/report_md.hpp"
+#include "rayrobust/report/report_md.hpp"
+
+#include "rayrobust/verify/campaign.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +22,7 @@
 #endif
 
 namespace rv = rayrobust::verify;
+namespace rp = rayrobust::report;
 
 namespace {
 
@@ -148,7 +151,7 @@ bool in_family_tables(const nlohmann::json& t) {
 
 TEST(ReportMarkdown, EveryTallyRowCarriesTheFilesNumbers) {
   const auto& r = small_results();
-  const std::string md = rv::report_markdown(r);
+  const std::string md = rp::report_markdown(r);
   std::vector<std::string> headings;
   const auto tables = tables_under(md, "### Family `", &headings);
   ASSERT_FALSE(tables.empty()) << md;
@@ -208,7 +211,7 @@ TEST(ReportMarkdown, EveryTallyRowCarriesTheFilesNumbers) {
 
 TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
   const auto& r = small_results();
-  const std::string md = rv::report_markdown(r);
+  const std::string md = rp::report_markdown(r);
   const auto tables = tables_under(md, "## 6. Claims");
   ASSERT_EQ(tables.size(), 1u) << md;
   const Table& t = tables.front();
@@ -246,7 +249,7 @@ TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
 
 TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   const auto& r = small_results();
-  EXPECT_EQ(rv::report_markdown(r), rv::report_markdown(r));
+  EXPECT_EQ(rp::report_markdown(r), rp::report_markdown(r));
   // Timings enter only the timing cells: ns per test (summary), ns per case (oracle) and
   // the environment's timing rows. Two files that differ only in timings give reports
   // that differ only there.
@@ -255,7 +258,7 @@ TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   other["timings"]["wall_seconds"] = 12345.0;
   for (auto& k : other["timings"]["kernels"]) k["ns_per_case"] = 1.5;
   for (auto& o : other["timings"]["oracle"]) o["ns_per_case"] = 7.0;
-  const auto a = lines_of(rv::report_markdown(r)), b = lines_of(rv::report_markdown(other));
+  const auto a = lines_of(rp::report_markdown(r)), b = lines_of(rp::report_markdown(other));
   ASSERT_EQ(a.size(), b.size());
   std::size_t differing = 0;
   const auto without_last_cell = [](const std::string& line) {
@@ -275,55 +278,55 @@ TEST(ReportMarkdown, IsAFunctionOfTheFile) {
 // (like the committed file, written before the FMA build existed) does not.
 TEST(ReportMarkdown, NamesTheFmaBuildWhenTheFileHasTwins) {
   auto j = small_results();
-  EXPECT_EQ(rv::report_markdown(j).find("FMA build"), std::string::npos);
+  EXPECT_EQ(rp::report_markdown(j).find("FMA build"), std::string::npos);
   j["environment"]["fma_contraction"] = {{"kernels", false},
                                          {"fma_variants", true},
                                          {"fma_flags", "-ffp-contract=fast -mfma"},
                                          {"cpu_has_fma", true}};
   j["kernels"].push_back({{"name", "triangle.buss@fma"}, {"family", "triangle"}, {"build", "fma"},
                           {"deliberately_wrong", false}});
-  EXPECT_NE(rv::report_markdown(j).find("the FMA build (-ffp-contract=fast -mfma)"),
+  EXPECT_NE(rp::report_markdown(j).find("the FMA build (-ffp-contract=fast -mfma)"),
             std::string::npos);
 }
 
 TEST(ReportMarkdown, RefusesAFileWithoutSchemaVersion) {
   auto j = small_results();
   j.erase("schema_version");
-  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(j), rp::ResultsFormatError);
 }
 
 TEST(ReportMarkdown, RefusesAnotherSchemaVersion) {
   auto j = small_results();
   j["schema_version"] = rv::results_schema_version + 1;
-  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(j), rp::ResultsFormatError);
   j["schema_version"] = "2";
-  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(j), rp::ResultsFormatError);
 }
 
 TEST(ReportMarkdown, RefusesATallyWithoutOutcomes) {
   auto j = small_results();
   ASSERT_FALSE(j.at("tallies").empty());
   j["tallies"][0].erase("outcomes");
-  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(j), rp::ResultsFormatError);
 }
 
 TEST(ReportMarkdown, RefusesOtherMalformedFiles) {
-  EXPECT_THROW(rv::report_markdown(nlohmann::json::array()), rv::ResultsFormatError);
-  EXPECT_THROW(rv::report_markdown(nlohmann::json()), rv::ResultsFormatError);
-  EXPECT_THROW(rv::report_markdown(nlohmann::json{{"schema_version", 1}}), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(nlohmann::json::array()), rp::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(nlohmann::json()), rp::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(nlohmann::json{{"schema_version", 1}}), rp::ResultsFormatError);
   auto j = small_results();
   j["tallies"][0]["outcomes"]["leak"] = "many";
-  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(j), rp::ResultsFormatError);
   j = small_results();
   j["claims"][0].erase("held");
-  EXPECT_THROW(rv::report_markdown(j), rv::ResultsFormatError);
+  EXPECT_THROW(rp::report_markdown(j), rp::ResultsFormatError);
 }
 
 }  // namespace
 
 // The nine sections, in order, whatever the file holds.
 TEST(ReportMarkdown, HasTheNineSectionsInOrder) {
-  const std::string md = rv::report_markdown(small_results());
+  const std::string md = rp::report_markdown(small_results());
   const char* titles[] = {"## 1. Summary", "## 2. Per family", "## 3. ULP-grid maps", "## 4. Distance from the origin",
                           "## 5. Policies", "## 6. Claims", "## 7. Worst cases", "## 8. Oracle", "## 9. Environment"};
   std::size_t at = 0;
@@ -338,7 +341,7 @@ TEST(ReportMarkdown, HasTheNineSectionsInOrder) {
 // counts are the sums of the file's tallies.
 TEST(ReportMarkdown, SummaryRowsAreTheSumsOfTheTallies) {
   const auto& r = small_results();
-  const std::string md = rv::report_markdown(r);
+  const std::string md = rp::report_markdown(r);
   const auto tables = tables_under(md, "## 1. Summary");
   ASSERT_EQ(tables.size(), 1u);
   const Table& t = tables.front();
@@ -371,7 +374,7 @@ TEST(ReportMarkdown, SummaryRowsAreTheSumsOfTheTallies) {
 // Every map of the file is tabulated with its counts.
 TEST(ReportMarkdown, MapRowsCarryTheMapsCounts) {
   const auto& r = small_results();
-  const std::string md = rv::report_markdown(r);
+  const std::string md = rp::report_markdown(r);
   const auto tables = tables_under(md, "## 3. ULP-grid maps");
   ASSERT_EQ(tables.size(), 1u);
   ASSERT_EQ(tables[0].rows.size(), r.at("ulp_maps").size());
@@ -387,9 +390,9 @@ TEST(ReportMarkdown, RefusesAnOldSchemaSayingSo) {
   auto j = small_results();
   j["schema_version"] = 1;
   try {
-    rv::report_markdown(j);
+    rp::report_markdown(j);
     FAIL() << "accepted schema version 1";
-  } catch (const rv::ResultsFormatError& e) {
+  } catch (const rp::ResultsFormatError& e) {
     EXPECT_NE(std::string(e.what()).find("older"), std::string::npos) << e.what();
   }
 }

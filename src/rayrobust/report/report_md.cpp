@@ -1,4 +1,4 @@
-#include "rayrobust/verify/report_md.hpp"
+#include "rayrobust/report/report_md.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -8,10 +8,14 @@
 #include <sstream>
 
 #include "rayrobust/policy/policy.hpp"
-#include "rayrobust/verify/recommend.hpp"
+#include "rayrobust/report/recommend.hpp"
+#include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/tally.hpp"
 
-namespace rayrobust::verify {
+namespace rayrobust::report {
+
+// The report reads what the verifier writes: its tallies, outcomes and schema.
+using namespace rayrobust::verify;
 namespace {
 
 std::string str(const nlohmann::json& j, const char* key) {
@@ -718,4 +722,4 @@ std::string report_markdown(const nlohmann::json& results) {
   return render_markdown(build_report(results), {});
 }
 
-}  // namespace rayrobust::verify
+}  // namespace rayrobust::report

@@ -8,16 +8,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "rayrobust/verify/report_doc.hpp"
+#include "rayrobust/report/report_doc.hpp"
 
-namespace rayrobust::verify {
+namespace rayrobust::report {
 
 struct ResultsFormatError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// The results schema this version writes and reads (reports/results.schema.json).
-inline constexpr int results_schema_version = 2;
 
 // Throws ResultsFormatError, saying what is wrong, when the JSON is not a results file
 // this version reads.
@@ -27,4 +24,4 @@ ReportDoc build_report(const nlohmann::json& results);
 // The Markdown alone, without plots (tests, and reports where no plotter ran).
 std::string report_markdown(const nlohmann::json& results);
 
-}  // namespace rayrobust::verify
+}  // namespace rayrobust::report
