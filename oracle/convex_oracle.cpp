@@ -6,68 +6,31 @@
 // otherwise exactly from the rational alpha. Contract in oracle/convex_verdict.hpp.
 #include "oracle/convex_oracle.hpp"
 
-#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "oracle/exact_rounding.hpp"
+#include "oracle/filter.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;
+using namespace filter;
 using geom::Vec3;
 constexpr std::size_t max_faces = geom::ConvexPolyhedron<double>::max_faces;
-constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
-constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
 
-// --- What each number type can tell, or not -------------------------------------------
-bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
-
-std::optional<int> sign_of(const mpq_class& x) { return sgn(x); }
-std::optional<int> sign_of(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  if (x.inf() > 0) return 1;
-  if (x.sup() < 0) return -1;
-  if (x.inf() == 0 && x.sup() == 0) return 0;
-  return std::nullopt;
-}
-
-Interval magnitude(const Interval& x) { return CGAL::abs(x); }
-mpq_class magnitude(const mpq_class& x) { return abs(x); }
-
-// floor(log2 |num / den|), num != 0 and den > 0 known exactly.
-std::optional<int> bucket_of(const Interval& num, const Interval& den) {
-  const Interval x = CGAL::abs(num / den);
-  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
-  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
-  if (lo != hi) return std::nullopt;
-  return lo;
-}
-std::optional<int> bucket_of(const mpq_class& num, const mpq_class& den) {
-  return floor_log2(mpq_class(abs(num) / den));
-}
-
-double approx(const Interval& num, const Interval& den) {
-  const Interval x = CGAL::abs(num / den);
-  return 0.5 * x.inf() + 0.5 * x.sup();
-}
-double approx(const mpq_class& num, const mpq_class& den) {
-  return mpq_class(abs(num) / den).get_d();
+// |num / den| for display (every term of the margin is a magnitude).
+template <class N>
+double approx_magnitude(const N& num, const N& den) {
+  return approx(magnitude(N(num / den)));
 }
 
 // --- The faces, lifted to N -----------------------------------------------------------
-template <class N>
-Vec3<N> lift(const Vec3<double>& v) {
-  return {N(v.x), N(v.y), N(v.z)};
-}
-
 template <class N>
 struct Lifted {
   std::size_t count = 0;
@@ -200,12 +163,12 @@ bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
     RAYROBUST_TRY(c, sign_of(hi));
     hi_sign = *c;
   }
-  const auto sine = [&](int i) -> std::optional<int> {  // bucket of sine_i
-    const auto bs = bucket_of(q.s[i] * q.s[i], q.uu * q.nn[i]);
-    if (!bs) return std::nullopt;
-    return *bs >> 1;  // floor(floor(log2 sine^2) / 2): arithmetic shift
+  const auto sine = [&](int i) {  // bucket of sine_i
+    return sqrt_bucket_of(N(q.s[i] * q.s[i]), N(q.uu * q.nn[i]));
   };
-  const auto sine_value = [&](int i) { return std::sqrt(approx(q.s[i] * q.s[i], q.uu * q.nn[i])); };
+  const auto sine_value = [&](int i) {
+    return std::sqrt(approx_magnitude(N(q.s[i] * q.s[i]), N(q.uu * q.nn[i])));
+  };
   Margin m;
   // gap = (hi - lo) / (|lo| + |hi|), or 1.
   const auto add_gap = [&]() -> bool {
@@ -215,12 +178,12 @@ bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
     }
     const N num = hi - lo, den = magnitude(lo) + magnitude(hi);
     RAYROBUST_TRY(bg, bucket_of(num, den));
-    m.min_with(*bg, approx(num, den));
+    m.min_with(*bg, approx_magnitude(num, den));
     return true;
   };
   const auto add_slack = [&](int i) -> bool {
     RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
-    m.min_with(*bs, approx(q.g[i], q.w[i]));
+    m.min_with(*bs, approx_magnitude(q.g[i], q.w[i]));
     return true;
   };
   const auto add_sine = [&](int i) -> bool {
@@ -244,7 +207,7 @@ bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
     for (std::size_t i = 0; i < q.count; ++i) {
       if (ss[i] != 0 || sg[i] >= 0) continue;
       RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
-      m.max_with(*bs, approx(q.g[i], q.w[i]));
+      m.max_with(*bs, approx_magnitude(q.g[i], q.w[i]));
     }
     out.decision = Decision::miss;
     out.margin_bucket = m.bucket;
@@ -293,7 +256,7 @@ bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
       Margin larger;  // max(slack_i, sine_i), the zero ones left out
       if (sg[i] != 0) {
         RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
-        larger.max_with(*bs, approx(q.g[i], q.w[i]));
+        larger.max_with(*bs, approx_magnitude(q.g[i], q.w[i]));
       }
       if (ss[i] != 0) {
         RAYROBUST_TRY(bs, sine(static_cast<int>(i)));
@@ -338,39 +301,14 @@ mpq_class exact_alpha(const geom::Ray<double>& ray, const geom::ConvexPolyhedron
   return mpq_class((mpq_class(poly.offset[static_cast<std::size_t>(i)]) - dot(p, n)) / dot(u, n));
 }
 
-std::optional<double> as_double(const Interval& x) {
-  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
-  return x.inf() == 0 ? 0.0 : x.inf();
-}
-std::optional<float> as_float(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
-  if (lo != hi || lo == 0) return std::nullopt;  // a zero alpha is a boundary: never here
-  return lo;
-}
-
 int face_of(const Plan& plan, End e) { return e == End::lo ? plan.f : plan.b; }
-
-ConvexVerdict fresh() {
-  ConvexVerdict v;
-  v.t_double = v.other_double = nan_double;
-  v.t_float = v.other_float = nan_float;
-  return v;
-}
 
 }  // namespace
 
 ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<double>& poly,
                            const Request& request) {
   const auto& u = ray.direction;
-  if (u.x == 0 && u.y == 0 && u.z == 0) {
-    ConvexVerdict v = fresh();
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    v.filter_decided = !request.exact_strings;
-    return v;
-  }
+  if (u.x == 0 && u.y == 0 && u.z == 0) return degenerate<ConvexVerdict>(request);
 
   // Rounds the value `e` stands for, from its interval when that settles it.
   const auto fill = [&](ConvexVerdict& v, const Plan& plan, const Lifted<Interval>* q) {
@@ -387,7 +325,8 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
       std::optional<float> ff;
       if (q) {
         CGAL::Protect_FPU_rounding<true> protect;
-        const Interval alpha = q->g[static_cast<std::size_t>(i)] / q->s[static_cast<std::size_t>(i)];
+        const Interval alpha =
+            q->g[static_cast<std::size_t>(i)] / q->s[static_cast<std::size_t>(i)];
         dd = as_double(alpha);
         ff = as_float(alpha);
       }
@@ -405,32 +344,27 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
     return exact;
   };
 
-  if (!request.exact_strings) {
-    ConvexVerdict v = fresh();
+  const auto on_intervals = [&](ConvexVerdict& v) -> std::optional<bool> {
     Plan plan;
-    bool decided;
     Lifted<Interval> q;
     {
       CGAL::Protect_FPU_rounding<true> protect;
       q = lifted<Interval>(ray, poly);
-      decided = resolve(q, v, plan);
+      if (!resolve(q, v, plan)) return std::nullopt;
     }
-    if (decided) {
-      v.filter_decided = !fill(v, plan, &q);
-      return v;
+    return fill(v, plan, &q);
+  };
+  const auto exactly = [&](ConvexVerdict& v) {
+    Plan plan;
+    const auto q = lifted<mpq_class>(ray, poly);
+    resolve(q, v, plan);
+    fill(v, plan, nullptr);
+    if (request.exact_strings) {
+      if (plan.f >= 0) v.lo_exact = exact_alpha(ray, poly, plan.f).get_str();
+      if (plan.b >= 0) v.hi_exact = exact_alpha(ray, poly, plan.b).get_str();
     }
-  }
-
-  ConvexVerdict v = fresh();
-  Plan plan;
-  const auto q = lifted<mpq_class>(ray, poly);
-  resolve(q, v, plan);
-  fill(v, plan, nullptr);
-  if (request.exact_strings) {
-    if (plan.f >= 0) v.lo_exact = exact_alpha(ray, poly, plan.f).get_str();
-    if (plan.b >= 0) v.hi_exact = exact_alpha(ray, poly, plan.b).get_str();
-  }
-  return v;
+  };
+  return filtered<ConvexVerdict>(request, on_intervals, exactly);
 }
 
 }  // namespace rayrobust::oracle

@@ -51,23 +51,15 @@
 
 namespace rayrobust::oracle {
 
-struct ConvexVerdict {
-  Decision decision = Decision::miss;
-  BoundaryKind boundary = BoundaryKind::none;  // degenerate, coplanar, origin, edge, vertex
-  int face = -1;  // for hits: f (entering) or b (leaving); -1 otherwise
+// boundary: degenerate, coplanar, origin, edge or vertex.
+// t_double, t_float: the answer's t correctly rounded (hits; edge, vertex and degenerate
+// points: lo; origin: 0), NaN otherwise.
+// other_double, other_float: for hits, the other end of I when finite, correctly rounded
+// (entering: hi, the leaving point; leaving: lo, behind the origin), NaN otherwise. A
+// kernel whose t is nearer to it than to t has taken the wrong end of the interval.
+struct ConvexVerdict : VerdictCore {
+  int face = -1;          // for hits: f (entering) or b (leaving); -1 otherwise
   bool entering = false;  // for hits: the origin is outside
-  int margin_bucket = zero_margin_bucket;
-  double margin = 0;  // display only
-  // The answer's t correctly rounded (hits; edge, vertex and degenerate points: lo;
-  // origin: 0), NaN otherwise.
-  double t_double = 0;
-  float t_float = 0;
-  // For hits, the other end of I when finite, correctly rounded (entering: hi, the
-  // leaving point; leaving: lo, behind the origin), NaN otherwise. A kernel whose t is
-  // nearer to it than to t has taken the wrong end of the interval.
-  double other_double = 0;
-  float other_float = 0;
-  bool filter_decided = false;
   // Filled only when exact strings are requested: lo and hi as reduced fractions
   // ("p/q", or "p" when q == 1), empty when infinite (no such face) or when u == 0.
   std::string lo_exact, hi_exact;

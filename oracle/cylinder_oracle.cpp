@@ -6,7 +6,6 @@
 // oracle/cylinder_verdict.hpp.
 #include "oracle/cylinder_oracle.hpp"
 
-#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 #include <mpfr.h>
 
@@ -17,43 +16,16 @@
 #include <optional>
 
 #include "oracle/exact_rounding.hpp"
+#include "oracle/filter.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;
+using namespace filter;
 using geom::Vec3;
 using Sign = std::optional<int>;
 using Bucket = std::optional<int>;
-
-constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
-constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
-
-// --- What each number type can tell ----------------------------------------------------
-bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
-
-Sign sign_of(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  if (x.inf() > 0) return 1;
-  if (x.sup() < 0) return -1;
-  if (x.inf() == 0 && x.sup() == 0) return 0;
-  return std::nullopt;
-}
-Sign sign_of(const mpq_class& x) { return sgn(x); }
-
-double approx(const Interval& x) { return 0.5 * x.inf() + 0.5 * x.sup(); }
-double approx(const mpq_class& x) { return x.get_d(); }
-
-// floor(log2 |x|) of a nonzero x.
-Bucket bucket_of(const Interval& x) {
-  const Interval a = CGAL::abs(x);
-  if (!finite(a) || !(a.inf() > 0)) return std::nullopt;
-  const int lo = std::ilogb(a.inf()), hi = std::ilogb(a.sup());
-  if (lo != hi) return std::nullopt;
-  return lo;
-}
-Bucket bucket_of(const mpq_class& x) { return floor_log2(x); }
 
 // The sign of P + s sqrt(Z), Z >= 0 (known).
 template <class N>
@@ -98,8 +70,10 @@ Bucket surd_bucket(const mpq_class& p, const mpq_class& q, const mpq_class& z) {
   mpfr_clears(a, b, static_cast<mpfr_ptr>(nullptr));
   const auto pow2 = [](long k) {
     mpq_class r(1);
-    if (k >= 0) r.get_num() <<= static_cast<mp_bitcnt_t>(k);
-    else r.get_den() <<= static_cast<mp_bitcnt_t>(-k);
+    if (k >= 0)
+      r.get_num() <<= static_cast<mp_bitcnt_t>(k);
+    else
+      r.get_den() <<= static_cast<mp_bitcnt_t>(-k);
     return r;
   };
   while (v.sign_minus(s, pow2(e)) < 0) --e;
@@ -115,11 +89,6 @@ struct Quantities {
   N ww, uu, uw, fw, r2, a, b, c, delta;
   Vec3<N> m, n;
 };
-
-template <class N>
-Vec3<N> lift(const Vec3<double>& v) {
-  return {N(v.x), N(v.y), N(v.z)};
-}
 
 template <class N>
 Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl) {
@@ -191,7 +160,8 @@ class Resolver {
       slab_all = !slab_none;
       in_plane = slab_all && (*s0 == 0 || *s1 == 0);
     } else {
-      const Param<N> t0{false, N(-q_.fw / q_.uw), 0, 1}, t1{false, N((q_.ww - q_.fw) / q_.uw), 0, 2};
+      const Param<N> t0{false, N(-q_.fw / q_.uw), 0, 1},
+          t1{false, N((q_.ww - q_.fw) / q_.uw), 0, 2};
       slab_in = *s_uw > 0 ? t0 : t1;
       slab_out = *s_uw > 0 ? t1 : t0;
     }
@@ -217,7 +187,8 @@ class Resolver {
 
     Margin margin;
     if (side_none || slab_none) {
-      if (side_none && *s_a > 0) margin.add(bucket_of(N(q_.delta / (q_.a * r2ww))), approx(N(q_.delta / (q_.a * r2ww))));
+      if (side_none && *s_a > 0)
+        margin.add(bucket_of(N(q_.delta / (q_.a * r2ww))), approx(N(q_.delta / (q_.a * r2ww))));
       if (side_none && *s_a == 0) margin.add(bucket_of(N(q_.c / r2ww)), approx(N(q_.c / r2ww)));
       if (slab_none) add_origin_cap(margin, 1), add_origin_cap(margin, 2);
       return miss(out, margin);
@@ -261,8 +232,9 @@ class Resolver {
     }
     if (in_surface || *s_fb == 0 || (*s_f > 0 && front_tie)) {
       out.decision = Decision::boundary;
-      out.boundary = in_surface ? BoundaryKind::coplanar
-                                : (*s_fb == 0 && double_root ? BoundaryKind::tangent : BoundaryKind::edge);
+      out.boundary = in_surface
+                         ? BoundaryKind::coplanar
+                         : (*s_fb == 0 && double_root ? BoundaryKind::tangent : BoundaryKind::edge);
       plan.t = fmax;
       return true;
     }
@@ -329,8 +301,7 @@ class Resolver {
       return;
     }
     const N s2 = q_.uw * q_.uw / (q_.uu * q_.ww);
-    const Bucket b = bucket_of(s2);
-    margin.add(b ? Bucket(*b >> 1) : b, std::sqrt(approx(s2)));
+    margin.add(sqrt_bucket_of(s2), std::sqrt(approx(s2)));
     add_radial(margin, p);
   }
   // H: the axial position s = P + Q sqrt(Z) of a side root, from the nearer cap plane.
@@ -363,18 +334,15 @@ class Resolver {
 template <class T>
 T rounded(const Param<mpq_class>& p, const mpq_class& x, const mpq_class& z) {
   if (!p.surd) {
-    if constexpr (std::is_same_v<T, float>) return round_to_float(p.value);
-    else return round_to_double(p.value);
+    if constexpr (std::is_same_v<T, float>)
+      return round_to_float(p.value);
+    else
+      return round_to_double(p.value);
   }
-  if constexpr (std::is_same_v<T, float>) return round_to_float(x, p.sigma, z);
-  else return round_to_double(x, p.sigma, z);
-}
-
-CylinderVerdict fresh() {
-  CylinderVerdict v;
-  v.t_double = v.other_double = nan_double;
-  v.t_float = v.other_float = nan_float;
-  return v;
+  if constexpr (std::is_same_v<T, float>)
+    return round_to_float(x, p.sigma, z);
+  else
+    return round_to_double(x, p.sigma, z);
 }
 
 }  // namespace
@@ -382,49 +350,40 @@ CylinderVerdict fresh() {
 CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl,
                                const Request& request) {
   const auto zero = [](const Vec3<double>& v) { return v.x == 0 && v.y == 0 && v.z == 0; };
-  if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction)) {
-    CylinderVerdict v = fresh();
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    v.filter_decided = !request.exact_strings;
-    return v;
-  }
-  if (!request.exact_strings) {
-    CylinderVerdict v = fresh();
-    bool decided;
-    {
-      CGAL::Protect_FPU_rounding<true> protect;
-      const auto q = quantities<Interval>(ray, cyl);
-      Resolver<Interval> resolver(q);
-      Plan<Interval> plan;
-      decided = resolver.resolve(v, plan);
-    }
+  if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction))
+    return degenerate<CylinderVerdict>(request);
+
+  const auto on_intervals = [&](CylinderVerdict& v) -> std::optional<bool> {
+    CGAL::Protect_FPU_rounding<true> protect;
+    const auto q = quantities<Interval>(ray, cyl);
+    Resolver<Interval> resolver(q);
+    Plan<Interval> plan;
     // Only misses need no rounding of a t.
-    if (decided && v.decision == Decision::miss) {
-      v.filter_decided = true;
-      return v;
+    if (!resolver.resolve(v, plan) || v.decision != Decision::miss) return std::nullopt;
+    return false;
+  };
+
+  const auto exactly = [&](CylinderVerdict& v) {
+    const auto q = quantities<mpq_class>(ray, cyl);
+    Resolver<mpq_class> resolver(q);
+    Plan<mpq_class> plan;
+    resolver.resolve(v, plan);
+    if (plan.t_zero && request.t_double) v.t_double = 0.0;
+    if (plan.t_zero && request.t_float) v.t_float = 0.0f;
+    if (plan.t) {
+      if (request.t_double) v.t_double = rounded<double>(*plan.t, resolver.x(), resolver.z());
+      if (request.t_float) v.t_float = rounded<float>(*plan.t, resolver.x(), resolver.z());
     }
-  }
-  CylinderVerdict v = fresh();
-  const auto q = quantities<mpq_class>(ray, cyl);
-  Resolver<mpq_class> resolver(q);
-  Plan<mpq_class> plan;
-  resolver.resolve(v, plan);
-  if (plan.t_zero && request.t_double) v.t_double = 0.0;
-  if (plan.t_zero && request.t_float) v.t_float = 0.0f;
-  if (plan.t) {
-    if (request.t_double) v.t_double = rounded<double>(*plan.t, resolver.x(), resolver.z());
-    if (request.t_float) v.t_float = rounded<float>(*plan.t, resolver.x(), resolver.z());
-  }
-  if (plan.other) {
-    v.other_double = rounded<double>(*plan.other, resolver.x(), resolver.z());
-    v.other_float = rounded<float>(*plan.other, resolver.x(), resolver.z());
-  }
-  if (request.exact_strings && sgn(q.a) > 0 && sgn(q.delta) >= 0) {
-    v.x_exact = resolver.x().get_str();
-    v.z_exact = resolver.z().get_str();
-  }
-  return v;
+    if (plan.other) {
+      v.other_double = rounded<double>(*plan.other, resolver.x(), resolver.z());
+      v.other_float = rounded<float>(*plan.other, resolver.x(), resolver.z());
+    }
+    if (request.exact_strings && sgn(q.a) > 0 && sgn(q.delta) >= 0) {
+      v.x_exact = resolver.x().get_str();
+      v.z_exact = resolver.z().get_str();
+    }
+  };
+  return filtered<CylinderVerdict>(request, on_intervals, exactly);
 }
 
 }  // namespace rayrobust::oracle

@@ -59,22 +59,14 @@
 
 namespace rayrobust::oracle {
 
-struct CylinderVerdict {
-  Decision decision = Decision::miss;
-  BoundaryKind boundary = BoundaryKind::none;  // degenerate, origin, coplanar, tangent, edge
+// boundary: degenerate, origin, coplanar, tangent or edge.
+// t_double, t_float: the answer's t correctly rounded (hits and boundaries with a point:
+// origin 0, coplanar, tangent, edge); NaN for misses and degenerate cases.
+// other_double, other_float: for hits only (NaN otherwise), correctly rounded, the other
+// end of I (bmin when entering, fmax when leaving). A kernel whose t is nearer to it
+// than to t has hit the wrong side.
+struct CylinderVerdict : VerdictCore {
   int part = 0;  // for hits: 0 side, 1 base cap, 2 top cap (kernels::CylinderPart)
-  int margin_bucket = zero_margin_bucket;
-  double margin = 0;  // display only
-  // The answer's t correctly rounded (hits and boundaries with a point: origin 0,
-  // coplanar, tangent, edge); NaN for misses and degenerate cases.
-  double t_double = 0;
-  float t_float = 0;
-  // For hits only (NaN otherwise), correctly rounded: the other end of I (bmin when
-  // entering, fmax when leaving). A kernel whose t is nearer to it than to t has hit
-  // the wrong side.
-  double other_double = 0;
-  float other_float = 0;
-  bool filter_decided = false;
   // Filled only when exact strings are requested, when A > 0 and Z >= 0: the side's X
   // and Z as reduced fractions ("p/q", or "p" when q == 1).
   std::string x_exact, z_exact;

@@ -6,36 +6,27 @@
 // exactly. Contract in oracle/plane_verdict.hpp.
 #include "oracle/plane_oracle.hpp"
 
-#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "oracle/exact_rounding.hpp"
+#include "oracle/filter.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;
+using namespace filter;
 using geom::Vec3;
-
-constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
-constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
 
 // --- The exact quantities (plane_verdict.hpp) -----------------------------------------
 template <class N>
 struct Quantities {
-  N s, g;                 // u.n and d - p.n
-  N s2_den, o2_den;       // |u|^2 |n|^2 and |p|^2 |n|^2 + d^2
+  N s, g;            // u.n and d - p.n
+  N s2_den, o2_den;  // |u|^2 |n|^2 and |p|^2 |n|^2 + d^2
 };
-
-template <class N>
-Vec3<N> lift(const Vec3<double>& v) {
-  return {N(v.x), N(v.y), N(v.z)};
-}
 
 template <class N>
 Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Plane<double>& plane) {
@@ -45,42 +36,13 @@ Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Plane<double>
   return {dot(u, n), d - dot(p, n), dot(u, u) * nn, dot(p, p) * nn + d * d};
 }
 
-// --- What each number type can tell, or not ------------------------------------------
-bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
-
-std::optional<int> sign_of(const mpq_class& x) { return sgn(x); }
-std::optional<int> sign_of(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  if (x.inf() > 0) return 1;
-  if (x.sup() < 0) return -1;
-  if (x.inf() == 0 && x.sup() == 0) return 0;
-  return std::nullopt;
-}
-
-// floor(log2 sqrt(num / den)) = floor(floor(log2(num / den)) / 2), for num, den > 0
-// (exactly known to be). >> on a negative int is floor division by 2 (C++20).
-std::optional<int> sqrt_bucket_of(const Interval& num, const Interval& den) {
-  const Interval x = num / den;
-  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
-  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
-  if (lo != hi) return std::nullopt;
-  return lo >> 1;
-}
-std::optional<int> sqrt_bucket_of(const mpq_class& num, const mpq_class& den) {
-  return floor_log2(mpq_class(num / den)) >> 1;
-}
-
 mpq_class square(const mpq_class& x) { return x * x; }
 Interval square(const Interval& x) { return CGAL::square(x); }
 
 // sqrt(num / den) for display (2^bucket where a double cannot show it).
-double approx_sqrt(const Interval& num, const Interval& den, int bucket) {
-  const Interval x = num / den;
-  const double v = std::sqrt(0.5 * x.inf() + 0.5 * x.sup());
-  return std::isfinite(v) && v > 0 ? v : std::ldexp(1.0, bucket);
-}
-double approx_sqrt(const mpq_class& num, const mpq_class& den, int bucket) {
-  const double v = std::sqrt(mpq_class(num / den).get_d());
+template <class N>
+double approx_sqrt(const N& num, const N& den, int bucket) {
+  const double v = std::sqrt(approx(num, den));
   return std::isfinite(v) && v > 0 ? v : std::ldexp(1.0, bucket);
 }
 
@@ -137,97 +99,58 @@ bool resolve(const Quantities<N>& q, PlaneSemantics semantics, PlaneVerdict& out
   return true;
 }
 
-// Correct rounding from an enclosure: a double only from an exact point; a float when
-// both ends round (to nearest) to the same float, and, for zero, its sign is known.
-std::optional<double> as_double(const Interval& x) {
-  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
-  return x.inf() == 0 ? 0.0 : x.inf();
-}
-std::optional<float> as_float(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
-  if (lo != hi) return std::nullopt;
-  if (lo != 0) return lo;
-  if (x.inf() > 0 || (x.inf() == 0 && x.sup() == 0)) return 0.0f;
-  if (x.sup() < 0) return -0.0f;
-  return std::nullopt;
-}
-
-PlaneVerdict fresh() {
-  PlaneVerdict v;
-  v.t_double = nan_double;
-  v.t_float = nan_float;
-  return v;
-}
-
 }  // namespace
 
 PlaneVerdict judge_plane(const geom::Ray<double>& ray, const geom::Plane<double>& plane,
                          PlaneSemantics semantics, const Request& request) {
   const auto zero = [](const Vec3<double>& v) { return v.x == 0 && v.y == 0 && v.z == 0; };
-  if (zero(plane.normal) || zero(ray.direction)) {
-    PlaneVerdict v = fresh();
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    v.filter_decided = !request.exact_strings;  // no arithmetic at all
-    return v;
-  }
+  if (zero(plane.normal) || zero(ray.direction)) return degenerate<PlaneVerdict>(request);
 
-  if (!request.exact_strings) {
-    PlaneVerdict v = fresh();
+  const auto on_intervals = [&](PlaneVerdict& v) -> std::optional<bool> {
     TValue t = TValue::none;
-    bool decided;
     std::optional<Interval> t_enclosure;
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
       const auto q = quantities<Interval>(ray, plane);
-      decided = resolve(q, semantics, v, t);
-      if (decided && t == TValue::quotient) t_enclosure = q.g / q.s;
+      if (!resolve(q, semantics, v, t)) return std::nullopt;
+      if (t == TValue::quotient) t_enclosure = q.g / q.s;
     }
-    if (decided) {
-      bool exact = false;
-      if (t == TValue::zero) {
-        if (request.t_double) v.t_double = 0.0;
-        if (request.t_float) v.t_float = 0.0f;
-      } else if (t_enclosure) {
-        std::optional<mpq_class> value;
-        const auto exact_t = [&]() -> const mpq_class& {
-          if (!value) {
-            const auto q = quantities<mpq_class>(ray, plane);
-            value = mpq_class(q.g / q.s);
-            exact = true;
-          }
-          return *value;
-        };
-        if (request.t_double) {
-          const auto d = as_double(*t_enclosure);
-          v.t_double = d ? *d : round_to_double(exact_t());
-        }
-        if (request.t_float) {
-          const auto f = as_float(*t_enclosure);
-          v.t_float = f ? *f : round_to_float(exact_t());
-        }
+    if (t == TValue::zero) {
+      if (request.t_double) v.t_double = 0.0;
+      if (request.t_float) v.t_float = 0.0f;
+      return false;
+    }
+    if (!t_enclosure) return false;
+    std::optional<mpq_class> value;
+    const auto exact_t = [&]() -> const mpq_class& {
+      if (!value) {
+        const auto q = quantities<mpq_class>(ray, plane);
+        value = mpq_class(q.g / q.s);
       }
-      v.filter_decided = !exact;
-      return v;
-    }
-  }
+      return *value;
+    };
+    if (request.t_double)
+      v.t_double = rounded_from<double>(t_enclosure, [&] { return round_to_double(exact_t()); });
+    if (request.t_float)
+      v.t_float = rounded_from<float>(t_enclosure, [&] { return round_to_float(exact_t()); });
+    return value.has_value();
+  };
 
-  PlaneVerdict v = fresh();
-  TValue t = TValue::none;
-  const auto q = quantities<mpq_class>(ray, plane);
-  resolve(q, semantics, v, t);
-  if (t == TValue::zero) {
-    if (request.t_double) v.t_double = 0.0;
-    if (request.t_float) v.t_float = 0.0f;
-  } else if (t == TValue::quotient) {
-    const mpq_class value = q.g / q.s;
-    if (request.t_double) v.t_double = round_to_double(value);
-    if (request.t_float) v.t_float = round_to_float(value);
-  }
-  if (request.exact_strings && sgn(q.s) != 0) v.t_exact = mpq_class(q.g / q.s).get_str();
-  return v;
+  const auto exactly = [&](PlaneVerdict& v) {
+    TValue t = TValue::none;
+    const auto q = quantities<mpq_class>(ray, plane);
+    resolve(q, semantics, v, t);
+    if (t == TValue::zero) {
+      if (request.t_double) v.t_double = 0.0;
+      if (request.t_float) v.t_float = 0.0f;
+    } else if (t == TValue::quotient) {
+      const mpq_class value = q.g / q.s;
+      if (request.t_double) v.t_double = round_to_double(value);
+      if (request.t_float) v.t_float = round_to_float(value);
+    }
+    if (request.exact_strings && sgn(q.s) != 0) v.t_exact = mpq_class(q.g / q.s).get_str();
+  };
+  return filtered<PlaneVerdict>(request, on_intervals, exactly);
 }
 
 }  // namespace rayrobust::oracle

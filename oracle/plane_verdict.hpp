@@ -35,14 +35,9 @@ namespace rayrobust::oracle {
 
 enum class PlaneSemantics { ray, line };
 
-struct PlaneVerdict {
-  Decision decision = Decision::miss;
-  BoundaryKind boundary = BoundaryKind::none;  // degenerate, coplanar or origin
-  int margin_bucket = zero_margin_bucket;
-  double margin = 0;  // display only
-  double t_double = 0;
-  float t_float = 0;
-  bool filter_decided = false;
+// boundary: degenerate, coplanar or origin. A plane has one crossing, no other root:
+// other_double and other_float stay NaN.
+struct PlaneVerdict : VerdictCore {
   // Filled only when exact strings are requested: t* = g / s as a reduced fraction
   // ("p/q", or "p" when q == 1), whenever s != 0 and the case is not degenerate.
   std::string t_exact;

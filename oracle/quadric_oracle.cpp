@@ -6,7 +6,6 @@
 // rationals). Contract in oracle/quadric_verdict.hpp.
 #include "oracle/quadric_oracle.hpp"
 
-#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
 #include <algorithm>
@@ -15,49 +14,17 @@
 #include <optional>
 
 #include "oracle/exact_rounding.hpp"
-#include "rayrobust/geom/vec3.hpp"
+#include "oracle/filter.hpp"
 
 namespace rayrobust::oracle {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;
-using geom::Vec3;
+using namespace filter;
 
-constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
-constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
-
-// --- What each number type can tell, or not ------------------------------------------
-bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
-
-std::optional<int> sign_of(const mpq_class& x) { return sgn(x); }
-std::optional<int> sign_of(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  if (x.inf() > 0) return 1;
-  if (x.sup() < 0) return -1;
-  if (x.inf() == 0 && x.sup() == 0) return 0;
-  return std::nullopt;
-}
-
-Interval magnitude(const Interval& x) { return CGAL::abs(x); }
-mpq_class magnitude(const mpq_class& x) { return abs(x); }
-
-// floor(log2 |num / den|), num != 0 and den > 0 known exactly.
-std::optional<int> bucket_of(const Interval& num, const Interval& den) {
-  const Interval x = CGAL::abs(num / den);
-  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
-  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
-  if (lo != hi) return std::nullopt;
-  return lo;
-}
-std::optional<int> bucket_of(const mpq_class& num, const mpq_class& den) {
-  return floor_log2(mpq_class(num / den));
-}
-
-double approx(const Interval& num, const Interval& den) {
-  const Interval x = num / den;
-  return 0.5 * x.inf() + 0.5 * x.sup();
-}
-double approx(const mpq_class& num, const mpq_class& den) {
+// num / den for display. Unlike the other families, the exact path rounds to nearest
+// (filter::approx truncates): kept, so that reported margins stay as they were.
+double display(const Interval& num, const Interval& den) { return approx(num, den); }
+double display(const mpq_class& num, const mpq_class& den) {
   return round_to_double(mpq_class(num / den));
 }
 
@@ -65,8 +32,8 @@ double approx(const mpq_class& num, const mpq_class& den) {
 template <class N>
 struct Quantities {
   N a, b, c, disc;
-  N s_b, s_c;     // sums of |monomials| of b and c
-  N disc_scale;   // b^2 + 4 |a c|
+  N s_b, s_c;    // sums of |monomials| of b and c
+  N disc_scale;  // b^2 + 4 |a c|
 };
 
 template <class N>
@@ -130,7 +97,7 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
   }
   const auto bo = bucket_of(q.c, q.s_c);
   if (!bo) return false;
-  const double o = approx(q.c, q.s_c);
+  const double o = display(q.c, q.s_c);
   if (*sa == 0 && *sb == 0) {
     out.decision = Decision::miss;
     set_margin(-1, bo, o);
@@ -143,7 +110,7 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
     out.decision = ahead ? Decision::hit : Decision::miss;
     out.root = ahead ? 1 : 0;
     const bool o_smaller = *bo <= *bl;
-    set_margin(ahead ? 1 : -1, o_smaller ? bo : bl, o_smaller ? o : approx(q.b, q.s_b));
+    set_margin(ahead ? 1 : -1, o_smaller ? bo : bl, o_smaller ? o : display(q.b, q.s_b));
     plan = ahead ? Plan{Root::linear, Root::none} : Plan{Root::none, Root::linear};
     return true;
   }
@@ -153,7 +120,7 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
     const auto bn = bucket_of(q.disc, q.disc_scale);
     if (!bn) return false;
     out.decision = Decision::miss;
-    set_margin(-1, bn, approx(q.disc, q.disc_scale));
+    set_margin(-1, bn, display(q.disc, q.disc_scale));
     return true;
   }
   const int sx = -*sb * *sa;  // sign of X = -b / 2a
@@ -182,7 +149,7 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
     out.decision = Decision::hit;
     out.root = 1;
     const bool n_smaller = *bn < *bo;
-    set_margin(1, n_smaller ? bn : bo, n_smaller ? approx(q.disc, q.disc_scale) : o);
+    set_margin(1, n_smaller ? bn : bo, n_smaller ? display(q.disc, q.disc_scale) : o);
     plan = {Root::near, Root::far};
     return true;
   }
@@ -221,21 +188,6 @@ std::optional<Interval> root_interval(const Quantities<Interval>& q, Root which)
   const Interval& smaller = r1_smaller ? r1 : r2;
   const Interval& larger = r1_smaller ? r2 : r1;
   return which == Root::near ? smaller : larger;
-}
-
-std::optional<double> as_double(const Interval& x) {
-  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
-  return x.inf() == 0 ? 0.0 : x.inf();
-}
-std::optional<float> as_float(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
-  if (lo != hi) return std::nullopt;
-  if (lo != 0) return lo;
-  if (x.inf() > 0 || (x.inf() == 0 && x.sup() == 0)) return 0.0f;
-  if (x.sup() < 0) return -0.0f;
-  return std::nullopt;
 }
 
 // --- Roots, exactly ------------------------------------------------------------------
@@ -284,90 +236,65 @@ class ExactRoots {
   mutable std::optional<QuadraticSurd> surd_;
 };
 
-QuadricVerdict fresh() {
-  QuadricVerdict v;
-  v.t_double = v.other_double = nan_double;
-  v.t_float = v.other_float = nan_float;
-  return v;
-}
-
 }  // namespace
 
 QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric,
                              const Request& request) {
   const auto& u = ray.direction;
-  if (u.x == 0 && u.y == 0 && u.z == 0) {
-    QuadricVerdict v = fresh();
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    v.filter_decided = !request.exact_strings;
-    return v;
-  }
+  if (u.x == 0 && u.y == 0 && u.z == 0) return degenerate<QuadricVerdict>(request);
   const bool want_t = request.t_double || request.t_float;
 
-  if (!request.exact_strings) {
-    QuadricVerdict v = fresh();
+  const auto on_intervals = [&](QuadricVerdict& v) -> std::optional<bool> {
     Plan plan;
-    bool decided;
     std::optional<Interval> t_enclosure, other_enclosure;
     {
       CGAL::Protect_FPU_rounding<true> protect;
       const auto q = quantities<Interval>(ray, quadric);
-      decided = resolve(q, v, plan);
-      if (decided && want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
-      if (decided && plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
+      if (!resolve(q, v, plan)) return std::nullopt;
+      if (want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
+      if (plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
     }
-    if (decided) {
-      std::optional<Quantities<mpq_class>> exact_q;
-      std::optional<ExactRoots> exact;
-      const auto roots = [&]() -> ExactRoots& {
-        if (!exact) {
-          exact_q.emplace(quantities<mpq_class>(ray, quadric));
-          exact.emplace(*exact_q);
-        }
-        return *exact;
-      };
-      const auto fill = [&]<class T>(Root which, const std::optional<Interval>& enclosure) -> T {
-        std::optional<T> quick;
-        if (enclosure) {
-          if constexpr (std::is_same_v<T, float>) {
-            quick = as_float(*enclosure);
-          } else {
-            quick = as_double(*enclosure);
-          }
-        }
-        return quick ? *quick : roots().template rounded<T>(which);
-      };
-      if (plan.t != Root::none && request.t_double)
-        v.t_double = fill.template operator()<double>(plan.t, t_enclosure);
-      if (plan.t != Root::none && request.t_float)
-        v.t_float = fill.template operator()<float>(plan.t, t_enclosure);
-      if (plan.other != Root::none) {
-        v.other_double = fill.template operator()<double>(plan.other, other_enclosure);
-        v.other_float = fill.template operator()<float>(plan.other, other_enclosure);
+    std::optional<Quantities<mpq_class>> exact_q;
+    std::optional<ExactRoots> exact;
+    const auto roots = [&]() -> ExactRoots& {
+      if (!exact) {
+        exact_q.emplace(quantities<mpq_class>(ray, quadric));
+        exact.emplace(*exact_q);
       }
-      v.filter_decided = !exact;
-      return v;
+      return *exact;
+    };
+    const auto fill = [&]<class T>(Root which, const std::optional<Interval>& enclosure) -> T {
+      return rounded_from<T>(enclosure, [&] { return roots().template rounded<T>(which); });
+    };
+    if (plan.t != Root::none && request.t_double)
+      v.t_double = fill.template operator()<double>(plan.t, t_enclosure);
+    if (plan.t != Root::none && request.t_float)
+      v.t_float = fill.template operator()<float>(plan.t, t_enclosure);
+    if (plan.other != Root::none) {
+      v.other_double = fill.template operator()<double>(plan.other, other_enclosure);
+      v.other_float = fill.template operator()<float>(plan.other, other_enclosure);
     }
-  }
+    return exact.has_value();
+  };
 
-  QuadricVerdict v = fresh();
-  Plan plan;
-  const auto q = quantities<mpq_class>(ray, quadric);
-  resolve(q, v, plan);
-  const ExactRoots roots(q);
-  if (plan.t != Root::none && request.t_double) v.t_double = roots.rounded<double>(plan.t);
-  if (plan.t != Root::none && request.t_float) v.t_float = roots.rounded<float>(plan.t);
-  if (plan.other != Root::none) {
-    v.other_double = roots.rounded<double>(plan.other);
-    v.other_float = roots.rounded<float>(plan.other);
-  }
-  if (request.exact_strings) {
-    v.a_exact = q.a.get_str();
-    v.b_exact = q.b.get_str();
-    v.c_exact = q.c.get_str();
-  }
-  return v;
+  const auto exactly = [&](QuadricVerdict& v) {
+    Plan plan;
+    const auto q = quantities<mpq_class>(ray, quadric);
+    resolve(q, v, plan);
+    const ExactRoots roots(q);
+    if (plan.t != Root::none && request.t_double) v.t_double = roots.rounded<double>(plan.t);
+    if (plan.t != Root::none && request.t_float) v.t_float = roots.rounded<float>(plan.t);
+    if (plan.other != Root::none) {
+      v.other_double = roots.rounded<double>(plan.other);
+      v.other_float = roots.rounded<float>(plan.other);
+    }
+    if (request.exact_strings) {
+      v.a_exact = q.a.get_str();
+      v.b_exact = q.b.get_str();
+      v.c_exact = q.c.get_str();
+    }
+  };
+  return filtered<QuadricVerdict>(request, on_intervals, exactly);
 }
 
 }  // namespace rayrobust::oracle

@@ -39,25 +39,17 @@
 
 namespace rayrobust::oracle {
 
-struct QuadricVerdict {
-  Decision decision = Decision::miss;
-  BoundaryKind boundary = BoundaryKind::none;  // degenerate, coplanar, origin or tangent
+// boundary: degenerate, coplanar, origin or tangent.
+// t_double, t_float: the answer's t correctly rounded (hits: its root; tangent: X;
+// origin: 0), NaN for misses, coplanar and degenerate cases.
+// other_double, other_float: the other root, correctly rounded, NaN when there is none:
+// for hits of root 1 of a quadratic, root 2; for hits of root 2, root 1; for tangents
+// (also behind), X; for an origin on the surface, -b / a when a != 0; for a quadratic
+// miss with real roots, root 2 (the root nearest t = 0); for a linear miss, the linear
+// root. A linear hit has no other root. A kernel whose t is nearer to it than to t has
+// hit the wrong root.
+struct QuadricVerdict : VerdictCore {
   int root = 0;  // for hits: 1 (X - sqrt(Z), or the linear root), 2 (X + sqrt(Z))
-  int margin_bucket = zero_margin_bucket;
-  double margin = 0;  // display only
-  // The answer's t correctly rounded (hits: its root; tangent: X; origin: 0), NaN for
-  // misses, coplanar and degenerate cases.
-  double t_double = 0;
-  float t_float = 0;
-  // The other root, correctly rounded, NaN when there is none: for hits of root 1 of a
-  // quadratic, root 2; for hits of root 2, root 1; for tangents (also behind), X; for
-  // an origin on the surface, -b / a when a != 0; for a quadratic miss with real
-  // roots, root 2 (the root nearest t = 0); for a linear miss, the linear root. A
-  // linear hit has no other root. A kernel whose t is nearer to it than to t has hit
-  // the wrong root.
-  double other_double = 0;
-  float other_float = 0;
-  bool filter_decided = false;
   // Filled only when exact strings are requested: a, b, c as reduced fractions ("p/q",
   // or "p" when q == 1), unless the case is degenerate.
   std::string a_exact, b_exact, c_exact;

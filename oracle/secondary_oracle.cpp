@@ -1,10 +1,11 @@
 #include "oracle/secondary_oracle.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
 #include <array>
+
+#include "oracle/filter.hpp"
 
 namespace rayrobust::oracle {
 namespace {
@@ -61,13 +62,12 @@ int sphere_side(const geom::Sphere<double>& sphere, const geom::Vec3<double>& q)
   {
     // The filter: |q - c|^2 - r^2 in interval arithmetic; its sign is certain unless the
     // interval contains 0.
-    using Interval = CGAL::Interval_nt<false>;
+    using filter::Interval;
     CGAL::Protect_FPU_rounding<true> protect;
     const Interval dx = Interval(q.x) - sphere.centre.x, dy = Interval(q.y) - sphere.centre.y,
                    dz = Interval(q.z) - sphere.centre.z, r = Interval(sphere.radius);
     const Interval v = dx * dx + dy * dy + dz * dz - r * r;
-    if (v.inf() > 0) return 1;
-    if (v.sup() < 0) return -1;
+    if (const auto s = filter::sign_of(v)) return *s;
   }
   const RVec d = sub(exact(q), exact(sphere.centre));
   const Rational r(sphere.radius);

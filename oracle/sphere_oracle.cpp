@@ -9,24 +9,27 @@
 // with midpoints). Contract in oracle/sphere_verdict.hpp.
 #include "oracle/sphere_oracle.hpp"
 
-#include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <utility>
 
 #include "oracle/exact_rounding.hpp"
+#include "oracle/filter.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;
+using namespace filter;
+// The dyadic overloads below join the filter's, not hide them.
+using filter::approx;
+using filter::bucket_of;
+using filter::sign_of;
 using geom::Vec3;
 
 // --- Dyadic rationals, exactly ---------------------------------------------------------
@@ -78,30 +81,10 @@ Fraction fraction(const Dyadic& num, const Dyadic& den) {
   return f;
 }
 
-constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
-constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
-
-// --- What each number type can tell, or not ----------------------------------------
-// An interval with an infinite (overflowed) or NaN end tells nothing.
-bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
-
+// --- What a dyadic can tell (filter.hpp answers for intervals) ------------------------
 std::optional<int> sign_of(const Dyadic& x) { return sgn(x.m); }
-std::optional<int> sign_of(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  if (x.inf() > 0) return 1;
-  if (x.sup() < 0) return -1;
-  if (x.inf() == 0 && x.sup() == 0) return 0;
-  return std::nullopt;
-}
 
 // floor(log2 |num / den|) for num != 0, den > 0 (exactly known to be).
-std::optional<int> bucket_of(const Interval& num, const Interval& den) {
-  const Interval x = CGAL::abs(num / den);
-  if (!finite(x) || !(x.inf() > 0)) return std::nullopt;
-  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
-  if (lo != hi) return std::nullopt;
-  return lo;
-}
 std::optional<int> bucket_of(const Dyadic& num, const Dyadic& den) {
   // 2^(bn-1) <= |n| < 2^bn and 2^(bd-1) <= d < 2^bd: log2(|n| / d) is in (b-1, b+1).
   const mpz_class n = abs(num.m);
@@ -114,10 +97,6 @@ std::optional<int> bucket_of(const Dyadic& num, const Dyadic& den) {
 }
 
 // num / den for display.
-double approx(const Interval& num, const Interval& den) {
-  const Interval x = num / den;
-  return 0.5 * x.inf() + 0.5 * x.sup();
-}
 double approx(const Dyadic& num, const Dyadic& den) {
   long en, ed;
   const double fn = mpz_get_d_2exp(&en, num.m.get_mpz_t());
@@ -132,11 +111,6 @@ struct Quantities {
   N a, h, k, r2;
   N delta;  // h^2 - a k = a^2 Z
 };
-
-template <class N>
-Vec3<N> lift(const Vec3<double>& v) {
-  return {N(v.x), N(v.y), N(v.z)};
-}
 
 template <class N>
 Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere) {
@@ -254,23 +228,6 @@ Interval root_interval(const Quantities<Interval>& q, Root which) {
   return (q.k / q.a) / (x - s * sqrt_z);
 }
 
-// Correct rounding from an enclosure: a double only from an exact point; a float when
-// both ends round (to nearest) to the same float, and, for zero, its sign is known.
-std::optional<double> as_double(const Interval& x) {
-  if (!finite(x) || x.inf() != x.sup()) return std::nullopt;
-  return x.inf() == 0 ? 0.0 : x.inf();  // an exact zero is +0
-}
-std::optional<float> as_float(const Interval& x) {
-  if (!finite(x)) return std::nullopt;
-  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-  const float lo = static_cast<float>(x.inf()), hi = static_cast<float>(x.sup());
-  if (lo != hi) return std::nullopt;
-  if (lo != 0) return lo;
-  if (x.inf() > 0 || (x.inf() == 0 && x.sup() == 0)) return 0.0f;
-  if (x.sup() < 0) return -0.0f;
-  return std::nullopt;
-}
-
 // --- Roots, exactly -------------------------------------------------------------------
 // X = -h / a and Z = delta / a^2 (Z >= 0).
 class ExactRoots {
@@ -322,88 +279,60 @@ class ExactRoots {
   QuadraticSurd surd_;
 };
 
-void fill_exactly(const Plan& plan, const Request& request, const ExactRoots& roots,
-                  SphereVerdict& out) {
-  if (plan.t != Root::none && request.t_double) out.t_double = roots.to_double(plan.t);
-  if (plan.t != Root::none && request.t_float) out.t_float = roots.to_float(plan.t);
-  if (plan.other != Root::none && request.t_double) out.other_double = roots.to_double(plan.other);
-  if (plan.other != Root::none && request.t_float) out.other_float = roots.to_float(plan.other);
-}
-
-SphereVerdict fresh() {
-  SphereVerdict v;
-  v.t_double = v.other_double = nan_double;
-  v.t_float = v.other_float = nan_float;
-  return v;
-}
-
 }  // namespace
 
 SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
                            const Request& request) {
   const auto& u = ray.direction;
-  if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0)) {
-    SphereVerdict v = fresh();
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    v.filter_decided = !request.exact_strings;  // no arithmetic at all
-    return v;
-  }
+  if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0))
+    return degenerate<SphereVerdict>(request);
 
-  if (!request.exact_strings) {
-    SphereVerdict v = fresh();
+  const auto on_intervals = [&](SphereVerdict& v) -> std::optional<bool> {
     Plan plan;
-    bool decided;
     // The enclosures of the values asked for (empty when not asked for).
     std::optional<Interval> t_enclosure, other_enclosure;
     const bool want_t = request.t_double || request.t_float;
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
       const auto q = quantities<Interval>(ray, sphere);
-      decided = resolve(q, v, plan);
-      if (decided && want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
-      if (decided && plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
+      if (!resolve(q, v, plan)) return std::nullopt;
+      if (want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
+      if (plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
     }
-    if (decided) {
-      std::optional<ExactRoots> exact;
-      const auto roots = [&]() -> ExactRoots& {
-        if (!exact) exact.emplace(quantities<Dyadic>(ray, sphere));
-        return *exact;
-      };
-      if (t_enclosure && request.t_double) {
-        const auto d = as_double(*t_enclosure);
-        v.t_double = d ? *d : roots().to_double(plan.t);
-      }
-      if (t_enclosure && request.t_float) {
-        const auto f = as_float(*t_enclosure);
-        v.t_float = f ? *f : roots().to_float(plan.t);
-      }
-      if (other_enclosure && request.t_double) {
-        const auto d = as_double(*other_enclosure);
-        v.other_double = d ? *d : roots().to_double(plan.other);
-      }
-      if (other_enclosure && request.t_float) {
-        const auto f = as_float(*other_enclosure);
-        v.other_float = f ? *f : roots().to_float(plan.other);
-      }
-      v.filter_decided = !exact;
-      return v;
-    }
-  }
+    std::optional<ExactRoots> exact;
+    const auto roots = [&]() -> ExactRoots& {
+      if (!exact) exact.emplace(quantities<Dyadic>(ray, sphere));
+      return *exact;
+    };
+    if (t_enclosure && request.t_double)
+      v.t_double = rounded_from<double>(t_enclosure, [&] { return roots().to_double(plan.t); });
+    if (t_enclosure && request.t_float)
+      v.t_float = rounded_from<float>(t_enclosure, [&] { return roots().to_float(plan.t); });
+    if (other_enclosure && request.t_double)
+      v.other_double =
+          rounded_from<double>(other_enclosure, [&] { return roots().to_double(plan.other); });
+    if (other_enclosure && request.t_float)
+      v.other_float =
+          rounded_from<float>(other_enclosure, [&] { return roots().to_float(plan.other); });
+    return exact.has_value();
+  };
 
-  SphereVerdict v = fresh();
-  Plan plan;
-  const auto q = quantities<Dyadic>(ray, sphere);
-  resolve(q, v, plan);
-  if (plan.other != Root::none) {  // Z >= 0 (every t has an other root)
+  const auto exactly = [&](SphereVerdict& v) {
+    Plan plan;
+    const auto q = quantities<Dyadic>(ray, sphere);
+    resolve(q, v, plan);
+    if (plan.other == Root::none) return;  // Z >= 0 (every t has an other root)
     const ExactRoots roots(q);
-    fill_exactly(plan, request, roots, v);
+    if (plan.t != Root::none && request.t_double) v.t_double = roots.to_double(plan.t);
+    if (plan.t != Root::none && request.t_float) v.t_float = roots.to_float(plan.t);
+    if (request.t_double) v.other_double = roots.to_double(plan.other);
+    if (request.t_float) v.other_float = roots.to_float(plan.other);
     if (request.exact_strings) {
       v.x_exact = roots.surd().x().get_str();
       v.z_exact = roots.surd().z().get_str();
     }
-  }
-  return v;
+  };
+  return filtered<SphereVerdict>(request, on_intervals, exactly);
 }
 
 }  // namespace rayrobust::oracle

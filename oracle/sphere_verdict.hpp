@@ -28,25 +28,18 @@
 
 namespace rayrobust::oracle {
 
-struct SphereVerdict {
-  Decision decision = Decision::miss;
-  BoundaryKind boundary = BoundaryKind::none;  // degenerate, origin or tangent
+// boundary: degenerate, origin or tangent.
+// t_double, t_float: the answer's t correctly rounded (hits: its root; tangent: X;
+// origin: 0), NaN for misses and degenerate cases.
+// other_double, other_float: the other root, correctly rounded, whenever Z >= 0 and the
+// case is not degenerate, for the scalars the request asks t for; NaN otherwise. For
+// hits: the root the answer is not; for tangents and tangents behind: X; for the origin
+// on the surface: 2X (the root that is not 0); for a sphere behind: the far root
+// X + sqrt(Z), the one nearest t = 0, which a broken t > 0 test would return. A kernel
+// whose t is nearer to it than to t has hit the wrong root. A negative radius acts as
+// |r| (only r^2 is read).
+struct SphereVerdict : VerdictCore {
   int root = 0;  // for hits: 1 near root X - sqrt(Z), 2 far root X + sqrt(Z)
-  int margin_bucket = zero_margin_bucket;
-  double margin = 0;  // display only
-  // The answer's t correctly rounded (hits: its root; tangent: X; origin: 0), NaN
-  // for misses and degenerate cases.
-  double t_double = 0;
-  float t_float = 0;
-  // The other root, correctly rounded, whenever Z >= 0 and the case is not degenerate,
-  // for the scalars the request asks t for; NaN otherwise. For hits: the root the answer is not; for
-  // tangents and tangents behind: X; for the origin on the surface: 2X (the root that
-  // is not 0); for a sphere behind: the far root X + sqrt(Z), the one nearest t = 0,
-  // which a broken t > 0 test would return. A kernel whose t is nearer to it than to
-  // t has hit the wrong root. A negative radius acts as |r| (only r^2 is read).
-  double other_double = 0;
-  float other_float = 0;
-  bool filter_decided = false;
   // Filled only when exact strings are requested: X and Z as reduced fractions
   // ("p/q", or "p" when q == 1), when Z >= 0 and not degenerate.
   std::string x_exact, z_exact;

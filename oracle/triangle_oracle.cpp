@@ -6,51 +6,25 @@
 #include "oracle/triangle_oracle.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Interval_nt.h>
 #include <CGAL/intersections.h>
 #include <gmpxx.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "oracle/exact_rounding.hpp"
+#include "oracle/filter.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;
+using namespace filter;
 using Rational = mpq_class;
 using geom::Vec3;
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-// floor(x / 2) for any integer x.
-int floor_half(int x) { return x >= 0 ? x / 2 : -((-x + 1) / 2); }
-
-// --- What each number type can tell, or not ------------------------------------
-std::optional<int> sign_of(const Rational& x) { return sgn(x); }
-std::optional<int> sign_of(const Interval& x) {
-  if (x.inf() > 0) return 1;
-  if (x.sup() < 0) return -1;
-  if (x.inf() == 0 && x.sup() == 0) return 0;
-  return std::nullopt;
-}
-
-// floor(log2 x) for x > 0.
-std::optional<int> bucket_of(const Rational& x) { return floor_log2(x); }
-std::optional<int> bucket_of(const Interval& x) {
-  if (!(x.inf() > 0) || !std::isfinite(x.sup())) return std::nullopt;
-  const int lo = std::ilogb(x.inf()), hi = std::ilogb(x.sup());
-  if (lo != hi) return std::nullopt;
-  return lo;
-}
-
-double approx(const Rational& x) { return x.get_d(); }
-double approx(const Interval& x) { return 0.5 * x.inf() + 0.5 * x.sup(); }
-
+// --- Comparisons the filter does not need elsewhere ------------------------------
 Rational min_of(const Rational& a, const Rational& b) { return a < b ? a : b; }
 Interval min_of(const Interval& a, const Interval& b) {
   return Interval(std::min(a.inf(), b.inf()), std::min(a.sup(), b.sup()));
@@ -59,38 +33,16 @@ Rational max_of(const Rational& a, const Rational& b) { return a < b ? b : a; }
 Interval max_of(const Interval& a, const Interval& b) {
   return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
 }
-Rational abs_of(const Rational& a) { return abs(a); }
-Interval abs_of(const Interval& a) { return CGAL::abs(a); }
-
-// Correct rounding of t: always for rationals; for an interval, only when both ends
-// round to the same value (rounding is monotone), or the interval is a point.
-std::optional<double> t_as_double(const Rational& t) { return round_to_double(t); }
-std::optional<float> t_as_float(const Rational& t) { return round_to_float(t); }
-std::optional<double> t_as_double(const Interval& t) {
-  if (t.inf() == t.sup()) return t.inf();
-  return std::nullopt;
-}
-std::optional<float> t_as_float(const Interval& t) {
-  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // the filter rounds upwards
-  const float lo = static_cast<float>(t.inf()), hi = static_cast<float>(t.sup());
-  if (lo == hi && std::isfinite(t.inf()) && std::isfinite(t.sup())) return lo;
-  return std::nullopt;
-}
 
 // --- The exact quantities -------------------------------------------------------
 template <class N>
 struct Quantities {
-  Vec3<N> n;   // (v1 - v0) x (v2 - v0)
-  N volume[3]; // V_i = u . ((v_j - p) x (v_k - p)), i, j, k cyclic (Pluecker)
-  N sum;       // V0 + V1 + V2 = u . n
-  N num;       // n . (v0 - p); t = num / sum
+  Vec3<N> n;    // (v1 - v0) x (v2 - v0)
+  N volume[3];  // V_i = u . ((v_j - p) x (v_k - p)), i, j, k cyclic (Pluecker)
+  N sum;        // V0 + V1 + V2 = u . n
+  N num;        // n . (v0 - p); t = num / sum
   N u2, n2, longest_edge2;
 };
-
-template <class N>
-Vec3<N> lift(const Vec3<double>& v) {
-  return {N(v.x), N(v.y), N(v.z)};
-}
 
 template <class N>
 Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Triangle<double>& tri) {
@@ -126,9 +78,7 @@ bool coplanar_ray_meets(const geom::Ray<double>& ray, const geom::Triangle<doubl
 template <class N>
 bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
              const Quantities<N>& q, const Request& request, TriangleVerdict& out) {
-  out.t_double = nan;
-  out.t_float = std::numeric_limits<float>::quiet_NaN();
-  out.barycentric = {nan, nan, nan};
+  out.barycentric = {nan_double, nan_double, nan_double};
 
   // Degenerate triangle: n == 0.
   const auto nx = sign_of(q.n.x), ny = sign_of(q.n.y), nz = sign_of(q.n.z);
@@ -144,9 +94,8 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
   out.facing = *s_sum;
 
   // o: the origin's distance to the plane relative to the longest edge (squared).
-  const auto bucket_o = [&]() -> std::optional<int> {
-    const auto b = bucket_of(q.num * q.num / (q.n2 * q.longest_edge2));
-    return b ? std::optional<int>(floor_half(*b)) : std::nullopt;
+  const auto bucket_o = [&]() {
+    return sqrt_bucket_of(N(q.num * q.num), N(q.n2 * q.longest_edge2));
   };
 
   if (*s_sum == 0) {  // parallel to the plane
@@ -179,11 +128,8 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
     out.barycentric[i] = approx(b[i]);
   }
   const N b_min = min_of(min_of(b[0], b[1]), b[2]);
-  const auto bucket_b = [&]() { return bucket_of(abs_of(b_min)); };
-  const auto bucket_s = [&]() -> std::optional<int> {
-    const auto bs = bucket_of(q.sum * q.sum / (q.u2 * q.n2));
-    return bs ? std::optional<int>(floor_half(*bs)) : std::nullopt;
-  };
+  const auto bucket_b = [&]() { return bucket_of(magnitude(b_min)); };
+  const auto bucket_s = [&]() { return sqrt_bucket_of(N(q.sum * q.sum), N(q.u2 * q.n2)); };
   const double approx_b = std::abs(approx(b_min));
   const double approx_s = std::sqrt(approx(q.sum * q.sum / (q.u2 * q.n2)));
   const double approx_o = std::sqrt(approx(q.num * q.num / (q.n2 * q.longest_edge2)));
@@ -199,8 +145,8 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
     has_point = true;
   } else if (s_t >= 0 && s_min >= 0) {  // on an edge or vertex, or the origin on the triangle
     out.decision = Decision::boundary;
-    out.boundary = s_t == 0 ? BoundaryKind::origin
-                            : (zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge);
+    out.boundary =
+        s_t == 0 ? BoundaryKind::origin : (zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge);
     bucket = zero_margin_bucket;
     has_point = true;
   } else if (s_t >= 0) {  // plane hit (or the origin) outside the triangle
@@ -227,12 +173,12 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
   if (has_point) {
     const N t = q.num / q.sum;
     if (request.t_double) {
-      const auto td = t_as_double(t);
+      const auto td = as_double(t);
       if (!td) return false;
       out.t_double = *td;
     }
     if (request.t_float) {
-      const auto tf = t_as_float(t);
+      const auto tf = as_float(t);
       if (!tf) return false;
       out.t_float = *tf;
     }
@@ -246,46 +192,39 @@ std::string exact_string(const Rational& x) { return x.get_str(); }
 
 TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
                                const Request& request) {
-  if (!request.exact_strings) {
-    TriangleVerdict filtered;
+  const auto on_intervals = [&](TriangleVerdict& v) -> std::optional<bool> {
     Request interval_request = request;
     interval_request.t_double = false;  // a double interval never pins a double rounding
-    bool decided;
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
-      decided = resolve(ray, tri, quantities<Interval>(ray, tri), interval_request, filtered);
+      if (!resolve(ray, tri, quantities<Interval>(ray, tri), interval_request, v))
+        return std::nullopt;
     }
-    if (decided) {
-      const bool has_point = filtered.decision == Decision::hit ||
-                             filtered.boundary == BoundaryKind::edge ||
-                             filtered.boundary == BoundaryKind::vertex;
-      filtered.filter_decided = !(request.t_double && has_point);
-      if (request.t_double && filtered.boundary == BoundaryKind::origin) filtered.t_double = 0;
-      if (request.t_double && has_point) {
-        // Only t is left: t = n.(v0 - p) / u.n, exactly, then rounded once.
-        const auto p = lift<Rational>(ray.origin), u = lift<Rational>(ray.direction);
-        const auto v0 = lift<Rational>(tri.v0);
-        const auto n = cross(lift<Rational>(tri.v1) - v0, lift<Rational>(tri.v2) - v0);
-        filtered.t_double = round_to_double(Rational(dot(n, v0 - p) / dot(u, n)));
-      }
-      return filtered;
-    }
-  }
-  TriangleVerdict verdict;
-  const auto q = quantities<Rational>(ray, tri);
-  resolve(ray, tri, q, request, verdict);
-  if (request.exact_strings) {
-    const bool has_point = verdict.decision == Decision::hit ||
-                           verdict.boundary == BoundaryKind::edge ||
-                           verdict.boundary == BoundaryKind::vertex ||
-                           verdict.boundary == BoundaryKind::origin;
-    if (has_point) verdict.t_exact = exact_string(Rational(q.num / q.sum));
-    if (sgn(q.sum) != 0 && verdict.boundary != BoundaryKind::degenerate) {
+    const bool has_point = v.decision == Decision::hit || v.boundary == BoundaryKind::edge ||
+                           v.boundary == BoundaryKind::vertex;
+    if (request.t_double && v.boundary == BoundaryKind::origin) v.t_double = 0;
+    if (!(request.t_double && has_point)) return false;
+    // Only t is left: t = n.(v0 - p) / u.n, exactly, then rounded once.
+    const auto p = lift<Rational>(ray.origin), u = lift<Rational>(ray.direction);
+    const auto v0 = lift<Rational>(tri.v0);
+    const auto n = cross(lift<Rational>(tri.v1) - v0, lift<Rational>(tri.v2) - v0);
+    v.t_double = round_to_double(Rational(dot(n, v0 - p) / dot(u, n)));
+    return true;
+  };
+
+  const auto exactly = [&](TriangleVerdict& v) {
+    const auto q = quantities<Rational>(ray, tri);
+    resolve(ray, tri, q, request, v);
+    if (!request.exact_strings) return;
+    const bool has_point = v.decision == Decision::hit || v.boundary == BoundaryKind::edge ||
+                           v.boundary == BoundaryKind::vertex || v.boundary == BoundaryKind::origin;
+    if (has_point) v.t_exact = exact_string(Rational(q.num / q.sum));
+    if (sgn(q.sum) != 0 && v.boundary != BoundaryKind::degenerate) {
       for (int i = 0; i < 3; ++i)
-        verdict.barycentric_exact[i] = exact_string(Rational(q.volume[i] / q.sum));
+        v.barycentric_exact[i] = exact_string(Rational(q.volume[i] / q.sum));
     }
-  }
-  return verdict;
+  };
+  return filtered<TriangleVerdict>(request, on_intervals, exactly);
 }
 
 }  // namespace rayrobust::oracle

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <climits>
+#include <limits>
 #include <string>
 
 namespace rayrobust::oracle {
@@ -30,6 +31,36 @@ const char* to_string(BoundaryKind k);
 // Margin bucket of an exactly zero margin.
 inline constexpr int zero_margin_bucket = INT_MIN;
 
+// What every family's verdict holds (the family headers state what each field means
+// for that family, and add their own fields).
+struct VerdictCore {
+  Decision decision = Decision::miss;
+  BoundaryKind boundary = BoundaryKind::none;
+  int margin_bucket = zero_margin_bucket;
+  double margin = 0;  // display only
+  // The answer's t correctly rounded (round to nearest, ties to even); NaN when the
+  // answer has no point.
+  double t_double = 0;
+  float t_float = 0;
+  // The other root (or end of the interval), correctly rounded, that a kernel taking
+  // the wrong one would return; NaN when there is none.
+  double other_double = 0;
+  float other_float = 0;
+  // True when the interval filter decided everything asked for, without exact
+  // arithmetic.
+  bool filter_decided = false;
+};
+
+// A verdict before its decision procedure runs: no t and no other root until one is
+// set.
+template <class Verdict>
+Verdict fresh() {
+  Verdict v;
+  v.t_double = v.other_double = std::numeric_limits<double>::quiet_NaN();
+  v.t_float = v.other_float = std::numeric_limits<float>::quiet_NaN();
+  return v;
+}
+
 // The exact verdict.
 //
 // Margin: a signed, scale-free distance from the decision boundary, positive on the
@@ -44,23 +75,15 @@ inline constexpr int zero_margin_bucket = INT_MIN;
 //   boundary, coplanar miss:       margin = 0
 // The bucket is floor(log2 |margin|), computed exactly (sqrt terms through their
 // squares); the double `margin` is for display only.
-struct TriangleVerdict {
-  Decision decision = Decision::miss;
-  BoundaryKind boundary = BoundaryKind::none;
+// t_double and t_float: the exact t correctly rounded, for hits and for boundary answers
+// that have a point (edge, vertex, origin); NaN otherwise. A triangle has one plane hit,
+// no other root: other_double and other_float stay NaN.
+struct TriangleVerdict : VerdictCore {
   // Sign of u . n, n = (v1 - v0) x (v2 - v0): which side the ray comes from (0 when
   // parallel or degenerate). Meshes use it to tell a leak from a silhouette.
   int facing = 0;
-  int margin_bucket = zero_margin_bucket;
-  double margin = 0;
-  // Exact t correctly rounded (round to nearest, ties to even), for hits and for
-  // boundary answers that have a point (edge, vertex, origin); NaN otherwise.
-  double t_double = 0;
-  float t_float = 0;
   // Barycentrics of the plane hit (b0, b1, b2 for v0, v1, v2), rounded to double.
   std::array<double, 3> barycentric{};
-  // True when the interval filter decided everything asked for, without exact
-  // rational arithmetic.
-  bool filter_decided = false;
   // Filled only when asked for: exact t and barycentrics as reduced "p/q" strings.
   std::string t_exact;
   std::array<std::string, 3> barycentric_exact;
