@@ -92,13 +92,12 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
   const std::size_t count = std::min(poly.count, poly.normal.size());
   bool finite_input = geom::all_finite(ray.origin) && geom::all_finite(ray.direction);
   for (std::size_t i = 0; i < count; ++i)
-    finite_input = finite_input && geom::all_finite(poly.normal[i]) && std::isfinite(poly.offset[i]);
-  if (!finite_input) throw std::invalid_argument("rayrobust::oracle::mp::judge_convex: non-finite input");
+    finite_input =
+        finite_input && geom::all_finite(poly.normal[i]) && std::isfinite(poly.offset[i]);
+  if (!finite_input)
+    throw std::invalid_argument("rayrobust::oracle::mp::judge_convex: non-finite input");
 
-  ConvexVerdict v;
-  v.t_double = v.other_double = std::numeric_limits<double>::quiet_NaN();
-  v.t_float = v.other_float = std::numeric_limits<float>::quiet_NaN();
-  v.filter_decided = false;
+  ConvexVerdict v = fresh<ConvexVerdict>();
   const auto& dir = ray.direction;
   if (dir.x == 0 && dir.y == 0 && dir.z == 0) {
     v.decision = Decision::boundary;
@@ -212,7 +211,9 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
           if (sign(dot(n[on[e]], x)) != 0) rank = 3;
       }
     v.decision = Decision::boundary;
-    v.boundary = rank == 3 ? BoundaryKind::vertex : rank == 2 ? BoundaryKind::edge : BoundaryKind::degenerate;
+    v.boundary = rank == 3   ? BoundaryKind::vertex
+                 : rank == 2 ? BoundaryKind::edge
+                             : BoundaryKind::degenerate;
     set_t(lo);
   } else if (f >= 0 && sign(lo) > 0) {
     gap();

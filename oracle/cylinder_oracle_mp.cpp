@@ -72,8 +72,12 @@ int surd_log2(const Rat& p, const Rat& q, const Rat& z) {
   }
   return static_cast<int>(floor_log2_root(v.A, v.s, v.W, v.a));
 }
-int log2_abs(const Rat& x) { return static_cast<int>(floor_log2(BigInt(abs(numerator(x))), BigInt(denominator(x)))); }
-double to_display(const Rat& x) { return round_ratio<double>(BigInt(numerator(x)), BigInt(denominator(x))); }
+int log2_abs(const Rat& x) {
+  return static_cast<int>(floor_log2(BigInt(abs(numerator(x))), BigInt(denominator(x))));
+}
+double to_display(const Rat& x) {
+  return round_ratio<double>(BigInt(numerator(x)), BigInt(denominator(x)));
+}
 
 template <class T>
 T round_rational(const Rat& x) {
@@ -118,7 +122,8 @@ class Judge {
   // sign(a - b)
   int compare(const End& a, const End& b) const {
     if (a.part != 0 && b.part != 0) return sign(a.value - b.value);
-    if (a.part == 0 && b.part == 0) return Z.sign() == 0 ? 0 : (a.sigma > b.sigma) - (a.sigma < b.sigma);
+    if (a.part == 0 && b.part == 0)
+      return Z.sign() == 0 ? 0 : (a.sigma > b.sigma) - (a.sigma < b.sigma);
     if (a.part == 0) return surd_sign(Rat(X - b.value), a.sigma, Z);
     return -surd_sign(Rat(X - a.value), b.sigma, Z);
   }
@@ -137,12 +142,15 @@ class Judge {
   std::vector<Term> terms;
   void rational_term(const Rat& x) { terms.push_back({log2_abs(x), std::abs(to_display(x))}); }
   void origin_term(int part) {
-    if (part == 0) rational_term(Rat(-C / r2ww));
-    else rational_term(part == 1 ? Rat(fw / ww) : Rat((ww - fw) / ww));
+    if (part == 0)
+      rational_term(Rat(-C / r2ww));
+    else
+      rational_term(part == 1 ? Rat(fw / ww) : Rat((ww - fw) / ww));
   }
   void axial_terms(int sigma) {
     const Rat p = (fw + X * uw) / ww, q = Rat(sigma) * uw / ww;
-    for (const auto& [pp, qq] : {std::pair<Rat, Rat>{p, q}, std::pair<Rat, Rat>{Rat(1 - p), Rat(-q)}}) {
+    for (const auto& [pp, qq] :
+         {std::pair<Rat, Rat>{p, q}, std::pair<Rat, Rat>{Rat(1 - p), Rat(-q)}}) {
       const double d = to_display(pp) + to_display(qq) * std::sqrt(std::max(0.0, to_display(Z)));
       terms.push_back({surd_log2(pp, qq, Z), std::abs(d)});
     }
@@ -179,14 +187,11 @@ class Judge {
 
 CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl,
                                const Request& request) {
-  if (!geom::all_finite(ray.origin) || !geom::all_finite(ray.direction) || !geom::all_finite(cyl.base) ||
-      !geom::all_finite(cyl.axis) || !std::isfinite(cyl.radius)) {
+  if (!geom::all_finite(ray.origin) || !geom::all_finite(ray.direction) ||
+      !geom::all_finite(cyl.base) || !geom::all_finite(cyl.axis) || !std::isfinite(cyl.radius)) {
     throw std::invalid_argument("rayrobust::oracle::mp::judge_cylinder: non-finite input");
   }
-  CylinderVerdict v;
-  v.t_double = v.other_double = std::numeric_limits<double>::quiet_NaN();
-  v.t_float = v.other_float = std::numeric_limits<float>::quiet_NaN();
-  v.margin_bucket = zero_margin_bucket;
+  CylinderVerdict v = fresh<CylinderVerdict>();
   const auto zero = [](const geom::Vec3<double>& x) { return x.x == 0 && x.y == 0 && x.z == 0; };
   if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction)) {
     v.decision = Decision::boundary;
@@ -227,7 +232,8 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
     return v;
   };
   if (side_none || slab_none) {
-    if (side_none) j.rational_term(j.A.sign() > 0 ? Rat(j.Delta / (j.A * j.r2ww)) : Rat(j.C / j.r2ww));
+    if (side_none)
+      j.rational_term(j.A.sign() > 0 ? Rat(j.Delta / (j.A * j.r2ww)) : Rat(j.C / j.r2ww));
     if (slab_none) j.origin_term(1), j.origin_term(2);
     return finish_miss();
   }
@@ -270,9 +276,11 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
   if (sf == 0 || sb == 0 || (in_surface && sf < 0)) return boundary(BoundaryKind::origin, nullptr);
   if (in_surface) return boundary(BoundaryKind::coplanar, &fmax);
   if (gap == 0)
-    return boundary(j.A.sign() > 0 && j.Z.sign() == 0 ? BoundaryKind::tangent : BoundaryKind::edge, &fmax);
+    return boundary(j.A.sign() > 0 && j.Z.sign() == 0 ? BoundaryKind::tangent : BoundaryKind::edge,
+                    &fmax);
   const bool entering = sf > 0;
-  if (entering ? front_tie : back_tie) return boundary(BoundaryKind::edge, entering ? &fmax : &bmin);
+  if (entering ? front_tie : back_tie)
+    return boundary(BoundaryKind::edge, entering ? &fmax : &bmin);
   const End& at = entering ? fmax : bmin;
   const End& other = entering ? bmin : fmax;
   j.quality_terms(at);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
@@ -42,6 +43,31 @@ inline Dyadic decompose(double x) {
   auto m = static_cast<std::int64_t>(std::ldexp(f, 53));  // |m| < 2^53, exact
   const int tz = std::countr_zero(static_cast<std::uint64_t>(m < 0 ? -m : m));
   return {m >> tz, static_cast<long>(e) - 53 + tz};  // m has tz zero low bits: exact
+}
+
+// A case's K coordinates as dyadics; scaled by 2^-e_min (e_min the least exponent of
+// the nonzero ones) they are integers, each below 2^bits in magnitude: the bound the
+// callers turn into the width their intermediates need.
+template <std::size_t K>
+struct IntegerCase {
+  std::array<Dyadic, K> d{};
+  long e_min = std::numeric_limits<long>::max();
+  long bits = 0;
+};
+
+template <std::size_t K>
+IntegerCase<K> integer_case(const std::array<double, K>& x) {
+  IntegerCase<K> c;
+  for (std::size_t k = 0; k < K; ++k) {
+    c.d[k] = decompose(x[k]);
+    if (c.d[k].m != 0) c.e_min = std::min(c.e_min, c.d[k].e);
+  }
+  for (const Dyadic& v : c.d) {
+    if (v.m == 0) continue;
+    const long bits = std::bit_width(static_cast<std::uint64_t>(v.m < 0 ? -v.m : v.m));
+    c.bits = std::max(c.bits, bits + (v.e - c.e_min));
+  }
+  return c;
 }
 
 // ---- exact bucket arithmetic -------------------------------------------------------
@@ -156,7 +182,7 @@ bool root_at_least_pow2(const Int& A, int s, const Int& W, const Int& a, long j)
 // The integer e with 2^e <= v < 2^(e+1), v = (A + s sqrt(W)) / a > 0, a > 0, W >= 0.
 template <class Int>
 long floor_log2_root(const Int& A, int s, const Int& W, const Int& a) {
-  if (W.is_zero()) return floor_log2(A, a);  // then A > 0
+  if (W.is_zero()) return floor_log2(A, a);                       // then A > 0
   if (A.is_zero()) return floor_half(floor_log2(W, Int(a * a)));  // s > 0, v^2 = W / a^2
   const long la = static_cast<long>(bmp::msb(a));
   // m with 2^m <= max(|A|, sqrt W) < 2^(m+1), so 2^m <= |A| + sqrt W < 2^(m+2).

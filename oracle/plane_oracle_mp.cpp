@@ -59,14 +59,7 @@ PlaneVerdict judge_plane(const geom::Ray<double>& ray, const geom::Plane<double>
       !geom::all_finite(plane.normal) || !std::isfinite(plane.offset)) {
     throw std::invalid_argument("rayrobust::oracle::mp::judge_plane: non-finite input");
   }
-  PlaneVerdict verdict;
-  verdict.decision = Decision::miss;
-  verdict.boundary = BoundaryKind::none;
-  verdict.margin_bucket = zero_margin_bucket;
-  verdict.margin = 0;
-  verdict.t_double = std::numeric_limits<double>::quiet_NaN();
-  verdict.t_float = std::numeric_limits<float>::quiet_NaN();
-  verdict.filter_decided = false;
+  PlaneVerdict verdict = fresh<PlaneVerdict>();
 
   const RVec p = exactly(ray.origin), u = exactly(ray.direction), n = exactly(plane.normal);
   const Rational d = exactly(plane.offset);

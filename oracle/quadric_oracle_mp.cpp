@@ -87,21 +87,16 @@ T nan() {
 
 QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric,
                              const Request& request) {
-  const std::array<double, 16> x = {ray.origin.x,    ray.origin.y,    ray.origin.z,
-                                    ray.direction.x, ray.direction.y, ray.direction.z,
-                                    quadric.A,       quadric.B,       quadric.C,
-                                    quadric.D,       quadric.E,       quadric.F,
-                                    quadric.G,       quadric.H,       quadric.J,
-                                    quadric.K};
+  const std::array<double, 16> x = {ray.origin.x,    ray.origin.y,    ray.origin.z, ray.direction.x,
+                                    ray.direction.y, ray.direction.z, quadric.A,    quadric.B,
+                                    quadric.C,       quadric.D,       quadric.E,    quadric.F,
+                                    quadric.G,       quadric.H,       quadric.J,    quadric.K};
   for (double v : x) {
     if (!std::isfinite(v)) {
       throw std::invalid_argument("rayrobust::oracle::mp::judge_quadric: non-finite input");
     }
   }
-  QuadricVerdict verdict;
-  verdict.t_double = verdict.other_double = nan<double>();
-  verdict.t_float = verdict.other_float = nan<float>();
-  verdict.filter_decided = false;
+  QuadricVerdict verdict = fresh<QuadricVerdict>();
   const auto& u = ray.direction;
   if (u.x == 0 && u.y == 0 && u.z == 0) {
     verdict.decision = Decision::boundary;
@@ -153,20 +148,26 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
   const Int two_abs_a = 2 * abs(a);
   const auto rounded = [&]<class T>(Root which) -> T {
     switch (which) {
-      case Root::none: return nan<T>();
-      case Root::zero: return T(0);
-      case Root::x: return round_quotient<T>(signed_minus_b.sign() < 0, abs(signed_minus_b), two_abs_a);
+      case Root::none:
+        return nan<T>();
+      case Root::zero:
+        return T(0);
+      case Root::x:
+        return round_quotient<T>(signed_minus_b.sign() < 0, abs(signed_minus_b), two_abs_a);
       case Root::minus_b_over_a:
         return round_quotient<T>(signed_minus_b.sign() < 0, abs(signed_minus_b), two_abs_a, 1);
       case Root::linear:  // -c / b
         return round_quotient<T>(c.sign() * b.sign() > 0, abs(c), abs(b));
-      case Root::near: return round_root<T>(signed_minus_b, -1, disc, two_abs_a);
-      case Root::far: return round_root<T>(signed_minus_b, +1, disc, two_abs_a);
+      case Root::near:
+        return round_root<T>(signed_minus_b, -1, disc, two_abs_a);
+      case Root::far:
+        return round_root<T>(signed_minus_b, +1, disc, two_abs_a);
     }
     return nan<T>();
   };
   const auto set = [&](Root t, Root other) {
-    if (t != Root::none && request.t_double) verdict.t_double = rounded.template operator()<double>(t);
+    if (t != Root::none && request.t_double)
+      verdict.t_double = rounded.template operator()<double>(t);
     if (t != Root::none && request.t_float) verdict.t_float = rounded.template operator()<float>(t);
     if (other != Root::none) {
       verdict.other_double = rounded.template operator()<double>(other);

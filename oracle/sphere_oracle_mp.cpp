@@ -47,19 +47,13 @@ SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Req
   const IVec<Int> f{w[0] - w[6], w[1] - w[7], w[2] - w[8]};  // p - c
   const Int r2 = w[9] * w[9];
 
-  const Int a = dot(u, u);          // > 0
-  const Int h = dot(u, f);          // b = 2h
-  const Int k = dot(f, f) - r2;     // sign of O
-  const Int disc = h * h - a * k;   // sign of D; Z = disc / a^2
+  const Int a = dot(u, u);         // > 0
+  const Int h = dot(u, f);         // b = 2h
+  const Int k = dot(f, f) - r2;    // sign of O
+  const Int disc = h * h - a * k;  // sign of D; Z = disc / a^2
   const Int ar2 = a * r2;
 
-  SphereVerdict verdict;
-  verdict.decision = Decision::miss;
-  verdict.boundary = BoundaryKind::none;
-  verdict.margin_bucket = zero_margin_bucket;
-  verdict.margin = 0;
-  verdict.t_double = verdict.other_double = std::numeric_limits<double>::quiet_NaN();
-  verdict.t_float = verdict.other_float = std::numeric_limits<float>::quiet_NaN();
+  SphereVerdict verdict = fresh<SphereVerdict>();
 
   auto bucket = [](const Int& num, const Int& den) {  // floor(log2 |num| / den), num != 0
     return static_cast<int>(floor_log2(Int(abs(num)), den));
@@ -84,11 +78,16 @@ SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Req
   auto set = [&](Root t, Root other) {
     auto rounded = [&]<class T>(Root which) -> T {
       switch (which) {
-        case Root::near: return round_root<T>(A, -1, disc, a);
-        case Root::far: return round_root<T>(A, +1, disc, a);
-        case Root::x: return round_quotient<T>(A.sign() < 0, Int(abs(A)), a);
-        case Root::twice_x: return round_quotient<T>(A.sign() < 0, Int(abs(A)), a, 1);
-        case Root::zero: break;
+        case Root::near:
+          return round_root<T>(A, -1, disc, a);
+        case Root::far:
+          return round_root<T>(A, +1, disc, a);
+        case Root::x:
+          return round_quotient<T>(A.sign() < 0, Int(abs(A)), a);
+        case Root::twice_x:
+          return round_quotient<T>(A.sign() < 0, Int(abs(A)), a, 1);
+        case Root::zero:
+          break;
       }
       return T(0);
     };
@@ -145,45 +144,28 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     throw std::invalid_argument("rayrobust::oracle::mp::judge_sphere: non-finite input");
   }
 
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  constexpr float nanf = std::numeric_limits<float>::quiet_NaN();
   const auto& u = ray.direction;
   if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0)) {
-    SphereVerdict verdict;
+    SphereVerdict verdict = fresh<SphereVerdict>();
     verdict.decision = Decision::boundary;
     verdict.boundary = BoundaryKind::degenerate;
-    verdict.margin_bucket = zero_margin_bucket;
-    verdict.margin = 0;
-    verdict.t_double = verdict.other_double = nan;
-    verdict.t_float = verdict.other_float = nanf;
     return verdict;
   }
 
-  const std::array<double, 10> x = {ray.origin.x,     ray.origin.y,     ray.origin.z,
-                                    u.x,              u.y,              u.z,
-                                    sphere.centre.x,  sphere.centre.y,  sphere.centre.z,
-                                    sphere.radius};
-  std::array<Dyadic, 10> d{};
-  long e_min = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < 10; ++k) {
-    d[k] = decompose(x[k]);
-    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
-  }
+  const std::array<double, 10> x = {
+      ray.origin.x,    ray.origin.y,    ray.origin.z,    u.x,          u.y, u.z,
+      sphere.centre.x, sphere.centre.y, sphere.centre.z, sphere.radius};
+  const IntegerCase<10> c = integer_case(x);
 
   // Bit bound: every integer coordinate is below 2^B. Then f < 2^(B+1), a < 2^(2B+2),
   // |h| < 2^(2B+3), |k| < 2^(2B+4), |Q| < 2^(4B+7). A nonzero root is above 2^-(4B+7)
   // (|A^2 - Q| >= 1 when it cancels) and below 2^(2B+5), so round_root shifts Q by at
   // most 2 (4B + 59) bits: its integers stay below 2^(12B+127), and the exponent search
   // and the buckets below that. 12B + 160 bits are enough for every intermediate.
-  long B = 0;
-  for (const Dyadic& v : d) {
-    if (v.m == 0) continue;
-    const long bits = std::bit_width(static_cast<std::uint64_t>(v.m < 0 ? -v.m : v.m));
-    B = std::max(B, bits + (v.e - e_min));
-  }
+  const long B = c.bits;
   SphereVerdict verdict = 12 * B + 160 <= static_cast<long>(fixed_bits) - 8
-                              ? judge_exact<FixedInt>(d, e_min, request)
-                              : judge_exact<BigInt>(d, e_min, request);
+                              ? judge_exact<FixedInt>(c.d, c.e_min, request)
+                              : judge_exact<BigInt>(c.d, c.e_min, request);
   verdict.filter_decided = false;
   return verdict;
 }

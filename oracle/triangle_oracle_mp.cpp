@@ -129,13 +129,8 @@ TriangleVerdict judge_exact(const std::array<Dyadic, 15>& d, long e_min, const R
   const IVec<Int>&p = w[0], &u = w[1], &v0 = w[2], &v1 = w[3], &v2 = w[4];
 
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  TriangleVerdict verdict;
-  verdict.filter_decided = false;
-  verdict.t_double = nan;
-  verdict.t_float = std::numeric_limits<float>::quiet_NaN();
+  TriangleVerdict verdict = fresh<TriangleVerdict>();
   verdict.barycentric = {nan, nan, nan};
-  verdict.margin_bucket = zero_margin_bucket;
-  verdict.margin = 0;
 
   const IVec<Int> e01 = v1 - v0, e02 = v2 - v0;
   const IVec<Int> n = cross(e01, e02);
@@ -271,27 +266,19 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
   }
 
   // Every coordinate as m 2^e; the case scaled by 2^-e_min has integer coordinates.
-  std::array<Dyadic, 15> d{};
-  long e_min = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < 15; ++k) {
-    d[k] = decompose((*points[k / 3])[k % 3]);
-    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
-  }
+  std::array<double, 15> x{};
+  for (std::size_t k = 0; k < 15; ++k) x[k] = (*points[k / 3])[k % 3];
+  const IntegerCase<15> c = integer_case(x);
 
   // Bit bound: every integer coordinate is below 2^B. Differences are below 2^(B+1),
   // n and the cross products below 2^(2B+3), num, S and V_i below 2^(3B+6), the four
   // sextics of s2 and o2 below 2^(6B+12); floor_log2 and the rounding shift an operand
   // by at most the other's length plus 55 bits, and the coplanar test stays below
   // 2^(2B+4). So 6B + 80 bits are enough for every intermediate.
-  long B = 0;
-  for (const Dyadic& x : d) {
-    if (x.m == 0) continue;
-    const long bits = std::bit_width(static_cast<std::uint64_t>(x.m < 0 ? -x.m : x.m));
-    B = std::max(B, bits + (x.e - e_min));
-  }
+  const long B = c.bits;
   if (6 * B + 80 <= static_cast<long>(fixed_bits) - 8)
-    return judge_exact<FixedInt>(d, e_min, request);
-  return judge_exact<BigInt>(d, e_min, request);
+    return judge_exact<FixedInt>(c.d, c.e_min, request);
+  return judge_exact<BigInt>(c.d, c.e_min, request);
 }
 
 }  // namespace rayrobust::oracle::mp

@@ -17,17 +17,11 @@
 #include "oracle/convex_oracle_mp.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/verify/convex_case.hpp"
+#include "tests/oracle/agreement.hpp"
 
 namespace {
 
 using namespace rayrobust;
-
-bool same(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same(float a, float b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-}
 
 bool finite_case(const verify::ConvexCase<double>& c) {
   bool ok = geom::all_finite(c.ray.origin) && geom::all_finite(c.ray.direction);
@@ -43,17 +37,10 @@ void expect_agreement(const verify::ConvexCase<double>& c) {
   const auto a = oracle::judge_convex(c.ray, c.poly, exact);
   const auto f = oracle::judge_convex(c.ray, c.poly);
   const auto b = oracle::mp::judge_convex(c.ray, c.poly, exact);
-  for (const auto* v : {&f, &a}) {
-    RC_ASSERT(b.decision == v->decision);
-    RC_ASSERT(b.boundary == v->boundary);
-    RC_ASSERT(b.face == v->face);
-    RC_ASSERT(b.entering == v->entering);
-    RC_ASSERT(b.margin_bucket == v->margin_bucket);
-    RC_ASSERT(same(b.t_double, v->t_double));
-    RC_ASSERT(same(b.t_float, v->t_float));
-    RC_ASSERT(same(b.other_double, v->other_double));
-    RC_ASSERT(same(b.other_float, v->other_float));
-  }
+  oracle::test::assert_agreement(b, {&f, &a}, [](const auto& x, const auto& y) {
+    RC_ASSERT(x.face == y.face);
+    RC_ASSERT(x.entering == y.entering);
+  });
   RC_ASSERT(a.lo_exact == b.lo_exact);
   RC_ASSERT(a.hi_exact == b.hi_exact);
   RC_TAG(std::string(oracle::to_string(b.decision)) + "/" + oracle::to_string(b.boundary));
@@ -61,7 +48,8 @@ void expect_agreement(const verify::ConvexCase<double>& c) {
 
 template <class T>
 verify::ConvexCase<double> generated(bool nudge) {
-  const auto cls = verify::convex_classes[*rc::gen::inRange<std::size_t>(0, std::size(verify::convex_classes))];
+  const auto cls =
+      verify::convex_classes[*rc::gen::inRange<std::size_t>(0, std::size(verify::convex_classes))];
   const auto seed = *rc::gen::arbitrary<std::uint32_t>();
   const auto index = *rc::gen::inRange<std::uint64_t>(0, 1u << 20);
   auto c = verify::generate_convex_case<T>(seed, cls, index);
@@ -74,8 +62,12 @@ verify::ConvexCase<double> generated(bool nudge) {
   return {geom::convert<double>(c.ray), geom::convert<double>(c.poly)};
 }
 
-RC_GTEST_PROP(ConvexOracleAgreement, OnGeneratedDoubleCases, ()) { expect_agreement(generated<double>(false)); }
-RC_GTEST_PROP(ConvexOracleAgreement, OnGeneratedFloatCases, ()) { expect_agreement(generated<float>(false)); }
+RC_GTEST_PROP(ConvexOracleAgreement, OnGeneratedDoubleCases, ()) {
+  expect_agreement(generated<double>(false));
+}
+RC_GTEST_PROP(ConvexOracleAgreement, OnGeneratedFloatCases, ()) {
+  expect_agreement(generated<float>(false));
+}
 RC_GTEST_PROP(ConvexOracleAgreement, OnNudgedCases, ()) {
   expect_agreement(*rc::gen::element(0, 1) ? generated<double>(true) : generated<float>(true));
 }

@@ -19,6 +19,8 @@
 #include "oracle/cylinder_oracle_mp.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/verify/cylinder_case.hpp"
+#include "tests/oracle/agreement.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;
@@ -26,21 +28,8 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
+using rayrobust::test::hex;
 using V = rg::Vec3<double>;
-
-std::string hex(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
-}
-std::string hex(const V& v) { return "(" + hex(v.x) + ", " + hex(v.y) + ", " + hex(v.z) + ")"; }
-
-bool same(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same(float a, float b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-}
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cyl) {
   RC_PRE(rg::all_finite(ray.origin) && rg::all_finite(ray.direction) && rg::all_finite(cyl.base) &&
@@ -52,16 +41,8 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cy
   const auto a = ro::judge_cylinder(ray, cyl, exact);
   const auto f = ro::judge_cylinder(ray, cyl);
   const auto b = ro::mp::judge_cylinder(ray, cyl, exact);
-  for (const auto* v : {&f, &a}) {
-    RC_ASSERT(b.decision == v->decision);
-    RC_ASSERT(b.boundary == v->boundary);
-    RC_ASSERT(b.part == v->part);
-    RC_ASSERT(b.margin_bucket == v->margin_bucket);
-    RC_ASSERT(same(b.t_double, v->t_double));
-    RC_ASSERT(same(b.t_float, v->t_float));
-    RC_ASSERT(same(b.other_double, v->other_double));
-    RC_ASSERT(same(b.other_float, v->other_float));
-  }
+  ro::test::assert_agreement(b, {&f, &a},
+                             [](const auto& x, const auto& y) { RC_ASSERT(x.part == y.part); });
   RC_ASSERT(a.x_exact == b.x_exact);
   RC_ASSERT(a.z_exact == b.z_exact);
   RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary));
@@ -82,7 +63,8 @@ void generated(std::string_view cls) {
   expect_agreement(d.ray, d.cylinder);
   expect_agreement(rg::convert<double>(f.ray), rg::convert<double>(f.cylinder));
   rg::Ray<double> c = d.ray;
-  const auto i = static_cast<std::size_t>(uniform(0, 3)), j = static_cast<std::size_t>(uniform(0, 3));
+  const auto i = static_cast<std::size_t>(uniform(0, 3)),
+             j = static_cast<std::size_t>(uniform(0, 3));
   c.origin[i] = rayrobust::fp::step_ulps(c.origin[i], uniform(-4, 5));
   c.direction[j] = rayrobust::fp::step_ulps(c.direction[j], uniform(-4, 5));
   expect_agreement(c, d.cylinder);
@@ -90,14 +72,16 @@ void generated(std::string_view cls) {
 
 double extreme() {
   if (uniform(0, 8) == 0) return 0.0;
-  const double m = std::ldexp(static_cast<double>(uniform<std::int64_t>(1, std::int64_t{1} << 53)), -53);
+  const double m =
+      std::ldexp(static_cast<double>(uniform<std::int64_t>(1, std::int64_t{1} << 53)), -53);
   return (uniform(0, 2) ? -1 : 1) * std::ldexp(m, uniform(-300, 301));
 }
 V extreme_vector() { return {extreme(), extreme(), extreme()}; }
 
 double raw() {
   for (;;) {
-    const double x = std::bit_cast<double>(*rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
+    const double x = std::bit_cast<double>(
+        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
     if (std::isfinite(x)) return x;
   }
 }
@@ -113,7 +97,8 @@ RC_GTEST_PROP(CylinderOracleAgreement, FarOrigin, ()) { generated("far_origin");
 RC_GTEST_PROP(CylinderOracleAgreement, ExtremeScale, ()) { generated("extreme_scale"); }
 
 RC_GTEST_PROP(CylinderOracleAgreement, ExtremeMagnitudes, ()) {
-  expect_agreement({extreme_vector(), extreme_vector()}, {extreme_vector(), extreme_vector(), extreme()});
+  expect_agreement({extreme_vector(), extreme_vector()},
+                   {extreme_vector(), extreme_vector(), extreme()});
 }
 
 RC_GTEST_PROP(CylinderOracleAgreement, RawFiniteBitPatterns, ()) {

@@ -13,14 +13,13 @@
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/triangle_case.hpp"
+#include "tests/oracle/agreement.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rv = rayrobust::verify;
 namespace rg = rayrobust::geom;
 
 namespace {
-
-bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tri) {
   ro::Request exact;
@@ -33,14 +32,8 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tr
   c.ray = ray;
   c.triangles[0] = tri;
   RC_LOG() << rv::case_to_json(c, {}).dump() << "\n";
-  for (const auto* v : {&f, &b}) {
-    RC_ASSERT(a.decision == v->decision);
-    RC_ASSERT(a.boundary == v->boundary);
-    RC_ASSERT(a.facing == v->facing);
-    RC_ASSERT(a.margin_bucket == v->margin_bucket);
-    RC_ASSERT(same(a.t_double, v->t_double));
-    RC_ASSERT(same(a.t_float, v->t_float));
-  }
+  ro::test::assert_agreement(a, {&f, &b},
+                             [](const auto& x, const auto& y) { RC_ASSERT(x.facing == y.facing); });
   RC_ASSERT(a.t_exact == b.t_exact);
   RC_ASSERT(a.barycentric_exact == b.barycentric_exact);
   RC_CLASSIFY(a.decision == ro::Decision::boundary, "boundary");
@@ -56,7 +49,8 @@ void check_generated(std::uint64_t seed, std::size_t cls_index, std::uint64_t in
     for (int i = 0; i < 3; ++i) c.ray.origin[i] = rv::ulp_neighbour(rng, c.ray.origin[i], nudge);
   }
   RC_TAG(std::string(cls));
-  for (const auto& t : c.mesh()) expect_agreement(rg::convert<double>(c.ray), rg::convert<double>(t));
+  for (const auto& t : c.mesh())
+    expect_agreement(rg::convert<double>(c.ray), rg::convert<double>(t));
 }
 
 }  // namespace
@@ -67,7 +61,8 @@ RC_GTEST_PROP(OracleAgreement, GeneratedFloatCases, ()) {
 }
 
 RC_GTEST_PROP(OracleAgreement, GeneratedDoubleCases, ()) {
-  check_generated<double>(*rc::gen::arbitrary<std::uint32_t>(), *rc::gen::inRange<std::size_t>(0, 7),
+  check_generated<double>(*rc::gen::arbitrary<std::uint32_t>(),
+                          *rc::gen::inRange<std::size_t>(0, 7),
                           *rc::gen::inRange<std::uint64_t>(0, 1u << 20), *rc::gen::inRange(0, 4));
 }
 

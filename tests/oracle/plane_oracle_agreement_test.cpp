@@ -19,6 +19,8 @@
 #include "oracle/plane_oracle.hpp"
 #include "oracle/plane_oracle_mp.hpp"
 #include "rayrobust/verify/plane_case.hpp"
+#include "tests/oracle/agreement.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;
@@ -26,6 +28,7 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
+using rayrobust::test::hex;
 using V = rg::Vec3<double>;
 
 struct Case {
@@ -33,23 +36,10 @@ struct Case {
   double d = 0;
 };
 
-std::string hex(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
-}
-std::string hex(const V& v) { return "(" + hex(v.x) + ", " + hex(v.y) + ", " + hex(v.z) + ")"; }
-
-bool same(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same(float a, float b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-}
-
 void expect_agreement(const Case& k) {
   RC_PRE(rg::all_finite(k.p) && rg::all_finite(k.u) && rg::all_finite(k.n) && std::isfinite(k.d));
-  RC_LOG() << "p=" << hex(k.p) << " u=" << hex(k.u) << " n=" << hex(k.n) << " d=" << hex(k.d) << "\n";
+  RC_LOG() << "p=" << hex(k.p) << " u=" << hex(k.u) << " n=" << hex(k.n) << " d=" << hex(k.d)
+           << "\n";
   const rg::Ray<double> ray{k.p, k.u};
   const rg::Plane<double> plane{k.n, k.d};
   ro::Request exact;
@@ -58,13 +48,7 @@ void expect_agreement(const Case& k) {
     const auto a = ro::judge_plane(ray, plane, semantics, exact);
     const auto f = ro::judge_plane(ray, plane, semantics);
     const auto b = ro::mp::judge_plane(ray, plane, semantics, exact);
-    for (const auto* v : {&f, &a}) {
-      RC_ASSERT(b.decision == v->decision);
-      RC_ASSERT(b.boundary == v->boundary);
-      RC_ASSERT(b.margin_bucket == v->margin_bucket);
-      RC_ASSERT(same(b.t_double, v->t_double));
-      RC_ASSERT(same(b.t_float, v->t_float));
-    }
+    ro::test::assert_agreement(b, {&f, &a}, [](const auto&, const auto&) {});
     RC_ASSERT(a.t_exact == b.t_exact);
     RC_ASSERT(f.t_exact.empty());
     RC_TAG(std::string(semantics == ro::PlaneSemantics::ray ? "ray/" : "line/") +
@@ -128,17 +112,21 @@ Case exact_case() {
 
 double extreme() {
   if (uniform(0, 8) == 0) return 0.0;
-  return signed_(std::ldexp(1.0 + static_cast<double>(uniform<std::int64_t>(0, std::int64_t{1} << 52)) * p2(-52),
-                            uniform(-500, 501)));
+  return signed_(std::ldexp(
+      1.0 + static_cast<double>(uniform<std::int64_t>(0, std::int64_t{1} << 52)) * p2(-52),
+      uniform(-500, 501)));
 }
 Case extreme_case() {
-  return {{extreme(), extreme(), extreme()}, {extreme(), extreme(), extreme()},
-          {extreme(), extreme(), extreme()}, extreme()};
+  return {{extreme(), extreme(), extreme()},
+          {extreme(), extreme(), extreme()},
+          {extreme(), extreme(), extreme()},
+          extreme()};
 }
 
 double raw() {
   for (;;) {
-    const double x = std::bit_cast<double>(*rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
+    const double x = std::bit_cast<double>(
+        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
     if (std::isfinite(x)) return x;
   }
 }

@@ -20,6 +20,7 @@
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/quadric_case.hpp"
+#include "tests/oracle/agreement.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;
@@ -27,24 +28,18 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
-bool same(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same(float a, float b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-}
-
 std::string describe(const rg::Ray<double>& r, const rg::Quadric<double>& q) {
-  std::string s = "p=(" + rv::hex(r.origin.x) + ", " + rv::hex(r.origin.y) + ", " + rv::hex(r.origin.z) +
-                  ") u=(" + rv::hex(r.direction.x) + ", " + rv::hex(r.direction.y) + ", " +
-                  rv::hex(r.direction.z) + ") q=";
+  std::string s = "p=(" + rv::hex(r.origin.x) + ", " + rv::hex(r.origin.y) + ", " +
+                  rv::hex(r.origin.z) + ") u=(" + rv::hex(r.direction.x) + ", " +
+                  rv::hex(r.direction.y) + ", " + rv::hex(r.direction.z) + ") q=";
   for (std::size_t i = 0; i < rg::Quadric<double>::size; ++i) s += rv::hex(q[i]) + " ";
   return s;
 }
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Quadric<double>& q) {
   bool finite = rg::all_finite(ray.origin) && rg::all_finite(ray.direction);
-  for (std::size_t i = 0; i < rg::Quadric<double>::size; ++i) finite = finite && std::isfinite(q[i]);
+  for (std::size_t i = 0; i < rg::Quadric<double>::size; ++i)
+    finite = finite && std::isfinite(q[i]);
   RC_PRE(finite);
   RC_LOG() << describe(ray, q) << "\n";
   ro::Request exact;
@@ -52,16 +47,8 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Quadric<double>& q) 
   const auto a = ro::judge_quadric(ray, q, exact);
   const auto f = ro::judge_quadric(ray, q);
   const auto b = ro::mp::judge_quadric(ray, q, exact);
-  for (const auto* v : {&f, &a}) {
-    RC_ASSERT(b.decision == v->decision);
-    RC_ASSERT(b.boundary == v->boundary);
-    RC_ASSERT(b.root == v->root);
-    RC_ASSERT(b.margin_bucket == v->margin_bucket);
-    RC_ASSERT(same(b.t_double, v->t_double));
-    RC_ASSERT(same(b.t_float, v->t_float));
-    RC_ASSERT(same(b.other_double, v->other_double));
-    RC_ASSERT(same(b.other_float, v->other_float));
-  }
+  ro::test::assert_agreement(b, {&f, &a},
+                             [](const auto& x, const auto& y) { RC_ASSERT(x.root == y.root); });
   RC_ASSERT(a.a_exact == b.a_exact);
   RC_ASSERT(a.b_exact == b.b_exact);
   RC_ASSERT(a.c_exact == b.c_exact);
@@ -76,12 +63,14 @@ T uniform(T lo, T hi) {
 template <class T>
 void generated_case() {
   const auto cls = rv::quadric_classes[uniform<std::size_t>(0, std::size(rv::quadric_classes))];
-  auto c = rv::generate_quadric_case<T>(uniform<std::uint32_t>(0, 1000), cls, uniform<std::uint32_t>(0, 100000));
+  auto c = rv::generate_quadric_case<T>(uniform<std::uint32_t>(0, 1000), cls,
+                                        uniform<std::uint32_t>(0, 100000));
   RC_CLASSIFY(true, std::string(cls));
   if (*rc::gen::element(0, 1)) {
     for (std::size_t i = 0; i < rg::Quadric<T>::size; ++i)
       c.quadric[i] = rayrobust::fp::step_ulps(c.quadric[i], uniform<int>(-2, 3));
-    for (int i = 0; i < 3; ++i) c.ray.origin[i] = rayrobust::fp::step_ulps(c.ray.origin[i], uniform<int>(-2, 3));
+    for (int i = 0; i < 3; ++i)
+      c.ray.origin[i] = rayrobust::fp::step_ulps(c.ray.origin[i], uniform<int>(-2, 3));
   }
   expect_agreement(rg::convert<double>(c.ray), rg::convert<double>(c.quadric));
 }

@@ -19,12 +19,15 @@
 
 #include "oracle/sphere_oracle.hpp"
 #include "oracle/sphere_oracle_mp.hpp"
+#include "tests/oracle/agreement.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace ro = rayrobust::oracle;
 namespace rg = rayrobust::geom;
 
 namespace {
 
+using rayrobust::test::hex;
 using V = rg::Vec3<double>;
 
 struct Case {
@@ -32,25 +35,11 @@ struct Case {
   double r = 1;
 };
 
-std::string hex(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
-}
-
 std::string describe(const Case& k) {
   std::string s = "p=(" + hex(k.p.x) + ", " + hex(k.p.y) + ", " + hex(k.p.z) + ") u=(" +
-                  hex(k.u.x) + ", " + hex(k.u.y) + ", " + hex(k.u.z) + ") c=(" + hex(k.c.x) +
-                  ", " + hex(k.c.y) + ", " + hex(k.c.z) + ") r=" + hex(k.r);
+                  hex(k.u.x) + ", " + hex(k.u.y) + ", " + hex(k.u.z) + ") c=(" + hex(k.c.x) + ", " +
+                  hex(k.c.y) + ", " + hex(k.c.z) + ") r=" + hex(k.r);
   return s;
-}
-
-// Bit-identical, or both NaN.
-bool same(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same(float a, float b) {
-  return (std::isnan(a) && std::isnan(b)) || std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
 }
 
 void expect_agreement(const Case& k) {
@@ -64,16 +53,8 @@ void expect_agreement(const Case& k) {
   const auto a = ro::judge_sphere(ray, sphere, exact);
   const auto f = ro::judge_sphere(ray, sphere, fast);
   const auto b = ro::mp::judge_sphere(ray, sphere, exact);
-  for (const auto* v : {&f, &a}) {
-    RC_ASSERT(b.decision == v->decision);
-    RC_ASSERT(b.boundary == v->boundary);
-    RC_ASSERT(b.root == v->root);
-    RC_ASSERT(b.margin_bucket == v->margin_bucket);
-    RC_ASSERT(same(b.t_double, v->t_double));
-    RC_ASSERT(same(b.t_float, v->t_float));
-    RC_ASSERT(same(b.other_double, v->other_double));
-    RC_ASSERT(same(b.other_float, v->other_float));
-  }
+  ro::test::assert_agreement(b, {&f, &a},
+                             [](const auto& x, const auto& y) { RC_ASSERT(x.root == y.root); });
   RC_ASSERT(a.x_exact == b.x_exact);
   RC_ASSERT(a.z_exact == b.z_exact);
   RC_ASSERT(f.x_exact.empty() && f.z_exact.empty());
@@ -103,17 +84,23 @@ double signed_(double x) { return *rc::gen::element(0, 1) ? -x : x; }
 // Unit-ish magnitudes: small exact grids (exact sums stay exact) and full mantissas.
 double unitish() {
   switch (uniform(0, 3)) {
-    case 0: return *rc::gen::element(1.0, 0.5, 0.75, 2.0, 3.0, 5.0, 0.375);
-    case 1: return dyadic(8, -1, 2);
-    default: return dyadic(53, -1, 2);
+    case 0:
+      return *rc::gen::element(1.0, 0.5, 0.75, 2.0, 3.0, 5.0, 0.375);
+    case 1:
+      return dyadic(8, -1, 2);
+    default:
+      return dyadic(53, -1, 2);
   }
 }
 
 double small_coordinate() {
   switch (uniform(0, 3)) {
-    case 0: return 0.0;
-    case 1: return static_cast<double>(uniform(-8, 9)) / 4;
-    default: return signed_(dyadic(53, -4, 4));
+    case 0:
+      return 0.0;
+    case 1:
+      return static_cast<double>(uniform(-8, 9)) / 4;
+    default:
+      return signed_(dyadic(53, -4, 4));
   }
 }
 
@@ -167,8 +154,9 @@ Case tangency_case() {
       break;
     }
     default: {  // Pythagorean: u = (a, b) in a plane, offset (-b, a) m with r = c m
-      const auto t = *rc::gen::element(std::array<double, 3>{3, 4, 5}, std::array<double, 3>{5, 12, 13},
-                                       std::array<double, 3>{8, 15, 17}, std::array<double, 3>{20, 21, 29});
+      const auto t =
+          *rc::gen::element(std::array<double, 3>{3, 4, 5}, std::array<double, 3>{5, 12, 13},
+                            std::array<double, 3>{8, 15, 17}, std::array<double, 3>{20, 21, 29});
       const double m = *rc::gen::element(1.0, 0.5, 3.0, 0.375, 1.0 / 1024);
       k.r = t[2] * m;
       const double s = sign == 0 ? 1 : 1 + sign * p2(-bits);
@@ -187,10 +175,11 @@ Case tangency_case() {
 // of two, any direction (radial, along the tangent plane, random); sometimes one ulp off.
 Case surface_case() {
   Case k;
-  const auto t = *rc::gen::element(std::array<double, 4>{3, 4, 0, 5}, std::array<double, 4>{1, 2, 2, 3},
-                                   std::array<double, 4>{2, 3, 6, 7}, std::array<double, 4>{1, 4, 8, 9},
-                                   std::array<double, 4>{4, 4, 7, 9}, std::array<double, 4>{2, 6, 9, 11},
-                                   std::array<double, 4>{0, 0, 1, 1});
+  const auto t =
+      *rc::gen::element(std::array<double, 4>{3, 4, 0, 5}, std::array<double, 4>{1, 2, 2, 3},
+                        std::array<double, 4>{2, 3, 6, 7}, std::array<double, 4>{1, 4, 8, 9},
+                        std::array<double, 4>{4, 4, 7, 9}, std::array<double, 4>{2, 6, 9, 11},
+                        std::array<double, 4>{0, 0, 1, 1});
   const auto axes = random_axes();
   const double m = p2(*rc::gen::element(0, 0, -1, 3, -30, 200, -200, 500, -500));
   V v = along(axes, signed_(t[0]) * m, signed_(t[1]) * m, signed_(t[2]) * m);
@@ -198,10 +187,18 @@ Case surface_case() {
   k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : m * V{*rc::gen::element(0.0, 1.0, -2.0, 0.5), 0, 3};
   k.p = k.c + v;
   switch (uniform(0, 4)) {
-    case 0: k.u = signed_(1.0) * v; break;                        // radial, in or out
-    case 1: k.u = V{-v.y, v.x, 0}; break;                        // h = 0 if v.z == 0
-    case 2: k.u = cross(v, V{1, 2, 3}); break;                    // in the tangent plane
-    default: k.u = small_vector(); break;
+    case 0:
+      k.u = signed_(1.0) * v;
+      break;  // radial, in or out
+    case 1:
+      k.u = V{-v.y, v.x, 0};
+      break;  // h = 0 if v.z == 0
+    case 2:
+      k.u = cross(v, V{1, 2, 3});
+      break;  // in the tangent plane
+    default:
+      k.u = small_vector();
+      break;
   }
   if (uniform(0, 3) == 0) {  // one ulp in or out, in one coordinate
     const int i = uniform(0, 3);
@@ -218,7 +215,8 @@ Case inside_case() {
   const auto frac = rc::gen::map(rc::gen::resize(rc::kNominalSize, rc::gen::inRange(-4, 5)),
                                  [](int x) { return x / 8.0; });
   V off{*frac, *frac, *frac};
-  if (*rc::gen::element(0, 1)) off = V{signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1))};
+  if (*rc::gen::element(0, 1))
+    off = V{signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1))};
   k.p = k.c + k.r * off;
   k.u = small_vector();
   if (*rc::gen::element(0, 1)) k.u = (k.c - k.p) + k.r * V{*frac, *frac, *frac};
@@ -274,9 +272,12 @@ Case extreme_case() {
     if (*rc::gen::element(0, 1)) k.c = k.p + V{extreme(), extreme(), extreme()};  // mixed scales
     return k;
   }
-  k = *rc::gen::element(0, 1, 2) == 0 ? tangency_case() : (*rc::gen::element(0, 1) ? surface_case() : inside_case());
+  k = *rc::gen::element(0, 1, 2) == 0 ? tangency_case()
+                                      : (*rc::gen::element(0, 1) ? surface_case() : inside_case());
   const int s = uniform(-500, 501), t = uniform(-500, 501);
-  auto sc = [](const V& v, int e) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
+  auto sc = [](const V& v, int e) {
+    return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)};
+  };
   k.p = sc(k.p, s);
   k.c = sc(k.c, s);
   k.r = std::ldexp(k.r, s);
@@ -288,7 +289,8 @@ Case extreme_case() {
 // shared so that the integers are not all of one scale.
 double raw() {
   for (;;) {
-    const double x = std::bit_cast<double>(*rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
+    const double x = std::bit_cast<double>(
+        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
     if (std::isfinite(x)) return x;
   }
 }
@@ -296,9 +298,14 @@ double raw() {
 Case raw_case() {
   Case k{{raw(), raw(), raw()}, {raw(), raw(), raw()}, {raw(), raw(), raw()}, raw()};
   switch (uniform(0, 4)) {
-    case 0: k.c = k.p; break;        // origin at the centre: inside
-    case 1: k.r = std::abs(k.p.x - k.c.x); break;  // the origin near the surface
-    default: break;
+    case 0:
+      k.c = k.p;
+      break;  // origin at the centre: inside
+    case 1:
+      k.r = std::abs(k.p.x - k.c.x);
+      break;  // the origin near the surface
+    default:
+      break;
   }
   return k;
 }
