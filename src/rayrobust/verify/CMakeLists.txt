@@ -8,8 +8,10 @@ target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma r
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE rayrobust::warnings)
 
 # One line per family: its traits, generators and checker.
-target_sources(rayrobust_verify PRIVATE triangle_family.cpp triangle_generators.cpp triangle_check.cpp triangle_secondary.cpp)
-target_sources(rayrobust_verify PRIVATE sphere_family.cpp sphere_generators.cpp sphere_check.cpp sphere_secondary.cpp)
+target_sources(rayrobust_verify PRIVATE triangle_family.cpp triangle_generators.cpp triangle_check.cpp)
+target_sources(rayrobust_verify PRIVATE sphere_family.cpp sphere_generators.cpp sphere_check.cpp)
+# The secondary rays, one driver over surfaces.
+target_sources(rayrobust_verify PRIVATE secondary/strata.cpp secondary/triangle.cpp secondary/sphere.cpp)
 target_sources(rayrobust_verify PRIVATE plane_family.cpp plane_generators.cpp plane_check.cpp)
 target_sources(rayrobust_verify PRIVATE quadric_family.cpp quadric_generators.cpp quadric_check.cpp)
 target_sources(rayrobust_verify PRIVATE convex_family.cpp convex_generators.cpp convex_check.cpp)

@@ -15,6 +15,7 @@
 
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/convex_case.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
@@ -23,17 +24,9 @@ namespace {
 using geom::Vec3;
 using V = Vec3<double>;
 using Blueprint = ConvexCase<double>;
-
-V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
-
-V unit(CounterRng& rng) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V v = cube(rng);
-    const double l2 = dot(v, v);
-    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
-  }
-  return {0, 0, 1};
-}
+using sample::in_cube;
+using sample::speed;
+using sample::unit_vector;
 
 V integer_vector(CounterRng& rng, int range) {
   return {static_cast<double>(rng.integer(-range, range)), static_cast<double>(rng.integer(-range, range)),
@@ -41,8 +34,6 @@ V integer_vector(CounterRng& rng, int range) {
 }
 
 bool is_zero(const V& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
-
-double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
 
 void add_face(Blueprint& bp, const V& n, double d) {
   if (bp.poly.count >= bp.poly.normal.size()) return;
@@ -65,7 +56,7 @@ void shuffle_faces(CounterRng& rng, Blueprint& bp) {
 void random_poly(CounterRng& rng, Blueprint& bp, const V& c, double size) {
   const auto k = rng.integer(4, 16);
   for (std::int64_t i = 0; i < k; ++i) {
-    const V n = std::exp2(rng.uniform(-2, 2)) * unit(rng);
+    const V n = std::exp2(rng.uniform(-2, 2)) * unit_vector(rng);
     add_face(bp, n, dot(n, c) + size * std::sqrt(dot(n, n)) * rng.uniform(0.5, 1));
   }
 }
@@ -73,10 +64,10 @@ void random_poly(CounterRng& rng, Blueprint& bp, const V& c, double size) {
 Blueprint generic(CounterRng& rng) {
   Blueprint bp;
   const double size = std::exp2(rng.uniform(-3, 3));
-  const V c = (2 * size) * cube(rng);
+  const V c = (2 * size) * in_cube(rng);
   random_poly(rng, bp, c, size);
-  const V origin = c + (size * rng.uniform(2, 6)) * unit(rng);
-  const V aim = c + (1.3 * size) * cube(rng);
+  const V origin = c + (size * rng.uniform(2, 6)) * unit_vector(rng);
+  const V aim = c + (1.3 * size) * in_cube(rng);
   V direction = speed(rng) * (aim - origin);
   if (rng.chance(0.1)) direction = -direction;
   bp.ray = {origin, direction};
@@ -169,7 +160,8 @@ Blueprint near_feature(CounterRng& rng, int tight) {
   const V u = grazing_direction(rng, n, tight);
   const double distance = std::ldexp(1.0, static_cast<int>(rng.integer(0, 3)));
   V origin = q - distance * u;
-  if (!rng.chance(0.125)) origin = origin + std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * unit(rng);
+  if (!rng.chance(0.125))
+    origin = origin + std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * unit_vector(rng);
   bp.ray = {origin, speed(rng) * u};
   shuffle_faces(rng, bp);
   return bp;
@@ -199,9 +191,9 @@ Blueprint inside_origin(CounterRng& rng) {
   if (mode < 0.4) {  // anywhere in the inscribed ball of a random polyhedron
     Blueprint bp;
     const double size = std::exp2(rng.uniform(-3, 3));
-    const V c = (2 * size) * cube(rng);
+    const V c = (2 * size) * in_cube(rng);
     random_poly(rng, bp, c, size);
-    bp.ray = {c + (0.5 * size * rng.uniform()) * unit(rng), speed(rng) * unit(rng)};
+    bp.ray = {c + (0.5 * size * rng.uniform()) * unit_vector(rng), speed(rng) * unit_vector(rng)};
     return bp;
   }
   // 2^-m inside face 0 of a lattice polyhedron, or exactly on it.
@@ -209,7 +201,7 @@ Blueprint inside_origin(CounterRng& rng) {
   const V q = lattice_poly(rng, bp, 1);
   const V n = bp.poly.normal[0];
   const V origin = mode < 0.85 ? q - std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * n : q;
-  bp.ray = {origin, speed(rng) * unit(rng)};
+  bp.ray = {origin, speed(rng) * unit_vector(rng)};
   shuffle_faces(rng, bp);
   return bp;
 }
@@ -217,10 +209,10 @@ Blueprint inside_origin(CounterRng& rng) {
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   Blueprint bp;
   const double size = std::exp2(rng.uniform(-3, 3));
-  const V c = (2 * size) * cube(rng);
+  const V c = (2 * size) * in_cube(rng);
   random_poly(rng, bp, c, size);
-  const V origin = c + (std::pow(10.0, far_origin_decade(index)) * size) * unit(rng);
-  const V aim = c + (1.2 * size) * cube(rng);
+  const V origin = c + (std::pow(10.0, far_origin_decade(index)) * size) * unit_vector(rng);
+  const V aim = c + (1.2 * size) * in_cube(rng);
   bp.ray = {origin, speed(rng) * (aim - origin)};
   return bp;
 }

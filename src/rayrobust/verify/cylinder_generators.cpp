@@ -11,6 +11,7 @@
 
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/cylinder_case.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
@@ -19,38 +20,16 @@ namespace {
 using geom::Vec3;
 using V = Vec3<double>;
 using Blueprint = CylinderCase<double>;
+using sample::in_cube;
+using sample::perpendicular;
+using sample::speed;
+using sample::unit_vector;
 
-V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
-
-V unit(CounterRng& rng) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V v = cube(rng);
-    const double l2 = dot(v, v);
-    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
-  }
-  return {0, 0, 1};
-}
-
-// A unit vector perpendicular to the unit vector u.
-V perpendicular(CounterRng& rng, const V& u) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V w = cross(u, unit(rng));
-    const double l2 = dot(w, w);
-    if (l2 > 1e-4) return (1.0 / std::sqrt(l2)) * w;
-  }
-  return std::abs(u.x) < 0.9 ? V{0, -u.z, u.y} : V{-u.z, 0, u.x};
-}
-
-double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
 double p2(int k) { return std::ldexp(1.0, k); }
 
 // Exact symmetries (axis permutation and sign flips) of the whole case.
 void symmetry(CounterRng& rng, Blueprint& bp) {
-  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  const auto& p = perms[rng.integer(0, 5)];
-  const V s{rng.sign(), rng.sign(), rng.sign()};
-  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  const auto map = sample::axis_symmetry(rng);
   bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
   bp.cylinder = {map(bp.cylinder.base), map(bp.cylinder.axis), bp.cylinder.radius};
 }
@@ -74,16 +53,17 @@ struct Placed {
 };
 Placed random_cylinder(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
-  const V axis_unit = unit(rng);
+  const V axis_unit = unit_vector(rng);
   const V axis = (size * rng.uniform(0.5, 2)) * axis_unit;
-  const V base = (2 * size) * cube(rng) - 0.5 * axis;
+  const V base = (2 * size) * in_cube(rng) - 0.5 * axis;
   return {{base, axis, size * rng.uniform(0.25, 1)}, axis_unit, perpendicular(rng, axis_unit), size};
 }
 
 Blueprint generic(CounterRng& rng) {
   const Placed c = random_cylinder(rng);
-  const V origin = c.centre() + (c.size * rng.uniform(2, 6)) * unit(rng);
-  const V aim = c.centre() + rng.uniform(-0.7, 0.7) * c.cylinder.axis + (1.3 * c.cylinder.radius) * cube(rng);
+  const V origin = c.centre() + (c.size * rng.uniform(2, 6)) * unit_vector(rng);
+  const V aim = c.centre() + rng.uniform(-0.7, 0.7) * c.cylinder.axis +
+                (1.3 * c.cylinder.radius) * in_cube(rng);
   V direction = speed(rng) * (aim - origin);
   if (rng.chance(0.1)) direction = -direction;
   return {{origin, direction}, c.cylinder};
@@ -158,8 +138,9 @@ Blueprint near_edge(CounterRng& rng) {
   // General: aimed at a rim point, the origin then moved by 2^-k sizes.
   const Placed c = random_cylinder(rng);
   const V rim = c.point(rng.chance(0.5) ? 0.0 : 1.0, c.cylinder.radius, perpendicular(rng, c.axis_unit));
-  const V direction = unit(rng);
-  const V origin = rim - (c.size * rng.uniform(2, 6)) * direction + (c.size * p2(-k)) * unit(rng);
+  const V direction = unit_vector(rng);
+  const V origin =
+      rim - (c.size * rng.uniform(2, 6)) * direction + (c.size * p2(-k)) * unit_vector(rng);
   return {{origin, speed(rng) * direction}, c.cylinder};
 }
 
@@ -171,7 +152,7 @@ Blueprint inside_origin(CounterRng& rng) {
     const V on = rng.chance(0.5) ? V{3, 4, static_cast<double>(rng.integer(0, 8))}
                                  : V{static_cast<double>(rng.integer(-3, 3)),
                                      static_cast<double>(rng.integer(-3, 3)), rng.chance(0.5) ? 0.0 : 8.0};
-    Blueprint bp{{fr.scale * on, speed(rng) * unit(rng)}, fr.cylinder()};
+    Blueprint bp{{fr.scale * on, speed(rng) * unit_vector(rng)}, fr.cylinder()};
     symmetry(rng, bp);
     return bp;
   }
@@ -183,14 +164,15 @@ Blueprint inside_origin(CounterRng& rng) {
     else axial = rng.chance(0.5) ? near : 1 - near;
   }
   const V origin = c.point(axial, c.cylinder.radius * radial, perpendicular(rng, c.axis_unit));
-  return {{origin, speed(rng) * unit(rng)}, c.cylinder};
+  return {{origin, speed(rng) * unit_vector(rng)}, c.cylinder};
 }
 
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const Placed c = random_cylinder(rng);
   const double distance = std::pow(10.0, far_origin_decade(index)) * c.size;
-  const V origin = c.centre() + distance * unit(rng);
-  const V aim = c.centre() + rng.uniform(-0.6, 0.6) * c.cylinder.axis + (1.2 * c.cylinder.radius) * cube(rng);
+  const V origin = c.centre() + distance * unit_vector(rng);
+  const V aim = c.centre() + rng.uniform(-0.6, 0.6) * c.cylinder.axis +
+                (1.2 * c.cylinder.radius) * in_cube(rng);
   return {{origin, speed(rng) * (aim - origin)}, c.cylinder};
 }
 

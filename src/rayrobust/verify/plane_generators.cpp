@@ -12,6 +12,7 @@
 
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/plane_case.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
@@ -20,39 +21,20 @@ namespace {
 using geom::Vec3;
 using V = Vec3<double>;
 using Blueprint = PlaneCase<double>;
-
-V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
-
-V unit(CounterRng& rng) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V v = cube(rng);
-    const double l2 = dot(v, v);
-    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
-  }
-  return {0, 0, 1};
-}
-
-// A unit vector perpendicular to the unit vector n.
-V perpendicular(CounterRng& rng, const V& n) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V w = cross(n, unit(rng));
-    const double l2 = dot(w, w);
-    if (l2 > 1e-4) return (1.0 / std::sqrt(l2)) * w;
-  }
-  return std::abs(n.x) < 0.9 ? V{0, -n.z, n.y} : V{-n.z, 0, n.x};
-}
+using sample::in_cube;
+using sample::perpendicular;
+using sample::speed;
+using sample::unit_vector;
 
 // A unit vector at least 0.1 out of the plane of the unit normal n: the origin placed
 // along it is never within a tenth of its distance of the plane (see plane_point).
 V off_plane(CounterRng& rng, const V& n) {
   for (int tries = 0; tries < 64; ++tries) {
-    const V w = unit(rng);
+    const V w = unit_vector(rng);
     if (std::abs(dot(w, n)) >= 0.1) return w;
   }
   return n;
 }
-
-double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
 
 struct Placed {
   V q, n, unit_normal;
@@ -61,13 +43,14 @@ struct Placed {
 };
 Placed random_plane(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
-  const V unit_normal = unit(rng);
-  return {(2 * size) * cube(rng), std::exp2(rng.uniform(-3, 3)) * unit_normal, unit_normal, size};
+  const V unit_normal = unit_vector(rng);
+  return {(2 * size) * in_cube(rng), std::exp2(rng.uniform(-3, 3)) * unit_normal, unit_normal,
+          size};
 }
 
 // From `origin`, towards a point near q (either side of the plane, or on it).
 Blueprint aimed(CounterRng& rng, const Placed& pl, const V& origin) {
-  const V aim = pl.q + pl.size * cube(rng);
+  const V aim = pl.q + pl.size * in_cube(rng);
   V direction = speed(rng) * (aim - origin);
   if (rng.chance(0.1)) direction = -direction;
   return {{origin, direction}, pl.plane()};
@@ -81,11 +64,7 @@ Blueprint generic(CounterRng& rng) {
 // Exact symmetries (axis permutation and sign flips) of the whole case: x.n is
 // preserved, so d is unchanged.
 void symmetry(CounterRng& rng, Blueprint& bp) {
-  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  const auto& p = perms[rng.integer(0, 5)];
-  const V s{rng.sign(), rng.sign(), rng.sign()};
-  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  const auto map = sample::axis_symmetry(rng);
   bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
   bp.plane.normal = map(bp.plane.normal);
 }

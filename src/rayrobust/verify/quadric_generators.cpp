@@ -22,6 +22,7 @@
 
 #include "rayrobust/verify/counter_rng.hpp"
 #include "rayrobust/verify/quadric_case.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
@@ -31,28 +32,10 @@ using geom::Vec3;
 using V = Vec3<double>;
 using Q = geom::Quadric<double>;
 using Blueprint = QuadricCase<double>;
-
-V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
-
-V unit(CounterRng& rng) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V v = cube(rng);
-    const double l2 = dot(v, v);
-    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
-  }
-  return {0, 0, 1};
-}
-
-V perpendicular(CounterRng& rng, const V& u) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V w = cross(u, unit(rng));
-    const double l2 = dot(w, w);
-    if (l2 > 1e-4) return (1.0 / std::sqrt(l2)) * w;
-  }
-  return std::abs(u.x) < 0.9 ? V{0, -u.z, u.y} : V{-u.z, 0, u.x};
-}
-
-double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
+using sample::in_cube;
+using sample::perpendicular;
+using sample::speed;
+using sample::unit_vector;
 
 // --- Canonical shapes in a random frame ------------------------------------------------
 enum class Shape { ellipsoid, hyperboloid_one, hyperboloid_two, cone, paraboloid, cylinder, plane };
@@ -74,8 +57,8 @@ struct Frame {
 Frame random_frame(CounterRng& rng) {
   Frame f;
   const double size = std::exp2(rng.uniform(-3, 3));
-  f.centre = (2 * size) * cube(rng);
-  f.axis[0] = unit(rng);
+  f.centre = (2 * size) * in_cube(rng);
+  f.axis[0] = unit_vector(rng);
   f.axis[1] = perpendicular(rng, f.axis[0]);
   f.axis[2] = cross(f.axis[0], f.axis[1]);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -137,8 +120,8 @@ Blueprint generic(CounterRng& rng) {
   const Frame f = random_frame(rng);
   Q q = shape_quadric(f, random_shape(rng));
   rescale(rng, q);
-  const V origin = f.to_world(rng.uniform(2, 6) * unit(rng));
-  const V aim = f.to_world(1.3 * cube(rng));
+  const V origin = f.to_world(rng.uniform(2, 6) * unit_vector(rng));
+  const V aim = f.to_world(1.3 * in_cube(rng));
   V direction = speed(rng) * (aim - origin);
   if (rng.chance(0.1)) direction = -direction;
   return {{origin, direction}, q};
@@ -168,23 +151,24 @@ V integer_offset(CounterRng& rng) {
 // flips), then coordinates scaled by 2^e (x -> 2^e x: quadratic coefficients times
 // 2^-2e, linear ones 2^-e), and the coefficients by a power of two and sign.
 void lattice_symmetry(CounterRng& rng, Blueprint& bp) {
-  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  const auto& p = perms[rng.integer(0, 5)];
-  const V s{rng.sign(), rng.sign(), rng.sign()};
+  const auto sym = sample::axis_symmetry(rng);
   const int e = static_cast<int>(rng.integer(-4, 4));
   const auto map = [&](const V& v) {
-    return V{std::ldexp(s.x * v[p[0]], e), std::ldexp(s.y * v[p[1]], e), std::ldexp(s.z * v[p[2]], e)};
+    const V m = sym(v);
+    return V{std::ldexp(m.x, e), std::ldexp(m.y, e), std::ldexp(m.z, e)};
   };
   const Q q = bp.quadric;
-  const V quad{q.A, q.B, q.C}, lin{q.G, q.H, q.J};
+  // Quadratic coefficients follow the permutation only (a sign flip squares away),
+  // linear ones the whole symmetry.
+  const auto& p = sym.perm;
+  const V quad{q.A, q.B, q.C}, lin = sym(V{q.G, q.H, q.J});
   Q out;
   out.A = std::ldexp(quad[p[0]], -2 * e);
   out.B = std::ldexp(quad[p[1]], -2 * e);
   out.C = std::ldexp(quad[p[2]], -2 * e);
-  out.G = std::ldexp(s.x * lin[p[0]], -e);
-  out.H = std::ldexp(s.y * lin[p[1]], -e);
-  out.J = std::ldexp(s.z * lin[p[2]], -e);
+  out.G = std::ldexp(lin.x, -e);
+  out.H = std::ldexp(lin.y, -e);
+  out.J = std::ldexp(lin.z, -e);
   out.K = q.K;
   rescale(rng, out);
   bp = {{map(bp.ray.origin), map(bp.ray.direction)}, out};
@@ -213,7 +197,7 @@ Blueprint grazing(CounterRng& rng) {
   const Frame f = random_frame(rng);
   Q q = shape_quadric(f, Shape::ellipsoid);
   rescale(rng, q);
-  const V u = unit(rng);
+  const V u = unit_vector(rng);
   const double d = std::sqrt(1 + side * std::ldexp(1.0, -k));
   const V origin = d * perpendicular(rng, u) - rng.uniform(2, 6) * u;
   return {{f.to_world(origin), speed(rng) * f.direction_to_world(u)}, q};
@@ -226,7 +210,7 @@ Blueprint inside_origin(CounterRng& rng) {
     const double A = small_int(rng, 1, 8), B = small_int(rng, 1, 8), C = small_int(rng, 1, 8);
     const V y{small_int(rng, -4, 4), small_int(rng, -4, 4), small_int(rng, 1, 4)};
     const V o = integer_offset(rng);
-    Blueprint bp{{o + y, speed(rng) * unit(rng)},
+    Blueprint bp{{o + y, speed(rng) * unit_vector(rng)},
                  axis_quadric(A, B, C, A * y.x * y.x + B * y.y * y.y + C * y.z * y.z, o)};
     lattice_symmetry(rng, bp);
     return bp;
@@ -237,7 +221,8 @@ Blueprint inside_origin(CounterRng& rng) {
   // Near the surface from inside (1 - 2^-k of the way out) or anywhere inside.
   const double rho = mode < 0.6 ? 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60)))
                                 : rng.uniform(0, 1);
-  return {{f.to_world(rho * unit(rng)), speed(rng) * f.direction_to_world(unit(rng))}, q};
+  return {{f.to_world(rho * unit_vector(rng)), speed(rng) * f.direction_to_world(unit_vector(rng))},
+          q};
 }
 
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
@@ -245,8 +230,8 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   Q q = shape_quadric(f, random_shape(rng));
   rescale(rng, q);
   const double size = *std::max_element(f.radius.begin(), f.radius.end());
-  const V origin = f.centre + (std::pow(10.0, far_origin_decade(index)) * size) * unit(rng);
-  const V aim = f.to_world(1.2 * cube(rng));
+  const V origin = f.centre + (std::pow(10.0, far_origin_decade(index)) * size) * unit_vector(rng);
+  const V aim = f.to_world(1.2 * in_cube(rng));
   return {{origin, speed(rng) * (aim - origin)}, q};
 }
 

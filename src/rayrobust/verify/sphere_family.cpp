@@ -7,8 +7,8 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family_impl.hpp"
 #include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/secondary/sphere.hpp"
 #include "rayrobust/verify/sphere_case.hpp"
-#include "rayrobust/verify/sphere_secondary.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::verify {

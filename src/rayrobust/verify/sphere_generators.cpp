@@ -8,6 +8,7 @@
 #include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/sphere_case.hpp"
 #include "rayrobust/verify/strata.hpp"
 
@@ -17,37 +18,14 @@ namespace {
 using geom::Vec3;
 using V = Vec3<double>;
 using Blueprint = SphereCase<double>;
-
-V cube(CounterRng& rng) { return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}; }
-
-V unit(CounterRng& rng) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V v = cube(rng);
-    const double l2 = dot(v, v);
-    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
-  }
-  return {0, 0, 1};
-}
-
-// A unit vector perpendicular to the unit vector u.
-V perpendicular(CounterRng& rng, const V& u) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V w = cross(u, unit(rng));
-    const double l2 = dot(w, w);
-    if (l2 > 1e-4) return (1.0 / std::sqrt(l2)) * w;
-  }
-  return std::abs(u.x) < 0.9 ? V{0, -u.z, u.y} : V{-u.z, 0, u.x};
-}
-
-double speed(CounterRng& rng) { return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))); }
+using sample::in_cube;
+using sample::perpendicular;
+using sample::speed;
+using sample::unit_vector;
 
 // Exact symmetries (axis permutation and sign flips) of the whole case.
 void symmetry(CounterRng& rng, Blueprint& bp) {
-  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  const auto& p = perms[rng.integer(0, 5)];
-  const V s{rng.sign(), rng.sign(), rng.sign()};
-  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  const auto map = sample::axis_symmetry(rng);
   bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
   bp.sphere.centre = map(bp.sphere.centre);
 }
@@ -58,13 +36,13 @@ struct Placed {
 };
 Placed random_sphere(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
-  return {(2 * size) * cube(rng), size * rng.uniform(0.25, 1)};
+  return {(2 * size) * in_cube(rng), size * rng.uniform(0.25, 1)};
 }
 
 Blueprint generic(CounterRng& rng) {
   const auto [c, r] = random_sphere(rng);
-  const V origin = c + (r * rng.uniform(2, 6)) * unit(rng);
-  const V aim = c + (1.3 * r) * cube(rng);
+  const V origin = c + (r * rng.uniform(2, 6)) * unit_vector(rng);
+  const V aim = c + (1.3 * r) * in_cube(rng);
   V direction = speed(rng) * (aim - origin);
   if (rng.chance(0.1)) direction = -direction;
   return {{origin, direction}, {c, r}};
@@ -85,7 +63,7 @@ Blueprint grazing(CounterRng& rng) {
   }
   // General: the line's distance from the centre is r sqrt(1 - D) with D = -side 2^-k.
   const auto [c, r] = random_sphere(rng);
-  const V u = unit(rng);
+  const V u = unit_vector(rng);
   const double d = r * std::sqrt(1 + side * std::ldexp(1.0, -k));
   const V origin = c + d * perpendicular(rng, u) - (r * rng.uniform(2, 6)) * u;
   return {{origin, speed(rng) * u}, {c, r}};
@@ -96,7 +74,8 @@ Blueprint inside_origin(CounterRng& rng) {
   if (mode < 0.15) {
     // Exactly on the surface: (3, 4, 0) 2^e on the sphere of radius 5 2^e.
     const double scale = std::ldexp(1.0, static_cast<int>(rng.integer(-4, 4)));
-    Blueprint bp{{{3 * scale, 4 * scale, 0}, speed(rng) * unit(rng)}, {{0, 0, 0}, 5 * scale}};
+    Blueprint bp{{{3 * scale, 4 * scale, 0}, speed(rng) * unit_vector(rng)},
+                 {{0, 0, 0}, 5 * scale}};
     symmetry(rng, bp);
     return bp;
   }
@@ -104,14 +83,14 @@ Blueprint inside_origin(CounterRng& rng) {
   // Near the surface from inside (1 - 2^-k of the radius) or anywhere inside.
   const double rho = mode < 0.6 ? 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60)))
                                 : rng.uniform(0, 1);
-  return {{c + (r * rho) * unit(rng), speed(rng) * unit(rng)}, {c, r}};
+  return {{c + (r * rho) * unit_vector(rng), speed(rng) * unit_vector(rng)}, {c, r}};
 }
 
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const auto [c, r] = random_sphere(rng);
   const double distance = std::pow(10.0, far_origin_decade(index)) * r;
-  const V origin = c + distance * unit(rng);
-  const V aim = c + (1.2 * r) * cube(rng);
+  const V origin = c + distance * unit_vector(rng);
+  const V aim = c + (1.2 * r) * in_cube(rng);
   return {{origin, speed(rng) * (aim - origin)}, {c, r}};
 }
 

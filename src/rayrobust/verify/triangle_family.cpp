@@ -5,8 +5,8 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family_impl.hpp"
 #include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/secondary/triangle.hpp"
 #include "rayrobust/verify/triangle_check.hpp"
-#include "rayrobust/verify/triangle_secondary.hpp"
 
 namespace rayrobust::verify {
 namespace {

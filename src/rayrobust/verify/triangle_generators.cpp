@@ -15,6 +15,7 @@
 
 #include "rayrobust/geom/vec3.hpp"
 #include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 #include "rayrobust/verify/triangle_case.hpp"
 
@@ -24,36 +25,15 @@ namespace {
 using geom::Vec3;
 using V = Vec3<double>;
 using Blueprint = TriangleCase<double>;
+using sample::in_cube;
+using sample::in_frame;
+using sample::knife_edge_offset;
+using sample::random_frame;
+using sample::speed;
+using sample::unit_vector;
 
 double length(const V& v) { return std::sqrt(dot(v, v)); }
 V normalized(const V& v) { return (1.0 / length(v)) * v; }
-
-V random_in_cube(CounterRng& rng) {
-  return {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
-}
-
-V random_unit(CounterRng& rng) {
-  for (int tries = 0; tries < 64; ++tries) {
-    const V v = random_in_cube(rng);
-    const double l2 = dot(v, v);
-    if (l2 > 1e-4 && l2 <= 1) return (1.0 / std::sqrt(l2)) * v;
-  }
-  return {0, 0, 1};
-}
-
-// A random orthonormal frame (x, y, z).
-std::array<V, 3> random_frame(CounterRng& rng) {
-  const V z = random_unit(rng);
-  V x = cross(z, random_unit(rng));
-  if (dot(x, x) < 1e-6) x = cross(z, V{1, 0, 0});
-  if (dot(x, x) < 1e-6) x = cross(z, V{0, 1, 0});
-  x = normalized(x);
-  return {x, cross(z, x), z};
-}
-
-V in_frame(const std::array<V, 3>& f, double a, double b, double c) {
-  return a * f[0] + b * f[1] + c * f[2];
-}
 
 // Shape quality: area relative to the longest edge squared (equilateral: 0.43).
 double quality(const V& a, const V& b, const V& c) {
@@ -63,9 +43,9 @@ double quality(const V& a, const V& b, const V& c) {
 
 geom::Triangle<double> random_triangle(CounterRng& rng, const V& centre, double size) {
   for (int tries = 0; tries < 64; ++tries) {
-    const V a = centre + size * random_in_cube(rng);
-    const V b = centre + size * random_in_cube(rng);
-    const V c = centre + size * random_in_cube(rng);
+    const V a = centre + size * in_cube(rng);
+    const V b = centre + size * in_cube(rng);
+    const V c = centre + size * in_cube(rng);
     if (quality(a, b, c) > 0.05) return {a, b, c};
   }
   return {centre, centre + V{size, 0, 0}, centre + V{0, size, 0}};
@@ -76,21 +56,10 @@ V lattice_point(CounterRng& rng, int range) {
           double(rng.integer(-range, range))};
 }
 
-// An offset 2^m * (odd / 16) with m uniform in [-60, 0]: the knife-edge sampled as
-// densely, per binade, as the bulk. Exactly representable in float.
-double knife_edge_offset(CounterRng& rng) {
-  const int m = static_cast<int>(rng.integer(-60, 0));
-  return std::ldexp(double(2 * rng.integer(0, 7) + 1), m - 4);
-}
-
 // Exact symmetries: a permutation of the axes and sign flips, applied to every
 // point and the direction, keep an exact case exact and remove the axis bias.
 void apply_symmetry(CounterRng& rng, Blueprint& bp) {
-  static constexpr std::size_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                              {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  const auto& p = perms[rng.integer(0, 5)];
-  const V s{rng.sign(), rng.sign(), rng.sign()};
-  const auto map = [&](const V& v) { return V{s.x * v[p[0]], s.y * v[p[1]], s.z * v[p[2]]}; };
+  const auto map = sample::axis_symmetry(rng);
   bp.ray.origin = map(bp.ray.origin);
   bp.ray.direction = map(bp.ray.direction);
   for (std::size_t i = 0; i < bp.count; ++i)
@@ -102,14 +71,13 @@ void apply_symmetry(CounterRng& rng, Blueprint& bp) {
 geom::Ray<double> axis_ray(CounterRng& rng, double dx, double dy, int range) {
   const double side = rng.sign();
   const double start = -side * double(range + rng.integer(1, 8));
-  const double speed = std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3)));
-  return {{dx, dy, start}, {0, 0, side * speed}};
+  return {{dx, dy, start}, {0, 0, side * speed(rng)}};
 }
 
 // A ray from a random point around `aim` towards it (or, rarely, away from it).
 geom::Ray<double> ray_towards(CounterRng& rng, const V& aim, const V& from_dir, double size) {
   const V origin = aim + (size * rng.uniform(0.5, 4)) * from_dir;
-  V direction = std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3))) * (aim - origin);
+  V direction = speed(rng) * (aim - origin);
   if (rng.chance(0.1)) direction = -direction;
   return {origin, direction};
 }
@@ -129,7 +97,7 @@ struct Placed {
 };
 Placed random_placed_triangle(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
-  const auto tri = random_triangle(rng, size * random_in_cube(rng), size);
+  const auto tri = random_triangle(rng, size * in_cube(rng), size);
   return {size, tri, normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0))};
 }
 
@@ -139,7 +107,7 @@ Blueprint generic(CounterRng& rng) {
   bp.triangles[0] = tri;
   const double b1 = rng.uniform(-0.25, 1.25), b2 = rng.uniform(-0.25, 1.25);
   const V aim = tri.v0 + b1 * (tri.v1 - tri.v0) + b2 * (tri.v2 - tri.v0);
-  bp.ray = ray_towards(rng, aim, random_unit(rng), size);
+  bp.ray = ray_towards(rng, aim, unit_vector(rng), size);
   return bp;
 }
 
@@ -179,7 +147,7 @@ Blueprint near_edge(CounterRng& rng) {
   const V p = vi + rng.uniform(0.05, 0.95) * (vj - vi);
   const V inward = normalized(cross(n, vj - vi));  // in the plane, towards the third vertex
   const V aim = p + (rng.sign() * delta * length(vj - vi)) * inward;
-  const V from = normalized(rng.sign() * n + 0.8 * random_unit(rng));
+  const V from = normalized(rng.sign() * n + 0.8 * unit_vector(rng));
   bp.ray = ray_towards(rng, aim, from, size);
   return bp;
 }
@@ -202,10 +170,10 @@ Blueprint near_vertex(CounterRng& rng) {
   const auto [size, tri, n] = random_placed_triangle(rng);
   bp.triangles[0] = tri;
   const V v = tri.vertex(static_cast<int>(rng.integer(0, 2)));
-  V in_plane = random_unit(rng);
+  V in_plane = unit_vector(rng);
   in_plane = normalized(in_plane - dot(in_plane, n) * n);
   const V aim = v + (delta * size) * in_plane;
-  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * n + 0.8 * random_unit(rng)), size);
+  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * n + 0.8 * unit_vector(rng)), size);
   return bp;
 }
 
@@ -242,7 +210,7 @@ Blueprint parallel_plane(CounterRng& rng) {
     if (mode >= 0.1) bp.ray.origin = tri.v0 + (size * tilt) * n;
     return bp;
   }
-  V w = random_unit(rng);
+  V w = unit_vector(rng);
   w = normalized(w - dot(w, n) * n);
   const V direction = w + (rng.sign() * tilt) * n;
   bp.ray = {aim - (size * rng.uniform(0.5, 4)) * direction, direction};
@@ -255,7 +223,7 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const double size = std::sqrt(std::max({dot(t.v1 - t.v0, t.v1 - t.v0),
                                           dot(t.v2 - t.v1, t.v2 - t.v1),
                                           dot(t.v0 - t.v2, t.v0 - t.v2)}));
-  const V shift = (std::pow(10.0, far_origin_decade(index)) * size) * random_unit(rng);
+  const V shift = (std::pow(10.0, far_origin_decade(index)) * size) * unit_vector(rng);
   bp.ray.origin = bp.ray.origin + shift;
   bp.triangles[0] = {t.v0 + shift, t.v1 + shift, t.v2 + shift};
   return bp;
@@ -283,7 +251,7 @@ Blueprint shared_edge(CounterRng& rng) {
   }
   const double size = std::exp2(rng.uniform(-3, 3));
   const auto f = random_frame(rng);
-  const V centre = size * random_in_cube(rng);
+  const V centre = size * in_cube(rng);
   const auto local = [&](double x, double y, double z) { return centre + size * in_frame(f, x, y, z); };
   const V a = local(-rng.uniform(0.3, 1), 0, 0), b = local(rng.uniform(0.3, 1), 0, 0);
   const V c = local(rng.uniform(-1, 1), rng.uniform(0.3, 1), rng.uniform(-0.7, 0.7));
@@ -291,7 +259,7 @@ Blueprint shared_edge(CounterRng& rng) {
   bp.triangles[0] = {a, b, c};
   bp.triangles[1] = {b, a, d};
   const V aim = a + rng.uniform(0.1, 0.9) * (b - a) + (side * delta * size) * f[1];
-  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * f[2] + 0.6 * random_unit(rng)), size);
+  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * f[2] + 0.6 * unit_vector(rng)), size);
   return bp;
 }
 
@@ -319,13 +287,13 @@ Blueprint shared_vertex(CounterRng& rng) {
   }
   const double size = std::exp2(rng.uniform(-3, 3));
   const auto f = random_frame(rng);
-  const V centre = size * random_in_cube(rng);
+  const V centre = size * in_cube(rng);
   const auto world = [&](const V& l) { return centre + size * in_frame(f, l.x, l.y, l.z); };
   for (std::size_t i = 0; i < n; ++i)
     bp.triangles[i] = {centre, world(rim[i]), world(rim[(i + 1) % n])};
   const double angle = rng.uniform(0, 2 * std::numbers::pi);
   const V aim = centre + (delta * size) * in_frame(f, std::cos(angle), std::sin(angle), 0);
-  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * f[2] + 0.5 * random_unit(rng)), size);
+  bp.ray = ray_towards(rng, aim, normalized(rng.sign() * f[2] + 0.5 * unit_vector(rng)), size);
   return bp;
 }
 
