@@ -116,10 +116,4 @@ inline double knife_edge_offset(CounterRng& rng) {
   return std::ldexp(double(2 * rng.integer(0, 7) + 1), m - 4);
 }
 
-// 2^-k, k uniform in [0, 60]: a power-of-two distance from a feature, down to far below
-// double's rounding of the feature's coordinates. Draws: one integer.
-inline double knife_edge_power(CounterRng& rng) {
-  return std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)));
-}
-
 }  // namespace rayrobust::verify::sample

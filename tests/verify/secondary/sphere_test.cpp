@@ -1,20 +1,21 @@
-// Properties of verify/sphere_secondary.hpp on generated cases, and of the exact sphere
+// Properties of verify/secondary/sphere.hpp on generated cases, and of the exact sphere
 // checks it reads (oracle/secondary_oracle.hpp): where pbrt-v4's reprojection and
 // offset put a spawned origin, what the generator promises, and that a case survives its
 // JSON form.
-#include "rayrobust/verify/sphere_secondary.hpp"
+#include "rayrobust/verify/secondary/sphere.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
-
-#include <sstream>
 
 #include "oracle/secondary_oracle.hpp"
 #include "oracle/sphere_oracle.hpp"
 #include "rayrobust/kernels/sphere_variants.hpp"
 #include "rayrobust/policy/offset.hpp"
+#include "verify/secondary/secondary_test_util.hpp"
 
 namespace rv = rayrobust::verify;
+namespace rs = rayrobust::verify::secondary;
+using Sphere = rs::SphereSurface;
 namespace rk = rayrobust::kernels;
 namespace ro = rayrobust::oracle;
 namespace rp = rayrobust::policy;
@@ -30,11 +31,12 @@ void offset_error_bound_leaves_for_the_right_side() {
   RC_CLASSIFY(c.spawn == rv::SpawnKind::transmit, "transmit");
   const auto sphere = convert<double>(c.surface);
   for (const auto& v : rk::sphere_bounded_variants) {
-    const auto s = rv::spawn(c, v.name);
+    const auto s = rs::spawn(c, v.name);
     RC_ASSERT(s.primary_hit);
     // The box around the reprojected point meets the sphere (exact).
-    RC_ASSERT(ro::error_box_meets_sphere(sphere, convert<double>(s.p_proj), convert<double>(s.err)));
-    const auto r = rv::defend(c, s, v.name, {rp::Kind::offset_error_bound, 0});
+    RC_ASSERT(
+        ro::error_box_meets_sphere(sphere, convert<double>(s.boxed.p), convert<double>(s.err)));
+    const auto r = rs::defend(c, s, v.name, {rp::Kind::offset_error_bound, 0});
     // Outside the sphere for reflection and shadow rays, inside for transmission (exact).
     const int want = c.spawn == rv::SpawnKind::transmit ? -1 : 1;
     RC_ASSERT(ro::sphere_side(sphere, convert<double>(r.ray.origin)) == want);
@@ -63,8 +65,9 @@ void generated_cases_are_as_described() {
   if (c.nearby == rv::NearbyKind::shell) {
     RC_ASSERT(c.spawn == rv::SpawnKind::transmit);
     RC_ASSERT(c.near_surface.radius < c.surface.radius);
-    RC_ASSERT(ro::judge_sphere(convert<double>(c.primary), convert<double>(c.near_surface)).decision ==
-              ro::Decision::hit);
+    RC_ASSERT(
+        ro::judge_sphere(convert<double>(c.primary), convert<double>(c.near_surface)).decision ==
+        ro::Decision::hit);
   }
   if (c.nearby == rv::NearbyKind::enclosing) RC_ASSERT(c.near_surface.radius > c.surface.radius);
   if (c.spawn == rv::SpawnKind::shadow) {
@@ -82,23 +85,18 @@ RC_GTEST_PROP(SphereSecondary, GeneratedCasesAreAsDescribedDouble, ()) {
 
 // The deliberately wrong side re-enters the sphere it left: self-hits are found.
 TEST(SphereSecondary, WrongOffsetSideSelfHits) {
-  int self_hits = 0;
-  for (std::uint64_t i = 0; i < 54; ++i) {
-    const auto c = rv::generate_sphere_secondary<float>(1, i);
-    const auto s = rv::spawn(c, "sphere.press");
-    self_hits += rv::defend(c, s, "sphere.press", {rp::Kind::wrong_offset_side, 0}).outcome ==
-                 rv::Outcome::self_hit;
-  }
-  EXPECT_GT(self_hits, 27);
+  const auto [spawned, self_hits] =
+      rs::testing::count_self_hits<Sphere>(1, 54, "sphere.press", {rp::Kind::wrong_offset_side, 0});
+  EXPECT_EQ(spawned, 54u);  // every primary ray of the class hits (GeneratedCasesAreAsDescribed)
+  EXPECT_GT(self_hits, 27u);
 }
 
 TEST(SphereSecondary, CaseJsonReplays) {
   for (std::uint64_t i : {0u, 20u, 40u, 60u, 100u}) {
-    const auto j = rv::sphere_secondary_case_json(rv::generate_sphere_secondary<double>(7, i), {7, "secondary", i});
+    const auto j = rv::sphere_secondary_case_json(rv::generate_sphere_secondary<double>(7, i),
+                                                  {7, "secondary", i});
     ASSERT_TRUE(rv::is_sphere_secondary_case(j));
-    std::ostringstream out;
-    rv::replay_sphere_secondary(j, out);
-    EXPECT_NE(out.str().find("offset_error_bound"), std::string::npos);
+    EXPECT_NE(rs::testing::replayed<Sphere>(j).find("offset_error_bound"), std::string::npos);
   }
 }
 

@@ -1,0 +1,157 @@
+// The sampling module's contracts (src/rayrobust/verify/sample/sample.hpp): what each
+// function returns, and the draws it makes, since the campaign's cases are defined by
+// them: a function that drew once more would renumber every case after it.
+#include "rayrobust/verify/sample/sample.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rv = rayrobust::verify;
+namespace rs = rayrobust::verify::sample;
+using rs::V;
+
+namespace {
+
+rv::CounterRng any_rng() { return {*rc::gen::arbitrary<std::uint64_t>(), "test", "sample", 0}; }
+
+double length(const V& v) { return std::sqrt(dot(v, v)); }
+
+// The draws a function made: how far `used` has gone past `fresh`, which started equal.
+int draws_between(rv::CounterRng fresh, rv::CounterRng used) {
+  const auto target = used.next();
+  for (int k = 0; k < 100000; ++k)
+    if (fresh.next() == target) return k;
+  return -1;
+}
+
+// Unit within a few rounding errors of the normalisation.
+constexpr double unit_tolerance = 8 * 0x1p-53;
+
+}  // namespace
+
+RC_GTEST_PROP(Sample, InCubeIsThreeUniformDraws, ()) {
+  auto rng = any_rng();
+  auto ref = rng;
+  const V v = rs::in_cube(rng);
+  RC_ASSERT(v.x == ref.uniform(-1, 1));
+  RC_ASSERT(v.y == ref.uniform(-1, 1));
+  RC_ASSERT(v.z == ref.uniform(-1, 1));
+  RC_ASSERT(draws_between(ref, rng) == 0);
+}
+
+RC_GTEST_PROP(Sample, UnitVectorHasUnitLengthAndDrawsWholeCubePoints, ()) {
+  auto rng = any_rng();
+  const auto before = rng;
+  const V v = rs::unit_vector(rng);
+  RC_ASSERT(std::abs(length(v) - 1) <= unit_tolerance);
+  RC_ASSERT(draws_between(before, rng) % 3 == 0);
+}
+
+RC_GTEST_PROP(Sample, HemisphereStaysWithinItsCone, ()) {
+  auto rng = any_rng();
+  const V n = rs::unit_vector(rng);
+  const double min_cos = *rc::gen::element(0.0, 0.3, 0.9);
+  const V w = rs::hemisphere(rng, n, min_cos, 256);
+  RC_ASSERT(dot(w, n) >= min_cos);
+  RC_ASSERT(std::abs(length(w) - 1) <= unit_tolerance);
+}
+
+// The tries are the caller's (the triangle's secondary rays draw 256, the sphere's 1024):
+// an empty cone makes every try fail, and each try is one unit_vector.
+TEST(Sample, HemisphereTriesExactlyAsOftenAsAsked) {
+  const V n{0, 0, 1};
+  for (const int tries : {1, 256, 1024}) {
+    rv::CounterRng rng(1, "test", "hemisphere", 0), ref = rng;
+    EXPECT_EQ(rs::hemisphere(rng, n, 1.5, tries), n);
+    for (int k = 0; k < tries; ++k) rs::unit_vector(ref);
+    EXPECT_EQ(rng.next(), ref.next()) << tries;
+  }
+}
+
+RC_GTEST_PROP(Sample, PerpendicularIsAUnitNormalOfU, ()) {
+  auto rng = any_rng();
+  const V u = rs::unit_vector(rng);
+  const V w = rs::perpendicular(rng, u);
+  RC_ASSERT(std::abs(dot(w, u)) <= 1e-15);
+  RC_ASSERT(std::abs(length(w) - 1) <= unit_tolerance);
+}
+
+RC_GTEST_PROP(Sample, RandomFrameIsOrthonormalAndRightHanded, ()) {
+  auto rng = any_rng();
+  const auto before = rng;
+  const auto f = rs::random_frame(rng);
+  for (int i = 0; i < 3; ++i) {
+    RC_ASSERT(std::abs(length(f[i]) - 1) <= unit_tolerance);
+    RC_ASSERT(std::abs(dot(f[i], f[(i + 1) % 3])) <= 1e-15);
+  }
+  RC_ASSERT(length(cross(f[0], f[1]) - f[2]) <= 1e-15);
+  // Two unit_vectors, each a whole number of cube points.
+  RC_ASSERT(draws_between(before, rng) % 3 == 0);
+  // in_frame is the linear combination of the frame's axes.
+  const V p = rs::in_frame(f, 2, -3, 0.5);
+  RC_ASSERT(std::abs(dot(p, f[0]) - 2) <= 1e-14);
+  RC_ASSERT(std::abs(dot(p, f[1]) + 3) <= 1e-14);
+  RC_ASSERT(std::abs(dot(p, f[2]) - 0.5) <= 1e-14);
+}
+
+RC_GTEST_PROP(Sample, SpeedIsAPowerOfTwoFromAnEighthToEight, ()) {
+  auto rng = any_rng();
+  const double s = rs::speed(rng);
+  int e = 0;
+  RC_ASSERT(std::frexp(s, &e) == 0.5);
+  RC_ASSERT(s >= 0.125 && s <= 8);
+}
+
+// An axis symmetry permutes the axes and flips signs, exactly: lengths, and dot products
+// of dyadic vectors, are kept bit for bit. It draws one integer and three signs.
+RC_GTEST_PROP(Sample, AxisSymmetryIsExact, ()) {
+  auto rng = any_rng();
+  auto ref = rng;
+  const auto sym = rs::axis_symmetry(rng);
+  ref.integer(0, 5);
+  const V signs{ref.sign(), ref.sign(), ref.sign()};
+  RC_ASSERT(signs == sym.sign);
+  RC_ASSERT(draws_between(ref, rng) == 0);
+  auto perm = sym.perm;
+  std::sort(perm.begin(), perm.end());
+  RC_ASSERT(perm == (std::array<std::size_t, 3>{0, 1, 2}));
+  const V a{std::ldexp(3, *rc::gen::inRange(-20, 20)), -5, 0.75};
+  const V b{7, std::ldexp(-1, *rc::gen::inRange(-20, 20)), 0.125};
+  RC_ASSERT(dot(sym(a), sym(b)) == dot(a, b));
+  for (int i = 0; i < 3; ++i) RC_ASSERT(sym(a)[i] == sym.sign[i] * a[sym.perm[i]]);
+}
+
+// The knife-edge offsets: 2^m (odd / 16), exactly representable in float.
+RC_GTEST_PROP(Sample, KnifeEdgeOffsetIsAShortDyadic, ()) {
+  auto rng = any_rng();
+  const double x = rs::knife_edge_offset(rng);
+  RC_ASSERT(static_cast<double>(static_cast<float>(x)) == x);
+  RC_ASSERT(x >= std::ldexp(1, -64) && x <= 15.0 / 16);
+  int e = 0;
+  const double mantissa = std::frexp(x, &e) * 16;  // odd / 16 has at most 4 bits
+  RC_ASSERT(mantissa == std::floor(mantissa));
+  RC_CLASSIFY(x < 0x1p-24, "below float's epsilon");
+}
+
+// Pinned values: the first draws of seed 1. The campaign's cases depend on every one of
+// them, so a change here renumbers cases (and must be deliberate).
+TEST(Sample, FirstDrawsOfSeedOneArePinned) {
+  rv::CounterRng rng(1, "test", "pinned", 0);
+  const V u = rs::unit_vector(rng);
+  const V h = rs::hemisphere(rng, u, 0.3, 256);
+  const V p = rs::perpendicular(rng, u);
+  const double k = rs::knife_edge_offset(rng);
+  const auto sym = rs::axis_symmetry(rng);
+  const double s = rs::speed(rng);
+  const std::uint64_t after = rng.next();
+  EXPECT_EQ(u, (V{-0x1.aac36c6c466b5p-3, 0x1.4145534b39b52p-1, -0x1.801e0a657eb26p-1}));
+  EXPECT_EQ(h, (V{0x1.5df707db5a37dp-1, 0x1.a22df81c45ca1p-4, -0x1.720c7e4466573p-1}));
+  EXPECT_EQ(p, (V{-0x1.951dab9ab41c1p-2, -0x1.82dcb9492dce4p-1, -0x1.0b4e0e6666ba6p-1}));
+  EXPECT_EQ(k, 0x1.4p-9);
+  EXPECT_EQ(sym(V{1, 2, 3}), (V{-2, 1, 3}));
+  EXPECT_EQ(s, 8.0);
+  EXPECT_EQ(after, 10487025195207029074ull);
+}
