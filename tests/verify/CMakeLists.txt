@@ -1,7 +1,8 @@
 # Each property runs whole campaigns over every family: 40 of them are plenty.
 rayrobust_add_test(campaign_test SOURCES campaign_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=40")
 rayrobust_add_test(tally_test SOURCES tally_test.cpp LIBS rayrobust_verify)
-rayrobust_add_test(secondary_test SOURCES secondary_test.cpp LIBS rayrobust_verify)
-rayrobust_add_test(sphere_secondary_test SOURCES sphere_secondary_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=200")
+rayrobust_add_test(secondary_triangle_test SOURCES secondary/triangle_test.cpp LIBS rayrobust_verify)
+rayrobust_add_test(secondary_sphere_test SOURCES secondary/sphere_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=200")
+rayrobust_add_test(sample_test SOURCES sample/sample_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(claim_check_test SOURCES claim_check_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(ulp_maps_test SOURCES ulp_maps_test.cpp LIBS rayrobust_verify)

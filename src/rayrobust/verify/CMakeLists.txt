@@ -6,8 +6,8 @@ target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${P
 target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma rayrobust_oracle
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE rayrobust::warnings)
 
-# Secondary rays, over the surfaces of the triangle and the sphere.
-target_sources(rayrobust_verify PRIVATE triangle_secondary.cpp sphere_secondary.cpp)
+# Secondary rays: one driver over surfaces (secondary/driver.hpp).
+target_sources(rayrobust_verify PRIVATE secondary/strata.cpp secondary/triangle.cpp secondary/sphere.cpp)
 
 # One line per family: its spec's registration and its generators (families/).
 target_sources(rayrobust_verify PRIVATE families/triangle.cpp families/triangle_generators.cpp)

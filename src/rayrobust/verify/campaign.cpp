@@ -17,7 +17,7 @@
 #include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/strata.hpp"
-#include "rayrobust/verify/secondary_strata.hpp"
+#include "rayrobust/verify/secondary/strata.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace rayrobust::verify {

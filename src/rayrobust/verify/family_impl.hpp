@@ -14,6 +14,7 @@
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/outcome.hpp"
+#include "rayrobust/verify/secondary/secondary.hpp"
 #include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
@@ -46,7 +47,14 @@ class FamilyImpl final : public Family {
                       std::uint64_t policy_cases) const override {
     const auto points = policies(cls, scalar, kinds);
     if constexpr (has_secondary) {
-      if (cls == "secondary") return Spec::Secondary::run_unit(seed, scalar, begin, end, names, points);
+      if (cls == "secondary") {
+        // Rays are spawned from the variants that have bounded forms (a policy's t_min);
+        // the deliberately wrong ones have none.
+        std::vector<std::string> spawning;
+        for (const auto& n : names)
+          if (bounded_variant(n)) spawning.push_back(n);
+        return secondary::run_unit<typename Spec::Surface>(seed, scalar, begin, end, spawning, points);
+      }
     }
     return scalar == "float" ? run<float>(seed, cls, begin, end, names, points, policy_cases)
                              : run<double>(seed, cls, begin, end, names, points, policy_cases);
@@ -66,7 +74,7 @@ class FamilyImpl final : public Family {
   nlohmann::json case_json(std::uint64_t seed, const std::string& cls, std::uint64_t index,
                            const std::string& scalar) const override {
     if constexpr (has_secondary) {
-      if (cls == "secondary") return Spec::Secondary::case_json(seed, index, scalar);
+      if (cls == "secondary") return secondary::case_json<typename Spec::Surface>(seed, index, scalar);
     }
     const CaseOrigin o{seed, cls, index};
     if (scalar == "float") return Spec::case_to_json(Spec::template generate<float>(seed, cls, index), o);
@@ -75,14 +83,15 @@ class FamilyImpl final : public Family {
 
   void replay(const nlohmann::json& file, std::ostream& out) const override {
     if constexpr (has_secondary) {
-      if (Spec::Secondary::is_case(file)) return Spec::Secondary::replay(file, out);
+      if (secondary::is_case<typename Spec::Surface>(file))
+        return secondary::replay<typename Spec::Surface>(file, out);
     }
     std::visit([&](const auto& c) { replay_case(c, out); }, Spec::case_from_json(file));
   }
 
  private:
   using Clock = std::chrono::steady_clock;
-  static constexpr bool has_secondary = requires { typename Spec::Secondary; };
+  static constexpr bool has_secondary = requires { typename Spec::Surface; };
   static constexpr auto& fma_variants = fma::twins<Spec::variants>;
 
   std::vector<VariantT> entries_;

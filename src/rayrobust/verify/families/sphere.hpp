@@ -17,6 +17,10 @@
 
 namespace rayrobust::verify {
 
+namespace secondary {
+struct SphereSurface;
+}
+
 struct SphereSpec;
 
 template <fp::Scalar T>
@@ -43,6 +47,7 @@ struct SphereSpec : PrimitiveSpec<SphereSpec> {
   static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::sphere_variants;
   static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;
+  static constexpr auto& bounded_variants = kernels::sphere_bounded_variants;
   template <class T>
   using Case = SphereCase<T>;
   using Verdict = oracle::SphereVerdict;
@@ -56,7 +61,7 @@ struct SphereSpec : PrimitiveSpec<SphereSpec> {
                                      std::end(policy::secondary_kinds);
   }
 
-  struct Secondary;  // families/sphere.cpp
+  using Surface = secondary::SphereSurface;  // the secondary class (verify/secondary/sphere.hpp)
 
   template <class T>
   static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {

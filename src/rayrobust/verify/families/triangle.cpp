@@ -6,7 +6,7 @@
 
 #include "oracle/triangle_oracle.hpp"
 #include "rayrobust/verify/family_impl.hpp"
-#include "rayrobust/verify/triangle_secondary.hpp"
+#include "rayrobust/verify/secondary/triangle.hpp"
 
 namespace rayrobust::verify {
 
@@ -151,26 +151,6 @@ std::variant<TriangleCase<float>, TriangleCase<double>> TriangleSpec::case_from_
   if (case_header(j).scalar == "float") return triangle_case_from<float>(j);
   return triangle_case_from<double>(j);
 }
-
-struct TriangleSpec::Secondary {
-  static UnitResult run_unit(std::uint64_t seed, const std::string& scalar, std::uint64_t begin,
-                             std::uint64_t end, const std::vector<std::string>& names,
-                             const std::vector<policy::Policy>& points) {
-    // Only correct variants have bounded forms; the wrong ones are not spawned from.
-    std::vector<std::string> bounded;
-    for (const auto& n : names)
-      for (const auto& v : bounded_variants)
-        if (v.name == n) bounded.push_back(n);
-    return run_triangle_secondary(seed, scalar, begin, end, bounded, points);
-  }
-  static nlohmann::json case_json(std::uint64_t seed, std::uint64_t index, const std::string& scalar) {
-    const CaseOrigin o{seed, "secondary", index};
-    return scalar == "float" ? secondary_case_json(generate_triangle_secondary<float>(seed, index), o)
-                             : secondary_case_json(generate_triangle_secondary<double>(seed, index), o);
-  }
-  static bool is_case(const nlohmann::json& j) { return is_secondary_case(j); }
-  static void replay(const nlohmann::json& j, std::ostream& out) { replay_triangle_secondary(j, out); }
-};
 
 static_assert(FamilySpec<TriangleSpec>);
 

@@ -27,6 +27,10 @@
 
 namespace rayrobust::verify {
 
+namespace secondary {
+struct TriangleSurface;
+}
+
 
 inline constexpr std::size_t max_mesh_triangles = 8;
 
@@ -165,7 +169,7 @@ struct TriangleSpec {
     return m;
   }
 
-  struct Secondary;  // families/triangle.cpp
+  using Surface = secondary::TriangleSurface;  // the secondary class (verify/secondary/triangle.hpp)
 
   template <class T>
   using Case = TriangleCase<T>;

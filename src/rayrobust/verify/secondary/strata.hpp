@@ -1,26 +1,26 @@
-// What the `secondary` classes of all families share: the spawn kinds, the kinds of
+// What the `secondary` classes of all surfaces share: the spawn kinds, the kinds of
 // nearby surface, and the strata (scene scale and distance from the coordinate origin).
-// The triangle's (triangle_secondary.hpp) and the sphere's (sphere_secondary.hpp) cases
+// The triangle's (secondary/triangle.hpp) and the sphere's (secondary/sphere.hpp) cases
 // are stratified alike, so their tallies and results' strata legend are one.
 #pragma once
 
 #include <cstdint>
-#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 
 namespace rayrobust::verify {
 
 enum class SpawnKind { reflect, shadow, transmit };
-// parallel, corner, shell: the triangle's (triangle_secondary.hpp); shell and enclosing:
-// the sphere's concentric shells, inside and outside (sphere_secondary.hpp).
+// parallel, corner, shell: the triangle's (secondary/triangle.hpp); shell and enclosing:
+// the sphere's concentric shells, inside and outside (secondary/sphere.hpp).
 enum class NearbyKind { none, parallel, corner, shell, enclosing };
 std::string_view to_string(SpawnKind k);
-std::string_view to_string(NearbyKind k);  // defined in triangle_secondary.cpp
+std::string_view to_string(NearbyKind k);
 // The kinds from their names in a case file; throw CaseFormatError (case_io.hpp) naming
 // the names allowed. A family accepts only the nearby kinds it generates.
 SpawnKind spawn_from_name(const std::string& name);
-NearbyKind nearby_from_name(const std::string& name, std::initializer_list<NearbyKind> allowed);
+NearbyKind nearby_from_name(const std::string& name, std::span<const NearbyKind> allowed);
 
 // Strata of the secondary class: case i has scale 2^secondary_scales[i mod 6] and sits
 // 2^secondary_distances[(i / 6) mod 3] scene sizes from the coordinate origin (0: within
