@@ -185,8 +185,8 @@ TYPED_TEST(ConvexKernelTest, ConservativeFarScaleIsIzesFactor) {
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases sit at the edges, vertices and parallel faces where bounds decide.
 
-RAYROBUST_BOUNDS_PROPERTIES(ConvexBounds, convex_variants, convex_bounded_variants,
-                            verify::convex_classes, verify::generate_convex_case)
+RAYROBUST_BOUNDS_PROPERTIES(ConvexBounds, convex_variants, verify::convex_classes,
+                            verify::generate_convex_case)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -189,8 +189,8 @@ TYPED_TEST(CylinderKernelTest, CapToleranceWidensTheSlabByEpsTimesTheLength) {
 // Bounds as properties on generated cases: the campaign's generators (every class),
 // so the cases graze the side, run along the caps and aim at the rim.
 
-RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, cylinder_bounded_variants,
-                            verify::cylinder_classes, verify::generate_cylinder_case)
+RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, verify::cylinder_classes,
+                            verify::generate_cylinder_case)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -439,7 +439,7 @@ rc::Gen<std::pair<Ray<T>, Sphere<T>>> ray_and_sphere() {
 template <class T>
 void bounded_default_is_plain() {
   const auto [ray, sphere] = *ray_and_sphere<T>();
-  test::default_bounds_is_plain(sphere_variants, sphere_bounded_variants, ray, sphere);
+  test::default_bounds_is_plain(sphere_variants, ray, sphere);
   RC_ASSERT(same_bits(sphere_buss(ray, sphere), seed_buss(ray, sphere)));
 }
 
@@ -453,8 +453,8 @@ template <class T>
 void t_min_skips_exactly_the_roots_at_or_below_it() {
   const auto [ray, sphere] = *ray_and_sphere<T>();
   RC_CLASSIFY(sphere_press(ray, sphere).hit, "press hits");
-  for (const auto& v : sphere_bounded_variants) {
-    const auto k = v.template kernel<T>();
+  for (const auto& v : sphere_variants) {
+    const auto k = v.template bounded<T>();
     const auto h1 = k(ray, sphere, Bounds<T>{});
     if (!h1.hit) continue;
     const T below = std::nextafter(h1.t, T(0));
@@ -475,9 +475,9 @@ RAYROBUST_RC_PROP_FOR_SCALARS(SphereBounds, TMinSkipsExactlyTheRootsAtOrBelowIt,
 TYPED_TEST(SphereKernelTest, TMinPastTheNearRootTakesTheFarOne) {
   using T = TypeParam;
   const Ray<T> ray{vec<T>(0, 0, -2), vec<T>(0, 0, 1)};
-  for (const auto& v : sphere_bounded_variants) {
+  for (const auto& v : sphere_variants) {
     SCOPED_TRACE(std::string(v.name));
-    const auto k = v.template kernel<T>();
+    const auto k = v.template bounded<T>();
     EXPECT_TRUE(hits_at(k(ray, unit_sphere<T>, Bounds<T>{T(0.5), T(0)}), T(1), 0));
     EXPECT_TRUE(hits_at(k(ray, unit_sphere<T>, Bounds<T>{T(1), T(0)}), T(3), 0));
     EXPECT_TRUE(hits_at(k(ray, unit_sphere<T>, Bounds<T>{T(2.5), T(0)}), T(3), 0));

@@ -99,11 +99,10 @@ void check_bounds(std::uint64_t seed, std::uint64_t index, double t_min, double 
   const auto cls =
       *rc::gen::element<std::string>("generic", "near_edge", "near_vertex", "parallel_plane");
   const auto c = rv::generate_triangle_case<T>(seed, cls, index);
-  rt::default_bounds_is_plain(rk::triangle_variants, rk::triangle_bounded_variants, c.ray,
-                              c.triangles[0]);
-  for (std::size_t k = 0; k < std::size(rk::triangle_variants); ++k) {
-    const auto a = rk::triangle_variants[k].template kernel<T>()(c.ray, c.triangles[0]);
-    const auto bounded = rk::triangle_bounded_variants[k].template kernel<T>();
+  rt::default_bounds_is_plain(rk::triangle_variants, c.ray, c.triangles[0]);
+  for (const auto& v : rk::triangle_variants) {
+    const auto a = v.template kernel<T>()(c.ray, c.triangles[0]);
+    const auto bounded = v.template bounded<T>();
     const auto m = bounded(c.ray, c.triangles[0], rk::Bounds<T>{T(t_min), T(0)});
     RC_ASSERT(m.hit == (a.hit && a.t > T(t_min)));
     if (m.hit) RC_ASSERT(m.t == a.t);

@@ -1,8 +1,8 @@
 // The properties every kernel with Bounds must have, written once for all families.
-// A family gives its variant lists (plain and bounded, in the same order), its campaign
-// classes and generator, and instantiates them all, for float and double:
-//   RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, cylinder_bounded_variants,
-//                               verify::cylinder_classes, verify::generate_cylinder_case)
+// A family gives its list of correct variants (each with its plain and bounded form), its
+// campaign classes and generator, and instantiates them all, for float and double:
+//   RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, verify::cylinder_classes,
+//                               verify::generate_cylinder_case)
 // Depends on fp/, geom/ and kernels/ only; the generator is the caller's.
 #pragma once
 
@@ -32,25 +32,23 @@ auto campaign_case(const Classes& classes, Generate generate) {
                   *rc::gen::inRange<std::uint64_t>(0, 1u << 20));
 }
 
-// For each pair, the bounded kernel with Bounds{} (the exact contract) is the plain kernel
-// bit for bit: the lists pair up name by name, and have the same length by their type.
-template <class T, class Plain, class Bounded, std::size_t n, class Shape>
-void default_bounds_is_plain(const Plain (&plain)[n], const Bounded (&bounded)[n],
-                             const geom::Ray<T>& ray, const Shape& shape) {
-  for (std::size_t i = 0; i < n; ++i) {
-    RC_ASSERT(plain[i].name == bounded[i].name);
-    RC_ASSERT(same_bits(plain[i].template kernel<T>()(ray, shape),
-                        bounded[i].template kernel<T>()(ray, shape, kernels::Bounds<T>{})));
+// Every variant has a bounded form, and with Bounds{} (the exact contract) it is the plain
+// kernel bit for bit.
+template <class T, class Variants, class Shape>
+void default_bounds_is_plain(const Variants& variants, const geom::Ray<T>& ray, const Shape& shape) {
+  for (const auto& v : variants) {
+    RC_ASSERT(v.has_bounded());
+    RC_ASSERT(same_bits(v.template kernel<T>()(ray, shape),
+                        v.template bounded<T>()(ray, shape, kernels::Bounds<T>{})));
   }
 }
 
 // A family's variants and its cases as the campaign generates them, every class:
 // generate<T>() is a case {ray, shape} drawn by RapidCheck.
-template <const auto& plain_variants, const auto& bounded_variants, const auto& classes,
-          auto generate_float, auto generate_double>
+template <const auto& family_variants, const auto& classes, auto generate_float,
+          auto generate_double>
 struct CampaignCases {
-  static constexpr const auto& plain = plain_variants;
-  static constexpr const auto& bounded = bounded_variants;
+  static constexpr const auto& variants = family_variants;
   template <class T>
   static auto generate() {
     if constexpr (std::is_same_v<T, float>) {
@@ -66,16 +64,16 @@ struct BoundsProperties {
   template <class T>
   static void default_bounds_is_plain() {
     const auto [ray, shape] = Family::template generate<T>();
-    test::default_bounds_is_plain(Family::plain, Family::bounded, ray, shape);
+    test::default_bounds_is_plain(Family::variants, ray, shape);
   }
 
   // A hit without the policy is a hit with it, bit for bit (the same t, and part or face).
   template <class T>
   static void conservative_only_adds_hits() {
     const auto [ray, shape] = Family::template generate<T>();
-    for (std::size_t i = 0; i < std::size(Family::bounded); ++i) {
-      const auto kernel = Family::bounded[i].template kernel<T>();
-      const auto plain = Family::plain[i].template kernel<T>()(ray, shape);
+    for (const auto& v : Family::variants) {
+      const auto kernel = v.template bounded<T>();
+      const auto plain = v.template kernel<T>()(ray, shape);
       kernels::Bounds<T> b;
       b.conservative = true;
       const auto h = kernel(ray, shape, b);
@@ -89,9 +87,9 @@ struct BoundsProperties {
   static void edge_tolerance_only_adds_hits() {
     const auto [ray, shape] = Family::template generate<T>();
     const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
-    for (std::size_t i = 0; i < std::size(Family::bounded); ++i) {
-      const auto kernel = Family::bounded[i].template kernel<T>();
-      const auto plain = Family::plain[i].template kernel<T>()(ray, shape);
+    for (const auto& v : Family::variants) {
+      const auto kernel = v.template bounded<T>();
+      const auto plain = v.template kernel<T>()(ray, shape);
       const auto h = kernel(ray, shape, kernels::Bounds<T>{T(0), eps});
       RC_CLASSIFY(h.hit && !plain.hit, "hit added");
       if (plain.hit) RC_ASSERT(same_bits(h, plain));
@@ -107,9 +105,9 @@ struct BoundsProperties {
   static void t_min_keeps_exactly_the_hits_beyond_it() {
     const auto [ray, shape] = Family::template generate<T>();
     const double fraction = *rc::gen::element(0.25, 0.5, 1.0, 2.0);
-    for (std::size_t i = 0; i < std::size(Family::bounded); ++i) {
-      const auto kernel = Family::bounded[i].template kernel<T>();
-      const auto plain = Family::plain[i].template kernel<T>()(ray, shape);
+    for (const auto& v : Family::variants) {
+      const auto kernel = v.template bounded<T>();
+      const auto plain = v.template kernel<T>()(ray, shape);
       const T scale = plain.hit ? plain.t : T(1);
       const T t_min = scale * T(fraction);
       const auto h = kernel(ray, shape, kernels::Bounds<T>{t_min, T(0)});
@@ -126,9 +124,9 @@ struct BoundsProperties {
 
 // The tests Suite.<Property>Float and Suite.<Property>Double, every property above, on the
 // cases that generate(seed, class, index) gives for the campaign classes.
-#define RAYROBUST_BOUNDS_PROPERTIES(Suite, plain, bounded, classes, generate)              \
+#define RAYROBUST_BOUNDS_PROPERTIES(Suite, variants, classes, generate)                    \
   using Suite##Cases =                                                                     \
-      ::rayrobust::test::CampaignCases<plain, bounded, classes, RAYROBUST_BOTH(generate)>; \
+      ::rayrobust::test::CampaignCases<variants, classes, RAYROBUST_BOTH(generate)>;       \
   RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
       Suite, DefaultBoundsIsThePlainKernel,                                                \
       ::rayrobust::test::BoundsProperties<Suite##Cases>::default_bounds_is_plain)          \

@@ -7,23 +7,24 @@
 
 namespace rayrobust::kernels {
 
+using QuadricKernels = KernelTypes<QuadricHit, geom::Quadric>;
 template <class T>
-using QuadricKernel = QuadricHit<T> (*)(const geom::Ray<T>&, const geom::Quadric<T>&);
-using QuadricVariant = Variant<QuadricKernel>;
+using QuadricKernel = QuadricKernels::Plain<T>;
+using QuadricVariant = Variant<QuadricKernels::Plain>;
 
 inline constexpr QuadricVariant quadric_variants[] = {
-    {"quadric.naive", RAYROBUST_BOTH(quadric_naive), quadric_naive_claims},
-    {"quadric.stable", RAYROBUST_BOTH(quadric_stable), quadric_stable_claims},
+    {"quadric.naive", RAYROBUST_PLAIN(quadric_naive), quadric_naive_claims},
+    {"quadric.stable", RAYROBUST_PLAIN(quadric_stable), quadric_stable_claims},
 };
 
 inline constexpr QuadricVariant quadric_wrong_variants[] = {
-    {"quadric.wrong.naive_no_linear", RAYROBUST_BOTH(wrong::quadric_naive_no_linear),
+    {"quadric.wrong.naive_no_linear", RAYROBUST_PLAIN(wrong::quadric_naive_no_linear),
      quadric_naive_claims, "quadric.naive", "no a == 0 branch: planes are missed",
      "generic_decisions"},
-    {"quadric.wrong.stable_far_root", RAYROBUST_BOTH(wrong::quadric_stable_far_root),
+    {"quadric.wrong.stable_far_root", RAYROBUST_PLAIN(wrong::quadric_stable_far_root),
      quadric_stable_claims, "quadric.stable", "q / a taken as the smaller root",
      "nearest_root"},
-    {"quadric.wrong.naive_b_sign", RAYROBUST_BOTH(wrong::quadric_naive_b_sign),
+    {"quadric.wrong.naive_b_sign", RAYROBUST_PLAIN(wrong::quadric_naive_b_sign),
      quadric_naive_claims, "quadric.naive", "b computed with the wrong sign",
      "generic_decisions"},
 };

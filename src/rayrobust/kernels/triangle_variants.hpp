@@ -7,36 +7,27 @@
 
 namespace rayrobust::kernels {
 
+using TriangleKernels = KernelTypes<TriangleHit, geom::Triangle>;
 template <class T>
-using TriangleKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
-using TriangleVariant = Variant<TriangleKernel>;
-template <class T>
-using TriangleBoundedKernel = TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&,
-                                                 const Bounds<T>&);
+using TriangleKernel = TriangleKernels::Plain<T>;
+using TriangleVariant = Variant<TriangleKernels::Plain, TriangleKernels::Bounded>;
 
 inline constexpr TriangleVariant triangle_variants[] = {
-    {"triangle.buss", RAYROBUST_BOTH(buss), buss_claims},
-    {"triangle.moller_trumbore", RAYROBUST_BOTH(moller_trumbore), moller_trumbore_claims},
-    {"triangle.woop_watertight", RAYROBUST_BOTH(woop_watertight), woop_watertight_claims},
-};
-
-// The same kernels taking Bounds (t_min, edge tolerance): what epsilon policies run.
-inline constexpr Variant<TriangleBoundedKernel> triangle_bounded_variants[] = {
-    {"triangle.buss", RAYROBUST_BOTH(buss), {}},
-    {"triangle.moller_trumbore", RAYROBUST_BOTH(moller_trumbore), {}},
-    {"triangle.woop_watertight", RAYROBUST_BOTH(woop_watertight), {}},
+    {"triangle.buss", RAYROBUST_KERNEL(buss), buss_claims},
+    {"triangle.moller_trumbore", RAYROBUST_KERNEL(moller_trumbore), moller_trumbore_claims},
+    {"triangle.woop_watertight", RAYROBUST_KERNEL(woop_watertight), woop_watertight_claims},
 };
 
 inline constexpr TriangleVariant triangle_wrong_variants[] = {
-    {"triangle.wrong.buss_sign_error", RAYROBUST_BOTH(wrong::buss_sign_error), buss_claims,
+    {"triangle.wrong.buss_sign_error", RAYROBUST_PLAIN(wrong::buss_sign_error), buss_claims,
      "triangle.buss", "u_gamma computed with the wrong sign", "generic_decisions"},
-    {"triangle.wrong.buss_no_parallel_check", RAYROBUST_BOTH(wrong::buss_no_parallel_check),
+    {"triangle.wrong.buss_no_parallel_check", RAYROBUST_PLAIN(wrong::buss_no_parallel_check),
      buss_claims, "triangle.buss", "no test for u.n == 0; rejections written as x < 0",
      "finite_output"},
     {"triangle.wrong.moller_trumbore_no_t_check",
-     RAYROBUST_BOTH(wrong::moller_trumbore_no_t_check), moller_trumbore_claims,
+     RAYROBUST_PLAIN(wrong::moller_trumbore_no_t_check), moller_trumbore_claims,
      "triangle.moller_trumbore", "the t > 0 test forgotten", "generic_decisions"},
-    {"triangle.wrong.woop_strict_edge", RAYROBUST_BOTH(wrong::woop_strict_edge),
+    {"triangle.wrong.woop_strict_edge", RAYROBUST_PLAIN(wrong::woop_strict_edge),
      woop_watertight_claims, "triangle.woop_watertight",
      "strict <= 0 instead of < 0 on the edge opposite v2", "watertight"},
 };

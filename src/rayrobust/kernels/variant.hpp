@@ -3,10 +3,13 @@
 // kernels/<family>_variants.hpp; registry.hpp includes them all.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string_view>
 #include <type_traits>
 
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
 
 namespace rayrobust::kernels {
@@ -28,12 +31,36 @@ struct VariantInfo {
   constexpr std::string_view family() const { return name.substr(0, name.find('.')); }
 };
 
-// A variant of one family: its kernel for float and for double, and its info.
-template <template <class> class KernelPtr>
+// The kernel types of a family whose kernels take a ray and one primitive: the plain
+// form, and the bounded form that epsilon policies run (kernels::Bounds).
+template <template <class> class Hit, template <class> class Primitive>
+struct KernelTypes {
+  template <class T>
+  using Plain = Hit<T> (*)(const geom::Ray<T>&, const Primitive<T>&);
+  template <class T>
+  using Bounded = Hit<T> (*)(const geom::Ray<T>&, const Primitive<T>&, const Bounds<T>&);
+};
+// The bounded form of a family whose kernels have none.
+template <class T>
+using NoBounds = std::nullptr_t;
+
+// A variant of one family: its kernel for float and for double, the same kernel taking
+// Bounds where it has that form (null where not: the deliberately wrong variants, the
+// families policies cannot defend, the FMA twins), and its info. One entry per kernel, so
+// a kernel's policy sweeps cannot be lost to a second list.
+template <template <class> class KernelPtr, template <class> class BoundedPtr = NoBounds>
 struct Variant {
+  template <class T>
+  using Kernel = KernelPtr<T>;
+  template <class T>
+  using BoundedKernel = BoundedPtr<T>;
+  static constexpr bool boundable = !std::is_same_v<BoundedPtr<float>, std::nullptr_t>;
+
   std::string_view name;
   KernelPtr<float> kernel_float;
   KernelPtr<double> kernel_double;
+  BoundedPtr<float> bounded_float{};
+  BoundedPtr<double> bounded_double{};
   std::span<const Claim> claims;
   std::string_view imitates{};
   std::string_view defect{};
@@ -48,11 +75,25 @@ struct Variant {
       return kernel_double;
     }
   }
+  template <class T>
+  constexpr BoundedPtr<T> bounded() const {
+    if constexpr (std::is_same_v<T, float>) {
+      return bounded_float;
+    } else {
+      return bounded_double;
+    }
+  }
+  constexpr bool has_bounded() const { return bounded_float != nullptr && bounded_double != nullptr; }
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
   constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks, build}; }
 };
 
+
 }  // namespace rayrobust::kernels
 
-// &f<float>, &f<double>: the two instantiations a Variant holds.
+// &f<float>, &f<double>: the two instantiations of one form.
 #define RAYROBUST_BOTH(f) &f<float>, &f<double>
+// A kernel with both forms (its plain and its Bounds overloads), and one with the plain
+// form only.
+#define RAYROBUST_KERNEL(f) RAYROBUST_BOTH(f), RAYROBUST_BOTH(f)
+#define RAYROBUST_PLAIN(f) RAYROBUST_BOTH(f), nullptr, nullptr

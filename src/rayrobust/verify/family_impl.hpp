@@ -96,20 +96,15 @@ class FamilyImpl final : public Family {
 
   std::vector<VariantT> entries_;
 
-  static const auto* bounded_variant(std::string_view name) {
-    if constexpr (requires { Spec::bounded_variants; }) {
-      for (const auto& v : Spec::bounded_variants)
-        if (v.name == name) return &v;
-      return static_cast<decltype(&Spec::bounded_variants[0])>(nullptr);
-    } else {
-      return static_cast<const void*>(nullptr);
-    }
-  }
-
   const VariantT* variant(std::string_view name) const {
     for (const auto& v : entries_)
       if (v.name == name) return &v;
     return nullptr;
+  }
+  // The named variant if it has a bounded form (what policies run), else null.
+  const VariantT* bounded_variant(std::string_view name) const {
+    const auto* v = variant(name);
+    return v && v->has_bounded() ? v : nullptr;
   }
 
   // A worst case kept whole: the case, both answers and its replay command.
@@ -176,18 +171,18 @@ class FamilyImpl final : public Family {
       }
       r.tallies.push_back(std::move(tally));
     }
-    if constexpr (requires { Spec::bounded_variants; })
+    if constexpr (VariantT::boundable)
       run_policies<T>(seed, cls, begin, end, names, points, policy_cases, cases, truths, r);
     return r;
   }
 
   // Policy sweeps: the same cases and truths, the first policy_cases of the class.
   template <class T>
-  static void run_policies(std::uint64_t seed, const std::string& cls, std::uint64_t begin,
+  void run_policies(std::uint64_t seed, const std::string& cls, std::uint64_t begin,
                            std::uint64_t end, const std::vector<std::string>& names,
                            const std::vector<policy::Policy>& points, std::uint64_t policy_cases,
                            const std::vector<typename Spec::template Case<T>>& cases,
-                           const std::vector<typename Spec::Truth>& truths, UnitResult& r) {
+                           const std::vector<typename Spec::Truth>& truths, UnitResult& r) const {
     const std::size_t m = begin < policy_cases ? std::min(end, policy_cases) - begin : 0;
     for (const auto& name : names) {
       const auto* bv = bounded_variant(name);

@@ -16,7 +16,7 @@
 //   case_to_json(case, origin), case_from_json(json), answer_json(answer),
 //   truth_json<T>(truth), describe(case, truth, out)
 // Optional:
-//   bounded_variants, policy_applies(kind, cls), run_bounded(v, case, policy)
+//   policy_applies(kind, cls), run_bounded(v, case, policy)
 //                                      the epsilon policies that apply, and how
 //   Surface                            the secondary-ray hook (verify/secondary/)
 #pragma once

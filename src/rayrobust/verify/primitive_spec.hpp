@@ -159,8 +159,8 @@ struct PrimitiveSpec {
   }
   template <class V, class C, class T = scalar_of<C>>
   static auto run_bounded(const V& v, const C& c, const policy::Policy& p) {
-    return v.template kernel<T>()(c.ray, Spec::primitive(c),
-                                  policy::bounds_for<T>(p, [&] { return Spec::magnitude(c); }));
+    return v.template bounded<T>()(c.ray, Spec::primitive(c),
+                                   policy::bounds_for<T>(p, [&] { return Spec::magnitude(c); }));
   }
 
   // --- Case files --------------------------------------------------------------------

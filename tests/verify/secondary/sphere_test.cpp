@@ -30,7 +30,7 @@ void offset_error_bound_leaves_for_the_right_side() {
   const auto c = rv::secondary::generate<rv::secondary::SphereSurface, T>(seed, index);
   RC_CLASSIFY(c.spawn == rv::SpawnKind::transmit, "transmit");
   const auto sphere = convert<double>(c.surface);
-  for (const auto& v : rk::sphere_bounded_variants) {
+  for (const auto& v : rk::sphere_variants) {
     const auto s = rs::spawn(c, v.name);
     RC_ASSERT(s.primary_hit);
     // The box around the reprojected point meets the sphere (exact).

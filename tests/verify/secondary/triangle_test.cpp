@@ -29,7 +29,7 @@ template <class T>
 void offset_error_bound_claims(std::uint64_t seed, std::uint64_t index) {
   const auto c = rv::secondary::generate<rv::secondary::TriangleSurface, T>(seed, index);
   RC_LOG() << rv::secondary::case_to_json(c, {seed, "secondary", index}).dump() << "\n";
-  for (const auto& v : rayrobust::kernels::triangle_bounded_variants) {
+  for (const auto& v : rayrobust::kernels::triangle_variants) {
     const auto s = rs::spawn(c, v.name);
     if (!s.primary_hit) continue;
     const auto r = rs::defend(c, s, v.name, {rp::Kind::offset_error_bound, 0});

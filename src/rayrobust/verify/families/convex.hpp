@@ -44,7 +44,6 @@ struct ConvexSpec : PrimitiveSpec<ConvexSpec> {
   static constexpr auto& classes = convex_classes;
   static constexpr auto& variants = kernels::convex_variants;
   static constexpr auto& wrong_variants = kernels::convex_wrong_variants;
-  static constexpr auto& bounded_variants = kernels::convex_bounded_variants;
   template <class T>
   using Case = ConvexCase<T>;
   using Verdict = oracle::ConvexVerdict;

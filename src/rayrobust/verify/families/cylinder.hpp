@@ -42,7 +42,6 @@ struct CylinderSpec : PrimitiveSpec<CylinderSpec> {
   static constexpr auto& classes = cylinder_classes;
   static constexpr auto& variants = kernels::cylinder_variants;
   static constexpr auto& wrong_variants = kernels::cylinder_wrong_variants;
-  static constexpr auto& bounded_variants = kernels::cylinder_bounded_variants;
   template <class T>
   using Case = CylinderCase<T>;
   using Verdict = oracle::CylinderVerdict;

@@ -47,7 +47,6 @@ struct SphereSpec : PrimitiveSpec<SphereSpec> {
   static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::sphere_variants;
   static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;
-  static constexpr auto& bounded_variants = kernels::sphere_bounded_variants;
   template <class T>
   using Case = SphereCase<T>;
   using Verdict = oracle::SphereVerdict;

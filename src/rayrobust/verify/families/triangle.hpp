@@ -139,7 +139,6 @@ struct TriangleSpec {
   static constexpr auto& classes = with_secondary<triangle_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::triangle_variants;
   static constexpr auto& wrong_variants = kernels::triangle_wrong_variants;
-  static constexpr auto& bounded_variants = kernels::triangle_bounded_variants;
 
   // Primary rays: edge tolerances where cases sit at edges and vertices, t_min where
   // origins come near the plane.
@@ -154,10 +153,10 @@ struct TriangleSpec {
     return false;
   }
   template <class T>
-  static KernelAnswer<T> run_bounded(const kernels::Variant<kernels::TriangleBoundedKernel>& v,
-                                     const TriangleCase<T>& c, const policy::Policy& p) {
+  static KernelAnswer<T> run_bounded(const kernels::TriangleVariant& v, const TriangleCase<T>& c,
+                                     const policy::Policy& p) {
     const auto b = policy::bounds_for<T>(p, [&] { return magnitude(c); });
-    const auto k = v.template kernel<T>();
+    const auto k = v.template bounded<T>();
     return run_kernel_with([&](const geom::Ray<T>& r, const geom::Triangle<T>& tri) { return k(r, tri, b); }, c);
   }
   // The case's magnitude: the largest |coordinate| of the ray's origin and the mesh.

@@ -76,7 +76,7 @@ template <class Surface, fp::Scalar T>
 auto trace(std::string_view variant, const geom::Ray<T>& r,
            const typename Surface::template Primitive<T>& prim, const kernels::Bounds<T>& b) {
   for (const auto& v : Surface::variants)
-    if (v.name == variant) return v.template kernel<T>()(r, prim, b);
+    if (v.name == variant && v.has_bounded()) return v.template bounded<T>()(r, prim, b);
   throw std::invalid_argument("no bounded " + std::string(Surface::name) + " kernel " +
                               std::string(variant));
 }

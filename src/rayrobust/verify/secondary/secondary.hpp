@@ -27,7 +27,8 @@
 // secondary/strata.hpp.
 //
 // A Surface hook type gives (see TriangleSurface and SphereSurface):
-//   name, Primitive<T>, variants (the bounded kernels), nearby_kinds, far_side_genuine,
+//   name, Primitive<T>, variants (the family's, spawned from through their bounded forms),
+//   nearby_kinds, far_side_genuine,
 //   the case-file keys primitive_key, near_key and case_marker, boxed_label (the replay's
 //   name of its hit point), origin_counter (the counter of origins not strictly on the
 //   side the ray leaves for);

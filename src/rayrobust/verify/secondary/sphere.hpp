@@ -40,7 +40,7 @@ struct SphereSurface {
   static constexpr std::string_view name = "sphere";
   template <class T>
   using Primitive = geom::Sphere<T>;
-  static constexpr auto& variants = kernels::sphere_bounded_variants;
+  static constexpr auto& variants = kernels::sphere_variants;
   static constexpr NearbyKind nearby_kinds[] = {NearbyKind::shell, NearbyKind::enclosing};
   static constexpr bool far_side_genuine = true;
   static constexpr const char* primitive_key = "sphere";

@@ -29,7 +29,7 @@ struct TriangleSurface {
   static constexpr std::string_view name = "triangle";
   template <class T>
   using Primitive = geom::Triangle<T>;
-  static constexpr auto& variants = kernels::triangle_bounded_variants;
+  static constexpr auto& variants = kernels::triangle_variants;
   static constexpr NearbyKind nearby_kinds[] = {NearbyKind::parallel, NearbyKind::corner,
                                                 NearbyKind::shell};
   static constexpr bool far_side_genuine = false;  // a plane has no far side
