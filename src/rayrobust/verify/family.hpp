@@ -19,6 +19,10 @@
 
 namespace rayrobust::verify {
 
+namespace secondary {
+struct Counters;
+}
+
 struct OracleStats {
   std::string family, scalar, cls;
   std::uint64_t cases = 0, filter_decided = 0;
@@ -58,6 +62,10 @@ class Family {
                                    const std::string& scalar) const = 0;
   // Every variant on one case beside the exact answer; throws CaseFormatError.
   virtual void replay(const nlohmann::json& case_file, std::ostream& out) const = 0;
+
+  // The names of the secondary class's tally counters, by role; null for a family
+  // without the class.
+  virtual const secondary::Counters* secondary_counters() const = 0;
 
   bool has_class(std::string_view cls) const;
 };

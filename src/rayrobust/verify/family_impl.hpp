@@ -81,6 +81,14 @@ class FamilyImpl final : public Family {
     return Spec::case_to_json(Spec::template generate<double>(seed, cls, index), o);
   }
 
+  const secondary::Counters* secondary_counters() const override {
+    if constexpr (has_secondary) {
+      return &Spec::Surface::counters;
+    } else {
+      return nullptr;
+    }
+  }
+
   void replay(const nlohmann::json& file, std::ostream& out) const override {
     if constexpr (has_secondary) {
       if (secondary::is_case<typename Spec::Surface>(file))

@@ -239,15 +239,15 @@ template <class Surface, fp::Scalar T>
 void count_case(Tally& tally, std::uint64_t seed, std::uint64_t index, const std::string& kernel,
                 const policy::Policy& p, const Case<Surface, T>& c, const Spawn<T>& s) {
   if (!s.primary_hit) {
-    ++tally.counters["primary_missed"];
+    ++tally.counters[std::string(Surface::counters.primary_missed)];
     return;
   }
   const auto res = defend(c, s, kernel, p);
   const int bucket = c.nearby == NearbyKind::none ? no_margin_bucket : c.delta_log2;
   tally.add(res.outcome, bucket, 0, secondary_stratum(index));
-  if (res.origin_side <= 0) ++tally.counters[Surface::origin_counter];
+  if (res.origin_side <= 0) ++tally.counters[std::string(Surface::counters.origin_not_past)];
   if (p.kind == policy::Kind::offset_error_bound || p.kind == policy::Kind::wrong_offset_side) {
-    ++tally.counters["bound_checked"];
+    ++tally.counters[std::string(Surface::counters.bound_checked)];
     Surface::count_error_box(tally, c, s);
   }
   if (res.outcome != Outcome::self_hit && res.outcome != Outcome::lost_contact) return;

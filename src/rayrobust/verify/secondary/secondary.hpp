@@ -30,8 +30,7 @@
 //   name, Primitive<T>, variants (the family's, spawned from through their bounded forms),
 //   nearby_kinds, far_side_genuine,
 //   the case-file keys primitive_key, near_key and case_marker, boxed_label (the replay's
-//   name of its hit point), origin_counter (the counter of origins not strictly on the
-//   side the ray leaves for);
+//   name of its hit point), counters (the names of its tally counters, by role);
 //   generate<T>(seed, index); hit_point(case, hit, p_param) (the error-boxed point and
 //   the normals); magnitude(case, p_param) (for tmin_rel); contact(case, origin, dir,
 //   t_max) (exact: S2 met); self_hit(case, ray, t) and genuine_near(case, ray, t) (exact:
@@ -54,6 +53,16 @@
 #include "rayrobust/verify/secondary/strata.hpp"
 
 namespace rayrobust::verify::secondary {
+
+// The names of a surface's counters in a tally (results.json), by role, so that readers
+// (the report, claims) find them by field, whatever the surface calls them.
+struct Counters {
+  std::string_view primary_missed = "primary_missed";
+  std::string_view origin_not_past;  // origins not strictly on the side the ray leaves for
+  std::string_view bound_checked = "bound_checked";  // hit points whose error box was checked
+  std::string_view bound_contains_exact_hit;  // boxes holding the exact hit ("" if not counted)
+  std::string_view bound_misses_surface;      // boxes that miss the surface
+};
 
 template <class Surface, fp::Scalar T>
 struct Case {

@@ -162,7 +162,7 @@ int SphereSurface::origin_side(const Case<SphereSurface, T>& c, const Vec3<T>& o
 template <class T>
 void SphereSurface::count_error_box(Tally& tally, const Case<SphereSurface, T>& c,
                                     const Spawn<T>& s) {
-  tally.counters["bound_misses_sphere"] += !oracle::error_box_meets_sphere(
+  tally.counters[std::string(counters.bound_misses_surface)] += !oracle::error_box_meets_sphere(
       geom::convert<double>(c.surface), geom::convert<double>(s.boxed.p),
       geom::convert<double>(s.err));
 }

@@ -48,7 +48,8 @@ struct SphereSurface {
   // Primary sphere cases have a "sphere" too: only secondary ones have a "spawn".
   static constexpr const char* case_marker = "spawn";
   static constexpr const char* boxed_label = "reprojected";
-  static constexpr const char* origin_counter = "origin_not_past_surface";
+  static constexpr Counters counters{.origin_not_past = "origin_not_past_surface",
+                                     .bound_misses_surface = "bound_misses_sphere"};
 
   template <class T>
   struct HitPoint {

@@ -38,7 +38,9 @@ struct TriangleSurface {
   // Primary triangle cases have no "surface": the key tells the classes' files apart.
   static constexpr const char* case_marker = "surface";
   static constexpr const char* boxed_label = "barycentric";
-  static constexpr const char* origin_counter = "origin_not_past_plane";
+  static constexpr Counters counters{.origin_not_past = "origin_not_past_plane",
+                                     .bound_contains_exact_hit = "bound_contains_exact_hit",
+                                     .bound_misses_surface = "bound_misses_plane"};
 
   template <class T>
   struct HitPoint {
