@@ -9,10 +9,10 @@ target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma r
 # Secondary rays: one driver over surfaces (secondary/driver.hpp).
 target_sources(rayrobust_verify PRIVATE secondary/strata.cpp secondary/triangle.cpp secondary/sphere.cpp)
 
-# One line per family: its spec's registration and its generators (families/).
+# One line per family: its generators and, for the triangle, its mesh truth (families/).
 target_sources(rayrobust_verify PRIVATE families/triangle.cpp families/triangle_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/sphere.cpp families/sphere_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/plane.cpp families/plane_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/quadric.cpp families/quadric_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/convex.cpp families/convex_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/cylinder.cpp families/cylinder_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/sphere_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/plane_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/quadric_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/convex_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/cylinder_generators.cpp)

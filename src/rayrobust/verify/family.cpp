@@ -1,16 +1,35 @@
 #include "rayrobust/verify/family.hpp"
 
 #include <algorithm>
+#include <array>
+#include <tuple>
+
+#include "rayrobust/verify/families/convex.hpp"
+#include "rayrobust/verify/families/cylinder.hpp"
+#include "rayrobust/verify/families/plane.hpp"
+#include "rayrobust/verify/families/quadric.hpp"
+#include "rayrobust/verify/families/sphere.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
+#include "rayrobust/verify/family_impl.hpp"
+#include "rayrobust/verify/secondary/sphere.hpp"
+#include "rayrobust/verify/secondary/triangle.hpp"
 
 namespace rayrobust::verify {
+namespace {
 
-const Family& triangle_family();
-const Family& sphere_family();
-const Family& plane_family();
-const Family& line_family();
-const Family& quadric_family();
-const Family& convex_family();
-const Family& cylinder_family();
+// The one family registry: every family's spec, in report order.
+using Specs = std::tuple<TriangleSpec, SphereSpec, RayPlaneSpec, LinePlaneSpec, QuadricSpec,
+                         ConvexSpec, CylinderSpec>;
+
+template <class... S>
+std::span<const Family* const> make_families(std::tuple<S...>*) {
+  static_assert((FamilySpec<S> && ...));
+  static const std::tuple<FamilyImpl<S>...> impls;
+  static const std::array<const Family*, sizeof...(S)> list{&std::get<FamilyImpl<S>>(impls)...};
+  return list;
+}
+
+}  // namespace
 
 bool Family::has_class(std::string_view cls) const {
   const auto c = classes();
@@ -18,9 +37,7 @@ bool Family::has_class(std::string_view cls) const {
 }
 
 std::span<const Family* const> families() {
-  static const Family* const list[] = {&triangle_family(), &sphere_family(), &plane_family(),
-                                       &line_family(), &quadric_family(), &convex_family(), &cylinder_family()};
-  return list;
+  return make_families(static_cast<Specs*>(nullptr));
 }
 
 const Family* find_family(std::string_view name) {

@@ -3,13 +3,13 @@
 // finite-input guard, the request, the outcome of an answer, and the case, answer and
 // truth JSON. A family's spec derives from PrimitiveSpec<Spec> and gives only what is
 // its own:
-//   Case<T>                      with members `ray` and the primitive
-//   primitive(case)              the primitive of a case (const and non-const)
+//   primitive(case)              the primitive of a case (const and non-const): the case
+//                                template, given to the base, has it beside `ray`
 //   primitive_key                the case file's key of the primitive's object
 //   fields(primitive, f)         f(name, member) for each Vec3 or scalar member, in order:
 //                                JSON in and out, the finite guard and tmin_rel's
 //                                magnitude all read them
-//   oracle(ray, primitive, request) -> Verdict   (doubles, read exactly)
+//   oracle                       the primary oracle, (ray, primitive, request) -> Verdict
 //   verdict_json(verdict, json)  the verdict's own fields (root, face, ...)
 //   describe_decision(verdict, out), describe_exact(verdict, out)
 // and may replace primitive_to_json / primitive_from_json (the polyhedron's faces),
@@ -27,8 +27,11 @@
 #include "oracle/verdict.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/ray.hpp"
+#include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/policy/apply.hpp"
+#include "rayrobust/policy/policy.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/outcome.hpp"
 #include "rayrobust/verify/tally.hpp"
@@ -80,8 +83,17 @@ inline void describe_nonfinite_input(std::ostream& out) {
 template <class Case>
 using scalar_of = std::remove_cvref_t<decltype(std::declval<Case>().ray.origin.x)>;
 
-template <class Spec>
+// The base of a one-primitive family's spec: Spec (the derived spec), its case template,
+// the oracle's verdict and the kernels' hit type.
+template <class Spec, template <class> class CaseT, class VerdictT, template <class> class HitT>
 struct PrimitiveSpec {
+  template <class T>
+  using Case = CaseT<T>;
+  using Verdict = VerdictT;
+  using Truth = PrimitiveTruth<VerdictT, Spec>;
+  template <class T>
+  using Answer = HitT<T>;
+
   // Visits every scalar of a primitive, in field order.
   template <class P, class F>
   static void for_each_scalar(P& prim, F&& f) {

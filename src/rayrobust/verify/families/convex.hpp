@@ -7,12 +7,7 @@
 #include <string_view>
 
 #include "oracle/convex_oracle.hpp"
-#include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/convex.hpp"
-#include "rayrobust/geom/ray.hpp"
-#include "rayrobust/kernels/registry.hpp"
-#include "rayrobust/policy/policy.hpp"
-#include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -39,17 +34,11 @@ inline constexpr std::string_view convex_classes[] = {
 template <fp::Scalar T>
 ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
 
-struct ConvexSpec : PrimitiveSpec<ConvexSpec> {
+struct ConvexSpec : PrimitiveSpec<ConvexSpec, ConvexCase, oracle::ConvexVerdict, kernels::ConvexHit> {
   static constexpr std::string_view name = "convex";
   static constexpr auto& classes = convex_classes;
   static constexpr auto& variants = kernels::convex_variants;
   static constexpr auto& wrong_variants = kernels::convex_wrong_variants;
-  template <class T>
-  using Case = ConvexCase<T>;
-  using Verdict = oracle::ConvexVerdict;
-  using Truth = PrimitiveTruth<Verdict, ConvexSpec>;
-  template <class T>
-  using Answer = kernels::ConvexHit<T>;
 
   // The slab policies (conservative far parameter, face tolerance) where decisions
   // turn on nearly equal parameters: rays nearly parallel to a face, and aimed at edges
@@ -103,10 +92,7 @@ struct ConvexSpec : PrimitiveSpec<ConvexSpec> {
       ++p.count;
     }
   }
-  static Verdict oracle(const geom::Ray<double>& r, const geom::ConvexPolyhedron<double>& p,
-                        const oracle::Request& q) {
-    return oracle::judge_convex(r, p, q);
-  }
+  static constexpr auto oracle = &oracle::judge_convex;
   template <class A>
   static void answer_extras_json(const A& a, nlohmann::json& j) {
     j["face"] = a.face;

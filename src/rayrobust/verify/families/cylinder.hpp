@@ -5,12 +5,7 @@
 #include <string_view>
 
 #include "oracle/cylinder_oracle.hpp"
-#include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/cylinder.hpp"
-#include "rayrobust/geom/ray.hpp"
-#include "rayrobust/kernels/registry.hpp"
-#include "rayrobust/policy/policy.hpp"
-#include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -37,17 +32,11 @@ inline constexpr std::string_view cylinder_classes[] = {
 template <fp::Scalar T>
 CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
 
-struct CylinderSpec : PrimitiveSpec<CylinderSpec> {
+struct CylinderSpec : PrimitiveSpec<CylinderSpec, CylinderCase, oracle::CylinderVerdict, kernels::CylinderHit> {
   static constexpr std::string_view name = "cylinder";
   static constexpr auto& classes = cylinder_classes;
   static constexpr auto& variants = kernels::cylinder_variants;
   static constexpr auto& wrong_variants = kernels::cylinder_wrong_variants;
-  template <class T>
-  using Case = CylinderCase<T>;
-  using Verdict = oracle::CylinderVerdict;
-  using Truth = PrimitiveTruth<Verdict, CylinderSpec>;
-  template <class T>
-  using Answer = kernels::CylinderHit<T>;
 
   // The slab policies (conservative far parameter, rim and cap tolerance) where
   // decisions turn on nearly equal parameters: rays grazing the side, nearly parallel
@@ -72,10 +61,7 @@ struct CylinderSpec : PrimitiveSpec<CylinderSpec> {
     f("axis", c.axis);
     f("radius", c.radius);
   }
-  static Verdict oracle(const geom::Ray<double>& r, const geom::Cylinder<double>& p,
-                        const oracle::Request& q) {
-    return oracle::judge_cylinder(r, p, q);
-  }
+  static constexpr auto oracle = &oracle::judge_cylinder;
   template <class A>
   static void answer_extras_json(const A& a, nlohmann::json& j) {
     j["part"] = a.part;

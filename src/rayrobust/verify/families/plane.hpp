@@ -6,12 +6,8 @@
 #include <string_view>
 
 #include "oracle/plane_verdict.hpp"
-#include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/plane.hpp"
-#include "rayrobust/geom/ray.hpp"
 #include "oracle/plane_oracle.hpp"
-#include "rayrobust/kernels/registry.hpp"
-#include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -44,7 +40,7 @@ template <oracle::PlaneSemantics semantics>
 struct PlaneSpec;
 using RayPlaneSpec = PlaneSpec<oracle::PlaneSemantics::ray>;
 using LinePlaneSpec = PlaneSpec<oracle::PlaneSemantics::line>;
-// Both families' truths and outcomes are the same; the ray family's spec classifies.
+// Both families' truths and outcomes are the same.
 using PlaneTruth = PrimitiveTruth<oracle::PlaneVerdict, RayPlaneSpec>;
 
 // The ray family's list or the line family's (lists of different lengths).
@@ -58,22 +54,17 @@ constexpr auto& pick(A& a, B& b) {
 }
 
 template <oracle::PlaneSemantics semantics>
-struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>> {
+struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>, PlaneCase, oracle::PlaneVerdict, kernels::PlaneHit> {
   static constexpr bool is_ray = semantics == oracle::PlaneSemantics::ray;
   static constexpr std::string_view name = is_ray ? "plane" : "line";
   static constexpr auto& classes = plane_classes;
   static constexpr auto& variants = pick<is_ray>(kernels::plane_variants, kernels::line_variants);
   static constexpr auto& wrong_variants =
       pick<is_ray>(kernels::plane_wrong_variants, kernels::line_wrong_variants);
-  template <class T>
-  using Case = PlaneCase<T>;
-  using Verdict = oracle::PlaneVerdict;
-  using Truth = PlaneTruth;
-  template <class T>
-  using Answer = kernels::PlaneHit<T>;
+  using Truth = PlaneTruth;  // one truth type for both families
 
   template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
+  static PlaneCase<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
     return generate_plane_case<T>(name, seed, cls, index);
   }
   template <class C>
@@ -86,8 +77,8 @@ struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>> {
     f("normal", p.normal);
     f("offset", p.offset);
   }
-  static Verdict oracle(const geom::Ray<double>& r, const geom::Plane<double>& p,
-                        const oracle::Request& q) {
+  static oracle::PlaneVerdict oracle(const geom::Ray<double>& r, const geom::Plane<double>& p,
+                                     const oracle::Request& q) {
     return oracle::judge_plane(r, p, semantics, q);
   }
   // A hit whose t is not within a factor of two of the exact t* (when t* rounds to a
@@ -102,9 +93,9 @@ struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>> {
     if (!same_point) return {Outcome::wrong_root};
     return {Outcome::correct_hit, fp::ulp_distance(a, t)};
   }
-  static void verdict_json(const Verdict&, nlohmann::json&) {}
-  static void describe_decision(const Verdict&, std::ostream&) {}
-  static void describe_exact(const Verdict& v, std::ostream& out) {
+  static void verdict_json(const oracle::PlaneVerdict&, nlohmann::json&) {}
+  static void describe_decision(const oracle::PlaneVerdict&, std::ostream&) {}
+  static void describe_exact(const oracle::PlaneVerdict& v, std::ostream& out) {
     if (!v.t_exact.empty()) out << "; t* = (d - p.n) / (u.n) = " << v.t_exact;
     out << " (" << (is_ray ? "ray: t > 0" : "line: any t") << ")";
   }

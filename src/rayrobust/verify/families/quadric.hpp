@@ -5,12 +5,7 @@
 #include <string_view>
 
 #include "oracle/quadric_oracle.hpp"
-#include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/quadric.hpp"
-#include "rayrobust/geom/ray.hpp"
-#include "rayrobust/kernels/registry.hpp"
-#include "rayrobust/policy/policy.hpp"
-#include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -38,17 +33,11 @@ QuadricCase<T> generate_quadric_case(std::uint64_t seed, std::string_view cls, s
 
 inline constexpr const char* coefficient_names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "J", "K"};
 
-struct QuadricSpec : PrimitiveSpec<QuadricSpec> {
+struct QuadricSpec : PrimitiveSpec<QuadricSpec, QuadricCase, oracle::QuadricVerdict, kernels::QuadricHit> {
   static constexpr std::string_view name = "quadric";
   static constexpr auto& classes = quadric_classes;
   static constexpr auto& variants = kernels::quadric_variants;
   static constexpr auto& wrong_variants = kernels::quadric_wrong_variants;
-  template <class T>
-  using Case = QuadricCase<T>;
-  using Verdict = oracle::QuadricVerdict;
-  using Truth = PrimitiveTruth<Verdict, QuadricSpec>;
-  template <class T>
-  using Answer = kernels::QuadricHit<T>;
 
   template <class T>
   static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
@@ -64,10 +53,7 @@ struct QuadricSpec : PrimitiveSpec<QuadricSpec> {
   static void fields(P& q, F&& f) {
     for (std::size_t i = 0; i < geom::Quadric<double>::size; ++i) f(coefficient_names[i], q[i]);
   }
-  static Verdict oracle(const geom::Ray<double>& r, const geom::Quadric<double>& p,
-                        const oracle::Request& q) {
-    return oracle::judge_quadric(r, p, q);
-  }
+  static constexpr auto oracle = &oracle::judge_quadric;
   // An exact hit whose t rounds to infinity in T (a nearly vanishing a sends the far
   // root beyond the largest T) has no finite answer: finite_or_miss makes every kernel
   // report a miss, and either answer is accepted.

@@ -7,12 +7,7 @@
 #include <string_view>
 
 #include "oracle/sphere_oracle.hpp"
-#include "rayrobust/fp/fp.hpp"
-#include "rayrobust/geom/ray.hpp"
 #include "rayrobust/geom/sphere.hpp"
-#include "rayrobust/kernels/registry.hpp"
-#include "rayrobust/policy/policy.hpp"
-#include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -41,18 +36,12 @@ inline constexpr std::string_view sphere_classes[] = {
 template <fp::Scalar T>
 SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
 
-struct SphereSpec : PrimitiveSpec<SphereSpec> {
+struct SphereSpec : PrimitiveSpec<SphereSpec, SphereCase, oracle::SphereVerdict, kernels::SphereHit> {
   static constexpr std::string_view name = "sphere";
   static constexpr auto& generated_classes = sphere_classes;
   static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::sphere_variants;
   static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;
-  template <class T>
-  using Case = SphereCase<T>;
-  using Verdict = oracle::SphereVerdict;
-  using Truth = PrimitiveTruth<Verdict, SphereSpec>;
-  template <class T>
-  using Answer = kernels::SphereHit<T>;
 
   // Policies apply to the secondary class only (primary sphere rays are not swept).
   static bool policy_applies(policy::Kind k, std::string_view cls) {
@@ -77,10 +66,7 @@ struct SphereSpec : PrimitiveSpec<SphereSpec> {
     f("centre", s.centre);
     f("radius", s.radius);
   }
-  static Verdict oracle(const geom::Ray<double>& r, const geom::Sphere<double>& s,
-                        const oracle::Request& q) {
-    return oracle::judge_sphere(r, s, q);
-  }
+  static constexpr auto oracle = &oracle::judge_sphere;
   static void verdict_json(const Verdict& v, nlohmann::json& j) { j["root"] = v.root; }
   static void describe_decision(const Verdict& v, std::ostream& out) {
     if (v.decision == oracle::Decision::hit)

@@ -1,12 +1,10 @@
-// The triangle family: the truth of a mesh, outcomes, case files and registration.
+// The triangle family: the truth of a mesh, outcomes and case files.
 #include "rayrobust/verify/families/triangle.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include "oracle/triangle_oracle.hpp"
-#include "rayrobust/verify/family_impl.hpp"
-#include "rayrobust/verify/secondary/triangle.hpp"
 
 namespace rayrobust::verify {
 
@@ -150,13 +148,6 @@ template nlohmann::json TriangleSpec::case_to_json<double>(const TriangleCase<do
 std::variant<TriangleCase<float>, TriangleCase<double>> TriangleSpec::case_from_json(const nlohmann::json& j) {
   if (case_header(j).scalar == "float") return triangle_case_from<float>(j);
   return triangle_case_from<double>(j);
-}
-
-static_assert(FamilySpec<TriangleSpec>);
-
-const Family& triangle_family() {
-  static const FamilyImpl<TriangleSpec> family;
-  return family;
 }
 
 }  // namespace rayrobust::verify
