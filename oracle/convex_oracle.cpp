@@ -111,183 +111,226 @@ std::optional<int> rank_of(const Lifted<N>& q, const std::array<int, max_faces>&
   return 1;
 }
 
-// The decision procedure (first match, convex_verdict.hpp) for u != 0; false when N
-// cannot settle it. `out` must be freshly constructed.
+// The signs of s_i and g_i, I = [lo, hi] with the smallest indices attaining its ends,
+// and what the parallel faces and the origin's slacks say.
 template <class N>
-bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
+struct Span {
   std::array<int, max_faces> ss{}, sg{};
+  int f = -1, b = -1;
+  N lo{0}, hi{0};
+  bool violated = false, coplanar = false, origin_in = true, origin_on = false;
+  int lo_vs_hi = -1;  // sign of lo - hi; -1 when either is infinite
+  int hi_sign = 1;
+};
+
+// False when N cannot settle a sign or the order of two alphas.
+template <class N>
+bool span(const Lifted<N>& q, Span<N>& I) {
   for (std::size_t i = 0; i < q.count; ++i) {
     RAYROBUST_TRY(a, sign_of(q.s[i]));
     RAYROBUST_TRY(c, sign_of(q.g[i]));
-    ss[i] = *a;
-    sg[i] = *c;
+    I.ss[i] = *a;
+    I.sg[i] = *c;
   }
-  // lo, hi and the smallest indices attaining them.
-  int f = -1, b = -1;
-  N lo(0), hi(0);
   for (std::size_t i = 0; i < q.count; ++i) {
-    if (ss[i] == 0) continue;
+    if (I.ss[i] == 0) continue;
     const N alpha = q.g[i] / q.s[i];
-    if (ss[i] < 0) {
-      if (f >= 0) {
-        RAYROBUST_TRY(c, sign_of(alpha - lo));
+    if (I.ss[i] < 0) {
+      if (I.f >= 0) {
+        RAYROBUST_TRY(c, sign_of(alpha - I.lo));
         if (*c <= 0) continue;
       }
-      f = static_cast<int>(i);
-      lo = alpha;
+      I.f = static_cast<int>(i);
+      I.lo = alpha;
     } else {
-      if (b >= 0) {
-        RAYROBUST_TRY(c, sign_of(alpha - hi));
+      if (I.b >= 0) {
+        RAYROBUST_TRY(c, sign_of(alpha - I.hi));
         if (*c >= 0) continue;
       }
-      b = static_cast<int>(i);
-      hi = alpha;
+      I.b = static_cast<int>(i);
+      I.hi = alpha;
     }
   }
-  plan.f = f;
-  plan.b = b;
-  bool violated = false, coplanar = false, origin_in = true, origin_on = false;
   for (std::size_t i = 0; i < q.count; ++i) {
-    violated |= ss[i] == 0 && sg[i] < 0;
-    coplanar |= q.real[i] && ss[i] == 0 && sg[i] == 0;
-    origin_in &= sg[i] >= 0;
-    origin_on |= q.real[i] && sg[i] == 0;
+    I.violated |= I.ss[i] == 0 && I.sg[i] < 0;
+    I.coplanar |= q.real[i] && I.ss[i] == 0 && I.sg[i] == 0;
+    I.origin_in &= I.sg[i] >= 0;
+    I.origin_on |= q.real[i] && I.sg[i] == 0;
   }
-  int lo_vs_hi = -1;  // sign of lo - hi; -1 when either is infinite
-  if (f >= 0 && b >= 0) {
-    RAYROBUST_TRY(c, sign_of(lo - hi));
-    lo_vs_hi = *c;
+  if (I.f >= 0 && I.b >= 0) {
+    RAYROBUST_TRY(c, sign_of(I.lo - I.hi));
+    I.lo_vs_hi = *c;
   }
-  int hi_sign = 1;
-  if (b >= 0) {
-    RAYROBUST_TRY(c, sign_of(hi));
-    hi_sign = *c;
+  if (I.b >= 0) {
+    RAYROBUST_TRY(c, sign_of(I.hi));
+    I.hi_sign = *c;
   }
-  const auto sine = [&](int i) {  // bucket of sine_i
-    return sqrt_bucket_of(N(q.s[i] * q.s[i]), N(q.uu * q.nn[i]));
-  };
-  const auto sine_value = [&](int i) {
-    return std::sqrt(approx_magnitude(N(q.s[i] * q.s[i]), N(q.uu * q.nn[i])));
-  };
+  return true;
+}
+
+// The margin's terms over N; each add_ is false when N cannot settle its bucket.
+template <class N>
+struct Terms {
+  const Lifted<N>& q;
+  const Span<N>& I;
   Margin m;
+
+  std::optional<int> sine(int i) const {  // bucket of sine_i
+    return sqrt_bucket_of(N(q.s[i] * q.s[i]), N(q.uu * q.nn[i]));
+  }
+  double sine_value(int i) const {
+    return std::sqrt(approx_magnitude(N(q.s[i] * q.s[i]), N(q.uu * q.nn[i])));
+  }
   // gap = (hi - lo) / (|lo| + |hi|), or 1.
-  const auto add_gap = [&]() -> bool {
-    if (f < 0 || b < 0) {
+  bool add_gap() {
+    if (I.f < 0 || I.b < 0) {
       m.min_with(0, 1);
       return true;
     }
-    const N num = hi - lo, den = magnitude(lo) + magnitude(hi);
+    const N num = I.hi - I.lo, den = magnitude(I.lo) + magnitude(I.hi);
     RAYROBUST_TRY(bg, bucket_of(num, den));
     m.min_with(*bg, approx_magnitude(num, den));
     return true;
-  };
-  const auto add_slack = [&](int i) -> bool {
+  }
+  bool add_slack(int i) {
     RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
     m.min_with(*bs, approx_magnitude(q.g[i], q.w[i]));
     return true;
-  };
-  const auto add_sine = [&](int i) -> bool {
+  }
+  bool add_sine(int i) {
     RAYROBUST_TRY(bs, sine(i));
     m.min_with(*bs, sine_value(i));
     return true;
-  };
-
-  if (coplanar && !violated && lo_vs_hi <= 0 && hi_sign > 0) {
-    out.decision = Decision::boundary;
-    out.boundary = BoundaryKind::coplanar;
-    return true;
   }
-  if (origin_in && origin_on) {
-    out.decision = Decision::boundary;
-    out.boundary = BoundaryKind::origin;
-    plan.t = End::zero;
-    return true;
-  }
-  if (violated) {
+  // A parallel face is violated: the largest slack among the violated faces.
+  bool add_violations() {
     for (std::size_t i = 0; i < q.count; ++i) {
-      if (ss[i] != 0 || sg[i] >= 0) continue;
+      if (I.ss[i] != 0 || I.sg[i] >= 0) continue;
       RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
       m.max_with(*bs, approx_magnitude(q.g[i], q.w[i]));
     }
-    out.decision = Decision::miss;
-    out.margin_bucket = m.bucket;
-    out.margin = -m.value;
     return true;
   }
-  if (lo_vs_hi > 0) {
-    if (!add_gap() || !add_sine(f) || !add_sine(b)) return false;
-    out.decision = Decision::miss;
-    out.margin_bucket = m.bucket;
-    out.margin = -m.value;
-    return true;
-  }
-  if (hi_sign < 0) {
-    if (!add_slack(b)) return false;
-    out.decision = Decision::miss;
-    out.margin_bucket = m.bucket;
-    out.margin = -m.value;
-    return true;
-  }
-  if (lo_vs_hi == 0) {
-    std::array<int, max_faces> active{};
-    int k = 0;
-    for (std::size_t i = 0; i < q.count; ++i) {
-      if (ss[i] == 0) continue;
-      RAYROBUST_TRY(c, sign_of(q.g[i] / q.s[i] - lo));
-      if (*c == 0) active[k++] = static_cast<int>(i);
-    }
-    RAYROBUST_TRY(rank, rank_of(q, active, k));
-    out.decision = Decision::boundary;
-    out.boundary = *rank == 3 ? BoundaryKind::vertex
-                              : (*rank == 2 ? BoundaryKind::edge : BoundaryKind::degenerate);
-    plan.t = End::lo;
-    return true;
-  }
-  int lo_sign = -1;
-  if (f >= 0) {
-    RAYROBUST_TRY(c, sign_of(lo));
-    lo_sign = *c;
-  }
-  if (lo_sign > 0) {
-    if (!add_gap() || !add_slack(f) || !add_sine(f)) return false;
-    if (b >= 0 && (!add_slack(b) || !add_sine(b))) return false;
+  // Entering: min(gap, slack_f, sine_f, slack_b, sine_b) and, for every real face,
+  // max(slack_i, sine_i) with the zero ones left out.
+  bool add_entering() {
+    if (!add_gap() || !add_slack(I.f) || !add_sine(I.f)) return false;
+    if (I.b >= 0 && (!add_slack(I.b) || !add_sine(I.b))) return false;
     for (std::size_t i = 0; i < q.count; ++i) {
       if (!q.real[i]) continue;
-      Margin larger;  // max(slack_i, sine_i), the zero ones left out
-      if (sg[i] != 0) {
+      Margin larger;
+      if (I.sg[i] != 0) {
         RAYROBUST_TRY(bs, bucket_of(q.g[i], q.w[i]));
         larger.max_with(*bs, approx_magnitude(q.g[i], q.w[i]));
       }
-      if (ss[i] != 0) {
+      if (I.ss[i] != 0) {
         RAYROBUST_TRY(bs, sine(static_cast<int>(i)));
         larger.max_with(*bs, sine_value(static_cast<int>(i)));
       }
       m.min_with(larger.bucket, larger.value);
     }
-    out.decision = Decision::hit;
-    out.entering = true;
-    out.face = f;
-    out.margin_bucket = m.bucket;
-    out.margin = m.value;
+    return true;
+  }
+  // The origin strictly inside: depth, the smallest slack over the real faces (or 1).
+  bool add_depth() {
+    for (std::size_t i = 0; i < q.count; ++i)
+      if (q.real[i] && !add_slack(static_cast<int>(i))) return false;
+    if (!m.set) m.min_with(0, 1);
+    return true;
+  }
+};
+
+// lo == hi: the boundary the faces through p + lo u name by the rank of their normals.
+template <class N>
+std::optional<BoundaryKind> through_point(const Lifted<N>& q, const Span<N>& I) {
+  std::array<int, max_faces> active{};
+  int k = 0;
+  for (std::size_t i = 0; i < q.count; ++i) {
+    if (I.ss[i] == 0) continue;
+    const auto c = sign_of(q.g[i] / q.s[i] - I.lo);
+    if (!c) return std::nullopt;
+    if (*c == 0) active[k++] = static_cast<int>(i);
+  }
+  const auto rank = rank_of(q, active, k);
+  if (!rank) return std::nullopt;
+  return *rank == 3 ? BoundaryKind::vertex
+                    : (*rank == 2 ? BoundaryKind::edge : BoundaryKind::degenerate);
+}
+
+void set_margin(ConvexVerdict& out, Decision d, const Margin& m, double sign_of_margin) {
+  out.decision = d;
+  out.margin_bucket = m.bucket;
+  out.margin = sign_of_margin * m.value;
+}
+
+void set_boundary(ConvexVerdict& out, BoundaryKind kind) {
+  out.decision = Decision::boundary;
+  out.boundary = kind;
+}
+
+// The decision procedure (first match, convex_verdict.hpp) for u != 0; false when N
+// cannot settle it. `out` must be freshly constructed.
+template <class N>
+bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
+  Span<N> I;
+  if (!span(q, I)) return false;
+  plan.f = I.f;
+  plan.b = I.b;
+  Terms<N> terms{q, I, Margin{}};
+  if (I.coplanar && !I.violated && I.lo_vs_hi <= 0 && I.hi_sign > 0) {
+    set_boundary(out, BoundaryKind::coplanar);
+    return true;
+  }
+  if (I.origin_in && I.origin_on) {
+    set_boundary(out, BoundaryKind::origin);
+    plan.t = End::zero;
+    return true;
+  }
+  if (I.violated) {
+    if (!terms.add_violations()) return false;
+    set_margin(out, Decision::miss, terms.m, -1);
+    return true;
+  }
+  if (I.lo_vs_hi > 0) {
+    if (!terms.add_gap() || !terms.add_sine(I.f) || !terms.add_sine(I.b)) return false;
+    set_margin(out, Decision::miss, terms.m, -1);
+    return true;
+  }
+  if (I.hi_sign < 0) {
+    if (!terms.add_slack(I.b)) return false;
+    set_margin(out, Decision::miss, terms.m, -1);
+    return true;
+  }
+  if (I.lo_vs_hi == 0) {
+    RAYROBUST_TRY(kind, through_point(q, I));
+    set_boundary(out, *kind);
     plan.t = End::lo;
-    if (b >= 0) plan.other = End::hi;
+    return true;
+  }
+  int lo_sign = -1;
+  if (I.f >= 0) {
+    RAYROBUST_TRY(c, sign_of(I.lo));
+    lo_sign = *c;
+  }
+  if (lo_sign > 0) {
+    if (!terms.add_entering()) return false;
+    set_margin(out, Decision::hit, terms.m, 1);
+    out.entering = true;
+    out.face = I.f;
+    plan.t = End::lo;
+    if (I.b >= 0) plan.other = End::hi;
     return true;
   }
   // The origin is strictly inside.
-  for (std::size_t i = 0; i < q.count; ++i)
-    if (q.real[i] && !add_slack(static_cast<int>(i))) return false;
-  if (!m.set) m.min_with(0, 1);
-  out.margin_bucket = m.bucket;
-  if (b < 0) {
-    out.decision = Decision::miss;
-    out.margin = -m.value;
+  if (!terms.add_depth()) return false;
+  if (I.b < 0) {
+    set_margin(out, Decision::miss, terms.m, -1);
     return true;
   }
-  out.decision = Decision::hit;
-  out.face = b;
-  out.margin = m.value;
+  set_margin(out, Decision::hit, terms.m, 1);
+  out.face = I.b;
   plan.t = End::hi;
-  if (f >= 0) plan.other = End::lo;
+  if (I.f >= 0) plan.other = End::lo;
   return true;
 }
 

@@ -74,16 +74,80 @@ struct Plan {
   Root t = Root::none, other = Root::none;
 };
 
+// |O| = |c| / S_c, the origin's relative distance from the surface: bucket and display.
+struct OriginTerm {
+  int bucket;
+  double value;
+};
+
+void set_margin(QuadricVerdict& out, int sign, int bucket, double value) {
+  out.margin_bucket = bucket;
+  out.margin = sign * std::abs(value);
+}
+
+// a == 0, b != 0: the root -c / b; margin +-min(|O|, |L|).
+template <class N>
+bool resolve_linear(const Quantities<N>& q, int sb, int sc, OriginTerm o, QuadricVerdict& out,
+                    Plan& plan) {
+  const auto bl = bucket_of(q.b, q.s_b);
+  if (!bl) return false;
+  const bool ahead = sb != sc;  // -c / b > 0
+  out.decision = ahead ? Decision::hit : Decision::miss;
+  out.root = ahead ? 1 : 0;
+  const bool o_smaller = o.bucket <= *bl;
+  set_margin(out, ahead ? 1 : -1, o_smaller ? o.bucket : *bl,
+             o_smaller ? o.value : display(q.b, q.s_b));
+  plan = ahead ? Plan{Root::linear, Root::none} : Plan{Root::none, Root::linear};
+  return true;
+}
+
+// a != 0, c != 0, disc >= 0: the real roots against the origin.
+template <class N>
+bool resolve_real_roots(const Quantities<N>& q, int sa, int sb, int sc, bool tangent, OriginTerm o,
+                        QuadricVerdict& out, Plan& plan) {
+  const int sx = -sb * sa;  // sign of X = -b / 2a
+  if (tangent) {
+    plan.other = Root::x;
+    if (sx > 0) {
+      out.decision = Decision::boundary;
+      out.boundary = BoundaryKind::tangent;
+      plan.t = Root::x;
+      return true;
+    }
+    out.decision = Decision::miss;
+    set_margin(out, -1, o.bucket, o.value);
+    return true;
+  }
+  if (sc * sa < 0) {  // a root on each side of the origin
+    out.decision = Decision::hit;
+    out.root = 2;
+    set_margin(out, 1, o.bucket, o.value);
+    plan = {Root::far, Root::near};
+    return true;
+  }
+  if (sx > 0) {  // both roots ahead
+    const auto bn = bucket_of(q.disc, q.disc_scale);
+    if (!bn) return false;
+    out.decision = Decision::hit;
+    out.root = 1;
+    const bool n_smaller = *bn < o.bucket;
+    set_margin(out, 1, n_smaller ? *bn : o.bucket,
+               n_smaller ? display(q.disc, q.disc_scale) : o.value);
+    plan = {Root::near, Root::far};
+    return true;
+  }
+  out.decision = Decision::miss;  // both roots behind
+  set_margin(out, -1, o.bucket, o.value);
+  plan.other = Root::far;
+  return true;
+}
+
 // The decision procedure (first match, quadric_verdict.hpp) once u != 0; false when N
 // cannot settle it. `out` must be freshly constructed.
 template <class N>
 bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
   const auto sa = sign_of(q.a), sb = sign_of(q.b), sc = sign_of(q.c);
   if (!sa || !sb || !sc) return false;
-  const auto set_margin = [&](int sign, std::optional<int> bucket, double value) {
-    out.margin_bucket = *bucket;
-    out.margin = sign * std::abs(value);
-  };
   if (*sa == 0 && *sb == 0 && *sc == 0) {
     out.decision = Decision::boundary;
     out.boundary = BoundaryKind::coplanar;
@@ -97,66 +161,23 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
   }
   const auto bo = bucket_of(q.c, q.s_c);
   if (!bo) return false;
-  const double o = display(q.c, q.s_c);
+  const OriginTerm o{*bo, display(q.c, q.s_c)};
   if (*sa == 0 && *sb == 0) {
     out.decision = Decision::miss;
-    set_margin(-1, bo, o);
+    set_margin(out, -1, o.bucket, o.value);
     return true;
   }
-  if (*sa == 0) {  // linear
-    const auto bl = bucket_of(q.b, q.s_b);
-    if (!bl) return false;
-    const bool ahead = *sb != *sc;  // -c / b > 0
-    out.decision = ahead ? Decision::hit : Decision::miss;
-    out.root = ahead ? 1 : 0;
-    const bool o_smaller = *bo <= *bl;
-    set_margin(ahead ? 1 : -1, o_smaller ? bo : bl, o_smaller ? o : display(q.b, q.s_b));
-    plan = ahead ? Plan{Root::linear, Root::none} : Plan{Root::none, Root::linear};
-    return true;
-  }
+  if (*sa == 0) return resolve_linear(q, *sb, *sc, o, out, plan);
   const auto sd = sign_of(q.disc);
   if (!sd) return false;
   if (*sd < 0) {
     const auto bn = bucket_of(q.disc, q.disc_scale);
     if (!bn) return false;
     out.decision = Decision::miss;
-    set_margin(-1, bn, display(q.disc, q.disc_scale));
+    set_margin(out, -1, *bn, display(q.disc, q.disc_scale));
     return true;
   }
-  const int sx = -*sb * *sa;  // sign of X = -b / 2a
-  if (*sd == 0) {
-    plan.other = Root::x;
-    if (sx > 0) {
-      out.decision = Decision::boundary;
-      out.boundary = BoundaryKind::tangent;
-      plan.t = Root::x;
-      return true;
-    }
-    out.decision = Decision::miss;
-    set_margin(-1, bo, o);
-    return true;
-  }
-  if (*sc * *sa < 0) {  // a root on each side of the origin
-    out.decision = Decision::hit;
-    out.root = 2;
-    set_margin(1, bo, o);
-    plan = {Root::far, Root::near};
-    return true;
-  }
-  if (sx > 0) {  // both roots ahead
-    const auto bn = bucket_of(q.disc, q.disc_scale);
-    if (!bn) return false;
-    out.decision = Decision::hit;
-    out.root = 1;
-    const bool n_smaller = *bn < *bo;
-    set_margin(1, n_smaller ? bn : bo, n_smaller ? display(q.disc, q.disc_scale) : o);
-    plan = {Root::near, Root::far};
-    return true;
-  }
-  out.decision = Decision::miss;  // both roots behind
-  set_margin(-1, bo, o);
-  plan.other = Root::far;
-  return true;
+  return resolve_real_roots(q, *sa, *sb, *sc, *sd == 0, o, out, plan);
 }
 
 // --- Roots from the intervals --------------------------------------------------------

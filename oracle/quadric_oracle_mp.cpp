@@ -52,26 +52,17 @@ Lifted lift(const std::array<Dyadic, 16>& d, long e_min) {
   const std::array<Int, 6> c3 = {A * px * px, B * py * py, C * pz * pz,
                                  D * px * py, E * px * pz, F * py * pz};
   const std::array<Int, 3> c2 = {G * px, H * py, J * pz};
-  for (const Int& t : b3) {
-    const Int v = term(t, 3);
-    l.b += v;
-    l.s_b += abs(v);
-  }
-  for (const Int& t : b2) {
-    const Int v = term(t, 2);
-    l.b += v;
-    l.s_b += abs(v);
-  }
-  for (const Int& t : c3) {
-    const Int v = term(t, 3);
-    l.c += v;
-    l.s_c += abs(v);
-  }
-  for (const Int& t : c2) {
-    const Int v = term(t, 2);
-    l.c += v;
-    l.s_c += abs(v);
-  }
+  const auto add = [&](Int& sum, Int& scale, const auto& terms, int degree) {
+    for (const Int& t : terms) {
+      const Int v = term(t, degree);
+      sum += v;
+      scale += abs(v);
+    }
+  };
+  add(l.b, l.s_b, b3, 3);
+  add(l.b, l.s_b, b2, 2);
+  add(l.c, l.s_c, c3, 3);
+  add(l.c, l.s_c, c2, 2);
   const Int k = term(K, 1);
   l.c += k;
   l.s_c += abs(k);
@@ -83,70 +74,54 @@ T nan() {
   return std::numeric_limits<T>::quiet_NaN();
 }
 
-}  // namespace
+// The sixteen inputs, in the order of `lift`.
+std::array<double, 16> inputs(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric) {
+  return {ray.origin.x,    ray.origin.y,    ray.origin.z, ray.direction.x,
+          ray.direction.y, ray.direction.z, quadric.A,    quadric.B,
+          quadric.C,       quadric.D,       quadric.E,    quadric.F,
+          quadric.G,       quadric.H,       quadric.J,    quadric.K};
+}
 
-QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric,
-                             const Request& request) {
-  const std::array<double, 16> x = {ray.origin.x,    ray.origin.y,    ray.origin.z, ray.direction.x,
-                                    ray.direction.y, ray.direction.z, quadric.A,    quadric.B,
-                                    quadric.C,       quadric.D,       quadric.E,    quadric.F,
-                                    quadric.G,       quadric.H,       quadric.J,    quadric.K};
-  for (double v : x) {
-    if (!std::isfinite(v)) {
-      throw std::invalid_argument("rayrobust::oracle::mp::judge_quadric: non-finite input");
-    }
-  }
+// The values a t or other root can take, rounded.
+enum class Root { none, zero, x, minus_b_over_a, linear, near, far };
+
+// The verdict being written from the lifted a, b, c (u != 0).
+struct Judgement {
+  const Lifted& l;
+  const Request& request;
   QuadricVerdict verdict = fresh<QuadricVerdict>();
-  const auto& u = ray.direction;
-  if (u.x == 0 && u.y == 0 && u.z == 0) {
-    verdict.decision = Decision::boundary;
-    verdict.boundary = BoundaryKind::degenerate;
-    return verdict;
-  }
-
-  std::array<Dyadic, 16> d{};
-  long e_min = std::numeric_limits<long>::max();
-  for (std::size_t k = 0; k < 16; ++k) {
-    d[k] = decompose(x[k]);
-    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
-  }
-  const Lifted l = lift(d, e_min);
-  const Int& a = l.a;
-  const Int& b = l.b;
-  const Int& c = l.c;
+  const Int &a = l.a, &b = l.b, &c = l.c;
   const Int four_ac = 4 * a * c;
   const Int disc = b * b - four_ac;
   const Int disc_scale = b * b + abs(four_ac);
-  if (request.exact_strings) {
-    // The lifted a, b, c share one power-of-two factor 2^s with the true ones; it is
-    // recovered from the shift of a degree-3 monomial: a_true = a 2^(3E) / 2^(shift3).
-    const long s = 3 * e_min - 3 * std::max(e_min, 0L);
-    const auto exact = [&](const Int& v) {
-      return s >= 0 ? fraction(shifted(v, s), Int(1)) : fraction(v, shifted(Int(1), -s));
-    };
-    verdict.a_exact = exact(a);
-    verdict.b_exact = exact(b);
-    verdict.c_exact = exact(c);
-  }
-
-  const auto bucket = [](const Int& num, const Int& den) {
-    return static_cast<int>(floor_log2(Int(abs(num)), den));
-  };
-  const auto value = [](const Int& num, const Int& den) {
-    return round_quotient<double>(false, Int(abs(num)), den);
-  };
-  const auto set_margin = [&](int sign, const Int& num, const Int& den) {
-    verdict.margin_bucket = bucket(num, den);
-    verdict.margin = sign * value(num, den);
-  };
-
-  // The values a t or other root can take, rounded.
-  enum class Root { none, zero, x, minus_b_over_a, linear, near, far };
-  const int sa = a.sign();
+  const int sa = a.sign(), sb = b.sign(), sc = c.sign();
   // Roots (A -+ sqrt(disc)) / (2|a|) with A = -b sign(a): the smaller first.
   const Int signed_minus_b = sa < 0 ? b : Int(-b);
   const Int two_abs_a = 2 * abs(a);
-  const auto rounded = [&]<class T>(Root which) -> T {
+
+  Judgement(const Lifted& lifted, const Request& r) : l(lifted), request(r) {}
+
+  static int bucket(const Int& num, const Int& den) {
+    return static_cast<int>(floor_log2(Int(abs(num)), den));
+  }
+  static double value(const Int& num, const Int& den) {
+    return round_quotient<double>(false, Int(abs(num)), den);
+  }
+  void set_margin(int sign, const Int& num, const Int& den) {
+    verdict.margin_bucket = bucket(num, den);
+    verdict.margin = sign * value(num, den);
+  }
+  void boundary(BoundaryKind kind) {
+    verdict.decision = Decision::boundary;
+    verdict.boundary = kind;
+  }
+  void hit(int root) {
+    verdict.decision = Decision::hit;
+    verdict.root = root;
+  }
+
+  template <class T>
+  T rounded(Root which) const {
     switch (which) {
       case Root::none:
         return nan<T>();
@@ -164,28 +139,18 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
         return round_root<T>(signed_minus_b, +1, disc, two_abs_a);
     }
     return nan<T>();
-  };
-  const auto set = [&](Root t, Root other) {
-    if (t != Root::none && request.t_double)
-      verdict.t_double = rounded.template operator()<double>(t);
-    if (t != Root::none && request.t_float) verdict.t_float = rounded.template operator()<float>(t);
+  }
+  void set(Root t, Root other) {
+    if (t != Root::none && request.t_double) verdict.t_double = rounded<double>(t);
+    if (t != Root::none && request.t_float) verdict.t_float = rounded<float>(t);
     if (other != Root::none) {
-      verdict.other_double = rounded.template operator()<double>(other);
-      verdict.other_float = rounded.template operator()<float>(other);
+      verdict.other_double = rounded<double>(other);
+      verdict.other_float = rounded<float>(other);
     }
-  };
+  }
 
-  const int sb = b.sign(), sc = c.sign();
-  if (sa == 0 && sb == 0 && sc == 0) {  // the ray lies in the surface
-    verdict.decision = Decision::boundary;
-    verdict.boundary = BoundaryKind::coplanar;
-  } else if (sc == 0) {  // the origin is on the surface
-    verdict.decision = Decision::boundary;
-    verdict.boundary = BoundaryKind::origin;
-    set(Root::zero, sa != 0 ? Root::minus_b_over_a : Root::none);
-  } else if (sa == 0 && sb == 0) {  // f is a nonzero constant along the ray
-    set_margin(-1, c, l.s_c);
-  } else if (sa == 0) {  // linear: the root -c / b
+  // a == 0, b != 0: the root -c / b.
+  void linear() {
     const bool ahead = sb != sc;
     const int bo = bucket(c, l.s_c), bl = bucket(b, l.s_b);
     if (bo <= bl) {
@@ -194,33 +159,30 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
       set_margin(ahead ? 1 : -1, b, l.s_b);
     }
     if (ahead) {
-      verdict.decision = Decision::hit;
-      verdict.root = 1;
+      hit(1);
       set(Root::linear, Root::none);
     } else {
       set(Root::none, Root::linear);
     }
-  } else if (disc.sign() < 0) {
-    set_margin(-1, disc, disc_scale);
-  } else {
+  }
+
+  // a != 0, c != 0, disc >= 0: the two real roots against the origin.
+  void real_roots() {
     const int sx = -sb * sa;
     if (disc.is_zero()) {
       if (sx > 0) {
-        verdict.decision = Decision::boundary;
-        verdict.boundary = BoundaryKind::tangent;
+        boundary(BoundaryKind::tangent);
         set(Root::x, Root::x);
       } else {
         set_margin(-1, c, l.s_c);
         set(Root::none, Root::x);
       }
     } else if (sc * sa < 0) {  // one root on each side of the origin
-      verdict.decision = Decision::hit;
-      verdict.root = 2;
+      hit(2);
       set_margin(1, c, l.s_c);
       set(Root::far, Root::near);
     } else if (sx > 0) {  // both ahead
-      verdict.decision = Decision::hit;
-      verdict.root = 1;
+      hit(1);
       if (bucket(disc, disc_scale) < bucket(c, l.s_c)) {
         set_margin(1, disc, disc_scale);
       } else {
@@ -232,7 +194,68 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
       set(Root::none, Root::far);
     }
   }
-  return verdict;
+
+  // The decision, first match (oracle/quadric_verdict.hpp).
+  void decide() {
+    if (sa == 0 && sb == 0 && sc == 0) {  // the ray lies in the surface
+      boundary(BoundaryKind::coplanar);
+    } else if (sc == 0) {  // the origin is on the surface
+      boundary(BoundaryKind::origin);
+      set(Root::zero, sa != 0 ? Root::minus_b_over_a : Root::none);
+    } else if (sa == 0 && sb == 0) {  // f is a nonzero constant along the ray
+      set_margin(-1, c, l.s_c);
+    } else if (sa == 0) {
+      linear();
+    } else if (disc.sign() < 0) {
+      set_margin(-1, disc, disc_scale);
+    } else {
+      real_roots();
+    }
+  }
+};
+
+// a, b, c as exact fractions: the lifted a, b, c share one power-of-two factor 2^s with
+// the true ones; it is recovered from the shift of a degree-3 monomial:
+// a_true = a 2^(3E) / 2^(shift3).
+void write_exact_strings(const Lifted& l, long e_min, QuadricVerdict& verdict) {
+  const long s = 3 * e_min - 3 * std::max(e_min, 0L);
+  const auto exact = [&](const Int& v) {
+    return s >= 0 ? fraction(shifted(v, s), Int(1)) : fraction(v, shifted(Int(1), -s));
+  };
+  verdict.a_exact = exact(l.a);
+  verdict.b_exact = exact(l.b);
+  verdict.c_exact = exact(l.c);
+}
+
+}  // namespace
+
+QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric,
+                             const Request& request) {
+  const std::array<double, 16> x = inputs(ray, quadric);
+  for (double v : x) {
+    if (!std::isfinite(v)) {
+      throw std::invalid_argument("rayrobust::oracle::mp::judge_quadric: non-finite input");
+    }
+  }
+  const auto& u = ray.direction;
+  if (u.x == 0 && u.y == 0 && u.z == 0) {
+    QuadricVerdict verdict = fresh<QuadricVerdict>();
+    verdict.decision = Decision::boundary;
+    verdict.boundary = BoundaryKind::degenerate;
+    return verdict;
+  }
+
+  std::array<Dyadic, 16> d{};
+  long e_min = std::numeric_limits<long>::max();
+  for (std::size_t k = 0; k < 16; ++k) {
+    d[k] = decompose(x[k]);
+    if (d[k].m != 0) e_min = std::min(e_min, d[k].e);
+  }
+  const Lifted l = lift(d, e_min);
+  Judgement j(l, request);
+  if (request.exact_strings) write_exact_strings(l, e_min, j.verdict);
+  j.decide();
+  return j.verdict;
 }
 
 }  // namespace rayrobust::oracle::mp
