@@ -1,8 +1,8 @@
-// Internal to the Boost.Multiprecision oracles (triangle_oracle_mp.cpp,
-// sphere_oracle_mp.cpp): exact reading of doubles as integers, exact floor(log2) of
-// ratios, correct rounding to float and double of a / b and of (A + s sqrt(W)) / a, and
-// reduced fraction strings. Integers only: no floating-point format is used between the
-// exact value and the rounded result.
+// Internal to the Boost.Multiprecision oracles (oracle/*_oracle_mp.cpp): exact reading
+// of doubles as integers, integer vectors, exact floor(log2) of ratios, correct rounding
+// to float and double of a / b and of (A + s sqrt(W)) / a, and reduced fraction
+// strings. Integers only: no floating-point format is used between the exact value and
+// the rounded result.
 #pragma once
 
 #include <algorithm>
@@ -77,6 +77,12 @@ Int shifted(const Int& a, long s) {  // a * 2^s, s >= 0
   return a << static_cast<unsigned long>(s);
 }
 
+// A dyadic of a case as its integer d 2^-e_min (e_min <= d.e when d != 0).
+template <class Int>
+Int scaled_integer(const Dyadic& d, long e_min) {
+  return d.m == 0 ? Int(0) : shifted(Int(d.m), d.e - e_min);
+}
+
 // The integer e with 2^e <= a / b < 2^(e + 1), for a, b > 0.
 template <class Int>
 long floor_log2(const Int& a, const Int& b) {
@@ -88,6 +94,18 @@ long floor_log2(const Int& a, const Int& b) {
 
 // floor(x / 2), also for negative x (C++20: >> on a negative value is arithmetic).
 inline long floor_half(long x) { return x >> 1; }
+
+// ---- integer vectors -----------------------------------------------------------------
+
+template <class Int>
+struct IVec {
+  Int x, y, z;
+};
+
+template <class Int>
+Int dot(const IVec<Int>& a, const IVec<Int>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 // ---- correct rounding of rationals -------------------------------------------------
 

@@ -35,7 +35,7 @@ struct Lifted {
 Lifted lift(const std::array<Dyadic, 16>& d, long e_min) {
   std::array<Int, 16> w;
   for (std::size_t k = 0; k < 16; ++k) {
-    w[k] = d[k].m == 0 ? Int(0) : shifted(Int(d[k].m), d[k].e - e_min);
+    w[k] = scaled_integer<Int>(d[k], e_min);
   }
   // Shift of a monomial of degree d: (3 - d) * (-E) + 3 * max(E, 0) >= 0.
   const auto shift = [&](int degree) { return (3 - degree) * (-e_min) + 3 * std::max(e_min, 0L); };

@@ -26,42 +26,76 @@ namespace {
 
 using namespace detail;  // oracle/mp_exact.hpp
 
+// The quantities of the contract on integers: a = u.u, h = u.f, k = f.f - r^2 and
+// disc = h^2 - a k, with f = p - c.
 template <class Int>
-struct IVec {
-  Int x, y, z;
+struct Quantities {
+  Int r2, a, h, k, disc, ar2;
 };
 
+// From the integer coordinates: p, u, c (three each), then r.
 template <class Int>
-Int dot(const IVec<Int>& a, const IVec<Int>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
-// The verdict from the integer coordinates: p, u, c (three each), then r.
-template <class Int>
-SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Request& request) {
+Quantities<Int> quantities(const std::array<Dyadic, 10>& d, long e_min) {
   std::array<Int, 10> w;
-  for (std::size_t k = 0; k < 10; ++k) {
-    w[k] = d[k].m == 0 ? Int(0) : shifted(Int(d[k].m), d[k].e - e_min);
-  }
+  for (std::size_t k = 0; k < 10; ++k) w[k] = scaled_integer<Int>(d[k], e_min);
   const IVec<Int> u{w[3], w[4], w[5]};
   const IVec<Int> f{w[0] - w[6], w[1] - w[7], w[2] - w[8]};  // p - c
-  const Int r2 = w[9] * w[9];
+  Quantities<Int> q;
+  q.r2 = w[9] * w[9];
+  q.a = dot(u, u);                 // > 0
+  q.h = dot(u, f);                 // b = 2h
+  q.k = dot(f, f) - q.r2;          // sign of O
+  q.disc = q.h * q.h - q.a * q.k;  // sign of D; Z = disc / a^2
+  q.ar2 = q.a * q.r2;
+  return q;
+}
 
-  const Int a = dot(u, u);         // > 0
-  const Int h = dot(u, f);         // b = 2h
-  const Int k = dot(f, f) - r2;    // sign of O
-  const Int disc = h * h - a * k;  // sign of D; Z = disc / a^2
-  const Int ar2 = a * r2;
+template <class Int>
+int bucket(const Int& num, const Int& den) {  // floor(log2 |num| / den), num != 0
+  return static_cast<int>(floor_log2(Int(abs(num)), den));
+}
+template <class Int>
+double value(const Int& num, const Int& den) {  // |num| / den for display
+  return round_quotient<double>(false, Int(abs(num)), den);
+}
 
+// The values a t or other root can take, roots (A -+ sqrt(disc)) / a with A = -h.
+enum class Root { near, far, x, twice_x, zero };
+
+template <class T, class Int>
+T rounded(const Quantities<Int>& q, Root which) {
+  const Int A = -q.h;
+  switch (which) {
+    case Root::near:
+      return round_root<T>(A, -1, q.disc, q.a);
+    case Root::far:
+      return round_root<T>(A, +1, q.disc, q.a);
+    case Root::x:
+      return round_quotient<T>(A.sign() < 0, Int(abs(A)), q.a);
+    case Root::twice_x:
+      return round_quotient<T>(A.sign() < 0, Int(abs(A)), q.a, 1);
+    case Root::zero:
+      break;
+  }
+  return T(0);
+}
+
+// The Request's scalars gate t and the other root alike.
+template <class Int>
+void set_roots(const Quantities<Int>& q, const Request& request, Root t, Root other,
+               SphereVerdict& verdict) {
+  const bool has_t = verdict.decision != Decision::miss;
+  if (has_t && request.t_double) verdict.t_double = rounded<double>(q, t);
+  if (has_t && request.t_float) verdict.t_float = rounded<float>(q, t);
+  if (request.t_double) verdict.other_double = rounded<double>(q, other);
+  if (request.t_float) verdict.other_float = rounded<float>(q, other);
+}
+
+template <class Int>
+SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Request& request) {
+  const Quantities<Int> q = quantities<Int>(d, e_min);
+  const Int &a = q.a, &h = q.h, &k = q.k, &disc = q.disc, &r2 = q.r2, &ar2 = q.ar2;
   SphereVerdict verdict = fresh<SphereVerdict>();
-
-  auto bucket = [](const Int& num, const Int& den) {  // floor(log2 |num| / den), num != 0
-    return static_cast<int>(floor_log2(Int(abs(num)), den));
-  };
-  auto value = [](const Int& num, const Int& den) {  // |num| / den for display
-    return round_quotient<double>(false, Int(abs(num)), den);
-  };
-
   if (disc.sign() < 0) {  // D < 0: the line misses the sphere; Z < 0, no roots
     verdict.margin_bucket = bucket(disc, ar2);
     verdict.margin = -value(disc, ar2);
@@ -73,32 +107,7 @@ SphereVerdict judge_exact(const std::array<Dyadic, 10>& d, long e_min, const Req
     verdict.x_exact = fraction(Int(-h), a);
     verdict.z_exact = fraction(disc, Int(a * a));
   }
-  const Int A = -h;  // roots (A -+ sqrt(disc)) / a
-  enum class Root { near, far, x, twice_x, zero };
-  auto set = [&](Root t, Root other) {
-    auto rounded = [&]<class T>(Root which) -> T {
-      switch (which) {
-        case Root::near:
-          return round_root<T>(A, -1, disc, a);
-        case Root::far:
-          return round_root<T>(A, +1, disc, a);
-        case Root::x:
-          return round_quotient<T>(A.sign() < 0, Int(abs(A)), a);
-        case Root::twice_x:
-          return round_quotient<T>(A.sign() < 0, Int(abs(A)), a, 1);
-        case Root::zero:
-          break;
-      }
-      return T(0);
-    };
-    // The Request's scalars gate t and the other root alike.
-    const bool has_t = verdict.decision != Decision::miss;
-    if (has_t && request.t_double) verdict.t_double = rounded.template operator()<double>(t);
-    if (has_t && request.t_float) verdict.t_float = rounded.template operator()<float>(t);
-    if (request.t_double) verdict.other_double = rounded.template operator()<double>(other);
-    if (request.t_float) verdict.other_float = rounded.template operator()<float>(other);
-  };
-
+  const auto set = [&](Root t, Root other) { set_roots(q, request, t, other, verdict); };
   if (k.is_zero()) {  // O == 0: the origin is on the sphere; the roots are 0 and 2X
     verdict.decision = Decision::boundary;
     verdict.boundary = BoundaryKind::origin;

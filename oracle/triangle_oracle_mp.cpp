@@ -29,11 +29,6 @@ namespace {
 using namespace detail;  // oracle/mp_exact.hpp
 
 template <class Int>
-struct IVec {
-  Int x, y, z;
-};
-
-template <class Int>
 IVec<Int> operator-(const IVec<Int>& a, const IVec<Int>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
@@ -41,11 +36,6 @@ IVec<Int> operator-(const IVec<Int>& a, const IVec<Int>& b) {
 template <class Int>
 IVec<Int> cross(const IVec<Int>& a, const IVec<Int>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
-template <class Int>
-Int dot(const IVec<Int>& a, const IVec<Int>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
 template <class Int>
@@ -117,138 +107,179 @@ bool coplanar_meets(const IVec<Int>& p, const IVec<Int>& u, const IVec<Int>& v0,
          ray_meets_segment(P, d, C, A);
 }
 
+// The case on integers: p, u and the vertices, with the plane's quantities.
+template <class Int>
+struct Case {
+  IVec<Int> p, u, v0, v1, v2;
+  IVec<Int> e01, e02, n;  // the edges from v0, n = e01 x e02
+  IVec<Int> a;            // v0 - p
+  Int num, S, nn;         // t = num / S, S = u.n, nn = n.n
+
+  // o2 = num^2 / (|n|^2 L2): its numerator and denominator.
+  std::pair<Int, Int> o_terms() const {
+    const IVec<Int> e12 = v2 - v1;
+    const Int L2 = std::max({dot(e01, e01), dot(e02, e02), dot(e12, e12)});
+    return {num * num, nn * L2};
+  }
+  // s2 = S^2 / (|u|^2 |n|^2).
+  std::pair<Int, Int> s_terms() const { return {S * S, dot(u, u) * nn}; }
+};
+
+template <class Int>
+Case<Int> integer_triangle(const std::array<Dyadic, 15>& d, long e_min) {
+  std::array<IVec<Int>, 5> w;
+  for (std::size_t k = 0; k < 15; ++k) {
+    IVec<Int>& v = w[k / 3];
+    (k % 3 == 0 ? v.x : (k % 3 == 1 ? v.y : v.z)) = scaled_integer<Int>(d[k], e_min);
+  }
+  Case<Int> c{w[0], w[1], w[2], w[3], w[4], {}, {}, {}, {}, {}, {}, {}};
+  c.e01 = c.v1 - c.v0;
+  c.e02 = c.v2 - c.v0;
+  c.n = cross(c.e01, c.e02);
+  c.a = c.v0 - c.p;
+  c.num = dot(c.n, c.a);
+  c.S = dot(c.u, c.n);
+  c.nn = dot(c.n, c.n);
+  return c;
+}
+
+template <class Int>
+long bucket_of(const std::pair<Int, Int>& x) {
+  return floor_half(floor_log2(x.first, x.second));
+}
+template <class Int>
+double value_of(const std::pair<Int, Int>& x) {
+  return sqrt_ratio(x.first, x.second);
+}
+
+// S == 0: parallel to the plane (or u == 0).
+template <class Int>
+void judge_parallel(const Case<Int>& c, TriangleVerdict& verdict) {
+  if (!c.num.is_zero()) {
+    const auto o = c.o_terms();
+    verdict.decision = Decision::miss;
+    verdict.margin_bucket = static_cast<int>(bucket_of(o));
+    verdict.margin = -value_of(o);
+    return;
+  }
+  verdict.decision =
+      coplanar_meets(c.p, c.u, c.v0, c.v1, c.v2, c.n) ? Decision::boundary : Decision::miss;
+  // A zero direction makes the "ray" the point p: a degenerate ray, not a coplanar one.
+  const bool zero_direction = is_zero(c.u);
+  verdict.boundary = verdict.decision != Decision::boundary ? BoundaryKind::none
+                     : zero_direction                       ? BoundaryKind::degenerate
+                                                            : BoundaryKind::coplanar;
+}
+
+// S != 0: the signed volumes V_i (b_i = V_i / S), the smallest b and the signs.
+template <class Int>
+struct Crossing {
+  std::array<Int, 3> V;
+  Int absS;
+  int kmin = 0, zeros = 0, b_sign = 0, t_sign = 0;
+
+  long bucket_b() const { return floor_log2(abs(V[kmin]), absS); }
+  double abs_b() const { return round_quotient<double>(false, abs(V[kmin]), absS); }
+};
+
+template <class Int>
+Crossing<Int> crossing(const Case<Int>& c) {
+  Crossing<Int> x;
+  // Signed volumes; V0 + V1 + V2 == S.
+  const IVec<Int> pb = c.v1 - c.p, pc = c.v2 - c.p;
+  x.V[0] = dot(c.u, cross(pb, pc));
+  x.V[1] = dot(c.u, cross(pc, c.a));
+  x.V[2] = c.S - x.V[0] - x.V[1];
+  // Signs relative to S > 0: b_i has the sign of sS * V_i, t that of sS * num.
+  const int sS = c.S.sign();
+  x.absS = abs(c.S);
+  for (int k = 0; k < 3; ++k) {
+    if (x.V[k].is_zero()) ++x.zeros;
+    // b_k < b_kmin  <=>  sS * V_k < sS * V_kmin
+    if (sS * x.V[k].compare(x.V[x.kmin]) < 0) x.kmin = k;
+  }
+  x.b_sign = sS * x.V[x.kmin].sign();
+  x.t_sign = sS * c.num.sign();
+  return x;
+}
+
+// The decision from the signs of t and of the smallest b; true when the answer has a
+// point (hits and boundaries at t >= 0).
+template <class Int>
+bool judge_crossing(const Case<Int>& c, const Crossing<Int>& x, TriangleVerdict& verdict) {
+  const auto miss_by_b = [&] {
+    const auto s = c.s_terms();
+    verdict.decision = Decision::miss;
+    verdict.margin_bucket = static_cast<int>(std::min(x.bucket_b(), bucket_of(s)));
+    verdict.margin = -std::min(x.abs_b(), value_of(s));
+  };
+  if (x.t_sign > 0) {
+    if (x.b_sign > 0) {
+      const auto o = c.o_terms(), s = c.s_terms();
+      verdict.decision = Decision::hit;
+      verdict.margin_bucket =
+          static_cast<int>(std::min({x.bucket_b(), bucket_of(o), bucket_of(s)}));
+      verdict.margin = std::min({x.abs_b(), value_of(o), value_of(s)});
+    } else if (x.b_sign == 0) {
+      verdict.decision = Decision::boundary;
+      verdict.boundary = x.zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge;
+    } else {
+      miss_by_b();
+    }
+    return verdict.decision != Decision::miss;
+  }
+  if (x.t_sign == 0) {
+    if (x.b_sign >= 0) {
+      verdict.decision = Decision::boundary;
+      verdict.boundary = BoundaryKind::origin;
+      return true;
+    }
+    miss_by_b();
+    return false;
+  }
+  // Behind the origin: o is violated, and |b| too when b < 0.
+  const auto o = c.o_terms(), s = c.s_terms();
+  long violated = bucket_of(o);
+  double violated_value = value_of(o);
+  if (x.b_sign < 0) {
+    violated = std::max(violated, x.bucket_b());
+    violated_value = std::max(violated_value, x.abs_b());
+  }
+  verdict.decision = Decision::miss;
+  verdict.margin_bucket = static_cast<int>(std::min(violated, bucket_of(s)));
+  verdict.margin = -std::min(violated_value, value_of(s));
+  return false;
+}
+
 // The verdict from the integer coordinates: all of the contract's arithmetic.
 template <class Int>
 TriangleVerdict judge_exact(const std::array<Dyadic, 15>& d, long e_min, const Request& request) {
-  std::array<IVec<Int>, 5> w;
-  for (std::size_t k = 0; k < 15; ++k) {
-    Int value = d[k].m == 0 ? Int(0) : shifted(Int(d[k].m), d[k].e - e_min);
-    IVec<Int>& v = w[k / 3];
-    (k % 3 == 0 ? v.x : (k % 3 == 1 ? v.y : v.z)) = std::move(value);
-  }
-  const IVec<Int>&p = w[0], &u = w[1], &v0 = w[2], &v1 = w[3], &v2 = w[4];
-
+  const Case<Int> c = integer_triangle<Int>(d, e_min);
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   TriangleVerdict verdict = fresh<TriangleVerdict>();
   verdict.barycentric = {nan, nan, nan};
-
-  const IVec<Int> e01 = v1 - v0, e02 = v2 - v0;
-  const IVec<Int> n = cross(e01, e02);
-  if (is_zero(n)) {
+  if (is_zero(c.n)) {
     verdict.decision = Decision::boundary;
     verdict.boundary = BoundaryKind::degenerate;
     return verdict;
   }
-
-  const IVec<Int> a = v0 - p;
-  const Int num = dot(n, a);  // t = num / S
-  const Int S = dot(u, n);
-  const Int nn = dot(n, n);
-  verdict.facing = S.sign();  // 0 when parallel (and, above, when degenerate)
-
-  // o2 = num^2 / (|n|^2 L2): its bucket and its display value.
-  auto o_terms = [&] {
-    const IVec<Int> e12 = v2 - v1;
-    const Int L2 = std::max({dot(e01, e01), dot(e02, e02), dot(e12, e12)});
-    return std::pair<Int, Int>{num * num, nn * L2};
-  };
-
-  if (S.is_zero()) {  // parallel to the plane (or u == 0)
-    if (!num.is_zero()) {
-      const auto [o_num, o_den] = o_terms();
-      verdict.decision = Decision::miss;
-      verdict.margin_bucket = static_cast<int>(floor_half(floor_log2(o_num, o_den)));
-      verdict.margin = -sqrt_ratio(o_num, o_den);
-    } else {
-      verdict.decision = coplanar_meets(p, u, v0, v1, v2, n) ? Decision::boundary : Decision::miss;
-      // A zero direction makes the "ray" the point p: a degenerate ray, not a coplanar one.
-      const bool zero_direction = u.x.is_zero() && u.y.is_zero() && u.z.is_zero();
-      verdict.boundary = verdict.decision != Decision::boundary ? BoundaryKind::none
-                         : zero_direction                       ? BoundaryKind::degenerate
-                                                                : BoundaryKind::coplanar;
-    }
+  verdict.facing = c.S.sign();  // 0 when parallel (and, above, when degenerate)
+  if (c.S.is_zero()) {
+    judge_parallel(c, verdict);
     return verdict;
   }
 
-  // Signed volumes; V0 + V1 + V2 == S.
-  const IVec<Int> pb = v1 - p, pc = v2 - p;
-  std::array<Int, 3> V;
-  V[0] = dot(u, cross(pb, pc));
-  V[1] = dot(u, cross(pc, a));
-  V[2] = S - V[0] - V[1];
-
-  for (int k = 0; k < 3; ++k) verdict.barycentric[k] = round_ratio<double>(V[k], S);
+  const Crossing<Int> x = crossing(c);
+  for (int k = 0; k < 3; ++k) verdict.barycentric[k] = round_ratio<double>(x.V[k], c.S);
   if (request.exact_strings) {
-    for (int k = 0; k < 3; ++k) verdict.barycentric_exact[k] = fraction(V[k], S);
+    for (int k = 0; k < 3; ++k) verdict.barycentric_exact[k] = fraction(x.V[k], c.S);
   }
-
-  // Signs relative to S > 0: b_i has the sign of sS * V_i, t that of sS * num.
-  const int sS = S.sign();
-  const Int absS = abs(S);
-  int kmin = 0, zeros = 0;
-  for (int k = 0; k < 3; ++k) {
-    if (V[k].is_zero()) ++zeros;
-    // b_k < b_kmin  <=>  sS * V_k < sS * V_kmin
-    if (sS * V[k].compare(V[kmin]) < 0) kmin = k;
-  }
-  const int b_sign = sS * V[kmin].sign();
-  const int t_sign = sS * num.sign();
-
-  auto bucket_b = [&] { return floor_log2(abs(V[kmin]), absS); };
-  auto abs_b = [&] { return round_quotient<double>(false, abs(V[kmin]), absS); };
-  auto s_terms = [&] { return std::pair<Int, Int>{S * S, dot(u, u) * nn}; };
-  auto bucket_of = [](const std::pair<Int, Int>& x) {
-    return floor_half(floor_log2(x.first, x.second));
-  };
-  auto value_of = [](const std::pair<Int, Int>& x) { return sqrt_ratio(x.first, x.second); };
-
-  bool has_point = false;
-  if (t_sign > 0) {
-    if (b_sign > 0) {
-      const auto o = o_terms(), s = s_terms();
-      verdict.decision = Decision::hit;
-      verdict.margin_bucket = static_cast<int>(std::min({bucket_b(), bucket_of(o), bucket_of(s)}));
-      verdict.margin = std::min({abs_b(), value_of(o), value_of(s)});
-    } else if (b_sign == 0) {
-      verdict.decision = Decision::boundary;
-      verdict.boundary = zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge;
-    } else {
-      const auto s = s_terms();
-      verdict.decision = Decision::miss;
-      verdict.margin_bucket = static_cast<int>(std::min(bucket_b(), bucket_of(s)));
-      verdict.margin = -std::min(abs_b(), value_of(s));
-    }
-    has_point = verdict.decision != Decision::miss;
-  } else if (t_sign == 0) {
-    if (b_sign >= 0) {
-      verdict.decision = Decision::boundary;
-      verdict.boundary = BoundaryKind::origin;
-      has_point = true;
-    } else {
-      const auto s = s_terms();
-      verdict.decision = Decision::miss;
-      verdict.margin_bucket = static_cast<int>(std::min(bucket_b(), bucket_of(s)));
-      verdict.margin = -std::min(abs_b(), value_of(s));
-    }
-  } else {  // behind the origin: o is violated, and |b| too when b < 0
-    const auto o = o_terms(), s = s_terms();
-    long violated = bucket_of(o);
-    double violated_value = value_of(o);
-    if (b_sign < 0) {
-      violated = std::max(violated, bucket_b());
-      violated_value = std::max(violated_value, abs_b());
-    }
-    verdict.decision = Decision::miss;
-    verdict.margin_bucket = static_cast<int>(std::min(violated, bucket_of(s)));
-    verdict.margin = -std::min(violated_value, value_of(s));
-  }
-
-  if (has_point) {
+  if (judge_crossing(c, x, verdict)) {
     // t = num / S >= 0 (exactly 0 for the origin kind).
-    const Int abs_num = abs(num);
-    if (request.t_double) verdict.t_double = round_quotient<double>(false, abs_num, absS);
-    if (request.t_float) verdict.t_float = round_quotient<float>(false, abs_num, absS);
-    if (request.exact_strings) verdict.t_exact = fraction(num, S);
+    const Int abs_num = abs(c.num);
+    if (request.t_double) verdict.t_double = round_quotient<double>(false, abs_num, x.absS);
+    if (request.t_float) verdict.t_float = round_quotient<float>(false, abs_num, x.absS);
+    if (request.exact_strings) verdict.t_exact = fraction(c.num, c.S);
   }
   return verdict;
 }
