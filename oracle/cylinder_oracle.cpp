@@ -149,92 +149,119 @@ class Resolver {
   bool resolve(CylinderVerdict& out, Plan<N>& plan) {
     const Sign s_uw = sign_of(q_.uw), s_a = sign_of(q_.a);
     if (!s_uw || !s_a) return false;
-    const N r2ww = q_.r2 * q_.ww;
-    // The slab.
-    bool slab_all = false, slab_none = false, in_plane = false;
-    Param<N> slab_in, slab_out;
-    if (*s_uw == 0) {
-      const Sign s0 = sign_of(q_.fw), s1 = sign_of(N(q_.ww - q_.fw));
-      if (!s0 || !s1) return false;
-      slab_none = *s0 < 0 || *s1 < 0;
-      slab_all = !slab_none;
-      in_plane = slab_all && (*s0 == 0 || *s1 == 0);
-    } else {
-      const Param<N> t0{false, N(-q_.fw / q_.uw), 0, 1},
-          t1{false, N((q_.ww - q_.fw) / q_.uw), 0, 2};
-      slab_in = *s_uw > 0 ? t0 : t1;
-      slab_out = *s_uw > 0 ? t1 : t0;
-    }
-    // The side.
-    bool side_all = false, side_none = false, on_surface = false, double_root = false;
-    Param<N> side_in, side_out;
-    if (*s_a == 0) {
-      const Sign sc = sign_of(q_.c);
-      if (!sc) return false;
-      side_none = *sc > 0;
-      side_all = !side_none;
-      on_surface = *sc == 0;
-    } else {
-      const Sign sd = sign_of(q_.delta);
-      if (!sd) return false;
-      side_none = *sd < 0;
-      double_root = *sd == 0;
-      x_ = N(-q_.b / q_.a);
-      z_ = N(q_.delta / (q_.a * q_.a));
-      side_in = {true, x_, -1, 0};
-      side_out = {true, x_, 1, 0};
-    }
+    Constraints k;
+    if (!slab(*s_uw, k) || !side(*s_a, k)) return false;
 
     Margin margin;
-    if (side_none || slab_none) {
-      if (side_none && *s_a > 0)
+    if (k.side_none || k.slab_none) {
+      const N r2ww = q_.r2 * q_.ww;
+      if (k.side_none && *s_a > 0)
         margin.add(bucket_of(N(q_.delta / (q_.a * r2ww))), approx(N(q_.delta / (q_.a * r2ww))));
-      if (side_none && *s_a == 0) margin.add(bucket_of(N(q_.c / r2ww)), approx(N(q_.c / r2ww)));
-      if (slab_none) add_origin_cap(margin, 1), add_origin_cap(margin, 2);
+      if (k.side_none && *s_a == 0) margin.add(bucket_of(N(q_.c / r2ww)), approx(N(q_.c / r2ww)));
+      if (k.slab_none) add_origin_cap(margin, 1), add_origin_cap(margin, 2);
       return miss(out, margin);
     }
 
     // I = [fmax, bmin]; ties between slab and side are the rim.
-    Param<N> fmax, bmin;
-    bool front_tie = false, back_tie = false;
-    if (slab_all) {
-      fmax = side_in, bmin = side_out;
-    } else if (side_all) {
-      fmax = slab_in, bmin = slab_out;
+    Clip c;
+    if (k.slab_all) {
+      c.fmax = k.side_in, c.bmin = k.side_out;
+    } else if (k.side_all) {
+      c.fmax = k.slab_in, c.bmin = k.slab_out;
     } else {
-      const Sign cf = compare(slab_in, side_in), cb = compare(slab_out, side_out);
+      const Sign cf = compare(k.slab_in, k.side_in), cb = compare(k.slab_out, k.side_out);
       if (!cf || !cb) return false;
-      fmax = *cf >= 0 ? slab_in : side_in;
-      bmin = *cb <= 0 ? slab_out : side_out;
-      front_tie = *cf == 0;
-      back_tie = *cb == 0;
-      const Sign gap = compare(fmax, bmin);
+      c.fmax = *cf >= 0 ? k.slab_in : k.side_in;
+      c.bmin = *cb <= 0 ? k.slab_out : k.side_out;
+      c.front_tie = *cf == 0;
+      c.back_tie = *cb == 0;
+      const Sign gap = compare(c.fmax, c.bmin);
       if (!gap) return false;
       if (*gap > 0) {  // disjoint: the line passes beyond the rim
         for (int sigma : {-1, 1}) add_axial(margin, sigma);
-        add_radial(margin, slab_in), add_radial(margin, slab_out);
+        add_radial(margin, k.slab_in), add_radial(margin, k.slab_out);
         return miss(out, margin);
       }
     }
+    return resolve_clip(k, c, margin, out, plan);
+  }
+
+  const N& x() const { return x_; }
+  const N& z() const { return z_; }
+
+ private:
+  // Each constraint: every t (all), no t (none), or an interval [in, out].
+  struct Constraints {
+    bool slab_all = false, slab_none = false, in_plane = false;
+    Param<N> slab_in, slab_out;
+    bool side_all = false, side_none = false, on_surface = false, double_root = false;
+    Param<N> side_in, side_out;
+  };
+  struct Clip {
+    Param<N> fmax, bmin;
+    bool front_tie = false, back_tie = false;
+  };
+
+  // The slab between the cap planes, from the sign of u.w.
+  bool slab(int s_uw, Constraints& k) const {
+    if (s_uw == 0) {
+      const Sign s0 = sign_of(q_.fw), s1 = sign_of(N(q_.ww - q_.fw));
+      if (!s0 || !s1) return false;
+      k.slab_none = *s0 < 0 || *s1 < 0;
+      k.slab_all = !k.slab_none;
+      k.in_plane = k.slab_all && (*s0 == 0 || *s1 == 0);
+      return true;
+    }
+    const Param<N> t0{false, N(-q_.fw / q_.uw), 0, 1}, t1{false, N((q_.ww - q_.fw) / q_.uw), 0, 2};
+    k.slab_in = s_uw > 0 ? t0 : t1;
+    k.slab_out = s_uw > 0 ? t1 : t0;
+    return true;
+  }
+
+  // The infinite side, from the sign of a; sets X and Z.
+  bool side(int s_a, Constraints& k) {
+    if (s_a == 0) {
+      const Sign sc = sign_of(q_.c);
+      if (!sc) return false;
+      k.side_none = *sc > 0;
+      k.side_all = !k.side_none;
+      k.on_surface = *sc == 0;
+      return true;
+    }
+    const Sign sd = sign_of(q_.delta);
+    if (!sd) return false;
+    k.side_none = *sd < 0;
+    k.double_root = *sd == 0;
+    x_ = N(-q_.b / q_.a);
+    z_ = N(q_.delta / (q_.a * q_.a));
+    k.side_in = {true, x_, -1, 0};
+    k.side_out = {true, x_, 1, 0};
+    return true;
+  }
+
+  // A nonempty clip: behind, the boundaries, else the hit and its margin.
+  bool resolve_clip(const Constraints& k, const Clip& c, Margin& margin, CylinderVerdict& out,
+                    Plan<N>& plan) const {
+    const Param<N>&fmax = c.fmax, &bmin = c.bmin;
     const Sign s_f = param_sign(fmax), s_b = param_sign(bmin), s_fb = compare(fmax, bmin);
     if (!s_f || !s_b || !s_fb) return false;
     if (*s_b < 0) {  // behind: the origin's distance from where the line leaves
       add_origin(margin, bmin.part);
-      if (back_tie) add_origin(margin, slab_out.part);
+      if (c.back_tie) add_origin(margin, k.slab_out.part);
       return miss(out, margin);
     }
-    const bool in_surface = in_plane || on_surface;
+    const bool in_surface = k.in_plane || k.on_surface;
     if (*s_f == 0 || *s_b == 0 || (in_surface && *s_f <= 0)) {
       out.decision = Decision::boundary;
       out.boundary = BoundaryKind::origin;
       plan.t_zero = true;
       return true;
     }
-    if (in_surface || *s_fb == 0 || (*s_f > 0 && front_tie)) {
+    if (in_surface || *s_fb == 0 || (*s_f > 0 && c.front_tie)) {
       out.decision = Decision::boundary;
-      out.boundary = in_surface
-                         ? BoundaryKind::coplanar
-                         : (*s_fb == 0 && double_root ? BoundaryKind::tangent : BoundaryKind::edge);
+      out.boundary =
+          in_surface ? BoundaryKind::coplanar
+                     : (*s_fb == 0 && k.double_root ? BoundaryKind::tangent : BoundaryKind::edge);
       plan.t = fmax;
       return true;
     }
@@ -245,7 +272,7 @@ class Resolver {
       out.part = fmax.part;
       plan = {fmax, bmin, false};
     } else {  // the origin inside: leaving
-      if (back_tie) {
+      if (c.back_tie) {
         out.decision = Decision::boundary;
         out.boundary = BoundaryKind::edge;
         plan.t = bmin;
@@ -263,10 +290,6 @@ class Resolver {
     return true;
   }
 
-  const N& x() const { return x_; }
-  const N& z() const { return z_; }
-
- private:
   // The sign of a - b.
   Sign compare(const Param<N>& a, const Param<N>& b) const {
     if (!a.surd && !b.surd) return sign_of(N(a.value - b.value));

@@ -183,6 +183,98 @@ class Judge {
   V m, n;
 };
 
+// Each constraint: every t, no t, or an interval [front, back].
+struct Constraints {
+  std::vector<End> fronts, backs;
+  bool slab_none = false, side_none = false, in_surface = false;
+};
+
+Constraints constraints(const Judge& j) {
+  Constraints k;
+  if (j.uw.sign() != 0) {
+    const End t0{1, Rat(-j.fw / j.uw), 0}, t1{2, Rat((j.ww - j.fw) / j.uw), 0};
+    k.fronts.push_back(j.uw.sign() > 0 ? t0 : t1);
+    k.backs.push_back(j.uw.sign() > 0 ? t1 : t0);
+  } else {
+    const int lo = j.fw.sign(), hi = Rat(j.ww - j.fw).sign();
+    k.slab_none = lo < 0 || hi < 0;
+    k.in_surface = !k.slab_none && (lo == 0 || hi == 0);
+  }
+  if (j.A.sign() > 0) {
+    k.side_none = j.Delta.sign() < 0;
+    if (!k.side_none) {
+      k.fronts.push_back({0, Rat(0), -1});
+      k.backs.push_back({0, Rat(0), 1});
+    }
+  } else {
+    k.side_none = j.C.sign() > 0;
+    k.in_surface = k.in_surface || j.C.sign() == 0;
+  }
+  return k;
+}
+
+// The clip: fmax the latest front end, bmin the earliest back end; ties (the rim)
+// remembered.
+struct Clip {
+  std::size_t fi = 0, bi = 0;
+  bool front_tie = false, back_tie = false;
+};
+
+Clip clip(const Judge& j, const Constraints& k) {
+  Clip c;
+  for (std::size_t i = 1; i < k.fronts.size(); ++i) {
+    const int s = j.compare(k.fronts[i], k.fronts[c.fi]);
+    c.front_tie = s == 0;
+    if (s > 0) c.fi = i;
+  }
+  for (std::size_t i = 1; i < k.backs.size(); ++i) {
+    const int s = j.compare(k.backs[i], k.backs[c.bi]);
+    c.back_tie = s == 0;
+    if (s < 0) c.bi = i;
+  }
+  return c;
+}
+
+// A nonempty clip ending at or after t = 0: the boundaries, else the hit and its margin.
+CylinderVerdict judge_clip(Judge& j, const Constraints& k, const Clip& c, int gap,
+                           const Request& request, CylinderVerdict v) {
+  const End& fmax = k.fronts[c.fi];
+  const End& bmin = k.backs[c.bi];
+  const int sf = j.sign_of(fmax), sb = j.sign_of(bmin);
+  const auto boundary = [&](BoundaryKind kind, const End* at) {
+    v.decision = Decision::boundary;
+    v.boundary = kind;
+    if (request.t_double) v.t_double = at ? j.round<double>(*at) : 0.0;
+    if (request.t_float) v.t_float = at ? j.round<float>(*at) : 0.0f;
+    return v;
+  };
+  if (sf == 0 || sb == 0 || (k.in_surface && sf < 0))
+    return boundary(BoundaryKind::origin, nullptr);
+  if (k.in_surface) return boundary(BoundaryKind::coplanar, &fmax);
+  if (gap == 0)
+    return boundary(j.A.sign() > 0 && j.Z.sign() == 0 ? BoundaryKind::tangent : BoundaryKind::edge,
+                    &fmax);
+  const bool entering = sf > 0;
+  if (entering ? c.front_tie : c.back_tie)
+    return boundary(BoundaryKind::edge, entering ? &fmax : &bmin);
+  const End& at = entering ? fmax : bmin;
+  const End& other = entering ? bmin : fmax;
+  j.quality_terms(at);
+  if (entering) {
+    j.origin_term(at.part);
+  } else {
+    for (int part : {0, 1, 2}) j.origin_term(part);
+  }
+  v.decision = Decision::hit;
+  v.part = at.part;
+  j.close(v, 1);
+  if (request.t_double) v.t_double = j.round<double>(at);
+  if (request.t_float) v.t_float = j.round<float>(at);
+  v.other_double = j.round<double>(other);
+  v.other_float = j.round<float>(other);
+  return v;
+}
+
 }  // namespace
 
 CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl,
@@ -204,99 +296,35 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
     v.z_exact = j.Z.str();
   }
 
-  // Each constraint: every t, no t, or an interval [front, back].
-  std::vector<End> fronts, backs;
-  bool slab_none = false, side_none = false, in_surface = false;
-  if (j.uw.sign() != 0) {
-    const End t0{1, Rat(-j.fw / j.uw), 0}, t1{2, Rat((j.ww - j.fw) / j.uw), 0};
-    fronts.push_back(j.uw.sign() > 0 ? t0 : t1);
-    backs.push_back(j.uw.sign() > 0 ? t1 : t0);
-  } else {
-    const int lo = j.fw.sign(), hi = Rat(j.ww - j.fw).sign();
-    slab_none = lo < 0 || hi < 0;
-    in_surface = !slab_none && (lo == 0 || hi == 0);
-  }
-  if (j.A.sign() > 0) {
-    side_none = j.Delta.sign() < 0;
-    if (!side_none) {
-      fronts.push_back({0, Rat(0), -1});
-      backs.push_back({0, Rat(0), 1});
-    }
-  } else {
-    side_none = j.C.sign() > 0;
-    in_surface = in_surface || j.C.sign() == 0;
-  }
+  const Constraints k = constraints(j);
   const auto finish_miss = [&] {
     v.decision = Decision::miss;
     j.close(v, -1);
     return v;
   };
-  if (side_none || slab_none) {
-    if (side_none)
+  if (k.side_none || k.slab_none) {
+    if (k.side_none)
       j.rational_term(j.A.sign() > 0 ? Rat(j.Delta / (j.A * j.r2ww)) : Rat(j.C / j.r2ww));
-    if (slab_none) j.origin_term(1), j.origin_term(2);
+    if (k.slab_none) j.origin_term(1), j.origin_term(2);
     return finish_miss();
   }
-  // fmax: the latest front end; ties (the rim) remembered. Likewise bmin.
-  std::size_t fi = 0, bi = 0;
-  bool front_tie = false, back_tie = false;
-  for (std::size_t k = 1; k < fronts.size(); ++k) {
-    const int c = j.compare(fronts[k], fronts[fi]);
-    front_tie = c == 0;
-    if (c > 0) fi = k;
-  }
-  for (std::size_t k = 1; k < backs.size(); ++k) {
-    const int c = j.compare(backs[k], backs[bi]);
-    back_tie = c == 0;
-    if (c < 0) bi = k;
-  }
-  const End& fmax = fronts[fi];
-  const End& bmin = backs[bi];
+  const Clip c = clip(j, k);
+  const End& fmax = k.fronts[c.fi];
+  const End& bmin = k.backs[c.bi];
   const int gap = j.compare(fmax, bmin);
   if (gap > 0) {
     j.axial_terms(-1);
     j.axial_terms(1);
-    j.radial_term(fronts[0].value);
-    j.radial_term(backs[0].value);
+    j.radial_term(k.fronts[0].value);
+    j.radial_term(k.backs[0].value);
     return finish_miss();
   }
-  const int sf = j.sign_of(fmax), sb = j.sign_of(bmin);
-  if (sb < 0) {
-    for (const End& e : backs)
+  if (j.sign_of(bmin) < 0) {
+    for (const End& e : k.backs)
       if (j.compare(e, bmin) == 0) j.origin_term(e.part);
     return finish_miss();
   }
-  const auto boundary = [&](BoundaryKind kind, const End* at) {
-    v.decision = Decision::boundary;
-    v.boundary = kind;
-    if (request.t_double) v.t_double = at ? j.round<double>(*at) : 0.0;
-    if (request.t_float) v.t_float = at ? j.round<float>(*at) : 0.0f;
-    return v;
-  };
-  if (sf == 0 || sb == 0 || (in_surface && sf < 0)) return boundary(BoundaryKind::origin, nullptr);
-  if (in_surface) return boundary(BoundaryKind::coplanar, &fmax);
-  if (gap == 0)
-    return boundary(j.A.sign() > 0 && j.Z.sign() == 0 ? BoundaryKind::tangent : BoundaryKind::edge,
-                    &fmax);
-  const bool entering = sf > 0;
-  if (entering ? front_tie : back_tie)
-    return boundary(BoundaryKind::edge, entering ? &fmax : &bmin);
-  const End& at = entering ? fmax : bmin;
-  const End& other = entering ? bmin : fmax;
-  j.quality_terms(at);
-  if (entering) {
-    j.origin_term(at.part);
-  } else {
-    for (int part : {0, 1, 2}) j.origin_term(part);
-  }
-  v.decision = Decision::hit;
-  v.part = at.part;
-  j.close(v, 1);
-  if (request.t_double) v.t_double = j.round<double>(at);
-  if (request.t_float) v.t_float = j.round<float>(at);
-  v.other_double = j.round<double>(other);
-  v.other_float = j.round<float>(other);
-  return v;
+  return judge_clip(j, k, c, gap, request, v);
 }
 
 }  // namespace rayrobust::oracle::mp
