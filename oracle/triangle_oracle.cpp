@@ -73,6 +73,111 @@ bool coplanar_ray_meets(const geom::Ray<double>& ray, const geom::Triangle<doubl
   return CGAL::do_intersect(K::Ray_3(pt(ray.origin), K::Vector_3(d.x, d.y, d.z)), t);
 }
 
+// o: the origin's distance to the plane relative to the longest edge (squared).
+template <class N>
+std::optional<int> bucket_o(const Quantities<N>& q) {
+  return sqrt_bucket_of(N(q.num * q.num), N(q.n2 * q.longest_edge2));
+}
+template <class N>
+double approx_o(const Quantities<N>& q) {
+  return std::sqrt(approx(q.num * q.num / (q.n2 * q.longest_edge2)));
+}
+
+// Parallel to the plane (u . n == 0): a miss by o off the plane, else the coplanar test.
+template <class N>
+bool resolve_parallel(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
+                      const Quantities<N>& q, int s_num, TriangleVerdict& out) {
+  if (s_num != 0) {
+    const auto bo = bucket_o(q);
+    if (!bo) return false;
+    out.decision = Decision::miss;
+    out.margin_bucket = *bo;
+    out.margin = -approx_o(q);
+    return true;
+  }
+  const bool zero_direction = ray.direction.x == 0 && ray.direction.y == 0 && ray.direction.z == 0;
+  if (coplanar_ray_meets(ray, tri)) {
+    out.decision = Decision::boundary;
+    out.boundary = zero_direction ? BoundaryKind::degenerate : BoundaryKind::coplanar;
+  }
+  return true;  // a coplanar miss: margin zero
+}
+
+// The ray crosses the plane: the barycentrics of the plane hit, the decision and its
+// margin. `has_point` says whether the answer has a t (hits and boundaries).
+template <class N>
+bool resolve_crossing(const Quantities<N>& q, int s_sum, int s_num, TriangleVerdict& out,
+                      bool& has_point) {
+  N b[3] = {q.volume[0] / q.sum, q.volume[1] / q.sum, q.volume[2] / q.sum};
+  int zeros = 0, s_min = 1;
+  for (int i = 0; i < 3; ++i) {
+    const auto s = sign_of(q.volume[i]);
+    if (!s) return false;
+    const int sb = *s * s_sum;
+    zeros += (sb == 0);
+    s_min = std::min(s_min, sb);
+    out.barycentric[i] = approx(b[i]);
+  }
+  const N b_min = min_of(min_of(b[0], b[1]), b[2]);
+  const auto bucket_b = [&]() { return bucket_of(magnitude(b_min)); };
+  const auto bucket_s = [&]() { return sqrt_bucket_of(N(q.sum * q.sum), N(q.u2 * q.n2)); };
+  const double approx_b = std::abs(approx(b_min));
+  const double approx_s = std::sqrt(approx(q.sum * q.sum / (q.u2 * q.n2)));
+  const int s_t = s_num * s_sum;
+
+  std::optional<int> bucket;
+  if (s_t > 0 && s_min > 0) {
+    out.decision = Decision::hit;
+    const auto bb = bucket_b(), bo = bucket_o(q), bs = bucket_s();
+    if (bb && bo && bs) bucket = std::min({*bb, *bo, *bs});
+    out.margin = std::min({approx_b, approx_o(q), approx_s});
+    has_point = true;
+  } else if (s_t >= 0 && s_min >= 0) {  // on an edge or vertex, or the origin on the triangle
+    out.decision = Decision::boundary;
+    out.boundary =
+        s_t == 0 ? BoundaryKind::origin : (zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge);
+    bucket = zero_margin_bucket;
+    has_point = true;
+  } else if (s_t >= 0) {  // plane hit (or the origin) outside the triangle
+    out.decision = Decision::miss;
+    const auto bb = bucket_b(), bs = bucket_s();
+    if (bb && bs) bucket = std::min(*bb, *bs);
+    out.margin = -std::min(approx_b, approx_s);
+  } else {  // the plane is behind the origin
+    out.decision = Decision::miss;
+    auto violated = bucket_o(q);
+    double approx_violated = approx_o(q);
+    if (s_min < 0 && violated) {
+      const auto bb = bucket_b();
+      violated = bb ? std::optional<int>(std::max(*violated, *bb)) : std::nullopt;
+      approx_violated = std::max(approx_violated, approx_b);
+    }
+    const auto bs = bucket_s();
+    if (violated && bs) bucket = std::min(*violated, *bs);
+    out.margin = -std::min(approx_violated, approx_s);
+  }
+  if (!bucket) return false;
+  out.margin_bucket = *bucket;
+  return true;
+}
+
+// t = num / sum, rounded where N pins the rounding.
+template <class N>
+bool round_t(const Quantities<N>& q, const Request& request, TriangleVerdict& out) {
+  const N t = q.num / q.sum;
+  if (request.t_double) {
+    const auto td = as_double(t);
+    if (!td) return false;
+    out.t_double = *td;
+  }
+  if (request.t_float) {
+    const auto tf = as_float(t);
+    if (!tf) return false;
+    out.t_float = *tf;
+  }
+  return true;
+}
+
 // The decision procedure (verdict.hpp states it); false when N cannot settle it.
 // `out` must be freshly constructed.
 template <class N>
@@ -92,98 +197,11 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
   const auto s_sum = sign_of(q.sum), s_num = sign_of(q.num);
   if (!s_sum || !s_num) return false;
   out.facing = *s_sum;
+  if (*s_sum == 0) return resolve_parallel(ray, tri, q, *s_num, out);
 
-  // o: the origin's distance to the plane relative to the longest edge (squared).
-  const auto bucket_o = [&]() {
-    return sqrt_bucket_of(N(q.num * q.num), N(q.n2 * q.longest_edge2));
-  };
-
-  if (*s_sum == 0) {  // parallel to the plane
-    if (*s_num != 0) {
-      const auto bo = bucket_o();
-      if (!bo) return false;
-      out.decision = Decision::miss;
-      out.margin_bucket = *bo;
-      out.margin = -std::sqrt(approx(q.num * q.num / (q.n2 * q.longest_edge2)));
-      return true;
-    }
-    const bool zero_direction =
-        ray.direction.x == 0 && ray.direction.y == 0 && ray.direction.z == 0;
-    if (coplanar_ray_meets(ray, tri)) {
-      out.decision = Decision::boundary;
-      out.boundary = zero_direction ? BoundaryKind::degenerate : BoundaryKind::coplanar;
-    }
-    return true;  // a coplanar miss: margin zero
-  }
-
-  // Barycentrics of the plane hit and their signs.
-  N b[3] = {q.volume[0] / q.sum, q.volume[1] / q.sum, q.volume[2] / q.sum};
-  int zeros = 0, s_min = 1;
-  for (int i = 0; i < 3; ++i) {
-    const auto s = sign_of(q.volume[i]);
-    if (!s) return false;
-    const int sb = *s * *s_sum;
-    zeros += (sb == 0);
-    s_min = std::min(s_min, sb);
-    out.barycentric[i] = approx(b[i]);
-  }
-  const N b_min = min_of(min_of(b[0], b[1]), b[2]);
-  const auto bucket_b = [&]() { return bucket_of(magnitude(b_min)); };
-  const auto bucket_s = [&]() { return sqrt_bucket_of(N(q.sum * q.sum), N(q.u2 * q.n2)); };
-  const double approx_b = std::abs(approx(b_min));
-  const double approx_s = std::sqrt(approx(q.sum * q.sum / (q.u2 * q.n2)));
-  const double approx_o = std::sqrt(approx(q.num * q.num / (q.n2 * q.longest_edge2)));
-  const int s_t = *s_num * *s_sum;
-
-  std::optional<int> bucket;
   bool has_point = false;
-  if (s_t > 0 && s_min > 0) {
-    out.decision = Decision::hit;
-    const auto bb = bucket_b(), bo = bucket_o(), bs = bucket_s();
-    if (bb && bo && bs) bucket = std::min({*bb, *bo, *bs});
-    out.margin = std::min({approx_b, approx_o, approx_s});
-    has_point = true;
-  } else if (s_t >= 0 && s_min >= 0) {  // on an edge or vertex, or the origin on the triangle
-    out.decision = Decision::boundary;
-    out.boundary =
-        s_t == 0 ? BoundaryKind::origin : (zeros >= 2 ? BoundaryKind::vertex : BoundaryKind::edge);
-    bucket = zero_margin_bucket;
-    has_point = true;
-  } else if (s_t >= 0) {  // plane hit (or the origin) outside the triangle
-    out.decision = Decision::miss;
-    const auto bb = bucket_b(), bs = bucket_s();
-    if (bb && bs) bucket = std::min(*bb, *bs);
-    out.margin = -std::min(approx_b, approx_s);
-  } else {  // the plane is behind the origin
-    out.decision = Decision::miss;
-    auto violated = bucket_o();
-    double approx_violated = approx_o;
-    if (s_min < 0 && violated) {
-      const auto bb = bucket_b();
-      violated = bb ? std::optional<int>(std::max(*violated, *bb)) : std::nullopt;
-      approx_violated = std::max(approx_violated, approx_b);
-    }
-    const auto bs = bucket_s();
-    if (violated && bs) bucket = std::min(*violated, *bs);
-    out.margin = -std::min(approx_violated, approx_s);
-  }
-  if (!bucket) return false;
-  out.margin_bucket = *bucket;
-
-  if (has_point) {
-    const N t = q.num / q.sum;
-    if (request.t_double) {
-      const auto td = as_double(t);
-      if (!td) return false;
-      out.t_double = *td;
-    }
-    if (request.t_float) {
-      const auto tf = as_float(t);
-      if (!tf) return false;
-      out.t_float = *tf;
-    }
-  }
-  return true;
+  if (!resolve_crossing(q, *s_sum, *s_num, out, has_point)) return false;
+  return !has_point || round_t(q, request, out);
 }
 
 std::string exact_string(const Rational& x) { return x.get_str(); }
