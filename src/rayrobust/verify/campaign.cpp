@@ -14,10 +14,10 @@
 
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/case_io.hpp"
-#include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/claim_check.hpp"
-#include "rayrobust/verify/strata.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/secondary/strata.hpp"
+#include "rayrobust/verify/strata.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace rayrobust::verify {
@@ -69,24 +69,23 @@ std::vector<std::string> select_kernels(const KernelSelection& s) {
   return out;
 }
 
-CampaignResult run_campaign(const CampaignConfig& cfg) {
-  const auto start = Clock::now();
-  // Units are (scalar, class, chunk), numbered so that unit i is computed from i
-  // alone. Each thread merges its units into its own accumulator per (scalar,
-  // class) group; accumulators merge at the end. Tally merging is commutative and
-  // associative (counts add; the worst lists keep a total order), so the result does
-  // not depend on which thread ran which unit, and memory does not grow with N.
+namespace {
+
+std::vector<policy::Kind> policy_kinds(const std::vector<std::string>& names) {
   std::vector<policy::Kind> kinds;
-  for (const auto& name : cfg.policies) {
+  for (const auto& name : names) {
     policy::Kind k;
     if (!policy::parse(name, k)) throw std::invalid_argument("unknown policy \"" + name + "\"");
     kinds.push_back(k);
   }
-  // Policy points run on the case indices below policy_cases (absolute, so shards of the
-  // index range split them as they split everything else); the secondary class has
-  // only those.
-  const std::uint64_t policy_end =
-      std::max(cfg.first_case, std::min(cfg.policy_cases, cfg.first_case + cfg.cases_per_class));
+  return kinds;
+}
+
+// The (family, scalar, class) groups with a selected variant; the secondary class runs
+// only on the policy points [first_case, policy_end).
+std::vector<Group> campaign_groups(const CampaignConfig& cfg,
+                                   const std::vector<policy::Kind>& kinds,
+                                   std::uint64_t policy_end) {
   std::vector<Group> group_list;
   for (const auto* family : families()) {
     std::vector<std::string> selected;
@@ -98,7 +97,8 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
       for (const auto& cls : cfg.classes) {
         if (!family->has_class(cls)) continue;
         if (cls == "secondary") {
-          if (kinds.empty() || family->policies(cls, scalar, kinds).empty() || policy_end == cfg.first_case)
+          if (kinds.empty() || family->policies(cls, scalar, kinds).empty() ||
+              policy_end == cfg.first_case)
             continue;
           group_list.push_back({family, scalar, cls, selected, policy_end - cfg.first_case});
         } else {
@@ -106,55 +106,68 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
         }
       }
   }
-  const std::uint64_t chunk = std::max<std::uint64_t>(1, cfg.chunk);
-  const std::size_t groups = group_list.size();
-  // Units: each group's chunks, group after group (unit i is a function of i alone).
-  std::vector<std::uint64_t> first_unit(groups + 1, 0);
-  std::uint64_t total = 0;
-  for (std::size_t g = 0; g < groups; ++g) {
-    first_unit[g + 1] = first_unit[g] + (group_list[g].cases + chunk - 1) / chunk;
-    total += group_list[g].cases;
+  return group_list;
+}
+
+// Units: each group's chunks, group after group (unit i is a function of i alone).
+struct Units {
+  const std::vector<Group>& groups;
+  std::uint64_t first_case, chunk;
+  std::vector<std::uint64_t> first_unit;
+  std::uint64_t total = 0;  // cases over all groups
+
+  Units(const std::vector<Group>& g, std::uint64_t first, std::uint64_t chunk_size)
+      : groups(g), first_case(first), chunk(chunk_size), first_unit(g.size() + 1, 0) {
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      first_unit[k + 1] = first_unit[k] + (g[k].cases + chunk - 1) / chunk;
+      total += g[k].cases;
+    }
   }
-  const std::uint64_t unit_count = first_unit[groups];
-  const auto unit = [&](std::uint64_t i) {
+  std::uint64_t count() const { return first_unit.back(); }
+  Unit operator[](std::uint64_t i) const {
     const auto g = static_cast<std::size_t>(
         std::upper_bound(first_unit.begin(), first_unit.end(), i) - first_unit.begin() - 1);
-    const std::uint64_t b = cfg.first_case + (i - first_unit[g]) * chunk;
-    return Unit{g, b, std::min(b + chunk, cfg.first_case + group_list[g].cases)};
-  };
-  using Accumulator = std::vector<std::optional<UnitResult>>;  // one per group
-  const auto absorb = [](std::optional<UnitResult>& acc, UnitResult&& r) {
-    if (!acc) {
-      acc = std::move(r);
-      return;
-    }
-    acc->oracle.cases += r.oracle.cases;
-    acc->oracle.filter_decided += r.oracle.filter_decided;
-    acc->oracle.seconds += r.oracle.seconds;
-    for (std::size_t k = 0; k < r.tallies.size(); ++k) {
-      acc->tallies[k].merge(r.tallies[k]);
-      acc->kernel_seconds[k] += r.kernel_seconds[k];
-    }
-  };
+    const std::uint64_t b = first_case + (i - first_unit[g]) * chunk;
+    return Unit{g, b, std::min(b + chunk, first_case + groups[g].cases)};
+  }
+};
 
-  const unsigned threads =
-      cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<Accumulator> per_thread(threads, Accumulator(groups));
+using Accumulator = std::vector<std::optional<UnitResult>>;  // one per group
+
+void absorb(std::optional<UnitResult>& acc, UnitResult&& r) {
+  if (!acc) {
+    acc = std::move(r);
+    return;
+  }
+  acc->oracle.cases += r.oracle.cases;
+  acc->oracle.filter_decided += r.oracle.filter_decided;
+  acc->oracle.seconds += r.oracle.seconds;
+  for (std::size_t k = 0; k < r.tallies.size(); ++k) {
+    acc->tallies[k].merge(r.tallies[k]);
+    acc->kernel_seconds[k] += r.kernel_seconds[k];
+  }
+}
+
+// Runs every unit on `threads` threads, each into its own accumulator.
+std::vector<Accumulator> run_units(const CampaignConfig& cfg, const Units& units,
+                                   const std::vector<policy::Kind>& kinds, std::uint64_t policy_end,
+                                   unsigned threads) {
+  std::vector<Accumulator> per_thread(threads, Accumulator(units.groups.size()));
   std::atomic<std::uint64_t> next{0}, done{0};
   std::mutex progress_mutex;
   std::exception_ptr failure;
+  const std::uint64_t unit_count = units.count();
   const auto worker = [&](unsigned t) {
     try {
       for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
-        const Unit u = unit(i);
-        const auto& g = group_list[u.group];
-        absorb(per_thread[t][u.group],
-               g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end, g.kernels, kinds,
-                                  policy_end));
+        const Unit u = units[i];
+        const auto& g = units.groups[u.group];
+        absorb(per_thread[t][u.group], g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end,
+                                                          g.kernels, kinds, policy_end));
         const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
         if (cfg.progress) {
           std::lock_guard lock(progress_mutex);
-          cfg.progress(d, total);
+          cfg.progress(d, units.total);
         }
       }
     } catch (...) {
@@ -168,8 +181,11 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
   worker(0);
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  return per_thread;
+}
 
-  CampaignResult out;
+// The threads' accumulators merged group by group into the result's lists.
+void collect(std::vector<Accumulator>& per_thread, std::size_t groups, CampaignResult& out) {
   for (std::size_t g = 0; g < groups; ++g) {
     std::optional<UnitResult> acc;
     for (auto& thread_acc : per_thread)
@@ -184,6 +200,31 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
       out.tallies.push_back(std::move(acc->tallies[k]));
     }
   }
+}
+
+}  // namespace
+
+CampaignResult run_campaign(const CampaignConfig& cfg) {
+  const auto start = Clock::now();
+  // Units are (scalar, class, chunk), numbered so that unit i is computed from i
+  // alone. Each thread merges its units into its own accumulator per (scalar,
+  // class) group; accumulators merge at the end. Tally merging is commutative and
+  // associative (counts add; the worst lists keep a total order), so the result does
+  // not depend on which thread ran which unit, and memory does not grow with N.
+  const std::vector<policy::Kind> kinds = policy_kinds(cfg.policies);
+  // Policy points run on the case indices below policy_cases (absolute, so shards of the
+  // index range split them as they split everything else); the secondary class has
+  // only those.
+  const std::uint64_t policy_end =
+      std::max(cfg.first_case, std::min(cfg.policy_cases, cfg.first_case + cfg.cases_per_class));
+  const std::vector<Group> group_list = campaign_groups(cfg, kinds, policy_end);
+  const Units units(group_list, cfg.first_case, std::max<std::uint64_t>(1, cfg.chunk));
+  const unsigned threads =
+      cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<Accumulator> per_thread = run_units(cfg, units, kinds, policy_end, threads);
+
+  CampaignResult out;
+  collect(per_thread, group_list.size(), out);
   out.claims = evaluate_claims(out.tallies, cfg.kernels);
   if (cfg.ulp_maps) {
     const auto m0 = Clock::now();
@@ -197,43 +238,56 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
 namespace {
 // A kernel's family: its name up to the first '.' ("sphere.press": "sphere").
 std::string_view family_of(std::string_view kernel) { return kernel.substr(0, kernel.find('.')); }
-}  // namespace
 
-std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
-                                         const std::vector<std::string>& kernels) {
-  std::vector<ClaimResult> out;
+// The claim's tried and broken counts from a tally's buckets at or above its margin.
+void count_outcomes(const Tally& t, const kernels::Claim& claim, ClaimResult& r) {
+  for (const auto& [bucket, counts] : t.by_bucket) {
+    if (bucket < claim.min_margin_log2) continue;
+    for (std::size_t o = 0; o < outcome_count; ++o) {
+      r.tried += counts[o];
+      if (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) r.broken += counts[o];
+    }
+  }
+}
+
+bool forbidden_outcome(const nlohmann::json& record, unsigned forbidden) {
+  const auto outcome = record.at("outcome").get<std::string>();
+  for (std::size_t o = 0; o < outcome_count; ++o)
+    if (outcome == outcome_names[o] && (artefact_of(static_cast<Outcome>(o)) & forbidden))
+      return true;
+  return false;
+}
+
+// A variant's own claims on the tallies without a policy, per scalar.
+void kernel_claims(const std::vector<Tally>& tallies, const std::vector<std::string>& kernels,
+                   std::vector<ClaimResult>& out) {
   for (const auto& name : kernels) {
     const auto* v = find_variant(name);
     if (!v) continue;
     for (const char* scalar : {"float", "double"}) {
       for (const auto& claim : v->claims) {
-        ClaimResult r{std::string(v->name), scalar, std::string(claim.name),
-                      std::string(claim.statement), "", 0, 0, nullptr};
+        ClaimResult r{std::string(v->name),
+                      scalar,
+                      std::string(claim.name),
+                      std::string(claim.statement),
+                      "",
+                      0,
+                      0,
+                      nullptr};
         bool any = false;
         for (const auto& t : tallies) {
           if (t.kernel != v->name || t.scalar != scalar || t.policy != "none" ||
               !claim_covers_class(claim.classes, t.cls, v->family()))
             continue;
           any = true;
-          for (const auto& [bucket, counts] : t.by_bucket) {
-            if (bucket < claim.min_margin_log2) continue;
-            for (std::size_t o = 0; o < outcome_count; ++o) {
-              r.tried += counts[o];
-              if (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) r.broken += counts[o];
-            }
-          }
-          if (r.broken && r.counterexample.is_null()) {
-            for (const auto& w : t.worst) {
-              const auto outcome = w.record.at("outcome").get<std::string>();
-              const int bucket = bucket_from_key(w.record.at("exact").at("margin_bucket").get<std::string>());
-              for (std::size_t o = 0; o < outcome_count; ++o)
-                if (outcome == outcome_names[o] &&
-                    (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) &&
-                    bucket >= claim.min_margin_log2) {
-                  r.counterexample = w.record;
-                  break;
-                }
-              if (!r.counterexample.is_null()) break;
+          count_outcomes(t, claim, r);
+          if (!r.broken || !r.counterexample.is_null()) continue;
+          for (const auto& w : t.worst) {
+            const int bucket =
+                bucket_from_key(w.record.at("exact").at("margin_bucket").get<std::string>());
+            if (forbidden_outcome(w.record, claim.forbidden) && bucket >= claim.min_margin_log2) {
+              r.counterexample = w.record;
+              break;
             }
           }
         }
@@ -241,62 +295,86 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
       }
     }
   }
-  // Policy claims: for each kernel and scalar run under the policy, over all its points.
+}
+
+// A policy claim's results per (kernel, scalar), over the tallies the claim covers.
+using PerKernel = std::map<std::pair<std::string, std::string>, ClaimResult>;
+
+template <class Claim>
+ClaimResult& entry(PerKernel& per, const Tally& t, const Claim& claim, policy::Kind kind) {
+  auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
+  if (fresh)
+    it->second = {t.kernel,
+                  t.scalar,
+                  std::string(claim.name),
+                  std::string(claim.statement),
+                  std::string(policy::name(kind)),
+                  0,
+                  0,
+                  nullptr};
+  return it->second;
+}
+
+bool covers(const Tally& t, std::string_view classes, policy::Kind kind) {
+  return t.policy == policy::name(kind) && claim_covers_class(classes, t.cls, family_of(t.kernel));
+}
+
+// Kernels in the order asked, then scalars.
+void append_in_kernel_order(PerKernel& per, const std::vector<std::string>& kernels,
+                            std::vector<ClaimResult>& out) {
+  for (const auto& name : kernels)
+    for (const char* scalar : {"float", "double"}) {
+      const auto it = per.find({name, scalar});
+      if (it != per.end()) out.push_back(std::move(it->second));
+    }
+}
+
+// A policy's claims on the outcomes: for each kernel and scalar, over all its points.
+void policy_claims(policy::Kind kind, const std::vector<Tally>& tallies,
+                   const std::vector<std::string>& kernels, std::vector<ClaimResult>& out) {
+  for (const auto& claim : policy::claims_of(kind)) {
+    PerKernel per;
+    for (const auto& t : tallies) {
+      if (!covers(t, claim.classes, kind)) continue;
+      auto& r = entry(per, t, claim, kind);
+      count_outcomes(t, claim, r);
+      if (r.broken && r.counterexample.is_null())
+        for (const auto& w : t.worst)
+          if (r.counterexample.is_null() && forbidden_outcome(w.record, claim.forbidden))
+            r.counterexample = w.record;
+    }
+    append_in_kernel_order(per, kernels, out);
+  }
+}
+
+// A policy's claims on the counters the secondary class keeps.
+void counter_claims(policy::Kind kind, const std::vector<Tally>& tallies,
+                    const std::vector<std::string>& kernels, std::vector<ClaimResult>& out) {
+  for (const auto& claim : policy::counter_claims_of(kind)) {
+    PerKernel per;
+    for (const auto& t : tallies) {
+      if (!covers(t, claim.classes, kind)) continue;
+      auto& r = entry(per, t, claim, kind);
+      const auto count = [&](std::string_view name) {
+        const auto c = t.counters.find(std::string(name));
+        return c == t.counters.end() ? std::uint64_t(0) : c->second;
+      };
+      r.tried += claim.tried.empty() ? t.cases : count(claim.tried);
+      r.broken += count(claim.broken);
+    }
+    append_in_kernel_order(per, kernels, out);
+  }
+}
+
+}  // namespace
+
+std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
+                                         const std::vector<std::string>& kernels) {
+  std::vector<ClaimResult> out;
+  kernel_claims(tallies, kernels, out);
   for (const auto kind : policy::all_kinds) {
-    for (const auto& claim : policy::claims_of(kind)) {
-      std::map<std::pair<std::string, std::string>, ClaimResult> per;
-      for (const auto& t : tallies) {
-        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls, family_of(t.kernel)))
-          continue;
-        auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
-        auto& r = it->second;
-        if (fresh)
-          r = {t.kernel, t.scalar, std::string(claim.name), std::string(claim.statement),
-               std::string(policy::name(kind)), 0, 0, nullptr};
-        for (const auto& [bucket, counts] : t.by_bucket) {
-          if (bucket < claim.min_margin_log2) continue;
-          for (std::size_t o = 0; o < outcome_count; ++o) {
-            r.tried += counts[o];
-            if (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) r.broken += counts[o];
-          }
-        }
-        if (r.broken && r.counterexample.is_null())
-          for (const auto& w : t.worst)
-            for (std::size_t o = 0; o < outcome_count; ++o)
-              if (w.record.at("outcome").get<std::string>() == outcome_names[o] &&
-                  (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) && r.counterexample.is_null())
-                r.counterexample = w.record;
-      }
-      // Kernels in the order asked, then scalars.
-      for (const auto& name : kernels)
-        for (const char* scalar : {"float", "double"}) {
-          const auto it = per.find({name, scalar});
-          if (it != per.end()) out.push_back(std::move(it->second));
-        }
-    }
-    for (const auto& claim : policy::counter_claims_of(kind)) {
-      std::map<std::pair<std::string, std::string>, ClaimResult> per;
-      for (const auto& t : tallies) {
-        if (t.policy != policy::name(kind) || !claim_covers_class(claim.classes, t.cls, family_of(t.kernel)))
-          continue;
-        auto [it, fresh] = per.try_emplace({t.kernel, t.scalar});
-        auto& r = it->second;
-        if (fresh)
-          r = {t.kernel, t.scalar, std::string(claim.name), std::string(claim.statement),
-               std::string(policy::name(kind)), 0, 0, nullptr};
-        const auto count = [&](std::string_view name) {
-          const auto c = t.counters.find(std::string(name));
-          return c == t.counters.end() ? std::uint64_t(0) : c->second;
-        };
-        r.tried += claim.tried.empty() ? t.cases : count(claim.tried);
-        r.broken += count(claim.broken);
-      }
-      for (const auto& name : kernels)
-        for (const char* scalar : {"float", "double"}) {
-          const auto it = per.find({name, scalar});
-          if (it != per.end()) out.push_back(std::move(it->second));
-        }
-    }
+    policy_claims(kind, tallies, kernels, out);
+    counter_claims(kind, tallies, kernels, out);
   }
   return out;
 }
@@ -339,72 +417,74 @@ nlohmann::json environment_json() {
                                   std::to_string(NLOHMANN_JSON_VERSION_PATCH)}}}};
 }
 
-nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) {
-  nlohmann::json j;
-  j["schema_version"] = results_schema_version;
-  j["seed"] = cfg.seed;
-  j["cases_per_class"] = cfg.cases_per_class;
-  j["first_case"] = cfg.first_case;
-  j["environment"] = environment_json();
-  nlohmann::json kernels_json = nlohmann::json::array();
-  for (const auto& name : cfg.kernels) {
+namespace {
+
+nlohmann::json kernels_json(const std::vector<std::string>& kernels) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& name : kernels) {
     const auto* v = find_variant(name);
     if (!v) continue;
-    nlohmann::json k = {{"name", v->name}, {"family", v->family()}, {"build", v->build},
+    nlohmann::json k = {{"name", v->name},
+                        {"family", v->family()},
+                        {"build", v->build},
                         {"deliberately_wrong", v->deliberately_wrong()}};
     if (v->deliberately_wrong())
       k.update({{"imitates", v->imitates}, {"defect", v->defect}, {"breaks", v->breaks}});
-    kernels_json.push_back(k);
+    out.push_back(k);
   }
-  j["kernels"] = kernels_json;
-  // Policies: the kinds swept, their grids per scalar, and the case counts.
-  nlohmann::json policies_json = nlohmann::json::array();
-  for (const auto& name : cfg.policies) {
+  return out;
+}
+
+// Policies: the kinds swept, their grids per scalar.
+nlohmann::json policies_json(const std::vector<std::string>& policies) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& name : policies) {
     policy::Kind k;
     if (!policy::parse(name, k)) continue;
-    nlohmann::json pj = {{"name", name},
-                         {"has_parameter", policy::has_parameter(k)},
-                         {"deliberately_wrong", policy::deliberately_wrong(k)},
-                         {"grid", {{"float", policy::grid(k, true)}, {"double", policy::grid(k, false)}}}};
+    nlohmann::json pj = {
+        {"name", name},
+        {"has_parameter", policy::has_parameter(k)},
+        {"deliberately_wrong", policy::deliberately_wrong(k)},
+        {"grid", {{"float", policy::grid(k, true)}, {"double", policy::grid(k, false)}}}};
     if (policy::deliberately_wrong(k))
       pj.update({{"imitates", "offset_error_bound"},
                  {"defect", "the offset along the wrong side of the normal"},
                  {"breaks", "no_self_hit"}});
-    policies_json.push_back(pj);
+    out.push_back(pj);
   }
-  j["policies"] = policies_json;
-  j["policy_cases"] = cfg.policy_cases;
-  // What the strata keys mean, class by class.
-  nlohmann::json strata_json = nlohmann::json::object();
+  return out;
+}
+
+// What the strata keys mean, class by class.
+nlohmann::json strata_json() {
+  nlohmann::json out = nlohmann::json::object();
   for (int d = 1; d <= far_origin_decades; ++d)
-    strata_json["far_origin"][std::to_string(d)] = {{"distance_log10", d}};
+    out["far_origin"][std::to_string(d)] = {{"distance_log10", d}};
   for (int k = 1; k <= secondary_strata; ++k) {
     const auto st = secondary_stratum_info(k);
-    strata_json["secondary"][std::to_string(k)] = {{"scale_log2", st.scale_log2},
-                                                   {"distance_log2", st.distance_log2}};
+    out["secondary"][std::to_string(k)] = {{"scale_log2", st.scale_log2},
+                                           {"distance_log2", st.distance_log2}};
   }
-  j["strata"] = strata_json;
-  j["classes"] = cfg.classes;
-  j["scalars"] = cfg.scalars;
-  nlohmann::json tallies = nlohmann::json::array();
-  for (const auto& t : r.tallies) tallies.push_back(t.to_json());
-  j["tallies"] = tallies;
-  nlohmann::json oracle = nlohmann::json::array();
-  for (const auto& o : r.oracle)
-    oracle.push_back({{"family", o.family}, {"scalar", o.scalar}, {"class", o.cls},
-                      {"cases", o.cases}, {"filter_decided", o.filter_decided},
-                      {"exact_fallbacks", o.cases - o.filter_decided}});
-  j["oracle"] = oracle;
-  nlohmann::json claims = nlohmann::json::array();
-  for (const auto& c : r.claims)
-    claims.push_back({{"kernel", c.kernel}, {"scalar", c.scalar}, {"policy", c.policy}, {"claim", c.claim},
-                      {"statement", c.statement}, {"held", c.broken == 0}, {"tried", c.tried},
-                      {"broken", c.broken}, {"counterexample", c.counterexample}});
-  j["claims"] = claims;
-  nlohmann::json maps = nlohmann::json::array();
-  for (const auto& m : r.ulp_maps) maps.push_back(ulp_map_json(m));
-  j["ulp_maps"] = maps;
-  // Timings vary run to run; everything above does not.
+  return out;
+}
+
+nlohmann::json claims_json(const std::vector<ClaimResult>& claims) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : claims)
+    out.push_back({{"kernel", c.kernel},
+                   {"scalar", c.scalar},
+                   {"policy", c.policy},
+                   {"claim", c.claim},
+                   {"statement", c.statement},
+                   {"held", c.broken == 0},
+                   {"tried", c.tried},
+                   {"broken", c.broken},
+                   {"counterexample", c.counterexample}});
+  return out;
+}
+
+// Timings vary run to run; everything else in the results does not.
+nlohmann::json timings_json(const CampaignConfig& cfg, const CampaignResult& r) {
   nlohmann::json timings;
   timings["wall_seconds"] = r.wall_seconds;
   {
@@ -417,16 +497,55 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   timings["threads"] = cfg.threads ? cfg.threads : std::thread::hardware_concurrency();
   nlohmann::json ot = nlohmann::json::array();
   for (const auto& o : r.oracle)
-    ot.push_back({{"family", o.family}, {"scalar", o.scalar}, {"class", o.cls},
+    ot.push_back({{"family", o.family},
+                  {"scalar", o.scalar},
+                  {"class", o.cls},
                   {"ns_per_case", o.cases ? 1e9 * o.seconds / double(o.cases) : 0.0}});
   timings["oracle"] = ot;
   nlohmann::json kt = nlohmann::json::array();
   for (const auto& k : r.kernel_timings)
-    kt.push_back({{"kernel", k.kernel}, {"scalar", k.scalar}, {"class", k.cls}, {"policy", k.policy},
+    kt.push_back({{"kernel", k.kernel},
+                  {"scalar", k.scalar},
+                  {"class", k.cls},
+                  {"policy", k.policy},
                   {"param", k.param},
                   {"ns_per_case", k.cases ? 1e9 * k.seconds / double(k.cases) : 0.0}});
   timings["kernels"] = kt;
-  j["timings"] = timings;
+  return timings;
+}
+
+}  // namespace
+
+nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) {
+  nlohmann::json j;
+  j["schema_version"] = results_schema_version;
+  j["seed"] = cfg.seed;
+  j["cases_per_class"] = cfg.cases_per_class;
+  j["first_case"] = cfg.first_case;
+  j["environment"] = environment_json();
+  j["kernels"] = kernels_json(cfg.kernels);
+  j["policies"] = policies_json(cfg.policies);
+  j["policy_cases"] = cfg.policy_cases;
+  j["strata"] = strata_json();
+  j["classes"] = cfg.classes;
+  j["scalars"] = cfg.scalars;
+  nlohmann::json tallies = nlohmann::json::array();
+  for (const auto& t : r.tallies) tallies.push_back(t.to_json());
+  j["tallies"] = tallies;
+  nlohmann::json oracle = nlohmann::json::array();
+  for (const auto& o : r.oracle)
+    oracle.push_back({{"family", o.family},
+                      {"scalar", o.scalar},
+                      {"class", o.cls},
+                      {"cases", o.cases},
+                      {"filter_decided", o.filter_decided},
+                      {"exact_fallbacks", o.cases - o.filter_decided}});
+  j["oracle"] = oracle;
+  j["claims"] = claims_json(r.claims);
+  nlohmann::json maps = nlohmann::json::array();
+  for (const auto& m : r.ulp_maps) maps.push_back(ulp_map_json(m));
+  j["ulp_maps"] = maps;
+  j["timings"] = timings_json(cfg, r);
   return j;
 }
 
