@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "rayrobust/fma/fma_twins.hpp"
-#include "rayrobust/verify/campaign.hpp"
-#include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/report/report_md.hpp"
+#include "rayrobust/verify/campaign.hpp"
+#include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust_build_info.hpp"
 
@@ -102,10 +102,12 @@ int cmd_list() {
       for (double v : policy::grid(k, false)) std::cout << " " << policy::param_label({k, v});
       std::cout << "]";
     }
-    if (policy::deliberately_wrong(k)) std::cout << "  [deliberately wrong; must break no_self_hit]";
+    if (policy::deliberately_wrong(k))
+      std::cout << "  [deliberately wrong; must break no_self_hit]";
     std::cout << "\n";
   }
-  if (!fma::available()) std::cout << "no FMA build variants: " << fma::unavailable_reason() << "\n";
+  if (!fma::available())
+    std::cout << "no FMA build variants: " << fma::unavailable_reason() << "\n";
   return 0;
 }
 
@@ -136,17 +138,20 @@ int cmd_run(const RunOptions& o) {
         known_classes.emplace_back(c);
   for (const auto& c : known_classes)
     if (verify::matches_any(cglobs, c)) cfg.classes.push_back(c);
-  if (cfg.classes.empty()) throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
+  if (cfg.classes.empty())
+    throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
   if (o.cases == 0) throw UsageError("--cases must be at least 1");
   if (o.policies != "none") {
     const auto pglobs = verify::split_globs(o.policies);
     for (const auto& name : verify::all_policies(true)) {
       const bool wrong = name.find("wrong") != std::string::npos;
-      if (verify::matches_any(pglobs, name) && (!wrong || o.include_wrong || o.policies.find("wrong") != std::string::npos))
+      if (verify::matches_any(pglobs, name) &&
+          (!wrong || o.include_wrong || o.policies.find("wrong") != std::string::npos))
         cfg.policies.push_back(name);
     }
     if (cfg.policies.empty())
-      throw UsageError("no policy matches --policies \"" + o.policies + "\" (see rayrobust list, or use none)");
+      throw UsageError("no policy matches --policies \"" + o.policies +
+                       "\" (see rayrobust list, or use none)");
   }
   cfg.policy_cases = o.policy_cases;
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
@@ -157,8 +162,9 @@ int cmd_run(const RunOptions& o) {
   std::uint64_t broken = 0;
   for (const auto& c : result.claims) broken += c.broken ? 1 : 0;
   std::cerr << "rayrobust: " << result.tallies.size() << " tallies, " << broken
-            << " broken claims, " << result.ulp_maps.size() << " ULP maps (" << result.ulp_map_seconds
-            << " s), " << result.wall_seconds << " s; wrote " << path.string() << "\n";
+            << " broken claims, " << result.ulp_maps.size() << " ULP maps ("
+            << result.ulp_map_seconds << " s), " << result.wall_seconds << " s; wrote "
+            << path.string() << "\n";
   return 0;
 }
 
@@ -177,7 +183,8 @@ int run_plotter(const std::string& python, const std::string& script, const fs::
   if (pid < 0) return 127;
   if (pid == 0) {
     const std::string a = specs.string(), b = outdir.string();
-    execl(python.c_str(), python.c_str(), script.c_str(), a.c_str(), b.c_str(), static_cast<char*>(nullptr));
+    execl(python.c_str(), python.c_str(), script.c_str(), a.c_str(), b.c_str(),
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
@@ -210,16 +217,19 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
     const std::string script = RAYROBUST_PLOT_SCRIPT;
     int status = 127;
     if (!fs::exists(python))
-      std::cerr << "rayrobust: plots skipped: no " << python << " (Debian's python3 with python3-matplotlib)\n";
+      std::cerr << "rayrobust: plots skipped: no " << python
+                << " (Debian's python3 with python3-matplotlib)\n";
     else if (!fs::exists(script))
       std::cerr << "rayrobust: plots skipped: the plotter " << script << " is missing\n";
     else
       status = run_plotter(python, script, spec_file, plot_dir);
     if (status == 3)
-      std::cerr << "rayrobust: plots skipped: matplotlib is missing (install Debian's python3-matplotlib); "
+      std::cerr << "rayrobust: plots skipped: matplotlib is missing (install Debian's "
+                   "python3-matplotlib); "
                    "the report is written without images\n";
     else if (status != 0 && status != 127)
-      std::cerr << "rayrobust: some plots failed (plotter exit status " << status << "); the others are kept\n";
+      std::cerr << "rayrobust: some plots failed (plotter exit status " << status
+                << "); the others are kept\n";
   }
   for (const auto* i : images) {
     const auto p = plot_dir / (i->name + ".png");
@@ -246,7 +256,8 @@ int cmd_recommend(const std::string& dir, const std::string& kernel, const std::
       const double v = std::stod(s, &used);
       if (used != s.size()) throw std::invalid_argument(s);
       int k = 0;
-      if (scale.rfind("2^", 0) == 0 || (v == std::floor(v) && std::abs(v) <= 64 && s.find('.') == std::string::npos))
+      if (scale.rfind("2^", 0) == 0 ||
+          (v == std::floor(v) && std::abs(v) <= 64 && s.find('.') == std::string::npos))
         k = int(v);
       else if (v > 0 && std::frexp(v, &k) == 0.5)
         k = k - 1;
@@ -266,7 +277,8 @@ int cmd_recommend(const std::string& dir, const std::string& kernel, const std::
     throw UsageError(in.string() + ": " + e.what());
   }
   if (recs.empty())
-    throw UsageError(in.string() + ": no secondary-ray results" + (kernel.empty() ? "" : " for " + kernel) +
+    throw UsageError(in.string() + ": no secondary-ray results" +
+                     (kernel.empty() ? "" : " for " + kernel) +
                      (opt.scale_log2 ? " at scale 2^" + std::to_string(*opt.scale_log2) : "") +
                      " (run with the secondary class and policies)");
   std::cout << report::recommend_markdown(recs);
@@ -276,7 +288,8 @@ int cmd_recommend(const std::string& dir, const std::string& kernel, const std::
 // "triangle, sphere, ...": the families, for messages.
 std::string family_names() {
   std::string names;
-  for (const auto* f : verify::families()) names += (names.empty() ? "" : ", ") + std::string(f->name());
+  for (const auto* f : verify::families())
+    names += (names.empty() ? "" : ", ") + std::string(f->name());
   return names;
 }
 
@@ -285,15 +298,20 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
   nlohmann::json case_file;
   if (!file.empty()) {
     case_file = read_json(file);
-    if (case_file.is_object() && case_file.contains("input")) case_file = case_file["input"];  // a worst-case record
+    if (case_file.is_object() && case_file.contains("input"))
+      case_file = case_file["input"];  // a worst-case record
   } else {
     if (cls.empty() || index < 0)
       throw UsageError("replay needs CASE.json, or --family, --class and --index (with --seed)");
-    if (family_name.empty()) throw UsageError("replay --class needs --family (" + family_names() + ")");
+    if (family_name.empty())
+      throw UsageError("replay --class needs --family (" + family_names() + ")");
     const auto* family = verify::find_family(family_name);
     if (!family) throw UsageError("unknown family \"" + family_name + "\" (see rayrobust list)");
-    if (!family->has_class(cls)) throw UsageError("family " + family_name + " has no class \"" + cls + "\" (see rayrobust list)");
-    if (scalar != "float" && scalar != "double") throw UsageError("--scalar must be float or double");
+    if (!family->has_class(cls))
+      throw UsageError("family " + family_name + " has no class \"" + cls +
+                       "\" (see rayrobust list)");
+    if (scalar != "float" && scalar != "double")
+      throw UsageError("--scalar must be float or double");
     case_file = family->case_json(seed, cls, std::uint64_t(index), scalar);
   }
   const std::string where = file.empty() ? std::string("generated case") : file;
@@ -301,7 +319,8 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
     throw UsageError(where + ": the case names no \"family\" (" + family_names() + ")");
   const std::string name = case_file["family"].get<std::string>();
   const auto* family = verify::find_family(name);
-  if (!family) throw UsageError(where + ": unknown family \"" + name + "\" (" + family_names() + ")");
+  if (!family)
+    throw UsageError(where + ": unknown family \"" + name + "\" (" + family_names() + ")");
   std::ostringstream out;  // printed only when the whole case was read
   try {
     family->replay(case_file, out);
@@ -314,64 +333,103 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
   return 0;
 }
 
+// CLI11 2.1 reads "-1" into an unsigned option as 2^64-1 (strtoull wraps): refuse a sign.
+const CLI::Validator not_negative(
+    [](std::string& v) {
+      return v.find('-') == std::string::npos ? std::string() : std::string("must not be negative");
+    },
+    "NONNEGATIVE");
+
+CLI::App* add_run(CLI::App& app, RunOptions& run) {
+  auto* cmd = app.add_subcommand("run", "run a campaign and write DIR/results.json");
+  cmd->add_option("--kernels", run.kernels, "comma-separated globs of kernel names")
+      ->capture_default_str();
+  cmd->add_option("--classes", run.classes, "comma-separated globs of class names")
+      ->capture_default_str();
+  cmd->add_option("--cases", run.cases, "cases per class and scalar")
+      ->capture_default_str()
+      ->check(not_negative);
+  cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str()->check(not_negative);
+  cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
+  cmd->add_option("--policies", run.policies, "comma-separated globs of policy names, or none")
+      ->capture_default_str();
+  cmd->add_option(
+         "--policy-cases", run.policy_cases,
+         "cases per class and scalar that every policy point runs (and the secondary class has)")
+      ->capture_default_str()
+      ->check(not_negative);
+  cmd->add_flag("--include-wrong", run.include_wrong,
+                "also run the deliberately wrong variants (and policies)");
+  cmd->add_flag("--no-maps", run.no_maps,
+                "skip the ULP-grid maps of the triangle and sphere kernels");
+  cmd->add_flag("--fma", run.include_fma,
+                "also run the FMA build of the selected kernels (name@fma; needs a CPU with FMA)");
+  cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
+  return cmd;
+}
+
+struct ReportArgs {
+  std::string dir = "reports/out", python = RAYROBUST_PYTHON;
+  bool no_plots = false;
+};
+
+CLI::App* add_report(CLI::App& app, ReportArgs& report) {
+  auto* cmd = app.add_subcommand(
+      "report", "write DIR/index.html, DIR/report.md and DIR/plots/ from DIR/results.json");
+  cmd->add_option("dir", report.dir, "results directory")->capture_default_str();
+  cmd->add_flag("--no-plots", report.no_plots, "write the report without drawing plots");
+  cmd->add_option("--python", report.python, "the Python interpreter that has matplotlib")
+      ->capture_default_str();
+  return cmd;
+}
+
+struct RecommendArgs {
+  std::string dir = "reports/out", kernel, scale;
+};
+
+CLI::App* add_recommend(CLI::App& app, RecommendArgs& recommend) {
+  auto* cmd = app.add_subcommand(
+      "recommend",
+      "per kernel and policy: the smallest parameter with no self-hit, and what it costs");
+  cmd->add_option("dir", recommend.dir, "results directory")->capture_default_str();
+  cmd->add_option("--kernel", recommend.kernel, "only this kernel variant");
+  cmd->add_option("--scale", recommend.scale, "only this scene scale (2^k, from 2^-20 to 2^30)");
+  return cmd;
+}
+
+struct ReplayArgs {
+  std::string file, cls, scalar = "double", family;
+  std::uint64_t seed = 1;
+  std::int64_t index = -1;
+};
+
+CLI::App* add_replay(CLI::App& app, ReplayArgs& replay) {
+  auto* cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
+  cmd->add_option("case", replay.file, "a case JSON file (or a worst-case record)");
+  cmd->add_option("--family", replay.family, "regenerate a campaign case: family");
+  cmd->add_option("--seed", replay.seed, "regenerate a campaign case: seed")->check(not_negative);
+  cmd->add_option("--class", replay.cls, "... class");
+  cmd->add_option("--index", replay.index, "... index");
+  cmd->add_option("--scalar", replay.scalar, "... scalar (float or double)");
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"rayrobust: where, how often and how badly float ray intersection kernels are wrong"};
+  CLI::App app{
+      "rayrobust: where, how often and how badly float ray intersection kernels are wrong"};
   app.require_subcommand(1);
   app.add_subcommand("list", "kernel variants and case classes");
-
-  // CLI11 2.1 reads "-1" into an unsigned option as 2^64-1 (strtoull wraps): refuse a sign.
-  const CLI::Validator not_negative(
-      [](std::string& v) { return v.find('-') == std::string::npos ? std::string() : std::string("must not be negative"); },
-      "NONNEGATIVE");
-
   RunOptions run;
-  auto* run_cmd = app.add_subcommand("run", "run a campaign and write DIR/results.json");
-  run_cmd->add_option("--kernels", run.kernels, "comma-separated globs of kernel names")->capture_default_str();
-  run_cmd->add_option("--classes", run.classes, "comma-separated globs of class names")->capture_default_str();
-  run_cmd->add_option("--cases", run.cases, "cases per class and scalar")->capture_default_str()->check(not_negative);
-  run_cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str()->check(not_negative);
-  run_cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
-  run_cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
-  run_cmd->add_option("--policies", run.policies, "comma-separated globs of policy names, or none")
-      ->capture_default_str();
-  run_cmd->add_option("--policy-cases", run.policy_cases,
-                      "cases per class and scalar that every policy point runs (and the secondary class has)")
-      ->capture_default_str()
-      ->check(not_negative);
-  run_cmd->add_flag("--include-wrong", run.include_wrong, "also run the deliberately wrong variants (and policies)");
-  run_cmd->add_flag("--no-maps", run.no_maps, "skip the ULP-grid maps of the triangle and sphere kernels");
-  run_cmd->add_flag("--fma", run.include_fma,
-                    "also run the FMA build of the selected kernels (name@fma; needs a CPU with FMA)");
-  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
-
-  std::string report_dir = "reports/out", report_python = RAYROBUST_PYTHON;
-  bool report_no_plots = false;
-  auto* report_cmd = app.add_subcommand(
-      "report", "write DIR/index.html, DIR/report.md and DIR/plots/ from DIR/results.json");
-  report_cmd->add_option("dir", report_dir, "results directory")->capture_default_str();
-  report_cmd->add_flag("--no-plots", report_no_plots, "write the report without drawing plots");
-  report_cmd->add_option("--python", report_python, "the Python interpreter that has matplotlib")
-      ->capture_default_str();
-
-  std::string recommend_dir = "reports/out", recommend_kernel, recommend_scale;
-  auto* recommend_cmd = app.add_subcommand(
-      "recommend", "per kernel and policy: the smallest parameter with no self-hit, and what it costs");
-  recommend_cmd->add_option("dir", recommend_dir, "results directory")->capture_default_str();
-  recommend_cmd->add_option("--kernel", recommend_kernel, "only this kernel variant");
-  recommend_cmd->add_option("--scale", recommend_scale, "only this scene scale (2^k, from 2^-20 to 2^30)");
-
-  std::string replay_file, replay_class, replay_scalar = "double", replay_family;
-  std::uint64_t replay_seed = 1;
-  std::int64_t replay_index = -1;
-  auto* replay_cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
-  replay_cmd->add_option("case", replay_file, "a case JSON file (or a worst-case record)");
-  replay_cmd->add_option("--family", replay_family, "regenerate a campaign case: family");
-  replay_cmd->add_option("--seed", replay_seed, "regenerate a campaign case: seed")->check(not_negative);
-  replay_cmd->add_option("--class", replay_class, "... class");
-  replay_cmd->add_option("--index", replay_index, "... index");
-  replay_cmd->add_option("--scalar", replay_scalar, "... scalar (float or double)");
+  ReportArgs report;
+  RecommendArgs recommend;
+  ReplayArgs replay;
+  auto* run_cmd = add_run(app, run);
+  auto* report_cmd = add_report(app, report);
+  auto* recommend_cmd = add_recommend(app, recommend);
+  auto* replay_cmd = add_replay(app, replay);
 
   try {
     app.parse(argc, argv);
@@ -386,10 +444,12 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("list")) return cmd_list();
     if (run_cmd->parsed()) return cmd_run(run);
-    if (report_cmd->parsed()) return cmd_report(report_dir, !report_no_plots, report_python);
-    if (recommend_cmd->parsed()) return cmd_recommend(recommend_dir, recommend_kernel, recommend_scale);
+    if (report_cmd->parsed()) return cmd_report(report.dir, !report.no_plots, report.python);
+    if (recommend_cmd->parsed())
+      return cmd_recommend(recommend.dir, recommend.kernel, recommend.scale);
     if (replay_cmd->parsed())
-      return cmd_replay(replay_file, replay_family, replay_seed, replay_class, replay_index, replay_scalar);
+      return cmd_replay(replay.file, replay.family, replay.seed, replay.cls, replay.index,
+                        replay.scalar);
   } catch (const UsageError& e) {
     std::cerr << "rayrobust: error: " << e.what() << "\n";
     return 2;

@@ -28,46 +28,59 @@ Rate clopper_pearson(std::uint64_t k, std::uint64_t n, double confidence) {
   return r;
 }
 
+std::string percent_text(double x, const char* zero) {
+  char buf[32];
+  if (x == 0) return zero;
+  if (x < 1e-4)
+    std::snprintf(buf, sizeof buf, "%.1e%%", 100 * x);
+  else
+    std::snprintf(buf, sizeof buf, "%.2g%%", 100 * x);
+  return buf;
+}
+
+std::map<int, int> secondary_scales(const nlohmann::json& results) {
+  std::map<int, int> scale_of;
+  if (results.contains("strata") && results["strata"].contains("secondary"))
+    for (const auto& [key, v] : results["strata"]["secondary"].items())
+      scale_of[std::stoi(key)] = v.at("scale_log2").get<int>();
+  return scale_of;
+}
+
 namespace {
 
 struct Counts {
   std::uint64_t cases = 0, self_hit = 0, lost = 0, contact = 0;
 };
 
-std::string percent(double x) {
-  char buf[32];
-  if (x == 0) return "0%";
-  if (x < 1e-4) std::snprintf(buf, sizeof buf, "%.1e%%", 100 * x);
-  else std::snprintf(buf, sizeof buf, "%.2g%%", 100 * x);
-  return buf;
-}
+std::string percent(double x) { return percent_text(x, "0%"); }
 
-}  // namespace
+using Key = std::tuple<std::string, std::string, std::string>;  // kernel, scalar, policy
+using PerScale = std::map<int, Counts>;
+using ByParam = std::map<double, PerScale>;
 
-std::vector<Recommendation> recommend(const nlohmann::json& results, const RecommendOptions& opt) {
-  if (!results.is_object() || !results.contains("tallies") || !results["tallies"].is_array())
-    throw ResultsFormatError("no \"tallies\" array");
-  // Stratum key -> scale, from the file's own legend.
-  std::map<int, int> scale_of;
-  if (results.contains("strata") && results["strata"].contains("secondary"))
-    for (const auto& [key, v] : results["strata"]["secondary"].items())
-      scale_of[std::stoi(key)] = v.at("scale_log2").get<int>();
-  // (kernel, scalar, policy) -> param -> scale -> counts, in file order.
-  using PerScale = std::map<int, Counts>;
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<double, PerScale>> data;
-  std::vector<std::tuple<std::string, std::string, std::string>> order;
+// The secondary class's tallies: (kernel, scalar, policy) -> param -> scale -> counts,
+// with the keys in file order.
+struct Secondary {
+  std::map<Key, ByParam> data;
+  std::vector<Key> order;
+};
+
+Secondary secondary_counts(const nlohmann::json& results, const RecommendOptions& opt) {
+  const std::map<int, int> scale_of = secondary_scales(results);
+  Secondary out;
   for (const auto& t : results["tallies"]) {
     if (t.value("class", "") != "secondary") continue;
     const std::string kernel = t.at("kernel").get<std::string>();
     if (!opt.kernel.empty() && kernel != opt.kernel) continue;
     const auto key = std::make_tuple(kernel, t.at("scalar").get<std::string>(),
                                      t.value("policy", std::string("none")));
-    if (!data.count(key)) order.push_back(key);
-    auto& per_scale = data[key][t.value("param", 0.0)];
+    if (!out.data.count(key)) out.order.push_back(key);
+    auto& per_scale = out.data[key][t.value("param", 0.0)];
     for (const auto& s : t.at("strata")) {
       const int stratum = s.at("stratum").get<int>();
       const auto it = scale_of.find(stratum);
-      if (it == scale_of.end()) throw ResultsFormatError("secondary stratum " + std::to_string(stratum) + " has no legend");
+      if (it == scale_of.end())
+        throw ResultsFormatError("secondary stratum " + std::to_string(stratum) + " has no legend");
       if (opt.scale_log2 && *opt.scale_log2 != it->second) continue;
       const auto& o = s.at("outcomes");
       auto& c = per_scale[it->second];
@@ -78,68 +91,85 @@ std::vector<Recommendation> recommend(const nlohmann::json& results, const Recom
       c.contact += get("lost_contact") + get("correct_hit");
     }
   }
+  return out;
+}
+
+// The points in grid order, the chosen one and, per scale, its smallest clean value.
+void fill_points(const ByParam& by_param, policy::Kind kind, Recommendation& rec) {
+  std::vector<double> params;
+  for (const auto& [p, _] : by_param) params.push_back(p);
+  std::sort(params.rbegin(), params.rend());  // largest first: the grid's order
+  std::set<int> scales;
+  for (const auto& [p, per] : by_param)
+    for (const auto& [s, _] : per) scales.insert(s);
+  for (const double p : params) {
+    Counts all;
+    for (const auto& [s, c] : by_param.at(p)) {
+      all.cases += c.cases;
+      all.self_hit += c.self_hit;
+      all.lost += c.lost;
+      all.contact += c.contact;
+    }
+    rec.points.push_back({p, policy::label({kind, p}), clopper_pearson(all.self_hit, all.cases),
+                          clopper_pearson(all.lost, all.contact)});
+  }
+  // The smallest parameter with no self-hit: the last clean point in grid order.
+  for (std::size_t i = 0; i < rec.points.size(); ++i)
+    if (rec.points[i].self_hit.count == 0 && rec.points[i].self_hit.n > 0) rec.chosen = i;
+  for (const int s : scales) {
+    ScaleVerdict v{s, std::nullopt};
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const auto& per = by_param.at(params[i]);
+      const auto it = per.find(s);
+      if (it != per.end() && it->second.cases > 0 && it->second.self_hit == 0) v.smallest_clean = i;
+    }
+    rec.scales.push_back(v);
+  }
+}
+
+// The one plain sentence: the chosen value, or where no value works.
+std::string verdict_sentence(const Recommendation& rec, bool swept) {
+  std::ostringstream verdict;
+  if (rec.chosen) {
+    const auto& p = rec.points[*rec.chosen];
+    verdict << (swept ? "smallest clean value " + p.label : p.label) << ": no self-hit in "
+            << p.self_hit.n << " rays (rate < " << percent(p.self_hit.hi) << " at 95%), loses "
+            << percent(p.lost_contact.value()) << " of " << p.lost_contact.n << " genuine contacts";
+    return verdict.str();
+  }
+  verdict << (swept ? "no value of " + rec.policy + " on the grid is" : rec.policy + " is not")
+          << " free of self-hits across the scales tried";
+  std::vector<std::string> clean, dirty;
+  for (const auto& v : rec.scales)
+    (v.smallest_clean ? clean : dirty).push_back("2^" + std::to_string(v.scale_log2));
+  if (!dirty.empty()) {
+    verdict << (swept ? " (self-hits at every value at scale" : " (self-hits at scale");
+    for (const auto& d : dirty) verdict << " " << d;
+    verdict << ")";
+  } else if (swept) {
+    verdict << ": each scale has a clean value, but no single one serves all (";
+    for (std::size_t i = 0; i < rec.scales.size(); ++i)
+      verdict << (i ? ", " : "") << "2^" << rec.scales[i].scale_log2 << ": "
+              << rec.points[*rec.scales[i].smallest_clean].label;
+    verdict << ")";
+  }
+  return verdict.str();
+}
+
+}  // namespace
+
+std::vector<Recommendation> recommend(const nlohmann::json& results, const RecommendOptions& opt) {
+  if (!results.is_object() || !results.contains("tallies") || !results["tallies"].is_array())
+    throw ResultsFormatError("no \"tallies\" array");
+  Secondary secondary = secondary_counts(results, opt);
   std::vector<Recommendation> out;
-  for (const auto& key : order) {
+  for (const auto& key : secondary.order) {
     Recommendation rec;
     std::tie(rec.kernel, rec.scalar, rec.policy) = key;
     policy::Kind kind = policy::Kind::none;
     policy::parse(rec.policy, kind);
-    const auto& by_param = data[key];
-    std::vector<double> params;
-    for (const auto& [p, _] : by_param) params.push_back(p);
-    std::sort(params.rbegin(), params.rend());  // largest first: the grid's order
-    std::set<int> scales;
-    for (const auto& [p, per] : by_param)
-      for (const auto& [s, _] : per) scales.insert(s);
-    for (const double p : params) {
-      Counts all;
-      for (const auto& [s, c] : by_param.at(p)) {
-        all.cases += c.cases;
-        all.self_hit += c.self_hit;
-        all.lost += c.lost;
-        all.contact += c.contact;
-      }
-      rec.points.push_back({p, policy::label({kind, p}), clopper_pearson(all.self_hit, all.cases),
-                            clopper_pearson(all.lost, all.contact)});
-    }
-    // The smallest parameter with no self-hit: the last clean point in grid order.
-    for (std::size_t i = 0; i < rec.points.size(); ++i)
-      if (rec.points[i].self_hit.count == 0 && rec.points[i].self_hit.n > 0) rec.chosen = i;
-    for (const int s : scales) {
-      ScaleVerdict v{s, std::nullopt};
-      for (std::size_t i = 0; i < params.size(); ++i) {
-        const auto& per = by_param.at(params[i]);
-        const auto it = per.find(s);
-        if (it != per.end() && it->second.cases > 0 && it->second.self_hit == 0) v.smallest_clean = i;
-      }
-      rec.scales.push_back(v);
-    }
-    std::ostringstream verdict;
-    const bool swept = policy::has_parameter(kind);
-    if (rec.chosen) {
-      const auto& p = rec.points[*rec.chosen];
-      verdict << (swept ? "smallest clean value " + p.label : p.label) << ": no self-hit in "
-              << p.self_hit.n << " rays (rate < " << percent(p.self_hit.hi) << " at 95%), loses "
-              << percent(p.lost_contact.value()) << " of " << p.lost_contact.n << " genuine contacts";
-    } else {
-      verdict << (swept ? "no value of " + rec.policy + " on the grid is" : rec.policy + " is not")
-              << " free of self-hits across the scales tried";
-      std::vector<std::string> clean, dirty;
-      for (const auto& v : rec.scales)
-        (v.smallest_clean ? clean : dirty).push_back("2^" + std::to_string(v.scale_log2));
-      if (!dirty.empty()) {
-        verdict << (swept ? " (self-hits at every value at scale" : " (self-hits at scale");
-        for (const auto& d : dirty) verdict << " " << d;
-        verdict << ")";
-      } else if (swept) {
-        verdict << ": each scale has a clean value, but no single one serves all (";
-        for (std::size_t i = 0; i < rec.scales.size(); ++i)
-          verdict << (i ? ", " : "") << "2^" << rec.scales[i].scale_log2 << ": "
-                  << rec.points[*rec.scales[i].smallest_clean].label;
-        verdict << ")";
-      }
-    }
-    rec.verdict = verdict.str();
+    fill_points(secondary.data[key], kind, rec);
+    rec.verdict = verdict_sentence(rec, policy::has_parameter(kind));
     out.push_back(std::move(rec));
   }
   return out;
@@ -161,7 +191,8 @@ std::string recommend_markdown(const std::vector<Recommendation>& recs) {
     }
   }
   md << "\n";
-  for (const auto& r : recs) md << "- " << r.kernel << ", " << r.scalar << ", " << r.policy << ": " << r.verdict << ".\n";
+  for (const auto& r : recs)
+    md << "- " << r.kernel << ", " << r.scalar << ", " << r.policy << ": " << r.verdict << ".\n";
   return md.str();
 }
 

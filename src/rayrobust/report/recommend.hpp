@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -22,6 +23,13 @@ struct Rate {
 };
 Rate clopper_pearson(std::uint64_t count, std::uint64_t n, double confidence = 0.95);
 
+// x in [0, 1] as a percentage, two significant digits ("%.1e%" below 1e-4); `zero`
+// for 0.
+std::string percent_text(double x, const char* zero);
+
+// The secondary strata's legend in a results file: stratum key -> scene scale (log2).
+std::map<int, int> secondary_scales(const nlohmann::json& results);
+
 struct PolicyPoint {
   double param = 0;
   std::string label;  // "tmin_abs(1e-04)"
@@ -36,19 +44,20 @@ struct ScaleVerdict {
 
 struct Recommendation {
   std::string kernel, scalar, policy;
-  std::vector<PolicyPoint> points;  // in grid order (largest parameter first)
+  std::vector<PolicyPoint> points;    // in grid order (largest parameter first)
   std::optional<std::size_t> chosen;  // the smallest parameter with no self-hit
   std::vector<ScaleVerdict> scales;
   std::string verdict;  // one plain sentence
 };
 
 struct RecommendOptions {
-  std::string kernel;  // "" for every kernel (a glob is matched by the caller)
+  std::string kernel;             // "" for every kernel (a glob is matched by the caller)
   std::optional<int> scale_log2;  // only this scene scale's stratum
 };
 
 // Throws ResultsFormatError (report_md.hpp) on a file without the needed fields.
-std::vector<Recommendation> recommend(const nlohmann::json& results, const RecommendOptions& options);
+std::vector<Recommendation> recommend(const nlohmann::json& results,
+                                      const RecommendOptions& options);
 
 // The recommendations as a Markdown section body (a table per scalar and the verdicts).
 std::string recommend_markdown(const std::vector<Recommendation>& recs);

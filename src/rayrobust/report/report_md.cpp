@@ -38,19 +38,14 @@ std::string pct(std::uint64_t n, std::uint64_t of) {
   return buf;
 }
 
-std::string percent_value(double x) {
-  char buf[32];
-  if (x == 0) return "0";
-  if (x < 1e-4) std::snprintf(buf, sizeof buf, "%.1e%%", 100 * x);
-  else std::snprintf(buf, sizeof buf, "%.2g%%", 100 * x);
-  return buf;
-}
+std::string percent_value(double x) { return percent_text(x, "0"); }
 
 // A rate with its 95% Clopper-Pearson interval: "12 (0.12%) [0.06, 0.21]%".
 std::string rate_ci(std::uint64_t n, std::uint64_t of) {
   const auto r = clopper_pearson(n, of);
   if (n == 0) return "0 [0, " + percent_value(r.hi) + "]";
-  return std::to_string(n) + ": " + percent_value(r.value()) + " [" + percent_value(r.lo) + ", " + percent_value(r.hi) + "]";
+  return std::to_string(n) + ": " + percent_value(r.value()) + " [" + percent_value(r.lo) + ", " +
+         percent_value(r.hi) + "]";
 }
 
 std::uint64_t hist_total(const std::map<int, std::uint64_t>& h) {
@@ -88,10 +83,13 @@ std::string certainty_radius(const std::map<int, OutcomeCounts>& by_bucket) {
   bool wrong_at_zero = false;
   for (const auto& [bucket, counts] : by_bucket) {
     if (!errors_of(counts) || bucket == no_margin_bucket) continue;
-    if (bucket == INT_MIN) wrong_at_zero = true;
-    else worst_bucket = std::max(worst_bucket, bucket);
+    if (bucket == INT_MIN)
+      wrong_at_zero = true;
+    else
+      worst_bucket = std::max(worst_bucket, bucket);
   }
-  if (worst_bucket == INT_MIN) return wrong_at_zero ? "0 (wrong only on exact boundaries)" : "never wrong";
+  if (worst_bucket == INT_MIN)
+    return wrong_at_zero ? "0 (wrong only on exact boundaries)" : "never wrong";
   return "2^" + std::to_string(worst_bucket + 1);
 }
 
@@ -105,7 +103,7 @@ std::string policy_label(const Tally& t) {
 
 // ns per test of (kernel, scalar) under no policy, from the file's timings.
 std::map<std::pair<std::string, std::string>, double> kernel_ns(const nlohmann::json& r,
-                                                                 const std::vector<Tally>& tallies) {
+                                                                const std::vector<Tally>& tallies) {
   std::map<std::tuple<std::string, std::string, std::string>, std::uint64_t> cases;
   for (const auto& t : tallies)
     if (t.policy == "none") cases[{t.kernel, t.scalar, t.cls}] = t.cases;
@@ -115,7 +113,8 @@ std::map<std::pair<std::string, std::string>, double> kernel_ns(const nlohmann::
       if (k.value("policy", std::string("none")) != "none") continue;
       const auto key = std::make_tuple(str(k, "kernel"), str(k, "scalar"), str(k, "class"));
       const auto it = cases.find(key);
-      if (it == cases.end() || !k.contains("ns_per_case") || !k["ns_per_case"].is_number()) continue;
+      if (it == cases.end() || !k.contains("ns_per_case") || !k["ns_per_case"].is_number())
+        continue;
       auto& a = acc[{std::get<0>(key), std::get<1>(key)}];
       a.first += k["ns_per_case"].get<double>() * double(it->second);
       a.second += it->second;
@@ -143,8 +142,13 @@ struct Aggregate {
   double ns = -1;
 };
 
-Section summary_section(const nlohmann::json& r, const std::vector<Tally>& tallies) {
-  Section s{"summary", "Summary", {}};
+double error_rate(const Aggregate& a) {
+  return double(errors_of(a.outcomes)) / double(std::max<std::uint64_t>(1, a.cases));
+}
+
+// The tallies without a policy merged per (kernel, scalar) over their classes, in the
+// order the tallies name them, with each kernel's time per test.
+std::vector<Aggregate> aggregates(const nlohmann::json& r, const std::vector<Tally>& tallies) {
   std::map<std::pair<std::string, std::string>, Aggregate> agg;
   std::vector<std::pair<std::string, std::string>> order;
   for (const auto& t : tallies) {
@@ -166,23 +170,48 @@ Section summary_section(const nlohmann::json& r, const std::vector<Tally>& talli
     const auto it = ns.find(key);
     if (it != ns.end()) a.ns = it->second;
   }
-  std::vector<const Aggregate*> rows;
-  for (const auto& key : order) rows.push_back(&agg[key]);
+  std::vector<Aggregate> rows;
+  for (const auto& key : order) rows.push_back(std::move(agg[key]));
+  return rows;
+}
+
+std::set<std::string> wrong_kernels(const nlohmann::json& r) {
   std::set<std::string> wrong;
   if (r.contains("kernels") && r["kernels"].is_array())
     for (const auto& k : r["kernels"])
       if (k.value("deliberately_wrong", false)) wrong.insert(str(k, "name"));
+  return wrong;
+}
+
+// The Pareto front within each family: no other variant is both faster and safer.
+void mark_pareto(nlohmann::json& points) {
+  for (auto& p : points) {
+    bool dominated = false;
+    for (const auto& q : points)
+      if (&q != &p && q["family"] == p["family"] && q["ns"].get<double>() >= 0 &&
+          q["ns"].get<double>() <= p["ns"].get<double>() &&
+          q["error_rate"].get<double>() <= p["error_rate"].get<double>() &&
+          (q["ns"].get<double>() < p["ns"].get<double>() ||
+           q["error_rate"].get<double>() < p["error_rate"].get<double>()))
+        dominated = true;
+    p["pareto"] = !dominated && p["ns"].get<double>() >= 0;
+  }
+}
+
+Section summary_section(const nlohmann::json& r, const std::vector<Tally>& tallies) {
+  Section s{"summary", "Summary", {}};
+  std::vector<Aggregate> rows = aggregates(r, tallies);
+  const std::set<std::string> wrong = wrong_kernels(r);
   // Correct variants before deliberately wrong ones; within a family, safest first
   // (fewest wrong answers per case), then fastest.
-  std::stable_sort(rows.begin(), rows.end(), [&](const Aggregate* a, const Aggregate* b) {
-    const bool wa = wrong.count(a->kernel) > 0, wb = wrong.count(b->kernel) > 0;
+  std::stable_sort(rows.begin(), rows.end(), [&](const Aggregate& a, const Aggregate& b) {
+    const bool wa = wrong.count(a.kernel) > 0, wb = wrong.count(b.kernel) > 0;
     if (wa != wb) return wb;
-    const auto fa = family_of(a->kernel), fb = family_of(b->kernel);
+    const auto fa = family_of(a.kernel), fb = family_of(b.kernel);
     if (fa != fb) return fa < fb;
-    const double ea = double(errors_of(a->outcomes)) / double(std::max<std::uint64_t>(1, a->cases));
-    const double eb = double(errors_of(b->outcomes)) / double(std::max<std::uint64_t>(1, b->cases));
+    const double ea = error_rate(a), eb = error_rate(b);
     if (ea != eb) return ea < eb;
-    return a->ns < b->ns;
+    return a.ns < b.ns;
   });
   s.blocks.push_back(Paragraph{
       "Every kernel variant and scalar over every class it ran (no policy). Counts with their "
@@ -190,41 +219,33 @@ Section summary_section(const nlohmann::json& r, const std::vector<Tally>& talli
       "which the kernel was never wrong. t error in ULPs of the scalar, for agreeing hits (p50 and "
       "p99 are upper bounds within 12.5%). Time per test: the kernel alone, measured in the same "
       "run. Sorted within each family: safest first, then fastest."});
-  Table t{{"kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root", "non-finite",
-           "certainty radius", "t error p50", "p99", "max", "ns per test"},
+  Table t{{"kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
+           "non-finite", "certainty radius", "t error p50", "p99", "max", "ns per test"},
           {false, false, true, true, true, true, true, true, false, true, true, true, true},
           {}};
   nlohmann::json points = nlohmann::json::array();
-  for (const Aggregate* a : rows) {
-    const auto& o = a->outcomes;
-    t.rows.push_back({"`" + a->kernel + "`" + (wrong.count(a->kernel) ? " (wrong)" : ""), a->scalar, std::to_string(a->cases),
-                      rate_ci(o[size_t(Outcome::false_hit)], a->cases),
-                      rate_ci(o[size_t(Outcome::false_miss)], a->cases),
-                      rate_ci(o[size_t(Outcome::leak)], a->cases),
-                      rate_ci(o[size_t(Outcome::wrong_root)], a->cases),
-                      rate_ci(o[size_t(Outcome::nonfinite)], a->cases), certainty_radius(a->by_bucket),
-                      ulp_quantile(a->hist, a->ulp_max, 0.5), ulp_quantile(a->hist, a->ulp_max, 0.99),
-                      std::to_string(a->ulp_max), a->ns >= 0 ? ns_text(a->ns) : "-"});
-    points.push_back({{"label", a->kernel.substr(a->kernel.find('.') + 1) + " " + a->scalar},
-                      {"family", family_of(a->kernel)},
-                      {"scalar", a->scalar},
-                      {"ns", a->ns},
-                      {"error_rate", double(errors_of(o)) / double(std::max<std::uint64_t>(1, a->cases))}});
+  for (const Aggregate& a : rows) {
+    const auto& o = a.outcomes;
+    t.rows.push_back({"`" + a.kernel + "`" + (wrong.count(a.kernel) ? " (wrong)" : ""), a.scalar,
+                      std::to_string(a.cases), rate_ci(o[size_t(Outcome::false_hit)], a.cases),
+                      rate_ci(o[size_t(Outcome::false_miss)], a.cases),
+                      rate_ci(o[size_t(Outcome::leak)], a.cases),
+                      rate_ci(o[size_t(Outcome::wrong_root)], a.cases),
+                      rate_ci(o[size_t(Outcome::nonfinite)], a.cases),
+                      certainty_radius(a.by_bucket), ulp_quantile(a.hist, a.ulp_max, 0.5),
+                      ulp_quantile(a.hist, a.ulp_max, 0.99), std::to_string(a.ulp_max),
+                      a.ns >= 0 ? ns_text(a.ns) : "-"});
+    points.push_back({{"label", a.kernel.substr(a.kernel.find('.') + 1) + " " + a.scalar},
+                      {"family", family_of(a.kernel)},
+                      {"scalar", a.scalar},
+                      {"ns", a.ns},
+                      {"error_rate", error_rate(a)}});
   }
-  // The Pareto front within each family: no other variant is both faster and safer.
-  for (auto& p : points) {
-    bool dominated = false;
-    for (const auto& q : points)
-      if (&q != &p && q["family"] == p["family"] && q["ns"].get<double>() >= 0 &&
-          q["ns"].get<double>() <= p["ns"].get<double>() &&
-          q["error_rate"].get<double>() <= p["error_rate"].get<double>() &&
-          (q["ns"].get<double>() < p["ns"].get<double>() || q["error_rate"].get<double>() < p["error_rate"].get<double>()))
-        dominated = true;
-    p["pareto"] = !dominated && p["ns"].get<double>() >= 0;
-  }
+  mark_pareto(points);
   s.blocks.push_back(t);
-  s.blocks.push_back(Image{"pareto", "robustness against speed: wrong answers per case against ns per test, "
-                                     "per family; the Pareto front is marked",
+  s.blocks.push_back(Image{"pareto",
+                           "robustness against speed: wrong answers per case against ns per test, "
+                           "per family; the Pareto front is marked",
                            {{"kind", "pareto"}, {"points", points}}});
   return s;
 }
@@ -245,23 +266,28 @@ Section family_section(const std::vector<Tally>& tallies) {
       return std::tie(a->cls, a->kernel, a->scalar) < std::tie(b->cls, b->kernel, b->scalar);
     });
     s.blocks.push_back(Heading{"Family `" + family + "`"});
-    Table t{{"class", "kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
-             "non-finite", "boundary", "t error p50", "p99", "max", "certainty radius"},
-            {false, false, false, true, true, true, true, true, true, true, true, true, true, false},
-            {}};
+    Table t{
+        {"class", "kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
+         "non-finite", "boundary", "t error p50", "p99", "max", "certainty radius"},
+        {false, false, false, true, true, true, true, true, true, true, true, true, true, false},
+        {}};
     nlohmann::json classes = nlohmann::json::object();
     for (const Tally* x : list) {
       const auto& o = x->outcomes;
       t.rows.push_back({x->cls, "`" + x->kernel + "`", x->scalar, std::to_string(x->cases),
-                        rate(o[size_t(Outcome::false_hit)], x->cases), rate(o[size_t(Outcome::false_miss)], x->cases),
-                        rate(o[size_t(Outcome::leak)], x->cases), rate(o[size_t(Outcome::wrong_root)], x->cases),
-                        rate(o[size_t(Outcome::nonfinite)], x->cases), rate(o[size_t(Outcome::boundary)], x->cases),
+                        rate(o[size_t(Outcome::false_hit)], x->cases),
+                        rate(o[size_t(Outcome::false_miss)], x->cases),
+                        rate(o[size_t(Outcome::leak)], x->cases),
+                        rate(o[size_t(Outcome::wrong_root)], x->cases),
+                        rate(o[size_t(Outcome::nonfinite)], x->cases),
+                        rate(o[size_t(Outcome::boundary)], x->cases),
                         ulp_quantile(x->ulp_histogram, x->ulp_max, 0.5),
-                        ulp_quantile(x->ulp_histogram, x->ulp_max, 0.99), std::to_string(x->ulp_max),
-                        certainty_radius(x->by_bucket)});
-      nlohmann::json series = {{"label", x->kernel.substr(x->kernel.find('.') + 1) + " " + x->scalar},
-                               {"buckets", nlohmann::json::array()},
-                               {"rates", nlohmann::json::array()}};
+                        ulp_quantile(x->ulp_histogram, x->ulp_max, 0.99),
+                        std::to_string(x->ulp_max), certainty_radius(x->by_bucket)});
+      nlohmann::json series = {
+          {"label", x->kernel.substr(x->kernel.find('.') + 1) + " " + x->scalar},
+          {"buckets", nlohmann::json::array()},
+          {"rates", nlohmann::json::array()}};
       for (const auto& [b, c] : x->by_bucket) {
         if (b == INT_MIN || b == no_margin_bucket) continue;
         std::uint64_t n = 0;
@@ -273,8 +299,10 @@ Section family_section(const std::vector<Tally>& tallies) {
       classes[x->cls].push_back(series);
     }
     s.blocks.push_back(t);
-    s.blocks.push_back(Image{"margin_" + family, "`" + family + "`: error rate against margin bucket log2|margin|, per class",
-                             {{"kind", "margin"}, {"family", family}, {"classes", classes}}});
+    s.blocks.push_back(
+        Image{"margin_" + family,
+              "`" + family + "`: error rate against margin bucket log2|margin|, per class",
+              {{"kind", "margin"}, {"family", family}, {"classes", classes}}});
   }
   return s;
 }
@@ -284,11 +312,14 @@ Section maps_section(const nlohmann::json& r) {
   s.blocks.push_back(Paragraph{
       "After Kettner, Mehlhorn, Pion, Schirra and Yap, \"Classroom Examples of Robustness Problems "
       "in Geometric Computations\" (2004/2008): a ray aimed near an edge, a vertex or tangent to a "
-      "sphere, its direction moved over a 256 x 256 grid of one-ULP steps; each cell is coloured by "
-      "the kernel's answer against the exact one, so the shape of each kernel's failure region shows."});
+      "sphere, its direction moved over a 256 x 256 grid of one-ULP steps; each cell is coloured "
+      "by "
+      "the kernel's answer against the exact one, so the shape of each kernel's failure region "
+      "shows."});
   if (!r.contains("ulp_maps") || !r["ulp_maps"].is_array() || r["ulp_maps"].empty()) {
-    s.blocks.push_back(Paragraph{"This results file has no ULP-grid maps (the campaign ran with `--no-maps`, "
-                                 "or without a triangle or sphere kernel)."});
+    s.blocks.push_back(
+        Paragraph{"This results file has no ULP-grid maps (the campaign ran with `--no-maps`, "
+                  "or without a triangle or sphere kernel)."});
     return s;
   }
   std::map<std::pair<std::string, std::string>, nlohmann::json> groups;
@@ -303,15 +334,17 @@ Section maps_section(const nlohmann::json& r) {
     const auto& c = m.at("counts");
     const auto cells = m.at("width").get<std::uint64_t>() * m.at("height").get<std::uint64_t>();
     const auto get = [&](const char* k) { return c.value(k, std::uint64_t(0)); };
-    t.rows.push_back({str(m, "map"), "`" + str(m, "kernel") + "`", str(m, "scalar"), std::to_string(cells),
-                      rate(get("false_hit"), cells), rate(get("false_miss"), cells),
-                      rate(get("wrong_root"), cells), rate(get("boundary"), cells)});
+    t.rows.push_back({str(m, "map"), "`" + str(m, "kernel") + "`", str(m, "scalar"),
+                      std::to_string(cells), rate(get("false_hit"), cells),
+                      rate(get("false_miss"), cells), rate(get("wrong_root"), cells),
+                      rate(get("boundary"), cells)});
   }
   s.blocks.push_back(t);
   for (const auto& key : order)
-    s.blocks.push_back(Image{"ulpmap_" + key.first + "_" + key.second,
-                             "`" + key.first + "`, " + key.second + ": one cell per ULP step of the direction",
-                             {{"kind", "ulp_map"}, {"maps", groups[key]}}});
+    s.blocks.push_back(
+        Image{"ulpmap_" + key.first + "_" + key.second,
+              "`" + key.first + "`, " + key.second + ": one cell per ULP step of the direction",
+              {{"kind", "ulp_map"}, {"maps", groups[key]}}});
   return s;
 }
 
@@ -323,8 +356,10 @@ Section distance_section(const std::vector<Tally>& tallies) {
       "its absence, shows."});
   std::map<std::string, std::vector<const Tally*>> by_family;
   for (const auto& t : tallies)
-    if (t.policy == "none" && t.cls == "far_origin" && !t.strata.empty()) by_family[family_of(t.kernel)].push_back(&t);
-  if (by_family.empty()) s.blocks.push_back(Paragraph{"This results file has no `far_origin` tallies."});
+    if (t.policy == "none" && t.cls == "far_origin" && !t.strata.empty())
+      by_family[family_of(t.kernel)].push_back(&t);
+  if (by_family.empty())
+    s.blocks.push_back(Paragraph{"This results file has no `far_origin` tallies."});
   for (const auto& [family, list] : by_family) {
     s.blocks.push_back(Heading{"`" + family + "`: t error against distance"});
     Table t{{"kernel", "scalar"}, {false, false}, {}};
@@ -336,7 +371,8 @@ Section distance_section(const std::vector<Tally>& tallies) {
     for (const Tally* x : list) {
       std::vector<std::string> row{"`" + x->kernel + "`", x->scalar};
       nlohmann::json sj = {{"label", x->kernel.substr(x->kernel.find('.') + 1) + " " + x->scalar},
-                           {"decades", nlohmann::json::array()}, {"p99", nlohmann::json::array()},
+                           {"decades", nlohmann::json::array()},
+                           {"p99", nlohmann::json::array()},
                            {"max", nlohmann::json::array()}};
       for (int d = 1; d <= 8; ++d) {
         const auto it = x->strata.find(d);
@@ -364,10 +400,187 @@ Section distance_section(const std::vector<Tally>& tallies) {
       series.push_back(sj);
     }
     s.blocks.push_back(t);
-    s.blocks.push_back(Image{"distance_" + family, "`" + family + "`: t error p99 (ULPs) against distance from the origin",
-                             {{"kind", "distance"}, {"family", family}, {"series", series}}});
+    s.blocks.push_back(
+        Image{"distance_" + family,
+              "`" + family + "`: t error p99 (ULPs) against distance from the origin",
+              {{"kind", "distance"}, {"family", family}, {"series", series}}});
   }
   return s;
+}
+
+// The policy tallies of one kind of ray, per (kernel, scalar, class, policy) in the
+// order the tallies name them.
+using PolicyKey = std::tuple<std::string, std::string, std::string, std::string>;
+struct PolicyTallies {
+  std::map<PolicyKey, std::vector<const Tally*>> by_key;
+  std::vector<PolicyKey> order;
+  void add(const Tally& t) {
+    PolicyKey key{t.kernel, t.scalar, t.cls, t.policy};
+    if (!by_key.count(key)) order.push_back(key);
+    by_key[key].push_back(&t);
+  }
+};
+
+// A tally's policy parameter as the grid labels it, "-" for a policy without one.
+std::string param_text(const Tally& t) {
+  policy::Kind k = policy::Kind::none;
+  policy::parse(t.policy, k);
+  return policy::has_parameter(k) ? policy::param_label({k, t.param}) : std::string("-");
+}
+
+void primary_policy_blocks(const PolicyTallies& primary, Section& s) {
+  s.blocks.push_back(Heading{"Primary rays: false hit / false miss / leak by policy parameter"});
+  Table t{
+      {"kernel", "scalar", "class", "policy", "parameter: false hit / false miss / leak"}, {}, {}};
+  std::map<std::string, nlohmann::json> curves;  // family -> series
+  for (const auto& key : primary.order) {
+    const auto& [kernel, scalar, cls, pol] = key;
+    std::string cells;
+    nlohmann::json series = {
+        {"label", kernel.substr(kernel.find('.') + 1) + " " + scalar + " " + cls + " " + pol},
+        {"params", nlohmann::json::array()},
+        {"false_hit", nlohmann::json::array()},
+        {"false_miss", nlohmann::json::array()}};
+    for (const Tally* x : primary.by_key.at(key)) {
+      const auto& o = x->outcomes;
+      cells += param_text(*x) + ": " + pct(o[size_t(Outcome::false_hit)], x->cases) + " / " +
+               pct(o[size_t(Outcome::false_miss)], x->cases) + " / " +
+               pct(o[size_t(Outcome::leak)], x->cases) + "; ";
+      const double n = double(std::max<std::uint64_t>(1, x->cases));
+      series["params"].push_back(param_text(*x));
+      series["false_hit"].push_back(double(o[size_t(Outcome::false_hit)]) / n);
+      series["false_miss"].push_back(
+          double(o[size_t(Outcome::false_miss)] + o[size_t(Outcome::leak)]) / n);
+    }
+    t.rows.push_back({"`" + kernel + "`", scalar, cls, pol, cells});
+    curves[family_of(kernel)].push_back(series);
+  }
+  s.blocks.push_back(t);
+  for (const auto& [family, series] : curves)
+    s.blocks.push_back(
+        Image{"policy_primary_" + family,
+              "`" + family +
+                  "`, primary rays: false misses (and leaks) against false hits, one "
+                  "curve per kernel, scalar, class and policy, over its parameter",
+              {{"kind", "policy_primary"}, {"series", series}}});
+}
+
+// The secondary rays' table by parameter, the table by scene scale and the curves.
+void secondary_policy_blocks(const nlohmann::json& r, const PolicyTallies& secondary, Section& s) {
+  const std::map<int, int> scale_of = secondary_scales(r);
+  std::vector<int> scales;
+  for (const auto& [k, sc] : scale_of)
+    if (std::find(scales.begin(), scales.end(), sc) == scales.end()) scales.push_back(sc);
+  std::sort(scales.begin(), scales.end());
+  s.blocks.push_back(Heading{"Secondary rays: self-hit / lost contact by policy parameter"});
+  s.blocks.push_back(Paragraph{
+      "Self-hit: of spawned rays; lost contact: of genuine contacts with the nearby surface."});
+  Table t{{"kernel", "scalar", "policy", "parameter: self-hit / lost contact"}, {}, {}};
+  Table by_scale{{"kernel", "scalar", "policy"}, {false, false, false}, {}};
+  for (int sc : scales) {
+    by_scale.header.push_back("2^" + std::to_string(sc));
+    by_scale.numeric.push_back(true);
+  }
+  std::map<std::string, nlohmann::json> curves;  // scalar -> series
+  for (const auto& key : secondary.order) {
+    const auto& [kernel, scalar, cls, pol] = key;
+    std::string cells;
+    nlohmann::json series = {{"label", kernel.substr(kernel.find('.') + 1) + " " + pol},
+                             {"params", nlohmann::json::array()},
+                             {"scales", nlohmann::json::object()}};
+    for (const Tally* x : secondary.by_key.at(key)) {
+      const auto& o = x->outcomes;
+      const auto contacts = o[size_t(Outcome::lost_contact)] + o[size_t(Outcome::correct_hit)];
+      cells += param_text(*x) + ": " + pct(o[size_t(Outcome::self_hit)], x->cases) + " / " +
+               pct(o[size_t(Outcome::lost_contact)], contacts) + "; ";
+      std::vector<std::string> row{"`" + x->kernel + "`", x->scalar, policy_label(*x)};
+      series["params"].push_back(param_text(*x));
+      for (int sc : scales) {
+        std::uint64_t n = 0, hits = 0, lost = 0, contact = 0;
+        for (const auto& [k2, st] : x->strata) {
+          if (!scale_of.count(k2) || scale_of.at(k2) != sc) continue;
+          for (auto c : st.outcomes) n += c;
+          hits += st.outcomes[size_t(Outcome::self_hit)];
+          lost += st.outcomes[size_t(Outcome::lost_contact)];
+          contact += st.outcomes[size_t(Outcome::lost_contact)] +
+                     st.outcomes[size_t(Outcome::correct_hit)];
+        }
+        row.push_back(pct(hits, n));
+        auto& per = series["scales"][std::to_string(sc)];
+        per["self_hit"].push_back(n ? double(hits) / double(n) : 0.0);
+        per["lost_contact"].push_back(contact ? double(lost) / double(contact) : 0.0);
+      }
+      by_scale.rows.push_back(row);
+    }
+    t.rows.push_back({"`" + kernel + "`", scalar, pol, cells});
+    curves[scalar].push_back(series);
+  }
+  s.blocks.push_back(t);
+  s.blocks.push_back(Heading{"Secondary rays: self-hit rate by scene scale"});
+  s.blocks.push_back(by_scale);
+  for (const auto& [scalar, series] : curves)
+    s.blocks.push_back(
+        Image{"policy_secondary_" + scalar,
+              scalar + ", secondary rays: self-hit rate against lost-contact rate per scene scale, "
+                       "one curve per kernel and policy over its parameter",
+              {{"kind", "policy_secondary"}, {"scales", scales}, {"series", series}}});
+}
+
+// The error box of offset_error_bound, from the counters the secondary class keeps.
+void error_box_blocks(const PolicyTallies& secondary, Section& s) {
+  s.blocks.push_back(
+      Heading{"The error box of `offset_error_bound` (pbrt-v4's gamma(7) bound), checked exactly"});
+  Table box{{"kernel", "scalar", "boxes", "contain the exact hit point", "meet the surface",
+             "offset origins not past the surface"},
+            {false, false, true, true, true, true},
+            {}};
+  for (const auto& key : secondary.order) {
+    if (std::get<3>(key) != "offset_error_bound") continue;
+    for (const Tally* x : secondary.by_key.at(key)) {
+      const auto get = [&](const char* k) {
+        const auto it = x->counters.find(k);
+        return it == x->counters.end() ? std::uint64_t(0) : it->second;
+      };
+      const auto n = get("bound_checked");
+      // Triangles count the plane and the exact hit point; spheres the surface only.
+      const bool sphere = x->counters.count("bound_misses_sphere") > 0;
+      box.rows.push_back(
+          {"`" + x->kernel + "`", x->scalar, std::to_string(n),
+           sphere ? std::string("- (not checked)")
+                  : std::to_string(get("bound_contains_exact_hit")) + " (" +
+                        pct(get("bound_contains_exact_hit"), n) + ")",
+           std::to_string(n - get(sphere ? "bound_misses_sphere" : "bound_misses_plane")),
+           std::to_string(get(sphere ? "origin_not_past_surface" : "origin_not_past_plane"))});
+    }
+  }
+  s.blocks.push_back(box);
+}
+
+void recommendation_blocks(const nlohmann::json& r, Section& s) {
+  s.blocks.push_back(Heading{"Recommendations (`rayrobust recommend`)"});
+  const auto recs = recommend(r, {});
+  Table rt{{"kernel", "scalar", "policy", "recommendation", "self-hits (95% upper bound)",
+            "lost contact"},
+           {},
+           {}};
+  List verdicts;
+  for (const auto& rec : recs) {
+    if (rec.chosen) {
+      const auto& p = rec.points[*rec.chosen];
+      rt.rows.push_back(
+          {"`" + rec.kernel + "`", rec.scalar, rec.policy, p.label,
+           std::to_string(p.self_hit.count) + " / " + std::to_string(p.self_hit.n) + " (< " +
+               percent_value(p.self_hit.hi) + ")",
+           percent_value(p.lost_contact.value()) + " of " + std::to_string(p.lost_contact.n)});
+    } else {
+      rt.rows.push_back(
+          {"`" + rec.kernel + "`", rec.scalar, rec.policy, "**none works**", "-", "-"});
+    }
+    verdicts.items.push_back("`" + rec.kernel + "`, " + rec.scalar + ", " + rec.policy + ": " +
+                             rec.verdict + ".");
+  }
+  s.blocks.push_back(rt);
+  s.blocks.push_back(verdicts);
 }
 
 Section policies_section(const nlohmann::json& r, const std::vector<Tally>& tallies) {
@@ -375,173 +588,45 @@ Section policies_section(const nlohmann::json& r, const std::vector<Tally>& tall
   bool any = false;
   for (const auto& t : tallies) any = any || t.policy != "none" || t.cls == "secondary";
   if (!any) {
-    s.blocks.push_back(Paragraph{"This results file has no policy sweeps (the campaign ran with `--policies none`)."});
+    s.blocks.push_back(Paragraph{
+        "This results file has no policy sweeps (the campaign ran with `--policies none`)."});
     return s;
   }
-  s.blocks.push_back(Paragraph{"Every point of a swept policy runs on the cases with index below " +
-                               std::to_string(r.value("policy_cases", std::uint64_t(0))) +
-                               " of each class it applies to (the `secondary` class has only those)."});
-  using Key = std::tuple<std::string, std::string, std::string, std::string>;
-  std::map<Key, std::vector<const Tally*>> primary, secondary;
-  std::vector<Key> p_order, s_order;
+  s.blocks.push_back(
+      Paragraph{"Every point of a swept policy runs on the cases with index below " +
+                std::to_string(r.value("policy_cases", std::uint64_t(0))) +
+                " of each class it applies to (the `secondary` class has only those)."});
+  PolicyTallies primary, secondary;
   for (const auto& t : tallies) {
     if (t.policy == "none" && t.cls != "secondary") continue;
-    Key key{t.kernel, t.scalar, t.cls, t.policy};
-    auto& m = t.cls == "secondary" ? secondary : primary;
-    auto& order = t.cls == "secondary" ? s_order : p_order;
-    if (!m.count(key)) order.push_back(key);
-    m[key].push_back(&t);
+    (t.cls == "secondary" ? secondary : primary).add(t);
   }
-  const auto param = [](const Tally& t) {
-    policy::Kind k = policy::Kind::none;
-    policy::parse(t.policy, k);
-    return policy::has_parameter(k) ? policy::param_label({k, t.param}) : std::string("-");
-  };
-  if (!primary.empty()) {
-    s.blocks.push_back(Heading{"Primary rays: false hit / false miss / leak by policy parameter"});
-    Table t{{"kernel", "scalar", "class", "policy", "parameter: false hit / false miss / leak"}, {}, {}};
-    std::map<std::string, nlohmann::json> curves;  // family -> series
-    for (const auto& key : p_order) {
-      const auto& [kernel, scalar, cls, pol] = key;
-      std::string cells;
-      nlohmann::json series = {{"label", kernel.substr(kernel.find('.') + 1) + " " + scalar + " " + cls + " " + pol},
-                               {"params", nlohmann::json::array()}, {"false_hit", nlohmann::json::array()},
-                               {"false_miss", nlohmann::json::array()}};
-      for (const Tally* x : primary[key]) {
-        const auto& o = x->outcomes;
-        cells += param(*x) + ": " + pct(o[size_t(Outcome::false_hit)], x->cases) + " / " +
-                 pct(o[size_t(Outcome::false_miss)], x->cases) + " / " + pct(o[size_t(Outcome::leak)], x->cases) + "; ";
-        const double n = double(std::max<std::uint64_t>(1, x->cases));
-        series["params"].push_back(param(*x));
-        series["false_hit"].push_back(double(o[size_t(Outcome::false_hit)]) / n);
-        series["false_miss"].push_back(double(o[size_t(Outcome::false_miss)] + o[size_t(Outcome::leak)]) / n);
-      }
-      t.rows.push_back({"`" + kernel + "`", scalar, cls, pol, cells});
-      curves[family_of(kernel)].push_back(series);
-    }
-    s.blocks.push_back(t);
-    for (const auto& [family, series] : curves)
-      s.blocks.push_back(Image{"policy_primary_" + family,
-                               "`" + family + "`, primary rays: false misses (and leaks) against false hits, one "
-                               "curve per kernel, scalar, class and policy, over its parameter",
-                               {{"kind", "policy_primary"}, {"series", series}}});
-  }
-  if (!secondary.empty()) {
-    std::map<int, int> scale_of;
-    if (r.contains("strata") && r["strata"].contains("secondary"))
-      for (const auto& [key, v] : r["strata"]["secondary"].items())
-        scale_of[std::stoi(key)] = v.at("scale_log2").get<int>();
-    std::vector<int> scales;
-    for (const auto& [k, sc] : scale_of)
-      if (std::find(scales.begin(), scales.end(), sc) == scales.end()) scales.push_back(sc);
-    std::sort(scales.begin(), scales.end());
-    s.blocks.push_back(Heading{"Secondary rays: self-hit / lost contact by policy parameter"});
-    s.blocks.push_back(Paragraph{"Self-hit: of spawned rays; lost contact: of genuine contacts with the nearby surface."});
-    Table t{{"kernel", "scalar", "policy", "parameter: self-hit / lost contact"}, {}, {}};
-    Table by_scale{{"kernel", "scalar", "policy"}, {false, false, false}, {}};
-    for (int sc : scales) {
-      by_scale.header.push_back("2^" + std::to_string(sc));
-      by_scale.numeric.push_back(true);
-    }
-    std::map<std::string, nlohmann::json> curves;  // scalar -> series
-    for (const auto& key : s_order) {
-      const auto& [kernel, scalar, cls, pol] = key;
-      std::string cells;
-      nlohmann::json series = {{"label", kernel.substr(kernel.find('.') + 1) + " " + pol},
-                               {"params", nlohmann::json::array()}, {"scales", nlohmann::json::object()}};
-      for (const Tally* x : secondary[key]) {
-        const auto& o = x->outcomes;
-        const auto contacts = o[size_t(Outcome::lost_contact)] + o[size_t(Outcome::correct_hit)];
-        cells += param(*x) + ": " + pct(o[size_t(Outcome::self_hit)], x->cases) + " / " +
-                 pct(o[size_t(Outcome::lost_contact)], contacts) + "; ";
-        std::vector<std::string> row{"`" + x->kernel + "`", x->scalar, policy_label(*x)};
-        series["params"].push_back(param(*x));
-        for (int sc : scales) {
-          std::uint64_t n = 0, hits = 0, lost = 0, contact = 0;
-          for (const auto& [k2, st] : x->strata) {
-            if (!scale_of.count(k2) || scale_of[k2] != sc) continue;
-            for (auto c : st.outcomes) n += c;
-            hits += st.outcomes[size_t(Outcome::self_hit)];
-            lost += st.outcomes[size_t(Outcome::lost_contact)];
-            contact += st.outcomes[size_t(Outcome::lost_contact)] + st.outcomes[size_t(Outcome::correct_hit)];
-          }
-          row.push_back(pct(hits, n));
-          auto& per = series["scales"][std::to_string(sc)];
-          per["self_hit"].push_back(n ? double(hits) / double(n) : 0.0);
-          per["lost_contact"].push_back(contact ? double(lost) / double(contact) : 0.0);
-        }
-        by_scale.rows.push_back(row);
-      }
-      t.rows.push_back({"`" + kernel + "`", scalar, pol, cells});
-      curves[scalar].push_back(series);
-    }
-    s.blocks.push_back(t);
-    s.blocks.push_back(Heading{"Secondary rays: self-hit rate by scene scale"});
-    s.blocks.push_back(by_scale);
-    for (const auto& [scalar, series] : curves)
-      s.blocks.push_back(Image{"policy_secondary_" + scalar,
-                               scalar + ", secondary rays: self-hit rate against lost-contact rate per scene scale, "
-                                        "one curve per kernel and policy over its parameter",
-                               {{"kind", "policy_secondary"}, {"scales", scales}, {"series", series}}});
-    s.blocks.push_back(Heading{"The error box of `offset_error_bound` (pbrt-v4's gamma(7) bound), checked exactly"});
-    Table box{{"kernel", "scalar", "boxes", "contain the exact hit point", "meet the surface",
-               "offset origins not past the surface"},
-              {false, false, true, true, true, true},
-              {}};
-    for (const auto& key : s_order) {
-      if (std::get<3>(key) != "offset_error_bound") continue;
-      for (const Tally* x : secondary[key]) {
-        const auto get = [&](const char* k) {
-          const auto it = x->counters.find(k);
-          return it == x->counters.end() ? std::uint64_t(0) : it->second;
-        };
-        const auto n = get("bound_checked");
-        // Triangles count the plane and the exact hit point; spheres the surface only.
-        const bool sphere = x->counters.count("bound_misses_sphere") > 0;
-        box.rows.push_back({"`" + x->kernel + "`", x->scalar, std::to_string(n),
-                            sphere ? std::string("- (not checked)")
-                                   : std::to_string(get("bound_contains_exact_hit")) + " (" +
-                                         pct(get("bound_contains_exact_hit"), n) + ")",
-                            std::to_string(n - get(sphere ? "bound_misses_sphere" : "bound_misses_plane")),
-                            std::to_string(get(sphere ? "origin_not_past_surface" : "origin_not_past_plane"))});
-      }
-    }
-    s.blocks.push_back(box);
-    s.blocks.push_back(Heading{"Recommendations (`rayrobust recommend`)"});
-    const auto recs = recommend(r, {});
-    Table rt{{"kernel", "scalar", "policy", "recommendation", "self-hits (95% upper bound)", "lost contact"}, {}, {}};
-    List verdicts;
-    for (const auto& rec : recs) {
-      if (rec.chosen) {
-        const auto& p = rec.points[*rec.chosen];
-        rt.rows.push_back({"`" + rec.kernel + "`", rec.scalar, rec.policy, p.label,
-                           std::to_string(p.self_hit.count) + " / " + std::to_string(p.self_hit.n) + " (< " +
-                               percent_value(p.self_hit.hi) + ")",
-                           percent_value(p.lost_contact.value()) + " of " + std::to_string(p.lost_contact.n)});
-      } else {
-        rt.rows.push_back({"`" + rec.kernel + "`", rec.scalar, rec.policy, "**none works**", "-", "-"});
-      }
-      verdicts.items.push_back("`" + rec.kernel + "`, " + rec.scalar + ", " + rec.policy + ": " + rec.verdict + ".");
-    }
-    s.blocks.push_back(rt);
-    s.blocks.push_back(verdicts);
+  if (!primary.order.empty()) primary_policy_blocks(primary, s);
+  if (!secondary.order.empty()) {
+    secondary_policy_blocks(r, secondary, s);
+    error_box_blocks(secondary, s);
+    recommendation_blocks(r, s);
   }
   return s;
 }
 
 Section claims_section(const nlohmann::json& r) {
   Section s{"claims", "Claims", {}};
-  s.blocks.push_back(Paragraph{"Every claim of every kernel and policy, held or broken, with the count of cases that tried it."});
+  s.blocks.push_back(
+      Paragraph{"Every claim of every kernel and policy, held or broken, with the count of cases "
+                "that tried it."});
   Table t{{"kernel", "scalar", "policy", "claim", "held", "cases tried", "broken"},
           {false, false, false, false, false, true, true},
           {}};
   for (const auto& c : r.at("claims")) {
     const auto pol = c.value("policy", std::string());
-    t.rows.push_back({"`" + c.at("kernel").get<std::string>() + "`", c.at("scalar").get<std::string>(),
-                      pol.empty() ? "-" : pol,
-                      c.at("claim").get<std::string>() + ": " + c.at("statement").get<std::string>(),
-                      c.at("held").get<bool>() ? "held" : "**broken**", std::to_string(c.at("tried").get<std::uint64_t>()),
-                      std::to_string(c.at("broken").get<std::uint64_t>())});
+    t.rows.push_back(
+        {"`" + c.at("kernel").get<std::string>() + "`", c.at("scalar").get<std::string>(),
+         pol.empty() ? "-" : pol,
+         c.at("claim").get<std::string>() + ": " + c.at("statement").get<std::string>(),
+         c.at("held").get<bool>() ? "held" : "**broken**",
+         std::to_string(c.at("tried").get<std::uint64_t>()),
+         std::to_string(c.at("broken").get<std::uint64_t>())});
   }
   s.blocks.push_back(t);
   return s;
@@ -551,7 +636,8 @@ Section claims_section(const nlohmann::json& r) {
 std::string coordinates(const nlohmann::json& input) {
   std::string out;
   for (const auto& [key, v] : input.items()) {
-    if (key == "family" || key == "scalar" || key == "seed" || key == "class" || key == "index") continue;
+    if (key == "family" || key == "scalar" || key == "seed" || key == "class" || key == "index")
+      continue;
     if (!out.empty()) out += "; ";
     out += key + " " + v.dump();
   }
@@ -560,9 +646,10 @@ std::string coordinates(const nlohmann::json& input) {
 
 Section worst_section(const std::vector<Tally>& tallies) {
   Section s{"worst-cases", "Worst cases", {}};
-  s.blocks.push_back(Paragraph{"Per kernel and scalar, the most severe cases kept (non-finite, then leaks, then "
-                               "wrong decisions by margin, then t error), with the command that replays each and "
-                               "its hexadecimal coordinates."});
+  s.blocks.push_back(
+      Paragraph{"Per kernel and scalar, the most severe cases kept (non-finite, then leaks, then "
+                "wrong decisions by margin, then t error), with the command that replays each and "
+                "its hexadecimal coordinates."});
   std::map<std::pair<std::string, std::string>, std::vector<WorstCase>> per;
   std::vector<std::pair<std::string, std::string>> order;
   for (const auto& t : tallies) {
@@ -571,7 +658,9 @@ Section worst_section(const std::vector<Tally>& tallies) {
     if (!per.count(key)) order.push_back(key);
     for (const auto& w : t.worst) per[key].push_back(w);
   }
-  Table tab{{"kernel", "scalar", "outcome", "margin bucket", "ulp error", "replay", "coordinates"}, {}, {}};
+  Table tab{{"kernel", "scalar", "outcome", "margin bucket", "ulp error", "replay", "coordinates"},
+            {},
+            {}};
   for (const auto& key : order) {
     auto& list = per[key];
     std::stable_sort(list.begin(), list.end(), [](const WorstCase& a, const WorstCase& b) {
@@ -580,10 +669,12 @@ Section worst_section(const std::vector<Tally>& tallies) {
     });
     for (std::size_t i = 0; i < list.size() && i < 3; ++i) {
       const auto& w = list[i].record;
-      tab.rows.push_back({"`" + key.first + "`", key.second, str(w, "outcome"),
-                          w.contains("exact") ? str(w["exact"], "margin_bucket") : "-",
-                          w.contains("ulp_error") ? std::to_string(w["ulp_error"].get<std::uint64_t>()) : "-",
-                          "`" + str(w, "replay") + "`", w.contains("input") ? "`" + coordinates(w["input"]) + "`" : "-"});
+      tab.rows.push_back(
+          {"`" + key.first + "`", key.second, str(w, "outcome"),
+           w.contains("exact") ? str(w["exact"], "margin_bucket") : "-",
+           w.contains("ulp_error") ? std::to_string(w["ulp_error"].get<std::uint64_t>()) : "-",
+           "`" + str(w, "replay") + "`",
+           w.contains("input") ? "`" + coordinates(w["input"]) + "`" : "-"});
     }
   }
   s.blocks.push_back(tab);
@@ -592,23 +683,27 @@ Section worst_section(const std::vector<Tally>& tallies) {
 
 Section oracle_section(const nlohmann::json& r) {
   Section s{"oracle", "Oracle", {}};
-  s.blocks.push_back(Paragraph{"How often the interval filter decided alone and how often exact arithmetic took "
-                               "over, per family and class; the oracle's time per case (a timing)."});
+  s.blocks.push_back(
+      Paragraph{"How often the interval filter decided alone and how often exact arithmetic took "
+                "over, per family and class; the oracle's time per case (a timing)."});
   std::map<std::tuple<std::string, std::string, std::string>, double> ns;
   if (r.contains("timings") && r["timings"].contains("oracle"))
     for (const auto& o : r["timings"]["oracle"])
       if (o.contains("ns_per_case") && o["ns_per_case"].is_number())
         ns[{str(o, "family"), str(o, "scalar"), str(o, "class")}] = o["ns_per_case"].get<double>();
-  Table t{{"family", "scalar", "class", "cases", "decided by the interval filter", "exact fallbacks", "ns per case"},
+  Table t{{"family", "scalar", "class", "cases", "decided by the interval filter",
+           "exact fallbacks", "ns per case"},
           {false, false, false, true, true, true, true},
           {}};
   for (const auto& o : r.at("oracle")) {
     const auto key = std::make_tuple(str(o, "family"), str(o, "scalar"), str(o, "class"));
     const auto it = ns.find(key);
-    t.rows.push_back({str(o, "family"), str(o, "scalar"), str(o, "class"), std::to_string(o.at("cases").get<std::uint64_t>()),
-                      rate(o.at("filter_decided").get<std::uint64_t>(), o.at("cases").get<std::uint64_t>()),
-                      std::to_string(o.at("exact_fallbacks").get<std::uint64_t>()),
-                      it == ns.end() ? "-" : ns_text(it->second)});
+    t.rows.push_back(
+        {str(o, "family"), str(o, "scalar"), str(o, "class"),
+         std::to_string(o.at("cases").get<std::uint64_t>()),
+         rate(o.at("filter_decided").get<std::uint64_t>(), o.at("cases").get<std::uint64_t>()),
+         std::to_string(o.at("exact_fallbacks").get<std::uint64_t>()),
+         it == ns.end() ? "-" : ns_text(it->second)});
   }
   s.blocks.push_back(t);
   return s;
@@ -625,15 +720,18 @@ Section environment_section(const nlohmann::json& r) {
   t.rows.push_back({"FMA", env.contains("fma_contraction") ? env["fma_contraction"].dump() : "-"});
   t.rows.push_back({"CPU", str(env, "cpu")});
   if (env.contains("libraries"))
-    for (const auto& [lib, v] : env["libraries"].items()) t.rows.push_back({lib, v.is_string() ? v.get<std::string>() : v.dump()});
+    for (const auto& [lib, v] : env["libraries"].items())
+      t.rows.push_back({lib, v.is_string() ? v.get<std::string>() : v.dump()});
   t.rows.push_back({"git commit", str(env, "git_commit")});
   t.rows.push_back({"seed", std::to_string(r.at("seed").get<std::uint64_t>())});
-  t.rows.push_back({"cases per class and scalar", std::to_string(r.at("cases_per_class").get<std::uint64_t>())});
+  t.rows.push_back(
+      {"cases per class and scalar", std::to_string(r.at("cases_per_class").get<std::uint64_t>())});
   t.rows.push_back({"policy cases", std::to_string(r.value("policy_cases", std::uint64_t(0)))});
   if (r.contains("timings")) {
     const auto& tm = r["timings"];
     if (tm.contains("date")) t.rows.push_back({"date (a timing)", str(tm, "date")});
-    if (tm.contains("wall_seconds")) t.rows.push_back({"campaign wall time (a timing)", tm["wall_seconds"].dump() + " s"});
+    if (tm.contains("wall_seconds"))
+      t.rows.push_back({"campaign wall time (a timing)", tm["wall_seconds"].dump() + " s"});
     if (tm.contains("threads")) t.rows.push_back({"threads", tm["threads"].dump()});
   }
   s.blocks.push_back(t);
@@ -643,23 +741,28 @@ Section environment_section(const nlohmann::json& r) {
 }  // namespace
 
 void validate_results(const nlohmann::json& r) {
-  if (!r.is_object()) throw ResultsFormatError("not a rayrobust results file: the top level is not an object");
+  if (!r.is_object())
+    throw ResultsFormatError("not a rayrobust results file: the top level is not an object");
   if (!r.contains("schema_version"))
     throw ResultsFormatError("not a rayrobust results file: no \"schema_version\"");
   if (!r["schema_version"].is_number_integer())
     throw ResultsFormatError("\"schema_version\" is not an integer");
   const int v = r["schema_version"].get<int>();
   if (v < results_schema_version)
-    throw ResultsFormatError("results file of schema version " + std::to_string(v) + ", older than this rayrobust (" +
-                             std::to_string(results_schema_version) + "): run the campaign again with `rayrobust run`");
+    throw ResultsFormatError(
+        "results file of schema version " + std::to_string(v) + ", older than this rayrobust (" +
+        std::to_string(results_schema_version) + "): run the campaign again with `rayrobust run`");
   if (v > results_schema_version)
-    throw ResultsFormatError("results file of schema version " + std::to_string(v) + ", newer than this rayrobust (" +
+    throw ResultsFormatError("results file of schema version " + std::to_string(v) +
+                             ", newer than this rayrobust (" +
                              std::to_string(results_schema_version) + ")");
   for (const char* key : {"seed", "cases_per_class"})
     if (!r.contains(key) || !r[key].is_number_unsigned())
-      throw ResultsFormatError(std::string("\"") + key + "\" is missing or not a non-negative integer");
+      throw ResultsFormatError(std::string("\"") + key +
+                               "\" is missing or not a non-negative integer");
   for (const char* key : {"tallies", "claims", "oracle"})
-    if (!r.contains(key) || !r[key].is_array()) throw ResultsFormatError(std::string("\"") + key + "\" is missing or not an array");
+    if (!r.contains(key) || !r[key].is_array())
+      throw ResultsFormatError(std::string("\"") + key + "\" is missing or not an array");
   if (!r.contains("environment") || !r["environment"].is_object())
     throw ResultsFormatError("\"environment\" is missing or not an object");
   std::size_t i = 0;
@@ -667,13 +770,17 @@ void validate_results(const nlohmann::json& r) {
     const std::string where = "tallies[" + std::to_string(i++) + "]";
     if (!t.is_object()) throw ResultsFormatError(where + " is not an object");
     for (const char* key : {"kernel", "scalar", "class"})
-      if (!t.contains(key) || !t[key].is_string()) throw ResultsFormatError(where + ": \"" + key + "\" is missing or not a string");
+      if (!t.contains(key) || !t[key].is_string())
+        throw ResultsFormatError(where + ": \"" + key + "\" is missing or not a string");
     for (const char* key : {"outcomes", "margin_buckets", "ulp_histogram", "worst"})
       if (!t.contains(key)) throw ResultsFormatError(where + ": \"" + key + "\" is missing");
-    if (!t["outcomes"].is_object()) throw ResultsFormatError(where + ": \"outcomes\" is not an object");
+    if (!t["outcomes"].is_object())
+      throw ResultsFormatError(where + ": \"outcomes\" is not an object");
     for (std::size_t o = 0; o < outcome_count; ++o)
-      if (!t["outcomes"].contains(std::string(outcome_names[o])) || !t["outcomes"][std::string(outcome_names[o])].is_number_unsigned())
-        throw ResultsFormatError(where + ": outcome \"" + std::string(outcome_names[o]) + "\" is missing or not a count");
+      if (!t["outcomes"].contains(std::string(outcome_names[o])) ||
+          !t["outcomes"][std::string(outcome_names[o])].is_number_unsigned())
+        throw ResultsFormatError(where + ": outcome \"" + std::string(outcome_names[o]) +
+                                 "\" is missing or not a count");
   }
 }
 
@@ -686,17 +793,18 @@ ReportDoc build_report(const nlohmann::json& r) {
     doc.preamble.push_back(Paragraph{
         "Seed " + std::to_string(r.at("seed").get<std::uint64_t>()) + ", " +
         std::to_string(r.at("cases_per_class").get<std::uint64_t>()) +
-        " cases per class and scalar; every answer judged by an exact oracle. Built with " + str(env, "compiler") +
-        " (kernels: `" + str(env, "kernel_fp_flags") + "`) at commit " + str(env, "git_commit") + ", on " +
-        str(env, "cpu") + "."});
+        " cases per class and scalar; every answer judged by an exact oracle. Built with " +
+        str(env, "compiler") + " (kernels: `" + str(env, "kernel_fp_flags") + "`) at commit " +
+        str(env, "git_commit") + ", on " + str(env, "cpu") + "."});
     // Results files from before the FMA build have no "build" per kernel.
     bool fma_twins = false;
     for (const auto& k : r.value("kernels", nlohmann::json::array()))
       fma_twins = fma_twins || k.value("build", "") == "fma";
     if (fma_twins)
-      doc.preamble.push_back(Paragraph{"Kernels named `...@fma` are the same kernels from the FMA build (" +
-                                       env.at("fma_contraction").at("fma_flags").get<std::string>() +
-                                       "): compare each with its namesake."});
+      doc.preamble.push_back(
+          Paragraph{"Kernels named `...@fma` are the same kernels from the FMA build (" +
+                    env.at("fma_contraction").at("fma_flags").get<std::string>() +
+                    "): compare each with its namesake."});
     std::vector<Tally> tallies;
     for (const auto& t : r.at("tallies")) tallies.push_back(Tally::from_json(t));
     doc.sections.push_back(summary_section(r, tallies));
