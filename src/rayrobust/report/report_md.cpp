@@ -10,6 +10,8 @@
 #include "rayrobust/policy/policy.hpp"
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/verify/campaign.hpp"
+#include "rayrobust/verify/family.hpp"
+#include "rayrobust/verify/secondary/secondary.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::report {
@@ -537,20 +539,22 @@ void error_box_blocks(const PolicyTallies& secondary, Section& s) {
   for (const auto& key : secondary.order) {
     if (std::get<3>(key) != "offset_error_bound") continue;
     for (const Tally* x : secondary.by_key.at(key)) {
-      const auto get = [&](const char* k) {
-        const auto it = x->counters.find(k);
+      // The family's counters by role: what each surface counts, whatever it names it.
+      const auto* family = find_family(x->kernel.substr(0, x->kernel.find('.')));
+      const auto* names = family ? family->secondary_counters() : nullptr;
+      if (!names) continue;
+      const auto get = [&](std::string_view k) {
+        const auto it = x->counters.find(std::string(k));
         return it == x->counters.end() ? std::uint64_t(0) : it->second;
       };
-      const auto n = get("bound_checked");
-      // Triangles count the plane and the exact hit point; spheres the surface only.
-      const bool sphere = x->counters.count("bound_misses_sphere") > 0;
+      const auto n = get(names->bound_checked);
+      const auto& contains = names->bound_contains_exact_hit;
       box.rows.push_back(
           {"`" + x->kernel + "`", x->scalar, std::to_string(n),
-           sphere ? std::string("- (not checked)")
-                  : std::to_string(get("bound_contains_exact_hit")) + " (" +
-                        pct(get("bound_contains_exact_hit"), n) + ")",
-           std::to_string(n - get(sphere ? "bound_misses_sphere" : "bound_misses_plane")),
-           std::to_string(get(sphere ? "origin_not_past_surface" : "origin_not_past_plane"))});
+           contains.empty() ? std::string("- (not checked)")
+                            : std::to_string(get(contains)) + " (" + pct(get(contains), n) + ")",
+           std::to_string(n - get(names->bound_misses_surface)),
+           std::to_string(get(names->origin_not_past))});
     }
   }
   s.blocks.push_back(box);
