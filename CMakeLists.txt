@@ -23,6 +23,7 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+include(Families)   # the one list of families
 include(BuildInfo)  # rayrobust_build_info.hpp: compiler, flags, versions, git commit (after the packages)
 
 if(RAYROBUST_TESTS)

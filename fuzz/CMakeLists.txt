@@ -22,9 +22,7 @@ function(rayrobust_fuzz_target name corpus)
   endif()
 endfunction()
 
-rayrobust_fuzz_target(triangle_fuzz triangle)
-rayrobust_fuzz_target(sphere_fuzz sphere)
-rayrobust_fuzz_target(cylinder_fuzz cylinder)
-rayrobust_fuzz_target(plane_fuzz plane)
-rayrobust_fuzz_target(quadric_fuzz quadric)
-rayrobust_fuzz_target(convex_fuzz convex)
+# One target per family (cmake/Families.cmake), replaying fuzz/corpus/<family>/.
+foreach(f ${RAYROBUST_FAMILIES})
+  rayrobust_fuzz_target(${f}_fuzz ${f})
+endforeach()

@@ -1,6 +1,6 @@
-rayrobust_add_test(triangle_test SOURCES triangle_test.cpp)
-rayrobust_add_test(sphere_test SOURCES sphere_test.cpp)
-rayrobust_add_test(plane_test SOURCES plane_test.cpp)
-rayrobust_add_test(cylinder_test SOURCES cylinder_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=5000")
-rayrobust_add_test(quadric_test SOURCES quadric_test.cpp)
-rayrobust_add_test(convex_test SOURCES convex_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=5000")
+# Each family's kernel tests, tests/kernels/<family>_test.cpp (cmake/Families.cmake); they
+# may draw campaign cases, so they link the verifier's generators.
+foreach(f ${RAYROBUST_FAMILIES})
+  rayrobust_add_test(${f}_test SOURCES ${f}_test.cpp LIBS rayrobust_verify
+                     RC_PARAMS "${RAYROBUST_FAMILY_${f}_KERNEL_RC}")
+endforeach()

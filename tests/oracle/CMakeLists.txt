@@ -1,15 +1,10 @@
-rayrobust_add_test(triangle_oracle_test SOURCES triangle_oracle_test.cpp LIBS rayrobust_oracle)
-rayrobust_add_test(triangle_oracle_mp_test SOURCES triangle_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
-rayrobust_add_test(oracle_agreement_test SOURCES oracle_agreement_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp
-                   RC_PARAMS "max_success=5000")
-rayrobust_add_test(sphere_oracle_mp_test SOURCES sphere_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
-rayrobust_add_test(sphere_oracle_test SOURCES sphere_oracle_test.cpp LIBS rayrobust_oracle)
-rayrobust_add_test(sphere_oracle_agreement_test SOURCES sphere_oracle_agreement_test.cpp LIBS rayrobust_oracle rayrobust_oracle_mp RC_PARAMS "max_success=3000")
-rayrobust_add_test(plane_oracle_test SOURCES plane_oracle_test.cpp LIBS rayrobust_oracle)
-rayrobust_add_test(plane_oracle_mp_test SOURCES plane_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
-rayrobust_add_test(plane_oracle_agreement_test SOURCES plane_oracle_agreement_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "max_success=2000")
-rayrobust_add_test(cylinder_oracle_test SOURCES cylinder_oracle_test.cpp cylinder_oracle_mp_test.cpp cylinder_oracle_agreement_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "max_success=2000")
-rayrobust_add_test(quadric_oracle_test SOURCES quadric_oracle_test.cpp quadric_oracle_mp_test.cpp quadric_oracle_agreement_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "max_success=2000")
-rayrobust_add_test(convex_oracle_test SOURCES convex_oracle_test.cpp LIBS rayrobust_oracle)
-rayrobust_add_test(convex_oracle_mp_test SOURCES convex_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
-rayrobust_add_test(convex_oracle_agreement_test SOURCES convex_oracle_agreement_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "max_success=2000")
+# Each family's oracle tests (cmake/Families.cmake): the primary's and the independent
+# one's hand cases, tests/oracle/<family>_oracle_test.cpp and <family>_oracle_mp_test.cpp,
+# and the two oracles' agreement on generated cases, <family>_oracle_agreement_test.cpp.
+foreach(f ${RAYROBUST_FAMILIES})
+  rayrobust_add_test(${f}_oracle_test SOURCES ${f}_oracle_test.cpp LIBS rayrobust_oracle)
+  rayrobust_add_test(${f}_oracle_mp_test SOURCES ${f}_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
+  rayrobust_add_test(${f}_oracle_agreement_test SOURCES ${f}_oracle_agreement_test.cpp
+                     LIBS rayrobust_verify rayrobust_oracle_mp
+                     RC_PARAMS "${RAYROBUST_FAMILY_${f}_AGREEMENT_RC}")
+endforeach()

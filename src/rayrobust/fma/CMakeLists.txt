@@ -7,7 +7,7 @@ target_link_libraries(rayrobust_fma PUBLIC rayrobust::kernels PRIVATE rayrobust:
 if(RAYROBUST_FMA_VARIANTS)
   # Not linked to rayrobust::kernels, whose -ffp-contract=off it must not get.
   add_library(rayrobust_fma_kernels OBJECT fma_kernels.cpp)
-  target_include_directories(rayrobust_fma_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(rayrobust_fma_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
   target_compile_options(rayrobust_fma_kernels PRIVATE ${RAYROBUST_FMA_FP_FLAGS})
   target_link_libraries(rayrobust_fma_kernels PRIVATE rayrobust::warnings)
   target_sources(rayrobust_fma PRIVATE $<TARGET_OBJECTS:rayrobust_fma_kernels>)

@@ -85,8 +85,8 @@ constexpr void append(std::span<ErasedVariant> out, std::size_t& n) {
   }(std::make_index_sequence<std::size(list)>{});
 }
 
-// The correct variants of every family; a family added to registry.hpp is added here
-// (the test FmaTwins.EveryCorrectVariantHasAnFmaTwinWithItsClaims finds one forgotten).
+// The correct variants of every family (cmake/Families.cmake; the test
+// FmaTwins.EveryCorrectVariantHasAnFmaTwinWithItsClaims checks that none is missing).
 template <auto&... lists>
 constexpr auto erase_all() {
   std::array<ErasedVariant, (std::size(lists) + ...)> out{};
@@ -95,10 +95,7 @@ constexpr auto erase_all() {
   return out;
 }
 
-constinit const auto table =
-    erase_all<kernels::triangle_variants, kernels::sphere_variants, kernels::plane_variants,
-              kernels::line_variants, kernels::convex_variants, kernels::quadric_variants,
-              kernels::cylinder_variants>();
+constinit const auto table = erase_all<RAYROBUST_CORRECT_VARIANT_LISTS>();
 
 }  // namespace
 }  // namespace rayrobust_fma_build

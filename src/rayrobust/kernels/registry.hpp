@@ -5,13 +5,8 @@
 // default campaign, and each names the claim the verifier must find broken.
 // Every correct variant also has an FMA twin, `family.name@fma`: the same kernel from a
 // second build with contraction and FMA instructions (src/rayrobust/fma/), offered by the
-// families when the CPU has FMA and run only when asked for. A family added here is also
-// added to the table in src/rayrobust/fma/fma_kernels.cpp.
+// families when the CPU has FMA and run only when asked for (the table in
+// src/rayrobust/fma/fma_kernels.cpp holds RAYROBUST_CORRECT_VARIANT_LISTS).
 #pragma once
 
-#include "rayrobust/kernels/sphere_variants.hpp"
-#include "rayrobust/kernels/triangle_variants.hpp"
-#include "rayrobust/kernels/plane_variants.hpp"
-#include "rayrobust/kernels/convex_variants.hpp"
-#include "rayrobust/kernels/quadric_variants.hpp"
-#include "rayrobust/kernels/cylinder_variants.hpp"
+#include "rayrobust_kernel_families.hpp"  // every family's variants (cmake/Families.cmake)

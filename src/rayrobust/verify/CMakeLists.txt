@@ -9,10 +9,11 @@ target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma r
 # Secondary rays: one driver over surfaces (secondary/driver.hpp).
 target_sources(rayrobust_verify PRIVATE secondary/strata.cpp secondary/triangle.cpp secondary/sphere.cpp)
 
-# One line per family: its generators and, for the triangle, its mesh truth (families/).
-target_sources(rayrobust_verify PRIVATE families/triangle.cpp families/triangle_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/sphere_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/plane_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/quadric_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/convex_generators.cpp)
-target_sources(rayrobust_verify PRIVATE families/cylinder_generators.cpp)
+# Each family's generators and, where it has them, its own sources (the triangle's mesh
+# truth): verify/families/ (cmake/Families.cmake).
+foreach(f ${RAYROBUST_FAMILIES})
+  target_sources(rayrobust_verify PRIVATE families/${f}_generators.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/families/${f}.cpp)
+    target_sources(rayrobust_verify PRIVATE families/${f}.cpp)
+  endif()
+endforeach()

@@ -4,22 +4,14 @@
 #include <array>
 #include <tuple>
 
-#include "rayrobust/verify/families/convex.hpp"
-#include "rayrobust/verify/families/cylinder.hpp"
-#include "rayrobust/verify/families/plane.hpp"
-#include "rayrobust/verify/families/quadric.hpp"
-#include "rayrobust/verify/families/sphere.hpp"
-#include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/family_impl.hpp"
-#include "rayrobust/verify/secondary/sphere.hpp"
-#include "rayrobust/verify/secondary/triangle.hpp"
+#include "rayrobust_family_specs.hpp"  // every family spec (cmake/Families.cmake)
 
 namespace rayrobust::verify {
 namespace {
 
-// The one family registry: every family's spec, in report order.
-using Specs = std::tuple<TriangleSpec, SphereSpec, RayPlaneSpec, LinePlaneSpec, QuadricSpec,
-                         ConvexSpec, CylinderSpec>;
+// Every family's spec, in report order (cmake/Families.cmake).
+using Specs = std::tuple<RAYROBUST_FAMILY_SPECS>;
 
 template <class... S>
 std::span<const Family* const> make_families(std::tuple<S...>*) {
