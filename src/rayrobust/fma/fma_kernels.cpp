@@ -98,7 +98,7 @@ constexpr auto erase_all() {
 constinit const auto table =
     erase_all<kernels::triangle_variants, kernels::sphere_variants, kernels::plane_variants,
               kernels::line_variants, kernels::convex_variants, kernels::quadric_variants,
-              kernels::cylinder_variants>();
+              kernels::cylinder_variants, kernels::aabb_variants>();
 
 }  // namespace
 }  // namespace rayrobust_fma_build

@@ -15,3 +15,4 @@
 #include "rayrobust/kernels/convex_variants.hpp"
 #include "rayrobust/kernels/quadric_variants.hpp"
 #include "rayrobust/kernels/cylinder_variants.hpp"
+#include "rayrobust/kernels/aabb_variants.hpp"

@@ -1,0 +1,187 @@
+// The Boost.Multiprecision ray-box oracle, written apart from the primary one to
+// cross-check it (the contract is oracle/aabb_verdict.hpp).
+//
+// Method. Every double is m 2^e, read exactly as a fraction of big integers; the slab
+// parameters are kept as unreduced fractions (denominators > 0), signs and comparisons
+// come from integer products, buckets from detail::floor_log2 of integer pairs,
+// roundings from detail::round_quotient. Every sign is computed from the fractions
+// (the primary reads some from the doubles): no floating-point format sits between an
+// exact value and its rounded result, and nothing is shared with the primary oracle.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "oracle/aabb_verdict.hpp"
+#include "oracle/mp_exact.hpp"
+
+namespace rayrobust::oracle::mp {
+namespace {
+
+using namespace detail;  // oracle/mp_exact.hpp
+
+struct Q {
+  BigInt n, d{1};  // n / d, d > 0
+};
+
+Q exact(double x) {
+  const Dyadic v = decompose(x);
+  if (v.m == 0) return {};
+  if (v.e >= 0) return {shifted(BigInt(v.m), v.e), BigInt(1)};
+  return {BigInt(v.m), shifted(BigInt(1), -v.e)};
+}
+Q operator-(const Q& a, const Q& b) { return {a.n * b.d - b.n * a.d, a.d * b.d}; }
+Q operator/(const Q& a, const Q& b) {  // b != 0
+  return b.n.sign() < 0 ? Q{-(a.n * b.d), a.d * -b.n} : Q{a.n * b.d, a.d * b.n};
+}
+int sign(const Q& a) { return a.n.sign(); }
+int compare(const Q& a, const Q& b) { return sign(a - b); }
+BigInt magnitude_over(const Q& a, const BigInt& d) { return abs(a.n) * d; }
+
+// A term |a| / b of the margin (b > 0): its exact bucket (zero_margin_bucket for
+// a == 0) and a display value.
+struct Term {
+  long bucket = zero_margin_bucket;
+  double value = 0;
+};
+Term term(const Q& a, const Q& b) {
+  if (sign(a) == 0) return {};
+  // |a.n / a.d| / (b.n / b.d) = |a.n| b.d / (a.d b.n)
+  const BigInt num = magnitude_over(a, b.d), den = a.d * b.n;
+  return {floor_log2(num, den), round_quotient<double>(false, num, den)};
+}
+Term smaller(const Term& a, const Term& b) {
+  return {std::min(a.bucket, b.bucket), std::min(a.value, b.value)};
+}
+
+// One axis of the case, exactly.
+struct Axis {
+  Q p, u, lo, hi;
+  int su = 0;
+  Q param(const Q& c) const { return (c - p) / u; }  // u != 0
+  Q near() const { return param(su > 0 ? lo : hi); }
+  Q far() const { return param(su > 0 ? hi : lo); }
+  const Q& far_plane() const { return su > 0 ? hi : lo; }
+  const Q& near_plane() const { return su > 0 ? lo : hi; }
+  // slack(c) = |c - p| / (|c| + |p|)
+  Term slack(const Q& c) const {
+    const Q w{abs(c.n) * p.d + abs(p.n) * c.d, c.d * p.d};
+    return term(c - p, w);
+  }
+  Term depth() const { return smaller(slack(lo), slack(hi)); }
+  bool violated() const { return su == 0 && (compare(p, lo) < 0 || compare(p, hi) > 0); }
+  bool in_plane() const { return su == 0 && (compare(p, lo) == 0 || compare(p, hi) == 0); }
+};
+
+template <class T>
+T rounded(const Q& a) {
+  return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
+}
+
+// gap = |hi - lo| / (|lo| + |hi|)
+Term gap(const Q& lo, const Q& hi) {
+  return term(hi - lo, Q{abs(lo.n) * hi.d + abs(hi.n) * lo.d, lo.d * hi.d});
+}
+
+}  // namespace
+
+AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& box,
+                       const Request& request) {
+  if (!geom::all_finite(ray.origin) || !geom::all_finite(ray.direction) ||
+      !geom::all_finite(box.lo) || !geom::all_finite(box.hi))
+    throw std::invalid_argument("rayrobust::oracle::mp::judge_aabb: non-finite input");
+  AabbVerdict v = fresh<AabbVerdict>();
+  std::array<Axis, 3> a;
+  bool degenerate = true, empty = false;
+  for (std::size_t k = 0; k < 3; ++k) {
+    a[k] = {exact(ray.origin[k]), exact(ray.direction[k]), exact(box.lo[k]), exact(box.hi[k])};
+    a[k].su = sign(a[k].u);
+    degenerate = degenerate && a[k].su == 0;
+    empty = empty || compare(a[k].lo, a[k].hi) > 0;
+  }
+  if (degenerate || empty) {
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    return v;
+  }
+  const auto finish = [&](Decision d, const Term& m, double sign_of_margin) {
+    v.decision = d;
+    v.margin_bucket = static_cast<int>(m.bucket);
+    v.margin = sign_of_margin * m.value;
+    return v;
+  };
+  if (std::any_of(a.begin(), a.end(), [](const Axis& x) { return x.violated(); })) {
+    Term m{std::numeric_limits<long>::min(), 0};
+    for (const Axis& x : a)
+      if (x.violated())
+        m = {std::max(m.bucket, x.depth().bucket), std::max(m.value, x.depth().value)};
+    return finish(Decision::miss, m, -1);
+  }
+  // I = [lo, hi] over the axes with u_k != 0; f, b the smallest axes attaining them.
+  int f = -1, b = -1;
+  Q lo, hi;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (a[k].su == 0) continue;
+    const Q n = a[k].near(), x = a[k].far();
+    if (f < 0 || compare(n, lo) > 0) {
+      f = static_cast<int>(k);
+      lo = n;
+    }
+    if (b < 0 || compare(x, hi) < 0) {
+      b = static_cast<int>(k);
+      hi = x;
+    }
+  }
+  if (request.exact_strings) {
+    v.lo_exact = fraction(lo.n, lo.d);
+    v.hi_exact = fraction(hi.n, hi.d);
+  }
+  const Axis &af = a[static_cast<std::size_t>(f)], &ab = a[static_cast<std::size_t>(b)];
+  const auto set_t = [&](const Q& t) {
+    if (request.t_double) v.t_double = rounded<double>(t);
+    if (request.t_float) v.t_float = rounded<float>(t);
+  };
+  const auto set_other = [&](const Q& t) {
+    v.other_double = rounded<double>(t);
+    v.other_float = rounded<float>(t);
+  };
+  if (sign(hi) < 0) return finish(Decision::miss, ab.slack(ab.far_plane()), -1);
+  const int lo_hi = compare(lo, hi);
+  if (lo_hi > 0) return finish(Decision::miss, gap(lo, hi), -1);
+  const bool in_plane = std::any_of(a.begin(), a.end(), [](const Axis& x) { return x.in_plane(); });
+  if (sign(lo) <= 0 && (sign(lo) == 0 || sign(hi) == 0 || in_plane)) {
+    v.boundary = BoundaryKind::origin;
+    set_t(Q{});
+    return finish(Decision::boundary, Term{}, 0);
+  }
+  if (lo_hi == 0) {
+    int planes = 0;  // the axes whose planes hold the point p + lo u
+    for (const Axis& x : a)
+      planes +=
+          x.su == 0 ? x.in_plane() : (compare(x.near(), lo) == 0 || compare(x.far(), lo) == 0);
+    v.boundary = planes >= 3   ? BoundaryKind::vertex
+                 : planes == 2 ? BoundaryKind::edge
+                               : BoundaryKind::degenerate;
+    set_t(lo);
+    return finish(Decision::boundary, Term{}, 0);
+  }
+  if (sign(lo) > 0) {
+    Term m = smaller(gap(lo, hi), smaller(af.slack(af.near_plane()), ab.slack(ab.far_plane())));
+    for (const Axis& x : a)
+      if (x.su == 0) m = smaller(m, x.depth());
+    v.entering = true;
+    v.axis = f;
+    set_t(lo);
+    set_other(hi);
+    return finish(Decision::hit, m, 1);
+  }
+  Term m = a[0].depth();  // the origin strictly inside
+  for (const Axis& x : a) m = smaller(m, x.depth());
+  v.axis = b;
+  set_t(hi);
+  set_other(lo);
+  return finish(Decision::hit, m, 1);
+}
+
+}  // namespace rayrobust::oracle::mp
