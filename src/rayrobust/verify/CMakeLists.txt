@@ -16,3 +16,4 @@ target_sources(rayrobust_verify PRIVATE families/plane.cpp families/plane_genera
 target_sources(rayrobust_verify PRIVATE families/quadric.cpp families/quadric_generators.cpp)
 target_sources(rayrobust_verify PRIVATE families/convex.cpp families/convex_generators.cpp)
 target_sources(rayrobust_verify PRIVATE families/cylinder.cpp families/cylinder_generators.cpp)
+target_sources(rayrobust_verify PRIVATE families/aabb_generators.cpp)  # registered in family.cpp

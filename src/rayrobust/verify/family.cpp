@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "rayrobust/verify/families/aabb.hpp"
+#include "rayrobust/verify/family_impl.hpp"
+
 namespace rayrobust::verify {
 
 const Family& triangle_family();
@@ -12,6 +15,13 @@ const Family& quadric_family();
 const Family& convex_family();
 const Family& cylinder_family();
 
+static_assert(FamilySpec<AabbSpec>);
+
+const Family& aabb_family() {
+  static const FamilyImpl<AabbSpec> family;
+  return family;
+}
+
 bool Family::has_class(std::string_view cls) const {
   const auto c = classes();
   return std::find(c.begin(), c.end(), cls) != c.end();
@@ -19,7 +29,8 @@ bool Family::has_class(std::string_view cls) const {
 
 std::span<const Family* const> families() {
   static const Family* const list[] = {&triangle_family(), &sphere_family(), &plane_family(),
-                                       &line_family(), &quadric_family(), &convex_family(), &cylinder_family()};
+                                       &line_family(), &quadric_family(), &convex_family(), &cylinder_family(),
+                                       &aabb_family()};
   return list;
 }
 

@@ -1,0 +1,94 @@
+// The aabb family: a ray and an axis-aligned box. Its cases, classes, generators and spec.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "oracle/aabb_verdict.hpp"
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/aabb.hpp"
+#include "rayrobust/geom/ray.hpp"
+#include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/policy/policy.hpp"
+#include "rayrobust/verify/family_spec.hpp"
+#include "rayrobust/verify/primitive_spec.hpp"
+
+namespace rayrobust::verify {
+
+struct AabbSpec;
+
+template <fp::Scalar T>
+struct AabbCase {
+  using Spec = AabbSpec;
+  geom::Ray<T> ray;
+  geom::Aabb<T> box;
+};
+
+inline constexpr std::string_view aabb_classes[] = {
+    "generic",         // origin a few sizes away, aim in or near the box
+    "grazing",         // passing 2^-60 .. 2^0 sizes from an edge or a face, exact touches
+    "parallel_plane",  // parallel to a face: exactly in its plane (0 * inf), or off it
+    "inside_origin",   // the origin inside, near the surface from inside, exactly on it
+    "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
+    "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
+};
+
+template <fp::Scalar T>
+AabbCase<T> generate_aabb_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
+
+struct AabbSpec : PrimitiveSpec<AabbSpec> {
+  static constexpr std::string_view name = "aabb";
+  static constexpr auto& classes = aabb_classes;
+  static constexpr auto& variants = kernels::aabb_variants;
+  static constexpr auto& wrong_variants = kernels::aabb_wrong_variants;
+  template <class T>
+  using Case = AabbCase<T>;
+  using Verdict = oracle::AabbVerdict;
+  using Truth = PrimitiveTruth<Verdict, AabbSpec>;
+  template <class T>
+  using Answer = kernels::AabbHit<T>;
+
+  // The conservative far parameter where t_near and t_far nearly meet (rays grazing an
+  // edge or a face, and parallel to a face); t_min where origins sit on or near the
+  // surface (a t_min skips the contact at the origin, and must still find the exit).
+  static bool policy_applies(policy::Kind k, std::string_view cls) {
+    using policy::Kind;
+    if (k == Kind::conservative) return cls == "grazing" || cls == "parallel_plane";
+    if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "inside_origin";
+    return false;
+  }
+  template <class T>
+  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
+    return generate_aabb_case<T>(seed, cls, index);
+  }
+  template <class C>
+  static auto& primitive(C& c) {
+    return c.box;
+  }
+  static constexpr std::string_view primitive_key = "box";
+  static constexpr std::string_view other_key = "other_end";
+  template <class P, class F>
+  static void fields(P& b, F&& f) {
+    f("lo", b.lo);
+    f("hi", b.hi);
+  }
+  static Verdict oracle(const geom::Ray<double>& r, const geom::Aabb<double>& b,
+                        const oracle::Request& q) {
+    return oracle::judge_aabb(r, b, q);
+  }
+  static void verdict_json(const Verdict& v, nlohmann::json& j) {
+    j["axis"] = v.axis;
+    j["entering"] = v.entering;
+  }
+  static void describe_decision(const Verdict& v, std::ostream& out) {
+    static constexpr const char* axes[] = {"x", "y", "z"};
+    if (v.decision == oracle::Decision::hit)
+      out << (v.entering ? ", entering" : ", leaving (origin inside)") << " through a "
+          << axes[v.axis] << " face";
+  }
+  static void describe_exact(const Verdict& v, std::ostream& out) {
+    if (!v.lo_exact.empty()) out << "; the line is inside on [" << v.lo_exact << ", " << v.hi_exact << "]";
+  }
+};
+
+}  // namespace rayrobust::verify

@@ -1,0 +1,223 @@
+// Generators of ray-box cases, built in double and rounded once to the scalar (the
+// oracle judges the rounded case). `grazing`, `parallel_plane` and `inside_origin` draw
+// half their cases (inside_origin: 15%) from an exact stratum: the box
+// [-4, 4] x [-2, 6] x [-3, 5] 2^e, rays through an edge or a vertex along a small
+// integer direction, rays in a face's plane, origins on lattice points of the surface,
+// under exact symmetries (axis permutations and sign flips, which also turn zero
+// direction components into -0), so that exact touches, the 0 * inf case and origins on
+// the surface occur. Away from that stratum a knife-edge offset is 2^-k sizes, k
+// uniform in 0 .. 60.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "rayrobust/verify/adversarial.hpp"
+#include "rayrobust/verify/families/aabb.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
+#include "rayrobust/verify/strata.hpp"
+
+namespace rayrobust::verify {
+namespace {
+
+using geom::Vec3;
+using V = Vec3<double>;
+using Blueprint = AabbCase<double>;
+using sample::in_cube;
+using sample::speed;
+using sample::unit_vector;
+
+double p2(int k) { return std::ldexp(1.0, k); }
+V unit(std::size_t k, double s = 1) {
+  V e{};
+  e[k] = s;
+  return e;
+}
+V times(const V& a, const V& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+
+// Exact symmetries (axis permutation and sign flips) of the whole case; a flip swaps
+// the box's lo and hi in that coordinate.
+void symmetry(CounterRng& rng, Blueprint& bp) {
+  const auto map = sample::axis_symmetry(rng);
+  const V a = map(bp.box.lo), b = map(bp.box.hi);
+  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.box = {{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)},
+            {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}};
+}
+
+// The exact frame's box, [-4, 4] x [-2, 6] x [-3, 5] 2^e, e in -4 .. 4.
+geom::Aabb<double> frame_box(CounterRng& rng) {
+  const double s = p2(static_cast<int>(rng.integer(-4, 4)));
+  return {{-4 * s, -2 * s, -3 * s}, {4 * s, 6 * s, 5 * s}};
+}
+
+// A random box: its centre within 2 sizes of the origin, half extents 1/4 .. 1 size.
+struct Placed {
+  geom::Aabb<double> box;
+  double size;
+  V centre() const { return 0.5 * (box.lo + box.hi); }
+  V half() const { return 0.5 * (box.hi - box.lo); }
+  // The corner point on the side s (+-1 per axis) of the box, s == 0 for the centre.
+  V at(const V& s) const { return centre() + times(s, half()); }
+};
+Placed random_box(CounterRng& rng) {
+  const double size = std::exp2(rng.uniform(-3, 3));
+  const V centre = (2 * size) * in_cube(rng);
+  const V half{size * rng.uniform(0.25, 1), size * rng.uniform(0.25, 1), size * rng.uniform(0.25, 1)};
+  return {{centre - half, centre + half}, size};
+}
+
+Blueprint generic(CounterRng& rng) {
+  const Placed b = random_box(rng);
+  const V origin = b.centre() + (b.size * rng.uniform(2, 6)) * unit_vector(rng);
+  const V aim = b.centre() + 1.3 * times(b.half(), in_cube(rng));
+  V direction = speed(rng) * (aim - origin);
+  if (rng.chance(0.1)) direction = -direction;
+  return {{origin, direction}, b.box};
+}
+
+// Two distinct axes i, j and the third one m.
+struct Axes {
+  std::size_t i, j, m;
+};
+Axes two_axes(CounterRng& rng) {
+  const auto i = static_cast<std::size_t>(rng.integer(0, 2));
+  const auto j = (i + 1 + static_cast<std::size_t>(rng.integer(0, 1))) % 3;
+  return {i, j, 3 - i - j};
+}
+
+// Past the edge {x_i = hi_i, x_j = hi_j} (the vertex when x_m = hi_m too) along
+// a e_i - b e_j + c e_m, which meets the closed box only there; moved by `offset` along
+// e_i + e_j (outside: a miss) or against it (cutting the corner: a hit).
+Blueprint past_edge(const geom::Aabb<double>& box, const Axes& ax, double xm, const V& abc,
+                    double offset, double scale) {
+  V point = box.hi;
+  point[ax.m] = xm;
+  point[ax.i] += offset;
+  point[ax.j] += offset;
+  const V d = abc.x * unit(ax.i) - abc.y * unit(ax.j) + abc.z * unit(ax.m);
+  return {{point - (8 * scale) * d, d}, box};
+}
+
+Blueprint grazing(CounterRng& rng) {
+  const int k = static_cast<int>(rng.integer(0, 60));
+  const double side = rng.sign();  // +1: outside (miss side), -1: inside (hit side)
+  const Axes ax = two_axes(rng);
+  if (rng.chance(0.5)) {
+    // Exact: integer directions, the touch exact one time in ten (or when 2^-k is below
+    // the scalar's resolution); the vertex one time in four.
+    const auto box = frame_box(rng);
+    const double s = box.hi.x / 4, xm = rng.chance(0.25) ? box.hi[ax.m] : box.lo[ax.m] + s;
+    const V abc{double(rng.integer(1, 3)), double(rng.integer(1, 3)), double(rng.integer(-2, 2))};
+    const double offset = rng.chance(0.1) ? 0.0 : side * s * p2(-k);
+    Blueprint bp = past_edge(box, ax, xm, speed(rng) * abc, offset, s);
+    symmetry(rng, bp);
+    return bp;
+  }
+  const Placed b = random_box(rng);
+  if (rng.chance(0.7)) {  // an edge, any direction that meets the box only there
+    const double xm = b.box.lo[ax.m] + 2 * b.half()[ax.m] * rng.uniform(0.1, 0.9);
+    const V abc{rng.uniform(0.2, 1), rng.uniform(0.2, 1), rng.uniform(-0.5, 0.5)};
+    Blueprint bp = past_edge(b.box, ax, xm, speed(rng) * abc, side * b.size * p2(-k), b.size / 8);
+    symmetry(rng, bp);
+    return bp;
+  }
+  // A face x_j = hi_j, passed at height 2^-k sizes (either side) at a slope of 2^-k'
+  // towards it or away, over a point within 1.2 half extents of the face's centre.
+  V over = b.at(1.2 * V{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  over[ax.j] = b.box.hi[ax.j] + side * b.size * p2(-k);
+  V d = rng.uniform(0.5, 1) * unit(ax.i) + rng.uniform(-1, 1) * unit(ax.m);
+  d[ax.j] = rng.sign() * p2(-static_cast<int>(rng.integer(0, 60)));
+  d = speed(rng) * d;
+  Blueprint bp{{over - (b.size * rng.uniform(2, 6)) * d, d}, b.box};
+  symmetry(rng, bp);
+  return bp;
+}
+
+Blueprint parallel_plane(CounterRng& rng) {
+  const int k = static_cast<int>(rng.integer(0, 60));
+  const Axes ax = two_axes(rng);  // parallel to the faces x_j = lo_j, hi_j
+  const bool exact = rng.chance(0.5);
+  const geom::Aabb<double> box = exact ? frame_box(rng) : random_box(rng).box;
+  const double size = 0.5 * (box.hi[ax.i] - box.lo[ax.i]);
+  // In the plane of a face (40%), or 2^-k sizes off it, either side.
+  double height = rng.chance(0.5) ? box.lo[ax.j] : box.hi[ax.j];
+  if (rng.uniform() >= 0.4) height += rng.sign() * size * p2(-std::min(k, exact ? 50 : 60));
+  // Along x_i and x_m, from outside the box in x_i: small integers when exact.
+  const double a = exact ? double(rng.integer(1, 3)) : rng.uniform(0.3, 1);
+  const double c = exact ? double(rng.integer(-2, 2)) : rng.uniform(-0.5, 0.5);
+  V origin = 0.5 * (box.lo + box.hi);
+  origin[ax.i] = box.lo[ax.i] - 2 * size * a;
+  origin[ax.m] -= 2 * size * c;
+  origin[ax.j] = height;
+  Blueprint bp{{origin, speed(rng) * (a * unit(ax.i) + c * unit(ax.m))}, box};
+  if (!exact && rng.chance(0.5)) bp.ray.direction[ax.j] = rng.sign() * p2(-k);  // nearly parallel
+  symmetry(rng, bp);
+  return bp;
+}
+
+Blueprint inside_origin(CounterRng& rng) {
+  const double mode = rng.uniform();
+  if (mode < 0.15) {
+    // Exactly on the surface: a lattice point of a face (its edges and vertices included).
+    const auto box = frame_box(rng);
+    const double s = box.hi.x / 4;
+    V on{};
+    for (std::size_t k = 0; k < 3; ++k) on[k] = box.lo[k] + s * double(rng.integer(0, 8));
+    const auto k = static_cast<std::size_t>(rng.integer(0, 2));
+    on[k] = rng.chance(0.5) ? box.lo[k] : box.hi[k];
+    Blueprint bp{{on, speed(rng) * unit_vector(rng)}, box};
+    symmetry(rng, bp);
+    return bp;
+  }
+  const Placed b = random_box(rng);
+  V s{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+  if (mode < 0.6) {  // near a face from inside, or near an edge or a vertex
+    const double near = 1 - p2(-static_cast<int>(rng.integer(1, 60)));
+    const auto first = rng.integer(0, 2), faces = rng.integer(1, 3);
+    for (std::int64_t f = 0; f < faces; ++f) s[static_cast<std::size_t>((first + f) % 3)] = rng.sign() * near;
+  }
+  return {{b.at(s), speed(rng) * unit_vector(rng)}, b.box};
+}
+
+Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
+  const Placed b = random_box(rng);
+  const double distance = std::pow(10.0, far_origin_decade(index)) * b.size;
+  const V origin = b.centre() + distance * unit_vector(rng);
+  const V aim = b.centre() + 1.2 * times(b.half(), in_cube(rng));
+  return {{origin, speed(rng) * (aim - origin)}, b.box};
+}
+
+template <class T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int e = rng.chance(0.1) ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
+                                : static_cast<int>(rng.integer(-60, 60));
+  const auto scale = [&](const V& v) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
+  bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
+  bp.box = {scale(bp.box.lo), scale(bp.box.hi)};
+  return bp;
+}
+
+}  // namespace
+
+template <fp::Scalar T>
+AabbCase<T> generate_aabb_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  CounterRng rng(seed, "aabb", cls, index);
+  Blueprint bp;
+  if (cls == "generic") bp = generic(rng);
+  else if (cls == "grazing") bp = grazing(rng);
+  else if (cls == "parallel_plane") bp = parallel_plane(rng);
+  else if (cls == "inside_origin") bp = inside_origin(rng);
+  else if (cls == "far_origin") bp = far_origin(rng, index);
+  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
+  else throw std::invalid_argument("unknown aabb class: " + std::string(cls));
+  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.box)};
+}
+
+template AabbCase<float> generate_aabb_case<float>(std::uint64_t, std::string_view, std::uint64_t);
+template AabbCase<double> generate_aabb_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+
+}  // namespace rayrobust::verify
