@@ -223,3 +223,39 @@ for double in (False, True):
         for index in (0, 1, 2):
             convex_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         convex_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, 1))
+
+# Axis-aligned box: ray origin, direction, lo, hi (see fuzz/aabb_fuzz.cpp).
+aabb_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "aabb")
+os.makedirs(aabb_dir, exist_ok=True)
+
+def aabb_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(aabb_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def aabb_structured(name, double, cls, seed, index, steps=(0,) * 12):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<12b", *steps)
+    open(os.path.join(aabb_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+box = [-1, -1, -1, 1, 1, 1]
+for double in (False, True):
+    s = "double" if double else "float"
+    aabb_raw(f"raw_enter_{s}", double, [-3, 0.25, 0.5, 1, 0, 0] + box)
+    aabb_raw(f"raw_inside_{s}", double, [0, 0, 0, 0, 0, 1] + box)
+    aabb_raw(f"raw_behind_{s}", double, [3, 0, 0, 1, 0, 0] + box)
+    aabb_raw(f"raw_parallel_outside_{s}", double, [-3, 2, 0, 1, 0, 0] + box)
+    aabb_raw(f"raw_in_slab_plane_{s}", double, [-3, 1, 0, 1, 0, 0] + box)
+    aabb_raw(f"raw_in_slab_plane_negative_zero_{s}", double, [-3, 1, 0, 1, -0.0, 0] + box)
+    aabb_raw(f"raw_edge_touch_{s}", double, [-2, 0, 1, 1, 0, -1] + box)
+    aabb_raw(f"raw_vertex_touch_{s}", double, [-2, 1, 1, 1, 0, 0] + box)
+    aabb_raw(f"raw_origin_on_face_{s}", double, [1, 0, 0, -1, 0, 0] + box)
+    aabb_raw(f"raw_flat_box_{s}", double, [0, 0, -1, 0, 0, 1, -1, -1, 0, 1, 1, 0])
+    aabb_raw(f"raw_empty_box_{s}", double, [-3, 0, 0, 1, 0, 0, 1, 1, 1, -1, -1, -1])
+    aabb_raw(f"raw_zero_direction_{s}", double, [-3, 0, 0, 0, 0, 0] + box)
+    aabb_raw(f"raw_nan_{s}", double, [nan, 0, 0, 1, 0, 0] + box)
+    aabb_raw(f"raw_subnormal_direction_{s}", double, [-3, 0, 0, 5e-324 if double else 1e-45, 0, 0] + box)
+    aabb_raw(f"raw_huge_{s}", double, [-1e300 if double else -1e38, 0, 0, 1, 0, 0] + box)
+    for cls in range(6):
+        for index in (0, 1, 2):
+            aabb_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        aabb_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, 1, 0, -1, 0, 1, 0))

@@ -65,6 +65,9 @@ struct AabbSpec : PrimitiveSpec<AabbSpec> {
   static auto& primitive(C& c) {
     return c.box;
   }
+  // A hit whose exact t rounds to infinity in T (a tiny u) has no finite answer; the
+  // slab kernel reports a miss (finite_output), which is accepted.
+  static constexpr bool unrepresentable_t_is_boundary = true;
   static constexpr std::string_view primitive_key = "box";
   static constexpr std::string_view other_key = "other_end";
   template <class P, class F>
@@ -87,7 +90,8 @@ struct AabbSpec : PrimitiveSpec<AabbSpec> {
           << axes[v.axis] << " face";
   }
   static void describe_exact(const Verdict& v, std::ostream& out) {
-    if (!v.lo_exact.empty()) out << "; the line is inside on [" << v.lo_exact << ", " << v.hi_exact << "]";
+    if (!v.lo_exact.empty())
+      out << "; the line is inside on [" << v.lo_exact << ", " << v.hi_exact << "]";
   }
 };
 

@@ -64,7 +64,8 @@ struct Placed {
 Placed random_box(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
   const V centre = (2 * size) * in_cube(rng);
-  const V half{size * rng.uniform(0.25, 1), size * rng.uniform(0.25, 1), size * rng.uniform(0.25, 1)};
+  const V half{size * rng.uniform(0.25, 1), size * rng.uniform(0.25, 1),
+               size * rng.uniform(0.25, 1)};
   return {{centre - half, centre + half}, size};
 }
 
@@ -176,7 +177,8 @@ Blueprint inside_origin(CounterRng& rng) {
   if (mode < 0.6) {  // near a face from inside, or near an edge or a vertex
     const double near = 1 - p2(-static_cast<int>(rng.integer(1, 60)));
     const auto first = rng.integer(0, 2), faces = rng.integer(1, 3);
-    for (std::int64_t f = 0; f < faces; ++f) s[static_cast<std::size_t>((first + f) % 3)] = rng.sign() * near;
+    for (std::int64_t f = 0; f < faces; ++f)
+      s[static_cast<std::size_t>((first + f) % 3)] = rng.sign() * near;
   }
   return {{b.at(s), speed(rng) * unit_vector(rng)}, b.box};
 }
@@ -192,10 +194,15 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 template <class T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
-  const int e = rng.chance(0.1) ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
-                                : static_cast<int>(rng.integer(-60, 60));
-  const auto scale = [&](const V& v) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
+  constexpr int subnormal_low =
+      std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const int e =
+      rng.chance(0.1)
+          ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
+          : static_cast<int>(rng.integer(-60, 60));
+  const auto scale = [&](const V& v) {
+    return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)};
+  };
   bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
   bp.box = {scale(bp.box.lo), scale(bp.box.hi)};
   return bp;
@@ -207,17 +214,25 @@ template <fp::Scalar T>
 AabbCase<T> generate_aabb_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
   CounterRng rng(seed, "aabb", cls, index);
   Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "grazing") bp = grazing(rng);
-  else if (cls == "parallel_plane") bp = parallel_plane(rng);
-  else if (cls == "inside_origin") bp = inside_origin(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
-  else throw std::invalid_argument("unknown aabb class: " + std::string(cls));
+  if (cls == "generic")
+    bp = generic(rng);
+  else if (cls == "grazing")
+    bp = grazing(rng);
+  else if (cls == "parallel_plane")
+    bp = parallel_plane(rng);
+  else if (cls == "inside_origin")
+    bp = inside_origin(rng);
+  else if (cls == "far_origin")
+    bp = far_origin(rng, index);
+  else if (cls == "extreme_scale")
+    bp = extreme_scale<T>(rng);
+  else
+    throw std::invalid_argument("unknown aabb class: " + std::string(cls));
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.box)};
 }
 
 template AabbCase<float> generate_aabb_case<float>(std::uint64_t, std::string_view, std::uint64_t);
-template AabbCase<double> generate_aabb_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+template AabbCase<double> generate_aabb_case<double>(std::uint64_t, std::string_view,
+                                                     std::uint64_t);
 
 }  // namespace rayrobust::verify
