@@ -13,3 +13,4 @@ rayrobust_add_test(quadric_oracle_test SOURCES quadric_oracle_test.cpp quadric_o
 rayrobust_add_test(convex_oracle_test SOURCES convex_oracle_test.cpp LIBS rayrobust_oracle)
 rayrobust_add_test(convex_oracle_mp_test SOURCES convex_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
 rayrobust_add_test(convex_oracle_agreement_test SOURCES convex_oracle_agreement_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "max_success=2000")
+rayrobust_add_test(aabb_oracle_test SOURCES aabb_oracle_test.cpp LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "max_success=2000")

@@ -1,0 +1,160 @@
+// Tests for rayrobust/kernels/aabb.hpp and aabb_wrong.hpp.
+//
+// Hand-made cases use small dyadic coordinates, so every operation of the kernel is
+// exact and the answers are checked bit for bit: the box [-1, 1]^3, for float and
+// double. Each deliberately wrong variant is shown misbehaving on a pinned case. The
+// Bounds of the kernel (t_min, conservative slabs) are shown on pinned cases and tried
+// as properties on the campaign's own generated cases, every class.
+#include "rayrobust/kernels/aabb.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "rayrobust/kernels/aabb_variants.hpp"
+#include "rayrobust/kernels/aabb_wrong.hpp"
+#include "rayrobust/verify/families/aabb.hpp"
+#include "support/bounds_properties.hpp"
+#include "support/kernel_support.hpp"
+
+namespace rayrobust::kernels {
+
+// The answer bit for bit (found by argument-dependent lookup from test::same_bits).
+template <class T>
+auto answer_bits(const AabbHit<T>& h) {
+  return std::tuple{h.hit, test::bits(h.t)};
+}
+
+namespace {
+
+using geom::Aabb;
+using geom::Ray;
+using geom::Vec3;
+using test::hits_at;
+using test::misses;
+using test::vec;
+
+template <class T>
+constexpr Aabb<T> unit_box{vec<T>(-1, -1, -1), vec<T>(1, 1, 1)};
+
+template <class T>
+AabbHit<T> slab(const Vec3<T>& p, const Vec3<T>& u) {
+  return aabb_slab<T>({p, u}, unit_box<T>);
+}
+
+template <class T>
+using AabbKernelTest = test::ScalarTest<T>;
+TYPED_TEST_SUITE(AabbKernelTest, test::Scalars, test::ScalarNames);
+
+TYPED_TEST(AabbKernelTest, EntersThroughAFace) {
+  using T = TypeParam;
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 0.25, 0.5), vec<T>(1, 0, 0)), T(2)));
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 0.25, 0.5), vec<T>(4, 0, 0)), T(0.5)));
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(0.5, 3, 0), vec<T>(0, -2, 0)), T(1)));
+  // Oblique: x = -3 + t and z = 2 - t / 2 reach -1 and 1 together at t = 2: through
+  // the edge (-1, y, 1) into the interior.
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 0, 2), vec<T>(1, 0, -0.5)), T(2)));
+}
+
+TYPED_TEST(AabbKernelTest, RayInASlabPlaneHitsTheClosedBox) {
+  using T = TypeParam;
+  // u_y == 0 and p_y == 1: t0 = 0 * inf = NaN for the y slab, skipped; the face y = 1
+  // is met from t = 2.
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 1, 0), vec<T>(1, 0, 0)), T(2)));
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, -1, 0), vec<T>(1, 0, 0)), T(2)));
+  // u_y == -0: the reciprocal is -inf and t1 = -inf must become the near parameter;
+  // deciding the swap by t0 > t1 would keep the NaN and miss.
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 1, 0), Vec3<T>{T(1), -T(0), T(0)}), T(2)));
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, -1, 0), Vec3<T>{T(1), -T(0), T(0)}), T(2)));
+  // In two slab planes: along an edge line.
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 1, -1), Vec3<T>{T(1), -T(0), T(0)}), T(2)));
+}
+
+TYPED_TEST(AabbKernelTest, TouchesAnEdgeAndAVertex) {
+  using T = TypeParam;
+  // The line meets the closed box only at (-1, 0, 1), t = 1 (t_near == t_far exactly).
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-2, 0, 0), vec<T>(1, 0, 1)), T(1)));
+  // ... only at the vertex (-1, 1, 1).
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(-2, 2, 0), vec<T>(1, -1, 1)), T(1)));
+}
+
+TYPED_TEST(AabbKernelTest, OriginInsideLeaves) {
+  using T = TypeParam;
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(0, 0, 0), vec<T>(0, 0, 1)), T(1)));
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(0, 0, 0.5), vec<T>(0, 0, -0.5)), T(3)));
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(0.5, 0, 0), vec<T>(1, 1, 0)), T(0.5)));
+  // From a point on a face, pointing in: the far face; pointing out: a miss.
+  EXPECT_TRUE(hits_at(slab<T>(vec<T>(1, 0, 0), vec<T>(-1, 0, 0)), T(2)));
+  EXPECT_TRUE(misses(slab<T>(vec<T>(1, 0, 0), vec<T>(1, 0, 0))));
+}
+
+TYPED_TEST(AabbKernelTest, MissesBesideBehindAndParallelOutside) {
+  using T = TypeParam;
+  EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 0, 0), vec<T>(1, 2, 0))));   // beside
+  EXPECT_TRUE(misses(slab<T>(vec<T>(3, 0, 0), vec<T>(1, 0, 0))));    // behind
+  EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 2, 0), vec<T>(1, 0, 0))));   // parallel outside
+  EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 0, -2), vec<T>(0, 0, 1))));  // parallel outside
+}
+
+TYPED_TEST(AabbKernelTest, DegenerateAndNaNInputIsMissedOrFinite) {
+  using T = TypeParam;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 0, 0), vec<T>(0, 0, 0))));
+  EXPECT_TRUE(misses(slab<T>(vec<T>(0, 0, 0), vec<T>(0, 0, 0))));  // inside, u == 0
+  EXPECT_TRUE(misses(slab<T>(Vec3<T>{nan, T(0), T(0)}, vec<T>(1, 0, 0))));
+  const auto h = slab<T>(vec<T>(-3, 0, 0), Vec3<T>{T(1), nan, T(0)});
+  EXPECT_TRUE(!h.hit || std::isfinite(h.t));
+  // t beyond the largest T: a miss.
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 0, 0), Vec3<T>{tiny, T(0), T(0)})));
+}
+
+TYPED_TEST(AabbKernelTest, WrongVariantsMisbehaveOnPinnedCases) {
+  using T = TypeParam;
+  // Behind: without the t_far test, the far face behind the origin is hit.
+  EXPECT_TRUE(
+      hits_at(wrong::aabb_no_far_test<T>({vec<T>(3, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>), T(-2)));
+  // From inside: the entry behind the origin.
+  EXPECT_TRUE(
+      hits_at(wrong::aabb_near_only<T>({vec<T>(0, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>), T(-1)));
+  // And each is right where its defect does not matter.
+  const Ray<T> ahead{vec<T>(-3, 0, 0), vec<T>(1, 0, 0)};
+  EXPECT_TRUE(hits_at(wrong::aabb_no_far_test<T>(ahead, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(wrong::aabb_near_only<T>(ahead, unit_box<T>), T(2)));
+}
+
+TYPED_TEST(AabbKernelTest, TMinStartsTheRayLater) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(-3, 0, 0), vec<T>(1, 0, 0)};
+  Bounds<T> b;
+  b.t_min = T(2);  // the ray starts on the face: inside, it leaves at t = 4
+  EXPECT_TRUE(hits_at(aabb_slab<T>(ray, unit_box<T>, b), T(4)));
+  b.t_min = T(4);
+  EXPECT_TRUE(misses(aabb_slab<T>(ray, unit_box<T>, b)));
+}
+
+TYPED_TEST(AabbKernelTest, ConservativeAcceptsAFarParameterWithinIzesFactor) {
+  using T = TypeParam;
+  // t_near = 2 from x, t_far one ULP below 2 from the y face: an exact miss, which the
+  // plain test keeps and Ize's factor 1 + 2 gamma(3) turns into a hit (its cost).
+  const T below = std::nextafter(T(2), T(0));
+  const Aabb<T> box{vec<T>(-1, -1, -1), Vec3<T>{T(1), below, T(1)}};
+  const Ray<T> ray{vec<T>(-3, 0, 0), vec<T>(1, 1, 0)};  // x: [2, 4], y: [-1, below]
+  EXPECT_TRUE(misses(aabb_slab<T>(ray, box)));
+  Bounds<T> b;
+  b.conservative = true;
+  EXPECT_TRUE(hits_at(aabb_slab<T>(ray, box, b), T(2)));
+}
+
+// ---------------------------------------------------------------------------
+// Bounds as properties on generated cases: the campaign's generators (every class),
+// so the cases graze edges, run in slab planes and start on the surface.
+
+RAYROBUST_BOUNDS_PROPERTIES(AabbBounds, aabb_variants, verify::aabb_classes,
+                            verify::generate_aabb_case)
+
+}  // namespace
+}  // namespace rayrobust::kernels
