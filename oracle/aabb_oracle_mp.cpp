@@ -84,6 +84,51 @@ Term gap(const Q& lo, const Q& hi) {
   return term(hi - lo, Q{abs(lo.n) * hi.d + abs(hi.n) * lo.d, lo.d * hi.d});
 }
 
+// The case's axes, read exactly; false when it is degenerate (u == 0 or an empty box).
+bool read_axes(const geom::Ray<double>& ray, const geom::Aabb<double>& box,
+               std::array<Axis, 3>& a) {
+  bool moving = false, empty = false;
+  for (std::size_t k = 0; k < 3; ++k) {
+    a[k] = {exact(ray.origin[k]), exact(ray.direction[k]), exact(box.lo[k]), exact(box.hi[k])};
+    a[k].su = sign(a[k].u);
+    moving = moving || a[k].su != 0;
+    empty = empty || compare(a[k].lo, a[k].hi) > 0;
+  }
+  return moving && !empty;
+}
+
+// lo == hi: the kind of the point p + lo u, by the number of axes whose planes hold it.
+BoundaryKind touching(const std::array<Axis, 3>& a, const Q& lo) {
+  int planes = 0;
+  for (const Axis& x : a)
+    planes += x.su == 0 ? x.in_plane() : (compare(x.near(), lo) == 0 || compare(x.far(), lo) == 0);
+  return planes >= 3   ? BoundaryKind::vertex
+         : planes == 2 ? BoundaryKind::edge
+                       : BoundaryKind::degenerate;
+}
+
+// I = [lo, hi] over the axes with u_k != 0, and f, b the smallest axes attaining them.
+struct LineInterval {
+  int f = -1, b = -1;
+  Q lo, hi;
+};
+LineInterval line_interval(const std::array<Axis, 3>& a) {
+  LineInterval i;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (a[k].su == 0) continue;
+    const Q n = a[k].near(), x = a[k].far();
+    if (i.f < 0 || compare(n, i.lo) > 0) {
+      i.f = static_cast<int>(k);
+      i.lo = n;
+    }
+    if (i.b < 0 || compare(x, i.hi) < 0) {
+      i.b = static_cast<int>(k);
+      i.hi = x;
+    }
+  }
+  return i;
+}
+
 }  // namespace
 
 AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& box,
@@ -93,14 +138,7 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
     throw std::invalid_argument("rayrobust::oracle::mp::judge_aabb: non-finite input");
   AabbVerdict v = fresh<AabbVerdict>();
   std::array<Axis, 3> a;
-  bool degenerate = true, empty = false;
-  for (std::size_t k = 0; k < 3; ++k) {
-    a[k] = {exact(ray.origin[k]), exact(ray.direction[k]), exact(box.lo[k]), exact(box.hi[k])};
-    a[k].su = sign(a[k].u);
-    degenerate = degenerate && a[k].su == 0;
-    empty = empty || compare(a[k].lo, a[k].hi) > 0;
-  }
-  if (degenerate || empty) {
+  if (!read_axes(ray, box, a)) {
     v.decision = Decision::boundary;
     v.boundary = BoundaryKind::degenerate;
     return v;
@@ -118,21 +156,7 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
         m = {std::max(m.bucket, x.depth().bucket), std::max(m.value, x.depth().value)};
     return finish(Decision::miss, m, -1);
   }
-  // I = [lo, hi] over the axes with u_k != 0; f, b the smallest axes attaining them.
-  int f = -1, b = -1;
-  Q lo, hi;
-  for (std::size_t k = 0; k < 3; ++k) {
-    if (a[k].su == 0) continue;
-    const Q n = a[k].near(), x = a[k].far();
-    if (f < 0 || compare(n, lo) > 0) {
-      f = static_cast<int>(k);
-      lo = n;
-    }
-    if (b < 0 || compare(x, hi) < 0) {
-      b = static_cast<int>(k);
-      hi = x;
-    }
-  }
+  const auto [f, b, lo, hi] = line_interval(a);
   if (request.exact_strings) {
     v.lo_exact = fraction(lo.n, lo.d);
     v.hi_exact = fraction(hi.n, hi.d);
@@ -156,13 +180,7 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
     return finish(Decision::boundary, Term{}, 0);
   }
   if (lo_hi == 0) {
-    int planes = 0;  // the axes whose planes hold the point p + lo u
-    for (const Axis& x : a)
-      planes +=
-          x.su == 0 ? x.in_plane() : (compare(x.near(), lo) == 0 || compare(x.far(), lo) == 0);
-    v.boundary = planes >= 3   ? BoundaryKind::vertex
-                 : planes == 2 ? BoundaryKind::edge
-                               : BoundaryKind::degenerate;
+    v.boundary = touching(a, lo);
     set_t(lo);
     return finish(Decision::boundary, Term{}, 0);
   }
