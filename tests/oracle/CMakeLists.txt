@@ -1,9 +1,15 @@
-# Each family's oracle tests (cmake/Families.cmake): the primary's and the independent
-# one's hand cases, tests/oracle/<family>_oracle_test.cpp and <family>_oracle_mp_test.cpp,
-# and the two oracles' agreement on generated cases, <family>_oracle_agreement_test.cpp.
+# Each family's oracle tests (cmake/Families.cmake), those it has: hand cases for the
+# primary (and, where the file checks both, the independent one), <family>_oracle_test.cpp;
+# hand cases for the independent one, <family>_oracle_mp_test.cpp; and the two oracles'
+# agreement on generated cases, <family>_oracle_agreement_test.cpp.
 foreach(f ${RAYROBUST_FAMILIES})
-  rayrobust_add_test(${f}_oracle_test SOURCES ${f}_oracle_test.cpp LIBS rayrobust_oracle)
-  rayrobust_add_test(${f}_oracle_mp_test SOURCES ${f}_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f}_oracle_test.cpp)
+    rayrobust_add_test(${f}_oracle_test SOURCES ${f}_oracle_test.cpp
+                       LIBS rayrobust_oracle rayrobust_oracle_mp)
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f}_oracle_mp_test.cpp)
+    rayrobust_add_test(${f}_oracle_mp_test SOURCES ${f}_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
+  endif()
   rayrobust_add_test(${f}_oracle_agreement_test SOURCES ${f}_oracle_agreement_test.cpp
                      LIBS rayrobust_verify rayrobust_oracle_mp
                      RC_PARAMS "${RAYROBUST_FAMILY_${f}_AGREEMENT_RC}")
