@@ -1,16 +1,18 @@
 # Each family's oracle tests (cmake/Families.cmake), those it has: hand cases for the
 # primary (and, where the file checks both, the independent one), <family>_oracle_test.cpp;
-# hand cases for the independent one, <family>_oracle_mp_test.cpp; and the two oracles'
-# agreement on generated cases, <family>_oracle_agreement_test.cpp.
+# hand cases for the independent one, <family>_oracle_mp_test.cpp; the two oracles'
+# agreement on generated cases, <family>_oracle_agreement_test.cpp, run with the family's
+# AGREEMENT_RC (a family may keep its agreement properties in <family>_oracle_test.cpp).
 foreach(f ${RAYROBUST_FAMILIES})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f}_oracle_test.cpp)
-    rayrobust_add_test(${f}_oracle_test SOURCES ${f}_oracle_test.cpp
-                       LIBS rayrobust_oracle rayrobust_oracle_mp)
+  set(rc "${RAYROBUST_FAMILY_${f}_AGREEMENT_RC}")
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f}_oracle_agreement_test.cpp)
+    rayrobust_add_test(${f}_oracle_agreement_test SOURCES ${f}_oracle_agreement_test.cpp
+                       LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "${rc}")
+    set(rc "")
   endif()
+  rayrobust_add_test(${f}_oracle_test SOURCES ${f}_oracle_test.cpp
+                     LIBS rayrobust_verify rayrobust_oracle_mp RC_PARAMS "${rc}")
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f}_oracle_mp_test.cpp)
     rayrobust_add_test(${f}_oracle_mp_test SOURCES ${f}_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
   endif()
-  rayrobust_add_test(${f}_oracle_agreement_test SOURCES ${f}_oracle_agreement_test.cpp
-                     LIBS rayrobust_verify rayrobust_oracle_mp
-                     RC_PARAMS "${RAYROBUST_FAMILY_${f}_AGREEMENT_RC}")
 endforeach()

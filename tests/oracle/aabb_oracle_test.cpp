@@ -1,6 +1,10 @@
 // The two ray-box oracles (the contract is oracle/aabb_verdict.hpp): hand-made exact
 // cases on the box [-1, 1]^3, every decision and boundary kind, exact margin buckets and
-// correctly rounded t, each checked on both oracles.
+// correctly rounded t, each checked on both oracles; then their agreement (every
+// decision, boundary kind, axis, margin bucket, correctly rounded t and other end, bit
+// for bit, and the exact lo and hi) on every class of the campaign generators moved by
+// a few ULPs, on extreme magnitudes and on raw finite bit patterns. The primary runs
+// twice: through its filter and exactly.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -143,4 +147,91 @@ TEST(AabbOracle, OriginOnTheSurfaceAndDegenerateCases) {
   });
 }
 
+// ---------------------------------------------------------------------------
+// Agreement.
+
+void expect_agreement(const rg::Ray<double>& ray, const Box& box) {
+  RC_PRE(rg::all_finite(ray.origin) && rg::all_finite(ray.direction) && rg::all_finite(box.lo) &&
+         rg::all_finite(box.hi));
+  RC_LOG() << "p=" << hex(ray.origin) << " u=" << hex(ray.direction) << " lo=" << hex(box.lo)
+           << " hi=" << hex(box.hi) << "\n";
+  ro::Request exact;
+  exact.exact_strings = true;
+  const auto a = ro::judge_aabb(ray, box, exact);
+  const auto f = ro::judge_aabb(ray, box);
+  const auto b = ro::mp::judge_aabb(ray, box, exact);
+  ro::test::assert_agreement(b, {&f, &a}, [](const auto& x, const auto& y) {
+    RC_ASSERT(x.axis == y.axis);
+    RC_ASSERT(x.entering == y.entering);
+  });
+  RC_ASSERT(a.lo_exact == b.lo_exact);
+  RC_ASSERT(a.hi_exact == b.hi_exact);
+  RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary));
+}
+
+template <class T>
+T uniform(T lo, T hi) {
+  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
+}
+
+// A generated case of class `cls`, in double and rounded to float, and its ray moved by
+// up to 4 ULPs in one origin and one direction coordinate.
+void generated(std::string_view cls) {
+  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+  const auto index = uniform<std::uint64_t>(0, 1u << 20);
+  const auto d = rv::generate_aabb_case<double>(seed, cls, index);
+  const auto f = rv::generate_aabb_case<float>(seed, cls, index);
+  expect_agreement(d.ray, d.box);
+  expect_agreement(rg::convert<double>(f.ray), rg::convert<double>(f.box));
+  rg::Ray<double> c = d.ray;
+  const auto i = static_cast<std::size_t>(uniform(0, 3)),
+             j = static_cast<std::size_t>(uniform(0, 3));
+  c.origin[i] = rayrobust::fp::step_ulps(c.origin[i], uniform(-4, 5));
+  c.direction[j] = rayrobust::fp::step_ulps(c.direction[j], uniform(-4, 5));
+  expect_agreement(c, d.box);
+}
+
+double extreme() {
+  if (uniform(0, 8) == 0) return 0.0;
+  const double m =
+      std::ldexp(static_cast<double>(uniform<std::int64_t>(1, std::int64_t{1} << 53)), -53);
+  return (uniform(0, 2) ? -1 : 1) * std::ldexp(m, uniform(-300, 301));
+}
+V extreme_vector() { return {extreme(), extreme(), extreme()}; }
+
+double raw() {
+  for (;;) {
+    const double x = std::bit_cast<double>(
+        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
+    if (std::isfinite(x)) return x;
+  }
+}
+
 }  // namespace
+
+RC_GTEST_PROP(AabbOracleAgreement, Generic, ()) { generated("generic"); }
+RC_GTEST_PROP(AabbOracleAgreement, Grazing, ()) { generated("grazing"); }
+RC_GTEST_PROP(AabbOracleAgreement, ParallelPlane, ()) { generated("parallel_plane"); }
+RC_GTEST_PROP(AabbOracleAgreement, InsideOrigin, ()) { generated("inside_origin"); }
+RC_GTEST_PROP(AabbOracleAgreement, FarOrigin, ()) { generated("far_origin"); }
+RC_GTEST_PROP(AabbOracleAgreement, ExtremeScale, ()) { generated("extreme_scale"); }
+
+RC_GTEST_PROP(AabbOracleAgreement, ExtremeMagnitudes, ()) {
+  expect_agreement({extreme_vector(), extreme_vector()}, {extreme_vector(), extreme_vector()});
+}
+
+RC_GTEST_PROP(AabbOracleAgreement, RawFiniteBitPatterns, ()) {
+  const V p{raw(), raw(), raw()};
+  // The origin on a corner's planes, sometimes; a zero direction component, sometimes.
+  // Ordered corners (a non-empty box), mostly.
+  const V lo = uniform(0, 2) == 0 ? p : V{raw(), raw(), raw()}, q{raw(), raw(), raw()};
+  V u{raw(), raw(), raw()};
+  if (uniform(0, 2) == 0) u[static_cast<std::size_t>(uniform(0, 3))] = 0;
+  Box box{lo, q};
+  if (uniform(0, 4) != 0)
+    for (std::size_t k = 0; k < 3; ++k) {
+      box.lo[k] = std::min(lo[k], q[k]);
+      box.hi[k] = std::max(lo[k], q[k]);
+    }
+  expect_agreement({p, u}, box);
+}
