@@ -1,7 +1,7 @@
-// libFuzzer target for ray-convex polyhedron: fuzz/fuzz_target.hpp decodes, runs, judges and checks;
-// this file gives only what is the family's own.
-// Raw bytes start with the face count (mod 17), then the ray, then each face's normal
-// and offset; structured cases also move the first face's offset.
+// libFuzzer target for ray-convex polyhedron: fuzz/fuzz_target.hpp decodes, runs, judges and
+// checks; this file gives only what is the family's own. Raw bytes start with the face count (mod
+// 17), then the ray, then each face's normal and offset; structured cases also move the first
+// face's offset.
 #include "fuzz/fuzz_target.hpp"
 #include "oracle/convex_oracle_mp.hpp"
 #include "rayrobust/verify/families/convex.hpp"
@@ -31,7 +31,9 @@ struct ConvexFuzz : PrimitiveFuzz<verify::ConvexSpec, ConvexFuzz> {
     return oracle::mp::judge_convex(r, s, q);
   }
   static auto decided(const oracle::ConvexVerdict& v) { return std::tuple(v.face, v.entering); }
-  static auto exact_strings(const oracle::ConvexVerdict& v) { return std::tuple(v.lo_exact, v.hi_exact); }
+  static auto exact_strings(const oracle::ConvexVerdict& v) {
+    return std::tuple(v.lo_exact, v.hi_exact);
+  }
 };
 
 }  // namespace rayrobust::fuzz

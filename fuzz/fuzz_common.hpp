@@ -41,13 +41,16 @@ class Bytes {
 // the generated class in structured mode, empty for raw bytes (then only claims over
 // every class apply).
 template <class Variant>
-void check_claims(const Variant& v, std::string_view cls, verify::Outcome outcome, int margin_bucket,
-                  const nlohmann::json& case_json) {
+void check_claims(const Variant& v, std::string_view cls, verify::Outcome outcome,
+                  int margin_bucket, const nlohmann::json& case_json) {
   ++counters().outcomes[static_cast<std::size_t>(outcome)];
   for (const auto& claim : v.claims)
     if (verify::breaks_claim(claim, cls, outcome, margin_bucket))
-      fail("claim broken", {{"kernel", v.name}, {"claim", claim.name}, {"outcome", to_string(outcome)},
-                            {"margin_bucket", margin_bucket}, {"case", case_json}});
+      fail("claim broken", {{"kernel", v.name},
+                            {"claim", claim.name},
+                            {"outcome", to_string(outcome)},
+                            {"margin_bucket", margin_bucket},
+                            {"case", case_json}});
 }
 
 }  // namespace rayrobust::fuzz

@@ -69,7 +69,8 @@ bool same_core(const V& a, const V& b) {
 }
 template <class V>
 nlohmann::json core_json(const V& v) {
-  return {oracle::to_string(v.decision), oracle::to_string(v.boundary), v.margin_bucket, v.t_double};
+  return {oracle::to_string(v.decision), oracle::to_string(v.boundary), v.margin_bucket,
+          v.t_double};
 }
 
 // The two oracles on one primitive: the primary with and without exact strings (its
@@ -115,7 +116,8 @@ struct PrimitiveFuzz {
     return c;
   }
   template <class T>
-  static Case<T> generate(std::uint8_t, std::uint32_t seed, std::string_view cls, std::uint16_t index) {
+  static Case<T> generate(std::uint8_t, std::uint32_t seed, std::string_view cls,
+                          std::uint16_t index) {
     return Spec::template generate<T>(seed, std::string(cls), index);
   }
   template <class T>
@@ -125,9 +127,10 @@ struct PrimitiveFuzz {
     using geom::convert;  // and, by argument-dependent lookup, the primitive's
     const auto ray = convert<double>(c.ray);
     const auto prim = convert<double>(S::primitive(c));
-    cross_check_oracles<Hooks>([&](const oracle::Request& q) { return S::oracle(ray, prim, q); },
-                               [&](const oracle::Request& q) { return Hooks::template independent<S>(ray, prim, q); },
-                               S::name, case_json);
+    cross_check_oracles<Hooks>(
+        [&](const oracle::Request& q) { return S::oracle(ray, prim, q); },
+        [&](const oracle::Request& q) { return Hooks::template independent<S>(ray, prim, q); },
+        S::name, case_json);
   }
 };
 
@@ -171,9 +174,9 @@ void check(const Case& c, std::string_view cls) {
   ++counters.cases;
   // Kernels must survive anything; non-finite input has no exact answer.
   std::apply([&](auto... spec) { (run_all<decltype(spec)>(c), ...); }, typename Hooks::Specs{});
-  const bool judged = std::apply(
-      [&](auto... spec) { return (check_spec<Hooks, decltype(spec)>(c, cls) && ...); },
-      typename Hooks::Specs{});
+  const bool judged =
+      std::apply([&](auto... spec) { return (check_spec<Hooks, decltype(spec)>(c, cls) && ...); },
+                 typename Hooks::Specs{});
   if (!judged) ++counters.nonfinite_input;
 }
 
@@ -193,7 +196,7 @@ int test_one_input(const std::uint8_t* data, std::size_t size) {
 }  // namespace rayrobust::fuzz
 
 // The target's entry point for the hooks `Hooks`.
-#define RAYROBUST_FUZZ_TARGET(Hooks)                                                \
+#define RAYROBUST_FUZZ_TARGET(Hooks)                                                  \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
-    return ::rayrobust::fuzz::test_one_input<Hooks>(data, size);                   \
+    return ::rayrobust::fuzz::test_one_input<Hooks>(data, size);                      \
   }

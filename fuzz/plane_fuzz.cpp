@@ -21,8 +21,10 @@ struct PlaneFuzz : PrimitiveFuzz<verify::RayPlaneSpec, PlaneFuzz> {
     nudge(c.plane.offset, in);
   }
   template <class S>
-  static auto independent(const geom::Ray<double>& r, const geom::Plane<double>& p, const oracle::Request& q) {
-    return oracle::mp::judge_plane(r, p, S::is_ray ? oracle::PlaneSemantics::ray : oracle::PlaneSemantics::line, q);
+  static auto independent(const geom::Ray<double>& r, const geom::Plane<double>& p,
+                          const oracle::Request& q) {
+    return oracle::mp::judge_plane(
+        r, p, S::is_ray ? oracle::PlaneSemantics::ray : oracle::PlaneSemantics::line, q);
   }
   static auto decided(const oracle::PlaneVerdict&) { return std::tuple(); }
   static auto exact_strings(const oracle::PlaneVerdict& v) { return v.t_exact; }

@@ -17,7 +17,8 @@ struct QuadricFuzz : PrimitiveFuzz<verify::QuadricSpec, QuadricFuzz> {
     if (!(c.quadric == before)) cls = {};
   }
   template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::Quadric<double>& s, const oracle::Request& q) {
+  static auto independent(const geom::Ray<double>& r, const geom::Quadric<double>& s,
+                          const oracle::Request& q) {
     return oracle::mp::judge_quadric(r, s, q);
   }
   static auto decided(const oracle::QuadricVerdict& v) { return v.root; }

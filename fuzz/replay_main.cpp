@@ -35,12 +35,14 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     std::ifstream in(f, std::ios::binary);
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   }
   const auto& c = rayrobust::fuzz::counters();
   std::printf("replayed %zu inputs: %llu cases, %llu with non-finite input;", files.size(),
-              static_cast<unsigned long long>(c.cases), static_cast<unsigned long long>(c.nonfinite_input));
+              static_cast<unsigned long long>(c.cases),
+              static_cast<unsigned long long>(c.nonfinite_input));
   for (std::size_t i = 0; i < c.outcomes.size(); ++i)
     std::printf(" %s %llu", std::string(rayrobust::verify::outcome_names[i]).c_str(),
                 static_cast<unsigned long long>(c.outcomes[i]));

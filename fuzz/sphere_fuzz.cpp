@@ -12,11 +12,14 @@ struct SphereFuzz : PrimitiveFuzz<verify::SphereSpec, SphereFuzz> {
     nudge(c.sphere.radius, in);
   }
   template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::Sphere<double>& s, const oracle::Request& q) {
+  static auto independent(const geom::Ray<double>& r, const geom::Sphere<double>& s,
+                          const oracle::Request& q) {
     return oracle::mp::judge_sphere(r, s, q);
   }
   static auto decided(const oracle::SphereVerdict& v) { return v.root; }
-  static auto exact_strings(const oracle::SphereVerdict& v) { return std::tuple(v.x_exact, v.z_exact); }
+  static auto exact_strings(const oracle::SphereVerdict& v) {
+    return std::tuple(v.x_exact, v.z_exact);
+  }
 };
 
 }  // namespace rayrobust::fuzz

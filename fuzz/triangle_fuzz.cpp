@@ -41,8 +41,8 @@ struct TriangleFuzz {
       const auto tri = geom::convert<double>(t);
       cross_check_oracles<TriangleFuzz>(
           [&](const oracle::Request& q) { return oracle::judge_triangle(ray, tri, q); },
-          [&](const oracle::Request& q) { return oracle::mp::judge_triangle(ray, tri, q); }, "triangle",
-          case_json);
+          [&](const oracle::Request& q) { return oracle::mp::judge_triangle(ray, tri, q); },
+          "triangle", case_json);
     }
   }
   static auto decided(const oracle::TriangleVerdict&) { return std::tuple(); }

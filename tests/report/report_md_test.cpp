@@ -5,8 +5,6 @@
 // ResultsFormatError.
 #include "rayrobust/report/report_md.hpp"
 
-#include "rayrobust/verify/campaign.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -16,6 +14,8 @@
 #include <string>
 #include <tuple>
 #include <vector>
+
+#include "rayrobust/verify/campaign.hpp"
 
 #ifndef RAYROBUST_TEST_DATA
 #error "RAYROBUST_TEST_DATA must name the directory of test data"
@@ -93,7 +93,8 @@ std::vector<Table> tables_under(const std::string& md, const std::string& headin
     if (k < lines.size() && lines[k].rfind("|", 0) == 0) {
       t.header = cells_of(lines[k]);
       k += 2;  // header and the |---| separator
-      for (; k < lines.size() && lines[k].rfind("|", 0) == 0; ++k) t.rows.push_back(cells_of(lines[k]));
+      for (; k < lines.size() && lines[k].rfind("|", 0) == 0; ++k)
+        t.rows.push_back(cells_of(lines[k]));
     }
     out.push_back(std::move(t));
   }
@@ -133,7 +134,8 @@ TEST(ReportMarkdown, TestDataIsNotVacuous) {
     false_misses += outcome(t, "false_miss");
     leaks += outcome(t, "leak");
   }
-  for (const auto& c : r.at("claims")) (c.at("held").get<bool>() ? held_claims : broken_claims) += 1;
+  for (const auto& c : r.at("claims"))
+    (c.at("held").get<bool>() ? held_claims : broken_claims) += 1;
   EXPECT_GT(false_hits, 0u);
   EXPECT_GT(false_misses, 0u);
   EXPECT_GT(leaks, 0u);
@@ -228,14 +230,16 @@ TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
     const auto& claim = row[c_claim];
     const auto colon = claim.find(": ");
     ASSERT_NE(colon, std::string::npos) << claim;
-    const auto key = std::make_tuple(row[c_kernel], row[c_scalar], row[c_policy] + " " + claim.substr(0, colon));
+    const auto key =
+        std::make_tuple(row[c_kernel], row[c_scalar], row[c_policy] + " " + claim.substr(0, colon));
     EXPECT_TRUE(rows.emplace(key, row).second) << "two rows for one claim";
   }
   for (const auto& c : r.at("claims")) {
     const auto name = c.at("claim").get<std::string>();
     const auto policy = c.value("policy", std::string());
     const auto key = std::make_tuple("`" + c.at("kernel").get<std::string>() + "`",
-                                     c.at("scalar").get<std::string>(), (policy.empty() ? "-" : policy) + " " + name);
+                                     c.at("scalar").get<std::string>(),
+                                     (policy.empty() ? "-" : policy) + " " + name);
     SCOPED_TRACE(std::get<0>(key) + " " + std::get<1>(key) + " " + name);
     const auto found = rows.find(key);
     ASSERT_NE(found, rows.end()) << "no row for this claim";
@@ -268,8 +272,10 @@ TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i] == b[i]) continue;
     ++differing;
-    const bool timing_row = a[i].rfind("| date", 0) == 0 || a[i].rfind("| campaign wall time", 0) == 0;
-    EXPECT_TRUE(timing_row || without_last_cell(a[i]) == without_last_cell(b[i])) << a[i] << "\n" << b[i];
+    const bool timing_row =
+        a[i].rfind("| date", 0) == 0 || a[i].rfind("| campaign wall time", 0) == 0;
+    EXPECT_TRUE(timing_row || without_last_cell(a[i]) == without_last_cell(b[i])) << a[i] << "\n"
+                                                                                  << b[i];
   }
   EXPECT_GT(differing, 0u);  // the timings are shown
 }
@@ -283,7 +289,9 @@ TEST(ReportMarkdown, NamesTheFmaBuildWhenTheFileHasTwins) {
                                          {"fma_variants", true},
                                          {"fma_flags", "-ffp-contract=fast -mfma"},
                                          {"cpu_has_fma", true}};
-  j["kernels"].push_back({{"name", "triangle.buss@fma"}, {"family", "triangle"}, {"build", "fma"},
+  j["kernels"].push_back({{"name", "triangle.buss@fma"},
+                          {"family", "triangle"},
+                          {"build", "fma"},
                           {"deliberately_wrong", false}});
   EXPECT_NE(rp::report_markdown(j).find("the FMA build (-ffp-contract=fast -mfma)"),
             std::string::npos);
@@ -327,8 +335,11 @@ TEST(ReportMarkdown, RefusesOtherMalformedFiles) {
 // The nine sections, in order, whatever the file holds.
 TEST(ReportMarkdown, HasTheNineSectionsInOrder) {
   const std::string md = rp::report_markdown(small_results());
-  const char* titles[] = {"## 1. Summary", "## 2. Per family", "## 3. ULP-grid maps", "## 4. Distance from the origin",
-                          "## 5. Policies", "## 6. Claims", "## 7. Worst cases", "## 8. Oracle", "## 9. Environment"};
+  const char* titles[] = {"## 1. Summary",       "## 2. Per family",
+                          "## 3. ULP-grid maps", "## 4. Distance from the origin",
+                          "## 5. Policies",      "## 6. Claims",
+                          "## 7. Worst cases",   "## 8. Oracle",
+                          "## 9. Environment"};
   std::size_t at = 0;
   for (const char* t : titles) {
     const auto found = md.find(std::string("\n") + t + "\n", at);
@@ -355,10 +366,13 @@ TEST(ReportMarkdown, SummaryRowsAreTheSumsOfTheTallies) {
     s[3] += outcome(x, "leak");
   }
   ASSERT_EQ(t.rows.size(), sums.size());
-  const auto c_kernel = column(t, "kernel"), c_scalar = column(t, "scalar"), c_cases = column(t, "cases"),
-             c_fh = column(t, "false hit"), c_fm = column(t, "false miss"), c_leak = column(t, "leak");
+  const auto c_kernel = column(t, "kernel"), c_scalar = column(t, "scalar"),
+             c_cases = column(t, "cases"), c_fh = column(t, "false hit"),
+             c_fm = column(t, "false miss"), c_leak = column(t, "leak");
   // A rate cell: "0 [0, x%]" or "N: x% [lo, hi]".
-  const auto count = [](const std::string& cell) { return std::stoull(cell.substr(0, cell.find_first_of(": "))); };
+  const auto count = [](const std::string& cell) {
+    return std::stoull(cell.substr(0, cell.find_first_of(": ")));
+  };
   for (const auto& row : t.rows) {
     std::string kernel = row[c_kernel];
     kernel = kernel.substr(1, kernel.find('`', 1) - 1);
@@ -381,8 +395,10 @@ TEST(ReportMarkdown, MapRowsCarryTheMapsCounts) {
   const auto c_fh = column(tables[0], "false hit"), c_fm = column(tables[0], "false miss");
   for (std::size_t i = 0; i < tables[0].rows.size(); ++i) {
     const auto& m = r.at("ulp_maps")[i];
-    EXPECT_EQ(count_in(tables[0].rows[i][c_fh]), static_cast<long long>(m.at("counts").value("false_hit", 0)));
-    EXPECT_EQ(count_in(tables[0].rows[i][c_fm]), static_cast<long long>(m.at("counts").value("false_miss", 0)));
+    EXPECT_EQ(count_in(tables[0].rows[i][c_fh]),
+              static_cast<long long>(m.at("counts").value("false_hit", 0)));
+    EXPECT_EQ(count_in(tables[0].rows[i][c_fm]),
+              static_cast<long long>(m.at("counts").value("false_miss", 0)));
   }
 }
 

@@ -35,7 +35,8 @@ auto campaign_case(const Classes& classes, Generate generate) {
 // Every variant has a bounded form, and with Bounds{} (the exact contract) it is the plain
 // kernel bit for bit.
 template <class T, class Variants, class Shape>
-void default_bounds_is_plain(const Variants& variants, const geom::Ray<T>& ray, const Shape& shape) {
+void default_bounds_is_plain(const Variants& variants, const geom::Ray<T>& ray,
+                             const Shape& shape) {
   for (const auto& v : variants) {
     RC_ASSERT(v.has_bounded());
     RC_ASSERT(same_bits(v.template kernel<T>()(ray, shape),
@@ -124,18 +125,18 @@ struct BoundsProperties {
 
 // The tests Suite.<Property>Float and Suite.<Property>Double, every property above, on the
 // cases that generate(seed, class, index) gives for the campaign classes.
-#define RAYROBUST_BOUNDS_PROPERTIES(Suite, variants, classes, generate)                    \
-  using Suite##Cases =                                                                     \
-      ::rayrobust::test::CampaignCases<variants, classes, RAYROBUST_BOTH(generate)>;       \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
-      Suite, DefaultBoundsIsThePlainKernel,                                                \
-      ::rayrobust::test::BoundsProperties<Suite##Cases>::default_bounds_is_plain)          \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
-      Suite, ConservativeOnlyAddsHits,                                                     \
-      ::rayrobust::test::BoundsProperties<Suite##Cases>::conservative_only_adds_hits)      \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
-      Suite, EdgeToleranceOnlyAddsHits,                                                    \
-      ::rayrobust::test::BoundsProperties<Suite##Cases>::edge_tolerance_only_adds_hits)    \
-  RAYROBUST_RC_PROP_FOR_SCALARS(                                                           \
-      Suite, TMinKeepsExactlyTheHitsBeyondIt,                                              \
+#define RAYROBUST_BOUNDS_PROPERTIES(Suite, variants, classes, generate)                 \
+  using Suite##Cases =                                                                  \
+      ::rayrobust::test::CampaignCases<variants, classes, RAYROBUST_BOTH(generate)>;    \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                        \
+      Suite, DefaultBoundsIsThePlainKernel,                                             \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::default_bounds_is_plain)       \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                        \
+      Suite, ConservativeOnlyAddsHits,                                                  \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::conservative_only_adds_hits)   \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                        \
+      Suite, EdgeToleranceOnlyAddsHits,                                                 \
+      ::rayrobust::test::BoundsProperties<Suite##Cases>::edge_tolerance_only_adds_hits) \
+  RAYROBUST_RC_PROP_FOR_SCALARS(                                                        \
+      Suite, TMinKeepsExactlyTheHitsBeyondIt,                                           \
       ::rayrobust::test::BoundsProperties<Suite##Cases>::t_min_keeps_exactly_the_hits_beyond_it)

@@ -2,14 +2,15 @@
 // index range, detection of known artefacts, and the deliberately wrong variants
 // flagged by the default campaign; which kernels a campaign selects.
 #include "rayrobust/verify/campaign.hpp"
-#include "rayrobust/fma/fma_twins.hpp"
-#include "rayrobust/verify/families/triangle.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <string>
+
+#include "rayrobust/fma/fma_twins.hpp"
+#include "rayrobust/verify/families/triangle.hpp"
 
 namespace rv = rayrobust::verify;
 
@@ -130,7 +131,7 @@ TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
       EXPECT_EQ(c.broken, 0u) << c.kernel << " " << c.scalar << " " << c.claim;
     }
   }
-  EXPECT_EQ(wrong_claims, 6u);   // three triangle kernels, two scalars
+  EXPECT_EQ(wrong_claims, 6u);  // three triangle kernels, two scalars
   // Triangle: three kernels, two scalars, three claims; sphere: five kernels, two
   // scalars, one claim (error_box_meets_sphere).
   EXPECT_EQ(right_claims, 18u + 10u);

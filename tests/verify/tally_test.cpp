@@ -41,8 +41,9 @@ RC_GTEST_PROP(Tally, MergeIsCommutative, ()) {
     for (std::uint64_t i = first; i < first + 50; ++i) {
       const auto outcome = static_cast<rv::Outcome>(i % rv::outcome_count);
       t.add(outcome, static_cast<int>(i % 7) - 3, i * 977, static_cast<int>(i % 3));
-      t.offer(rv::severity_rank(outcome), static_cast<std::int64_t>(i % 5), i,
-              [&] { return nlohmann::json{{"outcome", "x"}, {"index", i}}; });
+      t.offer(rv::severity_rank(outcome), static_cast<std::int64_t>(i % 5), i, [&] {
+        return nlohmann::json{{"outcome", "x"}, {"index", i}};
+      });
     }
     return t;
   };

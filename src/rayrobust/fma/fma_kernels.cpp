@@ -69,7 +69,8 @@ struct Erase<kernel, R (*)(Args...)> {
     [&]<std::size_t... I>(std::index_sequence<I...>) {
       const R r = kernel(load<std::remove_cvref_t<Args>>(arguments[I])...);
       std::memcpy(result, &r, sizeof r);
-    }(std::index_sequence_for<Args...>{});
+    }
+    (std::index_sequence_for<Args...>{});
   }
 
   static constexpr ErasedKernel erased{
@@ -82,7 +83,8 @@ constexpr void append(std::span<ErasedVariant> out, std::size_t& n) {
     ((out[n++] = {list[I].name, Erase<list[I].kernel_float>::erased,
                   Erase<list[I].kernel_double>::erased}),
      ...);
-  }(std::make_index_sequence<std::size(list)>{});
+  }
+  (std::make_index_sequence<std::size(list)>{});
 }
 
 // The correct variants of every family (cmake/Families.cmake; the test

@@ -84,6 +84,7 @@ inline constexpr auto twins = []<std::size_t... I>(std::index_sequence<I...>) {
         .kernel_double = twin_kernel<list, I, double>,
         .claims = list[I].claims,
         .build = build_tag}...};
-}(std::make_index_sequence<std::size(list)>{});
+}
+(std::make_index_sequence<std::size(list)>{});
 
 }  // namespace rayrobust::fma

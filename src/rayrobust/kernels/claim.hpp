@@ -21,11 +21,11 @@ enum Artefact : unsigned {
 struct Claim {
   std::string_view name;
   std::string_view statement;
-  unsigned forbidden;               // Artefact bits
+  unsigned forbidden;  // Artefact bits
   // Comma-separated entries: a class name (that class of every family), "family:class"
   // (that family's class only), or "*" for every class.
   std::string_view classes;
-  int min_margin_log2 = INT_MIN;    // INT_MIN: at every margin, exact boundary included
+  int min_margin_log2 = INT_MIN;  // INT_MIN: at every margin, exact boundary included
 };
 
 namespace claims {
@@ -47,9 +47,9 @@ inline constexpr Claim watertight{
 
 // Sphere kernels: a ray starting inside the sphere hits its far side. The margin is the
 // origin's normalised depth (r^2 - |p - c|^2) / r^2 (oracle/sphere_verdict.hpp).
-inline constexpr Claim inside_origin{
-    "inside_origin", "no false miss when the ray starts inside, |margin| >= 2^-10", false_miss,
-    "inside_origin", -10};
+inline constexpr Claim inside_origin{"inside_origin",
+                                     "no false miss when the ray starts inside, |margin| >= 2^-10",
+                                     false_miss, "inside_origin", -10};
 
 // Sphere kernels: with the origin outside and the sphere ahead, the answer is the near
 // root, not the far one. The margin is the smaller of the normalised discriminant

@@ -78,10 +78,10 @@ constexpr CylinderHit<T> finite_or_miss(const CylinderHit<T>& h) {
 // `none` for the correct kernel.
 enum class CylinderDefect {
   none,
-  ignore_slab,      // the caps never tested: the infinite cylinder
-  seed_back_test,   // the seed's printed back test, alpha < 0 || alpha > bmin
-  exit_point,       // the final choice with fmax and bmin swapped
-  no_inside,        // only fmax tried: an origin inside misses
+  ignore_slab,     // the caps never tested: the infinite cylinder
+  seed_back_test,  // the seed's printed back test, alpha < 0 || alpha > bmin
+  exit_point,      // the final choice with fmax and bmin swapped
+  no_inside,       // only fmax tried: an origin inside misses
 };
 
 // The front/back parameters folded in so far (the seed's incremental convex clip). Each

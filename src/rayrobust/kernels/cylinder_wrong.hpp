@@ -21,7 +21,8 @@ constexpr CylinderHit<T> cylinder_infinite(const geom::Ray<T>& ray, const geom::
 // the infinite cylinder before it enters the slab (passing the cylinder outside its
 // caps, diagonally) is a false hit.
 template <class T>
-constexpr CylinderHit<T> cylinder_seed_back_test(const geom::Ray<T>& ray, const geom::Cylinder<T>& c) {
+constexpr CylinderHit<T> cylinder_seed_back_test(const geom::Ray<T>& ray,
+                                                 const geom::Cylinder<T>& c) {
   return cylinder_slab<T, CylinderDefect::seed_back_test>(ray, c);
 }
 

@@ -100,8 +100,8 @@ constexpr QuadricEquation<T> quadric_equation(const geom::Ray<T>& ray, const geo
                            T(2) * q.C * p.z + q.E * p.x + q.F * p.y + q.J};
   const T b = dot(grad, u);
   // f(p) in Horner-like form: each coordinate times what remains of its terms.
-  const T c = p.x * (q.A * p.x + q.D * p.y + q.E * p.z + q.G) + p.y * (q.B * p.y + q.F * p.z + q.H) +
-              p.z * (q.C * p.z + q.J) + q.K;
+  const T c = p.x * (q.A * p.x + q.D * p.y + q.E * p.z + q.G) +
+              p.y * (q.B * p.y + q.F * p.z + q.H) + p.z * (q.C * p.z + q.J) + q.K;
   return {a, b_sign_error ? -b : b, c};
 }
 
@@ -152,8 +152,8 @@ constexpr QuadricHit<T> quadric_stable(const geom::Ray<T>& ray, const geom::Quad
 // origin inside an ellipsoid plays the part of the sphere's normalised depth.
 inline constexpr Claim quadric_naive_claims[] = {claims::finite_output, claims::generic_decisions,
                                                  claims::inside_origin, claims::nearest_root};
-inline constexpr Claim quadric_stable_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root,
-    claims::degenerate_directions};
+inline constexpr Claim quadric_stable_claims[] = {claims::finite_output, claims::generic_decisions,
+                                                  claims::inside_origin, claims::nearest_root,
+                                                  claims::degenerate_directions};
 
 }  // namespace rayrobust::kernels

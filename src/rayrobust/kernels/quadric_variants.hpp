@@ -22,11 +22,9 @@ inline constexpr QuadricVariant quadric_wrong_variants[] = {
      quadric_naive_claims, "quadric.naive", "no a == 0 branch: planes are missed",
      "generic_decisions"},
     {"quadric.wrong.stable_far_root", RAYROBUST_PLAIN(wrong::quadric_stable_far_root),
-     quadric_stable_claims, "quadric.stable", "q / a taken as the smaller root",
-     "nearest_root"},
+     quadric_stable_claims, "quadric.stable", "q / a taken as the smaller root", "nearest_root"},
     {"quadric.wrong.naive_b_sign", RAYROBUST_PLAIN(wrong::quadric_naive_b_sign),
-     quadric_naive_claims, "quadric.naive", "b computed with the wrong sign",
-     "generic_decisions"},
+     quadric_naive_claims, "quadric.naive", "b computed with the wrong sign", "generic_decisions"},
 };
 
 }  // namespace rayrobust::kernels

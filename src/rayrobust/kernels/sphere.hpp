@@ -207,7 +207,7 @@ constexpr SphereHit<T> press_roots(const SphereQuadratic<T>& quad, T t_min = T(0
 // The quadratic kernels.
 template <class T>
 constexpr SphereHit<T> sphere_naive(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                              const Bounds<T>& bounds) {
+                                    const Bounds<T>& bounds) {
   return textbook_roots(textbook_quadratic(ray, sphere), bounds.t_min);
 }
 template <class T>
@@ -217,7 +217,7 @@ constexpr SphereHit<T> sphere_naive(const geom::Ray<T>& ray, const geom::Sphere<
 
 template <class T>
 constexpr SphereHit<T> sphere_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                              const Bounds<T>& bounds) {
+                                    const Bounds<T>& bounds) {
   return press_roots(textbook_quadratic(ray, sphere), bounds.t_min);
 }
 template <class T>
@@ -227,7 +227,7 @@ constexpr SphereHit<T> sphere_press(const geom::Ray<T>& ray, const geom::Sphere<
 
 template <class T>
 constexpr SphereHit<T> sphere_hearn_baker(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                              const Bounds<T>& bounds) {
+                                          const Bounds<T>& bounds) {
   return textbook_roots(hearn_baker_quadratic(ray, sphere), bounds.t_min);
 }
 template <class T>
@@ -236,12 +236,14 @@ constexpr SphereHit<T> sphere_hearn_baker(const geom::Ray<T>& ray, const geom::S
 }
 
 template <class T>
-constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                              const Bounds<T>& bounds) {
+constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
+                                                const geom::Sphere<T>& sphere,
+                                                const Bounds<T>& bounds) {
   return press_roots(hearn_baker_quadratic(ray, sphere), bounds.t_min);
 }
 template <class T>
-constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
+constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
+                                                const geom::Sphere<T>& sphere) {
   return sphere_hearn_baker_press(ray, sphere, Bounds<T>{});
 }
 

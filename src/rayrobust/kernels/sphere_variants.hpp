@@ -28,8 +28,7 @@ inline constexpr SphereVariant sphere_wrong_variants[] = {
     {"sphere.wrong.press_far_root", RAYROBUST_PLAIN(wrong::sphere_press_far_root),
      sphere_press_claims, "sphere.press", "the larger positive root returned", "nearest_root"},
     {"sphere.wrong.buss_sign_error", RAYROBUST_PLAIN(wrong::sphere_buss_sign_error),
-     sphere_buss_claims, "sphere.buss", "alpha computed with the wrong sign",
-     "generic_decisions"},
+     sphere_buss_claims, "sphere.buss", "alpha computed with the wrong sign", "generic_decisions"},
 };
 
 }  // namespace rayrobust::kernels

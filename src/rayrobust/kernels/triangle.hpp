@@ -222,7 +222,7 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
 inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_decisions};
 inline constexpr Claim moller_trumbore_claims[] = {claims::finite_output,
                                                    claims::generic_decisions};
-inline constexpr Claim woop_watertight_claims[] = {claims::finite_output,
-                                                   claims::generic_decisions, claims::watertight};
+inline constexpr Claim woop_watertight_claims[] = {claims::finite_output, claims::generic_decisions,
+                                                   claims::watertight};
 
 }  // namespace rayrobust::kernels

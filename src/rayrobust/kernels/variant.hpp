@@ -83,11 +83,12 @@ struct Variant {
       return bounded_double;
     }
   }
-  constexpr bool has_bounded() const { return bounded_float != nullptr && bounded_double != nullptr; }
+  constexpr bool has_bounded() const {
+    return bounded_float != nullptr && bounded_double != nullptr;
+  }
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
   constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks, build}; }
 };
-
 
 }  // namespace rayrobust::kernels
 

@@ -36,8 +36,7 @@ T step_ulps_fast(T x, std::int64_t k) {
 template <fp::Scalar T>
 Vec3<T> offset_ulp(const Vec3<T>& p, const Vec3<T>& n, double int_scale) {
   constexpr T origin = T(1) / T(32);
-  const T float_scale =
-      static_cast<T>(int_scale * (std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53));
+  const T float_scale = static_cast<T>(int_scale * (std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53));
   Vec3<T> out;
   for (std::size_t i = 0; i < 3; ++i) {
     // int(int_scale * n_i), truncated toward zero as their C code.
@@ -61,8 +60,10 @@ Vec3<T> offset_error_bound(const Vec3<T>& p, const Vec3<T>& err, const Vec3<T>& 
   const Vec3<T> offset = d * n;
   Vec3<T> po = p + offset;
   for (std::size_t i = 0; i < 3; ++i) {
-    if (offset[i] > T(0)) po[i] = fp::next_up(po[i]);
-    else if (offset[i] < T(0)) po[i] = fp::next_down(po[i]);
+    if (offset[i] > T(0))
+      po[i] = fp::next_up(po[i]);
+    else if (offset[i] < T(0))
+      po[i] = fp::next_down(po[i]);
   }
   return po;
 }
@@ -79,7 +80,9 @@ BoundedPoint<T> barycentric_point(const Vec3<T>& v0, const Vec3<T>& v1, const Ve
                                   T b1, T b2) {
   const Vec3<T> a = b0 * v0, b = b1 * v1, c = b2 * v2;
   const Vec3<T> sum = a + b + c;
-  const auto abs3 = [](const Vec3<T>& v) { return Vec3<T>{std::abs(v.x), std::abs(v.y), std::abs(v.z)}; };
+  const auto abs3 = [](const Vec3<T>& v) {
+    return Vec3<T>{std::abs(v.x), std::abs(v.y), std::abs(v.z)};
+  };
   return {sum, fp::gamma<T>(7) * (abs3(a) + abs3(b) + abs3(c))};
 }
 

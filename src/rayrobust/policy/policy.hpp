@@ -55,14 +55,22 @@ inline constexpr std::array<Kind, 8> all_kinds = {
 
 constexpr std::string_view name(Kind k) {
   switch (k) {
-    case Kind::none: return "none";
-    case Kind::tmin_abs: return "tmin_abs";
-    case Kind::tmin_rel: return "tmin_rel";
-    case Kind::edge_tolerance: return "edge_tolerance";
-    case Kind::offset_ulp: return "offset_ulp";
-    case Kind::offset_error_bound: return "offset_error_bound";
-    case Kind::conservative: return "conservative";
-    case Kind::wrong_offset_side: return "wrong.offset_side";
+    case Kind::none:
+      return "none";
+    case Kind::tmin_abs:
+      return "tmin_abs";
+    case Kind::tmin_rel:
+      return "tmin_rel";
+    case Kind::edge_tolerance:
+      return "edge_tolerance";
+    case Kind::offset_ulp:
+      return "offset_ulp";
+    case Kind::offset_error_bound:
+      return "offset_error_bound";
+    case Kind::conservative:
+      return "conservative";
+    case Kind::wrong_offset_side:
+      return "wrong.offset_side";
   }
   return "?";
 }
@@ -120,13 +128,21 @@ inline std::vector<double> grid(Kind k, bool is_float) {
     for (int e = from; e >= to; e -= step) g.push_back(std::pow(10.0, e));
   };
   switch (k) {
-    case Kind::tmin_abs: is_float ? decades(-1, -8, 1) : decades(-1, -12, 1); break;
-    case Kind::tmin_rel: is_float ? decades(-1, -7, 1) : decades(-2, -14, 2); break;
-    case Kind::edge_tolerance: is_float ? decades(-2, -8, 1) : decades(-4, -16, 2); break;
+    case Kind::tmin_abs:
+      is_float ? decades(-1, -8, 1) : decades(-1, -12, 1);
+      break;
+    case Kind::tmin_rel:
+      is_float ? decades(-1, -7, 1) : decades(-2, -14, 2);
+      break;
+    case Kind::edge_tolerance:
+      is_float ? decades(-2, -8, 1) : decades(-4, -16, 2);
+      break;
     case Kind::offset_ulp:
       for (double s = 16; s <= 4096; s *= 4) g.push_back(s);
       break;
-    default: g.push_back(0); break;
+    default:
+      g.push_back(0);
+      break;
   }
   return g;
 }
@@ -143,9 +159,9 @@ inline std::vector<Policy> sweep(std::span<const Kind> kinds, bool is_float) {
 // Secondary rays (class `secondary`): the kinds a renderer uses when it spawns a ray.
 inline constexpr Kind primary_kinds[] = {Kind::tmin_abs, Kind::tmin_rel, Kind::edge_tolerance,
                                          Kind::conservative};
-inline constexpr Kind secondary_kinds[] = {Kind::none,       Kind::tmin_abs,
-                                           Kind::tmin_rel,   Kind::offset_ulp,
-                                           Kind::offset_error_bound, Kind::wrong_offset_side};
+inline constexpr Kind secondary_kinds[] = {
+    Kind::none,       Kind::tmin_abs,           Kind::tmin_rel,
+    Kind::offset_ulp, Kind::offset_error_bound, Kind::wrong_offset_side};
 
 // Claims of policies, evaluated like kernel claims on the tallies of every kernel run
 // under the policy (src/rayrobust/verify/campaign.cpp).

@@ -23,11 +23,20 @@ std::string escape_html(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -96,7 +105,8 @@ std::string base64(const std::string& in) {
   out.reserve((in.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8 | (unsigned char)in[i + 2];
+    const unsigned v =
+        (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8 | (unsigned char)in[i + 2];
     out += table[v >> 18 & 63];
     out += table[v >> 12 & 63];
     out += table[v >> 6 & 63];
@@ -144,7 +154,8 @@ std::string render_markdown(const ReportDoc& doc, const std::map<std::string, bo
       } else if (const auto* i = std::get_if<Image>(&b)) {
         const auto it = drawn.find(i->name);
         if (it != drawn.end() && it->second)
-          md << "![" << i->caption << "](plots/" << i->name << ".png) ([SVG](plots/" << i->name << ".svg))\n\n";
+          md << "![" << i->caption << "](plots/" << i->name << ".png) ([SVG](plots/" << i->name
+             << ".svg))\n\n";
         else
           md << "*Plot not drawn: " << i->caption << ".*\n\n";
       }
@@ -157,12 +168,13 @@ std::string render_html(const ReportDoc& doc, const std::map<std::string, std::s
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
-    << escape_html(doc.title) << "</title>\n<style>" << css << "</style>\n</head>\n<body>\n<header><h1>"
-    << escape_html(doc.title) << "</h1>";
+    << escape_html(doc.title) << "</title>\n<style>" << css
+    << "</style>\n</head>\n<body>\n<header><h1>" << escape_html(doc.title) << "</h1>";
   for (const auto& p : doc.preamble) h << "<p>" << inline_html(p.text) << "</p>";
   h << "</header>\n<nav>";
   int n = 0;
-  for (const auto& s : doc.sections) h << "<a href=\"#" << s.id << "\">" << ++n << ". " << escape_html(s.title) << "</a>";
+  for (const auto& s : doc.sections)
+    h << "<a href=\"#" << s.id << "\">" << ++n << ". " << escape_html(s.title) << "</a>";
   h << "</nav>\n<main>\n";
   n = 0;
   for (const auto& s : doc.sections) {
@@ -185,8 +197,8 @@ std::string render_html(const ReportDoc& doc, const std::map<std::string, std::s
           h << "<tr>";
           for (std::size_t c = 0; c < row.size(); ++c)
             h << (c < t->numeric.size() && t->numeric[c] ? "<td class=\"n\">"
-                  : row[c].size() > 80                      ? "<td class=\"wrap\">"
-                                                            : "<td>")
+                  : row[c].size() > 80                   ? "<td class=\"wrap\">"
+                                                         : "<td>")
               << inline_html(row[c]) << "</td>";
           h << "</tr>\n";
         }
@@ -194,8 +206,9 @@ std::string render_html(const ReportDoc& doc, const std::map<std::string, std::s
       } else if (const auto* i = std::get_if<Image>(&b)) {
         const auto it = png.find(i->name);
         if (it != png.end() && !it->second.empty())
-          h << "<figure><img class=\"plot\" alt=\"" << escape_html(i->caption) << "\" src=\"data:image/png;base64,"
-            << base64(it->second) << "\"><figcaption>" << inline_html(i->caption) << "</figcaption></figure>\n";
+          h << "<figure><img class=\"plot\" alt=\"" << escape_html(i->caption)
+            << "\" src=\"data:image/png;base64," << base64(it->second) << "\"><figcaption>"
+            << inline_html(i->caption) << "</figcaption></figure>\n";
         else
           h << "<p class=\"missing\">Plot not drawn: " << inline_html(i->caption) << ".</p>\n";
       }
@@ -205,11 +218,13 @@ std::string render_html(const ReportDoc& doc, const std::map<std::string, std::s
   // For tests in a headless browser: how many images decoded, which sections exist,
   // and any script error, as attributes of <body>.
   h << "</main>\n<script>\n"
-       "window.addEventListener('error',function(){var b=document.body;b.dataset.errors=String(Number(b.dataset.errors||0)+1);});\n"
+       "window.addEventListener('error',function(){var "
+       "b=document.body;b.dataset.errors=String(Number(b.dataset.errors||0)+1);});\n"
        "window.addEventListener('load',function(){var imgs=[].slice.call(document.images);"
        "var ok=imgs.filter(function(i){return i.complete&&i.naturalWidth>0;}).length;"
        "document.body.dataset.images=ok+'/'+imgs.length;"
-       "document.body.dataset.sections=[].slice.call(document.querySelectorAll('section.report-section')).map(function(s){return s.id;}).join(',');"
+       "document.body.dataset.sections=[].slice.call(document.querySelectorAll('section.report-"
+       "section')).map(function(s){return s.id;}).join(',');"
        "document.body.dataset.ready='yes';});\n"
        "</script>\n</body>\n</html>\n";
   return h.str();

@@ -549,12 +549,12 @@ void error_box_blocks(const PolicyTallies& secondary, Section& s) {
       };
       const auto n = get(names->bound_checked);
       const auto& contains = names->bound_contains_exact_hit;
-      box.rows.push_back(
-          {"`" + x->kernel + "`", x->scalar, std::to_string(n),
-           contains.empty() ? std::string("- (not checked)")
-                            : std::to_string(get(contains)) + " (" + pct(get(contains), n) + ")",
-           std::to_string(n - get(names->bound_misses_surface)),
-           std::to_string(get(names->origin_not_past))});
+      box.rows.push_back({"`" + x->kernel + "`", x->scalar, std::to_string(n),
+                          contains.empty()
+                              ? std::string("- (not checked)")
+                              : std::to_string(get(contains)) + " (" + pct(get(contains), n) + ")",
+                          std::to_string(n - get(names->bound_misses_surface)),
+                          std::to_string(get(names->origin_not_past))});
     }
   }
   s.blocks.push_back(box);

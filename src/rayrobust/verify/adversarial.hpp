@@ -22,8 +22,8 @@ inline double log_uniform(CounterRng& rng, double lo_log2, double hi_log2, bool 
 // sums of such values stay exact in float, which lets a generator place a point
 // exactly on an edge.
 inline double short_dyadic(CounterRng& rng, int bits, int exponent) {
-  const double m = static_cast<double>(rng.integer(-(std::int64_t(1) << bits) + 1,
-                                                   (std::int64_t(1) << bits) - 1));
+  const double m = static_cast<double>(
+      rng.integer(-(std::int64_t(1) << bits) + 1, (std::int64_t(1) << bits) - 1));
   return std::ldexp(m, exponent);
 }
 

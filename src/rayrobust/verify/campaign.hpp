@@ -32,7 +32,7 @@ inline constexpr std::uint64_t default_policy_cases = 6000;
 struct CampaignConfig {
   std::uint64_t seed = default_seed;
   std::uint64_t cases_per_class = default_cases_per_class;
-  unsigned threads = 0;  // 0: hardware concurrency
+  unsigned threads = 0;              // 0: hardware concurrency
   std::vector<std::string> kernels;  // variant names, any families
   std::vector<std::string> classes;  // each family runs those it has
   std::vector<std::string> scalars = {"float", "double"};

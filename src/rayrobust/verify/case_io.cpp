@@ -89,8 +89,11 @@ CaseHeader case_header(const nlohmann::json& j) {
 
 template <fp::Scalar T>
 nlohmann::json case_json_header(std::string_view family, const CaseOrigin& origin) {
-  return {{"family", family}, {"scalar", fp::scalar_name<T>}, {"seed", origin.seed},
-          {"class", origin.cls}, {"index", origin.index}};
+  return {{"family", family},
+          {"scalar", fp::scalar_name<T>},
+          {"seed", origin.seed},
+          {"class", origin.cls},
+          {"index", origin.index}};
 }
 
 template std::string hex<float>(float);
@@ -101,12 +104,12 @@ template double parse_scalar<double>(const std::string&);
 }  // namespace rayrobust::verify
 
 namespace rayrobust::verify {
-#define RAYROBUST_CASE_IO(T)                                                             \
-  template nlohmann::json vec_json<T>(const geom::Vec3<T>&);                             \
-  template geom::Vec3<T> vec_from<T>(const nlohmann::json&, const std::string&);         \
-  template nlohmann::json ray_json<T>(const geom::Ray<T>&);                              \
-  template geom::Ray<T> ray_from<T>(const nlohmann::json&);                              \
-  template T scalar_from<T>(const nlohmann::json&, const std::string&);                  \
+#define RAYROBUST_CASE_IO(T)                                                     \
+  template nlohmann::json vec_json<T>(const geom::Vec3<T>&);                     \
+  template geom::Vec3<T> vec_from<T>(const nlohmann::json&, const std::string&); \
+  template nlohmann::json ray_json<T>(const geom::Ray<T>&);                      \
+  template geom::Ray<T> ray_from<T>(const nlohmann::json&);                      \
+  template T scalar_from<T>(const nlohmann::json&, const std::string&);          \
   template nlohmann::json case_json_header<T>(std::string_view, const CaseOrigin&);
 RAYROBUST_CASE_IO(float)
 RAYROBUST_CASE_IO(double)

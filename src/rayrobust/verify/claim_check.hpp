@@ -21,9 +21,9 @@ constexpr bool claim_covers_class(std::string_view classes, std::string_view cls
     const auto comma = classes.find(',');
     const auto entry = classes.substr(0, comma);
     const auto colon = entry.find(':');
-    if (colon == std::string_view::npos ? entry == cls
-                                        : !family.empty() && entry.substr(0, colon) == family &&
-                                              entry.substr(colon + 1) == cls)
+    if (colon == std::string_view::npos
+            ? entry == cls
+            : !family.empty() && entry.substr(0, colon) == family && entry.substr(colon + 1) == cls)
       return true;
     if (comma == std::string_view::npos) break;
     classes.remove_prefix(comma + 1);

@@ -28,9 +28,7 @@ bool Family::has_class(std::string_view cls) const {
   return std::find(c.begin(), c.end(), cls) != c.end();
 }
 
-std::span<const Family* const> families() {
-  return make_families(static_cast<Specs*>(nullptr));
-}
+std::span<const Family* const> families() { return make_families(static_cast<Specs*>(nullptr)); }
 
 const Family* find_family(std::string_view name) {
   for (const auto* f : families())

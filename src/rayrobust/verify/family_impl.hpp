@@ -29,7 +29,8 @@ class FamilyImpl final : public Family {
   FamilyImpl() {
     entries_.assign(std::begin(Spec::variants), std::end(Spec::variants));
     if (fma::available()) entries_.insert(entries_.end(), fma_variants.begin(), fma_variants.end());
-    entries_.insert(entries_.end(), std::begin(Spec::wrong_variants), std::end(Spec::wrong_variants));
+    entries_.insert(entries_.end(), std::begin(Spec::wrong_variants),
+                    std::end(Spec::wrong_variants));
   }
 
   std::string_view name() const override { return Spec::name; }
@@ -53,7 +54,8 @@ class FamilyImpl final : public Family {
         std::vector<std::string> spawning;
         for (const auto& n : names)
           if (bounded_variant(n)) spawning.push_back(n);
-        return secondary::run_unit<typename Spec::Surface>(seed, scalar, begin, end, spawning, points);
+        return secondary::run_unit<typename Spec::Surface>(seed, scalar, begin, end, spawning,
+                                                           points);
       }
     }
     return scalar == "float" ? run<float>(seed, cls, begin, end, names, points, policy_cases)
@@ -74,10 +76,12 @@ class FamilyImpl final : public Family {
   nlohmann::json case_json(std::uint64_t seed, const std::string& cls, std::uint64_t index,
                            const std::string& scalar) const override {
     if constexpr (has_secondary) {
-      if (cls == "secondary") return secondary::case_json<typename Spec::Surface>(seed, index, scalar);
+      if (cls == "secondary")
+        return secondary::case_json<typename Spec::Surface>(seed, index, scalar);
     }
     const CaseOrigin o{seed, cls, index};
-    if (scalar == "float") return Spec::case_to_json(Spec::template generate<float>(seed, cls, index), o);
+    if (scalar == "float")
+      return Spec::case_to_json(Spec::template generate<float>(seed, cls, index), o);
     return Spec::case_to_json(Spec::template generate<double>(seed, cls, index), o);
   }
 
@@ -187,10 +191,10 @@ class FamilyImpl final : public Family {
   // Policy sweeps: the same cases and truths, the first policy_cases of the class.
   template <class T>
   void run_policies(std::uint64_t seed, const std::string& cls, std::uint64_t begin,
-                           std::uint64_t end, const std::vector<std::string>& names,
-                           const std::vector<policy::Policy>& points, std::uint64_t policy_cases,
-                           const std::vector<typename Spec::template Case<T>>& cases,
-                           const std::vector<typename Spec::Truth>& truths, UnitResult& r) const {
+                    std::uint64_t end, const std::vector<std::string>& names,
+                    const std::vector<policy::Policy>& points, std::uint64_t policy_cases,
+                    const std::vector<typename Spec::template Case<T>>& cases,
+                    const std::vector<typename Spec::Truth>& truths, UnitResult& r) const {
     const std::size_t m = begin < policy_cases ? std::min(end, policy_cases) - begin : 0;
     for (const auto& name : names) {
       const auto* bv = bounded_variant(name);
@@ -204,7 +208,8 @@ class FamilyImpl final : public Family {
         for (std::size_t i = 0; i < m; ++i) {
           const auto a = Spec::run_bounded(*bv, cases[i], p);
           const auto res = Spec::classify(truths[i], a);
-          tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
+          tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error,
+                    stratum_of(cls, begin + i));
           const int rank = severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};

@@ -23,12 +23,12 @@
 
 #include <array>
 #include <concepts>
-#include <utility>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 
 #include "rayrobust/kernels/variant.hpp"
@@ -42,8 +42,9 @@ concept FamilySpecIn = requires(const typename S::template Case<T>& c,
                                 const typename S::template Answer<T>& a,
                                 const typename S::Truth& truth, const nlohmann::json& j,
                                 std::ostream& out) {
-  { S::template generate<T>(std::uint64_t{}, std::string{}, std::uint64_t{}) }
-      -> std::same_as<typename S::template Case<T>>;
+  {
+    S::template generate<T>(std::uint64_t{}, std::string{}, std::uint64_t{})
+    } -> std::same_as<typename S::template Case<T>>;
   { S::judge(c, bool{}) } -> std::same_as<typename S::Truth>;
   { S::run(S::variants[0], c) } -> std::same_as<typename S::template Answer<T>>;
   { S::classify(truth, a) } -> std::same_as<CaseResult>;
@@ -61,12 +62,14 @@ concept FamilySpec = requires(const nlohmann::json& j) {
   { S::wrong_variants[0].info() } -> std::same_as<kernels::VariantInfo>;
   {
     S::case_from_json(j)
-  } -> std::same_as<std::variant<typename S::template Case<float>, typename S::template Case<double>>>;
+    } -> std::same_as<
+        std::variant<typename S::template Case<float>, typename S::template Case<double>>>;
   // The truth's scale-free margin bucket and the oracle's filter counter.
   requires std::same_as<decltype(std::declval<typename S::Truth>().margin_bucket), int>;
   requires std::same_as<decltype(std::declval<typename S::Truth>().filter_decided), bool>;
   requires std::same_as<decltype(std::declval<typename S::Truth>().input_finite), bool>;
-} && FamilySpecIn<S, float> && FamilySpecIn<S, double>;
+}
+&&FamilySpecIn<S, float>&& FamilySpecIn<S, double>;
 
 }  // namespace rayrobust::verify
 
@@ -77,7 +80,8 @@ namespace rayrobust::verify {
 template <auto& generated>
 inline constexpr auto with_secondary = []<std::size_t... I>(std::index_sequence<I...>) {
   return std::array<std::string_view, sizeof...(I) + 1>{generated[I]..., "secondary"};
-}(std::make_index_sequence<std::size(generated)>{});
+}
+(std::make_index_sequence<std::size(generated)>{});
 
 // The classes a family's generator draws: `generated_classes` where the spec adds
 // classes with drivers of their own (secondary), else all its classes.
@@ -92,7 +96,8 @@ constexpr auto& generated_classes() {
 
 // The free forms the drivers and tests call, found from the case's or the truth's Spec.
 template <class Case>
-auto judge(const Case& c, bool exact_strings = false) -> decltype(Case::Spec::judge(c, exact_strings)) {
+auto judge(const Case& c, bool exact_strings = false)
+    -> decltype(Case::Spec::judge(c, exact_strings)) {
   return Case::Spec::judge(c, exact_strings);
 }
 template <class Truth, class Answer>

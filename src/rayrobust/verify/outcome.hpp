@@ -14,47 +14,62 @@ enum class Outcome : std::uint8_t {
   correct_miss,
   false_hit,
   false_miss,
-  boundary,   // the exact answer is on the boundary: either answer is accepted
-  nonfinite,  // a hit with NaN or infinite t or barycentrics, from finite input
-  leak,       // a mesh case: the ray meets the mesh's interior, the kernel hits nothing
-  wrong_root, // a hit at the wrong intersection (e.g. the far side of a sphere)
-  self_hit,   // a secondary ray: the nearest hit reported is the surface it left
+  boundary,      // the exact answer is on the boundary: either answer is accepted
+  nonfinite,     // a hit with NaN or infinite t or barycentrics, from finite input
+  leak,          // a mesh case: the ray meets the mesh's interior, the kernel hits nothing
+  wrong_root,    // a hit at the wrong intersection (e.g. the far side of a sphere)
+  self_hit,      // a secondary ray: the nearest hit reported is the surface it left
   lost_contact,  // a secondary ray: a genuine hit on nearby geometry not reported
 };
 
 inline constexpr std::size_t outcome_count = 10;
 inline constexpr std::array<std::string_view, outcome_count> outcome_names = {
-    "correct_hit", "correct_miss", "false_hit", "false_miss", "boundary",
-    "nonfinite",   "leak",         "wrong_root", "self_hit",  "lost_contact"};
+    "correct_hit", "correct_miss", "false_hit",  "false_miss", "boundary",
+    "nonfinite",   "leak",         "wrong_root", "self_hit",   "lost_contact"};
 
-constexpr std::string_view to_string(Outcome o) { return outcome_names[static_cast<std::size_t>(o)]; }
+constexpr std::string_view to_string(Outcome o) {
+  return outcome_names[static_cast<std::size_t>(o)];
+}
 
 // The claim artefact an outcome counts as (0 for accepted outcomes).
 constexpr unsigned artefact_of(Outcome o) {
   switch (o) {
-    case Outcome::false_hit: return kernels::false_hit;
-    case Outcome::false_miss: return kernels::false_miss;
-    case Outcome::nonfinite: return kernels::nonfinite;
-    case Outcome::leak: return kernels::leak;
-    case Outcome::wrong_root: return kernels::wrong_root;
-    case Outcome::self_hit: return kernels::self_hit;
-    case Outcome::lost_contact: return kernels::lost_contact;
-    default: return 0;
+    case Outcome::false_hit:
+      return kernels::false_hit;
+    case Outcome::false_miss:
+      return kernels::false_miss;
+    case Outcome::nonfinite:
+      return kernels::nonfinite;
+    case Outcome::leak:
+      return kernels::leak;
+    case Outcome::wrong_root:
+      return kernels::wrong_root;
+    case Outcome::self_hit:
+      return kernels::self_hit;
+    case Outcome::lost_contact:
+      return kernels::lost_contact;
+    default:
+      return 0;
   }
 }
 
 // Severity rank for keeping the worst cases: higher is worse.
 constexpr int severity_rank(Outcome o) {
   switch (o) {
-    case Outcome::nonfinite: return 4;
-    case Outcome::leak: return 3;
+    case Outcome::nonfinite:
+      return 4;
+    case Outcome::leak:
+      return 3;
     case Outcome::false_hit:
     case Outcome::false_miss:
     case Outcome::wrong_root:
     case Outcome::self_hit:
-    case Outcome::lost_contact: return 2;
-    case Outcome::correct_hit: return 1;  // ranked by t error
-    default: return 0;
+    case Outcome::lost_contact:
+      return 2;
+    case Outcome::correct_hit:
+      return 1;  // ranked by t error
+    default:
+      return 0;
   }
 }
 

@@ -146,8 +146,10 @@ struct PrimitiveSpec {
     using T = decltype(a.t);
     if (a.hit && !std::isfinite(a.t)) return {Outcome::nonfinite};
     switch (truth.verdict.decision) {
-      case oracle::Decision::boundary: return {Outcome::boundary};
-      case oracle::Decision::miss: return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
+      case oracle::Decision::boundary:
+        return {Outcome::boundary};
+      case oracle::Decision::miss:
+        return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
       case oracle::Decision::hit:
         if (Spec::unrepresentable_t_is_boundary && !std::isfinite(truth.template t<T>()))
           return {Outcome::boundary};
@@ -191,7 +193,8 @@ struct PrimitiveSpec {
   // Checked before the ray is read, so a file missing both is told of the primitive.
   static void require_primitive(const nlohmann::json& j) {
     const std::string key(Spec::primitive_key);
-    if (!j.contains(key) || !j[key].is_object()) throw CaseFormatError("missing object \"" + key + "\"");
+    if (!j.contains(key) || !j[key].is_object())
+      throw CaseFormatError("missing object \"" + key + "\"");
   }
   template <fp::Scalar T, class P>
   static void primitive_from_json(const nlohmann::json& j, P& prim) {
@@ -248,7 +251,8 @@ struct PrimitiveSpec {
     if (std::isfinite(t.template t<T>())) j["t"] = hex(t.template t<T>());
     Spec::verdict_json(v, j);
     if constexpr (requires { Spec::other_key; }) {
-      if (std::isfinite(t.template other<T>())) j[std::string(Spec::other_key)] = hex(t.template other<T>());
+      if (std::isfinite(t.template other<T>()))
+        j[std::string(Spec::other_key)] = hex(t.template other<T>());
     }
     return j;
   }
@@ -258,7 +262,8 @@ struct PrimitiveSpec {
     if (!truth.input_finite) return describe_nonfinite_input(out);
     const auto& v = truth.verdict;
     out << "exact: " << oracle::to_string(v.decision);
-    if (v.boundary != oracle::BoundaryKind::none) out << " (" << oracle::to_string(v.boundary) << ")";
+    if (v.boundary != oracle::BoundaryKind::none)
+      out << " (" << oracle::to_string(v.boundary) << ")";
     Spec::describe_decision(v, out);
     out << ", margin " << v.margin << " (bucket " << bucket_key(v.margin_bucket) << ")";
     if (std::isfinite(truth.template t<T>()))

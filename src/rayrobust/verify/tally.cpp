@@ -69,9 +69,10 @@ void Tally::offer(int rank, std::int64_t subkey, std::uint64_t index,
   WorstCase c{rank, subkey, index, {}};
   if (worst_limit == 0 || (worst.size() >= worst_limit && !c.worse_than(worst.back()))) return;
   c.record = record();
-  worst.insert(std::upper_bound(worst.begin(), worst.end(), c,
-                                [](const WorstCase& a, const WorstCase& b) { return a.worse_than(b); }),
-               std::move(c));
+  worst.insert(
+      std::upper_bound(worst.begin(), worst.end(), c,
+                       [](const WorstCase& a, const WorstCase& b) { return a.worse_than(b); }),
+      std::move(c));
   if (worst.size() > worst_limit) worst.pop_back();
 }
 
@@ -112,7 +113,8 @@ OutcomeCounts counts_from(const nlohmann::json& j) {
 }
 nlohmann::json histogram_json(const std::map<int, std::uint64_t>& h) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& [bin, n] : h) out.push_back({{"bin", bin}, {"ulps", ulp_bin_label(bin)}, {"count", n}});
+  for (const auto& [bin, n] : h)
+    out.push_back({{"bin", bin}, {"ulps", ulp_bin_label(bin)}, {"count", n}});
   return out;
 }
 std::map<int, std::uint64_t> histogram_from(const nlohmann::json& j) {
@@ -139,8 +141,10 @@ nlohmann::json Tally::to_json() const {
   j["ulp_max"] = ulp_max;
   nlohmann::json st = nlohmann::json::array();
   for (const auto& [key, s] : strata)
-    st.push_back({{"stratum", key}, {"outcomes", counts_json(s.outcomes)},
-                  {"ulp_histogram", histogram_json(s.ulp_histogram)}, {"ulp_max", s.ulp_max}});
+    st.push_back({{"stratum", key},
+                  {"outcomes", counts_json(s.outcomes)},
+                  {"ulp_histogram", histogram_json(s.ulp_histogram)},
+                  {"ulp_max", s.ulp_max}});
   j["strata"] = st;
   nlohmann::json w = nlohmann::json::array();
   for (const auto& c : worst)

@@ -37,8 +37,8 @@ struct Tally {
   double param = 0;
   std::uint64_t cases = 0;
   OutcomeCounts outcomes{};
-  std::map<int, OutcomeCounts> by_bucket;          // margin bucket -> counts
-  std::map<int, std::uint64_t> ulp_histogram;      // ulp_bin(ulp error) -> count
+  std::map<int, OutcomeCounts> by_bucket;      // margin bucket -> counts
+  std::map<int, std::uint64_t> ulp_histogram;  // ulp_bin(ulp error) -> count
   std::uint64_t ulp_max = 0;
   // Per stratum (e.g. far_origin's distance decade, 10^k): outcome counts and the
   // t error histogram, so growth with distance can be read off one tally.
@@ -51,7 +51,7 @@ struct Tally {
   // Named counts beside the outcomes (secondary rays: origins on the wrong side, error
   // boxes that contain the exact hit point, ...); they add like everything else.
   std::map<std::string, std::uint64_t> counters;
-  std::vector<WorstCase> worst;                    // at most worst_limit, worst first
+  std::vector<WorstCase> worst;  // at most worst_limit, worst first
 
   static constexpr std::size_t worst_kept = 5;
   // Policy sweeps keep one worst case per swept point: the file stays readable.

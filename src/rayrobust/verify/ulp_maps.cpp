@@ -183,13 +183,15 @@ struct MapKind {
 
 template <class Spec, auto& base_float, auto& base_double>
 constexpr MapKind map_kind(std::string_view name) {
-  return {name, [](const std::vector<std::string>& kernels) { return selected<Spec>(kernels).size(); },
-          [](std::string_view map, bool is_float, const std::vector<std::string>& kernels,
-             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
-            const auto variants = selected<Spec>(kernels);
-            return is_float ? make_job<Spec, float>(map, base_float(map), variants, maps, first, stride)
-                            : make_job<Spec, double>(map, base_double(map), variants, maps, first, stride);
-          }};
+  return {
+      name, [](const std::vector<std::string>& kernels) { return selected<Spec>(kernels).size(); },
+      [](std::string_view map, bool is_float, const std::vector<std::string>& kernels,
+         std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
+        const auto variants = selected<Spec>(kernels);
+        return is_float
+                   ? make_job<Spec, float>(map, base_float(map), variants, maps, first, stride)
+                   : make_job<Spec, double>(map, base_double(map), variants, maps, first, stride);
+      }};
 }
 
 // In the order of ulp_map_names.
@@ -218,7 +220,8 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
     const std::size_t count = kind.count(kernels);
     if (count == 0) continue;
     for (std::size_t s = 0; s < scalars.size(); ++s)
-      jobs.push_back(kind.make(kind.name, scalars[s] == "float", kernels, maps, block + s, scalars.size()));
+      jobs.push_back(
+          kind.make(kind.name, scalars[s] == "float", kernels, maps, block + s, scalars.size()));
     block += count * scalars.size();
   }
 

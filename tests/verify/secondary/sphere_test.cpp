@@ -93,8 +93,8 @@ TEST(SphereSecondary, WrongOffsetSideSelfHits) {
 
 TEST(SphereSecondary, CaseJsonReplays) {
   for (std::uint64_t i : {0u, 20u, 40u, 60u, 100u}) {
-    const auto j = rv::secondary::case_to_json(rv::secondary::generate<rv::secondary::SphereSurface, double>(7, i),
-                                                  {7, "secondary", i});
+    const auto j = rv::secondary::case_to_json(
+        rv::secondary::generate<rv::secondary::SphereSurface, double>(7, i), {7, "secondary", i});
     ASSERT_TRUE(rv::secondary::is_case<rv::secondary::SphereSurface>(j));
     EXPECT_NE(rs::testing::replayed<Sphere>(j).find("offset_error_bound"), std::string::npos);
   }

@@ -78,8 +78,10 @@ TEST(Secondary, NoPolicySelfHits) {
 RC_GTEST_PROP(Secondary, CasesAreDeterministicAndReplayable, ()) {
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
   const auto index = *rc::gen::inRange<std::uint64_t>(0, 1u << 30);
-  const auto a = rv::secondary::case_to_json(rv::secondary::generate<rv::secondary::TriangleSurface, float>(seed, index), {});
-  const auto b = rv::secondary::case_to_json(rv::secondary::generate<rv::secondary::TriangleSurface, float>(seed, index), {});
+  const auto a = rv::secondary::case_to_json(
+      rv::secondary::generate<rv::secondary::TriangleSurface, float>(seed, index), {});
+  const auto b = rv::secondary::case_to_json(
+      rv::secondary::generate<rv::secondary::TriangleSurface, float>(seed, index), {});
   RC_ASSERT(a == b);
   const auto out = rs::testing::replayed<Triangle>(a);
   // Every kernel's line: the policies it ran, or why nothing was spawned (a corner case

@@ -34,7 +34,8 @@ inline constexpr std::string_view convex_classes[] = {
 template <fp::Scalar T>
 ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
 
-struct ConvexSpec : PrimitiveSpec<ConvexSpec, ConvexCase, oracle::ConvexVerdict, kernels::ConvexHit> {
+struct ConvexSpec
+    : PrimitiveSpec<ConvexSpec, ConvexCase, oracle::ConvexVerdict, kernels::ConvexHit> {
   static constexpr std::string_view name = "convex";
   static constexpr auto& classes = convex_classes;
   static constexpr auto& variants = kernels::convex_variants;
@@ -72,7 +73,8 @@ struct ConvexSpec : PrimitiveSpec<ConvexSpec, ConvexCase, oracle::ConvexVerdict,
   static constexpr std::string_view other_key = "other_end";
   // Faces are a top-level array of {normal, offset} objects.
   static void require_primitive(const nlohmann::json& j) {
-    if (!j.contains("faces") || !j["faces"].is_array()) throw CaseFormatError("missing array \"faces\"");
+    if (!j.contains("faces") || !j["faces"].is_array())
+      throw CaseFormatError("missing array \"faces\"");
     if (j["faces"].size() > geom::ConvexPolyhedron<double>::max_faces)
       throw CaseFormatError("more than 16 faces");
   }
@@ -103,7 +105,8 @@ struct ConvexSpec : PrimitiveSpec<ConvexSpec, ConvexCase, oracle::ConvexVerdict,
   }
   static void describe_decision(const Verdict& v, std::ostream& out) {
     if (v.decision == oracle::Decision::hit)
-      out << (v.entering ? ", entering" : ", leaving (origin inside)") << " through face " << v.face;
+      out << (v.entering ? ", entering" : ", leaving (origin inside)") << " through face "
+          << v.face;
   }
   static void describe_exact(const Verdict& v, std::ostream& out) {
     if (!v.lo_exact.empty() || !v.hi_exact.empty())

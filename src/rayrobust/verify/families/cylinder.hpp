@@ -1,4 +1,5 @@
-// The cylinder family: a ray and a finite cylinder (the seed's infinite cylinder cut by a slab). Its cases, classes, generators and spec.
+// The cylinder family: a ray and a finite cylinder (the seed's infinite cylinder cut by a slab).
+// Its cases, classes, generators and spec.
 #pragma once
 
 #include <cstdint>
@@ -30,9 +31,11 @@ inline constexpr std::string_view cylinder_classes[] = {
 };
 
 template <fp::Scalar T>
-CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
+CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls,
+                                       std::uint64_t index);
 
-struct CylinderSpec : PrimitiveSpec<CylinderSpec, CylinderCase, oracle::CylinderVerdict, kernels::CylinderHit> {
+struct CylinderSpec
+    : PrimitiveSpec<CylinderSpec, CylinderCase, oracle::CylinderVerdict, kernels::CylinderHit> {
   static constexpr std::string_view name = "cylinder";
   static constexpr auto& classes = cylinder_classes;
   static constexpr auto& variants = kernels::cylinder_variants;
@@ -72,7 +75,8 @@ struct CylinderSpec : PrimitiveSpec<CylinderSpec, CylinderCase, oracle::Cylinder
     if (v.decision == oracle::Decision::hit) out << ", through the " << parts[v.part];
   }
   static void describe_exact(const Verdict& v, std::ostream& out) {
-    if (!v.x_exact.empty()) out << "; side roots X -+ sqrt(Z), X = " << v.x_exact << ", Z = " << v.z_exact;
+    if (!v.x_exact.empty())
+      out << "; side roots X -+ sqrt(Z), X = " << v.x_exact << ", Z = " << v.z_exact;
   }
 };
 

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string_view>
 
+#include "oracle/plane_oracle.hpp"
 #include "oracle/plane_verdict.hpp"
 #include "rayrobust/geom/plane.hpp"
-#include "oracle/plane_oracle.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -54,7 +54,8 @@ constexpr auto& pick(A& a, B& b) {
 }
 
 template <oracle::PlaneSemantics semantics>
-struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>, PlaneCase, oracle::PlaneVerdict, kernels::PlaneHit> {
+struct PlaneSpec
+    : PrimitiveSpec<PlaneSpec<semantics>, PlaneCase, oracle::PlaneVerdict, kernels::PlaneHit> {
   static constexpr bool is_ray = semantics == oracle::PlaneSemantics::ray;
   static constexpr std::string_view name = is_ray ? "plane" : "line";
   static constexpr auto& classes = plane_classes;
@@ -88,8 +89,9 @@ struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>, PlaneCase, oracle::PlaneV
   static CaseResult judge_hit(const TruthT& truth, T a) {
     const T t = truth.template t<T>();
     // t / t* in [1/2, 2], without dividing (t* may be infinite: then no finite t is).
-    const bool same_point = t == T(0) || (std::signbit(a) == std::signbit(t) &&
-                                          std::abs(a) >= std::abs(t) / 2 && std::abs(a) / 2 <= std::abs(t));
+    const bool same_point =
+        t == T(0) || (std::signbit(a) == std::signbit(t) && std::abs(a) >= std::abs(t) / 2 &&
+                      std::abs(a) / 2 <= std::abs(t));
     if (!same_point) return {Outcome::wrong_root};
     return {Outcome::correct_hit, fp::ulp_distance(a, t)};
   }
@@ -103,7 +105,8 @@ struct PlaneSpec : PrimitiveSpec<PlaneSpec<semantics>, PlaneCase, oracle::PlaneV
 
 // The plane case judged with the semantics of either family.
 template <fp::Scalar T>
-PlaneTruth judge(const PlaneCase<T>& c, oracle::PlaneSemantics semantics, bool exact_strings = false) {
+PlaneTruth judge(const PlaneCase<T>& c, oracle::PlaneSemantics semantics,
+                 bool exact_strings = false) {
   return semantics == oracle::PlaneSemantics::ray ? RayPlaneSpec::judge(c, exact_strings)
                                                   : LinePlaneSpec::judge(c, exact_strings);
 }

@@ -1,4 +1,5 @@
-// The quadric family: a ray and a quadric surface given by its ten coefficients. Its cases, classes, generators and spec.
+// The quadric family: a ray and a quadric surface given by its ten coefficients. Its cases,
+// classes, generators and spec.
 #pragma once
 
 #include <cstdint>
@@ -31,9 +32,11 @@ inline constexpr std::string_view quadric_classes[] = {
 template <fp::Scalar T>
 QuadricCase<T> generate_quadric_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
 
-inline constexpr const char* coefficient_names[] = {"A", "B", "C", "D", "E", "F", "G", "H", "J", "K"};
+inline constexpr const char* coefficient_names[] = {"A", "B", "C", "D", "E",
+                                                    "F", "G", "H", "J", "K"};
 
-struct QuadricSpec : PrimitiveSpec<QuadricSpec, QuadricCase, oracle::QuadricVerdict, kernels::QuadricHit> {
+struct QuadricSpec
+    : PrimitiveSpec<QuadricSpec, QuadricCase, oracle::QuadricVerdict, kernels::QuadricHit> {
   static constexpr std::string_view name = "quadric";
   static constexpr auto& classes = quadric_classes;
   static constexpr auto& variants = kernels::quadric_variants;
@@ -64,7 +67,8 @@ struct QuadricSpec : PrimitiveSpec<QuadricSpec, QuadricCase, oracle::QuadricVerd
   }
   static void describe_exact(const Verdict& v, std::ostream& out) {
     if (!v.a_exact.empty())
-      out << "; a t^2 + b t + c with a = " << v.a_exact << ", b = " << v.b_exact << ", c = " << v.c_exact;
+      out << "; a t^2 + b t + c with a = " << v.a_exact << ", b = " << v.b_exact
+          << ", c = " << v.c_exact;
   }
 };
 

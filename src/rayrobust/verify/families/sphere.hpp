@@ -36,7 +36,8 @@ inline constexpr std::string_view sphere_classes[] = {
 template <fp::Scalar T>
 SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
 
-struct SphereSpec : PrimitiveSpec<SphereSpec, SphereCase, oracle::SphereVerdict, kernels::SphereHit> {
+struct SphereSpec
+    : PrimitiveSpec<SphereSpec, SphereCase, oracle::SphereVerdict, kernels::SphereHit> {
   static constexpr std::string_view name = "sphere";
   static constexpr auto& generated_classes = sphere_classes;
   static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
@@ -45,8 +46,8 @@ struct SphereSpec : PrimitiveSpec<SphereSpec, SphereCase, oracle::SphereVerdict,
 
   // Policies apply to the secondary class only (primary sphere rays are not swept).
   static bool policy_applies(policy::Kind k, std::string_view cls) {
-    return cls == "secondary" && std::ranges::find(policy::secondary_kinds, k) !=
-                                     std::end(policy::secondary_kinds);
+    return cls == "secondary" &&
+           std::ranges::find(policy::secondary_kinds, k) != std::end(policy::secondary_kinds);
   }
 
   using Surface = secondary::SphereSurface;  // the secondary class (verify/secondary/sphere.hpp)
@@ -73,7 +74,8 @@ struct SphereSpec : PrimitiveSpec<SphereSpec, SphereCase, oracle::SphereVerdict,
       out << ", root " << (v.root == 1 ? "near" : "far (origin inside)");
   }
   static void describe_exact(const Verdict& v, std::ostream& out) {
-    if (!v.x_exact.empty()) out << "; roots X -+ sqrt(Z), X = " << v.x_exact << ", Z = " << v.z_exact;
+    if (!v.x_exact.empty())
+      out << "; roots X -+ sqrt(Z), X = " << v.x_exact << ", Z = " << v.z_exact;
   }
 };
 

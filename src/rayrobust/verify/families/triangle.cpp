@@ -67,7 +67,8 @@ TriangleTruth TriangleSpec::judge(const TriangleCase<T>& c, bool exact_strings) 
     }
     if (v.facing * truth.verdicts[0].facing < 0) truth.silhouette = true;
     const int s = sign_of(v.decision);
-    if (first || margin_key(s, v.margin_bucket) > margin_key(truth.margin_sign, truth.margin_bucket)) {
+    if (first ||
+        margin_key(s, v.margin_bucket) > margin_key(truth.margin_sign, truth.margin_bucket)) {
       truth.margin_sign = s;
       truth.margin_bucket = v.margin_bucket;
       truth.margin = v.margin;
@@ -110,7 +111,8 @@ template KernelAnswer<float> run_kernel<float>(kernels::TriangleKernel<float>,
 template KernelAnswer<double> run_kernel<double>(kernels::TriangleKernel<double>,
                                                  const TriangleCase<double>&);
 template CaseResult TriangleSpec::classify<float>(const TriangleTruth&, const KernelAnswer<float>&);
-template CaseResult TriangleSpec::classify<double>(const TriangleTruth&, const KernelAnswer<double>&);
+template CaseResult TriangleSpec::classify<double>(const TriangleTruth&,
+                                                   const KernelAnswer<double>&);
 
 namespace {
 template <class T>
@@ -142,10 +144,13 @@ nlohmann::json TriangleSpec::case_to_json(const TriangleCase<T>& c, const CaseOr
   j["triangles"] = tris;
   return j;
 }
-template nlohmann::json TriangleSpec::case_to_json<float>(const TriangleCase<float>&, const CaseOrigin&);
-template nlohmann::json TriangleSpec::case_to_json<double>(const TriangleCase<double>&, const CaseOrigin&);
+template nlohmann::json TriangleSpec::case_to_json<float>(const TriangleCase<float>&,
+                                                          const CaseOrigin&);
+template nlohmann::json TriangleSpec::case_to_json<double>(const TriangleCase<double>&,
+                                                           const CaseOrigin&);
 
-std::variant<TriangleCase<float>, TriangleCase<double>> TriangleSpec::case_from_json(const nlohmann::json& j) {
+std::variant<TriangleCase<float>, TriangleCase<double>> TriangleSpec::case_from_json(
+    const nlohmann::json& j) {
   if (case_header(j).scalar == "float") return triangle_case_from<float>(j);
   return triangle_case_from<double>(j);
 }

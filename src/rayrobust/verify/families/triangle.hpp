@@ -31,7 +31,6 @@ namespace secondary {
 struct TriangleSurface;
 }
 
-
 inline constexpr std::size_t max_mesh_triangles = 8;
 
 struct TriangleSpec;
@@ -48,13 +47,13 @@ struct TriangleCase {
 
 // The classes of generated ray-triangle cases, in the order they are listed.
 inline constexpr std::string_view triangle_classes[] = {
-    "generic",        // origin within a few sizes of a random triangle, aim in or near it
-    "near_edge",      // aim a point exactly on an edge, moved off it by 2^-60 .. 2^0
-    "near_vertex",    // the same at a vertex
-    "parallel_plane", // direction within 2^-60 .. 2^0 of the plane; exactly parallel too
-    "far_origin",     // a generic case translated by 10^1 .. 10^8 times its size (strata)
-    "shared_edge",    // two triangles sharing an edge, the ray at or near it
-    "shared_vertex",  // a closed fan of 3 to 8 triangles, the ray at or near its centre
+    "generic",         // origin within a few sizes of a random triangle, aim in or near it
+    "near_edge",       // aim a point exactly on an edge, moved off it by 2^-60 .. 2^0
+    "near_vertex",     // the same at a vertex
+    "parallel_plane",  // direction within 2^-60 .. 2^0 of the plane; exactly parallel too
+    "far_origin",      // a generic case translated by 10^1 .. 10^8 times its size (strata)
+    "shared_edge",     // two triangles sharing an edge, the ray at or near it
+    "shared_vertex",   // a closed fan of 3 to 8 triangles, the ray at or near its centre
 };
 
 bool is_triangle_class(std::string_view name);
@@ -63,8 +62,6 @@ bool is_triangle_class(std::string_view name);
 template <fp::Scalar T>
 TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
                                        std::uint64_t index);
-
-
 
 // The exact answer for a whole case (one triangle, or a mesh seen as one surface).
 struct TriangleTruth {
@@ -77,7 +74,7 @@ struct TriangleTruth {
   // different signs): the shared edge is a silhouette, and a miss there is a false
   // miss at the mesh's outline, not a leak through its surface.
   bool silhouette = false;
-  double t_double = 0;    // the nearest exact t (hit or boundary point), correctly rounded
+  double t_double = 0;  // the nearest exact t (hit or boundary point), correctly rounded
   float t_float = 0;
   // Signed margin of the case: for meshes, the largest of the triangles' margins
   // (compared by sign, then bucket), so a point near a shared edge has the small
@@ -97,7 +94,6 @@ struct TriangleTruth {
     }
   }
 };
-
 
 // What a kernel said about a whole case: the nearest of its hits on the mesh.
 template <fp::Scalar T>
@@ -127,11 +123,9 @@ KernelAnswer<T> run_kernel_with(F&& kernel, const TriangleCase<T>& c) {
   return best;
 }
 
-
 // The sign of a margin bucket comparison key: orders margins from most negative to
 // most positive, with exact boundaries (zero) in the middle.
 std::int64_t margin_key(int sign, int bucket);
-
 
 struct TriangleSpec {
   static constexpr std::string_view name = "triangle";
@@ -148,8 +142,10 @@ struct TriangleSpec {
       return std::find(std::begin(policy::secondary_kinds), std::end(policy::secondary_kinds), k) !=
              std::end(policy::secondary_kinds);
     if (k == Kind::edge_tolerance)
-      return cls == "near_edge" || cls == "near_vertex" || cls == "shared_edge" || cls == "shared_vertex";
-    if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "generic" || cls == "parallel_plane";
+      return cls == "near_edge" || cls == "near_vertex" || cls == "shared_edge" ||
+             cls == "shared_vertex";
+    if (k == Kind::tmin_abs || k == Kind::tmin_rel)
+      return cls == "generic" || cls == "parallel_plane";
     return false;
   }
   template <class T>
@@ -157,18 +153,21 @@ struct TriangleSpec {
                                      const policy::Policy& p) {
     const auto b = policy::bounds_for<T>(p, [&] { return magnitude(c); });
     const auto k = v.template bounded<T>();
-    return run_kernel_with([&](const geom::Ray<T>& r, const geom::Triangle<T>& tri) { return k(r, tri, b); }, c);
+    return run_kernel_with(
+        [&](const geom::Ray<T>& r, const geom::Triangle<T>& tri) { return k(r, tri, b); }, c);
   }
   // The case's magnitude: the largest |coordinate| of the ray's origin and the mesh.
   template <class T>
   static T magnitude(const TriangleCase<T>& c) {
     T m = std::max({std::abs(c.ray.origin.x), std::abs(c.ray.origin.y), std::abs(c.ray.origin.z)});
     for (const auto& t : c.mesh())
-      for (const auto& v3 : {t.v0, t.v1, t.v2}) m = std::max({m, std::abs(v3.x), std::abs(v3.y), std::abs(v3.z)});
+      for (const auto& v3 : {t.v0, t.v1, t.v2})
+        m = std::max({m, std::abs(v3.x), std::abs(v3.y), std::abs(v3.z)});
     return m;
   }
 
-  using Surface = secondary::TriangleSurface;  // the secondary class (verify/secondary/triangle.hpp)
+  using Surface =
+      secondary::TriangleSurface;  // the secondary class (verify/secondary/triangle.hpp)
 
   template <class T>
   using Case = TriangleCase<T>;
@@ -194,8 +193,11 @@ struct TriangleSpec {
   template <class T>
   static nlohmann::json answer_json(const Answer<T>& a) {
     if (!a.hit) return {{"hit", false}};
-    return {{"hit", true}, {"t", hex(a.t)}, {"t_decimal", json_number(double(a.t))},
-            {"barycentric", {hex(a.b0), hex(a.b1), hex(a.b2)}}, {"triangle", a.triangle}};
+    return {{"hit", true},
+            {"t", hex(a.t)},
+            {"t_decimal", json_number(double(a.t))},
+            {"barycentric", {hex(a.b0), hex(a.b1), hex(a.b2)}},
+            {"triangle", a.triangle}};
   }
   template <class T>
   static nlohmann::json truth_json(const Truth& t) {
@@ -218,7 +220,10 @@ struct TriangleSpec {
   template <class T>
   static void describe(const Case<T>&, const Truth& truth, std::ostream& out) {
     if (!truth.input_finite) return describe_nonfinite_input(out);
-    out << "exact: " << (truth.must_hit ? "hit" : truth.may_hit ? "boundary" : "miss")
+    out << "exact: "
+        << (truth.must_hit  ? "hit"
+            : truth.may_hit ? "boundary"
+                            : "miss")
         << ", margin " << truth.margin << " (bucket " << bucket_key(truth.margin_bucket) << ")";
     if (std::isfinite(truth.template t<T>()))
       out << ", t = " << hex(truth.template t<T>()) << " (" << truth.template t<T>() << ")";
@@ -226,7 +231,8 @@ struct TriangleSpec {
     for (std::size_t i = 0; i < truth.count; ++i) {
       const auto& v = truth.verdicts[i];
       out << "  triangle " << i << ": " << oracle::to_string(v.decision);
-      if (v.boundary != oracle::BoundaryKind::none) out << " (" << oracle::to_string(v.boundary) << ")";
+      if (v.boundary != oracle::BoundaryKind::none)
+        out << " (" << oracle::to_string(v.boundary) << ")";
       if (!v.t_exact.empty()) out << ", t = " << v.t_exact;
       if (!v.barycentric_exact[0].empty())
         out << ", barycentric = (" << v.barycentric_exact[0] << ", " << v.barycentric_exact[1]

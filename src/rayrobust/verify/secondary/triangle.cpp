@@ -175,7 +175,8 @@ void TriangleSurface::count_error_box(Tally& tally, const Case<TriangleSurface, 
   const auto box =
       oracle::check_error_box(geom::convert<double>(c.primary), geom::convert<double>(c.surface),
                               geom::convert<double>(s.boxed.p), geom::convert<double>(s.err));
-  tally.counters[std::string(counters.bound_contains_exact_hit)] += box.plane_hit && box.contains_hit;
+  tally.counters[std::string(counters.bound_contains_exact_hit)] +=
+      box.plane_hit && box.contains_hit;
   tally.counters[std::string(counters.bound_misses_surface)] += !box.meets_plane;
 }
 
