@@ -76,24 +76,6 @@ Slabs<N> slabs_of(const geom::Ray<double>& ray, const Signs& s) {
   return q;
 }
 
-// The margin: min (or max) of terms, kept as a bucket and a display value; a zero term
-// has the zero bucket.
-struct Margin {
-  bool set = false;
-  int bucket = zero_margin_bucket;
-  double value = 0;
-  void min_with(int b, double v) {
-    if (!set || b < bucket) bucket = b;
-    value = set ? std::min(value, v) : v;
-    set = true;
-  }
-  void max_with(int b, double v) {
-    if (!set || b > bucket) bucket = b;
-    value = set ? std::max(value, v) : v;
-    set = true;
-  }
-};
-
 // slack(c, k) folded into m by `take` (min_with or max_with); false if N cannot tell.
 template <class N, class Take>
 bool slack(const Slabs<N>& q, double c, std::size_t k, Take&& take) {

@@ -21,23 +21,7 @@ namespace {
 
 using namespace detail;  // oracle/mp_exact.hpp
 
-struct Q {
-  BigInt n, d{1};  // n / d, d > 0
-};
-
-Q exact(double x) {
-  const Dyadic v = decompose(x);
-  if (v.m == 0) return {};
-  if (v.e >= 0) return {shifted(BigInt(v.m), v.e), BigInt(1)};
-  return {BigInt(v.m), shifted(BigInt(1), -v.e)};
-}
-Q operator-(const Q& a, const Q& b) { return {a.n * b.d - b.n * a.d, a.d * b.d}; }
-Q operator/(const Q& a, const Q& b) {  // b != 0
-  return b.n.sign() < 0 ? Q{-(a.n * b.d), a.d * -b.n} : Q{a.n * b.d, a.d * b.n};
-}
-int sign(const Q& a) { return a.n.sign(); }
-int compare(const Q& a, const Q& b) { return sign(a - b); }
-BigInt magnitude_over(const Q& a, const BigInt& d) { return abs(a.n) * d; }
+BigInt magnitude_over(const Fraction& a, const BigInt& d) { return abs(a.n) * d; }
 
 // A term |a| / b of the margin (b > 0): its exact bucket (zero_margin_bucket for
 // a == 0) and a display value.
@@ -45,7 +29,7 @@ struct Term {
   long bucket = zero_margin_bucket;
   double value = 0;
 };
-Term term(const Q& a, const Q& b) {
+Term term(const Fraction& a, const Fraction& b) {
   if (sign(a) == 0) return {};
   // |a.n / a.d| / (b.n / b.d) = |a.n| b.d / (a.d b.n)
   const BigInt num = magnitude_over(a, b.d), den = a.d * b.n;
@@ -57,16 +41,16 @@ Term smaller(const Term& a, const Term& b) {
 
 // One axis of the case, exactly.
 struct Axis {
-  Q p, u, lo, hi;
+  Fraction p, u, lo, hi;
   int su = 0;
-  Q param(const Q& c) const { return (c - p) / u; }  // u != 0
-  Q near() const { return param(su > 0 ? lo : hi); }
-  Q far() const { return param(su > 0 ? hi : lo); }
-  const Q& far_plane() const { return su > 0 ? hi : lo; }
-  const Q& near_plane() const { return su > 0 ? lo : hi; }
+  Fraction param(const Fraction& c) const { return (c - p) / u; }  // u != 0
+  Fraction near() const { return param(su > 0 ? lo : hi); }
+  Fraction far() const { return param(su > 0 ? hi : lo); }
+  const Fraction& far_plane() const { return su > 0 ? hi : lo; }
+  const Fraction& near_plane() const { return su > 0 ? lo : hi; }
   // slack(c) = |c - p| / (|c| + |p|)
-  Term slack(const Q& c) const {
-    const Q w{abs(c.n) * p.d + abs(p.n) * c.d, c.d * p.d};
+  Term slack(const Fraction& c) const {
+    const Fraction w{abs(c.n) * p.d + abs(p.n) * c.d, c.d * p.d};
     return term(c - p, w);
   }
   Term depth() const { return smaller(slack(lo), slack(hi)); }
@@ -75,13 +59,13 @@ struct Axis {
 };
 
 template <class T>
-T rounded(const Q& a) {
+T rounded(const Fraction& a) {
   return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
 }
 
 // gap = |hi - lo| / (|lo| + |hi|)
-Term gap(const Q& lo, const Q& hi) {
-  return term(hi - lo, Q{abs(lo.n) * hi.d + abs(hi.n) * lo.d, lo.d * hi.d});
+Term gap(const Fraction& lo, const Fraction& hi) {
+  return term(hi - lo, Fraction{abs(lo.n) * hi.d + abs(hi.n) * lo.d, lo.d * hi.d});
 }
 
 // The case's axes, read exactly; false when it is degenerate (u == 0 or an empty box).
@@ -98,7 +82,7 @@ bool read_axes(const geom::Ray<double>& ray, const geom::Aabb<double>& box,
 }
 
 // lo == hi: the kind of the point p + lo u, by the number of axes whose planes hold it.
-BoundaryKind touching(const std::array<Axis, 3>& a, const Q& lo) {
+BoundaryKind touching(const std::array<Axis, 3>& a, const Fraction& lo) {
   int planes = 0;
   for (const Axis& x : a)
     planes += x.su == 0 ? x.in_plane() : (compare(x.near(), lo) == 0 || compare(x.far(), lo) == 0);
@@ -110,13 +94,13 @@ BoundaryKind touching(const std::array<Axis, 3>& a, const Q& lo) {
 // I = [lo, hi] over the axes with u_k != 0, and f, b the smallest axes attaining them.
 struct LineInterval {
   int f = -1, b = -1;
-  Q lo, hi;
+  Fraction lo, hi;
 };
 LineInterval line_interval(const std::array<Axis, 3>& a) {
   LineInterval i;
   for (std::size_t k = 0; k < 3; ++k) {
     if (a[k].su == 0) continue;
-    const Q n = a[k].near(), x = a[k].far();
+    const Fraction n = a[k].near(), x = a[k].far();
     if (i.f < 0 || compare(n, i.lo) > 0) {
       i.f = static_cast<int>(k);
       i.lo = n;
@@ -139,9 +123,7 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
   AabbVerdict v = fresh<AabbVerdict>();
   std::array<Axis, 3> a;
   if (!read_axes(ray, box, a)) {
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    return v;
+    return degenerate<AabbVerdict>();
   }
   const auto finish = [&](Decision d, const Term& m, double sign_of_margin) {
     v.decision = d;
@@ -162,11 +144,11 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
     v.hi_exact = fraction(hi.n, hi.d);
   }
   const Axis &af = a[static_cast<std::size_t>(f)], &ab = a[static_cast<std::size_t>(b)];
-  const auto set_t = [&](const Q& t) {
+  const auto set_t = [&](const Fraction& t) {
     if (request.t_double) v.t_double = rounded<double>(t);
     if (request.t_float) v.t_float = rounded<float>(t);
   };
-  const auto set_other = [&](const Q& t) {
+  const auto set_other = [&](const Fraction& t) {
     v.other_double = rounded<double>(t);
     v.other_float = rounded<float>(t);
   };
@@ -176,7 +158,7 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
   const bool in_plane = std::any_of(a.begin(), a.end(), [](const Axis& x) { return x.in_plane(); });
   if (sign(lo) <= 0 && (sign(lo) == 0 || sign(hi) == 0 || in_plane)) {
     v.boundary = BoundaryKind::origin;
-    set_t(Q{});
+    set_t(Fraction{});
     return finish(Decision::boundary, Term{}, 0);
   }
   if (lo_hi == 0) {

@@ -68,23 +68,6 @@ struct Plan {
   int f = -1, b = -1;
 };
 
-// The margin: min (or max) of terms, kept as a bucket and a display value.
-struct Margin {
-  bool set = false;
-  int bucket = zero_margin_bucket;
-  double value = 0;
-  void min_with(int b, double v) {
-    if (!set || b < bucket) bucket = b;
-    value = set ? std::min(value, v) : v;
-    set = true;
-  }
-  void max_with(int b, double v) {
-    if (!set || b > bucket) bucket = b;
-    value = set ? std::max(value, v) : v;
-    set = true;
-  }
-};
-
 #define RAYROBUST_TRY(var, expr) \
   const auto var = (expr);       \
   if (!var) return false

@@ -21,47 +21,28 @@ namespace rayrobust::oracle::mp {
 namespace {
 
 using namespace detail;  // oracle/mp_exact.hpp
-
-struct Q {
-  BigInt n, d{1};  // n / d, d > 0
-};
-
-Q exact(double x) {
-  const Dyadic v = decompose(x);
-  if (v.m == 0) return {};
-  if (v.e >= 0) return {shifted(BigInt(v.m), v.e), BigInt(1)};
-  return {BigInt(v.m), shifted(BigInt(1), -v.e)};
-}
-Q operator+(const Q& a, const Q& b) { return {a.n * b.d + b.n * a.d, a.d * b.d}; }
-Q operator-(const Q& a, const Q& b) { return {a.n * b.d - b.n * a.d, a.d * b.d}; }
-Q operator*(const Q& a, const Q& b) { return {a.n * b.n, a.d * b.d}; }
-Q operator/(const Q& a, const Q& b) {  // b != 0
-  return b.n.sign() < 0 ? Q{-(a.n * b.d), a.d * -b.n} : Q{a.n * b.d, a.d * b.n};
-}
-Q absolute(const Q& a) { return {abs(a.n), a.d}; }
-int sign(const Q& a) { return a.n.sign(); }
-int compare(const Q& a, const Q& b) { return sign(a - b); }
+using detail::exact;     // overloaded below for vectors
 
 struct V3 {
-  Q x, y, z;
+  Fraction x, y, z;
 };
 V3 exact(const geom::Vec3<double>& v) { return {exact(v.x), exact(v.y), exact(v.z)}; }
-Q dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Fraction dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
 // floor(log2 |a / b|), a != 0, b > 0.
-long bucket(const Q& a, const Q& b) {
-  const Q r = absolute(a) / b;
+long bucket(const Fraction& a, const Fraction& b) {
+  const Fraction r = absolute(a) / b;
   return floor_log2(r.n, r.d);
 }
-double value(const Q& a, const Q& b) {
-  const Q r = absolute(a) / b;
+double value(const Fraction& a, const Fraction& b) {
+  const Fraction r = absolute(a) / b;
   return round_quotient<double>(false, r.n, r.d);
 }
 template <class T>
-T rounded(const Q& a) {
+T rounded(const Fraction& a) {
   return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
 }
 
@@ -89,12 +70,12 @@ struct Margin {
 // whether n_i != 0 (a real face).
 struct Faces {
   std::size_t count = 0;
-  Q uu;  // |u|^2
+  Fraction uu;  // |u|^2
   std::array<V3, 16> n;
-  std::array<Q, 16> s, g, w;
+  std::array<Fraction, 16> s, g, w;
   std::array<bool, 16> real{};
 
-  Q alpha(std::size_t i) const { return g[i] / s[i]; }
+  Fraction alpha(std::size_t i) const { return g[i] / s[i]; }
 };
 
 Faces read_faces(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<double>& poly,
@@ -106,7 +87,7 @@ Faces read_faces(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<doub
   for (std::size_t i = 0; i < count; ++i) {
     q.n[i] = exact(poly.normal[i]);
     q.real[i] = poly.normal[i].x != 0 || poly.normal[i].y != 0 || poly.normal[i].z != 0;
-    const Q pn = dot(p, q.n[i]), d = exact(poly.offset[i]);
+    const Fraction pn = dot(p, q.n[i]), d = exact(poly.offset[i]);
     q.s[i] = dot(u, q.n[i]);
     q.g[i] = d - pn;
     q.w[i] = absolute(d) + absolute(p.x * q.n[i].x) + absolute(p.y * q.n[i].y) +
@@ -119,7 +100,7 @@ Faces read_faces(const geom::Ray<double>& ray, const geom::ConvexPolyhedron<doub
 // parallel faces and the origin's slacks say.
 struct Span {
   int f = -1, b = -1;
-  Q lo, hi;
+  Fraction lo, hi;
   bool violated = false, coplanar = false, origin_in = true, origin_on = false;
 };
 
@@ -131,13 +112,13 @@ Span span(const Faces& q) {
       I.violated = I.violated || sg < 0;
       I.coplanar = I.coplanar || (q.real[i] && sg == 0);
     } else if (ss < 0) {
-      const Q a = q.alpha(i);
+      const Fraction a = q.alpha(i);
       if (I.f < 0 || compare(a, I.lo) > 0) {
         I.f = static_cast<int>(i);
         I.lo = a;
       }
     } else {
-      const Q a = q.alpha(i);
+      const Fraction a = q.alpha(i);
       if (I.b < 0 || compare(a, I.hi) < 0) {
         I.b = static_cast<int>(i);
         I.hi = a;
@@ -150,7 +131,7 @@ Span span(const Faces& q) {
 }
 
 // lo == hi: the faces through the point p + lo u; their normals' rank names the boundary.
-BoundaryKind through_point(const Faces& q, const Q& lo) {
+BoundaryKind through_point(const Faces& q, const Fraction& lo) {
   std::array<std::size_t, 16> on{};
   std::size_t k = 0;
   for (std::size_t i = 0; i < q.count; ++i)
@@ -179,21 +160,21 @@ struct Judgement {
   static std::size_t face(int i) { return static_cast<std::size_t>(i); }
   void gap() {
     if (I.f < 0 || I.b < 0) return m.take(0, 1.0, true);
-    const Q num = I.hi - I.lo, den = absolute(I.lo) + absolute(I.hi);
+    const Fraction num = I.hi - I.lo, den = absolute(I.lo) + absolute(I.hi);
     m.take(bucket(num, den), value(num, den), true);
   }
   void slack(std::size_t i, bool smaller) {
     m.take(bucket(q.g[i], q.w[i]), value(q.g[i], q.w[i]), smaller);
   }
   void sine(std::size_t i) {
-    const Q s2 = q.s[i] * q.s[i], den = q.uu * dot(q.n[i], q.n[i]);
+    const Fraction s2 = q.s[i] * q.s[i], den = q.uu * dot(q.n[i], q.n[i]);
     m.take(floor_half(bucket(s2, den)), std::sqrt(value(s2, den)), true);
   }
-  void set_t(const Q& t) {
+  void set_t(const Fraction& t) {
     if (request.t_double) v.t_double = rounded<double>(t);
     if (request.t_float) v.t_float = rounded<float>(t);
   }
-  void set_other(const Q& t) {
+  void set_other(const Fraction& t) {
     v.other_double = rounded<double>(t);
     v.other_float = rounded<float>(t);
   }
@@ -226,7 +207,7 @@ struct Judgement {
         val = value(q.g[i], q.w[i]);
       }
       if (sign(q.s[i]) != 0) {
-        const Q s2 = q.s[i] * q.s[i], den = q.uu * dot(q.n[i], q.n[i]);
+        const Fraction s2 = q.s[i] * q.s[i], den = q.uu * dot(q.n[i], q.n[i]);
         bk = std::max(bk, floor_half(bucket(s2, den)));
         val = std::max(val, std::sqrt(value(s2, den)));
       }
@@ -259,7 +240,7 @@ struct Judgement {
       boundary(BoundaryKind::coplanar);
     } else if (I.origin_in && I.origin_on) {
       boundary(BoundaryKind::origin);
-      set_t(Q{});
+      set_t(Fraction{});
     } else if (I.violated) {
       for (std::size_t i = 0; i < q.count; ++i)
         if (sign(q.s[i]) == 0 && sign(q.g[i]) < 0) slack(i, false);
@@ -297,10 +278,7 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
 
   const auto& dir = ray.direction;
   if (dir.x == 0 && dir.y == 0 && dir.z == 0) {
-    ConvexVerdict v = fresh<ConvexVerdict>();
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    return v;
+    return degenerate<ConvexVerdict>();
   }
 
   const Faces q = read_faces(ray, poly, count);

@@ -25,46 +25,37 @@ namespace rayrobust::oracle::mp {
 namespace {
 
 using namespace detail;  // oracle/mp_exact.hpp
-using Rat = bmp::number<bmp::cpp_rational_backend, bmp::et_off>;
-
-Rat exact(double x) {
-  const Dyadic d = decompose(x);
-  if (d.m == 0) return Rat(0);
-  if (d.e >= 0) return Rat(shifted(BigInt(d.m), d.e));
-  return Rat(BigInt(d.m), shifted(BigInt(1), -d.e));
-}
-
 struct V {
-  Rat x, y, z;
+  Rational x, y, z;
 };
 V sub(const V& a, const V& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 V add(const V& a, const V& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V scale(const Rat& s, const V& a) { return {s * a.x, s * a.y, s * a.z}; }
-Rat dot(const V& a, const V& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V scale(const Rational& s, const V& a) { return {s * a.x, s * a.y, s * a.z}; }
+Rational dot(const V& a, const V& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 V cross(const V& a, const V& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-V lift(const geom::Vec3<double>& v) { return {exact(v.x), exact(v.y), exact(v.z)}; }
+V lift(const geom::Vec3<double>& v) { return {rational(v.x), rational(v.y), rational(v.z)}; }
 
-int sign(const Rat& x) { return x.sign(); }
+int sign(const Rational& x) { return x.sign(); }
 
 // P + s sqrt(W) for rationals P, W >= 0, as (A + s sqrt(Wi)) / a with integers.
 struct IntSurd {
   BigInt A, W, a;
   int s;
 };
-IntSurd integer_form(const Rat& p, int s, const Rat& w) {
+IntSurd integer_form(const Rational& p, int s, const Rational& w) {
   const BigInt pn = numerator(p), pd = denominator(p), wn = numerator(w), wd = denominator(w);
   return {BigInt(pn * wd), BigInt(pd * pd * wn * wd), BigInt(pd * wd), s};
 }
-int surd_sign(const Rat& p, int s, const Rat& w) {
+int surd_sign(const Rational& p, int s, const Rational& w) {
   const IntSurd v = integer_form(p, s, w);
   return sign_of_sum(v.A, v.s, v.W);
 }
 // floor(log2 |P + Q sqrt(Z)|), nonzero.
-int surd_log2(const Rat& p, const Rat& q, const Rat& z) {
+int surd_log2(const Rational& p, const Rational& q, const Rational& z) {
   const int sq = q.sign();
-  IntSurd v = integer_form(p, sq == 0 ? 1 : sq, Rat(q * q * z));
+  IntSurd v = integer_form(p, sq == 0 ? 1 : sq, Rational(q * q * z));
   const int sg = sign_of_sum(v.A, v.s, v.W);
   if (sg < 0) {
     v.A = -v.A;
@@ -72,19 +63,19 @@ int surd_log2(const Rat& p, const Rat& q, const Rat& z) {
   }
   return static_cast<int>(floor_log2_root(v.A, v.s, v.W, v.a));
 }
-int log2_abs(const Rat& x) {
+int log2_abs(const Rational& x) {
   return static_cast<int>(floor_log2(BigInt(abs(numerator(x))), BigInt(denominator(x))));
 }
-double to_display(const Rat& x) {
+double to_display(const Rational& x) {
   return round_ratio<double>(BigInt(numerator(x)), BigInt(denominator(x)));
 }
 
 template <class T>
-T round_rational(const Rat& x) {
+T round_rational(const Rational& x) {
   return round_ratio<T>(BigInt(numerator(x)), BigInt(denominator(x)));
 }
 template <class T>
-T round_surd(const Rat& x, int s, const Rat& z) {
+T round_surd(const Rational& x, int s, const Rational& z) {
   const IntSurd v = integer_form(x, s, z);
   return round_root<T>(v.A, v.s, v.W, v.a);
 }
@@ -93,8 +84,8 @@ T round_surd(const Rat& x, int s, const Rat& z) {
 // root X + sigma sqrt(Z) (part 0).
 struct End {
   int part;
-  Rat value;  // caps
-  int sigma;  // side
+  Rational value;  // caps
+  int sigma;       // side
 };
 
 class Judge {
@@ -105,7 +96,7 @@ class Judge {
     uu = dot(u, u);
     uw = dot(u, w);
     fw = dot(f, w);
-    const Rat r = exact(cyl.radius);
+    const Rational r = rational(cyl.radius);
     r2ww = r * r * ww;
     m = cross(f, w);
     n = cross(u, w);
@@ -124,10 +115,10 @@ class Judge {
     if (a.part != 0 && b.part != 0) return sign(a.value - b.value);
     if (a.part == 0 && b.part == 0)
       return Z.sign() == 0 ? 0 : (a.sigma > b.sigma) - (a.sigma < b.sigma);
-    if (a.part == 0) return surd_sign(Rat(X - b.value), a.sigma, Z);
-    return -surd_sign(Rat(X - a.value), b.sigma, Z);
+    if (a.part == 0) return surd_sign(Rational(X - b.value), a.sigma, Z);
+    return -surd_sign(Rational(X - a.value), b.sigma, Z);
   }
-  int sign_of(const End& e) const { return compare(e, End{1, Rat(0), 0}); }
+  int sign_of(const End& e) const { return compare(e, End{1, Rational(0), 0}); }
 
   template <class T>
   T round(const End& e) const {
@@ -140,32 +131,32 @@ class Judge {
     double value;
   };
   std::vector<Term> terms;
-  void rational_term(const Rat& x) { terms.push_back({log2_abs(x), std::abs(to_display(x))}); }
+  void rational_term(const Rational& x) { terms.push_back({log2_abs(x), std::abs(to_display(x))}); }
   void origin_term(int part) {
     if (part == 0)
-      rational_term(Rat(-C / r2ww));
+      rational_term(Rational(-C / r2ww));
     else
-      rational_term(part == 1 ? Rat(fw / ww) : Rat((ww - fw) / ww));
+      rational_term(part == 1 ? Rational(fw / ww) : Rational((ww - fw) / ww));
   }
   void axial_terms(int sigma) {
-    const Rat p = (fw + X * uw) / ww, q = Rat(sigma) * uw / ww;
-    for (const auto& [pp, qq] :
-         {std::pair<Rat, Rat>{p, q}, std::pair<Rat, Rat>{Rat(1 - p), Rat(-q)}}) {
+    const Rational p = (fw + X * uw) / ww, q = Rational(sigma) * uw / ww;
+    for (const auto& [pp, qq] : {std::pair<Rational, Rational>{p, q},
+                                 std::pair<Rational, Rational>{Rational(1 - p), Rational(-q)}}) {
       const double d = to_display(pp) + to_display(qq) * std::sqrt(std::max(0.0, to_display(Z)));
       terms.push_back({surd_log2(pp, qq, Z), std::abs(d)});
     }
   }
-  void radial_term(const Rat& t) {
+  void radial_term(const Rational& t) {
     const V v = add(m, scale(t, n));
-    rational_term(Rat((r2ww - dot(v, v)) / r2ww));
+    rational_term(Rational((r2ww - dot(v, v)) / r2ww));
   }
   void quality_terms(const End& e) {
     if (e.part == 0) {
-      rational_term(Rat(Delta / (A * r2ww)));
+      rational_term(Rational(Delta / (A * r2ww)));
       axial_terms(e.sigma);
       return;
     }
-    const Rat s2 = uw * uw / (uu * ww);
+    const Rational s2 = uw * uw / (uu * ww);
     terms.push_back({log2_abs(s2) >> 1, std::sqrt(to_display(s2))});
     radial_term(e.value);
   }
@@ -179,7 +170,7 @@ class Judge {
     v.margin = sign_of_margin * value;
   }
 
-  Rat ww, uu, uw, fw, r2ww, A, B, C, Delta, X, Z;
+  Rational ww, uu, uw, fw, r2ww, A, B, C, Delta, X, Z;
   V m, n;
 };
 
@@ -192,19 +183,19 @@ struct Constraints {
 Constraints constraints(const Judge& j) {
   Constraints k;
   if (j.uw.sign() != 0) {
-    const End t0{1, Rat(-j.fw / j.uw), 0}, t1{2, Rat((j.ww - j.fw) / j.uw), 0};
+    const End t0{1, Rational(-j.fw / j.uw), 0}, t1{2, Rational((j.ww - j.fw) / j.uw), 0};
     k.fronts.push_back(j.uw.sign() > 0 ? t0 : t1);
     k.backs.push_back(j.uw.sign() > 0 ? t1 : t0);
   } else {
-    const int lo = j.fw.sign(), hi = Rat(j.ww - j.fw).sign();
+    const int lo = j.fw.sign(), hi = Rational(j.ww - j.fw).sign();
     k.slab_none = lo < 0 || hi < 0;
     k.in_surface = !k.slab_none && (lo == 0 || hi == 0);
   }
   if (j.A.sign() > 0) {
     k.side_none = j.Delta.sign() < 0;
     if (!k.side_none) {
-      k.fronts.push_back({0, Rat(0), -1});
-      k.backs.push_back({0, Rat(0), 1});
+      k.fronts.push_back({0, Rational(0), -1});
+      k.backs.push_back({0, Rational(0), 1});
     }
   } else {
     k.side_none = j.C.sign() > 0;
@@ -286,9 +277,7 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
   CylinderVerdict v = fresh<CylinderVerdict>();
   const auto zero = [](const geom::Vec3<double>& x) { return x.x == 0 && x.y == 0 && x.z == 0; };
   if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction)) {
-    v.decision = Decision::boundary;
-    v.boundary = BoundaryKind::degenerate;
-    return v;
+    return degenerate<CylinderVerdict>();
   }
   Judge j(ray, cyl);
   if (request.exact_strings && j.A.sign() > 0 && j.Delta.sign() >= 0) {
@@ -304,7 +293,7 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
   };
   if (k.side_none || k.slab_none) {
     if (k.side_none)
-      j.rational_term(j.A.sign() > 0 ? Rat(j.Delta / (j.A * j.r2ww)) : Rat(j.C / j.r2ww));
+      j.rational_term(j.A.sign() > 0 ? Rational(j.Delta / (j.A * j.r2ww)) : Rational(j.C / j.r2ww));
     if (k.slab_none) j.origin_term(1), j.origin_term(2);
     return finish_miss();
   }

@@ -14,6 +14,7 @@
 #include <CGAL/Interval_nt.h>
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -132,6 +133,25 @@ T rounded_from(const std::optional<Interval>& enclosure, Exactly&& exactly) {
   }
   return exactly();
 }
+
+// A margin that is the minimum (or maximum) of terms, kept as an exact bucket and a
+// display value; a zero term has the zero bucket. Folding buckets with min and max is
+// exact because floor and log2 are monotone.
+struct Margin {
+  bool set = false;
+  int bucket = zero_margin_bucket;
+  double value = 0;
+  void min_with(int b, double v) {
+    if (!set || b < bucket) bucket = b;
+    value = set ? std::min(value, v) : v;
+    set = true;
+  }
+  void max_with(int b, double v) {
+    if (!set || b > bucket) bucket = b;
+    value = set ? std::max(value, v) : v;
+    set = true;
+  }
+};
 
 // The filter. `on_intervals(v)` decides the case on intervals (it opens the directed
 // rounding scope itself: rounding a t wants to-nearest again) and returns nullopt when

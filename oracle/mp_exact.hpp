@@ -15,6 +15,8 @@
 #include <string>
 #include <utility>
 
+#include "oracle/verdict.hpp"
+
 namespace rayrobust::oracle::mp::detail {
 
 namespace bmp = boost::multiprecision;
@@ -105,6 +107,45 @@ struct IVec {
 template <class Int>
 Int dot(const IVec<Int>& a, const IVec<Int>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// ---- exact fractions -----------------------------------------------------------------
+
+// n / d with d > 0, kept unreduced: sums, products and quotients cost no gcd; signs and
+// comparisons come from integer products.
+struct Fraction {
+  BigInt n, d{1};
+};
+
+inline Fraction exact(double x) {
+  const Dyadic v = decompose(x);
+  if (v.m == 0) return {};
+  if (v.e >= 0) return {shifted(BigInt(v.m), v.e), BigInt(1)};
+  return {BigInt(v.m), shifted(BigInt(1), -v.e)};
+}
+inline Fraction operator+(const Fraction& a, const Fraction& b) {
+  return {a.n * b.d + b.n * a.d, a.d * b.d};
+}
+inline Fraction operator-(const Fraction& a, const Fraction& b) {
+  return {a.n * b.d - b.n * a.d, a.d * b.d};
+}
+inline Fraction operator*(const Fraction& a, const Fraction& b) { return {a.n * b.n, a.d * b.d}; }
+inline Fraction operator/(const Fraction& a, const Fraction& b) {  // b != 0
+  return b.n.sign() < 0 ? Fraction{-(a.n * b.d), a.d * -b.n} : Fraction{a.n * b.d, a.d * b.n};
+}
+inline Fraction absolute(const Fraction& a) { return {abs(a.n), a.d}; }
+inline int sign(const Fraction& a) { return a.n.sign(); }
+inline int compare(const Fraction& a, const Fraction& b) { return sign(a - b); }
+
+// The reduced rational of Boost.Multiprecision, for a family that wants normalised
+// values (at the price of a gcd per operation), and a double read into it exactly.
+using Rational = bmp::number<bmp::cpp_rational_backend, bmp::et_off>;
+
+inline Rational rational(double x) {
+  const Dyadic v = decompose(x);
+  if (v.m == 0) return Rational(0);
+  if (v.e >= 0) return Rational(shifted(BigInt(v.m), v.e));
+  return Rational(BigInt(v.m), shifted(BigInt(1), -v.e));
 }
 
 // ---- correct rounding of rationals -------------------------------------------------
@@ -290,6 +331,18 @@ std::string fraction(const Int& p, const Int& q) {  // q != 0
   }
   if (den == 1) return num.str();
   return num.str() + "/" + den.str();
+}
+
+// ---- verdicts ------------------------------------------------------------------------
+
+// The answer for a case that is degenerate on its inputs alone (a zero direction,
+// radius, normal or axis, an empty box).
+template <class Verdict>
+Verdict degenerate() {
+  Verdict v = fresh<Verdict>();
+  v.decision = Decision::boundary;
+  v.boundary = BoundaryKind::degenerate;
+  return v;
 }
 
 }  // namespace rayrobust::oracle::mp::detail

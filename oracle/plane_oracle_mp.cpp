@@ -21,19 +21,10 @@ namespace rayrobust::oracle::mp {
 namespace {
 
 using namespace detail;  // oracle/mp_exact.hpp
-using Rational = bmp::number<bmp::rational_adaptor<bmp::cpp_int_backend<>>, bmp::et_off>;
-
-Rational exactly(double x) {
-  const Dyadic d = decompose(x);
-  if (d.m == 0) return Rational(0);
-  if (d.e >= 0) return Rational(shifted(BigInt(d.m), d.e));
-  return Rational(BigInt(d.m), shifted(BigInt(1), -d.e));
-}
-
 struct RVec {
   Rational x, y, z;
 };
-RVec exactly(const geom::Vec3<double>& v) { return {exactly(v.x), exactly(v.y), exactly(v.z)}; }
+RVec exactly(const geom::Vec3<double>& v) { return {rational(v.x), rational(v.y), rational(v.z)}; }
 Rational dot(const RVec& a, const RVec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 BigInt num_of(const Rational& q) { return BigInt(bmp::numerator(q)); }
@@ -62,12 +53,10 @@ PlaneVerdict judge_plane(const geom::Ray<double>& ray, const geom::Plane<double>
   PlaneVerdict verdict = fresh<PlaneVerdict>();
 
   const RVec p = exactly(ray.origin), u = exactly(ray.direction), n = exactly(plane.normal);
-  const Rational d = exactly(plane.offset);
+  const Rational d = rational(plane.offset);
   const Rational nn = dot(n, n), uu = dot(u, u);
   if (nn.is_zero() || uu.is_zero()) {
-    verdict.decision = Decision::boundary;
-    verdict.boundary = BoundaryKind::degenerate;
-    return verdict;
+    return degenerate<PlaneVerdict>();
   }
 
   const Rational s = dot(u, n);

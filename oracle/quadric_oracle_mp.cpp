@@ -239,10 +239,7 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
   }
   const auto& u = ray.direction;
   if (u.x == 0 && u.y == 0 && u.z == 0) {
-    QuadricVerdict verdict = fresh<QuadricVerdict>();
-    verdict.decision = Decision::boundary;
-    verdict.boundary = BoundaryKind::degenerate;
-    return verdict;
+    return degenerate<QuadricVerdict>();
   }
 
   std::array<Dyadic, 16> d{};

@@ -155,10 +155,7 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
 
   const auto& u = ray.direction;
   if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0)) {
-    SphereVerdict verdict = fresh<SphereVerdict>();
-    verdict.decision = Decision::boundary;
-    verdict.boundary = BoundaryKind::degenerate;
-    return verdict;
+    return degenerate<SphereVerdict>();
   }
 
   const std::array<double, 10> x = {
