@@ -26,9 +26,13 @@ namespace {
 using rayrobust::test::hex;
 using ro::BoundaryKind;
 using ro::Decision;
+using ro::test::extreme;
+using ro::test::extreme_vector;
+using ro::test::raw_finite;
+using ro::test::raw_finite_vector;
+using ro::test::uniform;
 using V = rg::Vec3<double>;
 using Box = rg::Aabb<double>;
-
 
 // ---------------------------------------------------------------------------
 // Agreement.
@@ -38,8 +42,7 @@ void expect_agreement(const rg::Ray<double>& ray, const Box& box) {
          rg::all_finite(box.hi));
   RC_LOG() << "p=" << hex(ray.origin) << " u=" << hex(ray.direction) << " lo=" << hex(box.lo)
            << " hi=" << hex(box.hi) << "\n";
-  ro::Request exact;
-  exact.exact_strings = true;
+  const ro::Request exact = ro::test::exact_request();
   const auto a = ro::judge_aabb(ray, box, exact);
   const auto f = ro::judge_aabb(ray, box);
   const auto b = ro::mp::judge_aabb(ray, box, exact);
@@ -49,45 +52,16 @@ void expect_agreement(const rg::Ray<double>& ray, const Box& box) {
   });
   RC_ASSERT(a.lo_exact == b.lo_exact);
   RC_ASSERT(a.hi_exact == b.hi_exact);
-  RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary));
+  RC_TAG(ro::test::decision_tag(b));
 }
 
-template <class T>
-T uniform(T lo, T hi) {
-  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
-}
-
-// A generated case of class `cls`, in double and rounded to float, and its ray moved by
-// up to 4 ULPs in one origin and one direction coordinate.
 void generated(std::string_view cls) {
-  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
-  const auto index = uniform<std::uint64_t>(0, 1u << 20);
-  const auto d = rv::generate_aabb_case<double>(seed, cls, index);
-  const auto f = rv::generate_aabb_case<float>(seed, cls, index);
-  expect_agreement(d.ray, d.box);
-  expect_agreement(rg::convert<double>(f.ray), rg::convert<double>(f.box));
-  rg::Ray<double> c = d.ray;
-  const auto i = static_cast<std::size_t>(uniform(0, 3)),
-             j = static_cast<std::size_t>(uniform(0, 3));
-  c.origin[i] = rayrobust::fp::step_ulps(c.origin[i], uniform(-4, 5));
-  c.direction[j] = rayrobust::fp::step_ulps(c.direction[j], uniform(-4, 5));
-  expect_agreement(c, d.box);
-}
-
-double extreme() {
-  if (uniform(0, 8) == 0) return 0.0;
-  const double m =
-      std::ldexp(static_cast<double>(uniform<std::int64_t>(1, std::int64_t{1} << 53)), -53);
-  return (uniform(0, 2) ? -1 : 1) * std::ldexp(m, uniform(-300, 301));
-}
-V extreme_vector() { return {extreme(), extreme(), extreme()}; }
-
-double raw() {
-  for (;;) {
-    const double x = std::bit_cast<double>(
-        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
-    if (std::isfinite(x)) return x;
-  }
+  ro::test::expect_agreement_on_class(
+      cls,
+      [](auto type, auto... at) {
+        return rv::generate_aabb_case<typename decltype(type)::type>(at...);
+      },
+      [](const auto& c) { return c.box; }, expect_agreement);
 }
 
 }  // namespace
@@ -104,11 +78,11 @@ RC_GTEST_PROP(AabbOracleAgreement, ExtremeMagnitudes, ()) {
 }
 
 RC_GTEST_PROP(AabbOracleAgreement, RawFiniteBitPatterns, ()) {
-  const V p{raw(), raw(), raw()};
+  const V p = raw_finite_vector();
   // The origin on a corner's planes, sometimes; a zero direction component, sometimes.
   // Ordered corners (a non-empty box), mostly.
-  const V lo = uniform(0, 2) == 0 ? p : V{raw(), raw(), raw()}, q{raw(), raw(), raw()};
-  V u{raw(), raw(), raw()};
+  const V lo = uniform(0, 2) == 0 ? p : raw_finite_vector(), q = raw_finite_vector();
+  V u = raw_finite_vector();
   if (uniform(0, 2) == 0) u[static_cast<std::size_t>(uniform(0, 3))] = 0;
   Box box{lo, q};
   if (uniform(0, 4) != 0)

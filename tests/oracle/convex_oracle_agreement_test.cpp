@@ -32,8 +32,7 @@ bool finite_case(const verify::ConvexCase<double>& c) {
 
 void expect_agreement(const verify::ConvexCase<double>& c) {
   RC_PRE(finite_case(c));
-  oracle::Request exact;
-  exact.exact_strings = true;
+  const oracle::Request exact = oracle::test::exact_request();
   const auto a = oracle::judge_convex(c.ray, c.poly, exact);
   const auto f = oracle::judge_convex(c.ray, c.poly);
   const auto b = oracle::mp::judge_convex(c.ray, c.poly, exact);
@@ -43,7 +42,7 @@ void expect_agreement(const verify::ConvexCase<double>& c) {
   });
   RC_ASSERT(a.lo_exact == b.lo_exact);
   RC_ASSERT(a.hi_exact == b.hi_exact);
-  RC_TAG(std::string(oracle::to_string(b.decision)) + "/" + oracle::to_string(b.boundary));
+  RC_TAG(oracle::test::decision_tag(b));
 }
 
 template <class T>

@@ -29,6 +29,11 @@ namespace rv = rayrobust::verify;
 namespace {
 
 using rayrobust::test::hex;
+using ro::test::extreme;
+using ro::test::extreme_vector;
+using ro::test::raw_finite;
+using ro::test::raw_finite_vector;
+using ro::test::uniform;
 using V = rg::Vec3<double>;
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cyl) {
@@ -36,8 +41,7 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cy
          rg::all_finite(cyl.axis) && std::isfinite(cyl.radius));
   RC_LOG() << "p=" << hex(ray.origin) << " u=" << hex(ray.direction) << " a=" << hex(cyl.base)
            << " w=" << hex(cyl.axis) << " r=" << hex(cyl.radius) << "\n";
-  ro::Request exact;
-  exact.exact_strings = true;
+  const ro::Request exact = ro::test::exact_request();
   const auto a = ro::judge_cylinder(ray, cyl, exact);
   const auto f = ro::judge_cylinder(ray, cyl);
   const auto b = ro::mp::judge_cylinder(ray, cyl, exact);
@@ -45,45 +49,16 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cy
                              [](const auto& x, const auto& y) { RC_ASSERT(x.part == y.part); });
   RC_ASSERT(a.x_exact == b.x_exact);
   RC_ASSERT(a.z_exact == b.z_exact);
-  RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary));
+  RC_TAG(ro::test::decision_tag(b));
 }
 
-template <class T>
-T uniform(T lo, T hi) {
-  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
-}
-
-// A generated case of class `cls`, in double and rounded to float, and its ray moved by
-// up to 4 ULPs in one origin and one direction coordinate.
 void generated(std::string_view cls) {
-  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
-  const auto index = uniform<std::uint64_t>(0, 1u << 20);
-  const auto d = rv::generate_cylinder_case<double>(seed, cls, index);
-  const auto f = rv::generate_cylinder_case<float>(seed, cls, index);
-  expect_agreement(d.ray, d.cylinder);
-  expect_agreement(rg::convert<double>(f.ray), rg::convert<double>(f.cylinder));
-  rg::Ray<double> c = d.ray;
-  const auto i = static_cast<std::size_t>(uniform(0, 3)),
-             j = static_cast<std::size_t>(uniform(0, 3));
-  c.origin[i] = rayrobust::fp::step_ulps(c.origin[i], uniform(-4, 5));
-  c.direction[j] = rayrobust::fp::step_ulps(c.direction[j], uniform(-4, 5));
-  expect_agreement(c, d.cylinder);
-}
-
-double extreme() {
-  if (uniform(0, 8) == 0) return 0.0;
-  const double m =
-      std::ldexp(static_cast<double>(uniform<std::int64_t>(1, std::int64_t{1} << 53)), -53);
-  return (uniform(0, 2) ? -1 : 1) * std::ldexp(m, uniform(-300, 301));
-}
-V extreme_vector() { return {extreme(), extreme(), extreme()}; }
-
-double raw() {
-  for (;;) {
-    const double x = std::bit_cast<double>(
-        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
-    if (std::isfinite(x)) return x;
-  }
+  ro::test::expect_agreement_on_class(
+      cls,
+      [](auto type, auto... at) {
+        return rv::generate_cylinder_case<typename decltype(type)::type>(at...);
+      },
+      [](const auto& c) { return c.cylinder; }, expect_agreement);
 }
 
 }  // namespace
@@ -102,7 +77,7 @@ RC_GTEST_PROP(CylinderOracleAgreement, ExtremeMagnitudes, ()) {
 }
 
 RC_GTEST_PROP(CylinderOracleAgreement, RawFiniteBitPatterns, ()) {
-  const V p{raw(), raw(), raw()};
-  const V a = uniform(0, 2) == 0 ? p : V{raw(), raw(), raw()};  // origin on the base, sometimes
-  expect_agreement({p, {raw(), raw(), raw()}}, {a, {raw(), raw(), raw()}, raw()});
+  const V p = raw_finite_vector();
+  const V a = uniform(0, 2) == 0 ? p : raw_finite_vector();  // origin on the base, sometimes
+  expect_agreement({p, raw_finite_vector()}, {a, raw_finite_vector(), raw_finite()});
 }

@@ -29,6 +29,11 @@ namespace rv = rayrobust::verify;
 namespace {
 
 using rayrobust::test::hex;
+using ro::test::pow2;
+using ro::test::raw_finite;
+using ro::test::raw_finite_vector;
+using ro::test::uniform;
+using ro::test::with_random_sign;
 using V = rg::Vec3<double>;
 
 struct Case {
@@ -42,8 +47,7 @@ void expect_agreement(const Case& k) {
            << "\n";
   const rg::Ray<double> ray{k.p, k.u};
   const rg::Plane<double> plane{k.n, k.d};
-  ro::Request exact;
-  exact.exact_strings = true;
+  const ro::Request exact = ro::test::exact_request();
   for (const auto semantics : {ro::PlaneSemantics::ray, ro::PlaneSemantics::line}) {
     const auto a = ro::judge_plane(ray, plane, semantics, exact);
     const auto f = ro::judge_plane(ray, plane, semantics);
@@ -56,12 +60,6 @@ void expect_agreement(const Case& k) {
   }
 }
 
-template <class T>
-T uniform(T lo, T hi) {
-  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
-}
-double p2(int k) { return std::ldexp(1.0, k); }
-double signed_(double x) { return *rc::gen::element(0, 1) ? -x : x; }
 // A short dyadic: few mantissa bits, so sums of products stay exact in double.
 double short_dyadic() { return static_cast<double>(uniform(-64, 65)) / 16; }
 V short_vector() { return {short_dyadic(), short_dyadic(), short_dyadic()}; }
@@ -101,10 +99,10 @@ Case exact_case() {
   k.n = short_vector();
   k.p = short_vector();
   k.u = cross(k.n, short_vector());
-  if (*rc::gen::element(0, 1)) k.u = k.u + signed_(p2(-uniform(0, 61))) * k.n;
+  if (*rc::gen::element(0, 1)) k.u = k.u + with_random_sign(pow2(-uniform(0, 61))) * k.n;
   k.d = dot(k.p, k.n);
-  if (*rc::gen::element(0, 1)) k.d += signed_(p2(-uniform(0, 61)));
-  const double scale = p2(*rc::gen::element(0, 0, 3, -3, 200, -200, 500, -500));
+  if (*rc::gen::element(0, 1)) k.d += with_random_sign(pow2(-uniform(0, 61)));
+  const double scale = pow2(*rc::gen::element(0, 0, 3, -3, 200, -200, 500, -500));
   k.p = scale * k.p;
   k.d *= scale;  // n unscaled: x.n = d scales with x
   return k;
@@ -112,8 +110,8 @@ Case exact_case() {
 
 double extreme() {
   if (uniform(0, 8) == 0) return 0.0;
-  return signed_(std::ldexp(
-      1.0 + static_cast<double>(uniform<std::int64_t>(0, std::int64_t{1} << 52)) * p2(-52),
+  return with_random_sign(std::ldexp(
+      1.0 + static_cast<double>(uniform<std::int64_t>(0, std::int64_t{1} << 52)) * pow2(-52),
       uniform(-500, 501)));
 }
 Case extreme_case() {
@@ -123,15 +121,8 @@ Case extreme_case() {
           extreme()};
 }
 
-double raw() {
-  for (;;) {
-    const double x = std::bit_cast<double>(
-        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
-    if (std::isfinite(x)) return x;
-  }
-}
 Case raw_case() {
-  Case k{{raw(), raw(), raw()}, {raw(), raw(), raw()}, {raw(), raw(), raw()}, raw()};
+  Case k{raw_finite_vector(), raw_finite_vector(), raw_finite_vector(), raw_finite()};
   if (*rc::gen::element(0, 1)) k.u[uniform(0, 3)] = 0;
   if (*rc::gen::element(0, 1, 2) == 0) k.d = 0;
   return k;

@@ -28,6 +28,8 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
+using ro::test::uniform;
+
 std::string describe(const rg::Ray<double>& r, const rg::Quadric<double>& q) {
   std::string s = "p=(" + rv::hex(r.origin.x) + ", " + rv::hex(r.origin.y) + ", " +
                   rv::hex(r.origin.z) + ") u=(" + rv::hex(r.direction.x) + ", " +
@@ -42,8 +44,7 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Quadric<double>& q) 
     finite = finite && std::isfinite(q[i]);
   RC_PRE(finite);
   RC_LOG() << describe(ray, q) << "\n";
-  ro::Request exact;
-  exact.exact_strings = true;
+  const ro::Request exact = ro::test::exact_request();
   const auto a = ro::judge_quadric(ray, q, exact);
   const auto f = ro::judge_quadric(ray, q);
   const auto b = ro::mp::judge_quadric(ray, q, exact);
@@ -52,12 +53,7 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Quadric<double>& q) 
   RC_ASSERT(a.a_exact == b.a_exact);
   RC_ASSERT(a.b_exact == b.b_exact);
   RC_ASSERT(a.c_exact == b.c_exact);
-  RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary));
-}
-
-template <class T>
-T uniform(T lo, T hi) {
-  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
+  RC_TAG(ro::test::decision_tag(b));
 }
 
 template <class T>

@@ -28,6 +28,11 @@ namespace rg = rayrobust::geom;
 namespace {
 
 using rayrobust::test::hex;
+using ro::test::pow2;
+using ro::test::raw_finite;
+using ro::test::raw_finite_vector;
+using ro::test::uniform;
+using ro::test::with_random_sign;
 using V = rg::Vec3<double>;
 
 struct Case {
@@ -46,8 +51,7 @@ void expect_agreement(const Case& k) {
   RC_PRE(rg::all_finite(k.p) && rg::all_finite(k.u) && rg::all_finite(k.c) && std::isfinite(k.r));
   const rg::Ray<double> ray{k.p, k.u};
   const rg::Sphere<double> sphere{k.c, k.r};
-  ro::Request exact;
-  exact.exact_strings = true;
+  const ro::Request exact = ro::test::exact_request();
   const ro::Request fast;  // the primary's filtered path
   RC_LOG() << describe(k) << "\n";
   const auto a = ro::judge_sphere(ray, sphere, exact);
@@ -64,22 +68,11 @@ void expect_agreement(const Case& k) {
 
 // ---- generators ----------------------------------------------------------------------
 
-double p2(int k) { return std::ldexp(1.0, k); }
-
-// Uniform over [lo, hi) at every RapidCheck size (gen::inRange narrows its range at
-// small sizes, which would starve the far ends: large exponents, large offsets).
-template <class T>
-T uniform(T lo, T hi) {
-  return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
-}
-
 // A double m 2^e with a random mantissa of up to `bits` bits, e in [lo, hi].
 double dyadic(int bits, int lo, int hi) {
   const auto m = uniform<std::int64_t>(1, std::int64_t{1} << bits);
   return std::ldexp(static_cast<double>(m), uniform(lo, hi + 1) - bits);
 }
-
-double signed_(double x) { return *rc::gen::element(0, 1) ? -x : x; }
 
 // Unit-ish magnitudes: small exact grids (exact sums stay exact) and full mantissas.
 double unitish() {
@@ -100,7 +93,7 @@ double small_coordinate() {
     case 1:
       return static_cast<double>(uniform(-8, 9)) / 4;
     default:
-      return signed_(dyadic(53, -4, 4));
+      return with_random_sign(dyadic(53, -4, 4));
   }
 }
 
@@ -122,7 +115,7 @@ std::array<int, 3> random_axes() {
 }
 
 // r (1 + sign 2^-k), rounded to the nearest double (exact while k is small).
-double perturbed(double r, int sign, int k) { return sign == 0 ? r : r * (1 + sign * p2(-k)); }
+double perturbed(double r, int sign, int k) { return sign == 0 ? r : r * (1 + sign * pow2(-k)); }
 
 // Rays aimed at tangency: the line at distance exactly r from the centre, or
 // r (1 +- 2^-k), along an axis or along a Pythagorean direction; starting before or
@@ -132,10 +125,10 @@ Case tangency_case() {
   k.r = unitish();
   const int sign = *rc::gen::element(-1, 0, 0, 1);
   const int bits = uniform(1, 61);
-  const double L = signed_(*rc::gen::element(1.0, 2.0, 0.5, 3.0, 1e3, 1.0 + p2(-30)));
+  const double L = with_random_sign(*rc::gen::element(1.0, 2.0, 0.5, 3.0, 1e3, 1.0 + pow2(-30)));
   const auto axes = random_axes();
   k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
-  const double scale_u = *rc::gen::element(1.0, 2.0, 0.25, 3.0, p2(40), p2(-40), 0.1);
+  const double scale_u = *rc::gen::element(1.0, 2.0, 0.25, 3.0, pow2(40), pow2(-40), 0.1);
   switch (uniform(0, 3)) {
     case 0: {  // along an axis, offset along another
       const V offset = along(axes, 0, perturbed(k.r, sign, bits), 0);
@@ -146,8 +139,8 @@ Case tangency_case() {
     }
     case 1: {  // offset in two axes: |offset|^2 = r^2 (1 - 2^-i)^2 + r^2 4^-j
       const int i = uniform(1, 54), j = uniform(1, 61);
-      const double x = *rc::gen::element(0, 1) ? k.r : k.r - k.r * p2(-i);
-      const V offset = along(axes, 0, x, k.r * p2(-j));
+      const double x = *rc::gen::element(0, 1) ? k.r : k.r - k.r * pow2(-i);
+      const V offset = along(axes, 0, x, k.r * pow2(-j));
       const V dir = along(axes, 0, 0, 1);
       k.u = scale_u * dir;
       k.p = k.c + (offset - L * dir);
@@ -159,7 +152,7 @@ Case tangency_case() {
                             std::array<double, 3>{8, 15, 17}, std::array<double, 3>{20, 21, 29});
       const double m = *rc::gen::element(1.0, 0.5, 3.0, 0.375, 1.0 / 1024);
       k.r = t[2] * m;
-      const double s = sign == 0 ? 1 : 1 + sign * p2(-bits);
+      const double s = sign == 0 ? 1 : 1 + sign * pow2(-bits);
       const V offset = along(axes, -t[1] * m * s, t[0] * m * s, 0);
       const V dir = along(axes, t[0], t[1], 0);
       k.u = scale_u * dir;
@@ -181,14 +174,15 @@ Case surface_case() {
                         std::array<double, 4>{4, 4, 7, 9}, std::array<double, 4>{2, 6, 9, 11},
                         std::array<double, 4>{0, 0, 1, 1});
   const auto axes = random_axes();
-  const double m = p2(*rc::gen::element(0, 0, -1, 3, -30, 200, -200, 500, -500));
-  V v = along(axes, signed_(t[0]) * m, signed_(t[1]) * m, signed_(t[2]) * m);
+  const double m = pow2(*rc::gen::element(0, 0, -1, 3, -30, 200, -200, 500, -500));
+  V v = along(axes, with_random_sign(t[0]) * m, with_random_sign(t[1]) * m,
+              with_random_sign(t[2]) * m);
   k.r = t[3] * m;
   k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : m * V{*rc::gen::element(0.0, 1.0, -2.0, 0.5), 0, 3};
   k.p = k.c + v;
   switch (uniform(0, 4)) {
     case 0:
-      k.u = signed_(1.0) * v;
+      k.u = with_random_sign(1.0) * v;
       break;  // radial, in or out
     case 1:
       k.u = V{-v.y, v.x, 0};
@@ -202,7 +196,8 @@ Case surface_case() {
   }
   if (uniform(0, 3) == 0) {  // one ulp in or out, in one coordinate
     const int i = uniform(0, 3);
-    k.p[i] = std::nextafter(k.p[i], signed_(1.0) * std::numeric_limits<double>::infinity());
+    k.p[i] =
+        std::nextafter(k.p[i], with_random_sign(1.0) * std::numeric_limits<double>::infinity());
   }
   return k;
 }
@@ -216,7 +211,8 @@ Case inside_case() {
                                  [](int x) { return x / 8.0; });
   V off{*frac, *frac, *frac};
   if (*rc::gen::element(0, 1))
-    off = V{signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1)), signed_(dyadic(53, -3, -1))};
+    off = V{with_random_sign(dyadic(53, -3, -1)), with_random_sign(dyadic(53, -3, -1)),
+            with_random_sign(dyadic(53, -3, -1))};
   k.p = k.c + k.r * off;
   k.u = small_vector();
   if (*rc::gen::element(0, 1)) k.u = (k.c - k.p) + k.r * V{*frac, *frac, *frac};
@@ -234,11 +230,12 @@ Case far_case() {
       k.c = along(axes, dist, 0, 0);
       const int sign = *rc::gen::element(-1, 0, 1);
       k.p = along(axes, 0, perturbed(k.r, sign, uniform(1, 61)), 0);
-      k.u = along(axes, signed_(1.0) * *rc::gen::element(1.0, 3.0, 1e-10), 0, 0);
+      k.u = along(axes, with_random_sign(1.0) * *rc::gen::element(1.0, 3.0, 1e-10), 0, 0);
       break;
     }
     case 1: {  // aimed from near the origin at a point about r from the centre
-      k.c = dist * V{signed_(unitish()), signed_(unitish()), signed_(unitish())};
+      k.c = dist * V{with_random_sign(unitish()), with_random_sign(unitish()),
+                     with_random_sign(unitish())};
       k.p = small_vector();
       const auto frac = rc::gen::map(rc::gen::resize(rc::kNominalSize, rc::gen::inRange(-8, 9)),
                                      [](int x) { return x / 8.0; });
@@ -246,7 +243,8 @@ Case far_case() {
       break;
     }
     default: {  // random direction
-      k.c = dist * V{signed_(unitish()), signed_(unitish()), signed_(unitish())};
+      k.c = dist * V{with_random_sign(unitish()), with_random_sign(unitish()),
+                     with_random_sign(unitish())};
       k.p = small_vector();
       k.u = small_vector();
       break;
@@ -259,7 +257,7 @@ Case far_case() {
 // case of another class scaled exactly by 2^s (u by its own 2^t).
 double extreme() {
   if (uniform(0, 8) == 0) return 0.0;
-  return signed_(std::ldexp(dyadic(53, 0, 0), uniform(-500, 501)));
+  return with_random_sign(std::ldexp(dyadic(53, 0, 0), uniform(-500, 501)));
 }
 
 Case extreme_case() {
@@ -285,18 +283,8 @@ Case extreme_case() {
   return k;
 }
 
-// Raw finite bit patterns (subnormals, the extremes of the range); some coordinates
-// shared so that the integers are not all of one scale.
-double raw() {
-  for (;;) {
-    const double x = std::bit_cast<double>(
-        *rc::gen::resize(rc::kNominalSize, rc::gen::arbitrary<std::uint64_t>()));
-    if (std::isfinite(x)) return x;
-  }
-}
-
 Case raw_case() {
-  Case k{{raw(), raw(), raw()}, {raw(), raw(), raw()}, {raw(), raw(), raw()}, raw()};
+  Case k{raw_finite_vector(), raw_finite_vector(), raw_finite_vector(), raw_finite()};
   switch (uniform(0, 4)) {
     case 0:
       k.c = k.p;

@@ -22,8 +22,7 @@ namespace rg = rayrobust::geom;
 namespace {
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tri) {
-  ro::Request exact;
-  exact.exact_strings = true;
+  const ro::Request exact = ro::test::exact_request();
   const ro::Request fast;  // the filtered path of the primary oracle
   const auto a = ro::judge_triangle(ray, tri, exact);
   const auto f = ro::judge_triangle(ray, tri, fast);
