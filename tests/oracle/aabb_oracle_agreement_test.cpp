@@ -26,11 +26,7 @@ namespace {
 using rayrobust::test::hex;
 using ro::BoundaryKind;
 using ro::Decision;
-using ro::test::extreme;
-using ro::test::extreme_vector;
-using ro::test::raw_finite;
-using ro::test::raw_finite_vector;
-using ro::test::uniform;
+using namespace ro::test;  // tests/oracle/agreement.hpp
 using V = rg::Vec3<double>;
 using Box = rg::Aabb<double>;
 

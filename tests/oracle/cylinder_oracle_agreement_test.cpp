@@ -29,11 +29,7 @@ namespace rv = rayrobust::verify;
 namespace {
 
 using rayrobust::test::hex;
-using ro::test::extreme;
-using ro::test::extreme_vector;
-using ro::test::raw_finite;
-using ro::test::raw_finite_vector;
-using ro::test::uniform;
+using namespace ro::test;  // tests/oracle/agreement.hpp
 using V = rg::Vec3<double>;
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cyl) {

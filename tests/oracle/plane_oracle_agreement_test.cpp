@@ -29,11 +29,7 @@ namespace rv = rayrobust::verify;
 namespace {
 
 using rayrobust::test::hex;
-using ro::test::pow2;
-using ro::test::raw_finite;
-using ro::test::raw_finite_vector;
-using ro::test::uniform;
-using ro::test::with_random_sign;
+using namespace ro::test;  // tests/oracle/agreement.hpp
 using V = rg::Vec3<double>;
 
 struct Case {

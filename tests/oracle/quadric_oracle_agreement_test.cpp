@@ -28,7 +28,7 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
-using ro::test::uniform;
+using namespace ro::test;  // tests/oracle/agreement.hpp
 
 std::string describe(const rg::Ray<double>& r, const rg::Quadric<double>& q) {
   std::string s = "p=(" + rv::hex(r.origin.x) + ", " + rv::hex(r.origin.y) + ", " +

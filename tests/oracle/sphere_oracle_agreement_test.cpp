@@ -28,11 +28,7 @@ namespace rg = rayrobust::geom;
 namespace {
 
 using rayrobust::test::hex;
-using ro::test::pow2;
-using ro::test::raw_finite;
-using ro::test::raw_finite_vector;
-using ro::test::uniform;
-using ro::test::with_random_sign;
+using namespace ro::test;  // tests/oracle/agreement.hpp
 using V = rg::Vec3<double>;
 
 struct Case {
