@@ -3,6 +3,7 @@
 // report can show how each kernel's t error grows with distance.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string_view>
 
@@ -13,6 +14,11 @@ inline constexpr int far_origin_decades = 8;
 // Case i of far_origin sits at 10^(1 + i mod 8) sizes from the coordinate origin.
 constexpr int far_origin_decade(std::uint64_t index) {
   return 1 + static_cast<int>(index % far_origin_decades);
+}
+
+// How far case i of far_origin sits from its primitive of the given size.
+inline double far_origin_distance(std::uint64_t index, double size) {
+  return std::pow(10.0, far_origin_decade(index)) * size;
 }
 
 // The stratum of a case (0: none).

@@ -8,15 +8,12 @@
 // the surface occur. Away from that stratum a knife-edge offset is 2^-k sizes, k
 // uniform in 0 .. 60.
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <limits>
-#include <stdexcept>
-#include <string>
 
-#include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/families/aabb.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
-#include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
 namespace {
@@ -41,7 +38,7 @@ V times(const V& a, const V& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
 void symmetry(CounterRng& rng, Blueprint& bp) {
   const auto map = sample::axis_symmetry(rng);
   const V a = map(bp.box.lo), b = map(bp.box.hi);
-  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.ray = map(bp.ray);
   bp.box = {{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)},
             {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}};
 }
@@ -73,9 +70,7 @@ Blueprint generic(CounterRng& rng) {
   const Placed b = random_box(rng);
   const V origin = b.centre() + (b.size * rng.uniform(2, 6)) * unit_vector(rng);
   const V aim = b.centre() + 1.3 * times(b.half(), in_cube(rng));
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  return {{origin, direction}, b.box};
+  return {sample::towards_or_away(rng, origin, aim), b.box};
 }
 
 // Two distinct axes i, j and the third one m.
@@ -185,49 +180,35 @@ Blueprint inside_origin(CounterRng& rng) {
 
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const Placed b = random_box(rng);
-  const double distance = std::pow(10.0, far_origin_decade(index)) * b.size;
-  const V origin = b.centre() + distance * unit_vector(rng);
+  const V origin = sample::far_origin_point(rng, b.centre(), b.size, index);
   const V aim = b.centre() + 1.2 * times(b.half(), in_cube(rng));
-  return {{origin, speed(rng) * (aim - origin)}, b.box};
+  return {sample::towards(rng, origin, aim), b.box};
 }
 
-template <class T>
+template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  constexpr int subnormal_low =
-      std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
-  const int e =
-      rng.chance(0.1)
-          ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
-          : static_cast<int>(rng.integer(-60, 60));
-  const auto scale = [&](const V& v) {
-    return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)};
-  };
-  bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
-  bp.box = {scale(bp.box.lo), scale(bp.box.hi)};
+  const int e = sample::extreme_exponent<T>(rng).exponent;
+  bp.ray = sample::ldexp(bp.ray, e);
+  bp.box = {sample::ldexp(bp.box.lo, e), sample::ldexp(bp.box.hi, e)};
   return bp;
 }
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 6> classes{{
+    {"generic", sample::any_index<generic>},
+    {"grazing", sample::any_index<grazing>},
+    {"parallel_plane", sample::any_index<parallel_plane>},
+    {"inside_origin", sample::any_index<inside_origin>},
+    {"far_origin", far_origin},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+}};
 
 }  // namespace
 
 template <fp::Scalar T>
 AabbCase<T> generate_aabb_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  CounterRng rng(seed, "aabb", cls, index);
-  Blueprint bp;
-  if (cls == "generic")
-    bp = generic(rng);
-  else if (cls == "grazing")
-    bp = grazing(rng);
-  else if (cls == "parallel_plane")
-    bp = parallel_plane(rng);
-  else if (cls == "inside_origin")
-    bp = inside_origin(rng);
-  else if (cls == "far_origin")
-    bp = far_origin(rng, index);
-  else if (cls == "extreme_scale")
-    bp = extreme_scale<T>(rng);
-  else
-    throw std::invalid_argument("unknown aabb class: " + std::string(cls));
+  const Blueprint bp = sample::generate_class(classes<T>, "aabb", seed, "aabb", cls, index);
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.box)};
 }
 

@@ -9,14 +9,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
-#include <stdexcept>
-#include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/families/convex.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
-#include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
 namespace {
@@ -29,7 +26,8 @@ using sample::speed;
 using sample::unit_vector;
 
 V integer_vector(CounterRng& rng, int range) {
-  return {static_cast<double>(rng.integer(-range, range)), static_cast<double>(rng.integer(-range, range)),
+  return {static_cast<double>(rng.integer(-range, range)),
+          static_cast<double>(rng.integer(-range, range)),
           static_cast<double>(rng.integer(-range, range))};
 }
 
@@ -68,9 +66,7 @@ Blueprint generic(CounterRng& rng) {
   random_poly(rng, bp, c, size);
   const V origin = c + (size * rng.uniform(2, 6)) * unit_vector(rng);
   const V aim = c + (1.3 * size) * in_cube(rng);
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  bp.ray = {origin, direction};
+  bp.ray = sample::towards_or_away(rng, origin, aim);
   return bp;
 }
 
@@ -86,16 +82,20 @@ V lattice_poly(CounterRng& rng, Blueprint& bp, int tight) {
   const auto mode = rng.integer(0, 2);
   if (mode == 0) {  // box: the tight faces on distinct axes, then the other four or five
     std::array<int, 3> axes{0, 1, 2};
-    for (int i = 2; i > 0; --i) std::swap(axes[static_cast<std::size_t>(i)], axes[static_cast<std::size_t>(rng.integer(0, i))]);
+    for (int i = 2; i > 0; --i)
+      std::swap(axes[static_cast<std::size_t>(i)],
+                axes[static_cast<std::size_t>(rng.integer(0, i))]);
     std::array<double, 3> sign{rng.sign(), rng.sign(), rng.sign()};
     for (int i = 0; i < tight; ++i) {
       V n{};
-      n[static_cast<std::size_t>(axes[static_cast<std::size_t>(i)])] = sign[static_cast<std::size_t>(i)];
+      n[static_cast<std::size_t>(axes[static_cast<std::size_t>(i)])] =
+          sign[static_cast<std::size_t>(i)];
       add_through_q(n);
     }
     for (int i = 0; i < 3; ++i) {
       V n{};
-      n[static_cast<std::size_t>(axes[static_cast<std::size_t>(i)])] = sign[static_cast<std::size_t>(i)];
+      n[static_cast<std::size_t>(axes[static_cast<std::size_t>(i)])] =
+          sign[static_cast<std::size_t>(i)];
       if (i >= tight) add_beside_q(n);
       add_beside_q(-n);
     }
@@ -119,7 +119,8 @@ V lattice_poly(CounterRng& rng, Blueprint& bp, int tight) {
         for (double z : {-1.0, 1.0}) {
           const V n{x, y, z};
           bool is_tight = false;
-          for (int i = 0; i < tight; ++i) is_tight = is_tight || n == t[static_cast<std::size_t>(i)];
+          for (int i = 0; i < tight; ++i)
+            is_tight = is_tight || n == t[static_cast<std::size_t>(i)];
           if (!is_tight) add_beside_q(n);
         }
   } else {
@@ -167,6 +168,9 @@ Blueprint near_feature(CounterRng& rng, int tight) {
   return bp;
 }
 
+Blueprint near_edge(CounterRng& rng) { return near_feature(rng, 2); }
+Blueprint near_vertex(CounterRng& rng) { return near_feature(rng, 3); }
+
 // A ray along the plane of face 0 through q: exactly in it, exactly parallel off it
 // (the origin moved by 2^-m along the normal, either side), or tilted by 2^-k.
 Blueprint parallel_plane(CounterRng& rng) {
@@ -178,9 +182,11 @@ Blueprint parallel_plane(CounterRng& rng) {
   if (is_zero(w)) w = cross(n, V{n.y + 1, n.z - 1, n.x + 2});
   const double distance = std::ldexp(1.0, static_cast<int>(rng.integer(0, 3)));
   V origin = q - distance * w;
-  if (!rng.chance(0.3)) origin = origin + (rng.sign() * std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)))) * n;
+  if (!rng.chance(0.3))
+    origin = origin + (rng.sign() * std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)))) * n;
   V u = w;
-  if (rng.chance(0.5)) u = u + (rng.sign() * std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)))) * n;
+  if (rng.chance(0.5))
+    u = u + (rng.sign() * std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60)))) * n;
   bp.ray = {origin, speed(rng) * u};
   shuffle_faces(rng, bp);
   return bp;
@@ -211,49 +217,49 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const double size = std::exp2(rng.uniform(-3, 3));
   const V c = (2 * size) * in_cube(rng);
   random_poly(rng, bp, c, size);
-  const V origin = c + (std::pow(10.0, far_origin_decade(index)) * size) * unit_vector(rng);
+  const V origin = sample::far_origin_point(rng, c, size, index);
   const V aim = c + (1.2 * size) * in_cube(rng);
-  bp.ray = {origin, speed(rng) * (aim - origin)};
+  bp.ray = sample::towards(rng, origin, aim);
   return bp;
 }
 
 // Positions (origin, offsets through them) scaled by 2^e, directions by 2^e, normals by
 // 2^m: t is unchanged, so only the arithmetic's range is tested.
-template <class T>
+template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
-  const bool subnormal = rng.chance(0.1);
-  const int e = subnormal ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
-                          : static_cast<int>(rng.integer(-60, 60));
+  const auto [subnormal, e] = sample::extreme_exponent<T>(rng);
   const int m = subnormal ? 0 : static_cast<int>(rng.integer(-20, 20));
-  const auto scale = [](const V& v, int k) { return V{std::ldexp(v.x, k), std::ldexp(v.y, k), std::ldexp(v.z, k)}; };
-  bp.ray = {scale(bp.ray.origin, e), scale(bp.ray.direction, e)};
+  bp.ray = sample::ldexp(bp.ray, e);
   for (std::size_t i = 0; i < bp.poly.count; ++i) {
-    bp.poly.normal[i] = scale(bp.poly.normal[i], m);
+    bp.poly.normal[i] = sample::ldexp(bp.poly.normal[i], m);
     bp.poly.offset[i] = std::ldexp(bp.poly.offset[i], e + m);
   }
   return bp;
 }
 
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
+    {"generic", sample::any_index<generic>},
+    {"parallel_plane", sample::any_index<parallel_plane>},
+    {"near_edge", sample::any_index<near_edge>},
+    {"near_vertex", sample::any_index<near_vertex>},
+    {"inside_origin", sample::any_index<inside_origin>},
+    {"far_origin", far_origin},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+}};
+
 }  // namespace
 
 template <fp::Scalar T>
 ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  CounterRng rng(seed, "convex", cls, index);
-  Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "parallel_plane") bp = parallel_plane(rng);
-  else if (cls == "near_edge") bp = near_feature(rng, 2);
-  else if (cls == "near_vertex") bp = near_feature(rng, 3);
-  else if (cls == "inside_origin") bp = inside_origin(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
-  else throw std::invalid_argument("unknown convex class: " + std::string(cls));
+  const Blueprint bp = sample::generate_class(classes<T>, "convex", seed, "convex", cls, index);
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.poly)};
 }
 
-template ConvexCase<float> generate_convex_case<float>(std::uint64_t, std::string_view, std::uint64_t);
-template ConvexCase<double> generate_convex_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+template ConvexCase<float> generate_convex_case<float>(std::uint64_t, std::string_view,
+                                                       std::uint64_t);
+template ConvexCase<double> generate_convex_case<double>(std::uint64_t, std::string_view,
+                                                         std::uint64_t);
 
 }  // namespace rayrobust::verify

@@ -5,14 +5,13 @@
 // (3, 4) 2^e, origins on lattice points of the surface, under exact symmetries (axis
 // permutations and sign flips), so that exact tangents, rays in a cap's plane, rays
 // through the rim and origins on the surface occur.
+#include <array>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/families/cylinder.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
-#include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
 namespace {
@@ -30,7 +29,7 @@ double p2(int k) { return std::ldexp(1.0, k); }
 // Exact symmetries (axis permutation and sign flips) of the whole case.
 void symmetry(CounterRng& rng, Blueprint& bp) {
   const auto map = sample::axis_symmetry(rng);
-  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.ray = map(bp.ray);
   bp.cylinder = {map(bp.cylinder.base), map(bp.cylinder.axis), bp.cylinder.radius};
 }
 
@@ -56,7 +55,8 @@ Placed random_cylinder(CounterRng& rng) {
   const V axis_unit = unit_vector(rng);
   const V axis = (size * rng.uniform(0.5, 2)) * axis_unit;
   const V base = (2 * size) * in_cube(rng) - 0.5 * axis;
-  return {{base, axis, size * rng.uniform(0.25, 1)}, axis_unit, perpendicular(rng, axis_unit), size};
+  return {
+      {base, axis, size * rng.uniform(0.25, 1)}, axis_unit, perpendicular(rng, axis_unit), size};
 }
 
 Blueprint generic(CounterRng& rng) {
@@ -64,9 +64,7 @@ Blueprint generic(CounterRng& rng) {
   const V origin = c.centre() + (c.size * rng.uniform(2, 6)) * unit_vector(rng);
   const V aim = c.centre() + rng.uniform(-0.7, 0.7) * c.cylinder.axis +
                 (1.3 * c.cylinder.radius) * in_cube(rng);
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  return {{origin, direction}, c.cylinder};
+  return {sample::towards_or_away(rng, origin, aim), c.cylinder};
 }
 
 Blueprint grazing(CounterRng& rng) {
@@ -79,7 +77,8 @@ Blueprint grazing(CounterRng& rng) {
     const double x = rng.chance(0.1) ? 5.0 : 5.0 + side * 5.0 * p2(-k);
     const double z = 8 * rng.uniform(0.1, 0.9);
     const double tilt = rng.chance(0.5) ? 0.0 : short_dyadic(rng, 3, -4);
-    Blueprint bp{{{x * fr.scale, -20 * fr.scale, z * fr.scale}, {0, speed(rng), tilt}}, fr.cylinder()};
+    Blueprint bp{{{x * fr.scale, -20 * fr.scale, z * fr.scale}, {0, speed(rng), tilt}},
+                 fr.cylinder()};
     symmetry(rng, bp);
     return bp;
   }
@@ -104,7 +103,8 @@ Blueprint parallel_plane(CounterRng& rng) {
     const double z0 = mode < 0.4 ? cap : cap + rng.sign() * 8 * p2(-std::min(k, 50));
     const double dz = rng.chance(0.4) ? 0.0 : rng.sign() * p2(-k);
     const double x0 = 0.5 * static_cast<double>(rng.integer(-12, 12));
-    Blueprint bp{{{x0 * fr.scale, -20 * fr.scale, z0 * fr.scale}, {0, speed(rng), dz}}, fr.cylinder()};
+    Blueprint bp{{{x0 * fr.scale, -20 * fr.scale, z0 * fr.scale}, {0, speed(rng), dz}},
+                 fr.cylinder()};
     symmetry(rng, bp);
     return bp;
   }
@@ -114,7 +114,8 @@ Blueprint parallel_plane(CounterRng& rng) {
   const V direction = std::sqrt(1 - sine * sine) * c.across + sine * c.axis_unit;
   const V crossing = c.point(rng.chance(0.5) ? 0.0 : 1.0, c.cylinder.radius * rng.uniform(0, 1.2),
                              perpendicular(rng, c.axis_unit));
-  return {{crossing - (c.size * rng.uniform(2, 6)) * direction, speed(rng) * direction}, c.cylinder};
+  return {{crossing - (c.size * rng.uniform(2, 6)) * direction, speed(rng) * direction},
+          c.cylinder};
 }
 
 Blueprint near_edge(CounterRng& rng) {
@@ -130,14 +131,16 @@ Blueprint near_edge(CounterRng& rng) {
            static_cast<double>(rng.integer(-3, 3))};
     }
     V origin = rim - p2(static_cast<int>(rng.integer(0, 3))) * d;
-    if (rng.chance(0.5)) origin[static_cast<std::size_t>(rng.integer(0, 2))] += rng.sign() * p2(-std::min(k, 48));
+    if (rng.chance(0.5))
+      origin[static_cast<std::size_t>(rng.integer(0, 2))] += rng.sign() * p2(-std::min(k, 48));
     Blueprint bp{{fr.scale * origin, speed(rng) * d}, fr.cylinder()};
     symmetry(rng, bp);
     return bp;
   }
   // General: aimed at a rim point, the origin then moved by 2^-k sizes.
   const Placed c = random_cylinder(rng);
-  const V rim = c.point(rng.chance(0.5) ? 0.0 : 1.0, c.cylinder.radius, perpendicular(rng, c.axis_unit));
+  const V rim =
+      c.point(rng.chance(0.5) ? 0.0 : 1.0, c.cylinder.radius, perpendicular(rng, c.axis_unit));
   const V direction = unit_vector(rng);
   const V origin =
       rim - (c.size * rng.uniform(2, 6)) * direction + (c.size * p2(-k)) * unit_vector(rng);
@@ -149,9 +152,10 @@ Blueprint inside_origin(CounterRng& rng) {
   if (mode < 0.15) {
     // Exactly on the surface: (3, 4, z) on the side, or (x, y, 0 or 8) on a cap.
     const Frame fr = frame(rng);
-    const V on = rng.chance(0.5) ? V{3, 4, static_cast<double>(rng.integer(0, 8))}
-                                 : V{static_cast<double>(rng.integer(-3, 3)),
-                                     static_cast<double>(rng.integer(-3, 3)), rng.chance(0.5) ? 0.0 : 8.0};
+    const V on = rng.chance(0.5)
+                     ? V{3, 4, static_cast<double>(rng.integer(0, 8))}
+                     : V{static_cast<double>(rng.integer(-3, 3)),
+                         static_cast<double>(rng.integer(-3, 3)), rng.chance(0.5) ? 0.0 : 8.0};
     Blueprint bp{{fr.scale * on, speed(rng) * unit_vector(rng)}, fr.cylinder()};
     symmetry(rng, bp);
     return bp;
@@ -160,8 +164,10 @@ Blueprint inside_origin(CounterRng& rng) {
   double axial = rng.uniform(0, 1), radial = rng.uniform(0, 1);
   if (mode < 0.6) {  // near the surface from inside: the side, or a cap
     const double near = 1 - p2(-static_cast<int>(rng.integer(1, 60)));
-    if (rng.chance(0.5)) radial = near;
-    else axial = rng.chance(0.5) ? near : 1 - near;
+    if (rng.chance(0.5))
+      radial = near;
+    else
+      axial = rng.chance(0.5) ? near : 1 - near;
   }
   const V origin = c.point(axial, c.cylinder.radius * radial, perpendicular(rng, c.axis_unit));
   return {{origin, speed(rng) * unit_vector(rng)}, c.cylinder};
@@ -169,43 +175,45 @@ Blueprint inside_origin(CounterRng& rng) {
 
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const Placed c = random_cylinder(rng);
-  const double distance = std::pow(10.0, far_origin_decade(index)) * c.size;
-  const V origin = c.centre() + distance * unit_vector(rng);
+  const V origin = sample::far_origin_point(rng, c.centre(), c.size, index);
   const V aim = c.centre() + rng.uniform(-0.6, 0.6) * c.cylinder.axis +
                 (1.2 * c.cylinder.radius) * in_cube(rng);
-  return {{origin, speed(rng) * (aim - origin)}, c.cylinder};
+  return {sample::towards(rng, origin, aim), c.cylinder};
 }
 
-template <class T>
+template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
-  const int e = rng.chance(0.1) ? static_cast<int>(rng.integer(subnormal_low + 4, std::numeric_limits<T>::min_exponent))
-                                : static_cast<int>(rng.integer(-60, 60));
-  const auto scale = [&](const V& v) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
-  bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
-  bp.cylinder = {scale(bp.cylinder.base), scale(bp.cylinder.axis), std::ldexp(bp.cylinder.radius, e)};
+  const int e = sample::extreme_exponent<T>(rng).exponent;
+  bp.ray = sample::ldexp(bp.ray, e);
+  bp.cylinder = {sample::ldexp(bp.cylinder.base, e), sample::ldexp(bp.cylinder.axis, e),
+                 std::ldexp(bp.cylinder.radius, e)};
   return bp;
 }
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
+    {"generic", sample::any_index<generic>},
+    {"grazing", sample::any_index<grazing>},
+    {"parallel_plane", sample::any_index<parallel_plane>},
+    {"near_edge", sample::any_index<near_edge>},
+    {"inside_origin", sample::any_index<inside_origin>},
+    {"far_origin", far_origin},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+}};
 
 }  // namespace
 
 template <fp::Scalar T>
-CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  CounterRng rng(seed, "cylinder", cls, index);
-  Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "grazing") bp = grazing(rng);
-  else if (cls == "parallel_plane") bp = parallel_plane(rng);
-  else if (cls == "near_edge") bp = near_edge(rng);
-  else if (cls == "inside_origin") bp = inside_origin(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
-  else throw std::invalid_argument("unknown cylinder class: " + std::string(cls));
+CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls,
+                                       std::uint64_t index) {
+  const Blueprint bp = sample::generate_class(classes<T>, "cylinder", seed, "cylinder", cls, index);
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.cylinder)};
 }
 
-template CylinderCase<float> generate_cylinder_case<float>(std::uint64_t, std::string_view, std::uint64_t);
-template CylinderCase<double> generate_cylinder_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+template CylinderCase<float> generate_cylinder_case<float>(std::uint64_t, std::string_view,
+                                                           std::uint64_t);
+template CylinderCase<double> generate_cylinder_case<double>(std::uint64_t, std::string_view,
+                                                             std::uint64_t);
 
 }  // namespace rayrobust::verify

@@ -5,13 +5,11 @@
 // an exact 2^-k component along the normal) so that exactly parallel rays, origins
 // exactly in the plane and sines far below the scalar's rounding occur exactly, also in
 // float.
+#include <array>
 #include <cmath>
-#include <limits>
-#include <stdexcept>
-#include <string>
 
-#include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/families/plane.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 
@@ -51,9 +49,7 @@ Placed random_plane(CounterRng& rng) {
 // From `origin`, towards a point near q (either side of the plane, or on it).
 Blueprint aimed(CounterRng& rng, const Placed& pl, const V& origin) {
   const V aim = pl.q + pl.size * in_cube(rng);
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  return {{origin, direction}, pl.plane()};
+  return {sample::towards_or_away(rng, origin, aim), pl.plane()};
 }
 
 Blueprint generic(CounterRng& rng) {
@@ -65,7 +61,7 @@ Blueprint generic(CounterRng& rng) {
 // preserved, so d is unchanged.
 void symmetry(CounterRng& rng, Blueprint& bp) {
   const auto map = sample::axis_symmetry(rng);
-  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.ray = map(bp.ray);
   bp.plane.normal = map(bp.plane.normal);
 }
 
@@ -103,46 +99,47 @@ Blueprint parallel_plane(CounterRng& rng) {
   return {{origin, speed(rng) * u}, pl.plane()};
 }
 
+// The origin along off_plane, not any unit_vector (so not sample::far_origin_point): a
+// far origin never lies near the plane.
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const Placed pl = random_plane(rng);
-  const double distance = std::pow(10.0, far_origin_decade(index)) * pl.size;
+  const double distance = far_origin_distance(index, pl.size);
   return aimed(rng, pl, pl.q + distance * off_plane(rng, pl.unit_normal));
 }
 
-template <class T>
+template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
   // Space by 2^e, the direction by 2^eu, the normal by 2^en (d by 2^(e + en)): mostly
   // 2^-60 .. 2^60; one case in ten with space and direction in the scalar's subnormals.
-  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
+  const auto [subnormal, e] = sample::extreme_exponent<T>(rng);
   const auto draw = [&] { return static_cast<int>(rng.integer(-60, 60)); };
-  const bool subnormal = rng.chance(0.1);
-  const int e = subnormal ? static_cast<int>(rng.integer(subnormal_low + 4,
-                                                         std::numeric_limits<T>::min_exponent))
-                          : draw();
   const int eu = subnormal ? e : draw(), en = subnormal ? 0 : draw();
-  const auto scale = [](const V& v, int s) { return V{std::ldexp(v.x, s), std::ldexp(v.y, s), std::ldexp(v.z, s)}; };
-  bp.ray = {scale(bp.ray.origin, e), scale(bp.ray.direction, eu)};
-  bp.plane = {scale(bp.plane.normal, en), std::ldexp(bp.plane.offset, e + en)};
+  bp.ray = {sample::ldexp(bp.ray.origin, e), sample::ldexp(bp.ray.direction, eu)};
+  bp.plane = {sample::ldexp(bp.plane.normal, en), std::ldexp(bp.plane.offset, e + en)};
   return bp;
 }
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 4> classes{{
+    {"generic", sample::any_index<generic>},
+    {"parallel_plane", sample::any_index<parallel_plane>},
+    {"far_origin", far_origin},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+}};
 
 }  // namespace
 
 template <fp::Scalar T>
 PlaneCase<T> generate_plane_case(std::string_view family, std::uint64_t seed, std::string_view cls,
                                  std::uint64_t index) {
-  CounterRng rng(seed, family, cls, index);
-  Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "parallel_plane") bp = parallel_plane(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
-  else throw std::invalid_argument("unknown plane class: " + std::string(cls));
+  const Blueprint bp = sample::generate_class(classes<T>, "plane", seed, family, cls, index);
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.plane)};
 }
 
-template PlaneCase<float> generate_plane_case<float>(std::string_view, std::uint64_t, std::string_view, std::uint64_t);
-template PlaneCase<double> generate_plane_case<double>(std::string_view, std::uint64_t, std::string_view, std::uint64_t);
+template PlaneCase<float> generate_plane_case<float>(std::string_view, std::uint64_t,
+                                                     std::string_view, std::uint64_t);
+template PlaneCase<double> generate_plane_case<double>(std::string_view, std::uint64_t,
+                                                       std::string_view, std::uint64_t);
 
 }  // namespace rayrobust::verify

@@ -17,13 +17,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 #include "rayrobust/verify/counter_rng.hpp"
 #include "rayrobust/verify/families/quadric.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
-#include "rayrobust/verify/strata.hpp"
 
 namespace rayrobust::verify {
 namespace {
@@ -75,7 +73,8 @@ Q expand(const Frame& f, const std::array<double, 3>& s, double g, double k) {
     for (std::size_t r = 0; r < 3; ++r)
       for (std::size_t c = 0; c < 3; ++c) m[r][c] += s[i] * f.w[i][r] * f.w[i][c];
   const V& c = f.centre;
-  const V mc{m[0][0] * c.x + m[0][1] * c.y + m[0][2] * c.z, m[1][0] * c.x + m[1][1] * c.y + m[1][2] * c.z,
+  const V mc{m[0][0] * c.x + m[0][1] * c.y + m[0][2] * c.z,
+             m[1][0] * c.x + m[1][1] * c.y + m[1][2] * c.z,
              m[2][0] * c.x + m[2][1] * c.y + m[2][2] * c.z};
   const V lin = V{-2 * mc.x, -2 * mc.y, -2 * mc.z} + g * f.w[2];
   Q q;
@@ -94,13 +93,20 @@ Q expand(const Frame& f, const std::array<double, 3>& s, double g, double k) {
 
 Q shape_quadric(const Frame& f, Shape shape) {
   switch (shape) {
-    case Shape::ellipsoid: return expand(f, {1, 1, 1}, 0, -1);
-    case Shape::hyperboloid_one: return expand(f, {1, 1, -1}, 0, -1);
-    case Shape::hyperboloid_two: return expand(f, {1, -1, -1}, 0, -1);
-    case Shape::cone: return expand(f, {1, 1, -1}, 0, 0);
-    case Shape::paraboloid: return expand(f, {1, 1, 0}, -1, 0);
-    case Shape::cylinder: return expand(f, {1, 1, 0}, 0, -1);
-    case Shape::plane: return expand(f, {0, 0, 0}, 1, 0);
+    case Shape::ellipsoid:
+      return expand(f, {1, 1, 1}, 0, -1);
+    case Shape::hyperboloid_one:
+      return expand(f, {1, 1, -1}, 0, -1);
+    case Shape::hyperboloid_two:
+      return expand(f, {1, -1, -1}, 0, -1);
+    case Shape::cone:
+      return expand(f, {1, 1, -1}, 0, 0);
+    case Shape::paraboloid:
+      return expand(f, {1, 1, 0}, -1, 0);
+    case Shape::cylinder:
+      return expand(f, {1, 1, 0}, 0, -1);
+    case Shape::plane:
+      return expand(f, {0, 0, 0}, 1, 0);
   }
   return {};
 }
@@ -122,9 +128,7 @@ Blueprint generic(CounterRng& rng) {
   rescale(rng, q);
   const V origin = f.to_world(rng.uniform(2, 6) * unit_vector(rng));
   const V aim = f.to_world(1.3 * in_cube(rng));
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  return {{origin, direction}, q};
+  return {sample::towards_or_away(rng, origin, aim), q};
 }
 
 // --- Lattice quadrics, exactly ---------------------------------------------------------
@@ -153,10 +157,7 @@ V integer_offset(CounterRng& rng) {
 void lattice_symmetry(CounterRng& rng, Blueprint& bp) {
   const auto sym = sample::axis_symmetry(rng);
   const int e = static_cast<int>(rng.integer(-4, 4));
-  const auto map = [&](const V& v) {
-    const V m = sym(v);
-    return V{std::ldexp(m.x, e), std::ldexp(m.y, e), std::ldexp(m.z, e)};
-  };
+  const auto map = [&](const V& v) { return sample::ldexp(sym(v), e); };
   const Q q = bp.quadric;
   // Quadratic coefficients follow the permutation only (a sign flip squares away),
   // linear ones the whole symmetry.
@@ -174,7 +175,9 @@ void lattice_symmetry(CounterRng& rng, Blueprint& bp) {
   bp = {{map(bp.ray.origin), map(bp.ray.direction)}, out};
 }
 
-double small_int(CounterRng& rng, int lo, int hi) { return static_cast<double>(rng.integer(lo, hi)); }
+double small_int(CounterRng& rng, int lo, int hi) {
+  return static_cast<double>(rng.integer(lo, hi));
+}
 
 Blueprint grazing(CounterRng& rng) {
   const int k = static_cast<int>(rng.integer(0, 60));
@@ -188,7 +191,8 @@ Blueprint grazing(CounterRng& rng) {
     const double x0 = small_int(rng, 1, 8), y0 = small_int(rng, 1, 8);
     const double y = rng.chance(0.1) ? y0 : y0 + side * std::ldexp(1.0, -k);
     const V o = integer_offset(rng);
-    Blueprint bp{{o + V{x0, y, -40}, {0, 0, speed(rng)}}, axis_quadric(A, B, C, A * x0 * x0 + B * y0 * y0, o)};
+    Blueprint bp{{o + V{x0, y, -40}, {0, 0, speed(rng)}},
+                 axis_quadric(A, B, C, A * x0 * x0 + B * y0 * y0, o)};
     lattice_symmetry(rng, bp);
     return bp;
   }
@@ -219,8 +223,8 @@ Blueprint inside_origin(CounterRng& rng) {
   Q q = shape_quadric(f, Shape::ellipsoid);
   rescale(rng, q);
   // Near the surface from inside (1 - 2^-k of the way out) or anywhere inside.
-  const double rho = mode < 0.6 ? 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60)))
-                                : rng.uniform(0, 1);
+  const double rho =
+      mode < 0.6 ? 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60))) : rng.uniform(0, 1);
   return {{f.to_world(rho * unit_vector(rng)), speed(rng) * f.direction_to_world(unit_vector(rng))},
           q};
 }
@@ -230,12 +234,15 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   Q q = shape_quadric(f, random_shape(rng));
   rescale(rng, q);
   const double size = *std::max_element(f.radius.begin(), f.radius.end());
-  const V origin = f.centre + (std::pow(10.0, far_origin_decade(index)) * size) * unit_vector(rng);
+  const V origin = sample::far_origin_point(rng, f.centre, size, index);
   const V aim = f.to_world(1.2 * in_cube(rng));
-  return {{origin, speed(rng) * (aim - origin)}, q};
+  return {sample::towards(rng, origin, aim), q};
 }
 
-template <class T>
+// Not sample::extreme_exponent: a quadric's points and coefficients scale apart (x -> 2^e x
+// takes a quadratic coefficient to 2^-2e), so its subnormal cases shift the coefficients,
+// from 8 binades above the lowest subnormal, and its other cases draw two exponents.
+template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
   Q& q = bp.quadric;
@@ -253,8 +260,7 @@ Blueprint extreme_scale(CounterRng& rng) {
   // kept within 2^+-100 (float has 2^+-126) of the original.
   const int e = static_cast<int>(rng.integer(-60, 60));
   const int g = std::clamp(static_cast<int>(rng.integer(-60, 60)), -100 + 2 * e, 100 + 2 * e);
-  const auto scale = [&](const V& v) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
-  bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
+  bp.ray = sample::ldexp(bp.ray, e);
   for (std::size_t i = 0; i < 6; ++i) q[i] = std::ldexp(q[i], g - 2 * e);
   for (std::size_t i = 6; i < 9; ++i) q[i] = std::ldexp(q[i], g - e);
   q.K = std::ldexp(q.K, g);
@@ -288,8 +294,8 @@ Blueprint degenerate(CounterRng& rng) {
     // The cylinder A x^2 + B y^2 = K' along z: a == b == 0; the origin on a lattice
     // point of it (the ray lies in the surface) or not (f constant, nonzero).
     const double A = small_int(rng, 1, 8), B = small_int(rng, 1, 8);
-    const double k_prime = rng.chance(0.5) ? A * start.x * start.x + B * start.y * start.y
-                                           : small_int(rng, 1, 200);
+    const double k_prime =
+        rng.chance(0.5) ? A * start.x * start.x + B * start.y * start.y : small_int(rng, 1, 200);
     bp = {{o + start, {0, 0, speed(rng)}}, axis_quadric(A, B, 0, k_prime, o)};
   } else {
     // The cone x^2 + y^2 = z^2 along its generator (3, 4, 5): a == 0; b == 0 too when
@@ -303,23 +309,28 @@ Blueprint degenerate(CounterRng& rng) {
   return bp;
 }
 
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 6> classes{{
+    {"generic", sample::any_index<generic>},
+    {"grazing", sample::any_index<grazing>},
+    {"inside_origin", sample::any_index<inside_origin>},
+    {"far_origin", far_origin},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"degenerate", sample::any_index<degenerate>},
+}};
+
 }  // namespace
 
 template <fp::Scalar T>
-QuadricCase<T> generate_quadric_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  CounterRng rng(seed, "quadric", cls, index);
-  Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "grazing") bp = grazing(rng);
-  else if (cls == "inside_origin") bp = inside_origin(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
-  else if (cls == "degenerate") bp = degenerate(rng);
-  else throw std::invalid_argument("unknown quadric class: " + std::string(cls));
+QuadricCase<T> generate_quadric_case(std::uint64_t seed, std::string_view cls,
+                                     std::uint64_t index) {
+  const Blueprint bp = sample::generate_class(classes<T>, "quadric", seed, "quadric", cls, index);
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.quadric)};
 }
 
-template QuadricCase<float> generate_quadric_case<float>(std::uint64_t, std::string_view, std::uint64_t);
-template QuadricCase<double> generate_quadric_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+template QuadricCase<float> generate_quadric_case<float>(std::uint64_t, std::string_view,
+                                                         std::uint64_t);
+template QuadricCase<double> generate_quadric_case<double>(std::uint64_t, std::string_view,
+                                                           std::uint64_t);
 
 }  // namespace rayrobust::verify

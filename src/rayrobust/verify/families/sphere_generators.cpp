@@ -3,14 +3,12 @@
 // cases from an exact stratum (dyadic radii, Pythagorean lattice points on the
 // sphere, axis rays) so that exact tangents and origins exactly on the surface
 // occur, and margins far below the scalar's rounding on the outer side.
+#include <array>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
-#include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/families/sphere.hpp"
-#include "rayrobust/verify/strata.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
 namespace {
@@ -26,7 +24,7 @@ using sample::unit_vector;
 // Exact symmetries (axis permutation and sign flips) of the whole case.
 void symmetry(CounterRng& rng, Blueprint& bp) {
   const auto map = sample::axis_symmetry(rng);
-  bp.ray = {map(bp.ray.origin), map(bp.ray.direction)};
+  bp.ray = map(bp.ray);
   bp.sphere.centre = map(bp.sphere.centre);
 }
 
@@ -43,9 +41,7 @@ Blueprint generic(CounterRng& rng) {
   const auto [c, r] = random_sphere(rng);
   const V origin = c + (r * rng.uniform(2, 6)) * unit_vector(rng);
   const V aim = c + (1.3 * r) * in_cube(rng);
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  return {{origin, direction}, {c, r}};
+  return {sample::towards_or_away(rng, origin, aim), {c, r}};
 }
 
 Blueprint grazing(CounterRng& rng) {
@@ -81,49 +77,47 @@ Blueprint inside_origin(CounterRng& rng) {
   }
   const auto [c, r] = random_sphere(rng);
   // Near the surface from inside (1 - 2^-k of the radius) or anywhere inside.
-  const double rho = mode < 0.6 ? 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60)))
-                                : rng.uniform(0, 1);
+  const double rho =
+      mode < 0.6 ? 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60))) : rng.uniform(0, 1);
   return {{c + (r * rho) * unit_vector(rng), speed(rng) * unit_vector(rng)}, {c, r}};
 }
 
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const auto [c, r] = random_sphere(rng);
-  const double distance = std::pow(10.0, far_origin_decade(index)) * r;
-  const V origin = c + distance * unit_vector(rng);
+  const V origin = sample::far_origin_point(rng, c, r, index);
   const V aim = c + (1.2 * r) * in_cube(rng);
-  return {{origin, speed(rng) * (aim - origin)}, {c, r}};
+  return {sample::towards(rng, origin, aim), {c, r}};
 }
 
-template <class T>
+template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  // Mostly 2^-60 .. 2^60; one case in ten into the scalar's subnormal range.
-  constexpr int subnormal_low = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits;
-  const int e = rng.chance(0.1) ? static_cast<int>(rng.integer(subnormal_low + 4,
-                                                               std::numeric_limits<T>::min_exponent))
-                                : static_cast<int>(rng.integer(-60, 60));
-  const auto scale = [&](const V& v) { return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)}; };
-  bp.ray = {scale(bp.ray.origin), scale(bp.ray.direction)};
-  bp.sphere = {scale(bp.sphere.centre), std::ldexp(bp.sphere.radius, e)};
+  const int e = sample::extreme_exponent<T>(rng).exponent;
+  bp.ray = sample::ldexp(bp.ray, e);
+  bp.sphere = {sample::ldexp(bp.sphere.centre, e), std::ldexp(bp.sphere.radius, e)};
   return bp;
 }
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 5> classes{{
+    {"generic", sample::any_index<generic>},
+    {"grazing", sample::any_index<grazing>},
+    {"inside_origin", sample::any_index<inside_origin>},
+    {"far_origin", far_origin},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+}};
 
 }  // namespace
 
 template <fp::Scalar T>
 SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  CounterRng rng(seed, "sphere", cls, index);
-  Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "grazing") bp = grazing(rng);
-  else if (cls == "inside_origin") bp = inside_origin(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "extreme_scale") bp = extreme_scale<T>(rng);
-  else throw std::invalid_argument("unknown sphere class: " + std::string(cls));
+  const Blueprint bp = sample::generate_class(classes<T>, "sphere", seed, "sphere", cls, index);
   return {geom::convert<T>(bp.ray), geom::convert<T>(bp.sphere)};
 }
 
-template SphereCase<float> generate_sphere_case<float>(std::uint64_t, std::string_view, std::uint64_t);
-template SphereCase<double> generate_sphere_case<double>(std::uint64_t, std::string_view, std::uint64_t);
+template SphereCase<float> generate_sphere_case<float>(std::uint64_t, std::string_view,
+                                                       std::uint64_t);
+template SphereCase<double> generate_sphere_case<double>(std::uint64_t, std::string_view,
+                                                         std::uint64_t);
 
 }  // namespace rayrobust::verify

@@ -9,15 +9,14 @@
 // represented exactly even in float. The other half is *general*: arbitrary
 // orientations, rounded, as a renderer would see them.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include "rayrobust/geom/vec3.hpp"
-#include "rayrobust/verify/adversarial.hpp"
-#include "rayrobust/verify/sample/sample.hpp"
-#include "rayrobust/verify/strata.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
+#include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
 namespace {
@@ -77,9 +76,7 @@ geom::Ray<double> axis_ray(CounterRng& rng, double dx, double dy, int range) {
 // A ray from a random point around `aim` towards it (or, rarely, away from it).
 geom::Ray<double> ray_towards(CounterRng& rng, const V& aim, const V& from_dir, double size) {
   const V origin = aim + (size * rng.uniform(0.5, 4)) * from_dir;
-  V direction = speed(rng) * (aim - origin);
-  if (rng.chance(0.1)) direction = -direction;
-  return {origin, direction};
+  return sample::towards_or_away(rng, origin, aim);
 }
 
 // Projected (xy) orientation of a lattice triangle: the exact stratum needs the
@@ -196,7 +193,7 @@ Blueprint parallel_plane(CounterRng& rng) {
     const V run{double(rng.integer(-16, 16)), double(rng.integer(-16, 16)), 0};
     const V reach = (run.x == 0 && run.y == 0) ? V{16, 1, 0} : run;
     const double h = mode < 0.1 ? 0.0 : tilt * 16;  // 0: the origin is in the plane
-    const double dz = mode < 0.2 ? 0.0 : -h;         // 0: exactly parallel
+    const double dz = mode < 0.2 ? 0.0 : -h;        // 0: exactly parallel
     bp.ray = {{aim.x - reach.x, aim.y - reach.y, h}, {reach.x, reach.y, dz}};
     apply_symmetry(rng, bp);
     return bp;
@@ -220,10 +217,10 @@ Blueprint parallel_plane(CounterRng& rng) {
 Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   Blueprint bp = generic(rng);
   const auto& t = bp.triangles[0];
-  const double size = std::sqrt(std::max({dot(t.v1 - t.v0, t.v1 - t.v0),
-                                          dot(t.v2 - t.v1, t.v2 - t.v1),
-                                          dot(t.v0 - t.v2, t.v0 - t.v2)}));
-  const V shift = (std::pow(10.0, far_origin_decade(index)) * size) * unit_vector(rng);
+  const double size =
+      std::sqrt(std::max({dot(t.v1 - t.v0, t.v1 - t.v0), dot(t.v2 - t.v1, t.v2 - t.v1),
+                          dot(t.v0 - t.v2, t.v0 - t.v2)}));
+  const V shift = sample::far_origin_offset(rng, size, index);
   bp.ray.origin = bp.ray.origin + shift;
   bp.triangles[0] = {t.v0 + shift, t.v1 + shift, t.v2 + shift};
   return bp;
@@ -252,7 +249,9 @@ Blueprint shared_edge(CounterRng& rng) {
   const double size = std::exp2(rng.uniform(-3, 3));
   const auto f = random_frame(rng);
   const V centre = size * in_cube(rng);
-  const auto local = [&](double x, double y, double z) { return centre + size * in_frame(f, x, y, z); };
+  const auto local = [&](double x, double y, double z) {
+    return centre + size * in_frame(f, x, y, z);
+  };
   const V a = local(-rng.uniform(0.3, 1), 0, 0), b = local(rng.uniform(0.3, 1), 0, 0);
   const V c = local(rng.uniform(-1, 1), rng.uniform(0.3, 1), rng.uniform(-0.7, 0.7));
   const V d = local(rng.uniform(-1, 1), -rng.uniform(0.3, 1), rng.uniform(-0.7, 0.7));
@@ -273,10 +272,12 @@ Blueprint shared_vertex(CounterRng& rng) {
   std::array<V, max_mesh_triangles> rim;
   const double phase = rng.uniform(0, 2 * std::numbers::pi);
   for (std::size_t i = 0; i < n; ++i) {
-    const double angle = phase + 2 * std::numbers::pi * (double(i) + rng.uniform(-0.2, 0.2)) / double(n);
+    const double angle =
+        phase + 2 * std::numbers::pi * (double(i) + rng.uniform(-0.2, 0.2)) / double(n);
     const double radius = rng.uniform(0.5, 1), height = rng.uniform(-0.6, 0.6);
     rim[i] = {radius * std::cos(angle), radius * std::sin(angle), height};
-    if (exact) rim[i] = {std::round(12 * rim[i].x), std::round(12 * rim[i].y), std::round(12 * rim[i].z)};
+    if (exact)
+      rim[i] = {std::round(12 * rim[i].x), std::round(12 * rim[i].y), std::round(12 * rim[i].z)};
   }
   if (exact) {
     for (std::size_t i = 0; i < n; ++i) bp.triangles[i] = {V{}, rim[i], rim[(i + 1) % n]};
@@ -297,6 +298,16 @@ Blueprint shared_vertex(CounterRng& rng) {
   return bp;
 }
 
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
+    {"generic", sample::any_index<generic>},
+    {"near_edge", sample::any_index<near_edge>},
+    {"near_vertex", sample::any_index<near_vertex>},
+    {"parallel_plane", sample::any_index<parallel_plane>},
+    {"far_origin", far_origin},
+    {"shared_edge", sample::any_index<shared_edge>},
+    {"shared_vertex", sample::any_index<shared_vertex>},
+}};
+
 }  // namespace
 
 bool is_triangle_class(std::string_view name) {
@@ -308,16 +319,7 @@ bool is_triangle_class(std::string_view name) {
 template <fp::Scalar T>
 TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
                                        std::uint64_t index) {
-  CounterRng rng(seed, "triangle", cls, index);
-  Blueprint bp;
-  if (cls == "generic") bp = generic(rng);
-  else if (cls == "near_edge") bp = near_edge(rng);
-  else if (cls == "near_vertex") bp = near_vertex(rng);
-  else if (cls == "parallel_plane") bp = parallel_plane(rng);
-  else if (cls == "far_origin") bp = far_origin(rng, index);
-  else if (cls == "shared_edge") bp = shared_edge(rng);
-  else if (cls == "shared_vertex") bp = shared_vertex(rng);
-  else throw std::invalid_argument("unknown triangle class: " + std::string(cls));
+  const Blueprint bp = sample::generate_class(classes, "triangle", seed, "triangle", cls, index);
   TriangleCase<T> out;
   out.ray = geom::convert<T>(bp.ray);
   out.count = bp.count;

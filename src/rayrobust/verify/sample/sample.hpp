@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "rayrobust/geom/ray.hpp"
 #include "rayrobust/geom/vec3.hpp"
 #include "rayrobust/verify/counter_rng.hpp"
 
@@ -87,6 +88,30 @@ inline double speed(CounterRng& rng) {
   return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3)));
 }
 
+// A ray from `origin` towards `aim`, its direction aim - origin times a speed. Draws: one
+// speed.
+inline geom::Ray<double> towards(CounterRng& rng, const V& origin, const V& aim) {
+  return {origin, speed(rng) * (aim - origin)};
+}
+
+// A towards ray, reversed one time in ten (the aimed-at primitive behind the origin).
+// Draws: one speed, then one chance.
+inline geom::Ray<double> towards_or_away(CounterRng& rng, const V& origin, const V& aim) {
+  geom::Ray<double> ray = towards(rng, origin, aim);
+  if (rng.chance(0.1)) ray.direction = -ray.direction;
+  return ray;
+}
+
+// v times 2^e, exactly unless it leaves the range of double.
+inline V ldexp(const V& v, int e) {
+  return {std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)};
+}
+
+// The ray with origin and direction times 2^e: the same t, in another range of magnitudes.
+inline geom::Ray<double> ldexp(const geom::Ray<double>& r, int e) {
+  return {ldexp(r.origin, e), ldexp(r.direction, e)};
+}
+
 // An exact symmetry of space: a permutation of the axes, then sign flips. It maps
 // dyadic coordinates to dyadic coordinates, so it keeps an exact case exact while it
 // removes the axis bias of lattice strata.
@@ -95,6 +120,9 @@ struct AxisSymmetry {
   V sign;
   V operator()(const V& v) const {
     return {sign.x * v[perm[0]], sign.y * v[perm[1]], sign.z * v[perm[2]]};
+  }
+  geom::Ray<double> operator()(const geom::Ray<double>& r) const {
+    return {(*this)(r.origin), (*this)(r.direction)};
   }
 };
 

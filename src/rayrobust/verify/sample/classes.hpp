@@ -1,0 +1,86 @@
+// A family's case classes, written once for every family: the table of (class name,
+// generator) with its dispatch, and the recipes that several families share for a class
+// (far_origin: the primitive seen from 10^1 .. 10^8 sizes; extreme_scale: a generic case
+// scaled by a power of two, down to the scalar's subnormals). A family's generators file
+// keeps only its own geometry.
+//
+// The draws contract of sample.hpp holds here too: each function documents its draws, in
+// order, and must never change them (case i of a campaign is a pure function of seed,
+// family, class and i).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "rayrobust/fp/fp.hpp"
+#include "rayrobust/verify/counter_rng.hpp"
+#include "rayrobust/verify/sample/sample.hpp"
+#include "rayrobust/verify/strata.hpp"
+
+namespace rayrobust::verify::sample {
+
+// A class's generator: the double blueprint of case `index`, from the case's own rng.
+// Only far_origin reads the index (its stratum, strata.hpp).
+template <class Blueprint>
+struct ClassGenerator {
+  std::string_view name;
+  Blueprint (*generate)(CounterRng& rng, std::uint64_t index);
+};
+
+// A generator that does not read the index, as a table entry.
+template <auto generate>
+auto any_index(CounterRng& rng, std::uint64_t) {
+  return generate(rng);
+}
+
+// Case `index` of the class `cls`, from the rng keyed by (seed, family, cls, index) and
+// nothing else, so any case can be regenerated alone. `kind` names the primitive in the
+// error on an unknown class (the plane and line-plane families share the kind "plane").
+template <class Blueprint, std::size_t N>
+Blueprint generate_class(const std::array<ClassGenerator<Blueprint>, N>& classes,
+                         std::string_view kind, std::uint64_t seed, std::string_view family,
+                         std::string_view cls, std::uint64_t index) {
+  for (const auto& c : classes) {
+    if (c.name != cls) continue;
+    CounterRng rng(seed, family, cls, index);
+    return c.generate(rng, index);
+  }
+  throw std::invalid_argument("unknown " + std::string(kind) + " class: " + std::string(cls));
+}
+
+// far_origin: a unit_vector times the case's far_origin_distance (10^d sizes, d its
+// decade), so each kernel's t error can be read per distance. Draws: one unit_vector.
+inline V far_origin_offset(CounterRng& rng, double size, std::uint64_t index) {
+  return far_origin_distance(index, size) * unit_vector(rng);
+}
+
+// A far_origin origin: `centre` moved by a far_origin_offset. Draws: one unit_vector.
+inline V far_origin_point(CounterRng& rng, const V& centre, double size, std::uint64_t index) {
+  return centre + far_origin_offset(rng, size, index);
+}
+
+// The power of two that scales an extreme_scale case: mostly 2^-60 .. 2^60; one case in
+// ten into the subnormal range of T (from 4 binades above its lowest subnormal to its
+// smallest normal), where the family may also leave its other exponents at 0. Draws: one
+// chance (subnormal), then one integer (the exponent). The quadric draws its own (its
+// coefficients, not its points, go subnormal, from 8 binades above the lowest).
+struct ExtremeExponent {
+  bool subnormal;
+  int exponent;
+};
+template <fp::Scalar T>
+ExtremeExponent extreme_exponent(CounterRng& rng) {
+  constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
+  constexpr int subnormal_low = min_exponent - std::numeric_limits<T>::digits;
+  const bool subnormal = rng.chance(0.1);
+  const int exponent = subnormal ? static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))
+                                 : static_cast<int>(rng.integer(-60, 60));
+  return {subnormal, exponent};
+}
+
+}  // namespace rayrobust::verify::sample
