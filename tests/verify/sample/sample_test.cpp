@@ -1,6 +1,7 @@
-// The sampling module's contracts (src/rayrobust/verify/sample/sample.hpp): what each
-// function returns, and the draws it makes, since the campaign's cases are defined by
-// them: a function that drew once more would renumber every case after it.
+// The sampling module's contracts (src/rayrobust/verify/sample/sample.hpp, and the class
+// recipes of classes.hpp): what each function returns, and the draws it makes, since the
+// campaign's cases are defined by them: a function that drew once more would renumber
+// every case after it.
 #include "rayrobust/verify/sample/sample.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "rayrobust/verify/sample/classes.hpp"
 
 namespace rv = rayrobust::verify;
 namespace rs = rayrobust::verify::sample;
@@ -154,4 +160,106 @@ TEST(Sample, FirstDrawsOfSeedOneArePinned) {
   EXPECT_EQ(sym(V{1, 2, 3}), (V{-2, 1, 3}));
   EXPECT_EQ(s, 8.0);
   EXPECT_EQ(after, 10487025195207029074ull);
+}
+
+// towards: the direction aim - origin times one speed; towards_or_away then reverses it
+// on one chance(0.1), and draws nothing else.
+RC_GTEST_PROP(Sample, TowardsDrawsASpeedAndTowardsOrAwayOneChanceMore, ()) {
+  auto rng = any_rng();
+  const V origin = rs::in_cube(rng), aim = rs::in_cube(rng);
+  auto ref = rng;
+  const auto ray = rs::towards(rng, origin, aim);
+  RC_ASSERT(ray.origin == origin);
+  RC_ASSERT(ray.direction == rs::speed(ref) * (aim - origin));
+  RC_ASSERT(draws_between(ref, rng) == 0);
+  const auto either = rs::towards_or_away(rng, origin, aim);
+  const V forward = rs::speed(ref) * (aim - origin);
+  RC_ASSERT(either.direction == (ref.chance(0.1) ? -forward : forward));
+  RC_ASSERT(draws_between(ref, rng) == 0);
+}
+
+// ldexp scales by a power of two exactly (and back), a ray's origin and direction alike;
+// an axis symmetry maps a ray's origin and direction.
+RC_GTEST_PROP(Sample, LdexpAndSymmetryOfARayActOnBothItsVectors, ()) {
+  auto rng = any_rng();
+  const rayrobust::geom::Ray<double> ray{rs::in_cube(rng), rs::in_cube(rng)};
+  const int e = *rc::gen::inRange(-100, 101);
+  const auto scaled = rs::ldexp(ray, e);
+  for (std::size_t i = 0; i < 3; ++i) {
+    RC_ASSERT(scaled.origin[i] == std::ldexp(ray.origin[i], e));
+    RC_ASSERT(scaled.direction[i] == std::ldexp(ray.direction[i], e));
+  }
+  RC_ASSERT(rs::ldexp(scaled, -e) == ray);
+  const auto sym = rs::axis_symmetry(rng);
+  RC_ASSERT(sym(ray) == (rayrobust::geom::Ray<double>{sym(ray.origin), sym(ray.direction)}));
+}
+
+namespace {
+
+std::uint64_t first_draw(rv::CounterRng& rng) { return rng.next(); }
+std::uint64_t index_then_draw(rv::CounterRng& rng, std::uint64_t index) {
+  return index * 1000 + rng.next() % 1000;
+}
+constexpr std::array<rs::ClassGenerator<std::uint64_t>, 2> test_classes{{
+    {"first", rs::any_index<first_draw>},
+    {"indexed", index_then_draw},
+}};
+
+}  // namespace
+
+// generate_class runs the named class's generator on the rng of (seed, family, class,
+// index), and the index reaches the generators that read it.
+RC_GTEST_PROP(Sample, GenerateClassKeysTheRngBySeedFamilyClassAndIndex, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto index = *rc::gen::inRange<std::uint64_t>(0, 1000000);
+  RC_ASSERT(rs::generate_class(test_classes, "kind", seed, "family", "first", index) ==
+            rv::CounterRng(seed, "family", "first", index).next());
+  RC_ASSERT(rs::generate_class(test_classes, "kind", seed, "family", "indexed", index) ==
+            index * 1000 + rv::CounterRng(seed, "family", "indexed", index).next() % 1000);
+}
+
+TEST(Sample, GenerateClassRejectsAnUnknownClassByItsKind) {
+  try {
+    rs::generate_class(test_classes, "plane", 1, "line_plane", "nosuch", 0);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown plane class: nosuch");
+  }
+}
+
+// far_origin: one unit_vector times 10^(1 + index mod 8) sizes.
+RC_GTEST_PROP(Sample, FarOriginOffsetIsAUnitVectorAtTheCasesDecade, ()) {
+  auto rng = any_rng();
+  auto ref = rng;
+  const double size = std::exp2(*rc::gen::inRange(-3, 4));
+  const auto index = *rc::gen::inRange<std::uint64_t>(0, 100);
+  const V offset = rs::far_origin_offset(rng, size, index);
+  RC_ASSERT(offset == (std::pow(10.0, 1 + double(index % 8)) * size) * rs::unit_vector(ref));
+  RC_ASSERT(draws_between(ref, rng) == 0);
+  const V centre = rs::in_cube(rng);
+  ref = rng;
+  RC_ASSERT(rs::far_origin_point(rng, centre, size, index) ==
+            centre + rs::far_origin_offset(ref, size, index));
+}
+
+// extreme_scale's exponent: one chance, then one integer; in the subnormal range of T
+// (from 4 binades above its lowest subnormal to its smallest normal) or in -60 .. 60.
+template <class T>
+void check_extreme_exponent(rv::CounterRng rng) {
+  auto ref = rng;
+  const auto [subnormal, e] = rs::extreme_exponent<T>(rng);
+  RC_ASSERT(subnormal == ref.chance(0.1));
+  ref.next();
+  RC_ASSERT(draws_between(ref, rng) == 0);
+  constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
+  if (subnormal) {
+    RC_ASSERT(e >= min_exponent - std::numeric_limits<T>::digits + 4 && e <= min_exponent);
+  } else {
+    RC_ASSERT(e >= -60 && e <= 60);
+  }
+  RC_CLASSIFY(subnormal, "subnormal");
+}
+RC_GTEST_PROP(Sample, ExtremeExponentIsOneChanceThenOneInteger, ()) {
+  check_extreme_exponent<float>(any_rng());
+  check_extreme_exponent<double>(any_rng());
 }
