@@ -18,8 +18,7 @@
 namespace rayrobust::verify {
 namespace {
 
-using geom::Vec3;
-using V = Vec3<double>;
+using sample::V;
 using Blueprint = AabbCase<double>;
 using sample::in_cube;
 using sample::speed;

@@ -26,8 +26,7 @@
 namespace rayrobust::verify {
 namespace {
 
-using geom::Vec3;
-using V = Vec3<double>;
+using sample::V;
 using Q = geom::Quadric<double>;
 using Blueprint = QuadricCase<double>;
 using sample::in_cube;

@@ -21,8 +21,7 @@
 namespace rayrobust::verify {
 namespace {
 
-using geom::Vec3;
-using V = Vec3<double>;
+using sample::V;
 using Blueprint = TriangleCase<double>;
 using sample::in_cube;
 using sample::in_frame;
