@@ -17,9 +17,9 @@ namespace rayrobust::oracle {
 int plane_side(const geom::Triangle<double>& tri, const geom::Vec3<double>& q);
 
 struct BoxCheck {
-  bool plane_hit = false;       // the ray's line meets the plane at one point x*
-  bool contains_hit = false;    // x* lies in the box [p - err, p + err]
-  bool meets_plane = false;     // the box meets the plane
+  bool plane_hit = false;     // the ray's line meets the plane at one point x*
+  bool contains_hit = false;  // x* lies in the box [p - err, p + err]
+  bool meets_plane = false;   // the box meets the plane
 };
 
 // For the ray's exact plane hit x* = o + t* d (any t*), with the box's corners read

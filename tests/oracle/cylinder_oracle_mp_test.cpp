@@ -7,10 +7,14 @@
 #include "oracle/cylinder_oracle_cases.hpp"
 
 namespace ro = rayrobust::oracle;
+namespace rg = rayrobust::geom;
 
 namespace {
 
-const auto judge = [](const auto&... at) { return ro::mp::judge_cylinder(at...); };
+const auto judge = [](const rg::Ray<double>& ray, const rg::Cylinder<double>& cylinder,
+                      const ro::Request& request) {
+  return ro::mp::judge_cylinder(ray, cylinder, request);
+};
 
 TEST(CylinderOracleMp, HandMadeCases) { ro::testing::expect_cylinder_cases(judge); }
 

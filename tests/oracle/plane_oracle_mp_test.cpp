@@ -22,6 +22,7 @@ TEST(PlaneOracleMp, HandMadeCases) {
 
 TEST(PlaneOracleMp, RejectsNonFiniteInput) {
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(ro::mp::judge_plane({{0, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, inf}, ro::PlaneSemantics::ray),
-               std::invalid_argument);
+  EXPECT_THROW(
+      ro::mp::judge_plane({{0, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, inf}, ro::PlaneSemantics::ray),
+      std::invalid_argument);
 }

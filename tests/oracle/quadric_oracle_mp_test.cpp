@@ -18,7 +18,8 @@ namespace {
 TEST(QuadricOracleMp, HandCases) {
   Request exact;
   exact.exact_strings = true;
-  for (const auto& c : testing::hand_cases()) testing::expect_verdict(c, judge_quadric(c.ray, c.quadric, exact));
+  for (const auto& c : testing::hand_cases())
+    testing::expect_verdict(c, judge_quadric(c.ray, c.quadric, exact));
 }
 
 // x -> 2^e x (coordinates times 2^e, quadratic coefficients times 2^-2e, linear ones

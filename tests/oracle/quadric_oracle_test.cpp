@@ -11,13 +11,15 @@ namespace rayrobust::oracle {
 namespace {
 
 TEST(QuadricOracle, HandCasesThroughTheFilter) {
-  for (const auto& c : testing::hand_cases()) testing::expect_verdict(c, judge_quadric(c.ray, c.quadric));
+  for (const auto& c : testing::hand_cases())
+    testing::expect_verdict(c, judge_quadric(c.ray, c.quadric));
 }
 
 TEST(QuadricOracle, HandCasesExactly) {
   Request exact;
   exact.exact_strings = true;
-  for (const auto& c : testing::hand_cases()) testing::expect_verdict(c, judge_quadric(c.ray, c.quadric, exact));
+  for (const auto& c : testing::hand_cases())
+    testing::expect_verdict(c, judge_quadric(c.ray, c.quadric, exact));
 }
 
 TEST(QuadricOracle, ExactStringsAreTheEquation) {

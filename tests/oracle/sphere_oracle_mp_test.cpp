@@ -268,11 +268,11 @@ TEST(SphereOracleMp, OriginOnTheSurface) {
 }
 
 TEST(SphereOracleMp, ZeroRadiusOrDirectionIsDegenerate) {
-  for (const auto& v : {judge({0, 0, -2}, {0, 0, 1}, {0, 0, 0}, 0),   // r == 0, on the line
-                        judge({0, 0, 0}, {0, 0, 1}, {0, 0, 0}, 0),    // r == 0 at the origin
-                        judge({0, 0, -2}, {0, 0, 0}),                 // u == 0, outside
-                        judge({0, 0, 0}, {0, 0, 0}),                  // u == 0, inside
-                        judge({0, 0, -1}, {-0.0, 0, 0})}) {           // u == 0, on it
+  for (const auto& v : {judge({0, 0, -2}, {0, 0, 1}, {0, 0, 0}, 0),  // r == 0, on the line
+                        judge({0, 0, 0}, {0, 0, 1}, {0, 0, 0}, 0),   // r == 0 at the origin
+                        judge({0, 0, -2}, {0, 0, 0}),                // u == 0, outside
+                        judge({0, 0, 0}, {0, 0, 0}),                 // u == 0, inside
+                        judge({0, 0, -1}, {-0.0, 0, 0})}) {          // u == 0, on it
     EXPECT_EQ(v.decision, Decision::boundary);
     EXPECT_EQ(v.boundary, BoundaryKind::degenerate);
     EXPECT_EQ(v.root, 0);
@@ -533,8 +533,8 @@ T round_via_detail(const Q& X, int s, const Q& Z) {
 // A random rational m / d 2^j.
 Q random_rational(int jlo, int jhi) {
   const auto m = uniform<std::int64_t>(-(std::int64_t{1} << 62), std::int64_t{1} << 62);
-  const auto d = *rc::gen::element(0, 1) ? std::int64_t{1}
-                                          : uniform<std::int64_t>(1, std::int64_t{1} << 40);
+  const auto d =
+      *rc::gen::element(0, 1) ? std::int64_t{1} : uniform<std::int64_t>(1, std::int64_t{1} << 40);
   return Q(m) / Q(d) * pow2q(uniform(jlo, jhi));
 }
 
@@ -565,14 +565,18 @@ RC_GTEST_PROP(SphereOracleMpProperty, RootRoundingIsTheNearestByDefinition, ()) 
     }
     case 2:  // exact midpoints of float or double, through a rational square root
     case 3: {
-      const Q m = *rc::gen::element(0, 1) == 0 ? random_midpoint<float>() : random_midpoint<double>();
+      const Q m =
+          *rc::gen::element(0, 1) == 0 ? random_midpoint<float>() : random_midpoint<double>();
       const Q root = abs(random_rational(-1100, 1000));
       Z = root * root;
       X = m - s * root;
       if (*rc::gen::element(0, 1) == 1) X = -X - 2 * s * root;  // v = -m
-      if (uniform(0, 3) == 0) {  // nudge off the midpoint
+      if (uniform(0, 3) == 0) {                                 // nudge off the midpoint
         const Q tiny = random_rational(-1400, -1000);
-        if (*rc::gen::element(0, 1) == 0) X += tiny; else Z += abs(tiny);
+        if (*rc::gen::element(0, 1) == 0)
+          X += tiny;
+        else
+          Z += abs(tiny);
       }
       break;
     }
@@ -606,8 +610,8 @@ struct Reference {
   Decision decision = Decision::miss;
   BoundaryKind boundary = BoundaryKind::none;
   int root = 0;
-  std::optional<Q> margin;                // signed, when not zero
-  std::optional<std::pair<Q, int>> t;     // X + s sqrt(Z) as (0, s) offsets below
+  std::optional<Q> margin;             // signed, when not zero
+  std::optional<std::pair<Q, int>> t;  // X + s sqrt(Z) as (0, s) offsets below
   std::optional<std::pair<Q, int>> other;
   std::optional<Q> X, Z;
 };
@@ -692,8 +696,8 @@ RC_GTEST_PROP(SphereOracleMpProperty, AgreesWithAPlainRationalReading, ()) {
   auto vec = [&] { return V{*gen, *gen, *gen}; };
   V p = vec(), u = vec(), c = vec();
   double r = *gen;
-  const auto small = rc::gen::map(rc::gen::element(-4, -3, -2, -1, 0, 1, 2, 3, 4),
-                                  [](int k) { return k / 4.0; });
+  const auto small =
+      rc::gen::map(rc::gen::element(-4, -3, -2, -1, 0, 1, 2, 3, 4), [](int k) { return k / 4.0; });
   auto offset = [&] { return r * V{*small, *small, *small}; };  // within about r
   const int kind = *rc::gen::weightedElement<int>({{2, 0}, {1, 1}, {3, 2}, {2, 3}, {2, 4}});
   switch (kind) {

@@ -216,12 +216,12 @@ TEST(TriangleOracleMp, ZeroDirectionInsideIsADegenerateBoundary) {
 }
 
 TEST(TriangleOracleMp, CoplanarRayMeetingTheTriangle) {
-  for (const auto& [p, u] : {std::pair<V, V>{{-1, 0.25, 0}, {1, 0, 0}},       // crosses it
-                             std::pair<V, V>{{0.25, 0.25, 0}, {1, 0, 0}},     // starts inside
-                             std::pair<V, V>{{1, -1, 0}, {0, 1, 0}},          // touches v1 only
-                             std::pair<V, V>{{-2, 0, 0}, {3, 0, 0}},          // along edge v0 v1
-                             std::pair<V, V>{{2, -1, 0}, {-1, 1, 0}},         // along v1 v2
-                             std::pair<V, V>{{0.5, 0, 0}, {0, -1, 0}}}) {     // leaves from an edge
+  for (const auto& [p, u] : {std::pair<V, V>{{-1, 0.25, 0}, {1, 0, 0}},    // crosses it
+                             std::pair<V, V>{{0.25, 0.25, 0}, {1, 0, 0}},  // starts inside
+                             std::pair<V, V>{{1, -1, 0}, {0, 1, 0}},       // touches v1 only
+                             std::pair<V, V>{{-2, 0, 0}, {3, 0, 0}},       // along edge v0 v1
+                             std::pair<V, V>{{2, -1, 0}, {-1, 1, 0}},      // along v1 v2
+                             std::pair<V, V>{{0.5, 0, 0}, {0, -1, 0}}}) {  // leaves from an edge
     const auto v = judge(p, u);
     EXPECT_EQ(v.decision, Decision::boundary) << p.x << " " << p.y << " " << u.x << " " << u.y;
     EXPECT_EQ(v.boundary, BoundaryKind::coplanar);
@@ -597,8 +597,8 @@ Reference reference_judge(const V& pd, const V& ud, const Triangle<double>& tri)
       r.margin2 = o2;
     } else if (reference_coplanar_meets(p, u, v, n)) {
       r.decision = Decision::boundary;
-      r.boundary = (u.x == 0 && u.y == 0 && u.z == 0) ? BoundaryKind::degenerate
-                                                         : BoundaryKind::coplanar;
+      r.boundary =
+          (u.x == 0 && u.y == 0 && u.z == 0) ? BoundaryKind::degenerate : BoundaryKind::coplanar;
     }
     return r;
   }

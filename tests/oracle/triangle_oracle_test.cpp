@@ -28,9 +28,9 @@ TEST_P(TriangleOracle, InteriorHitHasExactTAndBarycentrics) {
   const auto v = judge({0.25, 0.5, -2}, {0, 0, 3}, GetParam());
   EXPECT_EQ(v.decision, Decision::hit);
   EXPECT_EQ(v.facing, 1);
-  EXPECT_EQ(v.t_double, 2.0 / 3.0);             // correctly rounded 2/3
+  EXPECT_EQ(v.t_double, 2.0 / 3.0);                     // correctly rounded 2/3
   EXPECT_EQ(v.t_float, static_cast<float>(2.0 / 3.0));  // 2/3 rounds the same via double here
-  EXPECT_EQ(v.margin_bucket, -2);               // min(b) = 1/4, o = 2/sqrt(2) > 1, s = 1
+  EXPECT_EQ(v.margin_bucket, -2);                       // min(b) = 1/4, o = 2/sqrt(2) > 1, s = 1
   if (GetParam()) {
     EXPECT_EQ(v.t_exact, "2/3");
     EXPECT_EQ(v.barycentric_exact[0], "1/4");

@@ -58,10 +58,11 @@ namespace rayrobust::verify::secondary {
 // (the report, claims) find them by field, whatever the surface calls them.
 struct Counters {
   std::string_view primary_missed = "primary_missed";
-  std::string_view origin_not_past;  // origins not strictly on the side the ray leaves for
+  std::string_view origin_not_past = "";  // origins not strictly on the side the ray leaves for
   std::string_view bound_checked = "bound_checked";  // hit points whose error box was checked
-  std::string_view bound_contains_exact_hit;  // boxes holding the exact hit ("" if not counted)
-  std::string_view bound_misses_surface;      // boxes that miss the surface
+  std::string_view bound_contains_exact_hit =
+      "";                                      // boxes holding the exact hit ("" if not counted)
+  std::string_view bound_misses_surface = "";  // boxes that miss the surface
 };
 
 template <class Surface, fp::Scalar T>
