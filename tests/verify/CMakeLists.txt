@@ -1,5 +1,10 @@
-# Each property runs whole campaigns over every family: 40 of them are plenty.
-rayrobust_add_test(campaign_test SOURCES campaign_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=40")
+# Each property runs whole campaigns over every family: 40 of them are plenty; under the
+# sanitizers (the asan preset, about ten times slower) 5 keep it within ctest's timeout.
+set(campaign_rc "max_success=40")
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(campaign_rc "max_success=5")
+endif()
+rayrobust_add_test(campaign_test SOURCES campaign_test.cpp LIBS rayrobust_verify RC_PARAMS "${campaign_rc}")
 rayrobust_add_test(tally_test SOURCES tally_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(secondary_triangle_test SOURCES secondary/triangle_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(secondary_sphere_test SOURCES secondary/sphere_test.cpp LIBS rayrobust_verify RC_PARAMS "max_success=200")
