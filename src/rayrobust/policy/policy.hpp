@@ -203,7 +203,7 @@ inline constexpr CounterClaim origin_past_plane{
     "triangle:secondary", "", "origin_not_past_plane"};
 // The sphere's analogue of error_box_meets_plane: pbrt-v4's reprojection puts the point
 // within gamma(5) |p - c| of the surface in the sphere's frame, and the rounding of
-// c + p_local is bounded by the gamma(2) |p| term (verify/sphere_secondary.cpp), so the
+// c + p_local is bounded by the gamma(2) |p| term (verify/secondary/sphere.cpp), so the
 // box reaches the surface (exact check: oracle::error_box_meets_sphere).
 inline constexpr CounterClaim error_box_meets_sphere{
     "error_box_meets_sphere",

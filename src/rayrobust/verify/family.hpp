@@ -1,8 +1,8 @@
-// A kernel family (triangle, sphere, ...) as the campaign, the CLI and the fuzz
-// targets see it: its classes, its variants, and how to run and judge a chunk of its
-// cases. Each family is a set of traits plugged into one template
-// (family_impl.hpp), so adding a family is a header, an oracle, a generator and a
-// line in families().
+// A kernel family (triangle, sphere, ...) as the campaign, the CLI and the report see it,
+// at run time: its classes, its variants, and how to run and judge a chunk of its cases.
+// Each is one template, FamilyImpl (family_impl.hpp), over the family's spec
+// (family_spec.hpp); families() holds one per spec of cmake/Families.cmake, in that order
+// (CONTRIBUTING.md).
 #pragma once
 
 #include <cstdint>
