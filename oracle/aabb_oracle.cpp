@@ -240,7 +240,10 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
         fl = 0.0f;
         return;
       }
-      const auto [c, k] = plane_of(e, plan);
+      // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
+      const auto plane = plane_of(e, plan);
+      const auto& c = plane.first;
+      const auto k = plane.second;
       std::optional<Interval> enclosure;
       if (q) enclosure = e == End::lo ? q->near[k] : q->far[k];
       const auto exactly = [&] {
