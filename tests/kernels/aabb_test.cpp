@@ -65,7 +65,7 @@ TYPED_TEST(AabbKernelTest, RayInASlabPlaneHitsTheClosedBox) {
   // is met from t = 2.
   EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 1, 0), vec<T>(1, 0, 0)), T(2)));
   EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, -1, 0), vec<T>(1, 0, 0)), T(2)));
-  // u_y == -0: the reciprocal is -inf and t1 = -inf must become the near parameter;
+  // u_y == -0: t1 = (hi - p) / -0 = -inf must become the near parameter;
   // deciding the swap by t0 > t1 would keep the NaN and miss.
   EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, 1, 0), Vec3<T>{T(1), -T(0), T(0)}), T(2)));
   EXPECT_TRUE(hits_at(slab<T>(vec<T>(-3, -1, 0), Vec3<T>{T(1), -T(0), T(0)}), T(2)));
@@ -97,6 +97,23 @@ TYPED_TEST(AabbKernelTest, MissesBesideBehindAndParallelOutside) {
   EXPECT_TRUE(misses(slab<T>(vec<T>(3, 0, 0), vec<T>(1, 0, 0))));    // behind
   EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 2, 0), vec<T>(1, 0, 0))));   // parallel outside
   EXPECT_TRUE(misses(slab<T>(vec<T>(-3, 0, -2), vec<T>(0, 0, 1))));  // parallel outside
+}
+
+// Found by aabb_fuzz (fuzz/corpus/aabb/subnormal_direction_leaving_a_slab_plane_float): the
+// origin on the box's lower y plane, the direction's y the smallest negative subnormal. The
+// ray leaves the slab at t = 0, so it misses (the oracle: margin -1). A precomputed
+// 1 / u_y overflows to -inf and (lo_y - p_y) * -inf is NaN, which the slab test skips: a
+// false hit at margin 1. The quotient (lo_y - p_y) / u_y is -0.
+TYPED_TEST(AabbKernelTest, SubnormalDirectionLeavingASlabPlaneMisses) {
+  using T = TypeParam;
+  const T tiny = -std::numeric_limits<T>::denorm_min();
+  EXPECT_TRUE(misses(slab<T>(vec<T>(0, -1, 0), Vec3<T>{T(1), tiny, T(0)})));
+  // The fuzzer's case itself, in float.
+  const Aabb<float> box{{-0x1.190ce8p+2f, -0x1.272ef4p+1f, 0x1.401d24p+1f},
+                        {0x1.e642ep+0f, 0x1.517c06p+2f, 0x1.0e06ecp+3f}};
+  const Ray<float> ray{{0x1.1c2e98p-1f, -0x1.272ef4p+1f, -0x1.33dd7ap+1f},
+                       {-0x1.369bp+0f, -0x1p-149f, 0x1.a70df8p+1f}};
+  EXPECT_TRUE(misses(aabb_slab<float>(ray, box)));
 }
 
 TYPED_TEST(AabbKernelTest, DegenerateAndNaNInputIsMissedOrFinite) {

@@ -9,18 +9,20 @@
 //
 // Kernel:
 //  - slab: the slab method of T. L. Kay, J. T. Kajiya, "Ray Tracing Complex Scenes",
-//    SIGGRAPH 1986, in the form of A. Williams, S. Barrus, R. K. Morley, P. Shirley,
+//    SIGGRAPH 1986, with the swap of A. Williams, S. Barrus, R. K. Morley, P. Shirley,
 //    "An Efficient and Robust Ray-Box Intersection Algorithm", JGT 10(1), 2005. Per axis
-//    k, with the reciprocal r_k = 1 / u_k, the line is inside the slab between
-//    t0 = (lo_k - p_k) r_k and t1 = (hi_k - p_k) r_k, swapped when r_k < 0; the line is
+//    k the line is inside the slab between t0 = (lo_k - p_k) / u_k and
+//    t1 = (hi_k - p_k) / u_k, swapped when u_k is negative (by its sign bit); the line is
 //    inside the box on [t_near, t_far], t_near the largest near and t_far the smallest
-//    far parameter. It hits when t_near <= t_far and t_far > 0.
+//    far parameter. It hits when t_near <= t_far and t_far > 0. Williams et al.
+//    multiply by a precomputed 1 / u_k instead; for a subnormal u_k that reciprocal
+//    overflows and an origin in a slab plane gives 0 * inf = NaN (see the loop).
 //
 // Why it is accurate: fl(lo_k - p_k) has the exact sign (a rounded difference is zero
 // only for equal operands) and a relative error of at most epsilon / 2, so every slab
-// parameter carries three roundings (the difference, the reciprocal, the product) and
-// errs by at most gamma(3) relatively, with no cancellation whatever the coordinates'
-// scale or the ray's angle (T. Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013). The
+// parameter carries two roundings (the difference, the quotient) and errs by at most
+// gamma(2), within the gamma(3) of Williams' reciprocal form, with no cancellation whatever the
+// coordinates' scale or the ray's angle (T. Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013). The
 // signs of t_near and t_far are exact; only their comparison with each other can err.
 //
 // Claims (at the end): finite_output, generic_decisions, inside_origin, nearest_root and
@@ -30,16 +32,16 @@
 // (a quadric's claim).
 //
 // Known failure modes (measured, not claimed):
-//  - 0 * inf = NaN: a ray parallel to a slab (u_k == 0, r_k = +-inf) whose origin lies
-//    in one of its planes gives t0 or t1 = NaN. Every comparison below is false for a
-//    NaN, so the NaN is skipped and the other parameter (+-inf) imposes the right
-//    thing; the swap is decided by the sign of r_k, not by t0 > t1, which a NaN would
-//    leave unswapped for u_k == -0 (a false miss). Williams et al. discuss both.
+//  - 0 / 0 = NaN: a ray parallel to a slab (u_k == +-0) whose origin lies in one of its
+//    planes gives t0 or t1 = NaN. Every comparison below is false for a NaN, so the NaN
+//    is skipped and the other parameter (+-inf) imposes the right thing; the swap is
+//    decided by the sign of u_k, not by t0 > t1, which a NaN would leave unswapped for
+//    u_k == -0 (a false miss). Williams et al. discuss both.
 //  - Grazing rays: t_far rounded down below t_near (a ray through an edge or a vertex,
 //    exactly or nearly) is a false miss; Ize's factor 1 + 2 gamma(3) on t_far
 //    (kernels::far_scale, the conservative bound) removes it and admits false hits of
 //    the same width.
-//  - A tiny u overflows r_k or a slab parameter to infinity, and coordinates near the
+//  - A tiny u overflows a slab parameter to infinity, and coordinates near the
 //    largest T overflow lo_k - p_k: a hit whose t is then infinite is a miss
 //    (finite_or_miss); a slab parameter that underflows to 0 looks like an origin on
 //    the plane (t_near = 0 is not ahead: the far side is reported).
@@ -72,7 +74,7 @@ enum class AabbDefect {
 // ---------------------------------------------------------------------------
 // Bounds (kernels/bounds.hpp) change decisions only:
 //  - conservative: t_far is multiplied by far_scale (Ize's 1 + 2 gamma(3)) when it is
-//    compared with t_near; his bound is exactly this kernel's: three roundings per slab
+//    compared with t_near; his bound covers this kernel's two roundings per slab
 //    parameter. The reported t is not scaled.
 //  - t_min: the ray is {t > t_min}: t_far <= t_min is a miss, and the hit is t_near if
 //    t_near > t_min, else t_far (the ray starts inside and leaves there).
@@ -86,17 +88,22 @@ constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box
   constexpr T infinity = std::numeric_limits<T>::infinity();
   T t_near = -infinity, t_far = infinity;
   for (std::size_t k = 0; k < 3; ++k) {
-    // u_k == +-0 gives r_k = +-inf: the slab is then (-inf, +inf), a NaN or empty.
-    const T r = T(1) / ray.direction[k];
-    T t0 = (box.lo[k] - ray.origin[k]) * r;
-    T t1 = (box.hi[k] - ray.origin[k]) * r;
-    // By the sign of r (Williams et al.): a NaN t0 or t1 must not decide the swap.
-    if (r < T(0)) {
+    // Divided, not multiplied by a precomputed 1 / u_k: for a subnormal u_k the reciprocal
+    // overflows, and (lo_k - p_k) * inf is NaN for an origin in the slab's plane, which
+    // the test below would skip although the ray leaves the slab at t = 0 (a false hit at
+    // margin 1, found by aabb_fuzz). A quotient is +-0 there, +-inf only for u_k == +-0.
+    const T u = ray.direction[k];
+    T t0 = (box.lo[k] - ray.origin[k]) / u;
+    T t1 = (box.hi[k] - ray.origin[k]) / u;
+    // By the sign of u (as Williams et al. by the sign of 1 / u): a NaN t0 or t1 must not
+    // decide the swap, and u == -0 swaps as a negative u does.
+    if (std::signbit(u)) {
       const T swap = t0;
       t0 = t1;
       t1 = swap;
     }
-    // A NaN (0 * inf: the origin in this slab's plane) compares false: skipped.
+    // A NaN (0 / 0: a ray parallel to this slab, its origin in the slab's plane) compares
+    // false: skipped, the slab imposing nothing.
     if (t0 > t_near) t_near = t0;
     if (t1 < t_far) t_far = t1;
   }
@@ -105,7 +112,7 @@ constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box
   // Enter at t_near when it is ahead; otherwise the origin is inside: leave at t_far.
   const T t = defect == AabbDefect::near_only || t_near > bounds.t_min ? t_near : t_far;
   using std::isfinite;
-  if (!isfinite(t)) return {};  // r or a parameter overflowed, or u == 0: finite_output
+  if (!isfinite(t)) return {};  // a parameter overflowed, or u == 0: finite_output
   return {true, t};
 }
 template <class T, AabbDefect defect = AabbDefect::none>
