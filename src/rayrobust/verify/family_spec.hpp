@@ -1,8 +1,8 @@
 // A family spec: everything the drivers (campaign and replay through FamilyImpl, the
-// ULP maps, the fuzz target template, the typed tests) need to know of one kernel
-// family, as one public struct of types and static functions, checked by the concept
-// below. Each family has one, in verify/families/<family>.hpp; a family is that header,
-// its generators, its oracle and a line in families() (family.cpp).
+// ULP maps, the fuzz target template, the report) need to know of one kernel family, as
+// one public struct of types and static functions, checked by the concept below. Each
+// family has one, in verify/families/<family>.hpp, and a line in cmake/Families.cmake
+// (CONTRIBUTING.md walks through adding one).
 //
 // Required:
 //   name, classes                      the family's name and its generated classes
