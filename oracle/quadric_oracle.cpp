@@ -186,17 +186,12 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
 std::optional<Interval> root_interval(const Quantities<Interval>& q, Root which) {
   switch (which) {
     case Root::none:
-    case Root::zero:
-      return Interval(0);
-    case Root::x:
-      return -q.b / (2 * q.a);
-    case Root::minus_b_over_a:
-      return -q.b / q.a;
-    case Root::linear:
-      return -q.c / q.b;
+    case Root::zero: return Interval(0);
+    case Root::x: return -q.b / (2 * q.a);
+    case Root::minus_b_over_a: return -q.b / q.a;
+    case Root::linear: return -q.c / q.b;
     case Root::near:
-    case Root::far:
-      break;
+    case Root::far: break;
   }
   const auto sb = sign_of(q.b);
   if (!sb || *sb == 0) return std::nullopt;
@@ -219,19 +214,13 @@ class ExactRoots {
   template <class T>
   T rounded(Root which) const {
     switch (which) {
-      case Root::none:
-        return std::numeric_limits<T>::quiet_NaN();
-      case Root::zero:
-        return T(0);
-      case Root::x:
-        return round<T>(mpq_class(-q_.b / (2 * q_.a)));
-      case Root::minus_b_over_a:
-        return round<T>(mpq_class(-q_.b / q_.a));
-      case Root::linear:
-        return round<T>(mpq_class(-q_.c / q_.b));
+      case Root::none: return std::numeric_limits<T>::quiet_NaN();
+      case Root::zero: return T(0);
+      case Root::x: return round<T>(mpq_class(-q_.b / (2 * q_.a)));
+      case Root::minus_b_over_a: return round<T>(mpq_class(-q_.b / q_.a));
+      case Root::linear: return round<T>(mpq_class(-q_.c / q_.b));
       case Root::near:
-      case Root::far:
-        break;
+      case Root::far: break;
     }
     if (!surd_) {
       surd_.emplace(mpq_class(-q_.b / (2 * q_.a)), mpq_class(q_.disc / (4 * q_.a * q_.a)));

@@ -123,20 +123,16 @@ struct Judgement {
   template <class T>
   T rounded(Root which) const {
     switch (which) {
-      case Root::none:
-        return nan<T>();
-      case Root::zero:
-        return T(0);
+      case Root::none: return nan<T>();
+      case Root::zero: return T(0);
       case Root::x:
         return round_quotient<T>(signed_minus_b.sign() < 0, abs(signed_minus_b), two_abs_a);
       case Root::minus_b_over_a:
         return round_quotient<T>(signed_minus_b.sign() < 0, abs(signed_minus_b), two_abs_a, 1);
       case Root::linear:  // -c / b
         return round_quotient<T>(c.sign() * b.sign() > 0, abs(c), abs(b));
-      case Root::near:
-        return round_root<T>(signed_minus_b, -1, disc, two_abs_a);
-      case Root::far:
-        return round_root<T>(signed_minus_b, +1, disc, two_abs_a);
+      case Root::near: return round_root<T>(signed_minus_b, -1, disc, two_abs_a);
+      case Root::far: return round_root<T>(signed_minus_b, +1, disc, two_abs_a);
     }
     return nan<T>();
   }

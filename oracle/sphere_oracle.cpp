@@ -211,15 +211,11 @@ Interval root_interval(const Quantities<Interval>& q, Root which) {
   const Interval x = -q.h / q.a;
   switch (which) {
     case Root::none:
-    case Root::zero:
-      return Interval(0);
-    case Root::x:
-      return x;
-    case Root::twice_x:
-      return 2 * x;
+    case Root::zero: return Interval(0);
+    case Root::x: return x;
+    case Root::twice_x: return 2 * x;
     case Root::near:
-    case Root::far:
-      break;
+    case Root::far: break;
   }
   const int s = which == Root::far ? 1 : -1;
   const Interval sqrt_z = CGAL::sqrt(q.delta) / q.a;
@@ -238,35 +234,23 @@ class ExactRoots {
 
   double to_double(Root which) const {
     switch (which) {
-      case Root::none:
-        return nan_double;
-      case Root::zero:
-        return 0.0;
-      case Root::x:
-        return surd_.to_double(1);  // Z = 0
-      case Root::twice_x:
-        return round_to_double(mpq_class(2 * surd_.x()));
-      case Root::near:
-        return surd_.to_double(-1);
-      case Root::far:
-        return surd_.to_double(1);
+      case Root::none: return nan_double;
+      case Root::zero: return 0.0;
+      case Root::x: return surd_.to_double(1);  // Z = 0
+      case Root::twice_x: return round_to_double(mpq_class(2 * surd_.x()));
+      case Root::near: return surd_.to_double(-1);
+      case Root::far: return surd_.to_double(1);
     }
     return nan_double;
   }
   float to_float(Root which) const {
     switch (which) {
-      case Root::none:
-        return nan_float;
-      case Root::zero:
-        return 0.0f;
-      case Root::x:
-        return surd_.to_float(1);
-      case Root::twice_x:
-        return round_to_float(mpq_class(2 * surd_.x()));
-      case Root::near:
-        return surd_.to_float(-1);
-      case Root::far:
-        return surd_.to_float(1);
+      case Root::none: return nan_float;
+      case Root::zero: return 0.0f;
+      case Root::x: return surd_.to_float(1);
+      case Root::twice_x: return round_to_float(mpq_class(2 * surd_.x()));
+      case Root::near: return surd_.to_float(-1);
+      case Root::far: return surd_.to_float(1);
     }
     return nan_float;
   }

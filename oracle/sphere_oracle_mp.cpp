@@ -66,16 +66,11 @@ template <class T, class Int>
 T rounded(const Quantities<Int>& q, Root which) {
   const Int A = -q.h;
   switch (which) {
-    case Root::near:
-      return round_root<T>(A, -1, q.disc, q.a);
-    case Root::far:
-      return round_root<T>(A, +1, q.disc, q.a);
-    case Root::x:
-      return round_quotient<T>(A.sign() < 0, Int(abs(A)), q.a);
-    case Root::twice_x:
-      return round_quotient<T>(A.sign() < 0, Int(abs(A)), q.a, 1);
-    case Root::zero:
-      break;
+    case Root::near: return round_root<T>(A, -1, q.disc, q.a);
+    case Root::far: return round_root<T>(A, +1, q.disc, q.a);
+    case Root::x: return round_quotient<T>(A.sign() < 0, Int(abs(A)), q.a);
+    case Root::twice_x: return round_quotient<T>(A.sign() < 0, Int(abs(A)), q.a, 1);
+    case Root::zero: break;
   }
   return T(0);
 }

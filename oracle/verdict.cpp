@@ -4,32 +4,22 @@ namespace rayrobust::oracle {
 
 const char* to_string(Decision d) {
   switch (d) {
-    case Decision::miss:
-      return "miss";
-    case Decision::hit:
-      return "hit";
-    case Decision::boundary:
-      return "boundary";
+    case Decision::miss: return "miss";
+    case Decision::hit: return "hit";
+    case Decision::boundary: return "boundary";
   }
   return "?";
 }
 
 const char* to_string(BoundaryKind k) {
   switch (k) {
-    case BoundaryKind::none:
-      return "none";
-    case BoundaryKind::edge:
-      return "edge";
-    case BoundaryKind::vertex:
-      return "vertex";
-    case BoundaryKind::coplanar:
-      return "coplanar";
-    case BoundaryKind::origin:
-      return "origin";
-    case BoundaryKind::degenerate:
-      return "degenerate";
-    case BoundaryKind::tangent:
-      return "tangent";
+    case BoundaryKind::none: return "none";
+    case BoundaryKind::edge: return "edge";
+    case BoundaryKind::vertex: return "vertex";
+    case BoundaryKind::coplanar: return "coplanar";
+    case BoundaryKind::origin: return "origin";
+    case BoundaryKind::degenerate: return "degenerate";
+    case BoundaryKind::tangent: return "tangent";
   }
   return "?";
 }

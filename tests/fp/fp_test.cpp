@@ -77,8 +77,7 @@ T random_scalar(SplitMix64& rng, int lo, int hi) {
     case 2:  // 1 + one low bit
       m = top | (std::uint64_t(1) << rng.uniform_int(0, p - 2));
       break;
-    default:
-      break;
+    default: break;
   }
   const T x = std::ldexp(static_cast<T>(m), rng.uniform_int(lo, hi) - (p - 1));
   return (rng() & 1) ? -x : x;

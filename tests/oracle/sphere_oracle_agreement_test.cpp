@@ -73,23 +73,17 @@ double dyadic(int bits, int lo, int hi) {
 // Unit-ish magnitudes: small exact grids (exact sums stay exact) and full mantissas.
 double unitish() {
   switch (uniform(0, 3)) {
-    case 0:
-      return *rc::gen::element(1.0, 0.5, 0.75, 2.0, 3.0, 5.0, 0.375);
-    case 1:
-      return dyadic(8, -1, 2);
-    default:
-      return dyadic(53, -1, 2);
+    case 0: return *rc::gen::element(1.0, 0.5, 0.75, 2.0, 3.0, 5.0, 0.375);
+    case 1: return dyadic(8, -1, 2);
+    default: return dyadic(53, -1, 2);
   }
 }
 
 double small_coordinate() {
   switch (uniform(0, 3)) {
-    case 0:
-      return 0.0;
-    case 1:
-      return static_cast<double>(uniform(-8, 9)) / 4;
-    default:
-      return with_random_sign(dyadic(53, -4, 4));
+    case 0: return 0.0;
+    case 1: return static_cast<double>(uniform(-8, 9)) / 4;
+    default: return with_random_sign(dyadic(53, -4, 4));
   }
 }
 
@@ -177,18 +171,10 @@ Case surface_case() {
   k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : m * V{*rc::gen::element(0.0, 1.0, -2.0, 0.5), 0, 3};
   k.p = k.c + v;
   switch (uniform(0, 4)) {
-    case 0:
-      k.u = with_random_sign(1.0) * v;
-      break;  // radial, in or out
-    case 1:
-      k.u = V{-v.y, v.x, 0};
-      break;  // h = 0 if v.z == 0
-    case 2:
-      k.u = cross(v, V{1, 2, 3});
-      break;  // in the tangent plane
-    default:
-      k.u = small_vector();
-      break;
+    case 0: k.u = with_random_sign(1.0) * v; break;  // radial, in or out
+    case 1: k.u = V{-v.y, v.x, 0}; break;            // h = 0 if v.z == 0
+    case 2: k.u = cross(v, V{1, 2, 3}); break;       // in the tangent plane
+    default: k.u = small_vector(); break;
   }
   if (uniform(0, 3) == 0) {  // one ulp in or out, in one coordinate
     const int i = uniform(0, 3);
@@ -282,14 +268,9 @@ Case extreme_case() {
 Case raw_case() {
   Case k{raw_finite_vector(), raw_finite_vector(), raw_finite_vector(), raw_finite()};
   switch (uniform(0, 4)) {
-    case 0:
-      k.c = k.p;
-      break;  // origin at the centre: inside
-    case 1:
-      k.r = std::abs(k.p.x - k.c.x);
-      break;  // the origin near the surface
-    default:
-      break;
+    case 0: k.c = k.p; break;                      // origin at the centre: inside
+    case 1: k.r = std::abs(k.p.x - k.c.x); break;  // the origin near the surface
+    default: break;
   }
   return k;
 }

@@ -671,10 +671,8 @@ Reference reference_judge(const V& p, const V& u, const V& c, double r) {
 // over a modest spread.
 rc::Gen<double> coordinate_sized(int style) {
   switch (style) {
-    case 0:
-      return rc::gen::map(rc::gen::inRange(-5, 6), [](int k) { return double(k); });
-    case 1:
-      return rc::gen::map(rc::gen::inRange(-40, 41), [](int k) { return k / 8.0; });
+    case 0: return rc::gen::map(rc::gen::inRange(-5, 6), [](int k) { return double(k); });
+    case 1: return rc::gen::map(rc::gen::inRange(-40, 41), [](int k) { return k / 8.0; });
     default:
       return rc::gen::map(rc::gen::tuple(rc::gen::inRange<std::int64_t>(
                                              -(std::int64_t{1} << 53) + 1, std::int64_t{1} << 53),

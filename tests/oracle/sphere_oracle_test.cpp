@@ -508,12 +508,8 @@ TEST(QuadraticSurd, RandomValuesAgreeWithTheReference) {
     const mpq_class xs = x * scale;
     mpq_class z;
     switch (i % 3) {
-      case 0:
-        z = xs * xs + fraction(static_cast<long>(rng() % 1000) + 1, 7);
-        break;
-      case 1:
-        z = xs * xs * fraction(static_cast<long>(rng() % 997) + 1, 1000);
-        break;
+      case 0: z = xs * xs + fraction(static_cast<long>(rng() % 1000) + 1, 7); break;
+      case 1: z = xs * xs * fraction(static_cast<long>(rng() % 997) + 1, 1000); break;
       default:
         z = fraction(static_cast<long>(rng() >> 2), static_cast<long>(rng() >> 30) + 1) * scale *
             scale;

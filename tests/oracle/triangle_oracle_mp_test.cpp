@@ -633,10 +633,8 @@ Reference reference_judge(const V& pd, const V& ud, const Triangle<double>& tri)
 // and coplanar rays, degenerate triangles), random doubles of mixed magnitude.
 rc::Gen<double> coordinate(int style) {
   switch (style) {
-    case 0:
-      return rc::gen::map(rc::gen::inRange(-3, 4), [](int k) { return double(k); });
-    case 1:
-      return rc::gen::map(rc::gen::inRange(-40, 41), [](int k) { return k / 8.0; });
+    case 0: return rc::gen::map(rc::gen::inRange(-3, 4), [](int k) { return double(k); });
+    case 1: return rc::gen::map(rc::gen::inRange(-40, 41), [](int k) { return k / 8.0; });
     case 2:
       return rc::gen::map(rc::gen::tuple(rc::gen::inRange<std::int64_t>(
                                              -(std::int64_t{1} << 53) + 1, std::int64_t{1} << 53),
@@ -644,8 +642,7 @@ rc::Gen<double> coordinate(int style) {
                           [](const std::tuple<std::int64_t, int>& t) {
                             return std::ldexp(static_cast<double>(std::get<0>(t)), std::get<1>(t));
                           });
-    default:
-      return rc::gen::oneOf(coordinate(0), coordinate(1), coordinate(2));
+    default: return rc::gen::oneOf(coordinate(0), coordinate(1), coordinate(2));
   }
 }
 

@@ -25,26 +25,16 @@ struct Quadric {
   template <class Self>
   static constexpr auto& at(Self& q, std::size_t i) {
     switch (i) {
-      case 0:
-        return q.A;
-      case 1:
-        return q.B;
-      case 2:
-        return q.C;
-      case 3:
-        return q.D;
-      case 4:
-        return q.E;
-      case 5:
-        return q.F;
-      case 6:
-        return q.G;
-      case 7:
-        return q.H;
-      case 8:
-        return q.J;
-      default:
-        return q.K;
+      case 0: return q.A;
+      case 1: return q.B;
+      case 2: return q.C;
+      case 3: return q.D;
+      case 4: return q.E;
+      case 5: return q.F;
+      case 6: return q.G;
+      case 7: return q.H;
+      case 8: return q.J;
+      default: return q.K;
     }
   }
 };

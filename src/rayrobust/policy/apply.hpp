@@ -16,20 +16,11 @@ template <fp::Scalar T, class Magnitude>
 kernels::Bounds<T> bounds_for(const Policy& p, Magnitude&& magnitude) {
   kernels::Bounds<T> b;
   switch (p.kind) {
-    case Kind::tmin_abs:
-      b.t_min = T(p.param);
-      break;
-    case Kind::tmin_rel:
-      b.t_min = T(p.param) * magnitude();
-      break;
-    case Kind::edge_tolerance:
-      b.edge = T(p.param);
-      break;
-    case Kind::conservative:
-      b.conservative = true;
-      break;
-    default:
-      break;
+    case Kind::tmin_abs: b.t_min = T(p.param); break;
+    case Kind::tmin_rel: b.t_min = T(p.param) * magnitude(); break;
+    case Kind::edge_tolerance: b.edge = T(p.param); break;
+    case Kind::conservative: b.conservative = true; break;
+    default: break;
   }
   return b;
 }
@@ -41,14 +32,10 @@ template <fp::Scalar T>
 geom::Vec3<T> spawn_origin(const Policy& p, const geom::Vec3<T>& origin, const geom::Vec3<T>& err,
                            const geom::Vec3<T>& n) {
   switch (p.kind) {
-    case Kind::offset_ulp:
-      return offset_ulp(origin, n, p.param);
-    case Kind::offset_error_bound:
-      return offset_error_bound(origin, err, n);
-    case Kind::wrong_offset_side:
-      return offset_error_bound(origin, err, -n);
-    default:
-      return origin;
+    case Kind::offset_ulp: return offset_ulp(origin, n, p.param);
+    case Kind::offset_error_bound: return offset_error_bound(origin, err, n);
+    case Kind::wrong_offset_side: return offset_error_bound(origin, err, -n);
+    default: return origin;
   }
 }
 

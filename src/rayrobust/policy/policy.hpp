@@ -55,22 +55,14 @@ inline constexpr std::array<Kind, 8> all_kinds = {
 
 constexpr std::string_view name(Kind k) {
   switch (k) {
-    case Kind::none:
-      return "none";
-    case Kind::tmin_abs:
-      return "tmin_abs";
-    case Kind::tmin_rel:
-      return "tmin_rel";
-    case Kind::edge_tolerance:
-      return "edge_tolerance";
-    case Kind::offset_ulp:
-      return "offset_ulp";
-    case Kind::offset_error_bound:
-      return "offset_error_bound";
-    case Kind::conservative:
-      return "conservative";
-    case Kind::wrong_offset_side:
-      return "wrong.offset_side";
+    case Kind::none: return "none";
+    case Kind::tmin_abs: return "tmin_abs";
+    case Kind::tmin_rel: return "tmin_rel";
+    case Kind::edge_tolerance: return "edge_tolerance";
+    case Kind::offset_ulp: return "offset_ulp";
+    case Kind::offset_error_bound: return "offset_error_bound";
+    case Kind::conservative: return "conservative";
+    case Kind::wrong_offset_side: return "wrong.offset_side";
   }
   return "?";
 }
@@ -128,21 +120,13 @@ inline std::vector<double> grid(Kind k, bool is_float) {
     for (int e = from; e >= to; e -= step) g.push_back(std::pow(10.0, e));
   };
   switch (k) {
-    case Kind::tmin_abs:
-      is_float ? decades(-1, -8, 1) : decades(-1, -12, 1);
-      break;
-    case Kind::tmin_rel:
-      is_float ? decades(-1, -7, 1) : decades(-2, -14, 2);
-      break;
-    case Kind::edge_tolerance:
-      is_float ? decades(-2, -8, 1) : decades(-4, -16, 2);
-      break;
+    case Kind::tmin_abs: is_float ? decades(-1, -8, 1) : decades(-1, -12, 1); break;
+    case Kind::tmin_rel: is_float ? decades(-1, -7, 1) : decades(-2, -14, 2); break;
+    case Kind::edge_tolerance: is_float ? decades(-2, -8, 1) : decades(-4, -16, 2); break;
     case Kind::offset_ulp:
       for (double s = 16; s <= 4096; s *= 4) g.push_back(s);
       break;
-    default:
-      g.push_back(0);
-      break;
+    default: g.push_back(0); break;
   }
   return g;
 }

@@ -34,42 +34,29 @@ constexpr std::string_view to_string(Outcome o) {
 // The claim artefact an outcome counts as (0 for accepted outcomes).
 constexpr unsigned artefact_of(Outcome o) {
   switch (o) {
-    case Outcome::false_hit:
-      return kernels::false_hit;
-    case Outcome::false_miss:
-      return kernels::false_miss;
-    case Outcome::nonfinite:
-      return kernels::nonfinite;
-    case Outcome::leak:
-      return kernels::leak;
-    case Outcome::wrong_root:
-      return kernels::wrong_root;
-    case Outcome::self_hit:
-      return kernels::self_hit;
-    case Outcome::lost_contact:
-      return kernels::lost_contact;
-    default:
-      return 0;
+    case Outcome::false_hit: return kernels::false_hit;
+    case Outcome::false_miss: return kernels::false_miss;
+    case Outcome::nonfinite: return kernels::nonfinite;
+    case Outcome::leak: return kernels::leak;
+    case Outcome::wrong_root: return kernels::wrong_root;
+    case Outcome::self_hit: return kernels::self_hit;
+    case Outcome::lost_contact: return kernels::lost_contact;
+    default: return 0;
   }
 }
 
 // Severity rank for keeping the worst cases: higher is worse.
 constexpr int severity_rank(Outcome o) {
   switch (o) {
-    case Outcome::nonfinite:
-      return 4;
-    case Outcome::leak:
-      return 3;
+    case Outcome::nonfinite: return 4;
+    case Outcome::leak: return 3;
     case Outcome::false_hit:
     case Outcome::false_miss:
     case Outcome::wrong_root:
     case Outcome::self_hit:
-    case Outcome::lost_contact:
-      return 2;
-    case Outcome::correct_hit:
-      return 1;  // ranked by t error
-    default:
-      return 0;
+    case Outcome::lost_contact: return 2;
+    case Outcome::correct_hit: return 1;  // ranked by t error
+    default: return 0;
   }
 }
 

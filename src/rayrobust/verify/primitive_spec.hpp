@@ -146,10 +146,8 @@ struct PrimitiveSpec {
     using T = decltype(a.t);
     if (a.hit && !std::isfinite(a.t)) return {Outcome::nonfinite};
     switch (truth.verdict.decision) {
-      case oracle::Decision::boundary:
-        return {Outcome::boundary};
-      case oracle::Decision::miss:
-        return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
+      case oracle::Decision::boundary: return {Outcome::boundary};
+      case oracle::Decision::miss: return {a.hit ? Outcome::false_hit : Outcome::correct_miss};
       case oracle::Decision::hit:
         if (Spec::unrepresentable_t_is_boundary && !std::isfinite(truth.template t<T>()))
           return {Outcome::boundary};

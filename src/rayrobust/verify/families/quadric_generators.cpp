@@ -92,20 +92,13 @@ Q expand(const Frame& f, const std::array<double, 3>& s, double g, double k) {
 
 Q shape_quadric(const Frame& f, Shape shape) {
   switch (shape) {
-    case Shape::ellipsoid:
-      return expand(f, {1, 1, 1}, 0, -1);
-    case Shape::hyperboloid_one:
-      return expand(f, {1, 1, -1}, 0, -1);
-    case Shape::hyperboloid_two:
-      return expand(f, {1, -1, -1}, 0, -1);
-    case Shape::cone:
-      return expand(f, {1, 1, -1}, 0, 0);
-    case Shape::paraboloid:
-      return expand(f, {1, 1, 0}, -1, 0);
-    case Shape::cylinder:
-      return expand(f, {1, 1, 0}, 0, -1);
-    case Shape::plane:
-      return expand(f, {0, 0, 0}, 1, 0);
+    case Shape::ellipsoid: return expand(f, {1, 1, 1}, 0, -1);
+    case Shape::hyperboloid_one: return expand(f, {1, 1, -1}, 0, -1);
+    case Shape::hyperboloid_two: return expand(f, {1, -1, -1}, 0, -1);
+    case Shape::cone: return expand(f, {1, 1, -1}, 0, 0);
+    case Shape::paraboloid: return expand(f, {1, 1, 0}, -1, 0);
+    case Shape::cylinder: return expand(f, {1, 1, 0}, 0, -1);
+    case Shape::plane: return expand(f, {0, 0, 0}, 1, 0);
   }
   return {};
 }

@@ -90,18 +90,14 @@ SpawnPoint<T> spawn_point(const Case<Surface, T>& c, const geom::Vec3<T>& p,
   const auto& d = c.primary.direction;
   s.t_max = std::numeric_limits<T>::infinity();
   switch (c.spawn) {
-    case SpawnKind::reflect:
-      s.direction = unit(d - (T(2) * dot(d, n)) * n);
-      break;
+    case SpawnKind::reflect: s.direction = unit(d - (T(2) * dot(d, n)) * n); break;
     case SpawnKind::shadow: {
       const geom::Vec3<T> l = c.light - p;
       s.t_max = norm(l);
       s.direction = (T(1) / s.t_max) * l;
       break;
     }
-    case SpawnKind::transmit:
-      s.direction = d;
-      break;
+    case SpawnKind::transmit: s.direction = d; break;
   }
   s.normal = dot(s.direction, n) < T(0) ? -n : n;
   s.contact = c.nearby == NearbyKind::none ? -1 : Surface::contact(c, p, s.direction, s.t_max);

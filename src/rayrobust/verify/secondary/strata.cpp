@@ -6,27 +6,19 @@ namespace rayrobust::verify {
 
 std::string_view to_string(SpawnKind k) {
   switch (k) {
-    case SpawnKind::reflect:
-      return "reflect";
-    case SpawnKind::shadow:
-      return "shadow";
-    case SpawnKind::transmit:
-      return "transmit";
+    case SpawnKind::reflect: return "reflect";
+    case SpawnKind::shadow: return "shadow";
+    case SpawnKind::transmit: return "transmit";
   }
   return "?";
 }
 std::string_view to_string(NearbyKind k) {
   switch (k) {
-    case NearbyKind::none:
-      return "none";
-    case NearbyKind::parallel:
-      return "parallel";
-    case NearbyKind::corner:
-      return "corner";
-    case NearbyKind::shell:
-      return "shell";
-    case NearbyKind::enclosing:
-      return "enclosing";
+    case NearbyKind::none: return "none";
+    case NearbyKind::parallel: return "parallel";
+    case NearbyKind::corner: return "corner";
+    case NearbyKind::shell: return "shell";
+    case NearbyKind::enclosing: return "enclosing";
   }
   return "?";
 }

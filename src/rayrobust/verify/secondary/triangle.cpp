@@ -85,8 +85,7 @@ void nearby_and_light(CounterRng& rng, const Placement& pl, Case<TriangleSurface
       break;
     }
     case NearbyKind::none:
-    case NearbyKind::enclosing:
-      break;  // not a triangle's
+    case NearbyKind::enclosing: break;  // not a triangle's
   }
   if (c.spawn == SpawnKind::shadow) {
     const V light =
