@@ -1,4 +1,4 @@
-// Tests for rayrobust/kernels/aabb.hpp and aabb_wrong.hpp.
+// Tests for rayrobust/kernels/aabb.hpp and its defects.
 //
 // Hand-made cases use small dyadic coordinates, so every operation of the kernel is
 // exact and the answers are checked bit for bit: the box [-1, 1]^3, for float and
@@ -15,18 +15,11 @@
 #include <tuple>
 
 #include "rayrobust/kernels/aabb_variants.hpp"
-#include "rayrobust/kernels/aabb_wrong.hpp"
 #include "rayrobust/verify/families/aabb.hpp"
 #include "support/bounds_properties.hpp"
 #include "support/kernel_support.hpp"
 
 namespace rayrobust::kernels {
-
-// The answer bit for bit (found by argument-dependent lookup from test::same_bits).
-template <class T>
-auto answer_bits(const AabbHit<T>& h) {
-  return std::tuple{h.hit, test::bits(h.t)};
-}
 
 namespace {
 
@@ -132,15 +125,16 @@ TYPED_TEST(AabbKernelTest, DegenerateAndNaNInputIsMissedOrFinite) {
 TYPED_TEST(AabbKernelTest, WrongVariantsMisbehaveOnPinnedCases) {
   using T = TypeParam;
   // Behind: without the t_far test, the far face behind the origin is hit.
-  EXPECT_TRUE(
-      hits_at(wrong::aabb_no_far_test<T>({vec<T>(3, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>), T(-2)));
+  EXPECT_TRUE(hits_at(
+      aabb_slab<T, AabbDefect::no_far_test>({vec<T>(3, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>),
+      T(-2)));
   // From inside: the entry behind the origin.
-  EXPECT_TRUE(
-      hits_at(wrong::aabb_near_only<T>({vec<T>(0, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>), T(-1)));
+  EXPECT_TRUE(hits_at(
+      aabb_slab<T, AabbDefect::near_only>({vec<T>(0, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>), T(-1)));
   // And each is right where its defect does not matter.
   const Ray<T> ahead{vec<T>(-3, 0, 0), vec<T>(1, 0, 0)};
-  EXPECT_TRUE(hits_at(wrong::aabb_no_far_test<T>(ahead, unit_box<T>), T(2)));
-  EXPECT_TRUE(hits_at(wrong::aabb_near_only<T>(ahead, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(aabb_slab<T, AabbDefect::no_far_test>(ahead, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(aabb_slab<T, AabbDefect::near_only>(ahead, unit_box<T>), T(2)));
 }
 
 TYPED_TEST(AabbKernelTest, TMinStartsTheRayLater) {

@@ -1,4 +1,4 @@
-// Tests for rayrobust/kernels/convex.hpp and convex_wrong.hpp, on hand-made cases
+// Tests for rayrobust/kernels/convex.hpp and its defects, on hand-made cases
 // whose arithmetic is exact (small dyadic boxes and octahedra, axis rays): the answers
 // are checked bit for bit, for float and double. Each deliberately wrong variant is
 // shown misbehaving on a pinned case. The Bounds of the kernel (t_min, face tolerance,
@@ -13,7 +13,6 @@
 #include <limits>
 
 #include "rayrobust/kernels/convex_variants.hpp"
-#include "rayrobust/kernels/convex_wrong.hpp"
 #include "rayrobust/verify/families/convex.hpp"
 #include "support/bounds_properties.hpp"
 #include "support/test_support.hpp"
@@ -123,7 +122,7 @@ TYPED_TEST(ConvexKernelTest, SeedPrintedAcceptsALineThatLeavesBeforeItEnters) {
   std::swap(front_first.normal[0], front_first.normal[3]);  // -x first
   std::swap(front_first.offset[0], front_first.offset[3]);
   EXPECT_FALSE(convex_kay_kajiya(ray, front_first).hit);
-  EXPECT_TRUE(wrong::convex_seed_printed(ray, front_first).hit);
+  EXPECT_TRUE((convex_kay_kajiya<T, ConvexDefect::seed_printed>(ray, front_first).hit));
 }
 
 TYPED_TEST(ConvexKernelTest, ParallelAsFrontDividesByZero) {
@@ -131,14 +130,15 @@ TYPED_TEST(ConvexKernelTest, ParallelAsFrontDividesByZero) {
   const Ray<T> ray{vec<T>(-3, 0.25, 0.5), vec<T>(1, 0, 0)};
   const auto p = box<T>(-1, 1);
   EXPECT_TRUE(convex_kay_kajiya(ray, p).hit);
-  EXPECT_FALSE(wrong::convex_parallel_as_front(ray, p).hit);  // +y: alpha = 0.75 / +0
+  // +y: alpha = 0.75 / +0
+  EXPECT_FALSE((convex_kay_kajiya<T, ConvexDefect::parallel_as_front>(ray, p).hit));
 }
 
 TYPED_TEST(ConvexKernelTest, OutsideOnlyMissesFromInside) {
   using T = TypeParam;
   const Ray<T> ray{vec<T>(0, 0, 0), vec<T>(1, 0, 0)};
   EXPECT_TRUE(convex_kay_kajiya(ray, box<T>(-1, 1)).hit);
-  EXPECT_FALSE(wrong::convex_outside_only(ray, box<T>(-1, 1)).hit);
+  EXPECT_FALSE((convex_kay_kajiya<T, ConvexDefect::outside_only>(ray, box<T>(-1, 1)).hit));
 }
 
 // ---------------------------------------------------------------------------

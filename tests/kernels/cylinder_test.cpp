@@ -1,4 +1,4 @@
-// Tests for rayrobust/kernels/cylinder.hpp and cylinder_wrong.hpp.
+// Tests for rayrobust/kernels/cylinder.hpp and its defects.
 //
 // Hand-made cases use small dyadic coordinates, so every operation of the kernel is
 // exact and the answers are checked bit for bit: the cylinder of radius 1 around the z
@@ -15,7 +15,6 @@
 #include <limits>
 
 #include "rayrobust/kernels/cylinder_variants.hpp"
-#include "rayrobust/kernels/cylinder_wrong.hpp"
 #include "rayrobust/verify/families/cylinder.hpp"
 #include "support/bounds_properties.hpp"
 #include "support/kernel_support.hpp"
@@ -125,23 +124,27 @@ TYPED_TEST(CylinderKernelTest, WrongVariantsMisbehaveOnPinnedCases) {
   using T = TypeParam;
   const auto& c = unit_cylinder<T>;
   // Above the top cap: the infinite cylinder is hit.
-  EXPECT_TRUE(hits_part_at(wrong::cylinder_infinite<T>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c),
-                           T(2), cylinder_side));
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T, CylinderDefect::ignore_slab>({vec<T>(-3, 0, 3), vec<T>(1, 0, 0)}, c), T(2),
+      cylinder_side));
   // The side before the slab: the seed's back test lets it through at fmax = 6.
-  EXPECT_TRUE(
-      hits_part_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c),
-                   T(6), cylinder_base_cap));
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T, CylinderDefect::seed_back_test>({vec<T>(-3, 0, -3), vec<T>(1, 0, 0.5)}, c),
+      T(6), cylinder_base_cap));
   // From outside, the far side.
-  EXPECT_TRUE(hits_part_at(wrong::cylinder_exit_point<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c),
-                           T(4), cylinder_side));
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T, CylinderDefect::exit_point>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(4),
+      cylinder_side));
   // From inside, nothing.
-  EXPECT_TRUE(misses(wrong::cylinder_no_inside<T>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c)));
-  // And each is right where its defect does not matter.
   EXPECT_TRUE(
-      hits_part_at(wrong::cylinder_seed_back_test<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2),
-                   cylinder_side));
-  EXPECT_TRUE(hits_part_at(wrong::cylinder_no_inside<T>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c),
-                           T(2), cylinder_side));
+      misses(cylinder_slab<T, CylinderDefect::no_inside>({vec<T>(0, 0, 1), vec<T>(1, 0, 0)}, c)));
+  // And each is right where its defect does not matter.
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T, CylinderDefect::seed_back_test>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c),
+      T(2), cylinder_side));
+  EXPECT_TRUE(hits_part_at(
+      cylinder_slab<T, CylinderDefect::no_inside>({vec<T>(-3, 0, 1), vec<T>(1, 0, 0)}, c), T(2),
+      cylinder_side));
 }
 
 // ---------------------------------------------------------------------------

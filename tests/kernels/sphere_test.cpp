@@ -52,11 +52,11 @@ struct NamedKernel {
 
 template <class T>
 constexpr std::array<NamedKernel<T>, 5> correct_kernels{{
-    {"sphere.buss", &sphere_buss<T>, false},
-    {"sphere.naive", &sphere_naive<T>, true},
-    {"sphere.press", &sphere_press<T>, true},
-    {"sphere.hearn_baker", &sphere_hearn_baker<T>, false},
-    {"sphere.hearn_baker_press", &sphere_hearn_baker_press<T>, false},
+    {"sphere.buss", &Unbounded<&sphere_buss<T>>::call, false},
+    {"sphere.naive", &Unbounded<&sphere_naive<T>>::call, true},
+    {"sphere.press", &Unbounded<&sphere_press<T>>::call, true},
+    {"sphere.hearn_baker", &Unbounded<&sphere_hearn_baker<T>>::call, false},
+    {"sphere.hearn_baker_press", &Unbounded<&sphere_hearn_baker_press<T>>::call, false},
 }};
 
 // Runs body(kernel) for every correct kernel, with its name in the trace.

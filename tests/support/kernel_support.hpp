@@ -36,7 +36,7 @@ auto answer_bits(const kernels::TriangleHit<T>& h) {
   return std::tuple{h.hit, bits(h.t), bits(h.b0), bits(h.b1), bits(h.b2)};
 }
 template <class T>
-auto answer_bits(const kernels::SphereHit<T>& h) {
+auto answer_bits(const kernels::ParameterHit<T>& h) {  // sphere, plane, quadric, box
   return std::tuple{h.hit, bits(h.t)};
 }
 template <class T>

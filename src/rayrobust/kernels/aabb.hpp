@@ -55,20 +55,26 @@
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
 template <class T>
-struct AabbHit {
-  bool hit = false;
-  T t{};
-};
+using AabbHit = ParameterHit<T>;
 
-// The single defects of the deliberately wrong variants (aabb_wrong.hpp).
+// The single defects of the deliberately wrong variants, each of a kind found in real
+// code; `none` for the correct kernel. The registry (aabb_variants.hpp) names the
+// claim the verifier must find broken for each.
 enum class AabbDefect {
   none,
-  no_far_test,  // t_far > 0 forgotten: a box behind the ray is hit
-  near_only,    // t_near reported always: from inside, a hit behind the origin
+  // The t_far > 0 test forgotten, as in bounding-volume code that only asks whether the
+  // line meets the box: a box wholly behind the origin is hit, at a negative t_near (a
+  // false hit on ordinary misses). Breaks generic_decisions.
+  no_far_test,
+  // t_near reported whatever its sign, as in renderers that trace only from outside: a
+  // ray starting inside the box is given the entry point behind its origin (the other
+  // end of the interval). Breaks nearest_root on inside_origin cases.
+  near_only,
 };
 
 // ---------------------------------------------------------------------------
@@ -84,7 +90,7 @@ enum class AabbDefect {
 // bit for bit.
 template <class T, AabbDefect defect = AabbDefect::none>
 constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box,
-                               const Bounds<T>& bounds) {
+                               const Bounds<T>& bounds = {}) {
   constexpr T infinity = std::numeric_limits<T>::infinity();
   T t_near = -infinity, t_far = infinity;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -114,10 +120,6 @@ constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box
   using std::isfinite;
   if (!isfinite(t)) return {};  // a parameter overflowed, or u == 0: finite_output
   return {true, t};
-}
-template <class T, AabbDefect defect = AabbDefect::none>
-constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
-  return aabb_slab<T, defect>(ray, box, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.

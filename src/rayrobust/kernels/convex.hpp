@@ -45,6 +45,7 @@
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
@@ -55,21 +56,25 @@ struct ConvexHit {
   int face = -1;  // the face entered (or left, from inside)
 };
 
-// A hit whose t is not finite (alpha overflowed, or the ray never leaves an unbounded
-// polyhedron: bmin stayed infinite) is a miss. This is what makes finite_output true.
-template <class T>
-constexpr ConvexHit<T> finite_or_miss(const ConvexHit<T>& h) {
-  using std::isfinite;
-  if (!isfinite(h.t)) return {};
-  return h;
-}
-
-// The single defects of the deliberately wrong variants (convex_wrong.hpp).
+// The single defects of the deliberately wrong variants, each of a kind found in real
+// code; `none` for the correct kernel. The registry (convex_variants.hpp) names the
+// claim the verifier must find broken for each.
 enum class ConvexDefect {
   none,
-  seed_printed,       // the back-face test as printed: alpha > bmin for alpha < fmax
-  parallel_as_front,  // s <= 0 taken as a front face: a parallel face divides by zero
-  outside_only,       // the entering alpha only: a ray starting inside misses
+  // The seed's incremental form as printed (slides 17-22): the back-face branch tests
+  // `alpha < 0 || alpha > bmin` inside `alpha < bmin`, so its second half never fires.
+  // A back face met after the front face that decides fmax is never compared with fmax:
+  // a line that leaves before it enters is a hit at fmax whenever that front face comes
+  // first in the list (a false hit on ordinary misses).
+  seed_printed,
+  // The front-face test written s <= 0, as in the seed's parallel case printed with <=:
+  // a face exactly parallel to the ray divides by zero. With the origin inside its
+  // half-space, alpha = +infinity exceeds bmin (false miss); outside it, -infinity is
+  // ignored (false hit).
+  parallel_as_front,
+  // Only the entering alpha, as in renderers that trace only from outside: a ray whose
+  // origin is inside misses.
+  outside_only,
 };
 
 // ---------------------------------------------------------------------------
@@ -99,7 +104,7 @@ enum class ConvexDefect {
 template <class T, ConvexDefect defect = ConvexDefect::none>
 constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
                                          const geom::ConvexPolyhedron<T>& poly,
-                                         const Bounds<T>& bounds) {
+                                         const Bounds<T>& bounds = {}) {
   const geom::Vec3<T>& p = ray.origin;
   const geom::Vec3<T>& u = ray.direction;
   constexpr T infinity = std::numeric_limits<T>::infinity();
@@ -155,11 +160,6 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
   if (defect != ConvexDefect::outside_only && bmin > bounds.t_min)
     return finite_or_miss(ConvexHit<T>{true, bmin, back});
   return {};
-}
-template <class T, ConvexDefect defect = ConvexDefect::none>
-constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
-                                         const geom::ConvexPolyhedron<T>& poly) {
-  return convex_kay_kajiya<T, defect>(ray, poly, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.

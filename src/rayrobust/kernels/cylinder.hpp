@@ -52,6 +52,7 @@
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
@@ -65,23 +66,26 @@ struct CylinderHit {
   int part = cylinder_side;
 };
 
-// A hit whose t is not finite (finite input can overflow) is reported as a miss: this
-// makes finite_output true.
-template <class T>
-constexpr CylinderHit<T> finite_or_miss(const CylinderHit<T>& h) {
-  using std::isfinite;
-  if (!isfinite(h.t)) return {};
-  return h;
-}
-
-// The single defects of the deliberately wrong variants (kernels/cylinder_wrong.hpp);
-// `none` for the correct kernel.
+// The single defects of the deliberately wrong variants, each of a kind found in real
+// code; `none` for the correct kernel. The registry (cylinder_variants.hpp) names the
+// claim the verifier must find broken for each.
 enum class CylinderDefect {
   none,
-  ignore_slab,     // the caps never tested: the infinite cylinder
-  seed_back_test,  // the seed's printed back test, alpha < 0 || alpha > bmin
-  exit_point,      // the final choice with fmax and bmin swapped
-  no_inside,       // only fmax tried: an origin inside misses
+  // The caps never tested: the infinite cylinder. Rays passing above or below the caps
+  // through the infinite cylinder are false hits; rays entering through a cap are hit at
+  // the side instead (a t too large or too small).
+  ignore_slab,
+  // The seed's printed back-face test, `if (alpha < 0 || alpha > bmin)` inside
+  // `if (alpha < bmin)`: a back parameter before fmax is accepted, so a ray that leaves
+  // the infinite cylinder before it enters the slab (passing the cylinder outside its
+  // caps, diagonally) is a false hit.
+  seed_back_test,
+  // The final choice with fmax and bmin swapped, alpha = bmin > 0 ? bmin : miss: from
+  // outside, the point where the ray leaves the solid, the far side.
+  exit_point,
+  // Only the entering point tried, as renderers that trace only from outside: a ray
+  // starting inside misses.
+  no_inside,
 };
 
 // The front/back parameters folded in so far (the seed's incremental convex clip). Each
@@ -149,7 +153,7 @@ struct CylinderClip {
 // discriminant and the ill-conditioned cap parameters, not from comparing near with far.
 template <class T, CylinderDefect defect = CylinderDefect::none>
 constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cylinder<T>& cylinder,
-                                       const Bounds<T>& bounds) {
+                                       const Bounds<T>& bounds = {}) {
   const geom::Vec3<T>& u = ray.direction;
   const geom::Vec3<T>& w = cylinder.axis;
   const geom::Vec3<T> f = ray.origin - cylinder.base;
@@ -215,10 +219,6 @@ constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cyli
   if (clip.bmin > bounds.t_min)
     return finite_or_miss(CylinderHit<T>{true, clip.bmin, clip.back_part});
   return {};
-}
-template <class T, CylinderDefect defect = CylinderDefect::none>
-constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cylinder<T>& cylinder) {
-  return cylinder_slab<T, defect>(ray, cylinder, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign (claim.hpp; for

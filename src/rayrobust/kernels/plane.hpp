@@ -38,23 +38,12 @@
 #include "rayrobust/geom/plane.hpp"
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
 template <class T>
-struct PlaneHit {
-  bool hit = false;
-  T t{};
-};
-
-// A hit whose t is not finite (t overflowed, or 0/0) cannot be used: it is a miss.
-// This is what makes the finite_output claim true.
-template <class T>
-constexpr PlaneHit<T> finite_or_miss(const PlaneHit<T>& h) {
-  using std::isfinite;
-  if (!isfinite(h.t)) return {};
-  return h;
-}
+using PlaneHit = ParameterHit<T>;
 
 // s != 0 and not NaN.
 template <class T>
@@ -93,11 +82,8 @@ constexpr PlaneHit<T> line_plane(const geom::Ray<T>& line, const geom::Plane<T>&
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.
-inline constexpr Claim plane_ray_claims[] = {claims::finite_output, claims::generic_decisions,
-                                             claims::plane_decisions, claims::plane_point};
-inline constexpr Claim plane_ray_signs_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                   claims::plane_decisions, claims::plane_point};
-inline constexpr Claim line_plane_claims[] = {claims::finite_output, claims::generic_decisions,
-                                              claims::plane_decisions, claims::plane_point};
+// Every ray-plane and line-plane kernel here makes the same claims.
+inline constexpr Claim plane_claims[] = {claims::finite_output, claims::generic_decisions,
+                                         claims::plane_decisions, claims::plane_point};
 
 }  // namespace rayrobust::kernels

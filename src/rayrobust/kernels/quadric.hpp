@@ -49,29 +49,18 @@
 #include "rayrobust/geom/quadric.hpp"
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
 template <class T>
-struct QuadricHit {
-  bool hit = false;
-  T t{};
-};
-
-// A hit whose t is not finite (overflow from finite input) is reported as a miss: this
-// is what makes the finite_output claim true.
-template <class T>
-constexpr QuadricHit<T> quadric_finite_or_miss(const QuadricHit<T>& h) {
-  using std::isfinite;
-  if (!isfinite(h.t)) return {};
-  return h;
-}
+using QuadricHit = ParameterHit<T>;
 
 // The nearest of two roots t_near <= t_far that lies ahead; a NaN near root is a miss.
 template <class T>
 constexpr QuadricHit<T> quadric_nearest_ahead(T t_near, T t_far) {
-  if (t_near > T(0)) return quadric_finite_or_miss(QuadricHit<T>{true, t_near});
-  if (t_near <= T(0) && t_far > T(0)) return quadric_finite_or_miss(QuadricHit<T>{true, t_far});
+  if (t_near > T(0)) return finite_or_miss(QuadricHit<T>{true, t_near});
+  if (t_near <= T(0) && t_far > T(0)) return finite_or_miss(QuadricHit<T>{true, t_far});
   return {};
 }
 
@@ -112,7 +101,7 @@ constexpr QuadricHit<T> quadric_linear_root(const QuadricEquation<T>& e) {
   if (e.b == T(0)) return {};  // f constant along the ray: no isolated root
   const T t = -e.c / e.b;
   if (!(t > T(0))) return {};
-  return quadric_finite_or_miss(QuadricHit<T>{true, t});
+  return finite_or_miss(QuadricHit<T>{true, t});
 }
 
 template <class T>
@@ -132,7 +121,8 @@ constexpr QuadricHit<T> quadric_naive(const geom::Ray<T>& ray, const geom::Quadr
   return quadric_textbook_roots(e);
 }
 
-template <class T>
+// `far_root` exists only for the deliberately wrong variant wrong::quadric_stable_far_root.
+template <class T, bool far_root = false>
 constexpr QuadricHit<T> quadric_stable(const geom::Ray<T>& ray, const geom::Quadric<T>& quadric) {
   const QuadricEquation<T> e = quadric_equation(ray, quadric);
   if (e.a == T(0)) return quadric_linear_root(e);
@@ -144,6 +134,7 @@ constexpr QuadricHit<T> quadric_stable(const geom::Ray<T>& ray, const geom::Quad
   // q == 0 only if b == 0 and disc == 0, hence 4ac == 0 with a != 0: the double root
   // t = 0 (an origin on the surface, moving along it) is not ahead.
   if (q == T(0)) return {};
+  if (far_root) return quadric_nearest_ahead(q / e.a, e.c / q);  // q / a taken as the smaller
   return quadric_nearest_ahead_unordered(q / e.a, e.c / q);
 }
 

@@ -7,17 +7,12 @@
 
 namespace rayrobust::kernels {
 
-using QuadricKernels = KernelTypes<QuadricHit, geom::Quadric>;
-template <class T>
-using QuadricKernel = QuadricKernels::Plain<T>;
-using QuadricVariant = Variant<QuadricKernels::Plain>;
-
-inline constexpr QuadricVariant quadric_variants[] = {
+inline constexpr PlainVariant<QuadricHit, geom::Quadric> quadric_variants[] = {
     {"quadric.naive", RAYROBUST_PLAIN(quadric_naive), quadric_naive_claims},
     {"quadric.stable", RAYROBUST_PLAIN(quadric_stable), quadric_stable_claims},
 };
 
-inline constexpr QuadricVariant quadric_wrong_variants[] = {
+inline constexpr PlainVariant<QuadricHit, geom::Quadric> quadric_wrong_variants[] = {
     {"quadric.wrong.naive_no_linear", RAYROBUST_PLAIN(wrong::quadric_naive_no_linear),
      quadric_naive_claims, "quadric.naive", "no a == 0 branch: planes are missed",
      "generic_decisions"},

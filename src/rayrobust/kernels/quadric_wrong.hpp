@@ -24,14 +24,7 @@ constexpr QuadricHit<T> quadric_naive_no_linear(const geom::Ray<T>& ray,
 template <class T>
 constexpr QuadricHit<T> quadric_stable_far_root(const geom::Ray<T>& ray,
                                                 const geom::Quadric<T>& quadric) {
-  const QuadricEquation<T> e = quadric_equation(ray, quadric);
-  if (e.a == T(0)) return quadric_linear_root(e);
-  const T disc = e.b * e.b - T(4) * e.a * e.c;
-  if (!(disc >= T(0))) return {};
-  const T s = std::sqrt(disc);
-  const T q = -(e.b + (e.b < T(0) ? -s : s)) / T(2);
-  if (q == T(0)) return {};
-  return quadric_nearest_ahead(q / e.a, e.c / q);
+  return quadric_stable<T, /*far_root=*/true>(ray, quadric);
 }
 
 // b = -grad f(p) . u, a sign slip in the substitution: every root is negated, so

@@ -80,25 +80,12 @@
 #include "rayrobust/geom/sphere.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
 template <class T>
-struct SphereHit {
-  bool hit = false;
-  T t{};
-};
-
-// Finite input can still overflow (a direction so short that t exceeds the largest T,
-// or coordinates whose squares do): a hit whose t is not finite cannot be used by a
-// renderer, so every kernel reports it as a miss. This is what makes the finite_output
-// claim true.
-template <class T>
-constexpr SphereHit<T> finite_or_miss(const SphereHit<T>& h) {
-  using std::isfinite;
-  if (!isfinite(h.t)) return {};
-  return h;
-}
+using SphereHit = ParameterHit<T>;
 
 // The nearest of two roots t_near <= t_far that lies ahead (t > t_min). The far root is
 // taken only when the near one is known to be behind, so a NaN near root is a miss, and
@@ -116,7 +103,7 @@ constexpr SphereHit<T> nearest_ahead(T t_near, T t_far, T t_min = T(0)) {
 // wrong::sphere_buss_sign_error.
 template <class T, bool alpha_sign_error = false>
 constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                                   const Bounds<T>& bounds) {
+                                   const Bounds<T>& bounds = {}) {
   const geom::Vec3<T>& u = ray.direction;
   const geom::Vec3<T> f = ray.origin - sphere.centre;
   const T uu = dot(u, u);
@@ -137,10 +124,6 @@ constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T
   if (alpha - a > bounds.t_min) return finite_or_miss(SphereHit<T>{true, alpha - a});  // entering
   if (alpha + a > bounds.t_min) return finite_or_miss(SphereHit<T>{true, alpha + a});  // leaving
   return {};
-}
-template <class T, bool alpha_sign_error = false>
-constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return sphere_buss<T, alpha_sign_error>(ray, sphere, Bounds<T>{});
 }
 
 // ---------------------------------------------------------------------------
@@ -207,56 +190,32 @@ constexpr SphereHit<T> press_roots(const SphereQuadratic<T>& quad, T t_min = T(0
 // The quadratic kernels.
 template <class T>
 constexpr SphereHit<T> sphere_naive(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                                    const Bounds<T>& bounds) {
+                                    const Bounds<T>& bounds = {}) {
   return textbook_roots(textbook_quadratic(ray, sphere), bounds.t_min);
-}
-template <class T>
-constexpr SphereHit<T> sphere_naive(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return sphere_naive(ray, sphere, Bounds<T>{});
 }
 
 template <class T>
 constexpr SphereHit<T> sphere_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                                    const Bounds<T>& bounds) {
+                                    const Bounds<T>& bounds = {}) {
   return press_roots(textbook_quadratic(ray, sphere), bounds.t_min);
-}
-template <class T>
-constexpr SphereHit<T> sphere_press(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return sphere_press(ray, sphere, Bounds<T>{});
 }
 
 template <class T>
 constexpr SphereHit<T> sphere_hearn_baker(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere,
-                                          const Bounds<T>& bounds) {
+                                          const Bounds<T>& bounds = {}) {
   return textbook_roots(hearn_baker_quadratic(ray, sphere), bounds.t_min);
-}
-template <class T>
-constexpr SphereHit<T> sphere_hearn_baker(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
-  return sphere_hearn_baker(ray, sphere, Bounds<T>{});
 }
 
 template <class T>
 constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
                                                 const geom::Sphere<T>& sphere,
-                                                const Bounds<T>& bounds) {
+                                                const Bounds<T>& bounds = {}) {
   return press_roots(hearn_baker_quadratic(ray, sphere), bounds.t_min);
-}
-template <class T>
-constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
-                                                const geom::Sphere<T>& sphere) {
-  return sphere_hearn_baker_press(ray, sphere, Bounds<T>{});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.
-inline constexpr Claim sphere_buss_claims[] = {claims::finite_output, claims::generic_decisions,
-                                               claims::inside_origin, claims::nearest_root};
-inline constexpr Claim sphere_naive_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                claims::inside_origin, claims::nearest_root};
-inline constexpr Claim sphere_press_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                claims::inside_origin, claims::nearest_root};
-inline constexpr Claim sphere_hearn_baker_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root};
-inline constexpr Claim sphere_hearn_baker_press_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root};
+// Every ray-sphere kernel here makes the same claims.
+inline constexpr Claim sphere_claims[] = {claims::finite_output, claims::generic_decisions,
+                                          claims::inside_origin, claims::nearest_root};
 
 }  // namespace rayrobust::kernels

@@ -29,6 +29,7 @@
 #include "rayrobust/geom/triangle.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
 
@@ -39,11 +40,9 @@ struct TriangleHit {
   T b0{}, b1{}, b2{};
 };
 
-// Finite input can still overflow (coordinates near the largest float, or a
-// determinant near the subnormal range): a hit whose t or barycentrics are not
-// finite cannot be used by a renderer, so every kernel reports it as a miss. This is
-// what makes the finite_output claim true (found by fuzzing, pinned in
-// fuzz/corpus/triangle/).
+// kernels/hit.hpp's rule with the barycentrics tested too: coordinates near the largest
+// float, or a determinant near the subnormal range, overflow them (found by fuzzing,
+// pinned in fuzz/corpus/triangle/).
 template <class T>
 constexpr TriangleHit<T> finite_or_miss(const TriangleHit<T>& h) {
   using std::isfinite;
@@ -85,17 +84,13 @@ constexpr TriangleHit<T> buss_intersect(const geom::Ray<T>& ray, const BussTrian
   const T alpha = T(1) - beta - gamma;
   const T low = -bounds.edge;
   if (!(alpha >= low && beta >= low && gamma >= low)) return {};
-  return finite_or_miss<T>({true, t, alpha, beta, gamma});
+  return finite_or_miss(TriangleHit<T>{true, t, alpha, beta, gamma});
 }
 
 template <class T>
 constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
-                              const Bounds<T>& bounds) {
+                              const Bounds<T>& bounds = {}) {
   return buss_intersect(ray, buss_precompute(tri), bounds);
-}
-template <class T>
-constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
-  return buss(ray, tri, Bounds<T>{});
 }
 
 // ---------------------------------------------------------------------------
@@ -103,7 +98,7 @@ constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& 
 // determinant as a scalar triple product; no plane equation is stored.
 template <class T>
 constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
-                                         const Bounds<T>& bounds) {
+                                         const Bounds<T>& bounds = {}) {
   const T low = -bounds.edge, high = T(1) + bounds.edge;
   const auto e1 = tri.v1 - tri.v0;
   const auto e2 = tri.v2 - tri.v0;
@@ -119,11 +114,7 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   if (!(b2 >= low && b1 + b2 <= high)) return {};
   const T t = dot(e2, qvec) * inv_det;
   if (!(t > bounds.t_min)) return {};
-  return finite_or_miss<T>({true, t, T(1) - b1 - b2, b1, b2});
-}
-template <class T>
-constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
-  return moller_trumbore(ray, tri, Bounds<T>{});
+  return finite_or_miss(TriangleHit<T>{true, t, T(1) - b1 - b2, b1, b2});
 }
 
 // ---------------------------------------------------------------------------
@@ -152,7 +143,7 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // tested without dividing, as before, and t > t_min on the t returned.
 template <class T, bool strict_last_edge = false>
 constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
-                                         const Bounds<T>& bounds) {
+                                         const Bounds<T>& bounds = {}) {
   using geom::Vec3;
   // Degenerate triangles have no interior and are rejected (pbrt-v4 does the same).
   const auto area = cross(tri.v2 - tri.v0, tri.v1 - tri.v0);
@@ -211,11 +202,7 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   if (bounds.t_min > T(0) && !(t > bounds.t_min)) return {};
   // A determinant near the subnormal range overflows 1/det although the input is
   // finite (found by fuzzing: fuzz/corpus/triangle/woop_subnormal_determinant).
-  return finite_or_miss<T>({true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});
-}
-template <class T, bool strict_last_edge = false>
-constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
-  return woop_watertight<T, strict_last_edge>(ray, tri, Bounds<T>{});
+  return finite_or_miss(TriangleHit<T>{true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.

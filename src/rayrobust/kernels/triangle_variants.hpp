@@ -7,10 +7,9 @@
 
 namespace rayrobust::kernels {
 
-using TriangleKernels = KernelTypes<TriangleHit, geom::Triangle>;
+using TriangleVariant = BoundedVariant<TriangleHit, geom::Triangle>;
 template <class T>
-using TriangleKernel = TriangleKernels::Plain<T>;
-using TriangleVariant = Variant<TriangleKernels::Plain, TriangleKernels::Bounded>;
+using TriangleKernel = TriangleVariant::Kernel<T>;
 
 inline constexpr TriangleVariant triangle_variants[] = {
     {"triangle.buss", RAYROBUST_KERNEL(buss), buss_claims},

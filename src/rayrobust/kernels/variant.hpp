@@ -44,6 +44,29 @@ struct KernelTypes {
 template <class T>
 using NoBounds = std::nullptr_t;
 
+// The plain form of a kernel written with Bounds (its last parameter, defaulted to
+// Bounds{}): the kernel called with Bounds{}, which is its unbounded path bit for bit
+// (kernels/bounds.hpp). So a kernel is written once, and its two forms cannot drift.
+template <auto kernel>
+struct Unbounded;
+template <class Hit, class T, class Primitive,
+          Hit (*kernel)(const geom::Ray<T>&, const Primitive&, const Bounds<T>&)>
+struct Unbounded<kernel> {
+  static constexpr Hit call(const geom::Ray<T>& ray, const Primitive& primitive) {
+    return kernel(ray, primitive, Bounds<T>{});
+  }
+};
+
+// The one of two values that belongs to the scalar T.
+template <class T, class F, class D>
+constexpr auto of(const F& for_float, const D& for_double) {
+  if constexpr (std::is_same_v<T, float>) {
+    return for_float;
+  } else {
+    return for_double;
+  }
+}
+
 // A variant of one family: its kernel for float and for double, the same kernel taking
 // Bounds where it has that form (null where not: the deliberately wrong variants, the
 // families policies cannot defend, the FMA twins), and its info. One entry per kernel, so
@@ -69,19 +92,11 @@ struct Variant {
 
   template <class T>
   constexpr KernelPtr<T> kernel() const {
-    if constexpr (std::is_same_v<T, float>) {
-      return kernel_float;
-    } else {
-      return kernel_double;
-    }
+    return of<T>(kernel_float, kernel_double);
   }
   template <class T>
   constexpr BoundedPtr<T> bounded() const {
-    if constexpr (std::is_same_v<T, float>) {
-      return bounded_float;
-    } else {
-      return bounded_double;
-    }
+    return of<T>(bounded_float, bounded_double);
   }
   constexpr bool has_bounded() const {
     return bounded_float != nullptr && bounded_double != nullptr;
@@ -90,11 +105,24 @@ struct Variant {
   constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks, build}; }
 };
 
+// The variant type of a family whose kernels take a ray and one primitive, with the
+// bounded form (policies can defend it) or without.
+template <template <class> class Hit, template <class> class Primitive>
+using BoundedVariant = Variant<KernelTypes<Hit, Primitive>::template Plain,
+                               KernelTypes<Hit, Primitive>::template Bounded>;
+template <template <class> class Hit, template <class> class Primitive>
+using PlainVariant = Variant<KernelTypes<Hit, Primitive>::template Plain>;
+
 }  // namespace rayrobust::kernels
 
 // &f<float>, &f<double>: the two instantiations of one form.
 #define RAYROBUST_BOTH(f) &f<float>, &f<double>
-// A kernel with both forms (its plain and its Bounds overloads), and one with the plain
-// form only.
-#define RAYROBUST_KERNEL(f) RAYROBUST_BOTH(f), RAYROBUST_BOTH(f)
+// A kernel written with Bounds: its plain form (Unbounded) and its bounded form.
+#define RAYROBUST_KERNEL(f) \
+  &Unbounded<&f<float>>::call, &Unbounded<&f<double>>::call, RAYROBUST_BOTH(f)
+// A kernel with the plain form only.
 #define RAYROBUST_PLAIN(f) RAYROBUST_BOTH(f), nullptr, nullptr
+// A deliberately wrong variant that is a correct kernel with one defect switched on (its
+// second template parameter, documented where the kernel defines it): the plain form only.
+#define RAYROBUST_DEFECT(f, defect) \
+  &Unbounded<&f<float, defect>>::call, &Unbounded<&f<double, defect>>::call, nullptr, nullptr

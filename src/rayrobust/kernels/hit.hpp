@@ -1,0 +1,29 @@
+// What the kernels of every family return, and the one rule they all apply to it.
+#pragma once
+
+#include <cmath>
+
+namespace rayrobust::kernels {
+
+// The answer of a kernel whose hit is its parameter alone (sphere, plane, quadric, box).
+// Families that report more (barycentrics, a face, a part) have hit types of their own,
+// with the same `hit` and `t`.
+template <class T>
+struct ParameterHit {
+  bool hit = false;
+  T t{};
+};
+
+// Finite input can still overflow: a direction so short that t exceeds the largest T,
+// coordinates whose squares or products do, 0 / 0 in a degenerate case. A hit whose t is
+// not finite cannot be used by a renderer, so every kernel reports it as a miss. This is
+// what makes the finite_output claim true. A family whose hit carries more floating-point
+// fields overloads it to test them too (kernels/triangle.hpp).
+template <class Hit>
+constexpr Hit finite_or_miss(const Hit& h) {
+  using std::isfinite;
+  if (!isfinite(h.t)) return {};
+  return h;
+}
+
+}  // namespace rayrobust::kernels
