@@ -12,15 +12,7 @@ struct AabbFuzz : PrimitiveFuzz<verify::AabbSpec, AabbFuzz> {
     nudge(c.box.lo, in);
     nudge(c.box.hi, in);
   }
-  template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::Aabb<double>& b,
-                          const oracle::Request& q) {
-    return oracle::mp::judge_aabb(r, b, q);
-  }
-  static auto decided(const oracle::AabbVerdict& v) { return std::tuple(v.axis, v.entering); }
-  static auto exact_strings(const oracle::AabbVerdict& v) {
-    return std::tuple(v.lo_exact, v.hi_exact);
-  }
+  static constexpr auto independent_oracle = &oracle::mp::judge_aabb;
 };
 
 }  // namespace rayrobust::fuzz

@@ -25,15 +25,7 @@ struct ConvexFuzz : PrimitiveFuzz<verify::ConvexSpec, ConvexFuzz> {
   static void nudge_primitive(verify::ConvexCase<T>& c, Bytes& in, std::string_view&) {
     if (c.poly.count > 0) nudge(c.poly.offset[0], in);
   }
-  template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::ConvexPolyhedron<double>& s,
-                          const oracle::Request& q) {
-    return oracle::mp::judge_convex(r, s, q);
-  }
-  static auto decided(const oracle::ConvexVerdict& v) { return std::tuple(v.face, v.entering); }
-  static auto exact_strings(const oracle::ConvexVerdict& v) {
-    return std::tuple(v.lo_exact, v.hi_exact);
-  }
+  static constexpr auto independent_oracle = &oracle::mp::judge_convex;
 };
 
 }  // namespace rayrobust::fuzz

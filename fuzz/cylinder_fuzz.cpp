@@ -11,15 +11,7 @@ struct CylinderFuzz : PrimitiveFuzz<verify::CylinderSpec, CylinderFuzz> {
   static void nudge_primitive(verify::CylinderCase<T>& c, Bytes& in, std::string_view&) {
     nudge(c.cylinder.radius, in);
   }
-  template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::Cylinder<double>& s,
-                          const oracle::Request& q) {
-    return oracle::mp::judge_cylinder(r, s, q);
-  }
-  static auto decided(const oracle::CylinderVerdict& v) { return v.part; }
-  static auto exact_strings(const oracle::CylinderVerdict& v) {
-    return std::tuple(v.x_exact, v.z_exact);
-  }
+  static constexpr auto independent_oracle = &oracle::mp::judge_cylinder;
 };
 
 }  // namespace rayrobust::fuzz

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -98,14 +99,33 @@ void cross_check_oracles(Primary&& primary, Independent&& independent, std::stri
 }
 
 // The defaults of a family of one ray and one primitive (verify/primitive_spec.hpp);
-// Hooks derives from it and gives independent<Spec>(ray, primitive, request), the
-// independent oracle, decided(verdict) and exact_strings(verdict).
+// Hooks derives from it and gives `independent_oracle`, the independent oracle's judge
+// (or independent<Spec>(ray, primitive, request) where it depends on the spec).
 template <class Spec, class Hooks>
 struct PrimitiveFuzz {
   using Specs = std::tuple<Spec>;
   template <class T>
   using Case = typename Spec::template Case<T>;
+  using Verdict = typename Spec::Verdict;
   static constexpr auto& classes = verify::generated_classes<Spec>();
+
+  template <class S, class Ray, class Primitive>
+  static auto independent(const Ray& ray, const Primitive& primitive, const oracle::Request& q) {
+    return Hooks::independent_oracle(ray, primitive, q);
+  }
+  // What the two oracles must agree on beyond the core fields: the verdict's own fields,
+  // as results.json holds them (Spec::verdict_json), and its exact values, as replay
+  // prints them (Spec::describe_exact).
+  static nlohmann::json decided(const Verdict& v) {
+    nlohmann::json j = nlohmann::json::object();
+    Spec::verdict_json(v, j);
+    return j;
+  }
+  static std::string exact_strings(const Verdict& v) {
+    std::ostringstream out;
+    Spec::describe_exact(v, out);
+    return out.str();
+  }
 
   template <class T>
   static Case<T> decode_raw(Bytes& in, std::uint8_t) {

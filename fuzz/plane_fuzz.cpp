@@ -14,7 +14,8 @@ struct PlaneFuzz : PrimitiveFuzz<verify::RayPlaneSpec, PlaneFuzz> {
   template <class T>
   static verify::PlaneCase<T> generate(std::uint8_t head, std::uint32_t seed, std::string_view cls,
                                        std::uint16_t index) {
-    return verify::generate_plane_case<T>((head & 4) ? "line" : "plane", seed, cls, index);
+    return (head & 4) ? verify::LinePlaneSpec::generate<T>(seed, cls, index)
+                      : verify::RayPlaneSpec::generate<T>(seed, cls, index);
   }
   template <class T>
   static void nudge_primitive(verify::PlaneCase<T>& c, Bytes& in, std::string_view&) {
@@ -26,8 +27,6 @@ struct PlaneFuzz : PrimitiveFuzz<verify::RayPlaneSpec, PlaneFuzz> {
     return oracle::mp::judge_plane(
         r, p, S::is_ray ? oracle::PlaneSemantics::ray : oracle::PlaneSemantics::line, q);
   }
-  static auto decided(const oracle::PlaneVerdict&) { return std::tuple(); }
-  static auto exact_strings(const oracle::PlaneVerdict& v) { return v.t_exact; }
 };
 
 }  // namespace rayrobust::fuzz

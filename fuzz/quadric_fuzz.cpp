@@ -16,15 +16,7 @@ struct QuadricFuzz : PrimitiveFuzz<verify::QuadricSpec, QuadricFuzz> {
     for (std::size_t i = 0; i < geom::Quadric<T>::size; ++i) nudge(c.quadric[i], in);
     if (!(c.quadric == before)) cls = {};
   }
-  template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::Quadric<double>& s,
-                          const oracle::Request& q) {
-    return oracle::mp::judge_quadric(r, s, q);
-  }
-  static auto decided(const oracle::QuadricVerdict& v) { return v.root; }
-  static auto exact_strings(const oracle::QuadricVerdict& v) {
-    return std::tuple(v.a_exact, v.b_exact, v.c_exact);
-  }
+  static constexpr auto independent_oracle = &oracle::mp::judge_quadric;
 };
 
 }  // namespace rayrobust::fuzz

@@ -11,15 +11,7 @@ struct SphereFuzz : PrimitiveFuzz<verify::SphereSpec, SphereFuzz> {
   static void nudge_primitive(verify::SphereCase<T>& c, Bytes& in, std::string_view&) {
     nudge(c.sphere.radius, in);
   }
-  template <class>
-  static auto independent(const geom::Ray<double>& r, const geom::Sphere<double>& s,
-                          const oracle::Request& q) {
-    return oracle::mp::judge_sphere(r, s, q);
-  }
-  static auto decided(const oracle::SphereVerdict& v) { return v.root; }
-  static auto exact_strings(const oracle::SphereVerdict& v) {
-    return std::tuple(v.x_exact, v.z_exact);
-  }
+  static constexpr auto independent_oracle = &oracle::mp::judge_sphere;
 };
 
 }  // namespace rayrobust::fuzz

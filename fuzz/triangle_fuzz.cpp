@@ -30,7 +30,7 @@ struct TriangleFuzz {
   template <class T>
   static verify::TriangleCase<T> generate(std::uint8_t, std::uint32_t seed, std::string_view cls,
                                           std::uint16_t index) {
-    return verify::generate_triangle_case<T>(seed, cls, index);
+    return verify::TriangleSpec::generate<T>(seed, cls, index);
   }
   template <class T>
   static void nudge_primitive(verify::TriangleCase<T>&, Bytes&, std::string_view&) {}

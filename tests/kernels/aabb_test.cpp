@@ -165,7 +165,7 @@ TYPED_TEST(AabbKernelTest, ConservativeAcceptsAFarParameterWithinIzesFactor) {
 // so the cases graze edges, run in slab planes and start on the surface.
 
 RAYROBUST_BOUNDS_PROPERTIES(AabbBounds, aabb_variants, verify::aabb_classes,
-                            verify::generate_aabb_case)
+                            verify::AabbSpec::generate)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -186,7 +186,7 @@ TYPED_TEST(ConvexKernelTest, ConservativeFarScaleIsIzesFactor) {
 // so the cases sit at the edges, vertices and parallel faces where bounds decide.
 
 RAYROBUST_BOUNDS_PROPERTIES(ConvexBounds, convex_variants, verify::convex_classes,
-                            verify::generate_convex_case)
+                            verify::ConvexSpec::generate)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -193,7 +193,7 @@ TYPED_TEST(CylinderKernelTest, CapToleranceWidensTheSlabByEpsTimesTheLength) {
 // so the cases graze the side, run along the caps and aim at the rim.
 
 RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, verify::cylinder_classes,
-                            verify::generate_cylinder_case)
+                            verify::CylinderSpec::generate)
 
 }  // namespace
 }  // namespace rayrobust::kernels

@@ -98,7 +98,7 @@ template <class T>
 void check_bounds(std::uint64_t seed, std::uint64_t index, double t_min, double edge) {
   const auto cls =
       *rc::gen::element<std::string>("generic", "near_edge", "near_vertex", "parallel_plane");
-  const auto c = rv::generate_triangle_case<T>(seed, cls, index);
+  const auto c = rv::TriangleSpec::generate<T>(seed, cls, index);
   rt::default_bounds_is_plain(rk::triangle_variants, c.ray, c.triangles[0]);
   for (const auto& v : rk::triangle_variants) {
     const auto a = v.template kernel<T>()(c.ray, c.triangles[0]);

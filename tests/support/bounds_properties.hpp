@@ -2,7 +2,7 @@
 // A family gives its list of correct variants (each with its plain and bounded form), its
 // campaign classes and generator, and instantiates them all, for float and double:
 //   RAYROBUST_BOUNDS_PROPERTIES(CylinderBounds, cylinder_variants, verify::cylinder_classes,
-//                               verify::generate_cylinder_case)
+//                               verify::CylinderSpec::generate)
 // Depends on fp/, geom/ and kernels/ only; the generator is the caller's.
 #pragma once
 

@@ -28,9 +28,6 @@ inline constexpr std::string_view aabb_classes[] = {
     "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
 };
 
-template <fp::Scalar T>
-AabbCase<T> generate_aabb_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
-
 struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels::AabbHit> {
   static constexpr std::string_view name = "aabb";
   static constexpr auto& classes = aabb_classes;
@@ -46,10 +43,8 @@ struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels
     if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "inside_origin";
     return false;
   }
-  template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_aabb_case<T>(seed, cls, index);
-  }
+  template <fp::Scalar T>  // aabb_generators.cpp
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.box;

@@ -185,34 +185,22 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 }
 
 template <fp::Scalar T>
-Blueprint extreme_scale(CounterRng& rng) {
-  Blueprint bp = generic(rng);
-  const int e = sample::extreme_exponent<T>(rng).exponent;
-  bp.ray = sample::ldexp(bp.ray, e);
-  bp.box = {sample::ldexp(bp.box.lo, e), sample::ldexp(bp.box.hi, e)};
-  return bp;
-}
-
-template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 6> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
-    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"extreme_scale", sample::any_index<sample::uniformly_scaled<AabbSpec, T, generic>>},
 }};
 
 }  // namespace
 
 template <fp::Scalar T>
-AabbCase<T> generate_aabb_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes<T>, "aabb", seed, "aabb", cls, index);
-  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.box)};
+AabbCase<T> AabbSpec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  return sample::generate_case<AabbSpec, T>(class_generators<T>, "aabb", seed, cls, index);
 }
 
-template AabbCase<float> generate_aabb_case<float>(std::uint64_t, std::string_view, std::uint64_t);
-template AabbCase<double> generate_aabb_case<double>(std::uint64_t, std::string_view,
-                                                     std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(AabbSpec);
 
 }  // namespace rayrobust::verify

@@ -31,9 +31,6 @@ inline constexpr std::string_view convex_classes[] = {
     "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
 };
 
-template <fp::Scalar T>
-ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
-
 struct ConvexSpec
     : PrimitiveSpec<ConvexSpec, ConvexCase, oracle::ConvexVerdict, kernels::ConvexHit> {
   static constexpr std::string_view name = "convex";
@@ -49,10 +46,8 @@ struct ConvexSpec
     return cls == "parallel_plane" || cls == "near_edge" || cls == "near_vertex";
   }
 
-  template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_convex_case<T>(seed, cls, index);
-  }
+  template <fp::Scalar T>  // convex_generators.cpp
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.poly;

@@ -238,7 +238,7 @@ Blueprint extreme_scale(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"near_edge", sample::any_index<near_edge>},
@@ -251,14 +251,10 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
 }  // namespace
 
 template <fp::Scalar T>
-ConvexCase<T> generate_convex_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes<T>, "convex", seed, "convex", cls, index);
-  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.poly)};
+ConvexCase<T> ConvexSpec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  return sample::generate_case<ConvexSpec, T>(class_generators<T>, "convex", seed, cls, index);
 }
 
-template ConvexCase<float> generate_convex_case<float>(std::uint64_t, std::string_view,
-                                                       std::uint64_t);
-template ConvexCase<double> generate_convex_case<double>(std::uint64_t, std::string_view,
-                                                         std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(ConvexSpec);
 
 }  // namespace rayrobust::verify

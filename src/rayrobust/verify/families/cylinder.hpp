@@ -30,10 +30,6 @@ inline constexpr std::string_view cylinder_classes[] = {
     "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
 };
 
-template <fp::Scalar T>
-CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls,
-                                       std::uint64_t index);
-
 struct CylinderSpec
     : PrimitiveSpec<CylinderSpec, CylinderCase, oracle::CylinderVerdict, kernels::CylinderHit> {
   static constexpr std::string_view name = "cylinder";
@@ -48,10 +44,8 @@ struct CylinderSpec
     if (k != policy::Kind::conservative && k != policy::Kind::edge_tolerance) return false;
     return cls == "grazing" || cls == "parallel_plane" || cls == "near_edge";
   }
-  template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_cylinder_case<T>(seed, cls, index);
-  }
+  template <fp::Scalar T>  // cylinder_generators.cpp
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.cylinder;

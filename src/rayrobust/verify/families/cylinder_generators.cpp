@@ -181,38 +181,24 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 }
 
 template <fp::Scalar T>
-Blueprint extreme_scale(CounterRng& rng) {
-  Blueprint bp = generic(rng);
-  const int e = sample::extreme_exponent<T>(rng).exponent;
-  bp.ray = sample::ldexp(bp.ray, e);
-  bp.cylinder = {sample::ldexp(bp.cylinder.base, e), sample::ldexp(bp.cylinder.axis, e),
-                 std::ldexp(bp.cylinder.radius, e)};
-  return bp;
-}
-
-template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"near_edge", sample::any_index<near_edge>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
-    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"extreme_scale", sample::any_index<sample::uniformly_scaled<CylinderSpec, T, generic>>},
 }};
 
 }  // namespace
 
 template <fp::Scalar T>
-CylinderCase<T> generate_cylinder_case(std::uint64_t seed, std::string_view cls,
+CylinderCase<T> CylinderSpec::generate(std::uint64_t seed, std::string_view cls,
                                        std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes<T>, "cylinder", seed, "cylinder", cls, index);
-  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.cylinder)};
+  return sample::generate_case<CylinderSpec, T>(class_generators<T>, "cylinder", seed, cls, index);
 }
 
-template CylinderCase<float> generate_cylinder_case<float>(std::uint64_t, std::string_view,
-                                                           std::uint64_t);
-template CylinderCase<double> generate_cylinder_case<double>(std::uint64_t, std::string_view,
-                                                             std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(CylinderSpec);
 
 }  // namespace rayrobust::verify

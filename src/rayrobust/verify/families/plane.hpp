@@ -30,12 +30,6 @@ inline constexpr std::string_view plane_classes[] = {
                        // apart), and into the subnormals
 };
 
-// `family` ("plane" or "line") keys the counter-based generator: the two families draw
-// different cases from one generator.
-template <fp::Scalar T>
-PlaneCase<T> generate_plane_case(std::string_view family, std::uint64_t seed, std::string_view cls,
-                                 std::uint64_t index);
-
 template <oracle::PlaneSemantics semantics>
 struct PlaneSpec;
 using RayPlaneSpec = PlaneSpec<oracle::PlaneSemantics::ray>;
@@ -64,10 +58,10 @@ struct PlaneSpec
       pick<is_ray>(kernels::plane_wrong_variants, kernels::line_wrong_variants);
   using Truth = PlaneTruth;  // one truth type for both families
 
-  template <class T>
-  static PlaneCase<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_plane_case<T>(name, seed, cls, index);
-  }
+  // The family's name ("plane" or "line") keys the counter-based generator: the two
+  // families draw different cases from one generator (plane_generators.cpp).
+  template <fp::Scalar T>
+  static PlaneCase<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.plane;

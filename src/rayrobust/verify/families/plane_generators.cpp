@@ -120,7 +120,7 @@ Blueprint extreme_scale(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 4> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 4> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"far_origin", far_origin},
@@ -129,16 +129,14 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 4> classes{{
 
 }  // namespace
 
+template <oracle::PlaneSemantics semantics>
 template <fp::Scalar T>
-PlaneCase<T> generate_plane_case(std::string_view family, std::uint64_t seed, std::string_view cls,
-                                 std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes<T>, "plane", seed, family, cls, index);
-  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.plane)};
+PlaneCase<T> PlaneSpec<semantics>::generate(std::uint64_t seed, std::string_view cls,
+                                            std::uint64_t index) {
+  return sample::generate_case<PlaneSpec, T>(class_generators<T>, "plane", seed, cls, index);
 }
 
-template PlaneCase<float> generate_plane_case<float>(std::string_view, std::uint64_t,
-                                                     std::string_view, std::uint64_t);
-template PlaneCase<double> generate_plane_case<double>(std::string_view, std::uint64_t,
-                                                       std::string_view, std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(RayPlaneSpec);
+RAYROBUST_GENERATE_INSTANCES(LinePlaneSpec);
 
 }  // namespace rayrobust::verify

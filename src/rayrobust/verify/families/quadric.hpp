@@ -29,9 +29,6 @@ inline constexpr std::string_view quadric_classes[] = {
     "degenerate",     // a == 0 exactly, a tiny, rays along cylinders and cone generators
 };
 
-template <fp::Scalar T>
-QuadricCase<T> generate_quadric_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
-
 inline constexpr const char* coefficient_names[] = {"A", "B", "C", "D", "E",
                                                     "F", "G", "H", "J", "K"};
 
@@ -42,10 +39,8 @@ struct QuadricSpec
   static constexpr auto& variants = kernels::quadric_variants;
   static constexpr auto& wrong_variants = kernels::quadric_wrong_variants;
 
-  template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_quadric_case<T>(seed, cls, index);
-  }
+  template <fp::Scalar T>  // quadric_generators.cpp
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.quadric;

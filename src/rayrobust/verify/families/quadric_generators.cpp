@@ -302,7 +302,7 @@ Blueprint degenerate(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 6> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"inside_origin", sample::any_index<inside_origin>},
@@ -314,15 +314,11 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 6> classes{{
 }  // namespace
 
 template <fp::Scalar T>
-QuadricCase<T> generate_quadric_case(std::uint64_t seed, std::string_view cls,
+QuadricCase<T> QuadricSpec::generate(std::uint64_t seed, std::string_view cls,
                                      std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes<T>, "quadric", seed, "quadric", cls, index);
-  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.quadric)};
+  return sample::generate_case<QuadricSpec, T>(class_generators<T>, "quadric", seed, cls, index);
 }
 
-template QuadricCase<float> generate_quadric_case<float>(std::uint64_t, std::string_view,
-                                                         std::uint64_t);
-template QuadricCase<double> generate_quadric_case<double>(std::uint64_t, std::string_view,
-                                                           std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(QuadricSpec);
 
 }  // namespace rayrobust::verify

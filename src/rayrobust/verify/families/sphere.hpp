@@ -33,9 +33,6 @@ inline constexpr std::string_view sphere_classes[] = {
     "extreme_scale",  // the case scaled by 2^-60 .. 2^60, and into the subnormals
 };
 
-template <fp::Scalar T>
-SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index);
-
 struct SphereSpec
     : PrimitiveSpec<SphereSpec, SphereCase, oracle::SphereVerdict, kernels::SphereHit> {
   static constexpr std::string_view name = "sphere";
@@ -52,10 +49,8 @@ struct SphereSpec
 
   using Surface = secondary::SphereSurface;  // the secondary class (verify/secondary/sphere.hpp)
 
-  template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_sphere_case<T>(seed, cls, index);
-  }
+  template <fp::Scalar T>  // sphere_generators.cpp
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.sphere;

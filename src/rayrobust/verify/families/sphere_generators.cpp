@@ -89,34 +89,21 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 }
 
 template <fp::Scalar T>
-Blueprint extreme_scale(CounterRng& rng) {
-  Blueprint bp = generic(rng);
-  const int e = sample::extreme_exponent<T>(rng).exponent;
-  bp.ray = sample::ldexp(bp.ray, e);
-  bp.sphere = {sample::ldexp(bp.sphere.centre, e), std::ldexp(bp.sphere.radius, e)};
-  return bp;
-}
-
-template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 5> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 5> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
-    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"extreme_scale", sample::any_index<sample::uniformly_scaled<SphereSpec, T, generic>>},
 }};
 
 }  // namespace
 
 template <fp::Scalar T>
-SphereCase<T> generate_sphere_case(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes<T>, "sphere", seed, "sphere", cls, index);
-  return {geom::convert<T>(bp.ray), geom::convert<T>(bp.sphere)};
+SphereCase<T> SphereSpec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  return sample::generate_case<SphereSpec, T>(class_generators<T>, "sphere", seed, cls, index);
 }
 
-template SphereCase<float> generate_sphere_case<float>(std::uint64_t, std::string_view,
-                                                       std::uint64_t);
-template SphereCase<double> generate_sphere_case<double>(std::uint64_t, std::string_view,
-                                                         std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(SphereSpec);
 
 }  // namespace rayrobust::verify

@@ -58,11 +58,6 @@ inline constexpr std::string_view triangle_classes[] = {
 
 bool is_triangle_class(std::string_view name);
 
-// Case `index` of class `cls` for campaign seed `seed`: a pure function of the four.
-template <fp::Scalar T>
-TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
-                                       std::uint64_t index);
-
 // The exact answer for a whole case (one triangle, or a mesh seen as one surface).
 struct TriangleTruth {
   using Spec = TriangleSpec;
@@ -175,10 +170,10 @@ struct TriangleSpec {
   template <class T>
   using Answer = KernelAnswer<T>;
 
-  template <class T>
-  static Case<T> generate(std::uint64_t seed, const std::string& cls, std::uint64_t index) {
-    return generate_triangle_case<T>(seed, cls, index);
-  }
+  // Case `index` of class `cls` for campaign seed `seed`: a pure function of the four
+  // (triangle_generators.cpp).
+  template <fp::Scalar T>
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class T>
   static Answer<T> run(const kernels::TriangleVariant& v, const Case<T>& c) {
     return run_kernel(v.template kernel<T>(), c);

@@ -297,7 +297,7 @@ Blueprint shared_vertex(CounterRng& rng) {
   return bp;
 }
 
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> classes{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"near_edge", sample::any_index<near_edge>},
     {"near_vertex", sample::any_index<near_vertex>},
@@ -316,9 +316,10 @@ bool is_triangle_class(std::string_view name) {
 }
 
 template <fp::Scalar T>
-TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
+TriangleCase<T> TriangleSpec::generate(std::uint64_t seed, std::string_view cls,
                                        std::uint64_t index) {
-  const Blueprint bp = sample::generate_class(classes, "triangle", seed, "triangle", cls, index);
+  const Blueprint bp =
+      sample::generate_class(class_generators, "triangle", seed, "triangle", cls, index);
   TriangleCase<T> out;
   out.ray = geom::convert<T>(bp.ray);
   out.count = bp.count;
@@ -326,9 +327,6 @@ TriangleCase<T> generate_triangle_case(std::uint64_t seed, std::string_view cls,
   return out;
 }
 
-template TriangleCase<float> generate_triangle_case<float>(std::uint64_t, std::string_view,
-                                                           std::uint64_t);
-template TriangleCase<double> generate_triangle_case<double>(std::uint64_t, std::string_view,
-                                                             std::uint64_t);
+RAYROBUST_GENERATE_INSTANCES(TriangleSpec);
 
 }  // namespace rayrobust::verify

@@ -10,14 +10,17 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "rayrobust/fp/fp.hpp"
+#include "rayrobust/geom/ray.hpp"
 #include "rayrobust/verify/counter_rng.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
@@ -83,4 +86,42 @@ ExtremeExponent extreme_exponent(CounterRng& rng) {
   return {subnormal, exponent};
 }
 
+// extreme_scale for a family whose every coordinate is a length (sphere, box, cylinder:
+// no coordinate is a direction or a product of lengths): the case of `base`, the ray and
+// every field of the primitive (Spec::fields) scaled by one extreme_exponent. Draws:
+// base's, then extreme_exponent's.
+template <class Spec, fp::Scalar T, auto base>
+auto uniformly_scaled(CounterRng& rng) {
+  auto bp = base(rng);
+  const int e = extreme_exponent<T>(rng).exponent;
+  bp.ray = ldexp(bp.ray, e);
+  Spec::fields(Spec::primitive(bp), [e](std::string_view, auto& x) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(x)>, double>) {
+      x = std::ldexp(x, e);
+    } else {
+      x = ldexp(x, e);
+    }
+  });
+  return bp;
+}
+
+// Case `index` of class `cls` of a one-primitive family (PrimitiveSpec): its double
+// blueprint drawn by the family's table (generate_class, keyed by Spec::name), rounded to
+// T coordinate by coordinate.
+template <class Spec, fp::Scalar T, class Blueprint, std::size_t N>
+typename Spec::template Case<T> generate_case(
+    const std::array<ClassGenerator<Blueprint>, N>& classes, std::string_view kind,
+    std::uint64_t seed, std::string_view cls, std::uint64_t index) {
+  const Blueprint bp = generate_class(classes, kind, seed, Spec::name, cls, index);
+  using geom::convert;  // and the primitive's own, found by argument-dependent lookup
+  return {convert<T>(bp.ray), convert<T>(Spec::primitive(bp))};
+}
+
 }  // namespace rayrobust::verify::sample
+
+// The float and double instantiations of a spec's generate, which its generators file
+// defines.
+#define RAYROBUST_GENERATE_INSTANCES(Spec)                                          \
+  template Spec::Case<float> Spec::generate<float>(std::uint64_t, std::string_view, \
+                                                   std::uint64_t);                  \
+  template Spec::Case<double> Spec::generate<double>(std::uint64_t, std::string_view, std::uint64_t)
