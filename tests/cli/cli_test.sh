@@ -5,27 +5,8 @@
 # without it). Usage: cli_test.sh RAYROBUST WORKDIR
 # Each check prints "ok - ..." or "not ok - ..."; the exit status is 1 if any failed.
 set -u
-
-if [ $# -ne 2 ]; then
-  echo "usage: $0 RAYROBUST WORKDIR" >&2
-  exit 2
-fi
-RR=$1
-WORK=$2
-PY=/usr/bin/python3
-
-rm -rf "$WORK"
-mkdir -p "$WORK" || exit 2
-
-failures=0
-checks=0
-
-pass() { checks=$((checks + 1)); echo "ok - $1"; }
-fail() {
-  checks=$((checks + 1)); failures=$((failures + 1)); echo "not ok - $1"
-  shift
-  for line in "$@"; do echo "#   $line"; done
-}
+. "$(dirname "$0")/../support/checks.sh"  # need_args, pass, fail, $failures, $checks
+. "$(dirname "$0")/cli_setup.sh"          # $RR, $WORK (fresh), $PY
 
 # run_rr NAME ARGS...: runs rayrobust, leaves stdout, stderr and status in
 # $WORK/NAME.out, $WORK/NAME.err and $rc.
@@ -35,6 +16,17 @@ run_rr() {
   shift
   "$RR" "$@" >"$WORK/$name.out" 2>"$WORK/$name.err"
   rc=$?
+}
+
+# expect_replay NAME CASE PATTERN DESCRIPTION: replaying the case file CASE exits 0 and
+# prints a line matching PATTERN (grep) on stdout, left in $WORK/NAME.out.
+expect_replay() {
+  run_rr "$1" replay "$2"
+  if [ "$rc" -eq 0 ] && grep -q "$3" "$WORK/$1.out"; then
+    pass "$4"
+  else
+    fail "$4" "exit status: $rc" "stderr: $(head -c 400 "$WORK/$1.err")"
+  fi
 }
 
 # The file holds exactly one line: not empty, newline-terminated, no second line.
@@ -151,13 +143,8 @@ printf 'this is not JSON\n' >"$WORK/not_json.json"
 printf '' >"$WORK/empty_file.json"
 printf '[1, 2, 3]\n' >"$WORK/array.json"
 
-run_rr good_case replay "$good_case"
-if [ "$rc" -eq 0 ] && grep -q '^exact: hit' "$WORK/good_case.out"; then
-  pass "replay of a hand-written case exits 0 with an exact hit"
-else
-  fail "replay of a hand-written case exits 0 with an exact hit" "exit status: $rc" \
-    "stderr: $(head -c 400 "$WORK/good_case.err")"
-fi
+expect_replay good_case "$good_case" '^exact: hit' \
+  "replay of a hand-written case exits 0 with an exact hit"
 
 expect_usage_error "replay of a missing file" replay "$WORK/no_such_case.json"
 expect_usage_error "replay of a non-JSON file" replay "$WORK/not_json.json"
@@ -408,13 +395,8 @@ with open(sys.argv[2], "w") as f:
 print(best["case"]["kernel"], best["case"]["outcome"])
 ' "$WORK/A/results.json" "$worst" >"$WORK/worst_kernel.txt"; then
   read -r worst_kernel worst_outcome <"$WORK/worst_kernel.txt"
-  run_rr replay_worst replay "$worst"
-  if [ "$rc" -eq 0 ] && grep -q '^exact: ' "$WORK/replay_worst.out"; then
-    pass "a worst-case record from results.json replays with exit 0"
-  else
-    fail "a worst-case record from results.json replays with exit 0" "exit status: $rc" \
-      "stderr: $(head -c 400 "$WORK/replay_worst.err")"
-  fi
+  expect_replay replay_worst "$worst" '^exact: ' \
+    "a worst-case record from results.json replays with exit 0"
   if grep -qE "^[[:space:]]*${worst_kernel//./\\.}: .*-> ${worst_outcome}(,|\$)" "$WORK/replay_worst.out"; then
     pass "the replayed worst case gives $worst_kernel the campaign's outcome ($worst_outcome)"
   else

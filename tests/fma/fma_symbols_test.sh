@@ -8,16 +8,14 @@
 # that the linker may choose for the whole program: it fails this test.
 # Usage: fma_symbols_test.sh NM OBJECT
 set -u
-if [ $# -ne 2 ]; then
-  echo "usage: $0 NM OBJECT" >&2
-  exit 2
-fi
+. "$(dirname "$0")/../support/checks.sh"  # need_args, pass, fail, $failures
+
+need_args 2 "NM OBJECT" "$@"
 NM=$1
 OBJ=$2
 exported=_ZN9rayrobust3fma15erased_variantsE
 
-symbols=$("$NM" --defined-only "$OBJ") || { echo "not ok - $NM cannot read $OBJ"; exit 1; }
-failures=0
+symbols=$("$NM" --defined-only "$OBJ") || { fail "$NM cannot read $OBJ"; exit 1; }
 shared=$(printf '%s\n' "$symbols" | awk -v exported="$exported" '
   $2 ~ /^[a-z]$/ && $2 != "u" && $2 != "v" && $2 != "w" { next }  # local symbols
   { name = $3; sub(/^__odr_asan\./, "", name) }  # ODR indicators of AddressSanitizer
@@ -25,24 +23,21 @@ shared=$(printf '%s\n' "$symbols" | awk -v exported="$exported" '
   name == exported { next }
   { print $2, $3 }')
 if [ -z "$shared" ]; then
-  echo "ok - every global symbol of the FMA build is its own (or $exported)"
+  pass "every global symbol of the FMA build is its own (or $exported)"
 else
-  failures=$((failures + 1))
-  echo "not ok - the FMA build defines symbols it may share with the rest of the program:"
+  fail "the FMA build defines symbols it may share with the rest of the program:"
   printf '%s\n' "$shared" | while read -r type name; do
     echo "#   $type $(printf '%s' "$name" | c++filt 2>/dev/null || printf '%s' "$name")"
   done
 fi
 if printf '%s\n' "$symbols" | grep -q '_GLOBAL__sub_I_'; then
-  failures=$((failures + 1))
-  echo "not ok - the FMA build has dynamic initialisation (a _GLOBAL__sub_I_ function)"
+  fail "the FMA build has dynamic initialisation (a _GLOBAL__sub_I_ function)"
 else
-  echo "ok - the FMA build has no dynamic initialisation"
+  pass "the FMA build has no dynamic initialisation"
 fi
 if printf '%s\n' "$symbols" | grep -Eq " [DR] $exported\$"; then
-  echo "ok - the FMA build exports $exported"
+  pass "the FMA build exports $exported"
 else
-  failures=$((failures + 1))
-  echo "not ok - the FMA build does not define $exported"
+  fail "the FMA build does not define $exported"
 fi
 [ "$failures" -eq 0 ]

@@ -517,16 +517,30 @@ bool is_error_free(T hi, T lo, T rounded, std::initializer_list<Dyadic> exact) {
   return hi == rounded && exactly_equal(exact, {to_dyadic(hi), to_dyadic(lo)}) && hi + lo == hi;
 }
 
+// The check both transforms' tests make of `r = transform(a, b)` (r.hi, r.lo): it is
+// the error-free form of the operation (is_error_free, given its rounded value and its
+// exact terms), and `also_ok` holds. Failures are counted, the first few reported with
+// the operands.
+template <Scalar T>
+struct ErrorFreeCheck {
+  const char* transform;
+  int failures = 0;
+
+  template <class R>
+  void operator()(T a, T b, const R& r, T rounded, std::initializer_list<Dyadic> exact,
+                  bool also_ok = true) {
+    if (!(is_error_free(r.hi, r.lo, rounded, exact) && also_ok) && failures++ < 5)
+      ADD_FAILURE() << transform << "(" << hex(a) << ", " << hex(b) << ") = " << hex(r.hi) << " + "
+                    << hex(r.lo);
+  }
+};
+
 TYPED_TEST(FpTest, TwoSumIsExact) {
   using T = TypeParam;
   SplitMix64 rng(0x7A05);
-  int failures = 0;
+  ErrorFreeCheck<T> error_free{"two_sum"};
   auto check = [&](T a, T b) {
-    const auto [hi, lo] = two_sum(a, b);
-    const bool ok = is_error_free(hi, lo, a + b, {to_dyadic(a), to_dyadic(b)});
-    if (!ok && failures++ < 5)
-      ADD_FAILURE() << "two_sum(" << hex(a) << ", " << hex(b) << ") = " << hex(hi) << " + "
-                    << hex(lo);
+    error_free(a, b, two_sum(a, b), a + b, {to_dyadic(a), to_dyadic(b)});
   };
   const T eps = Limits<T>::epsilon();
   check(T(1), eps / 2);  // a tie, to even: lo = eps / 2
@@ -544,7 +558,7 @@ TYPED_TEST(FpTest, TwoSumIsExact) {
     check(a, b);
     check(b, a);
   }
-  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(error_free.failures, 0);
   // Far apart: the small term is the whole error.
   const auto far = two_sum(T(1), T(0x1p-100));
   EXPECT_EQ(far.hi, T(1));
@@ -571,17 +585,13 @@ TYPED_TEST(FpTest, SplitHalvesTheSignificand) {
 TYPED_TEST(FpTest, TwoProdIsExact) {
   using T = TypeParam;
   SplitMix64 rng(0x7B0D);
-  int failures = 0;
+  ErrorFreeCheck<T> error_free{"two_prod"};
   auto check = [&](T a, T b) {
-    const auto [hi, lo] = two_prod(a, b);
-    bool ok = is_error_free(hi, lo, a * b, {times(to_dyadic(a), to_dyadic(b))});
-    if constexpr (std::is_same_v<T, float>) {
-      // A second, independent witness: float products are exact in double.
-      ok = ok && double(a) * double(b) == double(hi) + double(lo);
-    }
-    if (!ok && failures++ < 5)
-      ADD_FAILURE() << "two_prod(" << hex(a) << ", " << hex(b) << ") = " << hex(hi) << " + "
-                    << hex(lo);
+    const auto r = two_prod(a, b);
+    // For float, a second, independent witness: float products are exact in double.
+    const bool exact_in_double =
+        !std::is_same_v<T, float> || double(a) * double(b) == double(r.hi) + double(r.lo);
+    error_free(a, b, r, a * b, {times(to_dyadic(a), to_dyadic(b))}, exact_in_double);
   };
   const T one_minus = T(1) - Limits<T>::epsilon() / 2;  // all ones
   check(one_minus, one_minus);
@@ -592,7 +602,7 @@ TYPED_TEST(FpTest, TwoProdIsExact) {
   for (int i = 0; i < 300'000; ++i) {
     check(random_scalar<T>(rng, -range, range), random_scalar<T>(rng, -range, range));
   }
-  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(error_free.failures, 0);
 }
 
 TYPED_TEST(FpTest, ExactSumIsExactAndNonoverlapping) {

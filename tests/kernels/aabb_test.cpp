@@ -24,11 +24,7 @@ namespace rayrobust::kernels {
 namespace {
 
 using geom::Aabb;
-using geom::Ray;
-using geom::Vec3;
-using test::hits_at;
-using test::misses;
-using test::vec;
+using namespace test::kernel_test_names;  // Ray, Vec3, vec, hits_at, misses
 
 template <class T>
 constexpr Aabb<T> unit_box{vec<T>(-1, -1, -1), vec<T>(1, 1, 1)};

@@ -23,11 +23,7 @@ namespace rayrobust::kernels {
 namespace {
 
 using geom::Cylinder;
-using geom::Ray;
-using geom::Vec3;
-using test::hits_at;
-using test::misses;
-using test::vec;
+using namespace test::kernel_test_names;  // Ray, Vec3, vec, hits_at, misses
 
 template <class T>
 constexpr Cylinder<T> unit_cylinder{vec<T>(0, 0, 0), vec<T>(0, 0, 2), T(1)};

@@ -13,11 +13,13 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "oracle/aabb_verdict.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/verify/families/aabb.hpp"
 #include "tests/oracle/agreement.hpp"
+#include "tests/oracle/hand_cases.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace ro = rayrobust::oracle;
@@ -26,11 +28,9 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
-using rayrobust::test::hex;
 using ro::BoundaryKind;
 using ro::Decision;
 using namespace ro::test;  // tests/oracle/agreement.hpp
-using V = rg::Vec3<double>;
 using Box = rg::Aabb<double>;
 
 const Box unit_box{{-1, -1, -1}, {1, 1, 1}};
@@ -54,29 +54,42 @@ void on_both(V p, V u, const Box& box, Check&& check) {
   check(ro::judge_aabb({p, u}, box));
 }
 
-TEST(AabbOracle, EnteringHit) {
-  on_both({-3, 0.25, 0.5}, {2, 0, 0}, unit_box, [](const ro::AabbVerdict& v) {
-    EXPECT_EQ(v.decision, Decision::hit);
-    EXPECT_TRUE(v.entering);
-    EXPECT_EQ(v.axis, 0);
-    EXPECT_EQ(v.t_double, 1.0);
-    EXPECT_EQ(v.t_float, 1.0f);
-    EXPECT_EQ(v.other_double, 2.0);
-    // gap 1/3, slacks 2/4 and 4/4, depths of y (0.75 / 1.25) and z (0.5 / 1.5 = 1/3).
-    EXPECT_EQ(v.margin_bucket, -2);
-  });
+// The hits, as a table (tests/oracle/hand_cases.hpp): the core fields, and the axis of
+// the face the ray meets at t and whether it enters there.
+struct AabbHit {
+  int axis;
+  bool entering;
+};
+std::vector<HandCase<Box, AabbHit>> hand_hits() {
+  return {
+      // Through x = -1 at t = 1 and out at 2: the gap 1/3, slacks 2/4 and 4/4, depths of y
+      // (0.75 / 1.25) and z (0.5 / 1.5 = 1/3): bucket -2.
+      {"entering_hit",
+       {{-3, 0.25, 0.5}, {2, 0, 0}},
+       unit_box,
+       {0, true},
+       {Decision::hit, BoundaryKind::none, -2, 1, 1, 2}},
+      // From inside, out through z = 1 at t = 1/6, correctly rounded; in at -1/2 behind.
+      // The depth: z's slack 0.5 / 1.5.
+      {"leaving_hit",
+       {{0, 0, 0.5}, {0, 0, 3}},
+       unit_box,
+       {2, false},
+       {Decision::hit, BoundaryKind::none, -2, 1.0 / 6, 1.0f / 6, -0.5}},
+  };
 }
 
-TEST(AabbOracle, LeavingHitIsCorrectlyRounded) {
-  on_both({0, 0, 0.5}, {0, 0, 3}, unit_box, [](const ro::AabbVerdict& v) {
-    EXPECT_EQ(v.decision, Decision::hit);
-    EXPECT_FALSE(v.entering);
-    EXPECT_EQ(v.axis, 2);
-    EXPECT_EQ(v.t_double, 1.0 / 6);
-    EXPECT_EQ(v.t_float, 1.0f / 6);
-    EXPECT_EQ(v.other_double, -0.5);
-    EXPECT_EQ(v.margin_bucket, -2);  // depth: z's slack 0.5 / 1.5
-  });
+TEST(AabbOracle, EnteringAndLeavingHits) {
+  const auto on = [](auto judge) {
+    return [=](const auto& c, const ro::Request& r) { return judge(c.ray, c.shape, r); };
+  };
+  const auto check = [](const auto& c, const ro::AabbVerdict& v, bool) {
+    expect_core(c.expected, v);
+    EXPECT_EQ(v.axis, c.extra.axis);
+    EXPECT_EQ(v.entering, c.extra.entering);
+  };
+  for_each_hand_case(hand_hits(), both_paths, on(ro::judge_aabb), check);  // the primary
+  for_each_hand_case(hand_hits(), {true}, on(ro::mp::judge_aabb), check);  // the independent
 }
 
 TEST(AabbOracle, Misses) {
@@ -151,41 +164,15 @@ TEST(AabbOracle, OriginOnTheSurfaceAndDegenerateCases) {
 // ---------------------------------------------------------------------------
 // Agreement.
 
-void expect_agreement(const rg::Ray<double>& ray, const Box& box) {
-  RC_PRE(rg::all_finite(ray.origin) && rg::all_finite(ray.direction) && rg::all_finite(box.lo) &&
-         rg::all_finite(box.hi));
-  RC_LOG() << "p=" << hex(ray.origin) << " u=" << hex(ray.direction) << " lo=" << hex(box.lo)
-           << " hi=" << hex(box.hi) << "\n";
-  const ro::Request exact = ro::test::exact_request();
-  const auto a = ro::judge_aabb(ray, box, exact);
-  const auto f = ro::judge_aabb(ray, box);
-  const auto b = ro::mp::judge_aabb(ray, box, exact);
-  ro::test::assert_agreement(b, {&f, &a}, [](const auto& x, const auto& y) {
-    RC_ASSERT(x.axis == y.axis);
-    RC_ASSERT(x.entering == y.entering);
-  });
-  RC_ASSERT(a.lo_exact == b.lo_exact);
-  RC_ASSERT(a.hi_exact == b.hi_exact);
-  RC_TAG(ro::test::decision_tag(b));
-}
-
-void generated(std::string_view cls) {
-  ro::test::expect_agreement_on_class(
-      cls,
-      [](auto type, auto... at) {
-        return rv::generate_aabb_case<typename decltype(type)::type>(at...);
-      },
-      [](const auto& c) { return c.box; }, expect_agreement);
-}
+// The core fields, the axis and whether it enters, and the exact ends of the interval.
+const auto expect_agreement = agreement_check<rv::AabbSpec>(
+    ro::judge_aabb, ro::mp::judge_aabb, members(&ro::AabbVerdict::axis, &ro::AabbVerdict::entering),
+    members(&ro::AabbVerdict::lo_exact, &ro::AabbVerdict::hi_exact));
 
 }  // namespace
 
-RC_GTEST_PROP(AabbOracleAgreement, Generic, ()) { generated("generic"); }
-RC_GTEST_PROP(AabbOracleAgreement, Grazing, ()) { generated("grazing"); }
-RC_GTEST_PROP(AabbOracleAgreement, ParallelPlane, ()) { generated("parallel_plane"); }
-RC_GTEST_PROP(AabbOracleAgreement, InsideOrigin, ()) { generated("inside_origin"); }
-RC_GTEST_PROP(AabbOracleAgreement, FarOrigin, ()) { generated("far_origin"); }
-RC_GTEST_PROP(AabbOracleAgreement, ExtremeScale, ()) { generated("extreme_scale"); }
+// Every class of the campaign generators, one test a class.
+RAYROBUST_AGREEMENT_ON_CAMPAIGN_CLASSES(AabbOracleAgreementOnClass, rv::AabbSpec, expect_agreement);
 
 RC_GTEST_PROP(AabbOracleAgreement, ExtremeMagnitudes, ()) {
   expect_agreement({extreme_vector(), extreme_vector()}, {extreme_vector(), extreme_vector()});

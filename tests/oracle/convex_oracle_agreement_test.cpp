@@ -23,26 +23,14 @@ namespace {
 
 using namespace rayrobust;
 
-bool finite_case(const verify::ConvexCase<double>& c) {
-  bool ok = geom::all_finite(c.ray.origin) && geom::all_finite(c.ray.direction);
-  for (std::size_t i = 0; i < c.poly.count; ++i)
-    ok = ok && geom::all_finite(c.poly.normal[i]) && std::isfinite(c.poly.offset[i]);
-  return ok;
-}
-
+// The core fields, the face and whether it enters, and the exact ends of the interval.
 void expect_agreement(const verify::ConvexCase<double>& c) {
-  RC_PRE(finite_case(c));
-  const oracle::Request exact = oracle::test::exact_request();
-  const auto a = oracle::judge_convex(c.ray, c.poly, exact);
-  const auto f = oracle::judge_convex(c.ray, c.poly);
-  const auto b = oracle::mp::judge_convex(c.ray, c.poly, exact);
-  oracle::test::assert_agreement(b, {&f, &a}, [](const auto& x, const auto& y) {
-    RC_ASSERT(x.face == y.face);
-    RC_ASSERT(x.entering == y.entering);
-  });
-  RC_ASSERT(a.lo_exact == b.lo_exact);
-  RC_ASSERT(a.hi_exact == b.hi_exact);
-  RC_TAG(oracle::test::decision_tag(b));
+  using oracle::ConvexVerdict;
+  using namespace oracle::test;  // tests/oracle/agreement.hpp
+  agreement_check<verify::ConvexSpec>(oracle::judge_convex, oracle::mp::judge_convex,
+                                      members(&ConvexVerdict::face, &ConvexVerdict::entering),
+                                      members(&ConvexVerdict::lo_exact, &ConvexVerdict::hi_exact))(
+      c.ray, c.poly);
 }
 
 template <class T>
@@ -51,7 +39,7 @@ verify::ConvexCase<double> generated(bool nudge) {
       verify::convex_classes[*rc::gen::inRange<std::size_t>(0, std::size(verify::convex_classes))];
   const auto seed = *rc::gen::arbitrary<std::uint32_t>();
   const auto index = *rc::gen::inRange<std::uint64_t>(0, 1u << 20);
-  auto c = verify::generate_convex_case<T>(seed, cls, index);
+  auto c = verify::ConvexSpec::generate<T>(seed, cls, index);
   if (nudge) {
     const auto step = [](T x) { return fp::step_ulps(x, *rc::gen::inRange(-2, 3)); };
     for (std::size_t i = 0; i < 3; ++i) c.ray.origin[i] = step(c.ray.origin[i]);

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+
+#include "tests/oracle/hand_cases.hpp"
 
 #ifdef RAYROBUST_CONVEX_MP
 #include "oracle/convex_oracle_mp.hpp"
@@ -45,29 +48,47 @@ oracle::ConvexVerdict judge(V p, V u, const Poly& poly) {
   return judge_ns::judge_convex({p, u}, poly, r);
 }
 
-TEST(ConvexOracle, EnteringHit) {
-  const auto v = judge({-3, 0.25, 0.5}, {2, 0, 0}, box(-1, 1));
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_TRUE(v.entering);
-  EXPECT_EQ(v.face, 3);
-  EXPECT_EQ(v.t_double, 1.0);
-  EXPECT_EQ(v.t_float, 1.0f);
-  EXPECT_EQ(v.other_double, 2.0);
-  EXPECT_EQ(v.lo_exact, "1");
-  EXPECT_EQ(v.hi_exact, "2");
-  // gap (2 - 1) / 3, slack_f 2 / (1 + 3), sines 1, and the parallel faces' slacks 0.75 /
-  // 1.25 and 0.5 / 1.5: the minimum is 1/3, bucket -2.
-  EXPECT_EQ(v.margin_bucket, -2);
+// The hits, as a table (tests/oracle/hand_cases.hpp): the core fields, and the face the
+// ray meets at t and whether it enters there.
+struct ConvexHit {
+  int face;
+  bool entering;
+};
+std::vector<oracle::test::HandCase<Poly, ConvexHit>> hand_hits() {
+  return {
+      // Through the -x face (3) at t = 1 and out at 2: the gap (2 - 1) / 3, slack_f
+      // 2 / (1 + 3), sines 1, and the parallel faces' slacks 0.75 / 1.25 and 0.5 / 1.5:
+      // the minimum is 1/3, bucket -2.
+      {"entering_hit",
+       {{-3, 0.25, 0.5}, {2, 0, 0}},
+       box(-1, 1),
+       {3, true},
+       {Decision::hit, BoundaryKind::none, -2, 1, 1, 2}},
+      // From inside, out through +z (2) at t = 1/6, correctly rounded. The depth: the
+      // slack of +z, 0.5 / 1.5.
+      {"leaving_hit",
+       {{0, 0, 0.5}, {0, 0, 3}},
+       box(-1, 1),
+       {2, false},
+       {Decision::hit, BoundaryKind::none, -2, 1.0 / 6, 1.0f / 6}},
+  };
 }
 
-TEST(ConvexOracle, LeavingHitAndItsDepth) {
-  const auto v = judge({0, 0, 0.5}, {0, 0, 3}, box(-1, 1));
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_FALSE(v.entering);
-  EXPECT_EQ(v.face, 2);
-  EXPECT_EQ(v.t_double, 1.0 / 6);
-  EXPECT_EQ(v.t_float, 1.0f / 6);
-  EXPECT_EQ(v.margin_bucket, -2);  // depth: slack of +z, 0.5 / 1.5
+TEST(ConvexOracle, EnteringAndLeavingHits) {
+  oracle::test::for_each_hand_case(
+      hand_hits(), {true},
+      [](const auto& c, const oracle::Request& r) {
+        return judge_ns::judge_convex(c.ray, c.shape, r);
+      },
+      [](const auto& c, const oracle::ConvexVerdict& v, bool) {
+        oracle::test::expect_core(c.expected, v);
+        EXPECT_EQ(v.face, c.extra.face);
+        EXPECT_EQ(v.entering, c.extra.entering);
+      });
+  // The exact ends of the entering hit's interval.
+  const auto v = judge({-3, 0.25, 0.5}, {2, 0, 0}, box(-1, 1));
+  EXPECT_EQ(v.lo_exact, "1");
+  EXPECT_EQ(v.hi_exact, "2");
 }
 
 TEST(ConvexOracle, Misses) {

@@ -22,50 +22,20 @@
 #include "tests/oracle/agreement.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace ro = rayrobust::oracle;
-namespace rg = rayrobust::geom;
-namespace rv = rayrobust::verify;
-
 namespace {
 
-using rayrobust::test::hex;
-using namespace ro::test;  // tests/oracle/agreement.hpp
-using V = rg::Vec3<double>;
+using namespace rayrobust::oracle::test;  // tests/oracle/agreement.hpp
 
-void expect_agreement(const rg::Ray<double>& ray, const rg::Cylinder<double>& cyl) {
-  RC_PRE(rg::all_finite(ray.origin) && rg::all_finite(ray.direction) && rg::all_finite(cyl.base) &&
-         rg::all_finite(cyl.axis) && std::isfinite(cyl.radius));
-  RC_LOG() << "p=" << hex(ray.origin) << " u=" << hex(ray.direction) << " a=" << hex(cyl.base)
-           << " w=" << hex(cyl.axis) << " r=" << hex(cyl.radius) << "\n";
-  const ro::Request exact = ro::test::exact_request();
-  const auto a = ro::judge_cylinder(ray, cyl, exact);
-  const auto f = ro::judge_cylinder(ray, cyl);
-  const auto b = ro::mp::judge_cylinder(ray, cyl, exact);
-  ro::test::assert_agreement(b, {&f, &a},
-                             [](const auto& x, const auto& y) { RC_ASSERT(x.part == y.part); });
-  RC_ASSERT(a.x_exact == b.x_exact);
-  RC_ASSERT(a.z_exact == b.z_exact);
-  RC_TAG(ro::test::decision_tag(b));
-}
-
-void generated(std::string_view cls) {
-  ro::test::expect_agreement_on_class(
-      cls,
-      [](auto type, auto... at) {
-        return rv::generate_cylinder_case<typename decltype(type)::type>(at...);
-      },
-      [](const auto& c) { return c.cylinder; }, expect_agreement);
-}
+// The core fields, the part, and the exact X and Z of the side's quadratic.
+const auto expect_agreement = agreement_check<rv::CylinderSpec>(
+    ro::judge_cylinder, ro::mp::judge_cylinder, members(&ro::CylinderVerdict::part),
+    members(&ro::CylinderVerdict::x_exact, &ro::CylinderVerdict::z_exact));
 
 }  // namespace
 
-RC_GTEST_PROP(CylinderOracleAgreement, Generic, ()) { generated("generic"); }
-RC_GTEST_PROP(CylinderOracleAgreement, Grazing, ()) { generated("grazing"); }
-RC_GTEST_PROP(CylinderOracleAgreement, ParallelPlane, ()) { generated("parallel_plane"); }
-RC_GTEST_PROP(CylinderOracleAgreement, NearEdge, ()) { generated("near_edge"); }
-RC_GTEST_PROP(CylinderOracleAgreement, InsideOrigin, ()) { generated("inside_origin"); }
-RC_GTEST_PROP(CylinderOracleAgreement, FarOrigin, ()) { generated("far_origin"); }
-RC_GTEST_PROP(CylinderOracleAgreement, ExtremeScale, ()) { generated("extreme_scale"); }
+// Every class of the campaign generators, one test a class.
+RAYROBUST_AGREEMENT_ON_CAMPAIGN_CLASSES(CylinderOracleAgreementOnClass, rv::CylinderSpec,
+                                        expect_agreement);
 
 RC_GTEST_PROP(CylinderOracleAgreement, ExtremeMagnitudes, ()) {
   expect_agreement({extreme_vector(), extreme_vector()},

@@ -22,37 +22,26 @@
 #include "tests/oracle/agreement.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace ro = rayrobust::oracle;
-namespace rg = rayrobust::geom;
-namespace rv = rayrobust::verify;
-
 namespace {
 
-using rayrobust::test::hex;
-using namespace ro::test;  // tests/oracle/agreement.hpp
-using V = rg::Vec3<double>;
+using namespace rayrobust::oracle::test;  // tests/oracle/agreement.hpp
 
-struct Case {
-  V p, u, n;
-  double d = 0;
-};
+using Case = RayCase<rg::Plane<double>>;
 
 void expect_agreement(const Case& k) {
-  RC_PRE(rg::all_finite(k.p) && rg::all_finite(k.u) && rg::all_finite(k.n) && std::isfinite(k.d));
-  RC_LOG() << "p=" << hex(k.p) << " u=" << hex(k.u) << " n=" << hex(k.n) << " d=" << hex(k.d)
-           << "\n";
-  const rg::Ray<double> ray{k.p, k.u};
-  const rg::Plane<double> plane{k.n, k.d};
-  const ro::Request exact = ro::test::exact_request();
   for (const auto semantics : {ro::PlaneSemantics::ray, ro::PlaneSemantics::line}) {
-    const auto a = ro::judge_plane(ray, plane, semantics, exact);
-    const auto f = ro::judge_plane(ray, plane, semantics);
-    const auto b = ro::mp::judge_plane(ray, plane, semantics, exact);
-    ro::test::assert_agreement(b, {&f, &a}, [](const auto&, const auto&) {});
-    RC_ASSERT(a.t_exact == b.t_exact);
-    RC_ASSERT(f.t_exact.empty());
-    RC_TAG(std::string(semantics == ro::PlaneSemantics::ray ? "ray/" : "line/") +
-           ro::to_string(b.decision) + "/" + ro::to_string(b.boundary));
+    // A plane oracle with this semantics, called as agreement_check calls an oracle.
+    const auto with_semantics = [semantics](auto judge) {
+      return [=](const auto& r, const auto& s, const ro::Request& q) {
+        return judge(r, s, semantics, q);
+      };
+    };
+    // The core fields and the exact t; the filtered path leaves t* empty.
+    const auto v = agreement_check<rv::RayPlaneSpec>(
+        with_semantics(ro::judge_plane), with_semantics(ro::mp::judge_plane), members(),
+        members(&ro::PlaneVerdict::t_exact))(k.ray, k.shape);
+    RC_ASSERT(v.filtered.t_exact.empty());
+    RC_TAG(semantics == ro::PlaneSemantics::ray ? "ray" : "line");
   }
 }
 
@@ -74,16 +63,18 @@ Case generated_case() {
   const auto seed = uniform<std::uint64_t>(0, 1000), index = uniform<std::uint64_t>(0, 100000);
   Case k;
   if (*rc::gen::element(0, 1)) {
-    const auto c = rv::generate_plane_case<float>(family, seed, cls, index);
+    const auto c = family == "line" ? rv::LinePlaneSpec::generate<float>(seed, cls, index)
+                                    : rv::RayPlaneSpec::generate<float>(seed, cls, index);
     const auto w = rg::convert<double>(c.ray);
-    k = {w.origin, w.direction, rg::convert<double>(c.plane.normal), c.plane.offset};
+    k = {w, rg::convert<double>(c.plane)};
   } else {
-    const auto c = rv::generate_plane_case<double>(family, seed, cls, index);
-    k = {c.ray.origin, c.ray.direction, c.plane.normal, c.plane.offset};
+    const auto c = family == "line" ? rv::LinePlaneSpec::generate<double>(seed, cls, index)
+                                    : rv::RayPlaneSpec::generate<double>(seed, cls, index);
+    k = {c.ray, c.plane};
   }
   if (*rc::gen::element(0, 1, 2) == 0) {
-    for (int i = 0; i < 3; ++i) k.u[i] = step(k.u[i], uniform(-2, 3));
-    k.d = step(k.d, uniform(-2, 3));
+    for (int i = 0; i < 3; ++i) k.ray.direction[i] = step(k.ray.direction[i], uniform(-2, 3));
+    k.shape.offset = step(k.shape.offset, uniform(-2, 3));
   }
   return k;
 }
@@ -92,15 +83,16 @@ Case generated_case() {
 // n or not; the origin in the plane (d = p.n exactly), or 2^-k off it.
 Case exact_case() {
   Case k;
-  k.n = short_vector();
-  k.p = short_vector();
-  k.u = cross(k.n, short_vector());
-  if (*rc::gen::element(0, 1)) k.u = k.u + with_random_sign(pow2(-uniform(0, 61))) * k.n;
-  k.d = dot(k.p, k.n);
-  if (*rc::gen::element(0, 1)) k.d += with_random_sign(pow2(-uniform(0, 61)));
+  k.shape.normal = short_vector();
+  k.ray.origin = short_vector();
+  k.ray.direction = cross(k.shape.normal, short_vector());
+  if (*rc::gen::element(0, 1))
+    k.ray.direction = k.ray.direction + with_random_sign(pow2(-uniform(0, 61))) * k.shape.normal;
+  k.shape.offset = dot(k.ray.origin, k.shape.normal);
+  if (*rc::gen::element(0, 1)) k.shape.offset += with_random_sign(pow2(-uniform(0, 61)));
   const double scale = pow2(*rc::gen::element(0, 0, 3, -3, 200, -200, 500, -500));
-  k.p = scale * k.p;
-  k.d *= scale;  // n unscaled: x.n = d scales with x
+  k.ray.origin = scale * k.ray.origin;
+  k.shape.offset *= scale;  // n unscaled: x.n = d scales with x
   return k;
 }
 
@@ -111,25 +103,23 @@ double extreme() {
       uniform(-500, 501)));
 }
 Case extreme_case() {
-  return {{extreme(), extreme(), extreme()},
-          {extreme(), extreme(), extreme()},
-          {extreme(), extreme(), extreme()},
-          extreme()};
+  return {{{extreme(), extreme(), extreme()}, {extreme(), extreme(), extreme()}},
+          {{extreme(), extreme(), extreme()}, extreme()}};
 }
 
 Case raw_case() {
-  Case k{raw_finite_vector(), raw_finite_vector(), raw_finite_vector(), raw_finite()};
-  if (*rc::gen::element(0, 1)) k.u[uniform(0, 3)] = 0;
-  if (*rc::gen::element(0, 1, 2) == 0) k.d = 0;
+  Case k = raw_finite_case<rv::RayPlaneSpec>();
+  if (*rc::gen::element(0, 1)) k.ray.direction[uniform(0, 3)] = 0;
+  if (*rc::gen::element(0, 1, 2) == 0) k.shape.offset = 0;
   return k;
 }
 
+// The generators of the cases above, one test each.
+const NamedGenerator<Case> generators[] = {{"GeneratedCases", generated_case},
+                                           {"ExactParallelAndInPlane", exact_case},
+                                           {"ExtremeMagnitudes", extreme_case},
+                                           {"RawFiniteBitPatterns", raw_case}};
+
 }  // namespace
 
-RC_GTEST_PROP(PlaneOracleAgreement, GeneratedCases, ()) { expect_agreement(generated_case()); }
-
-RC_GTEST_PROP(PlaneOracleAgreement, ExactParallelAndInPlane, ()) { expect_agreement(exact_case()); }
-
-RC_GTEST_PROP(PlaneOracleAgreement, ExtremeMagnitudes, ()) { expect_agreement(extreme_case()); }
-
-RC_GTEST_PROP(PlaneOracleAgreement, RawFiniteBitPatterns, ()) { expect_agreement(raw_case()); }
+RAYROBUST_AGREEMENT_ON_GENERATORS(PlaneOracleAgreement, Case, generators, expect_agreement);

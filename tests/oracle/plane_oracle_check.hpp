@@ -1,44 +1,41 @@
-// Checks one oracle's verdict against a hand-made expectation (plane_oracle_cases.hpp).
+// Checks one plane oracle's verdicts against the hand-made expectations of
+// plane_oracle_cases.hpp, through both of its paths.
 #pragma once
 
 #include <gtest/gtest.h>
-
-#include <bit>
-#include <cmath>
-#include <cstdint>
 
 #include "tests/oracle/plane_oracle_cases.hpp"
 
 namespace rayrobust::oracle::test {
 
-inline bool same_bits(double a, double b) {
-  return (std::isnan(a) && std::isnan(b)) ||
-         std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-inline bool same_bits(float a, float b) {
-  return (std::isnan(a) && std::isnan(b)) ||
-         std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
-}
-
+// The core fields, the margin's sign, and the exact t: present and as worked out by
+// hand when exact strings were requested, empty otherwise.
 inline void expect_verdict(const PlaneExpectation& e, const PlaneVerdict& v, bool exact_strings) {
-  SCOPED_TRACE(e.name + (exact_strings ? " (exact strings)" : ""));
-  EXPECT_EQ(v.decision, e.decision);
-  EXPECT_EQ(v.boundary, e.boundary);
-  EXPECT_EQ(v.margin_bucket, e.bucket);
-  EXPECT_TRUE(same_bits(v.t_double, e.t_double)) << v.t_double << " vs " << e.t_double;
-  EXPECT_TRUE(same_bits(v.t_float, e.t_float)) << v.t_float << " vs " << e.t_float;
-  if (e.decision == Decision::hit) {
+  expect_core(e.expected, v);
+  if (e.expected.decision == Decision::hit) {
     EXPECT_GT(v.margin, 0);
   }
-  if (e.decision == Decision::miss) {
+  if (e.expected.decision == Decision::miss) {
     EXPECT_LT(v.margin, 0);
   }
-  if (exact_strings && e.t_exact != "*") {
-    EXPECT_EQ(v.t_exact, e.t_exact);
+  if (exact_strings && e.extra.t_exact != "*") {
+    EXPECT_EQ(v.t_exact, e.extra.t_exact);
   }
   if (!exact_strings) {
     EXPECT_TRUE(v.t_exact.empty());
   }
+}
+
+// Every hand case on the oracle `judge(ray, plane, semantics, request)`, through the
+// default request and with exact strings.
+template <class Judge>
+void expect_plane_cases(Judge&& judge) {
+  for_each_hand_case(
+      plane_expectations(), both_paths,
+      [&](const PlaneExpectation& e, const Request& r) {
+        return judge(e.ray, e.shape, e.extra.semantics, r);
+      },
+      expect_verdict);
 }
 
 }  // namespace rayrobust::oracle::test

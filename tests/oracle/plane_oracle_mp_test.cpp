@@ -11,14 +11,7 @@
 
 namespace ro = rayrobust::oracle;
 
-TEST(PlaneOracleMp, HandMadeCases) {
-  for (const auto& e : ro::test::plane_expectations()) {
-    ro::Request exact;
-    exact.exact_strings = true;
-    ro::test::expect_verdict(e, ro::mp::judge_plane(e.ray, e.plane, e.semantics), false);
-    ro::test::expect_verdict(e, ro::mp::judge_plane(e.ray, e.plane, e.semantics, exact), true);
-  }
-}
+TEST(PlaneOracleMp, HandMadeCases) { ro::test::expect_plane_cases(ro::mp::judge_plane); }
 
 TEST(PlaneOracleMp, RejectsNonFiniteInput) {
   const double inf = std::numeric_limits<double>::infinity();

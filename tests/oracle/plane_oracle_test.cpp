@@ -9,14 +9,7 @@
 
 namespace ro = rayrobust::oracle;
 
-TEST(PlaneOracle, HandMadeCasesThroughBothPaths) {
-  for (const auto& e : ro::test::plane_expectations()) {
-    ro::Request exact;
-    exact.exact_strings = true;
-    ro::test::expect_verdict(e, ro::judge_plane(e.ray, e.plane, e.semantics), false);
-    ro::test::expect_verdict(e, ro::judge_plane(e.ray, e.plane, e.semantics, exact), true);
-  }
-}
+TEST(PlaneOracle, HandMadeCasesThroughBothPaths) { ro::test::expect_plane_cases(ro::judge_plane); }
 
 TEST(PlaneOracle, FilterDecidesEasyCasesAndDefersHardOnes) {
   ro::Request floats;

@@ -22,44 +22,20 @@
 #include "rayrobust/verify/families/quadric.hpp"
 #include "tests/oracle/agreement.hpp"
 
-namespace ro = rayrobust::oracle;
-namespace rg = rayrobust::geom;
-namespace rv = rayrobust::verify;
-
 namespace {
 
-using namespace ro::test;  // tests/oracle/agreement.hpp
+using namespace rayrobust::oracle::test;  // tests/oracle/agreement.hpp
 
-std::string describe(const rg::Ray<double>& r, const rg::Quadric<double>& q) {
-  std::string s = "p=(" + rv::hex(r.origin.x) + ", " + rv::hex(r.origin.y) + ", " +
-                  rv::hex(r.origin.z) + ") u=(" + rv::hex(r.direction.x) + ", " +
-                  rv::hex(r.direction.y) + ", " + rv::hex(r.direction.z) + ") q=";
-  for (std::size_t i = 0; i < rg::Quadric<double>::size; ++i) s += rv::hex(q[i]) + " ";
-  return s;
-}
-
-void expect_agreement(const rg::Ray<double>& ray, const rg::Quadric<double>& q) {
-  bool finite = rg::all_finite(ray.origin) && rg::all_finite(ray.direction);
-  for (std::size_t i = 0; i < rg::Quadric<double>::size; ++i)
-    finite = finite && std::isfinite(q[i]);
-  RC_PRE(finite);
-  RC_LOG() << describe(ray, q) << "\n";
-  const ro::Request exact = ro::test::exact_request();
-  const auto a = ro::judge_quadric(ray, q, exact);
-  const auto f = ro::judge_quadric(ray, q);
-  const auto b = ro::mp::judge_quadric(ray, q, exact);
-  ro::test::assert_agreement(b, {&f, &a},
-                             [](const auto& x, const auto& y) { RC_ASSERT(x.root == y.root); });
-  RC_ASSERT(a.a_exact == b.a_exact);
-  RC_ASSERT(a.b_exact == b.b_exact);
-  RC_ASSERT(a.c_exact == b.c_exact);
-  RC_TAG(ro::test::decision_tag(b));
-}
+// The core fields, the root, and the exact coefficients a, b, c of the equation in t.
+using Verdict = ro::QuadricVerdict;
+const auto expect_agreement = agreement_check<rv::QuadricSpec>(
+    ro::judge_quadric, ro::mp::judge_quadric, members(&Verdict::root),
+    members(&Verdict::a_exact, &Verdict::b_exact, &Verdict::c_exact));
 
 template <class T>
 void generated_case() {
   const auto cls = rv::quadric_classes[uniform<std::size_t>(0, std::size(rv::quadric_classes))];
-  auto c = rv::generate_quadric_case<T>(uniform<std::uint32_t>(0, 1000), cls,
+  auto c = rv::QuadricSpec::generate<T>(uniform<std::uint32_t>(0, 1000), cls,
                                         uniform<std::uint32_t>(0, 100000));
   RC_CLASSIFY(true, std::string(cls));
   if (*rc::gen::element(0, 1)) {

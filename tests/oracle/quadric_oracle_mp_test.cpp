@@ -16,10 +16,7 @@ namespace rayrobust::oracle::mp {
 namespace {
 
 TEST(QuadricOracleMp, HandCases) {
-  Request exact;
-  exact.exact_strings = true;
-  for (const auto& c : testing::hand_cases())
-    testing::expect_verdict(c, judge_quadric(c.ray, c.quadric, exact));
+  testing::expect_quadric_cases(testing::hand_cases(), {true}, judge_quadric);
 }
 
 // x -> 2^e x (coordinates times 2^e, quadratic coefficients times 2^-2e, linear ones
@@ -27,31 +24,24 @@ TEST(QuadricOracleMp, HandCases) {
 TEST(QuadricOracleMp, HandCasesAtEveryScale) {
   for (int e : {-300, -40, 7, 200}) {
     for (int g : {-500, 0, 300}) {
-      for (auto c : testing::hand_cases()) {
+      auto cases = testing::hand_cases();
+      for (auto& c : cases) {
         for (int i = 0; i < 3; ++i) {
           c.ray.origin[i] = std::ldexp(c.ray.origin[i], e);
           c.ray.direction[i] = std::ldexp(c.ray.direction[i], e);
         }
-        for (std::size_t i = 0; i < 6; ++i) c.quadric[i] = std::ldexp(c.quadric[i], g - 2 * e);
-        for (std::size_t i = 6; i < 9; ++i) c.quadric[i] = std::ldexp(c.quadric[i], g - e);
-        c.quadric.K = std::ldexp(c.quadric.K, g);
-        SCOPED_TRACE(::testing::Message() << "e = " << e << ", g = " << g);
-        testing::expect_verdict(c, judge_quadric(c.ray, c.quadric));
+        for (std::size_t i = 0; i < 6; ++i) c.shape[i] = std::ldexp(c.shape[i], g - 2 * e);
+        for (std::size_t i = 6; i < 9; ++i) c.shape[i] = std::ldexp(c.shape[i], g - e);
+        c.shape.K = std::ldexp(c.shape.K, g);
       }
+      SCOPED_TRACE(::testing::Message() << "e = " << e << ", g = " << g);
+      testing::expect_quadric_cases(cases, {false}, judge_quadric);
     }
   }
 }
 
 TEST(QuadricOracleMp, ExactStringsAreTheEquation) {
-  Request exact;
-  exact.exact_strings = true;
-  geom::Quadric<double> q;
-  q.A = q.B = q.C = 1;
-  q.K = -1;
-  const auto v = judge_quadric({{0, 0, -0.5}, {0, 0, 3}}, q, exact);
-  EXPECT_EQ(v.a_exact, "9");
-  EXPECT_EQ(v.b_exact, "-3");
-  EXPECT_EQ(v.c_exact, "-3/4");
+  testing::expect_quadric_exact_strings(judge_quadric);
 }
 
 TEST(QuadricOracleMp, RejectsNonFiniteInput) {

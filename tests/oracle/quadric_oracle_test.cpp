@@ -11,27 +11,15 @@ namespace rayrobust::oracle {
 namespace {
 
 TEST(QuadricOracle, HandCasesThroughTheFilter) {
-  for (const auto& c : testing::hand_cases())
-    testing::expect_verdict(c, judge_quadric(c.ray, c.quadric));
+  testing::expect_quadric_cases(testing::hand_cases(), {false}, judge_quadric);
 }
 
 TEST(QuadricOracle, HandCasesExactly) {
-  Request exact;
-  exact.exact_strings = true;
-  for (const auto& c : testing::hand_cases())
-    testing::expect_verdict(c, judge_quadric(c.ray, c.quadric, exact));
+  testing::expect_quadric_cases(testing::hand_cases(), {true}, judge_quadric);
 }
 
 TEST(QuadricOracle, ExactStringsAreTheEquation) {
-  Request exact;
-  exact.exact_strings = true;
-  geom::Quadric<double> q;  // x^2 + y^2 + z^2 - 1
-  q.A = q.B = q.C = 1;
-  q.K = -1;
-  const auto v = judge_quadric({{0, 0, -0.5}, {0, 0, 3}}, q, exact);
-  EXPECT_EQ(v.a_exact, "9");
-  EXPECT_EQ(v.b_exact, "-3");
-  EXPECT_EQ(v.c_exact, "-3/4");
+  testing::expect_quadric_exact_strings(judge_quadric);
 }
 
 // A clear miss needs no root: the interval filter decides it. (Hits need the other

@@ -19,47 +19,23 @@
 
 #include "oracle/sphere_oracle.hpp"
 #include "oracle/sphere_oracle_mp.hpp"
+#include "rayrobust/verify/families/sphere.hpp"
 #include "tests/oracle/agreement.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace ro = rayrobust::oracle;
-namespace rg = rayrobust::geom;
-
 namespace {
 
-using rayrobust::test::hex;
-using namespace ro::test;  // tests/oracle/agreement.hpp
-using V = rg::Vec3<double>;
+using namespace rayrobust::oracle::test;  // tests/oracle/agreement.hpp
 
-struct Case {
-  V p, u, c;
-  double r = 1;
-};
+using Case = RayCase<rg::Sphere<double>>;
 
-std::string describe(const Case& k) {
-  std::string s = "p=(" + hex(k.p.x) + ", " + hex(k.p.y) + ", " + hex(k.p.z) + ") u=(" +
-                  hex(k.u.x) + ", " + hex(k.u.y) + ", " + hex(k.u.z) + ") c=(" + hex(k.c.x) + ", " +
-                  hex(k.c.y) + ", " + hex(k.c.z) + ") r=" + hex(k.r);
-  return s;
-}
-
+// The core fields, the root, and the exact X and Z, which the filtered path leaves empty.
 void expect_agreement(const Case& k) {
-  RC_PRE(rg::all_finite(k.p) && rg::all_finite(k.u) && rg::all_finite(k.c) && std::isfinite(k.r));
-  const rg::Ray<double> ray{k.p, k.u};
-  const rg::Sphere<double> sphere{k.c, k.r};
-  const ro::Request exact = ro::test::exact_request();
-  const ro::Request fast;  // the primary's filtered path
-  RC_LOG() << describe(k) << "\n";
-  const auto a = ro::judge_sphere(ray, sphere, exact);
-  const auto f = ro::judge_sphere(ray, sphere, fast);
-  const auto b = ro::mp::judge_sphere(ray, sphere, exact);
-  ro::test::assert_agreement(b, {&f, &a},
-                             [](const auto& x, const auto& y) { RC_ASSERT(x.root == y.root); });
-  RC_ASSERT(a.x_exact == b.x_exact);
-  RC_ASSERT(a.z_exact == b.z_exact);
-  RC_ASSERT(f.x_exact.empty() && f.z_exact.empty());
-  RC_TAG(std::string(ro::to_string(b.decision)) + "/" + ro::to_string(b.boundary) +
-         (b.root ? "/root" + std::to_string(b.root) : std::string()));
+  const auto v = agreement_check<rv::SphereSpec>(
+      ro::judge_sphere, ro::mp::judge_sphere, members(&ro::SphereVerdict::root),
+      members(&ro::SphereVerdict::x_exact, &ro::SphereVerdict::z_exact))(k.ray, k.shape);
+  RC_ASSERT(v.filtered.x_exact.empty() && v.filtered.z_exact.empty());
+  if (v.independent.root) RC_TAG("root" + std::to_string(v.independent.root));
 }
 
 // ---- generators ----------------------------------------------------------------------
@@ -112,28 +88,29 @@ double perturbed(double r, int sign, int k) { return sign == 0 ? r : r * (1 + si
 // after the tangent point (tangent behind), u of any length.
 Case tangency_case() {
   Case k;
-  k.r = unitish();
+  k.shape.radius = unitish();
   const int sign = *rc::gen::element(-1, 0, 0, 1);
   const int bits = uniform(1, 61);
   const double L = with_random_sign(*rc::gen::element(1.0, 2.0, 0.5, 3.0, 1e3, 1.0 + pow2(-30)));
   const auto axes = random_axes();
-  k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
+  k.shape.centre = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
   const double scale_u = *rc::gen::element(1.0, 2.0, 0.25, 3.0, pow2(40), pow2(-40), 0.1);
   switch (uniform(0, 3)) {
     case 0: {  // along an axis, offset along another
-      const V offset = along(axes, 0, perturbed(k.r, sign, bits), 0);
+      const V offset = along(axes, 0, perturbed(k.shape.radius, sign, bits), 0);
       const V dir = along(axes, 1, 0, 0);
-      k.u = scale_u * dir;
-      k.p = k.c + (offset - L * dir);
+      k.ray.direction = scale_u * dir;
+      k.ray.origin = k.shape.centre + (offset - L * dir);
       break;
     }
     case 1: {  // offset in two axes: |offset|^2 = r^2 (1 - 2^-i)^2 + r^2 4^-j
       const int i = uniform(1, 54), j = uniform(1, 61);
-      const double x = *rc::gen::element(0, 1) ? k.r : k.r - k.r * pow2(-i);
-      const V offset = along(axes, 0, x, k.r * pow2(-j));
+      const double x =
+          *rc::gen::element(0, 1) ? k.shape.radius : k.shape.radius - k.shape.radius * pow2(-i);
+      const V offset = along(axes, 0, x, k.shape.radius * pow2(-j));
       const V dir = along(axes, 0, 0, 1);
-      k.u = scale_u * dir;
-      k.p = k.c + (offset - L * dir);
+      k.ray.direction = scale_u * dir;
+      k.ray.origin = k.shape.centre + (offset - L * dir);
       break;
     }
     default: {  // Pythagorean: u = (a, b) in a plane, offset (-b, a) m with r = c m
@@ -141,16 +118,16 @@ Case tangency_case() {
           *rc::gen::element(std::array<double, 3>{3, 4, 5}, std::array<double, 3>{5, 12, 13},
                             std::array<double, 3>{8, 15, 17}, std::array<double, 3>{20, 21, 29});
       const double m = *rc::gen::element(1.0, 0.5, 3.0, 0.375, 1.0 / 1024);
-      k.r = t[2] * m;
+      k.shape.radius = t[2] * m;
       const double s = sign == 0 ? 1 : 1 + sign * pow2(-bits);
       const V offset = along(axes, -t[1] * m * s, t[0] * m * s, 0);
       const V dir = along(axes, t[0], t[1], 0);
-      k.u = scale_u * dir;
-      k.p = k.c + (offset - L * dir);
+      k.ray.direction = scale_u * dir;
+      k.ray.origin = k.shape.centre + (offset - L * dir);
       break;
     }
   }
-  if (uniform(0, 4) == 0) k.u = -k.u;  // away from the sphere
+  if (uniform(0, 4) == 0) k.ray.direction = -k.ray.direction;  // away from the sphere
   return k;
 }
 
@@ -167,19 +144,20 @@ Case surface_case() {
   const double m = pow2(*rc::gen::element(0, 0, -1, 3, -30, 200, -200, 500, -500));
   V v = along(axes, with_random_sign(t[0]) * m, with_random_sign(t[1]) * m,
               with_random_sign(t[2]) * m);
-  k.r = t[3] * m;
-  k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : m * V{*rc::gen::element(0.0, 1.0, -2.0, 0.5), 0, 3};
-  k.p = k.c + v;
+  k.shape.radius = t[3] * m;
+  k.shape.centre =
+      *rc::gen::element(0, 1) ? V{0, 0, 0} : m * V{*rc::gen::element(0.0, 1.0, -2.0, 0.5), 0, 3};
+  k.ray.origin = k.shape.centre + v;
   switch (uniform(0, 4)) {
-    case 0: k.u = with_random_sign(1.0) * v; break;  // radial, in or out
-    case 1: k.u = V{-v.y, v.x, 0}; break;            // h = 0 if v.z == 0
-    case 2: k.u = cross(v, V{1, 2, 3}); break;       // in the tangent plane
-    default: k.u = small_vector(); break;
+    case 0: k.ray.direction = with_random_sign(1.0) * v; break;  // radial, in or out
+    case 1: k.ray.direction = V{-v.y, v.x, 0}; break;            // h = 0 if v.z == 0
+    case 2: k.ray.direction = cross(v, V{1, 2, 3}); break;       // in the tangent plane
+    default: k.ray.direction = small_vector(); break;
   }
   if (uniform(0, 3) == 0) {  // one ulp in or out, in one coordinate
     const int i = uniform(0, 3);
-    k.p[i] =
-        std::nextafter(k.p[i], with_random_sign(1.0) * std::numeric_limits<double>::infinity());
+    k.ray.origin[i] = std::nextafter(
+        k.ray.origin[i], with_random_sign(1.0) * std::numeric_limits<double>::infinity());
   }
   return k;
 }
@@ -187,17 +165,18 @@ Case surface_case() {
 // Origins inside (or on) the sphere: centre plus a fraction of r per coordinate.
 Case inside_case() {
   Case k;
-  k.r = unitish();
-  k.c = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
+  k.shape.radius = unitish();
+  k.shape.centre = *rc::gen::element(0, 1) ? V{0, 0, 0} : small_vector();
   const auto frac = rc::gen::map(rc::gen::resize(rc::kNominalSize, rc::gen::inRange(-4, 5)),
                                  [](int x) { return x / 8.0; });
   V off{*frac, *frac, *frac};
   if (*rc::gen::element(0, 1))
     off = V{with_random_sign(dyadic(53, -3, -1)), with_random_sign(dyadic(53, -3, -1)),
             with_random_sign(dyadic(53, -3, -1))};
-  k.p = k.c + k.r * off;
-  k.u = small_vector();
-  if (*rc::gen::element(0, 1)) k.u = (k.c - k.p) + k.r * V{*frac, *frac, *frac};
+  k.ray.origin = k.shape.centre + k.shape.radius * off;
+  k.ray.direction = small_vector();
+  if (*rc::gen::element(0, 1))
+    k.ray.direction = (k.shape.centre - k.ray.origin) + k.shape.radius * V{*frac, *frac, *frac};
   return k;
 }
 
@@ -206,29 +185,30 @@ Case far_case() {
   Case k;
   const double dist = std::pow(10.0, uniform(1, 16));
   const auto axes = random_axes();
-  k.r = *rc::gen::element(1.0, 0.5, unitish(), dist * 1e-3, dist * 0.5);
+  k.shape.radius = *rc::gen::element(1.0, 0.5, unitish(), dist * 1e-3, dist * 0.5);
   switch (uniform(0, 3)) {
     case 0: {  // on an axis, exact tangency or r (1 +- 2^-k) offsets
-      k.c = along(axes, dist, 0, 0);
+      k.shape.centre = along(axes, dist, 0, 0);
       const int sign = *rc::gen::element(-1, 0, 1);
-      k.p = along(axes, 0, perturbed(k.r, sign, uniform(1, 61)), 0);
-      k.u = along(axes, with_random_sign(1.0) * *rc::gen::element(1.0, 3.0, 1e-10), 0, 0);
+      k.ray.origin = along(axes, 0, perturbed(k.shape.radius, sign, uniform(1, 61)), 0);
+      k.ray.direction =
+          along(axes, with_random_sign(1.0) * *rc::gen::element(1.0, 3.0, 1e-10), 0, 0);
       break;
     }
     case 1: {  // aimed from near the origin at a point about r from the centre
-      k.c = dist * V{with_random_sign(unitish()), with_random_sign(unitish()),
-                     with_random_sign(unitish())};
-      k.p = small_vector();
+      k.shape.centre = dist * V{with_random_sign(unitish()), with_random_sign(unitish()),
+                                with_random_sign(unitish())};
+      k.ray.origin = small_vector();
       const auto frac = rc::gen::map(rc::gen::resize(rc::kNominalSize, rc::gen::inRange(-8, 9)),
                                      [](int x) { return x / 8.0; });
-      k.u = (k.c + k.r * V{*frac, *frac, *frac}) - k.p;
+      k.ray.direction = (k.shape.centre + k.shape.radius * V{*frac, *frac, *frac}) - k.ray.origin;
       break;
     }
     default: {  // random direction
-      k.c = dist * V{with_random_sign(unitish()), with_random_sign(unitish()),
-                     with_random_sign(unitish())};
-      k.p = small_vector();
-      k.u = small_vector();
+      k.shape.centre = dist * V{with_random_sign(unitish()), with_random_sign(unitish()),
+                                with_random_sign(unitish())};
+      k.ray.origin = small_vector();
+      k.ray.direction = small_vector();
       break;
     }
   }
@@ -245,11 +225,12 @@ double extreme() {
 Case extreme_case() {
   Case k;
   if (*rc::gen::element(0, 1)) {
-    k.p = {extreme(), extreme(), extreme()};
-    k.u = {extreme(), extreme(), extreme()};
-    k.c = {extreme(), extreme(), extreme()};
-    k.r = extreme();
-    if (*rc::gen::element(0, 1)) k.c = k.p + V{extreme(), extreme(), extreme()};  // mixed scales
+    k.ray.origin = {extreme(), extreme(), extreme()};
+    k.ray.direction = {extreme(), extreme(), extreme()};
+    k.shape.centre = {extreme(), extreme(), extreme()};
+    k.shape.radius = extreme();
+    if (*rc::gen::element(0, 1))
+      k.shape.centre = k.ray.origin + V{extreme(), extreme(), extreme()};  // mixed scales
     return k;
   }
   k = *rc::gen::element(0, 1, 2) == 0 ? tangency_case()
@@ -258,33 +239,31 @@ Case extreme_case() {
   auto sc = [](const V& v, int e) {
     return V{std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)};
   };
-  k.p = sc(k.p, s);
-  k.c = sc(k.c, s);
-  k.r = std::ldexp(k.r, s);
-  k.u = sc(k.u, t);
+  k.ray.origin = sc(k.ray.origin, s);
+  k.shape.centre = sc(k.shape.centre, s);
+  k.shape.radius = std::ldexp(k.shape.radius, s);
+  k.ray.direction = sc(k.ray.direction, t);
   return k;
 }
 
 Case raw_case() {
-  Case k{raw_finite_vector(), raw_finite_vector(), raw_finite_vector(), raw_finite()};
+  Case k = raw_finite_case<rv::SphereSpec>();
   switch (uniform(0, 4)) {
-    case 0: k.c = k.p; break;                      // origin at the centre: inside
-    case 1: k.r = std::abs(k.p.x - k.c.x); break;  // the origin near the surface
+    case 0: k.shape.centre = k.ray.origin; break;  // origin at the centre: inside
+    case 1:
+      k.shape.radius = std::abs(k.ray.origin.x - k.shape.centre.x);
+      break;  // the origin near the surface
     default: break;
   }
   return k;
 }
 
+// The generators of the cases above, one test each.
+const NamedGenerator<Case> generators[] = {
+    {"AimedAtTangency", tangency_case},  {"OriginOnTheSurface", surface_case},
+    {"OriginInside", inside_case},       {"FarSpheres", far_case},
+    {"ExtremeMagnitudes", extreme_case}, {"RawFiniteBitPatterns", raw_case}};
+
 }  // namespace
 
-RC_GTEST_PROP(SphereOracleAgreement, AimedAtTangency, ()) { expect_agreement(tangency_case()); }
-
-RC_GTEST_PROP(SphereOracleAgreement, OriginOnTheSurface, ()) { expect_agreement(surface_case()); }
-
-RC_GTEST_PROP(SphereOracleAgreement, OriginInside, ()) { expect_agreement(inside_case()); }
-
-RC_GTEST_PROP(SphereOracleAgreement, FarSpheres, ()) { expect_agreement(far_case()); }
-
-RC_GTEST_PROP(SphereOracleAgreement, ExtremeMagnitudes, ()) { expect_agreement(extreme_case()); }
-
-RC_GTEST_PROP(SphereOracleAgreement, RawFiniteBitPatterns, ()) { expect_agreement(raw_case()); }
+RAYROBUST_AGREEMENT_ON_GENERATORS(SphereOracleAgreement, Case, generators, expect_agreement);

@@ -21,20 +21,15 @@
 #include <tuple>
 
 #include "oracle/mp_exact.hpp"
+#include "tests/oracle/mp_test_support.hpp"
+#include "tests/oracle/sphere_oracle_cases.hpp"
 
 namespace {
 
-using rayrobust::geom::Ray;
+using namespace rayrobust::oracle::mp_test;  // tests/oracle/mp_test_support.hpp
 using rayrobust::geom::Sphere;
-using rayrobust::geom::Vec3;
-using rayrobust::oracle::BoundaryKind;
-using rayrobust::oracle::Decision;
-using rayrobust::oracle::Request;
 using rayrobust::oracle::SphereVerdict;
-using rayrobust::oracle::zero_margin_bucket;
-using V = Vec3<double>;
 
-constexpr Request all{.t_double = true, .t_float = true, .exact_strings = true};
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr float inff = std::numeric_limits<float>::infinity();
 
@@ -42,26 +37,11 @@ SphereVerdict judge(V p, V u, V c = {0, 0, 0}, double r = 1, const Request& requ
   return rayrobust::oracle::mp::judge_sphere(Ray<double>{p, u}, Sphere<double>{c, r}, request);
 }
 
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
-double p2(int k) { return std::ldexp(1.0, k); }
-
 // Uniform over [lo, hi) at every RapidCheck size (gen::inRange narrows its range at
 // small sizes, which would starve the far ends: large exponents, large offsets).
 template <class T>
 T uniform(T lo, T hi) {
   return *rc::gen::resize(rc::kNominalSize, rc::gen::inRange<T>(lo, hi));
-}
-
-using Q = boost::multiprecision::cpp_rational;
-using I = boost::multiprecision::cpp_int;
-
-Q pow2q(long k) { return k >= 0 ? Q(I(1) << k) : Q(1) / Q(I(1) << -k); }
-
-std::string qstr(const Q& q) {
-  const I den = boost::multiprecision::denominator(q);
-  const I num = boost::multiprecision::numerator(q);
-  return den == 1 ? num.str() : num.str() + "/" + den.str();
 }
 
 // ---- the definition of correct rounding of X + s sqrt(Z) ---------------------------
@@ -113,61 +93,18 @@ template <class T>
 
 // ---- the contract's table, by hand -----------------------------------------------------
 
-void expect_no_t(const SphereVerdict& v) {
-  EXPECT_TRUE(std::isnan(v.t_double));
-  EXPECT_TRUE(std::isnan(v.t_float));
+// The table of tests/oracle/sphere_oracle_cases.hpp, shared with the primary's tests.
+TEST(SphereOracleMp, HandCasesThroughBothRequests) {
+  rayrobust::oracle::test::expect_sphere_cases(rayrobust::oracle::mp::judge_sphere);
 }
 
-void expect_no_roots(const SphereVerdict& v) {
-  expect_no_t(v);
-  EXPECT_TRUE(std::isnan(v.other_double));
-  EXPECT_TRUE(std::isnan(v.other_float));
-  EXPECT_EQ(v.x_exact, "");
-  EXPECT_EQ(v.z_exact, "");
+TEST(SphereOracleMp, NoFilterEverDecides) {
+  EXPECT_FALSE(judge({0, 0, -2}, {0, 0, 1}).filter_decided);
 }
 
-TEST(SphereOracleMp, HitsTheNearRootFromOutside) {
-  // a = 1, h = -2, k = 3, Q = 1: roots 1 and 3; D = 1, O = 3, min 1 -> bucket 0.
-  const auto v = judge({0, 0, -2}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_EQ(v.boundary, BoundaryKind::none);
-  EXPECT_EQ(v.root, 1);
-  EXPECT_EQ(v.t_double, 1.0);
-  EXPECT_EQ(v.t_float, 1.0f);
-  EXPECT_EQ(v.other_double, 3.0);
-  EXPECT_EQ(v.other_float, 3.0f);
-  EXPECT_EQ(v.margin_bucket, 0);
-  EXPECT_EQ(v.margin, 1.0);
-  EXPECT_FALSE(v.filter_decided);
-  EXPECT_EQ(v.x_exact, "2");
-  EXPECT_EQ(v.z_exact, "1");
-}
-
-TEST(SphereOracleMp, OriginInsideHitsTheFarRoot) {
-  // From the centre: roots -1 and 1; O = -1 -> margin +1, bucket 0.
-  auto v = judge({0, 0, 0}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_EQ(v.root, 2);
-  EXPECT_EQ(v.t_double, 1.0);
-  EXPECT_EQ(v.t_float, 1.0f);
-  EXPECT_EQ(v.other_double, -1.0);
-  EXPECT_EQ(v.other_float, -1.0f);
-  EXPECT_EQ(v.margin_bucket, 0);
-  EXPECT_EQ(v.margin, 1.0);
-  EXPECT_EQ(v.x_exact, "0");
-  EXPECT_EQ(v.z_exact, "1");
-  // From (0, 0, 1/2): h = 1/2, k = -3/4; X = -1/2, Z = 1: roots -3/2 and 1/2; |O| = 3/4.
-  v = judge({0, 0, 0.5}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_EQ(v.root, 2);
-  EXPECT_EQ(v.t_double, 0.5);
-  EXPECT_EQ(v.other_double, -1.5);
-  EXPECT_EQ(v.margin_bucket, -1);
-  EXPECT_EQ(v.margin, 0.75);
-  EXPECT_EQ(v.x_exact, "-1/2");
-  EXPECT_EQ(v.z_exact, "1");
-  // Just inside: O = (1 - 2^-40)^2 - 1 = -(2^-39 - 2^-80) -> bucket -40; t = 2^-40.
-  v = judge({0, 0, 1 - p2(-40)}, {0, 0, 1});
+TEST(SphereOracleMp, OriginJustInsideHitsTheFarRoot) {
+  // O = (1 - 2^-40)^2 - 1 = -(2^-39 - 2^-80) -> bucket -40; t = 2^-40.
+  const auto v = judge({0, 0, 1 - p2(-40)}, {0, 0, 1});
   EXPECT_EQ(v.root, 2);
   EXPECT_EQ(v.t_double, p2(-40));
   EXPECT_EQ(v.t_float, 0x1p-40f);
@@ -175,80 +112,18 @@ TEST(SphereOracleMp, OriginInsideHitsTheFarRoot) {
   EXPECT_EQ(v.margin_bucket, -40);
 }
 
-TEST(SphereOracleMp, TangentRayIsABoundary) {
-  // (0, 1, -2) along +z touches at (0, 1, 0): h = -2, k = 4, Q = 0; t = X = 2.
-  const auto v = judge({0, 1, -2}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::boundary);
-  EXPECT_EQ(v.boundary, BoundaryKind::tangent);
-  EXPECT_EQ(v.root, 0);
-  EXPECT_EQ(v.t_double, 2.0);
-  EXPECT_EQ(v.t_float, 2.0f);
-  EXPECT_EQ(v.other_double, 2.0);
-  EXPECT_EQ(v.other_float, 2.0f);
-  EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
-  EXPECT_EQ(v.margin, 0.0);
-  EXPECT_EQ(v.x_exact, "2");
-  EXPECT_EQ(v.z_exact, "0");
-}
-
-TEST(SphereOracleMp, TangentBehindIsAMiss) {
-  // (0, 1, 2) along +z: the double root X = -2 is behind; O = 4 -> margin -4, bucket 2.
-  const auto v = judge({0, 1, 2}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::miss);
-  EXPECT_EQ(v.boundary, BoundaryKind::none);
-  expect_no_t(v);
-  EXPECT_EQ(v.other_double, -2.0);
-  EXPECT_EQ(v.other_float, -2.0f);
-  EXPECT_EQ(v.margin_bucket, 2);
-  EXPECT_EQ(v.margin, -4.0);
-  EXPECT_EQ(v.x_exact, "-2");
-  EXPECT_EQ(v.z_exact, "0");
-}
-
-TEST(SphereOracleMp, NegativeDiscriminantIsAMiss) {
-  // (0, 2, -2) along +z: h = -2, k = 7, Q = 4 - 7 = -3: D = -3 -> bucket 1; no roots.
-  const auto v = judge({0, 2, -2}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::miss);
-  EXPECT_EQ(v.margin_bucket, 1);
-  EXPECT_EQ(v.margin, -3.0);
-  expect_no_roots(v);
-  // D = 1 - (d / r)^2 is scale-free: r = 5, d = 10, |u| = 3: D = -3 again.
+TEST(SphereOracleMp, DiscriminantIsScaleFree) {
+  // D = 1 - (d / r)^2 is scale-free: r = 5, d = 10, |u| = 3: D = -3, as in the table's
+  // negative_discriminant case.
   const auto w = judge({0, 10, -8}, {0, 0, 3}, {0, 0, 0}, 5);
   EXPECT_EQ(w.decision, Decision::miss);
   EXPECT_EQ(w.margin_bucket, 1);
   EXPECT_EQ(w.margin, -3.0);
 }
 
-TEST(SphereOracleMp, SphereBehindIsAMiss) {
-  // (0, 0, 2) along +z: roots -3 and -1; O = 3 -> margin -3, bucket 1. The contract
-  // names no other root for this miss: it is the far root X + sqrt(Z), nearest t = 0
-  // (the choice the primary oracle documents).
-  const auto v = judge({0, 0, 2}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::miss);
-  expect_no_t(v);
-  EXPECT_EQ(v.other_double, -1.0);
-  EXPECT_EQ(v.other_float, -1.0f);
-  EXPECT_EQ(v.margin_bucket, 1);
-  EXPECT_EQ(v.margin, -3.0);
-  EXPECT_EQ(v.x_exact, "-2");
-  EXPECT_EQ(v.z_exact, "1");
-}
-
 TEST(SphereOracleMp, OriginOnTheSurface) {
-  // (0, 0, -1) along +z: k = 0; t = 0, the other root 2X = 2.
-  auto v = judge({0, 0, -1}, {0, 0, 1});
-  EXPECT_EQ(v.decision, Decision::boundary);
-  EXPECT_EQ(v.boundary, BoundaryKind::origin);
-  EXPECT_EQ(bits(v.t_double), bits(0.0));
-  EXPECT_EQ(bits(v.t_float), bits(0.0f));
-  EXPECT_EQ(v.other_double, 2.0);
-  EXPECT_EQ(v.other_float, 2.0f);
-  EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
-  EXPECT_EQ(v.margin, 0.0);
-  EXPECT_EQ(v.x_exact, "1");
-  EXPECT_EQ(v.z_exact, "1");
-  // Leaving the sphere: the other root is behind, -2.
-  v = judge({0, 0, -1}, {0, 0, -1});
+  // Leaving the unit sphere from (0, 0, -1): the other root is behind, -2.
+  auto v = judge({0, 0, -1}, {0, 0, -1});
   EXPECT_EQ(v.boundary, BoundaryKind::origin);
   EXPECT_EQ(v.other_double, -2.0);
   EXPECT_EQ(v.x_exact, "-1");
@@ -265,21 +140,6 @@ TEST(SphereOracleMp, OriginOnTheSurface) {
   EXPECT_EQ(bits(v.other_double), bits(0.0));
   EXPECT_EQ(v.x_exact, "0");
   EXPECT_EQ(v.z_exact, "0");
-}
-
-TEST(SphereOracleMp, ZeroRadiusOrDirectionIsDegenerate) {
-  for (const auto& v : {judge({0, 0, -2}, {0, 0, 1}, {0, 0, 0}, 0),  // r == 0, on the line
-                        judge({0, 0, 0}, {0, 0, 1}, {0, 0, 0}, 0),   // r == 0 at the origin
-                        judge({0, 0, -2}, {0, 0, 0}),                // u == 0, outside
-                        judge({0, 0, 0}, {0, 0, 0}),                 // u == 0, inside
-                        judge({0, 0, -1}, {-0.0, 0, 0})}) {          // u == 0, on it
-    EXPECT_EQ(v.decision, Decision::boundary);
-    EXPECT_EQ(v.boundary, BoundaryKind::degenerate);
-    EXPECT_EQ(v.root, 0);
-    EXPECT_EQ(v.margin_bucket, zero_margin_bucket);
-    EXPECT_EQ(v.margin, 0.0);
-    expect_no_roots(v);
-  }
 }
 
 TEST(SphereOracleMp, NegativeRadiusActsAsItsMagnitude) {
@@ -599,12 +459,6 @@ RC_GTEST_PROP(SphereOracleMpProperty, RootRoundingIsTheNearestByDefinition, ()) 
 }
 
 // ---- properties: a plain cpp_rational reading of the contract -----------------------
-
-struct Q3 {
-  Q x, y, z;
-};
-Q3 q3(const V& v) { return {Q(v.x), Q(v.y), Q(v.z)}; }
-Q dot(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 struct Reference {
   Decision decision = Decision::miss;

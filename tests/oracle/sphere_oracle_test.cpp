@@ -15,6 +15,7 @@
 #include <random>
 
 #include "oracle/exact_rounding.hpp"
+#include "tests/oracle/sphere_oracle_cases.hpp"
 
 namespace ro = rayrobust::oracle;
 using V = rayrobust::geom::Vec3<double>;
@@ -116,41 +117,18 @@ void expect_roots_match_reference(const ro::SphereVerdict& v, V p, V u, V c = {0
   EXPECT_EQ(v.other_float, reference<float>(x, -s, z));
 }
 
+// The table of tests/oracle/sphere_oracle_cases.hpp, shared with the independent
+// oracle's tests, through both paths.
+TEST(SphereOracleHandCases, ThroughBothPaths) { ro::test::expect_sphere_cases(ro::judge_sphere); }
+
 class SphereOracle : public testing::TestWithParam<bool> {};
 
-TEST_P(SphereOracle, HitFromOutsideIsTheNearRoot) {
-  const auto v = judge({0, 0, -2}, {0, 0, 1}, GetParam());
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_EQ(v.boundary, BoundaryKind::none);
-  EXPECT_EQ(v.root, 1);
-  EXPECT_EQ(v.t_double, 1.0);
-  EXPECT_EQ(v.t_float, 1.0f);
-  EXPECT_EQ(v.other_double, 3.0);
-  EXPECT_EQ(v.other_float, 3.0f);
-  EXPECT_EQ(v.margin_bucket, 0);  // D = 1, O = 3: min 1
-  EXPECT_EQ(v.margin, 1.0);
-  if (GetParam()) {
-    EXPECT_FALSE(v.filter_decided);
-    EXPECT_EQ(v.x_exact, "2");
-    EXPECT_EQ(v.z_exact, "1");
-  } else {
-    EXPECT_TRUE(v.filter_decided);  // every interval is a point here
-    EXPECT_TRUE(v.x_exact.empty());
-  }
-}
-
-TEST_P(SphereOracle, InsideIsTheFarRoot) {
-  const auto v = judge({0, 0, 0.5}, {0, 0, 1}, GetParam());
-  EXPECT_EQ(v.decision, Decision::hit);
-  EXPECT_EQ(v.root, 2);
-  EXPECT_EQ(v.t_double, 0.5);
-  EXPECT_EQ(v.other_double, -1.5);
-  EXPECT_EQ(v.other_float, -1.5f);
-  EXPECT_EQ(v.margin_bucket, -1);  // |O| = 3/4
-  EXPECT_EQ(v.margin, 0.75);
-  if (GetParam()) {
-    EXPECT_EQ(v.x_exact, "-1/2");
-    EXPECT_EQ(v.z_exact, "1");
+// Every interval is a point for the table's near_root_from_outside and
+// negative_discriminant cases: the filter decides them; exact strings bypass it.
+TEST_P(SphereOracle, FilterDecidesPointIntervals) {
+  EXPECT_EQ(judge({0, 0, -2}, {0, 0, 1}, GetParam()).filter_decided, !GetParam());
+  if (!GetParam()) {
+    EXPECT_TRUE(judge({0, 2, -2}, {0, 0, 1}, GetParam()).filter_decided);
   }
 }
 
@@ -179,45 +157,8 @@ TEST_P(SphereOracle, MarginIsTheSmallerOfDAndO) {
   EXPECT_EQ(v.margin_bucket, -2);
 }
 
-TEST_P(SphereOracle, TangentRayIsABoundary) {
-  const auto v = judge({0, 1, -2}, {0, 0, 1}, GetParam());
-  EXPECT_EQ(v.decision, Decision::boundary);
-  EXPECT_EQ(v.boundary, BoundaryKind::tangent);
-  EXPECT_EQ(v.t_double, 2.0);
-  EXPECT_EQ(v.t_float, 2.0f);
-  EXPECT_EQ(v.other_double, 2.0);
-  EXPECT_EQ(v.margin_bucket, ro::zero_margin_bucket);
-  if (GetParam()) {
-    EXPECT_EQ(v.x_exact, "2");
-    EXPECT_EQ(v.z_exact, "0");
-  }
-}
-
-TEST_P(SphereOracle, TangentBehindTheOriginIsAMiss) {
-  const auto v = judge({0, 1, 2}, {0, 0, 1}, GetParam());
-  EXPECT_EQ(v.decision, Decision::miss);
-  EXPECT_EQ(v.boundary, BoundaryKind::none);
-  EXPECT_TRUE(std::isnan(v.t_double));
-  EXPECT_TRUE(std::isnan(v.t_float));
-  EXPECT_EQ(v.other_double, -2.0);  // X again
-  EXPECT_EQ(v.margin_bucket, 2);    // O = 4
-  EXPECT_EQ(v.margin, -4.0);
-}
-
 TEST_P(SphereOracle, NegativeDiscriminantIsAMiss) {
-  auto v = judge({0, 2, -2}, {0, 0, 1}, GetParam());
-  EXPECT_EQ(v.decision, Decision::miss);
-  EXPECT_EQ(v.margin_bucket, 1);  // D = 1 - 4 = -3
-  EXPECT_EQ(v.margin, -3.0);
-  EXPECT_TRUE(std::isnan(v.t_double));
-  EXPECT_TRUE(std::isnan(v.other_double));
-  EXPECT_TRUE(std::isnan(v.other_float));
-  EXPECT_TRUE(v.x_exact.empty());
-  EXPECT_TRUE(v.z_exact.empty());
-  if (!GetParam()) {
-    EXPECT_TRUE(v.filter_decided);
-  }
-  v = judge({0, 1.5, -2}, {0, 0, 1}, GetParam());
+  auto v = judge({0, 1.5, -2}, {0, 0, 1}, GetParam());
   EXPECT_EQ(v.margin_bucket, 0);  // D = -5/4
   // Just outside: d = 1 + 2^-30, D = -(2^-29 + 2^-60): bucket -29.
   v = judge({0, 1 + 0x1p-30, -2}, {0, 0, 1}, GetParam());
@@ -243,35 +184,14 @@ TEST_P(SphereOracle, SphereBehindIsAMiss) {
 }
 
 TEST_P(SphereOracle, OriginOnTheSurfaceIsTExactlyZero) {
-  auto v = judge({0, 0, -1}, {0, 0, 1}, GetParam());
-  EXPECT_EQ(v.decision, Decision::boundary);
-  EXPECT_EQ(v.boundary, BoundaryKind::origin);
-  EXPECT_EQ(v.t_double, 0.0);
-  EXPECT_FALSE(std::signbit(v.t_double));
-  EXPECT_EQ(v.t_float, 0.0f);
-  EXPECT_EQ(v.other_double, 2.0);  // the roots are 0 and 2X
-  EXPECT_EQ(v.margin_bucket, ro::zero_margin_bucket);
-  v = judge({0, 0, 1}, {0, 0, 1}, GetParam());  // leaving: the other root is behind
+  // Entering from (0, 0, -1) is the table's origin_on_the_surface.
+  auto v = judge({0, 0, 1}, {0, 0, 1}, GetParam());  // leaving: the other root is behind
   EXPECT_EQ(v.boundary, BoundaryKind::origin);
   EXPECT_EQ(v.other_double, -2.0);
   v = judge({0, 0, 1}, {1, 0, 0}, GetParam());  // and tangent: a double root at 0
   EXPECT_EQ(v.boundary, BoundaryKind::origin);
   EXPECT_EQ(v.other_double, 0.0);
   EXPECT_EQ(v.other_float, 0.0f);
-}
-
-TEST_P(SphereOracle, ZeroRadiusOrDirectionIsDegenerate) {
-  for (const auto& v : {judge({0, 0, -2}, {0, 0, 1}, GetParam(), {0, 0, 0}, 0),
-                        judge({0, 0, -2}, {0, 0, 0}, GetParam())}) {
-    EXPECT_EQ(v.decision, Decision::boundary);
-    EXPECT_EQ(v.boundary, BoundaryKind::degenerate);
-    EXPECT_EQ(v.margin_bucket, ro::zero_margin_bucket);
-    EXPECT_TRUE(std::isnan(v.t_double));
-    EXPECT_TRUE(std::isnan(v.t_float));
-    EXPECT_TRUE(std::isnan(v.other_double));
-    EXPECT_TRUE(std::isnan(v.other_float));
-    EXPECT_TRUE(v.x_exact.empty());
-  }
 }
 
 TEST_P(SphereOracle, IrrationalRootIsCorrectlyRounded) {

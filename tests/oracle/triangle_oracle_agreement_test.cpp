@@ -22,27 +22,24 @@ namespace rg = rayrobust::geom;
 namespace {
 
 void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tri) {
-  const ro::Request exact = ro::test::exact_request();
-  const ro::Request fast;  // the filtered path of the primary oracle
-  const auto a = ro::judge_triangle(ray, tri, exact);
-  const auto f = ro::judge_triangle(ray, tri, fast);
-  const auto b = ro::mp::judge_triangle(ray, tri, exact);
   rv::TriangleCase<double> c;
   c.ray = ray;
   c.triangles[0] = tri;
   RC_LOG() << rv::case_to_json(c, {}).dump() << "\n";
-  ro::test::assert_agreement(a, {&f, &b},
-                             [](const auto& x, const auto& y) { RC_ASSERT(x.facing == y.facing); });
-  RC_ASSERT(a.t_exact == b.t_exact);
-  RC_ASSERT(a.barycentric_exact == b.barycentric_exact);
-  RC_CLASSIFY(a.decision == ro::Decision::boundary, "boundary");
-  RC_CLASSIFY(a.decision == ro::Decision::hit, "hit");
+  using ro::TriangleVerdict;
+  const auto v = ro::test::judge_three_ways(ray, tri, ro::judge_triangle, ro::mp::judge_triangle,
+                                            ro::test::members(&TriangleVerdict::facing));
+  ro::test::assert_same_members(
+      v.exact, v.independent,
+      ro::test::members(&TriangleVerdict::t_exact, &TriangleVerdict::barycentric_exact));
+  RC_CLASSIFY(v.exact.decision == ro::Decision::boundary, "boundary");
+  RC_CLASSIFY(v.exact.decision == ro::Decision::hit, "hit");
 }
 
 template <class T>
 void check_generated(std::uint64_t seed, std::size_t cls_index, std::uint64_t index, int nudge) {
   const auto cls = rv::triangle_classes[cls_index % std::size(rv::triangle_classes)];
-  auto c = rv::generate_triangle_case<T>(seed, cls, index);
+  auto c = rv::TriangleSpec::generate<T>(seed, cls, index);
   if (nudge) {
     rv::CounterRng rng(seed, "agreement", cls, index);
     for (int i = 0; i < 3; ++i) c.ray.origin[i] = rv::ulp_neighbour(rng, c.ray.origin[i], nudge);

@@ -17,30 +17,19 @@
 #include <optional>
 #include <string>
 
+#include "tests/oracle/mp_test_support.hpp"
+
 namespace {
 
-using rayrobust::geom::Ray;
+using namespace rayrobust::oracle::mp_test;  // tests/oracle/mp_test_support.hpp
 using rayrobust::geom::Triangle;
-using rayrobust::geom::Vec3;
-using rayrobust::oracle::BoundaryKind;
-using rayrobust::oracle::Decision;
-using rayrobust::oracle::Request;
 using rayrobust::oracle::TriangleVerdict;
-using rayrobust::oracle::zero_margin_bucket;
-using V = Vec3<double>;
 
 constexpr Triangle<double> unit_tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-constexpr Request all{.t_double = true, .t_float = true, .exact_strings = true};
 
 TriangleVerdict judge(V p, V u, const Triangle<double>& tri = unit_tri) {
   return rayrobust::oracle::mp::judge_triangle(Ray<double>{p, u}, tri, all);
 }
-
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-std::uint32_t bits(float x) { return std::bit_cast<std::uint32_t>(x); }
-
-// 2^k as a double (exact over the whole range, subnormals included).
-double p2(int k) { return std::ldexp(1.0, k); }
 
 void expect_no_t(const TriangleVerdict& v) {
   EXPECT_TRUE(std::isnan(v.t_double));
@@ -452,17 +441,6 @@ TEST(TriangleOracleMp, RoundsTOverflowToInfinity) {
 
 // ---- properties ----------------------------------------------------------------------
 
-using Q = boost::multiprecision::cpp_rational;
-using I = boost::multiprecision::cpp_int;
-
-Q pow2q(long k) { return k >= 0 ? Q(I(1) << k) : Q(1) / Q(I(1) << -k); }
-
-std::string qstr(const Q& q) {
-  const I den = boost::multiprecision::denominator(q);
-  const I num = boost::multiprecision::numerator(q);
-  return den == 1 ? num.str() : num.str() + "/" + den.str();
-}
-
 // Is r the value nearest x in T, ties to the even encoding, with IEEE overflow?
 template <class T>
 ::testing::AssertionResult is_correctly_rounded(const Q& x, T r) {
@@ -532,12 +510,7 @@ RC_GTEST_PROP(TriangleOracleMpProperty, TIsCorrectlyRoundedToDoubleAndFloat, ())
 
 // ---- a plain cpp_rational reading of the contract ----------------------------------
 
-struct Q3 {
-  Q x, y, z;
-};
-Q3 q3(const V& v) { return {Q(v.x), Q(v.y), Q(v.z)}; }
 Q3 operator-(const Q3& a, const Q3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Q dot(const Q3& a, const Q3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 Q3 cross(const Q3& a, const Q3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }

@@ -94,4 +94,15 @@ template <class Hit>
   return ::testing::AssertionFailure() << describe(hit);
 }
 
+// The names the kernel tests write unqualified, for their
+// `using namespace test::kernel_test_names;`: rays and vectors, the literals' vectors, and
+// the assertions "a hit at t" and "a miss".
+namespace kernel_test_names {
+using geom::Ray;
+using geom::Vec3;
+using test::hits_at;
+using test::misses;
+using test::vec;
+}  // namespace kernel_test_names
+
 }  // namespace rayrobust::test

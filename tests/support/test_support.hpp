@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -35,6 +36,13 @@ class ScalarTest : public ::testing::Test {};
 template <fp::Scalar T>
 constexpr fp::Bits<T> bits(T x) {
   return std::bit_cast<fp::Bits<T>>(x);
+}
+
+// Bit-identical (+0 and -0 told apart), or both NaN whatever their payloads: how the
+// oracle tests compare correctly rounded values, where NaN stands for "no such value".
+template <fp::Scalar T>
+bool same_or_both_nan(T a, T b) {
+  return (std::isnan(a) && std::isnan(b)) || bits(a) == bits(b);
 }
 
 // %a of the value widened to double (exact for float).

@@ -1,5 +1,6 @@
-// What the surfaces' secondary-ray tests share: counting the self-hits a policy lets
-// through over generated cases, and replaying a case file to a string.
+// What the surfaces' secondary-ray tests share: the short names they write, counting the
+// self-hits a policy lets through over generated cases, and replaying a case file to a
+// string.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +10,19 @@
 
 #include "rayrobust/verify/secondary/secondary.hpp"
 
+namespace rayrobust::kernels {}
+namespace rayrobust::oracle {}
+
 namespace rayrobust::verify::secondary::testing {
+
+// The short names of the layers a secondary test reads (rs::spawn, ro::sphere_side,
+// rp::Kind, ...), which `using namespace rayrobust::verify::secondary::testing` brings in.
+namespace rg = rayrobust::geom;
+namespace rk = rayrobust::kernels;
+namespace ro = rayrobust::oracle;
+namespace rp = rayrobust::policy;
+namespace rv = rayrobust::verify;
+namespace rs = rayrobust::verify::secondary;
 
 struct SelfHits {
   std::uint64_t spawned = 0, self_hits = 0;

@@ -13,12 +13,8 @@
 #include "rayrobust/policy/offset.hpp"
 #include "verify/secondary/secondary_test_util.hpp"
 
-namespace rv = rayrobust::verify;
-namespace rs = rayrobust::verify::secondary;
+using namespace rayrobust::verify::secondary::testing;  // rv, rs, rk, ro, rp, rg and helpers
 using Sphere = rs::SphereSurface;
-namespace rk = rayrobust::kernels;
-namespace ro = rayrobust::oracle;
-namespace rp = rayrobust::policy;
 using rayrobust::geom::convert;
 
 namespace {

@@ -15,12 +15,8 @@
 #include "rayrobust/verify/adversarial.hpp"
 #include "verify/secondary/secondary_test_util.hpp"
 
-namespace rv = rayrobust::verify;
-namespace rs = rayrobust::verify::secondary;
+using namespace rayrobust::verify::secondary::testing;  // rv, rs, rk, ro, rp, rg and helpers
 using Triangle = rs::TriangleSurface;
-namespace rp = rayrobust::policy;
-namespace ro = rayrobust::oracle;
-namespace rg = rayrobust::geom;
 using Q = boost::multiprecision::cpp_rational;
 
 namespace {

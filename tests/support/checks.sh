@@ -1,0 +1,27 @@
+# What the shell tests under tests/ share, sourced by each:
+#   . "$(dirname "$0")/../support/checks.sh"
+# the check of the script's arguments, and one "ok - ..." or "not ok - ..." line per
+# check (details as "#   ..." lines), counted in $checks and $failures so that the
+# script can end with [ "$failures" -eq 0 ] as its exit status.
+
+# need_args COUNT USAGE ARGS...: exits 2 with "usage: SCRIPT USAGE" on stderr unless
+# ARGS are COUNT words (a mistake in the test's registration, not a failed check).
+need_args() {
+  local count=$1 usage=$2
+  shift 2
+  if [ $# -ne "$count" ]; then
+    echo "usage: $0 $usage" >&2
+    exit 2
+  fi
+}
+
+failures=0
+checks=0
+
+# pass DESCRIPTION; fail DESCRIPTION [DETAIL...]: the line of one check.
+pass() { checks=$((checks + 1)); echo "ok - $1"; }
+fail() {
+  checks=$((checks + 1)); failures=$((failures + 1)); echo "not ok - $1"
+  shift
+  for line in "$@"; do echo "#   $line"; done
+}
