@@ -1,24 +1,28 @@
 // rayrobust: the command line. Verbs: list, run, report, replay.
 // Errors are one line on stderr and exit status 2; files are written whole or not
-// at all (to a temporary name, then renamed).
+// at all, into an output directory that one process writes at a time (cli/output.hpp).
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
+#include "cli/output.hpp"
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/report/report_md.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family.hpp"
+#include "rayrobust/verify/parallel.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace fs = std::filesystem;
@@ -33,25 +37,26 @@ struct UsageError : std::runtime_error {
 // The default campaign's size: about a minute on 2 cores here.
 constexpr std::uint64_t default_cases = verify::default_cases_per_class;
 
-void write_atomically(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path().empty() ? fs::path(".") : path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("write failed: " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
-nlohmann::json read_json(const fs::path& path) {
+// A file's bytes, or a UsageError that names it: missing, not a regular file, unreadable.
+std::string read_text(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw UsageError("cannot read " + path.string() +
+                     (fs::exists(path, ec) ? ": not a regular file" : ": no such file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError("cannot read " + path.string());
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw UsageError("cannot read " + path.string() + ": read error");
+  return text;
+}
+
+// A JSON file, or a UsageError that names it (nlohmann reports 1e400 as out_of_range, not
+// as a parse error). Case files keep their numbers' text (verify::parse_case_json).
+nlohmann::json read_json(const fs::path& path, bool case_file = false) {
+  const std::string text = read_text(path);
   try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+    return case_file ? verify::parse_case_json(text) : nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
     throw UsageError(path.string() + " is not valid JSON: " + e.what());
   }
 }
@@ -119,6 +124,37 @@ struct RunOptions {
   bool include_wrong = false, include_fma = false, quiet = false, no_maps = false;
 };
 
+// The names that the comma-separated globs select, in `names`' order; every glob must
+// select at least one, or the selection is refused with what exists.
+std::vector<std::string> select_each(const std::string& flag, const std::string& globs,
+                                     const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const auto& glob : verify::split_globs(globs)) {
+    bool any = false;
+    for (const auto& name : names) any = any || verify::matches_any({glob}, name);
+    if (!any) {
+      std::string known;
+      for (const auto& name : names) known += (known.empty() ? "" : ", ") + name;
+      throw UsageError(flag + ": \"" + glob + "\" matches nothing (there are: " + known + ")");
+    }
+  }
+  const auto all = verify::split_globs(globs);
+  for (const auto& name : names)
+    if (verify::matches_any(all, name)) out.push_back(name);
+  return out;
+}
+
+// Whether some selected kernel's family has some selected class.
+bool any_kernel_has_a_class(const std::vector<std::string>& kernels,
+                            const std::vector<std::string>& classes) {
+  for (const auto* f : verify::families())
+    for (const auto& v : f->variants())
+      if (std::find(kernels.begin(), kernels.end(), v.name) != kernels.end())
+        for (const auto& c : classes)
+          if (f->has_class(c)) return true;
+  return false;
+}
+
 int cmd_run(const RunOptions& o) {
   verify::CampaignConfig cfg;
   cfg.seed = o.seed;
@@ -130,35 +166,35 @@ int cmd_run(const RunOptions& o) {
   } catch (const verify::SelectionError& e) {
     throw UsageError(e.what());
   }
-  const auto cglobs = verify::split_globs(o.classes);
   std::vector<std::string> known_classes;
   for (const auto* f : verify::families())
     for (auto c : f->classes())
       if (std::find(known_classes.begin(), known_classes.end(), c) == known_classes.end())
         known_classes.emplace_back(c);
-  for (const auto& c : known_classes)
-    if (verify::matches_any(cglobs, c)) cfg.classes.push_back(c);
-  if (cfg.classes.empty())
-    throw UsageError("no class matches --classes \"" + o.classes + "\" (see rayrobust list)");
-  if (o.cases == 0) throw UsageError("--cases must be at least 1");
+  cfg.classes = select_each("--classes", o.classes, known_classes);
+  if (!any_kernel_has_a_class(cfg.kernels, cfg.classes))
+    throw UsageError("no selected kernel has a selected class (--kernels \"" + o.kernels +
+                     "\", --classes \"" + o.classes +
+                     "\"): see rayrobust list for each "
+                     "family's classes");
   if (o.policies != "none") {
-    const auto pglobs = verify::split_globs(o.policies);
+    std::vector<std::string> names;
     for (const auto& name : verify::all_policies(true)) {
       const bool wrong = name.find("wrong") != std::string::npos;
-      if (verify::matches_any(pglobs, name) &&
-          (!wrong || o.include_wrong || o.policies.find("wrong") != std::string::npos))
-        cfg.policies.push_back(name);
+      if (!wrong || o.include_wrong || o.policies.find("wrong") != std::string::npos)
+        names.push_back(name);
     }
-    if (cfg.policies.empty())
-      throw UsageError("no policy matches --policies \"" + o.policies +
-                       "\" (see rayrobust list, or use none)");
+    cfg.policies = select_each("--policies", o.policies, names);
   }
+  // The output directory is taken (created, checked writable, locked) before the
+  // campaign runs, not after.
+  const cli::OutputDir out(o.out);
   cfg.policy_cases = o.policy_cases;
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
   cfg.progress = [&](std::uint64_t d, std::uint64_t t) { bar(d, t); };
   const auto result = verify::run_campaign(cfg);
-  const fs::path path = fs::path(o.out) / "results.json";
-  write_atomically(path, verify::results_json(cfg, result).dump(1) + "\n");
+  const fs::path path = out.path() / "results.json";
+  out.write({{"results.json", verify::results_json(cfg, result).dump(1) + "\n"}});
   std::uint64_t broken = 0;
   for (const auto& c : result.claims) broken += c.broken ? 1 : 0;
   std::cerr << "rayrobust: " << result.tallies.size() << " tallies, " << broken
@@ -166,13 +202,6 @@ int cmd_run(const RunOptions& o) {
             << result.ulp_map_seconds << " s), " << result.wall_seconds << " s; wrote "
             << path.string() << "\n";
   return 0;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // Runs `python script plots.json outdir`; its progress goes to our stderr. Returns the
@@ -193,6 +222,7 @@ int run_plotter(const std::string& python, const std::string& script, const fs::
 }
 
 int cmd_report(const std::string& dir, bool plots, const std::string& python) {
+  const cli::OutputDir out(dir);  // no run or other report writes here meanwhile
   const fs::path in = fs::path(dir) / "results.json";
   const auto results = read_json(in);
   report::ReportDoc doc;
@@ -213,7 +243,7 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
     nlohmann::json specs = nlohmann::json::array();
     for (const auto* i : images) specs.push_back({{"name", i->name}, {"spec", i->spec}});
     const fs::path spec_file = plot_dir / "plots.json";
-    write_atomically(spec_file, specs.dump() + "\n");
+    out.write({{"plots/plots.json", specs.dump() + "\n"}});
     const std::string script = RAYROBUST_PLOT_SCRIPT;
     int status = 127;
     if (!fs::exists(python))
@@ -234,11 +264,12 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
   for (const auto* i : images) {
     const auto p = plot_dir / (i->name + ".png");
     drawn[i->name] = fs::exists(p) && fs::exists(plot_dir / (i->name + ".svg"));
-    if (drawn[i->name]) png[i->name] = read_file(p);
+    if (drawn[i->name]) png[i->name] = read_text(p);
   }
-  write_atomically(fs::path(dir) / "report.md", report::render_markdown(doc, drawn));
+  // The two documents together or neither (the plots they name are already in place).
+  out.write({{"report.md", report::render_markdown(doc, drawn)},
+             {"index.html", report::render_html(doc, png)}});
   const fs::path html = fs::path(dir) / "index.html";
-  write_atomically(html, report::render_html(doc, png));
   std::cout << html.string() << "\n";
   return 0;
 }
@@ -297,7 +328,7 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
                const std::string& cls, std::int64_t index, const std::string& scalar) {
   nlohmann::json case_file;
   if (!file.empty()) {
-    case_file = read_json(file);
+    case_file = read_json(file, /*case_file=*/true);
     if (case_file.is_object() && case_file.contains("input"))
       case_file = case_file["input"];  // a worst-case record
   } else {
@@ -333,12 +364,29 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
   return 0;
 }
 
-// CLI11 2.1 reads "-1" into an unsigned option as 2^64-1 (strtoull wraps): refuse a sign.
-const CLI::Validator not_negative(
-    [](std::string& v) {
-      return v.find('-') == std::string::npos ? std::string() : std::string("must not be negative");
-    },
-    "NONNEGATIVE");
+// A whole number from `low` to `high` in decimal digits, checked on the text before
+// CLI11 converts it: CLI11 2.1 reads "-1" into an unsigned option as 2^64-1, saturates
+// 10^20 to 2^64-1, and takes "" as 0.
+CLI::Validator whole_number(std::uint64_t low, std::uint64_t high) {
+  const std::string range = std::to_string(low) + " to " + std::to_string(high);
+  return CLI::Validator(
+      [=](std::string& v) -> std::string {
+        std::uint64_t x = 0;
+        const char* end = v.data() + v.size();
+        const auto [stop, ec] = std::from_chars(v.data(), end, x);
+        if (v.empty() || ec == std::errc::invalid_argument || stop != end)
+          return "\"" + v + "\" is not a whole number (decimal digits, from " + range + ")";
+        if (ec == std::errc::result_out_of_range || x < low || x > high)
+          return v + " is out of range (from " + range + ")";
+        return {};
+      },
+      "INT in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+}
+
+// The most cases per class a run may ask for (2^40): case indices and every count stay
+// far from wrapping, whatever the number of kernels and classes.
+constexpr std::uint64_t max_cases = std::uint64_t(1) << 40;
+constexpr std::uint64_t any_uint64 = std::numeric_limits<std::uint64_t>::max();
 
 CLI::App* add_run(CLI::App& app, RunOptions& run) {
   auto* cmd = app.add_subcommand("run", "run a campaign and write DIR/results.json");
@@ -348,9 +396,13 @@ CLI::App* add_run(CLI::App& app, RunOptions& run) {
       ->capture_default_str();
   cmd->add_option("--cases", run.cases, "cases per class and scalar")
       ->capture_default_str()
-      ->check(not_negative);
-  cmd->add_option("--seed", run.seed, "campaign seed")->capture_default_str()->check(not_negative);
-  cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")->capture_default_str();
+      ->check(whole_number(1, max_cases));
+  cmd->add_option("--seed", run.seed, "campaign seed")
+      ->capture_default_str()
+      ->check(whole_number(0, any_uint64));
+  cmd->add_option("--threads", run.threads, "worker threads (0: all cores)")
+      ->capture_default_str()
+      ->check(whole_number(0, verify::max_threads));
   cmd->add_option("-o,--out", run.out, "output directory")->capture_default_str();
   cmd->add_option("--policies", run.policies, "comma-separated globs of policy names, or none")
       ->capture_default_str();
@@ -358,7 +410,7 @@ CLI::App* add_run(CLI::App& app, RunOptions& run) {
          "--policy-cases", run.policy_cases,
          "cases per class and scalar that every policy point runs (and the secondary class has)")
       ->capture_default_str()
-      ->check(not_negative);
+      ->check(whole_number(0, max_cases));
   cmd->add_flag("--include-wrong", run.include_wrong,
                 "also run the deliberately wrong variants (and policies)");
   cmd->add_flag("--no-maps", run.no_maps,
@@ -408,9 +460,11 @@ CLI::App* add_replay(CLI::App& app, ReplayArgs& replay) {
   auto* cmd = app.add_subcommand("replay", "run every kernel on one case beside the exact answer");
   cmd->add_option("case", replay.file, "a case JSON file (or a worst-case record)");
   cmd->add_option("--family", replay.family, "regenerate a campaign case: family");
-  cmd->add_option("--seed", replay.seed, "regenerate a campaign case: seed")->check(not_negative);
+  cmd->add_option("--seed", replay.seed, "regenerate a campaign case: seed")
+      ->check(whole_number(0, any_uint64));
   cmd->add_option("--class", replay.cls, "... class");
-  cmd->add_option("--index", replay.index, "... index");
+  cmd->add_option("--index", replay.index, "... index")
+      ->check(whole_number(0, std::numeric_limits<std::int64_t>::max()));
   cmd->add_option("--scalar", replay.scalar, "... scalar (float or double)");
   return cmd;
 }

@@ -3,3 +3,9 @@
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rayrobust>
                                ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
+# The bad-input corpus (issue 10): flags, case files and results files that must be
+# refused with a message naming the problem, concurrent runs into one -o, output that is
+# whole or absent.
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh
+                                         $<TARGET_FILE:rayrobust> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 300)

@@ -159,8 +159,7 @@ std::string verdict_sentence(const Recommendation& rec, bool swept) {
 }  // namespace
 
 std::vector<Recommendation> recommend(const nlohmann::json& results, const RecommendOptions& opt) {
-  if (!results.is_object() || !results.contains("tallies") || !results["tallies"].is_array())
-    throw ResultsFormatError("no \"tallies\" array");
+  validate_results(results);  // counts that add up, before any rate is computed from them
   Secondary secondary = secondary_counts(results, opt);
   std::vector<Recommendation> out;
   for (const auto& key : secondary.order) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -744,14 +745,68 @@ Section environment_section(const nlohmann::json& r) {
 
 }  // namespace
 
+namespace {
+
+// A count of results.json: a JSON integer from 0 to 2^64-1 (a negative, a fraction or a
+// number past 2^64 is refused, not wrapped or rounded).
+bool is_count(const nlohmann::json& v) {
+  // A parsed file gives a non-negative integer as unsigned; one built in memory from an
+  // int is signed.
+  return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+}
+
+std::uint64_t count_at(const nlohmann::json& j, const std::string& key, const std::string& where) {
+  if (!j.contains(key) || !is_count(j[key]))
+    throw ResultsFormatError(where + ": \"" + key +
+                             "\" is missing or not a count (a whole number from 0)");
+  return j[key].get<std::uint64_t>();
+}
+
+// a + b, refused where it would wrap.
+std::uint64_t add_counts(std::uint64_t a, std::uint64_t b, const std::string& where) {
+  if (b > std::numeric_limits<std::uint64_t>::max() - a)
+    throw ResultsFormatError(where + ": counts that add up past 2^64-1");
+  return a + b;
+}
+
+void validate_tally(const nlohmann::json& t, const std::string& where) {
+  if (!t.is_object()) throw ResultsFormatError(where + " is not an object");
+  for (const char* key : {"kernel", "scalar", "class"})
+    if (!t.contains(key) || !t[key].is_string())
+      throw ResultsFormatError(where + ": \"" + key + "\" is missing or not a string");
+  for (const char* key : {"outcomes", "margin_buckets", "ulp_histogram", "worst"})
+    if (!t.contains(key)) throw ResultsFormatError(where + ": \"" + key + "\" is missing");
+  if (!t["outcomes"].is_object())
+    throw ResultsFormatError(where + ": \"outcomes\" is not an object");
+  const std::uint64_t cases = count_at(t, "cases", where);
+  std::uint64_t sum = 0;
+  for (std::size_t o = 0; o < outcome_count; ++o)
+    sum = add_counts(
+        sum, count_at(t["outcomes"], std::string(outcome_names[o]), where + ".outcomes"), where);
+  if (sum != cases)
+    throw ResultsFormatError(where + ": the outcomes add up to " + std::to_string(sum) +
+                             ", not to \"cases\" (" + std::to_string(cases) + ")");
+  if (t.contains("ulp_max")) count_at(t, "ulp_max", where);
+  if (!t["ulp_histogram"].is_array())
+    throw ResultsFormatError(where + ": \"ulp_histogram\" is not an array");
+  std::uint64_t hits = 0;
+  for (const auto& bin : t["ulp_histogram"])
+    hits = add_counts(hits, count_at(bin, "count", where + ".ulp_histogram"), where);
+  if (hits > cases)
+    throw ResultsFormatError(where + ": the ULP histogram holds " + std::to_string(hits) +
+                             " hits, more than \"cases\" (" + std::to_string(cases) + ")");
+}
+
+}  // namespace
+
 void validate_results(const nlohmann::json& r) {
   if (!r.is_object())
     throw ResultsFormatError("not a rayrobust results file: the top level is not an object");
   if (!r.contains("schema_version"))
     throw ResultsFormatError("not a rayrobust results file: no \"schema_version\"");
-  if (!r["schema_version"].is_number_integer())
-    throw ResultsFormatError("\"schema_version\" is not an integer");
-  const int v = r["schema_version"].get<int>();
+  if (!is_count(r["schema_version"]))
+    throw ResultsFormatError("\"schema_version\" is not a whole number");
+  const std::uint64_t v = r["schema_version"].get<std::uint64_t>();
   if (v < results_schema_version)
     throw ResultsFormatError(
         "results file of schema version " + std::to_string(v) + ", older than this rayrobust (" +
@@ -760,31 +815,29 @@ void validate_results(const nlohmann::json& r) {
     throw ResultsFormatError("results file of schema version " + std::to_string(v) +
                              ", newer than this rayrobust (" +
                              std::to_string(results_schema_version) + ")");
-  for (const char* key : {"seed", "cases_per_class"})
-    if (!r.contains(key) || !r[key].is_number_unsigned())
-      throw ResultsFormatError(std::string("\"") + key +
-                               "\" is missing or not a non-negative integer");
+  for (const char* key : {"seed", "cases_per_class"}) count_at(r, key, "results");
   for (const char* key : {"tallies", "claims", "oracle"})
     if (!r.contains(key) || !r[key].is_array())
       throw ResultsFormatError(std::string("\"") + key + "\" is missing or not an array");
   if (!r.contains("environment") || !r["environment"].is_object())
     throw ResultsFormatError("\"environment\" is missing or not an object");
   std::size_t i = 0;
-  for (const auto& t : r["tallies"]) {
-    const std::string where = "tallies[" + std::to_string(i++) + "]";
-    if (!t.is_object()) throw ResultsFormatError(where + " is not an object");
-    for (const char* key : {"kernel", "scalar", "class"})
-      if (!t.contains(key) || !t[key].is_string())
-        throw ResultsFormatError(where + ": \"" + key + "\" is missing or not a string");
-    for (const char* key : {"outcomes", "margin_buckets", "ulp_histogram", "worst"})
-      if (!t.contains(key)) throw ResultsFormatError(where + ": \"" + key + "\" is missing");
-    if (!t["outcomes"].is_object())
-      throw ResultsFormatError(where + ": \"outcomes\" is not an object");
-    for (std::size_t o = 0; o < outcome_count; ++o)
-      if (!t["outcomes"].contains(std::string(outcome_names[o])) ||
-          !t["outcomes"][std::string(outcome_names[o])].is_number_unsigned())
-        throw ResultsFormatError(where + ": outcome \"" + std::string(outcome_names[o]) +
-                                 "\" is missing or not a count");
+  for (const auto& t : r["tallies"]) validate_tally(t, "tallies[" + std::to_string(i++) + "]");
+  i = 0;
+  for (const auto& o : r["oracle"]) {
+    const std::string where = "oracle[" + std::to_string(i++) + "]";
+    if (!o.is_object()) throw ResultsFormatError(where + " is not an object");
+    const std::uint64_t cases = count_at(o, "cases", where);
+    for (const char* key : {"filter_decided", "exact_fallbacks"})
+      if (count_at(o, key, where) > cases)
+        throw ResultsFormatError(where + ": \"" + key + "\" exceeds \"cases\"");
+  }
+  i = 0;
+  for (const auto& c : r["claims"]) {
+    const std::string where = "claims[" + std::to_string(i++) + "]";
+    if (!c.is_object()) throw ResultsFormatError(where + " is not an object");
+    if (count_at(c, "broken", where) > count_at(c, "tried", where))
+      throw ResultsFormatError(where + ": \"broken\" exceeds \"tried\"");
   }
 }
 

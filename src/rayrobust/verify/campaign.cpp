@@ -16,6 +16,7 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
+#include "rayrobust/verify/parallel.hpp"
 #include "rayrobust/verify/secondary/strata.hpp"
 #include "rayrobust/verify/strata.hpp"
 #include "rayrobust_build_info.hpp"
@@ -61,8 +62,19 @@ std::vector<std::string> select_kernels(const KernelSelection& s) {
   const bool want_fma = s.include_fma || s.globs.find(fma::name_suffix) != std::string::npos;
   if (want_fma && !fma::available()) throw SelectionError(fma::unavailable_reason());
   const auto globs = split_globs(s.globs);
+  const auto variants = all_variants(want_wrong, want_fma);
+  // Every glob must select something: a typo among good names is refused, not dropped.
+  for (const auto& glob : globs) {
+    bool any = false;
+    for (const auto& v : variants) any = any || matches_any({glob}, v.name);
+    if (any) continue;
+    std::string known;
+    for (const auto& v : variants) known += (known.empty() ? "" : ", ") + std::string(v.name);
+    throw SelectionError("--kernels: \"" + glob + "\" matches no kernel (there are: " + known +
+                         ")");
+  }
   std::vector<std::string> out;
-  for (const auto& v : all_variants(want_wrong, want_fma))
+  for (const auto& v : variants)
     if (matches_any(globs, v.name)) out.emplace_back(v.name);
   if (out.empty())
     throw SelectionError("no kernel matches --kernels \"" + s.globs + "\" (see rayrobust list)");
@@ -155,32 +167,21 @@ std::vector<Accumulator> run_units(const CampaignConfig& cfg, const Units& units
   std::vector<Accumulator> per_thread(threads, Accumulator(units.groups.size()));
   std::atomic<std::uint64_t> next{0}, done{0};
   std::mutex progress_mutex;
-  std::exception_ptr failure;
   const std::uint64_t unit_count = units.count();
   const auto worker = [&](unsigned t) {
-    try {
-      for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
-        const Unit u = units[i];
-        const auto& g = units.groups[u.group];
-        absorb(per_thread[t][u.group], g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end,
-                                                          g.kernels, kinds, policy_end));
-        const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
-        if (cfg.progress) {
-          std::lock_guard lock(progress_mutex);
-          cfg.progress(d, units.total);
-        }
+    for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
+      const Unit u = units[i];
+      const auto& g = units.groups[u.group];
+      absorb(per_thread[t][u.group], g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end,
+                                                        g.kernels, kinds, policy_end));
+      const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
+      if (cfg.progress) {
+        std::lock_guard lock(progress_mutex);
+        cfg.progress(d, units.total);
       }
-    } catch (...) {
-      std::lock_guard lock(progress_mutex);
-      if (!failure) failure = std::current_exception();
-      next = unit_count;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  run_on_threads(threads, worker, [&] { next = unit_count; });
   return per_thread;
 }
 
@@ -219,6 +220,9 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
       std::max(cfg.first_case, std::min(cfg.policy_cases, cfg.first_case + cfg.cases_per_class));
   const std::vector<Group> group_list = campaign_groups(cfg, kinds, policy_end);
   const Units units(group_list, cfg.first_case, std::max<std::uint64_t>(1, cfg.chunk));
+  if (cfg.threads > max_threads)
+    throw std::invalid_argument("at most " + std::to_string(max_threads) + " threads, not " +
+                                std::to_string(cfg.threads));
   const unsigned threads =
       cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
   std::vector<Accumulator> per_thread = run_units(cfg, units, kinds, policy_end, threads);

@@ -21,6 +21,11 @@ std::string hex(T x);
 template <fp::Scalar T>
 T parse_scalar(const std::string& s);
 
+// A case file's JSON text parsed with every non-integer number kept as the string of its
+// own text, so that parse_scalar reads it exactly or refuses it (a DOM parse would have
+// rounded it to a double already). Throws nlohmann::json::exception on malformed JSON.
+nlohmann::json parse_case_json(const std::string& text);
+
 struct CaseOrigin {
   std::uint64_t seed = 0;
   std::string cls;

@@ -98,7 +98,9 @@ class FamilyImpl final : public Family {
       if (secondary::is_case<typename Spec::Surface>(file))
         return secondary::replay<typename Spec::Surface>(file, out);
     }
-    std::visit([&](const auto& c) { replay_case(c, out); }, Spec::case_from_json(file));
+    // The case printed is the case run, with where it came from (seed, class, index).
+    const CaseOrigin origin = case_header(file).origin;
+    std::visit([&](const auto& c) { replay_case(c, origin, out); }, Spec::case_from_json(file));
   }
 
  private:
@@ -228,8 +230,9 @@ class FamilyImpl final : public Family {
   }
 
   template <class T>
-  void replay_case(const typename Spec::template Case<T>& c, std::ostream& out) const {
-    out << Spec::case_to_json(c, {}).dump() << "\n";
+  void replay_case(const typename Spec::template Case<T>& c, const CaseOrigin& origin,
+                   std::ostream& out) const {
+    out << Spec::case_to_json(c, origin).dump() << "\n";
     const auto truth = Spec::judge(c, true);
     Spec::describe(c, truth, out);
     for (const auto& v : entries_) {

@@ -14,6 +14,7 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/families/sphere.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
+#include "rayrobust/verify/parallel.hpp"
 
 namespace rayrobust::verify {
 
@@ -229,23 +230,11 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
   const std::uint64_t units = jobs.size() * std::uint64_t(ulp_map_size);
   const unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
   std::atomic<std::uint64_t> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    try {
-      for (std::uint64_t u; (u = next.fetch_add(1)) < units;)
-        jobs[u / ulp_map_size](static_cast<int>(u % ulp_map_size));
-    } catch (...) {
-      std::lock_guard lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = units;
-    }
+  const auto worker = [&](unsigned) {
+    for (std::uint64_t u; (u = next.fetch_add(1)) < units;)
+      jobs[u / ulp_map_size](static_cast<int>(u % ulp_map_size));
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  run_on_threads(n, worker, [&] { next = units; });
   return maps;
 }
 
