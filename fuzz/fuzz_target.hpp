@@ -20,11 +20,13 @@
 //   Specs                 std::tuple of the family specs judged on each case
 //   classes               the generated classes structured inputs pick from
 //   decode_raw<T>, generate<T>(head, seed, cls, index), nudge_primitive(case, bytes, cls)
+//   origin_is_a_class_premise (optional)    true: a nudged origin leaves the class
 //   cross_check<Spec>(case, case_json)        the two oracles, on everything both state
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -162,8 +164,16 @@ auto decode(Bytes& in, std::uint8_t head, std::string_view& cls) {
   const auto seed = in.take<std::uint32_t>();
   const auto index = in.take<std::uint16_t>();
   auto c = Hooks::template generate<T>(head, seed, cls, index);
+  const geom::Vec3<T> generated_origin = c.ray.origin;
   nudge(c.ray.origin, in);
   nudge(c.ray.direction, in);
+  // A family whose class premises are about where the origin is, beyond what the margin
+  // measures, says so; a moved origin then leaves the class (its claims are not checked).
+  if constexpr (requires { Hooks::origin_is_a_class_premise; }) {
+    if (Hooks::origin_is_a_class_premise &&
+        std::memcmp(&generated_origin, &c.ray.origin, sizeof generated_origin) != 0)
+      cls = {};
+  }
   Hooks::nudge_primitive(c, in, cls);
   return c;
 }

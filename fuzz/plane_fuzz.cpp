@@ -10,6 +10,13 @@
 namespace rayrobust::fuzz {
 
 struct PlaneFuzz : PrimitiveFuzz<verify::RayPlaneSpec, PlaneFuzz> {
+  // The plane classes draw the origin exactly on the plane or at least a tenth of its
+  // distance off it: plane_point's premise (kernels/claim.hpp), which bounds the
+  // cancellation in d - p.n and which the margin does not measure. An origin moved by a
+  // few ULPs may sit just off the plane, where g = d - p.n rounds to 0 and t = 0 for an
+  // exact t of -2^-56 (found by plane_fuzz: pinned in fuzz/corpus/plane/): a known
+  // failure mode, not a claim's.
+  static constexpr bool origin_is_a_class_premise = true;
   using Specs = std::tuple<verify::RayPlaneSpec, verify::LinePlaneSpec>;
   template <class T>
   static verify::PlaneCase<T> generate(std::uint8_t head, std::uint32_t seed, std::string_view cls,

@@ -131,6 +131,33 @@ else
   fail "replay prints the case's origin" "$(head -c 300 "$WORK/origin.out")"
 fi
 
+# Secondary cases name every field they run on, and replay echoes their origin.
+"$RR" replay --family sphere --seed 1 --class secondary --index 3 >"$WORK/sec.out" 2>&1
+head -n 1 "$WORK/sec.out" >"$WORK/sec.json"
+if grep -q '"seed":1' "$WORK/sec.json" && grep -q '"index":3' "$WORK/sec.json" &&
+  grep -q '"class":"secondary"' "$WORK/sec.json"; then
+  pass "replay --class secondary --index 3 prints that origin"
+else
+  fail "replay of a secondary case prints its origin" "$(head -c 300 "$WORK/sec.json")"
+fi
+# secondary_with NAME PYTHON: sec.json edited by PYTHON (c is the case), as NAME.json.
+secondary_with() {
+  $PY - "$WORK/sec.json" "$WORK/$1.json" "$2" <<'EOF2'
+import json, sys
+c = json.load(open(sys.argv[1]))
+exec(sys.argv[3])
+json.dump(c, open(sys.argv[2], "w"))
+EOF2
+}
+for key in delta_log2 scale_log2 distance_log2 nearby; do
+  secondary_with "sec_no_$key" "del c['$key']"
+  refused "secondary_without_$key" "sec_no_$key.json: a secondary case needs \"$key\"" replay "$WORK/sec_no_$key.json"
+done
+secondary_with sec_far 'c["distance_log2"] = 99999999999'
+refused secondary_distance_huge '"distance_log2" must be from -200 to 200' replay "$WORK/sec_far.json"
+secondary_with sec_no_spawn 'del c["spawn"]'
+refused secondary_without_spawn 'sec_no_spawn.json: a secondary case needs "spawn"' replay "$WORK/sec_no_spawn.json"
+
 # --- 4: report refuses impossible results --------------------------------------------
 "$RR" run --kernels 'sphere.naive' --classes generic "${SMALL[@]}" -o "$WORK/good" 2>"$WORK/good.err"
 # broken NAME PATTERN PYTHON: results.json edited by PYTHON (r is the parsed file), then

@@ -94,10 +94,15 @@ class FamilyImpl final : public Family {
   }
 
   void replay(const nlohmann::json& file, std::ostream& out) const override {
+    const bool says_secondary = file.is_object() && file.contains("class") &&
+                                file["class"].is_string() && file["class"] == "secondary";
     if constexpr (has_secondary) {
-      if (secondary::is_case<typename Spec::Surface>(file))
+      if (secondary::is_case<typename Spec::Surface>(file) || says_secondary)
         return secondary::replay<typename Spec::Surface>(file, out);
     }
+    if (says_secondary)
+      throw CaseFormatError(std::string("the family ") + std::string(Spec::name) +
+                            " has no secondary class");
     // The case printed is the case run, with where it came from (seed, class, index).
     const CaseOrigin origin = case_header(file).origin;
     std::visit([&](const auto& c) { replay_case(c, origin, out); }, Spec::case_from_json(file));

@@ -169,19 +169,44 @@ nlohmann::json case_to_json(const Case<Surface, T>& c, const CaseOrigin& origin)
   return j;
 }
 
+// A secondary case file's string field, or a CaseFormatError naming it.
+inline std::string string_field(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key) || !j[key].is_string())
+    throw CaseFormatError(std::string("a secondary case needs \"") + key + "\" (a string)");
+  return j[key].get<std::string>();
+}
+
+// A power-of-two exponent of a secondary case file (scale, distance, delta): a whole
+// number of at most 200 in magnitude (every stratum is within 2^+-30; 2^+-200 keeps the
+// arithmetic on it far from overflow), or a CaseFormatError naming it.
+inline int exponent_field(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key) || !j[key].is_number_integer())
+    throw CaseFormatError(std::string("a secondary case needs \"") + key + "\" (a whole number)");
+  const auto v = j[key].get<std::int64_t>();
+  if (j[key].is_number_unsigned() && j[key].get<std::uint64_t>() > 200)
+    throw CaseFormatError(std::string("\"") + key + "\" must be from -200 to 200");
+  if (v < -200 || v > 200)
+    throw CaseFormatError(std::string("\"") + key + "\" must be from -200 to 200");
+  return static_cast<int>(v);
+}
+
 template <class Surface, fp::Scalar T>
 Case<Surface, T> case_from(const nlohmann::json& j) {
   Case<Surface, T> c;
   c.surface = Surface::template primitive_from<T>(j, Surface::primitive_key);
   c.primary = ray_from<T>(j);
-  c.spawn = spawn_from_name(j.value("spawn", std::string()));
-  if (c.spawn == SpawnKind::shadow) c.light = vec_from<T>(j.at("light"), "light");
-  c.nearby = nearby_from_name(j.value("nearby", std::string("none")), Surface::nearby_kinds);
+  // Every field the case runs on is named: nothing defaults.
+  c.spawn = spawn_from_name(string_field(j, "spawn"));
+  if (c.spawn == SpawnKind::shadow) {
+    if (!j.contains("light")) throw CaseFormatError("a shadow case needs \"light\"");
+    c.light = vec_from<T>(j["light"], "light");
+  }
+  c.nearby = nearby_from_name(string_field(j, "nearby"), Surface::nearby_kinds);
   if (c.nearby != NearbyKind::none)
     c.near_surface = Surface::template primitive_from<T>(j, Surface::near_key);
-  c.scale_log2 = j.value("scale_log2", 0);
-  c.distance_log2 = j.value("distance_log2", 0);
-  c.delta_log2 = j.value("delta_log2", 0);
+  c.scale_log2 = exponent_field(j, "scale_log2");
+  c.distance_log2 = exponent_field(j, "distance_log2");
+  c.delta_log2 = exponent_field(j, "delta_log2");
   bool finite = geom::all_finite(c.primary.origin) && geom::all_finite(c.primary.direction) &&
                 geom::all_finite(c.light);
   for (const auto& prim : {c.surface, c.near_surface})
@@ -283,8 +308,8 @@ UnitResult run_scalar(std::uint64_t seed, std::uint64_t begin, std::uint64_t end
 }
 
 template <class Surface, fp::Scalar T>
-void replay_case(const Case<Surface, T>& c, std::ostream& out) {
-  out << case_to_json(c, {}).dump() << "\n";
+void replay_case(const Case<Surface, T>& c, const CaseOrigin& origin, std::ostream& out) {
+  out << case_to_json(c, origin).dump() << "\n";  // the case run, and where it came from
   out << "spawn " << to_string(c.spawn) << ", nearby " << to_string(c.nearby) << ", scale 2^"
       << c.scale_log2 << ", distance 2^" << c.distance_log2 << " sizes";
   if (c.nearby != NearbyKind::none) out << ", delta 2^" << c.delta_log2 << " sizes";
@@ -330,10 +355,11 @@ bool is_case(const nlohmann::json& case_file) {
 
 template <class Surface>
 void replay(const nlohmann::json& case_file, std::ostream& out) {
-  if (case_header(case_file).scalar == "float")
-    replay_case(case_from<Surface, float>(case_file), out);
+  const CaseHeader h = case_header(case_file);
+  if (h.scalar == "float")
+    replay_case(case_from<Surface, float>(case_file), h.origin, out);
   else
-    replay_case(case_from<Surface, double>(case_file), out);
+    replay_case(case_from<Surface, double>(case_file), h.origin, out);
 }
 
 template <class Surface, fp::Scalar T>
