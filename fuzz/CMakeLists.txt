@@ -26,3 +26,11 @@ endfunction()
 foreach(f ${RAYROBUST_FAMILIES})
   rayrobust_fuzz_target(${f}_fuzz ${f})
 endforeach()
+
+# The readers of user input themselves (case files and results files): JSON bytes in.
+rayrobust_fuzz_target(readers_fuzz readers)
+target_link_libraries(readers_fuzz_body PRIVATE rayrobust_report PkgConfig::MPFR)
+target_link_libraries(readers_fuzz_replay PRIVATE rayrobust_report PkgConfig::MPFR)
+if(RAYROBUST_LIBFUZZER)
+  target_link_libraries(readers_fuzz PRIVATE rayrobust_report PkgConfig::MPFR)
+endif()
