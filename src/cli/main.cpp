@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <charconv>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +23,7 @@
 #include "rayrobust/report/report_md.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/checkpoint.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/parallel.hpp"
 #include "rayrobust_build_info.hpp"
@@ -120,9 +123,18 @@ struct RunOptions {
   std::string kernels = "*", classes = "*", policies = "*", out = "reports/out";
   std::uint64_t cases = default_cases, seed = verify::default_seed;
   std::uint64_t policy_cases = verify::default_policy_cases;
-  unsigned threads = 0;
+  unsigned threads = 0, checkpoint_seconds = 5;
   bool include_wrong = false, include_fma = false, quiet = false, no_maps = false;
+  std::string resume;  // a directory whose checkpoint the run finishes
 };
+
+// SIGINT or SIGTERM asks the campaign to stop between units, its checkpoint kept; a
+// second one is the default action (the checkpoint stays consistent either way).
+std::atomic<bool> interrupt_requested{false};
+extern "C" void on_interrupt(int signal) {
+  interrupt_requested = true;
+  std::signal(signal, SIG_DFL);
+}
 
 // The names that the comma-separated globs select, in `names`' order; every glob must
 // select at least one, or the selection is refused with what exists.
@@ -155,11 +167,37 @@ bool any_kernel_has_a_class(const std::vector<std::string>& kernels,
   return false;
 }
 
-int cmd_run(const RunOptions& o) {
+// The campaign a checkpoint is of (DIR/.checkpoint/campaign.json), to be finished.
+verify::CampaignConfig campaign_from_checkpoint(const fs::path& dir) {
+  const fs::path file = verify::checkpoint_dir(dir) / "campaign.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw UsageError("--resume " + dir.string() + ": no checkpoint there (" + file.string() +
+                     " is missing: the run finished, or never started)");
+  const auto j = read_json(file);
+  verify::CampaignConfig cfg;
+  try {
+    cfg.seed = j.at("seed").get<std::uint64_t>();
+    cfg.cases_per_class = j.at("cases_per_class").get<std::uint64_t>();
+    cfg.first_case = j.at("first_case").get<std::uint64_t>();
+    cfg.chunk = j.at("chunk").get<std::uint64_t>();
+    cfg.kernels = j.at("kernels").get<std::vector<std::string>>();
+    cfg.classes = j.at("classes").get<std::vector<std::string>>();
+    cfg.scalars = j.at("scalars").get<std::vector<std::string>>();
+    cfg.policies = j.at("policies").get<std::vector<std::string>>();
+    cfg.policy_cases = j.at("policy_cases").get<std::uint64_t>();
+    cfg.ulp_maps = j.at("ulp_maps").get<bool>();
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(file.string() + " is not a checkpoint: " + e.what());
+  }
+  return cfg;
+}
+
+// The campaign the flags select.
+verify::CampaignConfig campaign_from_flags(const RunOptions& o) {
   verify::CampaignConfig cfg;
   cfg.seed = o.seed;
   cfg.cases_per_class = o.cases;
-  cfg.threads = o.threads;
   cfg.ulp_maps = !o.no_maps;
   try {
     cfg.kernels = verify::select_kernels({o.kernels, o.include_wrong, o.include_fma});
@@ -186,15 +224,41 @@ int cmd_run(const RunOptions& o) {
     }
     cfg.policies = select_each("--policies", o.policies, names);
   }
-  // The output directory is taken (created, checked writable, locked) before the
-  // campaign runs, not after.
-  const cli::OutputDir out(o.out);
   cfg.policy_cases = o.policy_cases;
+  return cfg;
+}
+
+int cmd_run(const RunOptions& o) {
+  verify::CampaignConfig cfg =
+      o.resume.empty() ? campaign_from_flags(o) : campaign_from_checkpoint(o.resume);
+  cfg.threads = o.threads;
+  // The output directory is taken (created, checked writable, locked) before the
+  // campaign runs, not after. Finished work is checkpointed in it as the run goes.
+  const cli::OutputDir out(o.resume.empty() ? o.out : o.resume);
+  cfg.checkpoint = verify::checkpoint_dir(out.path());
+  cfg.resume = !o.resume.empty();
+  cfg.checkpoint_seconds = o.checkpoint_seconds;
   ProgressBar bar(!o.quiet && isatty(STDERR_FILENO));
   cfg.progress = [&](std::uint64_t d, std::uint64_t t) { bar(d, t); };
-  const auto result = verify::run_campaign(cfg);
+  cfg.interrupted = [] { return interrupt_requested.load(); };
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  verify::CampaignResult result;
+  try {
+    result = verify::run_campaign(cfg);
+  } catch (const verify::CampaignInterrupted& e) {
+    std::cerr << "\nrayrobust: interrupted with " << e.units_done << " of " << e.units
+              << " chunks done; the finished ones are kept. Resume with: rayrobust run "
+                 "--resume "
+              << out.path().string() << "\n";
+    return 130;
+  } catch (const verify::CheckpointError& e) {
+    throw UsageError(e.what());
+  }
   const fs::path path = out.path() / "results.json";
   out.write({{"results.json", verify::results_json(cfg, result).dump(1) + "\n"}});
+  std::error_code ec;
+  fs::remove_all(cfg.checkpoint, ec);  // the results are written: nothing to resume
   std::uint64_t broken = 0;
   for (const auto& c : result.claims) broken += c.broken ? 1 : 0;
   std::cerr << "rayrobust: " << result.tallies.size() << " tallies, " << broken
@@ -418,6 +482,14 @@ CLI::App* add_run(CLI::App& app, RunOptions& run) {
   cmd->add_flag("--fma", run.include_fma,
                 "also run the FMA build of the selected kernels (name@fma; needs a CPU with FMA)");
   cmd->add_flag("-q,--quiet", run.quiet, "no progress bar");
+  cmd->add_option("--resume", run.resume,
+                  "finish the interrupted run whose output directory is DIR (its campaign "
+                  "comes from DIR's checkpoint; only --threads, --checkpoint-seconds and -q "
+                  "may be given with it)");
+  cmd->add_option("--checkpoint-seconds", run.checkpoint_seconds,
+                  "the least time between two checkpoints of a thread's finished work")
+      ->capture_default_str()
+      ->check(whole_number(0, 3600));
   return cmd;
 }
 
@@ -497,7 +569,16 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("list")) return cmd_list();
-    if (run_cmd->parsed()) return cmd_run(run);
+    if (run_cmd->parsed()) {
+      if (!run.resume.empty())
+        for (const char* flag :
+             {"--kernels", "--classes", "--cases", "--seed", "--policies", "--policy-cases",
+              "--include-wrong", "--fma", "--no-maps", "--out"})
+          if (run_cmd->count(flag) > 0)
+            throw UsageError(std::string("--resume takes the campaign from its checkpoint: ") +
+                             flag + " cannot be given with it");
+      return cmd_run(run);
+    }
     if (report_cmd->parsed()) return cmd_report(report.dir, !report.no_plots, report.python);
     if (recommend_cmd->parsed())
       return cmd_recommend(recommend.dir, recommend.kernel, recommend.scale);

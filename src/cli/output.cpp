@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,6 +10,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "rayrobust/verify/files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace rayrobust::cli {
@@ -18,42 +19,15 @@ namespace rayrobust::cli {
 namespace {
 
 constexpr const char* lock_name = ".rayrobust.lock";
-// Temporary files are ".<target>.rrtmp-XXXXXX" beside their target.
-constexpr const char* temp_marker = ".rrtmp-";
 
 std::string error_text(int err) { return std::strerror(err); }
 
-// Writes all of `text` to fd and flushes it to disk; false (errno set) on failure.
-bool write_all(int fd, const std::string& text) {
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return ::fsync(fd) == 0;
-}
-
-// What a killed writer leaves: our temporary names, and the fixed ".tmp" names that
-// rayrobust used before temporary names were unique.
-bool is_leftover(const fs::path& p) {
-  const std::string name = p.filename().string();
-  if (name.find(temp_marker) != std::string::npos && name.front() == '.') return true;
-  for (const char* old : {"results.json.tmp", "report.md.tmp", "index.html.tmp", "plots.json.tmp"})
-    if (name == old) return true;
-  return false;
-}
-
 void remove_leftovers(const fs::path& dir) {
   std::error_code ec;
-  for (const fs::path& d : {dir, dir / "plots"}) {
+  for (const fs::path& d : {dir, dir / "plots", dir / ".checkpoint"}) {
     for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec))
-      if (it->is_regular_file(ec) && is_leftover(it->path())) fs::remove(it->path(), ec);
+      if (it->is_regular_file(ec) && verify::is_temporary_leftover(it->path()))
+        fs::remove(it->path(), ec);
     ec.clear();
   }
 }
@@ -102,37 +76,19 @@ OutputDir::~OutputDir() {
 
 void OutputDir::write(const std::vector<std::pair<std::string, std::string>>& files) const {
   std::vector<std::pair<fs::path, fs::path>> written;  // (temporary, target)
-  const auto discard = [&] {
-    for (const auto& [tmp, target] : written) ::unlink(tmp.c_str());
-  };
-  for (const auto& [name, text] : files) {
-    const fs::path target = dir_ / name;
-    std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-    std::string pattern =
-        (target.parent_path() / ("." + target.filename().string() + temp_marker + "XXXXXX"))
-            .string();
-    const int fd = ::mkostemp(pattern.data(), O_CLOEXEC);
-    if (fd < 0) {
-      const int err = errno;
-      discard();
-      throw std::runtime_error("cannot write " + target.string() + ": " + error_text(err));
-    }
-    written.emplace_back(pattern, target);
-    const bool ok = write_all(fd, text) && ::fchmod(fd, 0644) == 0;
-    const int err = errno;
-    if (::close(fd) != 0 || !ok) {
-      discard();
-      throw std::runtime_error("cannot write " + target.string() + ": " +
-                               error_text(ok ? errno : err) + " (nothing was replaced)");
-    }
+  try {
+    for (const auto& [name, text] : files)
+      written.emplace_back(verify::write_temporary(dir_ / name, text), dir_ / name);
+  } catch (...) {
+    for (const auto& w : written) ::unlink(w.first.c_str());
+    throw;
   }
   for (std::size_t i = 0; i < written.size(); ++i) {
-    if (std::rename(written[i].first.c_str(), written[i].second.c_str()) != 0) {
-      const int err = errno;
-      for (std::size_t j = i; j < written.size(); ++j) ::unlink(written[j].first.c_str());
-      throw std::runtime_error("cannot rename into " + written[i].second.string() + ": " +
-                               error_text(err));
+    try {
+      verify::commit_temporary(written[i].first, written[i].second);
+    } catch (...) {
+      for (std::size_t j = i + 1; j < written.size(); ++j) ::unlink(written[j].first.c_str());
+      throw;
     }
   }
 }

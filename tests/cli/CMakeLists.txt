@@ -9,3 +9,7 @@ set_tests_properties(cli PROPERTIES TIMEOUT 300)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh
                                          $<TARGET_FILE:rayrobust> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 300)
+# Resume after kill -9 at several points, and after SIGINT (issue 10).
+add_test(NAME cli_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh
+                                      $<TARGET_FILE:rayrobust> ${CMAKE_CURRENT_BINARY_DIR}/resume)
+set_tests_properties(cli_resume PROPERTIES TIMEOUT 300)

@@ -14,6 +14,7 @@
 
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/checkpoint.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/parallel.hpp"
@@ -144,44 +145,47 @@ struct Units {
   }
 };
 
-using Accumulator = std::vector<std::optional<UnitResult>>;  // one per group
-
-void absorb(std::optional<UnitResult>& acc, UnitResult&& r) {
-  if (!acc) {
-    acc = std::move(r);
-    return;
-  }
-  acc->oracle.cases += r.oracle.cases;
-  acc->oracle.filter_decided += r.oracle.filter_decided;
-  acc->oracle.seconds += r.oracle.seconds;
-  for (std::size_t k = 0; k < r.tallies.size(); ++k) {
-    acc->tallies[k].merge(r.tallies[k]);
-    acc->kernel_seconds[k] += r.kernel_seconds[k];
-  }
-}
-
-// Runs every unit on `threads` threads, each into its own accumulator.
+// Runs every unit on `threads` threads, each into its own accumulator, after those that
+// the checkpoint holds (their merged results come last, as one more accumulator).
 std::vector<Accumulator> run_units(const CampaignConfig& cfg, const Units& units,
                                    const std::vector<policy::Kind>& kinds, std::uint64_t policy_end,
                                    unsigned threads) {
-  std::vector<Accumulator> per_thread(threads, Accumulator(units.groups.size()));
-  std::atomic<std::uint64_t> next{0}, done{0};
-  std::mutex progress_mutex;
   const std::uint64_t unit_count = units.count();
+  std::optional<Checkpoint> checkpoint;
+  if (!cfg.checkpoint.empty())
+    checkpoint.emplace(cfg.checkpoint, campaign_identity(cfg), cfg.resume, units.groups.size(),
+                       unit_count, std::chrono::seconds(cfg.checkpoint_seconds));
+  std::vector<Accumulator> per_thread(threads, Accumulator(units.groups.size()));
+  std::atomic<std::uint64_t> next{0}, done{0}, units_done{0};
+  std::atomic<bool> stopped{false};
+  std::mutex progress_mutex;
   const auto worker = [&](unsigned t) {
+    std::vector<std::uint64_t> mine;  // the units merged into per_thread[t]
     for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
       const Unit u = units[i];
-      const auto& g = units.groups[u.group];
-      absorb(per_thread[t][u.group], g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end,
-                                                        g.kernels, kinds, policy_end));
+      if (!checkpoint || !checkpoint->done()[i]) {
+        const auto& g = units.groups[u.group];
+        absorb(per_thread[t][u.group], g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end,
+                                                          g.kernels, kinds, policy_end));
+        mine.push_back(i);
+        if (checkpoint) checkpoint->save(t, mine, per_thread[t]);
+      }
+      ++units_done;
       const auto d = done.fetch_add(u.end - u.begin) + (u.end - u.begin);
       if (cfg.progress) {
         std::lock_guard lock(progress_mutex);
         cfg.progress(d, units.total);
       }
+      if (cfg.interrupted && cfg.interrupted()) {
+        stopped = true;
+        next = unit_count;
+      }
     }
+    if (checkpoint && !mine.empty()) checkpoint->save(t, mine, per_thread[t], /*now=*/true);
   };
   run_on_threads(threads, worker, [&] { next = unit_count; });
+  if (stopped) throw CampaignInterrupted(units_done, unit_count);
+  if (checkpoint) per_thread.push_back(checkpoint->take_base());
   return per_thread;
 }
 
@@ -519,6 +523,21 @@ nlohmann::json timings_json(const CampaignConfig& cfg, const CampaignResult& r) 
 }
 
 }  // namespace
+
+nlohmann::json campaign_identity(const CampaignConfig& cfg) {
+  return {{"schema_version", results_schema_version},
+          {"seed", cfg.seed},
+          {"cases_per_class", cfg.cases_per_class},
+          {"first_case", cfg.first_case},
+          {"chunk", cfg.chunk},
+          {"kernels", cfg.kernels},
+          {"classes", cfg.classes},
+          {"scalars", cfg.scalars},
+          {"policies", cfg.policies},
+          {"policy_cases", cfg.policy_cases},
+          {"ulp_maps", cfg.ulp_maps},
+          {"environment", environment_json()}};
+}
 
 nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) {
   nlohmann::json j;

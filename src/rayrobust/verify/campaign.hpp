@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -45,7 +46,25 @@ struct CampaignConfig {
   // ULP-grid maps (ulp_maps.hpp) of the selected triangle and sphere kernels.
   bool ulp_maps = true;
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  // The checkpoint (checkpoint.hpp): its directory (empty: none), and whether to resume
+  // from what it holds rather than start afresh.
+  std::filesystem::path checkpoint;
+  bool resume = false;
+  unsigned checkpoint_seconds = 5;  // the least time between two snapshots of a thread
+  // Polled between units: true stops the run, its checkpoint kept (CampaignInterrupted).
+  std::function<bool()> interrupted;
 };
+
+// A run stopped by CampaignConfig::interrupted, with how far it had come.
+struct CampaignInterrupted : std::runtime_error {
+  std::uint64_t units_done, units;
+  CampaignInterrupted(std::uint64_t done, std::uint64_t total)
+      : std::runtime_error("interrupted"), units_done(done), units(total) {}
+};
+
+// What identifies a campaign for its checkpoint: everything the results depend on (the
+// configuration and the build).
+nlohmann::json campaign_identity(const CampaignConfig& config);
 
 // Comma-separated shell patterns ("triangle.*,sphere.naive") and whether a name matches one.
 std::vector<std::string> split_globs(const std::string& globs);
