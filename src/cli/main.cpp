@@ -48,9 +48,13 @@ std::string read_text(const fs::path& path) {
                      (fs::exists(path, ec) ? ": not a regular file" : ": no such file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError("cannot read " + path.string());
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw UsageError("cannot read " + path.string() + ": read error");
-  return text;
+  try {  // libstdc++ throws from inside the stream on a read error (/proc/self/mem: EIO)
+    std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) throw UsageError("cannot read " + path.string() + ": read error");
+    return text;
+  } catch (const std::ios_base::failure& e) {
+    throw UsageError("cannot read " + path.string() + ": " + e.what());
+  }
 }
 
 // A JSON file, or a UsageError that names it (nlohmann reports 1e400 as out_of_range, not
@@ -254,6 +258,13 @@ int cmd_run(const RunOptions& o) {
     return 130;
   } catch (const verify::CheckpointError& e) {
     throw UsageError(e.what());
+  } catch (const std::exception& e) {
+    // A failure mid-way (a full disk, a thread that cannot start) keeps what was finished.
+    std::error_code ec;
+    if (fs::exists(cfg.checkpoint / "campaign.json", ec))
+      throw UsageError(std::string(e.what()) + "; the chunks finished so far are kept: " +
+                       "resume with rayrobust run --resume " + out.path().string());
+    throw;
   }
   const fs::path path = out.path() / "results.json";
   out.write({{"results.json", verify::results_json(cfg, result).dump(1) + "\n"}});

@@ -121,6 +121,9 @@ refused case_seed_fraction '"seed" must be a whole number' replay "$WORK/seed_fr
 mkdir -p "$WORK/a_directory"
 refused replay_directory 'a_directory: not a regular file' replay "$WORK/a_directory"
 refused replay_missing 'nothere.json: no such file' replay "$WORK/nothere.json"
+if [ -e /proc/self/mem ]; then
+  refused replay_unreadable 'cannot read /proc/self/mem' replay /proc/self/mem
+fi
 
 # --- 9: replay prints where a generated case came from ------------------------------
 "$RR" replay --family sphere --seed 7 --class grazing --index 3 >"$WORK/origin.out" 2>&1
@@ -256,9 +259,13 @@ mkdir -p "$FULL"
 if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs "$FULL" 2>/dev/null; then
   "$RR" run --kernels 'sphere.*' "${SMALL[@]}" -o "$FULL" >/dev/null 2>"$WORK/full.err"
   rc=$?
-  left=$(ls -A "$FULL" | grep -v '^\.rayrobust\.lock$')
-  if [ "$rc" -eq 2 ] && grep -q "cannot write .*results.json" "$WORK/full.err" && [ -z "$left" ]; then
-    pass "a full disk: exit 2, one line, nothing left behind"
+  # Left: the lock, and the checkpoint of the chunks finished before the disk filled
+  # (consistent: the error says how to resume); never a temporary or partial file.
+  left=$(cd "$FULL" && find . -mindepth 1 ! -name .rayrobust.lock ! -path ./.checkpoint \
+    ! -path './.checkpoint/campaign.json' ! -path './.checkpoint/gen-*.json')
+  if [ "$rc" -eq 2 ] && grep -q "cannot write .*No space left on device" "$WORK/full.err" &&
+    [ "$(wc -l <"$WORK/full.err")" -eq 1 ] && [ -z "$left" ] && [ ! -e "$FULL/results.json" ]; then
+    pass "a full disk: exit 2, one line, no temporary or partial file left"
   else
     fail "a full disk: exit 2, nothing left behind" "exit status: $rc" "left: $left" \
       "stderr: $(head -c 300 "$WORK/full.err")"
