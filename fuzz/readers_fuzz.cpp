@@ -70,24 +70,28 @@ void check_exact(const json& given, const json& echoed, int bits, const std::str
     fail("an accepted number was not read exactly", path + ": " + in + " ran as " + out);
 }
 
+// Runs f: true if it returned, false on one of the readers' own refusals; any other
+// exception propagates (a finding).
+template <class F>
+bool accepted(F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const verify::CaseFormatError&) {
+  } catch (const report::ResultsFormatError&) {
+  } catch (const json::exception&) {
+  }
+  return false;
+}
+
 void fuzz_case(const std::string& text) {
   json j;
-  try {
-    j = verify::parse_case_json(text);
-  } catch (const json::exception&) {
-    return;
-  }
+  if (!accepted([&] { j = verify::parse_case_json(text); })) return;
   if (!j.is_object() || !j.contains("family") || !j["family"].is_string()) return;
   const auto* family = verify::find_family(j["family"].get<std::string>());
   if (!family) return;
   std::ostringstream out;
-  try {
-    family->replay(j, out);
-  } catch (const verify::CaseFormatError&) {
-    return;
-  } catch (const json::exception&) {
-    return;
-  }
+  if (!accepted([&] { family->replay(j, out); })) return;
   const std::string echo_line = out.str().substr(0, out.str().find('\n'));
   const json echo = verify::parse_case_json(echo_line);
   check_exact(j, echo, j.value("scalar", std::string()) == "float" ? 24 : 53, "case");
@@ -99,21 +103,9 @@ void fuzz_case(const std::string& text) {
 
 void fuzz_results(const std::string& text) {
   json r;
-  try {
-    r = json::parse(text);
-  } catch (const json::exception&) {
-    return;
-  }
-  try {
-    (void)report::build_report(r);
-  } catch (const report::ResultsFormatError&) {
-  } catch (const json::exception&) {
-  }
-  try {
-    (void)report::recommend(r, {});
-  } catch (const report::ResultsFormatError&) {
-  } catch (const json::exception&) {
-  }
+  if (!accepted([&] { r = json::parse(text); })) return;
+  accepted([&] { (void)report::build_report(r); });
+  accepted([&] { (void)report::recommend(r, {}); });
 }
 
 }  // namespace
