@@ -2,7 +2,8 @@
 # (usage errors, nothing half-written, determinism, replay, report).
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rayrobust>
                                ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(cli PROPERTIES TIMEOUT 300)
+# 40 s here; about 200 s under the asan preset alone, more beside the other CLI tests.
+set_tests_properties(cli PROPERTIES TIMEOUT 600)
 # The bad-input corpus (issue 10): flags, case files and results files that must be
 # refused with a message naming the problem, concurrent runs into one -o, output that is
 # whole or absent.

@@ -42,6 +42,11 @@ refused replay_seed_negative '--seed: "-3" is not a whole number' \
   replay --family triangle --class generic --index 1 --seed -3
 
 # --- 6: a thread that cannot start is an error, not SIGABRT --------------------------
+# (AddressSanitizer reserves terabytes of shadow memory, which ulimit -v forbids: the
+# check runs on builds without it.)
+if ldd "$RR" 2>/dev/null | grep -q libasan; then
+  echo "# skipped under AddressSanitizer: 1000 threads under ulimit -v"
+else
 (
   ulimit -v 2500000
   "$RR" run --threads 1000 --kernels 'triangle.buss' --classes generic "${SMALL[@]}" \
@@ -53,6 +58,7 @@ if [ "$rc" -eq 0 ] || { [ "$rc" -eq 2 ] && grep -q "cannot start thread" "$WORK/
   pass "1000 threads under ulimit -v: a result or one clear error (exit $rc)"
 else
   fail "1000 threads under ulimit -v" "exit status: $rc" "stderr: $(head -c 300 "$WORK/threads.err")"
+fi
 fi
 
 # --- 7: selections that select nothing, or name something unknown -------------------

@@ -170,7 +170,7 @@ void Checkpoint::save(unsigned t, const std::vector<std::uint64_t>& units, const
   const auto clock = std::chrono::steady_clock::now();
   {
     std::lock_guard lock(mutex_);
-    if (last_.size() <= t) last_.resize(t + 1, clock - period_);
+    if (last_.size() <= t) last_.resize(t + 1, start_);  // the first one a period in
     if (!now && clock - last_[t] < period_) return;
     last_[t] = clock;
   }

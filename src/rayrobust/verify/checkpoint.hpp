@@ -68,6 +68,7 @@ class Checkpoint {
   std::uint64_t done_count_ = 0;
   Accumulator base_;
   std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::vector<std::chrono::steady_clock::time_point> last_;
 };
 
