@@ -140,26 +140,6 @@ extern "C" void on_interrupt(int signal) {
   std::signal(signal, SIG_DFL);
 }
 
-// The names that the comma-separated globs select, in `names`' order; every glob must
-// select at least one, or the selection is refused with what exists.
-std::vector<std::string> select_each(const std::string& flag, const std::string& globs,
-                                     const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  for (const auto& glob : verify::split_globs(globs)) {
-    bool any = false;
-    for (const auto& name : names) any = any || verify::matches_any({glob}, name);
-    if (!any) {
-      std::string known;
-      for (const auto& name : names) known += (known.empty() ? "" : ", ") + name;
-      throw UsageError(flag + ": \"" + glob + "\" matches nothing (there are: " + known + ")");
-    }
-  }
-  const auto all = verify::split_globs(globs);
-  for (const auto& name : names)
-    if (verify::matches_any(all, name)) out.push_back(name);
-  return out;
-}
-
 // Whether some selected kernel's family has some selected class.
 bool any_kernel_has_a_class(const std::vector<std::string>& kernels,
                             const std::vector<std::string>& classes) {
@@ -179,22 +159,11 @@ verify::CampaignConfig campaign_from_checkpoint(const fs::path& dir) {
     throw UsageError("--resume " + dir.string() + ": no checkpoint there (" + file.string() +
                      " is missing: the run finished, or never started)");
   const auto j = read_json(file);
-  verify::CampaignConfig cfg;
   try {
-    cfg.seed = j.at("seed").get<std::uint64_t>();
-    cfg.cases_per_class = j.at("cases_per_class").get<std::uint64_t>();
-    cfg.first_case = j.at("first_case").get<std::uint64_t>();
-    cfg.chunk = j.at("chunk").get<std::uint64_t>();
-    cfg.kernels = j.at("kernels").get<std::vector<std::string>>();
-    cfg.classes = j.at("classes").get<std::vector<std::string>>();
-    cfg.scalars = j.at("scalars").get<std::vector<std::string>>();
-    cfg.policies = j.at("policies").get<std::vector<std::string>>();
-    cfg.policy_cases = j.at("policy_cases").get<std::uint64_t>();
-    cfg.ulp_maps = j.at("ulp_maps").get<bool>();
+    return verify::campaign_from_identity(j);
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(file.string() + " is not a checkpoint: " + e.what());
   }
-  return cfg;
 }
 
 // The campaign the flags select.
@@ -213,7 +182,7 @@ verify::CampaignConfig campaign_from_flags(const RunOptions& o) {
     for (auto c : f->classes())
       if (std::find(known_classes.begin(), known_classes.end(), c) == known_classes.end())
         known_classes.emplace_back(c);
-  cfg.classes = select_each("--classes", o.classes, known_classes);
+  cfg.classes = verify::select_names("--classes", o.classes, known_classes);
   if (!any_kernel_has_a_class(cfg.kernels, cfg.classes))
     throw UsageError("no selected kernel has a selected class (--kernels \"" + o.kernels +
                      "\", --classes \"" + o.classes +
@@ -226,7 +195,7 @@ verify::CampaignConfig campaign_from_flags(const RunOptions& o) {
       if (!wrong || o.include_wrong || o.policies.find("wrong") != std::string::npos)
         names.push_back(name);
     }
-    cfg.policies = select_each("--policies", o.policies, names);
+    cfg.policies = verify::select_names("--policies", o.policies, names);
   }
   cfg.policy_cases = o.policy_cases;
   return cfg;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "rayrobust/verify/checkpoint.hpp"
 #include "rayrobust/verify/files.hpp"
 
 namespace fs = std::filesystem;
@@ -24,7 +25,7 @@ std::string error_text(int err) { return std::strerror(err); }
 
 void remove_leftovers(const fs::path& dir) {
   std::error_code ec;
-  for (const fs::path& d : {dir, dir / "plots", dir / ".checkpoint"}) {
+  for (const fs::path& d : {dir, dir / "plots", verify::checkpoint_dir(dir)}) {
     for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec))
       if (it->is_regular_file(ec) && verify::is_temporary_leftover(it->path()))
         fs::remove(it->path(), ec);

@@ -62,7 +62,7 @@ fi
 fi
 
 # --- 7: selections that select nothing, or name something unknown -------------------
-refused kernel_typo '--kernels: "nosuch" matches no kernel \(there are: triangle.buss' \
+refused kernel_typo '--kernels: "nosuch" matches nothing \(there are: triangle.buss' \
   run --kernels 'triangle.buss,nosuch' -o "$WORK/o"
 refused class_typo '--classes: "nosuch" matches nothing \(there are: generic' \
   run --kernels 'triangle.buss' --classes 'generic,nosuch' -o "$WORK/o"

@@ -62,23 +62,26 @@ std::vector<std::string> select_kernels(const KernelSelection& s) {
   const bool want_wrong = s.include_wrong || s.globs.find("wrong") != std::string::npos;
   const bool want_fma = s.include_fma || s.globs.find(fma::name_suffix) != std::string::npos;
   if (want_fma && !fma::available()) throw SelectionError(fma::unavailable_reason());
-  const auto globs = split_globs(s.globs);
-  const auto variants = all_variants(want_wrong, want_fma);
-  // Every glob must select something: a typo among good names is refused, not dropped.
-  for (const auto& glob : globs) {
-    bool any = false;
-    for (const auto& v : variants) any = any || matches_any({glob}, v.name);
-    if (any) continue;
+  std::vector<std::string> names;
+  for (const auto& v : all_variants(want_wrong, want_fma)) names.emplace_back(v.name);
+  return select_names("--kernels", s.globs, names);
+}
+
+std::vector<std::string> select_names(const std::string& flag, const std::string& globs,
+                                      const std::vector<std::string>& names) {
+  const auto patterns = split_globs(globs);
+  for (const auto& glob : patterns) {
+    if (std::any_of(names.begin(), names.end(),
+                    [&](const std::string& n) { return matches_any({glob}, n); }))
+      continue;
     std::string known;
-    for (const auto& v : variants) known += (known.empty() ? "" : ", ") + std::string(v.name);
-    throw SelectionError("--kernels: \"" + glob + "\" matches no kernel (there are: " + known +
-                         ")");
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw SelectionError(flag + ": \"" + glob + "\" matches nothing (there are: " + known + ")");
   }
   std::vector<std::string> out;
-  for (const auto& v : variants)
-    if (matches_any(globs, v.name)) out.emplace_back(v.name);
-  if (out.empty())
-    throw SelectionError("no kernel matches --kernels \"" + s.globs + "\" (see rayrobust list)");
+  for (const auto& n : names)
+    if (matches_any(patterns, n)) out.push_back(n);
+  if (out.empty()) throw SelectionError(flag + " \"" + globs + "\" selects nothing");
   return out;
 }
 
@@ -537,6 +540,21 @@ nlohmann::json campaign_identity(const CampaignConfig& cfg) {
           {"policy_cases", cfg.policy_cases},
           {"ulp_maps", cfg.ulp_maps},
           {"environment", environment_json()}};
+}
+
+CampaignConfig campaign_from_identity(const nlohmann::json& j) {
+  CampaignConfig cfg;
+  cfg.seed = j.at("seed").get<std::uint64_t>();
+  cfg.cases_per_class = j.at("cases_per_class").get<std::uint64_t>();
+  cfg.first_case = j.at("first_case").get<std::uint64_t>();
+  cfg.chunk = j.at("chunk").get<std::uint64_t>();
+  cfg.kernels = j.at("kernels").get<std::vector<std::string>>();
+  cfg.classes = j.at("classes").get<std::vector<std::string>>();
+  cfg.scalars = j.at("scalars").get<std::vector<std::string>>();
+  cfg.policies = j.at("policies").get<std::vector<std::string>>();
+  cfg.policy_cases = j.at("policy_cases").get<std::uint64_t>();
+  cfg.ulp_maps = j.at("ulp_maps").get<bool>();
+  return cfg;
 }
 
 nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) {

@@ -65,6 +65,9 @@ struct CampaignInterrupted : std::runtime_error {
 // What identifies a campaign for its checkpoint: everything the results depend on (the
 // configuration and the build).
 nlohmann::json campaign_identity(const CampaignConfig& config);
+// The configuration an identity describes (its inverse; throws nlohmann::json::exception
+// on a malformed one).
+CampaignConfig campaign_from_identity(const nlohmann::json& identity);
 
 // Comma-separated shell patterns ("triangle.*,sphere.naive") and whether a name matches one.
 std::vector<std::string> split_globs(const std::string& globs);
@@ -87,6 +90,11 @@ struct SelectionError : std::runtime_error {
 
 // The selected variant names, in all_variants order.
 std::vector<std::string> select_kernels(const KernelSelection& selection);
+// The names that the comma-separated `globs` select, in `names`' order. Every glob must
+// select at least one: a typo among good names is refused (SelectionError, naming `flag`
+// and listing `names`), not dropped.
+std::vector<std::string> select_names(const std::string& flag, const std::string& globs,
+                                      const std::vector<std::string>& names);
 
 struct KernelTiming {
   std::string kernel, scalar, cls;

@@ -66,11 +66,12 @@ std::uint64_t digest(const std::string& text) {
   return h;
 }
 
-json snapshot_json(std::uint64_t campaign, std::uint64_t generation,
-                   const std::vector<std::uint64_t>& units, const Accumulator& acc) {
+// A snapshot's generation is in its file's name (snapshot_path), not repeated inside.
+json snapshot_json(std::uint64_t campaign, const std::vector<std::uint64_t>& units,
+                   const Accumulator& acc) {
   json groups = json::array();
   for (const auto& g : acc) groups.push_back(g ? unit_json(*g) : json(nullptr));
-  return {{"campaign", campaign}, {"generation", generation}, {"units", units}, {"groups", groups}};
+  return {{"campaign", campaign}, {"units", units}, {"groups", groups}};
 }
 
 json read_json_file(const fs::path& p) {
@@ -161,7 +162,7 @@ Checkpoint::Checkpoint(fs::path dir, json campaign, bool resume, std::size_t gro
   for (std::uint64_t i = 0; i < done_.size(); ++i)
     if (done_[i]) all.push_back(i);
   write_file_atomically(snapshot_path(dir_, generation_, "base"),
-                        snapshot_json(campaign_, generation_, all, base_).dump());
+                        snapshot_json(campaign_, all, base_).dump());
   for (const auto& f : files) fs::remove(f, ec);
 }
 
@@ -175,7 +176,7 @@ void Checkpoint::save(unsigned t, const std::vector<std::uint64_t>& units, const
     last_[t] = clock;
   }
   write_file_atomically(snapshot_path(dir_, generation_, "thread-" + std::to_string(t)),
-                        snapshot_json(campaign_, generation_, units, acc).dump());
+                        snapshot_json(campaign_, units, acc).dump());
 }
 
 }  // namespace rayrobust::verify
