@@ -32,7 +32,7 @@ double display(const mpq_class& num, const mpq_class& den) {
 template <class N>
 struct Quantities {
   N a, b, c, disc;
-  N s_b, s_c;    // sums of |monomials| of b and c
+  N s_a, s_b, s_c;  // sums of |monomials| of a, b and c
   N disc_scale;  // b^2 + 4 |a c|
 };
 
@@ -43,12 +43,18 @@ Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Quadric<doubl
   const N A(quadric.A), B(quadric.B), C(quadric.C), D(quadric.D), E(quadric.E), F(quadric.F);
   const N G(quadric.G), H(quadric.H), J(quadric.J), K(quadric.K);
   Quantities<N> q;
-  q.a = A * ux * ux + B * uy * uy + C * uz * uz + D * ux * uy + E * ux * uz + F * uy * uz;
+  const N a_terms[] = {A * ux * ux, B * uy * uy, C * uz * uz, D * ux * uy, E * ux * uz, F * uy * uz};
   const N b_terms[] = {2 * A * px * ux, 2 * B * py * uy, 2 * C * pz * uz, D * px * uy,
                        D * py * ux,     E * px * uz,     E * pz * ux,     F * py * uz,
                        F * pz * uy,     G * ux,          H * uy,          J * uz};
   const N c_terms[] = {A * px * px, B * py * py, C * pz * pz, D * px * py, E * px * pz,
                        F * py * pz, G * px,      H * py,      J * pz,      K};
+  q.a = N(0);
+  q.s_a = N(0);
+  for (const N& t : a_terms) {
+    q.a = q.a + t;
+    q.s_a = q.s_a + magnitude(t);
+  }
   q.b = N(0);
   q.s_b = N(0);
   for (const N& t : b_terms) {
@@ -74,8 +80,9 @@ struct Plan {
   Root t = Root::none, other = Root::none;
 };
 
-// |O| = |c| / S_c, the origin's relative distance from the surface: bucket and display.
-struct OriginTerm {
+// A term of the margin, |x| / S_x: its exact bucket and a value for display. |O| =
+// |c| / S_c is the origin's relative distance from the surface.
+struct Term {
   int bucket;
   double value;
 };
@@ -84,27 +91,50 @@ void set_margin(QuadricVerdict& out, int sign, int bucket, double value) {
   out.margin_bucket = bucket;
   out.margin = sign * std::abs(value);
 }
+void set_margin(QuadricVerdict& out, int sign, Term term) {
+  set_margin(out, sign, term.bucket, term.value);
+}
 
-// a == 0, b != 0: the root -c / b; margin +-min(|O|, |L|).
+// |Q| = |a| / S_a, for a decision that turns with the sign of a (quadric_verdict.hpp):
+// zero when a == 0 but S_a != 0; none when S_a == 0 (a vanishes monomial by monomial,
+// under any rounding). nullopt: N cannot tell.
 template <class N>
-bool resolve_linear(const Quantities<N>& q, int sb, int sc, OriginTerm o, QuadricVerdict& out,
-                    Plan& plan) {
+std::optional<std::optional<Term>> a_term(const Quantities<N>& q, int sa) {
+  const auto s = sign_of(q.s_a);
+  if (!s) return std::nullopt;
+  if (*s == 0) return std::optional<Term>{};
+  if (sa == 0) return std::optional<Term>{Term{zero_margin_bucket, 0.0}};
+  const auto bq = bucket_of(q.a, q.s_a);
+  if (!bq) return std::nullopt;
+  return std::optional<Term>{Term{*bq, display(q.a, q.s_a)}};
+}
+
+// The margin's magnitude, `term` folded in when it is set and strictly smaller.
+Term min_term(Term margin, const std::optional<Term>& term) {
+  return term && term->bucket < margin.bucket ? *term : margin;
+}
+
+// a == 0, b != 0: the root -c / b; margin +-min(|O|, |L|), and for a miss |Q| too
+// (zero unless S_a == 0: an a of either sign puts the far root ahead or behind).
+template <class N>
+bool resolve_linear(const Quantities<N>& q, int sb, int sc, Term o, const std::optional<Term>& qa,
+                    QuadricVerdict& out, Plan& plan) {
   const auto bl = bucket_of(q.b, q.s_b);
   if (!bl) return false;
   const bool ahead = sb != sc;  // -c / b > 0
   out.decision = ahead ? Decision::hit : Decision::miss;
   out.root = ahead ? 1 : 0;
-  const bool o_smaller = o.bucket <= *bl;
-  set_margin(out, ahead ? 1 : -1, o_smaller ? o.bucket : *bl,
-             o_smaller ? o.value : display(q.b, q.s_b));
+  const Term margin = o.bucket <= *bl ? o : Term{*bl, display(q.b, q.s_b)};
+  set_margin(out, ahead ? 1 : -1, ahead ? margin : min_term(margin, qa));
   plan = ahead ? Plan{Root::linear, Root::none} : Plan{Root::none, Root::linear};
   return true;
 }
 
-// a != 0, c != 0, disc >= 0: the real roots against the origin.
+// a != 0, c != 0, disc >= 0: the real roots against the origin. Every miss here, and a
+// hit of root 2 unless b / a > 0, turns with the sign of a: margin terms |Q|.
 template <class N>
-bool resolve_real_roots(const Quantities<N>& q, int sa, int sb, int sc, bool tangent, OriginTerm o,
-                        QuadricVerdict& out, Plan& plan) {
+bool resolve_real_roots(const Quantities<N>& q, int sa, int sb, int sc, bool tangent, Term o,
+                        const std::optional<Term>& qa, QuadricVerdict& out, Plan& plan) {
   const int sx = -sb * sa;  // sign of X = -b / 2a
   if (tangent) {
     plan.other = Root::x;
@@ -115,13 +145,13 @@ bool resolve_real_roots(const Quantities<N>& q, int sa, int sb, int sc, bool tan
       return true;
     }
     out.decision = Decision::miss;
-    set_margin(out, -1, o.bucket, o.value);
+    set_margin(out, -1, min_term(o, qa));
     return true;
   }
   if (sc * sa < 0) {  // a root on each side of the origin
     out.decision = Decision::hit;
     out.root = 2;
-    set_margin(out, 1, o.bucket, o.value);
+    set_margin(out, 1, sb * sa > 0 ? o : min_term(o, qa));
     plan = {Root::far, Root::near};
     return true;
   }
@@ -130,14 +160,12 @@ bool resolve_real_roots(const Quantities<N>& q, int sa, int sb, int sc, bool tan
     if (!bn) return false;
     out.decision = Decision::hit;
     out.root = 1;
-    const bool n_smaller = *bn < o.bucket;
-    set_margin(out, 1, n_smaller ? *bn : o.bucket,
-               n_smaller ? display(q.disc, q.disc_scale) : o.value);
+    set_margin(out, 1, *bn < o.bucket ? Term{*bn, display(q.disc, q.disc_scale)} : o);
     plan = {Root::near, Root::far};
     return true;
   }
   out.decision = Decision::miss;  // both roots behind
-  set_margin(out, -1, o.bucket, o.value);
+  set_margin(out, -1, min_term(o, qa));
   plan.other = Root::far;
   return true;
 }
@@ -160,24 +188,29 @@ bool resolve(const Quantities<N>& q, QuadricVerdict& out, Plan& plan) {
     return true;
   }
   const auto bo = bucket_of(q.c, q.s_c);
-  if (!bo) return false;
-  const OriginTerm o{*bo, display(q.c, q.s_c)};
+  const auto qa = a_term(q, *sa);
+  if (!bo || !qa) return false;
+  const Term o{*bo, display(q.c, q.s_c)};
   if (*sa == 0 && *sb == 0) {
+    // Nonzero b or a of the right sign would make a root ahead: zero unless S_b and S_a
+    // are both zero.
+    const auto sb_scale = sign_of(q.s_b);
+    if (!sb_scale) return false;
     out.decision = Decision::miss;
-    set_margin(out, -1, o.bucket, o.value);
+    set_margin(out, -1, *sb_scale != 0 ? Term{zero_margin_bucket, 0.0} : min_term(o, *qa));
     return true;
   }
-  if (*sa == 0) return resolve_linear(q, *sb, *sc, o, out, plan);
+  if (*sa == 0) return resolve_linear(q, *sb, *sc, o, *qa, out, plan);
   const auto sd = sign_of(q.disc);
   if (!sd) return false;
   if (*sd < 0) {
     const auto bn = bucket_of(q.disc, q.disc_scale);
     if (!bn) return false;
     out.decision = Decision::miss;
-    set_margin(out, -1, *bn, display(q.disc, q.disc_scale));
+    set_margin(out, -1, min_term(Term{*bn, display(q.disc, q.disc_scale)}, *qa));
     return true;
   }
-  return resolve_real_roots(q, *sa, *sb, *sc, *sd == 0, o, out, plan);
+  return resolve_real_roots(q, *sa, *sb, *sc, *sd == 0, o, *qa, out, plan);
 }
 
 // --- Roots from the intervals --------------------------------------------------------

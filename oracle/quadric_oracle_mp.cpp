@@ -7,7 +7,7 @@
 // product of the w. The equation a t^2 + b t + c is multiplied by
 // 2^(3 max(E, 0) - 3E), which leaves its roots and every normalised ratio of the
 // contract unchanged and turns a monomial of degree d into its w-product shifted left by
-// (d - 3) E + 3 max(E, 0) >= 0 bits: a, b, c, S_b and S_c become integers (`lift`).
+// (d - 3) E + 3 max(E, 0) >= 0 bits: a, b, c, S_a, S_b and S_c become integers (`lift`).
 // Signs and buckets come from these integers (exact floor(log2) of integer ratios), and
 // the roots from detail::round_root / round_quotient (integer square roots and exact
 // comparisons, no floating point between the exact value and the result).
@@ -29,7 +29,7 @@ using namespace detail;  // oracle/mp_exact.hpp
 using Int = BigInt;
 
 struct Lifted {
-  Int a, b, c, s_b, s_c;
+  Int a, b, c, s_a, s_b, s_c;
 };
 
 Lifted lift(const std::array<Dyadic, 16>& d, long e_min) {
@@ -44,7 +44,8 @@ Lifted lift(const std::array<Dyadic, 16>& d, long e_min) {
   const Int &A = w[6], &B = w[7], &C = w[8], &D = w[9], &E = w[10], &F = w[11];
   const Int &G = w[12], &H = w[13], &J = w[14], &K = w[15];
   Lifted l;
-  l.a = term(A * ux * ux + B * uy * uy + C * uz * uz + D * ux * uy + E * ux * uz + F * uy * uz, 3);
+  const std::array<Int, 6> a3 = {A * ux * ux, B * uy * uy, C * uz * uz,
+                                 D * ux * uy, E * ux * uz, F * uy * uz};
   const std::array<Int, 12> b3 = {2 * A * px * ux, 2 * B * py * uy, 2 * C * pz * uz, D * px * uy,
                                   D * py * ux,     E * px * uz,     E * pz * ux,     F * py * uz,
                                   F * pz * uy,     Int(0),          Int(0),          Int(0)};
@@ -59,6 +60,7 @@ Lifted lift(const std::array<Dyadic, 16>& d, long e_min) {
       scale += abs(v);
     }
   };
+  add(l.a, l.s_a, a3, 3);
   add(l.b, l.s_b, b3, 3);
   add(l.b, l.s_b, b2, 2);
   add(l.c, l.s_c, c3, 3);
@@ -111,6 +113,18 @@ struct Judgement {
     verdict.margin_bucket = bucket(num, den);
     verdict.margin = sign * value(num, den);
   }
+  void zero_margin(int sign) {
+    verdict.margin_bucket = zero_margin_bucket;
+    verdict.margin = sign * 0.0;
+  }
+  // For a decision that turns with the sign of a: the margin set so far, replaced by
+  // |Q| = |a| / S_a when that is strictly smaller in bucket (zero when a == 0 and
+  // S_a != 0; nothing when S_a == 0).
+  void fold_a_term(int sign) {
+    if (l.s_a.is_zero()) return;
+    if (sa == 0) return zero_margin(sign);
+    if (bucket(a, l.s_a) < verdict.margin_bucket) set_margin(sign, a, l.s_a);
+  }
   void boundary(BoundaryKind kind) {
     verdict.decision = Decision::boundary;
     verdict.boundary = kind;
@@ -154,6 +168,7 @@ struct Judgement {
     } else {
       set_margin(ahead ? 1 : -1, b, l.s_b);
     }
+    if (!ahead) fold_a_term(-1);
     if (ahead) {
       hit(1);
       set(Root::linear, Root::none);
@@ -171,11 +186,13 @@ struct Judgement {
         set(Root::x, Root::x);
       } else {
         set_margin(-1, c, l.s_c);
+        fold_a_term(-1);
         set(Root::none, Root::x);
       }
     } else if (sc * sa < 0) {  // one root on each side of the origin
       hit(2);
       set_margin(1, c, l.s_c);
+      if (sb * sa <= 0) fold_a_term(1);  // unless b / a > 0
       set(Root::far, Root::near);
     } else if (sx > 0) {  // both ahead
       hit(1);
@@ -187,6 +204,7 @@ struct Judgement {
       set(Root::near, Root::far);
     } else {  // both behind
       set_margin(-1, c, l.s_c);
+      fold_a_term(-1);
       set(Root::none, Root::far);
     }
   }
@@ -200,10 +218,13 @@ struct Judgement {
       set(Root::zero, sa != 0 ? Root::minus_b_over_a : Root::none);
     } else if (sa == 0 && sb == 0) {  // f is a nonzero constant along the ray
       set_margin(-1, c, l.s_c);
+      if (!l.s_b.is_zero()) zero_margin(-1);  // a b of either sign: a root ahead
+      fold_a_term(-1);
     } else if (sa == 0) {
       linear();
     } else if (disc.sign() < 0) {
       set_margin(-1, disc, disc_scale);
+      fold_a_term(-1);
     } else {
       real_roots();
     }

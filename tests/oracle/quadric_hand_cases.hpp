@@ -38,6 +38,7 @@ inline std::vector<QuadricCase> hand_cases() {
   constexpr int zero = zero_margin_bucket;
   const auto sphere = quadric(1, 1, 1, 0, 0, 0, -1);
   const auto plane = quadric(0, 0, 0, 0, 0, 1, 0);
+  const auto degenerate_nudged = quadric(2, -2, 2, -6, -4, -2, 3);
   const double near2 = static_cast<double>(2.0L - std::sqrt(2.0L));
   const double far2 = static_cast<double>(2.0L + std::sqrt(2.0L));
   const float near2f = static_cast<float>(2.0L - std::sqrt(2.0L));
@@ -70,6 +71,15 @@ inline std::vector<QuadricCase> hand_cases() {
       {"ray_in_plane", {{0, 0, 0}, {1, 0, 0}}, plane, 0, {D::boundary, B::coplanar, zero, nan, nanf, nan, nanf}},
       // x^2 + y^2 - z^2 along its generator: b = 10, c = -1, t = 1/10; O = -1, L = 1.
       {"cone_generator", {{0, 0, -1}, {3, 4, 5}}, quadric(1, 1, -1, 0, 0, 0, 0), 1, {D::hit, B::none, 0, 0.1, 0.1f, nan, nanf}},
+      // From (0, 0, 1): b = -10, c = -1, the linear root -1/10 is behind; S_a = 50, so a
+      // direction a hair off (3, 4, 5) puts the far root ahead: |Q| = 0, a zero margin.
+      {"cone_generator_behind", {{0, 0, 1}, {3, 4, 5}}, quadric(1, 1, -1, 0, 0, 0, 0), 0, {D::miss, B::none, zero, nan, nanf, -0.1, -0.1f}},
+      // The quadric fuzz target's finding: a degenerate case, its direction's x nudged 1 ulp
+      // below 3/8. Exact a = -13510798882111487 / 2^107 (|Q| in [2^-55, 2^-54)), b = 12,
+      // c ~ 24.5 + 2^-46: one root each side, root 2 at t ~ 1.44e17, margin |Q|, not |O|
+      // (bucket -3). Nudged 1 ulp above 3/8 instead, a > 0: both roots behind, |Q| again.
+      {"nearly_degenerate_far_hit", {{0x1.4000000000001p+2, -2.5, 2}, {0x1.7ffffffffffffp-2, 0.625, 0.5}}, degenerate_nudged, 2, {D::hit, B::none, -55, 0x1.0000000000001p+57, 0x1p+57f, -0x1.0555555555557p+1, -0x1.055556p+1f}},
+      {"nearly_degenerate_behind", {{0x1.4000000000001p+2, -2.5, 2}, {0x1.8000000000001p-2, 0.625, 0.5}}, degenerate_nudged, 0, {D::miss, B::none, -55, nan, nanf, -0x1.0555555555557p+1, -0x1.055556p+1f}},
       {"zero_direction", {{0, 0, -2}, {0, 0, 0}}, sphere, 0, {D::boundary, B::degenerate, zero, nan, nanf, nan, nanf}},
   };
   // clang-format on
