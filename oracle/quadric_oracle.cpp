@@ -33,7 +33,7 @@ template <class N>
 struct Quantities {
   N a, b, c, disc;
   N s_a, s_b, s_c;  // sums of |monomials| of a, b and c
-  N disc_scale;  // b^2 + 4 |a c|
+  N disc_scale;     // b^2 + 4 |a c|
 };
 
 template <class N>
@@ -43,7 +43,8 @@ Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Quadric<doubl
   const N A(quadric.A), B(quadric.B), C(quadric.C), D(quadric.D), E(quadric.E), F(quadric.F);
   const N G(quadric.G), H(quadric.H), J(quadric.J), K(quadric.K);
   Quantities<N> q;
-  const N a_terms[] = {A * ux * ux, B * uy * uy, C * uz * uz, D * ux * uy, E * ux * uz, F * uy * uz};
+  const N a_terms[] = {A * ux * ux, B * uy * uy, C * uz * uz,
+                       D * ux * uy, E * ux * uz, F * uy * uz};
   const N b_terms[] = {2 * A * px * ux, 2 * B * py * uy, 2 * C * pz * uz, D * px * uy,
                        D * py * ux,     E * px * uz,     E * pz * ux,     F * py * uz,
                        F * pz * uy,     G * ux,          H * uy,          J * uz};
