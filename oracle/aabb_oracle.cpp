@@ -257,27 +257,14 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
     round(plan.other, v.other_double, v.other_float, true, true);
     return exact;
   };
-  const auto on_intervals = [&](AabbVerdict& v) -> std::optional<bool> {
-    Plan plan;
-    Slabs<Interval> q;
-    {
-      CGAL::Protect_FPU_rounding<true> protect;
-      q = slabs_of<Interval>(ray, s);
-      if (!resolve(q, s, box, v, plan)) return std::nullopt;
-    }
-    return fill(v, plan, &q);
-  };
-  const auto exactly = [&](AabbVerdict& v) {
-    Plan plan;
-    const auto q = slabs_of<mpq_class>(ray, s);
-    resolve(q, s, box, v, plan);
-    fill(v, plan, nullptr);
-    if (request.exact_strings && plan.found) {
-      v.lo_exact = q.near[plan.f].get_str();
-      v.hi_exact = q.far[plan.b].get_str();
-    }
-  };
-  return filtered<AabbVerdict>(request, on_intervals, exactly);
+  return filtered_plan<AabbVerdict, Plan>(
+      request, [&]<class N>() { return slabs_of<N>(ray, s); },
+      [&](const auto& q, AabbVerdict& v, Plan& plan) { return resolve(q, s, box, v, plan); }, fill,
+      [](AabbVerdict& v, const Slabs<mpq_class>& q, const Plan& plan) {
+        if (!plan.found) return;
+        v.lo_exact = q.near[plan.f].get_str();
+        v.hi_exact = q.far[plan.b].get_str();
+      });
 }
 
 }  // namespace rayrobust::oracle

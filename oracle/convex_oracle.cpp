@@ -370,27 +370,13 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
     return exact;
   };
 
-  const auto on_intervals = [&](ConvexVerdict& v) -> std::optional<bool> {
-    Plan plan;
-    Lifted<Interval> q;
-    {
-      CGAL::Protect_FPU_rounding<true> protect;
-      q = lifted<Interval>(ray, poly);
-      if (!resolve(q, v, plan)) return std::nullopt;
-    }
-    return fill(v, plan, &q);
-  };
-  const auto exactly = [&](ConvexVerdict& v) {
-    Plan plan;
-    const auto q = lifted<mpq_class>(ray, poly);
-    resolve(q, v, plan);
-    fill(v, plan, nullptr);
-    if (request.exact_strings) {
-      if (plan.f >= 0) v.lo_exact = exact_alpha(ray, poly, plan.f).get_str();
-      if (plan.b >= 0) v.hi_exact = exact_alpha(ray, poly, plan.b).get_str();
-    }
-  };
-  return filtered<ConvexVerdict>(request, on_intervals, exactly);
+  return filtered_plan<ConvexVerdict, Plan>(
+      request, [&]<class N>() { return lifted<N>(ray, poly); },
+      [](const auto& q, ConvexVerdict& v, Plan& plan) { return resolve(q, v, plan); }, fill,
+      [&](ConvexVerdict& v, const Lifted<mpq_class>&, const Plan& plan) {
+        if (plan.f >= 0) v.lo_exact = exact_alpha(ray, poly, plan.f).get_str();
+        if (plan.b >= 0) v.hi_exact = exact_alpha(ray, poly, plan.b).get_str();
+      });
 }
 
 }  // namespace rayrobust::oracle

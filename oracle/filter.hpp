@@ -171,6 +171,34 @@ Verdict filtered(const Request& request, OnIntervals&& on_intervals, Exactly&& e
   return v;
 }
 
+// `filtered` for a decision procedure that plans its answer on lifted quantities and
+// rounds it after (the slab oracles). quantities.template operator()<N>() lifts the inputs
+// to N; resolve(q, v, plan) decides (false: N cannot tell); fill(v, plan, q) rounds t and
+// the other end, from the intervals *q or, with nullptr, exactly, and says whether it
+// needed exact arithmetic; strings(v, q, plan) writes the exact strings.
+template <class Verdict, class Plan, class Quantities, class Resolve, class Fill, class Strings>
+Verdict filtered_plan(const Request& request, Quantities&& quantities, Resolve&& resolve,
+                      Fill&& fill, Strings&& strings) {
+  const auto on_intervals = [&](Verdict& v) -> std::optional<bool> {
+    Plan plan;
+    decltype(quantities.template operator()<Interval>()) q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      q = quantities.template operator()<Interval>();
+      if (!resolve(q, v, plan)) return std::nullopt;
+    }
+    return fill(v, plan, &q);
+  };
+  const auto exactly = [&](Verdict& v) {
+    Plan plan;
+    const auto q = quantities.template operator()<mpq_class>();
+    resolve(q, v, plan);
+    fill(v, plan, nullptr);
+    if (request.exact_strings) strings(v, q, plan);
+  };
+  return filtered<Verdict>(request, on_intervals, exactly);
+}
+
 // The answer for a case that is degenerate on its inputs alone (a zero direction,
 // radius or normal): known without arithmetic, so the filter decided it.
 template <class Verdict>

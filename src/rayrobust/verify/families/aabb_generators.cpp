@@ -196,11 +196,6 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
 
 }  // namespace
 
-template <fp::Scalar T>
-AabbCase<T> AabbSpec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  return sample::generate_case<AabbSpec, T>(class_generators<T>, "aabb", seed, cls, index);
-}
-
-RAYROBUST_GENERATE_INSTANCES(AabbSpec);
+RAYROBUST_PRIMITIVE_GENERATE(AabbSpec, "aabb");
 
 }  // namespace rayrobust::verify

@@ -250,11 +250,6 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
 
 }  // namespace
 
-template <fp::Scalar T>
-ConvexCase<T> ConvexSpec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  return sample::generate_case<ConvexSpec, T>(class_generators<T>, "convex", seed, cls, index);
-}
-
-RAYROBUST_GENERATE_INSTANCES(ConvexSpec);
+RAYROBUST_PRIMITIVE_GENERATE(ConvexSpec, "convex");
 
 }  // namespace rayrobust::verify

@@ -193,12 +193,6 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
 
 }  // namespace
 
-template <fp::Scalar T>
-CylinderCase<T> CylinderSpec::generate(std::uint64_t seed, std::string_view cls,
-                                       std::uint64_t index) {
-  return sample::generate_case<CylinderSpec, T>(class_generators<T>, "cylinder", seed, cls, index);
-}
-
-RAYROBUST_GENERATE_INSTANCES(CylinderSpec);
+RAYROBUST_PRIMITIVE_GENERATE(CylinderSpec, "cylinder");
 
 }  // namespace rayrobust::verify

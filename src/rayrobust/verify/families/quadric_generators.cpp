@@ -313,12 +313,6 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
 
 }  // namespace
 
-template <fp::Scalar T>
-QuadricCase<T> QuadricSpec::generate(std::uint64_t seed, std::string_view cls,
-                                     std::uint64_t index) {
-  return sample::generate_case<QuadricSpec, T>(class_generators<T>, "quadric", seed, cls, index);
-}
-
-RAYROBUST_GENERATE_INSTANCES(QuadricSpec);
+RAYROBUST_PRIMITIVE_GENERATE(QuadricSpec, "quadric");
 
 }  // namespace rayrobust::verify

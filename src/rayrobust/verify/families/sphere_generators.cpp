@@ -99,11 +99,6 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 5> class_generators{{
 
 }  // namespace
 
-template <fp::Scalar T>
-SphereCase<T> SphereSpec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) {
-  return sample::generate_case<SphereSpec, T>(class_generators<T>, "sphere", seed, cls, index);
-}
-
-RAYROBUST_GENERATE_INSTANCES(SphereSpec);
+RAYROBUST_PRIMITIVE_GENERATE(SphereSpec, "sphere");
 
 }  // namespace rayrobust::verify

@@ -125,3 +125,13 @@ typename Spec::template Case<T> generate_case(
   template Spec::Case<float> Spec::generate<float>(std::uint64_t, std::string_view, \
                                                    std::uint64_t);                  \
   template Spec::Case<double> Spec::generate<double>(std::uint64_t, std::string_view, std::uint64_t)
+
+// A one-primitive spec's generate (sample::generate_case over the generators file's
+// table `class_generators<T>`, on the counter stream `kind`) with its two instances: the
+// whole of what a generators file writes after its table.
+#define RAYROBUST_PRIMITIVE_GENERATE(Spec, kind)                                                \
+  template <rayrobust::fp::Scalar T>                                                            \
+  Spec::Case<T> Spec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) { \
+    return sample::generate_case<Spec, T>(class_generators<T>, kind, seed, cls, index);         \
+  }                                                                                             \
+  RAYROBUST_GENERATE_INSTANCES(Spec)
