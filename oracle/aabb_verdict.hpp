@@ -45,8 +45,6 @@
 // `margin` is for display only.
 #pragma once
 
-#include <string>
-
 #include "oracle/verdict.hpp"
 #include "rayrobust/geom/aabb.hpp"
 #include "rayrobust/geom/ray.hpp"
@@ -59,12 +57,10 @@ namespace rayrobust::oracle {
 // other_double, other_float: for hits, the other end of I, correctly rounded (entering:
 // hi, where the ray leaves; leaving: lo, behind the origin). A kernel whose t is nearer
 // to it than to t has taken the wrong end of the interval (wrong_root).
-struct AabbVerdict : VerdictCore {
-  int axis = -1;          // for hits: f (entering) or b (leaving); -1 otherwise
-  bool entering = false;  // for hits: the origin is outside
-  // Filled only when exact strings are requested, u != 0, the box is non-empty and no
-  // parallel axis is violated: lo and hi as reduced fractions ("p/q", or "p" when q == 1).
-  std::string lo_exact, hi_exact;
+// lo_exact, hi_exact: filled when u != 0, the box is non-empty and no parallel axis is
+// violated.
+struct AabbVerdict : SlabVerdict {
+  int axis = -1;  // for hits: f (entering) or b (leaving); -1 otherwise
 };
 
 // The primary oracle. Precondition: every coordinate is finite.

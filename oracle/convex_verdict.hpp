@@ -45,8 +45,6 @@
 // boundaries. The double `margin` is for display only.
 #pragma once
 
-#include <string>
-
 #include "oracle/verdict.hpp"
 
 namespace rayrobust::oracle {
@@ -57,12 +55,9 @@ namespace rayrobust::oracle {
 // other_double, other_float: for hits, the other end of I when finite, correctly rounded
 // (entering: hi, the leaving point; leaving: lo, behind the origin), NaN otherwise. A
 // kernel whose t is nearer to it than to t has taken the wrong end of the interval.
-struct ConvexVerdict : VerdictCore {
-  int face = -1;          // for hits: f (entering) or b (leaving); -1 otherwise
-  bool entering = false;  // for hits: the origin is outside
-  // Filled only when exact strings are requested: lo and hi as reduced fractions
-  // ("p/q", or "p" when q == 1), empty when infinite (no such face) or when u == 0.
-  std::string lo_exact, hi_exact;
+// lo_exact, hi_exact: empty when infinite (no such face) or when u == 0.
+struct ConvexVerdict : SlabVerdict {
+  int face = -1;  // for hits: f (entering) or b (leaving); -1 otherwise
 };
 
 }  // namespace rayrobust::oracle

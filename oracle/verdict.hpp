@@ -51,6 +51,16 @@ struct VerdictCore {
   bool filter_decided = false;
 };
 
+// The verdict of an oracle that clips the ray's line to the interval I = [lo, hi] of t
+// where it is inside, one pair of planes at a time (a box's slabs, a polyhedron's
+// faces). The family's verdict adds which plane a hit goes through.
+struct SlabVerdict : VerdictCore {
+  bool entering = false;  // for hits: the origin is outside (t = lo), else t = hi
+  // Filled only when exact strings are requested: lo and hi as reduced fractions ("p/q",
+  // or "p" when q == 1); when they stay empty, the family's verdict says.
+  std::string lo_exact, hi_exact;
+};
+
 // A verdict before its decision procedure runs: no t and no other root until one is
 // set.
 template <class Verdict>

@@ -194,6 +194,16 @@ broken schema_huge 'schema version 4294967298, newer' 'r["schema_version"] = 429
 broken schema_fraction '"schema_version" is not a whole number' 'r["schema_version"] = 2.5'
 broken claim_broken_past_tried '"broken" exceeds "tried"' 'r["claims"][0]["broken"] = r["claims"][0]["tried"] + 1'
 broken oracle_decided_past_cases '"filter_decided" exceeds "cases"' 'r["oracle"][0]["filter_decided"] = r["oracle"][0]["cases"] + 1'
+broken bucket_key_garbage 'margin bucket "5abc" is not a whole number' 'r["tallies"][0]["margin_buckets"][0]["bucket"] = "5abc"'
+# recommend reads the secondary strata's keys (found by readers_fuzz: an uncaught stoi).
+mkdir -p "$WORK/stratum_key"
+$PY - "$WORK/good/results.json" "$WORK/stratum_key/results.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+r["strata"]["secondary"]["x"] = {"scale_log2": 0}
+json.dump(r, open(sys.argv[2], "w"))
+EOF
+refused recommend_stratum_key 'stratum_key/results.json: .*secondary stratum "x" is not a whole number' recommend "$WORK/stratum_key"
 mkdir -p "$WORK/huge_number"
 sed 's/"seed": *1,/"seed": 1e400,/' "$WORK/good/results.json" >"$WORK/huge_number/results.json"
 refused report_huge_number 'huge_number/results.json is not valid JSON' report --no-plots "$WORK/huge_number"

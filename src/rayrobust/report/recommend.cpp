@@ -42,7 +42,7 @@ std::map<int, int> secondary_scales(const nlohmann::json& results) {
   std::map<int, int> scale_of;
   if (results.contains("strata") && results["strata"].contains("secondary"))
     for (const auto& [key, v] : results["strata"]["secondary"].items())
-      scale_of[std::stoi(key)] = v.at("scale_log2").get<int>();
+      scale_of[int_from_key(key, "secondary stratum")] = v.at("scale_log2").get<int>();
   return scale_of;
 }
 
@@ -160,18 +160,20 @@ std::string verdict_sentence(const Recommendation& rec, bool swept) {
 
 std::vector<Recommendation> recommend(const nlohmann::json& results, const RecommendOptions& opt) {
   validate_results(results);  // counts that add up, before any rate is computed from them
-  Secondary secondary = secondary_counts(results, opt);
-  std::vector<Recommendation> out;
-  for (const auto& key : secondary.order) {
-    Recommendation rec;
-    std::tie(rec.kernel, rec.scalar, rec.policy) = key;
-    policy::Kind kind = policy::Kind::none;
-    policy::parse(rec.policy, kind);
-    fill_points(secondary.data[key], kind, rec);
-    rec.verdict = verdict_sentence(rec, policy::has_parameter(kind));
-    out.push_back(std::move(rec));
-  }
-  return out;
+  return read_results([&] {
+    Secondary secondary = secondary_counts(results, opt);
+    std::vector<Recommendation> out;
+    for (const auto& key : secondary.order) {
+      Recommendation rec;
+      std::tie(rec.kernel, rec.scalar, rec.policy) = key;
+      policy::Kind kind = policy::Kind::none;
+      policy::parse(rec.policy, kind);
+      fill_points(secondary.data[key], kind, rec);
+      rec.verdict = verdict_sentence(rec, policy::has_parameter(kind));
+      out.push_back(std::move(rec));
+    }
+    return out;
+  });
 }
 
 std::string recommend_markdown(const std::vector<Recommendation>& recs) {

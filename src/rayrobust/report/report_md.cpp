@@ -843,7 +843,7 @@ void validate_results(const nlohmann::json& r) {
 
 ReportDoc build_report(const nlohmann::json& r) {
   validate_results(r);
-  try {
+  return read_results([&] {
     ReportDoc doc;
     doc.title = "rayrobust robustness report";
     const auto& env = r.at("environment");
@@ -874,13 +874,7 @@ ReportDoc build_report(const nlohmann::json& r) {
     doc.sections.push_back(oracle_section(r));
     doc.sections.push_back(environment_section(r));
     return doc;
-  } catch (const nlohmann::json::exception& e) {
-    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
-  } catch (const std::out_of_range& e) {
-    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
-  }
+  });
 }
 
 std::string report_markdown(const nlohmann::json& results) {

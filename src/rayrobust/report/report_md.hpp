@@ -19,6 +19,22 @@ struct ResultsFormatError : std::runtime_error {
 // Throws ResultsFormatError, saying what is wrong, when the JSON is not a results file
 // this version reads.
 void validate_results(const nlohmann::json& results);
+
+// f() over a validated results file: a field that validate_results does not check and
+// that is missing, of the wrong type or unreadable (nlohmann's errors, a key that is not
+// a number) is a ResultsFormatError too, never an escaping exception.
+template <class F>
+auto read_results(F&& f) {
+  try {
+    return f();
+  } catch (const nlohmann::json::exception& e) {
+    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
+  } catch (const std::out_of_range& e) {
+    throw ResultsFormatError(std::string("malformed results file: ") + e.what());
+  }
+}
 ReportDoc build_report(const nlohmann::json& results);
 
 // The Markdown alone, without plots (tests, and reports where no plotter ran).

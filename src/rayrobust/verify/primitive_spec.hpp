@@ -49,18 +49,20 @@ struct PrimitiveTruth {
 
   template <class T>
   T t() const {
-    if constexpr (std::is_same_v<T, float>) {
-      return verdict.t_float;
-    } else {
-      return verdict.t_double;
-    }
+    return in<T>(verdict.t_double, verdict.t_float);
   }
   template <class T>
   T other() const {
+    return in<T>(verdict.other_double, verdict.other_float);
+  }
+
+ private:
+  template <class T>
+  static T in(double d, float f) {
     if constexpr (std::is_same_v<T, float>) {
-      return verdict.other_float;
+      return f;
     } else {
-      return verdict.other_double;
+      return d;
     }
   }
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <stdexcept>
 
 #include "oracle/verdict.hpp"
@@ -13,9 +14,19 @@ std::string bucket_key(int bucket) {
   return bucket == oracle::zero_margin_bucket ? "zero" : std::to_string(bucket);
 }
 
+int int_from_key(const std::string& key, const std::string& what) {
+  int v = 0;
+  const char* end = key.data() + key.size();
+  const auto [ptr, ec] = std::from_chars(key.data(), end, v);
+  if (key.empty() || ec != std::errc() || ptr != end)
+    throw std::invalid_argument(what + " \"" + key + "\" is not a whole number in range");
+  return v;
+}
+
 int bucket_from_key(const std::string& key) {
   if (key == "none") return no_margin_bucket;
-  return key == "zero" ? oracle::zero_margin_bucket : std::stoi(key);
+  if (key == "zero") return oracle::zero_margin_bucket;
+  return int_from_key(key, "margin bucket");
 }
 
 // Log-linear bins (as HDR histograms do): errors below 8 ULPs exactly, above that

@@ -74,7 +74,12 @@ inline constexpr int no_margin_bucket = 0x7fffffff;
 
 // JSON keys of margin buckets: the integer, "zero" for an exact boundary, "none".
 std::string bucket_key(int bucket);
+// The bucket a key names ("none", "zero" or a whole number); std::invalid_argument,
+// naming the key, for anything else.
 int bucket_from_key(const std::string& key);
+// A whole number written as a JSON object's key (a bucket, a stratum), all of `key`
+// read and in int's range; std::invalid_argument naming `what` and the key otherwise.
+int int_from_key(const std::string& key, const std::string& what);
 // ULP histogram bins: exact below 8, then 8 log-linear bins per octave.
 int ulp_bin(std::uint64_t ulps);
 std::uint64_t ulp_bin_low(int bin);
