@@ -126,6 +126,8 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 4> class_generators{{
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
 }};
+static_assert(sample::lists_classes(class_generators<double>, plane_classes),
+              "the generators table must list the spec's classes, in order");
 
 }  // namespace
 

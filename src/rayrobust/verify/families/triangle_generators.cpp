@@ -306,6 +306,8 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"shared_edge", sample::any_index<shared_edge>},
     {"shared_vertex", sample::any_index<shared_vertex>},
 }};
+static_assert(sample::lists_classes(class_generators, triangle_classes),
+              "the generators table must list the spec's classes, in order");
 
 }  // namespace
 

@@ -41,6 +41,18 @@ auto any_index(CounterRng& rng, std::uint64_t) {
   return generate(rng);
 }
 
+// Whether a generators table lists exactly `names` (a spec's generated classes), in their
+// order: checked at compile time where the table is defined, so the two lists of a
+// family's classes (its header's, its generators file's) cannot drift.
+template <class Blueprint, std::size_t N, class Names>
+constexpr bool lists_classes(const std::array<ClassGenerator<Blueprint>, N>& table,
+                             const Names& names) {
+  if (N != std::size(names)) return false;
+  for (std::size_t i = 0; i < N; ++i)
+    if (table[i].name != names[i]) return false;
+  return true;
+}
+
 // Case `index` of the class `cls`, from the rng keyed by (seed, family, cls, index) and
 // nothing else, so any case can be regenerated alone. `kind` names the primitive in the
 // error on an unknown class (the plane and line-plane families share the kind "plane").
@@ -130,6 +142,8 @@ typename Spec::template Case<T> generate_case(
 // table `class_generators<T>`, on the counter stream `kind`) with its two instances: the
 // whole of what a generators file writes after its table.
 #define RAYROBUST_PRIMITIVE_GENERATE(Spec, kind)                                                \
+  static_assert(sample::lists_classes(class_generators<double>, generated_classes<Spec>()),     \
+                "the generators table must list the spec's classes, in order");                 \
   template <rayrobust::fp::Scalar T>                                                            \
   Spec::Case<T> Spec::generate(std::uint64_t seed, std::string_view cls, std::uint64_t index) { \
     return sample::generate_case<Spec, T>(class_generators<T>, kind, seed, cls, index);         \
