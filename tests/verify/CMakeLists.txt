@@ -11,3 +11,4 @@ rayrobust_add_test(secondary_sphere_test SOURCES secondary/sphere_test.cpp LIBS 
 rayrobust_add_test(sample_test SOURCES sample/sample_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(claim_check_test SOURCES claim_check_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(ulp_maps_test SOURCES ulp_maps_test.cpp LIBS rayrobust_verify)
+rayrobust_add_test(triangle_generators_test SOURCES families/triangle_generators_test.cpp LIBS rayrobust_verify)

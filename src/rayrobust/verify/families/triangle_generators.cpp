@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "rayrobust/geom/vec3.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
@@ -317,11 +318,27 @@ bool is_triangle_class(std::string_view name) {
   return false;
 }
 
+// The vertex order of a generated case, drawn uniformly: each triangle rotated by 0, 1
+// or 2 places, and the whole mesh's orientation flipped or not (the same flip for every
+// triangle keeps a mesh consistently oriented). So no vertex position (the shared
+// vertex at v0, the shared edge as v0 v1) is favoured: a kernel's score must not depend
+// on which vertex the generator lists first. From a stream of its own, so the class's
+// draws are unchanged.
+void relabel(std::uint64_t seed, std::string_view cls, std::uint64_t index, Blueprint& bp) {
+  CounterRng rng(seed, "triangle/vertex_order", cls, index);
+  const bool flip = rng.chance(0.5);
+  for (std::size_t i = 0; i < bp.count; ++i) {
+    auto& t = bp.triangles[i];
+    for (auto turns = rng.integer(0, 2); turns > 0; --turns) t = {t.v1, t.v2, t.v0};
+    if (flip) std::swap(t.v1, t.v2);
+  }
+}
+
 template <fp::Scalar T>
 TriangleCase<T> TriangleSpec::generate(std::uint64_t seed, std::string_view cls,
                                        std::uint64_t index) {
-  const Blueprint bp =
-      sample::generate_class(class_generators, "triangle", seed, "triangle", cls, index);
+  Blueprint bp = sample::generate_class(class_generators, "triangle", seed, "triangle", cls, index);
+  relabel(seed, cls, index, bp);
   TriangleCase<T> out;
   out.ray = geom::convert<T>(bp.ray);
   out.count = bp.count;
