@@ -163,6 +163,8 @@ verify::CampaignConfig campaign_from_checkpoint(const fs::path& dir) {
     return verify::campaign_from_identity(j);
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(file.string() + " is not a checkpoint: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(file.string() + " is not a checkpoint: " + e.what());
   }
 }
 

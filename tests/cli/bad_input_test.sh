@@ -194,6 +194,9 @@ broken schema_huge 'schema version 4294967298, newer' 'r["schema_version"] = 429
 broken schema_fraction '"schema_version" is not a whole number' 'r["schema_version"] = 2.5'
 broken claim_broken_past_tried '"broken" exceeds "tried"' 'r["claims"][0]["broken"] = r["claims"][0]["tried"] + 1'
 broken oracle_decided_past_cases '"filter_decided" exceeds "cases"' 'r["oracle"][0]["filter_decided"] = r["oracle"][0]["cases"] + 1'
+# Found by readers_fuzz: a count inside a margin bucket as a float (2.5 was read as 2;
+# 8.9e67 was undefined behaviour in the conversion).
+broken bucket_count_fraction '"correct_miss" is not a whole number in range: 2.5' 'r["tallies"][0]["margin_buckets"][0]["outcomes"]["correct_miss"] = 2.5'
 broken bucket_key_garbage 'margin bucket "5abc" is not a whole number' 'r["tallies"][0]["margin_buckets"][0]["bucket"] = "5abc"'
 # recommend reads the secondary strata's keys (found by readers_fuzz: an uncaught stoi).
 mkdir -p "$WORK/stratum_key"

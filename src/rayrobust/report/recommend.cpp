@@ -9,6 +9,7 @@
 
 #include "rayrobust/policy/policy.hpp"
 #include "rayrobust/report/report_md.hpp"
+#include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::report {
@@ -42,7 +43,7 @@ std::map<int, int> secondary_scales(const nlohmann::json& results) {
   std::map<int, int> scale_of;
   if (results.contains("strata") && results["strata"].contains("secondary"))
     for (const auto& [key, v] : results["strata"]["secondary"].items())
-      scale_of[int_from_key(key, "secondary stratum")] = v.at("scale_log2").get<int>();
+      scale_of[int_from_key(key, "secondary stratum")] = whole_at<int>(v, "scale_log2");
   return scale_of;
 }
 
@@ -77,7 +78,7 @@ Secondary secondary_counts(const nlohmann::json& results, const RecommendOptions
     if (!out.data.count(key)) out.order.push_back(key);
     auto& per_scale = out.data[key][t.value("param", 0.0)];
     for (const auto& s : t.at("strata")) {
-      const int stratum = s.at("stratum").get<int>();
+      const int stratum = whole_at<int>(s, "stratum");
       const auto it = scale_of.find(stratum);
       if (it == scale_of.end())
         throw ResultsFormatError("secondary stratum " + std::to_string(stratum) + " has no legend");
@@ -85,7 +86,7 @@ Secondary secondary_counts(const nlohmann::json& results, const RecommendOptions
       const auto& o = s.at("outcomes");
       auto& c = per_scale[it->second];
       const auto get = [&](const char* k) { return o.value(k, std::uint64_t(0)); };
-      for (const auto& [name, v] : o.items()) c.cases += v.get<std::uint64_t>();
+      for (const auto& [name, v] : o.items()) c.cases += whole<std::uint64_t>(v, name);
       c.self_hit += get("self_hit");
       c.lost += get("lost_contact");
       c.contact += get("lost_contact") + get("correct_hit");

@@ -12,6 +12,7 @@
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/family.hpp"
+#include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/secondary/secondary.hpp"
 #include "rayrobust/verify/tally.hpp"
 
@@ -335,7 +336,7 @@ Section maps_section(const nlohmann::json& r) {
     if (!groups.count(key)) order.push_back(key);
     groups[key].push_back(m);
     const auto& c = m.at("counts");
-    const auto cells = m.at("width").get<std::uint64_t>() * m.at("height").get<std::uint64_t>();
+    const auto cells = whole_at<std::uint64_t>(m, "width") * whole_at<std::uint64_t>(m, "height");
     const auto get = [&](const char* k) { return c.value(k, std::uint64_t(0)); };
     t.rows.push_back({str(m, "map"), "`" + str(m, "kernel") + "`", str(m, "scalar"),
                       std::to_string(cells), rate(get("false_hit"), cells),
@@ -630,8 +631,8 @@ Section claims_section(const nlohmann::json& r) {
          pol.empty() ? "-" : pol,
          c.at("claim").get<std::string>() + ": " + c.at("statement").get<std::string>(),
          c.at("held").get<bool>() ? "held" : "**broken**",
-         std::to_string(c.at("tried").get<std::uint64_t>()),
-         std::to_string(c.at("broken").get<std::uint64_t>())});
+         std::to_string(whole_at<std::uint64_t>(c, "tried")),
+         std::to_string(whole_at<std::uint64_t>(c, "broken"))});
   }
   s.blocks.push_back(t);
   return s;
@@ -674,12 +675,13 @@ Section worst_section(const std::vector<Tally>& tallies) {
     });
     for (std::size_t i = 0; i < list.size() && i < 3; ++i) {
       const auto& w = list[i].record;
-      tab.rows.push_back(
-          {"`" + key.first + "`", key.second, str(w, "outcome"),
-           w.contains("exact") ? str(w["exact"], "margin_bucket") : "-",
-           w.contains("ulp_error") ? std::to_string(w["ulp_error"].get<std::uint64_t>()) : "-",
-           "`" + str(w, "replay") + "`",
-           w.contains("input") ? "`" + coordinates(w["input"]) + "`" : "-"});
+      tab.rows.push_back({"`" + key.first + "`", key.second, str(w, "outcome"),
+                          w.contains("exact") ? str(w["exact"], "margin_bucket") : "-",
+                          w.contains("ulp_error")
+                              ? std::to_string(whole<std::uint64_t>(w["ulp_error"], "ulp_error"))
+                              : "-",
+                          "`" + str(w, "replay") + "`",
+                          w.contains("input") ? "`" + coordinates(w["input"]) + "`" : "-"});
     }
   }
   s.blocks.push_back(tab);
@@ -705,9 +707,9 @@ Section oracle_section(const nlohmann::json& r) {
     const auto it = ns.find(key);
     t.rows.push_back(
         {str(o, "family"), str(o, "scalar"), str(o, "class"),
-         std::to_string(o.at("cases").get<std::uint64_t>()),
-         rate(o.at("filter_decided").get<std::uint64_t>(), o.at("cases").get<std::uint64_t>()),
-         std::to_string(o.at("exact_fallbacks").get<std::uint64_t>()),
+         std::to_string(whole_at<std::uint64_t>(o, "cases")),
+         rate(whole_at<std::uint64_t>(o, "filter_decided"), whole_at<std::uint64_t>(o, "cases")),
+         std::to_string(whole_at<std::uint64_t>(o, "exact_fallbacks")),
          it == ns.end() ? "-" : ns_text(it->second)});
   }
   s.blocks.push_back(t);
@@ -728,9 +730,9 @@ Section environment_section(const nlohmann::json& r) {
     for (const auto& [lib, v] : env["libraries"].items())
       t.rows.push_back({lib, v.is_string() ? v.get<std::string>() : v.dump()});
   t.rows.push_back({"git commit", str(env, "git_commit")});
-  t.rows.push_back({"seed", std::to_string(r.at("seed").get<std::uint64_t>())});
-  t.rows.push_back(
-      {"cases per class and scalar", std::to_string(r.at("cases_per_class").get<std::uint64_t>())});
+  t.rows.push_back({"seed", std::to_string(whole_at<std::uint64_t>(r, "seed"))});
+  t.rows.push_back({"cases per class and scalar",
+                    std::to_string(whole_at<std::uint64_t>(r, "cases_per_class"))});
   t.rows.push_back({"policy cases", std::to_string(r.value("policy_cases", std::uint64_t(0)))});
   if (r.contains("timings")) {
     const auto& tm = r["timings"];
@@ -806,7 +808,7 @@ void validate_results(const nlohmann::json& r) {
     throw ResultsFormatError("not a rayrobust results file: no \"schema_version\"");
   if (!is_count(r["schema_version"]))
     throw ResultsFormatError("\"schema_version\" is not a whole number");
-  const std::uint64_t v = r["schema_version"].get<std::uint64_t>();
+  const std::uint64_t v = whole<std::uint64_t>(r["schema_version"], "schema_version");
   if (v < results_schema_version)
     throw ResultsFormatError(
         "results file of schema version " + std::to_string(v) + ", older than this rayrobust (" +
@@ -848,8 +850,8 @@ ReportDoc build_report(const nlohmann::json& r) {
     doc.title = "rayrobust robustness report";
     const auto& env = r.at("environment");
     doc.preamble.push_back(Paragraph{
-        "Seed " + std::to_string(r.at("seed").get<std::uint64_t>()) + ", " +
-        std::to_string(r.at("cases_per_class").get<std::uint64_t>()) +
+        "Seed " + std::to_string(whole_at<std::uint64_t>(r, "seed")) + ", " +
+        std::to_string(whole_at<std::uint64_t>(r, "cases_per_class")) +
         " cases per class and scalar; every answer judged by an exact oracle. Built with " +
         str(env, "compiler") + " (kernels: `" + str(env, "kernel_fp_flags") + "`) at commit " +
         str(env, "git_commit") + ", on " + str(env, "cpu") + "."});

@@ -17,6 +17,7 @@
 #include "rayrobust/verify/checkpoint.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
+#include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/parallel.hpp"
 #include "rayrobust/verify/secondary/strata.hpp"
 #include "rayrobust/verify/strata.hpp"
@@ -544,15 +545,15 @@ nlohmann::json campaign_identity(const CampaignConfig& cfg) {
 
 CampaignConfig campaign_from_identity(const nlohmann::json& j) {
   CampaignConfig cfg;
-  cfg.seed = j.at("seed").get<std::uint64_t>();
-  cfg.cases_per_class = j.at("cases_per_class").get<std::uint64_t>();
-  cfg.first_case = j.at("first_case").get<std::uint64_t>();
-  cfg.chunk = j.at("chunk").get<std::uint64_t>();
+  cfg.seed = whole_at<std::uint64_t>(j, "seed");
+  cfg.cases_per_class = whole_at<std::uint64_t>(j, "cases_per_class");
+  cfg.first_case = whole_at<std::uint64_t>(j, "first_case");
+  cfg.chunk = whole_at<std::uint64_t>(j, "chunk");
   cfg.kernels = j.at("kernels").get<std::vector<std::string>>();
   cfg.classes = j.at("classes").get<std::vector<std::string>>();
   cfg.scalars = j.at("scalars").get<std::vector<std::string>>();
   cfg.policies = j.at("policies").get<std::vector<std::string>>();
-  cfg.policy_cases = j.at("policy_cases").get<std::uint64_t>();
+  cfg.policy_cases = whole_at<std::uint64_t>(j, "policy_cases");
   cfg.ulp_maps = j.at("ulp_maps").get<bool>();
   return cfg;
 }

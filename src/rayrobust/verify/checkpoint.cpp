@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "rayrobust/verify/files.hpp"
+#include "rayrobust/verify/json_util.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -51,8 +52,8 @@ UnitResult unit_from(const json& j) {
   r.oracle = {o.at("family").get<std::string>(),
               o.at("scalar").get<std::string>(),
               o.at("class").get<std::string>(),
-              o.at("cases").get<std::uint64_t>(),
-              o.at("filter_decided").get<std::uint64_t>(),
+              whole_at<std::uint64_t>(o, "cases"),
+              whole_at<std::uint64_t>(o, "filter_decided"),
               o.at("seconds").get<double>()};
   r.kernel_seconds = j.at("kernel_seconds").get<std::vector<double>>();
   return r;
@@ -138,11 +139,11 @@ Checkpoint::Checkpoint(fs::path dir, json campaign, bool resume, std::size_t gro
     if (generation_of(f) != newest) continue;
     const json s = read_json_file(f);
     try {
-      if (s.at("campaign").get<std::uint64_t>() != campaign_)
+      if (whole_at<std::uint64_t>(s, "campaign") != campaign_)
         throw CheckpointError("the checkpoint in " + dir_.parent_path().string() +
                               " is of another campaign (" + f.filename().string() + ")");
       for (const auto& u : s.at("units")) {
-        const auto i = u.get<std::uint64_t>();
+        const auto i = whole<std::uint64_t>(u, "units");
         if (i >= done_.size() || done_[i])
           throw CheckpointError(f.string() + ": unit " + std::to_string(i) + " out of place");
         done_[i] = true;
@@ -153,6 +154,8 @@ Checkpoint::Checkpoint(fs::path dir, json campaign, bool resume, std::size_t gro
       for (std::size_t k = 0; k < groups_; ++k)
         if (!g[k].is_null()) absorb(base_[k], unit_from(g[k]));
     } catch (const json::exception& e) {
+      throw CheckpointError(f.string() + " is not a checkpoint: " + e.what());
+    } catch (const std::invalid_argument& e) {
       throw CheckpointError(f.string() + " is not a checkpoint: " + e.what());
     }
   }

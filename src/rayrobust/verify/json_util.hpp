@@ -1,7 +1,12 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
 
 namespace rayrobust::verify {
 
@@ -9,6 +14,28 @@ namespace rayrobust::verify {
 // them keep the exact bits).
 inline nlohmann::json json_number(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+}
+
+// A whole number read from a file into I exactly: a JSON integer within I's range, else
+// std::invalid_argument naming `what`. (nlohmann's get<I>() casts a floating-point value,
+// which truncates 2.5 to 2 and is undefined behaviour for 8.9e67, and wraps an integer
+// out of I's range.)
+template <class I>
+I whole(const nlohmann::json& v, std::string_view what) {
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (std::in_range<I>(u)) return static_cast<I>(u);
+  } else if (v.is_number_integer()) {
+    const auto i = v.get<std::int64_t>();
+    if (std::in_range<I>(i)) return static_cast<I>(i);
+  }
+  throw std::invalid_argument("\"" + std::string(what) +
+                              "\" is not a whole number in range: " + v.dump());
+}
+// The same for j[key], which must exist.
+template <class I>
+I whole_at(const nlohmann::json& j, const char* key) {
+  return whole<I>(j.at(key), key);
 }
 
 }  // namespace rayrobust::verify

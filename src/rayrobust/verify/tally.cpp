@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "oracle/verdict.hpp"
+#include "rayrobust/verify/json_util.hpp"
 
 namespace rayrobust::verify {
 
@@ -118,7 +119,7 @@ OutcomeCounts counts_from(const nlohmann::json& j) {
   OutcomeCounts c{};
   for (std::size_t i = 0; i < outcome_count; ++i) {
     const std::string key(outcome_names[i]);
-    c[i] = j.contains(key) || i < 7 ? j.at(key).get<std::uint64_t>() : 0;
+    c[i] = j.contains(key) || i < 7 ? whole<std::uint64_t>(j.at(key), key) : 0;
   }
   return c;
 }
@@ -130,7 +131,7 @@ nlohmann::json histogram_json(const std::map<int, std::uint64_t>& h) {
 }
 std::map<int, std::uint64_t> histogram_from(const nlohmann::json& j) {
   std::map<int, std::uint64_t> h;
-  for (const auto& e : j) h[e.at("bin").get<int>()] = e.at("count").get<std::uint64_t>();
+  for (const auto& e : j) h[whole_at<int>(e, "bin")] = whole_at<std::uint64_t>(e, "count");
   return h;
 }
 }  // namespace
@@ -173,23 +174,24 @@ Tally Tally::from_json(const nlohmann::json& j) {
   t.cls = j.at("class").get<std::string>();
   if (j.contains("policy")) t.policy = j.at("policy").get<std::string>();
   if (j.contains("param")) t.param = j.at("param").get<double>();
-  t.cases = j.at("cases").get<std::uint64_t>();
+  t.cases = whole_at<std::uint64_t>(j, "cases");
   t.outcomes = counts_from(j.at("outcomes"));
   for (const auto& b : j.at("margin_buckets"))
     t.by_bucket[bucket_from_key(b.at("bucket").get<std::string>())] = counts_from(b.at("outcomes"));
   t.ulp_histogram = histogram_from(j.at("ulp_histogram"));
-  t.ulp_max = j.at("ulp_max").get<std::uint64_t>();
+  t.ulp_max = whole_at<std::uint64_t>(j, "ulp_max");
   if (j.contains("strata"))
     for (const auto& s : j.at("strata"))
-      t.strata[s.at("stratum").get<int>()] = {counts_from(s.at("outcomes")),
-                                              histogram_from(s.at("ulp_histogram")),
-                                              s.at("ulp_max").get<std::uint64_t>()};
+      t.strata[whole_at<int>(s, "stratum")] = {counts_from(s.at("outcomes")),
+                                               histogram_from(s.at("ulp_histogram")),
+                                               whole_at<std::uint64_t>(s, "ulp_max")};
   if (j.contains("counters"))
-    t.counters = j.at("counters").get<std::map<std::string, std::uint64_t>>();
-  t.worst_limit = j.value("worst_limit", worst_kept);
+    for (const auto& [name, n] : j.at("counters").items())
+      t.counters[name] = whole<std::uint64_t>(n, name);
+  if (j.contains("worst_limit")) t.worst_limit = whole_at<std::size_t>(j, "worst_limit");
   for (const auto& w : j.at("worst"))
-    t.worst.push_back({w.at("rank").get<int>(), w.at("subkey").get<std::int64_t>(),
-                       w.at("index").get<std::uint64_t>(), w.at("case")});
+    t.worst.push_back({whole_at<int>(w, "rank"), whole_at<std::int64_t>(w, "subkey"),
+                       whole_at<std::uint64_t>(w, "index"), w.at("case")});
   return t;
 }
 

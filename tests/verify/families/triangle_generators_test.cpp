@@ -90,8 +90,8 @@ void expect_order_free(const char* scalar) {
     }
     for (std::size_t k = 0; k < n_kernels; ++k)
       for (std::size_t r = 1; r < 3; ++r) {
-        const std::string what = std::string(rk::triangle_variants[k].name) + ", " + scalar +
-                                 ", " + cls + ", " + names[r] + ": ";
+        const std::string what = std::string(rk::triangle_variants[k].name) + ", " + scalar + ", " +
+                                 cls + ", " + names[r] + ": ";
         expect_within_noise(counts[k][r].leak, what + "leaks");
         expect_within_noise(counts[k][r].false_hit, what + "false hits");
         expect_within_noise(counts[k][r].false_miss, what + "false misses");
@@ -99,7 +99,9 @@ void expect_order_free(const char* scalar) {
   }
 }
 
-TEST(TriangleGenerators, VertexOrderDoesNotMoveMeshCountsFloat) { expect_order_free<float>("float"); }
+TEST(TriangleGenerators, VertexOrderDoesNotMoveMeshCountsFloat) {
+  expect_order_free<float>("float");
+}
 TEST(TriangleGenerators, VertexOrderDoesNotMoveMeshCountsDouble) {
   expect_order_free<double>("double");
 }
