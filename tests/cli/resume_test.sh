@@ -19,13 +19,42 @@ stripped() {
 "$RR" run "${CAMPAIGN[@]}" -o "$WORK/whole" 2>"$WORK/whole.err" || fail "the uninterrupted run" "$(cat "$WORK/whole.err")"
 stripped "$WORK/whole/results.json" >"$WORK/whole.txt"
 
-# kill -9 at a point in time, then resume (itself killed once, at the second point, when
-# one is given), then resume to the end.
+# Waits until the run PID has written its checkpoint's campaign into DIR (or has ended):
+# kill points are counted from there, so that they fall inside the campaign however
+# slowly the machine (or a sanitizer build) starts it.
+await_checkpoint() {
+  local pid=$1 dir=$2
+  for _ in $(seq 1 600); do
+    [ -f "$dir/.checkpoint/campaign.json" ] && return 0
+    kill -0 "$pid" 2>/dev/null || return 0
+    sleep 0.1
+  done
+}
+
+# kill -9 at once: before the run has a checkpoint, --resume refuses and says there is
+# none; if the run got as far as writing one, the resume finishes it.
+dir="$WORK/killed_at_once"
+"$RR" run "${CAMPAIGN[@]}" --checkpoint-seconds 0 -o "$dir" 2>/dev/null &
+pid=$!
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+"$RR" run --resume "$dir" -q 2>"$dir.err"
+rc=$?
+if { [ "$rc" -eq 2 ] && grep -q "no checkpoint there" "$dir.err" && [ ! -e "$dir/results.json" ]; } ||
+  { [ "$rc" -eq 0 ] && stripped "$dir/results.json" | cmp -s - "$WORK/whole.txt"; }; then
+  pass "kill -9 at once: --resume refuses (no checkpoint yet) or finishes the same results"
+else
+  fail "kill -9 at once, then --resume" "exit status: $rc" "$(head -c 300 "$dir.err")"
+fi
+
+# kill -9 at a point in time after the checkpoint is there, then resume (itself killed
+# once, at the second point, when one is given), then resume to the end.
 for points in "0.2" "0.7" "1.5" "3" "1 0.5" "2 1"; do
   set -- $points
   dir="$WORK/killed_${1}_${2:-none}"
   "$RR" run "${CAMPAIGN[@]}" --checkpoint-seconds 0 -o "$dir" 2>/dev/null &
   pid=$!
+  await_checkpoint "$pid" "$dir"
   sleep "$1"
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
@@ -56,7 +85,8 @@ done
 dir="$WORK/sigint"
 "$RR" run "${CAMPAIGN[@]}" --checkpoint-seconds 0 -o "$dir" 2>"$WORK/sigint.err" &
 pid=$!
-sleep 1
+await_checkpoint "$pid" "$dir"
+sleep 0.5
 kill -INT "$pid"
 wait "$pid"
 rc=$?
@@ -86,7 +116,8 @@ refuse resume_with_flags '--cases cannot be given with it' run --resume "$WORK/w
 dir="$WORK/other"
 "$RR" run "${CAMPAIGN[@]}" --checkpoint-seconds 0 -o "$dir" 2>/dev/null &
 pid=$!
-sleep 0.7
+await_checkpoint "$pid" "$dir"
+sleep 0.2
 kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
 if [ -f "$dir/.checkpoint/campaign.json" ]; then
