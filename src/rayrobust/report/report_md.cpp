@@ -751,11 +751,7 @@ namespace {
 
 // A count of results.json: a JSON integer from 0 to 2^64-1 (a negative, a fraction or a
 // number past 2^64 is refused, not wrapped or rounded).
-bool is_count(const nlohmann::json& v) {
-  // A parsed file gives a non-negative integer as unsigned; one built in memory from an
-  // int is signed.
-  return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
-}
+bool is_count(const nlohmann::json& v) { return is_whole<std::uint64_t>(v); }
 
 std::uint64_t count_at(const nlohmann::json& j, const std::string& key, const std::string& where) {
   if (!j.contains(key) || !is_count(j[key]))

@@ -21,16 +21,17 @@ inline nlohmann::json json_number(double x) {
 // which truncates 2.5 to 2 and is undefined behaviour for 8.9e67, and wraps an integer
 // out of I's range.)
 template <class I>
+bool is_whole(const nlohmann::json& v) {
+  if (v.is_number_unsigned()) return std::in_range<I>(v.get<std::uint64_t>());
+  return v.is_number_integer() && std::in_range<I>(v.get<std::int64_t>());
+}
+template <class I>
 I whole(const nlohmann::json& v, std::string_view what) {
-  if (v.is_number_unsigned()) {
-    const auto u = v.get<std::uint64_t>();
-    if (std::in_range<I>(u)) return static_cast<I>(u);
-  } else if (v.is_number_integer()) {
-    const auto i = v.get<std::int64_t>();
-    if (std::in_range<I>(i)) return static_cast<I>(i);
-  }
-  throw std::invalid_argument("\"" + std::string(what) +
-                              "\" is not a whole number in range: " + v.dump());
+  if (!is_whole<I>(v))
+    throw std::invalid_argument("\"" + std::string(what) +
+                                "\" is not a whole number in range: " + v.dump());
+  return v.is_number_unsigned() ? static_cast<I>(v.get<std::uint64_t>())
+                                : static_cast<I>(v.get<std::int64_t>());
 }
 // The same for j[key], which must exist.
 template <class I>
