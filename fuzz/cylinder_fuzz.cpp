@@ -1,5 +1,6 @@
 // libFuzzer target for ray-cylinder: fuzz/fuzz_target.hpp decodes, runs, judges and checks;
-// this file gives only what is the family's own. Structured cases also move the radius.
+// this file gives only what is the family's own. Structured cases also move the radius
+// (PrimitiveFuzz's default: the scalar fields).
 #include "fuzz/fuzz_target.hpp"
 #include "oracle/cylinder_oracle_mp.hpp"
 #include "rayrobust/verify/families/cylinder.hpp"
@@ -7,10 +8,6 @@
 namespace rayrobust::fuzz {
 
 struct CylinderFuzz : PrimitiveFuzz<verify::CylinderSpec, CylinderFuzz> {
-  template <class T>
-  static void nudge_primitive(verify::CylinderCase<T>& c, Bytes& in, std::string_view&) {
-    nudge(c.cylinder.radius, in);
-  }
   static constexpr auto independent_oracle = &oracle::mp::judge_cylinder;
 };
 

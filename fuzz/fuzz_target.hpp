@@ -142,8 +142,14 @@ struct PrimitiveFuzz {
                           std::uint16_t index) {
     return Spec::template generate<T>(seed, std::string(cls), index);
   }
+  // Structured cases move the primitive's scalar fields (a radius, a plane's offset),
+  // in field order; a family that moves more or other fields gives its own.
   template <class T>
-  static void nudge_primitive(Case<T>&, Bytes&, std::string_view&) {}
+  static void nudge_primitive(Case<T>& c, Bytes& in, std::string_view&) {
+    Spec::fields(Spec::primitive(c), [&](const char*, auto& member) {
+      if constexpr (!requires { member.x; }) nudge(member, in);
+    });
+  }
   template <class S, class C>
   static void cross_check(const C& c, const nlohmann::json& case_json) {
     using geom::convert;  // and, by argument-dependent lookup, the primitive's

@@ -2,7 +2,7 @@
 // type, each judged with its semantics): fuzz/fuzz_target.hpp decodes, runs, judges and checks;
 // this file gives only what is the family's own.
 // Structured cases: bit 2 of the first byte picks the generating family (0 plane,
-// 1 line); they also move the offset.
+// 1 line); they also move the offset (PrimitiveFuzz's default: the scalar fields).
 #include "fuzz/fuzz_target.hpp"
 #include "oracle/plane_oracle_mp.hpp"
 #include "rayrobust/verify/families/plane.hpp"
@@ -23,10 +23,6 @@ struct PlaneFuzz : PrimitiveFuzz<verify::RayPlaneSpec, PlaneFuzz> {
                                        std::uint16_t index) {
     return (head & 4) ? verify::LinePlaneSpec::generate<T>(seed, cls, index)
                       : verify::RayPlaneSpec::generate<T>(seed, cls, index);
-  }
-  template <class T>
-  static void nudge_primitive(verify::PlaneCase<T>& c, Bytes& in, std::string_view&) {
-    nudge(c.plane.offset, in);
   }
   template <class S>
   static auto independent(const geom::Ray<double>& r, const geom::Plane<double>& p,

@@ -1,5 +1,6 @@
 // libFuzzer target for ray-sphere: fuzz/fuzz_target.hpp decodes, runs, judges and checks;
-// this file gives only what is the family's own. Structured cases also move the radius.
+// this file gives only what is the family's own. Structured cases also move the radius
+// (PrimitiveFuzz's default: the scalar fields).
 #include "fuzz/fuzz_target.hpp"
 #include "oracle/sphere_oracle_mp.hpp"
 #include "rayrobust/verify/families/sphere.hpp"
@@ -7,10 +8,6 @@
 namespace rayrobust::fuzz {
 
 struct SphereFuzz : PrimitiveFuzz<verify::SphereSpec, SphereFuzz> {
-  template <class T>
-  static void nudge_primitive(verify::SphereCase<T>& c, Bytes& in, std::string_view&) {
-    nudge(c.sphere.radius, in);
-  }
   static constexpr auto independent_oracle = &oracle::mp::judge_sphere;
 };
 

@@ -77,6 +77,13 @@ struct Case {
   int scale_log2 = 0, distance_log2 = 0, delta_log2 = 0;
 };
 
+// A surface's hit point (Surface::hit_point): the point, its error box (pbrt-v4's
+// Point3fi), the surface's normal there, and the normal at the unprojected o + t d.
+template <fp::Scalar T>
+struct HitPoint {
+  geom::Vec3<T> p, err, normal, param_normal;
+};
+
 // A hit point a secondary ray can leave from, with what it leaves along.
 template <fp::Scalar T>
 struct SpawnPoint {

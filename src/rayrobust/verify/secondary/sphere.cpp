@@ -99,9 +99,8 @@ Case<SphereSurface, T> SphereSurface::generate(std::uint64_t seed, std::uint64_t
 }
 
 template <class T>
-SphereSurface::HitPoint<T> SphereSurface::hit_point(const Case<SphereSurface, T>& c,
-                                                    const kernels::SphereHit<T>&,
-                                                    const Vec3<T>& p_param) {
+HitPoint<T> SphereSurface::hit_point(const Case<SphereSurface, T>& c, const kernels::SphereHit<T>&,
+                                     const Vec3<T>& p_param) {
   const auto rp = reproject(c.surface, p_param);
   return {rp.p, rp.err, (T(1) / c.surface.radius) * rp.p_local, unit(p_param - c.surface.centre)};
 }

@@ -52,11 +52,6 @@ struct SphereSurface {
                                      .bound_misses_surface = "bound_misses_sphere"};
 
   template <class T>
-  struct HitPoint {
-    geom::Vec3<T> p, err, normal, param_normal;
-  };
-
-  template <class T>
   static Case<SphereSurface, T> generate(std::uint64_t seed, std::uint64_t index);
   template <class T>
   static HitPoint<T> hit_point(const Case<SphereSurface, T>& c, const kernels::SphereHit<T>& h,

@@ -124,9 +124,8 @@ Case<TriangleSurface, T> TriangleSurface::generate(std::uint64_t seed, std::uint
 }
 
 template <class T>
-TriangleSurface::HitPoint<T> TriangleSurface::hit_point(const Case<TriangleSurface, T>& c,
-                                                        const kernels::TriangleHit<T>& h,
-                                                        const Vec3<T>&) {
+HitPoint<T> TriangleSurface::hit_point(const Case<TriangleSurface, T>& c,
+                                       const kernels::TriangleHit<T>& h, const Vec3<T>&) {
   const auto& [v0, v1, v2] = c.surface;
   const auto bp = policy::barycentric_point(v0, v1, v2, h.b0, h.b1, h.b2);
   const Vec3<T> n = unit(cross(v1 - v0, v2 - v0));

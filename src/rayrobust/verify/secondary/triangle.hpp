@@ -43,11 +43,6 @@ struct TriangleSurface {
                                      .bound_misses_surface = "bound_misses_plane"};
 
   template <class T>
-  struct HitPoint {
-    geom::Vec3<T> p, err, normal, param_normal;
-  };
-
-  template <class T>
   static Case<TriangleSurface, T> generate(std::uint64_t seed, std::uint64_t index);
   template <class T>
   static HitPoint<T> hit_point(const Case<TriangleSurface, T>& c, const kernels::TriangleHit<T>& h,
