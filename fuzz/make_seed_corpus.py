@@ -36,7 +36,7 @@ for double in (False, True):
     raw(f"raw_huge_{s}", double, [0.25, 0.25, -1e300 if double else -1e38, 0, 0, 1] + tri)
     raw(f"raw_shared_edge_{s}", double,
         [0.5, 0, -1, 0, 0, 1] + tri + [1, 0, 0, 0, 0, 0, 0.5, -1, 0.5], two=True)
-    for cls in range(7):
+    for cls in range(9):
         for index in (0, 1, 2):
             structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0))

@@ -19,6 +19,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "rayrobust/kernels/registry.hpp"
@@ -401,8 +402,19 @@ struct Patch {
   Ray<T> ray;
 };
 
-// A planar convex quad a c b d split along a b into A = (a, b, c) and B = (b, a, d); the
-// ray is aimed at a point of a b, rounded: on the edge or within ULPs of it.
+// Each triangle of a patch rotated by 0, 1 or 2 places (orientation kept), one draw per
+// triangle: no vertex position holds the shared edge or vertex more than another.
+template <class T>
+void rotate_vertex_order(Uniform& uniform, Patch<T>& patch) {
+  for (std::size_t k = 0; k < patch.count; ++k) {
+    auto& t = patch.triangles[k];
+    for (int turns = static_cast<int>(uniform(0, 3)); turns > 0; --turns) t = {t.v1, t.v2, t.v0};
+  }
+}
+
+// A planar convex quad a c b d split along a b into A = (a, b, c) and B = (b, a, d), each
+// then rotated; the ray is aimed at a point of a b, rounded: on the edge or within ULPs of
+// it.
 template <class T>
 Patch<T> shared_edge_patch(Uniform& uniform) {
   const Frame f = random_frame(uniform);
@@ -415,11 +427,13 @@ Patch<T> shared_edge_patch(Uniform& uniform) {
   const Vec3<T> a = on_plane<T>(center, f, -half, a_y), b = on_plane<T>(center, f, half, b_y);
   const Vec3<T> c = on_plane<T>(center, f, c_x, c_y), d = on_plane<T>(center, f, d_x, d_y);
   const T s = static_cast<T>(uniform(0.1, 0.9));
-  return {{{{a, b, c}, {b, a, d}}}, 2, ray_towards(a + s * (b - a), f, uniform(0.5, 8))};
+  Patch<T> patch{{{{a, b, c}, {b, a, d}}}, 2, ray_towards(a + s * (b - a), f, uniform(0.5, 8))};
+  rotate_vertex_order(uniform, patch);
+  return patch;
 }
 
 // A closed planar fan of 3 to 8 triangles around c (gaps below 180 degrees, so c is
-// interior); the ray is aimed at c, rounded.
+// interior), each then rotated; the ray is aimed at c, rounded.
 template <class T>
 Patch<T> shared_vertex_patch(Uniform& uniform) {
   const Frame f = random_frame(uniform);
@@ -436,6 +450,7 @@ Patch<T> shared_vertex_patch(Uniform& uniform) {
   const Vec3<T> c = on_plane<T>(center, f, 0, 0);
   Patch<T> patch{{}, n, ray_towards(c, f, uniform(0.5, 8))};
   for (std::size_t k = 0; k < n; ++k) patch.triangles[k] = {c, ring[k], ring[(k + 1) % n]};
+  rotate_vertex_order(uniform, patch);
   return patch;
 }
 
@@ -647,9 +662,76 @@ struct Witness {
   Triangle<T> tri;
 };
 
+// The shared edge of SharedEdge listed opposite v0 in both triangles.
 template <class T>
-std::array<Witness<T>, 4> witnesses() {
+struct SharedEdgeOppositeV0 : SharedEdge<T> {
+  Triangle<T> first_rotated{this->c, this->a, this->b}, second_rotated{this->d, this->b, this->a};
+};
+
+// A small triangle, 2^-10 wide: its determinant with a unit direction is 2^-20, below the
+// published EPSILON 1e-6, and the ray hits its interior at t = 1.
+template <class T>
+struct SmallTriangle {
+  static constexpr T s = T(1) / 1024;
+  Triangle<T> tri{vec<T>(0, 0, 0), vec<T>(s, 0, 0), vec<T>(0, s, 0)};
+  Ray<T> ray{vec<T>(s / 4, s / 4, 1), vec<T>(0, 0, -1)};
+};
+
+// A triangle of legs a with a^2 subnormal and 1/a^2 beyond T's range (float a = 2^-65,
+// double 2^-515): for the axis ray through b = (1/2, 1/4, 1/4) Cramer's rule gives
+// det = a^2, b1 = b2 = (a^2 / 4) / a^2 = 1/4 and t = a^2 (1 / a^2) = inf.
+template <class T>
+struct SubnormalDeterminant {
+  static constexpr int exponent = std::is_same_v<T, float> ? -65 : -515;
+  T a = std::ldexp(T(1), exponent);
+  Triangle<T> tri{vec<T>(0, 0, 0), Vec3<T>{a, 0, 0}, Vec3<T>{0, a, 0}};
+  Ray<T> ray{Vec3<T>{a / 4, a / 4, 1}, vec<T>(0, 0, -1)};
+};
+
+TYPED_TEST(TriangleKernelTest, WoopStrictEdgeV0LeaksOnlyWhereTheSharedEdgeIsOppositeV0) {
+  using T = TypeParam;
+  const SharedEdgeOppositeV0<T> mesh;
+  EXPECT_TRUE(misses(wrong::woop_strict_edge_v0(mesh.ray, mesh.first_rotated)));
+  EXPECT_TRUE(misses(wrong::woop_strict_edge_v0(mesh.ray, mesh.second_rotated)));
+  EXPECT_TRUE(woop_watertight(mesh.ray, mesh.first_rotated).hit);
+  // Listed as the old generators listed it, the same mesh does not leak.
+  EXPECT_TRUE(wrong::woop_strict_edge_v0(mesh.ray, mesh.first).hit);
+  EXPECT_TRUE(wrong::woop_strict_edge_v0(mesh.ray, mesh.second).hit);
+}
+
+TYPED_TEST(TriangleKernelTest, MollerTrumboreDetEpsilonMissesASmallTriangle) {
+  using T = TypeParam;
+  const SmallTriangle<T> small;
+  EXPECT_TRUE(misses(wrong::moller_trumbore_det_epsilon(small.ray, small.tri)));
+  EXPECT_TRUE(hits_at(moller_trumbore(small.ray, small.tri), T(1), {T(0.5), T(0.25), T(0.25)}, 0));
+}
+
+TYPED_TEST(TriangleKernelTest, MollerTrumboreReciprocalTHitsAtInfinity) {
+  using T = TypeParam;
+  const SubnormalDeterminant<T> c;
+  const TriangleHit<T> wrong_hit = wrong::moller_trumbore_reciprocal_t(c.ray, c.tri);
+  EXPECT_TRUE(wrong_hit.hit && std::isinf(wrong_hit.t)) << describe(wrong_hit);
+  EXPECT_TRUE(misses(moller_trumbore(c.ray, c.tri)));  // 1/det overflows b1: no hit at all
+}
+
+// Triangles of size s with s^4 below T's subnormals and s^3 normal (float 2^-40, double
+// 2^-300): the kernels whose products stay cubic hit them (woop_watertight's degenerate
+// test once squared the area's length, a fourth power, and missed them).
+TYPED_TEST(TriangleKernelTest, CubicKernelsHitTrianglesWhoseAreaSquaredUnderflows) {
+  using T = TypeParam;
+  const T s = std::ldexp(T(1), std::is_same_v<T, float> ? -40 : -300);
+  const Triangle<T> tri{vec<T>(0, 0, 0), Vec3<T>{4 * s, 0, 0}, Vec3<T>{0, 4 * s, 0}};
+  const Ray<T> ray{Vec3<T>{s, 2 * s, 3 * s}, Vec3<T>{0, 0, -s}};
+  EXPECT_TRUE(hits_at(woop_watertight(ray, tri), T(3), {T(0.25), T(0.25), T(0.5)}, two_ulps));
+  EXPECT_TRUE(hits_at(moller_trumbore(ray, tri), T(3), {T(0.25), T(0.25), T(0.5)}, two_ulps));
+}
+
+template <class T>
+std::array<Witness<T>, 7> witnesses() {
   const SharedEdge<T> mesh;
+  const SharedEdgeOppositeV0<T> rotated;
+  const SmallTriangle<T> small;
+  const SubnormalDeterminant<T> subnormal;
   return {{
       {"triangle.wrong.buss_sign_error", {vec<T>(1, 2, 3), vec<T>(0, 0, -1)}, axis_triangle<T>},
       {"triangle.wrong.buss_no_parallel_check",
@@ -659,6 +741,9 @@ std::array<Witness<T>, 4> witnesses() {
        {vec<T>(1, 2, 3), vec<T>(0, 0, 1)},
        axis_triangle<T>},
       {"triangle.wrong.woop_strict_edge", mesh.ray, mesh.first},
+      {"triangle.wrong.woop_strict_edge_v0", rotated.ray, rotated.first_rotated},
+      {"triangle.wrong.moller_trumbore_det_epsilon", small.ray, small.tri},
+      {"triangle.wrong.moller_trumbore_reciprocal_t", subnormal.ray, subnormal.tri},
   }};
 }
 

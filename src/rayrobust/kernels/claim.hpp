@@ -85,15 +85,31 @@ inline constexpr Claim plane_point{
     "a hit's t is within a factor of 2 of the exact t on generic, parallel_plane and "
     "far_origin cases with |margin| >= 2^-10",
     wrong_root, "generic,parallel_plane,far_origin", -10};
-// Convex polyhedron kernels: rays in, or near, the plane of a face (parallel_plane) are
-// decided as well as any other once their margin (which includes the sine of the angle
-// between the ray and each deciding face, oracle/convex_verdict.hpp) is 2^-10 or more;
-// an exactly parallel face with the origin off its plane must impose nothing or reject
-// the whole line, never divide by zero.
+// Rays in, or near, the plane of a face (parallel_plane) are decided as well as any
+// other once their margin is 2^-10 or more: the margin includes the sine of the angle
+// between the ray and the deciding plane (a triangle's, oracle/verdict.hpp; each face of
+// a convex polyhedron, oracle/convex_verdict.hpp). An exactly parallel face with the
+// origin off its plane must impose nothing or reject the whole line, never divide by
+// zero. Triangle kernels claim it too: a threshold on the determinant that does not scale
+// with the triangle (Moller-Trumbore's published EPSILON) breaks it.
 inline constexpr Claim parallel_decisions{
     "parallel_decisions",
     "no false hit or false miss on parallel_plane cases with |margin| >= 2^-10",
     false_hit | false_miss, "parallel_plane", -10};
+// Triangle kernels: decisions do not depend on the scene's scale while every product
+// the kernel forms stays normal. wide_scale scales generic cases by 2^-k .. 2^k, k chosen
+// so that cubes of the scale (determinants, t's numerators) stay normal in the scalar
+// (verify/families/triangle_generators.cpp: float 36, double 335); extreme_scale goes
+// past that, into the range where products underflow to zero and a false miss is every
+// kernel's honest answer (there only finite_output is claimed). A threshold that does
+// not scale with the triangle (an absolute epsilon on the determinant) breaks it; so does
+// a fourth power of the scale (the squared length of a normal, a Gram determinant), which
+// is why buss (whose barycentric vectors divide by a Gram determinant) does not claim it.
+inline constexpr Claim scaled_decisions{
+    "scaled_decisions",
+    "no false hit or false miss on wide_scale cases (every product normal) with |margin| >= "
+    "2^-10",
+    false_hit | false_miss, "wide_scale", -10};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

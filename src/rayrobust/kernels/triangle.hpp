@@ -136,18 +136,24 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // contraction (the kernels' floating-point model): fused, a*b - c*d is
 // fma(a, b, -fl(c d)), not antisymmetric, and the FMA build's woop_watertight@fma leaks
 // on shared edges in float (measured; README, "Comparing with the FMA build").
-// `strict_last_edge` exists only for the deliberately wrong variant woop_strict_edge.
+// `strict_edge` (the index i of one edge function e_i, tested with <= 0 instead of < 0)
+// exists only for the deliberately wrong variants woop_strict_edge and
+// woop_strict_edge_v0.
 //
 // Bounds: with an edge tolerance the sign test becomes e_i / det >= -edge for all i
 // (the barycentric form; watertightness is kept, since it only accepts more); t > 0 is
 // tested without dividing, as before, and t > t_min on the t returned.
-template <class T, bool strict_last_edge = false>
+template <class T, int strict_edge = -1>
 constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
                                          const Bounds<T>& bounds = {}) {
   using geom::Vec3;
-  // Degenerate triangles have no interior and are rejected (pbrt-v4 does the same).
+  // Degenerate triangles have no interior and are rejected. pbrt-v4 tests the squared
+  // length of the cross product, a fourth power of the triangle's size, which underflows
+  // to zero for triangles that are not degenerate (float: sizes below about 2^-32,
+  // double 2^-256; measured on wide_scale); the cross product itself, a square, is zero
+  // only where that test would be zero for a reason other than underflow.
   const auto area = cross(tri.v2 - tri.v0, tri.v1 - tri.v0);
-  if (dot(area, area) == T(0)) return {};
+  if (area.x == T(0) && area.y == T(0) && area.z == T(0)) return {};
 
   // Translate to the ray origin; permute so that z is the largest direction component.
   const std::size_t kz = geom::max_dimension(ray.direction);
@@ -176,8 +182,8 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   }
 
   // Inside iff no two edge functions have opposite signs (zero is on the edge).
-  const bool e2_outside_low = strict_last_edge ? e2 <= T(0) : e2 < T(0);
-  const bool e2_outside_high = strict_last_edge ? e2 >= T(0) : e2 > T(0);
+  const auto below = [](int i, T e) { return i == strict_edge ? e <= T(0) : e < T(0); };
+  const auto above = [](int i, T e) { return i == strict_edge ? e >= T(0) : e > T(0); };
   const T det = e0 + e1 + e2;
   if (bounds.edge > T(0)) {
     if (det == T(0)) return {};
@@ -185,7 +191,8 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
     const T s = det < T(0) ? T(-1) : T(1);
     if (!(s * e0 >= low && s * e1 >= low && s * e2 >= low)) return {};
   } else {
-    if ((e0 < T(0) || e1 < T(0) || e2_outside_low) && (e0 > T(0) || e1 > T(0) || e2_outside_high))
+    if ((below(0, e0) || below(1, e1) || below(2, e2)) &&
+        (above(0, e0) || above(1, e1) || above(2, e2)))
       return {};
     if (det == T(0)) return {};  // the ray lies in the triangle's plane
   }
@@ -205,11 +212,17 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   return finite_or_miss(TriangleHit<T>{true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});
 }
 
-// Claims, checked by property tests, fuzz targets and every campaign.
-inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_decisions};
-inline constexpr Claim moller_trumbore_claims[] = {claims::finite_output,
-                                                   claims::generic_decisions};
+// Claims, checked by property tests, fuzz targets and every campaign. buss does not
+// claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
+// which over- and underflows within wide_scale (measured: false hits and false misses at
+// margins up to 1, in both scalars).
+inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_decisions,
+                                        claims::parallel_decisions};
+inline constexpr Claim moller_trumbore_claims[] = {claims::finite_output, claims::generic_decisions,
+                                                   claims::parallel_decisions,
+                                                   claims::scaled_decisions};
 inline constexpr Claim woop_watertight_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                   claims::watertight};
+                                                   claims::parallel_decisions,
+                                                   claims::scaled_decisions, claims::watertight};
 
 }  // namespace rayrobust::kernels

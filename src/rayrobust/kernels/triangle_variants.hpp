@@ -29,6 +29,20 @@ inline constexpr TriangleVariant triangle_wrong_variants[] = {
     {"triangle.wrong.woop_strict_edge", RAYROBUST_PLAIN(wrong::woop_strict_edge),
      woop_watertight_claims, "triangle.woop_watertight",
      "strict <= 0 instead of < 0 on the edge opposite v2", "watertight"},
+    {"triangle.wrong.woop_strict_edge_v0", RAYROBUST_PLAIN(wrong::woop_strict_edge_v0),
+     woop_watertight_claims, "triangle.woop_watertight",
+     "strict <= 0 instead of < 0 on the edge opposite v0, where no shared edge sat before the "
+     "vertex order was drawn",
+     "watertight"},
+    {"triangle.wrong.moller_trumbore_det_epsilon",
+     RAYROBUST_PLAIN(wrong::moller_trumbore_det_epsilon), moller_trumbore_claims,
+     "triangle.moller_trumbore", "the published absolute epsilon 1e-6 on the determinant",
+     "scaled_decisions"},
+    {"triangle.wrong.moller_trumbore_reciprocal_t",
+     RAYROBUST_PLAIN(wrong::moller_trumbore_reciprocal_t), moller_trumbore_claims,
+     "triangle.moller_trumbore",
+     "t times 1/det with no finite test: a subnormal determinant gives a hit at t = inf",
+     "finite_output"},
 };
 
 }  // namespace rayrobust::kernels

@@ -50,7 +50,60 @@ constexpr TriangleHit<T> moller_trumbore_no_t_check(const geom::Ray<T>& ray,
 // through that edge is rejected by both triangles that share it.
 template <class T>
 constexpr TriangleHit<T> woop_strict_edge(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
-  return woop_watertight<T, /*strict_last_edge=*/true>(ray, tri);
+  return woop_watertight<T, /*strict_edge=*/2>(ray, tri);
+}
+
+// The same strict test on the edge opposite v0 (v1 v2). A generator that always lists a
+// shared edge as (v0, v1), and a fan's shared vertex as v0, never puts a shared edge
+// there, so the defect could not leak (issue 11's fourth kind: a verdict that depends
+// on the generator's vertex order); with the order drawn uniformly it leaks where both
+// triangles list the shared edge opposite their v0.
+template <class T>
+constexpr TriangleHit<T> woop_strict_edge_v0(const geom::Ray<T>& ray,
+                                             const geom::Triangle<T>& tri) {
+  return woop_watertight<T, /*strict_edge=*/0>(ray, tri);
+}
+
+// Moller-Trumbore with the parallel test of the published code (JGT 1997: `if (det >
+// -EPSILON && det < EPSILON) return 0`, EPSILON = 0.000001): an absolute threshold on a
+// determinant that scales as |u| times the triangle's size squared rejects small or
+// nearly parallel triangles that are well conditioned (issue 11's second kind). It
+// doubles the false misses of parallel_plane, but there at margins below 2^-10 only
+// (measured: parallel_decisions holds); wide_scale's small triangles break
+// scaled_decisions.
+template <class T>
+constexpr TriangleHit<T> moller_trumbore_det_epsilon(const geom::Ray<T>& ray,
+                                                     const geom::Triangle<T>& tri) {
+  const auto e1 = tri.v1 - tri.v0;
+  const auto e2 = tri.v2 - tri.v0;
+  const auto pvec = cross(ray.direction, e2);
+  const T det = dot(e1, pvec);
+  if (det > T(-0.000001) && det < T(0.000001)) return {};
+  return moller_trumbore(ray, tri);
+}
+
+// Barycentrics by division, t by the reciprocal, and no finite test on the result: a
+// determinant below 1 / max (float: 2^-128, reached by triangles scaled by about
+// 2^-43 .. 2^-50) overflows 1/det to infinity while the barycentrics stay finite, and
+// the hit is reported at t = inf (issue 11's third kind: inputs the generators never
+// drew).
+template <class T>
+constexpr TriangleHit<T> moller_trumbore_reciprocal_t(const geom::Ray<T>& ray,
+                                                      const geom::Triangle<T>& tri) {
+  const auto e1 = tri.v1 - tri.v0;
+  const auto e2 = tri.v2 - tri.v0;
+  const auto pvec = cross(ray.direction, e2);
+  const T det = dot(e1, pvec);
+  if (det == T(0)) return {};
+  const auto tvec = ray.origin - tri.v0;
+  const T b1 = dot(tvec, pvec) / det;
+  if (!(b1 >= T(0) && b1 <= T(1))) return {};
+  const auto qvec = cross(tvec, e1);
+  const T b2 = dot(ray.direction, qvec) / det;
+  if (!(b2 >= T(0) && b1 + b2 <= T(1))) return {};
+  const T t = dot(e2, qvec) * (T(1) / det);
+  if (!(t > T(0))) return {};
+  return {true, t, T(1) - b1 - b2, b1, b2};
 }
 
 }  // namespace rayrobust::kernels::wrong

@@ -54,6 +54,8 @@ inline constexpr std::string_view triangle_classes[] = {
     "far_origin",      // a generic case translated by 10^1 .. 10^8 times its size (strata)
     "shared_edge",     // two triangles sharing an edge, the ray at or near it
     "shared_vertex",   // a closed fan of 3 to 8 triangles, the ray at or near its centre
+    "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
+    "wide_scale",      // generic cases scaled by 2^-k .. 2^k, every product normal in T
 };
 
 bool is_triangle_class(std::string_view name);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -298,7 +299,44 @@ Blueprint shared_vertex(CounterRng& rng) {
   return bp;
 }
 
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
+// A generic case with every vertex, the origin and the direction scaled by one
+// sample::extreme_exponent (t unchanged): determinants, cubes of the scale, reach the
+// subnormal range and overflow, as do the edge functions' squares. Draws: generic's,
+// then extreme_exponent's.
+template <fp::Scalar T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  const int e = sample::extreme_exponent<T>(rng).exponent;
+  bp.ray = sample::ldexp(bp.ray, e);
+  auto& t = bp.triangles[0];
+  t = {sample::ldexp(t.v0, e), sample::ldexp(t.v1, e), sample::ldexp(t.v2, e)};
+  return bp;
+}
+
+// The largest exponent k for which a generic case scaled by 2^-k .. 2^k keeps every
+// product the kernels form normal in T: determinants and t's numerators are cubes of the
+// scale (edge functions squares), times at most about 2^16 for the spread of a generic
+// case's coordinates, so 3 k + 16 stays within T's exponent range (float: 36, double:
+// 335).
+template <fp::Scalar T>
+constexpr int normal_cube_exponent = (-std::numeric_limits<T>::min_exponent - 16) / 3;
+
+// A generic case scaled by 2^e, e uniform in +-normal_cube_exponent<T> (t unchanged):
+// the range over which a kernel's decisions can be claimed (extreme_scale reaches past
+// it, where underflow to zero is the honest answer of every kernel).
+template <fp::Scalar T>
+Blueprint wide_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  const int k = normal_cube_exponent<T>;
+  const int e = static_cast<int>(rng.integer(-k, k));
+  bp.ray = sample::ldexp(bp.ray, e);
+  auto& t = bp.triangles[0];
+  t = {sample::ldexp(t.v0, e), sample::ldexp(t.v1, e), sample::ldexp(t.v2, e)};
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
     {"generic", sample::any_index<generic>},
     {"near_edge", sample::any_index<near_edge>},
     {"near_vertex", sample::any_index<near_vertex>},
@@ -306,8 +344,10 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"far_origin", far_origin},
     {"shared_edge", sample::any_index<shared_edge>},
     {"shared_vertex", sample::any_index<shared_vertex>},
+    {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"wide_scale", sample::any_index<wide_scale<T>>},
 }};
-static_assert(sample::lists_classes(class_generators, triangle_classes),
+static_assert(sample::lists_classes(class_generators<float>, triangle_classes),
               "the generators table must list the spec's classes, in order");
 
 }  // namespace
@@ -337,7 +377,8 @@ void relabel(std::uint64_t seed, std::string_view cls, std::uint64_t index, Blue
 template <fp::Scalar T>
 TriangleCase<T> TriangleSpec::generate(std::uint64_t seed, std::string_view cls,
                                        std::uint64_t index) {
-  Blueprint bp = sample::generate_class(class_generators, "triangle", seed, "triangle", cls, index);
+  Blueprint bp =
+      sample::generate_class(class_generators<T>, "triangle", seed, "triangle", cls, index);
   relabel(seed, cls, index, bp);
   TriangleCase<T> out;
   out.ray = geom::convert<T>(bp.ray);
