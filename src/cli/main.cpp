@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -410,6 +412,59 @@ int cmd_replay(const std::string& file, const std::string& family_name, std::uin
   return 0;
 }
 
+struct HistogramArgs {
+  std::string families = "*", classes = "*", scalar = "double";
+  std::uint64_t seed = verify::default_seed, cases = 10000, bin = 4;
+};
+
+// The bin of width w holding binary exponent k: [w floor(k / w), w floor(k / w) + w - 1].
+int bin_start(int k, int w) { return (k >= 0 ? k / w : -((-k + w - 1) / w)) * w; }
+
+// What the generators draw, per family over the selected classes: exact t and direction
+// lengths by binary exponent, in bins of `bin` exponents.
+int cmd_histogram(const HistogramArgs& a) {
+  if (a.scalar != "float" && a.scalar != "double")
+    throw UsageError("--scalar must be float or double");
+  std::vector<std::string> family_list;
+  for (const auto* f : verify::families()) family_list.emplace_back(f->name());
+  const auto chosen = verify::select_names("--family", a.families, family_list);
+  std::vector<std::string> all_classes;
+  for (const auto* f : verify::families())
+    for (const auto c : f->classes())
+      if (c != "secondary" &&
+          std::find(all_classes.begin(), all_classes.end(), c) == all_classes.end())
+        all_classes.emplace_back(c);
+  const auto classes = verify::select_names("--classes", a.classes, all_classes);
+  const int w = static_cast<int>(a.bin);
+  for (const auto& name : chosen) {
+    const auto* family = verify::find_family(name);
+    verify::CaseHistograms h;
+    std::string used;
+    for (const auto& cls : classes) {
+      if (!family->has_class(cls)) continue;
+      h.merge(family->case_histograms(a.seed, a.scalar, cls, a.cases));
+      used += (used.empty() ? "" : ", ") + cls;
+    }
+    std::cout << "family " << name << " (" << a.scalar << ", seed " << a.seed << ", " << a.cases
+              << " cases per class: " << (used.empty() ? "no selected class" : used) << ")\n";
+    if (used.empty()) continue;
+    std::map<int, std::pair<std::uint64_t, std::uint64_t>> rows;
+    for (const auto& [k, n] : h.t_log2) rows[bin_start(k, w)].first += n;
+    for (const auto& [k, n] : h.direction_log2) rows[bin_start(k, w)].second += n;
+    std::cout << "  binary exponent      exact t   |direction|\n";
+    for (const auto& [k, n] : rows) {
+      std::ostringstream label;
+      label << k;
+      if (w > 1) label << " .. " << k + w - 1;
+      std::cout << "  " << std::left << std::setw(16) << label.str() << std::right << std::setw(12)
+                << n.first << std::setw(14) << n.second << "\n";
+    }
+    std::cout << "  cases " << h.cases << ", with an exact t ahead " << h.with_t
+              << ", zero or non-finite directions " << h.zero_directions << "\n";
+  }
+  return 0;
+}
+
 // A whole number from `low` to `high` in decimal digits, checked on the text before
 // CLI11 converts it: CLI11 2.1 reads "-1" into an unsigned option as 2^64-1, saturates
 // 10^20 to 2^64-1, and takes "" as 0.
@@ -523,6 +578,26 @@ CLI::App* add_replay(CLI::App& app, ReplayArgs& replay) {
   return cmd;
 }
 
+CLI::App* add_histogram(CLI::App& app, HistogramArgs& h) {
+  auto* cmd = app.add_subcommand(
+      "histogram", "what the generators draw: exact t and direction lengths, by binary exponent");
+  cmd->add_option("--family", h.families, "comma-separated globs of family names")
+      ->capture_default_str();
+  cmd->add_option("--classes", h.classes, "comma-separated globs of class names")
+      ->capture_default_str();
+  cmd->add_option("--cases", h.cases, "cases per class")
+      ->capture_default_str()
+      ->check(whole_number(1, max_cases));
+  cmd->add_option("--seed", h.seed, "campaign seed")
+      ->capture_default_str()
+      ->check(whole_number(0, any_uint64));
+  cmd->add_option("--scalar", h.scalar, "float or double")->capture_default_str();
+  cmd->add_option("--bin", h.bin, "binary exponents per row")
+      ->capture_default_str()
+      ->check(whole_number(1, 64));
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -538,6 +613,8 @@ int main(int argc, char** argv) {
   auto* report_cmd = add_report(app, report);
   auto* recommend_cmd = add_recommend(app, recommend);
   auto* replay_cmd = add_replay(app, replay);
+  HistogramArgs histogram;
+  auto* histogram_cmd = add_histogram(app, histogram);
 
   try {
     app.parse(argc, argv);
@@ -564,6 +641,7 @@ int main(int argc, char** argv) {
     if (report_cmd->parsed()) return cmd_report(report.dir, !report.no_plots, report.python);
     if (recommend_cmd->parsed())
       return cmd_recommend(recommend.dir, recommend.kernel, recommend.scale);
+    if (histogram_cmd->parsed()) return cmd_histogram(histogram);
     if (replay_cmd->parsed())
       return cmd_replay(replay.file, replay.family, replay.seed, replay.cls, replay.index,
                         replay.scalar);

@@ -486,5 +486,35 @@ else
   pass "# SKIP the FMA twins are not offered here: $(tail -n 1 "$WORK/list.out")"
 fi
 
+# ---------------------------------------------------------------------------------
+# histogram: what the generators draw, the same on every run
+run_rr hist1 histogram --family triangle --classes generic --cases 400 --bin 8
+cp "$WORK/hist1.out" "$WORK/hist1.first"
+run_rr hist2 histogram --family triangle --classes generic --cases 400 --bin 8
+if [ "$rc" -eq 0 ] && grep -q '^family triangle (double, seed 1, 400 cases per class: generic)' \
+  "$WORK/hist1.first" && grep -q '^  cases 400, with an exact t ahead [0-9]' "$WORK/hist1.first" &&
+  cmp -s "$WORK/hist1.first" "$WORK/hist2.out"; then
+  pass "histogram prints a family's draws, identically on every run"
+else
+  fail "histogram prints a family's draws, identically on every run" "exit status: $rc" \
+    "stdout: $(head -c 400 "$WORK/hist1.first" | tr '\n' '~')"
+fi
+# Exact t reaches far below 1/8 and far above 8 (directions 2^-40 .. 2^40 times the aim).
+if "$PY" -c '
+import re, sys
+rows = [tuple(map(int, m.groups())) for m in
+        (re.match(r"\s+(-?\d+) \.\. -?\d+\s+(\d+)\s+(\d+)$", l) for l in open(sys.argv[1])) if m]
+t_exponents = [k for k, t, d in rows if t > 0]
+assert min(t_exponents) <= -24 and max(t_exponents) >= 24, rows
+' "$WORK/hist1.first"; then
+  pass "histogram: generic triangle cases have exact t below 2^-24 and above 2^24"
+else
+  fail "histogram: generic triangle cases have exact t below 2^-24 and above 2^24" \
+    "stdout: $(head -c 600 "$WORK/hist1.first" | tr '\n' '~')"
+fi
+expect_usage_error "histogram of an unknown family" histogram --family nosuch
+expect_usage_error "histogram with --bin 0" histogram --bin 0
+expect_usage_error "histogram with --scalar half" histogram --scalar half
+
 echo "# $checks checks, $failures failed"
 [ "$failures" -eq 0 ]

@@ -706,6 +706,15 @@ TYPED_TEST(TriangleKernelTest, MollerTrumboreDetEpsilonMissesASmallTriangle) {
   EXPECT_TRUE(hits_at(moller_trumbore(small.ray, small.tri), T(1), {T(0.5), T(0.25), T(0.25)}, 0));
 }
 
+TYPED_TEST(TriangleKernelTest, MollerTrumboreBakedTminMissesANearHit) {
+  using T = TypeParam;
+  // The interior point of axis_triangle at t = 2^-16 (a direction 2^16 times the distance).
+  const Ray<T> ray{vec<T>(1, 2, 3), vec<T>(0, 0, -196608)};
+  const T t = std::ldexp(T(1), -16);
+  EXPECT_TRUE(misses(wrong::moller_trumbore_baked_tmin(ray, axis_triangle<T>)));
+  EXPECT_TRUE(hits_at(moller_trumbore(ray, axis_triangle<T>), t, {T(0.25), T(0.25), T(0.5)}, 0));
+}
+
 TYPED_TEST(TriangleKernelTest, MollerTrumboreReciprocalTHitsAtInfinity) {
   using T = TypeParam;
   const SubnormalDeterminant<T> c;
@@ -727,7 +736,7 @@ TYPED_TEST(TriangleKernelTest, CubicKernelsHitTrianglesWhoseAreaSquaredUnderflow
 }
 
 template <class T>
-std::array<Witness<T>, 7> witnesses() {
+std::array<Witness<T>, 8> witnesses() {
   const SharedEdge<T> mesh;
   const SharedEdgeOppositeV0<T> rotated;
   const SmallTriangle<T> small;
@@ -744,6 +753,9 @@ std::array<Witness<T>, 7> witnesses() {
       {"triangle.wrong.woop_strict_edge_v0", rotated.ray, rotated.first_rotated},
       {"triangle.wrong.moller_trumbore_det_epsilon", small.ray, small.tri},
       {"triangle.wrong.moller_trumbore_reciprocal_t", subnormal.ray, subnormal.tri},
+      {"triangle.wrong.moller_trumbore_baked_tmin",
+       {vec<T>(1, 2, 3), vec<T>(0, 0, -196608)},
+       axis_triangle<T>},
   }};
 }
 

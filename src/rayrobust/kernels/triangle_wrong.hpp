@@ -82,6 +82,18 @@ constexpr TriangleHit<T> moller_trumbore_det_epsilon(const geom::Ray<T>& ray,
   return moller_trumbore(ray, tri);
 }
 
+// Moller-Trumbore with a t_min baked in (`t > 1e-4`, as renderers write it to stop
+// self-intersection): a hit nearer than 1e-4 in units of the direction's length is lost,
+// however well conditioned. Generators whose directions were never longer than 8 times the
+// distance to the primitive (t >= 1/8) could not see it (issue 11's third kind).
+template <class T>
+constexpr TriangleHit<T> moller_trumbore_baked_tmin(const geom::Ray<T>& ray,
+                                                    const geom::Triangle<T>& tri) {
+  const auto hit = moller_trumbore(ray, tri);
+  if (!(hit.t > T(0.0001))) return {};
+  return hit;
+}
+
 // Barycentrics by division, t by the reciprocal, and no finite test on the result: a
 // determinant below 1 / max (float: 2^-128, reached by triangles scaled by about
 // 2^-43 .. 2^-50) overflows 1/det to infinity while the barycentrics stay finite, and

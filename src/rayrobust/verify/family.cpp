@@ -23,6 +23,14 @@ std::span<const Family* const> make_families(std::tuple<S...>*) {
 
 }  // namespace
 
+void CaseHistograms::merge(const CaseHistograms& o) {
+  cases += o.cases;
+  with_t += o.with_t;
+  zero_directions += o.zero_directions;
+  for (const auto& [k, n] : o.t_log2) t_log2[k] += n;
+  for (const auto& [k, n] : o.direction_log2) direction_log2[k] += n;
+}
+
 bool Family::has_class(std::string_view cls) const {
   const auto c = classes();
   return std::find(c.begin(), c.end(), cls) != c.end();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <span>
@@ -35,6 +36,15 @@ struct UnitResult {
   std::vector<double> kernel_seconds;
 };
 
+// What the generator draws for one class: binary exponents (floor(log2 x)) of the exact
+// t where the exact answer has a point ahead (t > 0), and of the direction's length (its
+// largest component, which is within a factor sqrt(3) of it).
+struct CaseHistograms {
+  std::uint64_t cases = 0, with_t = 0, zero_directions = 0;
+  std::map<int, std::uint64_t> t_log2, direction_log2;
+  void merge(const CaseHistograms& o);
+};
+
 class Family {
  public:
   virtual ~Family() = default;
@@ -62,6 +72,10 @@ class Family {
                                    const std::string& scalar) const = 0;
   // Every variant on one case beside the exact answer; throws CaseFormatError.
   virtual void replay(const nlohmann::json& case_file, std::ostream& out) const = 0;
+
+  // Histograms of cases [0, cases) of a generated class (not `secondary`) in `scalar`.
+  virtual CaseHistograms case_histograms(std::uint64_t seed, const std::string& scalar,
+                                         const std::string& cls, std::uint64_t cases) const = 0;
 
   // The names of the secondary class's tally counters, by role; null for a family
   // without the class.

@@ -4,7 +4,9 @@
 // spec's variants come from fma::twins (fma/fma_twins.hpp).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ostream>
 #include <variant>
 #include <vector>
@@ -85,6 +87,12 @@ class FamilyImpl final : public Family {
     return Spec::case_to_json(Spec::template generate<double>(seed, cls, index), o);
   }
 
+  CaseHistograms case_histograms(std::uint64_t seed, const std::string& scalar,
+                                 const std::string& cls, std::uint64_t cases) const override {
+    return scalar == "float" ? histograms<float>(seed, cls, cases)
+                             : histograms<double>(seed, cls, cases);
+  }
+
   const secondary::Counters* secondary_counters() const override {
     if constexpr (has_secondary) {
       return &Spec::Surface::counters;
@@ -137,6 +145,30 @@ class FamilyImpl final : public Family {
             {"replay", "rayrobust replay --family " + std::string(Spec::name) + " --seed " +
                            std::to_string(o.seed) + " --class " + o.cls + " --index " +
                            std::to_string(o.index) + " --scalar " + fp::scalar_name<T>}};
+  }
+
+  template <class T>
+  static CaseHistograms histograms(std::uint64_t seed, const std::string& cls,
+                                   std::uint64_t cases) {
+    CaseHistograms h;
+    for (std::uint64_t i = 0; i < cases; ++i) {
+      const auto c = Spec::template generate<T>(seed, cls, i);
+      ++h.cases;
+      const auto& d = c.ray.direction;
+      const T longest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+      if (longest > T(0) && std::isfinite(longest)) {
+        ++h.direction_log2[std::ilogb(longest)];
+      } else {
+        ++h.zero_directions;
+      }
+      const auto truth = Spec::judge(c, false);
+      const double t = truth.template t<T>();
+      if (truth.input_finite && std::isfinite(t) && t > 0) {
+        ++h.with_t;
+        ++h.t_log2[std::ilogb(t)];
+      }
+    }
+    return h;
   }
 
   template <class T>

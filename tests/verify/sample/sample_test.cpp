@@ -103,12 +103,32 @@ RC_GTEST_PROP(Sample, RandomFrameIsOrthonormalAndRightHanded, ()) {
   RC_ASSERT(std::abs(dot(p, f[2]) - 0.5) <= 1e-14);
 }
 
-RC_GTEST_PROP(Sample, SpeedIsAPowerOfTwoFromAnEighthToEight, ()) {
+RC_GTEST_PROP(Sample, SpeedIsAPowerOfTwoWithinTheWidestExponent, ()) {
   auto rng = any_rng();
   const double s = rs::speed(rng);
   int e = 0;
   RC_ASSERT(std::frexp(s, &e) == 0.5);
-  RC_ASSERT(s >= 0.125 && s <= 8);
+  RC_ASSERT(s >= std::ldexp(1.0, -rs::widest_speed_exponent) &&
+            s <= std::ldexp(1.0, rs::widest_speed_exponent));
+}
+
+// Three speeds in four are 2^-3 .. 2^3; one in four is 2^-40 .. 2^40, of which 74 of 81
+// exponents lie outside [-3, 3]: a share of 0.25 * 74 / 81 = 0.228 beyond, within 5
+// standard deviations (0.033 over 4000 draws).
+TEST(Sample, OneSpeedInFourIsDrawnFromTheWideRange) {
+  constexpr int draws = 4000;
+  int beyond = 0, smallest = 0, largest = 0;
+  for (int i = 0; i < draws; ++i) {
+    rv::CounterRng rng(1, "sample_test/speed", "", static_cast<std::uint64_t>(i));
+    int e = 0;
+    std::frexp(rs::speed(rng), &e);
+    beyond += (e - 1 < -3 || e - 1 > 3);
+    smallest = std::min(smallest, e - 1);
+    largest = std::max(largest, e - 1);
+  }
+  EXPECT_NEAR(double(beyond) / draws, 0.25 * 74 / 81, 0.033);
+  EXPECT_LE(smallest, -35);
+  EXPECT_GE(largest, 35);
 }
 
 // An axis symmetry permutes the axes and flips signs, exactly: lengths, and dot products
@@ -158,8 +178,8 @@ TEST(Sample, FirstDrawsOfSeedOneArePinned) {
   EXPECT_EQ(p, (V{-0x1.951dab9ab41c1p-2, -0x1.82dcb9492dce4p-1, -0x1.0b4e0e6666ba6p-1}));
   EXPECT_EQ(k, 0x1.4p-9);
   EXPECT_EQ(sym(V{1, 2, 3}), (V{-2, 1, 3}));
-  EXPECT_EQ(s, 8.0);
-  EXPECT_EQ(after, 10487025195207029074ull);
+  EXPECT_EQ(s, 2.0);  // one chance, then one integer (issue 11: speeds up to 2^+-40)
+  EXPECT_EQ(after, 13906419101399725261ull);
 }
 
 // towards: the direction aim - origin times one speed; towards_or_away then reverses it

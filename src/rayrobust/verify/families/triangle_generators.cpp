@@ -314,12 +314,15 @@ Blueprint extreme_scale(CounterRng& rng) {
 }
 
 // The largest exponent k for which a generic case scaled by 2^-k .. 2^k keeps every
-// product the kernels form normal in T: determinants and t's numerators are cubes of the
-// scale (edge functions squares), times at most about 2^16 for the spread of a generic
-// case's coordinates, so 3 k + 16 stays within T's exponent range (float: 36, double:
-// 335).
+// product the kernels form normal in T: determinants and t's numerators are a direction
+// times two edges (cubes of the scale; edge functions are squares), and a generic case's
+// coordinates spread over about 2^16 and its direction's length over 2^+-40
+// (sample::speed), so 3 k + 16 + 40 stays within T's exponent range (float: 23, double:
+// 321).
 template <fp::Scalar T>
-constexpr int normal_cube_exponent = (-std::numeric_limits<T>::min_exponent - 16) / 3;
+constexpr int normal_cube_exponent = (-std::numeric_limits<T>::min_exponent - 16 -
+                                      sample::widest_speed_exponent) /
+                                     3;
 
 // A generic case scaled by 2^e, e uniform in +-normal_cube_exponent<T> (t unchanged):
 // the range over which a kernel's decisions can be claimed (extreme_scale reaches past

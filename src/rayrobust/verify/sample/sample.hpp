@@ -82,10 +82,18 @@ inline V in_frame(const std::array<V, 3>& f, double a, double b, double c) {
   return a * f[0] + b * f[1] + c * f[2];
 }
 
-// A direction's length: 2^k, k uniform in [-3, 3], so kernels meet directions that are
-// not of unit length, exactly scaled. Draws: one integer.
+// The widest |k| of a direction's length 2^k (speed).
+inline constexpr int widest_speed_exponent = 40;
+
+// A direction's length: 2^k, exactly scaled, so kernels meet directions that are not of
+// unit length, as renderers pass them (transformed rays, unnormalised light vectors): k
+// uniform in [-3, 3] three times in four, else in [-40, 40], so that a ray aimed at a
+// primitive a few sizes away meets it at an exact t from about 2^-40 to 2^40 (a t_min
+// baked into a kernel then shows as false misses at full margin). Draws: one chance,
+// then one integer.
 inline double speed(CounterRng& rng) {
-  return std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3)));
+  const int widest = rng.chance(0.25) ? widest_speed_exponent : 3;
+  return std::ldexp(1.0, static_cast<int>(rng.integer(-widest, widest)));
 }
 
 // A ray from `origin` towards `aim`, its direction aim - origin times a speed. Draws: one
