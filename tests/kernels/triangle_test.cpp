@@ -702,7 +702,7 @@ TYPED_TEST(TriangleKernelTest, WoopStrictEdgeV0LeaksOnlyWhereTheSharedEdgeIsOppo
 TYPED_TEST(TriangleKernelTest, MollerTrumboreDetEpsilonMissesASmallTriangle) {
   using T = TypeParam;
   const SmallTriangle<T> small;
-  EXPECT_TRUE(misses(wrong::moller_trumbore_det_epsilon(small.ray, small.tri)));
+  EXPECT_TRUE(misses(moller_trumbore<T, MollerTrumboreDefect::det_epsilon>(small.ray, small.tri)));
   EXPECT_TRUE(hits_at(moller_trumbore(small.ray, small.tri), T(1), {T(0.5), T(0.25), T(0.25)}, 0));
 }
 
@@ -711,14 +711,15 @@ TYPED_TEST(TriangleKernelTest, MollerTrumboreBakedTminMissesANearHit) {
   // The interior point of axis_triangle at t = 2^-16 (a direction 2^16 times the distance).
   const Ray<T> ray{vec<T>(1, 2, 3), vec<T>(0, 0, -196608)};
   const T t = std::ldexp(T(1), -16);
-  EXPECT_TRUE(misses(wrong::moller_trumbore_baked_tmin(ray, axis_triangle<T>)));
+  EXPECT_TRUE(misses(moller_trumbore<T, MollerTrumboreDefect::baked_tmin>(ray, axis_triangle<T>)));
   EXPECT_TRUE(hits_at(moller_trumbore(ray, axis_triangle<T>), t, {T(0.25), T(0.25), T(0.5)}, 0));
 }
 
 TYPED_TEST(TriangleKernelTest, MollerTrumboreReciprocalTHitsAtInfinity) {
   using T = TypeParam;
   const SubnormalDeterminant<T> c;
-  const TriangleHit<T> wrong_hit = wrong::moller_trumbore_reciprocal_t(c.ray, c.tri);
+  const TriangleHit<T> wrong_hit =
+      moller_trumbore<T, MollerTrumboreDefect::reciprocal_t>(c.ray, c.tri);
   EXPECT_TRUE(wrong_hit.hit && std::isinf(wrong_hit.t)) << describe(wrong_hit);
   EXPECT_TRUE(misses(moller_trumbore(c.ray, c.tri)));  // 1/det overflows b1: no hit at all
 }

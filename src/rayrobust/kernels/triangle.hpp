@@ -22,6 +22,7 @@
 // origin, and near-parallel rays amplify the rounding of the plane hit.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "rayrobust/fp/fp.hpp"
@@ -96,25 +97,63 @@ constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& 
 // ---------------------------------------------------------------------------
 // Moller-Trumbore: Cramer's rule on o + t d = v0 + b1 e1 + b2 e2, with the
 // determinant as a scalar triple product; no plane equation is stored.
-template <class T>
+
+// Single defects the deliberately wrong variants switch on (triangle_wrong.hpp says what
+// each breaks); `none` is the kernel, bit for bit.
+enum class MollerTrumboreDefect {
+  none,
+  // The published parallel test (JGT 1997: `if (det > -EPSILON && det < EPSILON) return 0`,
+  // EPSILON = 0.000001): an absolute threshold on a determinant that scales as |u| times
+  // the triangle's size squared rejects small triangles, and tiny directions, that are well
+  // conditioned. It doubles the false misses of parallel_plane, but there at margins below
+  // 2^-10 only (parallel_decisions holds for it); it breaks scaled_decisions (wide_scale's
+  // small triangles) and generic_decisions (directions of length 2^-40). Issue 11's second
+  // kind of escape.
+  det_epsilon,
+  // A t_min baked in (`t > 1e-4`, as renderers write it against self-intersection): a hit
+  // nearer than 1e-4 in units of the direction's length is lost, however well conditioned.
+  // Generators whose directions were never longer than 8 times the distance aimed over
+  // (every exact t >= 1/16) could not see it; it breaks generic_decisions. Issue 11's third
+  // kind (regions the generators never reached).
+  baked_tmin,
+  // Barycentrics by division, t by the reciprocal, and no finite test on the result: a
+  // determinant below 1 / max (float: 2^-128, reached by triangles scaled by about 2^-43 ..
+  // 2^-50, extreme_scale) overflows 1/det to infinity while the barycentrics stay finite,
+  // and the hit is reported at t = inf; it breaks finite_output. Issue 11's third kind.
+  reciprocal_t,
+};
+
+template <class T, MollerTrumboreDefect defect = MollerTrumboreDefect::none>
 constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
                                          const Bounds<T>& bounds = {}) {
+  using enum MollerTrumboreDefect;
   const T low = -bounds.edge, high = T(1) + bounds.edge;
   const auto e1 = tri.v1 - tri.v0;
   const auto e2 = tri.v2 - tri.v0;
   const auto pvec = cross(ray.direction, e2);
   const T det = dot(e1, pvec);
-  if (det == T(0)) return {};  // ray parallel to the plane (or a degenerate triangle)
+  if constexpr (defect == det_epsilon) {
+    if (det > T(-0.000001) && det < T(0.000001)) return {};
+  } else {
+    if (det == T(0)) return {};  // ray parallel to the plane (or a degenerate triangle)
+  }
   const T inv_det = T(1) / det;
+  // b * inv_det, or b / det for the defect that divides.
+  const auto scaled = [&](T b) { return defect == reciprocal_t ? b / det : b * inv_det; };
   const auto tvec = ray.origin - tri.v0;
-  const T b1 = dot(tvec, pvec) * inv_det;
+  const T b1 = scaled(dot(tvec, pvec));
   if (!(b1 >= low && b1 <= high)) return {};
   const auto qvec = cross(tvec, e1);
-  const T b2 = dot(ray.direction, qvec) * inv_det;
+  const T b2 = scaled(dot(ray.direction, qvec));
   if (!(b2 >= low && b1 + b2 <= high)) return {};
   const T t = dot(e2, qvec) * inv_det;
-  if (!(t > bounds.t_min)) return {};
-  return finite_or_miss(TriangleHit<T>{true, t, T(1) - b1 - b2, b1, b2});
+  if (!(t > (defect == baked_tmin ? std::max(bounds.t_min, T(0.0001)) : bounds.t_min))) return {};
+  const TriangleHit<T> hit{true, t, T(1) - b1 - b2, b1, b2};
+  if constexpr (defect == reciprocal_t) {
+    return hit;
+  } else {
+    return finite_or_miss(hit);
+  }
 }
 
 // ---------------------------------------------------------------------------
