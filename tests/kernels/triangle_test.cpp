@@ -623,7 +623,8 @@ TEST(TriangleRegistry, EveryVariantHasBothKernelsAndClaims) {
         EXPECT_TRUE(claim_names.insert(claim.name).second) << "duplicate claim " << claim.name;
         EXPECT_FALSE(claim.statement.empty());
         EXPECT_FALSE(claim.classes.empty());
-        EXPECT_NE(claim.forbidden, 0u);
+        EXPECT_TRUE(claim.forbidden != 0 || !claim.counter.empty())
+            << claim.name << " forbids nothing and names no counter";
       }
       EXPECT_TRUE(claim_names.count(claims::finite_output.name))
           << "every kernel promises finite output";
@@ -715,6 +716,40 @@ TYPED_TEST(TriangleKernelTest, MollerTrumboreBakedTminMissesANearHit) {
   EXPECT_TRUE(hits_at(moller_trumbore(ray, axis_triangle<T>), t, {T(0.25), T(0.25), T(0.5)}, 0));
 }
 
+// The derived t error bound (t_accuracy): finite and a few tens of ULPs on a
+// well-conditioned case, covering the kernel's error there; none for a ray in the plane
+// (D = 0) or a degenerate triangle.
+TYPED_TEST(TriangleKernelTest, MollerTrumboreTErrorBoundCoversItsError) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(0, 0, 3), tilted_direction<T>};
+  const TriangleHit<T> hit = moller_trumbore(ray, tilted_triangle<T>);
+  ASSERT_TRUE(hit.hit);
+  const std::uint64_t bound = moller_trumbore_t_error_ulps(ray, tilted_triangle<T>, 2.0);
+  EXPECT_GE(bound, 35u);  // 2 (8 + 7 + 2) + 1 at condition 1: never below
+  EXPECT_LE(bound, 200u);
+  EXPECT_LE(fp::ulp_distance(hit.t, T(2)), bound);
+  const Ray<T> in_plane{vec<T>(-1, 1, 0), vec<T>(1, 0, 0)};
+  EXPECT_EQ(moller_trumbore_t_error_ulps(in_plane, axis_triangle<T>, 1.0), UINT64_MAX);
+  const Triangle<T> flat{vec<T>(0, 0, 0), vec<T>(1, 1, 1), vec<T>(2, 2, 2)};
+  EXPECT_EQ(moller_trumbore_t_error_ulps(ray, flat, 1.0), UINT64_MAX);
+}
+
+// t off by a relative 1e-12 in double: about 4500 ULPs, past the bound of a
+// well-conditioned case; in float 1e-6 is 8.4 ULPs, within every bound (at least 35).
+TYPED_TEST(TriangleKernelTest, MollerTrumboreTScaledIsPastTheBoundInDoubleOnly) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(1, 2, 3), vec<T>(0, 0, -1)};
+  const auto wrong_hit = moller_trumbore<T, MollerTrumboreDefect::t_scaled>(ray, axis_triangle<T>);
+  ASSERT_TRUE(wrong_hit.hit);
+  const std::uint64_t bound = moller_trumbore_t_error_ulps(ray, axis_triangle<T>, 3.0);
+  if constexpr (std::is_same_v<T, double>) {
+    EXPECT_GT(fp::ulp_distance(wrong_hit.t, T(3)), bound);
+  } else {
+    EXPECT_LE(fp::ulp_distance(wrong_hit.t, T(3)), bound);
+  }
+  EXPECT_TRUE(hits_at(moller_trumbore(ray, axis_triangle<T>), T(3), {T(0.25), T(0.25), T(0.5)}, 0));
+}
+
 TYPED_TEST(TriangleKernelTest, MollerTrumboreReciprocalTHitsAtInfinity) {
   using T = TypeParam;
   const SubnormalDeterminant<T> c;
@@ -737,7 +772,7 @@ TYPED_TEST(TriangleKernelTest, CubicKernelsHitTrianglesWhoseAreaSquaredUnderflow
 }
 
 template <class T>
-std::array<Witness<T>, 8> witnesses() {
+std::array<Witness<T>, 9> witnesses() {
   const SharedEdge<T> mesh;
   const SharedEdgeOppositeV0<T> rotated;
   const SmallTriangle<T> small;
@@ -754,6 +789,9 @@ std::array<Witness<T>, 8> witnesses() {
       {"triangle.wrong.woop_strict_edge_v0", rotated.ray, rotated.first_rotated},
       {"triangle.wrong.moller_trumbore_det_epsilon", small.ray, small.tri},
       {"triangle.wrong.moller_trumbore_reciprocal_t", subnormal.ray, subnormal.tri},
+      {"triangle.wrong.moller_trumbore_t_scaled",
+       {vec<T>(1, 2, 3), vec<T>(0, 0, -1)},
+       axis_triangle<T>},
       {"triangle.wrong.moller_trumbore_baked_tmin",
        {vec<T>(1, 2, 3), vec<T>(0, 0, -196608)},
        axis_triangle<T>},
@@ -774,7 +812,9 @@ TYPED_TEST(TriangleKernelTest, EveryWrongVariantDisagreesWithItsImitationOnAWitn
     ASSERT_NE(imitated, nullptr);
     const TriangleHit<T> wrong_answer = v.kernel<T>()(witness->ray, witness->tri);
     const TriangleHit<T> right_answer = imitated->kernel<T>()(witness->ray, witness->tri);
-    EXPECT_NE(wrong_answer.hit, right_answer.hit)
+    // A different decision, or (for an accuracy defect) the same hit at another t.
+    EXPECT_TRUE(wrong_answer.hit != right_answer.hit ||
+                (wrong_answer.hit && wrong_answer.t != right_answer.t))
         << describe(witness->ray, witness->tri) << ": " << describe(wrong_answer) << " vs "
         << describe(right_answer);
   }

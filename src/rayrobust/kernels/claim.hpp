@@ -26,6 +26,11 @@ struct Claim {
   // (that family's class only), or "*" for every class.
   std::string_view classes;
   int min_margin_log2 = INT_MIN;  // INT_MIN: at every margin, exact boundary included
+  // An accuracy claim (forbidden = 0) names the tally counters it is checked on instead of
+  // outcomes: `<counter>.checked`, the correct hits the kernel's derived error bound was
+  // evaluated on (covered classes, |margin| at least min_margin_log2), and
+  // `<counter>.exceeded`, those whose error passed it.
+  std::string_view counter{};
 };
 
 namespace claims {
@@ -110,6 +115,20 @@ inline constexpr Claim scaled_decisions{
     "no false hit or false miss on wide_scale cases (every product normal) with |margin| >= "
     "2^-10",
     false_hit | false_miss, "wide_scale", -10};
+// Accuracy: a correct hit's t within the kernel's own error bound, derived from an error
+// analysis of the kernel and evaluated per case from its condition (for moller_trumbore:
+// kernels/triangle.hpp, moller_trumbore_t_error_ulps), not fitted to observed errors.
+// Checked where the standard model of floating point holds, i.e. not on extreme_scale
+// (products underflow there), at |margin| >= 2^-10.
+inline constexpr Claim t_accuracy{
+    "t_accuracy",
+    "a correct hit's t error is within the kernel's derived bound (ULPs, per case) on every "
+    "class but extreme_scale, |margin| >= 2^-10",
+    0,
+    "generic,near_edge,near_vertex,parallel_plane,far_origin,shared_edge,shared_vertex,"
+    "wide_scale",
+    -10,
+    "t_accuracy"};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

@@ -24,6 +24,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/ray.hpp"
@@ -121,6 +123,12 @@ enum class MollerTrumboreDefect {
   // 2^-50, extreme_scale) overflows 1/det to infinity while the barycentrics stay finite,
   // and the hit is reported at t = inf; it breaks finite_output. Issue 11's third kind.
   reciprocal_t,
+  // t multiplied by 1 + 1e-6 (float) or 1 + 1e-12 (double): decisions right, t off (a
+  // kernel that returns t from a second, less accurate formula). Issue 11's first kind
+  // (accuracy-only defects); it breaks t_accuracy in double, where 1e-12 is about 4500
+  // ULPs, beyond the bound of every well-conditioned case. In float 1e-6 is 8.4 ULPs, within
+  // the worst-case bound of every case (at least 35 ULPs): no derived bound can see it.
+  t_scaled,
 };
 
 template <class T, MollerTrumboreDefect defect = MollerTrumboreDefect::none>
@@ -146,7 +154,8 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   const auto qvec = cross(tvec, e1);
   const T b2 = scaled(dot(ray.direction, qvec));
   if (!(b2 >= low && b1 + b2 <= high)) return {};
-  const T t = dot(e2, qvec) * inv_det;
+  T t = dot(e2, qvec) * inv_det;
+  if constexpr (defect == t_scaled) t = t * T(std::is_same_v<T, float> ? 1 + 1e-6 : 1 + 1e-12);
   if (!(t > (defect == baked_tmin ? std::max(bounds.t_min, T(0.0001)) : bounds.t_min))) return {};
   const TriangleHit<T> hit{true, t, T(1) - b1 - b2, b1, b2};
   if constexpr (defect == reciprocal_t) {
@@ -154,6 +163,57 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   } else {
     return finite_or_miss(hit);
   }
+}
+
+// moller_trumbore's t error, derived (the claim t_accuracy): a bound in ULPs of T on the
+// distance between the kernel's t and the exact t correctly rounded, for one case, or
+// UINT64_MAX where none follows. Standard model of T (u = 2^-p, no underflow or overflow:
+// the claim leaves extreme_scale out), after Higham, "Accuracy and Stability of Numerical
+// Algorithms", ch. 3, and pbrt-v4's gamma(n) = n u / (1 - n u):
+//   t = N / D with N = e2 . ((o - v0) x e1) and D = e1 . (d x e2), e1 = v1 - v0, e2 = v2 - v0.
+//   Each of the six monomials of N, written over the exact differences, picks up at most
+//   8 roundings: one in each of its three differences, the product and the subtraction of
+//   the cross product, the product and two additions of the dot product. So
+//   |N' - N| <= gamma(8) S_N, S_N the sum of the monomials' absolute values; D has an
+//   exact d, so |D' - D| <= gamma(7) S_D. t' = N' * fl(1 / D') has two roundings more:
+//     |t' / t - 1| <= (1 + gamma(8) S_N / |N|) (1 + u)^2 / (1 - gamma(7) S_D / |D|) - 1 = rel,
+//   when gamma(7) S_D < |D| (else the determinant's sign itself is uncertain: no bound).
+//   In ULPs: a relative error rel is at most 2 rel / u steps of T (the lower binade's ULP is
+//   at least |t| u / 2), plus one for the exact t's rounding.
+// S_N, S_D and D are evaluated in double: the differences and products there carry their
+// own roundings (at most 8 per monomial, gamma_d(8)), so S is taken up and |D| down by
+// them; |N| = |t| |D| with t_exact the exact t rounded to T (relative error 2u).
+template <class T>
+std::uint64_t moller_trumbore_t_error_ulps(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                           double t_exact) {
+  using std::abs;
+  using V = geom::Vec3<double>;
+  const auto wide = [](const geom::Vec3<T>& v) { return V{double(v.x), double(v.y), double(v.z)}; };
+  const V e1 = wide(tri.v1) - wide(tri.v0), e2 = wide(tri.v2) - wide(tri.v0);
+  const V s = wide(ray.origin) - wide(tri.v0), d = wide(ray.direction);
+  // The triple product a . (b x c), and the sum of its monomials' absolute values.
+  const auto triple = [](const V& a, const V& b, const V& c, double& sum) {
+    const V ab{abs(a.x), abs(a.y), abs(a.z)}, bb{abs(b.x), abs(b.y), abs(b.z)},
+        cb{abs(c.x), abs(c.y), abs(c.z)};
+    sum =
+        dot(ab, V{bb.y * cb.z + bb.z * cb.y, bb.z * cb.x + bb.x * cb.z, bb.x * cb.y + bb.y * cb.x});
+    return dot(a, cross(b, c));
+  };
+  const double ud = 0x1p-53, gd8 = 8 * ud / (1 - 8 * ud);
+  double s_n = 0, s_d = 0;
+  (void)triple(e2, s, e1, s_n);
+  const double det = triple(e1, d, e2, s_d);
+  s_n *= 1 + gd8;
+  s_d *= 1 + gd8;
+  const double abs_d = abs(det) - gd8 * s_d;
+  const double u = std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53;
+  const auto gamma = [u](int n) { return n * u / (1 - n * u); };
+  const double abs_n = abs(t_exact) * (1 - 4 * u) * abs_d;
+  if (!(abs_d > 0) || !(abs_n > 0) || !(gamma(7) * s_d < abs_d)) return UINT64_MAX;
+  const double rel =
+      (1 + gamma(8) * s_n / abs_n) * (1 + u) * (1 + u) / (1 - gamma(7) * s_d / abs_d) - 1;
+  const double ulps = std::ceil(2 * rel / u * (1 + 0x1p-40)) + 1;
+  return ulps < 0x1p62 ? static_cast<std::uint64_t>(ulps) : UINT64_MAX;
 }
 
 // ---------------------------------------------------------------------------
@@ -251,7 +311,11 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   return finite_or_miss(TriangleHit<T>{true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});
 }
 
-// Claims, checked by property tests, fuzz targets and every campaign. buss does not
+// Claims, checked by property tests, fuzz targets and every campaign. Only
+// moller_trumbore claims t_accuracy so far: the bounds of buss (whose plane offset
+// n . v0 - n . o cancels by the origin's distance from the coordinate origin, not from
+// the triangle) and of woop_watertight (sheared coordinates, the exact fallback) are not
+// derived yet. buss does not
 // claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
 // which over- and underflows within wide_scale (measured: false hits and false misses at
 // margins up to 1, in both scalars).
@@ -259,7 +323,7 @@ inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_d
                                         claims::parallel_decisions};
 inline constexpr Claim moller_trumbore_claims[] = {claims::finite_output, claims::generic_decisions,
                                                    claims::parallel_decisions,
-                                                   claims::scaled_decisions};
+                                                   claims::scaled_decisions, claims::t_accuracy};
 inline constexpr Claim woop_watertight_claims[] = {claims::finite_output, claims::generic_decisions,
                                                    claims::parallel_decisions,
                                                    claims::scaled_decisions, claims::watertight};

@@ -262,6 +262,27 @@ void count_outcomes(const Tally& t, const kernels::Claim& claim, ClaimResult& r)
   }
 }
 
+// An accuracy claim's tried and broken counts from a tally's counters (Claim::counter),
+// and the first kept worst case past the bound as its counterexample.
+void count_accuracy(const Tally& t, const kernels::Claim& claim, ClaimResult& r) {
+  const std::string key(claim.counter);
+  const auto count = [&](const std::string& name) {
+    const auto it = t.counters.find(key + name);
+    return it == t.counters.end() ? std::uint64_t(0) : it->second;
+  };
+  r.tried += count(".checked");
+  r.broken += count(".exceeded");
+  if (!r.broken || !r.counterexample.is_null()) return;
+  for (const auto& w : t.worst) {
+    const auto bound = w.record.find(key + "_bound");
+    if (bound != w.record.end() &&
+        w.record.at("ulp_error").get<std::uint64_t>() > bound->get<std::uint64_t>()) {
+      r.counterexample = w.record;
+      return;
+    }
+  }
+}
+
 bool forbidden_outcome(const nlohmann::json& record, unsigned forbidden) {
   const auto outcome = record.at("outcome").get<std::string>();
   for (std::size_t o = 0; o < outcome_count; ++o)
@@ -292,6 +313,10 @@ void kernel_claims(const std::vector<Tally>& tallies, const std::vector<std::str
               !claim_covers_class(claim.classes, t.cls, v->family()))
             continue;
           any = true;
+          if (!claim.counter.empty()) {
+            count_accuracy(t, claim, r);
+            continue;
+          }
           count_outcomes(t, claim, r);
           if (!r.broken || !r.counterexample.is_null()) continue;
           for (const auto& w : t.worst) {

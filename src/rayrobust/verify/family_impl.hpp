@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <ostream>
+#include <span>
 #include <variant>
 #include <vector>
 
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/outcome.hpp"
@@ -171,6 +174,43 @@ class FamilyImpl final : public Family {
     return h;
   }
 
+  static constexpr std::uint64_t no_bound = UINT64_MAX;
+  // Added to the worst-case subkey (t error >> 1, below 2^63) of a hit past its bound:
+  // the sum stays within int64 for errors below 2^62 ULPs.
+  static constexpr std::int64_t accuracy_first = std::int64_t(1) << 61;
+
+  // The variant's accuracy claim (kernels::Claim::counter) that covers class `cls`, if
+  // the spec can check one.
+  static const kernels::Claim* accuracy_claim(std::span<const kernels::Claim> claims,
+                                              const std::string& cls) {
+    if constexpr (requires { Spec::checks_t_accuracy; }) {
+      for (const auto& c : claims)
+        if (!c.counter.empty() && claim_covers_class(c.classes, cls, Spec::name)) return &c;
+    }
+    return nullptr;
+  }
+
+  // Counts a correct hit at the claim's margin against the kernel's derived t error bound
+  // (Spec::t_error_bound: ULPs, or no_bound where none follows) in the tally's counters;
+  // the bound, or no_bound when none was checked.
+  template <class T, class Variant, class Case, class Truth, class Answer>
+  static std::uint64_t check_accuracy(const kernels::Claim& claim, const Variant& v, const Case& c,
+                                      const Truth& truth, const Answer& a, const CaseResult& res,
+                                      Tally& tally) {
+    if constexpr (requires { Spec::t_error_bound(v, c, truth, a); }) {
+      if (res.outcome != Outcome::correct_hit || truth.margin_bucket < claim.min_margin_log2)
+        return no_bound;
+      const std::uint64_t bound = Spec::t_error_bound(v, c, truth, a);
+      if (bound == no_bound) return no_bound;
+      const std::string key(claim.counter);
+      ++tally.counters[key + ".checked"];
+      if (res.ulp_error > bound) ++tally.counters[key + ".exceeded"];
+      return bound;
+    } else {
+      return no_bound;
+    }
+  }
+
   template <class T>
   static Tally new_tally(const std::string& name, const std::string& cls) {
     Tally tally;
@@ -204,18 +244,27 @@ class FamilyImpl final : public Family {
       r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
 
       auto tally = new_tally<T>(name, cls);
+      const kernels::Claim* accuracy = accuracy_claim(v->claims, cls);
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Spec::classify(truths[i], answers[i]);
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
+        const std::uint64_t bound =
+            accuracy ? check_accuracy<T>(*accuracy, *v, cases[i], truths[i], answers[i], res, tally)
+                     : no_bound;
         const int rank = severity_rank(res.outcome);
         if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
-        const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1)
+        // Hits past their accuracy bound come first among the t errors, so the claim's
+        // counterexample is kept.
+        const bool past_bound = bound != no_bound && res.ulp_error > bound;
+        const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1) +
+                                                    (past_bound ? accuracy_first : 0)
                                               : static_cast<std::int64_t>(truths[i].margin_bucket);
         const CaseOrigin o{seed, cls, begin + i};
         tally.offer(rank, subkey, o.index, [&] {
           auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o);
           j["outcome"] = to_string(res.outcome);
           j["ulp_error"] = res.ulp_error;
+          if (bound != no_bound) j[std::string(accuracy->counter) + "_bound"] = bound;
           j["kernel"] = name;
           return j;
         });
