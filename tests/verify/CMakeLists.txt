@@ -12,3 +12,4 @@ rayrobust_add_test(sample_test SOURCES sample/sample_test.cpp LIBS rayrobust_ver
 rayrobust_add_test(claim_check_test SOURCES claim_check_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(ulp_maps_test SOURCES ulp_maps_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(triangle_generators_test SOURCES families/triangle_generators_test.cpp LIBS rayrobust_verify)
+rayrobust_add_test(convex_generators_test SOURCES families/convex_generators_test.cpp LIBS rayrobust_verify)
