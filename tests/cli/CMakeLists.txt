@@ -2,8 +2,10 @@
 # (usage errors, nothing half-written, determinism, replay, report).
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:rayrobust>
                                ${CMAKE_CURRENT_BINARY_DIR}/work)
-# 40 s here; about 200 s under the asan preset alone, more beside the other CLI tests.
-set_tests_properties(cli PROPERTIES TIMEOUT 600)
+# About 70 s in the default build; under the asan preset it passed 600 s on a loaded
+# machine once the triangle family had its two scaled classes (oracle in double at extreme
+# exponents) and directions 2^-40 .. 2^40. A time limit, not a bound of any check.
+set_tests_properties(cli PROPERTIES TIMEOUT 1500)
 # The bad-input corpus (issue 10): flags, case files and results files that must be
 # refused with a message naming the problem, concurrent runs into one -o, output that is
 # whole or absent.
