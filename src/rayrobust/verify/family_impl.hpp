@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <ostream>
-#include <span>
 #include <variant>
 #include <vector>
 
@@ -175,41 +174,50 @@ class FamilyImpl final : public Family {
   }
 
   static constexpr std::uint64_t no_bound = UINT64_MAX;
-  // Added to the worst-case subkey (t error >> 1, below 2^63) of a hit past its bound:
-  // the sum stays within int64 for errors below 2^62 ULPs.
+  // Added to the worst-case subkey (t error >> 1, below 2^62 for the ULP distance of two
+  // positive values) of a hit past its bound: the sum stays within int64.
   static constexpr std::int64_t accuracy_first = std::int64_t(1) << 61;
 
-  // The variant's accuracy claim (kernels::Claim::counter) that covers class `cls`, if
-  // the spec can check one.
-  static const kernels::Claim* accuracy_claim(std::span<const kernels::Claim> claims,
-                                              const std::string& cls) {
-    if constexpr (requires { Spec::checks_t_accuracy; }) {
-      for (const auto& c : claims)
-        if (!c.counter.empty() && claim_covers_class(c.classes, cls, Spec::name)) return &c;
-    }
-    return nullptr;
-  }
+  // A variant's accuracy claim (kernels::Claim::counter) on class `cls` with the kernel's
+  // derived t error bound (Spec::t_error_bound_for: ULPs per case, or no_bound), resolved
+  // once per tally; the counts go into the tally's counters once, after its cases.
+  template <class T>
+  struct AccuracyCheck {
+    using Bound = std::uint64_t (*)(const typename Spec::template Case<T>&,
+                                    const typename Spec::Truth&,
+                                    const typename Spec::template Answer<T>&);
+    const kernels::Claim* claim = nullptr;
+    Bound bound_of = nullptr;
+    std::uint64_t checked = 0, exceeded = 0;
 
-  // Counts a correct hit at the claim's margin against the kernel's derived t error bound
-  // (Spec::t_error_bound: ULPs, or no_bound where none follows) in the tally's counters;
-  // the bound, or no_bound when none was checked.
-  template <class T, class Variant, class Case, class Truth, class Answer>
-  static std::uint64_t check_accuracy(const kernels::Claim& claim, const Variant& v, const Case& c,
-                                      const Truth& truth, const Answer& a, const CaseResult& res,
-                                      Tally& tally) {
-    if constexpr (requires { Spec::t_error_bound(v, c, truth, a); }) {
-      if (res.outcome != Outcome::correct_hit || truth.margin_bucket < claim.min_margin_log2)
-        return no_bound;
-      const std::uint64_t bound = Spec::t_error_bound(v, c, truth, a);
-      if (bound == no_bound) return no_bound;
-      const std::string key(claim.counter);
-      ++tally.counters[key + ".checked"];
-      if (res.ulp_error > bound) ++tally.counters[key + ".exceeded"];
-      return bound;
-    } else {
-      return no_bound;
+    template <class Variant>
+    AccuracyCheck(const Variant& v, const std::string& cls) {
+      if constexpr (requires { Spec::template t_error_bound_for<T>(v); }) {
+        bound_of = Spec::template t_error_bound_for<T>(v);
+        if (!bound_of) return;
+        for (const auto& c : v.claims)
+          if (!c.counter.empty() && claim_covers_class(c.classes, cls, Spec::name)) claim = &c;
+      }
     }
-  }
+    // The bound a correct hit at the claim's margin was checked against, else no_bound.
+    std::uint64_t check(const typename Spec::template Case<T>& c, const typename Spec::Truth& truth,
+                        const typename Spec::template Answer<T>& a, const CaseResult& res) {
+      if (!claim || res.outcome != Outcome::correct_hit ||
+          truth.margin_bucket < claim->min_margin_log2)
+        return no_bound;
+      const std::uint64_t bound = bound_of(c, truth, a);
+      if (bound == no_bound) return no_bound;
+      ++checked;
+      exceeded += res.ulp_error > bound;
+      return bound;
+    }
+    void record(Tally& tally) const {
+      if (!claim || !checked) return;
+      const std::string key(claim->counter);
+      tally.counters[key + ".checked"] += checked;
+      if (exceeded) tally.counters[key + ".exceeded"] += exceeded;
+    }
+  };
 
   template <class T>
   static Tally new_tally(const std::string& name, const std::string& cls) {
@@ -244,13 +252,11 @@ class FamilyImpl final : public Family {
       r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
 
       auto tally = new_tally<T>(name, cls);
-      const kernels::Claim* accuracy = accuracy_claim(v->claims, cls);
+      AccuracyCheck<T> accuracy(*v, cls);
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Spec::classify(truths[i], answers[i]);
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
-        const std::uint64_t bound =
-            accuracy ? check_accuracy<T>(*accuracy, *v, cases[i], truths[i], answers[i], res, tally)
-                     : no_bound;
+        const std::uint64_t bound = accuracy.check(cases[i], truths[i], answers[i], res);
         const int rank = severity_rank(res.outcome);
         if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
         // Hits past their accuracy bound come first among the t errors, so the claim's
@@ -264,11 +270,12 @@ class FamilyImpl final : public Family {
           auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o);
           j["outcome"] = to_string(res.outcome);
           j["ulp_error"] = res.ulp_error;
-          if (bound != no_bound) j[std::string(accuracy->counter) + "_bound"] = bound;
+          if (bound != no_bound) j[std::string(accuracy.claim->counter) + "_bound"] = bound;
           j["kernel"] = name;
           return j;
         });
       }
+      accuracy.record(tally);
       r.tallies.push_back(std::move(tally));
     }
     if constexpr (VariantT::boundable)

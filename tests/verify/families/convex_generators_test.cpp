@@ -14,16 +14,15 @@
 
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/families/convex.hpp"
+#include "support/order_noise.hpp"
 
 namespace rv = rayrobust::verify;
 namespace rk = rayrobust::kernels;
 
 namespace {
 
-// For one outcome kind: the cases that have it as generated only, and reordered only.
-struct Discordant {
-  std::uint64_t before = 0, after = 0;
-};
+using rayrobust::test::Discordant;
+using rayrobust::test::expect_within_noise;
 
 template <class T>
 using Reorder = void (*)(rv::ConvexCase<T>&);
@@ -40,16 +39,6 @@ void rotate_faces(rv::ConvexCase<T>& c) {
   if (n < 2) return;
   std::rotate(c.poly.normal.begin(), c.poly.normal.begin() + 1, c.poly.normal.begin() + n);
   std::rotate(c.poly.offset.begin(), c.poly.offset.begin() + 1, c.poly.offset.begin() + n);
-}
-
-// Over the same cases, a reordering changes an outcome's count by (after - before) of its
-// discordant cases; with the generator's order uniform, a fixed reordering leaves the
-// order's distribution as it is, and the expected change is zero: within 5 standard
-// deviations (at most sqrt(before + after)), plus a few for counts near zero.
-void expect_within_noise(const Discordant& d, const std::string& what) {
-  const double change = std::abs(double(d.after) - double(d.before));
-  EXPECT_LE(change, 5 * std::sqrt(double(d.before + d.after)) + 4)
-      << what << ": " << d.before << " cases lose it, " << d.after << " gain it";
 }
 
 template <class T>
@@ -85,10 +74,7 @@ void expect_order_free(const char* scalar) {
           const auto o = rv::ConvexSpec::classify(rv::ConvexSpec::judge(reordered, false),
                                                   rv::ConvexSpec::run(v, reordered))
                              .outcome;
-          for (std::size_t k = 0; k < 3; ++k) {
-            d[r][k].before += (as_generated == kinds[k] && o != kinds[k]);
-            d[r][k].after += (as_generated != kinds[k] && o == kinds[k]);
-          }
+          for (std::size_t k = 0; k < 3; ++k) d[r][k].add(as_generated == kinds[k], o == kinds[k]);
           if (vp == order_dependent) moved += (o != as_generated);
         }
       }

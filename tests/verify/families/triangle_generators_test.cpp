@@ -13,16 +13,16 @@
 
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
+#include "support/order_noise.hpp"
 
 namespace rv = rayrobust::verify;
 namespace rk = rayrobust::kernels;
 
 namespace {
 
-// For one outcome kind: the cases that have it as generated only, and relabelled only.
-struct Discordant {
-  std::uint64_t before = 0, after = 0;
-};
+using rayrobust::test::Discordant;
+using rayrobust::test::expect_within_noise;
+
 struct Counts {
   Discordant leak, false_hit, false_miss;
 };
@@ -45,24 +45,9 @@ void flip(rv::TriangleCase<T>& c) {
 }
 
 void add(Counts& c, rv::Outcome as_generated, rv::Outcome relabelled) {
-  const auto tally = [&](Discordant& d, rv::Outcome kind) {
-    if (as_generated == kind && relabelled != kind) ++d.before;
-    if (as_generated != kind && relabelled == kind) ++d.after;
-  };
-  tally(c.leak, rv::Outcome::leak);
-  tally(c.false_hit, rv::Outcome::false_hit);
-  tally(c.false_miss, rv::Outcome::false_miss);
-}
-
-// Over the same cases, a relabelling changes an outcome's count by (after - before) of
-// its discordant cases. When the generator's order is uniform, a fixed relabelling
-// leaves the order's distribution as it is, and the expected change is zero: within 5
-// standard deviations (at most sqrt(before + after), the discordant cases being
-// independent), plus a few for counts near zero.
-void expect_within_noise(const Discordant& d, const std::string& what) {
-  const double change = std::abs(double(d.after) - double(d.before));
-  EXPECT_LE(change, 5 * std::sqrt(double(d.before + d.after)) + 4)
-      << what << ": " << d.before << " cases lose it, " << d.after << " gain it";
+  c.leak.add(as_generated == rv::Outcome::leak, relabelled == rv::Outcome::leak);
+  c.false_hit.add(as_generated == rv::Outcome::false_hit, relabelled == rv::Outcome::false_hit);
+  c.false_miss.add(as_generated == rv::Outcome::false_miss, relabelled == rv::Outcome::false_miss);
 }
 
 template <class T>

@@ -180,18 +180,20 @@ struct TriangleSpec {
   static Answer<T> run(const kernels::TriangleVariant& v, const Case<T>& c) {
     return run_kernel(v.template kernel<T>(), c);
   }
-  // The t_accuracy claim (kernels/claim.hpp): the derived t error bound, in ULPs, of the
-  // kernel a variant is (or imitates, or is the FMA build of) on the triangle its answer
-  // hit, or UINT64_MAX where the kernel has no derived bound or the case yields none.
-  static constexpr bool checks_t_accuracy = true;
+  // The t_accuracy claim (kernels/claim.hpp): the derived t error bound of the kernel a
+  // variant is (or imitates, or is the FMA build of), in ULPs on the triangle its answer
+  // hit (UINT64_MAX where the case yields none); null for a kernel without a derived bound.
   template <class T>
-  static std::uint64_t t_error_bound(const kernels::TriangleVariant& v, const Case<T>& c,
-                                     const Truth& truth, const Answer<T>& a) {
+  using TErrorBound = std::uint64_t (*)(const Case<T>&, const Truth&, const Answer<T>&);
+  template <class T>
+  static TErrorBound<T> t_error_bound_for(const kernels::TriangleVariant& v) {
     const std::string_view of = v.imitates.empty() ? v.name : v.imitates;
-    if (a.triangle < 0 || of.substr(0, of.find('@')) != "triangle.moller_trumbore")
-      return UINT64_MAX;
-    return kernels::moller_trumbore_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
-                                                 double(truth.template t<T>()));
+    if (of.substr(0, of.find('@')) != "triangle.moller_trumbore") return nullptr;
+    return [](const Case<T>& c, const Truth& truth, const Answer<T>& a) -> std::uint64_t {
+      if (a.triangle < 0) return UINT64_MAX;
+      return kernels::moller_trumbore_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
+                                                   double(truth.template t<T>()));
+    };
   }
   template <class T>
   static Truth judge(const Case<T>& c, bool exact_strings);  // families/triangle.cpp
