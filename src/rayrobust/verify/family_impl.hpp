@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rayrobust/fma/fma_twins.hpp"
+#include "rayrobust/kernels/extra_variants.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/family.hpp"
@@ -28,13 +29,16 @@ class FamilyImpl final : public Family {
   using VariantT = std::remove_cvref_t<decltype(Spec::variants[0])>;
 
  public:
-  // Correct variants, their FMA twins where they may run, then the deliberately wrong ones:
-  // a list of values, so that variants from elsewhere join the same drivers.
+  // Correct variants, their FMA twins where they may run, the deliberately wrong ones, then
+  // the variants added at run time under this family's name (kernels::extra_variants): a
+  // list of values, so that variants from elsewhere join the same drivers.
   FamilyImpl() {
     entries_.assign(std::begin(Spec::variants), std::end(Spec::variants));
     if (fma::available()) entries_.insert(entries_.end(), fma_variants.begin(), fma_variants.end());
     entries_.insert(entries_.end(), std::begin(Spec::wrong_variants),
                     std::end(Spec::wrong_variants));
+    for (const auto& v : kernels::extra_variants<VariantT>())
+      if (v.info().family() == Spec::name) entries_.push_back(v);
   }
 
   std::string_view name() const override { return Spec::name; }

@@ -8,7 +8,9 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 
+#include "rayrobust/kernels/extra_variants.hpp"
 #include "rayrobust/policy/apply.hpp"
 #include "rayrobust/verify/counter_rng.hpp"
 #include "rayrobust/verify/json_util.hpp"
@@ -76,6 +78,10 @@ template <class Surface, fp::Scalar T>
 auto trace(std::string_view variant, const geom::Ray<T>& r,
            const typename Surface::template Primitive<T>& prim, const kernels::Bounds<T>& b) {
   for (const auto& v : Surface::variants)
+    if (v.name == variant && v.has_bounded()) return v.template bounded<T>()(r, prim, b);
+  // Variants added at run time (kernels/extra_variants.hpp) spawn rays too.
+  using Variant = std::remove_cvref_t<decltype(Surface::variants[0])>;
+  for (const auto& v : kernels::extra_variants<Variant>())
     if (v.name == variant && v.has_bounded()) return v.template bounded<T>()(r, prim, b);
   throw std::invalid_argument("no bounded " + std::string(Surface::name) + " kernel " +
                               std::string(variant));

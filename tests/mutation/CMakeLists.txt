@@ -1,0 +1,15 @@
+# Mutation testing (issue 11): the CLI with the mutants that tests/mutation/mutate.py
+# generates linked in beside the real kernels (kernels::extra_variants). Built only when
+# mutate.py asks for it; until then each family's file holds no mutant.
+set(mutants_dir ${CMAKE_BINARY_DIR}/mutation)
+set(mutant_sources "")
+foreach(f ${RAYROBUST_FAMILIES})
+  set(file ${mutants_dir}/${f}_mutants.cpp)
+  if(NOT EXISTS ${file})
+    file(WRITE ${file} "// No mutants yet: tests/mutation/mutate.py writes them here.\n")
+  endif()
+  list(APPEND mutant_sources ${file})
+endforeach()
+add_executable(rayrobust-mutants EXCLUDE_FROM_ALL ${mutant_sources})
+target_link_libraries(rayrobust-mutants PRIVATE rayrobust_cli)
+target_include_directories(rayrobust-mutants PRIVATE ${PROJECT_SOURCE_DIR}/tests)
