@@ -161,7 +161,7 @@ bool resolve_crossing(const Quantities<N>& q, int s_sum, int s_num, TriangleVerd
   return true;
 }
 
-// t = num / sum, rounded where N pins the rounding.
+// t = num / sum and the barycentrics b_i = V_i / sum, rounded where N pins the rounding.
 template <class N>
 bool round_t(const Quantities<N>& q, const Request& request, TriangleVerdict& out) {
   const N t = q.num / q.sum;
@@ -174,6 +174,19 @@ bool round_t(const Quantities<N>& q, const Request& request, TriangleVerdict& ou
     const auto tf = as_float(t);
     if (!tf) return false;
     out.t_float = *tf;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const N b = q.volume[i] / q.sum;
+    if (request.t_double) {
+      const auto bd = as_double(b);
+      if (!bd) return false;
+      out.b_double[i] = *bd;
+    }
+    if (request.t_float) {
+      const auto bf = as_float(b);
+      if (!bf) return false;
+      out.b_float[i] = *bf;
+    }
   }
   return true;
 }
@@ -220,13 +233,23 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
     }
     const bool has_point = v.decision == Decision::hit || v.boundary == BoundaryKind::edge ||
                            v.boundary == BoundaryKind::vertex;
-    if (request.t_double && v.boundary == BoundaryKind::origin) v.t_double = 0;
-    if (!(request.t_double && has_point)) return false;
-    // Only t is left: t = n.(v0 - p) / u.n, exactly, then rounded once.
+    const bool origin = v.boundary == BoundaryKind::origin;
+    if (request.t_double && origin) v.t_double = 0;
+    if (!(request.t_double && (has_point || origin))) return false;
+    // Only the double roundings are left: t = n.(v0 - p) / u.n and b_i = V_i / u.n,
+    // exactly, then rounded once.
     const auto p = lift<Rational>(ray.origin), u = lift<Rational>(ray.direction);
-    const auto v0 = lift<Rational>(tri.v0);
-    const auto n = cross(lift<Rational>(tri.v1) - v0, lift<Rational>(tri.v2) - v0);
-    v.t_double = round_to_double(Rational(dot(n, v0 - p) / dot(u, n)));
+    const Vec3<Rational> a[3] = {lift<Rational>(tri.v0) - p, lift<Rational>(tri.v1) - p,
+                                 lift<Rational>(tri.v2) - p};
+    Rational volume[3], sum = 0;
+    for (int i = 0; i < 3; ++i) {
+      volume[i] = dot(u, cross(a[(i + 1) % 3], a[(i + 2) % 3]));
+      sum += volume[i];
+    }
+    for (int i = 0; i < 3; ++i) v.b_double[i] = round_to_double(Rational(volume[i] / sum));
+    if (origin) return true;
+    const auto n = cross(a[1] - a[0], a[2] - a[0]);
+    v.t_double = round_to_double(Rational(dot(n, a[0]) / sum));
     return true;
   };
 

@@ -279,6 +279,10 @@ TriangleVerdict judge_exact(const std::array<Dyadic, 15>& d, long e_min, const R
     const Int abs_num = abs(c.num);
     if (request.t_double) verdict.t_double = round_quotient<double>(false, abs_num, x.absS);
     if (request.t_float) verdict.t_float = round_quotient<float>(false, abs_num, x.absS);
+    for (int k = 0; k < 3; ++k) {
+      if (request.t_double) verdict.b_double[k] = round_ratio<double>(x.V[k], c.S);
+      if (request.t_float) verdict.b_float[k] = round_ratio<float>(x.V[k], c.S);
+    }
     if (request.exact_strings) verdict.t_exact = fraction(c.num, c.S);
   }
   return verdict;

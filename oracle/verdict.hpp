@@ -88,12 +88,26 @@ Verdict fresh() {
 // t_double and t_float: the exact t correctly rounded, for hits and for boundary answers
 // that have a point (edge, vertex, origin); NaN otherwise. A triangle has one plane hit,
 // no other root: other_double and other_float stay NaN.
+constexpr std::array<double, 3> nan3() {
+  constexpr double n = std::numeric_limits<double>::quiet_NaN();
+  return {n, n, n};
+}
+constexpr std::array<float, 3> nan3f() {
+  constexpr float n = std::numeric_limits<float>::quiet_NaN();
+  return {n, n, n};
+}
 struct TriangleVerdict : VerdictCore {
   // Sign of u . n, n = (v1 - v0) x (v2 - v0): which side the ray comes from (0 when
   // parallel or degenerate). Meshes use it to tell a leak from a silhouette.
   int facing = 0;
-  // Barycentrics of the plane hit (b0, b1, b2 for v0, v1, v2), rounded to double.
+  // Barycentrics of the plane hit (b0, b1, b2 for v0, v1, v2), rounded to double
+  // (for display: the primary oracle's may be an interval's midpoint).
   std::array<double, 3> barycentric{};
+  // The same correctly rounded to double and to float, for the answers that have t (hits,
+  // edge, vertex and origin boundaries) where t in that scalar is requested; NaN otherwise.
+  // What the barycentric_accuracy claim judges a kernel's barycentrics against.
+  std::array<double, 3> b_double = nan3();
+  std::array<float, 3> b_float = nan3f();
   // Filled only when asked for: exact t and barycentrics as reduced "p/q" strings.
   std::string t_exact;
   std::array<std::string, 3> barycentric_exact;

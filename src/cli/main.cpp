@@ -21,6 +21,7 @@
 
 #include "cli/output.hpp"
 #include "rayrobust/fma/fma_twins.hpp"
+#include "rayrobust/report/mutation.hpp"
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/report/report_md.hpp"
 #include "rayrobust/verify/campaign.hpp"
@@ -278,6 +279,18 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
     doc = report::build_report(results);
   } catch (const report::ResultsFormatError& e) {
     throw UsageError(in.string() + ": " + e.what());
+  }
+  // The mutation score, where tests/mutation/mutate.py --out DIR wrote one: before the
+  // environment, the last section.
+  const fs::path mutation = fs::path(dir) / "mutation.json";
+  if (fs::exists(mutation)) {
+    const auto m = read_json(mutation);
+    try {
+      auto section = report::read_results([&] { return report::mutation_section(m); });
+      doc.sections.insert(doc.sections.end() - 1, std::move(section));
+    } catch (const report::ResultsFormatError& e) {
+      throw UsageError(mutation.string() + ": " + e.what());
+    }
   }
   // Plots: specifications out, PNG and SVG back; a missing plotter loses only images.
   const fs::path plot_dir = fs::path(dir) / "plots";

@@ -771,8 +771,47 @@ TYPED_TEST(TriangleKernelTest, CubicKernelsHitTrianglesWhoseAreaSquaredUnderflow
   EXPECT_TRUE(hits_at(moller_trumbore(ray, tri), T(3), {T(0.25), T(0.25), T(0.5)}, two_ulps));
 }
 
+// The derived barycentric bounds (b_accuracy) of moller_trumbore and woop_watertight: finite
+// and small on a well-conditioned case (exact barycentrics 1/4, 1/4, 1/2), covering each
+// kernel's error there; none for a ray in the plane. The wrong order {b1, b0, b2} is past
+// them (|b0 - b1| = 0 here, so the witness has unequal b0 and b1).
+TYPED_TEST(TriangleKernelTest, BarycentricBoundsCoverTheKernelsErrors) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(0, 0, 3), tilted_direction<T>};
+  const std::array<double, 3> exact = {0.25, 0.25, 0.5};
+  const double u = std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53;
+  for (const auto& [hit, bound] :
+       {std::pair{moller_trumbore(ray, tilted_triangle<T>),
+                  moller_trumbore_b_error_bounds(ray, tilted_triangle<T>, exact)},
+        std::pair{woop_watertight(ray, tilted_triangle<T>),
+                  woop_watertight_b_error_bounds(ray, tilted_triangle<T>, exact)}}) {
+    ASSERT_TRUE(hit.hit);
+    const T got[3] = {hit.b0, hit.b1, hit.b2};
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_LE(std::abs(double(got[i]) - exact[i]), bound[i]) << i;
+      EXPECT_GT(bound[i], 2 * u) << i;     // at least the two final roundings
+      EXPECT_LT(bound[i], 2000 * u) << i;  // and not vacuous at condition 1
+    }
+  }
+  const Ray<T> in_plane{vec<T>(-1, 1, 0), vec<T>(1, 0, 0)};
+  for (const double b : moller_trumbore_b_error_bounds(in_plane, axis_triangle<T>, exact))
+    EXPECT_TRUE(std::isinf(b));
+  for (const double b : woop_watertight_b_error_bounds(in_plane, axis_triangle<T>, exact))
+    EXPECT_TRUE(std::isinf(b));
+  // b_order: b0 = 7/8 and b1 = 1/32 exchanged, t and the decision unchanged.
+  const Ray<T> off_centre{vec<T>(0.125, 0.375, 1), vec<T>(0, 0, -1)};
+  const auto right = moller_trumbore(off_centre, axis_triangle<T>);
+  const auto wrong =
+      moller_trumbore<T, MollerTrumboreDefect::b_order>(off_centre, axis_triangle<T>);
+  ASSERT_TRUE(right.hit && wrong.hit);
+  EXPECT_EQ(right.t, wrong.t);
+  const auto bound = moller_trumbore_b_error_bounds(
+      off_centre, axis_triangle<T>, {double(right.b0), double(right.b1), double(right.b2)});
+  EXPECT_GT(std::abs(double(wrong.b0) - double(right.b0)), bound[0]);
+}
+
 template <class T>
-std::array<Witness<T>, 9> witnesses() {
+std::array<Witness<T>, 10> witnesses() {
   const SharedEdge<T> mesh;
   const SharedEdgeOppositeV0<T> rotated;
   const SmallTriangle<T> small;
@@ -795,6 +834,9 @@ std::array<Witness<T>, 9> witnesses() {
       {"triangle.wrong.moller_trumbore_baked_tmin",
        {vec<T>(1, 2, 3), vec<T>(0, 0, -196608)},
        axis_triangle<T>},
+      {"triangle.wrong.moller_trumbore_b_order",
+       {vec<T>(0.125, 0.375, 1), vec<T>(0, 0, -1)},
+       axis_triangle<T>},
   }};
 }
 
@@ -812,9 +854,12 @@ TYPED_TEST(TriangleKernelTest, EveryWrongVariantDisagreesWithItsImitationOnAWitn
     ASSERT_NE(imitated, nullptr);
     const TriangleHit<T> wrong_answer = v.kernel<T>()(witness->ray, witness->tri);
     const TriangleHit<T> right_answer = imitated->kernel<T>()(witness->ray, witness->tri);
-    // A different decision, or (for an accuracy defect) the same hit at another t.
+    // A different decision, or (for an accuracy defect) the same hit at another t or with
+    // other barycentrics.
     EXPECT_TRUE(wrong_answer.hit != right_answer.hit ||
-                (wrong_answer.hit && wrong_answer.t != right_answer.t))
+                (wrong_answer.hit &&
+                 (wrong_answer.t != right_answer.t || wrong_answer.b0 != right_answer.b0 ||
+                  wrong_answer.b1 != right_answer.b1 || wrong_answer.b2 != right_answer.b2)))
         << describe(witness->ray, witness->tri) << ": " << describe(wrong_answer) << " vs "
         << describe(right_answer);
   }

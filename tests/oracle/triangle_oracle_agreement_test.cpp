@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "oracle/triangle_oracle.hpp"
 #include "oracle/triangle_oracle_mp.hpp"
@@ -32,6 +33,14 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tr
   ro::test::assert_same_members(
       v.exact, v.independent,
       ro::test::members(&TriangleVerdict::t_exact, &TriangleVerdict::barycentric_exact));
+  // The correctly rounded barycentrics, bit for bit (NaN where there is no point).
+  const auto same_bits = [](const auto& x, const auto& y) {
+    return std::memcmp(&x, &y, sizeof x) == 0;
+  };
+  for (const auto* w : {&v.filtered, &v.exact}) {
+    RC_ASSERT(same_bits(v.independent.b_double, w->b_double));
+    RC_ASSERT(same_bits(v.independent.b_float, w->b_float));
+  }
   RC_CLASSIFY(v.exact.decision == ro::Decision::boundary, "boundary");
   RC_CLASSIFY(v.exact.decision == ro::Decision::hit, "hit");
 }

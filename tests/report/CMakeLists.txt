@@ -12,3 +12,5 @@ set_tests_properties(results_schema PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The document's sections and tables against the committed results file's numbers.
 rayrobust_add_test(report_md_test SOURCES report_md_test.cpp LIBS rayrobust_report)
 target_compile_definitions(report_md_test PRIVATE RAYROBUST_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+# The mutation section against a small mutation.json written in the test.
+rayrobust_add_test(mutation_test SOURCES mutation_test.cpp LIBS rayrobust_report)

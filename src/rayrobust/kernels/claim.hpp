@@ -129,6 +129,19 @@ inline constexpr Claim t_accuracy{
     "wide_scale",
     -10,
     "t_accuracy"};
+// The same for the barycentrics of a triangle kernel's correct hit (b_i the weight of v_i),
+// against the exact ones correctly rounded: |b_i' - b_i| within the kernel's derived bound
+// (absolute, per case and barycentric), in units of the ULP of max(|b_i|, 2^-10) (the
+// tally's parameter error), on the same classes and margins as t_accuracy.
+inline constexpr Claim b_accuracy{
+    "b_accuracy",
+    "a correct hit's barycentrics are within the kernel's derived bounds (per case and "
+    "vertex) on every class but extreme_scale, |margin| >= 2^-10",
+    0,
+    "generic,near_edge,near_vertex,parallel_plane,far_origin,shared_edge,shared_vertex,"
+    "wide_scale",
+    -10,
+    "b_accuracy"};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

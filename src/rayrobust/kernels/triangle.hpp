@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -129,6 +130,10 @@ enum class MollerTrumboreDefect {
   // ULPs, beyond the bound of every well-conditioned case. In float 1e-6 is 8.4 ULPs, within
   // the worst-case bound of every case (at least 35 ULPs): no derived bound can see it.
   t_scaled,
+  // The barycentrics returned in the wrong order ({b1, b0, b2}: b0 taken as v1's weight),
+  // t and the decisions right. Issue 11's first kind (accuracy-only defects, where only
+  // finite barycentrics were checked); it breaks b_accuracy.
+  b_order,
 };
 
 template <class T, MollerTrumboreDefect defect = MollerTrumboreDefect::none>
@@ -157,7 +162,9 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   T t = dot(e2, qvec) * inv_det;
   if constexpr (defect == t_scaled) t = t * T(std::is_same_v<T, float> ? 1 + 1e-6 : 1 + 1e-12);
   if (!(t > (defect == baked_tmin ? std::max(bounds.t_min, T(0.0001)) : bounds.t_min))) return {};
-  const TriangleHit<T> hit{true, t, T(1) - b1 - b2, b1, b2};
+  const T b0 = T(1) - b1 - b2;
+  const TriangleHit<T> hit =
+      defect == b_order ? TriangleHit<T>{true, t, b1, b0, b2} : TriangleHit<T>{true, t, b0, b1, b2};
   if constexpr (defect == reciprocal_t) {
     return hit;
   } else {
@@ -183,37 +190,95 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // S_N, S_D and D are evaluated in double: the differences and products there carry their
 // own roundings (at most 8 per monomial, gamma_d(8)), so S is taken up and |D| down by
 // them; |N| = |t| |D| with t_exact the exact t rounded to T (relative error 2u).
+namespace error_bound {
+using V = geom::Vec3<double>;
+template <class T>
+V wide(const geom::Vec3<T>& v) {
+  return {double(v.x), double(v.y), double(v.z)};
+}
+// The triple product a . (b x c) in double, and in `sum` the sum of its six monomials'
+// absolute values.
+inline double triple(const V& a, const V& b, const V& c, double& sum) {
+  using std::abs;
+  const V ab{abs(a.x), abs(a.y), abs(a.z)}, bb{abs(b.x), abs(b.y), abs(b.z)},
+      cb{abs(c.x), abs(c.y), abs(c.z)};
+  sum = dot(ab, V{bb.y * cb.z + bb.z * cb.y, bb.z * cb.x + bb.x * cb.z, bb.x * cb.y + bb.y * cb.x});
+  return dot(a, cross(b, c));
+}
+// gamma(n) = n u / (1 - n u) of double: what evaluating a bound's terms in double costs.
+inline constexpr double gd8 = 8 * 0x1p-53 / (1 - 8 * 0x1p-53);
+template <class T>
+constexpr double unit_roundoff = std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53;
+template <class T>
+constexpr double gamma(int n) {
+  return n * unit_roundoff<T> / (1 - n * unit_roundoff<T>);
+}
+// Moller-Trumbore's determinant D = e1 . (d x e2) in double: a lower bound on |D| (0 where
+// none follows) and S_D, the sum of its monomials (taken up by the double roundings).
+template <class T>
+double mt_determinant(const geom::Ray<T>& ray, const geom::Triangle<T>& tri, double& s_d) {
+  const V e1 = wide(tri.v1) - wide(tri.v0), e2 = wide(tri.v2) - wide(tri.v0);
+  const double det = triple(e1, wide(ray.direction), e2, s_d);
+  s_d *= 1 + gd8;
+  return std::max(0.0, std::abs(det) - gd8 * s_d);
+}
+inline constexpr std::array<double, 3> none = {INFINITY, INFINITY, INFINITY};
+}  // namespace error_bound
+
 template <class T>
 std::uint64_t moller_trumbore_t_error_ulps(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
                                            double t_exact) {
-  using std::abs;
-  using V = geom::Vec3<double>;
-  const auto wide = [](const geom::Vec3<T>& v) { return V{double(v.x), double(v.y), double(v.z)}; };
+  using namespace error_bound;
   const V e1 = wide(tri.v1) - wide(tri.v0), e2 = wide(tri.v2) - wide(tri.v0);
-  const V s = wide(ray.origin) - wide(tri.v0), d = wide(ray.direction);
-  // The triple product a . (b x c), and the sum of its monomials' absolute values.
-  const auto triple = [](const V& a, const V& b, const V& c, double& sum) {
-    const V ab{abs(a.x), abs(a.y), abs(a.z)}, bb{abs(b.x), abs(b.y), abs(b.z)},
-        cb{abs(c.x), abs(c.y), abs(c.z)};
-    sum =
-        dot(ab, V{bb.y * cb.z + bb.z * cb.y, bb.z * cb.x + bb.x * cb.z, bb.x * cb.y + bb.y * cb.x});
-    return dot(a, cross(b, c));
-  };
-  const double ud = 0x1p-53, gd8 = 8 * ud / (1 - 8 * ud);
+  const V s = wide(ray.origin) - wide(tri.v0);
   double s_n = 0, s_d = 0;
   (void)triple(e2, s, e1, s_n);
-  const double det = triple(e1, d, e2, s_d);
   s_n *= 1 + gd8;
-  s_d *= 1 + gd8;
-  const double abs_d = abs(det) - gd8 * s_d;
-  const double u = std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53;
-  const auto gamma = [u](int n) { return n * u / (1 - n * u); };
-  const double abs_n = abs(t_exact) * (1 - 4 * u) * abs_d;
-  if (!(abs_d > 0) || !(abs_n > 0) || !(gamma(7) * s_d < abs_d)) return UINT64_MAX;
+  const double abs_d = mt_determinant(ray, tri, s_d);
+  const double u = unit_roundoff<T>;
+  const double abs_n = std::abs(t_exact) * (1 - 4 * u) * abs_d;
+  if (!(abs_d > 0) || !(abs_n > 0) || !(gamma<T>(7) * s_d < abs_d)) return UINT64_MAX;
   const double rel =
-      (1 + gamma(8) * s_n / abs_n) * (1 + u) * (1 + u) / (1 - gamma(7) * s_d / abs_d) - 1;
+      (1 + gamma<T>(8) * s_n / abs_n) * (1 + u) * (1 + u) / (1 - gamma<T>(7) * s_d / abs_d) - 1;
   const double ulps = std::ceil(2 * rel / u * (1 + 0x1p-40)) + 1;
   return ulps < 0x1p62 ? static_cast<std::uint64_t>(ulps) : UINT64_MAX;
+}
+
+// moller_trumbore's barycentric errors, derived (the claim b_accuracy): bounds on
+// |b_i' - b_i|, the kernel's b_i against the exact b_i, absolutely, for one case (infinity
+// where none follows). Standard model of T, as for t above; b_exact are the exact
+// barycentrics rounded to T (relative error u, taken up below).
+//   b1 = N1 / D, N1 = (o - v0) . (d x e2); b2 = N2 / D, N2 = d . ((o - v0) x e1). Each
+//   monomial of N1 and N2 picks up at most 7 roundings (two differences, or one and the
+//   exact d; the cross product's product and subtraction; the dot product's product and
+//   two additions), as does D: |N' - N| <= gamma(7) S_N, |D' - D| <= gamma(7) S_D. Then
+//     |N' / D' - N / D| <= (gamma(7) S_N + |b| gamma(7) S_D) / (|D| - gamma(7) S_D) = A,
+//   and b' = N' * fl(1 / D') adds two roundings: |b' - b| <= A + (|b| + A) gamma(2).
+//   b0' = fl(fl(1 - b1') - b2'): |b0' - b0| <= db1 + db2 + (1 + |b1'|) gamma(2) + |b2'| u.
+template <class T>
+std::array<double, 3> moller_trumbore_b_error_bounds(const geom::Ray<T>& ray,
+                                                     const geom::Triangle<T>& tri,
+                                                     const std::array<double, 3>& b_exact) {
+  using namespace error_bound;
+  const V e1 = wide(tri.v1) - wide(tri.v0), e2 = wide(tri.v2) - wide(tri.v0);
+  const V s = wide(ray.origin) - wide(tri.v0), d = wide(ray.direction);
+  double s_d = 0, s_1 = 0, s_2 = 0;
+  const double abs_d = mt_determinant(ray, tri, s_d);
+  (void)triple(s, d, e2, s_1);
+  (void)triple(d, s, e1, s_2);
+  const double u = unit_roundoff<T>, g7 = gamma<T>(7), g2 = gamma<T>(2);
+  if (!(abs_d > 0) || !(g7 * s_d < abs_d)) return none;
+  const double den = (abs_d - g7 * s_d) * (1 - gd8);
+  const auto db = [&](double s_n, double b) {
+    b = std::abs(b) * (1 + 2 * u);
+    const double a = (g7 * s_n * (1 + gd8) + b * g7 * s_d) / den;
+    return (a + (b + a) * g2) * (1 + gd8);
+  };
+  const double db1 = db(s_1, b_exact[1]), db2 = db(s_2, b_exact[2]);
+  const double b1 = std::abs(b_exact[1]) * (1 + 2 * u) + db1,
+               b2 = std::abs(b_exact[2]) * (1 + 2 * u) + db2;
+  const double db0 = (db1 + db2 + (1 + b1) * g2 + b2 * u) * (1 + gd8);
+  return {db0, db1, db2};
 }
 
 // ---------------------------------------------------------------------------
@@ -311,21 +376,85 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   return finite_or_miss(TriangleHit<T>{true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});
 }
 
+// woop_watertight's barycentric errors, derived (the claim b_accuracy), as for
+// moller_trumbore_b_error_bounds. In the kernel's frame (translated by o, permuted so that z
+// is d's largest component), the exact shear X = P.x + S_x P.z, Y = P.y + S_y P.z, with
+// S_x = -d_x / d_z and S_y likewise, maps the ray onto the z axis; the exact barycentrics are
+// b_i = E_i / E, E_i the 2D determinant of the other two vertices' (X, Y) and E = E_0 + E_1 +
+// E_2 (a parallel projection keeps barycentrics).
+//   Computed, p.x' = fl(P.x' + fl(s_x' P.z')), with one rounding in each of P.x', P.z' and
+//   s_x': |p.x' - X| <= gamma(2) |P.x| + gamma(4) |S_x P.z| = dX; likewise dY.
+//   e_i' = fl(fl(x_j' y_k') - fl(y_j' x_k')), or its sign-exact recomputation, which rounds
+//   once: |e_i' - E_i| <= dX_j |Y_k| + |X_j| dY_k + dX_j dY_k + (the same for y_j x_k) +
+//   gamma(2) (|x_j' y_k'| + |y_j' x_k'|) = dE_i.
+//   det' = fl(fl(e_0' + e_1') + e_2'): |det' - E| <= sum dE_i + gamma(2) sum |e_i'| = dE,
+//   and b_i' = e_i' * fl(1 / det'):
+//     |b_i' - b_i| <= (dE_i + |b_i| dE) / (|E| - dE) + gamma(2) (|b_i| + that).
+//   E is the sheared triangle's area: the z component of the sheared normal, (d . n) / d_z,
+//   so |E| = |D| / |d_z| with |D| bounded below as for Moller-Trumbore's determinant.
+template <class T>
+std::array<double, 3> woop_watertight_b_error_bounds(const geom::Ray<T>& ray,
+                                                     const geom::Triangle<T>& tri,
+                                                     const std::array<double, 3>& b_exact) {
+  using namespace error_bound;
+  using std::abs;
+  const V d = wide(ray.direction);
+  const std::size_t kz = geom::max_dimension(ray.direction), kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  const double dz = abs(d[kz]);
+  if (!(dz > 0)) return none;
+  const double sx = abs(d[kx]) / dz * (1 + gd8), sy = abs(d[ky]) / dz * (1 + gd8);
+  const double u = unit_roundoff<T>, g2 = gamma<T>(2), g4 = gamma<T>(4);
+  const V o = wide(ray.origin);
+  const V p[3] = {wide(tri.v0) - o, wide(tri.v1) - o, wide(tri.v2) - o};
+  double x[3], y[3], dx[3], dy[3];  // upper bounds on |X|, |Y|, dX, dY
+  for (int i = 0; i < 3; ++i) {
+    const double px = abs(p[i][kx]), py = abs(p[i][ky]), pz = abs(p[i][kz]);
+    x[i] = (px + sx * pz) * (1 + gd8);
+    y[i] = (py + sy * pz) * (1 + gd8);
+    dx[i] = (g2 * px + g4 * sx * pz) * (1 + gd8);
+    dy[i] = (g2 * py + g4 * sy * pz) * (1 + gd8);
+  }
+  double de[3], sum_de = 0, sum_e = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double products = (x[j] + dx[j]) * (y[k] + dy[k]) + (y[j] + dy[j]) * (x[k] + dx[k]);
+    de[i] = (dx[j] * y[k] + x[j] * dy[k] + dx[j] * dy[k] + dy[j] * x[k] + y[j] * dx[k] +
+             dy[j] * dx[k] + g2 * products) *
+            (1 + gd8);
+    sum_de += de[i];
+    sum_e += products * (1 + g2);
+  }
+  const double d_e = (sum_de + g2 * sum_e) * (1 + gd8);
+  double s_d = 0;
+  const double e = mt_determinant(ray, tri, s_d) / dz * (1 - gd8);
+  if (!(e > d_e)) return none;
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i) {
+    const double b = abs(b_exact[i]) * (1 + 2 * u);
+    const double a = (de[i] + b * d_e) / ((e - d_e) * (1 - gd8));
+    out[i] = (a + (b + a) * g2) * (1 + gd8);
+  }
+  return out;
+}
+
 // Claims, checked by property tests, fuzz targets and every campaign. Only
 // moller_trumbore claims t_accuracy so far: the bounds of buss (whose plane offset
 // n . v0 - n . o cancels by the origin's distance from the coordinate origin, not from
-// the triangle) and of woop_watertight (sheared coordinates, the exact fallback) are not
-// derived yet. buss does not
+// the triangle) and of woop_watertight (t = sum e_i z_i / det, over sheared coordinates)
+// are not derived yet. b_accuracy: moller_trumbore and woop_watertight (their bounds
+// above); buss's barycentrics pass through the plane hit q = o + t d, which carries t's
+// unbounded error, and through the Gram inverse (a / det, b / det, c / det, condition
+// 1 / sin^2 of the angle at v0): not derived. buss does not
 // claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
 // which over- and underflows within wide_scale (measured: false hits and false misses at
 // margins up to 1, in both scalars).
 inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_decisions,
                                         claims::parallel_decisions};
-inline constexpr Claim moller_trumbore_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                   claims::parallel_decisions,
-                                                   claims::scaled_decisions, claims::t_accuracy};
-inline constexpr Claim woop_watertight_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                   claims::parallel_decisions,
-                                                   claims::scaled_decisions, claims::watertight};
+inline constexpr Claim moller_trumbore_claims[] = {
+    claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
+    claims::scaled_decisions, claims::t_accuracy,        claims::b_accuracy};
+inline constexpr Claim woop_watertight_claims[] = {
+    claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
+    claims::scaled_decisions, claims::watertight,        claims::b_accuracy};
 
 }  // namespace rayrobust::kernels

@@ -50,6 +50,9 @@ inline constexpr TriangleVariant triangle_wrong_variants[] = {
      "triangle.moller_trumbore",
      "t times 1/det with no finite test: a subnormal determinant gives a hit at t = inf",
      "finite_output"},
+    {"triangle.wrong.moller_trumbore_b_order",
+     RAYROBUST_DEFECT(moller_trumbore, MollerTrumboreDefect::b_order), moller_trumbore_claims,
+     "triangle.moller_trumbore", "the barycentrics returned as {b1, b0, b2}", "b_accuracy"},
 };
 
 }  // namespace rayrobust::kernels

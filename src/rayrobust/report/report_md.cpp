@@ -143,8 +143,17 @@ struct Aggregate {
   std::map<int, OutcomeCounts> by_bucket;
   std::map<int, std::uint64_t> hist;
   std::uint64_t ulp_max = 0;
+  std::map<int, std::uint64_t> param_hist;
+  std::uint64_t param_max = 0;
   double ns = -1;
 };
+
+// "p99 / max" of the correct hits' surface parameter errors (the triangle's barycentrics),
+// "-" where the tallies measured none.
+std::string param_error_text(const std::map<int, std::uint64_t>& h, std::uint64_t max) {
+  if (h.empty()) return "-";
+  return ulp_quantile(h, max, 0.99) + " / " + std::to_string(max);
+}
 
 double error_rate(const Aggregate& a) {
   return double(errors_of(a.outcomes)) / double(std::max<std::uint64_t>(1, a.cases));
@@ -168,6 +177,8 @@ std::vector<Aggregate> aggregates(const nlohmann::json& r, const std::vector<Tal
       for (std::size_t o = 0; o < outcome_count; ++o) a.by_bucket[b][o] += c[o];
     for (const auto& [bin, n] : t.ulp_histogram) a.hist[bin] += n;
     a.ulp_max = std::max(a.ulp_max, t.ulp_max);
+    for (const auto& [bin, n] : t.param_histogram) a.param_hist[bin] += n;
+    a.param_max = std::max(a.param_max, t.param_max);
   }
   const auto ns = kernel_ns(r, tallies);
   for (auto& [key, a] : agg) {
@@ -221,12 +232,15 @@ Section summary_section(const nlohmann::json& r, const std::vector<Tally>& talli
       "Every kernel variant and scalar over every class it ran (no policy). Counts with their "
       "rate and 95% Clopper-Pearson interval. *Certainty radius*: the smallest margin 2^k beyond "
       "which the kernel was never wrong. t error in ULPs of the scalar, for agreeing hits (p50 and "
-      "p99 are upper bounds within 12.5%). Time per test: the kernel alone, measured in the same "
-      "run. Sorted within each family: safest first, then fastest."});
-  Table t{{"kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
-           "non-finite", "certainty radius", "t error p50", "p99", "max", "ns per test"},
-          {false, false, true, true, true, true, true, true, false, true, true, true, true},
-          {}};
+      "p99 are upper bounds within 12.5%). *b error*: the same hits' barycentrics against the "
+      "exact ones correctly rounded, in ULPs of max(|b|, 2^-10), the largest of the three. Time "
+      "per test: the kernel alone, measured in the same run. Sorted within each family: safest "
+      "first, then fastest."});
+  Table t{
+      {"kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root", "non-finite",
+       "certainty radius", "t error p50", "p99", "max", "b error p99 / max", "ns per test"},
+      {false, false, true, true, true, true, true, true, false, true, true, true, true, true},
+      {}};
   nlohmann::json points = nlohmann::json::array();
   for (const Aggregate& a : rows) {
     const auto& o = a.outcomes;
@@ -238,6 +252,7 @@ Section summary_section(const nlohmann::json& r, const std::vector<Tally>& talli
                       rate_ci(o[size_t(Outcome::nonfinite)], a.cases),
                       certainty_radius(a.by_bucket), ulp_quantile(a.hist, a.ulp_max, 0.5),
                       ulp_quantile(a.hist, a.ulp_max, 0.99), std::to_string(a.ulp_max),
+                      param_error_text(a.param_hist, a.param_max),
                       a.ns >= 0 ? ns_text(a.ns) : "-"});
     points.push_back({{"label", a.kernel.substr(a.kernel.find('.') + 1) + " " + a.scalar},
                       {"family", family_of(a.kernel)},
@@ -270,24 +285,25 @@ Section family_section(const std::vector<Tally>& tallies) {
       return std::tie(a->cls, a->kernel, a->scalar) < std::tie(b->cls, b->kernel, b->scalar);
     });
     s.blocks.push_back(Heading{"Family `" + family + "`"});
-    Table t{
-        {"class", "kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
-         "non-finite", "boundary", "t error p50", "p99", "max", "certainty radius"},
-        {false, false, false, true, true, true, true, true, true, true, true, true, true, false},
-        {}};
+    Table t{{"class", "kernel", "scalar", "cases", "false hit", "false miss", "leak", "wrong root",
+             "non-finite", "boundary", "t error p50", "p99", "max", "certainty radius",
+             "b error p99 / max"},
+            {false, false, false, true, true, true, true, true, true, true, true, true, true, false,
+             true},
+            {}};
     nlohmann::json classes = nlohmann::json::object();
     for (const Tally* x : list) {
       const auto& o = x->outcomes;
-      t.rows.push_back({x->cls, "`" + x->kernel + "`", x->scalar, std::to_string(x->cases),
-                        rate(o[size_t(Outcome::false_hit)], x->cases),
-                        rate(o[size_t(Outcome::false_miss)], x->cases),
-                        rate(o[size_t(Outcome::leak)], x->cases),
-                        rate(o[size_t(Outcome::wrong_root)], x->cases),
-                        rate(o[size_t(Outcome::nonfinite)], x->cases),
-                        rate(o[size_t(Outcome::boundary)], x->cases),
-                        ulp_quantile(x->ulp_histogram, x->ulp_max, 0.5),
-                        ulp_quantile(x->ulp_histogram, x->ulp_max, 0.99),
-                        std::to_string(x->ulp_max), certainty_radius(x->by_bucket)});
+      t.rows.push_back(
+          {x->cls, "`" + x->kernel + "`", x->scalar, std::to_string(x->cases),
+           rate(o[size_t(Outcome::false_hit)], x->cases),
+           rate(o[size_t(Outcome::false_miss)], x->cases), rate(o[size_t(Outcome::leak)], x->cases),
+           rate(o[size_t(Outcome::wrong_root)], x->cases),
+           rate(o[size_t(Outcome::nonfinite)], x->cases),
+           rate(o[size_t(Outcome::boundary)], x->cases),
+           ulp_quantile(x->ulp_histogram, x->ulp_max, 0.5),
+           ulp_quantile(x->ulp_histogram, x->ulp_max, 0.99), std::to_string(x->ulp_max),
+           certainty_radius(x->by_bucket), param_error_text(x->param_histogram, x->param_max)});
       nlohmann::json series = {
           {"label", x->kernel.substr(x->kernel.find('.') + 1) + " " + x->scalar},
           {"buckets", nlohmann::json::array()},
@@ -793,6 +809,19 @@ void validate_tally(const nlohmann::json& t, const std::string& where) {
   if (hits > cases)
     throw ResultsFormatError(where + ": the ULP histogram holds " + std::to_string(hits) +
                              " hits, more than \"cases\" (" + std::to_string(cases) + ")");
+  if (t.contains("param_ulp_histogram")) {
+    if (!t["param_ulp_histogram"].is_array())
+      throw ResultsFormatError(where + ": \"param_ulp_histogram\" is not an array");
+    count_at(t, "param_ulp_max", where);
+    std::uint64_t measured = 0;
+    for (const auto& bin : t["param_ulp_histogram"])
+      measured =
+          add_counts(measured, count_at(bin, "count", where + ".param_ulp_histogram"), where);
+    if (measured > hits)
+      throw ResultsFormatError(where + ": the parameter error histogram holds " +
+                               std::to_string(measured) + " hits, more than the ULP histogram (" +
+                               std::to_string(hits) + ")");
+  }
 }
 
 }  // namespace

@@ -274,9 +274,9 @@ void count_accuracy(const Tally& t, const kernels::Claim& claim, ClaimResult& r)
   r.broken += count(".exceeded");
   if (!r.broken || !r.counterexample.is_null()) return;
   for (const auto& w : t.worst) {
-    const auto bound = w.record.find(key + "_bound");
-    if (bound != w.record.end() &&
-        w.record.at("ulp_error").get<std::uint64_t>() > bound->get<std::uint64_t>()) {
+    const auto bound = w.record.find(key + "_bound"), error = w.record.find(key + "_error");
+    if (bound != w.record.end() && error != w.record.end() &&
+        error->get<std::uint64_t>() > bound->get<std::uint64_t>()) {
       r.counterexample = w.record;
       return;
     }

@@ -177,49 +177,76 @@ class FamilyImpl final : public Family {
     return h;
   }
 
-  static constexpr std::uint64_t no_bound = UINT64_MAX;
   // Added to the worst-case subkey (t error >> 1, below 2^62 for the ULP distance of two
-  // positive values) of a hit past its bound: the sum stays within int64.
+  // positive values) of a hit past one of its bounds: the sum stays within int64.
   static constexpr std::int64_t accuracy_first = std::int64_t(1) << 61;
 
-  // A variant's accuracy claim (kernels::Claim::counter) on class `cls` with the kernel's
-  // derived t error bound (Spec::t_error_bound_for: ULPs per case, or no_bound), resolved
-  // once per tally; the counts go into the tally's counters once, after its cases.
+  // A variant's accuracy claims (kernels::Claim::counter) on class `cls`, each with the
+  // kernel's derived bound (Spec::accuracy_checks_for: the measure of an answer, its error
+  // and bound in the claim's units), resolved once per tally; the counts go into the
+  // tally's counters once, after its cases.
   template <class T>
-  struct AccuracyCheck {
-    using Bound = std::uint64_t (*)(const typename Spec::template Case<T>&,
-                                    const typename Spec::Truth&,
-                                    const typename Spec::template Answer<T>&);
-    const kernels::Claim* claim = nullptr;
-    Bound bound_of = nullptr;
-    std::uint64_t checked = 0, exceeded = 0;
+  struct AccuracyChecks {
+    using Hook = AccuracyHook<typename Spec::template Case<T>, typename Spec::Truth,
+                              typename Spec::template Answer<T>>;
+    struct Check {
+      const kernels::Claim* claim;
+      Hook hook;
+      std::uint64_t checked = 0, exceeded = 0;
+    };
+    static constexpr std::size_t most = 4;
+    std::array<Check, most> checks{};
+    std::size_t count = 0;
+    // The measures of the last case checked, for its worst-case record.
+    std::array<AccuracyMeasure, most> last{};
+    bool past_bound = false;
 
     template <class Variant>
-    AccuracyCheck(const Variant& v, const std::string& cls) {
-      if constexpr (requires { Spec::template t_error_bound_for<T>(v); }) {
-        bound_of = Spec::template t_error_bound_for<T>(v);
-        if (!bound_of) return;
-        for (const auto& c : v.claims)
-          if (!c.counter.empty() && claim_covers_class(c.classes, cls, Spec::name)) claim = &c;
+    AccuracyChecks(const Variant& v, const std::string& cls) {
+      if constexpr (requires { Spec::template accuracy_checks_for<T>(v); }) {
+        for (const Hook& h : Spec::template accuracy_checks_for<T>(v)) {
+          if (!h.measure) continue;
+          for (const auto& c : v.claims)
+            if (c.counter == h.counter && claim_covers_class(c.classes, cls, Spec::name) &&
+                count < most)
+              checks[count++] = {&c, h};
+        }
       }
     }
-    // The bound a correct hit at the claim's margin was checked against, else no_bound.
-    std::uint64_t check(const typename Spec::template Case<T>& c, const typename Spec::Truth& truth,
-                        const typename Spec::template Answer<T>& a, const CaseResult& res) {
-      if (!claim || res.outcome != Outcome::correct_hit ||
-          truth.margin_bucket < claim->min_margin_log2)
-        return no_bound;
-      const std::uint64_t bound = bound_of(c, truth, a);
-      if (bound == no_bound) return no_bound;
-      ++checked;
-      exceeded += res.ulp_error > bound;
-      return bound;
+    // Measures a correct hit at each claim's margin; past_bound says whether one exceeds.
+    void check(const typename Spec::template Case<T>& c, const typename Spec::Truth& truth,
+               const typename Spec::template Answer<T>& a, const CaseResult& res) {
+      past_bound = false;
+      for (std::size_t i = 0; i < count; ++i) {
+        last[i] = {};
+        auto& k = checks[i];
+        if (res.outcome != Outcome::correct_hit || truth.margin_bucket < k.claim->min_margin_log2)
+          continue;
+        last[i] = k.hook.measure(c, truth, a, res);
+        if (last[i].bound == no_bound) continue;
+        ++k.checked;
+        const bool over = last[i].error > last[i].bound;
+        k.exceeded += over;
+        past_bound = past_bound || over;
+      }
+    }
+    // The last case's measures in its record: <counter>_error and <counter>_bound.
+    void annotate(nlohmann::json& j) const {
+      for (std::size_t i = 0; i < count; ++i) {
+        if (last[i].bound == no_bound) continue;
+        const std::string key(checks[i].claim->counter);
+        j[key + "_error"] = last[i].error;
+        j[key + "_bound"] = last[i].bound;
+      }
     }
     void record(Tally& tally) const {
-      if (!claim || !checked) return;
-      const std::string key(claim->counter);
-      tally.counters[key + ".checked"] += checked;
-      if (exceeded) tally.counters[key + ".exceeded"] += exceeded;
+      for (std::size_t i = 0; i < count; ++i) {
+        const auto& k = checks[i];
+        if (!k.checked) continue;
+        const std::string key(k.claim->counter);
+        tally.counters[key + ".checked"] += k.checked;
+        if (k.exceeded) tally.counters[key + ".exceeded"] += k.exceeded;
+      }
     }
   };
 
@@ -256,25 +283,26 @@ class FamilyImpl final : public Family {
       r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
 
       auto tally = new_tally<T>(name, cls);
-      AccuracyCheck<T> accuracy(*v, cls);
+      AccuracyChecks<T> accuracy(*v, cls);
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Spec::classify(truths[i], answers[i]);
-        tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i));
-        const std::uint64_t bound = accuracy.check(cases[i], truths[i], answers[i], res);
+        tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i),
+                  res.param_error);
+        accuracy.check(cases[i], truths[i], answers[i], res);
         const int rank = severity_rank(res.outcome);
-        if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
-        // Hits past their accuracy bound come first among the t errors, so the claim's
+        if (rank == 0 || (rank == 1 && res.ulp_error == 0 && !accuracy.past_bound)) continue;
+        // Hits past an accuracy bound come first among the t errors, so the claim's
         // counterexample is kept.
-        const bool past_bound = bound != no_bound && res.ulp_error > bound;
         const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1) +
-                                                    (past_bound ? accuracy_first : 0)
+                                                    (accuracy.past_bound ? accuracy_first : 0)
                                               : static_cast<std::int64_t>(truths[i].margin_bucket);
         const CaseOrigin o{seed, cls, begin + i};
         tally.offer(rank, subkey, o.index, [&] {
           auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o);
           j["outcome"] = to_string(res.outcome);
           j["ulp_error"] = res.ulp_error;
-          if (bound != no_bound) j[std::string(accuracy.claim->counter) + "_bound"] = bound;
+          if (res.param_error != no_param_error) j["param_error"] = res.param_error;
+          accuracy.annotate(j);
           j["kernel"] = name;
           return j;
         });

@@ -19,6 +19,8 @@
 //   policy_applies(kind, cls), run_bounded(v, case, policy)
 //                                      the epsilon policies that apply, and how
 //   Surface                            the secondary-ray hook (verify/secondary/)
+//   accuracy_checks_for<T>(variant)    the accuracy claims' measures of the kernel a
+//                                      variant is (AccuracyHook below)
 #pragma once
 
 #include <array>
@@ -36,6 +38,21 @@
 #include "rayrobust/verify/outcome.hpp"
 
 namespace rayrobust::verify {
+
+// An accuracy claim's measure of one correct hit (kernels::Claim::counter): its error and
+// the kernel's derived bound on it, both in the claim's units; bound == no_bound where the
+// case yields none (the hit is then not counted). Exceeded when error > bound.
+inline constexpr std::uint64_t no_bound = UINT64_MAX;
+struct AccuracyMeasure {
+  std::uint64_t error = 0, bound = no_bound;
+};
+// A spec's measure for the claim whose counter is `counter` (null: the kernel has no
+// derived bound for it).
+template <class Case, class Truth, class Answer>
+struct AccuracyHook {
+  std::string_view counter;
+  AccuracyMeasure (*measure)(const Case&, const Truth&, const Answer&, const CaseResult&) = nullptr;
+};
 
 template <class S, class T>
 concept FamilySpecIn = requires(const typename S::template Case<T>& c,

@@ -63,9 +63,15 @@ constexpr int severity_rank(Outcome o) {
 using OutcomeCounts = std::array<std::uint64_t, outcome_count>;
 
 // What the checker says of one case for one kernel.
+inline constexpr std::uint64_t no_param_error = UINT64_MAX;
+
 struct CaseResult {
   Outcome outcome = Outcome::correct_miss;
   std::uint64_t ulp_error = 0;  // for correct hits
+  // For correct hits of families whose answers carry surface parameters (the triangle's
+  // barycentrics): their error against the exact ones correctly rounded, in ULPs of
+  // max(|exact|, 2^-10), the largest over the parameters; no_param_error where not measured.
+  std::uint64_t param_error = no_param_error;
 };
 
 }  // namespace rayrobust::verify

@@ -56,7 +56,8 @@ std::string ulp_bin_label(int bin) {
   return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
 }
 
-void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum) {
+void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum,
+                std::uint64_t param_error) {
   const auto k = static_cast<std::size_t>(o);
   const int bin = ulp_bin(ulp_error);
   ++cases;
@@ -65,6 +66,10 @@ void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int strat
   if (o == Outcome::correct_hit) {
     ++ulp_histogram[bin];
     ulp_max = std::max(ulp_max, ulp_error);
+    if (param_error != no_param_error) {
+      ++param_histogram[ulp_bin(param_error)];
+      param_max = std::max(param_max, param_error);
+    }
   }
   if (stratum != 0) {
     auto& s = strata[stratum];
@@ -98,6 +103,8 @@ void Tally::merge(const Tally& o) {
     for (std::size_t i = 0; i < outcome_count; ++i) by_bucket[b][i] += counts[i];
   for (const auto& [bin, n] : o.ulp_histogram) ulp_histogram[bin] += n;
   ulp_max = std::max(ulp_max, o.ulp_max);
+  for (const auto& [bin, n] : o.param_histogram) param_histogram[bin] += n;
+  param_max = std::max(param_max, o.param_max);
   for (const auto& [key, st] : o.strata) {
     auto& mine = strata[key];
     for (std::size_t i = 0; i < outcome_count; ++i) mine.outcomes[i] += st.outcomes[i];
@@ -151,6 +158,10 @@ nlohmann::json Tally::to_json() const {
   j["margin_buckets"] = buckets;
   j["ulp_histogram"] = histogram_json(ulp_histogram);
   j["ulp_max"] = ulp_max;
+  if (!param_histogram.empty()) {
+    j["param_ulp_histogram"] = histogram_json(param_histogram);
+    j["param_ulp_max"] = param_max;
+  }
   nlohmann::json st = nlohmann::json::array();
   for (const auto& [key, s] : strata)
     st.push_back({{"stratum", key},
@@ -180,6 +191,10 @@ Tally Tally::from_json(const nlohmann::json& j) {
     t.by_bucket[bucket_from_key(b.at("bucket").get<std::string>())] = counts_from(b.at("outcomes"));
   t.ulp_histogram = histogram_from(j.at("ulp_histogram"));
   t.ulp_max = whole_at<std::uint64_t>(j, "ulp_max");
+  if (j.contains("param_ulp_histogram")) {
+    t.param_histogram = histogram_from(j.at("param_ulp_histogram"));
+    t.param_max = whole_at<std::uint64_t>(j, "param_ulp_max");
+  }
   if (j.contains("strata"))
     for (const auto& s : j.at("strata"))
       t.strata[whole_at<int>(s, "stratum")] = {counts_from(s.at("outcomes")),

@@ -40,6 +40,10 @@ struct Tally {
   std::map<int, OutcomeCounts> by_bucket;      // margin bucket -> counts
   std::map<int, std::uint64_t> ulp_histogram;  // ulp_bin(ulp error) -> count
   std::uint64_t ulp_max = 0;
+  // The same for the correct hits' surface parameters (CaseResult::param_error), where the
+  // family measures them (JSON "param_ulp_histogram", "param_ulp_max": only then written).
+  std::map<int, std::uint64_t> param_histogram;
+  std::uint64_t param_max = 0;
   // Per stratum (e.g. far_origin's distance decade, 10^k): outcome counts and the
   // t error histogram, so growth with distance can be read off one tally.
   struct Stratum {
@@ -58,7 +62,8 @@ struct Tally {
   std::size_t worst_limit = worst_kept;
 
   // `stratum` 0 means the case belongs to no stratum.
-  void add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum = 0);
+  void add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int stratum = 0,
+           std::uint64_t param_error = no_param_error);
   // Offers a case to the worst list; `record` is built only if the case is kept.
   void offer(int rank, std::int64_t subkey, std::uint64_t index,
              const std::function<nlohmann::json()>& record);

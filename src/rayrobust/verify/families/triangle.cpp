@@ -98,7 +98,15 @@ CaseResult TriangleSpec::classify(const TriangleTruth& truth, const KernelAnswer
   if (truth.must_hit) {
     if (!a.hit) return {mesh && !truth.silhouette ? Outcome::leak : Outcome::false_miss};
     if (!std::isfinite(truth.template t<T>())) return {Outcome::correct_hit};
-    return {Outcome::correct_hit, fp::ulp_distance(a.t, truth.template t<T>())};
+    CaseResult r{Outcome::correct_hit, fp::ulp_distance(a.t, truth.template t<T>())};
+    if (const auto b = exact_barycentrics(truth, a)) {
+      const T got[3] = {a.b0, a.b1, a.b2};
+      r.param_error = 0;
+      for (std::size_t i = 0; i < 3; ++i)
+        r.param_error = std::max(
+            r.param_error, barycentric_units(std::abs(double(got[i]) - double((*b)[i])), (*b)[i]));
+    }
+    return r;
   }
   if (truth.may_hit) return {Outcome::boundary};
   return {a.hit ? Outcome::false_hit : Outcome::correct_miss};

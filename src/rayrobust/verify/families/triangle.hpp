@@ -8,6 +8,8 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <variant>
@@ -124,6 +126,35 @@ KernelAnswer<T> run_kernel_with(F&& kernel, const TriangleCase<T>& c) {
 // most positive, with exact boundaries (zero) in the middle.
 std::int64_t margin_key(int sign, int bucket);
 
+// Barycentric errors (CaseResult::param_error, the claim b_accuracy) are measured in ULPs of
+// T at max(|b|, 2^-10): relative for barycentrics of that size, absolute below it.
+template <fp::Scalar T>
+double barycentric_unit(T exact) {
+  const T b = std::max(std::abs(exact), T(0x1p-10));
+  return std::ldexp(1.0, std::ilogb(b) - (std::numeric_limits<T>::digits - 1));
+}
+// The exact barycentrics of the triangle a kernel's answer hit, correctly rounded to T,
+// where that triangle's answer has a point; else none.
+template <fp::Scalar T>
+std::optional<std::array<T, 3>> exact_barycentrics(const TriangleTruth& truth,
+                                                   const KernelAnswer<T>& a) {
+  if (a.triangle < 0 || std::size_t(a.triangle) >= truth.count) return std::nullopt;
+  const auto& v = truth.verdicts[std::size_t(a.triangle)];
+  std::array<T, 3> b{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    b[i] = std::is_same_v<T, float> ? T(v.b_float[i]) : T(v.b_double[i]);
+    if (!std::isfinite(b[i])) return std::nullopt;
+  }
+  return b;
+}
+// |b_i' - b_i| in barycentric units, rounded up (error of the difference's rounding aside:
+// it is exact in float, and within an ULP of itself in double).
+template <fp::Scalar T>
+std::uint64_t barycentric_units(double error, T exact) {
+  const double units = std::ceil(error / barycentric_unit(exact));
+  return units < 0x1p62 ? static_cast<std::uint64_t>(units) : UINT64_MAX;
+}
+
 struct TriangleSpec {
   static constexpr std::string_view name = "triangle";
   static constexpr auto& generated_classes = triangle_classes;
@@ -180,20 +211,55 @@ struct TriangleSpec {
   static Answer<T> run(const kernels::TriangleVariant& v, const Case<T>& c) {
     return run_kernel(v.template kernel<T>(), c);
   }
-  // The t_accuracy claim (kernels/claim.hpp): the derived t error bound of the kernel a
-  // variant is (or imitates, or is the FMA build of), in ULPs on the triangle its answer
-  // hit (UINT64_MAX where the case yields none); null for a kernel without a derived bound.
+  // The accuracy claims (kernels/claim.hpp) of the kernel a variant is (or imitates, or is
+  // the FMA build of): t_accuracy, the derived t error bound in ULPs on the triangle its
+  // answer hit; b_accuracy, the derived barycentric bounds (kernels/triangle.hpp). A null
+  // measure: the kernel has no derived bound.
   template <class T>
-  using TErrorBound = std::uint64_t (*)(const Case<T>&, const Truth&, const Answer<T>&);
+  using Hook = AccuracyHook<Case<T>, Truth, Answer<T>>;
   template <class T>
-  static TErrorBound<T> t_error_bound_for(const kernels::TriangleVariant& v) {
+  static std::array<Hook<T>, 2> accuracy_checks_for(const kernels::TriangleVariant& v) {
     const std::string_view of = v.imitates.empty() ? v.name : v.imitates;
-    if (of.substr(0, of.find('@')) != "triangle.moller_trumbore") return nullptr;
-    return [](const Case<T>& c, const Truth& truth, const Answer<T>& a) -> std::uint64_t {
-      if (a.triangle < 0) return UINT64_MAX;
-      return kernels::moller_trumbore_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
-                                                   double(truth.template t<T>()));
-    };
+    const std::string_view kernel = of.substr(0, of.find('@'));
+    std::array<Hook<T>, 2> out{Hook<T>{"t_accuracy"}, Hook<T>{"b_accuracy"}};
+    if (kernel == "triangle.moller_trumbore") {
+      out[0].measure = &moller_trumbore_t_measure<T>;
+      out[1].measure = &b_measure<T, &kernels::moller_trumbore_b_error_bounds<T>>;
+    }
+    if (kernel == "triangle.woop_watertight")
+      out[1].measure = &b_measure<T, &kernels::woop_watertight_b_error_bounds<T>>;
+    return out;
+  }
+  template <class T>
+  static AccuracyMeasure moller_trumbore_t_measure(const Case<T>& c, const Truth& truth,
+                                                   const Answer<T>& a, const CaseResult& res) {
+    if (a.triangle < 0) return {};
+    return {res.ulp_error,
+            kernels::moller_trumbore_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
+                                                  double(truth.template t<T>()))};
+  }
+  // The barycentric the furthest past its bound (or the nearest to it): its error and its
+  // bound, in barycentric units; the bound takes up the exact barycentric's own rounding.
+  template <class T, auto bounds>
+  static AccuracyMeasure b_measure(const Case<T>& c, const Truth& truth, const Answer<T>& a,
+                                   const CaseResult&) {
+    const auto exact = exact_barycentrics(truth, a);
+    if (!exact) return {};
+    const std::array<double, 3> b = {double((*exact)[0]), double((*exact)[1]), double((*exact)[2])};
+    const auto bound = bounds(c.ray, c.triangles[std::size_t(a.triangle)], b);
+    const T got[3] = {a.b0, a.b1, a.b2};
+    AccuracyMeasure out;
+    double worst = -INFINITY;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!std::isfinite(bound[i])) return {};
+      const T e = (*exact)[i];
+      const double half_ulp = 0.5 * std::abs(double(std::nextafter(e, T(INFINITY))) - double(e));
+      const AccuracyMeasure m{barycentric_units(std::abs(double(got[i]) - b[i]), e),
+                              barycentric_units(bound[i] + half_ulp, e)};
+      const double excess = double(m.error) - double(m.bound);
+      if (excess > worst) worst = excess, out = m;
+    }
+    return out;
   }
   template <class T>
   static Truth judge(const Case<T>& c, bool exact_strings);  // families/triangle.cpp
