@@ -241,6 +241,8 @@ class Sites:
 
     def visit(self, c, live=True):
         kind = c.kind
+        if kind == K.BINARY_OPERATOR and compile_time_truth(c) is not None:
+            return  # a defect switch compared with an enumerator: fixed for the kernel
         if kind == K.FOR_STMT:
             kids = list(c.get_children())
             if kids:
@@ -329,10 +331,15 @@ class Sites:
             self.add("negate", "%s to %s" % (op, other), s, [(s, e, [other])])
         elif op in ("&&", "||"):
             a, b = list(c.get_children())[:2]
-            self.add("delete_condition", "right operand of %s deleted" % op, s,
-                     [(a.extent.end.offset, b.extent.end.offset, [""])])
-            self.add("delete_condition", "left operand of %s deleted" % op, s,
-                     [(a.extent.start.offset, b.extent.start.offset, [""])])
+            # An operand fixed by a defect switch at its neutral value (false for ||, true
+            # for &&) is no condition of the kernel's: deleting it changes nothing.
+            neutral = op == "&&"
+            if compile_time_truth(b) is not neutral:
+                self.add("delete_condition", "right operand of %s deleted" % op, s,
+                         [(a.extent.end.offset, b.extent.end.offset, [""])])
+            if compile_time_truth(a) is not neutral:
+                self.add("delete_condition", "left operand of %s deleted" % op, s,
+                         [(a.extent.start.offset, b.extent.start.offset, [""])])
         elif op in ("+", "-"):
             other = "-" if op == "+" else "+"
             self.add("sign", "binary %s to %s" % (op, other), s, [(s, e, [other])])

@@ -165,6 +165,19 @@ inline constexpr Claim no_self_hit{
 
 inline constexpr kernels::Claim offset_error_bound_claims[] = {claims::no_self_hit};
 
+namespace claims {
+// What an edge tolerance must keep: it widens the kernel's inside test, so every hit the
+// kernel's decisions claim at |margin| >= 2^-10 stays a hit under it (the hits it adds are
+// the policy's cost, measured, not claimed). Every class the policy runs on. Measured before
+// it was stated: 0 false misses or leaks in 17710 triangle, 21770 cylinder and 8435 convex
+// policy cases at that margin (2000 cases per class); mutants of the tolerant paths that
+// lose hits survived every other claim (tests/mutation/).
+inline constexpr Claim tolerance_keeps_hits{
+    "tolerance_keeps_hits", "under an edge tolerance, no false miss or leak with |margin| >= 2^-10",
+    kernels::false_miss | kernels::leak, "*", -10};
+}  // namespace claims
+inline constexpr kernels::Claim edge_tolerance_claims[] = {claims::tolerance_keeps_hits};
+
 // Claims on counts the secondary class keeps beside the outcomes (Tally::counters):
 // broken = the `broken` counter, tried = the `tried` counter (or the cases, if empty).
 struct CounterClaim {
@@ -202,6 +215,7 @@ inline constexpr CounterClaim offset_error_bound_counter_claims[] = {
 constexpr std::span<const kernels::Claim> claims_of(Kind k) {
   if (k == Kind::offset_error_bound || k == Kind::wrong_offset_side)
     return offset_error_bound_claims;
+  if (k == Kind::edge_tolerance) return edge_tolerance_claims;
   return {};
 }
 constexpr std::span<const CounterClaim> counter_claims_of(Kind k) {
