@@ -101,6 +101,21 @@ TYPED_TEST(PlaneKernelTest, UnderflowingTIsKeptOnlyByTheSignTest) {
   EXPECT_TRUE(hits_at(plane_ray_signs(ray, plane), T(0)));
 }
 
+// s = u . n past the largest float (2^140): g / s would be 0 for an exact t of 2^-140, a hit
+// at the origin (claim t_positive); the sign test reports the overflow as a miss, as every
+// overflow is. In double s is finite and the hit is exact.
+TYPED_TEST(PlaneKernelTest, OverflowedDenominatorIsAMissNotAHitAtZero) {
+  using T = TypeParam;
+  const T big = std::ldexp(T(1), 70);
+  const Ray<T> ray{vec<T>(0, 0, 0), geom::Vec3<T>{T(0), T(0), big}};
+  const Plane<T> plane{geom::Vec3<T>{T(0), T(0), big}, T(1)};
+  if constexpr (std::is_same_v<T, float>) {
+    EXPECT_TRUE(misses(plane_ray_signs(ray, plane)));
+  } else {
+    EXPECT_TRUE(hits_at(plane_ray_signs(ray, plane), std::ldexp(T(1), -140)));
+  }
+}
+
 // ---------------------------------------------------------------------------
 // The deliberately wrong variants, each on a case that shows its defect.
 

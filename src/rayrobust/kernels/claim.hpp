@@ -142,6 +142,19 @@ inline constexpr Claim b_accuracy{
     "wide_scale",
     -10,
     "b_accuracy"};
+// The ray's contract (every kernel's header: a ray is {p + t u : t > 0}): a reported hit's
+// t is > 0, whatever the exact answer: at an exact boundary too, where either decision is
+// accepted, a hit at t <= 0 is not (it is the surface the ray leaves). The one exception is
+// a correct hit whose exact t, positive, rounds to 0 in the scalar (it underflows): its t is
+// that rounding. Counted over every hit (counters t_positive.checked / .exceeded), every
+// class, every margin. Not claimed by line kernels, whose hits are anywhere on the line.
+inline constexpr Claim t_positive{"t_positive",
+                                  "every reported hit has t > 0 (the ray's contract; 0 only for "
+                                  "a hit whose exact t rounds to 0), at every margin and class",
+                                  0,
+                                  "*",
+                                  INT_MIN,
+                                  "t_positive"};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

@@ -164,7 +164,7 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
 
 // Claims, checked by property tests, fuzz targets and every campaign.
 inline constexpr Claim convex_kay_kajiya_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root,
-    claims::parallel_decisions};
+    claims::finite_output, claims::generic_decisions,  claims::inside_origin,
+    claims::nearest_root,  claims::parallel_decisions, claims::t_positive};
 
 }  // namespace rayrobust::kernels

@@ -63,11 +63,15 @@ constexpr PlaneHit<T> plane_ray(const geom::Ray<T>& ray, const geom::Plane<T>& p
 }
 
 // The decision from the signs: t* > 0 iff g and s have the same strict sign. Rounding
-// can still give g the wrong sign, but never turns a sure hit into a zero quotient.
+// can still give g the wrong sign, but never turns a sure hit into a zero quotient: a t
+// below the subnormals is kept at t = 0, its rounding. An overflowed s is no sign to go
+// by (g / inf = 0 for an exact t of 2^-40: found by the claim t_positive on extreme_scale,
+// float): a miss, as every overflow is (finite_output).
 template <class T>
 constexpr PlaneHit<T> plane_ray_signs(const geom::Ray<T>& ray, const geom::Plane<T>& plane) {
   const T s = dot(ray.direction, plane.normal);
   const T g = plane.offset - dot(ray.origin, plane.normal);
+  if (!std::isfinite(s)) return {};
   const bool ahead = (g > T(0) && s > T(0)) || (g < T(0) && s < T(0));
   if (!ahead) return {};  // parallel, behind, at the origin, or NaN
   return finite_or_miss(PlaneHit<T>{true, g / s});
@@ -85,5 +89,9 @@ constexpr PlaneHit<T> line_plane(const geom::Ray<T>& line, const geom::Plane<T>&
 // Every ray-plane and line-plane kernel here makes the same claims.
 inline constexpr Claim plane_claims[] = {claims::finite_output, claims::generic_decisions,
                                          claims::plane_decisions, claims::plane_point};
+// The ray kernels add the ray's contract (a line's hits are anywhere on it).
+inline constexpr Claim plane_ray_claims[] = {claims::finite_output, claims::generic_decisions,
+                                             claims::plane_decisions, claims::plane_point,
+                                             claims::t_positive};
 
 }  // namespace rayrobust::kernels

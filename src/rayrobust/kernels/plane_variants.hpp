@@ -8,17 +8,17 @@
 namespace rayrobust::kernels {
 
 inline constexpr PlainVariant<PlaneHit, geom::Plane> plane_variants[] = {
-    {"plane.ray", RAYROBUST_PLAIN(plane_ray), plane_claims},
-    {"plane.signs", RAYROBUST_PLAIN(plane_ray_signs), plane_claims},
+    {"plane.ray", RAYROBUST_PLAIN(plane_ray), plane_ray_claims},
+    {"plane.signs", RAYROBUST_PLAIN(plane_ray_signs), plane_ray_claims},
 };
 
 inline constexpr PlainVariant<PlaneHit, geom::Plane> plane_wrong_variants[] = {
-    {"plane.wrong.stray_branch", RAYROBUST_PLAIN(wrong::plane_stray_branch), plane_claims,
+    {"plane.wrong.stray_branch", RAYROBUST_PLAIN(wrong::plane_stray_branch), plane_ray_claims,
      "plane.ray", "the seed's stray hit in the alpha < 0 branch: a hit behind the origin",
      "generic_decisions"},
-    {"plane.wrong.no_parallel_check", RAYROBUST_PLAIN(wrong::plane_no_parallel_check), plane_claims,
-     "plane.ray", "no u.n == 0 test and no finite guard: a parallel ray hits at t = inf",
-     "finite_output"},
+    {"plane.wrong.no_parallel_check", RAYROBUST_PLAIN(wrong::plane_no_parallel_check),
+     plane_ray_claims, "plane.ray",
+     "no u.n == 0 test and no finite guard: a parallel ray hits at t = inf", "finite_output"},
 };
 
 inline constexpr PlainVariant<PlaneHit, geom::Plane> line_variants[] = {

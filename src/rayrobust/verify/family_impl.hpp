@@ -250,6 +250,38 @@ class FamilyImpl final : public Family {
     }
   };
 
+  // The contract claim t_positive (kernels/claim.hpp): every hit's t in (0, inf), whatever
+  // the exact answer, counted over the hits of a variant that states it for class `cls`.
+  struct ContractCheck {
+    const kernels::Claim* claim = nullptr;
+    std::uint64_t hits = 0, outside = 0;
+    template <class Variant>
+    ContractCheck(const Variant& v, const std::string& cls) {
+      for (const auto& c : v.claims)
+        if (c.counter == kernels::claims::t_positive.counter &&
+            claim_covers_class(c.classes, cls, Spec::name))
+          claim = &c;
+    }
+    // Whether the answer breaks it: t <= 0 (or NaN), unless the answer is a correct hit
+    // whose exact t rounds to 0 in T.
+    template <class Answer>
+    bool check(const Answer& a, const typename Spec::Truth& truth, const CaseResult& res) {
+      using T = decltype(a.t);
+      if (!claim || !a.hit) return false;
+      ++hits;
+      const bool underflowed = res.outcome == Outcome::correct_hit && truth.template t<T>() == T(0);
+      const bool out = !(a.t > T(0)) && !underflowed;
+      outside += out;
+      return out;
+    }
+    void record(Tally& tally) const {
+      if (!claim || !hits) return;
+      const std::string key(claim->counter);
+      tally.counters[key + ".checked"] += hits;
+      if (outside) tally.counters[key + ".exceeded"] += outside;
+    }
+  };
+
   template <class T>
   static Tally new_tally(const std::string& name, const std::string& cls) {
     Tally tally;
@@ -284,18 +316,24 @@ class FamilyImpl final : public Family {
 
       auto tally = new_tally<T>(name, cls);
       AccuracyChecks<T> accuracy(*v, cls);
+      ContractCheck contract(*v, cls);
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Spec::classify(truths[i], answers[i]);
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i),
                   res.param_error);
         accuracy.check(cases[i], truths[i], answers[i], res);
-        const int rank = severity_rank(res.outcome);
-        if (rank == 0 || (rank == 1 && res.ulp_error == 0 && !accuracy.past_bound)) continue;
+        const bool behind = contract.check(answers[i], truths[i], res);
+        // A hit outside (0, inf) is kept among the hits whatever its outcome (an exact
+        // boundary, for one), first, so the contract's counterexample is kept.
+        const int rank =
+            behind ? std::max(1, severity_rank(res.outcome)) : severity_rank(res.outcome);
+        const bool first = accuracy.past_bound || behind;
+        if (rank == 0 || (rank == 1 && res.ulp_error == 0 && !first)) continue;
         // Hits past an accuracy bound come first among the t errors, so the claim's
         // counterexample is kept.
-        const std::int64_t subkey = rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1) +
-                                                    (accuracy.past_bound ? accuracy_first : 0)
-                                              : static_cast<std::int64_t>(truths[i].margin_bucket);
+        const std::int64_t subkey =
+            rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1) + (first ? accuracy_first : 0)
+                      : static_cast<std::int64_t>(truths[i].margin_bucket);
         const CaseOrigin o{seed, cls, begin + i};
         tally.offer(rank, subkey, o.index, [&] {
           auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o);
@@ -303,11 +341,16 @@ class FamilyImpl final : public Family {
           j["ulp_error"] = res.ulp_error;
           if (res.param_error != no_param_error) j["param_error"] = res.param_error;
           accuracy.annotate(j);
+          if (behind) {
+            j[std::string(contract.claim->counter) + "_error"] = 1;
+            j[std::string(contract.claim->counter) + "_bound"] = 0;
+          }
           j["kernel"] = name;
           return j;
         });
       }
       accuracy.record(tally);
+      contract.record(tally);
       r.tallies.push_back(std::move(tally));
     }
     if constexpr (VariantT::boundable)
