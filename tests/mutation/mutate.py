@@ -652,8 +652,6 @@ def main():
               if any(fnmatch.fnmatch(f, g) for g in args.families.split(","))]
     if not chosen:
         sys.exit("mutate.py: --families %s matches none of %s" % (args.families, ", ".join(all_families)))
-    equivalent = json.load(open(os.path.join(HERE, "equivalent.json")))
-    reasons = {e["id"]: e for e in equivalent}
     report = {"seed": args.seed, "cases": args.cases, "sample": args.sample, "families": {}}
 
 
@@ -704,6 +702,7 @@ def main():
         sum(len(m) - len(stillborn[f]) for f, (_, m) in per_family.items()), build_seconds),
         flush=True)
 
+    results = {}
     for f, (path, mutants) in per_family.items():
         stillborn_f = stillborn[f]
         live = [m for i, m in enumerate(mutants) if i not in stillborn_f]
@@ -715,7 +714,18 @@ def main():
                                            names, args.cases, args.seed, run_dir, args.timeout)
         if rc != 0:
             sys.exit("mutate.py: the %s mutants' campaign failed (%d):\n%s" % (f, rc, output[-2000:]))
-        broken = fates(os.path.join(run_dir, "results.json"))
+        results[f] = fates(os.path.join(run_dir, "results.json")), run_seconds
+        print("mutate.py: %s campaign done in %.0f s" % (f, run_seconds), flush=True)
+
+    # The reasons are read last, so that they can be written while the campaigns run.
+    reasons = {e["id"]: e for e in json.load(open(os.path.join(HERE, "equivalent.json")))}
+    for e in reasons.values():
+        if e.get("fate") not in ("equivalent", "survived") or not e.get("reason"):
+            sys.exit("mutate.py: equivalent.json: %s needs a fate (equivalent, or survived with the "
+                     "reason no claim sees it) and a reason" % e.get("id"))
+    for f, (path, mutants) in per_family.items():
+        stillborn_f = stillborn[f]
+        broken, run_seconds = results[f]
         rows = []
         for i, m in enumerate(mutants):
             row = {k: m[k] for k in ("id", "name", "variant", "op", "what", "function", "line", "snippet")}
@@ -756,7 +766,7 @@ def main():
 
 def score(rows):
     killed = sum(r["fate"] == "killed" for r in rows)
-    counted = sum(r["fate"] in ("killed", "survived", "undetectable") for r in rows)
+    counted = sum(r["fate"] in ("killed", "survived") for r in rows)
     return killed, counted
 
 
@@ -787,8 +797,8 @@ def markdown(report):
             k, n = score(rows)
             out.append("| %s | %s | %d | %d | %d | %d | %d | %s |" % (
                 f, "**all**" if op == "all" else op, len(rows), c("stillborn"), c("equivalent"),
-                k, c("survived") + c("undetectable"), "%.1f%%" % (100.0 * k / n) if n else "-"))
-        survivors += [r for r in fam["mutants"] if r["fate"] in ("survived", "undetectable")]
+                k, c("survived"), "%.1f%%" % (100.0 * k / n) if n else "-"))
+        survivors += [r for r in fam["mutants"] if r["fate"] == "survived"]
     out += ["", "## Survivors", ""]
     for r in survivors:
         out.append("- `%s` (%s, line %d): %s%s" % (r["id"], r["what"], r["line"], r["snippet"],
