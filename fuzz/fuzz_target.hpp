@@ -198,8 +198,16 @@ bool check_spec(const Case& c, std::string_view cls) {
   const auto case_json = Spec::case_to_json(c, {});
   Hooks::template cross_check<Spec>(c, case_json);
   for (const auto& v : Spec::variants) {
-    const auto result = Spec::classify(truth, Spec::run(v, c));
+    const auto answer = Spec::run(v, c);
+    const auto result = Spec::classify(truth, answer);
     check_claims(v, cls, result.outcome, truth.margin_bucket, case_json);
+    using T = decltype(answer.t);
+    if (verify::states_t_positive(v.claims, cls, Spec::name) &&
+        verify::breaks_t_positive(answer.hit, answer.t, result.outcome, truth.template t<T>()))
+      fail("claim broken", {{"kernel", v.name},
+                            {"claim", kernels::claims::t_positive.name},
+                            {"t", verify::hex(answer.t)},
+                            {"case", case_json}});
   }
   return true;
 }

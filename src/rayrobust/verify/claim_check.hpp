@@ -4,6 +4,7 @@
 // with this.
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "rayrobust/kernels/claim.hpp"
@@ -35,6 +36,21 @@ constexpr bool breaks_claim(const kernels::Claim& claim, std::string_view cls, O
                             int margin_bucket) {
   return (artefact_of(outcome) & claim.forbidden) && claim_covers_class(claim.classes, cls) &&
          margin_bucket >= claim.min_margin_log2;
+}
+
+// The contract claim t_positive (kernels/claim.hpp) on one answer: broken by a hit at
+// t <= 0 (or NaN), unless it is a correct hit whose exact t, rounded to T, is 0.
+template <class T>
+constexpr bool breaks_t_positive(bool hit, T t, Outcome outcome, T exact_t) {
+  return hit && !(t > T(0)) && !(outcome == Outcome::correct_hit && exact_t == T(0));
+}
+inline bool states_t_positive(std::span<const kernels::Claim> claims, std::string_view cls,
+                              std::string_view family = {}) {
+  for (const auto& c : claims)
+    if (c.counter == kernels::claims::t_positive.counter &&
+        claim_covers_class(c.classes, cls, family))
+      return true;
+  return false;
 }
 
 }  // namespace rayrobust::verify

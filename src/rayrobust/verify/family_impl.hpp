@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <ostream>
+#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -206,10 +207,12 @@ class FamilyImpl final : public Family {
       if constexpr (requires { Spec::template accuracy_checks_for<T>(v); }) {
         for (const Hook& h : Spec::template accuracy_checks_for<T>(v)) {
           if (!h.measure) continue;
-          for (const auto& c : v.claims)
-            if (c.counter == h.counter && claim_covers_class(c.classes, cls, Spec::name) &&
-                count < most)
-              checks[count++] = {&c, h};
+          for (const auto& c : v.claims) {
+            if (c.counter != h.counter || !claim_covers_class(c.classes, cls, Spec::name)) continue;
+            if (count == most)
+              throw std::logic_error("more accuracy claims than AccuracyChecks::most");
+            checks[count++] = {&c, h};
+          }
         }
       }
     }
@@ -250,33 +253,28 @@ class FamilyImpl final : public Family {
     }
   };
 
-  // The contract claim t_positive (kernels/claim.hpp): every hit's t in (0, inf), whatever
-  // the exact answer, counted over the hits of a variant that states it for class `cls`.
+  // The contract claim t_positive (kernels/claim.hpp): every hit's t > 0, whatever the
+  // exact answer (verify::breaks_t_positive), counted over the hits of a variant that
+  // states it for class `cls`.
   struct ContractCheck {
-    const kernels::Claim* claim = nullptr;
+    bool stated = false;
     std::uint64_t hits = 0, outside = 0;
     template <class Variant>
-    ContractCheck(const Variant& v, const std::string& cls) {
-      for (const auto& c : v.claims)
-        if (c.counter == kernels::claims::t_positive.counter &&
-            claim_covers_class(c.classes, cls, Spec::name))
-          claim = &c;
-    }
-    // Whether the answer breaks it: t <= 0 (or NaN), unless the answer is a correct hit
-    // whose exact t rounds to 0 in T.
+    ContractCheck(const Variant& v, const std::string& cls)
+        : stated(states_t_positive(v.claims, cls, Spec::name)) {}
+    // Whether the answer breaks it.
     template <class Answer>
     bool check(const Answer& a, const typename Spec::Truth& truth, const CaseResult& res) {
       using T = decltype(a.t);
-      if (!claim || !a.hit) return false;
+      if (!stated || !a.hit) return false;
       ++hits;
-      const bool underflowed = res.outcome == Outcome::correct_hit && truth.template t<T>() == T(0);
-      const bool out = !(a.t > T(0)) && !underflowed;
+      const bool out = breaks_t_positive(a.hit, a.t, res.outcome, truth.template t<T>());
       outside += out;
       return out;
     }
     void record(Tally& tally) const {
-      if (!claim || !hits) return;
-      const std::string key(claim->counter);
+      if (!stated || !hits) return;
+      const std::string key(kernels::claims::t_positive.counter);
       tally.counters[key + ".checked"] += hits;
       if (outside) tally.counters[key + ".exceeded"] += outside;
     }
@@ -342,8 +340,8 @@ class FamilyImpl final : public Family {
           if (res.param_error != no_param_error) j["param_error"] = res.param_error;
           accuracy.annotate(j);
           if (behind) {
-            j[std::string(contract.claim->counter) + "_error"] = 1;
-            j[std::string(contract.claim->counter) + "_bound"] = 0;
+            j[std::string(kernels::claims::t_positive.counter) + "_error"] = 1;
+            j[std::string(kernels::claims::t_positive.counter) + "_bound"] = 0;
           }
           j["kernel"] = name;
           return j;
