@@ -630,7 +630,10 @@ def fates(results_path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--build", required=True, help="a configured build directory")
+    ap.add_argument("--build", help="a configured build directory")
+    ap.add_argument("--rescore", metavar="MUTATION_JSON",
+                    help="apply tests/mutation/equivalent.json anew to a written mutation.json "
+                         "(after adding reasons), without building or running anything")
     ap.add_argument("--families", default="*", help="comma-separated globs of families")
     ap.add_argument("--cases", type=int, default=4000, help="cases per class and scalar")
     ap.add_argument("--seed", type=int, default=1)
@@ -642,6 +645,10 @@ def main():
     ap.add_argument("--check", action="store_true",
                     help="exit 1 if a family kills none of its mutants or half are stillborn")
     args = ap.parse_args()
+    if args.rescore:
+        return rescore(args.rescore)
+    if not args.build:
+        ap.error("--build is needed (or --rescore)")
 
     build_dir = os.path.abspath(args.build)
     gen_dir = os.path.join(build_dir, "mutation")
@@ -718,11 +725,7 @@ def main():
         print("mutate.py: %s campaign done in %.0f s" % (f, run_seconds), flush=True)
 
     # The reasons are read last, so that they can be written while the campaigns run.
-    reasons = {e["id"]: e for e in json.load(open(os.path.join(HERE, "equivalent.json")))}
-    for e in reasons.values():
-        if e.get("fate") not in ("equivalent", "survived") or not e.get("reason"):
-            sys.exit("mutate.py: equivalent.json: %s needs a fate (equivalent, or survived with the "
-                     "reason no claim sees it) and a reason" % e.get("id"))
+    reasons = read_reasons()
     for f, (path, mutants) in per_family.items():
         stillborn_f = stillborn[f]
         broken, run_seconds = results[f]
@@ -734,15 +737,9 @@ def main():
             elif m["name"] in broken:
                 row["fate"] = "killed"
                 row["broken"] = broken[m["name"]]
-            elif m["id"] in reasons:
-                r = reasons[m["id"]]
-                row["fate"] = r["fate"]
-                row["reason"] = r["reason"]
-                if r.get("snippet") and r["snippet"] != m["snippet"]:
-                    row["fate"] = "survived"
-                    row["reason"] = "stale reason (the code changed): " + r["reason"]
             else:
                 row["fate"] = "survived"
+                apply_reason(row, reasons)
             rows.append(row)
         report["families"][f] = {"mutants": rows, "campaign_seconds": round(run_seconds, 1)}
         print(summary_line(f, rows), flush=True)
@@ -762,6 +759,45 @@ def main():
                 failed.append("%s: half or more of the mutants stillborn" % f)
         if failed:
             sys.exit("mutate.py --check: " + "; ".join(failed))
+
+
+def read_reasons():
+    reasons = {e["id"]: e for e in json.load(open(os.path.join(HERE, "equivalent.json")))}
+    for e in reasons.values():
+        if e.get("fate") not in ("equivalent", "survived") or not e.get("reason"):
+            sys.exit("mutate.py: equivalent.json: %s needs a fate (equivalent, or survived with the "
+                     "reason no claim sees it) and a reason" % e.get("id"))
+    return reasons
+
+
+def apply_reason(row, reasons):
+    """A mutant no claim killed: its reason, if equivalent.json has one for this very line."""
+    r = reasons.get(row["id"])
+    if not r:
+        return
+    if r.get("snippet") and r["snippet"] != row["snippet"]:
+        row["fate"] = "survived"
+        row["reason"] = "stale reason (the code changed): " + r["reason"]
+        return
+    row["fate"] = r["fate"]
+    row["reason"] = r["reason"]
+
+
+def rescore(path):
+    """Applies equivalent.json anew to a mutation.json (its killed and stillborn stay)."""
+    report = json.load(open(path))
+    reasons = read_reasons()
+    for f, fam in report["families"].items():
+        for row in fam["mutants"]:
+            if row["fate"] in ("survived", "equivalent"):
+                row["fate"] = "survived"
+                row.pop("reason", None)
+                apply_reason(row, reasons)
+        print(summary_line(f, fam["mutants"]))
+    with open(path, "w") as fh:
+        json.dump(report, fh, indent=1)
+    with open(os.path.join(os.path.dirname(path), "mutation.md"), "w") as fh:
+        fh.write(markdown(report))
 
 
 def score(rows):
