@@ -203,24 +203,21 @@ def compile_time_truth(cond):
     return equal if op == "==" else not equal
 
 
-def operator_token(c):
+def operator_tok(c):
+    """The operator token of a binary expression: the first after its left operand."""
     kids = list(c.get_children())
     if not kids:
         return None
     end = kids[0].extent.end.offset
     for t in c.get_tokens():
         if t.extent.start.offset >= end:
-            return t.spelling
-    return None
-
-
-def operator_tok(c):
-    kids = list(c.get_children())
-    end = kids[0].extent.end.offset
-    for t in c.get_tokens():
-        if t.extent.start.offset >= end:
             return t
     return None
+
+
+def operator_token(c):
+    t = operator_tok(c)
+    return t.spelling if t is not None else None
 
 
 class Sites:

@@ -100,11 +100,8 @@ CaseResult TriangleSpec::classify(const TriangleTruth& truth, const KernelAnswer
     if (!std::isfinite(truth.template t<T>())) return {Outcome::correct_hit};
     CaseResult r{Outcome::correct_hit, fp::ulp_distance(a.t, truth.template t<T>())};
     if (const auto b = exact_barycentrics(truth, a)) {
-      const T got[3] = {a.b0, a.b1, a.b2};
-      r.param_error = 0;
-      for (std::size_t i = 0; i < 3; ++i)
-        r.param_error = std::max(
-            r.param_error, barycentric_units(std::abs(double(got[i]) - double((*b)[i])), (*b)[i]));
+      const auto e = barycentric_errors(*b, a);
+      r.param_error = std::max({e[0], e[1], e[2]});
     }
     return r;
   }

@@ -154,6 +154,17 @@ std::uint64_t barycentric_units(double error, T exact) {
   const double units = std::ceil(error / barycentric_unit(exact));
   return units < 0x1p62 ? static_cast<std::uint64_t>(units) : UINT64_MAX;
 }
+// Each |b_i' - b_i| of an answer in barycentric units against the exact barycentrics:
+// what classify's param_error (their largest) and b_accuracy both measure.
+template <fp::Scalar T>
+std::array<std::uint64_t, 3> barycentric_errors(const std::array<T, 3>& exact,
+                                                const KernelAnswer<T>& a) {
+  const T got[3] = {a.b0, a.b1, a.b2};
+  std::array<std::uint64_t, 3> e{};
+  for (std::size_t i = 0; i < 3; ++i)
+    e[i] = barycentric_units(std::abs(double(got[i]) - double(exact[i])), exact[i]);
+  return e;
+}
 
 struct TriangleSpec {
   static constexpr std::string_view name = "triangle";
@@ -247,15 +258,14 @@ struct TriangleSpec {
     if (!exact) return {};
     const std::array<double, 3> b = {double((*exact)[0]), double((*exact)[1]), double((*exact)[2])};
     const auto bound = bounds(c.ray, c.triangles[std::size_t(a.triangle)], b);
-    const T got[3] = {a.b0, a.b1, a.b2};
+    const auto error = barycentric_errors(*exact, a);
     AccuracyMeasure out;
     double worst = -INFINITY;
     for (std::size_t i = 0; i < 3; ++i) {
       if (!std::isfinite(bound[i])) return {};
       const T e = (*exact)[i];
       const double half_ulp = 0.5 * std::abs(double(std::nextafter(e, T(INFINITY))) - double(e));
-      const AccuracyMeasure m{barycentric_units(std::abs(double(got[i]) - b[i]), e),
-                              barycentric_units(bound[i] + half_ulp, e)};
+      const AccuracyMeasure m{error[i], barycentric_units(bound[i] + half_ulp, e)};
       const double excess = double(m.error) - double(m.bound);
       if (excess > worst) worst = excess, out = m;
     }
