@@ -246,8 +246,11 @@ class Resolver {
     const Sign s_f = param_sign(fmax), s_b = param_sign(bmin), s_fb = compare(fmax, bmin);
     if (!s_f || !s_b || !s_fb) return false;
     if (*s_b < 0) {  // behind: the origin's distance from where the line leaves
+      // At a back tie (the rim) bmin is the slab's end (clip above), and the side's is
+      // the other: both count (before, slab_out was added twice and the side never, a
+      // margin 16 times too large, found by the grid class's rim cases).
       add_origin(margin, bmin.part);
-      if (c.back_tie) add_origin(margin, k.slab_out.part);
+      if (c.back_tie) add_origin(margin, k.side_out.part);
       return miss(out, margin);
     }
     const bool in_surface = k.in_plane || k.on_surface;

@@ -16,9 +16,10 @@
 # conditions, == !=), deleted condition (an operand of && or ||), deleted early return
 # (an if whose branch returns, without else), min and max exchanged, a flipped sign (binary
 # + -, += -=, a unary minus dropped), a constant replaced (a nonzero literal by 0, a zero
-# by 1e-6), swapped outputs (neighbouring members of a braced result, neighbouring
-# arguments of the header's own functions), and outputs moved after the kernel returns
-# (t one ULP up or down, t times 1 + 16 eps, the first two barycentrics exchanged).
+# by 1e-6; an exact test x == 0 by the epsilon test |x| < 1e-6), swapped outputs
+# (neighbouring members of a braced result, neighbouring arguments of the header's own
+# functions), and outputs moved after the kernel returns (t one ULP up or down, t times
+# 1 + 16 eps, the first two barycentrics exchanged).
 #
 # Code the correct kernel never runs is not mutated: branches of `if constexpr` and of ?:
 # whose condition compares a defect switch (a non-type template parameter) with an
@@ -356,8 +357,37 @@ class Sites:
         s, e = t.extent.start.offset, t.extent.end.offset
         if value != 0:
             self.add("constant", "%s to 0" % text, s, [(s, e, ["0"])])
-        else:
+            return
+        z = self.zero_comparison(c)
+        if z is None:
             self.add("constant", "%s to 1e-6" % text, s, [(s, e, ["1e-6"])])
+            return
+        # An exact test against zero given a typical epsilon is written |x| < 1e-6 (as
+        # Moller and Trumbore's published EPSILON test), not x == 1e-6, which swaps one
+        # point of measure zero for another.
+        node, other, op = z
+        ns, ne = self.rng(node)
+        os_, oe = self.rng(other)
+        rep = ["(" if op == "==" else "!(", "std::abs(", ("src", os_, oe), ") < 1e-6)"]
+        self.add("constant", "x %s 0 to %s|x| < 1e-6" % (op, "" if op == "==" else "not "), s,
+                 [(ns, ne, rep)])
+
+    def zero_comparison(self, lit):
+        """The == or != comparison that the zero literal is an operand of (through casts and
+        parentheses): (comparison, its other operand, operator), or None."""
+        node = self.parents.get(lit.hash)
+        while node is not None and node.kind in (K.UNEXPOSED_EXPR, K.PAREN_EXPR, K.CALL_EXPR,
+                                                 K.CXX_FUNCTIONAL_CAST_EXPR):
+            node = self.parents.get(node.hash)
+        if node is None or node.kind != K.BINARY_OPERATOR:
+            return None
+        op = operator_token(node)
+        kids = list(node.get_children())
+        if op not in ("==", "!=") or len(kids) != 2:
+            return None
+        off = lit.extent.start.offset
+        inside_left = kids[0].extent.start.offset <= off < kids[0].extent.end.offset
+        return node, kids[1] if inside_left else kids[0], op
 
     def in_cast(self, lit):
         # An integer literal is a floating-point constant here only as T(n).

@@ -49,6 +49,10 @@ inline std::vector<ExpectedCylinder> expected_cylinder_cases() {
       {"diagonal", {{-3, 0, -3}, {1, 0, 0.5}}, D::miss, B::none, 0, none, none, -1},
       // The solid behind: |O_side| = 8.
       {"behind", {{-3, 0, 1}, {-1, 0, 0}}, D::miss, B::none, 0, none, none, 3},
+      // The solid behind, left through the rim (t = -1/4, a back tie of the top cap and the
+      // side): the smaller of both origin terms, |O_side| = 9/16 against |O_1| = 2 (the
+      // primary oracle took the cap's twice; found by the grid class).
+      {"behind_rim", {{1.25, 0, 6}, {1, 0, 16}}, D::miss, B::none, 0, none, none, -1},
       // The line x = 2 beside it: D = -3.
       {"beside", {{2, -3, 1}, {0, 1, 0}}, D::miss, B::none, 0, none, none, 1},
       {"tangent", {{1, -3, 1}, {0, 1, 0}}, D::boundary, B::tangent, 0, 3, none, INT_MIN},

@@ -155,6 +155,29 @@ inline constexpr Claim t_positive{"t_positive",
                                   "*",
                                   INT_MIN,
                                   "t_positive"};
+// Every kernel, on the class `grid` of every family (verify/sample/grid.hpp): small dyadic
+// lattice inputs, chosen so that every operation the family's kernels perform is exact.
+// There a kernel's arithmetic is the exact arithmetic of its formula, so its decisions are
+// the exact ones at every nonzero margin, and at exact boundaries where its tests are
+// inclusive (a ray exactly through a shared edge or vertex of a flat lattice mesh hits it:
+// no leak, whatever the kernel's watertightness in rounded arithmetic). A strict test where
+// the formula's is inclusive, a wrong sign or a wrong term shows here at once.
+inline constexpr Claim grid_decisions{
+    "grid_decisions",
+    "no false hit, false miss, wrong root or leak on grid cases (every operation exact), at "
+    "every margin",
+    false_hit | false_miss | wrong_root | leak, "grid"};
+// The same cases' values: a correct hit's t, and its surface parameters (a triangle's
+// barycentrics), are exactly the exact ones correctly rounded (which are exact: dyadic and
+// short). A t moved by one ULP, or scaled by 1 + k epsilon, breaks it. Counted over every
+// correct hit (counters grid_values.checked / .exceeded: error > 0 ULPs).
+inline constexpr Claim grid_values{"grid_values",
+                                   "a correct hit's t and surface parameters are exact on grid "
+                                   "cases (0 ULPs)",
+                                   0,
+                                   "grid",
+                                   INT_MIN,
+                                   "grid_values"};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

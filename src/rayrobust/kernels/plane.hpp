@@ -87,11 +87,12 @@ constexpr PlaneHit<T> line_plane(const geom::Ray<T>& line, const geom::Plane<T>&
 
 // Claims, checked by property tests, fuzz targets and every campaign.
 // Every ray-plane and line-plane kernel here makes the same claims.
-inline constexpr Claim plane_claims[] = {claims::finite_output, claims::generic_decisions,
-                                         claims::plane_decisions, claims::plane_point};
+inline constexpr Claim plane_claims[] = {claims::finite_output,   claims::generic_decisions,
+                                         claims::plane_decisions, claims::plane_point,
+                                         claims::grid_decisions,  claims::grid_values};
 // The ray kernels add the ray's contract (a line's hits are anywhere on it).
-inline constexpr Claim plane_ray_claims[] = {claims::finite_output, claims::generic_decisions,
-                                             claims::plane_decisions, claims::plane_point,
-                                             claims::t_positive};
+inline constexpr Claim plane_ray_claims[] = {
+    claims::finite_output, claims::generic_decisions, claims::plane_decisions, claims::plane_point,
+    claims::t_positive,    claims::grid_decisions,    claims::grid_values};
 
 }  // namespace rayrobust::kernels

@@ -448,15 +448,16 @@ std::array<double, 3> woop_watertight_b_error_bounds(const geom::Ray<T>& ray,
 // claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
 // which over- and underflows within wide_scale (measured: false hits and false misses at
 // margins up to 1, in both scalars).
-inline constexpr Claim buss_claims[] = {claims::finite_output, claims::generic_decisions,
-                                        claims::parallel_decisions, claims::t_positive};
+inline constexpr Claim buss_claims[] = {claims::finite_output,      claims::generic_decisions,
+                                        claims::parallel_decisions, claims::t_positive,
+                                        claims::grid_decisions,     claims::grid_values};
 inline constexpr Claim moller_trumbore_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::t_accuracy,        claims::b_accuracy,
-    claims::t_positive};
+    claims::t_positive,       claims::grid_decisions,    claims::grid_values};
 inline constexpr Claim woop_watertight_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::watertight,        claims::b_accuracy,
-    claims::t_positive};
+    claims::t_positive,       claims::grid_decisions,    claims::grid_values};
 
 }  // namespace rayrobust::kernels

@@ -215,6 +215,17 @@ class FamilyImpl final : public Family {
           }
         }
       }
+      // Exactness is measured alike in every family.
+      for (const auto& c : v.claims) {
+        if (c.counter != kernels::claims::grid_values.counter ||
+            !claim_covers_class(c.classes, cls, Spec::name))
+          continue;
+        if (count == most) throw std::logic_error("more accuracy claims than AccuracyChecks::most");
+        checks[count++] = {
+            &c,
+            Hook{c.counter, &exact_measure<typename Spec::template Case<T>, typename Spec::Truth,
+                                           typename Spec::template Answer<T>>}};
+      }
     }
     // Measures a correct hit at each claim's margin; past_bound says whether one exceeds.
     void check(const typename Spec::template Case<T>& c, const typename Spec::Truth& truth,

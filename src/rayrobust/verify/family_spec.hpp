@@ -23,6 +23,7 @@
 //                                      variant is (AccuracyHook below)
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <concepts>
 #include <cstdint>
@@ -33,6 +34,7 @@
 #include <utility>
 #include <variant>
 
+#include "rayrobust/kernels/claim.hpp"
 #include "rayrobust/kernels/variant.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/outcome.hpp"
@@ -53,6 +55,14 @@ struct AccuracyHook {
   std::string_view counter;
   AccuracyMeasure (*measure)(const Case&, const Truth&, const Answer&, const CaseResult&) = nullptr;
 };
+
+// The measure of the claims whose bound is exactness (kernels::claims::grid_values), the
+// same in every family: a correct hit's t error and, where the family measures them, its
+// surface parameters' error, against a bound of 0 ULPs.
+template <class Case, class Truth, class Answer>
+AccuracyMeasure exact_measure(const Case&, const Truth&, const Answer&, const CaseResult& r) {
+  return {r.param_error == no_param_error ? r.ulp_error : std::max(r.ulp_error, r.param_error), 0};
+}
 
 template <class S, class T>
 concept FamilySpecIn = requires(const typename S::template Case<T>& c,

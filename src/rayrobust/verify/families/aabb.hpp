@@ -26,6 +26,7 @@ inline constexpr std::string_view aabb_classes[] = {
     "inside_origin",   // the origin inside, near the surface from inside, exactly on it
     "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
     "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
+    "grid",            // a lattice box and ray: every slab parameter one exact division
 };
 
 struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels::AabbHit> {

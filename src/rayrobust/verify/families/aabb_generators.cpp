@@ -13,6 +13,7 @@
 
 #include "rayrobust/verify/families/aabb.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
@@ -184,14 +185,49 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   return {sample::towards(rng, origin, aim), b.box};
 }
 
+// grid (sample/grid.hpp): a lattice box (extents 1 to 4), a lattice origin outside, on or
+// inside it, and a ray towards a lattice point of the box's surface (a corner, an edge, a
+// face) or near it, or along a small integer direction with zero components (in a face's
+// plane, 0 / 0). Exactness: each slab parameter (lo_k - p_k) / u_k is one division of two
+// exact small integers, so it is the exact parameter correctly rounded; rounding is
+// monotonic, so the computed max and min are the exact ones rounded, and two distinct
+// such quotients (denominators below 2^5) never round together: the decisions are exact
+// and t is the exact t correctly rounded.
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  const V lo = sample::grid_point(rng, 4);
+  const V hi =
+      lo + V{double(rng.integer(1, 4)), double(rng.integer(1, 4)), double(rng.integer(1, 4))};
+  const V origin = sample::grid_point(rng, 8);
+  V d{0, 0, 1};
+  if (rng.chance(0.75)) {
+    // A lattice point of the box's surface (or one step past it): each coordinate lo, hi,
+    // or between, one of them on a face.
+    V aim;
+    for (std::size_t k = 0; k < 3; ++k)
+      aim[k] = double(rng.integer(std::int64_t(lo[k]) - 1, std::int64_t(hi[k]) + 1));
+    const auto face = std::size_t(rng.integer(0, 2));
+    aim[face] = rng.chance(0.5) ? lo[face] : hi[face];
+    d = aim - origin;
+  } else {
+    d = sample::grid_point(rng, 2);
+  }
+  if (d.x == 0 && d.y == 0 && d.z == 0) d = {1, 0, 0};
+  const auto frame = sample::grid_frame<T>(rng, true, 1);
+  Blueprint bp{frame.ray({origin, d}), {frame.point(lo), frame.point(hi)}};
+  symmetry(rng, bp);
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<AabbSpec, T, generic>>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 
 }  // namespace

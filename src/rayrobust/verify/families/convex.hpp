@@ -29,6 +29,7 @@ inline constexpr std::string_view convex_classes[] = {
     "inside_origin",   // the origin inside, 2^-60 .. 2^0 inside a face, or on it
     "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
     "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
+    "grid",            // a lattice polyhedron and ray: every face parameter one division
 };
 
 struct ConvexSpec

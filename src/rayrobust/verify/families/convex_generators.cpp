@@ -13,6 +13,7 @@
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/families/convex.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
@@ -237,8 +238,54 @@ Blueprint extreme_scale(CounterRng& rng) {
   return bp;
 }
 
+// grid (sample/grid.hpp): a lattice polyhedron (4 to 12 faces with small integer normals,
+// each plane through a lattice point at 1 to 4 steps from a lattice centre, which is
+// inside), a lattice origin and a ray aimed at a lattice point of one face's plane (a
+// point of the surface, an edge or a vertex when it lies on others too) or along a small
+// integer direction (parallel to faces where a normal is orthogonal to it). Exactness:
+// every face parameter (d - p . n) / (u . n) is one division of exact small integers, so
+// the exact parameter correctly rounded; rounding is monotonic and two distinct such
+// quotients never round together, so the kernel's comparisons are the exact ones and its
+// t the exact t correctly rounded.
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  const V centre = sample::grid_point(rng, 2);
+  Blueprint bp;
+  bp.poly.count = std::size_t(rng.integer(4, 12));
+  for (std::size_t i = 0; i < bp.poly.count; ++i) {
+    V n = sample::grid_point(rng, 2);
+    if (n.x == 0 && n.y == 0 && n.z == 0) n = {0, 0, 1};
+    bp.poly.normal[i] = n;
+    bp.poly.offset[i] = dot(n, centre) + double(rng.integer(1, 4));
+  }
+  const V origin = sample::grid_point(rng, 8);
+  V d = sample::grid_point(rng, 2);
+  if (rng.chance(0.75)) {
+    // A lattice point of face k's plane near the centre: x with n . x = d_k, found among
+    // the centre's lattice neighbours (a face through none of them is aimed at anyway).
+    const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
+    V aim = centre;
+    for (int tries = 0; tries < 64; ++tries) {
+      const V x = centre + sample::grid_point(rng, 3);
+      if (dot(bp.poly.normal[k], x) == bp.poly.offset[k]) {
+        aim = x;
+        break;
+      }
+    }
+    d = aim - origin;
+  }
+  if (d.x == 0 && d.y == 0 && d.z == 0) d = {1, 0, 0};
+  const auto frame = sample::grid_frame<T>(rng, true, 2);
+  const V k = frame.translation;
+  bp.ray = frame.ray({origin, d});
+  for (std::size_t i = 0; i < bp.poly.count; ++i)
+    bp.poly.offset[i] =
+        std::ldexp(bp.poly.offset[i] + dot(bp.poly.normal[i], k), frame.position_exponent);
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"near_edge", sample::any_index<near_edge>},
@@ -246,6 +293,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 
 }  // namespace

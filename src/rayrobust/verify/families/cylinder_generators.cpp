@@ -11,6 +11,7 @@
 #include "rayrobust/verify/adversarial.hpp"
 #include "rayrobust/verify/families/cylinder.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
@@ -180,8 +181,54 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   return {sample::towards(rng, origin, aim), c.cylinder};
 }
 
+// grid (sample/grid.hpp): a lattice cylinder along an axis (w = h e_k before the
+// symmetry) with a radius from a Pythagorean pair, and a ray through a lattice point
+// H = base + s w + v of its infinite side (|v| = r, v . w = 0; s from -1 to 2, so H lies on
+// the finite side, its rim, or beyond a cap), tangent there one time in four; or, one time
+// in eight, a ray along the axis. Exactness: the side's quadratic a t^2 + 2 b t + c has
+// integer coefficients and the integer root t1, so its discriminant b^2 - a c is a perfect
+// square and each side root (-b -+ s) / a is one division; each slab parameter is one
+// division; all are exact small rationals correctly rounded, which never round together:
+// decisions exact, t correctly rounded. In float the ranges are narrower, so that every
+// integer the kernel forms fits 24 bits: |f_i| <= 16 (s h <= 4, |v_i| <= 4, |t1 u_i| <= 8),
+// cross products with w at most 32 and 8, b <= 512, b^2 and a c <= 2^18 (double: halves of
+// s, h to 4, r to 13, u to 3, b^2 within 2^30).
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  constexpr bool narrow = std::is_same_v<T, float>;
+  static constexpr std::array<std::array<double, 3>, 6> pairs{
+      {{0, 1, 1}, {0, 2, 2}, {0, 3, 3}, {3, 4, 5}, {6, 8, 10}, {5, 12, 13}}};
+  const V base = sample::grid_point(rng, 4);
+  const double h = double(rng.integer(1, narrow ? 2 : 4));
+  const V w{0, 0, h};
+  const auto& pr = pairs[std::size_t(rng.integer(0, narrow ? 3 : 5))];
+  const double sx = rng.sign(), sy = rng.sign();
+  const V v = rng.chance(0.5) ? V{sx * pr[0], sy * pr[1], 0} : V{sy * pr[1], sx * pr[0], 0};
+  Blueprint bp;
+  if (rng.chance(0.125)) {  // along the axis, inside, on or outside the side
+    const V o = base + V{double(rng.integer(-6, 6)), double(rng.integer(-6, 6)),
+                         double(rng.integer(-8, 8))};
+    bp = {{o, V{0, 0, rng.sign() * double(rng.integer(1, 2))}}, {base, w, pr[2]}};
+  } else {
+    const double s = narrow ? double(rng.integer(-1, 2)) : 0.5 * double(rng.integer(-2, 4));
+    const V on = base + s * w + v;
+    V u = sample::grid_point(rng, narrow ? 1 : 3);
+    if (rng.chance(0.25)) u = V{-v.y, v.x, double(rng.integer(-1, 1))};  // tangent
+    if (u.x == 0 && u.y == 0) u.x = 1;
+    const double t1 = double(narrow ? rng.integer(-1, 2) : rng.integer(-2, 3));
+    bp = {{on - t1 * u, u}, {base, w, pr[2]}};
+  }
+  const auto frame = sample::grid_frame<T>(rng, true, 8);
+  bp.ray = frame.ray(bp.ray);
+  bp.cylinder = {frame.point(bp.cylinder.base),
+                 sample::ldexp(bp.cylinder.axis, frame.position_exponent),
+                 frame.length(bp.cylinder.radius)};
+  symmetry(rng, bp);
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
@@ -189,6 +236,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<CylinderSpec, T, generic>>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 
 }  // namespace

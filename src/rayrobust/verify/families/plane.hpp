@@ -28,6 +28,7 @@ inline constexpr std::string_view plane_classes[] = {
                        // (strata), aimed near it
     "extreme_scale",   // generic scaled by 2^-60 .. 2^60 (origin, direction and normal
                        // apart), and into the subnormals
+    "grid",            // a lattice plane and ray: t one division of exact integers
 };
 
 template <oracle::PlaneSemantics semantics>

@@ -10,6 +10,7 @@
 
 #include "rayrobust/verify/families/plane.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/strata.hpp"
 
@@ -119,12 +120,30 @@ Blueprint extreme_scale(CounterRng& rng) {
   return bp;
 }
 
+// grid (sample/grid.hpp): a lattice plane (a small integer normal through a lattice
+// point), a lattice origin (in the plane one time in eight) and a small integer direction
+// (parallel to the plane where n . u happens to be 0). Exactness: u . n and d - p . n are
+// exact small integers, so t = (d - p . n) / (u . n), one division, is the exact t
+// correctly rounded, in every kernel (plane.signs divides the same two numbers).
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 4> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  V n = sample::grid_point(rng, 3);
+  if (n.x == 0 && n.y == 0 && n.z == 0) n = {0, 0, 1};
+  const V q = sample::grid_point(rng, 4);
+  const V origin = rng.chance(0.125) ? q : sample::grid_point(rng, 8);
+  V d = sample::grid_point(rng, 3);
+  if (d.x == 0 && d.y == 0 && d.z == 0) d = {1, 0, 0};
+  const auto frame = sample::grid_frame<T>(rng, true, 2);
+  return {frame.ray({origin, d}), {n, dot(n, frame.point(q))}};
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 5> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 static_assert(sample::lists_classes(class_generators<double>, plane_classes),
               "the generators table must list the spec's classes, in order");

@@ -27,6 +27,7 @@ inline constexpr std::string_view quadric_classes[] = {
     "far_origin",     // the origin 10^1 .. 10^8 sizes from the quadric (strata)
     "extreme_scale",  // coordinates and coefficients scaled by 2^-60 .. 2^60, subnormals
     "degenerate",     // a == 0 exactly, a tiny, rays along cylinders and cone generators
+    "grid",           // a lattice quadric through a lattice point of the ray: exact roots
 };
 
 inline constexpr const char* coefficient_names[] = {"A", "B", "C", "D", "E",

@@ -21,6 +21,7 @@
 #include "rayrobust/verify/counter_rng.hpp"
 #include "rayrobust/verify/families/quadric.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
@@ -301,14 +302,63 @@ Blueprint degenerate(CounterRng& rng) {
   return bp;
 }
 
+// grid (sample/grid.hpp): small integer coefficients, a lattice origin and a small integer
+// direction u whose quadratic part a = Q(u) is 0 or a power of two, and K set so that the
+// point at t1 (0 or +-1, 2, 4) lies on the quadric; one case in four keeps a free K where
+// the line misses the quadric (b^2 - 4ac < 0, exact). Exactness: f along the ray is
+// a t^2 + b t + c with the root t1, so the other root c / (a t1) (or -b / a for t1 = 0,
+// -c / b for a = 0) is dyadic, b^2 - 4ac = (a (t1 - t2))^2 is the square of a dyadic, and
+// every quotient the kernels form is a root or half a sum of them; the coefficients'
+// products stay within 19 bits. Scaled by the frame (x -> 2^p x: quadratic coefficients
+// times 2^-2p, linear ones 2^-p), not translated (that would grow the coefficients).
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  const auto f = [](const Q& q, const V& x) {
+    return q.A * x.x * x.x + q.B * x.y * x.y + q.C * x.z * x.z + q.D * x.x * x.y + q.E * x.x * x.z +
+           q.F * x.y * x.z + q.G * x.x + q.H * x.y + q.J * x.z + q.K;
+  };
+  const auto quadratic = [](const Q& q, const V& u) {
+    return q.A * u.x * u.x + q.B * u.y * u.y + q.C * u.z * u.z + q.D * u.x * u.y + q.E * u.x * u.z +
+           q.F * u.y * u.z;
+  };
+  const bool miss = rng.chance(0.25);
+  Q q{1, 1, 1, 0, 0, 0, 0, 0, 0, -1};
+  V origin{0, 0, 2}, u{0, 0, -1};
+  for (int tries = 0; tries < 64; ++tries) {
+    Q c;
+    for (std::size_t i = 0; i < 6; ++i) c[i] = double(rng.integer(-2, 2));
+    for (std::size_t i = 6; i < 9; ++i) c[i] = double(rng.integer(-3, 3));
+    const V o = sample::grid_point(rng, 4), d = sample::grid_point(rng, 2);
+    const double a = quadratic(c, d);
+    if ((d.x == 0 && d.y == 0 && d.z == 0) || !(a == 0 || sample::power_of_two(a))) continue;
+    const double t = rng.chance(0.2) ? 0.0 : rng.sign() * std::ldexp(1.0, int(rng.integer(0, 2)));
+    c.K = 0;
+    if (miss) {
+      c.K = double(rng.integer(-8, 8));
+      const double cc = f(c, o), b = f(c, o + d) - f(c, o - d);  // 2 b, exactly
+      if (!(a != 0 && b * b / 4 - 4 * a * cc < 0)) continue;
+    } else {
+      c.K = -f(c, o + t * d);
+    }
+    q = c, origin = o, u = d;
+    break;
+  }
+  const auto frame = sample::grid_frame<T>(rng, false, 4);
+  const int e = frame.position_exponent;
+  for (std::size_t i = 0; i < 6; ++i) q[i] = std::ldexp(q[i], -2 * e);
+  for (std::size_t i = 6; i < 9; ++i) q[i] = std::ldexp(q[i], -e);
+  return {frame.ray({origin, u}), q};
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
     {"degenerate", sample::any_index<degenerate>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 
 }  // namespace

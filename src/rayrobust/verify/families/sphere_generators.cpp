@@ -8,6 +8,7 @@
 
 #include "rayrobust/verify/families/sphere.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
@@ -88,13 +89,53 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   return {sample::towards(rng, origin, aim), {c, r}};
 }
 
+// grid (sample/grid.hpp): a lattice sphere and a ray along an axis or a face diagonal
+// (u . u = 1 or 2), through a lattice point c + v of the sphere (v a Pythagorean quadruple,
+// |v| = r), tangent there (u . v = 0), or through c + 2v perpendicular to v (a miss).
+// Exactness: the roots are t1 and t1 - 2 (u . v) / (u . u), dyadic; the discriminants are
+// squares of dyadics (b^2 - 4ac = (a (t2 - t1))^2, Buss's half chord (u . v) / (u . u)),
+// and every division is by u . u, 2 (u . u) or a root's numerator: each kernel's
+// arithmetic is exact. t1 in [-3, 3] puts the origin ahead of, inside, on or beyond it.
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 5> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  static constexpr std::array<std::array<double, 4>, 10> quadruples{{{0, 0, 1, 1},
+                                                                     {0, 3, 4, 5},
+                                                                     {1, 2, 2, 3},
+                                                                     {2, 3, 6, 7},
+                                                                     {1, 4, 8, 9},
+                                                                     {4, 4, 7, 9},
+                                                                     {2, 6, 9, 11},
+                                                                     {0, 5, 12, 13},
+                                                                     {3, 4, 12, 13},
+                                                                     {2, 10, 11, 15}}};
+  const V c = sample::grid_point(rng, 4);
+  const auto kind = rng.integer(0, 3);  // 0, 1: through a point of the sphere; 2 tangent; 3 miss
+  V u{1, 0, 0}, v{0, 0, 1};
+  double r = 1;
+  for (int tries = 0; tries < 64; ++tries) {
+    const auto& q = quadruples[std::size_t(rng.integer(0, quadruples.size() - 1))];
+    const auto map = sample::axis_symmetry(rng);
+    const V vv = map(V{q[0], q[1], q[2]});
+    const V uu = rng.chance(0.5) ? map(V{0, 0, 1}) : sample::axis_symmetry(rng)(V{1, 1, 0});
+    if ((kind >= 2) != (dot(uu, vv) == 0)) continue;
+    u = uu, v = vv, r = q[3];
+    break;
+  }
+  const V on = c + (kind == 3 ? 2.0 : 1.0) * v;
+  const double t1 = double(rng.integer(-3, 3));
+  const auto frame = sample::grid_frame<T>(rng, true, 4);
+  Blueprint bp{frame.ray({on - t1 * u, u}), {frame.point(c), frame.length(r)}};
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<SphereSpec, T, generic>>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 
 }  // namespace

@@ -58,6 +58,7 @@ inline constexpr std::string_view triangle_classes[] = {
     "shared_vertex",   // a closed fan of 3 to 8 triangles, the ray at or near its centre
     "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
     "wide_scale",      // generic cases scaled by 2^-k .. 2^k, every product normal in T
+    "grid",            // a lattice mesh and ray on which every kernel operation is exact
 };
 
 bool is_triangle_class(std::string_view name);

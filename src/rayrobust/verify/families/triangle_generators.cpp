@@ -18,6 +18,7 @@
 #include "rayrobust/geom/vec3.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
+#include "rayrobust/verify/sample/grid.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 
 namespace rayrobust::verify {
@@ -338,8 +339,143 @@ Blueprint wide_scale(CounterRng& rng) {
   return bp;
 }
 
+// grid (sample/grid.hpp): a flat lattice mesh (one triangle, two sharing an edge, or a fan
+// of 3 to 8 around a vertex) in a plane whose normal is an axis or a diagonal (x + y
+// constant) before an axis symmetry, and a ray through a lattice or half-lattice point of
+// it: a vertex, a point of the shared edge, the fan's centre or any point near the mesh.
+// Exactness: in the plane's basis (u, w) (axis: e_x, e_y; diagonal: (1, -1, 0), e_z) every
+// triangle's determinant det2 is a power of two, so its normal e1 x e2 = det2 (u x w) has a
+// squared length that is one (buss's Gram determinant), and so is d . (e1 x e2) = det2
+// (d . (u x w)), d . (u x w) drawn so (Moller-Trumbore's determinant; Woop's is that over
+// d's largest component, 1 or 2 for components in [-2, 2]). Targets have at most one
+// fractional bit and t is 1 or 2 (times the frame's 2^(p - q)), so Woop's sheared edge
+// functions times the scaled z, the widest products, need at most 21 bits.
+using P2 = std::array<double, 2>;
+double det2(const P2& a, const P2& b, const P2& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+P2 lattice2(CounterRng& rng, int range) {
+  return {double(rng.integer(-range, range)), double(rng.integer(-range, range))};
+}
+// A half-lattice point in [-3, 3]^2. Draws: two integers.
+P2 half_lattice2(CounterRng& rng) {
+  return {0.5 * double(rng.integer(-6, 6)), 0.5 * double(rng.integer(-6, 6))};
+}
+P2 lerp2(const P2& a, const P2& b, double s) {
+  return {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])};
+}
+
+// The mesh in plane coordinates and the aimed-at point. Draws: one integer (the kind),
+// then the kind's.
+struct GridMesh {
+  std::array<std::array<P2, 3>, max_mesh_triangles> tri{};
+  std::size_t count = 1;
+  P2 target{};
+};
+GridMesh grid_mesh(CounterRng& rng) {
+  GridMesh m;
+  const auto kind = rng.integer(0, 2);
+  if (kind == 0) {  // one triangle, aimed at a vertex, an edge's midpoint or anywhere
+    P2 a{0, 0}, b{1, 0}, c{0, 1};
+    for (int tries = 0; tries < 64; ++tries) {
+      const P2 x = lattice2(rng, 2), y = lattice2(rng, 2), z = lattice2(rng, 2);
+      if (sample::power_of_two(det2(x, y, z))) {
+        a = x, b = y, c = z;
+        break;
+      }
+    }
+    m.tri[0] = {a, b, c};
+    const auto where = rng.integer(0, 3);
+    m.target = where == 0 ? a : where == 1 ? lerp2(a, b, 0.5) : half_lattice2(rng);
+    return m;
+  }
+  if (kind == 1) {  // two triangles (p, q, r) and (q, p, s), r and s either side of p q
+    P2 p{0, 0}, q{1, 0}, r{0, 1}, s{1, -1};
+    for (int tries = 0; tries < 64; ++tries) {
+      P2 x = lattice2(rng, 2), y = lattice2(rng, 2);
+      const P2 z = lattice2(rng, 2), v = lattice2(rng, 2);
+      if (det2(x, y, z) < 0) std::swap(x, y);
+      if (sample::power_of_two(det2(x, y, z)) && det2(y, x, v) > 0 &&
+          sample::power_of_two(det2(y, x, v))) {
+        p = x, q = y, r = z, s = v;
+        break;
+      }
+    }
+    m.count = 2;
+    m.tri[0] = {p, q, r};
+    m.tri[1] = {q, p, s};
+    m.target = rng.chance(0.75) ? lerp2(p, q, 0.5 * double(rng.integer(0, 2))) : half_lattice2(rng);
+    return m;
+  }
+  // A closed fan around (0, 0): rim points along some of the eight lattice directions (in
+  // angular order, gaps of at most 135 degrees), each at length 1 or 2 along it; the
+  // determinant of two such, 1 or 2 times the product of their lengths, is a power of two.
+  static constexpr P2 around[8] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
+                                   {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+  std::array<std::size_t, 8> chosen{};
+  std::size_t n = 0;
+  for (int tries = 0; tries < 64 && n == 0; ++tries) {
+    for (std::size_t i = 0; i < 8; ++i)
+      if (rng.chance(0.6)) chosen[n++] = i;
+    bool closed = n >= 3;
+    for (std::size_t i = 0; closed && i < n; ++i)
+      closed = (chosen[(i + 1) % n] + 8 - chosen[i]) % 8 <= 3 && (chosen[(i + 1) % n] != chosen[i]);
+    if (!closed) n = 0;
+  }
+  if (n == 0)
+    for (std::size_t i = 0; i < 8; ++i) chosen[n++] = i;
+  std::array<P2, 8> rim{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double length = double(rng.integer(1, 2));
+    rim[i] = {length * around[chosen[i]][0], length * around[chosen[i]][1]};
+  }
+  m.count = n;
+  for (std::size_t i = 0; i < n; ++i) m.tri[i] = {P2{0, 0}, rim[i], rim[(i + 1) % n]};
+  const auto where = rng.integer(0, 3);
+  m.target = where <= 1   ? P2{0, 0}
+             : where == 2 ? lerp2(P2{0, 0}, rim[std::size_t(rng.integer(0, std::int64_t(n) - 1))],
+                                  0.5 * double(rng.integer(1, 2)))
+                          : half_lattice2(rng);
+  return m;
+}
+
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
+Blueprint grid(CounterRng& rng) {
+  const bool diagonal = rng.chance(0.5);
+  const V u = diagonal ? V{1, -1, 0} : V{1, 0, 0};
+  const V w = diagonal ? V{0, 0, 1} : V{0, 1, 0};
+  const V normal = cross(u, w);
+  const V base = sample::grid_point(rng, 2);
+  const auto at = [&](const P2& a) { return base + a[0] * u + a[1] * w; };
+  const GridMesh m = grid_mesh(rng);
+  // d . (u x w) a power of two, or zero one time in eight (the ray then parallel to the
+  // plane, one lattice step off it).
+  V d{0, 0, 1};
+  for (int tries = 0; tries < 64; ++tries) {
+    const V x = sample::grid_point(rng, 2);
+    const double dn = dot(x, normal);
+    if ((x.x == 0 && x.y == 0 && x.z == 0) ||
+        (dn == 0 ? !rng.chance(0.125) : !sample::power_of_two(dn)))
+      continue;
+    d = x;
+    break;
+  }
+  const double t = double(rng.integer(1, 2)) * (rng.chance(0.125) ? -1.0 : 1.0);
+  V origin = at(m.target) - t * d;
+  if (dot(d, normal) == 0) origin = origin + rng.sign() * normal;
+  const auto frame = sample::grid_frame<T>(rng, true, 4);
+  Blueprint bp;
+  bp.count = m.count;
+  for (std::size_t i = 0; i < m.count; ++i)
+    bp.triangles[i] = {frame.point(at(m.tri[i][0])), frame.point(at(m.tri[i][1])),
+                       frame.point(at(m.tri[i][2]))};
+  bp.ray = frame.ray({origin, d});
+  apply_symmetry(rng, bp);
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 10> class_generators{{
     {"generic", sample::any_index<generic>},
     {"near_edge", sample::any_index<near_edge>},
     {"near_vertex", sample::any_index<near_vertex>},
@@ -349,6 +485,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
     {"shared_vertex", sample::any_index<shared_vertex>},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
     {"wide_scale", sample::any_index<wide_scale<T>>},
+    {"grid", sample::any_index<grid<T>>},
 }};
 static_assert(sample::lists_classes(class_generators<float>, triangle_classes),
               "the generators table must list the spec's classes, in order");
