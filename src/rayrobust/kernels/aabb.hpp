@@ -123,9 +123,9 @@ constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.
-inline constexpr Claim aabb_slab_claims[] = {claims::finite_output,      claims::generic_decisions,
-                                             claims::inside_origin,      claims::nearest_root,
-                                             claims::parallel_decisions, claims::t_positive,
-                                             claims::grid_decisions,     claims::grid_values};
+inline constexpr Claim aabb_slab_claims[] = {
+    claims::finite_output,  claims::generic_decisions,  claims::inside_origin,
+    claims::nearest_root,   claims::parallel_decisions, claims::t_positive,
+    claims::grid_decisions, claims::grid_values,        claims::grid_boundaries};
 
 }  // namespace rayrobust::kernels

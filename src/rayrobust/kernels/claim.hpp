@@ -110,6 +110,10 @@ inline constexpr Claim parallel_decisions{
 // not scale with the triangle (an absolute epsilon on the determinant) breaks it; so does
 // a fourth power of the scale (the squared length of a normal, a Gram determinant), which
 // is why buss (whose barycentric vectors divide by a Gram determinant) does not claim it.
+// Ray-plane and line-plane kernels claim it on their wide_scale (origin, direction and
+// normal scaled apart, verify/families/plane_generators.cpp): the decisions that
+// plane_decisions leaves out at extreme_scale, where u . n underflows, are claimed over
+// the whole range in which it stays normal; an absolute epsilon on u . n breaks it.
 inline constexpr Claim scaled_decisions{
     "scaled_decisions",
     "no false hit or false miss on wide_scale cases (every product normal) with |margin| >= "
@@ -178,6 +182,25 @@ inline constexpr Claim grid_values{"grid_values",
                                    "grid",
                                    INT_MIN,
                                    "grid_values"};
+// The kernels' boundary convention, on the same cases: a ray exactly through an edge or a
+// vertex (a triangle's, a box's, a polyhedron's), the rim of a cylinder, or tangent to a
+// curved surface, at t > 0, is a hit at the exact t. Every kernel here tests inclusively
+// (a barycentric >= 0, an edge function not of the other sign, t_near <= t_far, a
+// discriminant >= 0), so in exact arithmetic it hits there; a strict test where the
+// formula's is inclusive misses. Likewise a ray whose origin lies exactly on a solid's
+// surface, heading into it, leaves it at the far end, which the kernels report (t > 0
+// excludes only the origin itself). Exact boundaries elsewhere accept either answer; here
+// the convention is the kernel's own. Counted over the grid cases whose exact answer is
+// such a boundary (counters grid_boundaries.checked / .exceeded).
+inline constexpr Claim grid_boundaries{"grid_boundaries",
+                                       "on grid cases, a ray exactly through an edge, vertex, "
+                                       "rim or tangent point ahead hits it, and one starting on "
+                                       "a solid's surface into it hits the far end, at the "
+                                       "exact t",
+                                       0,
+                                       "grid",
+                                       INT_MIN,
+                                       "grid_boundaries"};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

@@ -166,6 +166,6 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
 inline constexpr Claim convex_kay_kajiya_claims[] = {
     claims::finite_output,  claims::generic_decisions,  claims::inside_origin,
     claims::nearest_root,   claims::parallel_decisions, claims::t_positive,
-    claims::grid_decisions, claims::grid_values};
+    claims::grid_decisions, claims::grid_values,        claims::grid_boundaries};
 
 }  // namespace rayrobust::kernels

@@ -223,8 +223,9 @@ constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cyli
 
 // Claims, checked by property tests, fuzz targets and every campaign (claim.hpp; for
 // the cylinder the margins are those of oracle/cylinder_verdict.hpp).
-inline constexpr Claim cylinder_slab_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root,
-    claims::t_positive,    claims::grid_decisions,    claims::grid_values};
+inline constexpr Claim cylinder_slab_claims[] = {claims::finite_output, claims::generic_decisions,
+                                                 claims::inside_origin, claims::nearest_root,
+                                                 claims::t_positive,    claims::grid_decisions,
+                                                 claims::grid_values,   claims::grid_boundaries};
 
 }  // namespace rayrobust::kernels

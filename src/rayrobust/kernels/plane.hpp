@@ -18,8 +18,9 @@
 //    (at t = 0 rounded, the nearest float to a positive t below the smallest one).
 //  - line_plane (line.plane): t = g / s for any t.
 //
-// Claims (at the end): finite_output, generic_decisions, plane_decisions and plane_point
-// for all three.
+// Claims (at the end): finite_output, generic_decisions, plane_decisions, plane_point,
+// scaled_decisions (wide_scale), grid_decisions and grid_values for all three; t_positive
+// for the two ray kernels.
 //
 // Known failure modes (measured, not claimed; epsilon is the unit roundoff):
 //  - s = u.n has an absolute error of about 3 epsilon |u| |n|: a relative error of
@@ -87,12 +88,14 @@ constexpr PlaneHit<T> line_plane(const geom::Ray<T>& line, const geom::Plane<T>&
 
 // Claims, checked by property tests, fuzz targets and every campaign.
 // Every ray-plane and line-plane kernel here makes the same claims.
-inline constexpr Claim plane_claims[] = {claims::finite_output,   claims::generic_decisions,
-                                         claims::plane_decisions, claims::plane_point,
-                                         claims::grid_decisions,  claims::grid_values};
+inline constexpr Claim plane_claims[] = {claims::finite_output,    claims::generic_decisions,
+                                         claims::plane_decisions,  claims::plane_point,
+                                         claims::scaled_decisions, claims::grid_decisions,
+                                         claims::grid_values};
 // The ray kernels add the ray's contract (a line's hits are anywhere on it).
-inline constexpr Claim plane_ray_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::plane_decisions, claims::plane_point,
-    claims::t_positive,    claims::grid_decisions,    claims::grid_values};
+inline constexpr Claim plane_ray_claims[] = {claims::finite_output,    claims::generic_decisions,
+                                             claims::plane_decisions,  claims::plane_point,
+                                             claims::scaled_decisions, claims::t_positive,
+                                             claims::grid_decisions,   claims::grid_values};
 
 }  // namespace rayrobust::kernels

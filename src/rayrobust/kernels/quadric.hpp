@@ -141,13 +141,13 @@ constexpr QuadricHit<T> quadric_stable(const geom::Ray<T>& ray, const geom::Quad
 // Claims, checked by property tests, fuzz targets and every campaign. inside_origin
 // reads here the quadric margin |c| / S (oracle/quadric_verdict.hpp), which for an
 // origin inside an ellipsoid plays the part of the sphere's normalised depth.
-inline constexpr Claim quadric_naive_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root,
-    claims::t_positive,    claims::grid_decisions,    claims::grid_values};
+inline constexpr Claim quadric_naive_claims[] = {claims::finite_output, claims::generic_decisions,
+                                                 claims::inside_origin, claims::nearest_root,
+                                                 claims::t_positive,    claims::grid_decisions,
+                                                 claims::grid_values,   claims::grid_boundaries};
 inline constexpr Claim quadric_stable_claims[] = {
-    claims::finite_output,         claims::generic_decisions,
-    claims::inside_origin,         claims::nearest_root,
-    claims::degenerate_directions, claims::t_positive,
-    claims::grid_decisions,        claims::grid_values};
+    claims::finite_output,  claims::generic_decisions,     claims::inside_origin,
+    claims::nearest_root,   claims::degenerate_directions, claims::t_positive,
+    claims::grid_decisions, claims::grid_values,           claims::grid_boundaries};
 
 }  // namespace rayrobust::kernels

@@ -215,8 +215,9 @@ constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
 
 // Claims, checked by property tests, fuzz targets and every campaign.
 // Every ray-sphere kernel here makes the same claims.
-inline constexpr Claim sphere_claims[] = {
-    claims::finite_output, claims::generic_decisions, claims::inside_origin, claims::nearest_root,
-    claims::t_positive,    claims::grid_decisions,    claims::grid_values};
+inline constexpr Claim sphere_claims[] = {claims::finite_output, claims::generic_decisions,
+                                          claims::inside_origin, claims::nearest_root,
+                                          claims::t_positive,    claims::grid_decisions,
+                                          claims::grid_values,   claims::grid_boundaries};
 
 }  // namespace rayrobust::kernels

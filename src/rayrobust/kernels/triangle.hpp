@@ -450,14 +450,17 @@ std::array<double, 3> woop_watertight_b_error_bounds(const geom::Ray<T>& ray,
 // margins up to 1, in both scalars).
 inline constexpr Claim buss_claims[] = {claims::finite_output,      claims::generic_decisions,
                                         claims::parallel_decisions, claims::t_positive,
-                                        claims::grid_decisions,     claims::grid_values};
+                                        claims::grid_decisions,     claims::grid_values,
+                                        claims::grid_boundaries};
 inline constexpr Claim moller_trumbore_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::t_accuracy,        claims::b_accuracy,
-    claims::t_positive,       claims::grid_decisions,    claims::grid_values};
+    claims::t_positive,       claims::grid_decisions,    claims::grid_values,
+    claims::grid_boundaries};
 inline constexpr Claim woop_watertight_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::watertight,        claims::b_accuracy,
-    claims::t_positive,       claims::grid_decisions,    claims::grid_values};
+    claims::t_positive,       claims::grid_decisions,    claims::grid_values,
+    claims::grid_boundaries};
 
 }  // namespace rayrobust::kernels

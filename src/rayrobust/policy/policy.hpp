@@ -209,6 +209,17 @@ inline constexpr CounterClaim error_box_meets_sphere{
 }  // namespace claims
 inline constexpr CounterClaim offset_error_bound_counter_claims[] = {
     claims::error_box_meets_plane, claims::origin_past_plane, claims::error_box_meets_sphere};
+namespace claims {
+// What a t_min removes, by its definition: the ray is {t > t_min}, so no hit the kernel
+// reports under it lies at t <= t_min (counted over every reported hit with a t under the
+// policy, every class it runs on: counters tmin_checked / tmin_violated). A kernel that
+// tests t_min on a t it then changes, or forgets the test on one of its paths (a far root,
+// a leaving hit), breaks it.
+inline constexpr CounterClaim tmin_respected{"tmin_respected",
+                                             "under a t_min, no reported hit has t <= t_min", "*",
+                                             "tmin_checked", "tmin_violated"};
+}  // namespace claims
+inline constexpr CounterClaim tmin_counter_claims[] = {claims::tmin_respected};
 
 // The claims of a kind ("wrong.offset_side" imitates offset_error_bound and must break
 // no_self_hit).
@@ -221,6 +232,7 @@ constexpr std::span<const kernels::Claim> claims_of(Kind k) {
 constexpr std::span<const CounterClaim> counter_claims_of(Kind k) {
   if (k == Kind::offset_error_bound || k == Kind::wrong_offset_side)
     return offset_error_bound_counter_claims;
+  if (k == Kind::tmin_abs || k == Kind::tmin_rel) return tmin_counter_claims;
   return {};
 }
 

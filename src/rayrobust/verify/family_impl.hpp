@@ -15,6 +15,7 @@
 
 #include "rayrobust/fma/fma_twins.hpp"
 #include "rayrobust/kernels/extra_variants.hpp"
+#include "rayrobust/policy/apply.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/family.hpp"
@@ -291,6 +292,39 @@ class FamilyImpl final : public Family {
     }
   };
 
+  // The convention claim grid_boundaries (kernels/claim.hpp): where the exact answer is a
+  // boundary that the kernels' convention hits (the truth's boundary_hit), the kernel hits
+  // it at that exact t, counted over those cases of a variant that states it for class
+  // `cls`.
+  struct ConventionCheck {
+    bool stated = false;
+    std::uint64_t checked = 0, exceeded = 0;
+    template <class Variant>
+    ConventionCheck(const Variant& v, const std::string& cls) {
+      for (const auto& c : v.claims)
+        stated = stated || (c.counter == kernels::claims::grid_boundaries.counter &&
+                            claim_covers_class(c.classes, cls, Spec::name));
+    }
+    // Whether the answer breaks it.
+    template <class Answer>
+    bool check(const Answer& a, const typename Spec::Truth& truth, const CaseResult& res) {
+      using T = decltype(a.t);
+      if (!stated || res.outcome != Outcome::boundary) return false;
+      const T want = truth.template boundary_hit<T>();
+      if (std::isnan(want)) return false;
+      ++checked;
+      const bool off = !(a.hit && a.t == want);
+      exceeded += off;
+      return off;
+    }
+    void record(Tally& tally) const {
+      if (!checked) return;
+      const std::string key(kernels::claims::grid_boundaries.counter);
+      tally.counters[key + ".checked"] += checked;
+      if (exceeded) tally.counters[key + ".exceeded"] += exceeded;
+    }
+  };
+
   template <class T>
   static Tally new_tally(const std::string& name, const std::string& cls) {
     Tally tally;
@@ -326,17 +360,19 @@ class FamilyImpl final : public Family {
       auto tally = new_tally<T>(name, cls);
       AccuracyChecks<T> accuracy(*v, cls);
       ContractCheck contract(*v, cls);
+      ConventionCheck convention(*v, cls);
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Spec::classify(truths[i], answers[i]);
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i),
                   res.param_error);
         accuracy.check(cases[i], truths[i], answers[i], res);
         const bool behind = contract.check(answers[i], truths[i], res);
+        const bool unconventional = convention.check(answers[i], truths[i], res);
         // A hit outside (0, inf) is kept among the hits whatever its outcome (an exact
         // boundary, for one), first, so the contract's counterexample is kept.
-        const int rank =
-            behind ? std::max(1, severity_rank(res.outcome)) : severity_rank(res.outcome);
-        const bool first = accuracy.past_bound || behind;
+        const int rank = behind || unconventional ? std::max(1, severity_rank(res.outcome))
+                                                  : severity_rank(res.outcome);
+        const bool first = accuracy.past_bound || behind || unconventional;
         if (rank == 0 || (rank == 1 && res.ulp_error == 0 && !first)) continue;
         // Hits past an accuracy bound come first among the t errors, so the claim's
         // counterexample is kept.
@@ -354,12 +390,17 @@ class FamilyImpl final : public Family {
             j[std::string(kernels::claims::t_positive.counter) + "_error"] = 1;
             j[std::string(kernels::claims::t_positive.counter) + "_bound"] = 0;
           }
+          if (unconventional) {
+            j[std::string(kernels::claims::grid_boundaries.counter) + "_error"] = 1;
+            j[std::string(kernels::claims::grid_boundaries.counter) + "_bound"] = 0;
+          }
           j["kernel"] = name;
           return j;
         });
       }
       accuracy.record(tally);
       contract.record(tally);
+      convention.record(tally);
       r.tallies.push_back(std::move(tally));
     }
     if constexpr (VariantT::boundable)
@@ -383,12 +424,21 @@ class FamilyImpl final : public Family {
         tally.policy = std::string(policy::name(p.kind));
         tally.param = p.param;
         tally.worst_limit = 1;
+        // The t_min contract (policy::claims::tmin_respected): no hit at t <= t_min.
+        const bool has_t_min = p.kind == policy::Kind::tmin_abs || p.kind == policy::Kind::tmin_rel;
+        std::uint64_t t_min_checked = 0, t_min_violated = 0;
         const auto k0 = Clock::now();
         for (std::size_t i = 0; i < m; ++i) {
           const auto a = Spec::run_bounded(*bv, cases[i], p);
           const auto res = Spec::classify(truths[i], a);
           tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error,
                     stratum_of(cls, begin + i));
+          if (has_t_min && a.hit && !std::isnan(a.t)) {
+            const T t_min =
+                policy::bounds_for<T>(p, [&] { return Spec::magnitude(cases[i]); }).t_min;
+            ++t_min_checked;
+            t_min_violated += !(a.t > t_min);
+          }
           const int rank = severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
@@ -401,6 +451,8 @@ class FamilyImpl final : public Family {
           });
         }
         r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
+        if (t_min_checked) tally.counters["tmin_checked"] += t_min_checked;
+        if (t_min_violated) tally.counters["tmin_violated"] += t_min_violated;
         r.tallies.push_back(std::move(tally));
       }
     }

@@ -55,6 +55,21 @@ struct PrimitiveTruth {
   T other() const {
     return in<T>(verdict.other_double, verdict.other_float);
   }
+  // The t at which the kernels' convention hits an exact boundary (the claim
+  // grid_boundaries), NaN where none is claimed: a boundary point ahead that inclusive
+  // tests accept (an edge, a vertex, the rim, a tangent point; t > 0), or, for an origin
+  // exactly on the surface, the other end of the line's interval when it lies ahead (the
+  // ray enters the solid at its origin and leaves there).
+  template <class T>
+  T boundary_hit() const {
+    using K = oracle::BoundaryKind;
+    constexpr T none = std::numeric_limits<T>::quiet_NaN();
+    if (verdict.decision != oracle::Decision::boundary) return none;
+    const auto k = verdict.boundary;
+    if ((k == K::edge || k == K::vertex || k == K::tangent) && t<T>() > 0) return t<T>();
+    if (k == K::origin && other<T>() > 0 && std::isfinite(other<T>())) return other<T>();
+    return none;
+  }
 
  private:
   template <class T>

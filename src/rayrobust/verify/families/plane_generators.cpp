@@ -7,6 +7,7 @@
 // float.
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "rayrobust/verify/families/plane.hpp"
 #include "rayrobust/verify/sample/classes.hpp"
@@ -120,6 +121,24 @@ Blueprint extreme_scale(CounterRng& rng) {
   return bp;
 }
 
+// wide_scale: a generic case with the origin and the plane's point scaled by 2^a, the
+// direction by 2^b and the normal by 2^c (d by 2^(a + c)), each uniform in +-k (float 20,
+// double 200): u . n, p . n, d and t = (d - p . n) / (u . n) stay normal and finite in T
+// (generic's own spread: directions 2^+-40 times distances up to 2^5, normals 2^+-3, so
+// at |margin| >= 2^-10 |u . n| >= 2^-(40 + 3 + 3 + 10 + 2k) = 2^-96 in float), so the
+// kernels' decisions can be claimed there (scaled_decisions); extreme_scale goes past it,
+// into the subnormals. Draws: generic's, then three integers.
+template <fp::Scalar T>
+Blueprint wide_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  constexpr int k = std::is_same_v<T, float> ? 20 : 200;
+  const auto draw = [&] { return static_cast<int>(rng.integer(-k, k)); };
+  const int a = draw(), b = draw(), c = draw();
+  bp.ray = {sample::ldexp(bp.ray.origin, a), sample::ldexp(bp.ray.direction, b)};
+  bp.plane = {sample::ldexp(bp.plane.normal, c), std::ldexp(bp.plane.offset, a + c)};
+  return bp;
+}
+
 // grid (sample/grid.hpp): a lattice plane (a small integer normal through a lattice
 // point), a lattice origin (in the plane one time in eight) and a small integer direction
 // (parallel to the plane where n . u happens to be 0). Exactness: u . n and d - p . n are
@@ -138,11 +157,12 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 5> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"wide_scale", sample::any_index<wide_scale<T>>},
     {"grid", sample::any_index<grid<T>>},
 }};
 static_assert(sample::lists_classes(class_generators<double>, plane_classes),

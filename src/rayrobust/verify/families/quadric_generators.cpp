@@ -304,8 +304,9 @@ Blueprint degenerate(CounterRng& rng) {
 
 // grid (sample/grid.hpp): small integer coefficients, a lattice origin and a small integer
 // direction u whose quadratic part a = Q(u) is 0 or a power of two, and K set so that the
-// point at t1 (0 or +-1, 2, 4) lies on the quadric; one case in four keeps a free K where
-// the line misses the quadric (b^2 - 4ac < 0, exact). Exactness: f along the ray is
+// point at t1 (0 or +-1, 2, 4) lies on the quadric, one time in eight with the gradient
+// there orthogonal to u (a tangent: the double root t1); one case in four keeps a free K
+// where the line misses the quadric (b^2 - 4ac < 0, exact). Exactness: f along the ray is
 // a t^2 + b t + c with the root t1, so the other root c / (a t1) (or -b / a for t1 = 0,
 // -c / b for a = 0) is dyadic, b^2 - 4ac = (a (t1 - t2))^2 is the square of a dyadic, and
 // every quotient the kernels form is a root or half a sum of them; the coefficients'
@@ -321,10 +322,10 @@ Blueprint grid(CounterRng& rng) {
     return q.A * u.x * u.x + q.B * u.y * u.y + q.C * u.z * u.z + q.D * u.x * u.y + q.E * u.x * u.z +
            q.F * u.y * u.z;
   };
-  const bool miss = rng.chance(0.25);
+  const auto kind = rng.integer(0, 7);  // 0, 1: a miss; 2: tangent; else through a point
   Q q{1, 1, 1, 0, 0, 0, 0, 0, 0, -1};
   V origin{0, 0, 2}, u{0, 0, -1};
-  for (int tries = 0; tries < 64; ++tries) {
+  for (int tries = 0; tries < 256; ++tries) {
     Q c;
     for (std::size_t i = 0; i < 6; ++i) c[i] = double(rng.integer(-2, 2));
     for (std::size_t i = 6; i < 9; ++i) c[i] = double(rng.integer(-3, 3));
@@ -333,12 +334,19 @@ Blueprint grid(CounterRng& rng) {
     if ((d.x == 0 && d.y == 0 && d.z == 0) || !(a == 0 || sample::power_of_two(a))) continue;
     const double t = rng.chance(0.2) ? 0.0 : rng.sign() * std::ldexp(1.0, int(rng.integer(0, 2)));
     c.K = 0;
-    if (miss) {
+    if (kind <= 1) {
       c.K = double(rng.integer(-8, 8));
       const double cc = f(c, o), b = f(c, o + d) - f(c, o - d);  // 2 b, exactly
       if (!(a != 0 && b * b / 4 - 4 * a * cc < 0)) continue;
     } else {
-      c.K = -f(c, o + t * d);
+      const V h = o + t * d;
+      if (kind == 2) {  // tangent at h: the gradient there orthogonal to d (a double root)
+        const V grad{2 * c.A * h.x + c.D * h.y + c.E * h.z + c.G,
+                     2 * c.B * h.y + c.D * h.x + c.F * h.z + c.H,
+                     2 * c.C * h.z + c.E * h.x + c.F * h.y + c.J};
+        if (a == 0 || dot(grad, d) != 0) continue;
+      }
+      c.K = -f(c, h);
     }
     q = c, origin = o, u = d;
     break;

@@ -93,6 +93,24 @@ struct TriangleTruth {
       return t_double;
     }
   }
+  // The exact answer is a boundary point ahead that inclusive tests accept: no triangle
+  // hit, and each either missed or touched on an edge or a vertex, at t > 0 (the claim
+  // grid_boundaries).
+  // The t at which inclusive tests hit (as PrimitiveTruth::boundary_hit), NaN where none
+  // is claimed (an origin on a triangle has nothing beyond it).
+  template <class T>
+  T boundary_hit() const {
+    using K = oracle::BoundaryKind;
+    constexpr T none = std::numeric_limits<T>::quiet_NaN();
+    if (!may_hit || must_hit || !(t<T>() > 0) || !std::isfinite(t<T>())) return none;
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto& v = verdicts[i];
+      if (v.decision == oracle::Decision::boundary && v.boundary != K::edge &&
+          v.boundary != K::vertex)
+        return none;
+    }
+    return t<T>();
+  }
 };
 
 // What a kernel said about a whole case: the nearest of its hits on the mesh.

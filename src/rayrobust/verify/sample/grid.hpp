@@ -52,8 +52,16 @@ struct GridFrame {
   int position_exponent = 0;
   int direction_exponent = 0;
   V translation{};
-  V point(const V& p) const { return ldexp(p + translation, position_exponent); }
-  V direction(const V& d) const { return ldexp(d, direction_exponent); }
+  // The sign each coordinate's zero carries (x, y, z): +0 and -0 both reach the kernels,
+  // in positions and directions (a slab test that swaps by the sign of u_k sees -0).
+  V zero_sign{1, 1, 1};
+  V signed_zeros(V v) const {
+    for (std::size_t k = 0; k < 3; ++k)
+      if (v[k] == 0) v[k] = std::copysign(0.0, zero_sign[k]);
+    return v;
+  }
+  V point(const V& p) const { return signed_zeros(ldexp(p + translation, position_exponent)); }
+  V direction(const V& d) const { return signed_zeros(ldexp(d, direction_exponent)); }
   // A length (a radius) in the positions' units.
   double length(double r) const { return std::ldexp(r, position_exponent); }
   geom::Ray<double> ray(const geom::Ray<double>& r) const {
@@ -78,8 +86,9 @@ inline constexpr int grid_translation = std::is_same_v<T, float> ? 1 << 10 : 1 <
 
 // A frame: one case in four unscaled, else p and q uniform in +-grid_exponent<T>(degree);
 // with `translate`, half the cases moved by an integer vector within
-// +-grid_translation<T>. Draws: one chance, then (if scaled) two integers; then, with
-// `translate`, one chance and (if moved) three integers.
+// +-grid_translation<T>; zeros signed at random. Draws: one chance, then (if scaled) two
+// integers; then, with `translate`, one chance and (if moved) three integers; then three
+// signs.
 template <fp::Scalar T>
 GridFrame grid_frame(CounterRng& rng, bool translate, int degree) {
   GridFrame f;
@@ -89,6 +98,7 @@ GridFrame grid_frame(CounterRng& rng, bool translate, int degree) {
     f.direction_exponent = static_cast<int>(rng.integer(-k, k));
   }
   if (translate && rng.chance(0.5)) f.translation = grid_point(rng, grid_translation<T>);
+  f.zero_sign = {rng.sign(), rng.sign(), rng.sign()};
   return f;
 }
 

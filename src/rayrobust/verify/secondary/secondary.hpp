@@ -116,6 +116,9 @@ struct SpawnResult {
   T t_surface = 0, t_near = 0;
   Outcome outcome = Outcome::correct_miss;
   int origin_side = 0;  // exact: +1 strictly on the side the ray leaves for
+  // The kernel's hits (with a t) under the policy's t_min, and those at t <= t_min (the
+  // claim tmin_respected).
+  int t_min_checked = 0, t_min_violated = 0;
 };
 
 // Case `index` of the class: a pure function of (seed, surface, index).
