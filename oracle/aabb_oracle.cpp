@@ -185,6 +185,8 @@ bool resolve(const Slabs<N>& q, const Signs& s, const geom::Aabb<double>& box, A
   const bool in_plane = s.in_plane[0] || s.in_plane[1] || s.in_plane[2];
   if (lo_sign <= 0 && (lo_sign == 0 || hi_sign == 0 || in_plane)) {
     plan.t = End::zero;
+    // The origin on the surface, heading in: the ray leaves at hi (the other end).
+    if (lo_sign == 0 && hi_sign > 0 && !in_plane) plan.other = End::hi;
     out.boundary = BoundaryKind::origin;
     return finish(Decision::boundary, 0);
   }

@@ -159,6 +159,8 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
   if (sign(lo) <= 0 && (sign(lo) == 0 || sign(hi) == 0 || in_plane)) {
     v.boundary = BoundaryKind::origin;
     set_t(Fraction{});
+    // The origin on the surface, heading in: the ray leaves at hi (the other end).
+    if (sign(lo) == 0 && sign(hi) > 0 && !in_plane) set_other(hi);
     return finish(Decision::boundary, Term{}, 0);
   }
   if (lo_hi == 0) {

@@ -55,8 +55,10 @@ namespace rayrobust::oracle {
 // t_double, t_float: the answer's t correctly rounded (hits; edge, vertex and flat-box
 // points: lo; origin: 0), NaN otherwise.
 // other_double, other_float: for hits, the other end of I, correctly rounded (entering:
-// hi, where the ray leaves; leaving: lo, behind the origin). A kernel whose t is nearer
-// to it than to t has taken the wrong end of the interval (wrong_root).
+// hi, where the ray leaves; leaving: lo, behind the origin); for an origin on the surface
+// with the ray heading in (lo == 0 < hi, no axis parallel in a face's plane), hi, where
+// the ray leaves (the claim grid_boundaries). A kernel whose t is nearer to it than to t
+// has taken the wrong end of the interval (wrong_root).
 // lo_exact, hi_exact: filled when u != 0, the box is non-empty and no parallel axis is
 // violated.
 struct AabbVerdict : SlabVerdict {
