@@ -31,6 +31,10 @@ struct Claim {
   // evaluated on (covered classes, |margin| at least min_margin_log2), and
   // `<counter>.exceeded`, those whose error passed it.
   std::string_view counter{};
+  // A policy's claim may scale its margin with the policy's parameter: evaluated on a tally
+  // swept at parameter p, the claim holds at |margin| >= max(2^min_margin_log2,
+  // param_margin * p) (0: no scaling).
+  double param_margin = 0;
 };
 
 namespace claims {

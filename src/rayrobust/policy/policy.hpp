@@ -176,7 +176,25 @@ inline constexpr Claim tolerance_keeps_hits{
     "tolerance_keeps_hits", "under an edge tolerance, no false miss or leak with |margin| >= 2^-10",
     kernels::false_miss | kernels::leak, "*", -10};
 }  // namespace claims
-inline constexpr kernels::Claim edge_tolerance_claims[] = {claims::tolerance_keeps_hits};
+namespace claims {
+// What an edge tolerance may add, for the triangle kernels, whose tolerance eps accepts
+// barycentrics down to -eps (every kernel here tests b_i >= -eps, or its Woop form e_i / det
+// >= -eps): no false hit where the exact answer is outside by more, |margin| >= 4 eps (a
+// triangle's miss margin is min(|b|, sine), oracle/verdict.hpp, so |b| >= 4 eps there), and
+// >= 2^-10 so that the barycentrics' rounding cannot reach it. A kernel that drops an edge
+// test under the tolerance, or widens by more than asked, breaks it.
+inline constexpr Claim tolerance_bounded{
+    "tolerance_bounded",
+    "under an edge tolerance eps, no false hit on triangles outside by |margin| >= max(4 eps, "
+    "2^-10)",
+    kernels::false_hit,
+    "triangle:near_edge,triangle:near_vertex,triangle:shared_edge,triangle:shared_vertex",
+    -10,
+    {},
+    4};
+}  // namespace claims
+inline constexpr kernels::Claim edge_tolerance_claims[] = {claims::tolerance_keeps_hits,
+                                                           claims::tolerance_bounded};
 
 // Claims on counts the secondary class keeps beside the outcomes (Tally::counters):
 // broken = the `broken` counter, tried = the `tried` counter (or the cases, if empty).

@@ -252,9 +252,18 @@ namespace {
 std::string_view family_of(std::string_view kernel) { return kernel.substr(0, kernel.find('.')); }
 
 // The claim's tried and broken counts from a tally's buckets at or above its margin.
+// The least margin bucket a claim covers on tally t: min_margin_log2, raised for a claim
+// scaled by its policy's parameter to the least k with 2^k >= param_margin * param.
+int claim_min_bucket(const Tally& t, const kernels::Claim& claim) {
+  if (claim.param_margin <= 0 || !(t.param > 0)) return claim.min_margin_log2;
+  const int k = static_cast<int>(std::ceil(std::log2(claim.param_margin * t.param)));
+  return std::max(claim.min_margin_log2, k);
+}
+
 void count_outcomes(const Tally& t, const kernels::Claim& claim, ClaimResult& r) {
+  const int least = claim_min_bucket(t, claim);
   for (const auto& [bucket, counts] : t.by_bucket) {
-    if (bucket < claim.min_margin_log2) continue;
+    if (bucket < least) continue;
     for (std::size_t o = 0; o < outcome_count; ++o) {
       r.tried += counts[o];
       if (artefact_of(static_cast<Outcome>(o)) & claim.forbidden) r.broken += counts[o];
@@ -376,9 +385,13 @@ void policy_claims(policy::Kind kind, const std::vector<Tally>& tallies,
       auto& r = entry(per, t, claim, kind);
       count_outcomes(t, claim, r);
       if (r.broken && r.counterexample.is_null())
-        for (const auto& w : t.worst)
-          if (r.counterexample.is_null() && forbidden_outcome(w.record, claim.forbidden))
+        for (const auto& w : t.worst) {
+          const int bucket =
+              bucket_from_key(w.record.at("exact").at("margin_bucket").get<std::string>());
+          if (r.counterexample.is_null() && forbidden_outcome(w.record, claim.forbidden) &&
+              bucket >= claim_min_bucket(t, claim))
             r.counterexample = w.record;
+        }
     }
     append_in_kernel_order(per, kernels, out);
   }
