@@ -81,6 +81,8 @@ constexpr bool has_parameter(Kind k) {
          k == Kind::offset_ulp;
 }
 constexpr bool deliberately_wrong(Kind k) { return k == Kind::wrong_offset_side; }
+// The kinds that give the kernel a t_min (bounds_for).
+constexpr bool sets_t_min(Kind k) { return k == Kind::tmin_abs || k == Kind::tmin_rel; }
 // Policies that move the secondary ray's origin (and so read the hit point's
 // barycentric form and its normal); the others keep p = o + t d.
 constexpr bool offsets_origin(Kind k) {
@@ -230,12 +232,12 @@ inline constexpr CounterClaim offset_error_bound_counter_claims[] = {
 namespace claims {
 // What a t_min removes, by its definition: the ray is {t > t_min}, so no hit the kernel
 // reports under it lies at t <= t_min (counted over every reported hit with a t under the
-// policy, every class it runs on: counters tmin_checked / tmin_violated). A kernel that
+// policy, every class it runs on: counters tmin_respected.checked / .exceeded). A kernel that
 // tests t_min on a t it then changes, or forgets the test on one of its paths (a far root,
 // a leaving hit), breaks it.
 inline constexpr CounterClaim tmin_respected{"tmin_respected",
                                              "under a t_min, no reported hit has t <= t_min", "*",
-                                             "tmin_checked", "tmin_violated"};
+                                             "tmin_respected.checked", "tmin_respected.exceeded"};
 }  // namespace claims
 inline constexpr CounterClaim tmin_counter_claims[] = {claims::tmin_respected};
 
@@ -250,7 +252,7 @@ constexpr std::span<const kernels::Claim> claims_of(Kind k) {
 constexpr std::span<const CounterClaim> counter_claims_of(Kind k) {
   if (k == Kind::offset_error_bound || k == Kind::wrong_offset_side)
     return offset_error_bound_counter_claims;
-  if (k == Kind::tmin_abs || k == Kind::tmin_rel) return tmin_counter_claims;
+  if (sets_t_min(k)) return tmin_counter_claims;
   return {};
 }
 

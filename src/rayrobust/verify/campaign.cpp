@@ -251,7 +251,6 @@ namespace {
 // A kernel's family: its name up to the first '.' ("sphere.press": "sphere").
 std::string_view family_of(std::string_view kernel) { return kernel.substr(0, kernel.find('.')); }
 
-// The claim's tried and broken counts from a tally's buckets at or above its margin.
 // The least margin bucket a claim covers on tally t: min_margin_log2, raised for a claim
 // scaled by its policy's parameter to the least k with 2^k >= param_margin * param.
 int claim_min_bucket(const Tally& t, const kernels::Claim& claim) {
@@ -260,6 +259,7 @@ int claim_min_bucket(const Tally& t, const kernels::Claim& claim) {
   return std::max(claim.min_margin_log2, k);
 }
 
+// The claim's tried and broken counts from a tally's buckets at or above its margin.
 void count_outcomes(const Tally& t, const kernels::Claim& claim, ClaimResult& r) {
   const int least = claim_min_bucket(t, claim);
   for (const auto& [bucket, counts] : t.by_bucket) {

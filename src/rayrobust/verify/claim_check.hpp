@@ -44,13 +44,22 @@ template <class T>
 constexpr bool breaks_t_positive(bool hit, T t, Outcome outcome, T exact_t) {
   return hit && !(t > T(0)) && !(outcome == Outcome::correct_hit && exact_t == T(0));
 }
+// Whether `claims` state the claim counted as `counter` for class `cls`.
+inline bool states_claim(std::span<const kernels::Claim> claims, std::string_view counter,
+                         std::string_view cls, std::string_view family = {}) {
+  for (const auto& c : claims)
+    if (c.counter == counter && claim_covers_class(c.classes, cls, family)) return true;
+  return false;
+}
 inline bool states_t_positive(std::span<const kernels::Claim> claims, std::string_view cls,
                               std::string_view family = {}) {
-  for (const auto& c : claims)
-    if (c.counter == kernels::claims::t_positive.counter &&
-        claim_covers_class(c.classes, cls, family))
-      return true;
-  return false;
+  return states_claim(claims, kernels::claims::t_positive.counter, cls, family);
+}
+// The t_min contract (policy::claims::tmin_respected) on one hit's t: the ray is
+// {t > t_min}.
+template <class T>
+constexpr bool breaks_t_min(T t, T t_min) {
+  return !(t > t_min);
 }
 
 }  // namespace rayrobust::verify

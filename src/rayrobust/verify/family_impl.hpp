@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <variant>
@@ -255,75 +256,55 @@ class FamilyImpl final : public Family {
       }
     }
     void record(Tally& tally) const {
-      for (std::size_t i = 0; i < count; ++i) {
-        const auto& k = checks[i];
-        if (!k.checked) continue;
-        const std::string key(k.claim->counter);
-        tally.counters[key + ".checked"] += k.checked;
-        if (k.exceeded) tally.counters[key + ".exceeded"] += k.exceeded;
-      }
+      for (std::size_t i = 0; i < count; ++i)
+        tally.count_claim(checks[i].claim->counter, checks[i].checked, checks[i].exceeded);
     }
   };
 
-  // The contract claim t_positive (kernels/claim.hpp): every hit's t > 0, whatever the
-  // exact answer (verify::breaks_t_positive), counted over the hits of a variant that
-  // states it for class `cls`.
-  struct ContractCheck {
-    bool stated = false;
-    std::uint64_t hits = 0, outside = 0;
-    template <class Variant>
-    ContractCheck(const Variant& v, const std::string& cls)
-        : stated(states_t_positive(v.claims, cls, Spec::name)) {}
-    // Whether the answer breaks it.
-    template <class Answer>
-    bool check(const Answer& a, const typename Spec::Truth& truth, const CaseResult& res) {
-      using T = decltype(a.t);
-      if (!stated || !a.hit) return false;
-      ++hits;
-      const bool out = breaks_t_positive(a.hit, a.t, res.outcome, truth.template t<T>());
-      outside += out;
-      return out;
-    }
-    void record(Tally& tally) const {
-      if (!stated || !hits) return;
-      const std::string key(kernels::claims::t_positive.counter);
-      tally.counters[key + ".checked"] += hits;
-      if (outside) tally.counters[key + ".exceeded"] += outside;
-    }
-  };
-
-  // The convention claim grid_boundaries (kernels/claim.hpp): where the exact answer is a
-  // boundary that the kernels' convention hits (the truth's boundary_hit), the kernel hits
-  // it at that exact t, counted over those cases of a variant that states it for class
-  // `cls`.
-  struct ConventionCheck {
+  // A claim checked case by case on what the kernel answered, whatever the outcome
+  // (t_positive, grid_boundaries; kernels/claim.hpp), for a variant that states it for
+  // class `cls`: each case's verdict is none (not a case the claim speaks of), or whether
+  // the answer breaks it.
+  struct CaseClaim {
+    const kernels::Claim& claim;
     bool stated = false;
     std::uint64_t checked = 0, exceeded = 0;
     template <class Variant>
-    ConventionCheck(const Variant& v, const std::string& cls) {
-      for (const auto& c : v.claims)
-        stated = stated || (c.counter == kernels::claims::grid_boundaries.counter &&
-                            claim_covers_class(c.classes, cls, Spec::name));
-    }
-    // Whether the answer breaks it.
-    template <class Answer>
-    bool check(const Answer& a, const typename Spec::Truth& truth, const CaseResult& res) {
-      using T = decltype(a.t);
-      if (!stated || res.outcome != Outcome::boundary) return false;
-      const T want = truth.template boundary_hit<T>();
-      if (std::isnan(want)) return false;
+    CaseClaim(const kernels::Claim& c, const Variant& v, const std::string& cls)
+        : claim(c), stated(states_claim(v.claims, c.counter, cls, Spec::name)) {}
+    // Counts one verdict; whether the answer breaks the claim.
+    bool check(std::optional<bool> breaks) {
+      if (!stated || !breaks) return false;
       ++checked;
-      const bool off = !(a.hit && a.t == want);
-      exceeded += off;
-      return off;
+      exceeded += *breaks;
+      return *breaks;
     }
-    void record(Tally& tally) const {
-      if (!checked) return;
-      const std::string key(kernels::claims::grid_boundaries.counter);
-      tally.counters[key + ".checked"] += checked;
-      if (exceeded) tally.counters[key + ".exceeded"] += exceeded;
+    // A broken case's record names the claim: <counter>_error 1 against _bound 0.
+    void annotate(nlohmann::json& j) const {
+      j[std::string(claim.counter) + "_error"] = 1;
+      j[std::string(claim.counter) + "_bound"] = 0;
     }
+    void record(Tally& tally) const { tally.count_claim(claim.counter, checked, exceeded); }
   };
+  // t_positive: every hit's t > 0, whatever the exact answer (verify::breaks_t_positive).
+  template <class Answer>
+  static std::optional<bool> t_positive_verdict(const Answer& a, const typename Spec::Truth& truth,
+                                                const CaseResult& res) {
+    using T = decltype(a.t);
+    if (!a.hit) return std::nullopt;
+    return breaks_t_positive(a.hit, a.t, res.outcome, truth.template t<T>());
+  }
+  // grid_boundaries: where the exact answer is a boundary that the kernels' convention hits
+  // (the truth's boundary_hit), the kernel hits it at that exact t.
+  template <class Answer>
+  static std::optional<bool> convention_verdict(const Answer& a, const typename Spec::Truth& truth,
+                                                const CaseResult& res) {
+    using T = decltype(a.t);
+    if (res.outcome != Outcome::boundary) return std::nullopt;
+    const T want = truth.template boundary_hit<T>();
+    if (std::isnan(want)) return std::nullopt;
+    return !(a.hit && a.t == want);
+  }
 
   template <class T>
   static Tally new_tally(const std::string& name, const std::string& cls) {
@@ -359,15 +340,16 @@ class FamilyImpl final : public Family {
 
       auto tally = new_tally<T>(name, cls);
       AccuracyChecks<T> accuracy(*v, cls);
-      ContractCheck contract(*v, cls);
-      ConventionCheck convention(*v, cls);
+      CaseClaim contract(kernels::claims::t_positive, *v, cls);
+      CaseClaim convention(kernels::claims::grid_boundaries, *v, cls);
       for (std::size_t i = 0; i < n; ++i) {
         const auto res = Spec::classify(truths[i], answers[i]);
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i),
                   res.param_error);
         accuracy.check(cases[i], truths[i], answers[i], res);
-        const bool behind = contract.check(answers[i], truths[i], res);
-        const bool unconventional = convention.check(answers[i], truths[i], res);
+        const bool behind = contract.check(t_positive_verdict(answers[i], truths[i], res));
+        const bool unconventional =
+            convention.check(convention_verdict(answers[i], truths[i], res));
         // A hit outside (0, inf) is kept among the hits whatever its outcome (an exact
         // boundary, for one), first, so the contract's counterexample is kept.
         const int rank = behind || unconventional ? std::max(1, severity_rank(res.outcome))
@@ -386,14 +368,8 @@ class FamilyImpl final : public Family {
           j["ulp_error"] = res.ulp_error;
           if (res.param_error != no_param_error) j["param_error"] = res.param_error;
           accuracy.annotate(j);
-          if (behind) {
-            j[std::string(kernels::claims::t_positive.counter) + "_error"] = 1;
-            j[std::string(kernels::claims::t_positive.counter) + "_bound"] = 0;
-          }
-          if (unconventional) {
-            j[std::string(kernels::claims::grid_boundaries.counter) + "_error"] = 1;
-            j[std::string(kernels::claims::grid_boundaries.counter) + "_bound"] = 0;
-          }
+          if (behind) contract.annotate(j);
+          if (unconventional) convention.annotate(j);
           j["kernel"] = name;
           return j;
         });
@@ -425,7 +401,7 @@ class FamilyImpl final : public Family {
         tally.param = p.param;
         tally.worst_limit = 1;
         // The t_min contract (policy::claims::tmin_respected): no hit at t <= t_min.
-        const bool has_t_min = p.kind == policy::Kind::tmin_abs || p.kind == policy::Kind::tmin_rel;
+        const bool has_t_min = policy::sets_t_min(p.kind);
         std::uint64_t t_min_checked = 0, t_min_violated = 0;
         const auto k0 = Clock::now();
         for (std::size_t i = 0; i < m; ++i) {
@@ -434,10 +410,9 @@ class FamilyImpl final : public Family {
           tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error,
                     stratum_of(cls, begin + i));
           if (has_t_min && a.hit && !std::isnan(a.t)) {
-            const T t_min =
-                policy::bounds_for<T>(p, [&] { return Spec::magnitude(cases[i]); }).t_min;
             ++t_min_checked;
-            t_min_violated += !(a.t > t_min);
+            t_min_violated += breaks_t_min(
+                a.t, policy::bounds_for<T>(p, [&] { return Spec::magnitude(cases[i]); }).t_min);
           }
           const int rank = severity_rank(res.outcome);
           if (rank < 2) continue;
@@ -451,8 +426,7 @@ class FamilyImpl final : public Family {
           });
         }
         r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
-        if (t_min_checked) tally.counters["tmin_checked"] += t_min_checked;
-        if (t_min_violated) tally.counters["tmin_violated"] += t_min_violated;
+        tally.count_claim(policy::claims::tmin_respected.name, t_min_checked, t_min_violated);
         r.tallies.push_back(std::move(tally));
       }
     }

@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rayrobust/verify/outcome.hpp"
@@ -68,6 +69,15 @@ struct Tally {
   void offer(int rank, std::int64_t subkey, std::uint64_t index,
              const std::function<nlohmann::json()>& record);
   void merge(const Tally& other);
+  // A claim counted case by case (kernels::Claim::counter): `checked` cases, `exceeded` of
+  // them breaking it, into counters <counter>.checked and <counter>.exceeded (written only
+  // when nonzero), which the campaign's claim evaluation reads.
+  void count_claim(std::string_view counter, std::uint64_t checked, std::uint64_t exceeded) {
+    if (!checked) return;
+    const std::string key(counter);
+    counters[key + ".checked"] += checked;
+    if (exceeded) counters[key + ".exceeded"] += exceeded;
+  }
 
   nlohmann::json to_json() const;
   static Tally from_json(const nlohmann::json& j);

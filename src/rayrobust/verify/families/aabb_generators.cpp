@@ -195,10 +195,10 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 // and t is the exact t correctly rounded.
 template <fp::Scalar T>
 Blueprint grid(CounterRng& rng) {
-  const V lo = sample::grid_point(rng, 4);
+  const V lo = sample::lattice_point(rng, 4);
   const V hi =
       lo + V{double(rng.integer(1, 4)), double(rng.integer(1, 4)), double(rng.integer(1, 4))};
-  const V origin = sample::grid_point(rng, 8);
+  const V origin = sample::lattice_point(rng, 8);
   V d{0, 0, 1};
   if (rng.chance(0.75)) {
     // A lattice point of the box's surface (or one step past it): each coordinate lo, hi,
@@ -210,7 +210,7 @@ Blueprint grid(CounterRng& rng) {
     aim[face] = rng.chance(0.5) ? lo[face] : hi[face];
     d = aim - origin;
   } else {
-    d = sample::grid_point(rng, 2);
+    d = sample::lattice_point(rng, 2);
   }
   if (d.x == 0 && d.y == 0 && d.z == 0) d = {1, 0, 0};
   const auto frame = sample::grid_frame<T>(rng, true, 1);

@@ -25,12 +25,6 @@ using sample::in_cube;
 using sample::speed;
 using sample::unit_vector;
 
-V integer_vector(CounterRng& rng, int range) {
-  return {static_cast<double>(rng.integer(-range, range)),
-          static_cast<double>(rng.integer(-range, range)),
-          static_cast<double>(rng.integer(-range, range))};
-}
-
 bool is_zero(const V& v) { return v.x == 0 && v.y == 0 && v.z == 0; }
 
 void add_face(Blueprint& bp, const V& n, double d) {
@@ -105,7 +99,7 @@ V lattice_poly(CounterRng& rng, Blueprint& bp, int tight) {
   for (int tries = 0;; ++tries) {
     for (int i = 0; i < tight; ++i) {
       t[static_cast<std::size_t>(i)] =
-          mode == 1 ? V{rng.sign(), rng.sign(), rng.sign()} : integer_vector(rng, 3);
+          mode == 1 ? V{rng.sign(), rng.sign(), rng.sign()} : sample::lattice_point(rng, 3);
     }
     bool ok = !is_zero(t[0]);
     if (tight >= 2) ok = ok && !is_zero(cross(t[0], t[1]));
@@ -126,7 +120,7 @@ V lattice_poly(CounterRng& rng, Blueprint& bp, int tight) {
   } else {
     const auto extra = rng.integer(5, 12);
     for (std::int64_t i = 0; i < extra; ++i) {
-      const V n = integer_vector(rng, 3);
+      const V n = sample::lattice_point(rng, 3);
       if (!is_zero(n)) add_beside_q(n);
     }
   }
@@ -138,7 +132,7 @@ V lattice_poly(CounterRng& rng, Blueprint& bp, int tight) {
 V grazing_direction(CounterRng& rng, const std::array<V, 3>& n, int tight) {
   V u{1, 0, 0};
   for (int tries = 0; tries < 200; ++tries) {
-    u = integer_vector(rng, 4);
+    u = sample::lattice_point(rng, 4);
     double lo = 0, hi = 0;
     bool zero = false;
     for (int i = 0; i < tight; ++i) {
@@ -178,7 +172,8 @@ Blueprint parallel_plane(CounterRng& rng) {
   const V q = lattice_poly(rng, bp, 1);
   const V n = bp.poly.normal[0];
   V w{};
-  for (int tries = 0; tries < 64 && is_zero(w); ++tries) w = cross(n, integer_vector(rng, 3));
+  for (int tries = 0; tries < 64 && is_zero(w); ++tries)
+    w = cross(n, sample::lattice_point(rng, 3));
   if (is_zero(w)) w = cross(n, V{n.y + 1, n.z - 1, n.x + 2});
   const double distance = std::ldexp(1.0, static_cast<int>(rng.integer(0, 3)));
   V origin = q - distance * w;
@@ -249,24 +244,24 @@ Blueprint extreme_scale(CounterRng& rng) {
 // t the exact t correctly rounded.
 template <fp::Scalar T>
 Blueprint grid(CounterRng& rng) {
-  const V centre = sample::grid_point(rng, 2);
+  const V centre = sample::lattice_point(rng, 2);
   Blueprint bp;
   bp.poly.count = std::size_t(rng.integer(4, 12));
   for (std::size_t i = 0; i < bp.poly.count; ++i) {
-    V n = sample::grid_point(rng, 2);
+    V n = sample::lattice_point(rng, 2);
     if (n.x == 0 && n.y == 0 && n.z == 0) n = {0, 0, 1};
     bp.poly.normal[i] = n;
     bp.poly.offset[i] = dot(n, centre) + double(rng.integer(1, 4));
   }
-  const V origin = sample::grid_point(rng, 8);
-  V d = sample::grid_point(rng, 2);
+  const V origin = sample::lattice_point(rng, 8);
+  V d = sample::lattice_point(rng, 2);
   if (rng.chance(0.75)) {
     // A lattice point of face k's plane near the centre: x with n . x = d_k, found among
     // the centre's lattice neighbours (a face through none of them is aimed at anyway).
     const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
     V aim = centre;
     for (int tries = 0; tries < 64; ++tries) {
-      const V x = centre + sample::grid_point(rng, 3);
+      const V x = centre + sample::lattice_point(rng, 3);
       if (dot(bp.poly.normal[k], x) == bp.poly.offset[k]) {
         aim = x;
         break;

@@ -198,7 +198,7 @@ Blueprint grid(CounterRng& rng) {
   constexpr bool narrow = std::is_same_v<T, float>;
   static constexpr std::array<std::array<double, 3>, 6> pairs{
       {{0, 1, 1}, {0, 2, 2}, {0, 3, 3}, {3, 4, 5}, {6, 8, 10}, {5, 12, 13}}};
-  const V base = sample::grid_point(rng, 4);
+  const V base = sample::lattice_point(rng, 4);
   const double h = double(rng.integer(1, narrow ? 2 : 4));
   const V w{0, 0, h};
   const auto& pr = pairs[std::size_t(rng.integer(0, narrow ? 3 : 5))];
@@ -212,7 +212,7 @@ Blueprint grid(CounterRng& rng) {
   } else {
     const double s = narrow ? double(rng.integer(-1, 2)) : 0.5 * double(rng.integer(-2, 4));
     const V on = base + s * w + v;
-    V u = sample::grid_point(rng, narrow ? 1 : 3);
+    V u = sample::lattice_point(rng, narrow ? 1 : 3);
     if (rng.chance(0.25)) u = V{-v.y, v.x, double(rng.integer(-1, 1))};  // tangent
     if (u.x == 0 && u.y == 0) u.x = 1;
     const double t1 = double(narrow ? rng.integer(-1, 2) : rng.integer(-2, 3));

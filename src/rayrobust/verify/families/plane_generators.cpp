@@ -146,11 +146,11 @@ Blueprint wide_scale(CounterRng& rng) {
 // correctly rounded, in every kernel (plane.signs divides the same two numbers).
 template <fp::Scalar T>
 Blueprint grid(CounterRng& rng) {
-  V n = sample::grid_point(rng, 3);
+  V n = sample::lattice_point(rng, 3);
   if (n.x == 0 && n.y == 0 && n.z == 0) n = {0, 0, 1};
-  const V q = sample::grid_point(rng, 4);
-  const V origin = rng.chance(0.125) ? q : sample::grid_point(rng, 8);
-  V d = sample::grid_point(rng, 3);
+  const V q = sample::lattice_point(rng, 4);
+  const V origin = rng.chance(0.125) ? q : sample::lattice_point(rng, 8);
+  V d = sample::lattice_point(rng, 3);
   if (d.x == 0 && d.y == 0 && d.z == 0) d = {1, 0, 0};
   const auto frame = sample::grid_frame<T>(rng, true, 2);
   return {frame.ray({origin, d}), {n, dot(n, frame.point(q))}};

@@ -329,7 +329,7 @@ Blueprint grid(CounterRng& rng) {
     Q c;
     for (std::size_t i = 0; i < 6; ++i) c[i] = double(rng.integer(-2, 2));
     for (std::size_t i = 6; i < 9; ++i) c[i] = double(rng.integer(-3, 3));
-    const V o = sample::grid_point(rng, 4), d = sample::grid_point(rng, 2);
+    const V o = sample::lattice_point(rng, 4), d = sample::lattice_point(rng, 2);
     const double a = quadratic(c, d);
     if ((d.x == 0 && d.y == 0 && d.z == 0) || !(a == 0 || sample::power_of_two(a))) continue;
     const double t = rng.chance(0.2) ? 0.0 : rng.sign() * std::ldexp(1.0, int(rng.integer(0, 2)));

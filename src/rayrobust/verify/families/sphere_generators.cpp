@@ -108,7 +108,7 @@ Blueprint grid(CounterRng& rng) {
                                                                      {0, 5, 12, 13},
                                                                      {3, 4, 12, 13},
                                                                      {2, 10, 11, 15}}};
-  const V c = sample::grid_point(rng, 4);
+  const V c = sample::lattice_point(rng, 4);
   const auto kind = rng.integer(0, 3);  // 0, 1: through a point of the sphere; 2 tangent; 3 miss
   V u{1, 0, 0}, v{0, 0, 1};
   double r = 1;

@@ -29,6 +29,7 @@ using Blueprint = TriangleCase<double>;
 using sample::in_cube;
 using sample::in_frame;
 using sample::knife_edge_offset;
+using sample::lattice_point;
 using sample::random_frame;
 using sample::speed;
 using sample::unit_vector;
@@ -50,11 +51,6 @@ geom::Triangle<double> random_triangle(CounterRng& rng, const V& centre, double 
     if (quality(a, b, c) > 0.05) return {a, b, c};
   }
   return {centre, centre + V{size, 0, 0}, centre + V{0, size, 0}};
-}
-
-V lattice_point(CounterRng& rng, int range) {
-  return {double(rng.integer(-range, range)), double(rng.integer(-range, range)),
-          double(rng.integer(-range, range))};
 }
 
 // Exact symmetries: a permutation of the axes and sign flips, applied to every
@@ -445,14 +441,14 @@ Blueprint grid(CounterRng& rng) {
   const V u = diagonal ? V{1, -1, 0} : V{1, 0, 0};
   const V w = diagonal ? V{0, 0, 1} : V{0, 1, 0};
   const V normal = cross(u, w);
-  const V base = sample::grid_point(rng, 2);
+  const V base = sample::lattice_point(rng, 2);
   const auto at = [&](const P2& a) { return base + a[0] * u + a[1] * w; };
   const GridMesh m = grid_mesh(rng);
   // d . (u x w) a power of two, or zero one time in eight (the ray then parallel to the
   // plane, one lattice step off it).
   V d{0, 0, 1};
   for (int tries = 0; tries < 64; ++tries) {
-    const V x = sample::grid_point(rng, 2);
+    const V x = sample::lattice_point(rng, 2);
     const double dn = dot(x, normal);
     if ((x.x == 0 && x.y == 0 && x.z == 0) ||
         (dn == 0 ? !rng.chance(0.125) : !sample::power_of_two(dn)))

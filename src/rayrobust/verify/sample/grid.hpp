@@ -31,12 +31,6 @@
 
 namespace rayrobust::verify::sample {
 
-// A lattice point with integer coordinates in [-range, range]. Draws: x, y, z.
-inline V grid_point(CounterRng& rng, int range) {
-  return {double(rng.integer(-range, range)), double(rng.integer(-range, range)),
-          double(rng.integer(-range, range))};
-}
-
 // Whether |x| is a power of two (x an integer-valued double; 0 is not).
 inline bool power_of_two(double x) {
   int e = 0;
@@ -97,7 +91,7 @@ GridFrame grid_frame(CounterRng& rng, bool translate, int degree) {
     f.position_exponent = static_cast<int>(rng.integer(-k, k));
     f.direction_exponent = static_cast<int>(rng.integer(-k, k));
   }
-  if (translate && rng.chance(0.5)) f.translation = grid_point(rng, grid_translation<T>);
+  if (translate && rng.chance(0.5)) f.translation = lattice_point(rng, grid_translation<T>);
   f.zero_sign = {rng.sign(), rng.sign(), rng.sign()};
   return f;
 }

@@ -110,6 +110,12 @@ inline geom::Ray<double> towards_or_away(CounterRng& rng, const V& origin, const
   return ray;
 }
 
+// A lattice point with integer coordinates in [-range, range]. Draws: x, y, z.
+inline V lattice_point(CounterRng& rng, int range) {
+  return {double(rng.integer(-range, range)), double(rng.integer(-range, range)),
+          double(rng.integer(-range, range))};
+}
+
 // v times 2^e, exactly unless it leaves the range of double.
 inline V ldexp(const V& v, int e) {
   return {std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e)};

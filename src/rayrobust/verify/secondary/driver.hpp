@@ -12,6 +12,7 @@
 
 #include "rayrobust/kernels/extra_variants.hpp"
 #include "rayrobust/policy/apply.hpp"
+#include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/counter_rng.hpp"
 #include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
@@ -149,23 +150,21 @@ SpawnResult<T> defend(const Case<Surface, T>& c, const Spawn<T>& s, std::string_
   r.hit_surface = h1.hit && h1.t < r.t_max;
   r.t_surface = h1.t;
   r.self_hit = r.hit_surface && Surface::self_hit(c, r.ray, h1.t);
-  bool h2_hit = false;
-  T h2_t = 0;
+  // Every hit the kernel reports, for the t_min contract (tmin_respected).
+  const auto count_t_min = [&](bool hit, T t) {
+    if (!hit || std::isnan(t)) return;
+    ++r.t_min_checked;
+    r.t_min_violated += breaks_t_min(t, r.t_min);
+  };
+  count_t_min(h1.hit, h1.t);
   if (c.nearby != NearbyKind::none) {
     const auto h2 = trace<Surface>(variant, r.ray, c.near_surface, bounds);
     if (h2.hit && h2.t < r.t_max) r.hit_near = Surface::genuine_near(c, r.ray, h2.t);
     r.t_near = h2.t;
-    h2_hit = h2.hit, h2_t = h2.t;
+    count_t_min(h2.hit, h2.t);
   }
   r.origin_side = Surface::origin_side(c, r.ray.origin, r.ray.direction);
   r.outcome = classify(c, r, from.contact);
-  const auto count_t_min = [&](bool hit, T t) {
-    if (!hit || std::isnan(t)) return;
-    ++r.t_min_checked;
-    r.t_min_violated += !(t > r.t_min);
-  };
-  count_t_min(h1.hit, h1.t);
-  if (c.nearby != NearbyKind::none) count_t_min(h2_hit, h2_t);
   return r;
 }
 
@@ -283,10 +282,8 @@ void count_case(Tally& tally, std::uint64_t seed, std::uint64_t index, const std
   const int bucket = c.nearby == NearbyKind::none ? no_margin_bucket : c.delta_log2;
   tally.add(res.outcome, bucket, 0, secondary_stratum(index));
   if (res.origin_side <= 0) ++tally.counters[std::string(Surface::counters.origin_not_past)];
-  if (p.kind == policy::Kind::tmin_abs || p.kind == policy::Kind::tmin_rel) {
-    if (res.t_min_checked) tally.counters["tmin_checked"] += res.t_min_checked;
-    if (res.t_min_violated) tally.counters["tmin_violated"] += res.t_min_violated;
-  }
+  if (policy::sets_t_min(p.kind))
+    tally.count_claim(policy::claims::tmin_respected.name, res.t_min_checked, res.t_min_violated);
   if (p.kind == policy::Kind::offset_error_bound || p.kind == policy::Kind::wrong_offset_side) {
     ++tally.counters[std::string(Surface::counters.bound_checked)];
     Surface::count_error_box(tally, c, s);
