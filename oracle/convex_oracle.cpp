@@ -262,6 +262,10 @@ bool resolve(const Lifted<N>& q, ConvexVerdict& out, Plan& plan) {
   Terms<N> terms{q, I, Margin{}};
   if (I.coplanar && !I.violated && I.lo_vs_hi <= 0 && I.hi_sign > 0) {
     set_boundary(out, BoundaryKind::coplanar);
+    if (I.f >= 0) {  // where it enters the closed solid, when ahead
+      RAYROBUST_TRY(c, sign_of(I.lo));
+      if (*c > 0) plan.t = End::lo;
+    }
     return true;
   }
   if (I.origin_in && I.origin_on) {

@@ -238,6 +238,7 @@ struct Judgement {
     const int hi_sign = I.b >= 0 ? sign(I.hi) : 1;
     if (I.coplanar && !I.violated && lo_hi <= 0 && hi_sign > 0) {
       boundary(BoundaryKind::coplanar);
+      if (I.f >= 0 && sign(I.lo) > 0) set_t(I.lo);  // where it enters the closed solid
     } else if (I.origin_in && I.origin_on) {
       boundary(BoundaryKind::origin);
       set_t(Fraction{});

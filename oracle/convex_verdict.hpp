@@ -23,7 +23,9 @@
 //   u == 0                                          -> boundary, degenerate; margin 0.
 //   a real face has s_i == g_i == 0, no parallel face is violated, lo <= hi and hi > 0
 //                                                   -> boundary, coplanar (the ray runs
-//                                                      in a face's plane); margin 0, no t.
+//                                                      in a face's plane); margin 0; t = lo
+//                                                      when a front face gives lo > 0 (where
+//                                                      it enters the closed solid), else no t.
 //   every g_i >= 0 and a real face has g_i == 0     -> boundary, origin (on the surface);
 //                                                      t = 0; margin 0.
 //   a parallel face is violated                     -> miss; margin -max slack_i over
@@ -51,7 +53,7 @@ namespace rayrobust::oracle {
 
 // boundary: degenerate, coplanar, origin, edge or vertex.
 // t_double, t_float: the answer's t correctly rounded (hits; edge, vertex and degenerate
-// points: lo; origin: 0), NaN otherwise.
+// points: lo; coplanar rays entering ahead: lo; origin: 0), NaN otherwise.
 // other_double, other_float: for hits, the other end of I when finite, correctly rounded
 // (entering: hi, the leaving point; leaving: lo, behind the origin), NaN otherwise. A
 // kernel whose t is nearer to it than to t has taken the wrong end of the interval.

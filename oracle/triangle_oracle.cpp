@@ -126,6 +126,13 @@ bool resolve_crossing(const Quantities<N>& q, int s_sum, int s_num, TriangleVerd
   const int s_t = s_num * s_sum;
 
   std::optional<int> bucket;
+  if (s_t > 0) {  // the plane hit lies ahead: its conditioning (tolerance_widens)
+    const auto bo = bucket_o(q), bs = bucket_s();
+    if (!bo || !bs) return false;
+    out.crosses_ahead = true;
+    out.origin_bucket = *bo;
+    out.sine_bucket = *bs;
+  }
   if (s_t > 0 && s_min > 0) {
     out.decision = Decision::hit;
     const auto bb = bucket_b(), bo = bucket_o(q), bs = bucket_s();

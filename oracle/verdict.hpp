@@ -111,6 +111,12 @@ struct TriangleVerdict : VerdictCore {
   // Filled only when asked for: exact t and barycentrics as reduced "p/q" strings.
   std::string t_exact;
   std::array<std::string, 3> barycentric_exact;
+  // Where the ray crosses the plane ahead (t > 0): the exact buckets of the margin's terms
+  // s and o, for the policy claim tolerance_widens (verify/families/triangle.hpp). The
+  // primary oracle only; crosses_ahead false (and the buckets zero_margin_bucket) otherwise.
+  bool crosses_ahead = false;
+  int sine_bucket = zero_margin_bucket;
+  int origin_bucket = zero_margin_bucket;
 };
 
 // What the caller needs beyond the decision and margin.

@@ -13,3 +13,4 @@ rayrobust_add_test(claim_check_test SOURCES claim_check_test.cpp LIBS rayrobust_
 rayrobust_add_test(ulp_maps_test SOURCES ulp_maps_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(triangle_generators_test SOURCES families/triangle_generators_test.cpp LIBS rayrobust_verify)
 rayrobust_add_test(convex_generators_test SOURCES families/convex_generators_test.cpp LIBS rayrobust_verify)
+rayrobust_add_test(tolerance_widens_test SOURCES families/tolerance_widens_test.cpp LIBS rayrobust_verify)

@@ -34,8 +34,9 @@ TEST(ClaimCheck, PolicyClaimsAreScopedByFamily) {
 }
 
 // tolerance_bounded's margin scales with the policy's parameter (Claim::param_margin): at
-// eps = 2^-6 it covers |margin| >= 4 eps = 2^-4, so a false hit in bucket -5 (outside by
-// less than 4 eps) is the tolerance's accepted cost and one in bucket -3 breaks it.
+// eps = 2^-6 it covers |margin| >= 1.25 eps, i.e. the buckets from -5 up (2^-5 >= 1.25 eps >
+// 2^-6), so a false hit in bucket -6 (outside by less than 2 eps) is the tolerance's accepted
+// cost and one in bucket -5 breaks it.
 TEST(ClaimCheck, ToleranceBoundedScalesWithThePolicysParameter) {
   const auto with_false_hit_at = [](int bucket) {
     rv::Tally t;
@@ -54,10 +55,10 @@ TEST(ClaimCheck, ToleranceBoundedScalesWithThePolicysParameter) {
         return std::optional<std::uint64_t>(r.broken);
     return std::optional<std::uint64_t>();
   };
-  ASSERT_TRUE(broken(with_false_hit_at(-5)).has_value());
-  EXPECT_EQ(*broken(with_false_hit_at(-5)), 0u);
+  ASSERT_TRUE(broken(with_false_hit_at(-6)).has_value());
+  EXPECT_EQ(*broken(with_false_hit_at(-6)), 0u);
+  EXPECT_EQ(*broken(with_false_hit_at(-5)), 1u);
   EXPECT_EQ(*broken(with_false_hit_at(-4)), 1u);
-  EXPECT_EQ(*broken(with_false_hit_at(-3)), 1u);
   // Without the scaling (eps below 2^-12) 2^-10 is the threshold.
   auto small = with_false_hit_at(-10);
   small.param = 0x1p-14;

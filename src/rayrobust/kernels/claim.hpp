@@ -54,6 +54,17 @@ inline constexpr Claim watertight{
     "watertight", "no ray through a shared edge or shared vertex passes between the triangles",
     leak, "shared_edge,shared_vertex"};
 
+// Exact decisions for axis rays (Woop, Benthin, Wald, JCGT 2013, sec. 3: the shear of a ray
+// along an axis is exact, and an edge function that rounds to zero is recomputed with its
+// sign exact): on axis_lattice, whose coordinates and their differences are exact, the
+// kernel decides every ray as the exact test does, at every margin (exact boundaries
+// accept either answer). The argument is beside the class's generator
+// (verify/families/triangle_generators.cpp).
+inline constexpr Claim axis_decisions{
+    "axis_decisions",
+    "no false hit or false miss, at any margin, for axis rays on exact lattice triangles",
+    false_hit | false_miss, "axis_lattice"};
+
 // Sphere kernels: a ray starting inside the sphere hits its far side. The margin is the
 // origin's normalised depth (r^2 - |p - c|^2) / r^2 (oracle/sphere_verdict.hpp).
 inline constexpr Claim inside_origin{"inside_origin",

@@ -461,6 +461,6 @@ inline constexpr Claim woop_watertight_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::watertight,        claims::b_accuracy,
     claims::t_positive,       claims::grid_decisions,    claims::grid_values,
-    claims::grid_boundaries};
+    claims::grid_boundaries,  claims::axis_decisions};
 
 }  // namespace rayrobust::kernels

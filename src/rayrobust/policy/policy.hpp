@@ -181,19 +181,22 @@ inline constexpr Claim tolerance_keeps_hits{
 namespace claims {
 // What an edge tolerance may add, for the triangle kernels, whose tolerance eps accepts
 // barycentrics down to -eps (every kernel here tests b_i >= -eps, or its Woop form e_i / det
-// >= -eps): no false hit where the exact answer is outside by more, |margin| >= 4 eps (a
-// triangle's miss margin is min(|b|, sine), oracle/verdict.hpp, so |b| >= 4 eps there), and
-// >= 2^-10 so that the barycentrics' rounding cannot reach it. A kernel that drops an edge
-// test under the tolerance, or widens by more than asked, breaks it.
+// >= -eps): no false hit where the exact answer is outside by more, |margin| >= 1.25 eps (a
+// triangle's miss margin is min(|b|, sine), oracle/verdict.hpp, so |b| >= 1.25 eps there;
+// the quarter eps is room for the barycentrics' rounding at sines >= 2^-10, with eps / 4 >=
+// 2^-12 wherever the scaling applies), and >= 2^-10 so that the rounding cannot reach it. A
+// kernel that drops an edge test under the tolerance, or widens by more than asked (twice
+// eps at one vertex, as a Moller-Trumbore kernel that tests b1 >= -eps but not b1 <= 1 + eps
+// does), breaks it.
 inline constexpr Claim tolerance_bounded{
     "tolerance_bounded",
-    "under an edge tolerance eps, no false hit on triangles outside by |margin| >= max(4 eps, "
-    "2^-10)",
+    "under an edge tolerance eps, no false hit on triangles outside by |margin| >= max(1.25 "
+    "eps, 2^-10)",
     kernels::false_hit,
     "triangle:near_edge,triangle:near_vertex,triangle:shared_edge,triangle:shared_vertex",
     -10,
     {},
-    4};
+    1.25};
 }  // namespace claims
 inline constexpr kernels::Claim edge_tolerance_claims[] = {claims::tolerance_keeps_hits,
                                                            claims::tolerance_bounded};
@@ -240,6 +243,25 @@ inline constexpr CounterClaim tmin_respected{"tmin_respected",
                                              "tmin_respected.checked", "tmin_respected.exceeded"};
 }  // namespace claims
 inline constexpr CounterClaim tmin_counter_claims[] = {claims::tmin_respected};
+namespace claims {
+// What an edge tolerance is for: closing the cracks its kernel's rounding opens. Under an
+// edge tolerance eps every ray that the family's exact test finds meeting the primitive
+// widened by half the tolerance, from outside, and well conditioned (the family spec's
+// tolerance_requires_hit: eps / 2 from where the kernel's widened test switches), is a hit:
+// exactly on an edge, just outside by less than eps / 2, and just inside. (A ray that starts
+// inside the widened solid and leaves it is not claimed: the kernels report the unwidened
+// face's t, at or behind the origin, as a miss.) Claimed where eps
+// is far above the kernels' rounding, eps >= 2^14 u (u the scalar's unit roundoff: 2^-10 in
+// float, 2^-39 in double; verify::tolerance_claimed). Counters tolerance_widens.checked /
+// .exceeded (a required hit missed). A tolerance that is ignored, applied to fewer tests
+// than it names, or shrinks the primitive breaks it.
+inline constexpr CounterClaim tolerance_widens{
+    "tolerance_widens",
+    "under an edge tolerance eps >= 2^14 u, every ray entering the primitive widened by eps / 2 "
+    "(well conditioned) is a hit",
+    "*", "tolerance_widens.checked", "tolerance_widens.exceeded"};
+}  // namespace claims
+inline constexpr CounterClaim edge_tolerance_counter_claims[] = {claims::tolerance_widens};
 
 // The claims of a kind ("wrong.offset_side" imitates offset_error_bound and must break
 // no_self_hit).
@@ -253,6 +275,7 @@ constexpr std::span<const CounterClaim> counter_claims_of(Kind k) {
   if (k == Kind::offset_error_bound || k == Kind::wrong_offset_side)
     return offset_error_bound_counter_claims;
   if (sets_t_min(k)) return tmin_counter_claims;
+  if (k == Kind::edge_tolerance) return edge_tolerance_counter_claims;
   return {};
 }
 

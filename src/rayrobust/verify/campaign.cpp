@@ -411,6 +411,14 @@ void counter_claims(policy::Kind kind, const std::vector<Tally>& tallies,
       };
       r.tried += claim.tried.empty() ? t.cases : count(claim.tried);
       r.broken += count(claim.broken);
+      // A kept case that the family marked as breaking the claim (by its name) is its
+      // counterexample.
+      if (r.broken && r.counterexample.is_null())
+        for (const auto& w : t.worst)
+          if (w.record.contains(std::string(claim.name))) {
+            r.counterexample = w.record;
+            break;
+          }
     }
     append_in_kernel_order(per, kernels, out);
   }

@@ -4,6 +4,8 @@
 // with this.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <span>
 #include <string_view>
 
@@ -60,6 +62,14 @@ inline bool states_t_positive(std::span<const kernels::Claim> claims, std::strin
 template <class T>
 constexpr bool breaks_t_min(T t, T t_min) {
   return !(t > t_min);
+}
+
+// Where the policy claim tolerance_widens is checked: an edge tolerance of at least 2^14
+// unit roundoffs of T, so that a ray eps / 2 inside the widened test is beyond the
+// kernels' rounding (at the sines and distances the family's check asks for).
+template <class T>
+bool tolerance_claimed(double eps) {
+  return eps >= std::ldexp(1.0, 14 - std::numeric_limits<T>::digits);
 }
 
 }  // namespace rayrobust::verify

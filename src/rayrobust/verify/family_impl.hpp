@@ -403,6 +403,14 @@ class FamilyImpl final : public Family {
         // The t_min contract (policy::claims::tmin_respected): no hit at t <= t_min.
         const bool has_t_min = policy::sets_t_min(p.kind);
         std::uint64_t t_min_checked = 0, t_min_violated = 0;
+        // What an edge tolerance must add (policy::claims::tolerance_widens), where the
+        // family's truth says which rays it must accept.
+        constexpr bool has_widening = requires {
+          Spec::tolerance_requires_hit(cases[0], truths[0], 0.0);
+        };
+        const bool widens =
+            has_widening && p.kind == policy::Kind::edge_tolerance && tolerance_claimed<T>(p.param);
+        std::uint64_t widen_checked = 0, widen_missed = 0;
         const auto k0 = Clock::now();
         for (std::size_t i = 0; i < m; ++i) {
           const auto a = Spec::run_bounded(*bv, cases[i], p);
@@ -414,7 +422,15 @@ class FamilyImpl final : public Family {
             t_min_violated += breaks_t_min(
                 a.t, policy::bounds_for<T>(p, [&] { return Spec::magnitude(cases[i]); }).t_min);
           }
-          const int rank = severity_rank(res.outcome);
+          bool missed_required = false;
+          if constexpr (has_widening)
+            if (widens && Spec::tolerance_requires_hit(cases[i], truths[i], p.param)) {
+              ++widen_checked;
+              missed_required = !a.hit;
+              widen_missed += missed_required;
+            }
+          // A required hit missed ranks first, so the claim's counterexample is kept.
+          const int rank = missed_required ? 5 : severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
           tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), o.index, [&] {
@@ -422,11 +438,13 @@ class FamilyImpl final : public Family {
             j["outcome"] = to_string(res.outcome);
             j["kernel"] = name;
             j["policy"] = policy::label(p);
+            if (missed_required) j[std::string(policy::claims::tolerance_widens.name)] = "missed";
             return j;
           });
         }
         r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
         tally.count_claim(policy::claims::tmin_respected.name, t_min_checked, t_min_violated);
+        tally.count_claim(policy::claims::tolerance_widens.name, widen_checked, widen_missed);
         r.tallies.push_back(std::move(tally));
       }
     }

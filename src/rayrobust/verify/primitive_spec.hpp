@@ -57,7 +57,10 @@ struct PrimitiveTruth {
   }
   // The t at which the kernels' convention hits an exact boundary (the claim
   // grid_boundaries), NaN where none is claimed: a boundary point ahead that inclusive
-  // tests accept (an edge, a vertex, the rim, a tangent point; t > 0), or, for an origin
+  // tests accept (an edge, a vertex, the rim, a tangent point; t > 0; or where a ray that
+  // lies in the surface enters the closed solid, for verdicts that give that t: the
+  // cylinder's ray in a cap plane or on the side surface, the polyhedron's in a face's
+  // plane), or, for an origin
   // exactly on the surface, the other end of the line's interval when it lies ahead (the
   // ray enters the solid at its origin and leaves there).
   template <class T>
@@ -66,7 +69,8 @@ struct PrimitiveTruth {
     constexpr T none = std::numeric_limits<T>::quiet_NaN();
     if (verdict.decision != oracle::Decision::boundary) return none;
     const auto k = verdict.boundary;
-    if ((k == K::edge || k == K::vertex || k == K::tangent) && t<T>() > 0) return t<T>();
+    if ((k == K::edge || k == K::vertex || k == K::tangent || k == K::coplanar) && t<T>() > 0)
+      return t<T>();
     if (k == K::origin && other<T>() > 0 && std::isfinite(other<T>())) return other<T>();
     return none;
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string_view>
 
@@ -47,6 +48,30 @@ struct ConvexSpec
     return cls == "parallel_plane" || cls == "near_edge" || cls == "near_vertex";
   }
 
+  // The policy claim tolerance_widens: the kernel's face tolerance eps moves face i out by
+  // eps (|d_i| + |p . n_i|) in its own units, p the ray's origin (kernels/convex.hpp). A ray
+  // that the oracle finds entering the polyhedron with each face moved out by half that (in
+  // double: rounded by 2^-53 of |d_i| + |p . n_i|, far below eps / 2 of it) must hit, when
+  // it is well conditioned: every face either parallel to the ray exactly or at a sine of at
+  // least 2^-6 to it.
+  template <fp::Scalar T>
+  static bool tolerance_requires_hit(const Case<T>& c, const Truth&, double eps) {
+    const auto ray = geom::convert<double>(c.ray);
+    auto poly = geom::convert<double>(c.poly);
+    const auto& u = ray.direction;
+    const double uu = dot(u, u);
+    if (!(uu > 0)) return false;
+    for (std::size_t i = 0; i < face_count(poly); ++i) {
+      const auto& n = poly.normal[i];
+      const double s = dot(u, n), nn = dot(n, n);
+      if (s != 0 && !(s * s >= 0x1p-12 * uu * nn)) return false;
+      poly.offset[i] += 0.5 * eps * (std::abs(poly.offset[i]) + std::abs(dot(ray.origin, n)));
+    }
+    oracle::Request request;
+    request.t_double = request.t_float = false;
+    const auto v = oracle::judge_convex(ray, poly, request);
+    return v.decision == oracle::Decision::hit && v.entering;
+  }
   template <fp::Scalar T>  // convex_generators.cpp
   static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>

@@ -236,8 +236,9 @@ Blueprint extreme_scale(CounterRng& rng) {
 // grid (sample/grid.hpp): a lattice polyhedron (4 to 12 faces with small integer normals,
 // each plane through a lattice point at 1 to 4 steps from a lattice centre, which is
 // inside), a lattice origin and a ray aimed at a lattice point of one face's plane (a
-// point of the surface, an edge or a vertex when it lies on others too) or along a small
-// integer direction (parallel to faces where a normal is orthogonal to it). Exactness:
+// point of the surface, an edge or a vertex when it lies on others too), or lying in one
+// face's plane, or along a small integer direction (parallel to faces where a normal is
+// orthogonal to it). Exactness:
 // every face parameter (d - p . n) / (u . n) is one division of exact small integers, so
 // the exact parameter correctly rounded; rounding is monotonic and two distinct such
 // quotients never round together, so the kernel's comparisons are the exact ones and its
@@ -253,21 +254,28 @@ Blueprint grid(CounterRng& rng) {
     bp.poly.normal[i] = n;
     bp.poly.offset[i] = dot(n, centre) + double(rng.integer(1, 4));
   }
-  const V origin = sample::lattice_point(rng, 8);
+  V origin = sample::lattice_point(rng, 8);
   V d = sample::lattice_point(rng, 2);
+  // A lattice point of face k's plane x . n_k = d_k near the centre, found among its
+  // lattice neighbours (the centre where none is found).
+  const auto in_plane = [&](std::size_t k, int reach) {
+    for (int tries = 0; tries < 64; ++tries) {
+      const V x = centre + sample::lattice_point(rng, reach);
+      if (dot(bp.poly.normal[k], x) == bp.poly.offset[k]) return x;
+    }
+    return centre;
+  };
   if (rng.chance(0.75)) {
     // A lattice point of face k's plane near the centre: x with n . x = d_k, found among
     // the centre's lattice neighbours (a face through none of them is aimed at anyway).
     const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
-    V aim = centre;
-    for (int tries = 0; tries < 64; ++tries) {
-      const V x = centre + sample::lattice_point(rng, 3);
-      if (dot(bp.poly.normal[k], x) == bp.poly.offset[k]) {
-        aim = x;
-        break;
-      }
-    }
-    d = aim - origin;
+    d = in_plane(k, 3) - origin;
+  } else if (rng.chance(0.5)) {
+    // A ray lying in face k's plane: from a lattice point of it, along a lattice direction
+    // orthogonal to n_k (grid_boundaries: inclusive kernels enter where the line enters).
+    const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
+    origin = in_plane(k, 6);
+    d = cross(bp.poly.normal[k], sample::lattice_point(rng, 1));
   }
   if (d.x == 0 && d.y == 0 && d.z == 0) d = {1, 0, 0};
   const auto frame = sample::grid_frame<T>(rng, true, 2);

@@ -2,6 +2,8 @@
 // Its cases, classes, generators and spec.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string_view>
 
@@ -44,6 +46,31 @@ struct CylinderSpec
   static bool policy_applies(policy::Kind k, std::string_view cls) {
     if (k != policy::Kind::conservative && k != policy::Kind::edge_tolerance) return false;
     return cls == "grazing" || cls == "parallel_plane" || cls == "near_edge";
+  }
+  // The policy claim tolerance_widens: the kernel's rim and cap tolerance eps grows the
+  // radius to r (1 + eps) and moves each cap out by eps |w| (kernels/cylinder.hpp). A ray
+  // that the oracle finds entering the cylinder grown by half that (base a - eps/2 w, axis
+  // (1 + eps) w, radius r (1 + eps/2), in double: rounded by 2^-53 of the coordinates, far
+  // below eps / 2 at the case's moderate scale) must hit, when it is well conditioned: at
+  // sines of at least 2^-4 to the axis and to the caps, the origin within 8 sizes of the base.
+  template <fp::Scalar T>
+  static bool tolerance_requires_hit(const Case<T>& c, const Truth&, double eps) {
+    const auto ray = geom::convert<double>(c.ray);
+    const auto cyl = geom::convert<double>(c.cylinder);
+    const auto& u = ray.direction;
+    const auto& w = cyl.axis;
+    const double uu = dot(u, u), ww = dot(w, w), uw = dot(u, w);
+    const auto f = ray.origin - cyl.base;
+    const double size = std::max(cyl.radius, std::sqrt(ww));
+    if (!(uu > 0 && ww > 0 && cyl.radius > 0) || !(dot(f, f) <= 64 * size * size)) return false;
+    const double cos2 = uw * uw / (uu * ww);
+    if (!(cos2 >= 0x1p-8 && 1 - cos2 >= 0x1p-8)) return false;
+    const geom::Cylinder<double> grown{cyl.base - (0.5 * eps) * w, (1 + eps) * w,
+                                       cyl.radius * (1 + 0.5 * eps)};
+    oracle::Request request;
+    request.t_float = false;  // t and the other end in double: entering iff other > t
+    const auto v = oracle::judge_cylinder(ray, grown, request);
+    return v.decision == oracle::Decision::hit && v.other_double > v.t_double;
   }
   template <fp::Scalar T>  // cylinder_generators.cpp
   static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);

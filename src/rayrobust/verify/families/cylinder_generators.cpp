@@ -184,8 +184,9 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 // grid (sample/grid.hpp): a lattice cylinder along an axis (w = h e_k before the
 // symmetry) with a radius from a Pythagorean pair, and a ray through a lattice point
 // H = base + s w + v of its infinite side (|v| = r, v . w = 0; s from -1 to 2, so H lies on
-// the finite side, its rim, or beyond a cap), tangent there one time in four; or, one time
-// in eight, a ray along the axis. Exactness: the side's quadratic a t^2 + 2 b t + c has
+// the finite side, its rim, or beyond a cap), tangent there one time in four (in a cap
+// plane when H is on the rim and u . w = 0); or, one time in eight, a ray along the axis,
+// half of them on the side surface. Exactness: the side's quadratic a t^2 + 2 b t + c has
 // integer coefficients and the integer root t1, so its discriminant b^2 - a c is a perfect
 // square and each side root (-b -+ s) / a is one division; each slab parameter is one
 // division; all are exact small rationals correctly rounded, which never round together:
@@ -206,8 +207,9 @@ Blueprint grid(CounterRng& rng) {
   const V v = rng.chance(0.5) ? V{sx * pr[0], sy * pr[1], 0} : V{sy * pr[1], sx * pr[0], 0};
   Blueprint bp;
   if (rng.chance(0.125)) {  // along the axis, inside, on or outside the side
-    const V o = base + V{double(rng.integer(-6, 6)), double(rng.integer(-6, 6)),
-                         double(rng.integer(-8, 8))};
+    V o = base +
+          V{double(rng.integer(-6, 6)), double(rng.integer(-6, 6)), double(rng.integer(-8, 8))};
+    if (rng.chance(0.5)) o = base + v + V{0, 0, double(rng.integer(-8, 8))};  // on the side
     bp = {{o, V{0, 0, rng.sign() * double(rng.integer(1, 2))}}, {base, w, pr[2]}};
   } else {
     const double s = narrow ? double(rng.integer(-1, 2)) : 0.5 * double(rng.integer(-2, 4));

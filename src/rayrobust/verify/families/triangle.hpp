@@ -59,6 +59,7 @@ inline constexpr std::string_view triangle_classes[] = {
     "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
     "wide_scale",      // generic cases scaled by 2^-k .. 2^k, every product normal in T
     "grid",            // a lattice mesh and ray on which every kernel operation is exact
+    "axis_lattice",    // full-precision lattice triangle, axis ray near an edge or vertex
 };
 
 bool is_triangle_class(std::string_view name);
@@ -110,6 +111,22 @@ struct TriangleTruth {
         return none;
     }
     return t<T>();
+  }
+  // The policy claim tolerance_widens: under an edge tolerance eps (every kernel of the
+  // family accepts b_i >= -eps), a ray that crosses some triangle's plane ahead at a sine
+  // and a relative origin distance of at least 2^-4 (exact buckets), with every barycentric
+  // of that plane hit >= -eps / 2, must hit the mesh: the point lies eps / 2 inside the
+  // widened test, beyond the barycentrics' rounding at that conditioning. (The barycentrics
+  // compared are the oracle's doubles, within an interval's width of the exact ones: far
+  // below eps / 2, so a ray selected near the threshold is still well inside.)
+  bool tolerance_requires_hit(double eps) const {
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto& v = verdicts[i];
+      if (!v.crosses_ahead || v.sine_bucket < -4 || v.origin_bucket < -4) continue;
+      const double b = std::min({v.barycentric[0], v.barycentric[1], v.barycentric[2]});
+      if (b >= -0.5 * eps) return true;
+    }
+    return false;
   }
 };
 
@@ -205,6 +222,12 @@ struct TriangleSpec {
     if (k == Kind::tmin_abs || k == Kind::tmin_rel)
       return cls == "generic" || cls == "parallel_plane";
     return false;
+  }
+  // The policy claim tolerance_widens (TriangleTruth::tolerance_requires_hit).
+  template <class T>
+  static bool tolerance_requires_hit(const TriangleCase<T>&, const TriangleTruth& truth,
+                                     double eps) {
+    return truth.tolerance_requires_hit(eps);
   }
   template <class T>
   static KernelAnswer<T> run_bounded(const kernels::TriangleVariant& v, const TriangleCase<T>& c,

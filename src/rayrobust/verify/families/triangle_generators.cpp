@@ -83,18 +83,23 @@ double xy_cross(const V& a, const V& b, const V& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-// The general strata's triangle: a size log-uniform in [1/8, 8), placed near the
-// coordinate origin, with its unit normal.
+// The general strata's triangle: a size log-uniform in [2^smallest, 8) (1/8 unless asked
+// for smaller), placed near the coordinate origin, with its unit normal.
 struct Placed {
   double size;
   geom::Triangle<double> tri;
   V normal;
 };
-Placed random_placed_triangle(CounterRng& rng) {
-  const double size = std::exp2(rng.uniform(-3, 3));
+Placed random_placed_triangle(CounterRng& rng, int smallest = -3) {
+  const double size = std::exp2(rng.uniform(smallest, 3));
   const auto tri = random_triangle(rng, size * in_cube(rng), size);
   return {size, tri, normalized(cross(tri.v1 - tri.v0, tri.v2 - tri.v0))};
 }
+
+// near_edge's and near_vertex's general strata draw triangles down to 2^-16 in size, as a
+// detailed mesh has them in a unit scene: their determinants (squares and cubes of the size)
+// go far below an absolute epsilon of 1e-6, where the edge-tolerance policy runs too.
+constexpr int small_triangle_exponent = -16;
 
 Blueprint generic(CounterRng& rng) {
   Blueprint bp;
@@ -135,7 +140,7 @@ Blueprint near_edge(CounterRng& rng) {
     apply_symmetry(rng, bp);
     return bp;
   }
-  const auto [size, tri, n] = random_placed_triangle(rng);
+  const auto [size, tri, n] = random_placed_triangle(rng, small_triangle_exponent);
   bp.triangles[0] = tri;
   const int i = static_cast<int>(rng.integer(0, 2));
   const V vi = tri.vertex(i), vj = tri.vertex((i + 1) % 3);
@@ -162,7 +167,7 @@ Blueprint near_vertex(CounterRng& rng) {
     apply_symmetry(rng, bp);
     return bp;
   }
-  const auto [size, tri, n] = random_placed_triangle(rng);
+  const auto [size, tri, n] = random_placed_triangle(rng, small_triangle_exponent);
   bp.triangles[0] = tri;
   const V v = tri.vertex(static_cast<int>(rng.integer(0, 2)));
   V in_plane = unit_vector(rng);
@@ -470,8 +475,115 @@ Blueprint grid(CounterRng& rng) {
   return bp;
 }
 
+// axis_lattice: a triangle with full-precision lattice coordinates (integers below 2^(p-2)
+// times 2^-(p-4), p the digits of T: every coordinate and every difference of two is exact
+// in T) ahead of a ray along a coordinate axis, of any length, aimed within a lattice
+// step of an edge (four times in ten), at a lattice point whose edge function is one or two
+// times the gcd of the edge's steps (four in ten), within a step of a vertex, or anywhere in
+// the triangle's box; then an axis symmetry.
+// Woop's shear of an axis ray is exact (the other components are zeros: sx = sy = -0 / dz),
+// so his sheared coordinates are the exact ones, while the edge functions' products of two
+// p-bit numbers round: fl(a b) - fl(c d) has the sign of a b - c d or is zero (rounding is
+// monotone, a difference of floats is zero only for equal ones), and the kernel recomputes
+// a zero exactly. So woop_watertight decides these rays exactly, at every margin (the claim
+// axis_decisions); a kernel that does not restore a lost sign decides a ray within a
+// rounding of an edge as on it. Draws: the triangle's lattice points (redrawn while their
+// projection is a sliver), the target's kind and point, the origin's depth, the speed, the
+// symmetry.
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 10> class_generators{{
+Blueprint axis_lattice(CounterRng& rng) {
+  constexpr int p = std::numeric_limits<T>::digits;
+  constexpr std::int64_t range = (std::int64_t(1) << (p - 2)) - 1;
+  const double unit = std::ldexp(1.0, -(p - 4));  // coordinates within (-4, 4)
+  using I = std::array<std::int64_t, 3>;
+  __extension__ using I128 = __int128;  // products of two differences below 2^(p-1)
+  const auto lattice = [&](std::int64_t lo, std::int64_t hi) {
+    return I{rng.integer(-range, range), rng.integer(-range, range), rng.integer(lo, hi)};
+  };
+  // The projected (xy) cross product and squared edges, exact in 128 bits.
+  const auto cross_xy = [](const I& a, const I& b, const I& c) {
+    return I128(b[0] - a[0]) * (c[1] - a[1]) - I128(b[1] - a[1]) * (c[0] - a[0]);
+  };
+  const auto edge2 = [](const I& a, const I& b) {
+    return I128(b[0] - a[0]) * (b[0] - a[0]) + I128(b[1] - a[1]) * (b[1] - a[1]);
+  };
+  I v[3] = {
+      {range / 2, 0, range / 2}, {0, range / 2, range / 2}, {-range / 2, -range / 2, range / 2}};
+  for (int tries = 0; tries < 64; ++tries) {
+    const I a = lattice(range / 4, range), b = lattice(range / 4, range),
+            c = lattice(range / 4, range);
+    const I128 longest = std::max({edge2(a, b), edge2(b, c), edge2(c, a)});
+    const I128 area = cross_xy(a, b, c);
+    if ((area < 0 ? -area : area) * 16 < longest) continue;  // a sliver (or degenerate)
+    v[0] = a, v[1] = b, v[2] = c;
+    break;
+  }
+  // Within a lattice step: the nearest lattice point to a point of an edge lies within half
+  // a step of it, so its edge function is at most half the edge's length (in steps), a
+  // rounding of the products of two differences as long as the edge.
+  const auto near = [&](std::int64_t x) {
+    return std::clamp<std::int64_t>(x + (rng.chance(0.5) ? 0 : rng.integer(-1, 1)), -range, range);
+  };
+  std::int64_t x = 0, y = 0;
+  const auto kind = rng.integer(0, 9);
+  if (kind <= 3) {  // near a point of an edge
+    const auto i = std::size_t(rng.integer(0, 2));
+    const I& a = v[i];
+    const I& b = v[(i + 1) % 3];
+    const double s = rng.uniform();
+    x = near(a[0] + std::llround(s * double(b[0] - a[0])));
+    y = near(a[1] + std::llround(s * double(b[1] - a[1])));
+  } else if (kind <= 7) {
+    // Nearer still: a lattice point where the edge function of a b is m gcd(b - a), m in
+    // +-1, +-2 (Bezout: dx Y - dy X = g m has the solutions m (-y0, x0) + k (dx, dy) / g,
+    // dx x0 + dy y0 = g), the one nearest a uniform point of the edge. Its edge function,
+    // as small as a nonzero one can be, is far below a rounding of its products (the
+    // length of the edge in steps, squared): the kernel's e rounds to zero, and only the
+    // exact recomputation gives its sign.
+    const auto i = std::size_t(rng.integer(0, 2));
+    const I& a = v[i];
+    const I& b = v[(i + 1) % 3];
+    const std::int64_t dx = b[0] - a[0], dy = b[1] - a[1];
+    std::int64_t r0 = dx, r1 = dy, s0 = 1, s1 = 0, t0 = 0, t1 = 1;  // extended Euclid
+    while (r1 != 0) {
+      const std::int64_t q = r0 / r1;
+      r0 = std::exchange(r1, r0 - q * r1);
+      s0 = std::exchange(s1, s0 - q * s1);
+      t0 = std::exchange(t1, t0 - q * t1);
+    }
+    const std::int64_t g = std::max<std::int64_t>(1, r0 < 0 ? -r0 : r0), x0 = r0 < 0 ? -s0 : s0,
+                       y0 = r0 < 0 ? -t0 : t0;
+    const std::int64_t m = (rng.chance(0.5) ? 1 : 2) * (rng.chance(0.5) ? 1 : -1);
+    const I128 bx = I128(-m) * y0, by = I128(m) * x0;  // a solution; step (dx, dy) / g
+    const long double len2 = (long double)dx * dx + (long double)dy * dy;
+    const long double along =
+        (long double)rng.uniform() * len2 - ((long double)bx * dx + (long double)by * dy);
+    const I128 k = I128(std::llroundl(along * (long double)g / len2));
+    const auto clamp = [&](I128 c) { return std::int64_t(std::clamp<I128>(c, -range, range)); };
+    x = clamp(a[0] + bx + k * (dx / g));
+    y = clamp(a[1] + by + k * (dy / g));
+  } else if (kind == 8) {  // near a vertex
+    const I& a = v[rng.integer(0, 2)];
+    x = near(a[0]);
+    y = near(a[1]);
+  } else {  // anywhere in the triangle's box
+    x = rng.integer(std::min({v[0][0], v[1][0], v[2][0]}), std::max({v[0][0], v[1][0], v[2][0]}));
+    y = rng.integer(std::min({v[0][1], v[1][1], v[2][1]}), std::max({v[0][1], v[1][1], v[2][1]}));
+  }
+  const std::int64_t depth = rng.integer(0, range);  // the origin behind z = 0
+  const auto point = [&](std::int64_t px, std::int64_t py, std::int64_t pz) {
+    return V{double(px) * unit, double(py) * unit, double(pz) * unit};
+  };
+  Blueprint bp;
+  bp.triangles[0] = {point(v[0][0], v[0][1], v[0][2]), point(v[1][0], v[1][1], v[1][2]),
+                     point(v[2][0], v[2][1], v[2][2])};
+  bp.ray = {point(x, y, -depth), {0, 0, speed(rng) * rng.uniform(1, 2)}};
+  apply_symmetry(rng, bp);
+  return bp;
+}
+
+template <fp::Scalar T>
+constexpr std::array<sample::ClassGenerator<Blueprint>, 11> class_generators{{
     {"generic", sample::any_index<generic>},
     {"near_edge", sample::any_index<near_edge>},
     {"near_vertex", sample::any_index<near_vertex>},
@@ -482,6 +594,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 10> class_generators{{
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
     {"wide_scale", sample::any_index<wide_scale<T>>},
     {"grid", sample::any_index<grid<T>>},
+    {"axis_lattice", sample::any_index<axis_lattice<T>>},
 }};
 static_assert(sample::lists_classes(class_generators<float>, triangle_classes),
               "the generators table must list the spec's classes, in order");
