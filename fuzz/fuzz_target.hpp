@@ -162,6 +162,12 @@ struct PrimitiveFuzz {
   }
 };
 
+// Classes whose premise is the generated case itself, bit for bit: grid (every operation of
+// every kernel exact) and axis_lattice (a ray along an axis over exact lattice coordinates).
+// Their claims (grid_decisions, grid_values, grid_boundaries, axis_decisions) hold for those
+// cases only, so a case any nudge moved has left the class.
+inline bool exact_class(std::string_view cls) { return cls == "grid" || cls == "axis_lattice"; }
+
 template <class Hooks, class T>
 auto decode(Bytes& in, std::uint8_t head, std::string_view& cls) {
   cls = {};
@@ -170,6 +176,8 @@ auto decode(Bytes& in, std::uint8_t head, std::string_view& cls) {
   const auto seed = in.take<std::uint32_t>();
   const auto index = in.take<std::uint16_t>();
   auto c = Hooks::template generate<T>(head, seed, cls, index);
+  using CaseSpec = std::tuple_element_t<0, typename Hooks::Specs>;  // its case file
+  const auto generated = exact_class(cls) ? CaseSpec::case_to_json(c, {}) : nlohmann::json();
   const geom::Vec3<T> generated_origin = c.ray.origin;
   nudge(c.ray.origin, in);
   nudge(c.ray.direction, in);
@@ -181,6 +189,7 @@ auto decode(Bytes& in, std::uint8_t head, std::string_view& cls) {
       cls = {};
   }
   Hooks::nudge_primitive(c, in, cls);
+  if (exact_class(cls) && CaseSpec::case_to_json(c, {}) != generated) cls = {};
   return c;
 }
 

@@ -155,7 +155,11 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
   const auto scaled = [&](T b) { return defect == reciprocal_t ? b / det : b * inv_det; };
   const auto tvec = ray.origin - tri.v0;
   const T b1 = scaled(dot(tvec, pvec));
-  if (!(b1 >= low && b1 <= high)) return {};
+  // No early b1 <= high: under an edge tolerance e it would cut the widened triangle
+  // {b_i >= -e} at v1's corner (b1 in (1 + e, 1 + 2 e], b0 and b2 in [-e, 0)) and not at
+  // v2's, a tolerance that depends on the vertex order. Without one it is redundant (b1 > 1
+  // and b2 >= 0 give fl(b1 + b2) >= b1 > 1 below): the same answers, bit for bit.
+  if (!(b1 >= low)) return {};
   const auto qvec = cross(tvec, e1);
   const T b2 = scaled(dot(ray.direction, qvec));
   if (!(b2 >= low && b1 + b2 <= high)) return {};

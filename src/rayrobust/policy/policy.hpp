@@ -186,8 +186,7 @@ namespace claims {
 // the quarter eps is room for the barycentrics' rounding at sines >= 2^-10, with eps / 4 >=
 // 2^-12 wherever the scaling applies), and >= 2^-10 so that the rounding cannot reach it. A
 // kernel that drops an edge test under the tolerance, or widens by more than asked (twice
-// eps at one vertex, as a Moller-Trumbore kernel that tests b1 >= -eps but not b1 <= 1 + eps
-// does), breaks it.
+// eps on one edge, as a Moller-Trumbore kernel testing b1 + b2 <= 1 + 2 eps would), breaks it.
 inline constexpr Claim tolerance_bounded{
     "tolerance_bounded",
     "under an edge tolerance eps, no false hit on triangles outside by |margin| >= max(1.25 "

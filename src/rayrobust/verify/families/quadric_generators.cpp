@@ -234,7 +234,9 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 
 // Not sample::extreme_exponent: a quadric's points and coefficients scale apart (x -> 2^e x
 // takes a quadratic coefficient to 2^-2e), so its subnormal cases shift the coefficients,
-// from 8 binades above the lowest subnormal, and its other cases draw two exponents.
+// from 8 binades above the lowest subnormal, its near-overflow cases (one in ten) shift
+// them to within 2^-8 .. 2^-32 of the largest finite value, and its other cases draw two
+// exponents.
 template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
@@ -245,6 +247,17 @@ Blueprint extreme_scale(CounterRng& rng) {
     double largest = 0;
     for (std::size_t i = 0; i < Q::size; ++i) largest = std::max(largest, std::abs(q[i]));
     const int target = static_cast<int>(rng.integer(low + 8, std::numeric_limits<T>::min_exponent));
+    const int shift = target - std::ilogb(largest);
+    for (std::size_t i = 0; i < Q::size; ++i) q[i] = std::ldexp(q[i], shift);
+    return bp;
+  }
+  if (rng.chance(1.0 / 9)) {
+    // Near overflow: the largest coefficient within 2^-8 .. 2^-32 of T's largest finite
+    // value, so that the kernels' products of coefficients and coordinates overflow.
+    constexpr int high = std::numeric_limits<T>::max_exponent;
+    double largest = 0;
+    for (std::size_t i = 0; i < Q::size; ++i) largest = std::max(largest, std::abs(q[i]));
+    const int target = static_cast<int>(rng.integer(high - 32, high - 8));
     const int shift = target - std::ilogb(largest);
     for (std::size_t i = 0; i < Q::size; ++i) q[i] = std::ldexp(q[i], shift);
     return bp;

@@ -81,9 +81,14 @@ inline V far_origin_point(CounterRng& rng, const V& centre, double size, std::ui
 
 // The power of two that scales an extreme_scale case: mostly 2^-60 .. 2^60; one case in
 // ten into the subnormal range of T (from 4 binades above its lowest subnormal to its
-// smallest normal), where the family may also leave its other exponents at 0. Draws: one
-// chance (subnormal), then one integer (the exponent). The quadric draws its own (its
-// coefficients, not its points, go subnormal, from 8 binades above the lowest).
+// smallest normal), where the family may also leave its other exponents at 0; and one in
+// ten near overflow (2^(max - 32) .. 2^(max - 8), max the exponent of T's largest finite
+// value: coordinates of a few units come within 2^-3 .. 2^-27 of it, so that their
+// products, squares and sums overflow while the input stays finite; a case whose scaled
+// direction overflows is non-finite input, answered as such). Draws: one chance
+// (subnormal), then, if not, one chance (near overflow), then one integer (the exponent).
+// The quadric draws its own (its coefficients, not its points, go subnormal and near
+// overflow).
 struct ExtremeExponent {
   bool subnormal;
   int exponent;
@@ -91,11 +96,13 @@ struct ExtremeExponent {
 template <fp::Scalar T>
 ExtremeExponent extreme_exponent(CounterRng& rng) {
   constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
+  constexpr int max_exponent = std::numeric_limits<T>::max_exponent;  // 2^max overflows
   constexpr int subnormal_low = min_exponent - std::numeric_limits<T>::digits;
   const bool subnormal = rng.chance(0.1);
-  const int exponent = subnormal ? static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))
-                                 : static_cast<int>(rng.integer(-60, 60));
-  return {subnormal, exponent};
+  if (subnormal) return {true, static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))};
+  if (rng.chance(1.0 / 9))
+    return {false, static_cast<int>(rng.integer(max_exponent - 32, max_exponent - 8))};
+  return {false, static_cast<int>(rng.integer(-60, 60))};
 }
 
 // extreme_scale for a family whose every coordinate is a length (sphere, box, cylinder:
