@@ -92,3 +92,51 @@ TEST(TriangleGenerators, VertexOrderDoesNotMoveMeshCountsDouble) {
 }
 
 }  // namespace
+
+namespace {
+// axis_lattice's premise and power (triangle_generators.cpp, the claim axis_decisions): the
+// ray runs along an axis, every vertex minus the origin is exact in T, and in a fair share of
+// cases an edge function of those exact differences rounds to zero in T while its exact value
+// is not zero: the sign only the exact recomputation restores. A generator that lost that
+// share would leave axis_decisions unable to see a kernel that skips the recomputation.
+template <class T>
+void expect_axis_lattice_loses_signs() {
+  constexpr std::uint64_t cases = 2000;
+  std::uint64_t lost = 0;
+  for (std::uint64_t i = 0; i < cases; ++i) {
+    const auto c = rv::TriangleSpec::generate<T>(1, "axis_lattice", i);
+    const auto& d = c.ray.direction;
+    const int zeros = (d.x == 0) + (d.y == 0) + (d.z == 0);
+    ASSERT_EQ(zeros, 2) << "case " << i << ": not an axis ray";
+    const std::size_t kz = rayrobust::geom::max_dimension(d);
+    const std::size_t kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+    const auto& t = c.triangles[0];
+    rayrobust::geom::Vec3<T> p[3];
+    const rayrobust::geom::Vec3<T> v[3] = {t.v0, t.v1, t.v2};
+    for (std::size_t j = 0; j < 3; ++j) {
+      const auto diff = v[j] - c.ray.origin;
+      for (std::size_t a = 0; a < 3; ++a)
+        ASSERT_EQ(double(diff[a]), double(v[j][a]) - double(c.ray.origin[a]))
+            << "case " << i << ": a difference rounds";
+      p[j] = rayrobust::geom::permute(diff, kx, ky, kz);
+    }
+    bool lost_here = false;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const auto& a = p[(j + 1) % 3];
+      const auto& b = p[(j + 2) % 3];
+      const T plain = a.x * b.y - a.y * b.x;
+      const T exact = rayrobust::fp::difference_of_products_exact(a.x, b.y, a.y, b.x);
+      lost_here = lost_here || (plain == T(0) && exact != T(0));
+    }
+    lost += lost_here;
+  }
+  EXPECT_GE(lost, cases / 10) << "edge functions whose sign rounds away: " << lost;
+}
+}  // namespace
+
+TEST(TriangleGenerators, AxisLatticeLosesEdgeFunctionSignsFloat) {
+  expect_axis_lattice_loses_signs<float>();
+}
+TEST(TriangleGenerators, AxisLatticeLosesEdgeFunctionSignsDouble) {
+  expect_axis_lattice_loses_signs<double>();
+}
