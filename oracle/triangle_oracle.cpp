@@ -135,8 +135,8 @@ bool resolve_crossing(const Quantities<N>& q, int s_sum, int s_num, TriangleVerd
   }
   if (s_t > 0 && s_min > 0) {
     out.decision = Decision::hit;
-    const auto bb = bucket_b(), bo = bucket_o(q), bs = bucket_s();
-    if (bb && bo && bs) bucket = std::min({*bb, *bo, *bs});
+    const auto bb = bucket_b();
+    if (bb) bucket = std::min({*bb, out.origin_bucket, out.sine_bucket});
     out.margin = std::min({approx_b, approx_o(q), approx_s});
     has_point = true;
   } else if (s_t >= 0 && s_min >= 0) {  // on an edge or vertex, or the origin on the triangle
@@ -147,7 +147,8 @@ bool resolve_crossing(const Quantities<N>& q, int s_sum, int s_num, TriangleVerd
     has_point = true;
   } else if (s_t >= 0) {  // plane hit (or the origin) outside the triangle
     out.decision = Decision::miss;
-    const auto bb = bucket_b(), bs = bucket_s();
+    const auto bb = bucket_b();
+    const auto bs = s_t > 0 ? std::optional<int>(out.sine_bucket) : bucket_s();
     if (bb && bs) bucket = std::min(*bb, *bs);
     out.margin = -std::min(approx_b, approx_s);
   } else {  // the plane is behind the origin

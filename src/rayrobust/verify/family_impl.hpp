@@ -392,10 +392,27 @@ class FamilyImpl final : public Family {
                     const std::vector<typename Spec::template Case<T>>& cases,
                     const std::vector<typename Spec::Truth>& truths, UnitResult& r) const {
     const std::size_t m = begin < policy_cases ? std::min(end, policy_cases) - begin : 0;
+    // What an edge tolerance must add (policy::claims::tolerance_widens), where the family's
+    // spec says which rays it must accept: per point and case, once for every kernel (the
+    // cylinder's and the polyhedron's check runs the oracle), outside the kernels' timing.
+    constexpr bool has_widening = requires {
+      Spec::tolerance_requires_hit(cases[0], truths[0], 0.0);
+    };
+    std::vector<std::vector<char>> required(points.size());
+    if constexpr (has_widening)
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const auto& p = points[k];
+        if (p.kind != policy::Kind::edge_tolerance || !tolerance_claimed<T>(p.param)) continue;
+        required[k].resize(m);
+        for (std::size_t i = 0; i < m; ++i)
+          required[k][i] = Spec::tolerance_requires_hit(cases[i], truths[i], p.param);
+      }
     for (const auto& name : names) {
       const auto* bv = bounded_variant(name);
       if (!bv) continue;  // every unit emits the same tallies, empty or not: they merge by position
-      for (const auto& p : points) {
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const auto& p = points[k];
+        const auto& must_hit = required[k];  // empty: the claim is not checked at this point
         auto tally = new_tally<T>(name, cls);
         tally.policy = std::string(policy::name(p.kind));
         tally.param = p.param;
@@ -403,13 +420,6 @@ class FamilyImpl final : public Family {
         // The t_min contract (policy::claims::tmin_respected): no hit at t <= t_min.
         const bool has_t_min = policy::sets_t_min(p.kind);
         std::uint64_t t_min_checked = 0, t_min_violated = 0;
-        // What an edge tolerance must add (policy::claims::tolerance_widens), where the
-        // family's truth says which rays it must accept.
-        constexpr bool has_widening = requires {
-          Spec::tolerance_requires_hit(cases[0], truths[0], 0.0);
-        };
-        const bool widens =
-            has_widening && p.kind == policy::Kind::edge_tolerance && tolerance_claimed<T>(p.param);
         std::uint64_t widen_checked = 0, widen_missed = 0;
         const auto k0 = Clock::now();
         for (std::size_t i = 0; i < m; ++i) {
@@ -422,15 +432,13 @@ class FamilyImpl final : public Family {
             t_min_violated += breaks_t_min(
                 a.t, policy::bounds_for<T>(p, [&] { return Spec::magnitude(cases[i]); }).t_min);
           }
-          bool missed_required = false;
-          if constexpr (has_widening)
-            if (widens && Spec::tolerance_requires_hit(cases[i], truths[i], p.param)) {
-              ++widen_checked;
-              missed_required = !a.hit;
-              widen_missed += missed_required;
-            }
-          // A required hit missed ranks first, so the claim's counterexample is kept.
-          const int rank = missed_required ? 5 : severity_rank(res.outcome);
+          const bool missed_required = !must_hit.empty() && must_hit[i] && !a.hit;
+          widen_checked += !must_hit.empty() && must_hit[i];
+          widen_missed += missed_required;
+          // A required hit missed ranks above every outcome, so the claim's counterexample
+          // is kept.
+          const int rank =
+              missed_required ? severity_rank(Outcome::nonfinite) + 1 : severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
           tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), o.index, [&] {

@@ -265,9 +265,7 @@ Blueprint grid(CounterRng& rng) {
     }
     return centre;
   };
-  if (rng.chance(0.75)) {
-    // A lattice point of face k's plane near the centre: x with n . x = d_k, found among
-    // the centre's lattice neighbours (a face through none of them is aimed at anyway).
+  if (rng.chance(0.75)) {  // aimed at a point of face k's plane (its centre if none is found)
     const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
     d = in_plane(k, 3) - origin;
   } else if (rng.chance(0.5)) {
