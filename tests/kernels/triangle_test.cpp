@@ -266,6 +266,26 @@ TYPED_TEST(TriangleKernelTest, HitsExactlyOnEdgesAndVertices) {
 }
 
 // ---------------------------------------------------------------------------
+// The ray's contract (t_positive) where only the sum of the edge functions overflows:
+// with a = 2^(h - 1), h half of T's overflow exponent, woop's edge functions for the
+// triangle (-a, -a), (a, -a), (0, 2a), in the plane z = a / 2, are a^2 2^1 = 2^(max - 1),
+// each finite, but det = 3 2^(max - 1) overflows, 1 / det = 0 and t_scaled * 0 = 0: before
+// the t test ran without a t_min, woop_watertight reported a hit at t = 0 with
+// barycentrics (0, 0, 0) here (found by extreme_scale's near-overflow stratum). The exact
+// t is 2^-22. Every correct kernel must miss or hit at t > 0 (none hits here: each
+// overflows a determinant; a miss is the honest answer, extreme_scale claims no decision).
+TYPED_TEST(TriangleKernelTest, NoHitAtTZeroWhereTheDeterminantOverflows) {
+  using T = TypeParam;
+  constexpr int h = std::numeric_limits<T>::max_exponent / 2;
+  const T a = std::ldexp(T(1), h - 1), z = a / 2;
+  const Triangle<T> tri{{-a, -a, z}, {a, -a, z}, {T(0), 2 * a, z}};
+  const Ray<T> ray{vec<T>(0, 0, 0), {T(0), T(0), std::ldexp(z, 22)}};
+  for_each_correct_kernel<T>([&](std::string_view name, TriangleKernel<T> kernel) {
+    const TriangleHit<T> hit = kernel(ray, tri);
+    EXPECT_TRUE(!hit.hit || hit.t > T(0)) << name << ": " << describe(hit);
+  });
+}
+
 // Watertightness (woop_watertight's claim), exact cases.
 
 // A = (a, b, c) and B = (b, a, d): the shared edge is v0 v1 in both, the edge whose edge

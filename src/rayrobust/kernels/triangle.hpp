@@ -374,7 +374,12 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
 
   const T inv_det = T(1) / det;
   const T t = t_scaled * inv_det;
-  if (bounds.t_min > T(0) && !(t > bounds.t_min)) return {};
+  // t > t_min (>= 0) tested on the t returned, also without a t_min: t_scaled's sign test
+  // does not ensure t > 0 where the determinant overflows although every edge function is
+  // finite (det = inf, 1 / det = 0 and t = t_scaled * 0 = 0: a hit at t = 0 with
+  // barycentrics 0, 0, 0 for a triangle 2^-22 ahead; found by the near-overflow stratum of
+  // extreme_scale, pinned in tests/kernels/triangle_test.cpp), nor where t underflows.
+  if (!(t > bounds.t_min)) return {};
   // A determinant near the subnormal range overflows 1/det although the input is
   // finite (found by fuzzing: fuzz/corpus/triangle/woop_subnormal_determinant).
   return finite_or_miss(TriangleHit<T>{true, t, e0 * inv_det, e1 * inv_det, e2 * inv_det});

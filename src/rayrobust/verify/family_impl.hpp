@@ -180,10 +180,6 @@ class FamilyImpl final : public Family {
     return h;
   }
 
-  // Added to the worst-case subkey (t error >> 1, below 2^62 for the ULP distance of two
-  // positive values) of a hit past one of its bounds: the sum stays within int64.
-  static constexpr std::int64_t accuracy_first = std::int64_t(1) << 61;
-
   // A variant's accuracy claims (kernels::Claim::counter) on class `cls`, each with the
   // kernel's derived bound (Spec::accuracy_checks_for: the measure of an answer, its error
   // and bound in the claim's units), resolved once per tally; the counts go into the
@@ -350,17 +346,16 @@ class FamilyImpl final : public Family {
         const bool behind = contract.check(t_positive_verdict(answers[i], truths[i], res));
         const bool unconventional =
             convention.check(convention_verdict(answers[i], truths[i], res));
-        // A hit outside (0, inf) is kept among the hits whatever its outcome (an exact
-        // boundary, for one), first, so the contract's counterexample is kept.
-        const int rank = behind || unconventional ? std::max(1, severity_rank(res.outcome))
-                                                  : severity_rank(res.outcome);
-        const bool first = accuracy.past_bound || behind || unconventional;
-        if (rank == 0 || (rank == 1 && res.ulp_error == 0 && !first)) continue;
-        // Hits past an accuracy bound come first among the t errors, so the claim's
-        // counterexample is kept.
-        const std::int64_t subkey =
-            rank == 1 ? static_cast<std::int64_t>(res.ulp_error >> 1) + (first ? accuracy_first : 0)
-                      : static_cast<std::int64_t>(truths[i].margin_bucket);
+        // A case that breaks a claim counted here (a hit past an accuracy bound, outside
+        // (0, inf) whatever its outcome, or against the boundary convention) ranks above
+        // every outcome, so the claim's counterexample is kept; among them the largest t
+        // errors first.
+        const bool breach = accuracy.past_bound || behind || unconventional;
+        const int rank = breach ? claim_breach_rank : severity_rank(res.outcome);
+        if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
+        const std::int64_t subkey = rank == 1 || breach
+                                        ? static_cast<std::int64_t>(res.ulp_error >> 1)
+                                        : static_cast<std::int64_t>(truths[i].margin_bucket);
         const CaseOrigin o{seed, cls, begin + i};
         tally.offer(rank, subkey, o.index, [&] {
           auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o);
@@ -437,8 +432,7 @@ class FamilyImpl final : public Family {
           widen_missed += missed_required;
           // A required hit missed ranks above every outcome, so the claim's counterexample
           // is kept.
-          const int rank =
-              missed_required ? severity_rank(Outcome::nonfinite) + 1 : severity_rank(res.outcome);
+          const int rank = missed_required ? claim_breach_rank : severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
           tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), o.index, [&] {

@@ -59,6 +59,11 @@ constexpr int severity_rank(Outcome o) {
     default: return 0;
   }
 }
+// The rank of a case that breaks a claim counted case by case (an accuracy bound passed,
+// t_positive, grid_boundaries, tolerance_widens): above every outcome, so that a tally's
+// kept worst cases hold a counterexample for each broken claim, however many false misses
+// (say) it also has.
+inline constexpr int claim_breach_rank = severity_rank(Outcome::nonfinite) + 1;
 
 using OutcomeCounts = std::array<std::uint64_t, outcome_count>;
 

@@ -263,30 +263,34 @@ RC_GTEST_PROP(Sample, FarOriginOffsetIsAUnitVectorAtTheCasesDecade, ()) {
 }
 
 // extreme_scale's exponent: one chance (subnormal), then, if not, one chance (near
-// overflow), then one integer; in the subnormal range of T (from 4 binades above its lowest
-// subnormal to its smallest normal), near overflow (2^(max - 32) .. 2^(max - 8)) or in
-// -60 .. 60.
+// overflow), then one integer, near overflow two (the degree k, then j); in the subnormal
+// range of T (from 4 binades above its lowest subnormal to its smallest normal), near
+// overflow (floor((max - j) / k) - magnitude, k in 1 .. 3, j in 1 .. 16 for k = 1 and -4 ..
+// 16 otherwise) or in -60 .. 60.
 template <class T>
 void check_extreme_exponent(rv::CounterRng rng) {
   auto ref = rng;
-  const auto [subnormal, e] = rs::extreme_exponent<T>(rng);
+  const int magnitude = *rc::gen::inRange(-8, 9);
+  const auto [subnormal, e] = rs::extreme_exponent<T>(rng, magnitude);
   RC_ASSERT(subnormal == ref.chance(0.1));
   const bool near_overflow = !subnormal && ref.chance(1.0 / 9);
-  ref.next();
+  const int k = near_overflow ? static_cast<int>(ref.integer(1, 3)) : 0;
+  const int j = near_overflow ? static_cast<int>(ref.integer(k == 1 ? 1 : -4, 16)) : 0;
+  if (!near_overflow) ref.next();
   RC_ASSERT(draws_between(ref, rng) == 0);
   constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
   constexpr int max_exponent = std::numeric_limits<T>::max_exponent;
   if (subnormal) {
     RC_ASSERT(e >= min_exponent - std::numeric_limits<T>::digits + 4 && e <= min_exponent);
   } else if (near_overflow) {
-    RC_ASSERT(e >= max_exponent - 32 && e <= max_exponent - 8);
+    RC_ASSERT(e == (max_exponent - j) / k - magnitude);
   } else {
     RC_ASSERT(e >= -60 && e <= 60);
   }
   RC_CLASSIFY(subnormal, "subnormal");
   RC_CLASSIFY(near_overflow, "near overflow");
 }
-RC_GTEST_PROP(Sample, ExtremeExponentIsOneOrTwoChancesThenOneInteger, ()) {
+RC_GTEST_PROP(Sample, ExtremeExponentIsOneOrTwoChancesThenItsIntegers, ()) {
   check_extreme_exponent<float>(any_rng());
   check_extreme_exponent<double>(any_rng());
 }

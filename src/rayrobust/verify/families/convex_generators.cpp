@@ -223,7 +223,14 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  const auto [subnormal, e] = sample::extreme_exponent<T>(rng);
+  // extreme_exponent's magnitude: of the positions (the origin, and the offsets, which are
+  // positions times normals of a few units).
+  double largest = std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y),
+                             std::abs(bp.ray.origin.z)});
+  for (std::size_t i = 0; i < bp.poly.count; ++i)
+    largest = std::max(largest, std::abs(bp.poly.offset[i]));
+  const auto [subnormal, e] =
+      sample::extreme_exponent<T>(rng, sample::magnitude_exponent(largest));
   const int m = subnormal ? 0 : static_cast<int>(rng.integer(-20, 20));
   bp.ray = sample::ldexp(bp.ray, e);
   for (std::size_t i = 0; i < bp.poly.count; ++i) {

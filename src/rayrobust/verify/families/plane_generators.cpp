@@ -112,8 +112,11 @@ template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
   // Space by 2^e, the direction by 2^eu, the normal by 2^en (d by 2^(e + en)): mostly
-  // 2^-60 .. 2^60; one case in ten with space and direction in the scalar's subnormals.
-  const auto [subnormal, e] = sample::extreme_exponent<T>(rng);
+  // 2^-60 .. 2^60; one case in ten with space and direction in the scalar's subnormals;
+  // near overflow of the origin's coordinates (their magnitude given).
+  const auto& o = bp.ray.origin;
+  const auto [subnormal, e] = sample::extreme_exponent<T>(
+      rng, sample::magnitude_exponent(std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)})));
   const auto draw = [&] { return static_cast<int>(rng.integer(-60, 60)); };
   const int eu = subnormal ? e : draw(), en = subnormal ? 0 : draw();
   bp.ray = {sample::ldexp(bp.ray.origin, e), sample::ldexp(bp.ray.direction, eu)};

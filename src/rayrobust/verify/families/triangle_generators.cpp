@@ -308,7 +308,11 @@ Blueprint shared_vertex(CounterRng& rng) {
 template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  const int e = sample::extreme_exponent<T>(rng).exponent;
+  const auto& v = bp.triangles[0];
+  double largest = 0;  // of the vertices and the origin (extreme_exponent's magnitude)
+  for (const V& p : {v.v0, v.v1, v.v2, bp.ray.origin})
+    largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const int e = sample::extreme_exponent<T>(rng, sample::magnitude_exponent(largest)).exponent;
   bp.ray = sample::ldexp(bp.ray, e);
   auto& t = bp.triangles[0];
   t = {sample::ldexp(t.v0, e), sample::ldexp(t.v1, e), sample::ldexp(t.v2, e)};
