@@ -663,6 +663,10 @@ def main():
                          "(after adding reasons), without building or running anything")
     ap.add_argument("--families", default="*", help="comma-separated globs of families")
     ap.add_argument("--cases", type=int, default=4000, help="cases per class and scalar")
+    ap.add_argument("--family-cases", default="",
+                    help="FAMILY=N,...: cases per class and scalar for these families instead "
+                         "(a family whose campaign is cheap can afford the rarer regions: the "
+                         "near-overflow ones)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--sample", type=int, default=0,
                     help="at most this many mutants per family, drawn with --sample-seed")
@@ -687,6 +691,13 @@ def main():
     if not chosen:
         sys.exit("mutate.py: --families %s matches none of %s" % (args.families, ", ".join(all_families)))
     report = {"seed": args.seed, "cases": args.cases, "sample": args.sample, "families": {}}
+    family_cases = {}
+    for item in filter(None, args.family_cases.split(",")):
+        name, _, n = item.partition("=")
+        if name not in all_families or not n.isdigit() or int(n) < 1:
+            sys.exit("mutate.py: --family-cases: %r is not FAMILY=N with FAMILY one of %s"
+                     % (item, ", ".join(all_families)))
+        family_cases[name] = int(n)
 
 
     # Every family's file is written first (empty for those not chosen), so one build serves.
@@ -744,18 +755,19 @@ def main():
         if os.path.isdir(run_dir):
             shutil.rmtree(run_dir)
         names = sorted({m["variant"].split(".")[0] for m in live})
+        cases = family_cases.get(f, args.cases)
         rc, output, run_seconds = campaign(os.path.join(build_dir, "tests", "mutation", "rayrobust-mutants"),
-                                           names, args.cases, args.seed, run_dir, args.timeout)
+                                           names, cases, args.seed, run_dir, args.timeout)
         if rc != 0:
             sys.exit("mutate.py: the %s mutants' campaign failed (%d):\n%s" % (f, rc, output[-2000:]))
-        results[f] = fates(os.path.join(run_dir, "results.json")), run_seconds
+        results[f] = fates(os.path.join(run_dir, "results.json")), run_seconds, cases
         print("mutate.py: %s campaign done in %.0f s" % (f, run_seconds), flush=True)
 
     # The reasons are read last, so that they can be written while the campaigns run.
     reasons = read_reasons()
     for f, (path, mutants) in per_family.items():
         stillborn_f = stillborn[f]
-        broken, run_seconds = results[f]
+        broken, run_seconds, cases = results[f]
         rows = []
         for i, m in enumerate(mutants):
             row = {k: m[k] for k in ("id", "name", "variant", "op", "what", "function", "line", "snippet")}
@@ -768,7 +780,8 @@ def main():
                 row["fate"] = "survived"
                 apply_reason(row, reasons)
             rows.append(row)
-        report["families"][f] = {"mutants": rows, "campaign_seconds": round(run_seconds, 1)}
+        report["families"][f] = {"mutants": rows, "campaign_seconds": round(run_seconds, 1),
+                                 "cases": cases}
         print(summary_line(f, rows), flush=True)
 
     with open(os.path.join(out_dir, "mutation.json"), "w") as fh:
@@ -846,7 +859,9 @@ def markdown(report):
     out = ["# Mutation score", "",
            "Campaign: seed %d, %d cases per class and scalar%s." % (
                report["seed"], report["cases"],
-               ", a sample of %d mutants per family" % report["sample"] if report["sample"] else ""),
+               "".join(", %s %d" % (f, fam["cases"]) for f, fam in report["families"].items()
+                       if fam.get("cases", report["cases"]) != report["cases"]) +
+               (", a sample of %d mutants per family" % report["sample"] if report["sample"] else "")),
            "", "| family | operator | mutants | stillborn | equivalent | killed | survived | score |",
            "|---|---|---|---|---|---|---|---|"]
     survivors = []

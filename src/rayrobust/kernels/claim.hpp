@@ -188,11 +188,14 @@ inline constexpr Claim grid_decisions{
     false_hit | false_miss | wrong_root | leak, "grid"};
 // The same cases' values: a correct hit's t, and its surface parameters (a triangle's
 // barycentrics), are exactly the exact ones correctly rounded (which are exact: dyadic and
-// short). A t moved by one ULP, or scaled by 1 + k epsilon, breaks it. Counted over every
-// correct hit (counters grid_values.checked / .exceeded: error > 0 ULPs).
+// short), and the part of the surface it names is the oracle's (a polyhedron's face; where
+// the ray enters or leaves through an edge, the lowest index of its faces, the kernels'
+// convention). A t moved by one ULP, or scaled by 1 + k epsilon, breaks it; so does a face
+// index taken from the wrong face or the last of tied ones. Counted over every correct hit
+// (counters grid_values.checked / .exceeded: error > 0 ULPs, or another part).
 inline constexpr Claim grid_values{"grid_values",
-                                   "a correct hit's t and surface parameters are exact on grid "
-                                   "cases (0 ULPs)",
+                                   "a correct hit's t and surface parameters are exact, and it "
+                                   "names the oracle's face, on grid cases (0 ULPs)",
                                    0,
                                    "grid",
                                    INT_MIN,
@@ -216,6 +219,18 @@ inline constexpr Claim grid_boundaries{"grid_boundaries",
                                        "grid",
                                        INT_MIN,
                                        "grid_boundaries"};
+// On near_overflow (the case scaled so that products of its coordinates overflow, or come
+// near it), an overflowed intermediate makes a miss, never a hit: every hit with |margin|
+// >= 2^-10 is a true hit. Claimed by kernels whose every infinite or NaN intermediate
+// ends in a miss, with the argument beside them (convex.kay_kajiya: with each face's
+// p . n, u . n and gap finite, its comparisons are the exact ones up to the roundings the
+// margin covers, as on generic cases; an infinite one returns a miss). A kernel that
+// drops a face whose gap overflowed (d - p . n is infinite where p . n is, although the
+// exact gap is finite) breaks it, as does one that skips a NaN parameter.
+inline constexpr Claim overflow_no_false_hit{
+    "overflow_no_false_hit",
+    "no false hit on near_overflow cases with |margin| >= 2^-10 (overflow makes a miss)",
+    false_hit, "near_overflow", -10};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

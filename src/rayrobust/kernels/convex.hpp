@@ -4,7 +4,9 @@
 // set {x : x . n_i <= d_i, i < count} (geom/convex.hpp), possibly unbounded or empty.
 // The result is the nearest t > 0 at which the ray meets the polyhedron's surface: where
 // it enters, or, when the origin is inside, where it leaves (an unbounded polyhedron the
-// ray never leaves is a miss), with the index of that face. Every comparison is written
+// ray never leaves is a miss), with the index of that face (where several faces meet there,
+// the lowest index: a face replaces the one kept only at a strictly larger entering, or
+// smaller leaving, parameter; claimed on grid cases, grid_values). Every comparison is written
 // so that a NaN is a miss; no epsilon is applied by default. The kernel also takes
 // Bounds (t_min, a face tolerance, the conservative slab test: defined above the
 // kernel). The exact semantics every kernel is judged by are in
@@ -20,8 +22,8 @@
 //    nothing). The line is inside on [fmax, bmin], fmax the largest front alpha and bmin
 //    the smallest back alpha; it is rejected as soon as the two cross, or when bmin < 0.
 //
-// Claims (at the end): finite_output, generic_decisions, inside_origin, nearest_root and
-// parallel_decisions.
+// Claims (at the end): finite_output, generic_decisions, inside_origin, nearest_root,
+// parallel_decisions and overflow_no_false_hit.
 //
 // Known failure modes (measured, not claimed):
 //  - g_i = d_i - p.n_i cancels when the origin is far from the plane's nearest point to
@@ -34,7 +36,8 @@
 //    suffer only where that face decides (the oracle's sine term).
 //  - Grazing an edge or vertex compares two alphas that are equal at the boundary.
 //  - A tiny u overflows alpha to infinity, and coordinates near the largest T overflow
-//    their products: such hits are reported as misses (finite_or_miss).
+//    their products: such hits are reported as misses (finite_or_miss, and the test of g
+//    and s), never as hits.
 #pragma once
 
 #include <algorithm>
@@ -119,6 +122,12 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
     // d - p.n < 0 exactly when p.n > d, also in IEEE arithmetic (a rounded difference is
     // zero only for equal operands), so this is the seed's parallel test.
     const T g = poly.offset[i] - pn;
+    // An overflowed dot product or gap (or a NaN input) leaves the face no trustworthy
+    // parameter: d - p . n overflows where p . n does although the exact gap is finite, and
+    // the face then seems to impose nothing (measured before this test: false hits at
+    // margins up to 2^-3 on near_overflow). The kernel answers a miss instead
+    // (overflow_no_false_hit). With g and s finite, alpha and the reach are never NaN.
+    if (!(std::isfinite(g) && std::isfinite(s))) return {};
     const T tolerance =
         bounds.edge > T(0) ? bounds.edge * (std::abs(poly.offset[i]) + std::abs(pn)) : T(0);
     const bool is_front = defect == ConvexDefect::parallel_as_front ? s <= T(0) : s < T(0);
@@ -129,7 +138,6 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
     const T alpha = g / s;
     // s < 0: the tolerance makes the front reach earlier; s > 0: the back reach later.
     const T reach = tolerance > T(0) ? (g + tolerance) / s : alpha;
-    if (std::isnan(alpha) || std::isnan(reach)) return {};  // s or g NaN, or inf / inf
     if (is_front) {
       if (reach > front_reach) {
         if (reach > back_reach * scale) return {};  // enters after leaving
@@ -166,6 +174,7 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
 inline constexpr Claim convex_kay_kajiya_claims[] = {
     claims::finite_output,  claims::generic_decisions,  claims::inside_origin,
     claims::nearest_root,   claims::parallel_decisions, claims::t_positive,
-    claims::grid_decisions, claims::grid_values,        claims::grid_boundaries};
+    claims::grid_decisions, claims::grid_values,        claims::grid_boundaries,
+    claims::overflow_no_false_hit};
 
 }  // namespace rayrobust::kernels

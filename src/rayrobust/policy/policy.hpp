@@ -259,8 +259,22 @@ inline constexpr CounterClaim tolerance_widens{
     "under an edge tolerance eps >= 2^14 u, every ray entering the primitive widened by eps / 2 "
     "(well conditioned) is a hit",
     "*", "tolerance_widens.checked", "tolerance_widens.exceeded"};
+// What an edge tolerance may cost, bounded: under an edge tolerance eps no well-conditioned
+// ray that the family's exact test finds missing the primitive widened by 2 eps (the
+// family spec's tolerance_forbids_hit) is a hit: the kernel's widened test accepts what is
+// within eps of the primitive, and eps >= 2^14 u keeps the kernel's rounding far inside the
+// other eps. Counters tolerance_contained.checked / .exceeded (a forbidden hit). A
+// tolerance applied twice, or a widened test that skips a face's rejection (a back face
+// behind the ray not rejected, so that the polyhedron behind is hit at a front face ahead),
+// breaks it. Checked where the family's spec gives the test (the convex polyhedron).
+inline constexpr CounterClaim tolerance_contained{
+    "tolerance_contained",
+    "under an edge tolerance eps >= 2^14 u, no ray missing the primitive widened by 2 eps "
+    "(well conditioned) is a hit",
+    "*", "tolerance_contained.checked", "tolerance_contained.exceeded"};
 }  // namespace claims
-inline constexpr CounterClaim edge_tolerance_counter_claims[] = {claims::tolerance_widens};
+inline constexpr CounterClaim edge_tolerance_counter_claims[] = {claims::tolerance_widens,
+                                                                 claims::tolerance_contained};
 
 // The claims of a kind ("wrong.offset_side" imitates offset_error_bound and must break
 // no_self_hit).

@@ -393,21 +393,33 @@ class FamilyImpl final : public Family {
     constexpr bool has_widening = requires {
       Spec::tolerance_requires_hit(cases[0], truths[0], 0.0);
     };
-    std::vector<std::vector<char>> required(points.size());
-    if constexpr (has_widening)
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        const auto& p = points[k];
-        if (p.kind != policy::Kind::edge_tolerance || !tolerance_claimed<T>(p.param)) continue;
+    // And what it must not add (policy::claims::tolerance_contained), where the spec says
+    // which rays it must reject.
+    constexpr bool has_containment = requires {
+      Spec::tolerance_forbids_hit(cases[0], truths[0], 0.0);
+    };
+    std::vector<std::vector<char>> required(points.size()), forbidden(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const auto& p = points[k];
+      if (p.kind != policy::Kind::edge_tolerance || !tolerance_claimed<T>(p.param)) continue;
+      if constexpr (has_widening) {
         required[k].resize(m);
         for (std::size_t i = 0; i < m; ++i)
           required[k][i] = Spec::tolerance_requires_hit(cases[i], truths[i], p.param);
       }
+      if constexpr (has_containment) {
+        forbidden[k].resize(m);
+        for (std::size_t i = 0; i < m; ++i)
+          forbidden[k][i] = Spec::tolerance_forbids_hit(cases[i], truths[i], p.param);
+      }
+    }
     for (const auto& name : names) {
       const auto* bv = bounded_variant(name);
       if (!bv) continue;  // every unit emits the same tallies, empty or not: they merge by position
       for (std::size_t k = 0; k < points.size(); ++k) {
         const auto& p = points[k];
         const auto& must_hit = required[k];  // empty: the claim is not checked at this point
+        const auto& must_miss = forbidden[k];
         auto tally = new_tally<T>(name, cls);
         tally.policy = std::string(policy::name(p.kind));
         tally.param = p.param;
@@ -415,7 +427,7 @@ class FamilyImpl final : public Family {
         // The t_min contract (policy::claims::tmin_respected): no hit at t <= t_min.
         const bool has_t_min = policy::sets_t_min(p.kind);
         std::uint64_t t_min_checked = 0, t_min_violated = 0;
-        std::uint64_t widen_checked = 0, widen_missed = 0;
+        std::uint64_t widen_checked = 0, widen_missed = 0, contain_checked = 0, contain_hit = 0;
         const auto k0 = Clock::now();
         for (std::size_t i = 0; i < m; ++i) {
           const auto a = Spec::run_bounded(*bv, cases[i], p);
@@ -430,9 +442,13 @@ class FamilyImpl final : public Family {
           const bool missed_required = !must_hit.empty() && must_hit[i] && !a.hit;
           widen_checked += !must_hit.empty() && must_hit[i];
           widen_missed += missed_required;
-          // A required hit missed ranks above every outcome, so the claim's counterexample
-          // is kept.
-          const int rank = missed_required ? claim_breach_rank : severity_rank(res.outcome);
+          const bool hit_forbidden = !must_miss.empty() && must_miss[i] && a.hit;
+          contain_checked += !must_miss.empty() && must_miss[i];
+          contain_hit += hit_forbidden;
+          // A required hit missed, or a forbidden one made, ranks above every outcome, so the
+          // claim's counterexample is kept.
+          const int rank = missed_required || hit_forbidden ? claim_breach_rank
+                                                            : severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
           tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), o.index, [&] {
@@ -441,12 +457,14 @@ class FamilyImpl final : public Family {
             j["kernel"] = name;
             j["policy"] = policy::label(p);
             if (missed_required) j[std::string(policy::claims::tolerance_widens.name)] = "missed";
+            if (hit_forbidden) j[std::string(policy::claims::tolerance_contained.name)] = "hit";
             return j;
           });
         }
         r.kernel_seconds.push_back(std::chrono::duration<double>(Clock::now() - k0).count());
         tally.count_claim(policy::claims::tmin_respected.name, t_min_checked, t_min_violated);
         tally.count_claim(policy::claims::tolerance_widens.name, widen_checked, widen_missed);
+        tally.count_claim(policy::claims::tolerance_contained.name, contain_checked, contain_hit);
         r.tallies.push_back(std::move(tally));
       }
     }

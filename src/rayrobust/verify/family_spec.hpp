@@ -21,6 +21,8 @@
 //   Surface                            the secondary-ray hook (verify/secondary/)
 //   accuracy_checks_for<T>(variant)    the accuracy claims' measures of the kernel a
 //                                      variant is (AccuracyHook below)
+//   same_part(truth, answer)           whether a hit names the oracle's part of the surface
+//                                      (exact_measure below)
 #pragma once
 
 #include <algorithm>
@@ -58,10 +60,19 @@ struct AccuracyHook {
 
 // The measure of the claims whose bound is exactness (kernels::claims::grid_values), the
 // same in every family: a correct hit's t error and, where the family measures them, its
-// surface parameters' error, against a bound of 0 ULPs.
+// surface parameters' error, against a bound of 0 ULPs; and, where the family's answers
+// name the part of the surface hit (a polyhedron's face, a cylinder's side or cap), the
+// oracle's part, which the spec's same_part(truth, answer) compares (a wrong part counts
+// as an error of 1).
 template <class Case, class Truth, class Answer>
-AccuracyMeasure exact_measure(const Case&, const Truth&, const Answer&, const CaseResult& r) {
-  return {r.param_error == no_param_error ? r.ulp_error : std::max(r.ulp_error, r.param_error), 0};
+AccuracyMeasure exact_measure(const Case&, const Truth& truth, const Answer& a,
+                              const CaseResult& r) {
+  std::uint64_t error =
+      r.param_error == no_param_error ? r.ulp_error : std::max(r.ulp_error, r.param_error);
+  if constexpr (requires { Truth::Spec::same_part(truth, a); }) {
+    if (!Truth::Spec::same_part(truth, a)) error = std::max<std::uint64_t>(error, 1);
+  }
+  return {error, 0};
 }
 
 template <class S, class T>

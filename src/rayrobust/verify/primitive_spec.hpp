@@ -43,7 +43,9 @@ template <class Verdict, class FamilySpec>
 struct PrimitiveTruth {
   using Spec = FamilySpec;
   Verdict verdict;
-  int margin_bucket = 0;
+  // A non-finite input keeps the zero bucket (no exact answer, so below every claim's
+  // margin), as its verdict's; 0 would count it among the best-conditioned cases.
+  int margin_bucket = oracle::zero_margin_bucket;
   bool filter_decided = false;
   bool input_finite = true;  // false: non-finite input, no exact answer exists
 

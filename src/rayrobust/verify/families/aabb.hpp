@@ -26,6 +26,8 @@ inline constexpr std::string_view aabb_classes[] = {
     "inside_origin",   // the origin inside, near the surface from inside, exactly on it
     "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
     "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
+    "near_overflow",   // scaled so that products of degree 1, 2 or 3 of its coordinates
+                       // come within a few binades of overflow, or past it
     "grid",            // a lattice box and ray: every slab parameter one exact division
 };
 

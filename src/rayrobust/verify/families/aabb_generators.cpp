@@ -220,13 +220,14 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<AabbSpec, T, generic>>},
+    {"near_overflow", sample::any_index<sample::scaled_near_overflow<AabbSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
 }};
 

@@ -147,13 +147,18 @@ V grazing_direction(CounterRng& rng, const std::array<V, 3>& n, int tight) {
 }
 
 // near_edge (tight 2) and near_vertex (tight 3): the grazing line through q, exactly
-// (one case in eight) or moved by 2^-k (k in 0..60) in a random direction.
+// (one case in eight) or moved by 2^-k (k in 0..60) in a random direction. The origin is
+// 1 to 8 steps back along it, or (one case in four) 2^-40 .. 2^0 of one: just off the
+// surface, outside a face it enters at q and within the reach of the faces there, where an
+// edge tolerance's band decides (tolerance_contained).
 Blueprint near_feature(CounterRng& rng, int tight) {
   Blueprint bp;
   const V q = lattice_poly(rng, bp, tight);
   const std::array<V, 3> n{bp.poly.normal[0], bp.poly.normal[1], bp.poly.normal[2]};
   const V u = grazing_direction(rng, n, tight);
-  const double distance = std::ldexp(1.0, static_cast<int>(rng.integer(0, 3)));
+  const bool near = rng.chance(0.25);
+  const double distance = std::ldexp(1.0, static_cast<int>(near ? -rng.integer(0, 40)
+                                                                : rng.integer(0, 3)));
   V origin = q - distance * u;
   if (!rng.chance(0.125))
     origin = origin + std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * unit_vector(rng);
@@ -220,30 +225,40 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 
 // Positions (origin, offsets through them) scaled by 2^e, directions by 2^e, normals by
 // 2^m: t is unchanged, so only the arithmetic's range is tested.
-template <fp::Scalar T>
-Blueprint extreme_scale(CounterRng& rng) {
-  Blueprint bp = generic(rng);
-  // extreme_exponent's magnitude: of the positions (the origin, and the offsets, which are
-  // positions times normals of a few units).
-  double largest = std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y),
-                             std::abs(bp.ray.origin.z)});
-  for (std::size_t i = 0; i < bp.poly.count; ++i)
-    largest = std::max(largest, std::abs(bp.poly.offset[i]));
-  const auto [subnormal, e] =
-      sample::extreme_exponent<T>(rng, sample::magnitude_exponent(largest));
-  const int m = subnormal ? 0 : static_cast<int>(rng.integer(-20, 20));
+void scale_case(Blueprint& bp, int e, int m) {
   bp.ray = sample::ldexp(bp.ray, e);
   for (std::size_t i = 0; i < bp.poly.count; ++i) {
     bp.poly.normal[i] = sample::ldexp(bp.poly.normal[i], m);
     bp.poly.offset[i] = std::ldexp(bp.poly.offset[i], e + m);
   }
+}
+template <fp::Scalar T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  const auto [subnormal, e] = sample::extreme_exponent<T>(rng);
+  scale_case(bp, e, subnormal ? 0 : static_cast<int>(rng.integer(-20, 20)));
+  return bp;
+}
+
+// near_overflow: positions and directions scaled by one sample::near_overflow_exponent of
+// the largest position (the origin, and the offsets, positions times normals of a few
+// units), normals kept: p . n, u . n and d - p . n at the edge of overflow.
+template <fp::Scalar T>
+Blueprint near_overflow(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  double largest = std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y),
+                             std::abs(bp.ray.origin.z)});
+  for (std::size_t i = 0; i < bp.poly.count; ++i)
+    largest = std::max(largest, std::abs(bp.poly.offset[i]));
+  scale_case(bp, sample::near_overflow_exponent<T>(rng, sample::magnitude_exponent(largest)), 0);
   return bp;
 }
 
 // grid (sample/grid.hpp): a lattice polyhedron (4 to 12 faces with small integer normals,
 // each plane through a lattice point at 1 to 4 steps from a lattice centre, which is
 // inside), a lattice origin and a ray aimed at a lattice point of one face's plane (a
-// point of the surface, an edge or a vertex when it lies on others too), or lying in one
+// point of the surface, an edge or a vertex when it lies on others too; a third of them
+// sought on two faces' planes), or lying in one
 // face's plane, or along a small integer direction (parallel to faces where a normal is
 // orthogonal to it). Exactness:
 // every face parameter (d - p . n) / (u . n) is one division of exact small integers, so
@@ -272,13 +287,34 @@ Blueprint grid(CounterRng& rng) {
     }
     return centre;
   };
+  // A lattice point of the planes of faces k and l near the centre (one of face k's plane
+  // where none is found): where it is on the surface, an edge (or a vertex), where a ray
+  // enters or leaves through two faces at once, whose tie the kernels break by the lowest
+  // index (grid_values).
+  const auto in_planes = [&](std::size_t k, std::size_t l) {
+    for (int tries = 0; tries < 512; ++tries) {
+      const V x = centre + sample::lattice_point(rng, 4);
+      if (dot(bp.poly.normal[k], x) == bp.poly.offset[k] &&
+          dot(bp.poly.normal[l], x) == bp.poly.offset[l])
+        return x;
+    }
+    return in_plane(k, 3);
+  };
+  const auto any_face = [&] {
+    return std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
+  };
   if (rng.chance(0.75)) {  // aimed at a point of face k's plane (its centre if none is found)
-    const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
-    d = in_plane(k, 3) - origin;
+    const auto k = any_face();
+    if (rng.chance(1.0 / 3)) {  // ... and of face l's
+      const auto l = any_face();
+      d = in_planes(k, l) - origin;
+    } else {
+      d = in_plane(k, 3) - origin;
+    }
   } else if (rng.chance(0.5)) {
     // A ray lying in face k's plane: from a lattice point of it, along a lattice direction
     // orthogonal to n_k (grid_boundaries: inclusive kernels enter where the line enters).
-    const auto k = std::size_t(rng.integer(0, std::int64_t(bp.poly.count) - 1));
+    const auto k = any_face();
     origin = in_plane(k, 6);
     d = cross(bp.poly.normal[k], sample::lattice_point(rng, 1));
   }
@@ -293,7 +329,7 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"near_edge", sample::any_index<near_edge>},
@@ -301,6 +337,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"near_overflow", sample::any_index<near_overflow<T>>},
     {"grid", sample::any_index<grid<T>>},
 }};
 

@@ -230,7 +230,7 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
@@ -238,6 +238,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<CylinderSpec, T, generic>>},
+    {"near_overflow", sample::any_index<sample::scaled_near_overflow<CylinderSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
 }};
 

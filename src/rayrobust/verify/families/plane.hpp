@@ -28,6 +28,8 @@ inline constexpr std::string_view plane_classes[] = {
                        // (strata), aimed near it
     "extreme_scale",   // generic scaled by 2^-60 .. 2^60 (origin, direction and normal
                        // apart), and into the subnormals
+    "near_overflow",   // scaled so that products of degree 1, 2 or 3 of its coordinates
+                       // come within a few binades of overflow, or past it
     "wide_scale",      // generic with origin, direction and normal scaled by 2^-k .. 2^k
                        // apart, every product normal in T
     "grid",            // a lattice plane and ray: t one division of exact integers

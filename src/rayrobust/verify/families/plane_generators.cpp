@@ -112,15 +112,26 @@ template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
   Blueprint bp = generic(rng);
   // Space by 2^e, the direction by 2^eu, the normal by 2^en (d by 2^(e + en)): mostly
-  // 2^-60 .. 2^60; one case in ten with space and direction in the scalar's subnormals;
-  // near overflow of the origin's coordinates (their magnitude given).
-  const auto& o = bp.ray.origin;
-  const auto [subnormal, e] = sample::extreme_exponent<T>(
-      rng, sample::magnitude_exponent(std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)})));
+  // 2^-60 .. 2^60; one case in ten with space and direction in the scalar's subnormals.
+  const auto [subnormal, e] = sample::extreme_exponent<T>(rng);
   const auto draw = [&] { return static_cast<int>(rng.integer(-60, 60)); };
   const int eu = subnormal ? e : draw(), en = subnormal ? 0 : draw();
   bp.ray = {sample::ldexp(bp.ray.origin, e), sample::ldexp(bp.ray.direction, eu)};
   bp.plane = {sample::ldexp(bp.plane.normal, en), std::ldexp(bp.plane.offset, e + en)};
+  return bp;
+}
+
+// near_overflow: the origin, the direction and the plane's offset scaled by one
+// sample::near_overflow_exponent of the origin's largest coordinate, the normal kept: p . n
+// and u . n (and d - p . n) at the edge of overflow.
+template <fp::Scalar T>
+Blueprint near_overflow(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  const auto& o = bp.ray.origin;
+  const int e = sample::near_overflow_exponent<T>(
+      rng, sample::magnitude_exponent(std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)})));
+  bp.ray = sample::ldexp(bp.ray, e);
+  bp.plane.offset = std::ldexp(bp.plane.offset, e);
   return bp;
 }
 
@@ -160,11 +171,12 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"parallel_plane", sample::any_index<parallel_plane>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"near_overflow", sample::any_index<near_overflow<T>>},
     {"wide_scale", sample::any_index<wide_scale<T>>},
     {"grid", sample::any_index<grid<T>>},
 }};

@@ -26,6 +26,7 @@ inline constexpr std::string_view quadric_classes[] = {
     "inside_origin",  // the origin inside an ellipsoid, near its surface, exactly on it
     "far_origin",     // the origin 10^1 .. 10^8 sizes from the quadric (strata)
     "extreme_scale",  // coordinates and coefficients scaled by 2^-60 .. 2^60, subnormals
+    "near_overflow",  // the largest coefficient within 2^-8 .. 2^-32 of overflow
     "degenerate",     // a == 0 exactly, a tiny, rays along cylinders and cone generators
     "grid",           // a lattice quadric through a lattice point of the ray: exact roots
 };

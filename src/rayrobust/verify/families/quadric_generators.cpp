@@ -233,9 +233,8 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
 }
 
 // Not sample::extreme_exponent: a quadric's points and coefficients scale apart (x -> 2^e x
-// takes a quadratic coefficient to 2^-2e), so its subnormal cases shift the coefficients,
-// from 8 binades above the lowest subnormal, its near-overflow cases (one in ten) shift
-// them to within 2^-8 .. 2^-32 of the largest finite value, and its other cases draw two
+// takes a quadratic coefficient to 2^-2e), so its subnormal cases (one in ten) shift the
+// coefficients, from 8 binades above the lowest subnormal, and its other cases draw two
 // exponents.
 template <fp::Scalar T>
 Blueprint extreme_scale(CounterRng& rng) {
@@ -251,17 +250,6 @@ Blueprint extreme_scale(CounterRng& rng) {
     for (std::size_t i = 0; i < Q::size; ++i) q[i] = std::ldexp(q[i], shift);
     return bp;
   }
-  if (rng.chance(1.0 / 9)) {
-    // Near overflow: the largest coefficient within 2^-8 .. 2^-32 of T's largest finite
-    // value, so that the kernels' products of coefficients and coordinates overflow.
-    constexpr int high = std::numeric_limits<T>::max_exponent;
-    double largest = 0;
-    for (std::size_t i = 0; i < Q::size; ++i) largest = std::max(largest, std::abs(q[i]));
-    const int target = static_cast<int>(rng.integer(high - 32, high - 8));
-    const int shift = target - std::ilogb(largest);
-    for (std::size_t i = 0; i < Q::size; ++i) q[i] = std::ldexp(q[i], shift);
-    return bp;
-  }
   // x -> 2^e x, and the coefficients times 2^g, with every coefficient's exponent
   // kept within 2^+-100 (float has 2^+-126) of the original.
   const int e = static_cast<int>(rng.integer(-60, 60));
@@ -270,6 +258,23 @@ Blueprint extreme_scale(CounterRng& rng) {
   for (std::size_t i = 0; i < 6; ++i) q[i] = std::ldexp(q[i], g - 2 * e);
   for (std::size_t i = 6; i < 9; ++i) q[i] = std::ldexp(q[i], g - e);
   q.K = std::ldexp(q.K, g);
+  return bp;
+}
+
+// near_overflow (not sample::near_overflow_exponent, for the same reason): the largest
+// coefficient shifted to within 2^-8 .. 2^-32 of T's largest finite value, so that the
+// kernels' products of coefficients and coordinates overflow. Draws: generic's, then one
+// integer.
+template <fp::Scalar T>
+Blueprint near_overflow(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  Q& q = bp.quadric;
+  constexpr int high = std::numeric_limits<T>::max_exponent;
+  double largest = 0;
+  for (std::size_t i = 0; i < Q::size; ++i) largest = std::max(largest, std::abs(q[i]));
+  const int target = static_cast<int>(rng.integer(high - 32, high - 8));
+  const int shift = target - std::ilogb(largest);
+  for (std::size_t i = 0; i < Q::size; ++i) q[i] = std::ldexp(q[i], shift);
   return bp;
 }
 
@@ -372,12 +377,13 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"near_overflow", sample::any_index<near_overflow<T>>},
     {"degenerate", sample::any_index<degenerate>},
     {"grid", sample::any_index<grid<T>>},
 }};

@@ -129,12 +129,13 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 6> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 7> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"inside_origin", sample::any_index<inside_origin>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<SphereSpec, T, generic>>},
+    {"near_overflow", sample::any_index<sample::scaled_near_overflow<SphereSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
 }};
 

@@ -57,6 +57,8 @@ inline constexpr std::string_view triangle_classes[] = {
     "shared_edge",     // two triangles sharing an edge, the ray at or near it
     "shared_vertex",   // a closed fan of 3 to 8 triangles, the ray at or near its centre
     "extreme_scale",   // generic cases scaled by 2^-60 .. 2^60, and into the subnormals
+    "near_overflow",   // scaled so that products of degree 1, 2 or 3 of its coordinates
+                       // come within a few binades of overflow, or past it
     "wide_scale",      // generic cases scaled by 2^-k .. 2^k, every product normal in T
     "grid",            // a lattice mesh and ray on which every kernel operation is exact
     "axis_lattice",    // full-precision lattice triangle, axis ray near an edge or vertex

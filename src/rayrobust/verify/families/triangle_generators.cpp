@@ -301,21 +301,35 @@ Blueprint shared_vertex(CounterRng& rng) {
   return bp;
 }
 
-// A generic case with every vertex, the origin and the direction scaled by one
-// sample::extreme_exponent (t unchanged): determinants, cubes of the scale, reach the
-// subnormal range and overflow, as do the edge functions' squares. Draws: generic's,
-// then extreme_exponent's.
-template <fp::Scalar T>
-Blueprint extreme_scale(CounterRng& rng) {
-  Blueprint bp = generic(rng);
-  const auto& v = bp.triangles[0];
-  double largest = 0;  // of the vertices and the origin (extreme_exponent's magnitude)
-  for (const V& p : {v.v0, v.v1, v.v2, bp.ray.origin})
-    largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  const int e = sample::extreme_exponent<T>(rng, sample::magnitude_exponent(largest)).exponent;
+// Every vertex, the origin and the direction of a one-triangle case scaled by 2^e (t
+// unchanged).
+void scale_case(Blueprint& bp, int e) {
   bp.ray = sample::ldexp(bp.ray, e);
   auto& t = bp.triangles[0];
   t = {sample::ldexp(t.v0, e), sample::ldexp(t.v1, e), sample::ldexp(t.v2, e)};
+}
+
+// A generic case scaled by one sample::extreme_exponent: determinants, cubes of the
+// scale, reach the subnormal range and overflow, as do the edge functions' squares.
+// Draws: generic's, then extreme_exponent's.
+template <fp::Scalar T>
+Blueprint extreme_scale(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  scale_case(bp, sample::extreme_exponent<T>(rng).exponent);
+  return bp;
+}
+
+// A generic case scaled by one sample::near_overflow_exponent of its vertices' and
+// origin's largest coordinate: edge functions (squares) and determinants (cubes) at the
+// edge of overflow. Draws: generic's, then near_overflow_exponent's.
+template <fp::Scalar T>
+Blueprint near_overflow(CounterRng& rng) {
+  Blueprint bp = generic(rng);
+  const auto& v = bp.triangles[0];
+  double largest = 0;
+  for (const V& p : {v.v0, v.v1, v.v2, bp.ray.origin})
+    largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  scale_case(bp, sample::near_overflow_exponent<T>(rng, sample::magnitude_exponent(largest)));
   return bp;
 }
 
@@ -587,7 +601,7 @@ Blueprint axis_lattice(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 11> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 12> class_generators{{
     {"generic", sample::any_index<generic>},
     {"near_edge", sample::any_index<near_edge>},
     {"near_vertex", sample::any_index<near_vertex>},
@@ -596,6 +610,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 11> class_generators{{
     {"shared_edge", sample::any_index<shared_edge>},
     {"shared_vertex", sample::any_index<shared_vertex>},
     {"extreme_scale", sample::any_index<extreme_scale<T>>},
+    {"near_overflow", sample::any_index<near_overflow<T>>},
     {"wide_scale", sample::any_index<wide_scale<T>>},
     {"grid", sample::any_index<grid<T>>},
     {"axis_lattice", sample::any_index<axis_lattice<T>>},

@@ -79,58 +79,57 @@ inline V far_origin_point(CounterRng& rng, const V& centre, double size, std::ui
   return centre + far_origin_offset(rng, size, index);
 }
 
-// The power of two that scales an extreme_scale case: mostly 2^-60 .. 2^60; one case in
-// ten into the subnormal range of T (from 4 binades above its lowest subnormal to its
-// smallest normal), where the family may also leave its other exponents at 0; and one in
-// ten near overflow, where the products of degree k of the case's largest coordinates
-// (k = 1: the coordinates themselves; 2: squares, edge functions, dot products of
-// positions and normals; 3: determinants, triple products), k drawn uniformly, come to
-// 2^-j of T's largest finite value: the exponent is floor((max - j) / k) - magnitude, j
-// uniform in 1 .. 16 for k = 1 and -4 .. 16 otherwise, max the exponent of that value
-// (2^max overflows) and `magnitude` floor(log2) of the unscaled case's largest |coordinate|
-// (0: a few units). The kernels' products of those degrees, formed of differences and
-// parts of the case smaller than its largest coordinate, and their sums, then overflow in
-// some cases and not in others while the input and the lower-degree products stay finite,
-// which is where a kernel turns an
-// overflowed determinant into t = 0 or a NaN into a hit (found so: woop_watertight's
-// t = 0, tests/kernels/triangle_test.cpp). A case whose scaled direction overflows is
-// non-finite input, answered as such. Draws: one chance (subnormal), then, if not, one
-// chance (near overflow), then one integer (the exponent), or near overflow two (the
-// degree, then j). The quadric draws its own (its coefficients, not its points, go
-// subnormal and near overflow).
+// The power of two that scales an extreme_scale case: 2^-60 .. 2^60, or, one case in ten,
+// into the subnormal range of T (from 4 binades above its lowest subnormal to its
+// smallest normal), where the family may also leave its other exponents at 0. Draws: one
+// chance (subnormal), then one integer (the exponent). The quadric draws its own (its
+// coefficients, not its points, go subnormal).
 struct ExtremeExponent {
   bool subnormal;
   int exponent;
 };
 template <fp::Scalar T>
-ExtremeExponent extreme_exponent(CounterRng& rng, int magnitude = 0) {
+ExtremeExponent extreme_exponent(CounterRng& rng) {
   constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
-  constexpr int max_exponent = std::numeric_limits<T>::max_exponent;  // 2^max overflows
   constexpr int subnormal_low = min_exponent - std::numeric_limits<T>::digits;
-  const bool subnormal = rng.chance(0.1);
-  if (subnormal) return {true, static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))};
-  if (rng.chance(1.0 / 9)) {
-    const int k = static_cast<int>(rng.integer(1, 3));
-    const int j = static_cast<int>(rng.integer(k == 1 ? 1 : -4, 16));
-    return {false, (max_exponent - j) / k - magnitude};
-  }
+  if (rng.chance(0.1)) return {true, static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))};
   return {false, static_cast<int>(rng.integer(-60, 60))};
 }
 
-// floor(log2 |x|) of a case's largest coordinate, for extreme_exponent's magnitude (0 for
-// zero or non-finite input).
+// The power of two that scales a near_overflow case: the products of degree k of the
+// case's largest coordinates (k = 1: the coordinates themselves; 2: squares, edge
+// functions, dot products of positions and normals; 3: determinants, triple products), k
+// drawn uniformly, come to 2^-j of T's largest finite value: the exponent is
+// floor((max - j) / k) - magnitude, j uniform in 1 .. 16 for k = 1 and -4 .. 16 otherwise,
+// max the exponent of that value (2^max overflows) and `magnitude` floor(log2) of the
+// unscaled case's largest |coordinate| (magnitude_exponent). The kernels' products of
+// those degrees, formed of differences and parts of the case smaller than its largest
+// coordinate, and their sums, then overflow in some cases and not in others while the
+// input and the lower-degree products stay finite: where a kernel turns an overflowed
+// determinant into t = 0 (woop_watertight did: tests/kernels/triangle_test.cpp) or a NaN
+// into a hit. A case whose scaled direction overflows is non-finite input, answered as
+// such. Draws: two integers (k, then j). The quadric draws its own (its coefficients, not
+// its points, go near overflow).
+template <fp::Scalar T>
+int near_overflow_exponent(CounterRng& rng, int magnitude) {
+  constexpr int max_exponent = std::numeric_limits<T>::max_exponent;
+  const int k = static_cast<int>(rng.integer(1, 3));
+  const int j = static_cast<int>(rng.integer(k == 1 ? 1 : -4, 16));
+  return (max_exponent - j) / k - magnitude;
+}
+
+// floor(log2 |x|) of a case's largest coordinate, for near_overflow_exponent's magnitude
+// (0 for zero or non-finite input).
 inline int magnitude_exponent(double largest) {
   return largest > 0 && std::isfinite(largest) ? std::ilogb(largest) : 0;
 }
 
-// extreme_scale for a family whose every coordinate is a length (sphere, box, cylinder:
-// no coordinate is a direction or a product of lengths): the case of `base`, the ray and
-// every field of the primitive (Spec::fields) scaled by one extreme_exponent (of the
-// magnitude of the origin and the primitive's fields). Draws:
-// base's, then extreme_exponent's.
-template <class Spec, fp::Scalar T, auto base>
-auto uniformly_scaled(CounterRng& rng) {
-  auto bp = base(rng);
+// For a family whose every coordinate is a length (sphere, box, cylinder: no coordinate is
+// a direction or a product of lengths): the largest |coordinate| of a blueprint's origin
+// and primitive (Spec::fields), and the blueprint with the ray and every field scaled by
+// 2^e (t unchanged).
+template <class Spec, class Blueprint>
+double largest_length(const Blueprint& bp) {
   double largest = std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y),
                              std::abs(bp.ray.origin.z)});
   Spec::fields(Spec::primitive(bp), [&](std::string_view, const auto& x) {
@@ -140,7 +139,10 @@ auto uniformly_scaled(CounterRng& rng) {
       largest = std::max({largest, std::abs(x.x), std::abs(x.y), std::abs(x.z)});
     }
   });
-  const int e = extreme_exponent<T>(rng, magnitude_exponent(largest)).exponent;
+  return largest;
+}
+template <class Spec, class Blueprint>
+void scale_lengths(Blueprint& bp, int e) {
   bp.ray = ldexp(bp.ray, e);
   Spec::fields(Spec::primitive(bp), [e](std::string_view, auto& x) {
     if constexpr (std::is_same_v<std::remove_cvref_t<decltype(x)>, double>) {
@@ -149,6 +151,23 @@ auto uniformly_scaled(CounterRng& rng) {
       x = ldexp(x, e);
     }
   });
+}
+
+// extreme_scale for such a family: the case of `base` scaled by one extreme_exponent.
+// Draws: base's, then extreme_exponent's.
+template <class Spec, fp::Scalar T, auto base>
+auto uniformly_scaled(CounterRng& rng) {
+  auto bp = base(rng);
+  scale_lengths<Spec>(bp, extreme_exponent<T>(rng).exponent);
+  return bp;
+}
+// near_overflow for such a family: the case of `base` scaled by one near_overflow_exponent
+// of its largest length. Draws: base's, then near_overflow_exponent's.
+template <class Spec, fp::Scalar T, auto base>
+auto scaled_near_overflow(CounterRng& rng) {
+  auto bp = base(rng);
+  scale_lengths<Spec>(bp,
+                      near_overflow_exponent<T>(rng, magnitude_exponent(largest_length<Spec>(bp))));
   return bp;
 }
 
