@@ -262,35 +262,48 @@ RC_GTEST_PROP(Sample, FarOriginOffsetIsAUnitVectorAtTheCasesDecade, ()) {
             centre + rs::far_origin_offset(ref, size, index));
 }
 
-// extreme_scale's exponent: one chance (subnormal), then, if not, one chance (near
-// overflow), then one integer, near overflow two (the degree k, then j); in the subnormal
-// range of T (from 4 binades above its lowest subnormal to its smallest normal), near
-// overflow (floor((max - j) / k) - magnitude, k in 1 .. 3, j in 1 .. 16 for k = 1 and -4 ..
-// 16 otherwise) or in -60 .. 60.
+// extreme_scale's exponent: one chance (subnormal), then one integer; in the subnormal
+// range of T (from 4 binades above its lowest subnormal to its smallest normal) or in
+// -60 .. 60.
 template <class T>
 void check_extreme_exponent(rv::CounterRng rng) {
   auto ref = rng;
-  const int magnitude = *rc::gen::inRange(-8, 9);
-  const auto [subnormal, e] = rs::extreme_exponent<T>(rng, magnitude);
+  const auto [subnormal, e] = rs::extreme_exponent<T>(rng);
   RC_ASSERT(subnormal == ref.chance(0.1));
-  const bool near_overflow = !subnormal && ref.chance(1.0 / 9);
-  const int k = near_overflow ? static_cast<int>(ref.integer(1, 3)) : 0;
-  const int j = near_overflow ? static_cast<int>(ref.integer(k == 1 ? 1 : -4, 16)) : 0;
-  if (!near_overflow) ref.next();
+  ref.next();
   RC_ASSERT(draws_between(ref, rng) == 0);
   constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
-  constexpr int max_exponent = std::numeric_limits<T>::max_exponent;
   if (subnormal) {
     RC_ASSERT(e >= min_exponent - std::numeric_limits<T>::digits + 4 && e <= min_exponent);
-  } else if (near_overflow) {
-    RC_ASSERT(e == (max_exponent - j) / k - magnitude);
   } else {
     RC_ASSERT(e >= -60 && e <= 60);
   }
   RC_CLASSIFY(subnormal, "subnormal");
-  RC_CLASSIFY(near_overflow, "near overflow");
 }
-RC_GTEST_PROP(Sample, ExtremeExponentIsOneOrTwoChancesThenItsIntegers, ()) {
+RC_GTEST_PROP(Sample, ExtremeExponentIsOneChanceThenOneInteger, ()) {
   check_extreme_exponent<float>(any_rng());
   check_extreme_exponent<double>(any_rng());
+}
+
+// near_overflow's exponent: two integers, the degree k in 1 .. 3 and j (1 .. 16 for k = 1,
+// -4 .. 16 otherwise); a degree-k product of coordinates of the case's magnitude then
+// lands at 2^(max - j) within k binades: k (e + magnitude) in max - j - (k - 1) .. max - j.
+template <class T>
+void check_near_overflow_exponent(rv::CounterRng rng) {
+  auto ref = rng;
+  const int magnitude = *rc::gen::inRange(-8, 9);
+  const int e = rs::near_overflow_exponent<T>(rng, magnitude);
+  const int k = static_cast<int>(ref.integer(1, 3));
+  const int j = static_cast<int>(ref.integer(k == 1 ? 1 : -4, 16));
+  RC_ASSERT(draws_between(ref, rng) == 0);
+  RC_ASSERT(k >= 1 && k <= 3 && j >= (k == 1 ? 1 : -4) && j <= 16);
+  constexpr int max_exponent = std::numeric_limits<T>::max_exponent;
+  const int product = k * (e + magnitude);
+  RC_ASSERT(product <= max_exponent - j && product >= max_exponent - j - (k - 1));
+  RC_CLASSIFY(k == 1, "coordinates");
+  RC_CLASSIFY(k == 3, "cubes");
+}
+RC_GTEST_PROP(Sample, NearOverflowExponentIsTwoIntegers, ()) {
+  check_near_overflow_exponent<float>(any_rng());
+  check_near_overflow_exponent<double>(any_rng());
 }
