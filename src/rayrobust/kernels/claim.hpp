@@ -229,8 +229,8 @@ inline constexpr Claim grid_boundaries{"grid_boundaries",
 // exact gap is finite) breaks it, as does one that skips a NaN parameter.
 inline constexpr Claim overflow_no_false_hit{
     "overflow_no_false_hit",
-    "no false hit on near_overflow cases with |margin| >= 2^-10 (overflow makes a miss)",
-    false_hit, "near_overflow", -10};
+    "no false hit on near_overflow cases with |margin| >= 2^-10 (overflow makes a miss)", false_hit,
+    "near_overflow", -10};
 // Ray-quadric kernels: directions in which the quadratic part vanishes exactly (planes,
 // a cone's generator, a paraboloid's axis: a == 0, the linear root) or nearly (a tiny
 // against b^2 / c, where the textbook near root (-b + sqrt(disc)) / 2a cancels to

@@ -172,9 +172,9 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
 
 // Claims, checked by property tests, fuzz targets and every campaign.
 inline constexpr Claim convex_kay_kajiya_claims[] = {
-    claims::finite_output,  claims::generic_decisions,  claims::inside_origin,
-    claims::nearest_root,   claims::parallel_decisions, claims::t_positive,
-    claims::grid_decisions, claims::grid_values,        claims::grid_boundaries,
+    claims::finite_output,        claims::generic_decisions,  claims::inside_origin,
+    claims::nearest_root,         claims::parallel_decisions, claims::t_positive,
+    claims::grid_decisions,       claims::grid_values,        claims::grid_boundaries,
     claims::overflow_no_false_hit};
 
 }  // namespace rayrobust::kernels

@@ -447,8 +447,8 @@ class FamilyImpl final : public Family {
           contain_hit += hit_forbidden;
           // A required hit missed, or a forbidden one made, ranks above every outcome, so the
           // claim's counterexample is kept.
-          const int rank = missed_required || hit_forbidden ? claim_breach_rank
-                                                            : severity_rank(res.outcome);
+          const int rank =
+              missed_required || hit_forbidden ? claim_breach_rank : severity_rank(res.outcome);
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
           tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), o.index, [&] {

@@ -157,8 +157,8 @@ Blueprint near_feature(CounterRng& rng, int tight) {
   const std::array<V, 3> n{bp.poly.normal[0], bp.poly.normal[1], bp.poly.normal[2]};
   const V u = grazing_direction(rng, n, tight);
   const bool near = rng.chance(0.25);
-  const double distance = std::ldexp(1.0, static_cast<int>(near ? -rng.integer(0, 40)
-                                                                : rng.integer(0, 3)));
+  const double distance =
+      std::ldexp(1.0, static_cast<int>(near ? -rng.integer(0, 40) : rng.integer(0, 3)));
   V origin = q - distance * u;
   if (!rng.chance(0.125))
     origin = origin + std::ldexp(1.0, -static_cast<int>(rng.integer(0, 60))) * unit_vector(rng);
@@ -246,8 +246,8 @@ Blueprint extreme_scale(CounterRng& rng) {
 template <fp::Scalar T>
 Blueprint near_overflow(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  double largest = std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y),
-                             std::abs(bp.ray.origin.z)});
+  double largest =
+      std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y), std::abs(bp.ray.origin.z)});
   for (std::size_t i = 0; i < bp.poly.count; ++i)
     largest = std::max(largest, std::abs(bp.poly.offset[i]));
   scale_case(bp, sample::near_overflow_exponent<T>(rng, sample::magnitude_exponent(largest)), 0);

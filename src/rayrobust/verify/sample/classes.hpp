@@ -92,7 +92,8 @@ template <fp::Scalar T>
 ExtremeExponent extreme_exponent(CounterRng& rng) {
   constexpr int min_exponent = std::numeric_limits<T>::min_exponent;
   constexpr int subnormal_low = min_exponent - std::numeric_limits<T>::digits;
-  if (rng.chance(0.1)) return {true, static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))};
+  if (rng.chance(0.1))
+    return {true, static_cast<int>(rng.integer(subnormal_low + 4, min_exponent))};
   return {false, static_cast<int>(rng.integer(-60, 60))};
 }
 
@@ -130,8 +131,8 @@ inline int magnitude_exponent(double largest) {
 // 2^e (t unchanged).
 template <class Spec, class Blueprint>
 double largest_length(const Blueprint& bp) {
-  double largest = std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y),
-                             std::abs(bp.ray.origin.z)});
+  double largest =
+      std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y), std::abs(bp.ray.origin.z)});
   Spec::fields(Spec::primitive(bp), [&](std::string_view, const auto& x) {
     if constexpr (std::is_same_v<std::remove_cvref_t<decltype(x)>, double>) {
       largest = std::max(largest, std::abs(x));
