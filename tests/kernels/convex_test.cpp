@@ -94,6 +94,26 @@ TYPED_TEST(ConvexKernelTest, UnboundedAndEmptyPolyhedra) {
       convex_kay_kajiya(Ray<T>{vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, ConvexPolyhedron<T>{}).hit);
 }
 
+// overflow_no_false_hit: with M = 2^(max - 1), face A is x 2 <= -1.9 M and face F is -x <=
+// M / 2; from p.x = -1.5 M along +x the line leaves A at t = 1.1 (the exact gap -1.9 M +
+// 3 M is finite) before it enters F at t = 2: a miss. p . n_A = -3 M overflows, so the
+// computed gap of A is +inf, its parameter +inf, and A seemed to impose nothing: before
+// the kernel tested g and s for finiteness it reported a hit at t = 2 through F (found on
+// near_overflow, at margins up to 2^-3). Now: a miss.
+TYPED_TEST(ConvexKernelTest, AnOverflowedGapIsAMissNotAHit) {
+  using T = TypeParam;
+  const T m = std::ldexp(T(1), std::numeric_limits<T>::max_exponent - 1);
+  ConvexPolyhedron<T> p;
+  p.normal[0] = vec<T>(2, 0, 0);
+  p.offset[0] = T(-1.9) * m;
+  p.normal[1] = vec<T>(-1, 0, 0);
+  p.offset[1] = m / 2;
+  p.count = 2;
+  const Ray<T> ray{{T(-1.5) * m, T(0), T(0)}, {m / 2, T(0), T(0)}};
+  ASSERT_TRUE(std::isinf(dot(ray.origin, p.normal[0]))) << "p . n_A should overflow";
+  EXPECT_FALSE(convex_kay_kajiya(ray, p).hit);
+}
+
 TYPED_TEST(ConvexKernelTest, NonFiniteInputIsAMissAndTinyDirectionsDoNotOverflow) {
   using T = TypeParam;
   const T nan = std::numeric_limits<T>::quiet_NaN();

@@ -135,17 +135,19 @@ inline constexpr Claim scaled_decisions{
     "2^-10",
     false_hit | false_miss, "wide_scale", -10};
 // Accuracy: a correct hit's t within the kernel's own error bound, derived from an error
-// analysis of the kernel and evaluated per case from its condition (for moller_trumbore:
-// kernels/triangle.hpp, moller_trumbore_t_error_ulps), not fitted to observed errors.
-// Checked where the standard model of floating point holds, i.e. not on extreme_scale
-// (products underflow there), at |margin| >= 2^-10.
+// analysis of the kernel and evaluated per case from its condition (moller_trumbore:
+// kernels/triangle.hpp, moller_trumbore_t_error_ulps; the plane and line kernels:
+// kernels/plane.hpp; convex.kay_kajiya: kernels/convex.hpp), not fitted to observed
+// errors. Checked where the standard model of floating point holds, i.e. not on
+// extreme_scale or near_overflow (products underflow or overflow there), at
+// |margin| >= 2^-10.
 inline constexpr Claim t_accuracy{
     "t_accuracy",
     "a correct hit's t error is within the kernel's derived bound (ULPs, per case) on every "
-    "class but extreme_scale, |margin| >= 2^-10",
+    "class but extreme_scale and near_overflow, |margin| >= 2^-10",
     0,
     "generic,near_edge,near_vertex,parallel_plane,far_origin,shared_edge,shared_vertex,"
-    "wide_scale",
+    "wide_scale,inside_origin",
     -10,
     "t_accuracy"};
 // The same for the barycentrics of a triangle kernel's correct hit (b_i the weight of v_i),

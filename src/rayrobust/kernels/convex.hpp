@@ -23,7 +23,7 @@
 //    the smallest back alpha; it is rejected as soon as the two cross, or when bmin < 0.
 //
 // Claims (at the end): finite_output, generic_decisions, inside_origin, nearest_root,
-// parallel_decisions and overflow_no_false_hit.
+// parallel_decisions, overflow_no_false_hit and t_accuracy.
 //
 // Known failure modes (measured, not claimed):
 //  - g_i = d_i - p.n_i cancels when the origin is far from the plane's nearest point to
@@ -48,6 +48,7 @@
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/error_bound.hpp"
 #include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
@@ -170,11 +171,36 @@ constexpr ConvexHit<T> convex_kay_kajiya(const geom::Ray<T>& ray,
   return {};
 }
 
+// convex_kay_kajiya's t error, derived (the claim t_accuracy): a bound in ULPs of T on the
+// distance between the kernel's t and the exact t correctly rounded, for one hit, or
+// UINT64_MAX where none follows. Each face's parameter alpha_i is computed as the plane
+// kernels compute theirs, with an error of at most E_i (error_bound::
+// half_space_parameter_error: the origin's slack and the ray's sine to the face are its
+// condition). Entering, t' = max of the computed front alphas and t = max of the exact
+// ones; with f the face the kernel names and f* the oracle's, t' = alpha'_f >= alpha'_f*
+// and t = alpha_f* >= alpha_f, so -E_f* <= t' - t <= E_f; leaving (the origin inside), the
+// same with min. Hence |t' - t| <= max(E_f, E_f*), when both faces' sides of the ray are
+// certain (else E is infinite) and the kernel enters where the oracle does (a computed
+// front face where the oracle's is a back one, or the reverse: no bound).
+template <class T>
+std::uint64_t convex_kay_kajiya_t_error_ulps(const geom::Ray<T>& ray,
+                                             const geom::ConvexPolyhedron<T>& poly, int face,
+                                             int exact_face, bool exact_entering, double t_exact) {
+  const auto count = static_cast<int>(std::min(poly.count, poly.normal.size()));
+  if (face < 0 || face >= count || exact_face < 0 || exact_face >= count) return UINT64_MAX;
+  const auto f = static_cast<std::size_t>(face), g = static_cast<std::size_t>(exact_face);
+  if ((dot(ray.direction, poly.normal[f]) < T(0)) != exact_entering) return UINT64_MAX;
+  const double error =
+      std::max(error_bound::half_space_parameter_error(ray, poly.normal[f], poly.offset[f]),
+               error_bound::half_space_parameter_error(ray, poly.normal[g], poly.offset[g]));
+  return error_bound::ulps_of_absolute<T>(error, t_exact);
+}
+
 // Claims, checked by property tests, fuzz targets and every campaign.
 inline constexpr Claim convex_kay_kajiya_claims[] = {
-    claims::finite_output,        claims::generic_decisions,  claims::inside_origin,
-    claims::nearest_root,         claims::parallel_decisions, claims::t_positive,
-    claims::grid_decisions,       claims::grid_values,        claims::grid_boundaries,
-    claims::overflow_no_false_hit};
+    claims::finite_output,         claims::generic_decisions,  claims::inside_origin,
+    claims::nearest_root,          claims::parallel_decisions, claims::t_positive,
+    claims::grid_decisions,        claims::grid_values,        claims::grid_boundaries,
+    claims::overflow_no_false_hit, claims::t_accuracy};
 
 }  // namespace rayrobust::kernels

@@ -39,6 +39,7 @@
 #include "rayrobust/geom/plane.hpp"
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/error_bound.hpp"
 #include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
@@ -88,14 +89,25 @@ constexpr PlaneHit<T> line_plane(const geom::Ray<T>& line, const geom::Plane<T>&
 
 // Claims, checked by property tests, fuzz targets and every campaign.
 // Every ray-plane and line-plane kernel here makes the same claims.
+// The t error of all three kernels, derived (the claim t_accuracy): each computes
+// fl(fl(d - fl(p . n)) / fl(u . n)) (plane_ray_signs tests the signs of the same g and s
+// first), whose error error_bound::half_space_parameter_error bounds; in ULPs of T from the
+// exact t correctly rounded, or UINT64_MAX where no bound follows.
+template <class T>
+std::uint64_t plane_t_error_ulps(const geom::Ray<T>& ray, const geom::Plane<T>& plane,
+                                 double t_exact) {
+  return error_bound::ulps_of_absolute<T>(
+      error_bound::half_space_parameter_error(ray, plane.normal, plane.offset), t_exact);
+}
+
 inline constexpr Claim plane_claims[] = {claims::finite_output,    claims::generic_decisions,
                                          claims::plane_decisions,  claims::plane_point,
                                          claims::scaled_decisions, claims::grid_decisions,
-                                         claims::grid_values};
+                                         claims::grid_values,      claims::t_accuracy};
 // The ray kernels add the ray's contract (a line's hits are anywhere on it).
-inline constexpr Claim plane_ray_claims[] = {claims::finite_output,    claims::generic_decisions,
-                                             claims::plane_decisions,  claims::plane_point,
-                                             claims::scaled_decisions, claims::t_positive,
-                                             claims::grid_decisions,   claims::grid_values};
+inline constexpr Claim plane_ray_claims[] = {
+    claims::finite_output,  claims::generic_decisions, claims::plane_decisions,
+    claims::plane_point,    claims::scaled_decisions,  claims::t_positive,
+    claims::grid_decisions, claims::grid_values,       claims::t_accuracy};
 
 }  // namespace rayrobust::kernels

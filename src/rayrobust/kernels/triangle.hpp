@@ -33,6 +33,7 @@
 #include "rayrobust/geom/triangle.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/error_bound.hpp"
 #include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
@@ -195,28 +196,6 @@ constexpr TriangleHit<T> moller_trumbore(const geom::Ray<T>& ray, const geom::Tr
 // own roundings (at most 8 per monomial, gamma_d(8)), so S is taken up and |D| down by
 // them; |N| = |t| |D| with t_exact the exact t rounded to T (relative error 2u).
 namespace error_bound {
-using V = geom::Vec3<double>;
-template <class T>
-V wide(const geom::Vec3<T>& v) {
-  return {double(v.x), double(v.y), double(v.z)};
-}
-// The triple product a . (b x c) in double, and in `sum` the sum of its six monomials'
-// absolute values.
-inline double triple(const V& a, const V& b, const V& c, double& sum) {
-  using std::abs;
-  const V ab{abs(a.x), abs(a.y), abs(a.z)}, bb{abs(b.x), abs(b.y), abs(b.z)},
-      cb{abs(c.x), abs(c.y), abs(c.z)};
-  sum = dot(ab, V{bb.y * cb.z + bb.z * cb.y, bb.z * cb.x + bb.x * cb.z, bb.x * cb.y + bb.y * cb.x});
-  return dot(a, cross(b, c));
-}
-// gamma(n) = n u / (1 - n u) of double: what evaluating a bound's terms in double costs.
-inline constexpr double gd8 = 8 * 0x1p-53 / (1 - 8 * 0x1p-53);
-template <class T>
-constexpr double unit_roundoff = std::is_same_v<T, float> ? 0x1p-24 : 0x1p-53;
-template <class T>
-constexpr double gamma(int n) {
-  return n * unit_roundoff<T> / (1 - n * unit_roundoff<T>);
-}
 // Moller-Trumbore's determinant D = e1 . (d x e2) in double: a lower bound on |D| (0 where
 // none follows) and S_D, the sum of its monomials (taken up by the double roundings).
 template <class T>
@@ -244,8 +223,7 @@ std::uint64_t moller_trumbore_t_error_ulps(const geom::Ray<T>& ray, const geom::
   if (!(abs_d > 0) || !(abs_n > 0) || !(gamma<T>(7) * s_d < abs_d)) return UINT64_MAX;
   const double rel =
       (1 + gamma<T>(8) * s_n / abs_n) * (1 + u) * (1 + u) / (1 - gamma<T>(7) * s_d / abs_d) - 1;
-  const double ulps = std::ceil(2 * rel / u * (1 + 0x1p-40)) + 1;
-  return ulps < 0x1p62 ? static_cast<std::uint64_t>(ulps) : UINT64_MAX;
+  return ulps_of_relative<T>(rel);
 }
 
 // moller_trumbore's barycentric errors, derived (the claim b_accuracy): bounds on

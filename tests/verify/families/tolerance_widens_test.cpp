@@ -103,4 +103,20 @@ TEST(ToleranceWidens, ConvexRequiresHitsWithinHalfTheTolerance) {
   EXPECT_FALSE(rk::convex_kay_kajiya(outside.ray, outside.poly).hit);
 }
 
+// tolerance_contained: the top face moved out by 2 eps (|d| + sum |p_k n_k|) = 2 eps (1 +
+// 1 + offset) is about 4 eps above the cube; a ray 8 eps above misses it and must not be
+// hit (the kernel's band is eps (|d| + |p . n|), about 2 eps), one eps / 4 above is within
+// the band, and one through the cube is a hit.
+bool convex_forbidden(const rv::ConvexCase<double>& c) {
+  return rv::ConvexSpec::tolerance_forbids_hit(c, rv::ConvexSpec::judge(c, false), eps);
+}
+TEST(ToleranceContained, ConvexForbidsHitsBeyondTwiceTheTolerance) {
+  EXPECT_FALSE(convex_forbidden(cube_case(-0.5)));
+  EXPECT_FALSE(convex_forbidden(cube_case(eps / 4)));
+  EXPECT_FALSE(convex_forbidden(cube_case(3 * eps)));
+  EXPECT_TRUE(convex_forbidden(cube_case(8 * eps)));
+  const auto beyond = cube_case(8 * eps);
+  EXPECT_FALSE(rk::convex_kay_kajiya(beyond.ray, beyond.poly, {0, eps, false}).hit);
+}
+
 }  // namespace

@@ -2,6 +2,7 @@
 // One case type, one generator and one oracle, read with ray or line semantics.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -93,6 +94,19 @@ struct PlaneSpec
                       std::abs(a) / 2 <= std::abs(t));
     if (!same_point) return {Outcome::wrong_root};
     return {Outcome::correct_hit, fp::ulp_distance(a, t)};
+  }
+  // The accuracy claim t_accuracy: the kernels' derived bound (kernels/plane.hpp).
+  template <class T>
+  using Hook = AccuracyHook<PlaneCase<T>, Truth, kernels::PlaneHit<T>>;
+  template <class T, class V>
+  static std::array<Hook<T>, 1> accuracy_checks_for(const V&) {
+    return {Hook<T>{"t_accuracy", &t_measure<T>}};
+  }
+  template <class T>
+  static AccuracyMeasure t_measure(const PlaneCase<T>& c, const Truth& truth,
+                                   const kernels::PlaneHit<T>&, const CaseResult& res) {
+    return {res.ulp_error,
+            kernels::plane_t_error_ulps(c.ray, c.plane, double(truth.template t<T>()))};
   }
   static void verdict_json(const oracle::PlaneVerdict&, nlohmann::json&) {}
   static void describe_decision(const oracle::PlaneVerdict&, std::ostream&) {}
