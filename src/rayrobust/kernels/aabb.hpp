@@ -55,6 +55,7 @@
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/bounds.hpp"
 #include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/error_bound.hpp"
 #include "rayrobust/kernels/hit.hpp"
 
 namespace rayrobust::kernels {
@@ -123,9 +124,26 @@ constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.
-inline constexpr Claim aabb_slab_claims[] = {
-    claims::finite_output,  claims::generic_decisions,  claims::inside_origin,
-    claims::nearest_root,   claims::parallel_decisions, claims::t_positive,
-    claims::grid_decisions, claims::grid_values,        claims::grid_boundaries};
+// aabb_slab's t error, derived (the claim t_accuracy), in ULPs of T from the exact t
+// correctly rounded. Standard model of T: each slab parameter t_k' = fl(fl(b_k - p_k) / u_k)
+// (u_k exact) is t_k (1 + d1)(1 + d2), |d_i| <= u, a relative error of at most gamma(2)
+// that keeps t_k's sign. The kernel's t is the largest entering parameter (or, from inside,
+// the smallest leaving one); where that is positive, the parameters of the other sign stay
+// below it (above it), and each positive one moves by at most gamma(2) of itself, so the
+// largest (smallest) does too: |t' / t - 1| <= gamma(2) whatever the slab, with no
+// condition number (the kernel enters where the oracle does, since t_near' has t_near's
+// sign; t_near == 0 is the boundary "origin on the surface", not a correct hit). A case
+// where the bound fails is outside the model: a difference or a quotient that underflows
+// or overflows (extreme_scale, near_overflow, which the claim leaves out).
+template <class T>
+std::uint64_t aabb_slab_t_error_ulps() {
+  return error_bound::ulps_of_relative<T>(error_bound::gamma<T>(2));
+}
+
+inline constexpr Claim aabb_slab_claims[] = {claims::finite_output,      claims::generic_decisions,
+                                             claims::inside_origin,      claims::nearest_root,
+                                             claims::parallel_decisions, claims::t_positive,
+                                             claims::grid_decisions,     claims::grid_values,
+                                             claims::grid_boundaries,    claims::t_accuracy};
 
 }  // namespace rayrobust::kernels
