@@ -379,60 +379,110 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
 //     |b_i' - b_i| <= (dE_i + |b_i| dE) / (|E| - dE) + gamma(2) (|b_i| + that).
 //   E is the sheared triangle's area: the z component of the sheared normal, (d . n) / d_z,
 //   so |E| = |D| / |d_z| with |D| bounded below as for Moller-Trumbore's determinant.
+namespace error_bound {
+// What woop_watertight's bounds share, in the kernel's frame (see below): upper bounds on
+// the exact edge functions |E_i| and on their computed errors dE_i, on the error of
+// det' = fl(fl(e_0' + e_1') + e_2'), d_E, a lower bound on |E| (0 where none follows),
+// and upper bounds on the exact Z_i = P_i.z / d_z, the sheared heights.
+struct WoopTerms {
+  std::array<double, 3> e_hi{}, de{}, z_hi{};
+  double d_e = 0, e_lo = 0;
+};
+template <class T>
+WoopTerms woop_terms(const geom::Ray<T>& ray, const geom::Triangle<T>& tri) {
+  using std::abs;
+  WoopTerms w;
+  const V d = wide(ray.direction);
+  const std::size_t kz = geom::max_dimension(ray.direction), kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  const double dz = abs(d[kz]);
+  if (!(dz > 0)) return w;
+  const double sx = abs(d[kx]) / dz * (1 + gd8), sy = abs(d[ky]) / dz * (1 + gd8);
+  const double g2 = gamma<T>(2), g4 = gamma<T>(4);
+  const V o = wide(ray.origin);
+  const V p[3] = {wide(tri.v0) - o, wide(tri.v1) - o, wide(tri.v2) - o};
+  double x[3], y[3], dx[3], dy[3];  // upper bounds on |X|, |Y|, dX, dY
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double px = abs(p[i][kx]), py = abs(p[i][ky]), pz = abs(p[i][kz]);
+    x[i] = (px + sx * pz) * (1 + gd8);
+    y[i] = (py + sy * pz) * (1 + gd8);
+    dx[i] = (g2 * px + g4 * sx * pz) * (1 + gd8);
+    dy[i] = (g2 * py + g4 * sy * pz) * (1 + gd8);
+    w.z_hi[i] = pz / dz * (1 + gd8);
+  }
+  double sum_de = 0, sum_e = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::size_t j = (i + 1) % 3, k = (i + 2) % 3;
+    const double products = (x[j] + dx[j]) * (y[k] + dy[k]) + (y[j] + dy[j]) * (x[k] + dx[k]);
+    w.de[i] = (dx[j] * y[k] + x[j] * dy[k] + dx[j] * dy[k] + dy[j] * x[k] + y[j] * dx[k] +
+               dy[j] * dx[k] + g2 * products) *
+              (1 + gd8);
+    w.e_hi[i] = (x[j] * y[k] + y[j] * x[k]) * (1 + gd8);
+    sum_de += w.de[i];
+    sum_e += products * (1 + g2);
+  }
+  w.d_e = (sum_de + g2 * sum_e) * (1 + gd8);
+  double s_d = 0;
+  w.e_lo = mt_determinant(ray, tri, s_d) / dz * (1 - gd8);
+  return w;
+}
+}  // namespace error_bound
+
 template <class T>
 std::array<double, 3> woop_watertight_b_error_bounds(const geom::Ray<T>& ray,
                                                      const geom::Triangle<T>& tri,
                                                      const std::array<double, 3>& b_exact) {
   using namespace error_bound;
   using std::abs;
-  const V d = wide(ray.direction);
-  const std::size_t kz = geom::max_dimension(ray.direction), kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-  const double dz = abs(d[kz]);
-  if (!(dz > 0)) return none;
-  const double sx = abs(d[kx]) / dz * (1 + gd8), sy = abs(d[ky]) / dz * (1 + gd8);
-  const double u = unit_roundoff<T>, g2 = gamma<T>(2), g4 = gamma<T>(4);
-  const V o = wide(ray.origin);
-  const V p[3] = {wide(tri.v0) - o, wide(tri.v1) - o, wide(tri.v2) - o};
-  double x[3], y[3], dx[3], dy[3];  // upper bounds on |X|, |Y|, dX, dY
-  for (int i = 0; i < 3; ++i) {
-    const double px = abs(p[i][kx]), py = abs(p[i][ky]), pz = abs(p[i][kz]);
-    x[i] = (px + sx * pz) * (1 + gd8);
-    y[i] = (py + sy * pz) * (1 + gd8);
-    dx[i] = (g2 * px + g4 * sx * pz) * (1 + gd8);
-    dy[i] = (g2 * py + g4 * sy * pz) * (1 + gd8);
-  }
-  double de[3], sum_de = 0, sum_e = 0;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    const double products = (x[j] + dx[j]) * (y[k] + dy[k]) + (y[j] + dy[j]) * (x[k] + dx[k]);
-    de[i] = (dx[j] * y[k] + x[j] * dy[k] + dx[j] * dy[k] + dy[j] * x[k] + y[j] * dx[k] +
-             dy[j] * dx[k] + g2 * products) *
-            (1 + gd8);
-    sum_de += de[i];
-    sum_e += products * (1 + g2);
-  }
-  const double d_e = (sum_de + g2 * sum_e) * (1 + gd8);
-  double s_d = 0;
-  const double e = mt_determinant(ray, tri, s_d) / dz * (1 - gd8);
-  if (!(e > d_e)) return none;
+  const WoopTerms w = woop_terms(ray, tri);
+  const double u = unit_roundoff<T>, g2 = gamma<T>(2);
+  if (!(w.e_lo > w.d_e)) return none;
   std::array<double, 3> out{};
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     const double b = abs(b_exact[i]) * (1 + 2 * u);
-    const double a = (de[i] + b * d_e) / ((e - d_e) * (1 - gd8));
+    const double a = (w.de[i] + b * w.d_e) / ((w.e_lo - w.d_e) * (1 - gd8));
     out[i] = (a + (b + a) * g2) * (1 + gd8);
   }
   return out;
 }
 
-// Claims, checked by property tests, fuzz targets and every campaign. Only
-// moller_trumbore claims t_accuracy so far: the bounds of buss (whose plane offset
+// woop_watertight's t error, derived (the claim t_accuracy), in ULPs of T from the exact t
+// correctly rounded, or UINT64_MAX where none follows. In the kernel's frame, as for its
+// barycentrics above: t = T_s / E with T_s = sum E_i Z_i, Z_i = P_i.z / d_z.
+//   z_i' = fl(fl(1 / d_z) fl(P_i.z)) = Z_i (1 + theta), |theta| <= gamma(3) (P_i.z' is one
+//   rounded difference); t_scaled' = fl(fl(fl(e_0' z_0') + fl(e_1' z_1')) + fl(e_2' z_2'))
+//   = sum e_i' z_i' (1 + theta_i), |theta_i| <= gamma(3); so
+//     |t_scaled' - T_s| <= sum_i [dE_i |z_i'| + |E_i| gamma(3) |Z_i| + gamma(3) |e_i' z_i'|]
+//   with |z_i'| <= |Z_i| (1 + gamma(3)) and |e_i'| <= |E_i| + dE_i; |T_s| = |t| |E|;
+//   det' has |det' - E| <= d_E; and t' = t_scaled' * fl(1 / det') two roundings more:
+//     |t' / t - 1| <= (1 + err / |T_s|) (1 + u)^2 / (1 - d_E / |E|) - 1,
+//   when d_E < |E|.
+template <class T>
+std::uint64_t woop_watertight_t_error_ulps(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                           double t_exact) {
+  using namespace error_bound;
+  const WoopTerms w = woop_terms(ray, tri);
+  const double u = unit_roundoff<T>, g3 = gamma<T>(3);
+  if (!(w.e_lo > w.d_e)) return UINT64_MAX;
+  double err = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double z = w.z_hi[i] * (1 + g3);
+    err += w.de[i] * z + w.e_hi[i] * g3 * w.z_hi[i] + g3 * (w.e_hi[i] + w.de[i]) * z;
+  }
+  err *= 1 + gd8;
+  const double ts = std::abs(t_exact) * (1 - 2 * u) * w.e_lo;
+  if (!(ts > 0)) return UINT64_MAX;
+  const double rel = (1 + err / ts) * (1 + u) * (1 + u) / (1 - w.d_e / w.e_lo) - 1;
+  return ulps_of_relative<T>(rel * (1 + gd8));
+}
+
+// Claims, checked by property tests, fuzz targets and every campaign. moller_trumbore and
+// woop_watertight claim t_accuracy (their bounds above); buss's (whose plane offset
 // n . v0 - n . o cancels by the origin's distance from the coordinate origin, not from
-// the triangle) and of woop_watertight (t = sum e_i z_i / det, over sheared coordinates)
-// are not derived yet. b_accuracy: moller_trumbore and woop_watertight (their bounds
-// above); buss's barycentrics pass through the plane hit q = o + t d, which carries t's
-// unbounded error, and through the Gram inverse (a / det, b / det, c / det, condition
-// 1 / sin^2 of the angle at v0): not derived. buss does not
-// claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
+// the triangle, and whose normal is a cross product of rounded edges) is not derived yet.
+// b_accuracy: moller_trumbore and woop_watertight (their bounds above); buss's barycentrics pass
+// through the plane hit q = o + t d, which carries t's unbounded error, and through the Gram
+// inverse (a / det, b / det, c / det, condition 1 / sin^2 of the angle at v0): not derived. buss
+// does not claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
 // which over- and underflows within wide_scale (measured: false hits and false misses at
 // margins up to 1, in both scalars).
 inline constexpr Claim buss_claims[] = {claims::finite_output,      claims::generic_decisions,
@@ -447,7 +497,7 @@ inline constexpr Claim moller_trumbore_claims[] = {
 inline constexpr Claim woop_watertight_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::watertight,        claims::b_accuracy,
-    claims::t_positive,       claims::grid_decisions,    claims::grid_values,
-    claims::grid_boundaries,  claims::axis_decisions};
+    claims::t_accuracy,       claims::t_positive,        claims::grid_decisions,
+    claims::grid_values,      claims::grid_boundaries,   claims::axis_decisions};
 
 }  // namespace rayrobust::kernels

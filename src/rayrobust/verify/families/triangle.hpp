@@ -281,8 +281,10 @@ struct TriangleSpec {
       out[0].measure = &moller_trumbore_t_measure<T>;
       out[1].measure = &b_measure<T, &kernels::moller_trumbore_b_error_bounds<T>>;
     }
-    if (kernel == "triangle.woop_watertight")
+    if (kernel == "triangle.woop_watertight") {
+      out[0].measure = &woop_watertight_t_measure<T>;
       out[1].measure = &b_measure<T, &kernels::woop_watertight_b_error_bounds<T>>;
+    }
     return out;
   }
   template <class T>
@@ -291,6 +293,14 @@ struct TriangleSpec {
     if (a.triangle < 0) return {};
     return {res.ulp_error,
             kernels::moller_trumbore_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
+                                                  double(truth.template t<T>()))};
+  }
+  template <class T>
+  static AccuracyMeasure woop_watertight_t_measure(const Case<T>& c, const Truth& truth,
+                                                   const Answer<T>& a, const CaseResult& res) {
+    if (a.triangle < 0) return {};
+    return {res.ulp_error,
+            kernels::woop_watertight_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
                                                   double(truth.template t<T>()))};
   }
   // The barycentric the furthest past its bound (or the nearest to it): its error and its
