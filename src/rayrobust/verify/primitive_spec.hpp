@@ -12,11 +12,13 @@
 //   oracle                       the primary oracle, (ray, primitive, request) -> Verdict
 //   verdict_json(verdict, json)  the verdict's own fields (root, face, ...)
 //   describe_decision(verdict, out), describe_exact(verdict, out)
-// and may replace primitive_to_json / primitive_from_json (the polyhedron's faces),
-// answer_extras_json, judge_hit (the outcome of a hit answering a hit) or
+// and may give t_error_bound(case, truth, answer) (its kernels' derived t bound: the
+// claim t_accuracy), and may replace primitive_to_json / primitive_from_json (the polyhedron's
+// faces), answer_extras_json, judge_hit (the outcome of a hit answering a hit) or
 // unrepresentable_t_is_boundary.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -178,6 +180,25 @@ struct PrimitiveSpec {
         return Spec::judge_hit(truth, a.t);
     }
     return {Outcome::correct_miss};
+  }
+
+  // The accuracy claim t_accuracy, for a family whose spec gives its kernels' derived bound
+  // as t_error_bound(case, truth, answer) (ULPs of T; UINT64_MAX where none follows).
+  // (The spec's Truth, which the plane and line families share, is named through S: the
+  // spec is complete only where these are instantiated.)
+  template <class T, class S = Spec>
+  using Hook = AccuracyHook<CaseT<T>, typename S::Truth, HitT<T>>;
+  template <class T, class V, class S = Spec>
+  requires requires(const CaseT<T>& c, const typename S::Truth& t, const HitT<T>& a) {
+    S::t_error_bound(c, t, a);
+  }
+  static std::array<Hook<T, S>, 1> accuracy_checks_for(const V&) {
+    return {Hook<T, S>{"t_accuracy", &t_accuracy_measure<T, S>}};
+  }
+  template <class T, class S = Spec>
+  static AccuracyMeasure t_accuracy_measure(const CaseT<T>& c, const typename S::Truth& truth,
+                                            const HitT<T>& a, const CaseResult& res) {
+    return {res.ulp_error, S::t_error_bound(c, truth, a)};
   }
 
   template <class V, class C, class T = scalar_of<C>>

@@ -1,7 +1,6 @@
 // The aabb family: a ray and an axis-aligned box. Its cases, classes, generators and spec.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -66,16 +65,9 @@ struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels
   static constexpr auto oracle = &oracle::judge_aabb;
   // The accuracy claim t_accuracy: the kernel's derived bound (kernels/aabb.hpp), the same
   // for every case.
-  template <class T>
-  using Hook = AccuracyHook<Case<T>, Truth, Answer<T>>;
-  template <class T, class V>
-  static std::array<Hook<T>, 1> accuracy_checks_for(const V&) {
-    return {Hook<T>{"t_accuracy", &t_measure<T>}};
-  }
-  template <class T>
-  static AccuracyMeasure t_measure(const Case<T>&, const Truth&, const Answer<T>&,
-                                   const CaseResult& res) {
-    return {res.ulp_error, kernels::aabb_slab_t_error_ulps<T>()};
+  template <fp::Scalar T>
+  static std::uint64_t t_error_bound(const Case<T>&, const Truth&, const Answer<T>&) {
+    return kernels::aabb_slab_t_error_ulps<T>();
   }
   static void verdict_json(const Verdict& v, nlohmann::json& j) {
     j["axis"] = v.axis;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -152,18 +151,11 @@ struct ConvexSpec
   }
   static constexpr auto oracle = &oracle::judge_convex;
   // The accuracy claim t_accuracy: the kernel's derived bound (kernels/convex.hpp).
-  template <class T>
-  using Hook = AccuracyHook<Case<T>, Truth, Answer<T>>;
-  template <class T, class V>
-  static std::array<Hook<T>, 1> accuracy_checks_for(const V&) {
-    return {Hook<T>{"t_accuracy", &t_measure<T>}};
-  }
-  template <class T>
-  static AccuracyMeasure t_measure(const Case<T>& c, const Truth& truth, const Answer<T>& a,
-                                   const CaseResult& res) {
-    return {res.ulp_error, kernels::convex_kay_kajiya_t_error_ulps(
-                               c.ray, c.poly, a.face, truth.verdict.face, truth.verdict.entering,
-                               double(truth.template t<T>()))};
+  template <fp::Scalar T>
+  static std::uint64_t t_error_bound(const Case<T>& c, const Truth& truth, const Answer<T>& a) {
+    return kernels::convex_kay_kajiya_t_error_ulps(c.ray, c.poly, a.face, truth.verdict.face,
+                                                   truth.verdict.entering,
+                                                   double(truth.template t<T>()));
   }
   // The face a hit names (grid_values): the oracle's, the smallest index among the faces
   // whose parameter is the hit's (f or b, oracle/convex_verdict.hpp), which is the kernels'

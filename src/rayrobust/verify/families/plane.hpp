@@ -2,7 +2,6 @@
 // One case type, one generator and one oracle, read with ray or line semantics.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -96,17 +95,10 @@ struct PlaneSpec
     return {Outcome::correct_hit, fp::ulp_distance(a, t)};
   }
   // The accuracy claim t_accuracy: the kernels' derived bound (kernels/plane.hpp).
-  template <class T>
-  using Hook = AccuracyHook<PlaneCase<T>, Truth, kernels::PlaneHit<T>>;
-  template <class T, class V>
-  static std::array<Hook<T>, 1> accuracy_checks_for(const V&) {
-    return {Hook<T>{"t_accuracy", &t_measure<T>}};
-  }
-  template <class T>
-  static AccuracyMeasure t_measure(const PlaneCase<T>& c, const Truth& truth,
-                                   const kernels::PlaneHit<T>&, const CaseResult& res) {
-    return {res.ulp_error,
-            kernels::plane_t_error_ulps(c.ray, c.plane, double(truth.template t<T>()))};
+  template <fp::Scalar T>
+  static std::uint64_t t_error_bound(const PlaneCase<T>& c, const Truth& truth,
+                                     const kernels::PlaneHit<T>&) {
+    return kernels::plane_t_error_ulps(c.ray, c.plane, double(truth.template t<T>()));
   }
   static void verdict_json(const oracle::PlaneVerdict&, nlohmann::json&) {}
   static void describe_decision(const oracle::PlaneVerdict&, std::ostream&) {}

@@ -278,30 +278,22 @@ struct TriangleSpec {
     const std::string_view kernel = of.substr(0, of.find('@'));
     std::array<Hook<T>, 2> out{Hook<T>{"t_accuracy"}, Hook<T>{"b_accuracy"}};
     if (kernel == "triangle.moller_trumbore") {
-      out[0].measure = &moller_trumbore_t_measure<T>;
+      out[0].measure = &t_measure<T, &kernels::moller_trumbore_t_error_ulps<T>>;
       out[1].measure = &b_measure<T, &kernels::moller_trumbore_b_error_bounds<T>>;
     }
     if (kernel == "triangle.woop_watertight") {
-      out[0].measure = &woop_watertight_t_measure<T>;
+      out[0].measure = &t_measure<T, &kernels::woop_watertight_t_error_ulps<T>>;
       out[1].measure = &b_measure<T, &kernels::woop_watertight_b_error_bounds<T>>;
     }
     return out;
   }
-  template <class T>
-  static AccuracyMeasure moller_trumbore_t_measure(const Case<T>& c, const Truth& truth,
-                                                   const Answer<T>& a, const CaseResult& res) {
+  // The t error of the hit triangle against the kernel's derived bound, in ULPs.
+  template <class T, auto bound>
+  static AccuracyMeasure t_measure(const Case<T>& c, const Truth& truth, const Answer<T>& a,
+                                   const CaseResult& res) {
     if (a.triangle < 0) return {};
     return {res.ulp_error,
-            kernels::moller_trumbore_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
-                                                  double(truth.template t<T>()))};
-  }
-  template <class T>
-  static AccuracyMeasure woop_watertight_t_measure(const Case<T>& c, const Truth& truth,
-                                                   const Answer<T>& a, const CaseResult& res) {
-    if (a.triangle < 0) return {};
-    return {res.ulp_error,
-            kernels::woop_watertight_t_error_ulps(c.ray, c.triangles[std::size_t(a.triangle)],
-                                                  double(truth.template t<T>()))};
+            bound(c.ray, c.triangles[std::size_t(a.triangle)], double(truth.template t<T>()))};
   }
   // The barycentric the furthest past its bound (or the nearest to it): its error and its
   // bound, in barycentric units; the bound takes up the exact barycentric's own rounding.
