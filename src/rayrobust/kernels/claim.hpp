@@ -163,6 +163,28 @@ inline constexpr Claim b_accuracy{
     "wide_scale",
     -10,
     "b_accuracy"};
+// The same two claims for the kernels whose derived bound is their running error bound
+// (kernels/running_error.hpp: the kernel's own code evaluated with a bound on each rounding,
+// underflow included): sphere, quadric and cylinder kernels, and buss. That analysis does
+// not rest on the standard model's no-underflow assumption, so it is checked on every class
+// (where a value overflows no bound follows, and the case is not counted), at
+// |margin| >= 2^-10; same counters (t_accuracy, b_accuracy).
+inline constexpr Claim t_accuracy_running{
+    "t_accuracy_running",
+    "a correct hit's t error is within the kernel's running error bound (ULPs, per case) on "
+    "every class, |margin| >= 2^-10",
+    0,
+    "*",
+    -10,
+    "t_accuracy"};
+inline constexpr Claim b_accuracy_running{
+    "b_accuracy_running",
+    "a correct hit's barycentrics are within the kernel's running error bounds (per case and "
+    "vertex) on every class, |margin| >= 2^-10",
+    0,
+    "*",
+    -10,
+    "b_accuracy"};
 // The ray's contract (every kernel's header: a ray is {p + t u : t > 0}): a reported hit's
 // t is > 0, whatever the exact answer: at an exact boundary too, where either decision is
 // accepted, a hit at t <= 0 is not (it is the surface the ray leaves). The one exception is

@@ -94,10 +94,10 @@ enum class CylinderDefect {
 // two are equal and scale is 1).
 template <class T, CylinderDefect defect>
 struct CylinderClip {
-  T fmax = -std::numeric_limits<T>::infinity();
-  T bmin = std::numeric_limits<T>::infinity();
-  T front_reach = -std::numeric_limits<T>::infinity();
-  T back_reach = std::numeric_limits<T>::infinity();
+  T fmax = -infinity<T>();
+  T bmin = infinity<T>();
+  T front_reach = -infinity<T>();
+  T back_reach = infinity<T>();
   T scale = T(1);  // far_scale: a back reach is scaled when compared with a front one
   T t_min = T(0);
   int front_part = cylinder_side, back_part = cylinder_side;
@@ -109,9 +109,13 @@ struct CylinderClip {
       if (!(reach <= back_reach * scale)) empty = true;
       front_reach = reach;
     }
+    // fmax is the largest front parameter whichever branch is taken (chosen_over: the
+    // kept one carries the error bound of both, kernels/running_error.hpp).
     if (!(alpha <= fmax)) {
-      fmax = alpha;
+      fmax = chosen_over(alpha, fmax);
       front_part = part;
+    } else {
+      fmax = chosen_over(fmax, alpha);
     }
   }
   constexpr void back(T alpha, T reach, int part) {
@@ -125,8 +129,10 @@ struct CylinderClip {
       back_reach = reach;
     }
     if (!(alpha >= bmin)) {
-      bmin = alpha;
+      bmin = chosen_over(alpha, bmin);
       back_part = part;
+    } else {
+      bmin = chosen_over(bmin, alpha);
     }
   }
 };
@@ -200,8 +206,9 @@ constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cyli
     if (!(discriminant_reach >= T(0))) return {};  // the line misses the infinite cylinder
     // a > 0 and s >= 0: the first root is the smaller, also after rounding. Where only
     // the grown radius reaches the line, both parameters are the closest approach.
-    const T s = std::sqrt(std::max(discriminant, T(0)));
-    const T s_reach = tolerant ? std::sqrt(discriminant_reach) : s;
+    using std::max, std::sqrt;
+    const T s = sqrt(max(discriminant, T(0)));
+    const T s_reach = tolerant ? sqrt(discriminant_reach) : s;
     clip.front((-b - s) / a, (-b - s_reach) / a, cylinder_side);
     clip.back((-b + s) / a, (-b + s_reach) / a, cylinder_side);
     if (clip.empty) return {};
@@ -222,10 +229,12 @@ constexpr CylinderHit<T> cylinder_slab(const geom::Ray<T>& ray, const geom::Cyli
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign (claim.hpp; for
-// the cylinder the margins are those of oracle/cylinder_verdict.hpp).
-inline constexpr Claim cylinder_slab_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                 claims::inside_origin, claims::nearest_root,
-                                                 claims::t_positive,    claims::grid_decisions,
-                                                 claims::grid_values,   claims::grid_boundaries};
+// the cylinder the margins are those of oracle/cylinder_verdict.hpp). t_accuracy_running:
+// the t bound is the kernel's running error bound (kernels/running_error.hpp), along the
+// part (side or cap) the kernel's own comparisons choose.
+inline constexpr Claim cylinder_slab_claims[] = {
+    claims::finite_output, claims::generic_decisions, claims::inside_origin,
+    claims::nearest_root,  claims::t_positive,        claims::grid_decisions,
+    claims::grid_values,   claims::grid_boundaries,   claims::t_accuracy_running};
 
 }  // namespace rayrobust::kernels

@@ -2,12 +2,18 @@
 #pragma once
 
 #include "rayrobust/kernels/cylinder.hpp"
+#include "rayrobust/kernels/running_error.hpp"
 #include "rayrobust/kernels/variant.hpp"
 
 namespace rayrobust::kernels {
 
 inline constexpr BoundedVariant<CylinderHit, geom::Cylinder> cylinder_variants[] = {
     {"cylinder.slab", RAYROBUST_KERNEL(cylinder_slab), cylinder_slab_claims},
+};
+
+// The correct kernel evaluated on Running: its t bound (t_accuracy_running).
+inline constexpr RunningKernel<CylinderHit, geom::Cylinder> cylinder_running_kernels[] = {
+    {"cylinder.slab", RAYROBUST_RUNNING(cylinder_slab)},
 };
 
 inline constexpr BoundedVariant<CylinderHit, geom::Cylinder> cylinder_wrong_variants[] = {

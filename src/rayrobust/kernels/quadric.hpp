@@ -108,7 +108,8 @@ template <class T>
 constexpr QuadricHit<T> quadric_textbook_roots(const QuadricEquation<T>& e) {
   const T disc = e.b * e.b - T(4) * e.a * e.c;
   if (!(disc >= T(0))) return {};  // no real root (or NaN); 0 is a tangent
-  const T s = std::sqrt(disc);
+  using std::sqrt;
+  const T s = sqrt(disc);
   const T two_a = T(2) * e.a;
   // (-b - s) / 2a is the smaller root when a > 0, the larger when a < 0.
   return quadric_nearest_ahead_unordered((-e.b - s) / two_a, (-e.b + s) / two_a);
@@ -128,7 +129,8 @@ constexpr QuadricHit<T> quadric_stable(const geom::Ray<T>& ray, const geom::Quad
   if (e.a == T(0)) return quadric_linear_root(e);
   const T disc = e.b * e.b - T(4) * e.a * e.c;
   if (!(disc >= T(0))) return {};
-  const T s = std::sqrt(disc);
+  using std::sqrt;
+  const T s = sqrt(disc);
   // b and sign(b) sqrt(disc) have the same sign: the sum never cancels.
   const T q = -(e.b + (e.b < T(0) ? -s : s)) / T(2);
   // q == 0 only if b == 0 and disc == 0, hence 4ac == 0 with a != 0: the double root
@@ -141,13 +143,16 @@ constexpr QuadricHit<T> quadric_stable(const geom::Ray<T>& ray, const geom::Quad
 // Claims, checked by property tests, fuzz targets and every campaign. inside_origin
 // reads here the quadric margin |c| / S (oracle/quadric_verdict.hpp), which for an
 // origin inside an ellipsoid plays the part of the sphere's normalised depth.
-inline constexpr Claim quadric_naive_claims[] = {claims::finite_output, claims::generic_decisions,
-                                                 claims::inside_origin, claims::nearest_root,
-                                                 claims::t_positive,    claims::grid_decisions,
-                                                 claims::grid_values,   claims::grid_boundaries};
+// t_accuracy_running: both kernels' t bound is their running error bound
+// (kernels/running_error.hpp), which takes up the cancellations above case by case.
+inline constexpr Claim quadric_naive_claims[] = {
+    claims::finite_output, claims::generic_decisions, claims::inside_origin,
+    claims::nearest_root,  claims::t_positive,        claims::grid_decisions,
+    claims::grid_values,   claims::grid_boundaries,   claims::t_accuracy_running};
 inline constexpr Claim quadric_stable_claims[] = {
-    claims::finite_output,  claims::generic_decisions,     claims::inside_origin,
-    claims::nearest_root,   claims::degenerate_directions, claims::t_positive,
-    claims::grid_decisions, claims::grid_values,           claims::grid_boundaries};
+    claims::finite_output,     claims::generic_decisions,     claims::inside_origin,
+    claims::nearest_root,      claims::degenerate_directions, claims::t_positive,
+    claims::grid_decisions,    claims::grid_values,           claims::grid_boundaries,
+    claims::t_accuracy_running};
 
 }  // namespace rayrobust::kernels

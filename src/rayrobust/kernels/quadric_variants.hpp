@@ -3,6 +3,7 @@
 
 #include "rayrobust/kernels/quadric.hpp"
 #include "rayrobust/kernels/quadric_wrong.hpp"
+#include "rayrobust/kernels/running_error.hpp"
 #include "rayrobust/kernels/variant.hpp"
 
 namespace rayrobust::kernels {
@@ -10,6 +11,12 @@ namespace rayrobust::kernels {
 inline constexpr PlainVariant<QuadricHit, geom::Quadric> quadric_variants[] = {
     {"quadric.naive", RAYROBUST_PLAIN(quadric_naive), quadric_naive_claims},
     {"quadric.stable", RAYROBUST_PLAIN(quadric_stable), quadric_stable_claims},
+};
+
+// The correct kernels evaluated on Running: their t bounds (t_accuracy_running).
+inline constexpr RunningKernel<QuadricHit, geom::Quadric> quadric_running_kernels[] = {
+    {"quadric.naive", RAYROBUST_RUNNING_PLAIN(quadric_naive)},
+    {"quadric.stable", RAYROBUST_RUNNING_PLAIN(quadric_stable)},
 };
 
 inline constexpr PlainVariant<QuadricHit, geom::Quadric> quadric_wrong_variants[] = {

@@ -117,7 +117,8 @@ constexpr SphereHit<T> sphere_buss(const geom::Ray<T>& ray, const geom::Sphere<T
   const T r_sq = sphere.radius * sphere.radius;
   if (!(b_sq <= r_sq)) return {};  // the line passes outside the sphere (or NaN)
   // The seed's a = sqrt(r^2 - bSq) is the half chord as a length; in units of t:
-  const T a = std::sqrt((r_sq - b_sq) / uu);
+  using std::sqrt;
+  const T a = sqrt((r_sq - b_sq) / uu);
   // The seed tests alpha > a; that is alpha - a > 0 in IEEE arithmetic (gradual
   // underflow: x - y rounds to 0 only if x == y; infinities and NaN also agree), so
   // testing the root itself against t_min is the seed's test for t_min = 0.
@@ -165,7 +166,8 @@ constexpr SphereQuadratic<T> hearn_baker_quadratic(const geom::Ray<T>& ray,
 template <class T>
 constexpr SphereHit<T> textbook_roots(const SphereQuadratic<T>& quad, T t_min = T(0)) {
   if (!(quad.discriminant >= T(0))) return {};  // no real root (or NaN); 0 is a tangent
-  const T s = std::sqrt(quad.discriminant);
+  using std::sqrt;
+  const T s = sqrt(quad.discriminant);
   const T two_a = T(2) * quad.a;
   // a > 0 and s >= 0, so the first root is the smaller one, also after rounding.
   return nearest_ahead((-quad.b - s) / two_a, (-quad.b + s) / two_a, t_min);
@@ -174,7 +176,8 @@ constexpr SphereHit<T> textbook_roots(const SphereQuadratic<T>& quad, T t_min = 
 template <class T>
 constexpr SphereHit<T> press_roots(const SphereQuadratic<T>& quad, T t_min = T(0)) {
   if (!(quad.discriminant >= T(0))) return {};
-  const T s = std::sqrt(quad.discriminant);
+  using std::sqrt;
+  const T s = sqrt(quad.discriminant);
   // b and sign(b) sqrt(disc) have the same sign, so the sum never cancels; sign(0) = +1,
   // as Numerical Recipes' SIGN(1, b).
   const T q = -(quad.b + (quad.b < T(0) ? -s : s)) / T(2);
@@ -214,10 +217,14 @@ constexpr SphereHit<T> sphere_hearn_baker_press(const geom::Ray<T>& ray,
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign.
-// Every ray-sphere kernel here makes the same claims.
-inline constexpr Claim sphere_claims[] = {claims::finite_output, claims::generic_decisions,
-                                          claims::inside_origin, claims::nearest_root,
-                                          claims::t_positive,    claims::grid_decisions,
-                                          claims::grid_values,   claims::grid_boundaries};
+// Every ray-sphere kernel here makes the same claims. t_accuracy_running: each kernel's t
+// bound is its running error bound (kernels/running_error.hpp), which takes up every
+// failure mode above as it happens in the case at hand: the discriminant's cancellation
+// (its error against its own value), the near root's cancellation in -b + s or alpha - a,
+// the rounding of f = p - centre, underflow.
+inline constexpr Claim sphere_claims[] = {
+    claims::finite_output, claims::generic_decisions, claims::inside_origin,
+    claims::nearest_root,  claims::t_positive,        claims::grid_decisions,
+    claims::grid_values,   claims::grid_boundaries,   claims::t_accuracy_running};
 
 }  // namespace rayrobust::kernels

@@ -1,6 +1,7 @@
 // The ray-sphere variants (see registry.hpp).
 #pragma once
 
+#include "rayrobust/kernels/running_error.hpp"
 #include "rayrobust/kernels/sphere.hpp"
 #include "rayrobust/kernels/sphere_wrong.hpp"
 #include "rayrobust/kernels/variant.hpp"
@@ -13,6 +14,15 @@ inline constexpr BoundedVariant<SphereHit, geom::Sphere> sphere_variants[] = {
     {"sphere.press", RAYROBUST_KERNEL(sphere_press), sphere_claims},
     {"sphere.hearn_baker", RAYROBUST_KERNEL(sphere_hearn_baker), sphere_claims},
     {"sphere.hearn_baker_press", RAYROBUST_KERNEL(sphere_hearn_baker_press), sphere_claims},
+};
+
+// The correct kernels evaluated on Running: their t bounds (t_accuracy_running).
+inline constexpr RunningKernel<SphereHit, geom::Sphere> sphere_running_kernels[] = {
+    {"sphere.buss", RAYROBUST_RUNNING(sphere_buss)},
+    {"sphere.naive", RAYROBUST_RUNNING(sphere_naive)},
+    {"sphere.press", RAYROBUST_RUNNING(sphere_press)},
+    {"sphere.hearn_baker", RAYROBUST_RUNNING(sphere_hearn_baker)},
+    {"sphere.hearn_baker_press", RAYROBUST_RUNNING(sphere_hearn_baker_press)},
 };
 
 inline constexpr BoundedVariant<SphereHit, geom::Sphere> sphere_wrong_variants[] = {

@@ -35,6 +35,7 @@
 #include "rayrobust/kernels/claim.hpp"
 #include "rayrobust/kernels/error_bound.hpp"
 #include "rayrobust/kernels/hit.hpp"
+#include "rayrobust/kernels/running_error.hpp"
 
 namespace rayrobust::kernels {
 
@@ -96,6 +97,34 @@ template <class T>
 constexpr TriangleHit<T> buss(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
                               const Bounds<T>& bounds = {}) {
   return buss_intersect(ray, buss_precompute(tri), bounds);
+}
+
+// buss's t and barycentric errors, derived (the claims t_accuracy_running and
+// b_accuracy_running): its running error bounds (kernels/running_error.hpp), the kernel
+// itself evaluated on Running along its own path, for the build of evaluation E. They take
+// up what a closed form would have to: the plane offset n . v0 - n . o, which cancels by the
+// origin's distance from the coordinate origin rather than from the triangle; the normal, a
+// cross product of rounded edges; the hit point q = o + t d, which carries t's error into the
+// barycentrics; and the Gram inverse (a / det, b / det, c / det), whose condition is
+// 1 / sin^2 of the angle at v0. In ULPs of T from the exact t rounded (UINT64_MAX where none
+// follows), and absolutely per barycentric (infinite where none follows).
+template <class T, error_bound::Evaluation E = error_bound::Evaluation::as_written>
+std::uint64_t buss_t_error_ulps(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                double t_exact) {
+  using R = error_bound::Running<T, E>;
+  const error_bound::PathCheck path;
+  const TriangleHit<R> h = buss(geom::convert<R>(ray), geom::convert<R>(tri));
+  if (!h.hit || !path.certain()) return UINT64_MAX;
+  return error_bound::ulps_of_absolute<T>(h.t.distance_bound(), t_exact);
+}
+template <class T, error_bound::Evaluation E = error_bound::Evaluation::as_written>
+std::array<double, 3> buss_b_error_bounds(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
+                                          const std::array<double, 3>&) {
+  using R = error_bound::Running<T, E>;
+  const error_bound::PathCheck path;
+  const TriangleHit<R> h = buss(geom::convert<R>(ray), geom::convert<R>(tri));
+  if (!h.hit || !path.certain()) return {INFINITY, INFINITY, INFINITY};
+  return {h.b0.distance_bound(), h.b1.distance_bound(), h.b2.distance_bound()};
 }
 
 // ---------------------------------------------------------------------------
@@ -476,19 +505,15 @@ std::uint64_t woop_watertight_t_error_ulps(const geom::Ray<T>& ray, const geom::
 }
 
 // Claims, checked by property tests, fuzz targets and every campaign. moller_trumbore and
-// woop_watertight claim t_accuracy (their bounds above); buss's (whose plane offset
-// n . v0 - n . o cancels by the origin's distance from the coordinate origin, not from
-// the triangle, and whose normal is a cross product of rounded edges) is not derived yet.
-// b_accuracy: moller_trumbore and woop_watertight (their bounds above); buss's barycentrics pass
-// through the plane hit q = o + t d, which carries t's unbounded error, and through the Gram
-// inverse (a / det, b / det, c / det, condition 1 / sin^2 of the angle at v0): not derived. buss
-// does not claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power of the scale,
-// which over- and underflows within wide_scale (measured: false hits and false misses at
-// margins up to 1, in both scalars).
-inline constexpr Claim buss_claims[] = {claims::finite_output,      claims::generic_decisions,
-                                        claims::parallel_decisions, claims::t_positive,
-                                        claims::grid_decisions,     claims::grid_values,
-                                        claims::grid_boundaries};
+// woop_watertight claim t_accuracy and b_accuracy (their closed-form bounds above); buss
+// claims t_accuracy_running and b_accuracy_running (its running error bounds, after its
+// kernel). buss does not claim scaled_decisions: its Gram determinant a c - b^2 is a fourth power
+// of the scale, which over- and underflows within wide_scale (measured: false hits and false misses
+// at margins up to 1, in both scalars).
+inline constexpr Claim buss_claims[] = {
+    claims::finite_output,   claims::generic_decisions,  claims::parallel_decisions,
+    claims::t_positive,      claims::grid_decisions,     claims::grid_values,
+    claims::grid_boundaries, claims::t_accuracy_running, claims::b_accuracy_running};
 inline constexpr Claim moller_trumbore_claims[] = {
     claims::finite_output,    claims::generic_decisions, claims::parallel_decisions,
     claims::scaled_decisions, claims::t_accuracy,        claims::b_accuracy,

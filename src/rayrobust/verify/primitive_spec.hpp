@@ -13,8 +13,9 @@
 //   verdict_json(verdict, json)  the verdict's own fields (root, face, ...)
 //   describe_decision(verdict, out), describe_exact(verdict, out)
 // and may give t_error_bound(case, truth, answer) (its kernels' derived t bound: the
-// claim t_accuracy), and may replace primitive_to_json / primitive_from_json (the polyhedron's
-// faces), answer_extras_json, judge_hit (the outcome of a hit answering a hit) or
+// claim t_accuracy) or running_kernels (its kernels evaluated on error_bound::Running: the
+// claim t_accuracy_running), and may replace primitive_to_json / primitive_from_json (the
+// polyhedron's faces), answer_extras_json, judge_hit (the outcome of a hit answering a hit) or
 // unrepresentable_t_is_boundary.
 #pragma once
 
@@ -23,13 +24,16 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "oracle/verdict.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/ray.hpp"
 #include "rayrobust/kernels/registry.hpp"
+#include "rayrobust/kernels/running_error.hpp"
 #include "rayrobust/policy/apply.hpp"
 #include "rayrobust/policy/policy.hpp"
 #include "rayrobust/verify/case_io.hpp"
@@ -194,6 +198,46 @@ struct PrimitiveSpec {
   }
   static std::array<Hook<T, S>, 1> accuracy_checks_for(const V&) {
     return {Hook<T, S>{"t_accuracy", &t_accuracy_measure<T, S>}};
+  }
+  // The accuracy claim t_accuracy_running, for a family whose spec lists its correct
+  // kernels evaluated on error_bound::Running (running_kernels, kernels/running_error.hpp):
+  // the bound of the kernel a variant is (or imitates: wrong variants, mutants), evaluated
+  // as contracted for an FMA twin. A kernel without one has a null measure.
+  template <class T, class V, class S = Spec>
+  requires requires { S::running_kernels; }
+  static std::array<Hook<T, S>, 1> accuracy_checks_for(const V& v) {
+    const std::string_view of = v.imitates.empty() ? v.name : v.imitates;
+    const std::string_view kernel = of.substr(0, of.find('@'));
+    return {Hook<T, S>{kernels::claims::t_accuracy_running.counter,
+                       running_measure<T, S>(kernel, !v.build.empty())}};
+  }
+  template <class T, class S>
+  static auto running_measure(std::string_view kernel, bool contracted) {
+    using E = kernels::error_bound::Evaluation;
+    decltype(&running_t_measure<T, S, 0, E::as_written>) out = nullptr;
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      ((S::running_kernels[I].name == kernel
+            ? void(out = contracted ? &running_t_measure<T, S, I, E::contracted>
+                                    : &running_t_measure<T, S, I, E::as_written>)
+            : void()),
+       ...);
+    }
+    (std::make_index_sequence<std::size(S::running_kernels)>{});
+    return out;
+  }
+  // The kernel evaluated on Running along its own path: the bound on its t, in ULPs from
+  // the exact t rounded (none where that path misses, a value on it overflows, or an exact
+  // test on it is uncertain).
+  template <class T, class S, std::size_t I, kernels::error_bound::Evaluation E>
+  static AccuracyMeasure running_t_measure(const CaseT<T>& c, const typename S::Truth& truth,
+                                           const HitT<T>&, const CaseResult& res) {
+    using R = kernels::error_bound::Running<T, E>;
+    const kernels::error_bound::PathCheck path;
+    const auto h = S::running_kernels[I].template kernel<T, E>()(
+        geom::convert<R>(c.ray), geom::convert<R>(Spec::primitive(c)));
+    if (!h.hit || !path.certain()) return {};
+    return {res.ulp_error, kernels::error_bound::ulps_of_absolute<T>(
+                               h.t.distance_bound(), double(truth.template t<T>()))};
   }
   template <class T, class S = Spec>
   static AccuracyMeasure t_accuracy_measure(const CaseT<T>& c, const typename S::Truth& truth,

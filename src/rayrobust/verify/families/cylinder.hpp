@@ -41,6 +41,7 @@ struct CylinderSpec
   static constexpr auto& classes = cylinder_classes;
   static constexpr auto& variants = kernels::cylinder_variants;
   static constexpr auto& wrong_variants = kernels::cylinder_wrong_variants;
+  static constexpr auto& running_kernels = kernels::cylinder_running_kernels;  // t_accuracy_running
 
   // The slab policies (conservative far parameter, rim and cap tolerance) where
   // decisions turn on nearly equal parameters: rays grazing the side, nearly parallel

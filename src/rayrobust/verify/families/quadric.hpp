@@ -40,6 +40,7 @@ struct QuadricSpec
   static constexpr auto& classes = quadric_classes;
   static constexpr auto& variants = kernels::quadric_variants;
   static constexpr auto& wrong_variants = kernels::quadric_wrong_variants;
+  static constexpr auto& running_kernels = kernels::quadric_running_kernels;  // t_accuracy_running
 
   template <fp::Scalar T>  // quadric_generators.cpp
   static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);

@@ -43,6 +43,7 @@ struct SphereSpec
   static constexpr auto& classes = with_secondary<sphere_classes>;  // verify/secondary/
   static constexpr auto& variants = kernels::sphere_variants;
   static constexpr auto& wrong_variants = kernels::sphere_wrong_variants;
+  static constexpr auto& running_kernels = kernels::sphere_running_kernels;  // t_accuracy_running
 
   // Policies apply to the secondary class only (primary sphere rays are not swept).
   static bool policy_applies(policy::Kind k, std::string_view cls) {

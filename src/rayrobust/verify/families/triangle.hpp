@@ -281,6 +281,14 @@ struct TriangleSpec {
       out[0].measure = &t_measure<T, &kernels::moller_trumbore_t_error_ulps<T>>;
       out[1].measure = &b_measure<T, &kernels::moller_trumbore_b_error_bounds<T>>;
     }
+    if (kernel == "triangle.buss") {  // running error bounds, of the build the variant is
+      using E = kernels::error_bound::Evaluation;
+      const bool fused = !v.build.empty();
+      out[0].measure = fused ? &t_measure<T, &kernels::buss_t_error_ulps<T, E::contracted>>
+                             : &t_measure<T, &kernels::buss_t_error_ulps<T>>;
+      out[1].measure = fused ? &b_measure<T, &kernels::buss_b_error_bounds<T, E::contracted>>
+                             : &b_measure<T, &kernels::buss_b_error_bounds<T>>;
+    }
     if (kernel == "triangle.woop_watertight") {
       out[0].measure = &t_measure<T, &kernels::woop_watertight_t_error_ulps<T>>;
       out[1].measure = &b_measure<T, &kernels::woop_watertight_b_error_bounds<T>>;
