@@ -18,21 +18,35 @@
 // distance from the exact value of the expressions along that path. Rules, for computed
 // values x', y' whose exact values x, y have |x' - x| <= e_x, |y' - y| <= e_y, u the unit
 // roundoff of T and eta its smallest subnormal:
-//   rounding:  |fl(z) - z| <= u |fl(z)| (Higham eq. (2.5)) in the normal range, and <= eta / 2
-//              where fl(z) is subnormal; a sum of floats that underflows is exact, so only
-//              products, quotients and square roots take the eta term (it is added always);
+//   rounding:  |fl(z) - z| <= u |fl(z)| (Higham eq. (2.5)) where fl(z) is normal, and
+//              <= eta / 2 below; a sum of floats that underflows is exact, so only a
+//              product or quotient of nonzero values whose result is below the normal range
+//              takes the eta term;
 //   x' + y':   e_x + e_y + u |r'|;
-//   x' y':     |x'| e_y + |y'| e_x + e_x e_y + u |r'| + eta, since x'y' - xy =
+//   x' y':     |x'| e_y + |y'| e_x + e_x e_y + u |r'| (+ eta), since x'y' - xy =
 //              x'(y' - y) + y'(x' - x) - (x' - x)(y' - y);
-//   x' / y':   (|x'| e_y + |y'| e_x) / (|y'| (|y'| - e_y)) + u |r'| + eta, when e_y < |y'|
-//              (x'/y' - x/y = (x'(y - y') + y'(x' - x)) / (y y')); none (infinite) otherwise;
+//   x' / y':   (|x' / y'| e_y + e_x) / (|y'| - e_y) + u |r'| (+ eta), when e_y < |y'|: that is
+//              (|x'| e_y + |y'| e_x) / (|y'| |y|) with |y| >= |y'| - e_y, from x'/y' - x/y =
+//              (x'(y - y') + y'(x' - x)) / (y y'); none (infinite) otherwise;
 //   sqrt(x'):  min(e_x / sqrt(x'), sqrt(e_x)) + u |r'| (|sqrt a - sqrt b| = |a - b| /
 //              (sqrt a + sqrt b) <= sqrt |a - b|), for an exact argument x >= 0: every square
 //              root the kernels take is of a discriminant, or of max(discriminant, 0), whose
 //              exact value is >= 0 at every hit the accuracy claims are checked on (the oracle
 //              says the ray meets the surface, so the exact roots are real);
 //   -x', |x'|: e_x;  min and max: max(e_x, e_y) (the exact min or max of the two lies within
-//              that of the computed one);  comparisons: on the values (the kernel's branches).
+//              that of the computed one), and so for a value a kernel keeps as the largest or
+//              smallest of several by comparing them, when it assigns the kept one through
+//              chosen_over(kept, other) (kernels/hit.hpp) whichever branch is taken;
+//   ordering comparisons: on the values. The kernel's branches are followed; where one
+//              chooses between roots, a choice the exact computation would not make gives
+//              (where the roots are further apart than their bounds) a t nearer the other
+//              root: the judge calls it a wrong root, not a correct hit the claim is
+//              checked on; where they are not, the case is counted and may exceed;
+//   == and !=: on the values, and where the bounds leave the answer open (equal values with
+//              a bound, or values closer than their bounds) the path is uncertain: the exact
+//              computation could take the other branch, whose expression is another one (the
+//              quadric's linear root where a is rounded to 0). The measures then give no
+//              bound (PathCheck).
 // A value that overflows (or is NaN) has an infinite (or NaN) bound: no bound follows. The
 // bounds are evaluated in double, each rule's result taken up by 1 + gamma_d(8) for its own
 // (at most seven) roundings and by a few of double's subnormals for its underflow.
@@ -76,13 +90,13 @@ template <class T, Evaluation E = Evaluation::as_written>
 struct Running {
   using scalar = T;  // kernels::infinity<Running>() is T's
   T v{};             // the value, computed in T as the kernel computes it
-  double e = 0;  // a bound on |v - exact|, or the radius of the contracted set
+  double e = 0;      // a bound on |v - exact|, or the radius of the contracted set
 
   constexpr Running() = default;
   constexpr Running(T value) : v(value) {}  // an input or a constant: exact
   template <class A>
-  requires std::is_arithmetic_v<A> && (!std::is_same_v<A, T>)
-  constexpr explicit Running(A value) : v(static_cast<T>(value)) {}
+  requires std::is_arithmetic_v<A> &&(!std::is_same_v<A, T>)constexpr explicit Running(A value)
+      : v(static_cast<T>(value)) {}
   constexpr Running(T value, double bound) : v(value), e(bound) {}
 
   // A bound on |result' - exact| for the result of a build of this evaluation.
@@ -92,36 +106,40 @@ struct Running {
   static constexpr double min_normal = double(std::numeric_limits<T>::min());
   static constexpr double eta = double(std::numeric_limits<T>::denorm_min());
   // A bound computed in double, taken up for its own (at most seven) roundings, and for
-  // their underflow (a few of double's subnormals) where it is not 0.
-  static constexpr double up(double e) {
-    return e == 0 ? 0.0 : e * (1 + gd8) + 8 * std::numeric_limits<double>::denorm_min();
+  // their underflow (a few of double's subnormals) unless the result is exact (no rounding
+  // and exact operands).
+  static constexpr double up(double e, bool exact) {
+    return exact ? 0.0 : e * (1 + gd8) + 8 * std::numeric_limits<double>::denorm_min();
   }
   // The propagated part and the rounding of a result r, combined by the evaluation; `tiny`
   // says whether the exact result may be nonzero and below the normal range (a product or
   // quotient of nonzero values: then its rounding is up to eta / 2, not u |r|).
-  static constexpr double combine(double propagated, T r, bool tiny) {
+  static constexpr double combine(double propagated, T r, bool tiny, bool exact_operands) {
     const double ar = std::abs(double(r));
     const double round = u * ar + (tiny && ar < min_normal ? eta : 0.0);
+    const bool exact = exact_operands && round == 0;
     if constexpr (E == Evaluation::contracted) {
-      return up(propagated * (1 + u) + 2 * (1 + u) * round);
+      return up(propagated * (1 + u) + 2 * (1 + u) * round, exact);
     } else {
-      return up(propagated + round);
+      return up(propagated + round, exact);
     }
   }
+  static constexpr bool exact(const Running& x, const Running& y) { return x.e == 0 && y.e == 0; }
 
   friend constexpr Running operator-(const Running& x) { return {-x.v, x.e}; }
   friend constexpr Running operator+(const Running& x, const Running& y) {
     const T r = x.v + y.v;
-    return {r, combine(x.e + y.e, r, false)};
+    return {r, combine(x.e + y.e, r, false, exact(x, y))};
   }
   friend constexpr Running operator-(const Running& x, const Running& y) {
     const T r = x.v - y.v;
-    return {r, combine(x.e + y.e, r, false)};
+    return {r, combine(x.e + y.e, r, false, exact(x, y))};
   }
   friend constexpr Running operator*(const Running& x, const Running& y) {
     const T r = x.v * y.v;
     const double ax = std::abs(double(x.v)), ay = std::abs(double(y.v));
-    return {r, combine(ax * y.e + ay * x.e + x.e * y.e, r, x.v != T(0) && y.v != T(0))};
+    return {r,
+            combine(ax * y.e + ay * x.e + x.e * y.e, r, x.v != T(0) && y.v != T(0), exact(x, y))};
   }
   // (|x'| e_y + |y'| e_x) / (|y'| (|y'| - e_y)) written as (|x' / y'| e_y + e_x) / (|y'| - e_y),
   // whose terms do not overflow where |y'|^2 would.
@@ -130,7 +148,7 @@ struct Running {
     const double ax = std::abs(double(x.v)), ay = std::abs(double(y.v));
     const double slack = (ay - y.e) * (1 - gd8);
     if (!(y.e < ay) || !(slack > 0)) return {r, INFINITY};
-    return {r, combine(((ax / ay) * (1 + gd8) * y.e + x.e) / slack, r, x.v != T(0))};
+    return {r, combine(((ax / ay) * (1 + gd8) * y.e + x.e) / slack, r, x.v != T(0), exact(x, y))};
   }
   // A square root of a T >= 0 is never below the normal range unless it is 0.
   friend Running sqrt(const Running& x) {
@@ -139,7 +157,7 @@ struct Running {
     if (!(x.v >= T(0))) return {r, INFINITY};
     const double root = sqrt(double(x.v));
     const double spread = root > 0 ? std::min(x.e / root, sqrt(x.e)) : sqrt(x.e);
-    return {r, combine(spread, r, false)};
+    return {r, combine(spread, r, false, x.e == 0)};
   }
   friend constexpr Running abs(const Running& x) { return {x.v < T(0) ? -x.v : x.v, x.e}; }
   friend constexpr Running max(const Running& x, const Running& y) {
@@ -163,10 +181,11 @@ struct Running {
   friend constexpr Running& operator*=(Running& x, const Running& y) { return x = x * y; }
   // An exact test (a == 0: the quadric's linear case, a ray parallel to a cap) whose
   // answer the bounds leave open is counted in uncertain_tests (PathCheck below).
-  friend bool operator==(const Running& x, const Running& y) {
+  friend constexpr bool operator==(const Running& x, const Running& y) {
     const bool equal = x.v == y.v;
     const double apart = std::abs(double(x.v) - double(y.v)) * (1 - gd8);
-    if (equal ? x.e + y.e > 0 : apart <= x.e + y.e) ++uncertain_tests;
+    if (!std::is_constant_evaluated() && (equal ? x.e + y.e > 0 : apart <= x.e + y.e))
+      ++uncertain_tests;
     return equal;
   }
   friend constexpr auto operator<=>(const Running& x, const Running& y) { return x.v <=> y.v; }
@@ -226,10 +245,10 @@ struct RunningKernel {
 // a kernel with the plain form only.
 #define RAYROBUST_RUNNING_ONE(f, T, E) \
   &Unbounded<&f<error_bound::Running<T, error_bound::Evaluation::E>>>::call
-#define RAYROBUST_RUNNING(f)                                                                \
+#define RAYROBUST_RUNNING(f)                                                                 \
   RAYROBUST_RUNNING_ONE(f, float, as_written), RAYROBUST_RUNNING_ONE(f, double, as_written), \
       RAYROBUST_RUNNING_ONE(f, float, contracted), RAYROBUST_RUNNING_ONE(f, double, contracted)
-#define RAYROBUST_RUNNING_PLAIN(f)                                                  \
-  &f<error_bound::Running<float>>, &f<error_bound::Running<double>>,               \
-      &f<error_bound::Running<float, error_bound::Evaluation::contracted>>,         \
+#define RAYROBUST_RUNNING_PLAIN(f)                                          \
+  &f<error_bound::Running<float>>, &f<error_bound::Running<double>>,        \
+      &f<error_bound::Running<float, error_bound::Evaluation::contracted>>, \
       &f<error_bound::Running<double, error_bound::Evaluation::contracted>>
