@@ -60,9 +60,7 @@ bool same_bits(T a, T b) {
 
 mpq_class rational(double x) { return mpq_class(x); }
 // |a - b| <= e, exactly.
-bool within(const mpq_class& a, const mpq_class& b, double e) {
-  return abs(a - b) <= rational(e);
-}
+bool within(const mpq_class& a, const mpq_class& b, double e) { return abs(a - b) <= rational(e); }
 
 enum class Op { add, sub, mul, div, neg, max, min, sqrt };
 
@@ -92,15 +90,21 @@ void check_chain() {
     return mpq_class(z * (1 + u * k / 4));
   };
   for (int step = 0; step < 12; ++step) {
-    const auto op = *rc::gen::element(Op::add, Op::sub, Op::mul, Op::div, Op::neg, Op::max,
-                                      Op::min, Op::sqrt);
+    const auto op =
+        *rc::gen::element(Op::add, Op::sub, Op::mul, Op::div, Op::neg, Op::max, Op::min, Op::sqrt);
     const Value& x = values[*rc::gen::inRange<std::size_t>(0, values.size())];
     const Value& y = values[*rc::gen::inRange<std::size_t>(0, values.size())];
     Value r{R(T(0)), 0, 0};
     switch (op) {
-      case Op::add: r = {x.running + y.running, x.exact + y.exact, rounded(x.other + y.other)}; break;
-      case Op::sub: r = {x.running - y.running, x.exact - y.exact, rounded(x.other - y.other)}; break;
-      case Op::mul: r = {x.running * y.running, x.exact * y.exact, rounded(x.other * y.other)}; break;
+      case Op::add:
+        r = {x.running + y.running, x.exact + y.exact, rounded(x.other + y.other)};
+        break;
+      case Op::sub:
+        r = {x.running - y.running, x.exact - y.exact, rounded(x.other - y.other)};
+        break;
+      case Op::mul:
+        r = {x.running * y.running, x.exact * y.exact, rounded(x.other * y.other)};
+        break;
       case Op::div:
         if (y.exact == 0 || y.other == 0) continue;
         r = {x.running / y.running, x.exact / y.exact, rounded(x.other / y.other)};
@@ -128,8 +132,8 @@ void check_chain() {
     if (!std::isfinite(r.running.e) || !std::isfinite(double(r.running.v))) continue;
     const mpq_class v = rational(double(r.running.v));
     RC_LOG() << "op " << int(op) << ": " << double(x.running.v) << " (" << x.running.e << "), "
-             << double(y.running.v) << " (" << y.running.e << ") -> " << double(r.running.v)
-             << " (" << r.running.e << "), exact " << r.exact.get_d() << "\n";
+             << double(y.running.v) << " (" << y.running.e << ") -> " << double(r.running.v) << " ("
+             << r.running.e << "), exact " << r.exact.get_d() << "\n";
     RC_ASSERT(within(v, r.exact, r.running.e));
     if constexpr (E == Evaluation::contracted) RC_ASSERT(within(v, r.other, r.running.e));
     values.push_back(r);
@@ -155,10 +159,10 @@ TEST(RunningError, CancellationKeepsTheOperandsError) {
   using R = Running<float>;
   const R third = R(1.0f) / R(3.0f);  // rounded: e = u / 3 or so
   const R d = (R(1.0f) + third) - R(1.0f);
-  EXPECT_GT(d.e, third.e);                     // the sum's rounding is added
-  EXPECT_LE(d.e, 3 * unit_roundoff<float>);    // and no more than a few u of 1
-  EXPECT_EQ(R(0.5f).e, 0.0);                   // an input is exact
-  EXPECT_EQ((R(0.5f) * R(0.0f)).e, 0.0);       // a product with an exact zero too
+  EXPECT_GT(d.e, third.e);                                   // the sum's rounding is added
+  EXPECT_LE(d.e, 3 * unit_roundoff<float>);                  // and no more than a few u of 1
+  EXPECT_EQ(R(0.5f).e, 0.0);                                 // an input is exact
+  EXPECT_EQ((R(0.5f) * R(0.0f)).e, 0.0);                     // a product with an exact zero too
   EXPECT_EQ((R(2.0f) / R(R(1e-30f).v, 1e-29)).e, INFINITY);  // a divisor that may be 0
 }
 
