@@ -21,6 +21,7 @@
 
 #include "cli/output.hpp"
 #include "rayrobust/fma/fma_twins.hpp"
+#include "rayrobust/plugin/plugin.hpp"
 #include "rayrobust/report/mutation.hpp"
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/report/report_md.hpp"
@@ -89,11 +90,30 @@ class ProgressBar {
   bool enabled_;
 };
 
+// The claim catalogue, by which a plugin's kernel states its claims.
+int cmd_list_claims() {
+  for (const auto* c : kernels::claims::catalogue) {
+    std::cout << c->name << ": " << c->statement;
+    if (kernels::claims::needs_derived_bound(*c))
+      std::cout << "  [needs the kernel's own derived bound: built-in kernels only]";
+    std::cout << "\n";
+  }
+  return 0;
+}
+
 int cmd_list() {
+  for (const auto& p : plugin::loaded())
+    std::cout << "plugin " << p.name << (p.version.empty() ? "" : " " + p.version) << " (" << p.path
+              << "): " << p.kernels.size() << " kernels\n";
   for (const auto* family : verify::families()) {
     std::cout << "family " << family->name() << "\n  kernels (each in float and double):\n";
     for (const auto& v : family->variants())
-      if (!v.deliberately_wrong() && v.build.empty()) std::cout << "    " << v.name << "\n";
+      if (!v.deliberately_wrong() && v.build.empty())
+        std::cout << "    " << v.name
+                  << (v.has_float && v.has_double ? ""
+                      : v.has_float               ? "  [float only]"
+                                                  : "  [double only]")
+                  << "\n";
     if (fma::available()) {
       std::cout << "  FMA build of the same kernels (" << build_info::kernel_fma_fp_flags
                 << "; only with --fma or by name):\n";
@@ -617,7 +637,11 @@ int main(int argc, char** argv) {
   CLI::App app{
       "rayrobust: where, how often and how badly float ray intersection kernels are wrong"};
   app.require_subcommand(1);
-  app.add_subcommand("list", "kernel variants and case classes");
+  std::vector<std::string> plugins;
+  bool list_claims = false;
+  auto* list_cmd = app.add_subcommand("list", "kernel variants and case classes");
+  list_cmd->add_flag("--claims", list_claims,
+                     "the claim catalogue, which plugins name claims from");
   RunOptions run;
   ReportArgs report;
   RecommendArgs recommend;
@@ -628,6 +652,10 @@ int main(int argc, char** argv) {
   auto* replay_cmd = add_replay(app, replay);
   HistogramArgs histogram;
   auto* histogram_cmd = add_histogram(app, histogram);
+  for (auto* cmd : {list_cmd, run_cmd, replay_cmd})
+    cmd->add_option("--plugin", plugins,
+                    "a plugin (include/rayrobust/plugin.h) whose kernels join the built-in ones; "
+                    "repeatable");
 
   try {
     app.parse(argc, argv);
@@ -640,7 +668,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (app.got_subcommand("list")) return cmd_list();
+    for (const auto& path : plugins) plugin::load(path);
+  } catch (const plugin::PluginError& e) {
+    std::cerr << "rayrobust: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("list")) return list_claims ? cmd_list_claims() : cmd_list();
     if (run_cmd->parsed()) {
       if (!run.resume.empty())
         for (const char* flag :

@@ -265,6 +265,23 @@ inline constexpr Claim degenerate_directions{
     "degenerate_directions",
     "no false hit, false miss or wrong root on degenerate cases with |margin| >= 2^-10",
     false_hit | false_miss | wrong_root, "degenerate", -10};
+
+// Whether a claim is checked against the kernel's own derived error bound (which the
+// verifier knows only for its own kernels).
+constexpr bool needs_derived_bound(const Claim& c) {
+  return c.counter == t_accuracy.counter || c.counter == b_accuracy.counter;
+}
+
+// Every kernel claim, by which a claim is named from outside (a plugin's kernel,
+// plugin/plugin.hpp).
+inline constexpr const Claim* catalogue[] = {
+    &finite_output,         &generic_decisions,    &watertight,
+    &axis_decisions,        &inside_origin,        &nearest_root,
+    &plane_decisions,       &plane_point,          &parallel_decisions,
+    &scaled_decisions,      &t_accuracy,           &b_accuracy,
+    &t_accuracy_running,    &b_accuracy_running,   &t_positive,
+    &grid_decisions,        &grid_values,          &grid_boundaries,
+    &overflow_no_false_hit, &degenerate_directions};
 }  // namespace claims
 
 }  // namespace rayrobust::kernels

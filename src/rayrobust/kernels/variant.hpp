@@ -26,9 +26,19 @@ struct VariantInfo {
   // The build the kernels come from: "" for the normal one (the kernels' floating-point
   // model, cmake/FloatingPointModel.cmake), "fma" for the FMA build (`name` ends in "@fma").
   std::string_view build{};
+  // A variant whose name does not start with its family's (a plugin's, `<plugin>:<kernel>`,
+  // plugin/plugin.hpp) names it here.
+  std::string_view family_name{};
+  // Whether it has a kernel in each scalar (a plugin's kernel may have one only).
+  bool has_float = true, has_double = true;
 
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
-  constexpr std::string_view family() const { return name.substr(0, name.find('.')); }
+  constexpr std::string_view family() const {
+    return family_name.empty() ? name.substr(0, name.find('.')) : family_name;
+  }
+  constexpr bool has_scalar(std::string_view scalar) const {
+    return scalar == "float" ? has_float : has_double;
+  }
 };
 
 // The kernel types of a family whose kernels take a ray and one primitive: the plain
@@ -88,7 +98,8 @@ struct Variant {
   std::string_view imitates{};
   std::string_view defect{};
   std::string_view breaks{};
-  std::string_view build{};  // as in VariantInfo
+  std::string_view build{};        // as in VariantInfo
+  std::string_view family_name{};  // as in VariantInfo
 
   template <class T>
   constexpr KernelPtr<T> kernel() const {
@@ -102,7 +113,17 @@ struct Variant {
     return bounded_float != nullptr && bounded_double != nullptr;
   }
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
-  constexpr VariantInfo info() const { return {name, claims, imitates, defect, breaks, build}; }
+  constexpr VariantInfo info() const {
+    return {name,
+            claims,
+            imitates,
+            defect,
+            breaks,
+            build,
+            family_name,
+            kernel_float != nullptr,
+            kernel_double != nullptr};
+  }
 };
 
 // The variant type of a family whose kernels take a ray and one primitive, with the

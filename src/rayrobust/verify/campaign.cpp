@@ -110,18 +110,26 @@ std::vector<Group> campaign_groups(const CampaignConfig& cfg,
       if (std::find(cfg.kernels.begin(), cfg.kernels.end(), v.name) != cfg.kernels.end())
         selected.emplace_back(v.name);
     if (selected.empty()) continue;
-    for (const auto& scalar : cfg.scalars)
+    for (const auto& scalar : cfg.scalars) {
+      // A plugin's kernel may have one scalar only.
+      std::vector<std::string> in_scalar;
+      for (const auto& v : family->variants())
+        if (v.has_scalar(scalar) &&
+            std::find(selected.begin(), selected.end(), v.name) != selected.end())
+          in_scalar.emplace_back(v.name);
+      if (in_scalar.empty()) continue;
       for (const auto& cls : cfg.classes) {
         if (!family->has_class(cls)) continue;
         if (cls == "secondary") {
           if (kinds.empty() || family->policies(cls, scalar, kinds).empty() ||
               policy_end == cfg.first_case)
             continue;
-          group_list.push_back({family, scalar, cls, selected, policy_end - cfg.first_case});
+          group_list.push_back({family, scalar, cls, in_scalar, policy_end - cfg.first_case});
         } else {
-          group_list.push_back({family, scalar, cls, selected, cfg.cases_per_class});
+          group_list.push_back({family, scalar, cls, in_scalar, cfg.cases_per_class});
         }
       }
+    }
   }
   return group_list;
 }

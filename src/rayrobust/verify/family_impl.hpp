@@ -477,6 +477,7 @@ class FamilyImpl final : public Family {
     const auto truth = Spec::judge(c, true);
     Spec::describe(c, truth, out);
     for (const auto& v : entries_) {
+      if (!v.template kernel<T>()) continue;  // a plugin's kernel in the other scalar only
       const auto a = Spec::run(v, c);
       out << (v.deliberately_wrong() ? "  " : "") << v.name << ": " << Spec::answer_json(a).dump();
       if (truth.input_finite) {

@@ -1,0 +1,311 @@
+#include "rayrobust/plugin/plugin.hpp"
+
+#include <dlfcn.h>
+#include <rayrobust/plugin.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <deque>
+#include <limits>
+#include <map>
+#include <span>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "rayrobust/kernels/claim.hpp"
+#include "rayrobust/kernels/extra_variants.hpp"
+#include "rayrobust_family_specs.hpp"  // every family spec (cmake/Families.cmake)
+
+namespace rayrobust::plugin {
+namespace {
+
+// The C struct of each primitive in each scalar. The geom types have the same members in
+// the same order (checked below), so a primitive is copied into its C struct byte for byte.
+template <class P>
+struct CPrimitive;
+#define RAYROBUST_C_PRIMITIVE(geom_type, c_name) \
+  template <>                                    \
+  struct CPrimitive<geom::geom_type<float>> {    \
+    using type = rayrobust_##c_name##_f;         \
+  };                                             \
+  template <>                                    \
+  struct CPrimitive<geom::geom_type<double>> {   \
+    using type = rayrobust_##c_name##_d;         \
+  };
+RAYROBUST_C_PRIMITIVE(Triangle, triangle)
+RAYROBUST_C_PRIMITIVE(Sphere, sphere)
+RAYROBUST_C_PRIMITIVE(Plane, plane)
+RAYROBUST_C_PRIMITIVE(Quadric, quadric)
+RAYROBUST_C_PRIMITIVE(ConvexPolyhedron, convex)
+RAYROBUST_C_PRIMITIVE(Cylinder, cylinder)
+RAYROBUST_C_PRIMITIVE(Aabb, aabb)
+#undef RAYROBUST_C_PRIMITIVE
+
+template <class T>
+constexpr bool same_layout() {
+  using P = geom::ConvexPolyhedron<T>;
+  using C = typename CPrimitive<P>::type;
+  return offsetof(P, offset) == offsetof(C, offset) && offsetof(P, count) == offsetof(C, count) &&
+         P::max_faces == RAYROBUST_MAX_FACES;
+}
+static_assert(same_layout<float>() && same_layout<double>());
+
+template <class T>
+using CRay = std::conditional_t<std::is_same_v<T, float>, rayrobust_ray_f, rayrobust_ray_d>;
+template <class T>
+using CHit = std::conditional_t<std::is_same_v<T, float>, rayrobust_hit_f, rayrobust_hit_d>;
+
+// A family's kernel pointer type, Hit (*)(const Ray<T>&, const Primitive&), taken apart.
+template <class KernelPtr>
+struct Signature;
+template <class Hit, class T, class Primitive>
+struct Signature<Hit (*)(const geom::Ray<T>&, const Primitive&)> {
+  using HitT = Hit;
+  using PrimitiveT = Primitive;
+};
+
+// The family's hit from the C hit: t, and what the family's hit has of barycentrics, the
+// cylinder's part or the polyhedron's face.
+template <class Hit, class C>
+Hit to_hit(const C& h) {
+  if (h.hit == 0) return {};
+  Hit out{};
+  out.hit = true;
+  out.t = h.t;
+  if constexpr (requires { out.b0; }) {
+    out.b0 = h.b[0];
+    out.b1 = h.b[1];
+    out.b2 = h.b[2];
+  }
+  if constexpr (requires { out.part; }) out.part = h.part;
+  if constexpr (requires { out.face; }) out.face = h.part;
+  return out;
+}
+
+// The kernels of a family's variant type in one scalar are ordinary function pointers of
+// the family's kernel type; each is a trampoline to a slot that holds a plugin kernel's
+// function and user pointer.
+struct Slot {
+  rayrobust_intersect_fn intersect = nullptr;
+  void* user = nullptr;
+  const std::string* name = nullptr;
+};
+constexpr std::size_t slots_per_family = 64;
+
+template <class VariantT, class T>
+std::array<Slot, slots_per_family>& slots() {
+  static std::array<Slot, slots_per_family> s;
+  return s;
+}
+
+template <class VariantT, class T, std::size_t I>
+typename Signature<typename VariantT::template Kernel<T>>::HitT trampoline(
+    const geom::Ray<T>& ray,
+    const typename Signature<typename VariantT::template Kernel<T>>::PrimitiveT& primitive) {
+  using Sig = Signature<typename VariantT::template Kernel<T>>;
+  using CPrim = typename CPrimitive<typename Sig::PrimitiveT>::type;
+  static_assert(sizeof(CPrim) == sizeof(typename Sig::PrimitiveT));
+  const Slot& slot = slots<VariantT, T>()[I];
+  const CRay<T> r{{ray.origin.x, ray.origin.y, ray.origin.z},
+                  {ray.direction.x, ray.direction.y, ray.direction.z},
+                  T(0),
+                  std::numeric_limits<T>::infinity()};
+  CPrim p;
+  std::memcpy(&p, &primitive, sizeof p);
+  CHit<T> h{};
+  const int status = slot.intersect(slot.user, &r, &p, &h);
+  if (status != 0)
+    throw std::runtime_error("plugin kernel " + *slot.name + " returned the error status " +
+                             std::to_string(status));
+  return to_hit<typename Sig::HitT>(h);
+}
+
+template <class VariantT, class T>
+auto trampolines() {
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array<typename VariantT::template Kernel<T>, slots_per_family>{
+        &trampoline<VariantT, T, I>...};
+  }
+  (std::make_index_sequence<slots_per_family>{});
+}
+
+// Storage that lives as long as the program: names, claim lists, loaded plugins.
+std::deque<std::string>& names() {
+  static std::deque<std::string> d;
+  return d;
+}
+std::deque<std::vector<kernels::Claim>>& claim_lists() {
+  static std::deque<std::vector<kernels::Claim>> d;
+  return d;
+}
+std::vector<Loaded>& plugins() {
+  static std::vector<Loaded> v;
+  return v;
+}
+
+namespace families_ns {
+using namespace verify;
+using Specs = std::tuple<RAYROBUST_FAMILY_SPECS>;
+}  // namespace families_ns
+using families_ns::Specs;
+
+std::string family_names() {
+  std::string out;
+  [&]<class... S>(std::tuple<S...>*) {
+    ((out += (out.empty() ? "" : ", ") + std::string(S::name)), ...);
+  }(static_cast<Specs*>(nullptr));
+  return out;
+}
+bool known_family(std::string_view family) {
+  return [&]<class... S>(std::tuple<S...>*) {
+    return ((S::name == family) || ...);
+  }(static_cast<Specs*>(nullptr));
+}
+
+bool valid_name(std::string_view s) {
+  return !s.empty() && s.size() <= 128 && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '.' || c == '-';
+  });
+}
+
+// One kernel of a plugin, in up to two scalars (two entries of the same name).
+struct Pending {
+  std::string family;
+  const rayrobust_kernel* of[2] = {nullptr, nullptr};  // float, double
+  std::vector<kernels::Claim> claims;
+};
+
+// Registers `p` as a variant of the family named p.family.
+template <class Spec>
+void add_to(const std::string& full_name, const Pending& p) {
+  using VariantT = std::remove_cvref_t<decltype(Spec::variants[0])>;
+  VariantT v{};
+  v.name = names().emplace_back(full_name);
+  v.family_name = Spec::name;
+  v.claims = claim_lists().emplace_back(p.claims);
+  const auto take =
+      [&]<class T>(const rayrobust_kernel* k) -> typename VariantT::template Kernel<T> {
+    if (!k) return nullptr;
+    auto& s = slots<VariantT, T>();
+    const auto free = std::find_if(s.begin(), s.end(), [](const Slot& x) { return !x.intersect; });
+    if (free == s.end())
+      throw PluginError("more than " + std::to_string(slots_per_family) +
+                        " plugin kernels of family " + std::string(Spec::name) + " in one scalar");
+    *free = {k->intersect, k->user, &names().back()};
+    return trampolines<VariantT, T>()[std::size_t(free - s.begin())];
+  };
+  v.kernel_float = take.template operator()<float>(p.of[0]);
+  v.kernel_double = take.template operator()<double>(p.of[1]);
+  kernels::AddVariants<VariantT>(std::span<const VariantT>(&v, 1));
+}
+
+void add(const std::string& full_name, const Pending& p) {
+  [&]<class... S>(std::tuple<S...>*) {
+    ((S::name == p.family ? add_to<S>(full_name, p) : void()), ...);
+  }(static_cast<Specs*>(nullptr));
+}
+
+}  // namespace
+
+const std::vector<Loaded>& loaded() { return plugins(); }
+
+const Loaded& load(const std::string& path) {
+  const std::string where = "plugin " + path + ": ";
+  const auto fail = [&](const std::string& why) { throw PluginError(where + why); };
+  // dlopen takes a name without a slash as a library to search for; a path is meant.
+  const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* e = dlerror();
+    fail(std::string("cannot load it: ") + (e ? e : "unknown error"));
+  }
+  const auto entry =
+      reinterpret_cast<rayrobust_plugin_entry_fn>(dlsym(handle, "rayrobust_plugin_entry"));
+  if (!entry) fail("it exports no rayrobust_plugin_entry: not a rayrobust plugin");
+  const rayrobust_plugin* pl = entry();
+  if (!pl) fail("rayrobust_plugin_entry returned NULL");
+  if (pl->abi_version != RAYROBUST_PLUGIN_ABI_VERSION)
+    fail("it was built for plugin ABI version " + std::to_string(pl->abi_version) +
+         "; this rayrobust reads version " + std::to_string(RAYROBUST_PLUGIN_ABI_VERSION));
+  static constexpr const char* struct_names[8] = {
+      "rayrobust_plugin", "rayrobust_kernel", "rayrobust_ray_f",    "rayrobust_ray_d",
+      "rayrobust_hit_f",  "rayrobust_hit_d",  "rayrobust_convex_f", "rayrobust_convex_d"};
+  const std::uint32_t sizes[8] = RAYROBUST_PLUGIN_SIZES;
+  for (std::size_t i = 0; i < 8; ++i)
+    if (pl->sizes[i] != sizes[i])
+      fail(std::string("its ") + struct_names[i] + " is " + std::to_string(pl->sizes[i]) +
+           " bytes, this rayrobust's " + std::to_string(sizes[i]) +
+           " (built against another plugin.h, or another ABI?)");
+  if (!pl->name || !valid_name(pl->name))
+    fail("its name must be 1 to 128 letters, digits, '_', '.' or '-'");
+  const std::string plugin_name = pl->name;
+  for (const auto& other : plugins())
+    if (other.name == plugin_name) fail("a plugin named " + plugin_name + " is loaded already");
+  if (pl->kernel_count == 0 || !pl->kernels) fail("it offers no kernel");
+  if (pl->kernel_count > 4096) fail("it offers " + std::to_string(pl->kernel_count) + " kernels");
+
+  std::map<std::string, Pending> pending;
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < pl->kernel_count; ++i) {
+    const rayrobust_kernel& k = pl->kernels[i];
+    const std::string id = "kernel " + std::to_string(i);
+    if (!k.name || !valid_name(k.name))
+      fail(id + ": its name must be 1 to 128 letters, digits, '_', '.' or '-'");
+    const std::string name = k.name, at = "kernel " + name + ": ";
+    if (!k.family || !known_family(k.family))
+      fail(at + "unknown family \"" + (k.family ? k.family : "(null)") +
+           "\" (there are: " + family_names() + ")");
+    if (k.scalar != RAYROBUST_FLOAT && k.scalar != RAYROBUST_DOUBLE)
+      fail(at + "unknown scalar " + std::to_string(int(k.scalar)) +
+           " (RAYROBUST_FLOAT or RAYROBUST_DOUBLE)");
+    if (!k.intersect) fail(at + "no intersect function");
+    auto [it, fresh] = pending.try_emplace(name);
+    Pending& p = it->second;
+    if (fresh) {
+      order.push_back(name);
+      p.family = k.family;
+    } else if (p.family != k.family) {
+      fail(at + "given for two families, " + p.family + " and " + k.family);
+    }
+    const int s = k.scalar == RAYROBUST_FLOAT ? 0 : 1;
+    if (p.of[s]) fail(at + "given twice for " + (s == 0 ? "float" : "double"));
+    p.of[s] = &k;
+    std::vector<kernels::Claim> claims;
+    for (std::size_t c = 0; k.claims && k.claims[c]; ++c) {
+      const std::string_view claim = k.claims[c];
+      const auto* const* found =
+          std::find_if(std::begin(kernels::claims::catalogue), std::end(kernels::claims::catalogue),
+                       [&](const kernels::Claim* x) { return x->name == claim; });
+      if (found == std::end(kernels::claims::catalogue))
+        fail(at + "unknown claim \"" + std::string(claim) +
+             "\" (`rayrobust list --claims` names them)");
+      if (kernels::claims::needs_derived_bound(**found))
+        fail(at + "claim " + std::string(claim) +
+             " is checked against the kernel's own derived error bound, which plugin ABI 1 "
+             "cannot carry");
+      if (std::find_if(claims.begin(), claims.end(),
+                       [&](const kernels::Claim& x) { return x.name == claim; }) != claims.end())
+        fail(at + "claim " + std::string(claim) + " stated twice");
+      claims.push_back(**found);
+    }
+    if (!fresh && claims.size() != p.claims.size())
+      fail(at + "its float and double entries state different claims");
+    p.claims = claims;
+  }
+  Loaded l{path, plugin_name, pl->version ? pl->version : "", {}};
+  for (const auto& name : order) {
+    const std::string full = plugin_name + ":" + name;
+    add(full, pending.at(name));
+    l.kernels.push_back(full);
+  }
+  plugins().push_back(std::move(l));
+  return plugins().back();
+}
+
+}  // namespace rayrobust::plugin

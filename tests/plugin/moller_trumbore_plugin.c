@@ -1,0 +1,105 @@
+/* A plugin in plain C (include/rayrobust/plugin.h): Moller-Trumbore's ray-triangle test
+ * (T. Moller, B. Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", JGT 2(1),
+ * 1997), in float and double, the way a user would hand it to rayrobust, and a ray-sphere
+ * test in double only. Built by tests/plugin/CMakeLists.txt; the plugin test runs it. With
+ * -DRAYROBUST_TEST_DEFECT=... it is one of the broken plugins that test must refuse. */
+#include <math.h>
+#include <rayrobust/plugin.h>
+#include <stddef.h>
+
+#define MT_BODY(S, ray_t, tri_t, hit_t)                                                 \
+  const ray_t* r = (const ray_t*)ray_;                                                  \
+  const tri_t* tri = (const tri_t*)tri_;                                                \
+  hit_t* h = (hit_t*)hit_;                                                              \
+  S e1[3], e2[3], p[3], s[3], q[3];                                                     \
+  (void)user;                                                                           \
+  h->hit = 0;                                                                           \
+  for (int i = 0; i < 3; ++i) {                                                         \
+    e1[i] = tri->v1[i] - tri->v0[i];                                                    \
+    e2[i] = tri->v2[i] - tri->v0[i];                                                    \
+    s[i] = r->origin[i] - tri->v0[i];                                                   \
+  }                                                                                     \
+  p[0] = r->direction[1] * e2[2] - r->direction[2] * e2[1];                             \
+  p[1] = r->direction[2] * e2[0] - r->direction[0] * e2[2];                             \
+  p[2] = r->direction[0] * e2[1] - r->direction[1] * e2[0];                             \
+  const S det = e1[0] * p[0] + e1[1] * p[1] + e1[2] * p[2];                             \
+  if (det == 0) return 0;                                                               \
+  const S inv = 1 / det;                                                                \
+  const S b1 = (s[0] * p[0] + s[1] * p[1] + s[2] * p[2]) * inv;                         \
+  if (!(b1 >= 0 && b1 <= 1)) return 0;                                                  \
+  q[0] = s[1] * e1[2] - s[2] * e1[1];                                                   \
+  q[1] = s[2] * e1[0] - s[0] * e1[2];                                                   \
+  q[2] = s[0] * e1[1] - s[1] * e1[0];                                                   \
+  const S b2 = (r->direction[0] * q[0] + r->direction[1] * q[1] + r->direction[2] * q[2]) * inv; \
+  if (!(b2 >= 0 && b1 + b2 <= 1)) return 0;                                             \
+  const S t = (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]) * inv;                       \
+  if (!(t > r->t_min && t < r->t_max) || !isfinite(t)) return 0;                        \
+  h->hit = 1;                                                                           \
+  h->t = t;                                                                             \
+  h->b[0] = 1 - b1 - b2;                                                                \
+  h->b[1] = b1;                                                                         \
+  h->b[2] = b2;                                                                         \
+  return 0;
+
+static int mt_float(void* user, const void* ray_, const void* tri_, void* hit_) {
+  MT_BODY(float, rayrobust_ray_f, rayrobust_triangle_f, rayrobust_hit_f)
+}
+static int mt_double(void* user, const void* ray_, const void* tri_, void* hit_) {
+  MT_BODY(double, rayrobust_ray_d, rayrobust_triangle_d, rayrobust_hit_d)
+}
+
+/* The textbook quadratic, nearest root ahead. */
+static int sphere_double(void* user, const void* ray_, const void* sphere_, void* hit_) {
+  const rayrobust_ray_d* r = (const rayrobust_ray_d*)ray_;
+  const rayrobust_sphere_d* sp = (const rayrobust_sphere_d*)sphere_;
+  rayrobust_hit_d* h = (rayrobust_hit_d*)hit_;
+  double f[3], a = 0, b = 0, c = -sp->radius * sp->radius;
+  (void)user;
+  h->hit = 0;
+  for (int i = 0; i < 3; ++i) {
+    f[i] = r->origin[i] - sp->centre[i];
+    a += r->direction[i] * r->direction[i];
+    b += 2 * r->direction[i] * f[i];
+    c += f[i] * f[i];
+  }
+  const double disc = b * b - 4 * a * c;
+  if (!(disc >= 0)) return 0;
+  const double s = sqrt(disc), t0 = (-b - s) / (2 * a), t1 = (-b + s) / (2 * a);
+  const double t = t0 > r->t_min ? t0 : t1;
+  if (!(t > r->t_min && t < r->t_max) || !isfinite(t)) return 0;
+  h->hit = 1;
+  h->t = t;
+  return 0;
+}
+
+static const char* const triangle_claims[] = {"finite_output", "generic_decisions",
+                                              "t_positive", NULL};
+static const char* const sphere_claims[] = {"finite_output", "generic_decisions", NULL};
+
+#ifndef RAYROBUST_TEST_FAMILY
+#define RAYROBUST_TEST_FAMILY "triangle"
+#endif
+#ifndef RAYROBUST_TEST_CLAIM
+#define RAYROBUST_TEST_CLAIM "t_positive"
+#endif
+static const char* const float_claims[] = {"finite_output", "generic_decisions",
+                                           RAYROBUST_TEST_CLAIM, NULL};
+
+static const rayrobust_kernel kernels[] = {
+    {"moller_trumbore", RAYROBUST_TEST_FAMILY, RAYROBUST_FLOAT, float_claims, mt_float, NULL},
+    {"moller_trumbore", "triangle", RAYROBUST_DOUBLE, triangle_claims, mt_double, NULL},
+    {"textbook", "sphere", RAYROBUST_DOUBLE, sphere_claims, sphere_double, NULL},
+};
+
+#ifndef RAYROBUST_TEST_VERSION
+#define RAYROBUST_TEST_VERSION RAYROBUST_PLUGIN_ABI_VERSION
+#endif
+static const rayrobust_plugin plugin = {RAYROBUST_TEST_VERSION, RAYROBUST_PLUGIN_SIZES,
+                                        "cmt", "1.0", sizeof kernels / sizeof kernels[0],
+                                        kernels};
+
+#ifndef RAYROBUST_TEST_NO_ENTRY
+RAYROBUST_PLUGIN_EXPORT const rayrobust_plugin* RAYROBUST_PLUGIN_ENTRY(void) { return &plugin; }
+#else
+RAYROBUST_PLUGIN_EXPORT const rayrobust_plugin* some_other_entry(void) { return &plugin; }
+#endif

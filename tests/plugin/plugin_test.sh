@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Plugins end to end (include/rayrobust/plugin.h, issue 12): a C plugin's kernels listed,
+# run and replayed beside the built-in ones, deterministic across threads, a kernel in one
+# scalar only; and every broken plugin refused with one line and exit status 2.
+# Usage: plugin_test.sh RAYROBUST PLUGIN_DIR WORKDIR
+set -u
+. "$(dirname "$0")/../support/checks.sh"  # need_args, pass, fail, $failures, $checks
+need_args 3 "RAYROBUST PLUGIN_DIR WORKDIR" "$@"
+RR=$1
+DIR=$2
+WORK=$3
+rm -rf "$WORK" && mkdir -p "$WORK"
+PY=/usr/bin/python3 # Debian's interpreter (the one first on PATH may be another)
+GOOD="$DIR/cmt_plugin.so"
+
+# refused NAME PATTERN ARGS...: rayrobust ARGS exits 2 with one line on stderr matching
+# PATTERN and nothing on stdout.
+refused() {
+  local name=$1 pattern=$2
+  shift 2
+  "$RR" "$@" >"$WORK/$name.out" 2>"$WORK/$name.err"
+  local rc=$?
+  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$WORK/$name.err")" -eq 1 ] &&
+    grep -Eq -e "$pattern" "$WORK/$name.err" && [ ! -s "$WORK/$name.out" ]; then
+    pass "$name: refused ($(head -c 160 "$WORK/$name.err"))"
+  else
+    fail "$name: refused with /$pattern/" "exit status: $rc" "stderr: $(head -c 400 "$WORK/$name.err")"
+  fi
+}
+
+# --- listed ---------------------------------------------------------------------------
+if "$RR" list --plugin "$GOOD" >"$WORK/list.out" 2>"$WORK/list.err" &&
+  grep -q '^plugin cmt 1.0 (.*cmt_plugin.so): 2 kernels$' "$WORK/list.out" &&
+  grep -q '^    cmt:moller_trumbore$' "$WORK/list.out" &&
+  grep -q '^    cmt:textbook  \[double only\]$' "$WORK/list.out"; then
+  pass "list --plugin shows the plugin and its kernels"
+else
+  fail "list --plugin" "$(head -c 400 "$WORK/list.err")" "$(grep -n cmt "$WORK/list.out")"
+fi
+if "$RR" list --claims | grep -q '^generic_decisions: '; then
+  pass "list --claims names the catalogue"
+else
+  fail "list --claims"
+fi
+
+# --- run: judged like a built-in kernel, the same results whatever the thread count ------
+RUN=(run --plugin "$GOOD" --kernels 'cmt:*,triangle.moller_trumbore' --classes generic,near_edge
+  --cases 3000 --no-maps --policies none -q)
+if "$RR" "${RUN[@]}" --threads 1 -o "$WORK/t1" 2>"$WORK/t1.err" &&
+  "$RR" "${RUN[@]}" --threads 2 -o "$WORK/t2" 2>"$WORK/t2.err"; then
+  pass "run --plugin exits 0"
+else
+  fail "run --plugin" "$(head -c 400 "$WORK/t1.err")" "$(head -c 400 "$WORK/t2.err")"
+fi
+if "$PY" - "$WORK/t1/results.json" "$WORK/t2/results.json" <<'PYEOF'; then
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for r in (a, b):
+    r.pop("timings", None); r.pop("environment", None)
+assert a == b, "results differ between --threads 1 and 2"
+tallies = {(t["kernel"], t["scalar"], t["class"]) for t in a["tallies"]}
+for s in ("float", "double"):
+    assert ("cmt:moller_trumbore", s, "near_edge") in tallies, s
+assert ("cmt:textbook", "double", "generic") in tallies  # the sphere family's class
+assert ("cmt:textbook", "float", "generic") not in tallies  # it has no float kernel
+claims = {(c["kernel"], c["scalar"], c["claim"]): c for c in a["claims"]}
+g = claims[("cmt:moller_trumbore", "float", "generic_decisions")]
+assert g["tried"] > 0 and g["broken"] == 0, g
+# Every case of every class and scalar was judged.
+out = {(t["kernel"], t["scalar"], t["class"]): t["outcomes"] for t in a["tallies"]}
+for (k, s, c), o in out.items():
+    if k == "cmt:moller_trumbore":
+        assert sum(o.values()) == 3000, (k, s, c)
+PYEOF
+  pass "plugin kernels are tallied and their claims checked, identically at 1 and 2 threads"
+else
+  fail "plugin results"
+fi
+if "$RR" run --plugin "$GOOD" --kernels 'cmt:textbook' --classes generic --cases 500 --no-maps \
+  --policies none -q -o "$WORK/sphere" 2>"$WORK/sphere.err" &&
+  "$PY" -c "
+import json,sys
+r=json.load(open('$WORK/sphere/results.json'))
+s={t['scalar'] for t in r['tallies'] if t['kernel']=='cmt:textbook'}
+sys.exit(0 if s=={'double'} else 1)"; then
+  pass "a kernel in double only runs in double only"
+else
+  fail "double-only kernel" "$(head -c 400 "$WORK/sphere.err")"
+fi
+if "$RR" replay --plugin "$GOOD" --family triangle --class generic --index 7 --scalar float \
+  >"$WORK/replay.out" 2>&1 && grep -q '^cmt:moller_trumbore: ' "$WORK/replay.out"; then
+  pass "replay --plugin runs the plugin's kernel on the case"
+else
+  fail "replay --plugin" "$(head -c 400 "$WORK/replay.out")"
+fi
+
+# --- refused ----------------------------------------------------------------------------
+refused missing_file "plugin $WORK/none.so: cannot load it: " list --plugin "$WORK/none.so"
+refused not_a_library "cannot load it: " list --plugin "$WORK/list.out"
+refused no_entry "exports no rayrobust_plugin_entry" list --plugin "$DIR/no_entry_plugin.so"
+refused wrong_version "built for plugin ABI version 99; this rayrobust reads version 1" \
+  list --plugin "$DIR/bad_version_plugin.so"
+refused unknown_family 'kernel moller_trumbore: unknown family "torus" \(there are: triangle, ' \
+  run --plugin "$DIR/bad_family_plugin.so" -o "$WORK/never"
+refused unknown_claim 'kernel moller_trumbore: unknown claim "never_wrong"' \
+  list --plugin "$DIR/bad_claim_plugin.so"
+refused bound_claim 'claim t_accuracy is checked against the kernel.s own derived error bound' \
+  list --plugin "$DIR/bound_claim_plugin.so"
+refused loaded_twice 'a plugin named cmt is loaded already' list --plugin "$GOOD" --plugin "$GOOD"
+[ ! -e "$WORK/never" ] && pass "a refused plugin writes no output directory" ||
+  fail "a refused plugin left $WORK/never"
+
+echo "# $checks checks, $failures failed"
+[ "$failures" -eq 0 ]
