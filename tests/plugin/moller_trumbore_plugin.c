@@ -41,7 +41,25 @@
   h->b[2] = b2;                                                                         \
   return 0;
 
+/* With -DRAYROBUST_TEST_CRASH (or _HANG), the float kernel crashes (or hangs) on about one
+ * case in a thousand, chosen by the bits of the ray's origin: the same cases every run. */
+#if defined(RAYROBUST_TEST_CRASH) || defined(RAYROBUST_TEST_HANG)
+#include <string.h>
+static int unlucky(const rayrobust_ray_f* r) {
+  unsigned int bits[3];
+  memcpy(bits, r->origin, sizeof bits);
+  return (bits[0] * 2654435761u ^ bits[1] * 40503u ^ bits[2]) % 1000u == 7u;
+}
+#endif
+
 static int mt_float(void* user, const void* ray_, const void* tri_, void* hit_) {
+#if defined(RAYROBUST_TEST_CRASH)
+  if (unlucky((const rayrobust_ray_f*)ray_)) *(volatile int*)0 = 1;
+#elif defined(RAYROBUST_TEST_HANG)
+  if (unlucky((const rayrobust_ray_f*)ray_))
+    for (volatile int spin = 0;; spin = spin + 1) {
+    }
+#endif
   MT_BODY(float, rayrobust_ray_f, rayrobust_triangle_f, rayrobust_hit_f)
 }
 static int mt_double(void* user, const void* ray_, const void* tri_, void* hit_) {
@@ -94,9 +112,12 @@ static const rayrobust_kernel kernels[] = {
 #ifndef RAYROBUST_TEST_VERSION
 #define RAYROBUST_TEST_VERSION RAYROBUST_PLUGIN_ABI_VERSION
 #endif
+#ifndef RAYROBUST_TEST_NAME
+#define RAYROBUST_TEST_NAME "cmt"
+#endif
 static const rayrobust_plugin plugin = {RAYROBUST_TEST_VERSION, RAYROBUST_PLUGIN_SIZES,
-                                        "cmt", "1.0", sizeof kernels / sizeof kernels[0],
-                                        kernels};
+                                        RAYROBUST_TEST_NAME, "1.0",
+                                        sizeof kernels / sizeof kernels[0], kernels};
 
 #ifndef RAYROBUST_TEST_NO_ENTRY
 RAYROBUST_PLUGIN_EXPORT const rayrobust_plugin* RAYROBUST_PLUGIN_ENTRY(void) { return &plugin; }

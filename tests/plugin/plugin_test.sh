@@ -94,6 +94,65 @@ else
   fail "replay --plugin" "$(head -c 400 "$WORK/replay.out")"
 fi
 
+# --- a kernel that crashes or hangs: the run goes on, the case is named ----------------
+CRASH="$DIR/crash_plugin.so"
+BOTH=(--kernels 'crash:*,triangle.moller_trumbore' --classes generic,near_edge --cases 3000
+  --no-maps --policies none -q)
+if "$RR" run --plugin "$CRASH" "${BOTH[@]}" -o "$WORK/crash" 2>"$WORK/crash.err" &&
+  "$RR" run --kernels triangle.moller_trumbore --classes generic,near_edge --cases 3000 --no-maps \
+    --policies none -q -o "$WORK/alone" 2>>"$WORK/crash.err" &&
+  "$PY" - "$WORK/crash/results.json" "$WORK/alone/results.json" >"$WORK/crash.replay" <<'PYEOF'; then
+import json, sys
+crash, alone = (json.load(open(p)) for p in sys.argv[1:3])
+t = [t for t in crash["tallies"] if t["kernel"] == "crash:moller_trumbore" and t["scalar"] == "float"]
+crashes = [c for x in t for c in x.get("crashes", [])]
+assert crashes, "no crash recorded"
+assert all("signal 11" in c["failure"] and c["replay"].startswith("rayrobust replay --plugin ")
+           for c in crashes), crashes
+# every case is counted once: the crashed ones in crashes, the others in the tally
+assert all(x["cases"] + len(x.get("crashes", [])) == 3000 for x in t), [x["cases"] for x in t]
+# every claim of the kernel in float is broken, a crash its counterexample
+claims = [c for c in crash["claims"] if c["kernel"] == "crash:moller_trumbore" and c["scalar"] == "float"]
+assert claims and all(c["broken"] >= len(crashes) and c["counterexample"]["outcome"] == "crashed"
+                      for c in claims), claims
+# the other kernels' results are those of a run without the plugin
+mine = lambda r: [x for x in r["tallies"] if x["kernel"] == "triangle.moller_trumbore"]
+assert mine(crash) == mine(alone), "the built-in kernel's tallies changed"
+print(crashes[0]["replay"])
+PYEOF
+  pass "a crashing plugin kernel: the run finishes, names the cases, keeps the other kernels' results"
+else
+  fail "crashing plugin" "$(head -c 400 "$WORK/crash.err")"
+fi
+SCHEMA="$(dirname "$0")/../../reports/results.schema.json"
+if "$PY" "$(dirname "$0")/../report/schema_test.py" "$SCHEMA" "$WORK/crash/results.json" \
+  >"$WORK/schema.out" 2>&1 && "$RR" report --no-plots "$WORK/crash" >"$WORK/report.out" 2>&1; then
+  pass "the results with crashes match the schema, and the report reads them"
+else
+  fail "results with crashes" "$(tail -c 400 "$WORK/schema.out")" "$(tail -c 400 "$WORK/report.out")"
+fi
+# The replay command reproduces the crash (the rayrobust binary of this test for "rayrobust").
+REPLAY=$(head -1 "$WORK/crash.replay")
+read -r -a replay_args <<<"${REPLAY#rayrobust }"
+("$RR" "${replay_args[@]}" >"$WORK/replay_crash.out" 2>&1)
+rc=$?
+[ "$rc" -eq 139 ] && pass "its replay command reproduces the crash (status $rc)" ||
+  fail "replay of the crashed case" "status $rc" "$(head -c 300 "$WORK/replay_crash.out")"
+if "$RR" run --plugin "$DIR/hang_plugin.so" --kernels 'hang:*' --classes generic --cases 300 \
+  --no-maps --policies none -q -o "$WORK/hang" 2>"$WORK/hang.err"; then
+  if "$PY" -c "
+import json,sys
+r=json.load(open('$WORK/hang/results.json'))
+c=[c for t in r['tallies'] if t['scalar']=='float' for c in t.get('crashes',[])]
+sys.exit(0 if c and all('(a hang)' in x['failure'] for x in c) else 1)"; then
+    pass "a hanging plugin kernel: the run finishes and names the case"
+  else
+    fail "hanging plugin: no hang recorded"
+  fi
+else
+  fail "hanging plugin" "$(head -c 400 "$WORK/hang.err")"
+fi
+
 # --- refused ----------------------------------------------------------------------------
 refused missing_file "plugin $WORK/none.so: cannot load it: " list --plugin "$WORK/none.so"
 refused not_a_library "cannot load it: " list --plugin "$WORK/list.out"

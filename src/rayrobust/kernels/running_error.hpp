@@ -25,7 +25,8 @@
 //   x' + y':   e_x + e_y + u |r'|;
 //   x' y':     |x'| e_y + |y'| e_x + e_x e_y + u |r'| (+ eta), since x'y' - xy =
 //              x'(y' - y) + y'(x' - x) - (x' - x)(y' - y);
-//   x' / y':   (|x' / y'| e_y + e_x) / (|y'| - e_y) + u |r'| (+ eta), when e_y < |y'|: that is
+//   x' / y':   (|x' / y'| rho + e_x / |y'|) / (1 - rho) + u |r'| (+ eta), rho = e_y / |y'| < 1:
+//              that is
 //              (|x'| e_y + |y'| e_x) / (|y'| |y|) with |y| >= |y'| - e_y, from x'/y' - x/y =
 //              (x'(y - y') + y'(x' - x)) / (y y'); none (infinite) otherwise;
 //   sqrt(x'):  min(e_x / sqrt(x'), sqrt(e_x)) + u |r'| (|sqrt a - sqrt b| = |a - b| /
@@ -141,14 +142,16 @@ struct Running {
     return {r,
             combine(ax * y.e + ay * x.e + x.e * y.e, r, x.v != T(0) && y.v != T(0), exact(x, y))};
   }
-  // (|x'| e_y + |y'| e_x) / (|y'| (|y'| - e_y)) written as (|x' / y'| e_y + e_x) / (|y'| - e_y),
-  // whose terms do not overflow where |y'|^2 would.
+  // (|x'| e_y + |y'| e_x) / (|y'| (|y'| - e_y)) written as (|x' / y'| rho + e_x / |y'|) /
+  // (1 - rho), rho = e_y / |y'|: the ratios first, so that no term overflows where |y'|^2
+  // would, nor underflows before it is divided by a tiny |y'|.
   friend constexpr Running operator/(const Running& x, const Running& y) {
     const T r = x.v / y.v;
     const double ax = std::abs(double(x.v)), ay = std::abs(double(y.v));
-    const double slack = (ay - y.e) * (1 - gd8);
-    if (!(y.e < ay) || !(slack > 0)) return {r, INFINITY};
-    return {r, combine(((ax / ay) * (1 + gd8) * y.e + x.e) / slack, r, x.v != T(0), exact(x, y))};
+    const double rho = y.e / ay;
+    if (!(rho < 1)) return {r, INFINITY};
+    const double propagated = ((ax / ay) * rho + x.e / ay) / ((1 - rho) * (1 - gd8));
+    return {r, combine(propagated, r, x.v != T(0), exact(x, y))};
   }
   // A square root of a T >= 0 is never below the normal range unless it is 0.
   friend Running sqrt(const Running& x) {

@@ -31,6 +31,9 @@ struct VariantInfo {
   std::string_view family_name{};
   // Whether it has a kernel in each scalar (a plugin's kernel may have one only).
   bool has_float = true, has_double = true;
+  // The plugin it comes from (its path, as given to --plugin): such a kernel runs in worker
+  // processes (verify/isolation.hpp), and its cases replay with --plugin this path.
+  std::string_view plugin{};
 
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
   constexpr std::string_view family() const {
@@ -100,6 +103,7 @@ struct Variant {
   std::string_view breaks{};
   std::string_view build{};        // as in VariantInfo
   std::string_view family_name{};  // as in VariantInfo
+  std::string_view plugin{};       // as in VariantInfo
 
   template <class T>
   constexpr KernelPtr<T> kernel() const {
@@ -114,15 +118,11 @@ struct Variant {
   }
   constexpr bool deliberately_wrong() const { return !imitates.empty(); }
   constexpr VariantInfo info() const {
-    return {name,
-            claims,
-            imitates,
-            defect,
-            breaks,
-            build,
-            family_name,
-            kernel_float != nullptr,
-            kernel_double != nullptr};
+    VariantInfo v{name, claims, imitates, defect, breaks, build, family_name};
+    v.has_float = kernel_float != nullptr;
+    v.has_double = kernel_double != nullptr;
+    v.plugin = plugin;
+    return v;
   }
 };
 

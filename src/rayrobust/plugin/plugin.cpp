@@ -183,11 +183,13 @@ struct Pending {
 
 // Registers `p` as a variant of the family named p.family.
 template <class Spec>
-void add_to(const std::string& full_name, const Pending& p) {
+void add_to(const std::string& full_name, const std::string& path, const Pending& p) {
   using VariantT = std::remove_cvref_t<decltype(Spec::variants[0])>;
   VariantT v{};
-  v.name = names().emplace_back(full_name);
+  const std::string& stored_name = names().emplace_back(full_name);
+  v.name = stored_name;
   v.family_name = Spec::name;
+  v.plugin = names().emplace_back(path);
   v.claims = claim_lists().emplace_back(p.claims);
   const auto take =
       [&]<class T>(const rayrobust_kernel* k) -> typename VariantT::template Kernel<T> {
@@ -197,7 +199,7 @@ void add_to(const std::string& full_name, const Pending& p) {
     if (free == s.end())
       throw PluginError("more than " + std::to_string(slots_per_family) +
                         " plugin kernels of family " + std::string(Spec::name) + " in one scalar");
-    *free = {k->intersect, k->user, &names().back()};
+    *free = {k->intersect, k->user, &stored_name};
     return trampolines<VariantT, T>()[std::size_t(free - s.begin())];
   };
   v.kernel_float = take.template operator()<float>(p.of[0]);
@@ -205,9 +207,9 @@ void add_to(const std::string& full_name, const Pending& p) {
   kernels::AddVariants<VariantT>(std::span<const VariantT>(&v, 1));
 }
 
-void add(const std::string& full_name, const Pending& p) {
+void add(const std::string& full_name, const std::string& path, const Pending& p) {
   [&]<class... S>(std::tuple<S...>*) {
-    ((S::name == p.family ? add_to<S>(full_name, p) : void()), ...);
+    ((S::name == p.family ? add_to<S>(full_name, path, p) : void()), ...);
   }(static_cast<Specs*>(nullptr));
 }
 
@@ -301,7 +303,7 @@ const Loaded& load(const std::string& path) {
   Loaded l{path, plugin_name, pl->version ? pl->version : "", {}};
   for (const auto& name : order) {
     const std::string full = plugin_name + ":" + name;
-    add(full, pending.at(name));
+    add(full, path, pending.at(name));
     l.kernels.push_back(full);
   }
   plugins().push_back(std::move(l));

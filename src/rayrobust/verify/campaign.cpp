@@ -17,6 +17,7 @@
 #include "rayrobust/verify/checkpoint.hpp"
 #include "rayrobust/verify/claim_check.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
+#include "rayrobust/verify/isolation.hpp"
 #include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/parallel.hpp"
 #include "rayrobust/verify/secondary/strata.hpp"
@@ -34,7 +35,8 @@ struct Group {
   const Family* family;
   std::string scalar, cls;
   std::vector<std::string> kernels;
-  std::uint64_t cases;  // cases of this group: [first_case, first_case + cases)
+  std::uint64_t cases;    // cases of this group: [first_case, first_case + cases)
+  bool isolated = false;  // a kernel comes from a plugin: units run in worker processes
 };
 
 struct Unit {
@@ -124,9 +126,11 @@ std::vector<Group> campaign_groups(const CampaignConfig& cfg,
           if (kinds.empty() || family->policies(cls, scalar, kinds).empty() ||
               policy_end == cfg.first_case)
             continue;
-          group_list.push_back({family, scalar, cls, in_scalar, policy_end - cfg.first_case});
+          group_list.push_back({family, scalar, cls, in_scalar, policy_end - cfg.first_case,
+                                has_isolated_kernel(*family, in_scalar)});
         } else {
-          group_list.push_back({family, scalar, cls, in_scalar, cfg.cases_per_class});
+          group_list.push_back({family, scalar, cls, in_scalar, cfg.cases_per_class,
+                                has_isolated_kernel(*family, in_scalar)});
         }
       }
     }
@@ -177,8 +181,12 @@ std::vector<Accumulator> run_units(const CampaignConfig& cfg, const Units& units
       const Unit u = units[i];
       if (!checkpoint || !checkpoint->done()[i]) {
         const auto& g = units.groups[u.group];
-        absorb(per_thread[t][u.group], g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end,
-                                                          g.kernels, kinds, policy_end));
+        // Kernels from plugins run in worker processes (isolation.hpp).
+        absorb(per_thread[t][u.group],
+               g.isolated ? run_unit_isolated(*g.family, cfg.seed, g.scalar, g.cls, u.begin, u.end,
+                                              g.kernels, kinds, policy_end)
+                          : g.family->run_unit(cfg.seed, g.scalar, g.cls, u.begin, u.end, g.kernels,
+                                               kinds, policy_end));
         mine.push_back(i);
         if (checkpoint) checkpoint->save(t, mine, per_thread[t]);
       }
@@ -342,6 +350,20 @@ void kernel_claims(const std::vector<Tally>& tallies, const std::vector<std::str
             if (forbidden_outcome(w.record, claim.forbidden) && bucket >= claim.min_margin_log2) {
               r.counterexample = w.record;
               break;
+            }
+          }
+        }
+        // A kernel that crashed or hung on a case breaks every claim it makes: the case is
+        // the counterexample (verify/isolation.hpp).
+        for (const auto& t : tallies) {
+          if (t.kernel != v->name || t.scalar != scalar || t.policy != "none") continue;
+          for (const auto& [index, crash] : t.crashes) {
+            ++r.tried;
+            ++r.broken;
+            if (r.counterexample.is_null()) {
+              r.counterexample = crash;
+              r.counterexample["class"] = t.cls;
+              r.counterexample["outcome"] = "crashed";
             }
           }
         }

@@ -28,8 +28,6 @@ void absorb(std::optional<UnitResult>& acc, UnitResult&& r) {
   }
 }
 
-namespace {
-
 json unit_json(const UnitResult& r) {
   json tallies = json::array();
   for (const auto& t : r.tallies) tallies.push_back(t.to_json());
@@ -58,6 +56,8 @@ UnitResult unit_from(const json& j) {
   r.kernel_seconds = j.at("kernel_seconds").get<std::vector<double>>();
   return r;
 }
+
+namespace {
 
 // FNV-1a of the campaign's identity: every snapshot names the campaign it belongs to, so
 // that snapshots are never merged into another campaign's (an edited campaign.json).

@@ -34,6 +34,9 @@ namespace rayrobust::verify {
 using Accumulator = std::vector<std::optional<UnitResult>>;
 // r merged into acc (a sum of counts, tallies merged, timings added).
 void absorb(std::optional<UnitResult>& acc, UnitResult&& r);
+// A UnitResult as JSON and back (checkpoints; worker processes, verify/isolation.hpp).
+nlohmann::json unit_json(const UnitResult& r);
+UnitResult unit_from(const nlohmann::json& j);
 
 // Thrown when a checkpoint cannot be used: of another campaign or build, or unreadable.
 struct CheckpointError : std::runtime_error {

@@ -112,6 +112,7 @@ void Tally::merge(const Tally& o) {
     mine.ulp_max = std::max(mine.ulp_max, st.ulp_max);
   }
   for (const auto& [name, n] : o.counters) counters[name] += n;
+  for (const auto& [index, c] : o.crashes) crashes[index] = c;
   for (const auto& c : o.worst) offer(c.rank, c.subkey, c.index, [&] { return c.record; });
 }
 
@@ -173,6 +174,11 @@ nlohmann::json Tally::to_json() const {
   for (const auto& c : worst)
     w.push_back({{"rank", c.rank}, {"subkey", c.subkey}, {"index", c.index}, {"case", c.record}});
   if (!counters.empty()) j["counters"] = counters;
+  if (!crashes.empty()) {
+    nlohmann::json c = nlohmann::json::array();
+    for (const auto& [index, record] : crashes) c.push_back(record);
+    j["crashes"] = c;
+  }
   j["worst_limit"] = worst_limit;
   j["worst"] = w;
   return j;
@@ -204,6 +210,8 @@ Tally Tally::from_json(const nlohmann::json& j) {
     for (const auto& [name, n] : j.at("counters").items())
       t.counters[name] = whole<std::uint64_t>(n, name);
   if (j.contains("worst_limit")) t.worst_limit = whole_at<std::size_t>(j, "worst_limit");
+  if (j.contains("crashes"))
+    for (const auto& c : j.at("crashes")) t.crashes[whole_at<std::uint64_t>(c, "index")] = c;
   for (const auto& w : j.at("worst"))
     t.worst.push_back({whole_at<int>(w, "rank"), whole_at<std::int64_t>(w, "subkey"),
                        whole_at<std::uint64_t>(w, "index"), w.at("case")});

@@ -57,6 +57,10 @@ struct Tally {
   // boxes that contain the exact hit point, ...); they add like everything else.
   std::map<std::string, std::uint64_t> counters;
   std::vector<WorstCase> worst;  // at most worst_limit, worst first
+  // The cases the kernel crashed or hung on (a plugin's kernel, run in worker processes:
+  // verify/isolation.hpp), by case index: {"index", "failure", "replay"}. Those cases are in
+  // no other count. JSON "crashes", written only when there is one.
+  std::map<std::uint64_t, nlohmann::json> crashes;
 
   static constexpr std::size_t worst_kept = 5;
   // Policy sweeps keep one worst case per swept point: the file stays readable.

@@ -1,0 +1,31 @@
+// Kernels from plugins run in worker processes: a unit whose kernels include one
+// (kernels::VariantInfo::plugin) is computed in a forked child, which sends its UnitResult
+// back through a pipe. A kernel that crashes (any signal) or hangs (past a time limit) on a
+// case then takes down only that child. The unit is computed again: the built-in kernels
+// in this process, each plugin kernel alone in children, its failing cases found one by
+// one by bisection over the unit's index range (a case fails where the prefix up to it
+// fails and the prefix before it does not). The tallies of the cases before and after are
+// merged (tallies add over any split), and each failing case goes into the kernel's
+// Tally::crashes with its replay command. A kernel that crashes on a case always crashes on
+// it, so the results do not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rayrobust/policy/policy.hpp"
+#include "rayrobust/verify/family.hpp"
+
+namespace rayrobust::verify {
+
+// Whether any of `names` (variants of `family`) comes from a plugin.
+bool has_isolated_kernel(const Family& family, const std::vector<std::string>& names);
+
+// Family::run_unit with the kernels from plugins isolated as above.
+UnitResult run_unit_isolated(const Family& family, std::uint64_t seed, const std::string& scalar,
+                             const std::string& cls, std::uint64_t begin, std::uint64_t end,
+                             const std::vector<std::string>& names,
+                             const std::vector<policy::Kind>& kinds, std::uint64_t policy_cases);
+
+}  // namespace rayrobust::verify
