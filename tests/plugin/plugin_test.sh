@@ -124,6 +124,18 @@ PYEOF
 else
   fail "crashing plugin" "$(head -c 400 "$WORK/crash.err")"
 fi
+if "$RR" run --plugin "$CRASH" "${BOTH[@]}" --threads 1 -o "$WORK/crash1" 2>"$WORK/crash1.err" &&
+  "$PY" - "$WORK/crash/results.json" "$WORK/crash1/results.json" <<'PYEOF'; then
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for r in (a, b):
+    r.pop("timings", None); r.pop("environment", None)
+assert a == b
+PYEOF
+  pass "with a crashing kernel the results are the same at 1 and 2 threads"
+else
+  fail "crashing kernel: results differ between thread counts" "$(head -c 300 "$WORK/crash1.err")"
+fi
 SCHEMA="$(dirname "$0")/../../reports/results.schema.json"
 if "$PY" "$(dirname "$0")/../report/schema_test.py" "$SCHEMA" "$WORK/crash/results.json" \
   >"$WORK/schema.out" 2>&1 && "$RR" report --no-plots "$WORK/crash" >"$WORK/report.out" 2>&1; then
