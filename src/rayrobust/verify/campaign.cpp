@@ -518,6 +518,7 @@ nlohmann::json kernels_json(const std::vector<std::string>& kernels) {
                         {"deliberately_wrong", v->deliberately_wrong()}};
     if (v->deliberately_wrong())
       k.update({{"imitates", v->imitates}, {"defect", v->defect}, {"breaks", v->breaks}});
+    if (!v->plugin.empty()) k["plugin"] = v->plugin;  // the path given to --plugin
     out.push_back(k);
   }
   return out;
