@@ -135,7 +135,15 @@ typedef struct rayrobust_kernel {
    * --claims`); NULL-terminated; NULL for none. */
   const char* const* claims;
   rayrobust_intersect_fn intersect;
-  void* user; /* passed to intersect as is */
+  void* user; /* passed to intersect (and the scene functions) as is */
+  /* A scene kernel (a whole mesh behind a library's own acceleration structure) gives these
+   * three instead of intersect: build over the case's `count` primitives (an array of the
+   * family's struct), intersect one ray with the scene (the hit's primitive says which was
+   * hit), release the scene. This rayrobust does not run scene kernels yet and refuses a
+   * kernel that gives them; they are in ABI 1 so that it need not change when it does. */
+  void* (*scene_build)(void* user, const void* primitives, size_t count);
+  int (*scene_intersect)(void* user, void* scene, const void* ray, void* hit);
+  void (*scene_release)(void* user, void* scene);
 } rayrobust_kernel;
 
 typedef struct rayrobust_plugin {

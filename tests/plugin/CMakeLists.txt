@@ -14,6 +14,7 @@ rayrobust_test_plugin(bad_family_plugin RAYROBUST_TEST_FAMILY="torus")
 rayrobust_test_plugin(bad_claim_plugin RAYROBUST_TEST_CLAIM="never_wrong")
 rayrobust_test_plugin(bound_claim_plugin RAYROBUST_TEST_CLAIM="t_accuracy")
 rayrobust_test_plugin(no_entry_plugin RAYROBUST_TEST_NO_ENTRY=1)
+rayrobust_test_plugin(scene_plugin RAYROBUST_TEST_SCENE=1)
 rayrobust_test_plugin(crash_plugin RAYROBUST_TEST_CRASH=1 RAYROBUST_TEST_NAME="crash")
 rayrobust_test_plugin(hang_plugin RAYROBUST_TEST_HANG=1 RAYROBUST_TEST_NAME="hang")
 add_test(NAME plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_test.sh $<TARGET_FILE:rayrobust>

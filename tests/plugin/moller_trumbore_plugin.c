@@ -103,8 +103,19 @@ static const char* const sphere_claims[] = {"finite_output", "generic_decisions"
 static const char* const float_claims[] = {"finite_output", "generic_decisions",
                                            RAYROBUST_TEST_CLAIM, NULL};
 
+#ifdef RAYROBUST_TEST_SCENE
+static void* no_scene(void* user, const void* primitives, size_t count) {
+  (void)user, (void)primitives, (void)count;
+  return NULL;
+}
+#define SCENE_FIELDS , no_scene, NULL, NULL
+#else
+#define SCENE_FIELDS
+#endif
+
 static const rayrobust_kernel kernels[] = {
-    {"moller_trumbore", RAYROBUST_TEST_FAMILY, RAYROBUST_FLOAT, float_claims, mt_float, NULL},
+    {"moller_trumbore", RAYROBUST_TEST_FAMILY, RAYROBUST_FLOAT, float_claims, mt_float,
+     NULL SCENE_FIELDS},
     {"moller_trumbore", "triangle", RAYROBUST_DOUBLE, triangle_claims, mt_double, NULL},
     {"textbook", "sphere", RAYROBUST_DOUBLE, sphere_claims, sphere_double, NULL},
 };

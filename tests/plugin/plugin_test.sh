@@ -177,6 +177,8 @@ refused unknown_claim 'kernel moller_trumbore: unknown claim "never_wrong"' \
   list --plugin "$DIR/bad_claim_plugin.so"
 refused bound_claim 'claim t_accuracy is checked against the kernel.s own derived error bound' \
   list --plugin "$DIR/bound_claim_plugin.so"
+refused scene_kernel 'kernel moller_trumbore: scene kernels .* are not run by this rayrobust yet' \
+  list --plugin "$DIR/scene_plugin.so"
 refused loaded_twice 'a plugin named cmt is loaded already' list --plugin "$GOOD" --plugin "$GOOD"
 [ ! -e "$WORK/never" ] && pass "a refused plugin writes no output directory" ||
   fail "a refused plugin left $WORK/never"

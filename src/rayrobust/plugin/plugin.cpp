@@ -266,6 +266,10 @@ const Loaded& load(const std::string& path) {
     if (k.scalar != RAYROBUST_FLOAT && k.scalar != RAYROBUST_DOUBLE)
       fail(at + "unknown scalar " + std::to_string(int(k.scalar)) +
            " (RAYROBUST_FLOAT or RAYROBUST_DOUBLE)");
+    if (k.scene_build || k.scene_intersect || k.scene_release)
+      fail(at +
+           "scene kernels (scene_build, scene_intersect, scene_release) are not run by "
+           "this rayrobust yet");
     if (!k.intersect) fail(at + "no intersect function");
     auto [it, fresh] = pending.try_emplace(name);
     Pending& p = it->second;
