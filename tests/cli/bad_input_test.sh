@@ -11,22 +11,6 @@ set -u
 # A small campaign, for the cases that must succeed.
 SMALL=(--cases 50 --no-maps --policies none -q)
 
-# refused NAME PATTERN ARGS...: rayrobust ARGS exits 2 with one line on stderr matching
-# PATTERN (grep -E), writes nothing on stdout, and does not abort.
-refused() {
-  local name=$1 pattern=$2
-  shift 2
-  "$RR" "$@" >"$WORK/$name.out" 2>"$WORK/$name.err"
-  local rc=$?
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$WORK/$name.err")" -eq 1 ] &&
-    grep -Eq -e "$pattern" "$WORK/$name.err" && [ ! -s "$WORK/$name.out" ]; then
-    pass "$name: refused ($(head -c 120 "$WORK/$name.err"))"
-  else
-    fail "$name: refused with /$pattern/" "exit status: $rc" "stderr: $(head -c 400 "$WORK/$name.err")" \
-      "stdout: $(head -c 200 "$WORK/$name.out")"
-  fi
-}
-
 # --- 2, 6: numeric flags out of range or not numbers --------------------------------
 refused cases_huge '--cases: 99999999999999999999 is out of range' run --cases 99999999999999999999 -o "$WORK/o"
 refused cases_negative '--cases: "-1" is not a whole number' run --cases -1 -o "$WORK/o"

@@ -276,18 +276,12 @@ void measured(const Variants& variants) {
 }
 template <class Spec>
 void every_running_claim_measured() {
-  for (const bool twins : {false, true}) {
-    const auto& list = Spec::variants;
-    if (twins) {
-      measured<Spec, float>(fma::twins<Spec::variants>);
-      measured<Spec, double>(fma::twins<Spec::variants>);
-    } else {
-      measured<Spec, float>(list);
-      measured<Spec, double>(list);
-      measured<Spec, float>(Spec::wrong_variants);
-      measured<Spec, double>(Spec::wrong_variants);
-    }
-  }
+  measured<Spec, float>(Spec::variants);
+  measured<Spec, double>(Spec::variants);
+  measured<Spec, float>(Spec::wrong_variants);
+  measured<Spec, double>(Spec::wrong_variants);
+  measured<Spec, float>(fma::twins<Spec::variants>);
+  measured<Spec, double>(fma::twins<Spec::variants>);
 }
 TEST(RunningError, EveryRunningClaimHasItsMeasure) {
   every_running_claim_measured<verify::SphereSpec>();

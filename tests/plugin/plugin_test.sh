@@ -13,21 +13,6 @@ rm -rf "$WORK" && mkdir -p "$WORK"
 PY=/usr/bin/python3 # Debian's interpreter (the one first on PATH may be another)
 GOOD="$DIR/cmt_plugin.so"
 
-# refused NAME PATTERN ARGS...: rayrobust ARGS exits 2 with one line on stderr matching
-# PATTERN and nothing on stdout.
-refused() {
-  local name=$1 pattern=$2
-  shift 2
-  "$RR" "$@" >"$WORK/$name.out" 2>"$WORK/$name.err"
-  local rc=$?
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$WORK/$name.err")" -eq 1 ] &&
-    grep -Eq -e "$pattern" "$WORK/$name.err" && [ ! -s "$WORK/$name.out" ]; then
-    pass "$name: refused ($(head -c 160 "$WORK/$name.err"))"
-  else
-    fail "$name: refused with /$pattern/" "exit status: $rc" "stderr: $(head -c 400 "$WORK/$name.err")"
-  fi
-}
-
 # --- listed ---------------------------------------------------------------------------
 if "$RR" list --plugin "$GOOD" >"$WORK/list.out" 2>"$WORK/list.err" &&
   grep -q '^plugin cmt 1.0 (.*cmt_plugin.so): 2 kernels$' "$WORK/list.out" &&
@@ -66,6 +51,9 @@ assert ("cmt:textbook", "float", "generic") not in tallies  # it has no float ke
 claims = {(c["kernel"], c["scalar"], c["claim"]): c for c in a["claims"]}
 g = claims[("cmt:moller_trumbore", "float", "generic_decisions")]
 assert g["tried"] > 0 and g["broken"] == 0, g
+# A plugin kernel's worst cases replay with its plugin.
+worst = [w["case"] for t in a["tallies"] if t["kernel"] == "cmt:moller_trumbore" for w in t["worst"]]
+assert worst and all(w["replay"].startswith("rayrobust replay --plugin ") for w in worst), worst[:1]
 # Every case of every class and scalar was judged.
 out = {(t["kernel"], t["scalar"], t["class"]): t["outcomes"] for t in a["tallies"]}
 for (k, s, c), o in out.items():

@@ -214,6 +214,15 @@ CaseHeader case_header(const nlohmann::json& j) {
   return h;
 }
 
+std::string replay_command(std::string_view family, const CaseOrigin& origin,
+                           std::string_view scalar, std::string_view plugin) {
+  std::string out = "rayrobust replay";
+  if (!plugin.empty()) out += " --plugin " + std::string(plugin);
+  return out + " --family " + std::string(family) + " --seed " + std::to_string(origin.seed) +
+         " --class " + origin.cls + " --index " + std::to_string(origin.index) + " --scalar " +
+         std::string(scalar);
+}
+
 template <fp::Scalar T>
 nlohmann::json case_json_header(std::string_view family, const CaseOrigin& origin) {
   return {{"family", family},

@@ -32,6 +32,11 @@ struct CaseOrigin {
   std::uint64_t index = 0;
 };
 
+// The command that replays one campaign case; with the plugin (the path given to --plugin)
+// of the kernel it is recorded for, if that kernel comes from one.
+std::string replay_command(std::string_view family, const CaseOrigin& origin,
+                           std::string_view scalar, std::string_view plugin = {});
+
 // Building blocks every family's case files share.
 struct CaseHeader {
   std::string family, scalar;

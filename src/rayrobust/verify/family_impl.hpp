@@ -143,17 +143,16 @@ class FamilyImpl final : public Family {
     return v && v->has_bounded() ? v : nullptr;
   }
 
-  // A worst case kept whole: the case, both answers and its replay command.
+  // A worst case kept whole: the case, both answers and its replay command (with the
+  // plugin of a kernel that comes from one).
   template <class T, class Answer>
   static nlohmann::json worst_case_json(const typename Spec::template Case<T>& c,
                                         const typename Spec::Truth& truth, const Answer& a,
-                                        const CaseOrigin& o) {
+                                        const CaseOrigin& o, std::string_view plugin) {
     return {{"input", Spec::case_to_json(c, o)},
             {"kernel_answer", Spec::answer_json(a)},
             {"exact", Spec::template truth_json<T>(truth)},
-            {"replay", "rayrobust replay --family " + std::string(Spec::name) + " --seed " +
-                           std::to_string(o.seed) + " --class " + o.cls + " --index " +
-                           std::to_string(o.index) + " --scalar " + fp::scalar_name<T>}};
+            {"replay", replay_command(Spec::name, o, fp::scalar_name<T>, plugin)}};
   }
 
   template <class T>
@@ -358,7 +357,7 @@ class FamilyImpl final : public Family {
                                         : static_cast<std::int64_t>(truths[i].margin_bucket);
         const CaseOrigin o{seed, cls, begin + i};
         tally.offer(rank, subkey, o.index, [&] {
-          auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o);
+          auto j = worst_case_json<T>(cases[i], truths[i], answers[i], o, v->plugin);
           j["outcome"] = to_string(res.outcome);
           j["ulp_error"] = res.ulp_error;
           if (res.param_error != no_param_error) j["param_error"] = res.param_error;
@@ -452,7 +451,7 @@ class FamilyImpl final : public Family {
           if (rank < 2) continue;
           const CaseOrigin o{seed, cls, begin + i};
           tally.offer(rank, static_cast<std::int64_t>(truths[i].margin_bucket), o.index, [&] {
-            auto j = worst_case_json<T>(cases[i], truths[i], a, o);
+            auto j = worst_case_json<T>(cases[i], truths[i], a, o, bv->plugin);
             j["outcome"] = to_string(res.outcome);
             j["kernel"] = name;
             j["policy"] = policy::label(p);

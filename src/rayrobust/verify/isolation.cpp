@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/checkpoint.hpp"
 
 namespace rayrobust::verify {
@@ -108,13 +109,6 @@ Attempt attempt(const Family& family, std::uint64_t seed, const std::string& sca
   return a;
 }
 
-std::string replay_command(const kernels::VariantInfo& v, const Family& family, std::uint64_t seed,
-                           const std::string& cls, std::uint64_t index, const std::string& scalar) {
-  return "rayrobust replay --plugin " + std::string(v.plugin) + " --family " +
-         std::string(family.name()) + " --seed " + std::to_string(seed) + " --class " + cls +
-         " --index " + std::to_string(index) + " --scalar " + scalar;
-}
-
 const kernels::VariantInfo* info_of(const Family& family, const std::string& name,
                                     std::vector<kernels::VariantInfo>& storage) {
   storage = family.variants();
@@ -164,9 +158,10 @@ Tally isolated_tally(const Family& family, std::uint64_t seed, const std::string
     }
     if (good_result) absorb(*good_result);
     const std::uint64_t index = bad - 1;
-    crashes[index] = {{"index", index},
-                      {"failure", failure},
-                      {"replay", replay_command(*info, family, seed, cls, index, scalar)}};
+    crashes[index] = {
+        {"index", index},
+        {"failure", failure},
+        {"replay", replay_command(family.name(), {seed, cls, index}, scalar, info->plugin)}};
     lo = bad;
   }
   if (!total) {

@@ -265,9 +265,7 @@ nlohmann::json worst_json(std::uint64_t seed, std::uint64_t index, const std::st
        {{"margin_bucket", bucket_key(bucket)},
         {"origin_side", res.origin_side},
         {"contact", s.under(p).contact}}},
-      {"replay", "rayrobust replay --family " + std::string(Surface::name) + " --seed " +
-                     std::to_string(seed) + " --class secondary --index " + std::to_string(index) +
-                     " --scalar " + fp::scalar_name<T>}};
+      {"replay", replay_command(Surface::name, {seed, "secondary", index}, fp::scalar_name<T>)}};
 }
 
 // One case under one policy point into the tally.
