@@ -12,10 +12,13 @@
 #pragma once
 
 #include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
 #include <gmpxx.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <type_traits>
@@ -93,6 +96,155 @@ inline double approx(const mpq_class& num, const mpq_class& den) {
   return approx(mpq_class(num / den));
 }
 
+// --- The ring stage: exact without division ------------------------------------
+// Where the intervals cannot settle a case, its polynomial quantities are computed
+// exactly on CGAL::Mpzf (a GMP mantissa with a binary exponent, ring operations only,
+// kept in an inline buffer of 8 limbs: no heap and no gcd for these sizes) and enclosed
+// in intervals about an ulp wide, on which the decision procedure runs again; the
+// quotients it rounds are settled by exact signs at rounding midpoints (below). Only what
+// that still cannot settle goes to the rationals.
+using Ring = CGAL::Mpzf;
+
+inline std::optional<int> sign_of(const Ring& x) { return int(x.sign()); }
+
+// An interval at most an ulp wide around x (an exact zero gives [0, 0], so signs stay
+// exact); infinite where x overflows a double, which the interval answers refuse. Call
+// it rounding to nearest: under upward rounding, Mpzf's scaling by 2^e rounds a scale
+// below the subnormals up to the smallest one, and the enclosure misses x.
+inline Interval enclosure(const Ring& x) { return Interval(x.to_interval()); }
+
+namespace detail {
+// The sign of x / y - (a + b) / 2 for adjacent a < b in the target format:
+// sign(2x - (a + b) y) sign(y), where a + b is exact on Mpzf (two doubles).
+inline int side_of_midpoint(const Ring& two_x, const Ring& y, double a, double b) {
+  return int((two_x - (Ring(a) + Ring(b)) * y).sign()) * int(y.sign());
+}
+template <class T>
+bool even(T x) {
+  using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+  return (std::bit_cast<Bits>(x) & 1) == 0;
+}
+}  // namespace detail
+
+// x / y correctly rounded to T (to nearest, ties to even) for exact x and y != 0, after
+// Ziv: a candidate from the enclosure (within an ulp or two), then the exact sign of the
+// quotient against the midpoints beside it, one step at a time. nullopt when the answer
+// is not a normal T well inside the range (subnormals, overflow): the caller rounds the
+// rational then, as MPFR does with T's exponent range.
+template <class T>
+std::optional<T> rounded_quotient(const Ring& x, const Ring& y) {
+  if (x.is_zero()) return T(0);  // an exact zero is +0
+  const Interval ex = enclosure(x), ey = enclosure(y);
+  Interval q;
+  {
+    CGAL::Protect_FPU_rounding<true> protect;
+    q = ex / ey;
+  }
+  if (!finite(q)) return std::nullopt;
+  T c = static_cast<T>(approx(q));
+  const Ring two_x = x + x;
+  constexpr T big = std::numeric_limits<T>::max() / 4;
+  for (int step = 0; step < 8; ++step) {
+    if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
+    const T up = std::nextafter(c, std::numeric_limits<T>::infinity());
+    const int above = detail::side_of_midpoint(two_x, y, c, up);
+    if (above > 0) {
+      c = up;
+      continue;
+    }
+    if (above == 0) return detail::even(c) ? c : up;
+    const T down = std::nextafter(c, -std::numeric_limits<T>::infinity());
+    const int below = detail::side_of_midpoint(two_x, y, down, c);
+    if (below < 0) {
+      c = down;
+      continue;
+    }
+    if (below == 0) return detail::even(c) ? c : down;
+    return c;
+  }
+  return std::nullopt;
+}
+
+// An exact quotient of ring elements (den > 0), never reduced: the field operations
+// without a gcd, for what the ring's enclosures leave open (a margin exactly a power of
+// two, whose enclosure straddles its bucket's edge). Shallow expressions only: sizes
+// add up with each product.
+struct RingFraction {
+  Ring num, den = Ring(1);
+  RingFraction() = default;
+  RingFraction(Ring n) : num(std::move(n)) {}  // NOLINT: a ring element is a fraction
+  RingFraction(Ring n, Ring d) : num(std::move(n)), den(std::move(d)) {}
+};
+inline RingFraction operator-(const RingFraction& a) { return {-a.num, a.den}; }
+inline RingFraction operator+(const RingFraction& a, const RingFraction& b) {
+  return {a.num * b.den + b.num * a.den, a.den * b.den};
+}
+inline RingFraction operator-(const RingFraction& a, const RingFraction& b) {
+  return {a.num * b.den - b.num * a.den, a.den * b.den};
+}
+inline RingFraction operator*(const RingFraction& a, const RingFraction& b) {
+  return {a.num * b.num, a.den * b.den};
+}
+inline RingFraction operator/(const RingFraction& a, const RingFraction& b) {
+  // b != 0; the denominator's sign moves to the numerator.
+  return b.num.sign() > 0 ? RingFraction{a.num * b.den, a.den * b.num}
+                          : RingFraction{-(a.num * b.den), -(a.den * b.num)};
+}
+inline int compare(const RingFraction& a, const RingFraction& b) {
+  return int((a.num * b.den - b.num * a.den).sign());
+}
+inline bool operator<(const RingFraction& a, const RingFraction& b) { return compare(a, b) < 0; }
+inline std::optional<int> sign_of(const RingFraction& x) { return int(x.num.sign()); }
+inline RingFraction magnitude(const RingFraction& x) { return x.num.sign() < 0 ? -x : x; }
+inline mpq_class rational(const RingFraction& x) {
+  return mpq_class(mpq_class(x.num) / mpq_class(x.den));
+}
+// floor(log2 |x|), x != 0: a candidate from the doubles, then exact comparisons with its
+// powers of two; the rational where a double or a power of two would over- or underflow.
+inline std::optional<int> bucket_of(const RingFraction& x) {
+  const double n = std::abs(x.num.to_double()), d = x.den.to_double();
+  if (std::isnormal(n) && std::isnormal(d)) {
+    int k = std::ilogb(n) - std::ilogb(d);  // floor(log2 |x|) is within one of k
+    if (std::abs(k) < 1000) {
+      const Ring a = magnitude(x).num;
+      const auto below = [&](int e) {  // |x| < 2^e
+        return (a - Ring(std::ldexp(1.0, e)) * x.den).sign() < 0;
+      };
+      while (below(k)) --k;
+      while (!below(k + 1)) ++k;
+      return k;
+    }
+  }
+  return floor_log2(rational(x));
+}
+inline std::optional<int> bucket_of(const RingFraction& num, const RingFraction& den) {
+  return bucket_of(num / den);
+}
+inline double approx(const RingFraction& x) { return x.num.to_double() / x.den.to_double(); }
+inline double approx(const RingFraction& num, const RingFraction& den) { return approx(num / den); }
+template <class T>
+std::optional<T> rounded_quotient(const Ring& x, const Ring& y);
+inline std::optional<double> as_double(const RingFraction& x) {
+  return rounded_quotient<double>(x.num, x.den);
+}
+inline std::optional<float> as_float(const RingFraction& x) {
+  return rounded_quotient<float>(x.num, x.den);
+}
+
+// x / y correctly rounded, by the ring when it can, else the rational (and then `stage`
+// becomes Stage::rational).
+template <class T>
+T round_quotient(const Ring& x, const Ring& y, Stage& stage) {
+  if (const std::optional<T> r = rounded_quotient<T>(x, y)) return *r;
+  stage = Stage::rational;
+  const mpq_class q = mpq_class(x) / mpq_class(y);
+  if constexpr (std::is_same_v<T, float>) {
+    return round_to_float(q);
+  } else {
+    return round_to_double(q);
+  }
+}
+
 // Correct rounding from an enclosure: a double only from an exact point (a double
 // interval never pins a rounding otherwise); a float when both ends round (to nearest)
 // to the same float and, for zero, its sign is known. Call under directed rounding or
@@ -159,10 +311,39 @@ struct Margin {
 // `exactly(v)` redoes the whole case on the exact type; it alone fills exact strings.
 template <class Verdict, class OnIntervals, class Exactly>
 Verdict filtered(const Request& request, OnIntervals&& on_intervals, Exactly&& exactly) {
-  if (!request.exact_strings) {
+  if (!request.exact_strings && request.from == Stage::interval) {
     Verdict v = fresh<Verdict>();
     if (const std::optional<bool> used_exact = on_intervals(v)) {
       v.filter_decided = !*used_exact;
+      v.decided_by = Stage::interval;
+      v.rounded_by = *used_exact ? Stage::rational : Stage::interval;
+      return v;
+    }
+  }
+  Verdict v = fresh<Verdict>();
+  exactly(v);
+  return v;
+}
+
+// The three stages: `on_intervals(v)` and `on_ring(v)` return nullopt when their stage
+// cannot settle the decision, else the stage that finished the roundings.
+template <class Verdict, class OnIntervals, class OnRing, class Exactly>
+Verdict filtered(const Request& request, OnIntervals&& on_intervals, OnRing&& on_ring,
+                 Exactly&& exactly) {
+  if (!request.exact_strings && request.from == Stage::interval) {
+    Verdict v = fresh<Verdict>();
+    if (const std::optional<Stage> finished = on_intervals(v)) {
+      v.filter_decided = *finished == Stage::interval;
+      v.decided_by = Stage::interval;
+      v.rounded_by = *finished;
+      return v;
+    }
+  }
+  if (!request.exact_strings && request.from != Stage::rational) {
+    Verdict v = fresh<Verdict>();
+    if (const std::optional<Stage> finished = on_ring(v)) {
+      v.decided_by = Stage::ring;
+      v.rounded_by = *finished;
       return v;
     }
   }
@@ -207,6 +388,7 @@ Verdict degenerate(const Request& request) {
   v.decision = Decision::boundary;
   v.boundary = BoundaryKind::degenerate;
   v.filter_decided = !request.exact_strings;
+  if (v.filter_decided) v.decided_by = v.rounded_by = Stage::interval;
   return v;
 }
 

@@ -1,8 +1,11 @@
 // The primary ray-triangle oracle. One decision procedure, `resolve`, is written
-// once over a number type N and run first on CGAL::Interval_nt (the filter); where
-// an interval cannot settle a sign, a margin bucket or a rounding, it reports so and
-// the whole case is redone on exact GMP rationals. The rate of those fallbacks is a
-// figure of the report.
+// once over a number type N and run in stages (filter.hpp): first on CGAL::Interval_nt;
+// where an interval cannot settle a sign or a margin bucket, on the ring stage (the
+// volumes, t's numerator and the rest exact on CGAL::Mpzf, enclosed in intervals an ulp
+// wide, and as exact ring fractions where even those leave a bucket open); the double
+// roundings of t and the barycentrics by exact midpoint signs on the ring; GMP rationals
+// only for what the ring cannot round (subnormal results) and for exact strings. The
+// rate of each stage is a figure of the report.
 #include "oracle/triangle_oracle.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -30,6 +33,9 @@ Interval min_of(const Interval& a, const Interval& b) {
   return Interval(std::min(a.inf(), b.inf()), std::min(a.sup(), b.sup()));
 }
 Rational max_of(const Rational& a, const Rational& b) { return a < b ? b : a; }
+Ring max_of(const Ring& a, const Ring& b) { return a < b ? b : a; }
+RingFraction min_of(const RingFraction& a, const RingFraction& b) { return a < b ? a : b; }
+RingFraction max_of(const RingFraction& a, const RingFraction& b) { return a < b ? b : a; }
 Interval max_of(const Interval& a, const Interval& b) {
   return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
 }
@@ -58,6 +64,32 @@ Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Triangle<doub
   q.u2 = dot(u, u);
   q.n2 = dot(q.n, q.n);
   q.longest_edge2 = max_of(max_of(dot(e[0], e[0]), dot(e[1], e[1])), dot(e[2], e[2]));
+  return q;
+}
+
+// The ring's exact quantities enclosed in intervals an ulp wide.
+Quantities<Interval> enclosed(const Quantities<Ring>& r) {
+  Quantities<Interval> q;
+  q.n = {enclosure(r.n.x), enclosure(r.n.y), enclosure(r.n.z)};
+  for (int i = 0; i < 3; ++i) q.volume[i] = enclosure(r.volume[i]);
+  q.sum = enclosure(r.sum);
+  q.num = enclosure(r.num);
+  q.u2 = enclosure(r.u2);
+  q.n2 = enclosure(r.n2);
+  q.longest_edge2 = enclosure(r.longest_edge2);
+  return q;
+}
+
+// The same as exact fractions (what the enclosures leave open).
+Quantities<RingFraction> as_fractions(const Quantities<Ring>& r) {
+  Quantities<RingFraction> q;
+  q.n = {r.n.x, r.n.y, r.n.z};
+  for (int i = 0; i < 3; ++i) q.volume[i] = r.volume[i];
+  q.sum = r.sum;
+  q.num = r.num;
+  q.u2 = r.u2;
+  q.n2 = r.n2;
+  q.longest_edge2 = r.longest_edge2;
   return q;
 }
 
@@ -227,38 +259,53 @@ bool resolve(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
 
 std::string exact_string(const Rational& x) { return x.get_str(); }
 
+// The double roundings left after a decision on intervals: t = n.(v0 - p) / u.n and
+// b_i = V_i / u.n from the ring's exact quantities (the origin boundary has t = 0).
+// Returns the stage that finished them.
+Stage round_doubles(const Quantities<Ring>& r, TriangleVerdict& v) {
+  Stage stage = Stage::ring;
+  for (int i = 0; i < 3; ++i) v.b_double[i] = round_quotient<double>(r.volume[i], r.sum, stage);
+  if (v.boundary == BoundaryKind::origin)
+    v.t_double = 0;
+  else
+    v.t_double = round_quotient<double>(r.num, r.sum, stage);
+  return stage;
+}
+
 }  // namespace
 
 TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
                                const Request& request) {
-  const auto on_intervals = [&](TriangleVerdict& v) -> std::optional<bool> {
-    Request interval_request = request;
-    interval_request.t_double = false;  // a double interval never pins a double rounding
+  Request interval_request = request;
+  interval_request.t_double = false;  // a double interval never pins a double rounding
+  // Whether the answer has double roundings left (they need the ring).
+  const auto wants_doubles = [&](const TriangleVerdict& v) {
+    return request.t_double &&
+           (v.decision == Decision::hit || v.boundary == BoundaryKind::edge ||
+            v.boundary == BoundaryKind::vertex || v.boundary == BoundaryKind::origin);
+  };
+  const auto on_intervals = [&](TriangleVerdict& v) -> std::optional<Stage> {
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
       if (!resolve(ray, tri, quantities<Interval>(ray, tri), interval_request, v))
         return std::nullopt;
     }
-    const bool has_point = v.decision == Decision::hit || v.boundary == BoundaryKind::edge ||
-                           v.boundary == BoundaryKind::vertex;
-    const bool origin = v.boundary == BoundaryKind::origin;
-    if (request.t_double && origin) v.t_double = 0;
-    if (!(request.t_double && (has_point || origin))) return false;
-    // Only the double roundings are left: t = n.(v0 - p) / u.n and b_i = V_i / u.n,
-    // exactly, then rounded once.
-    const auto p = lift<Rational>(ray.origin), u = lift<Rational>(ray.direction);
-    const Vec3<Rational> a[3] = {lift<Rational>(tri.v0) - p, lift<Rational>(tri.v1) - p,
-                                 lift<Rational>(tri.v2) - p};
-    Rational volume[3], sum = 0;
-    for (int i = 0; i < 3; ++i) {
-      volume[i] = dot(u, cross(a[(i + 1) % 3], a[(i + 2) % 3]));
-      sum += volume[i];
+    if (!wants_doubles(v)) return Stage::interval;
+    return round_doubles(quantities<Ring>(ray, tri), v);
+  };
+  const auto on_ring = [&](TriangleVerdict& v) -> std::optional<Stage> {
+    const auto r = quantities<Ring>(ray, tri);
+    const auto q = enclosed(r);  // to nearest: Mpzf's enclosure sets its own rounding
+    bool settled;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      settled = resolve(ray, tri, q, interval_request, v);
     }
-    for (int i = 0; i < 3; ++i) v.b_double[i] = round_to_double(Rational(volume[i] / sum));
-    if (origin) return true;
-    const auto n = cross(a[1] - a[0], a[2] - a[0]);
-    v.t_double = round_to_double(Rational(dot(n, a[0]) / sum));
-    return true;
+    if (!settled) {
+      v = fresh<TriangleVerdict>();
+      if (!resolve(ray, tri, as_fractions(r), interval_request, v)) return std::nullopt;
+    }
+    return wants_doubles(v) ? round_doubles(r, v) : Stage::ring;
   };
 
   const auto exactly = [&](TriangleVerdict& v) {
@@ -273,7 +320,7 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
         v.barycentric_exact[i] = exact_string(Rational(q.volume[i] / q.sum));
     }
   };
-  return filtered<TriangleVerdict>(request, on_intervals, exactly);
+  return filtered<TriangleVerdict>(request, on_intervals, on_ring, exactly);
 }
 
 }  // namespace rayrobust::oracle

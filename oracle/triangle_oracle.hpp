@@ -1,7 +1,8 @@
 // The primary ray-triangle oracle: an interval filter (CGAL::Interval_nt) for signs
-// and margin buckets, exact rationals (CGAL::Gmpq) where the filter cannot decide,
-// correct rounding through MPFR, and CGAL's exact-predicate do_intersect for rays in
-// the triangle's plane.
+// and margin buckets, then the ring stage (exact on CGAL::Mpzf, without division) where
+// the filter cannot decide, correct rounding by exact midpoint signs (GMP rationals and
+// MPFR for subnormal results), and CGAL's exact-predicate do_intersect for rays in the
+// triangle's plane.
 #pragma once
 
 #include "oracle/verdict.hpp"

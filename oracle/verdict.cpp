@@ -24,4 +24,13 @@ const char* to_string(BoundaryKind k) {
   return "?";
 }
 
+const char* to_string(Stage s) {
+  switch (s) {
+    case Stage::interval: return "interval";
+    case Stage::ring: return "ring";
+    case Stage::rational: return "rational";
+  }
+  return "?";
+}
+
 }  // namespace rayrobust::oracle

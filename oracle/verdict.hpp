@@ -31,6 +31,12 @@ const char* to_string(BoundaryKind k);
 // Margin bucket of an exactly zero margin.
 inline constexpr int zero_margin_bucket = INT_MIN;
 
+// Which stage of the filter (filter.hpp) settled an answer: the double intervals, the
+// ring (the quantities exact without division, then intervals an ulp wide, and exact
+// signs at rounding midpoints) or the rationals.
+enum class Stage : unsigned char { interval, ring, rational };
+const char* to_string(Stage s);
+
 // What every family's verdict holds (the family headers state what each field means
 // for that family, and add their own fields).
 struct VerdictCore {
@@ -49,6 +55,10 @@ struct VerdictCore {
   // True when the interval filter decided everything asked for, without exact
   // arithmetic.
   bool filter_decided = false;
+  // The stage that settled the decision and margin, and the one that settled everything
+  // asked for (the roundings of t and the rest); rounded_by is never earlier.
+  Stage decided_by = Stage::rational;
+  Stage rounded_by = Stage::rational;
 };
 
 // The verdict of an oracle that clips the ray's line to the interval I = [lo, hi] of t
@@ -124,6 +134,9 @@ struct Request {
   bool t_double = true;  // the correctly rounded double t (forces exact arithmetic on hits)
   bool t_float = true;   // the correctly rounded float t
   bool exact_strings = false;
+  // The first stage to try (tests and benchmarks start later to judge a stage alone);
+  // exact strings always come from the rationals.
+  Stage from = Stage::interval;
 };
 
 }  // namespace rayrobust::oracle

@@ -115,23 +115,33 @@ std::string describe_case(const geom::Ray<double>& ray, const ShapeOf<Spec>& sha
   return s;
 }
 
-// The three verdicts of one case: the primary oracle exactly (`exact`) and through its
-// interval filter (`filtered`), and the independent oracle exactly (`independent`).
+// The verdicts of one case: the primary oracle exactly (`exact`), through its whole
+// filter (`filtered`) and from its ring stage on (`ring`: filter.hpp; the same as
+// `exact` for an oracle without one), and the independent oracle exactly
+// (`independent`).
 template <class Verdict>
 struct ThreeVerdicts {
-  Verdict exact, filtered, independent;
+  Verdict exact, filtered, ring, independent;
 };
 
-// Runs `primary` twice and `independent` once on `ray` and `shape` (each oracle called
-// as `oracle(ray, shape, request)`), and asserts that the independent verdict agrees
-// with both primary ones on the core and on `fields` (assert_agreement).
+// The request that starts an oracle at its ring stage.
+inline Request ring_request() {
+  Request r;
+  r.from = Stage::ring;
+  return r;
+}
+
+// Runs `primary` three times and `independent` once on `ray` and `shape` (each oracle
+// called as `oracle(ray, shape, request)`), and asserts that the independent verdict
+// agrees with every primary one on the core and on `fields` (assert_agreement).
 template <class Shape, class Primary, class Independent, class Fields>
 auto judge_three_ways(const geom::Ray<double>& ray, const Shape& shape, Primary&& primary,
                       Independent&& independent, const Fields& fields) {
   const Request exact = exact_request();
   ThreeVerdicts<decltype(primary(ray, shape, exact))> v{
-      primary(ray, shape, exact), primary(ray, shape, Request{}), independent(ray, shape, exact)};
-  assert_agreement(v.independent, {&v.filtered, &v.exact}, fields);
+      primary(ray, shape, exact), primary(ray, shape, Request{}),
+      primary(ray, shape, ring_request()), independent(ray, shape, exact)};
+  assert_agreement(v.independent, {&v.filtered, &v.ring, &v.exact}, fields);
   return v;
 }
 

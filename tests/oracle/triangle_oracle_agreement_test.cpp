@@ -37,7 +37,7 @@ void expect_agreement(const rg::Ray<double>& ray, const rg::Triangle<double>& tr
   const auto same_bits = [](const auto& x, const auto& y) {
     return std::memcmp(&x, &y, sizeof x) == 0;
   };
-  for (const auto* w : {&v.filtered, &v.exact}) {
+  for (const auto* w : {&v.filtered, &v.ring, &v.exact}) {
     RC_ASSERT(same_bits(v.independent.b_double, w->b_double));
     RC_ASSERT(same_bits(v.independent.b_float, w->b_float));
   }
@@ -59,6 +59,39 @@ void check_generated(std::uint64_t seed, std::size_t cls_index, std::uint64_t in
 }
 
 }  // namespace
+
+// The ring stage is what the agreement above judges from `ring_request()` only if it
+// decides there: on every one-triangle class, in float and double, it settles the
+// decision of at least 99% of the cases that reach it (the rest go on to the rationals),
+// and the roundings of at least 99% of those. A regression that sent everything on to
+// the rationals would pass the agreement and fail here.
+TEST(TriangleOracleStages, TheRingDecidesWhatTheIntervalsCannot) {
+  for (const char* cls : {"generic", "near_edge", "near_vertex", "parallel_plane", "far_origin"}) {
+    for (const bool single : {true, false}) {
+      int decided = 0, rounded = 0;
+      std::string passed_on;  // the first cases the ring passed on, for the message
+      constexpr int n = 2000;
+      for (int i = 0; i < n; ++i) {
+        const auto c = single ? [&] {
+          const auto f = rv::TriangleSpec::generate<float>(7, cls, i);
+          return std::pair{rg::convert<double>(f.ray), rg::convert<double>(f.triangles[0])};
+        }()
+                              : [&] {
+                                  const auto d = rv::TriangleSpec::generate<double>(7, cls, i);
+                                  return std::pair{d.ray, d.triangles[0]};
+                                }();
+        const auto v = ro::judge_triangle(c.first, c.second, ro::test::ring_request());
+        decided += v.decided_by == ro::Stage::ring;
+        rounded += v.rounded_by == ro::Stage::ring;
+        if (v.rounded_by != ro::Stage::ring && passed_on.size() < 400)
+          passed_on += " " + std::to_string(i) + ":" + ro::test::decision_tag(v) + "/" +
+                       std::to_string(v.margin_bucket);
+      }
+      EXPECT_GE(decided, n * 99 / 100) << cls << (single ? " float" : " double") << passed_on;
+      EXPECT_GE(rounded, n * 99 / 100) << cls << (single ? " float" : " double") << passed_on;
+    }
+  }
+}
 
 RC_GTEST_PROP(OracleAgreement, GeneratedFloatCases, ()) {
   check_generated<float>(*rc::gen::arbitrary<std::uint32_t>(), *rc::gen::inRange<std::size_t>(0, 7),
