@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 #include "oracle/exact_rounding.hpp"
 #include "oracle/filter.hpp"
+#include "oracle/fixed_ring.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
@@ -34,6 +36,7 @@ Interval min_of(const Interval& a, const Interval& b) {
 }
 Rational max_of(const Rational& a, const Rational& b) { return a < b ? b : a; }
 Ring max_of(const Ring& a, const Ring& b) { return a < b ? b : a; }
+fixed::Int max_of(const fixed::Int& a, const fixed::Int& b) { return a < b ? b : a; }
 RingFraction min_of(const RingFraction& a, const RingFraction& b) { return a < b ? a : b; }
 RingFraction max_of(const RingFraction& a, const RingFraction& b) { return a < b ? b : a; }
 Interval max_of(const Interval& a, const Interval& b) {
@@ -50,21 +53,60 @@ struct Quantities {
   N u2, n2, longest_edge2;
 };
 
+// On intervals, n and t's numerator from the edges (short differences keep them
+// narrow when the origin is far); on an exact ring, from the cross products the volumes
+// share: with c_i = a_j x a_k, V_i = u . c_i, n = c_0 + c_1 + c_2 and
+// n . a_0 = a_0 . (a_1 x a_2) = a_0 . c_0 (the other terms are determinants with a
+// repeated row). `full` false leaves out u2, n2 and the longest edge (what a rounding
+// of t and the barycentrics does not need).
 template <class N>
-Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Triangle<double>& tri) {
-  const Vec3<N> p = lift<N>(ray.origin), u = lift<N>(ray.direction);
-  const Vec3<N> v[3] = {lift<N>(tri.v0), lift<N>(tri.v1), lift<N>(tri.v2)};
+Quantities<N> quantities_of(const Vec3<N>& p, const Vec3<N>& u, const Vec3<N> (&v)[3],
+                            bool full = true) {
   Quantities<N> q;
   const Vec3<N> a[3] = {v[0] - p, v[1] - p, v[2] - p};
-  for (int i = 0; i < 3; ++i) q.volume[i] = dot(u, cross(a[(i + 1) % 3], a[(i + 2) % 3]));
+  if constexpr (std::is_same_v<N, Interval>) {
+    for (int i = 0; i < 3; ++i) q.volume[i] = dot(u, cross(a[(i + 1) % 3], a[(i + 2) % 3]));
+    q.n = cross(v[1] - v[0], v[2] - v[0]);
+    q.num = dot(q.n, a[0]);
+  } else {
+    const Vec3<N> c[3] = {cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1])};
+    for (int i = 0; i < 3; ++i) q.volume[i] = dot(u, c[i]);
+    q.num = dot(a[0], c[0]);
+    if (full) q.n = c[0] + c[1] + c[2];
+  }
   q.sum = q.volume[0] + q.volume[1] + q.volume[2];
+  if (!full) return q;
   const Vec3<N> e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
-  q.n = cross(e[0], v[2] - v[0]);
-  q.num = dot(q.n, a[0]);
   q.u2 = dot(u, u);
   q.n2 = dot(q.n, q.n);
   q.longest_edge2 = max_of(max_of(dot(e[0], e[0]), dot(e[1], e[1])), dot(e[2], e[2]));
   return q;
+}
+template <class N>
+Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Triangle<double>& tri) {
+  const Vec3<N> v[3] = {lift<N>(tri.v0), lift<N>(tri.v1), lift<N>(tri.v2)};
+  return quantities_of(lift<N>(ray.origin), lift<N>(ray.direction), v);
+}
+
+// The quantities on the fixed-point ring, with the scale 2^E of the inputs; nullopt
+// where the case's coordinates span too many bits.
+struct FixedQuantities {
+  Quantities<fixed::Int> q;
+  int e;  // the inputs' exponent E: a degree-k quantity is the integer times 2^(k E)
+};
+std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
+                                                const geom::Triangle<double>& tri,
+                                                bool full = true) {
+  fixed::Scale scale;
+  for (const Vec3<double>* w : {&ray.origin, &ray.direction, &tri.v0, &tri.v1, &tri.v2})
+    for (int i = 0; i < 3; ++i) scale.add((*w)[i]);
+  if (!scale.fits()) return std::nullopt;
+  const auto lift_fixed = [&](const Vec3<double>& w) {
+    return Vec3<fixed::Int>{scale.lift(w.x), scale.lift(w.y), scale.lift(w.z)};
+  };
+  const Vec3<fixed::Int> v[3] = {lift_fixed(tri.v0), lift_fixed(tri.v1), lift_fixed(tri.v2)};
+  return FixedQuantities{quantities_of(lift_fixed(ray.origin), lift_fixed(ray.direction), v, full),
+                         scale.exponent()};
 }
 
 // The ring's exact quantities enclosed in intervals an ulp wide.
@@ -77,6 +119,28 @@ Quantities<Interval> enclosed(const Quantities<Ring>& r) {
   q.u2 = enclosure(r.u2);
   q.n2 = enclosure(r.n2);
   q.longest_edge2 = enclosure(r.longest_edge2);
+  return q;
+}
+
+// The same from the fixed-point ring; nullopt where a quantity leaves the normal doubles.
+std::optional<Quantities<Interval>> enclosed(const FixedQuantities& f) {
+  const int e = f.e;
+  bool ok = true;
+  const auto at = [&](const fixed::Int& x, int degree) {
+    const auto i = fixed::enclosure(x, degree * e);
+    ok = ok && i.has_value();
+    return i ? *i : Interval(0.0);
+  };
+  Quantities<Interval> q;
+  const auto& r = f.q;
+  q.n = {at(r.n.x, 2), at(r.n.y, 2), at(r.n.z, 2)};
+  for (int i = 0; i < 3; ++i) q.volume[i] = at(r.volume[i], 3);
+  q.sum = at(r.sum, 3);
+  q.num = at(r.num, 3);
+  q.u2 = at(r.u2, 2);
+  q.n2 = at(r.n2, 4);
+  q.longest_edge2 = at(r.longest_edge2, 2);
+  if (!ok) return std::nullopt;
   return q;
 }
 
@@ -262,14 +326,33 @@ std::string exact_string(const Rational& x) { return x.get_str(); }
 // The double roundings left after a decision on intervals: t = n.(v0 - p) / u.n and
 // b_i = V_i / u.n from the ring's exact quantities (the origin boundary has t = 0).
 // Returns the stage that finished them.
-Stage round_doubles(const Quantities<Ring>& r, TriangleVerdict& v) {
+template <class N, class Round>
+Stage round_doubles(const Quantities<N>& r, TriangleVerdict& v, Round&& round) {
   Stage stage = Stage::ring;
-  for (int i = 0; i < 3; ++i) v.b_double[i] = round_quotient<double>(r.volume[i], r.sum, stage);
+  for (int i = 0; i < 3; ++i) v.b_double[i] = round(r.volume[i], r.sum, stage);
   if (v.boundary == BoundaryKind::origin)
     v.t_double = 0;
   else
-    v.t_double = round_quotient<double>(r.num, r.sum, stage);
+    v.t_double = round(r.num, r.sum, stage);
   return stage;
+}
+Stage round_doubles(const Quantities<Ring>& r, TriangleVerdict& v) {
+  return round_doubles(r, v, [](const Ring& x, const Ring& y, Stage& stage) {
+    return round_quotient<double>(x, y, stage);
+  });
+}
+Stage round_doubles(const FixedQuantities& f, TriangleVerdict& v) {
+  return round_doubles(f.q, v, [](const fixed::Int& x, const fixed::Int& y, Stage& stage) {
+    if (const auto r = fixed::rounded_quotient<double>(x, y)) return *r;
+    stage = Stage::rational;
+    return round_to_double(fixed::rational_quotient(x, y));
+  });
+}
+// On the fixed-point ring where the case fits, else on Mpzf.
+Stage round_doubles(const geom::Ray<double>& ray, const geom::Triangle<double>& tri,
+                    TriangleVerdict& v) {
+  if (const auto f = fixed_quantities(ray, tri, false)) return round_doubles(*f, v);
+  return round_doubles(quantities<Ring>(ray, tri), v);
 }
 
 }  // namespace
@@ -291,9 +374,22 @@ TriangleVerdict judge_triangle(const geom::Ray<double>& ray, const geom::Triangl
         return std::nullopt;
     }
     if (!wants_doubles(v)) return Stage::interval;
-    return round_doubles(quantities<Ring>(ray, tri), v);
+    return round_doubles(ray, tri, v);
   };
   const auto on_ring = [&](TriangleVerdict& v) -> std::optional<Stage> {
+    // The fixed-point ring first: its enclosures, and its roundings.
+    if (const auto f = fixed_quantities(ray, tri)) {
+      if (const auto q = enclosed(*f)) {
+        bool settled;
+        {
+          CGAL::Protect_FPU_rounding<true> protect;
+          settled = resolve(ray, tri, *q, interval_request, v);
+        }
+        if (settled) return wants_doubles(v) ? round_doubles(*f, v) : Stage::ring;
+        v = fresh<TriangleVerdict>();
+      }
+    }
+    // Mpzf: its enclosures, then exact fractions.
     const auto r = quantities<Ring>(ray, tri);
     const auto q = enclosed(r);  // to nearest: Mpzf's enclosure sets its own rounding
     bool settled;

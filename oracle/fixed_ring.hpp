@@ -1,0 +1,361 @@
+// The fixed-point ring: exact integers on one binary scale per case, for oracles whose
+// quantities are homogeneous polynomials in the case's coordinates.
+//
+// Every finite double is m 2^e with an integer m; with E the least such exponent over a
+// case's inputs, each input is an integer multiple of 2^E, and a homogeneous polynomial of
+// degree k in them (a volume, a numerator of t, a squared length) is an integer times
+// 2^(k E). Sums and products of those integers are exact and need no alignment of
+// exponents, which is where a floating multiprecision type (CGAL::Mpzf) spends most of
+// its time; they run on GMP's mpn layer over a fixed buffer of limbs, with no heap. A
+// case fits when its inputs span at most `max_span` bits (from the least significant bit
+// of the smallest to the leading bit of the largest); the others go to the next stage.
+#pragma once
+
+#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <type_traits>
+
+namespace rayrobust::oracle::fixed {
+
+// The buffer: inputs of at most 2 limbs, degree-3 values of at most 6, a degree-4 value
+// (a squared normal) of at most 8, and a rounding test's shifted product of at most 10.
+inline constexpr int limbs = 12;
+inline constexpr int max_span = 120;
+
+// A signed integer: |size| limbs in use, least significant first; the sign of size is
+// the sign of the value (0 for zero).
+struct Int {
+  int size = 0;
+  mp_limb_t d[limbs];
+  Int() = default;
+  // Copies move only the limbs in use.
+  Int(const Int& o) : size(o.size) { std::copy_n(o.d, o.length(), d); }
+  Int& operator=(const Int& o) {
+    size = o.size;
+    std::copy_n(o.d, o.length(), d);
+    return *this;
+  }
+  int sign() const { return (size > 0) - (size < 0); }
+  int length() const { return size < 0 ? -size : size; }
+};
+
+namespace detail {
+inline void trim(Int& x, int n, bool negative) {
+  while (n > 0 && x.d[n - 1] == 0) --n;
+  x.size = negative ? -n : n;
+}
+// |a| + |b| or |a| - |b| (|a| >= |b|) into r, with the given sign.
+inline void add_magnitudes(const Int& a, const Int& b, Int& r, bool negative) {
+  const int na = a.length(), nb = b.length();
+  const bool a_longer = na >= nb;
+  const Int& l = a_longer ? a : b;
+  const Int& s = a_longer ? b : a;
+  const int nl = l.length(), ns = s.length();
+  if (nl == 0) {
+    r.size = 0;
+    return;
+  }
+  const mp_limb_t carry = ns ? mpn_add(r.d, l.d, nl, s.d, ns) : (std::copy_n(l.d, nl, r.d), 0);
+  r.d[nl] = carry;
+  trim(r, nl + 1, negative);
+}
+inline int compare_magnitudes(const Int& a, const Int& b) {
+  const int na = a.length(), nb = b.length();
+  if (na != nb) return na < nb ? -1 : 1;
+  return na ? mpn_cmp(a.d, b.d, na) : 0;
+}
+inline void subtract_magnitudes(const Int& a, const Int& b, Int& r, bool negative) {
+  // |a| >= |b|
+  const int na = a.length(), nb = b.length();
+  if (nb)
+    mpn_sub(r.d, a.d, na, b.d, nb);
+  else
+    std::copy_n(a.d, na, r.d);
+  trim(r, na, negative);
+}
+}  // namespace detail
+
+inline Int operator-(Int x) {
+  x.size = -x.size;
+  return x;
+}
+namespace detail {
+// a + s b for s = +1 or -1.
+inline Int add_signed(const Int& a, const Int& b, int s) {
+  Int r;
+  const int sa = a.sign(), sb = b.sign() * s;
+  if (sb == 0) return a;
+  if (sa == 0) {
+    r = b;
+    r.size *= s;
+    return r;
+  }
+  if (sa == sb) {
+    add_magnitudes(a, b, r, sa < 0);
+  } else {
+    const int c = compare_magnitudes(a, b);
+    if (c == 0) return r;
+    if (c > 0)
+      subtract_magnitudes(a, b, r, sa < 0);
+    else
+      subtract_magnitudes(b, a, r, sb < 0);
+  }
+  return r;
+}
+}  // namespace detail
+inline Int operator+(const Int& a, const Int& b) { return detail::add_signed(a, b, 1); }
+inline Int operator-(const Int& a, const Int& b) { return detail::add_signed(a, b, -1); }
+inline Int operator*(const Int& a, const Int& b) {
+  Int r;
+  const int na = a.length(), nb = b.length();
+  if (na == 0 || nb == 0) return r;
+  if (na >= nb)
+    mpn_mul(r.d, a.d, na, b.d, nb);
+  else
+    mpn_mul(r.d, b.d, nb, a.d, na);
+  detail::trim(r, na + nb, (a.size < 0) != (b.size < 0));
+  return r;
+}
+inline bool operator<(const Int& a, const Int& b) { return (a - b).sign() < 0; }
+
+// A finite double as m 2^e: |m| < 2^53 an integer, read from the bits (no libm).
+struct Parts {
+  std::uint64_t magnitude;  // |m|
+  int e;
+  bool negative;
+};
+inline Parts parts(double x) {
+  const auto b = std::bit_cast<std::uint64_t>(x);
+  const int biased = int((b >> 52) & 0x7ff);
+  std::uint64_t m = b & ((std::uint64_t{1} << 52) - 1);
+  if (biased) m |= std::uint64_t{1} << 52;
+  return {m, biased ? biased - 1075 : -1074, (b >> 63) != 0};
+}
+// 2^k for k in the normal exponents [-1022, 1023], from the bits.
+inline double pow2(int k) { return std::bit_cast<double>(std::uint64_t(k + 1023) << 52); }
+// y 2^k, exact where the result is a normal double (the callers check the range).
+inline double scaled(double y, int k) {
+  // In two factors, each normal, so that |k| up to about 2000 stays exact.
+  const int h = k / 2;
+  return y * pow2(h) * pow2(k - h);
+}
+
+// The case's scale: the least exponent E and whether every input fits in max_span bits.
+class Scale {
+ public:
+  // Takes each input coordinate (finite).
+  void add(double x) {
+    if (x == 0) return;
+    const Parts p = parts(x);
+    top_ = std::max(top_, p.e + int(std::bit_width(p.magnitude)));   // |x| < 2^top
+    least_ = std::min(least_, p.e + std::countr_zero(p.magnitude));  // x's last set bit
+  }
+  bool fits() const { return top_ == std::numeric_limits<int>::min() || top_ - least_ <= max_span; }
+  int exponent() const { return least_ == std::numeric_limits<int>::max() ? 0 : least_; }
+
+  // x / 2^E as an exact integer (fits() must hold).
+  Int lift(double x) const {
+    Int r;
+    if (x == 0) return r;
+    const Parts p = parts(x);
+    std::uint64_t m = p.magnitude;
+    int shift = p.e - exponent();
+    if (shift < 0) {  // m has at least -shift trailing zeros (E is x's last bit or lower)
+      m >>= -shift;
+      shift = 0;
+    }
+    const int whole = shift / 64, part = shift % 64;
+    std::fill_n(r.d, whole + 2, mp_limb_t{0});
+    r.d[whole] = m << part;
+    if (part) r.d[whole + 1] = m >> (64 - part);
+    detail::trim(r, whole + 2, p.negative);
+    return r;
+  }
+
+ private:
+  int top_ = std::numeric_limits<int>::min();
+  int least_ = std::numeric_limits<int>::max();
+};
+
+// The value x 2^e enclosed in an interval one ulp wide (exact where it is a double), or
+// nullopt where it is outside the normal doubles (the caller goes on to the next stage).
+inline std::optional<CGAL::Interval_nt<false>> enclosure(const Int& x, int e) {
+  using I = CGAL::Interval_nt<false>;
+  const int n = x.length();
+  if (n == 0) return I(0.0);
+  // The leading 64 bits t, and whether any bit below them is set.
+  const mp_limb_t hi = x.d[n - 1];
+  const int lz = std::countl_zero(hi);
+  mp_limb_t t = hi << lz;
+  bool sticky = false;
+  if (n >= 2) {
+    if (lz) t |= x.d[n - 2] >> (64 - lz);
+    sticky = (x.d[n - 2] << lz) != 0;
+    for (int i = 0; i < n - 2 && !sticky; ++i) sticky = x.d[i] != 0;
+  }
+  // t is m 2^11 + r with r < 2^11: [m 2^11, (m + 1) 2^11] holds t (+ the lower bits).
+  const mp_limb_t low = t & 0x7ff;
+  const double lo = static_cast<double>(t - low);  // exact: 53 significant bits
+  const double up = (low || sticky) ? lo + 2048.0 : lo;
+  const int scale = e + (n - 1) * 64 - lz;  // the weight of t's last bit
+  // 2^63 <= lo <= up <= 2^64: both stay normal and finite after scaling (exactly) when
+  if (scale + 63 < -1022 || scale + 64 > 1023) return std::nullopt;
+  const double a = scaled(lo, scale), b = scaled(up, scale);  // exact
+  return x.size > 0 ? I(a, b) : I(-b, -a);
+}
+
+namespace detail {
+// r = a 2^s for s >= 0 (false when it would not fit).
+inline bool shifted(const Int& a, int s, Int& r) {
+  const int n = a.length(), whole = s / 64, part = s % 64;
+  if (n == 0) {
+    r.size = 0;
+    return true;
+  }
+  if (n + whole + 1 > limbs) return false;
+  std::fill_n(r.d, whole, mp_limb_t{0});
+  const mp_limb_t out = part ? mpn_lshift(r.d + whole, a.d, n, unsigned(part))
+                             : (std::copy_n(a.d, n, r.d + whole), mp_limb_t{0});
+  r.d[whole + n] = out;
+  trim(r, whole + n + 1, a.size < 0);
+  return true;
+}
+inline bool times_limb(const Int& a, mp_limb_t m, Int& r) {
+  const int n = a.length();
+  if (n == 0 || m == 0) {
+    r.size = 0;
+    return true;
+  }
+  if (n + 1 > limbs) return false;
+  r.d[n] = mpn_mul_1(r.d, a.d, n, m);
+  trim(r, n + 1, a.size < 0);
+  return true;
+}
+template <class T>
+bool even(T x) {
+  using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
+  return (std::bit_cast<Bits>(x) & 1) == 0;
+}
+}  // namespace detail
+
+// The leading 64 bits of |x| and the weight of their last bit: |x| = (t + r) 2^w with
+// 0 <= r < 1.
+struct Leading {
+  std::uint64_t t;
+  int w;
+};
+inline Leading leading(const Int& x) {
+  const int n = x.length();
+  const mp_limb_t hi = x.d[n - 1];
+  const int lz = std::countl_zero(hi);
+  mp_limb_t t = hi << lz;
+  if (n >= 2 && lz) t |= x.d[n - 2] >> (64 - lz);
+  return {t, (n - 1) * 64 - lz};
+}
+
+namespace detail {
+// |a| compared with |b| 2^s (s >= 0); nullopt when the shift would not fit.
+inline std::optional<int> compare_shifted(const Int& a, const Int& b, int s) {
+  Int r;
+  if (!shifted(b, s, r)) return std::nullopt;
+  return compare_magnitudes(a, r);
+}
+}  // namespace detail
+
+// x / y (y != 0, both on the same scale) correctly rounded to T, to nearest with ties
+// to even, after Ziv.
+// 1. From the leading 64 bits of each, in long double (64-bit significands on x86-64):
+//    q = tx / ty 2^(wx - wy) has a relative error below 2^-61 (each leading part is
+//    within 2^-63 of its integer, the division rounds once), so where q is farther than
+//    2^-60 |q| from both rounding midpoints beside c = RN(q), c is the answer. About one
+//    quotient in a hundred is that close.
+// 2. Else exactly: the remainder R = x - c y, whose sign says on which side of c the
+//    quotient lies and whose size against half the gap to the neighbour there
+//    (|y| ulp / 2) says whether c is the answer, the neighbour is nearer, or it is a tie.
+// nullopt where the answer is not a normal T well inside the range, or a product would
+// not fit: the caller goes on to the rationals.
+template <class T>
+std::optional<T> rounded_quotient(const Int& x, const Int& y) {
+  if (x.sign() == 0) return T(0);  // an exact zero is +0
+  constexpr int digits = std::numeric_limits<T>::digits;
+  constexpr T big = std::numeric_limits<T>::max() / 4;
+  const Leading lx = leading(x), ly = leading(y);
+  const int k = lx.w - ly.w;  // q = (tx / ty) 2^k, tx / ty in (1/2, 2)
+  if (k < -1000 || k > 1000) return std::nullopt;
+  const bool negative = (x.sign() < 0) != (y.sign() < 0);
+  const long double q0 = static_cast<long double>(lx.t) / static_cast<long double>(ly.t);
+  const long double q = std::ldexp(negative ? -q0 : q0, k);
+  T c = static_cast<T>(q);
+  if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
+  if constexpr (std::numeric_limits<long double>::digits >= 64) {
+    // The gaps above and below |c| (the one toward zero halves at a power of two).
+    const Parts pc = parts(static_cast<double>(c));
+    const int f = pc.e + int(std::bit_width(pc.magnitude)) - digits;  // ulp(c) = 2^f
+    const long double half_gap = std::ldexp(1.0L, f - 1);
+    const bool power = (pc.magnitude & (pc.magnitude - 1)) == 0;
+    const long double half_gap_in = power ? half_gap / 2 : half_gap;
+    const long double lc = c, up = c > 0 ? lc + half_gap : lc + half_gap_in,
+                      down = c > 0 ? lc - half_gap_in : lc - half_gap;  // exact
+    const long double tol = std::ldexp(std::abs(q), -60);
+    if (q - down > tol && up - q > tol) return c;
+  }
+  for (int step = 0; step < 4; ++step) {
+    if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
+    // c = C 2^f with an integer C of `digits` bits; the gap above |c| is 2^f.
+    const Parts pc = parts(static_cast<double>(c));
+    const int shift = int(std::bit_width(pc.magnitude)) - digits;  // C = |m| >> shift
+    const std::uint64_t big_c = pc.magnitude >> shift;
+    const int f = pc.e + shift;
+    Int cy;
+    if (!detail::times_limb(y, mp_limb_t(big_c), cy)) return std::nullopt;
+    if (pc.negative) cy.size = -cy.size;
+    // R_s = (x - c y) 2^max(-f, 0), compared with the half gap |y| 2^(max(f, 0) - 1).
+    Int r;
+    if (f >= 0) {
+      Int shifted_cy;
+      if (!detail::shifted(cy, f, shifted_cy)) return std::nullopt;
+      r = x - shifted_cy;
+    } else {
+      Int shifted_x;
+      if (!detail::shifted(x, -f, shifted_x)) return std::nullopt;
+      r = shifted_x - cy;
+    }
+    const int side = r.sign() * y.sign();  // sign(x / y - c)
+    if (side == 0) return c;
+    const T next = std::nextafter(
+        c, side > 0 ? std::numeric_limits<T>::infinity() : -std::numeric_limits<T>::infinity());
+    // Toward zero from a power of two the gap is half as wide.
+    const bool power = (big_c & (big_c - 1)) == 0;
+    const bool narrow = power && (side > 0) != (c > 0);
+    Int r2;  // 2 |R_s|, or 4 |R_s| where the gap is narrow
+    if (!detail::shifted(r, narrow ? 2 : 1, r2)) return std::nullopt;
+    const auto cmp = detail::compare_shifted(r2, y, std::max(f, 0));
+    if (!cmp) return std::nullopt;
+    if (*cmp < 0) return c;
+    if (*cmp == 0) return detail::even(c) ? c : next;
+    c = next;
+  }
+  return std::nullopt;
+}
+
+// x / y exactly, for what the ring cannot round.
+inline mpq_class rational_quotient(const Int& x, const Int& y) {
+  const auto z = [](const Int& a) {
+    mpz_t v;
+    mpz_roinit_n(v, a.d, a.size);  // a read-only view (the size's sign is the value's)
+    return mpz_class(v);
+  };
+  mpq_class q(z(x), z(y));
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace rayrobust::oracle::fixed
