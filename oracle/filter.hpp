@@ -126,11 +126,37 @@ bool even(T x) {
 }
 }  // namespace detail
 
-// x / y correctly rounded to T (to nearest, ties to even) for exact x and y != 0, after
-// Ziv: a candidate from the enclosure (within an ulp or two), then the exact sign of the
-// quotient against the midpoints beside it, one step at a time. nullopt when the answer
-// is not a normal T well inside the range (subnormals, overflow): the caller rounds the
-// rational then, as MPFR does with T's exponent range.
+// Correct rounding (to nearest, ties to even) of an exact value v to T, after Ziv: from a
+// candidate c within an ulp or two, the exact sign of v against the midpoints beside it
+// moves c one step at a time. side(a, b) is sign(v - (a + b) / 2) for adjacent a < b.
+// nullopt when c is not a normal T well inside the range (subnormals, overflow): the
+// caller rounds the rational then, as MPFR does with T's exponent range.
+template <class T, class Side>
+std::optional<T> ziv_round(T c, Side&& side) {
+  constexpr T big = std::numeric_limits<T>::max() / 4;
+  for (int step = 0; step < 8; ++step) {
+    if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
+    const T up = std::nextafter(c, std::numeric_limits<T>::infinity());
+    const int above = side(c, up);
+    if (above > 0) {
+      c = up;
+      continue;
+    }
+    if (above == 0) return detail::even(c) ? c : up;
+    const T down = std::nextafter(c, -std::numeric_limits<T>::infinity());
+    const int below = side(down, c);
+    if (below < 0) {
+      c = down;
+      continue;
+    }
+    if (below == 0) return detail::even(c) ? c : down;
+    return c;
+  }
+  return std::nullopt;
+}
+
+// x / y correctly rounded to T for exact x and y != 0 (ziv_round; the candidate from the
+// enclosures).
 template <class T>
 std::optional<T> rounded_quotient(const Ring& x, const Ring& y) {
   if (x.is_zero()) return T(0);  // an exact zero is +0
@@ -141,28 +167,48 @@ std::optional<T> rounded_quotient(const Ring& x, const Ring& y) {
     q = ex / ey;
   }
   if (!finite(q)) return std::nullopt;
-  T c = static_cast<T>(approx(q));
   const Ring two_x = x + x;
-  constexpr T big = std::numeric_limits<T>::max() / 4;
-  for (int step = 0; step < 8; ++step) {
-    if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
-    const T up = std::nextafter(c, std::numeric_limits<T>::infinity());
-    const int above = detail::side_of_midpoint(two_x, y, c, up);
-    if (above > 0) {
-      c = up;
-      continue;
-    }
-    if (above == 0) return detail::even(c) ? c : up;
-    const T down = std::nextafter(c, -std::numeric_limits<T>::infinity());
-    const int below = detail::side_of_midpoint(two_x, y, down, c);
-    if (below < 0) {
-      c = down;
-      continue;
-    }
-    if (below == 0) return detail::even(c) ? c : down;
-    return c;
+  return ziv_round<T>(static_cast<T>(approx(q)),
+                      [&](T a, T b) { return detail::side_of_midpoint(two_x, y, a, b); });
+}
+
+// The sign of P + s sqrt(D) for exact P and D >= 0.
+inline int surd_sign(const Ring& p, int s, const Ring& d) {
+  const int sp = int(p.sign());
+  if (d.is_zero()) return sp;
+  if (sp == 0 || sp == s) return s;
+  const int c = int((p * p - d).sign());
+  return c > 0 ? sp : (c < 0 ? s : 0);
+}
+
+// (P + sigma sqrt(D)) / den correctly rounded to T for exact P, D >= 0 and den != 0 (a root
+// of a quadratic: P = -b, D = b^2 - a c, den = a). The candidate from the enclosures, the
+// cancelling form as (P^2 - D) / (den (P - sigma sqrt(D))), so it is within an ulp or two;
+// against a midpoint m, sign(v - m) = sign(den) sign((2P - 2 m den) + sigma sqrt(4 D)).
+template <class T>
+std::optional<T> rounded_surd(const Ring& p, int sigma, const Ring& d, const Ring& den) {
+  const int sp = int(p.sign());
+  if (d.is_zero() && sp == 0) return T(0);
+  const Ring p2_minus_d = p * p - d;
+  if (sp == -sigma && p2_minus_d.is_zero()) return T(0);  // P = -sigma sqrt(D) exactly
+  // The enclosures rounding to nearest (enclosure()), the arithmetic on them upward.
+  const Interval e_p = enclosure(p), e_d = enclosure(d), e_den = enclosure(den),
+                 e_p2_minus_d = enclosure(p2_minus_d);
+  Interval q;
+  {
+    CGAL::Protect_FPU_rounding<true> protect;
+    const Interval root = CGAL::sqrt(e_d);
+    if (sp == 0 || sp == sigma)
+      q = (e_p + sigma * root) / e_den;
+    else
+      q = e_p2_minus_d / (e_den * (e_p - sigma * root));
   }
-  return std::nullopt;
+  if (!finite(q)) return std::nullopt;
+  const Ring two_p = p + p, four_d = d * Ring(4.0);
+  const int s_den = int(den.sign());
+  return ziv_round<T>(static_cast<T>(approx(q)), [&](T a, T b) {
+    return s_den * surd_sign(two_p - (Ring(a) + Ring(b)) * den, sigma, four_d);
+  });
 }
 
 // An exact quotient of ring elements (den > 0), never reduced: the field operations

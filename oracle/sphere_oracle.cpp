@@ -1,12 +1,15 @@
 // The primary ray-sphere oracle. One decision procedure, `resolve`, is written once
-// over a number type N and run first on CGAL::Interval_nt (the filter); where an
-// interval cannot settle a sign or a margin bucket the whole case is redone exactly.
-// The exact numbers are dyadic rationals m 2^e (GMP integers): every input is one, and
-// a, h, k, r^2 and h^2 - a k are sums of their products, so no gcd is ever needed; the
-// quotients D, O, X, Z are kept as pairs of integers. The roots X -+ sqrt(Z) are
-// rounded from the intervals when both ends agree (floats, or exact point intervals),
-// otherwise exactly (QuadraticSurd: an MPFR candidate fixed up by exact comparisons
-// with midpoints). Contract in oracle/sphere_verdict.hpp.
+// over a number type N and run in three stages (filter.hpp): on CGAL::Interval_nt (the
+// filter); where an interval cannot settle a sign or a margin bucket, on the quantities
+// a, h, k, r^2 and h^2 - a k computed exactly on the ring (CGAL::Mpzf) and enclosed an
+// ulp wide; and only where those leave it open, exactly on dyadic rationals m 2^e (GMP
+// integers: every input is one, and the quantities are sums of their products, so no gcd
+// is ever needed; the quotients D, O, X, Z are kept as pairs of integers). The roots
+// X -+ sqrt(Z) = (-h -+ sqrt(h^2 - a k)) / a are rounded from the intervals when both
+// ends agree (floats, or exact point intervals), else on the ring by exact signs at the
+// rounding midpoints (filter::rounded_surd), else, for subnormal or huge roots, by
+// QuadraticSurd (an MPFR candidate fixed up by exact comparisons with midpoints).
+// Contract in oracle/sphere_verdict.hpp.
 #include "oracle/sphere_oracle.hpp"
 
 #include <gmpxx.h>
@@ -16,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <utility>
 
 #include "oracle/exact_rounding.hpp"
@@ -263,6 +267,22 @@ class ExactRoots {
   QuadraticSurd surd_;
 };
 
+// --- Roots on the ring --------------------------------------------------------------
+// X + s sqrt(Z) = (-h + s sqrt(delta)) / a, correctly rounded from the exact ring values;
+// nullopt where the ring cannot round it (filter.hpp: subnormal or huge results).
+template <class T>
+std::optional<T> ring_root(const Quantities<Ring>& q, Root which) {
+  switch (which) {
+    case Root::none: return std::nullopt;
+    case Root::zero: return T(0);
+    case Root::x: return rounded_quotient<T>(-q.h, q.a);
+    case Root::twice_x: return rounded_quotient<T>(-(q.h + q.h), q.a);
+    case Root::near: return rounded_surd<T>(-q.h, -1, q.delta, q.a);
+    case Root::far: return rounded_surd<T>(-q.h, 1, q.delta, q.a);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
@@ -271,34 +291,69 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
   if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0))
     return degenerate<SphereVerdict>(request);
 
-  const auto on_intervals = [&](SphereVerdict& v) -> std::optional<bool> {
-    Plan plan;
-    // The enclosures of the values asked for (empty when not asked for).
+  // Rounds the roots `plan` names: from their enclosures when those settle it, else on the
+  // ring (made once, on first need), else from the dyadics. Returns the last stage used.
+  const auto finish = [&](SphereVerdict& v, const Plan& plan, const Quantities<Interval>& qi,
+                          std::optional<Quantities<Ring>>& ring) {
     std::optional<Interval> t_enclosure, other_enclosure;
     const bool want_t = request.t_double || request.t_float;
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
-      const auto q = quantities<Interval>(ray, sphere);
-      if (!resolve(q, v, plan)) return std::nullopt;
-      if (want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
-      if (plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
+      if (want_t && plan.t != Root::none) t_enclosure = root_interval(qi, plan.t);
+      if (plan.other != Root::none) other_enclosure = root_interval(qi, plan.other);
     }
+    Stage stage = Stage::interval;
     std::optional<ExactRoots> exact;
-    const auto roots = [&]() -> ExactRoots& {
+    const auto exactly = [&]<class T>(Root which) -> T {
+      if (!ring) ring.emplace(quantities<Ring>(ray, sphere));
+      if (const std::optional<T> r = ring_root<T>(*ring, which)) {
+        stage = std::max(stage, Stage::ring);
+        return *r;
+      }
+      stage = Stage::rational;
       if (!exact) exact.emplace(quantities<Dyadic>(ray, sphere));
-      return *exact;
+      if constexpr (std::is_same_v<T, float>) {
+        return exact->to_float(which);
+      } else {
+        return exact->to_double(which);
+      }
+    };
+    const auto rounded = [&]<class T>(const std::optional<Interval>& enclosure, Root which) {
+      return rounded_from<T>(enclosure, [&] { return exactly.template operator()<T>(which); });
     };
     if (t_enclosure && request.t_double)
-      v.t_double = rounded_from<double>(t_enclosure, [&] { return roots().to_double(plan.t); });
-    if (t_enclosure && request.t_float)
-      v.t_float = rounded_from<float>(t_enclosure, [&] { return roots().to_float(plan.t); });
+      v.t_double = rounded.operator()<double>(t_enclosure, plan.t);
+    if (t_enclosure && request.t_float) v.t_float = rounded.operator()<float>(t_enclosure, plan.t);
     if (other_enclosure && request.t_double)
-      v.other_double =
-          rounded_from<double>(other_enclosure, [&] { return roots().to_double(plan.other); });
+      v.other_double = rounded.operator()<double>(other_enclosure, plan.other);
     if (other_enclosure && request.t_float)
-      v.other_float =
-          rounded_from<float>(other_enclosure, [&] { return roots().to_float(plan.other); });
-    return exact.has_value();
+      v.other_float = rounded.operator()<float>(other_enclosure, plan.other);
+    return stage;
+  };
+
+  const auto on_intervals = [&](SphereVerdict& v) -> std::optional<Stage> {
+    Plan plan;
+    Quantities<Interval> q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      q = quantities<Interval>(ray, sphere);
+      if (!resolve(q, v, plan)) return std::nullopt;
+    }
+    std::optional<Quantities<Ring>> ring;
+    return finish(v, plan, q, ring);
+  };
+
+  // The quantities exact on the ring, enclosed an ulp wide, decided again.
+  const auto on_ring = [&](SphereVerdict& v) -> std::optional<Stage> {
+    std::optional<Quantities<Ring>> ring = quantities<Ring>(ray, sphere);
+    const Quantities<Interval> q{enclosure(ring->a), enclosure(ring->h), enclosure(ring->k),
+                                 enclosure(ring->r2), enclosure(ring->delta)};
+    Plan plan;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      if (!resolve(q, v, plan)) return std::nullopt;
+    }
+    return std::max(Stage::ring, finish(v, plan, q, ring));
   };
 
   const auto exactly = [&](SphereVerdict& v) {
@@ -316,7 +371,7 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
       v.z_exact = roots.surd().z().get_str();
     }
   };
-  return filtered<SphereVerdict>(request, on_intervals, exactly);
+  return filtered<SphereVerdict>(request, on_intervals, on_ring, exactly);
 }
 
 }  // namespace rayrobust::oracle
