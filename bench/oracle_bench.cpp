@@ -27,9 +27,12 @@
 #include <CGAL/intersections.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -299,6 +302,27 @@ void register_cgal(const std::string& what, const std::string& at,
   }
 }
 
+// The median over the cases of each one's time (the least of three calls by the steady
+// clock), for the claim "per case median".
+template <class B, class Cases, class Call>
+double median_ns(const Cases& cs, Call&& call) {
+  std::vector<double> ns;
+  for (const auto& c : cs) {
+    const auto ray = rg::convert<double>(c.ray);
+    const auto prim = rg::convert<double>(B::primitive(c));
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const auto start = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(call(ray, prim));
+      const auto stop = std::chrono::steady_clock::now();
+      least = std::min(least, std::chrono::duration<double, std::nano>(stop - start).count());
+    }
+    ns.push_back(least);
+  }
+  std::nth_element(ns.begin(), ns.begin() + std::ptrdiff_t(ns.size() / 2), ns.end());
+  return ns[ns.size() / 2];
+}
+
 template <class B, class T>
 void register_class(std::string_view cls) {
   using S = typename B::Spec;
@@ -318,6 +342,22 @@ void register_class(std::string_view cls) {
         for (const auto& c : *cs)
           benchmark::DoNotOptimize(B::primary(rg::convert<double>(c.ray),
                                               rg::convert<double>(B::primitive(c)), request));
+      // Outside the timing above: which stage settled the decisions and the roundings, as
+      // fractions of the cases.
+      double decided[3] = {}, rounded[3] = {};
+      for (const auto& c : *cs) {
+        const auto v =
+            B::primary(rg::convert<double>(c.ray), rg::convert<double>(B::primitive(c)), request);
+        decided[int(v.decided_by)] += 1.0 / double(cs->size());
+        rounded[int(v.rounded_by)] += 1.0 / double(cs->size());
+      }
+      state.counters["median_ns"] = median_ns<B>(
+          *cs, [&](const auto& ray, const auto& prim) { return B::primary(ray, prim, request); });
+      for (const auto stage : {ro::Stage::interval, ro::Stage::ring, ro::Stage::rational}) {
+        const std::string name(ro::to_string(stage));
+        state.counters["decided_" + name] = decided[int(stage)];
+        state.counters["rounded_" + name] = rounded[int(stage)];
+      }
       finish(state);
     };
   };
@@ -341,6 +381,8 @@ void register_class(std::string_view cls) {
         for (const auto& c : *cs)
           benchmark::DoNotOptimize(
               B::before(rg::convert<double>(c.ray), rg::convert<double>(B::primitive(c)), request));
+      state.counters["median_ns"] = median_ns<B>(
+          *cs, [&](const auto& ray, const auto& prim) { return B::before(ray, prim, request); });
       finish(state);
     };
   };
@@ -380,25 +422,23 @@ class TableReporter : public benchmark::ConsoleReporter {
       if (r.run_type == Run::RT_Iteration && !r.error_occurred) {
         const std::string name = r.benchmark_name();
         const auto slash = name.find('/');
-        rows_[name.substr(slash + 1)][name.substr(0, slash)] =
-            r.GetAdjustedCPUTime() * (1e9 / benchmark::GetTimeUnitMultiplier(r.time_unit)) /
-            double(cases_per_run);
+        auto& row = rows_[name.substr(slash + 1)];
+        const std::string what = name.substr(0, slash);
+        row[what] = r.GetAdjustedCPUTime() * (1e9 / benchmark::GetTimeUnitMultiplier(r.time_unit)) /
+                    double(cases_per_run);
+        if (const auto m = r.counters.find("median_ns"); m != r.counters.end())
+          row[what + "_median"] = m->second;
       }
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    static const char* const columns[] = {"verdict",
-                                          "decision_and_margin",
-                                          "before_verdict",
-                                          "before_decision_and_margin",
-                                          "rational_only",
-                                          "independent",
-                                          "epick",
-                                          "epeck",
-                                          "epeck_intersection",
-                                          "gmpq",
-                                          "kernel"};
+    static const char* const columns[] = {
+        "verdict",        "verdict_median",        "decision_and_margin",
+        "before_verdict", "before_verdict_median", "before_decision_and_margin",
+        "rational_only",  "independent",           "epick",
+        "epeck",          "epeck_intersection",    "gmpq",
+        "kernel"};
     std::printf(
         "\nns per case (CPU), and x the base: Epick's do_intersect, or (*) the "
         "independent oracle where CGAL has no predicate\n\n| family/class/scalar |");

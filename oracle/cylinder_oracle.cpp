@@ -1,9 +1,12 @@
 // The primary ray-cylinder oracle. One decision procedure, `resolve`, is written once
-// over a number type N and run first on CGAL::Interval_nt (the filter), then, when an
-// interval cannot settle a sign or a bucket, or when a t must be rounded, on GMP
-// rationals. Every parameter of the clip is a rational (the cap planes) or X -+ sqrt(Z)
-// (the side), compared exactly through the signs of P + s sqrt(Z). Contract in
-// oracle/cylinder_verdict.hpp.
+// over a number type N and run in three stages (filter.hpp): on CGAL::Interval_nt (the
+// filter); where an interval cannot settle a sign or a bucket, on the polynomial
+// quantities computed exactly on the ring (CGAL::Mpzf) and enclosed an ulp wide; and only
+// where those leave it open, on GMP rationals. A t (and the other end) is rounded on the
+// ring by exact signs at rounding midpoints (filter::rounded_quotient, rounded_surd), on the
+// rationals only where its result is subnormal or huge. Every parameter of the clip is a rational
+// (the cap planes) or X -+ sqrt(Z) (the side), compared exactly through the signs of P + s sqrt(Z).
+// Contract in oracle/cylinder_verdict.hpp.
 #include "oracle/cylinder_oracle.hpp"
 
 #include <gmpxx.h>
@@ -371,6 +374,46 @@ T rounded(const Param<mpq_class>& p, const mpq_class& x, const mpq_class& z) {
     return round_to_double(x, p.sigma, z);
 }
 
+// --- The ring stage ------------------------------------------------------------------
+// The quantities exact on the ring, enclosed an ulp wide (rounding to nearest: filter.hpp).
+Quantities<Interval> enclosed(const Quantities<Ring>& q) {
+  const auto v = [](const Vec3<Ring>& x) {
+    return Vec3<Interval>{enclosure(x.x), enclosure(x.y), enclosure(x.z)};
+  };
+  Quantities<Interval> e;
+  e.ww = enclosure(q.ww), e.uu = enclosure(q.uu), e.uw = enclosure(q.uw), e.fw = enclosure(q.fw);
+  e.r2 = enclosure(q.r2), e.a = enclosure(q.a), e.b = enclosure(q.b), e.c = enclosure(q.c);
+  e.delta = enclosure(q.delta), e.m = v(q.m), e.n = v(q.n);
+  return e;
+}
+
+// A parameter correctly rounded from the ring: a side root X + sigma sqrt(Z) =
+// (-b + sigma sqrt(delta)) / a (a > 0 where the side has roots), a cap plane's
+// -fw / uw or (ww - fw) / uw; nullopt where the ring cannot round it (filter.hpp).
+template <class T>
+std::optional<T> ring_rounded(const Param<Interval>& p, const Quantities<Ring>& q) {
+  if (p.surd) return rounded_surd<T>(-q.b, p.sigma, q.delta, q.a);
+  return rounded_quotient<T>(p.part == 1 ? Ring(-q.fw) : Ring(q.ww - q.fw), q.uw);
+}
+
+// Rounds what `plan` names on the ring; false where the ring cannot (the rational stage
+// then redoes the case).
+bool round_on_ring(CylinderVerdict& v, const Plan<Interval>& plan, const Quantities<Ring>& q,
+                   const Request& request) {
+  if (plan.t_zero && request.t_double) v.t_double = 0.0;
+  if (plan.t_zero && request.t_float) v.t_float = 0.0f;
+  const auto one = [&]<class T>(const Param<Interval>& p, T& out) {
+    const std::optional<T> r = ring_rounded<T>(p, q);
+    if (r) out = *r;
+    return r.has_value();
+  };
+  if (plan.t && request.t_double && !one(*plan.t, v.t_double)) return false;
+  if (plan.t && request.t_float && !one(*plan.t, v.t_float)) return false;
+  if (plan.other && !(one(*plan.other, v.other_double) && one(*plan.other, v.other_float)))
+    return false;
+  return true;
+}
+
 }  // namespace
 
 CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinder<double>& cyl,
@@ -379,14 +422,34 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
   if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction))
     return degenerate<CylinderVerdict>(request);
 
-  const auto on_intervals = [&](CylinderVerdict& v) -> std::optional<bool> {
-    CGAL::Protect_FPU_rounding<true> protect;
-    const auto q = quantities<Interval>(ray, cyl);
+  // Decides on the intervals q; a miss is finished, a t is rounded on the ring.
+  const auto decide = [&](CylinderVerdict& v, const Quantities<Interval>& q, Stage stage,
+                          const Quantities<Ring>* ring) -> std::optional<Stage> {
     Resolver<Interval> resolver(q);
     Plan<Interval> plan;
-    // Only misses need no rounding of a t.
-    if (!resolver.resolve(v, plan) || v.decision != Decision::miss) return std::nullopt;
-    return false;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      if (!resolver.resolve(v, plan)) return std::nullopt;
+    }
+    if (v.decision == Decision::miss) return stage;  // only misses need no t
+    std::optional<Quantities<Ring>> made;
+    if (!ring) ring = &made.emplace(quantities<Ring>(ray, cyl));
+    if (!round_on_ring(v, plan, *ring, request)) return std::nullopt;
+    return Stage::ring;
+  };
+
+  const auto on_intervals = [&](CylinderVerdict& v) -> std::optional<Stage> {
+    Quantities<Interval> q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      q = quantities<Interval>(ray, cyl);
+    }
+    return decide(v, q, Stage::interval, nullptr);
+  };
+
+  const auto on_ring = [&](CylinderVerdict& v) -> std::optional<Stage> {
+    const auto ring = quantities<Ring>(ray, cyl);
+    return decide(v, enclosed(ring), Stage::ring, &ring);
   };
 
   const auto exactly = [&](CylinderVerdict& v) {
@@ -409,7 +472,7 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
       v.z_exact = resolver.z().get_str();
     }
   };
-  return filtered<CylinderVerdict>(request, on_intervals, exactly);
+  return filtered<CylinderVerdict>(request, on_intervals, on_ring, exactly);
 }
 
 }  // namespace rayrobust::oracle
