@@ -231,10 +231,10 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
     return e == End::lo ? std::pair{s.near_plane[plan.f], plan.f}
                         : std::pair{s.far_plane[plan.b], plan.b};
   };
-  // Rounds the value `e` stands for, from its interval when that settles it; true when
-  // that needed exact arithmetic.
+  // Rounds the value `e` stands for: from its interval when that settles it, else on the
+  // ring, else (a subnormal or huge parameter) on the rationals; returns the last stage used.
   const auto fill = [&](AabbVerdict& v, const Plan& plan, const Slabs<Interval>* q) {
-    bool exact = false;
+    Stage stage = Stage::interval;
     const auto round = [&](End e, double& d, float& fl, bool want_d, bool want_f) {
       if (e == End::none) return;
       if (e == End::zero) {
@@ -248,19 +248,31 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
       const auto k = plane.second;
       std::optional<Interval> enclosure;
       if (q) enclosure = e == End::lo ? q->near[k] : q->far[k];
-      const auto exactly = [&] {
-        exact = true;
-        return parameter<mpq_class>(c, ray.origin[k], u[k]);
+      const auto exactly = [&]<class T>() {
+        if (const std::optional<T> r =
+                rounded_quotient<T>(Ring(c) - Ring(ray.origin[k]), Ring(u[k]))) {
+          stage = std::max(stage, Stage::ring);
+          return *r;
+        }
+        stage = Stage::rational;
+        const mpq_class x = parameter<mpq_class>(c, ray.origin[k], u[k]);
+        if constexpr (std::is_same_v<T, float>) {
+          return round_to_float(x);
+        } else {
+          return round_to_double(x);
+        }
       };
-      if (want_d) d = rounded_from<double>(enclosure, [&] { return round_to_double(exactly()); });
-      if (want_f) fl = rounded_from<float>(enclosure, [&] { return round_to_float(exactly()); });
+      if (want_d)
+        d = rounded_from<double>(enclosure, [&] { return exactly.template operator()<double>(); });
+      if (want_f)
+        fl = rounded_from<float>(enclosure, [&] { return exactly.template operator()<float>(); });
     };
     round(plan.t, v.t_double, v.t_float, request.t_double, request.t_float);
     round(plan.other, v.other_double, v.other_float, true, true);
-    return exact;
+    return stage;
   };
   return filtered_plan<AabbVerdict, Plan>(
-      request, [&]<class N>() { return slabs_of<N>(ray, s); },
+      request, [&]<class N>() { return slabs_of<N>(ray, s); }, nullptr,
       [&](const auto& q, AabbVerdict& v, Plan& plan) { return resolve(q, s, box, v, plan); }, fill,
       [](AabbVerdict& v, const Slabs<mpq_class>& q, const Plan& plan) {
         if (!plan.found) return;

@@ -1,9 +1,12 @@
 // The primary ray-convex polyhedron oracle. One decision procedure, `resolve`, is
-// written once over a number type N and run first on CGAL::Interval_nt (the filter);
-// where an interval cannot settle a sign, a comparison of two alphas, a rank or a
-// margin bucket, the whole case is redone on GMP rationals (mpq_class), which settle
-// everything. t is rounded from its interval when both ends round to the same value,
-// otherwise exactly from the rational alpha. Contract in oracle/convex_verdict.hpp.
+// written once over a number type N and run in three stages (filter.hpp): on
+// CGAL::Interval_nt (the filter); where an interval cannot settle a sign, a comparison of
+// two alphas, a rank or a margin bucket, on the lifted quantities computed exactly on the
+// ring (CGAL::Mpzf) and enclosed an ulp wide; and only where those leave it open, on GMP
+// rationals (mpq_class), which settle everything. t is rounded from its interval when
+// both ends round to the same value, else on the ring by exact midpoint signs
+// (filter::rounded_quotient), else (subnormal or huge) from the rational alpha. Contract in
+// oracle/convex_verdict.hpp.
 #include "oracle/convex_oracle.hpp"
 
 #include <gmpxx.h>
@@ -340,9 +343,10 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
   const auto& u = ray.direction;
   if (u.x == 0 && u.y == 0 && u.z == 0) return degenerate<ConvexVerdict>(request);
 
-  // Rounds the value `e` stands for, from its interval when that settles it.
+  // Rounds the value `e` stands for: from its interval when that settles it, else on the
+  // ring, else (a subnormal or huge alpha) on the rationals; returns the last stage used.
   const auto fill = [&](ConvexVerdict& v, const Plan& plan, const Lifted<Interval>* q) {
-    bool exact = false;
+    Stage stage = Stage::interval;
     const auto round = [&](End e, double& d, float& fl, bool want_d, bool want_f) {
       if (e == End::none) return;
       if (e == End::zero) {
@@ -361,7 +365,17 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
         ff = as_float(alpha);
       }
       if ((want_d && !dd) || (want_f && !ff)) {
-        exact = true;
+        // alpha = (d - p.n) / (u.n), exact on the ring.
+        const auto k = static_cast<std::size_t>(i);
+        const Vec3<Ring> p = lift<Ring>(ray.origin), uu = lift<Ring>(ray.direction),
+                         n = lift<Ring>(poly.normal[k]);
+        const Ring num = Ring(poly.offset[k]) - dot(p, n), den = dot(uu, n);
+        if (want_d && !dd) dd = rounded_quotient<double>(num, den);
+        if (want_f && !ff) ff = rounded_quotient<float>(num, den);
+        stage = std::max(stage, Stage::ring);
+      }
+      if ((want_d && !dd) || (want_f && !ff)) {
+        stage = Stage::rational;
         const mpq_class a = exact_alpha(ray, poly, i);
         if (want_d && !dd) dd = round_to_double(a);
         if (want_f && !ff) ff = round_to_float(a);
@@ -371,11 +385,26 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
     };
     round(plan.t, v.t_double, v.t_float, request.t_double, request.t_float);
     if (v.decision == Decision::hit) round(plan.other, v.other_double, v.other_float, true, true);
-    return exact;
+    return stage;
+  };
+  // The ring stage's quantities, enclosed an ulp wide (rounding to nearest: filter.hpp).
+  const auto enclose = [](const Lifted<Ring>& r) {
+    Lifted<Interval> e;
+    e.count = r.count;
+    e.real = r.real;
+    e.uu = enclosure(r.uu);
+    for (std::size_t i = 0; i < r.count; ++i) {
+      e.n[i] = {enclosure(r.n[i].x), enclosure(r.n[i].y), enclosure(r.n[i].z)};
+      e.s[i] = enclosure(r.s[i]);
+      e.g[i] = enclosure(r.g[i]);
+      e.w[i] = enclosure(r.w[i]);
+      e.nn[i] = enclosure(r.nn[i]);
+    }
+    return e;
   };
 
   return filtered_plan<ConvexVerdict, Plan>(
-      request, [&]<class N>() { return lifted<N>(ray, poly); },
+      request, [&]<class N>() { return lifted<N>(ray, poly); }, enclose,
       [](const auto& q, ConvexVerdict& v, Plan& plan) { return resolve(q, v, plan); }, fill,
       [&](ConvexVerdict& v, const Lifted<mpq_class>&, const Plan& plan) {
         if (plan.f >= 0) v.lo_exact = exact_alpha(ray, poly, plan.f).get_str();

@@ -106,6 +106,7 @@ inline double approx(const mpq_class& num, const mpq_class& den) {
 using Ring = CGAL::Mpzf;
 
 inline std::optional<int> sign_of(const Ring& x) { return int(x.sign()); }
+inline Ring magnitude(const Ring& x) { return x.sign() < 0 ? -x : x; }
 
 // An interval at most an ulp wide around x (an exact zero gives [0, 0], so signs stay
 // exact); infinite where x overflows a double, which the interval answers refuse. Call
@@ -401,20 +402,37 @@ Verdict filtered(const Request& request, OnIntervals&& on_intervals, OnRing&& on
 // `filtered` for a decision procedure that plans its answer on lifted quantities and
 // rounds it after (the slab oracles). quantities.template operator()<N>() lifts the inputs
 // to N; resolve(q, v, plan) decides (false: N cannot tell); fill(v, plan, q) rounds t and
-// the other end, from the intervals *q or, with nullptr, exactly, and says whether it
-// needed exact arithmetic; strings(v, q, plan) writes the exact strings.
-template <class Verdict, class Plan, class Quantities, class Resolve, class Fill, class Strings>
-Verdict filtered_plan(const Request& request, Quantities&& quantities, Resolve&& resolve,
-                      Fill&& fill, Strings&& strings) {
-  const auto on_intervals = [&](Verdict& v) -> std::optional<bool> {
+// the other end, from the intervals *q or, with nullptr, exactly, and returns the stage
+// that finished the roundings; strings(v, q, plan) writes the exact strings. With
+// `enclose` (not nullptr), the ring stage: enclose(quantities<Ring>()) gives the exact
+// quantities as intervals an ulp wide, on which resolve decides again.
+template <class Verdict, class Plan, class Quantities, class Enclose, class Resolve, class Fill,
+          class Strings>
+Verdict filtered_plan(const Request& request, Quantities&& quantities, Enclose&& enclose,
+                      Resolve&& resolve, Fill&& fill, Strings&& strings) {
+  using OnIntervals = decltype(quantities.template operator()<Interval>());
+  const auto decide = [&](Verdict& v, const OnIntervals& q, Stage stage) -> std::optional<Stage> {
     Plan plan;
-    decltype(quantities.template operator()<Interval>()) q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      if (!resolve(q, v, plan)) return std::nullopt;
+    }
+    return std::max(stage, fill(v, plan, &q));
+  };
+  const auto on_intervals = [&](Verdict& v) -> std::optional<Stage> {
+    OnIntervals q;
     {
       CGAL::Protect_FPU_rounding<true> protect;
       q = quantities.template operator()<Interval>();
-      if (!resolve(q, v, plan)) return std::nullopt;
     }
-    return fill(v, plan, &q);
+    return decide(v, q, Stage::interval);
+  };
+  const auto on_ring = [&](Verdict& v) -> std::optional<Stage> {
+    if constexpr (std::is_null_pointer_v<std::remove_cvref_t<Enclose>>) {
+      return std::nullopt;
+    } else {
+      return decide(v, enclose(quantities.template operator()<Ring>()), Stage::ring);
+    }
   };
   const auto exactly = [&](Verdict& v) {
     Plan plan;
@@ -423,7 +441,7 @@ Verdict filtered_plan(const Request& request, Quantities&& quantities, Resolve&&
     fill(v, plan, nullptr);
     if (request.exact_strings) strings(v, q, plan);
   };
-  return filtered<Verdict>(request, on_intervals, exactly);
+  return filtered<Verdict>(request, on_intervals, on_ring, exactly);
 }
 
 // The answer for a case that is degenerate on its inputs alone (a zero direction,

@@ -1,9 +1,12 @@
 // The primary ray-quadric oracle. One decision procedure, `resolve`, is written once
-// over a number type N and run first on CGAL::Interval_nt (the filter); where an
-// interval cannot settle a sign or a margin bucket the whole case is redone with exact
-// GMP rationals. Roots are rounded from the intervals when both ends agree (floats, or
-// exact point intervals), otherwise exactly (QuadraticSurd for X -+ sqrt(Z), MPFR for
-// rationals). Contract in oracle/quadric_verdict.hpp.
+// over a number type N and run in three stages (filter.hpp): on CGAL::Interval_nt (the
+// filter); where an interval cannot settle a sign or a margin bucket, on the quantities
+// computed exactly on the ring (CGAL::Mpzf) and enclosed an ulp wide; and only where
+// those leave it open, on GMP rationals. Roots are rounded from the intervals when both
+// ends agree (floats, or exact point intervals), else on the ring by exact signs at the
+// rounding midpoints (filter::rounded_quotient, rounded_surd), else, for subnormal or
+// huge roots, exactly (QuadraticSurd for X -+ sqrt(Z), MPFR for rationals). Contract in
+// oracle/quadric_verdict.hpp.
 #include "oracle/quadric_oracle.hpp"
 
 #include <gmpxx.h>
@@ -280,6 +283,31 @@ class ExactRoots {
   mutable std::optional<QuadraticSurd> surd_;
 };
 
+// --- Roots on the ring ---------------------------------------------------------------
+// The quantities exact on the ring, enclosed an ulp wide (rounding to nearest: filter.hpp).
+Quantities<Interval> enclosed(const Quantities<Ring>& q) {
+  return {enclosure(q.a),   enclosure(q.b),   enclosure(q.c),   enclosure(q.disc),
+          enclosure(q.s_a), enclosure(q.s_b), enclosure(q.s_c), enclosure(q.disc_scale)};
+}
+
+// A root correctly rounded from the ring; nullopt where the ring cannot round it
+// (filter.hpp). X + s sqrt(Z), with X = -b / 2a and Z = disc / 4a^2, is
+// (-b + s sgn(a) sqrt(disc)) / 2a.
+template <class T>
+std::optional<T> ring_root(const Quantities<Ring>& q, Root which) {
+  switch (which) {
+    case Root::none: return std::nullopt;
+    case Root::zero: return T(0);
+    case Root::x: return rounded_quotient<T>(-q.b, q.a + q.a);
+    case Root::minus_b_over_a: return rounded_quotient<T>(-q.b, q.a);
+    case Root::linear: return rounded_quotient<T>(-q.c, q.b);
+    case Root::near:
+    case Root::far: break;
+  }
+  const int s = which == Root::far ? 1 : -1;
+  return rounded_surd<T>(-q.b, s * int(q.a.sign()), q.disc, q.a + q.a);
+}
+
 }  // namespace
 
 QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<double>& quadric,
@@ -288,27 +316,35 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
   if (u.x == 0 && u.y == 0 && u.z == 0) return degenerate<QuadricVerdict>(request);
   const bool want_t = request.t_double || request.t_float;
 
-  const auto on_intervals = [&](QuadricVerdict& v) -> std::optional<bool> {
+  // Decides on the intervals q, then rounds the roots the plan names: from their
+  // enclosures when those settle it, else on the ring (made on first need), else on the
+  // rationals. Returns the last stage used, at least `stage`.
+  const auto decide = [&](QuadricVerdict& v, const Quantities<Interval>& q, Stage stage,
+                          std::optional<Quantities<Ring>>& ring) -> std::optional<Stage> {
     Plan plan;
     std::optional<Interval> t_enclosure, other_enclosure;
     {
       CGAL::Protect_FPU_rounding<true> protect;
-      const auto q = quantities<Interval>(ray, quadric);
       if (!resolve(q, v, plan)) return std::nullopt;
       if (want_t && plan.t != Root::none) t_enclosure = root_interval(q, plan.t);
       if (plan.other != Root::none) other_enclosure = root_interval(q, plan.other);
     }
     std::optional<Quantities<mpq_class>> exact_q;
     std::optional<ExactRoots> exact;
-    const auto roots = [&]() -> ExactRoots& {
-      if (!exact) {
-        exact_q.emplace(quantities<mpq_class>(ray, quadric));
-        exact.emplace(*exact_q);
-      }
-      return *exact;
-    };
     const auto fill = [&]<class T>(Root which, const std::optional<Interval>& enclosure) -> T {
-      return rounded_from<T>(enclosure, [&] { return roots().template rounded<T>(which); });
+      return rounded_from<T>(enclosure, [&] {
+        if (!ring) ring.emplace(quantities<Ring>(ray, quadric));
+        if (const std::optional<T> r = ring_root<T>(*ring, which)) {
+          stage = std::max(stage, Stage::ring);
+          return *r;
+        }
+        stage = Stage::rational;
+        if (!exact) {
+          exact_q.emplace(quantities<mpq_class>(ray, quadric));
+          exact.emplace(*exact_q);
+        }
+        return exact->template rounded<T>(which);
+      });
     };
     if (plan.t != Root::none && request.t_double)
       v.t_double = fill.template operator()<double>(plan.t, t_enclosure);
@@ -318,7 +354,22 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
       v.other_double = fill.template operator()<double>(plan.other, other_enclosure);
       v.other_float = fill.template operator()<float>(plan.other, other_enclosure);
     }
-    return exact.has_value();
+    return stage;
+  };
+
+  const auto on_intervals = [&](QuadricVerdict& v) -> std::optional<Stage> {
+    Quantities<Interval> q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      q = quantities<Interval>(ray, quadric);
+    }
+    std::optional<Quantities<Ring>> ring;
+    return decide(v, q, Stage::interval, ring);
+  };
+
+  const auto on_ring = [&](QuadricVerdict& v) -> std::optional<Stage> {
+    std::optional<Quantities<Ring>> ring = quantities<Ring>(ray, quadric);
+    return decide(v, enclosed(*ring), Stage::ring, ring);
   };
 
   const auto exactly = [&](QuadricVerdict& v) {
@@ -338,7 +389,7 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
       v.c_exact = q.c.get_str();
     }
   };
-  return filtered<QuadricVerdict>(request, on_intervals, exactly);
+  return filtered<QuadricVerdict>(request, on_intervals, on_ring, exactly);
 }
 
 }  // namespace rayrobust::oracle
