@@ -342,6 +342,19 @@ ConvexVerdict judge_convex(const geom::Ray<double>& ray, const geom::ConvexPolyh
                            const Request& request) {
   const auto& u = ray.direction;
   if (u.x == 0 && u.y == 0 && u.z == 0) return degenerate<ConvexVerdict>(request);
+  constexpr std::size_t max_faces = geom::ConvexPolyhedron<double>::max_faces;
+  if (!request.exact_strings && poly.count <= max_faces) {
+    // The positions, u and the offsets (the normals stay): alpha and the margin's terms
+    // unchanged. (The offsets past `count` are zeros or ignored.)
+    const auto& o = ray.origin;
+    std::array<double, 6 + max_faces> xs{o.x, o.y, o.z, u.x, u.y, u.z};
+    std::copy_n(poly.offset.begin(), poly.count, xs.begin() + 6);
+    if (const int k = rescaling(std::span<const double>(xs.data(), 6 + poly.count))) {
+      geom::ConvexPolyhedron<double> r = poly;
+      for (std::size_t i = 0; i < poly.count; ++i) r.offset[i] = std::ldexp(poly.offset[i], -k);
+      return judge_convex({rescaled(o, k), rescaled(u, k)}, r, request);
+    }
+  }
 
   // Rounds the value `e` stands for: from its interval when that settles it, else on the
   // ring, else (a subnormal or huge alpha) on the rationals; returns the last stage used.

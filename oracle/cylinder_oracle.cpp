@@ -421,6 +421,13 @@ CylinderVerdict judge_cylinder(const geom::Ray<double>& ray, const geom::Cylinde
   const auto zero = [](const Vec3<double>& v) { return v.x == 0 && v.y == 0 && v.z == 0; };
   if (cyl.radius == 0 || zero(cyl.axis) || zero(ray.direction))
     return degenerate<CylinderVerdict>(request);
+  if (!request.exact_strings) {
+    const auto &o = ray.origin, &u = ray.direction, &a = cyl.base, &w = cyl.axis;
+    if (const int k = rescaling({o.x, o.y, o.z, u.x, u.y, u.z, a.x, a.y, a.z, w.x, w.y, w.z,
+                                 cyl.radius}))  // every length and u: t unchanged
+      return judge_cylinder({rescaled(o, k), rescaled(u, k)},
+                            {rescaled(a, k), rescaled(w, k), std::ldexp(cyl.radius, -k)}, request);
+  }
 
   // Decides on the intervals q; a miss is finished, a t is rounded on the ring.
   const auto decide = [&](CylinderVerdict& v, const Quantities<Interval>& q, Stage stage,

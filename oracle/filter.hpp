@@ -19,8 +19,10 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <optional>
+#include <span>
 #include <type_traits>
 
 #include "oracle/exact_rounding.hpp"
@@ -442,6 +444,53 @@ Verdict filtered_plan(const Request& request, Quantities&& quantities, Enclose&&
     if (request.exact_strings) strings(v, q, plan);
   };
   return filtered<Verdict>(request, on_intervals, on_ring, exactly);
+}
+
+// --- Exact rescaling -----------------------------------------------------------------
+// Every family's verdict is invariant under some exact rescaling of its inputs: t and the
+// scale-free margins do not change when every length of a case (and the direction) is
+// multiplied by one power of two (the sphere, the cylinder), when the positions,
+// directions and offsets are (the polyhedron, whose normals stay), or when the
+// coefficients are (the quadric, whose roots and normalised quantities stay). A case near
+// the overflow or underflow threshold is judged rescaled to unit size, where the intervals
+// and the ring's enclosures stay finite (near_overflow cases otherwise fall through to
+// long rationals). Exact strings are never rescaled: some are not invariant.
+inline constexpr int rescale_beyond = 64;
+
+// The exponent of the lowest set bit of a finite x != 0.
+inline int lowest_bit(double x) {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const int e = static_cast<int>((bits >> 52) & 0x7ff);
+  const std::uint64_t m = bits & ((std::uint64_t{1} << 52) - 1);
+  if (e == 0) return std::countr_zero(m) - 1074;  // subnormal
+  return std::countr_zero(m | (std::uint64_t{1} << 52)) + e - 1075;
+}
+
+// The k for which every x of `xs` times 2^-k is exact and the largest |x| is brought
+// towards [1, 2), when it lies beyond 2^+-rescale_beyond; 0 otherwise (also for
+// non-finite inputs, which no rescaling helps).
+inline int rescaling(std::span<const double> xs) {
+  double largest = 0;
+  int least = std::numeric_limits<int>::max();
+  for (const double x : xs) {
+    if (!std::isfinite(x)) return 0;
+    if (x == 0) continue;
+    largest = std::max(largest, std::abs(x));
+    least = std::min(least, lowest_bit(x));
+  }
+  if (largest == 0) return 0;
+  const int e = std::ilogb(largest);
+  if (e < -rescale_beyond) return e;  // scaling up to [1, 2): always exact
+  if (e <= rescale_beyond) return 0;
+  const int k = std::min(e, least + 1074);  // no bit below the subnormals' last
+  return k > rescale_beyond ? k : 0;
+}
+inline int rescaling(std::initializer_list<double> xs) {
+  return rescaling(std::span<const double>(xs.begin(), xs.size()));
+}
+
+inline geom::Vec3<double> rescaled(const geom::Vec3<double>& v, int k) {
+  return {std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k)};
 }
 
 // The answer for a case that is degenerate on its inputs alone (a zero direction,

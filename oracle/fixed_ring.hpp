@@ -29,6 +29,7 @@ namespace rayrobust::oracle::fixed {
 // (a squared normal) of at most 8, and a rounding test's shifted product of at most 10.
 inline constexpr int limbs = 12;
 inline constexpr int max_span = 120;
+static_assert(GMP_NUMB_BITS == 64 && sizeof(mp_limb_t) == 8, "the limb loops assume 64-bit limbs");
 
 // A signed integer: |size| limbs in use, least significant first; the sign of size is
 // the sign of the value (0 for zero).
@@ -52,33 +53,51 @@ inline void trim(Int& x, int n, bool negative) {
   while (n > 0 && x.d[n - 1] == 0) --n;
   x.size = negative ? -n : n;
 }
-// |a| + |b| or |a| - |b| (|a| >= |b|) into r, with the given sign.
+// |a| + |b| into r, with the given sign. The limb loops are inline: the operands have a
+// few limbs, where a call into GMP's mpn layer costs more than the arithmetic.
 inline void add_magnitudes(const Int& a, const Int& b, Int& r, bool negative) {
-  const int na = a.length(), nb = b.length();
-  const bool a_longer = na >= nb;
+  const bool a_longer = a.length() >= b.length();
   const Int& l = a_longer ? a : b;
   const Int& s = a_longer ? b : a;
   const int nl = l.length(), ns = s.length();
-  if (nl == 0) {
-    r.size = 0;
-    return;
+  unsigned char carry = 0;
+  int i = 0;
+  for (; i < ns; ++i) {
+    const unsigned __int128 sum = (unsigned __int128)l.d[i] + s.d[i] + carry;
+    r.d[i] = mp_limb_t(sum);
+    carry = (unsigned char)(sum >> 64);
   }
-  const mp_limb_t carry = ns ? mpn_add(r.d, l.d, nl, s.d, ns) : (std::copy_n(l.d, nl, r.d), 0);
+  for (; i < nl; ++i) {
+    const mp_limb_t x = l.d[i] + carry;
+    carry = carry && x == 0;
+    r.d[i] = x;
+  }
   r.d[nl] = carry;
   trim(r, nl + 1, negative);
 }
 inline int compare_magnitudes(const Int& a, const Int& b) {
   const int na = a.length(), nb = b.length();
   if (na != nb) return na < nb ? -1 : 1;
-  return na ? mpn_cmp(a.d, b.d, na) : 0;
+  for (int i = na - 1; i >= 0; --i)
+    if (a.d[i] != b.d[i]) return a.d[i] < b.d[i] ? -1 : 1;
+  return 0;
 }
+// |a| - |b| (|a| >= |b|) into r, with the given sign.
 inline void subtract_magnitudes(const Int& a, const Int& b, Int& r, bool negative) {
-  // |a| >= |b|
   const int na = a.length(), nb = b.length();
-  if (nb)
-    mpn_sub(r.d, a.d, na, b.d, nb);
-  else
-    std::copy_n(a.d, na, r.d);
+  unsigned char borrow = 0;
+  int i = 0;
+  for (; i < nb; ++i) {
+    const mp_limb_t x = a.d[i], y = b.d[i];
+    const mp_limb_t d = x - y - borrow;
+    borrow = (x < y) || (x == y && borrow);
+    r.d[i] = d;
+  }
+  for (; i < na; ++i) {
+    const mp_limb_t x = a.d[i];
+    r.d[i] = x - borrow;
+    borrow = borrow && x == 0;
+  }
   trim(r, na, negative);
 }
 }  // namespace detail
@@ -270,13 +289,51 @@ inline std::optional<int> compare_shifted(const Int& a, const Int& b, int s) {
 }
 }  // namespace detail
 
+// 2^k as a long double, exact for k in [-2044, 2046] (two normal double factors).
+inline long double pow2l(int k) {
+  const int h = k / 2;
+  return static_cast<long double>(pow2(h)) * static_cast<long double>(pow2(k - h));
+}
+// x as a long double from its leading 64 bits (exact in a 64-bit significand): a relative
+// error below 2^-63, toward zero.
+inline long double approx(const Int& x) {
+  if (x.sign() == 0) return 0.0L;
+  const Leading l = leading(x);
+  const long double v = static_cast<long double>(l.t) * pow2l(l.w);
+  return x.sign() < 0 ? -v : v;
+}
+
+// The quick half of Ziv's test: c = RN(q) to T when q, an estimate of the exact value
+// within 2^tol_exponent |q|, is farther than that from both rounding midpoints beside c;
+// nullopt when it is not (or c is not a normal T well inside the range).
+template <class T>
+std::optional<T> settled(long double q, int tol_exponent) {
+  static_assert(std::numeric_limits<long double>::digits >= 64,
+                "the quick test needs 64-bit long double significands");
+  constexpr int digits = std::numeric_limits<T>::digits;
+  constexpr T big = std::numeric_limits<T>::max() / 4;
+  const T c = static_cast<T>(q);
+  if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
+  // The gaps above and below |c| (the one toward zero halves at a power of two).
+  const Parts pc = parts(static_cast<double>(c));
+  const int f = pc.e + int(std::bit_width(pc.magnitude)) - digits;  // ulp(c) = 2^f
+  const long double half_gap = pow2l(f - 1);
+  const bool power = (pc.magnitude & (pc.magnitude - 1)) == 0;
+  const long double half_gap_in = power ? half_gap / 2 : half_gap;
+  const long double lc = c, up = c > 0 ? lc + half_gap : lc + half_gap_in,
+                    down = c > 0 ? lc - half_gap_in : lc - half_gap;  // exact
+  const long double tol = std::abs(q) * pow2l(tol_exponent);
+  if (q - down > tol && up - q > tol) return c;
+  return std::nullopt;
+}
+
 // x / y (y != 0, both on the same scale) correctly rounded to T, to nearest with ties
 // to even, after Ziv.
 // 1. From the leading 64 bits of each, in long double (64-bit significands on x86-64):
 //    q = tx / ty 2^(wx - wy) has a relative error below 2^-61 (each leading part is
 //    within 2^-63 of its integer, the division rounds once), so where q is farther than
-//    2^-60 |q| from both rounding midpoints beside c = RN(q), c is the answer. About one
-//    quotient in a hundred is that close.
+//    2^-60 |q| from both rounding midpoints beside c = RN(q), c is the answer (settled).
+//    About one quotient in a hundred is that close.
 // 2. Else exactly: the remainder R = x - c y, whose sign says on which side of c the
 //    quotient lies and whose size against half the gap to the neighbour there
 //    (|y| ulp / 2) says whether c is the answer, the neighbour is nearer, or it is a tie.
@@ -292,21 +349,9 @@ std::optional<T> rounded_quotient(const Int& x, const Int& y) {
   if (k < -1000 || k > 1000) return std::nullopt;
   const bool negative = (x.sign() < 0) != (y.sign() < 0);
   const long double q0 = static_cast<long double>(lx.t) / static_cast<long double>(ly.t);
-  const long double q = std::ldexp(negative ? -q0 : q0, k);
+  const long double q = (negative ? -q0 : q0) * pow2l(k);
+  if (const std::optional<T> quick = settled<T>(q, -60)) return quick;
   T c = static_cast<T>(q);
-  if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
-  if constexpr (std::numeric_limits<long double>::digits >= 64) {
-    // The gaps above and below |c| (the one toward zero halves at a power of two).
-    const Parts pc = parts(static_cast<double>(c));
-    const int f = pc.e + int(std::bit_width(pc.magnitude)) - digits;  // ulp(c) = 2^f
-    const long double half_gap = std::ldexp(1.0L, f - 1);
-    const bool power = (pc.magnitude & (pc.magnitude - 1)) == 0;
-    const long double half_gap_in = power ? half_gap / 2 : half_gap;
-    const long double lc = c, up = c > 0 ? lc + half_gap : lc + half_gap_in,
-                      down = c > 0 ? lc - half_gap_in : lc - half_gap;  // exact
-    const long double tol = std::ldexp(std::abs(q), -60);
-    if (q - down > tol && up - q > tol) return c;
-  }
   for (int step = 0; step < 4; ++step) {
     if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
     // c = C 2^f with an integer C of `digits` bits; the gap above |c| is 2^f.
@@ -344,6 +389,26 @@ std::optional<T> rounded_quotient(const Int& x, const Int& y) {
     c = next;
   }
   return std::nullopt;
+}
+
+// (p + sigma sqrt(d)) / den correctly rounded to T where the quick test settles it (p, d
+// >= 0, den != 0 and p2_minus_d = p^2 - d exact on consistent scales: a quadratic's
+// root), else nullopt (the caller rounds it exactly). In long double from the leading 64
+// bits of each, the cancelling form as p2_minus_d / (den (p - sigma sqrt(d))): every
+// operation adds no cancellation, so the estimate is within about 8 roundings of 2^-63,
+// below the 2^-58 |q| the test allows.
+template <class T>
+std::optional<T> quick_surd(const Int& p, int sigma, const Int& d, const Int& den,
+                            const Int& p2_minus_d) {
+  const int sp = p.sign();
+  if (d.sign() == 0 && sp == 0) return T(0);
+  if (sp == -sigma && p2_minus_d.sign() == 0) return T(0);  // p = -sigma sqrt(d)
+  const long double lp = approx(p), root = std::sqrt(approx(d)), lden = approx(den);
+  const long double q = (sp == 0 || sp == sigma)
+                            ? (lp + sigma * root) / lden
+                            : approx(p2_minus_d) / (lden * (lp - sigma * root));
+  if (!std::isfinite(q)) return std::nullopt;
+  return settled<T>(q, -58);
 }
 
 // x / y exactly, for what the ring cannot round.

@@ -314,6 +314,14 @@ QuadricVerdict judge_quadric(const geom::Ray<double>& ray, const geom::Quadric<d
                              const Request& request) {
   const auto& u = ray.direction;
   if (u.x == 0 && u.y == 0 && u.z == 0) return degenerate<QuadricVerdict>(request);
+  if (!request.exact_strings) {
+    const auto& q = quadric;  // the coefficients: the roots and N, O, L, Q unchanged
+    if (const int k = rescaling({q.A, q.B, q.C, q.D, q.E, q.F, q.G, q.H, q.J, q.K})) {
+      geom::Quadric<double> r;
+      for (std::size_t i = 0; i < geom::Quadric<double>::size; ++i) r[i] = std::ldexp(q[i], -k);
+      return judge_quadric(ray, r, request);
+    }
+  }
   const bool want_t = request.t_double || request.t_float;
 
   // Decides on the intervals q, then rounds the roots the plan names: from their

@@ -24,6 +24,7 @@
 
 #include "oracle/exact_rounding.hpp"
 #include "oracle/filter.hpp"
+#include "oracle/fixed_ring.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
@@ -267,6 +268,47 @@ class ExactRoots {
   QuadraticSurd surd_;
 };
 
+// --- Roots on the fixed-point ring --------------------------------------------------
+// Where the inputs span at most fixed::max_span bits, a, h, k and h^2 - a k are exact
+// integers on one scale (fixed_ring.hpp: 2 limbs in, 9 at most for the discriminant), and
+// a root is settled by the quick test in long double from their leading bits; the rare
+// root that test leaves open goes to Mpzf (ring_root).
+struct FixedQuantities {
+  fixed::Int a, h, k, delta;
+};
+std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
+                                                const geom::Sphere<double>& sphere) {
+  fixed::Scale scale;
+  for (const auto* v : {&ray.origin, &ray.direction, &sphere.centre})
+    for (std::size_t i = 0; i < 3; ++i) scale.add((*v)[i]);
+  scale.add(sphere.radius);
+  if (!scale.fits()) return std::nullopt;
+  const auto lift = [&](const Vec3<double>& v) {
+    return Vec3<fixed::Int>{scale.lift(v.x), scale.lift(v.y), scale.lift(v.z)};
+  };
+  const Vec3<fixed::Int> u = lift(ray.direction), f = lift(ray.origin) - lift(sphere.centre);
+  const fixed::Int r = scale.lift(sphere.radius);
+  FixedQuantities q;
+  q.a = dot(u, u);
+  q.h = dot(u, f);
+  q.k = dot(f, f) - r * r;
+  q.delta = q.h * q.h - q.a * q.k;
+  return q;
+}
+// X + s sqrt(Z) = (-h + s sqrt(delta)) / a, with (-h)^2 - delta = a k.
+template <class T>
+std::optional<T> quick_root(const FixedQuantities& q, Root which) {
+  switch (which) {
+    case Root::none: return std::nullopt;
+    case Root::zero: return T(0);
+    case Root::x: return fixed::rounded_quotient<T>(-q.h, q.a);
+    case Root::twice_x: return fixed::rounded_quotient<T>(-(q.h + q.h), q.a);
+    case Root::near: return fixed::quick_surd<T>(-q.h, -1, q.delta, q.a, q.a * q.k);
+    case Root::far: return fixed::quick_surd<T>(-q.h, 1, q.delta, q.a, q.a * q.k);
+  }
+  return std::nullopt;
+}
+
 // --- Roots on the ring --------------------------------------------------------------
 // X + s sqrt(Z) = (-h + s sqrt(delta)) / a, correctly rounded from the exact ring values;
 // nullopt where the ring cannot round it (filter.hpp: subnormal or huge results).
@@ -290,6 +332,12 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
   const auto& u = ray.direction;
   if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0))
     return degenerate<SphereVerdict>(request);
+  if (!request.exact_strings) {
+    const auto &o = ray.origin, &c = sphere.centre;
+    if (const int k = rescaling({o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius}))
+      return judge_sphere({rescaled(o, k), rescaled(u, k)},
+                          {rescaled(c, k), std::ldexp(sphere.radius, -k)}, request);
+  }
 
   // Rounds the roots `plan` names: from their enclosures when those settle it, else on the
   // ring (made once, on first need), else from the dyadics. Returns the last stage used.
@@ -304,7 +352,14 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     }
     Stage stage = Stage::interval;
     std::optional<ExactRoots> exact;
+    std::optional<std::optional<FixedQuantities>> fixed_q;  // outer: made yet
     const auto exactly = [&]<class T>(Root which) -> T {
+      if (!fixed_q) fixed_q.emplace(fixed_quantities(ray, sphere));
+      if (*fixed_q)
+        if (const std::optional<T> r = quick_root<T>(**fixed_q, which)) {
+          stage = std::max(stage, Stage::ring);
+          return *r;
+        }
       if (!ring) ring.emplace(quantities<Ring>(ray, sphere));
       if (const std::optional<T> r = ring_root<T>(*ring, which)) {
         stage = std::max(stage, Stage::ring);

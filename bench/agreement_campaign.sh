@@ -1,0 +1,50 @@
+#!/bin/bash
+# The long agreement campaign (issue 13), never part of the test suite: every family's
+# primary and independent oracles judged side by side on at least CASES cases (default
+# 10^6) per family, across the family's agreement properties (tests/oracle/*: every
+# generated class, exact boundaries, extreme magnitudes, raw bit patterns), each property
+# with ceil(CASES / properties) RapidCheck cases. Prints per family the cases RapidCheck
+# reports as passed, their sum, and the time; exits 1 if a property fails or a family
+# falls short of CASES.
+#   bench/agreement_campaign.sh [BUILD_DIR [CASES [FAMILY...]]]
+set -uo pipefail
+build=${1:-build/default}
+cases=${2:-1000000}
+shift $(($# > 2 ? 2 : $#))
+families=("$@")
+[ ${#families[@]} -eq 0 ] && families=(triangle sphere plane quadric convex cylinder aabb)
+if ! [[ $cases =~ ^[1-9][0-9]*$ ]]; then
+  echo "agreement_campaign: CASES must be a positive whole number, not '$cases'" >&2
+  exit 2
+fi
+status=0
+for f in "${families[@]}"; do
+  bin=$build/tests/oracle/${f}_oracle_agreement_test
+  filter='*'
+  if [ "$f" = aabb ]; then  # the box's agreement properties live in its oracle test
+    bin=$build/tests/oracle/aabb_oracle_test
+    filter='*Agreement*'
+  fi
+  if [ ! -x "$bin" ]; then
+    echo "agreement_campaign: $bin is missing (build the tests first)" >&2
+    exit 2
+  fi
+  properties=$("$bin" --gtest_filter="$filter" --gtest_list_tests | grep -c '^  ')
+  each=$(((cases + properties - 1) / properties))
+  log=$(mktemp)
+  start=$(date +%s)
+  RC_PARAMS="max_success=$each" "$bin" --gtest_filter="$filter" >"$log" 2>&1
+  rc=$?
+  seconds=$(($(date +%s) - start))
+  passed=$(grep -oE 'OK, passed [0-9]+ tests' "$log" | awk '{s += $3} END {print s + 0}')
+  printf '%-9s %2d properties x %7d: %9d cases passed, %5d s\n' "$f" "$properties" "$each" \
+    "$passed" "$seconds"
+  if [ $rc -ne 0 ] || [ "$passed" -lt "$cases" ]; then
+    status=1
+    grep -E 'Falsifiable|FAILED|Failure' "$log" | head -20
+    echo "  log kept: $log"
+  else
+    rm -f "$log"
+  fi
+done
+exit $status
