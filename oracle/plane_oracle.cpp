@@ -1,18 +1,24 @@
 // The primary ray-plane / line-plane oracle. One decision procedure, `resolve`, is
-// written once over a number type N and run first on CGAL::Interval_nt (the filter);
-// where an interval cannot settle a sign or a margin bucket the whole case is redone in
-// exact GMP rationals (every double is one; s, g and the squares are sums of products).
-// t* = g / s is rounded from its interval when both ends round alike, otherwise
-// exactly. Contract in oracle/plane_verdict.hpp.
+// written once over a number type N and run in three stages (filter.hpp): on
+// CGAL::Interval_nt (the filter); where an interval cannot settle a sign or a margin
+// bucket, on s, g and the squares computed exactly on the ring (CGAL::Mpzf: sums of
+// products of the inputs) and enclosed an ulp wide; and only where those leave it open, in
+// exact GMP rationals. t* = g / s is rounded from its interval when both ends round alike,
+// else on the fixed-point ring (fixed_ring.hpp: the quick test in long double, then exact
+// remainders), else on Mpzf, else (subnormal or huge) on the rationals. Contract in
+// oracle/plane_verdict.hpp.
 #include "oracle/plane_oracle.hpp"
 
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 #include "oracle/exact_rounding.hpp"
 #include "oracle/filter.hpp"
+#include "oracle/fixed_ring.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle {
@@ -105,35 +111,89 @@ PlaneVerdict judge_plane(const geom::Ray<double>& ray, const geom::Plane<double>
                          PlaneSemantics semantics, const Request& request) {
   const auto zero = [](const Vec3<double>& v) { return v.x == 0 && v.y == 0 && v.z == 0; };
   if (zero(plane.normal) || zero(ray.direction)) return degenerate<PlaneVerdict>(request);
+  if (!request.exact_strings) {
+    // The positions, u and the offset (the normal stays): t, S and O unchanged.
+    const auto &o = ray.origin, &u = ray.direction;
+    if (const int k = rescaling({o.x, o.y, o.z, u.x, u.y, u.z, plane.offset}))
+      return judge_plane({rescaled(o, k), rescaled(u, k)},
+                         {plane.normal, std::ldexp(plane.offset, -k)}, semantics, request);
+  }
 
-  const auto on_intervals = [&](PlaneVerdict& v) -> std::optional<bool> {
+  // t = g / s correctly rounded: from its enclosure when that settles it, else on the
+  // fixed-point ring (where the inputs fit), on Mpzf, and for a subnormal or huge t on the
+  // rationals. Returns the last stage used, at least `stage`.
+  const auto round_t = [&](PlaneVerdict& v, TValue t, const std::optional<Interval>& enclosure,
+                           Stage stage) {
+    if (t == TValue::zero) {
+      if (request.t_double) v.t_double = 0.0;
+      if (request.t_float) v.t_float = 0.0f;
+    }
+    if (t != TValue::quotient) return stage;
+    const auto exactly = [&]<class T>() -> T {
+      fixed::Scale scale;
+      for (const auto* x : {&ray.origin, &ray.direction, &plane.normal})
+        for (std::size_t i = 0; i < 3; ++i) scale.add((*x)[i]);
+      scale.add(plane.offset);
+      scale.add(1.0);  // d is of degree 1, p.n of 2: d 1 on the scale of p.n (E <= 0 now)
+      if (scale.fits()) {
+        const auto lift = [&](const Vec3<double>& x) {
+          return Vec3<fixed::Int>{scale.lift(x.x), scale.lift(x.y), scale.lift(x.z)};
+        };
+        const Vec3<fixed::Int> n = lift(plane.normal);
+        if (const std::optional<T> r = fixed::rounded_quotient<T>(
+                scale.lift(plane.offset) * scale.lift(1.0) - dot(lift(ray.origin), n),
+                dot(lift(ray.direction), n))) {
+          stage = std::max(stage, Stage::ring);
+          return *r;
+        }
+      }
+      const auto q = quantities<Ring>(ray, plane);
+      if (const std::optional<T> r = rounded_quotient<T>(q.g, q.s)) {
+        stage = std::max(stage, Stage::ring);
+        return *r;
+      }
+      stage = Stage::rational;
+      const mpq_class value = mpq_class(q.g) / mpq_class(q.s);
+      if constexpr (std::is_same_v<T, float>) {
+        return round_to_float(value);
+      } else {
+        return round_to_double(value);
+      }
+    };
+    if (request.t_double)
+      v.t_double =
+          rounded_from<double>(enclosure, [&] { return exactly.template operator()<double>(); });
+    if (request.t_float)
+      v.t_float =
+          rounded_from<float>(enclosure, [&] { return exactly.template operator()<float>(); });
+    return stage;
+  };
+  // Decides on the intervals q and rounds t.
+  const auto decide = [&](PlaneVerdict& v, const Quantities<Interval>& q,
+                          Stage stage) -> std::optional<Stage> {
     TValue t = TValue::none;
     std::optional<Interval> t_enclosure;
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
-      const auto q = quantities<Interval>(ray, plane);
       if (!resolve(q, semantics, v, t)) return std::nullopt;
       if (t == TValue::quotient) t_enclosure = q.g / q.s;
     }
-    if (t == TValue::zero) {
-      if (request.t_double) v.t_double = 0.0;
-      if (request.t_float) v.t_float = 0.0f;
-      return false;
+    return round_t(v, t, t_enclosure, stage);
+  };
+
+  const auto on_intervals = [&](PlaneVerdict& v) -> std::optional<Stage> {
+    Quantities<Interval> q;
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      q = quantities<Interval>(ray, plane);
     }
-    if (!t_enclosure) return false;
-    std::optional<mpq_class> value;
-    const auto exact_t = [&]() -> const mpq_class& {
-      if (!value) {
-        const auto q = quantities<mpq_class>(ray, plane);
-        value = mpq_class(q.g / q.s);
-      }
-      return *value;
-    };
-    if (request.t_double)
-      v.t_double = rounded_from<double>(t_enclosure, [&] { return round_to_double(exact_t()); });
-    if (request.t_float)
-      v.t_float = rounded_from<float>(t_enclosure, [&] { return round_to_float(exact_t()); });
-    return value.has_value();
+    return decide(v, q, Stage::interval);
+  };
+  // The quantities exact on the ring, enclosed an ulp wide (rounding to nearest).
+  const auto on_ring = [&](PlaneVerdict& v) -> std::optional<Stage> {
+    const auto r = quantities<Ring>(ray, plane);
+    return decide(v, {enclosure(r.s), enclosure(r.g), enclosure(r.s2_den), enclosure(r.o2_den)},
+                  Stage::ring);
   };
 
   const auto exactly = [&](PlaneVerdict& v) {
@@ -150,7 +210,7 @@ PlaneVerdict judge_plane(const geom::Ray<double>& ray, const geom::Plane<double>
     }
     if (request.exact_strings && sgn(q.s) != 0) v.t_exact = mpq_class(q.g / q.s).get_str();
   };
-  return filtered<PlaneVerdict>(request, on_intervals, exactly);
+  return filtered<PlaneVerdict>(request, on_intervals, on_ring, exactly);
 }
 
 }  // namespace rayrobust::oracle
