@@ -18,6 +18,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -60,6 +61,7 @@ inline void add_magnitudes(const Int& a, const Int& b, Int& r, bool negative) {
   const Int& l = a_longer ? a : b;
   const Int& s = a_longer ? b : a;
   const int nl = l.length(), ns = s.length();
+  if (nl + 1 > limbs) std::abort();  // as in operator*: the degrees bound the sizes
   unsigned char carry = 0;
   int i = 0;
   for (; i < ns; ++i) {
@@ -132,14 +134,24 @@ inline Int add_signed(const Int& a, const Int& b, int s) {
 }  // namespace detail
 inline Int operator+(const Int& a, const Int& b) { return detail::add_signed(a, b, 1); }
 inline Int operator-(const Int& a, const Int& b) { return detail::add_signed(a, b, -1); }
+// Schoolbook, inline (a few limbs each: a call into GMP costs more). The callers' degrees
+// bound the sizes (the buffer comment above); a product past the buffer is a bug, and
+// stops the program rather than write past it.
 inline Int operator*(const Int& a, const Int& b) {
   Int r;
   const int na = a.length(), nb = b.length();
   if (na == 0 || nb == 0) return r;
-  if (na >= nb)
-    mpn_mul(r.d, a.d, na, b.d, nb);
-  else
-    mpn_mul(r.d, b.d, nb, a.d, na);
+  if (na + nb > limbs) std::abort();
+  std::fill_n(r.d, nb, mp_limb_t{0});
+  for (int i = 0; i < na; ++i) {
+    mp_limb_t carry = 0;
+    for (int j = 0; j < nb; ++j) {
+      const unsigned __int128 t = (unsigned __int128)a.d[i] * b.d[j] + r.d[i + j] + carry;
+      r.d[i + j] = mp_limb_t(t);
+      carry = mp_limb_t(t >> 64);
+    }
+    r.d[i + nb] = carry;
+  }
   detail::trim(r, na + nb, (a.size < 0) != (b.size < 0));
   return r;
 }
