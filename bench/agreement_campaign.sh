@@ -29,7 +29,10 @@ for f in "${families[@]}"; do
     echo "agreement_campaign: $bin is missing (build the tests first)" >&2
     exit 2
   fi
-  properties=$("$bin" --gtest_filter="$filter" --gtest_list_tests | grep -c '^  ')
+  # The RapidCheck properties among the tests (a plain test prints no "OK, passed").
+  properties=$(RC_PARAMS="max_success=1" "$bin" --gtest_filter="$filter" 2>&1 |
+    grep -c 'OK, passed')
+  [ "$properties" -gt 0 ] || { echo "agreement_campaign: $bin has no properties" >&2; exit 2; }
   each=$(((cases + properties - 1) / properties))
   log=$(mktemp)
   start=$(date +%s)
