@@ -1,16 +1,20 @@
 #!/usr/bin/python3
 """Draws the robustness report's plots from the specifications rayrobust writes.
 
-Usage: /usr/bin/python3 reports/plot.py PLOTS.json OUTDIR
+Usage: /usr/bin/python3 reports/plot.py PLOTS.json OUTDIR [--svg]
 
 PLOTS.json is a list of {"name", "spec"}; each spec has a "kind" (pareto, margin,
 ulp_map, distance, policy_primary, policy_secondary) and the numbers to draw, all
 computed by rayrobust from results.json (this script computes nothing but layout).
-Writes OUTDIR/<name>.png and OUTDIR/<name>.svg, printing progress to stderr. Needs
-Debian's python3-matplotlib, which only Debian's own interpreter (/usr/bin/python3)
-sees; exit status 3 when it is missing.
+Writes OUTDIR/<name>.png, and with --svg OUTDIR/<name>.svg too (from the same drawn
+figure), printing progress to stderr. The figures are drawn in parallel, one process
+per core; each file depends only on its specification. Needs Debian's
+python3-matplotlib, which only Debian's own interpreter (/usr/bin/python3) sees; exit
+status 3 when it is missing.
 """
 import json
+import multiprocessing
+import os
 import sys
 
 try:
@@ -18,6 +22,7 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.colors import ListedColormap
+    from matplotlib.ticker import NullLocator
 except ImportError:
     sys.stderr.write("matplotlib is missing: install Debian's python3-matplotlib\n")
     sys.exit(3)
@@ -29,10 +34,47 @@ PNG_META = {"Software": None}
 SVG_META = {"Date": None, "Creator": None}
 
 
-def save(fig, outdir, name):
-    fig.savefig(f"{outdir}/{name}.png", dpi=110, metadata=PNG_META, bbox_inches="tight")
-    fig.savefig(f"{outdir}/{name}.svg", metadata=SVG_META, bbox_inches="tight")
+def save(fig, outdir, name, svg):
+    # A figure with constrained layout, or laid out by hand (plot_grid), already fits its
+    # canvas, and cropping it to its tight bounding box costs a fifth of its time; but that
+    # layout (matplotlib 3.6) leaves figure legends out (the ULP maps' hangs below the
+    # plots), so those are cropped, as are the other figures.
+    fits = (fig.get_layout_engine() is not None or getattr(fig, "laid_out", False)) and not fig.legends
+    tight = {} if fits else {"bbox_inches": "tight"}
+    fig.savefig(f"{outdir}/{name}.png", dpi=110, metadata=PNG_META, **tight)
+    if svg:
+        fig.savefig(f"{outdir}/{name}.svg", metadata=SVG_META, **tight)
     plt.close(fig)
+
+
+def plot_grid(rows, cols, width, height, title):
+    """A figure of rows x cols plots of width x height inches each, with a title, laid out
+    by hand: constrained layout measures every label in a drawing pass of its own, which
+    took 40% of the time of the margin figures, the report's largest. The margins are in
+    inches: tick labels and the y label on the left, each plot's title above, the x label
+    below, the figure's title on top."""
+    left, right, above, below, top = 0.75, 0.15, 0.3, 0.5, 0.3
+    fig_w = cols * (left + width + right)
+    fig_h = top + rows * (above + height + below)
+    fig, axes = plt.subplots(rows, cols, figsize=(fig_w, fig_h), squeeze=False)
+    fig.subplots_adjust(left=left / fig_w, right=1 - right / fig_w, bottom=below / fig_h,
+                        top=1 - (top + above) / fig_h, wspace=(left + right) / width,
+                        hspace=(above + below) / height)
+    fig.suptitle(title, y=1 - 0.05 / fig_h, va="top")
+    fig.laid_out = True
+    return fig, axes
+
+
+def log_scale(ax, x=False, y=True, minor=True):
+    """Logarithmic axes, decades ticked and labelled; minor=False leaves the unlabelled
+    ticks between decades out, for the axes of rates from 1e-6 to 1 (the margin, policy and
+    secondary-ray plots): with seven decades a side, laying them out took half of the
+    report's time."""
+    for on, axis, scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
+        if on:
+            scale("log")
+            if not minor:
+                axis.set_minor_locator(NullLocator())
 
 
 def pareto(spec):
@@ -57,8 +99,7 @@ def pareto(spec):
         for p in pts:
             ax.annotate(p["label"], (p["ns"], max(p["error_rate"], 1e-7)), fontsize=6,
                         xytext=(3, 2), textcoords="offset points")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    log_scale(ax, x=True)
     ax.set_xlabel("ns per test (kernel alone)")
     ax.set_ylabel("wrong answers per case (1e-7 = none)")
     ax.set_title("Robustness against speed (circles float, squares double; ringed: Pareto front)")
@@ -71,13 +112,13 @@ def margin(spec):
     names = list(classes.keys())
     cols = min(3, len(names)) or 1
     rows = (len(names) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.2 * rows), squeeze=False, constrained_layout=True)
+    fig, axes = plot_grid(rows, cols, 4.1, 2.4, f"{spec['family']}: error rate against margin")
     for i, cls in enumerate(names):
         ax = axes[i // cols][i % cols]
         for s in classes[cls]:
             if s["buckets"]:
                 ax.plot(s["buckets"], [max(r, 1e-6) for r in s["rates"]], marker=".", lw=1, label=s["label"])
-        ax.set_yscale("log")
+        log_scale(ax, minor=False)
         ax.set_ylim(5e-7, 1.5)
         ax.set_title(cls)
         ax.set_xlabel("margin bucket log2|margin|")
@@ -85,7 +126,6 @@ def margin(spec):
         ax.legend(fontsize=5)
     for j in range(len(names), rows * cols):
         axes[j // cols][j % cols].axis("off")
-    fig.suptitle(f"{spec['family']}: error rate against margin")
     return fig
 
 
@@ -121,7 +161,7 @@ def distance(spec):
     for s in spec["series"]:
         if s["decades"]:
             ax.plot(s["decades"], [max(v, 0.5) for v in s["p99"]], marker="o", lw=1, label=s["label"])
-    ax.set_yscale("log")
+    log_scale(ax)
     ax.set_xlabel("distance from the origin: 10^k sizes of the primitive")
     ax.set_ylabel("t error p99 (ULPs)")
     ax.set_title(f"{spec['family']}: t error against distance (far_origin)")
@@ -134,8 +174,7 @@ def policy_primary(spec):
     for s in spec["series"]:
         ax.plot([max(v, 1e-6) for v in s["false_hit"]], [max(v, 1e-6) for v in s["false_miss"]],
                 marker=".", lw=1, label=s["label"])
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    log_scale(ax, x=True, minor=False)
     ax.set_xlabel("false hit rate (1e-6 = none)")
     ax.set_ylabel("false miss + leak rate (1e-6 = none)")
     ax.set_title("Primary rays: what each policy parameter buys and costs")
@@ -164,8 +203,7 @@ def policy_secondary(spec):
                 continue
             ax.plot([max(v, 1e-5) for v in per["lost_contact"]], [max(v, 1e-5) for v in per["self_hit"]],
                     marker=".", lw=1, label=s["label"])
-        ax.set_xscale("log")
-        ax.set_yscale("log")
+        log_scale(ax, x=True, minor=False)
         ax.set_title(f"scene scale 2^{sc}")
         ax.set_xlabel("lost contact rate (1e-5 = none)")
         ax.set_ylabel("self-hit rate (1e-5 = none)")
@@ -186,22 +224,33 @@ KINDS = {"pareto": pareto, "margin": margin, "ulp_map": ulp_map, "distance": dis
          "policy_primary": policy_primary, "policy_secondary": policy_secondary}
 
 
+def draw(task):
+    """Draws one plot; returns its name and the error that stopped it, or None."""
+    p, outdir, svg = task
+    try:
+        save(KINDS[p["spec"].get("kind")](p["spec"]), outdir, p["name"], svg)
+        return p["name"], None
+    except Exception as e:  # one bad plot must not lose the others
+        return p["name"], f"{p['spec'].get('kind')}: {e}"
+
+
 def main():
-    if len(sys.argv) != 3:
+    args = [a for a in sys.argv[1:] if a != "--svg"]
+    if len(args) != 2:
         sys.stderr.write(__doc__)
         return 2
-    with open(sys.argv[1]) as f:
+    with open(args[0]) as f:
         plots = json.load(f)
+    tasks = [(p, args[1], "--svg" in sys.argv[1:]) for p in plots]
+    workers = min(len(tasks), len(os.sched_getaffinity(0))) or 1
     failed = 0
-    for i, p in enumerate(plots):
-        sys.stderr.write(f"\rplots: {i + 1}/{len(plots)} {p['name']:<40}")
-        sys.stderr.flush()
-        kind = p["spec"].get("kind")
-        try:
-            save(KINDS[kind](p["spec"]), sys.argv[2], p["name"])
-        except Exception as e:  # one bad plot must not lose the others
-            failed += 1
-            sys.stderr.write(f"\nplot {p['name']} ({kind}) failed: {e}\n")
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        for i, (name, error) in enumerate(pool.imap_unordered(draw, tasks)):
+            sys.stderr.write(f"\rplots: {i + 1}/{len(plots)} {name:<40}")
+            sys.stderr.flush()
+            if error:
+                failed += 1
+                sys.stderr.write(f"\nplot {name} failed: {error}\n")
     sys.stderr.write("\n")
     return 1 if failed else 0
 

@@ -262,7 +262,7 @@ std::optional<nlohmann::json> run_into(verify::CampaignConfig& cfg, const cli::O
   }
   const fs::path path = out.path() / "results.json";
   auto results = verify::results_json(cfg, result);
-  out.write({{"results.json", results.dump(1) + "\n"}});
+  out.write({{"results.json", verify::results_text(results)}});
   std::error_code ec;
   fs::remove_all(cfg.checkpoint, ec);  // the results are written: nothing to resume
   std::uint64_t broken = 0;
@@ -347,16 +347,16 @@ int cmd_check(CheckArgs a) {
   return failed ? 1 : 0;
 }
 
-// Runs `python script plots.json outdir`; its progress goes to our stderr. Returns the
-// exit status (127: could not run it).
+// Runs `python script plots.json outdir [--svg]`; its progress goes to our stderr. Returns
+// the exit status (127: could not run it).
 int run_plotter(const std::string& python, const std::string& script, const fs::path& specs,
-                const fs::path& outdir) {
+                const fs::path& outdir, bool svg) {
   const pid_t pid = fork();
   if (pid < 0) return 127;
   if (pid == 0) {
     const std::string a = specs.string(), b = outdir.string();
     execl(python.c_str(), python.c_str(), script.c_str(), a.c_str(), b.c_str(),
-          static_cast<char*>(nullptr));
+          svg ? "--svg" : static_cast<char*>(nullptr), static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
@@ -364,7 +364,7 @@ int run_plotter(const std::string& python, const std::string& script, const fs::
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
-int cmd_report(const std::string& dir, bool plots, const std::string& python) {
+int cmd_report(const std::string& dir, bool plots, bool svg, const std::string& python) {
   const cli::OutputDir out(dir);  // no run or other report writes here meanwhile
   const fs::path in = fs::path(dir) / "results.json";
   const auto results = read_json(in);
@@ -386,7 +386,8 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
       throw UsageError(mutation.string() + ": " + e.what());
     }
   }
-  // Plots: specifications out, PNG and SVG back; a missing plotter loses only images.
+  // Plots: specifications out, PNG (and with --svg SVG) back; a missing plotter loses only
+  // images.
   const fs::path plot_dir = fs::path(dir) / "plots";
   std::map<std::string, bool> drawn;
   std::map<std::string, std::string> png;
@@ -407,7 +408,7 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
     else if (!fs::exists(script))
       std::cerr << "rayrobust: plots skipped: the plotter " << script << " is missing\n";
     else
-      status = run_plotter(python, script, spec_file, plot_dir);
+      status = run_plotter(python, script, spec_file, plot_dir, svg);
     if (status == 3)
       std::cerr << "rayrobust: plots skipped: matplotlib is missing (install Debian's "
                    "python3-matplotlib); "
@@ -418,11 +419,11 @@ int cmd_report(const std::string& dir, bool plots, const std::string& python) {
   }
   for (const auto* i : images) {
     const auto p = plot_dir / (i->name + ".png");
-    drawn[i->name] = fs::exists(p) && fs::exists(plot_dir / (i->name + ".svg"));
+    drawn[i->name] = fs::exists(p) && (!svg || fs::exists(plot_dir / (i->name + ".svg")));
     if (drawn[i->name]) png[i->name] = read_text(p);
   }
   // The two documents together or neither (the plots they name are already in place).
-  out.write({{"report.md", report::render_markdown(doc, drawn)},
+  out.write({{"report.md", report::render_markdown(doc, drawn, svg)},
              {"index.html", report::render_html(doc, png)}});
   const fs::path html = fs::path(dir) / "index.html";
   std::cout << html.string() << "\n";
@@ -668,7 +669,7 @@ CLI::App* add_check(CLI::App& app, CheckArgs& check) {
 
 struct ReportArgs {
   std::string dir = "reports/out", python = RAYROBUST_PYTHON;
-  bool no_plots = false;
+  bool no_plots = false, svg = false;
 };
 
 CLI::App* add_report(CLI::App& app, ReportArgs& report) {
@@ -676,6 +677,7 @@ CLI::App* add_report(CLI::App& app, ReportArgs& report) {
       "report", "write DIR/index.html, DIR/report.md and DIR/plots/ from DIR/results.json");
   cmd->add_option("dir", report.dir, "results directory")->capture_default_str();
   cmd->add_flag("--no-plots", report.no_plots, "write the report without drawing plots");
+  cmd->add_flag("--svg", report.svg, "also write each plot as SVG (plots/<name>.svg)");
   cmd->add_option("--python", report.python, "the Python interpreter that has matplotlib")
       ->capture_default_str();
   return cmd;
@@ -791,7 +793,8 @@ int main(int argc, char** argv) {
       return cmd_run(run);
     }
     if (check_cmd->parsed()) return cmd_check(check);
-    if (report_cmd->parsed()) return cmd_report(report.dir, !report.no_plots, report.python);
+    if (report_cmd->parsed())
+      return cmd_report(report.dir, !report.no_plots, report.svg, report.python);
     if (recommend_cmd->parsed())
       return cmd_recommend(recommend.dir, recommend.kernel, recommend.scale);
     if (histogram_cmd->parsed()) return cmd_histogram(histogram);

@@ -171,7 +171,7 @@ EOF
 }
 broken negative_cases '"cases" is missing or not a count' 'r["tallies"][0]["cases"] = -5'
 broken negative_ulp '"ulp_max" is missing or not a count' 'r["tallies"][0]["ulp_max"] = -3'
-broken outcomes_past_cases 'the outcomes add up to' 'r["tallies"][0]["outcomes"]["false_hit"] += 7'
+broken outcomes_past_cases 'the outcomes add up to' 'r["tallies"][0]["outcomes"]["false_hit"] = r["tallies"][0]["outcomes"].get("false_hit", 0) + 7'
 broken wrapping_counts 'add up past 2\^64-1' \
   'r["tallies"][0]["outcomes"]["false_hit"] = "@18446744073709551615@"; r["tallies"][0]["outcomes"]["correct_miss"] = "@18446744073709551615@"'
 broken schema_huge 'schema version 4294967298, newer' 'r["schema_version"] = 4294967298'
@@ -180,8 +180,32 @@ broken claim_broken_past_tried '"broken" exceeds "tried"' 'r["claims"][0]["broke
 broken oracle_decided_past_cases '"filter_decided" exceeds "cases"' 'r["oracle"][0]["filter_decided"] = r["oracle"][0]["cases"] + 1'
 # Found by readers_fuzz: a count inside a margin bucket as a float (2.5 was read as 2;
 # 8.9e67 was undefined behaviour in the conversion).
-broken bucket_count_fraction '"correct_miss" is not a whole number in range: 2.5' 'r["tallies"][0]["margin_buckets"][0]["outcomes"]["correct_miss"] = 2.5'
-broken bucket_key_garbage 'margin bucket "5abc" is not a whole number' 'r["tallies"][0]["margin_buckets"][0]["bucket"] = "5abc"'
+broken bucket_count_fraction '"margin_buckets.correct_miss count" is not a whole number in range: 2.5' 'r["tallies"][0]["margin_buckets"]["correct_miss"][0][1] = 2.5'
+broken bucket_key_garbage 'a run starts with "5abc", not with a key' 'r["tallies"][0]["margin_buckets"]["correct_miss"][0][0] = "5abc"'
+broken bucket_key_fraction '"margin_buckets.correct_miss key" is not a whole number in range: 2.5' 'r["tallies"][0]["margin_buckets"]["correct_miss"][0][0] = 2.5'
+broken bucket_zero_count 'a count of 0' 'r["tallies"][0]["margin_buckets"]["correct_miss"][0].append(0)'
+broken buckets_past_outcomes 'margin buckets or strata of "correct_miss" do not add up' 'r["tallies"][0]["margin_buckets"]["correct_miss"][0][1] += 1'
+# An old results file: tests/data/schema2_results.json is a file of schema 2 (counts per
+# margin bucket as objects, zeros included), cut down from the report's test data before
+# schema 3. Every command that reads results.json says to run the campaign again, with exit
+# status 2, and writes or loses nothing: the old file and the report already beside it stay
+# (only the lock, cli/output.hpp, is left, as every command leaves it).
+old="$WORK/old_schema"
+mkdir -p "$old"
+cp "$(dirname "$0")/../data/schema2_results.json" "$old/results.json"
+"$RR" report --no-plots "$WORK/good" >/dev/null 2>&1
+cp "$WORK/good/report.md" "$WORK/good/index.html" "$old/"
+( cd "$old" && find . -type f ! -name .rayrobust.lock | sort | xargs sha256sum ) >"$WORK/old_schema.before"
+again='results.json: results file of schema version 2, older than this rayrobust \(3\): run the campaign again with `rayrobust run`'
+refused report_old_schema "$again" report "$old"
+refused report_old_schema_no_plots "$again" report --no-plots "$old"
+refused recommend_old_schema "$again" recommend "$old"
+( cd "$old" && find . -type f ! -name .rayrobust.lock | sort | xargs sha256sum ) >"$WORK/old_schema.after"
+if cmp -s "$WORK/old_schema.before" "$WORK/old_schema.after"; then
+  pass "an old results file: nothing written, nothing lost"
+else
+  fail "an old results file: nothing written, nothing lost" "$(diff "$WORK/old_schema.before" "$WORK/old_schema.after" | head -n 5)"
+fi
 # recommend reads the secondary strata's keys (found by readers_fuzz: an uncaught stoi).
 mkdir -p "$WORK/stratum_key"
 $PY - "$WORK/good/results.json" "$WORK/stratum_key/results.json" <<'EOF'

@@ -193,9 +193,13 @@ fi
 # ULP maps: every correct triangle and sphere kernel, both scalars; none with --no-maps.
 ulp_map_count() {
   "$PY" -c '
-import json, sys
+import json, re, sys
 maps = json.load(open(sys.argv[1]))["ulp_maps"]
-assert all(len(m["codes"]) == m["width"] * m["height"] == 65536 for m in maps)
+# The cells run-length encoded (results schema 3): runs of a length and a code letter.
+def cells(runs):
+    assert re.fullmatch(r"([1-9][0-9]*[a-g])*", runs), runs[:80]
+    return sum(int(n) for n in re.findall(r"[0-9]+", runs))
+assert all(cells(m["runs"]) == m["width"] * m["height"] == 65536 for m in maps)
 print(len(maps))
 ' "$1"
 }
@@ -237,6 +241,35 @@ if [ "$rc" -eq 0 ] && grep -q "plots skipped" "$WORK/nopython.err" && [ -s "$WOR
   pass "without the interpreter: plots skipped, said on stderr, the report still written"
 else
   fail "without the interpreter: plots skipped, said on stderr, the report still written" "exit status: $rc"
+fi
+# With matplotlib: the plots as PNG only; with --svg an SVG beside each PNG, linked from
+# report.md; a report without --svg again removes them.
+if "$PY" -c 'import matplotlib' 2>/dev/null; then
+  cp -r "$small" "$WORK/svg"
+  count() { find "$WORK/svg/plots" -name "*.$1" | wc -l; }
+  run_rr png_only report "$WORK/svg"
+  png=$(count png)
+  if [ "$rc" -eq 0 ] && [ "$png" -gt 0 ] && [ "$(count svg)" -eq 0 ] && ! grep -q '\[SVG\]' "$WORK/svg/report.md"; then
+    pass "report draws the plots as PNG only ($png)"
+  else
+    fail "report draws the plots as PNG only" "exit status: $rc, $png PNG, $(count svg) SVG"
+  fi
+  run_rr with_svg report --svg "$WORK/svg"
+  if [ "$rc" -eq 0 ] && [ "$(count png)" -eq "$png" ] && [ "$(count svg)" -eq "$png" ] &&
+     [ "$(grep -c '(\[SVG\](plots/[a-z_]*\.svg))' "$WORK/svg/report.md")" -eq "$png" ]; then
+    pass "report --svg writes an SVG beside each PNG and links it from report.md"
+  else
+    fail "report --svg writes an SVG beside each PNG and links it from report.md" \
+      "exit status: $rc, $(count png) PNG, $(count svg) SVG" "stderr: $(head -c 300 "$WORK/with_svg.err")"
+  fi
+  run_rr png_again report "$WORK/svg"
+  if [ "$rc" -eq 0 ] && [ "$(count svg)" -eq 0 ]; then
+    pass "a report without --svg removes the SVGs of the last one"
+  else
+    fail "a report without --svg removes the SVGs of the last one" "$(count svg) SVG left"
+  fi
+else
+  pass "# SKIP --svg: $PY has no matplotlib"
 fi
 for heading in '### Family `triangle`' '## 6. Claims' '## 1. Summary'; do
   if grep -qF -- "$heading" "$small/report.md" 2>/dev/null; then

@@ -131,17 +131,21 @@ crashes = [c for x in t for c in x.get("crashes", [])]
 assert crashes, "no crash recorded"
 assert all("signal 11" in c["failure"] and c["replay"].startswith("rayrobust replay --plugin ")
            for c in crashes), crashes
-# every case is counted once: the crashed ones in crashes, the others in the tally
+# every case is counted once: the crashed ones in crashed, the others in the tally; the
+# examples are the first 5 crashed cases by index (results schema 3)
 plain = [x for x in t if x["policy"] == "none"]
-assert plain and all(x["cases"] + len(x.get("crashes", [])) == 3000 for x in plain), plain
+assert plain and all(x["cases"] + x.get("crashed", 0) == 3000 for x in plain), plain
+assert all(len(x.get("crashes", [])) == min(x.get("crashed", 0), 5) and
+           [c["index"] for c in x.get("crashes", [])] == sorted(c["index"] for c in x.get("crashes", []))
+           for x in t), t
 # its policy points are those of t_min (the only bound ABI 1 carries), not edge tolerances
 points = {x["policy"] for x in t} - {"none"}
 assert points == {"tmin_abs", "tmin_rel"}, points
 # every claim of the kernel in float is broken, a crash its counterexample
 claims = [c for c in crash["claims"] if c["kernel"] == "crash:moller_trumbore" and
           c["scalar"] == "float" and c["policy"] == ""]
-plain_crashes = [c for x in t if x["policy"] == "none" for c in x.get("crashes", [])]
-assert claims and all(c["broken"] >= len(plain_crashes) and
+plain_crashes = sum(x.get("crashed", 0) for x in t if x["policy"] == "none")
+assert claims and all(c["broken"] >= plain_crashes and
                       c["counterexample"]["outcome"] == "crashed" for c in claims), claims
 # the other kernels' results are those of a run without the plugin
 mine = lambda r: [x for x in r["tallies"] if x["kernel"] == "triangle.moller_trumbore"]

@@ -1,12 +1,16 @@
 // The Markdown report against a committed results file (tests/data/small_results.json,
-// from `rayrobust run --cases 200 --classes generic,shared_edge --kernels 'triangle.*'
-// --include-wrong`): every tally's row carries exactly the file's numbers, every claim's
+// schema 3, from `rayrobust run --seed 3 --cases 150 --policy-cases 60 --include-wrong
+// --kernels 'triangle.moller_trumbore,triangle.wrong.woop_strict_edge,sphere.naive,
+// sphere.wrong.press_far_root' --classes 'generic,near_edge,far_origin,shared_edge,secondary,
+// grazing,inside_origin' --policies 'none,tmin_abs,edge_tolerance,offset_error_bound,
+// wrong.offset_side'`): every tally's row carries exactly the file's numbers, every claim's
 // row its verdict, and files this version cannot read are refused with
 // ResultsFormatError.
 #include "rayrobust/report/report_md.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -117,8 +121,9 @@ long long count_in(const std::string& cell) {
   return std::stoll(m[1].str());
 }
 
+// Schema 3 leaves the outcomes with no case out.
 std::uint64_t outcome(const nlohmann::json& tally, const char* name) {
-  return tally.at("outcomes").at(name).get<std::uint64_t>();
+  return tally.at("outcomes").value(name, std::uint64_t(0));
 }
 
 TEST(ReportMarkdown, TestDataIsNotVacuous) {
@@ -411,5 +416,41 @@ TEST(ReportMarkdown, RefusesAnOldSchemaSayingSo) {
     FAIL() << "accepted schema version 1";
   } catch (const rp::ResultsFormatError& e) {
     EXPECT_NE(std::string(e.what()).find("older"), std::string::npos) << e.what();
+  }
+}
+
+// The worst cases: each kernel and scalar once, with at most worst_reported rows, its most
+// severe cases first, exactly the ones results.json keeps for it (found when results.json
+// began to keep only those: a kernel's tallies without any listed it again, with the rows of
+// its first tally).
+TEST(ReportMarkdown, WorstCasesListEachKernelAndScalarOnce) {
+  const auto& r = small_results();
+  const auto tables = tables_under(rp::report_markdown(r), "## 7. Worst cases");
+  ASSERT_EQ(tables.size(), 1u);
+  const Table& t = tables.front();
+  const auto c_kernel = column(t, "kernel"), c_scalar = column(t, "scalar"),
+             c_replay = column(t, "replay");
+  // (`kernel`, scalar) -> the replay commands of its rows, in order.
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> rows;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& row : t.rows) {
+    const auto key = std::make_pair(row[c_kernel], row[c_scalar]);
+    if (order.empty() || order.back() != key) order.push_back(key);
+    rows[key].push_back(row[c_replay]);
+  }
+  EXPECT_EQ(order.size(), rows.size()) << "a kernel and scalar listed in two places";
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> kept;
+  for (const auto& x : r.at("tallies"))
+    for (const auto& w : x.at("worst"))
+      kept[{"`" + x.at("kernel").get<std::string>() + "`", x.at("scalar").get<std::string>()}]
+          .push_back("`" + w.at("case").at("replay").get<std::string>() + "`");
+  ASSERT_FALSE(kept.empty());
+  for (auto& [key, replays] : kept) {
+    SCOPED_TRACE(key.first + " " + key.second);
+    EXPECT_LE(replays.size(), rv::worst_reported);
+    auto shown = rows[key];
+    std::sort(shown.begin(), shown.end());
+    std::sort(replays.begin(), replays.end());
+    EXPECT_EQ(shown, replays);
   }
 }

@@ -26,14 +26,25 @@ for path in sys.argv[2:]:
         print(f"ok - {path} is valid")
     # Broken copies must be rejected.
     for what, mutate in [
-        ("schema version 1", lambda r: r.update(schema_version=1)),
+        ("schema version 2", lambda r: r.update(schema_version=2)),
         ("no tallies", lambda r: r.pop("tallies")),
-        ("a tally without self_hit", lambda r: r["tallies"][0]["outcomes"].pop("self_hit")),
+        ("a count of zero (schema 3 leaves them out)", lambda r: r["tallies"][0]["outcomes"].update(false_hit=0)),
         ("a negative count", lambda r: r["tallies"][0]["outcomes"].update(false_hit=-1)),
-        ("a bad bucket key", lambda r: r["tallies"][0]["margin_buckets"][0].update(bucket="x")),
+        ("an outcome that does not exist", lambda r: r["tallies"][0]["outcomes"].update(near_miss=1)),
+        ("a bad bucket key", lambda r: next(iter(r["tallies"][0]["margin_buckets"].values()))[0].__setitem__(0, "x")),
+        ("a run without counts", lambda r: next(iter(r["tallies"][0]["margin_buckets"].values())).append([3])),
+        ("a ULP map's cells as digits", lambda r: r["ulp_maps"][0].update(runs="0" * 65536)),
+        ("a ULP map's cells in schema 2's digits", lambda r: r["ulp_maps"][0].update(codes="0" * 65536)),
+        ("more than 5 crash examples", lambda r: next(t for t in r["tallies"] if "crashes" in t)["crashes"].extend(
+            [{"index": 10**9 + i, "failure": "f", "replay": "r"} for i in range(6)])),
+        ("crash examples without their count", lambda r: next(t for t in r["tallies"] if "crashes" in t).pop("crashed")),
     ]:
         bad = copy.deepcopy(results)
-        mutate(bad)
+        try:
+            mutate(bad)
+        except (IndexError, KeyError, StopIteration):  # the file has no such part (no ULP maps)
+            print(f"ok - # SKIP {what}: {path} has nothing to break")
+            continue
         if validator.is_valid(bad):
             print(f"not ok - the schema accepts {what}")
             failures += 1

@@ -1,8 +1,12 @@
-// Tallies: the ULP histogram's bins, and merging.
+// Tallies: the ULP histogram's bins, merging, and their JSON (results schema 3).
 #include "rayrobust/verify/tally.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
+
+#include <map>
+
+#include "oracle/verdict.hpp"
 
 namespace rv = rayrobust::verify;
 
@@ -90,4 +94,72 @@ TEST(Tally, PolicyFieldsRoundTripAndGuardMerges) {
   d = a;
   d.policy = "tmin_rel";
   EXPECT_THROW(c.merge(d), std::logic_error);
+}
+
+// Results schema 3: counts by consecutive keys as runs, zeros left out, and back; the
+// margin buckets "zero" and "none" as runs of their own.
+TEST(CountRuns, RoundTripWithGapsAndNamedBuckets) {
+  const std::map<int, std::uint64_t> counts{{rayrobust::oracle::zero_margin_bucket, 4},
+                                            {-60, 1},
+                                            {-59, 2},
+                                            {-58, 3},
+                                            {-40, 7},
+                                            {0, 9},
+                                            {1, 1},
+                                            {rv::no_margin_bucket, 5}};
+  const auto runs = rv::count_runs_json(counts);
+  EXPECT_EQ(runs.dump(), R"([["zero",4],[-60,1,2,3],[-40,7],[0,9,1],["none",5]])");
+  EXPECT_EQ(rv::count_runs_from(runs, "x"), counts);
+  // Zeros are left out, and they split runs.
+  EXPECT_EQ(rv::count_runs_json({{1, 2}, {2, 0}, {3, 4}}).dump(), "[[1,2],[3,4]]");
+  EXPECT_EQ(rv::count_runs_json({}).dump(), "[]");
+}
+
+TEST(CountRuns, RefusesWhatTheWriterNeverWrites) {
+  const auto refused = [](const char* text) {
+    EXPECT_THROW(rv::count_runs_from(nlohmann::json::parse(text), "x"), std::invalid_argument)
+        << text;
+  };
+  refused(R"({"1": 2})");              // not an array
+  refused(R"([[3]])");                 // a run without counts
+  refused(R"([[1, 0]])");              // a zero count
+  refused(R"([[1, 2.5]])");            // not a whole number
+  refused(R"([[1, -2]])");             // negative
+  refused(R"([[1.5, 2]])");            // a key that is not a whole number
+  refused(R"([[3, 1], [1, 1]])");      // out of order
+  refused(R"([[1, 1, 1], [2, 1]])");   // overlapping
+  refused(R"([["zero", 1, 2]])");      // a named bucket with two counts
+  refused(R"([["5abc", 1]])");         // a name that is no bucket
+  refused(R"([["5", 1]])");            // a key as a string
+  refused(R"([[2147483647, 1, 1]])");  // past the largest key
+}
+
+// A plugin kernel's crashes: the count is exact, the examples are the lowest indices, at
+// most crash_examples of them, however the cases were split between tallies.
+TEST(Tally, CrashExamplesAreTheLowestIndicesWhateverTheSplit) {
+  const auto build = [](std::uint64_t first, std::uint64_t last) {
+    rv::Tally t;
+    t.kernel = "p.k";
+    t.scalar = "double";
+    t.cls = "generic";
+    for (std::uint64_t i = last; i-- > first;)  // in decreasing order: kept by index, not arrival
+      t.crash(i, {{"index", i}, {"failure", "SIGSEGV"}, {"replay", "r"}});
+    return t;
+  };
+  const auto whole = build(0, 40);
+  EXPECT_EQ(whole.crashed, 40u);
+  ASSERT_EQ(whole.crashes.size(), rv::Tally::crash_examples);
+  EXPECT_EQ(whole.crashes.begin()->first, 0u);
+  EXPECT_EQ(whole.crashes.rbegin()->first, rv::Tally::crash_examples - 1);
+  auto split = build(30, 40);
+  split.merge(build(2, 30));
+  split.merge(build(0, 2));
+  EXPECT_EQ(split.to_json(), whole.to_json());
+  const auto j = whole.to_json();
+  EXPECT_EQ(j.at("crashed"), 40u);
+  EXPECT_EQ(j.at("crashes").size(), rv::Tally::crash_examples);
+  EXPECT_EQ(rv::Tally::from_json(j).to_json(), j);
+  // No crash: neither field.
+  EXPECT_FALSE(build(0, 0).to_json().contains("crashed"));
+  EXPECT_FALSE(build(0, 0).to_json().contains("crashes"));
 }

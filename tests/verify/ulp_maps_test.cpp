@@ -130,3 +130,30 @@ TEST(UlpMaps, CampaignMapsItsSelectedKernels) {
   cfg.ulp_maps = false;
   EXPECT_TRUE(rv::results_json(cfg, rv::run_campaign(cfg)).at("ulp_maps").empty());
 }
+
+// results.json holds a map's cells run-length encoded (schema 3); the reader gives back
+// the same cells and refuses anything else.
+TEST(UlpMaps, RunsRoundTripAndRefuseMalformedCells) {
+  EXPECT_EQ(rv::ulp_map_runs("00022"), "3a2c");
+  EXPECT_EQ(rv::ulp_map_codes("3a2c", 5), "00022");
+  rv::UlpMap m;
+  m.map = "triangle_edge";
+  m.kernel = "k.v";
+  m.scalar = "double";
+  m.i_axis = "x";
+  m.j_axis = "y";
+  m.base_case = {{"family", "triangle"}};
+  m.step = "one ULP of the direction";
+  const std::size_t cells = std::size_t(rv::ulp_map_size) * rv::ulp_map_size;
+  for (std::size_t c = 0; c < cells; ++c)
+    m.codes += char('0' + (c < 3 * cells / 4 ? c / 1000 % 2 : c % rv::ulp_map_legend.size()));
+  const auto j = rv::ulp_map_json(m);
+  EXPECT_FALSE(j.contains("codes"));
+  EXPECT_EQ(rv::ulp_map_from_json(j).codes, m.codes);
+  EXPECT_EQ(rv::ulp_map_json(rv::ulp_map_from_json(j)), j);
+  for (const char* bad : {"", "3a", "0a5a", "3a2z", "a", "3", "3a-2c", "99999999a"})
+    EXPECT_THROW(rv::ulp_map_codes(bad, 5), std::invalid_argument) << bad;
+  auto wrong_size = j;
+  wrong_size["width"] = rv::ulp_map_size / 2;
+  EXPECT_THROW(rv::ulp_map_from_json(wrong_size), std::invalid_argument);
+}

@@ -77,19 +77,17 @@ Secondary secondary_counts(const nlohmann::json& results, const RecommendOptions
                                      t.value("policy", std::string("none")));
     if (!out.data.count(key)) out.order.push_back(key);
     auto& per_scale = out.data[key][t.value("param", 0.0)];
-    for (const auto& s : t.at("strata")) {
-      const int stratum = whole_at<int>(s, "stratum");
+    for (const auto& [stratum, st] : Tally::from_json(t).strata) {
       const auto it = scale_of.find(stratum);
       if (it == scale_of.end())
         throw ResultsFormatError("secondary stratum " + std::to_string(stratum) + " has no legend");
       if (opt.scale_log2 && *opt.scale_log2 != it->second) continue;
-      const auto& o = s.at("outcomes");
       auto& c = per_scale[it->second];
-      const auto get = [&](const char* k) { return o.value(k, std::uint64_t(0)); };
-      for (const auto& [name, v] : o.items()) c.cases += whole<std::uint64_t>(v, name);
-      c.self_hit += get("self_hit");
-      c.lost += get("lost_contact");
-      c.contact += get("lost_contact") + get("correct_hit");
+      const auto get = [&](Outcome o) { return st.outcomes[static_cast<std::size_t>(o)]; };
+      for (const auto n : st.outcomes) c.cases += n;
+      c.self_hit += get(Outcome::self_hit);
+      c.lost += get(Outcome::lost_contact);
+      c.contact += get(Outcome::lost_contact) + get(Outcome::correct_hit);
     }
   }
   return out;

@@ -104,7 +104,8 @@ std::string base64(const std::string& in) {
   return out;
 }
 
-std::string render_markdown(const ReportDoc& doc, const std::map<std::string, bool>& drawn) {
+std::string render_markdown(const ReportDoc& doc, const std::map<std::string, bool>& drawn,
+                            bool svg) {
   std::ostringstream md;
   md << "# " << doc.title << "\n\n";
   for (const auto& p : doc.preamble) md << p.text << "\n\n";
@@ -135,8 +136,8 @@ std::string render_markdown(const ReportDoc& doc, const std::map<std::string, bo
       } else if (const auto* i = std::get_if<Image>(&b)) {
         const auto it = drawn.find(i->name);
         if (it != drawn.end() && it->second)
-          md << "![" << i->caption << "](plots/" << i->name << ".png) ([SVG](plots/" << i->name
-             << ".svg))\n\n";
+          md << "![" << i->caption << "](plots/" << i->name << ".png)"
+             << (svg ? " ([SVG](plots/" + i->name + ".svg))" : "") << "\n\n";
         else
           md << "*Plot not drawn: " << i->caption << ".*\n\n";
       }

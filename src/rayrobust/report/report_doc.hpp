@@ -25,7 +25,7 @@ struct List {
   std::vector<std::string> items;
 };
 // A plot the plotter draws from `spec` (reports/plot.py), written as
-// plots/<name>.png and .svg.
+// plots/<name>.png (and .svg on request).
 struct Image {
   std::string name, caption;
   nlohmann::json spec;
@@ -48,9 +48,12 @@ struct ReportDoc {
   std::vector<const Image*> images() const;
 };
 
-// `images`: name -> PNG bytes of the plots that were drawn; an image without bytes is
-// written as its caption and a note that the plot is missing.
-std::string render_markdown(const ReportDoc& doc, const std::map<std::string, bool>& drawn);
+// Markdown: `drawn` says which plots have their plots/<name>.png; with `svg`, each of them
+// also has its plots/<name>.svg (rayrobust report --svg), which the page links beside the
+// image. HTML: `png` holds name -> PNG bytes of the plots that were drawn, embedded in the
+// page. In both, a plot not drawn is written as its caption and a note that it is missing.
+std::string render_markdown(const ReportDoc& doc, const std::map<std::string, bool>& drawn,
+                            bool svg = false);
 std::string render_html(const ReportDoc& doc, const std::map<std::string, std::string>& png);
 
 std::string base64(const std::string& bytes);

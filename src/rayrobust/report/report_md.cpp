@@ -384,7 +384,11 @@ Section maps_section(const nlohmann::json& r) {
   for (const auto& m : r["ulp_maps"]) {
     const auto key = std::make_pair(str(m, "map"), str(m, "scalar"));
     if (!groups.count(key)) order.push_back(key);
-    groups[key].push_back(m);
+    // The plotter draws from the codes themselves, one digit per cell.
+    auto drawn = m;
+    drawn.erase("runs");
+    drawn["codes"] = ulp_map_from_json(m).codes;
+    groups[key].push_back(std::move(drawn));
     const auto& c = m.at("counts");
     const auto cells = whole_at<std::uint64_t>(m, "width") * whole_at<std::uint64_t>(m, "height");
     const auto get = [&](const char* k) { return c.value(k, std::uint64_t(0)); };
@@ -710,21 +714,21 @@ Section worst_section(const std::vector<Tally>& tallies) {
   std::map<std::pair<std::string, std::string>, std::vector<WorstCase>> per;
   std::vector<std::pair<std::string, std::string>> order;
   for (const auto& t : tallies) {
-    if (t.policy != "none" && t.cls != "secondary") continue;
+    if (!lists_worst_cases(t)) continue;
     const auto key = std::make_pair(t.kernel, t.scalar);
-    if (!per.count(key)) order.push_back(key);
-    for (const auto& w : t.worst) per[key].push_back(w);
+    // Entered here, not on its first worst case: results.json keeps only the reported ones,
+    // so most tallies have none.
+    auto [it, first] = per.try_emplace(key);
+    if (first) order.push_back(key);
+    for (const auto& w : t.worst) it->second.push_back(w);
   }
   Table tab{{"kernel", "scalar", "outcome", "margin bucket", "ulp error", "replay", "coordinates"},
             {},
             {}};
   for (const auto& key : order) {
     auto& list = per[key];
-    std::stable_sort(list.begin(), list.end(), [](const WorstCase& a, const WorstCase& b) {
-      if (a.rank != b.rank) return a.rank > b.rank;
-      return a.subkey > b.subkey;
-    });
-    for (std::size_t i = 0; i < list.size() && i < 3; ++i) {
+    std::stable_sort(list.begin(), list.end(), reported_before);
+    for (std::size_t i = 0; i < list.size() && i < worst_reported; ++i) {
       const auto& w = list[i].record;
       tab.rows.push_back({"`" + key.first + "`", key.second, str(w, "outcome"),
                           w.contains("exact") ? str(w["exact"], "margin_bucket") : "-",
@@ -796,7 +800,8 @@ Section plugins_section(const KernelIndex& ki, const nlohmann::json& r,
 
 // Cases on which a plugin's kernel crashed or hung (in its worker process), per kernel,
 // scalar, class and policy: how many, and the first with its failure and the command that
-// replays it (results.json lists every one); and kernels whose ULP maps could not be computed.
+// replays it (results.json keeps the count and the first Tally::crash_examples); and kernels
+// whose ULP maps could not be computed.
 Section crashes_section(const nlohmann::json& r, const std::vector<Tally>& tallies) {
   Section s{"crashes", "Crashes and hangs", {}};
   Table t{{"kernel", "scalar", "class", "policy", "cases", "first case", "its failure", "replay"},
@@ -806,7 +811,7 @@ Section crashes_section(const nlohmann::json& r, const std::vector<Tally>& talli
     if (x.crashes.empty()) continue;
     const auto& [index, c] = *x.crashes.begin();
     t.rows.push_back({"`" + x.kernel + "`", x.scalar, x.cls, policy_label(x),
-                      std::to_string(x.crashes.size()), std::to_string(index), str(c, "failure"),
+                      std::to_string(x.crashed), std::to_string(index), str(c, "failure"),
                       "`" + str(c, "replay") + "`"});
   }
   for (const auto& f : r.value("ulp_map_failures", nlohmann::json::array()))
@@ -820,8 +825,9 @@ Section crashes_section(const nlohmann::json& r, const std::vector<Tally>& talli
       "A plugin's kernel runs in worker processes; where one crashed, hung or returned an error on "
       "a case, the case was left out of its tallies (every claim of that kernel counts it broken) "
       "and the run went on. Per kernel, scalar, class and policy: how many cases, and the first "
-      "with its failure and the command that replays it in this process (results.json lists "
-      "every case)."});
+      "with its failure and the command that replays it in this process (results.json keeps "
+      "the count and the first " +
+      std::to_string(Tally::crash_examples) + " cases by index)."});
   s.blocks.push_back(t);
   return s;
 }
@@ -905,6 +911,13 @@ std::uint64_t add_counts(std::uint64_t a, std::uint64_t b, const std::string& wh
   return a + b;
 }
 
+// The total of a histogram, refused where it would wrap.
+std::uint64_t total_of(const std::map<int, std::uint64_t>& histogram, const std::string& where) {
+  std::uint64_t sum = 0;
+  for (const auto& [bin, n] : histogram) sum = add_counts(sum, n, where);
+  return sum;
+}
+
 void validate_tally(const nlohmann::json& t, const std::string& where) {
   if (!t.is_object()) throw ResultsFormatError(where + " is not an object");
   for (const char* key : {"kernel", "scalar", "class"})
@@ -916,34 +929,52 @@ void validate_tally(const nlohmann::json& t, const std::string& where) {
     throw ResultsFormatError(where + ": \"outcomes\" is not an object");
   const std::uint64_t cases = count_at(t, "cases", where);
   std::uint64_t sum = 0;
-  for (std::size_t o = 0; o < outcome_count; ++o)
-    sum = add_counts(
-        sum, count_at(t["outcomes"], std::string(outcome_names[o]), where + ".outcomes"), where);
+  // Schema 3 leaves zero counts out: an outcome not named is zero.
+  for (std::size_t o = 0; o < outcome_count; ++o) {
+    const std::string name(outcome_names[o]);
+    if (t["outcomes"].contains(name))
+      sum = add_counts(sum, count_at(t["outcomes"], name, where + ".outcomes"), where);
+  }
   if (sum != cases)
     throw ResultsFormatError(where + ": the outcomes add up to " + std::to_string(sum) +
                              ", not to \"cases\" (" + std::to_string(cases) + ")");
-  if (t.contains("ulp_max")) count_at(t, "ulp_max", where);
-  if (!t["ulp_histogram"].is_array())
-    throw ResultsFormatError(where + ": \"ulp_histogram\" is not an array");
-  std::uint64_t hits = 0;
-  for (const auto& bin : t["ulp_histogram"])
-    hits = add_counts(hits, count_at(bin, "count", where + ".ulp_histogram"), where);
-  if (hits > cases)
-    throw ResultsFormatError(where + ": the ULP histogram holds " + std::to_string(hits) +
-                             " hits, more than \"cases\" (" + std::to_string(cases) + ")");
-  if (t.contains("param_ulp_histogram")) {
-    if (!t["param_ulp_histogram"].is_array())
-      throw ResultsFormatError(where + ": \"param_ulp_histogram\" is not an array");
-    count_at(t, "param_ulp_max", where);
-    std::uint64_t measured = 0;
-    for (const auto& bin : t["param_ulp_histogram"])
-      measured =
-          add_counts(measured, count_at(bin, "count", where + ".param_ulp_histogram"), where);
-    if (measured > hits)
-      throw ResultsFormatError(where + ": the parameter error histogram holds " +
-                               std::to_string(measured) + " hits, more than the ULP histogram (" +
-                               std::to_string(hits) + ")");
+  count_at(t, "ulp_max", where);
+  Tally x;
+  try {
+    x = Tally::from_json(t);
+  } catch (const std::invalid_argument& e) {
+    throw ResultsFormatError(where + ": " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    throw ResultsFormatError(where + ": " + e.what());
   }
+  // Nothing holds more than what contains it: the margin buckets add up to the outcomes,
+  // outcome by outcome, and so do the strata where there are any; t errors are those of
+  // correct hits.
+  for (std::size_t o = 0; o < outcome_count; ++o) {
+    std::uint64_t in_buckets = 0, in_strata = 0;
+    for (const auto& [b, c] : x.by_bucket) in_buckets = add_counts(in_buckets, c[o], where);
+    for (const auto& [k, st] : x.strata) in_strata = add_counts(in_strata, st.outcomes[o], where);
+    if (in_buckets != x.outcomes[o] || in_strata > x.outcomes[o])
+      throw ResultsFormatError(where + ": the margin buckets or strata of \"" +
+                               std::string(outcome_names[o]) +
+                               "\" do not add up to its count in \"outcomes\"");
+  }
+  const std::uint64_t hits = total_of(x.ulp_histogram, where);
+  const std::uint64_t correct_hits = x.outcomes[static_cast<std::size_t>(Outcome::correct_hit)];
+  if (hits > correct_hits)
+    throw ResultsFormatError(where + ": the ULP histogram holds " + std::to_string(hits) +
+                             " hits, more than the correct hits (" + std::to_string(correct_hits) +
+                             ")");
+  const std::uint64_t measured = total_of(x.param_histogram, where);
+  if (measured > hits)
+    throw ResultsFormatError(where + ": the parameter error histogram holds " +
+                             std::to_string(measured) + " hits, more than the ULP histogram (" +
+                             std::to_string(hits) + ")");
+  for (const auto& [k, st] : x.strata)
+    if (total_of(st.ulp_histogram, where) >
+        st.outcomes[static_cast<std::size_t>(Outcome::correct_hit)])
+      throw ResultsFormatError(where + ": stratum " + std::to_string(k) +
+                               "'s ULP histogram holds more hits than its correct hits");
 }
 
 }  // namespace

@@ -357,14 +357,12 @@ void kernel_claims(const std::vector<Tally>& tallies, const std::vector<std::str
         // the counterexample (verify/isolation.hpp).
         for (const auto& t : tallies) {
           if (t.kernel != v->name || t.scalar != scalar || t.policy != "none") continue;
-          for (const auto& [index, crash] : t.crashes) {
-            ++r.tried;
-            ++r.broken;
-            if (r.counterexample.is_null()) {
-              r.counterexample = crash;
-              r.counterexample["class"] = t.cls;
-              r.counterexample["outcome"] = "crashed";
-            }
+          r.tried += t.crashed;
+          r.broken += t.crashed;
+          if (r.counterexample.is_null() && !t.crashes.empty()) {
+            r.counterexample = t.crashes.begin()->second;
+            r.counterexample["class"] = t.cls;
+            r.counterexample["outcome"] = "crashed";
           }
         }
         if (any) out.push_back(std::move(r));
@@ -638,6 +636,61 @@ CampaignConfig campaign_from_identity(const nlohmann::json& j) {
   return cfg;
 }
 
+bool reported_before(const WorstCase& a, const WorstCase& b) {
+  if (a.rank != b.rank) return a.rank > b.rank;
+  return a.subkey > b.subkey;
+}
+
+bool lists_worst_cases(const Tally& t) { return t.policy == "none" || t.cls == "secondary"; }
+
+namespace {
+
+// Per tally, the positions in its worst list of the cases the report lists: per kernel and
+// scalar, the first worst_reported of its tallies' worst cases, in tally order, stably sorted
+// by reported_before (the report's own order).
+std::vector<std::vector<bool>> reported_worst(const std::vector<Tally>& tallies) {
+  struct Entry {
+    const WorstCase* w;
+    std::size_t tally, position;
+  };
+  std::map<std::pair<std::string, std::string>, std::vector<Entry>> per;
+  std::vector<std::vector<bool>> keep(tallies.size());
+  for (std::size_t i = 0; i < tallies.size(); ++i) {
+    keep[i].assign(tallies[i].worst.size(), false);
+    if (!lists_worst_cases(tallies[i])) continue;
+    auto& list = per[{tallies[i].kernel, tallies[i].scalar}];
+    for (std::size_t k = 0; k < tallies[i].worst.size(); ++k)
+      list.push_back({&tallies[i].worst[k], i, k});
+  }
+  for (auto& [key, list] : per) {
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Entry& a, const Entry& b) { return reported_before(*a.w, *b.w); });
+    for (std::size_t k = 0; k < list.size() && k < worst_reported; ++k)
+      keep[list[k].tally][list[k].position] = true;
+  }
+  return keep;
+}
+
+}  // namespace
+
+std::string results_text(const nlohmann::json& results) {
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [key, value] : results.items()) {
+    out += first ? "\n" : ",\n";
+    first = false;
+    out += nlohmann::json(key).dump() + ":";
+    if (!value.is_array() || value.empty()) {
+      out += value.dump();
+      continue;
+    }
+    out += "[";
+    for (std::size_t i = 0; i < value.size(); ++i) out += (i ? ",\n" : "\n") + value[i].dump();
+    out += "\n]";
+  }
+  return out + "\n}\n";
+}
+
 nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) {
   nlohmann::json j;
   j["schema_version"] = results_schema_version;
@@ -652,7 +705,15 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   j["classes"] = cfg.classes;
   j["scalars"] = cfg.scalars;
   nlohmann::json tallies = nlohmann::json::array();
-  for (const auto& t : r.tallies) tallies.push_back(t.to_json());
+  const auto keep = reported_worst(r.tallies);
+  for (std::size_t i = 0; i < r.tallies.size(); ++i) {
+    auto t = r.tallies[i].to_json();
+    nlohmann::json kept = nlohmann::json::array();
+    for (std::size_t k = 0; k < keep[i].size(); ++k)
+      if (keep[i][k]) kept.push_back(t["worst"][k]);
+    t["worst"] = kept;
+    tallies.push_back(t);
+  }
   j["tallies"] = tallies;
   nlohmann::json oracle = nlohmann::json::array();
   for (const auto& o : r.oracle)

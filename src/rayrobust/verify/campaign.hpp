@@ -20,7 +20,14 @@ namespace rayrobust::verify {
 
 // The schema of the results.json this version writes (reports/results.schema.json); the
 // report reads only this version.
-inline constexpr int results_schema_version = 2;
+// Schema 3 leaves zero counts out and writes counts by margin bucket, ULP bin and stratum as
+// runs (Tally::to_json), ULP maps run-length encoded, at most Tally::crash_examples crashed
+// cases per tally beside their count, and the worst cases the report shows (results_json).
+inline constexpr int results_schema_version = 3;
+
+// Per kernel and scalar, the most severe cases the report lists, over its tallies without a
+// policy and those of the secondary class (any policy): the worst cases results.json keeps.
+inline constexpr std::size_t worst_reported = 3;
 
 // The default campaign: seed 1, every correct kernel, every class, both scalars, and
 // this many cases per class and scalar (about a minute on 2 cores).
@@ -133,8 +140,20 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Tally>& tallies,
 // deliberately wrong ones.
 std::vector<std::string> all_policies(bool include_wrong);
 
-// results.json: everything but `timings` depends only on the configuration.
+// results.json: everything but `timings` depends only on the configuration. Its tallies keep
+// all their counts; of their worst cases (claims and checkpoints use them all) only those the
+// report lists: per kernel and scalar, over the tallies lists_worst_cases accepts, the
+// worst_reported first in the order of reported_before.
 nlohmann::json results_json(const CampaignConfig& config, const CampaignResult& result);
+
+// The order in which the report lists a kernel's worst cases: by severity, ties in tally order.
+bool reported_before(const WorstCase& a, const WorstCase& b);
+// Whether the report's worst-case section draws on this tally.
+bool lists_worst_cases(const Tally& t);
+
+// The results as results.json holds them: compact JSON, one line per element of the top-level
+// arrays (a tally, a claim, a map), so that the file is small and still reads line by line.
+std::string results_text(const nlohmann::json& results);
 
 // What every results file records about the build and the machine.
 nlohmann::json environment_json();

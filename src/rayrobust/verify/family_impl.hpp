@@ -361,8 +361,8 @@ class FamilyImpl final : public Family {
       CaseClaim contract(kernels::claims::t_positive, *v, cls);
       CaseClaim convention(kernels::claims::grid_boundaries, *v, cls);
       for (const auto& [i, failure] : failed)
-        tally.crashes[begin + i] =
-            crash_json(Spec::name, {seed, cls, begin + i}, fp::scalar_name<T>, v->plugin, failure);
+        tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i}, fp::scalar_name<T>,
+                                          v->plugin, failure));
       for (std::size_t i = 0; i < n; ++i) {
         if (!failed.empty() && failed.count(i)) continue;
         auto res = Spec::classify(truths[i], answers[i]);
@@ -465,8 +465,8 @@ class FamilyImpl final : public Family {
           try {
             a = Spec::run_bounded(*bv, cases[i], p);
           } catch (const progress::KernelFailure& e) {
-            tally.crashes[begin + i] = crash_json(Spec::name, {seed, cls, begin + i},
-                                                  fp::scalar_name<T>, bv->plugin, e.what());
+            tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i},
+                                              fp::scalar_name<T>, bv->plugin, e.what()));
             continue;
           }
           const auto res = Spec::classify(truths[i], a);

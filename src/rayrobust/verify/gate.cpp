@@ -141,10 +141,11 @@ std::vector<GateCheck> gate_checks(const nlohmann::json& results,
           !matches_any(class_globs, cls))
         continue;
       matched = true;
-      const auto crashes = t.contains("crashes") ? t["crashes"].size() : std::size_t(0);
+      // Schema 3 leaves zero counts out.
+      const std::uint64_t crashes = t.value("crashed", std::uint64_t(0));
       const std::uint64_t cases = t.at("cases").get<std::uint64_t>() + crashes;
       const std::uint64_t count =
-          b.outcome == "crashed" ? crashes : t.at("outcomes").at(b.outcome).get<std::uint64_t>();
+          b.outcome == "crashed" ? crashes : t.at("outcomes").value(b.outcome, std::uint64_t(0));
       const double rate = cases ? double(count) / double(cases) : 0.0;
       GateCheck g;
       g.kernel = kernel;

@@ -204,7 +204,7 @@ KernelPart isolated_part(const Family& family, std::uint64_t seed, const std::st
       throw std::logic_error("kernel " + name + " crashed in a unit in which it has no tally");
     return *total;
   }
-  for (auto& [i, c] : crashes) total->tallies[0].crashes[i] = c;
+  for (auto& [i, c] : crashes) total->tallies[0].crash(i, std::move(c));
   return *total;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <iterator>
+#include <limits>
 #include <stdexcept>
 
 #include "oracle/verdict.hpp"
@@ -93,6 +95,14 @@ void Tally::offer(int rank, std::int64_t subkey, std::uint64_t index,
   if (worst.size() > worst_limit) worst.pop_back();
 }
 
+void Tally::crash(std::uint64_t index, nlohmann::json record) {
+  ++crashed;
+  if (crashes.size() < crash_examples || index < crashes.rbegin()->first) {
+    crashes[index] = std::move(record);
+    if (crashes.size() > crash_examples) crashes.erase(std::prev(crashes.end()));
+  }
+}
+
 void Tally::merge(const Tally& o) {
   if (kernel != o.kernel || scalar != o.scalar || cls != o.cls || policy != o.policy ||
       param != o.param)
@@ -112,34 +122,122 @@ void Tally::merge(const Tally& o) {
     mine.ulp_max = std::max(mine.ulp_max, st.ulp_max);
   }
   for (const auto& [name, n] : o.counters) counters[name] += n;
-  for (const auto& [index, c] : o.crashes) crashes[index] = c;
+  // The examples are the lowest indices of both; the count is the sum (the two hold
+  // different cases).
+  for (const auto& [index, c] : o.crashes) {
+    crashes[index] = c;
+    if (crashes.size() > crash_examples) crashes.erase(std::prev(crashes.end()));
+  }
+  crashed += o.crashed;
   for (const auto& c : o.worst) offer(c.rank, c.subkey, c.index, [&] { return c.record; });
 }
 
+nlohmann::json count_runs_json(const std::map<int, std::uint64_t>& counts) {
+  nlohmann::json runs = nlohmann::json::array();
+  bool open = false;  // the last run may go on with the next key
+  int next = 0;
+  for (const auto& [key, n] : counts) {
+    if (n == 0) {
+      open = false;
+      continue;
+    }
+    if (key == oracle::zero_margin_bucket || key == no_margin_bucket) {
+      runs.push_back({bucket_key(key), n});
+      open = false;
+      continue;
+    }
+    if (open && key == next)
+      runs.back().push_back(n);
+    else
+      runs.push_back({key, n});
+    open = true;
+    next = key + 1;  // no overflow: the largest key, no_margin_bucket, has a run of its own
+  }
+  return runs;
+}
+
+std::map<int, std::uint64_t> count_runs_from(const nlohmann::json& runs, const std::string& what) {
+  if (!runs.is_array()) throw std::invalid_argument("\"" + what + "\" is not an array of runs");
+  std::map<int, std::uint64_t> counts;
+  std::int64_t least = std::numeric_limits<std::int64_t>::min();  // the next key allowed
+  for (const auto& run : runs) {
+    if (!run.is_array() || run.size() < 2)
+      throw std::invalid_argument("\"" + what +
+                                  "\": a run is not [first key, count, ...]: " + run.dump());
+    const bool named = run[0].is_string();
+    if (named && run[0] != "zero" && run[0] != "none")
+      throw std::invalid_argument("\"" + what + "\": a run starts with " + run[0].dump() +
+                                  ", not with a key (a whole number, \"zero\" or \"none\")");
+    const std::int64_t first =
+        named ? bucket_from_key(run[0].get<std::string>()) : whole<int>(run[0], what + " key");
+    if (named && run.size() != 2)
+      throw std::invalid_argument("\"" + what + "\": the run of \"" + run[0].get<std::string>() +
+                                  "\" holds more than one count");
+    if (first < least)
+      throw std::invalid_argument("\"" + what + "\": runs out of order or overlapping at key " +
+                                  run[0].dump());
+    for (std::size_t i = 1; i < run.size(); ++i) {
+      const std::int64_t key = first + std::int64_t(i) - 1;
+      if (key > std::numeric_limits<int>::max())
+        throw std::invalid_argument("\"" + what + "\": a run past the largest key");
+      const auto n = whole<std::uint64_t>(run[i], what + " count");
+      if (n == 0)
+        throw std::invalid_argument("\"" + what + "\": a count of 0 (zeros are left out)");
+      counts[static_cast<int>(key)] = n;
+      least = key + 1;
+    }
+  }
+  return counts;
+}
+
 namespace {
+// Outcome counts as {"name": count}, zeros left out.
 nlohmann::json counts_json(const OutcomeCounts& c) {
   nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < outcome_count; ++i) j[std::string(outcome_names[i])] = c[i];
+  for (std::size_t i = 0; i < outcome_count; ++i)
+    if (c[i]) j[std::string(outcome_names[i])] = c[i];
   return j;
 }
-// Files from before an outcome existed simply lack its key: zero.
-OutcomeCounts counts_from(const nlohmann::json& j) {
+OutcomeCounts counts_from(const nlohmann::json& j, const std::string& what) {
+  if (!j.is_object()) throw std::invalid_argument("\"" + what + "\" is not an object");
   OutcomeCounts c{};
-  for (std::size_t i = 0; i < outcome_count; ++i) {
-    const std::string key(outcome_names[i]);
-    c[i] = j.contains(key) || i < 7 ? whole<std::uint64_t>(j.at(key), key) : 0;
+  for (const auto& [key, n] : j.items()) {
+    const auto* it = std::find(std::begin(outcome_names), std::end(outcome_names), key);
+    if (it == std::end(outcome_names))
+      throw std::invalid_argument("\"" + what + "\": no outcome \"" + key + "\"");
+    c[static_cast<std::size_t>(it - std::begin(outcome_names))] = whole<std::uint64_t>(n, key);
   }
   return c;
 }
-nlohmann::json histogram_json(const std::map<int, std::uint64_t>& h) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [bin, n] : h)
-    out.push_back({{"bin", bin}, {"ulps", ulp_bin_label(bin)}, {"count", n}});
+// One count per key of `counts` and outcome: per outcome (zero everywhere: left out), the
+// runs of its counts over the keys.
+nlohmann::json outcome_runs_json(const std::map<int, OutcomeCounts>& counts) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t o = 0; o < outcome_count; ++o) {
+    std::map<int, std::uint64_t> column;
+    for (const auto& [key, c] : counts)
+      if (c[o]) column[key] = c[o];
+    if (!column.empty()) j[std::string(outcome_names[o])] = count_runs_json(column);
+  }
+  return j;
+}
+std::map<int, OutcomeCounts> outcome_runs_from(const nlohmann::json& j, const std::string& what) {
+  if (!j.is_object()) throw std::invalid_argument("\"" + what + "\" is not an object");
+  std::map<int, OutcomeCounts> out;
+  for (const auto& [name, runs] : j.items()) {
+    const auto* it = std::find(std::begin(outcome_names), std::end(outcome_names), name);
+    if (it == std::end(outcome_names))
+      throw std::invalid_argument("\"" + what + "\": no outcome \"" + name + "\"");
+    const auto o = static_cast<std::size_t>(it - std::begin(outcome_names));
+    for (const auto& [key, n] : count_runs_from(runs, what + "." + name)) out[key][o] = n;
+  }
   return out;
 }
-std::map<int, std::uint64_t> histogram_from(const nlohmann::json& j) {
-  std::map<int, std::uint64_t> h;
-  for (const auto& e : j) h[whole_at<int>(e, "bin")] = whole_at<std::uint64_t>(e, "count");
+// A ULP histogram's runs, every bin one that ulp_bin gives.
+std::map<int, std::uint64_t> histogram_from(const nlohmann::json& j, const std::string& what) {
+  auto h = count_runs_from(j, what);
+  if (!h.empty() && (h.begin()->first < 0 || h.rbegin()->first > ulp_bin(~std::uint64_t(0))))
+    throw std::invalid_argument("\"" + what + "\": a bin out of range");
   return h;
 }
 }  // namespace
@@ -153,28 +251,33 @@ nlohmann::json Tally::to_json() const {
   j["param"] = param;
   j["cases"] = cases;
   j["outcomes"] = counts_json(outcomes);
-  nlohmann::json buckets = nlohmann::json::array();
-  for (const auto& [b, counts] : by_bucket)
-    buckets.push_back({{"bucket", bucket_key(b)}, {"outcomes", counts_json(counts)}});
-  j["margin_buckets"] = buckets;
-  j["ulp_histogram"] = histogram_json(ulp_histogram);
+  j["margin_buckets"] = outcome_runs_json(by_bucket);
+  j["ulp_histogram"] = count_runs_json(ulp_histogram);
   j["ulp_max"] = ulp_max;
   if (!param_histogram.empty()) {
-    j["param_ulp_histogram"] = histogram_json(param_histogram);
+    j["param_ulp_histogram"] = count_runs_json(param_histogram);
     j["param_ulp_max"] = param_max;
   }
-  nlohmann::json st = nlohmann::json::array();
-  for (const auto& [key, s] : strata)
-    st.push_back({{"stratum", key},
-                  {"outcomes", counts_json(s.outcomes)},
-                  {"ulp_histogram", histogram_json(s.ulp_histogram)},
-                  {"ulp_max", s.ulp_max}});
-  j["strata"] = st;
+  // Strata as columns: per outcome its runs over the strata; the t error of the strata
+  // with correct hits by stratum key.
+  if (!strata.empty()) {
+    std::map<int, OutcomeCounts> counts;
+    nlohmann::json hist = nlohmann::json::object(), most = nlohmann::json::object();
+    for (const auto& [key, s] : strata) {
+      counts[key] = s.outcomes;
+      if (s.ulp_histogram.empty()) continue;
+      hist[std::to_string(key)] = count_runs_json(s.ulp_histogram);
+      most[std::to_string(key)] = s.ulp_max;
+    }
+    j["strata"] = {
+        {"outcomes", outcome_runs_json(counts)}, {"ulp_histogram", hist}, {"ulp_max", most}};
+  }
   nlohmann::json w = nlohmann::json::array();
   for (const auto& c : worst)
     w.push_back({{"rank", c.rank}, {"subkey", c.subkey}, {"index", c.index}, {"case", c.record}});
   if (!counters.empty()) j["counters"] = counters;
-  if (!crashes.empty()) {
+  if (crashed) {
+    j["crashed"] = crashed;
     nlohmann::json c = nlohmann::json::array();
     for (const auto& [index, record] : crashes) c.push_back(record);
     j["crashes"] = c;
@@ -189,29 +292,41 @@ Tally Tally::from_json(const nlohmann::json& j) {
   t.kernel = j.at("kernel").get<std::string>();
   t.scalar = j.at("scalar").get<std::string>();
   t.cls = j.at("class").get<std::string>();
-  if (j.contains("policy")) t.policy = j.at("policy").get<std::string>();
-  if (j.contains("param")) t.param = j.at("param").get<double>();
+  t.policy = j.at("policy").get<std::string>();
+  t.param = j.at("param").get<double>();
   t.cases = whole_at<std::uint64_t>(j, "cases");
-  t.outcomes = counts_from(j.at("outcomes"));
-  for (const auto& b : j.at("margin_buckets"))
-    t.by_bucket[bucket_from_key(b.at("bucket").get<std::string>())] = counts_from(b.at("outcomes"));
-  t.ulp_histogram = histogram_from(j.at("ulp_histogram"));
+  t.outcomes = counts_from(j.at("outcomes"), "outcomes");
+  t.by_bucket = outcome_runs_from(j.at("margin_buckets"), "margin_buckets");
+  t.ulp_histogram = histogram_from(j.at("ulp_histogram"), "ulp_histogram");
   t.ulp_max = whole_at<std::uint64_t>(j, "ulp_max");
   if (j.contains("param_ulp_histogram")) {
-    t.param_histogram = histogram_from(j.at("param_ulp_histogram"));
+    t.param_histogram = histogram_from(j.at("param_ulp_histogram"), "param_ulp_histogram");
     t.param_max = whole_at<std::uint64_t>(j, "param_ulp_max");
   }
-  if (j.contains("strata"))
-    for (const auto& s : j.at("strata"))
-      t.strata[whole_at<int>(s, "stratum")] = {counts_from(s.at("outcomes")),
-                                               histogram_from(s.at("ulp_histogram")),
-                                               whole_at<std::uint64_t>(s, "ulp_max")};
+  if (j.contains("strata")) {
+    const auto& s = j.at("strata");
+    for (const auto& [key, counts] : outcome_runs_from(s.at("outcomes"), "strata.outcomes"))
+      t.strata[key].outcomes = counts;
+    for (const auto& [key, runs] : s.at("ulp_histogram").items()) {
+      const auto it = t.strata.find(int_from_key(key, "stratum"));
+      if (it == t.strata.end())
+        throw std::invalid_argument("\"strata.ulp_histogram\": stratum \"" + key +
+                                    "\" has no outcomes");
+      it->second.ulp_histogram = histogram_from(runs, "strata.ulp_histogram");
+      it->second.ulp_max = whole<std::uint64_t>(s.at("ulp_max").at(key), "strata.ulp_max");
+    }
+  }
   if (j.contains("counters"))
     for (const auto& [name, n] : j.at("counters").items())
       t.counters[name] = whole<std::uint64_t>(n, name);
-  if (j.contains("worst_limit")) t.worst_limit = whole_at<std::size_t>(j, "worst_limit");
-  if (j.contains("crashes"))
+  t.worst_limit = whole_at<std::size_t>(j, "worst_limit");
+  if (j.contains("crashed")) {
+    t.crashed = whole_at<std::uint64_t>(j, "crashed");
     for (const auto& c : j.at("crashes")) t.crashes[whole_at<std::uint64_t>(c, "index")] = c;
+    if (t.crashes.size() > std::min<std::uint64_t>(t.crashed, crash_examples))
+      throw std::invalid_argument("\"crashes\" holds more cases than \"crashed\" counts (or than " +
+                                  std::to_string(crash_examples) + ")");
+  }
   for (const auto& w : j.at("worst"))
     t.worst.push_back({whole_at<int>(w, "rank"), whole_at<std::int64_t>(w, "subkey"),
                        whole_at<std::uint64_t>(w, "index"), w.at("case")});

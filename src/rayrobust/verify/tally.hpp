@@ -58,9 +58,14 @@ struct Tally {
   std::map<std::string, std::uint64_t> counters;
   std::vector<WorstCase> worst;  // at most worst_limit, worst first
   // The cases the kernel crashed or hung on (a plugin's kernel, run in worker processes:
-  // verify/isolation.hpp), by case index: {"index", "failure", "replay"}. Those cases are in
-  // no other count. JSON "crashes", written only when there is one.
+  // verify/isolation.hpp): how many (JSON "crashed"), and the first crash_examples of them
+  // by case index, {"index", "failure", "replay"} (JSON "crashes"), both written only when
+  // there is one. Those cases are in no other count. The lowest indices are kept, so the
+  // examples do not depend on how the work was split, and a library that fails on most
+  // cases does not fill the file (or the memory) with them.
+  std::uint64_t crashed = 0;
   std::map<std::uint64_t, nlohmann::json> crashes;
+  static constexpr std::size_t crash_examples = 5;
 
   static constexpr std::size_t worst_kept = 5;
   // Policy sweeps keep one worst case per swept point: the file stays readable.
@@ -72,6 +77,8 @@ struct Tally {
   // Offers a case to the worst list; `record` is built only if the case is kept.
   void offer(int rank, std::int64_t subkey, std::uint64_t index,
              const std::function<nlohmann::json()>& record);
+  // Counts a case the kernel crashed or hung on, keeping its record among the examples.
+  void crash(std::uint64_t index, nlohmann::json record);
   void merge(const Tally& other);
   // A claim counted case by case (kernels::Claim::counter): `checked` cases, `exceeded` of
   // them breaking it, into counters <counter>.checked and <counter>.exceeded (written only
@@ -83,6 +90,10 @@ struct Tally {
     if (exceeded) counters[key + ".exceeded"] += exceeded;
   }
 
+  // JSON of results schema 3 (reports/results.schema.json): counts of zero are left out,
+  // and counts over consecutive integer keys (margin buckets, ULP bins, strata) are written
+  // as runs (count_runs_json). from_json reads what to_json writes; a malformed tally is
+  // std::invalid_argument (or nlohmann::json::exception) naming the field.
   nlohmann::json to_json() const;
   static Tally from_json(const nlohmann::json& j);
 };
@@ -104,5 +115,14 @@ int ulp_bin(std::uint64_t ulps);
 std::uint64_t ulp_bin_low(int bin);
 std::uint64_t ulp_bin_high(int bin);
 std::string ulp_bin_label(int bin);  // "5", or "96-103"
+
+// Counts by consecutive integer keys as runs, zeros left out: [[k, n_k, n_k+1, ...], ...],
+// each run its first key and the counts of it and the keys after it, runs in increasing
+// order. The margin buckets "zero" and "none" (not integers one from another) are
+// runs of one count that start with their name: ["zero", n].
+nlohmann::json count_runs_json(const std::map<int, std::uint64_t>& counts);
+// Its inverse; std::invalid_argument naming `what` for a malformed run, a key out of range,
+// a zero count or keys that are not increasing.
+std::map<int, std::uint64_t> count_runs_from(const nlohmann::json& runs, const std::string& what);
 
 }  // namespace rayrobust::verify

@@ -17,6 +17,7 @@
 #include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/isolation.hpp"
+#include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/parallel.hpp"
 
 namespace rayrobust::verify {
@@ -278,18 +279,7 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
       failures->push_back({k, child.failure});
       continue;
     }
-    for (const auto& j : nlohmann::json::parse(*child.output)) {
-      UlpMap m;
-      m.map = j.at("map");
-      m.kernel = j.at("kernel");
-      m.scalar = j.at("scalar");
-      m.codes = j.at("codes");
-      m.i_axis = j.at("i_axis");
-      m.j_axis = j.at("j_axis");
-      m.base_case = j.at("base_case");
-      m.step = j.at("step");
-      maps.push_back(std::move(m));
-    }
+    for (const auto& j : nlohmann::json::parse(*child.output)) maps.push_back(ulp_map_from_json(j));
   }
   // (map, kernel, scalar): maps in ulp_map_names order, the built-in kernels before the
   // plugins' (stable), scalars as asked.
@@ -300,6 +290,57 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
   return maps;
 }
 
+std::string ulp_map_runs(const std::string& codes) {
+  std::string out;
+  for (std::size_t i = 0; i < codes.size();) {
+    std::size_t end = i;
+    while (end < codes.size() && codes[end] == codes[i]) ++end;
+    out += std::to_string(end - i);
+    out += char('a' + (codes[i] - '0'));
+    i = end;
+  }
+  return out;
+}
+
+std::string ulp_map_codes(const std::string& runs, std::size_t cells) {
+  std::string codes;
+  for (std::size_t i = 0; i < runs.size();) {
+    std::size_t length = 0, digits = 0;
+    for (; i < runs.size() && runs[i] >= '0' && runs[i] <= '9' && digits < 7; ++i, ++digits)
+      length = 10 * length + std::size_t(runs[i] - '0');
+    if (digits == 0 || length == 0 || i == runs.size() || runs[i] < 'a' ||
+        runs[i] >= char('a' + ulp_map_legend.size()) || codes.size() + length > cells)
+      throw std::invalid_argument(
+          "\"runs\" of a ULP map: not runs of a length from 1 and a "
+          "code from a to " +
+          std::string(1, char('a' + ulp_map_legend.size() - 1)) + " adding up to " +
+          std::to_string(cells) + " cells, at offset " + std::to_string(i));
+    codes.append(length, char('0' + (runs[i] - 'a')));
+    ++i;
+  }
+  if (codes.size() != cells)
+    throw std::invalid_argument("\"runs\" of a ULP map: " + std::to_string(codes.size()) +
+                                " cells, not " + std::to_string(cells));
+  return codes;
+}
+
+UlpMap ulp_map_from_json(const nlohmann::json& j) {
+  UlpMap m;
+  m.map = j.at("map");
+  m.kernel = j.at("kernel");
+  m.scalar = j.at("scalar");
+  if (whole_at<int>(j, "width") != ulp_map_size || whole_at<int>(j, "height") != ulp_map_size)
+    throw std::invalid_argument("a ULP map is " + std::to_string(ulp_map_size) + " x " +
+                                std::to_string(ulp_map_size) + " cells");
+  m.codes = ulp_map_codes(j.at("runs").get<std::string>(),
+                          std::size_t(ulp_map_size) * std::size_t(ulp_map_size));
+  m.i_axis = j.at("i_axis");
+  m.j_axis = j.at("j_axis");
+  m.base_case = j.at("base_case");
+  m.step = j.at("step");
+  return m;
+}
+
 nlohmann::json ulp_map_json(const UlpMap& m) {
   nlohmann::json legend = nlohmann::json::array();
   nlohmann::json counts = nlohmann::json::object();
@@ -308,10 +349,18 @@ nlohmann::json ulp_map_json(const UlpMap& m) {
     legend.push_back(name);
     counts[name] = std::count(m.codes.begin(), m.codes.end(), char('0' + k));
   }
-  return {{"map", m.map},          {"kernel", m.kernel},     {"scalar", m.scalar},
-          {"width", ulp_map_size}, {"height", ulp_map_size}, {"legend", legend},
-          {"codes", m.codes},      {"counts", counts},       {"base_case", m.base_case},
-          {"i_axis", m.i_axis},    {"j_axis", m.j_axis},     {"step", m.step}};
+  return {{"map", m.map},
+          {"kernel", m.kernel},
+          {"scalar", m.scalar},
+          {"width", ulp_map_size},
+          {"height", ulp_map_size},
+          {"legend", legend},
+          {"runs", ulp_map_runs(m.codes)},
+          {"counts", counts},
+          {"base_case", m.base_case},
+          {"i_axis", m.i_axis},
+          {"j_axis", m.j_axis},
+          {"step", m.step}};
 }
 
 }  // namespace rayrobust::verify

@@ -60,8 +60,20 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
                                      const std::vector<std::string>& scalars, unsigned threads,
                                      std::vector<UlpMapFailure>* failures = nullptr);
 
-// {"map", "kernel", "scalar", "width", "height", "legend", "codes", "counts",
-//  "base_case", "i_axis", "j_axis", "step"}.
+// {"map", "kernel", "scalar", "width", "height", "legend", "runs", "counts",
+//  "base_case", "i_axis", "j_axis", "step"}: "runs" is the codes run-length encoded
+// (ulp_map_runs).
 nlohmann::json ulp_map_json(const UlpMap& m);
+// Its inverse: std::invalid_argument naming the field for malformed runs or a map of
+// another size.
+UlpMap ulp_map_from_json(const nlohmann::json& j);
+
+// The codes in runs, row-major: each run its length in decimal and its code as a letter,
+// 'a' for legend[0], 'b' for legend[1], ... ("3a2c" is "00022"). A map is mostly long
+// runs, so this is some 20 times smaller than the digits.
+std::string ulp_map_runs(const std::string& codes);
+// Its inverse; std::invalid_argument for anything but runs of codes of the legend adding up
+// to `cells`.
+std::string ulp_map_codes(const std::string& runs, std::size_t cells);
 
 }  // namespace rayrobust::verify

@@ -366,7 +366,7 @@ UnitResult run_scalar(std::uint64_t seed, std::uint64_t begin, std::uint64_t end
       if (!runs_under<Surface>(name, p)) continue;
       Tally tally = secondary_tally<T>(name, p);
       if (first)
-        for (const auto& [i, failure] : failed) tally.crashes[begin + i] = crash(i, failure);
+        for (const auto& [i, failure] : failed) tally.crash(begin + i, crash(i, failure));
       first = false;
       const auto k0 = Clock::now();
       for (std::size_t i = 0; i < n; ++i) {
@@ -375,7 +375,7 @@ UnitResult run_scalar(std::uint64_t seed, std::uint64_t begin, std::uint64_t end
         try {
           count_case(tally, seed, begin + i, name, p, cases[i], spawns[i]);
         } catch (const progress::KernelFailure& e) {
-          tally.crashes[begin + i] = crash(i, e.what());
+          tally.crash(begin + i, crash(i, e.what()));
         }
       }
       r.kernel_seconds.push_back(since(k0));
