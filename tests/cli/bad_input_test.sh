@@ -177,7 +177,9 @@ broken wrapping_counts 'add up past 2\^64-1' \
 broken schema_huge 'schema version 4294967298, newer' 'r["schema_version"] = 4294967298'
 broken schema_fraction '"schema_version" is not a whole number' 'r["schema_version"] = 2.5'
 broken claim_broken_past_tried '"broken" exceeds "tried"' 'r["claims"][0]["broken"] = r["claims"][0]["tried"] + 1'
-broken oracle_decided_past_cases '"filter_decided" exceeds "cases"' 'r["oracle"][0]["filter_decided"] = r["oracle"][0]["cases"] + 1'
+broken oracle_decided_past_cases 'oracle\[0\]: the "decided" counts add up to more than "cases"' 'r["oracle"][0]["decided"]["ring"] = r["oracle"][0]["cases"] + 1'
+broken oracle_rounded_short 'oracle\[0\]: the "rounded" counts add up to [0-9]+, not to "cases"' 'r["oracle"][0]["rounded"] = {"ring": 1}'
+broken oracle_unknown_stage 'oracle\[0\]: "decided": no stage "double_double"' 'r["oracle"][0]["decided"]["double_double"] = 1'
 # Found by readers_fuzz: a count inside a margin bucket as a float (2.5 was read as 2;
 # 8.9e67 was undefined behaviour in the conversion).
 broken bucket_count_fraction '"margin_buckets.correct_miss count" is not a whole number in range: 2.5' 'r["tallies"][0]["margin_buckets"]["correct_miss"][0][1] = 2.5'
@@ -196,7 +198,7 @@ cp "$(dirname "$0")/../data/schema2_results.json" "$old/results.json"
 "$RR" report --no-plots "$WORK/good" >/dev/null 2>&1
 cp "$WORK/good/report.md" "$WORK/good/index.html" "$old/"
 ( cd "$old" && find . -type f ! -name .rayrobust.lock | sort | xargs sha256sum ) >"$WORK/old_schema.before"
-again='results.json: results file of schema version 2, older than this rayrobust \(3\): run the campaign again with `rayrobust run`'
+again='results.json: results file of schema version 2, older than this rayrobust \(4\): run the campaign again with `rayrobust run`'
 refused report_old_schema "$again" report "$old"
 refused report_old_schema_no_plots "$again" report --no-plots "$old"
 refused recommend_old_schema "$again" recommend "$old"

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -259,30 +260,112 @@ TEST(ReportMarkdown, ClaimRowsSayHeldOrBrokenAsTheFileDoes) {
 TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   const auto& r = small_results();
   EXPECT_EQ(rp::report_markdown(r), rp::report_markdown(r));
-  // Timings enter only the timing cells: ns per test (summary), ns per case (oracle) and
-  // the environment's timing rows. Two files that differ only in timings give reports
-  // that differ only there.
+  // Timings enter only the timing cells: the columns whose header says "ns per" (the
+  // summary's ns per test, the oracle's ns per case, in all and by stage) and the
+  // environment's timing rows. Two files that differ only in timings give reports that
+  // differ only there.
   auto other = r;
   other["timings"]["date"] = "2000-01-01T00:00:00Z";
   other["timings"]["wall_seconds"] = 12345.0;
   for (auto& k : other["timings"]["kernels"]) k["ns_per_case"] = 1.5;
-  for (auto& o : other["timings"]["oracle"]) o["ns_per_case"] = 7.0;
+  for (auto& o : other["timings"]["oracle"]) {
+    o["ns_per_case"] = 7.0;
+    if (o.contains("by_stage"))
+      for (auto& [stage, b] : o["by_stage"].items()) b["ns_per_case"] = 3.0;
+  }
   const auto a = lines_of(rp::report_markdown(r)), b = lines_of(rp::report_markdown(other));
   ASSERT_EQ(a.size(), b.size());
   std::size_t differing = 0;
-  const auto without_last_cell = [](const std::string& line) {
-    const auto end = line.find_last_of('|', line.size() - 2);
-    return line.substr(0, end);
-  };
+  std::vector<std::string> header;  // of the table the line is in
   for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].rfind("|", 0) != 0) {
+      header.clear();
+    } else if (header.empty()) {
+      header = cells_of(a[i]);
+    }
     if (a[i] == b[i]) continue;
     ++differing;
     const bool timing_row =
         a[i].rfind("| date", 0) == 0 || a[i].rfind("| campaign wall time", 0) == 0;
-    EXPECT_TRUE(timing_row || without_last_cell(a[i]) == without_last_cell(b[i])) << a[i] << "\n"
-                                                                                  << b[i];
+    if (timing_row) continue;
+    const auto x = cells_of(a[i]), y = cells_of(b[i]);
+    ASSERT_EQ(x.size(), y.size()) << a[i];
+    ASSERT_EQ(x.size(), header.size()) << a[i];
+    for (std::size_t c = 0; c < x.size(); ++c)
+      EXPECT_TRUE(x[c] == y[c] || header[c].find("ns per") != std::string::npos)
+          << "column \"" << header[c] << "\":\n"
+          << a[i] << "\n"
+          << b[i];
   }
   EXPECT_GT(differing, 0u);  // the timings are shown
+}
+
+// The oracle's table: a row per entry of the file's "oracle", its stage shares those of the
+// file's counts (which add up to the cases: the reader refuses a file where they do not),
+// and the secondary class shown without stages.
+TEST(ReportMarkdown, OracleRowsCarryTheFilesStages) {
+  const auto& r = small_results();
+  const auto tables = tables_under(rp::report_markdown(r), "## 10. Oracle");
+  ASSERT_EQ(tables.size(), 1u);
+  const Table& t = tables.front();
+  ASSERT_EQ(t.rows.size(), r.at("oracle").size());
+  const auto c_cases = column(t, "cases"),
+             c_decided = column(t, "decided by: interval / ring / rational"),
+             c_rounded = column(t, "t rounded by: interval / ring / rational"),
+             c_no_t = column(t, "no t"), c_nonfinite = column(t, "non-finite input");
+  // A share cell against its count: "0", "100%", "<0.1%", ">99.9%" or one decimal.
+  const auto agrees = [](const std::string& cell, std::uint64_t n, std::uint64_t of) {
+    if (n == 0) return cell == "0";
+    if (n == of) return cell == "100%";
+    const double p = 100.0 * double(n) / double(of);
+    if (p < 0.1) return cell == "<0.1%";
+    if (p > 99.9) return cell == ">99.9%";
+    return cell.back() == '%' && std::abs(std::stod(cell) - p) <= 0.05 + 1e-9;
+  };
+  const auto split = [](const std::string& cell) {
+    std::vector<std::string> parts;
+    std::size_t at = 0;
+    for (std::size_t k; (k = cell.find(" / ", at)) != std::string::npos; at = k + 3)
+      parts.push_back(cell.substr(at, k - at));
+    parts.push_back(cell.substr(at));
+    return parts;
+  };
+  bool ring = false, interval = false, secondary = false;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& o = r.at("oracle")[i];
+    const auto& row = t.rows[i];
+    SCOPED_TRACE(o.dump());
+    const auto cases = o.at("cases").get<std::uint64_t>();
+    EXPECT_EQ(row[c_cases], std::to_string(cases));
+    if (!o.contains("decided")) {
+      EXPECT_EQ(o.at("class"), "secondary");
+      EXPECT_EQ(row[c_decided], "-");
+      secondary = true;
+      continue;
+    }
+    const char* stages[] = {"interval", "ring", "rational"};
+    for (const auto& [key, col] :
+         {std::pair{"decided", c_decided}, std::pair{"rounded", c_rounded}}) {
+      const auto parts = split(row[col]);
+      ASSERT_EQ(parts.size(), 3u) << row[col];
+      std::uint64_t sum = 0;
+      for (const auto& [stage, n] : o.at(key).items()) sum += n.get<std::uint64_t>();
+      EXPECT_EQ(sum, cases) << key;
+      for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_TRUE(agrees(parts[k], o.at(key).value(stages[k], std::uint64_t(0)), cases))
+            << key << " " << stages[k] << ": " << parts[k];
+    }
+    EXPECT_TRUE(agrees(row[c_no_t], o.at("rounded").value("none", std::uint64_t(0)), cases))
+        << row[c_no_t];
+    EXPECT_TRUE(agrees(row[c_nonfinite], o.at("decided").value("none", std::uint64_t(0)), cases))
+        << row[c_nonfinite];
+    interval = interval || o.at("decided").contains("interval");
+    ring = ring || o.at("decided").contains("ring");
+  }
+  // The test data is not vacuous.
+  EXPECT_TRUE(interval);
+  EXPECT_TRUE(ring);
+  EXPECT_TRUE(secondary);
 }
 
 // A file with FMA twins (kernels of build "fma") names the FMA build's flags; one without

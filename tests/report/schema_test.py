@@ -27,6 +27,11 @@ for path in sys.argv[2:]:
     # Broken copies must be rejected.
     for what, mutate in [
         ("schema version 2", lambda r: r.update(schema_version=2)),
+        ("schema version 3", lambda r: r.update(schema_version=3)),
+        ("schema 3's filter_decided", lambda r: r["oracle"][0].update(filter_decided=1)),
+        ("an oracle stage that does not exist", lambda r: r["oracle"][0]["decided"].update(double_double=1)),
+        ("an oracle stage count of zero", lambda r: r["oracle"][0]["rounded"].update(rational=0)),
+        ("decided stages without rounded ones", lambda r: r["oracle"][0].pop("rounded")),
         ("no tallies", lambda r: r.pop("tallies")),
         ("a count of zero (schema 3 leaves them out)", lambda r: r["tallies"][0]["outcomes"].update(false_hit=0)),
         ("a negative count", lambda r: r["tallies"][0]["outcomes"].update(false_hit=-1)),

@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <string>
 
 #include "rayrobust/fma/fma_twins.hpp"
@@ -69,6 +70,64 @@ RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
     auto merged = f.tallies[i];
     merged.merge(s.tallies[i]);
     RC_ASSERT(merged.to_json() == w.tallies[i].to_json());
+  }
+}
+
+// The oracle's statistics (verify/oracle_stats.hpp): per family, scalar and class, the
+// stages that settled the cases' decisions, their t's roundings and all that was asked each
+// add up to the cases, and merge over any split of the index range; the secondary class
+// names no stage.
+RC_GTEST_PROP(Campaign, OracleStagesAddUpAndMergeOverAnySplit, ()) {
+  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto cases = *rc::gen::inRange<std::uint64_t>(2, 300);
+  const auto split = *rc::gen::inRange<std::uint64_t>(1, cases);
+  auto whole = small_config(seed, cases);
+  auto first = whole, second = whole;
+  first.cases_per_class = split;
+  second.first_case = split;
+  second.cases_per_class = cases - split;
+  const auto w = rv::run_campaign(whole);
+  const auto f = rv::run_campaign(first);
+  const auto s = rv::run_campaign(second);
+  RC_ASSERT(!w.oracle.empty());
+  RC_ASSERT(w.oracle.size() == f.oracle.size());
+  const auto sum = [](const rv::StageCounts& c) {
+    return std::accumulate(c.begin(), c.end(), std::uint64_t(0));
+  };
+  for (std::size_t i = 0; i < w.oracle.size(); ++i) {
+    const auto& o = w.oracle[i];
+    RC_ASSERT(o.staged == (o.cls != "secondary"));
+    if (o.staged) {
+      RC_ASSERT(sum(o.decided) == o.cases);
+      RC_ASSERT(sum(o.rounded) == o.cases);
+      RC_ASSERT(sum(o.settled) == o.cases);
+      // A case without an exact answer has no t either.
+      RC_ASSERT(o.rounded[rv::stage_count - 1] >= o.decided[rv::stage_count - 1]);
+    } else {
+      RC_ASSERT(sum(o.decided) + sum(o.rounded) + sum(o.settled) == 0u);
+    }
+    auto merged = f.oracle[i];
+    merged.merge(s.oracle[i]);
+    RC_ASSERT(merged.results_json() == o.results_json());
+    RC_ASSERT(merged.settled == o.settled);
+  }
+}
+
+// On triangles near their edges both the double intervals and the ring settle decisions, in
+// both scalars, and the misses have no t to round.
+TEST(Campaign, TriangleNearEdgeDecisionsAreSettledOnIntervalsAndOnTheRing) {
+  auto cfg = small_config(7, 2000);
+  cfg.kernels = {"triangle.moller_trumbore"};
+  cfg.classes = {"near_edge"};
+  cfg.policies.clear();
+  const auto r = rv::run_campaign(cfg);
+  ASSERT_EQ(r.oracle.size(), 2u);
+  for (const auto& o : r.oracle) {
+    SCOPED_TRACE(o.scalar);
+    EXPECT_EQ(o.cases, 2000u);
+    EXPECT_GT(o.decided[0], 0u);                    // interval
+    EXPECT_GT(o.decided[1], 0u);                    // ring
+    EXPECT_GT(o.rounded[rv::stage_count - 1], 0u);  // no t
   }
 }
 

@@ -13,6 +13,7 @@
 #include "rayrobust/verify/campaign.hpp"
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/oracle_stats.hpp"
 #include "rayrobust/verify/secondary/secondary.hpp"
 #include "rayrobust/verify/tally.hpp"
 
@@ -832,29 +833,78 @@ Section crashes_section(const nlohmann::json& r, const std::vector<Tally>& talli
   return s;
 }
 
+// A stage's share of a row's cases, readable at a glance: "0", "100%", "<0.1%", ">99.9%" or
+// one decimal.
+std::string share(std::uint64_t n, std::uint64_t of) {
+  if (n == 0) return "0";
+  if (n == of) return "100%";
+  const double p = 100.0 * double(n) / double(of);
+  if (p < 0.1) return "<0.1%";
+  if (p > 99.9) return ">99.9%";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f%%", p);
+  return buf;
+}
+
+// The filter's three stages of a count, "interval / ring / rational".
+std::string stage_shares(const StageCounts& c, std::uint64_t of) {
+  std::string out;
+  for (std::size_t s = 0; s + 1 < stage_count; ++s) out += (s ? " / " : "") + share(c[s], of);
+  return out;
+}
+
 Section oracle_section(const nlohmann::json& r) {
   Section s{"oracle", "Oracle", {}};
-  s.blocks.push_back(
-      Paragraph{"How often the interval filter decided alone and how often exact arithmetic took "
-                "over, per family and class; the oracle's time per case (a timing)."});
-  std::map<std::tuple<std::string, std::string, std::string>, double> ns;
+  s.blocks.push_back(Paragraph{
+      "Which stage of the exact oracle settled each case, per family, scalar and class: the "
+      "double intervals, the ring (the quantities computed exactly without division, enclosed "
+      "again, and exact signs at rounding midpoints) or the rationals. A case's decision "
+      "(hit, miss or boundary, and its margin bucket) and the correct rounding of its t are "
+      "counted apart: a hit in double is often decided on intervals and rounded on the ring. "
+      "Cases without a t to round (misses, boundaries without a point) are counted under \"no "
+      "t\" (and a non-finite input, which has no exact answer, under \"non-finite input\" too); a "
+      "case of several triangles counts the latest stage over its triangles. Times are "
+      "the oracle calls' CPU time per case (a timing), in all and by the stage that settled "
+      "everything asked of the case. The secondary class times its spawning and exact contact "
+      "checks, which name no stage."});
+  // (family, scalar, class) -> its timings: ns per case, in all and by settling stage.
+  std::map<std::tuple<std::string, std::string, std::string>, nlohmann::json> timing;
   if (r.contains("timings") && r["timings"].contains("oracle"))
     for (const auto& o : r["timings"]["oracle"])
-      if (o.contains("ns_per_case") && o["ns_per_case"].is_number())
-        ns[{str(o, "family"), str(o, "scalar"), str(o, "class")}] = o["ns_per_case"].get<double>();
-  Table t{{"family", "scalar", "class", "cases", "decided by the interval filter",
-           "exact fallbacks", "ns per case"},
-          {false, false, false, true, true, true, true},
+      if (o.is_object()) timing[{str(o, "family"), str(o, "scalar"), str(o, "class")}] = o;
+  const auto ns_at = [](const nlohmann::json& j, const std::string& key) {
+    return j.is_object() && j.contains(key) && j[key].is_number() ? ns_text(j[key].get<double>())
+                                                                  : std::string("-");
+  };
+  Table t{{"family", "scalar", "class", "cases", "decided by: interval / ring / rational",
+           "non-finite input", "t rounded by: interval / ring / rational", "no t", "ns per case",
+           "ns per case by settling stage: interval / ring / rational"},
+          {false, false, false, true, true, true, true, true, true, true},
           {}};
   for (const auto& o : r.at("oracle")) {
-    const auto key = std::make_tuple(str(o, "family"), str(o, "scalar"), str(o, "class"));
-    const auto it = ns.find(key);
-    t.rows.push_back(
-        {str(o, "family"), str(o, "scalar"), str(o, "class"),
-         std::to_string(whole_at<std::uint64_t>(o, "cases")),
-         rate(whole_at<std::uint64_t>(o, "filter_decided"), whole_at<std::uint64_t>(o, "cases")),
-         std::to_string(whole_at<std::uint64_t>(o, "exact_fallbacks")),
-         it == ns.end() ? "-" : ns_text(it->second)});
+    const auto x = OracleStats::from_results_json(o);
+    const auto it = timing.find({x.family, x.scalar, x.cls});
+    const nlohmann::json none;
+    const auto& tm = it == timing.end() ? none : it->second;
+    std::vector<std::string> row{x.family, x.scalar, x.cls, std::to_string(x.cases)};
+    if (x.staged) {
+      row.push_back(stage_shares(x.decided, x.cases));
+      row.push_back(share(x.decided[stage_count - 1], x.cases));
+      row.push_back(stage_shares(x.rounded, x.cases));
+      row.push_back(share(x.rounded[stage_count - 1], x.cases));
+    } else {
+      row.insert(row.end(), 4, "-");
+    }
+    row.push_back(ns_at(tm, "ns_per_case"));
+    std::string by;
+    for (std::size_t st = 0; st + 1 < stage_count; ++st) {
+      const auto& b = tm.is_object() ? tm.value("by_stage", nlohmann::json::object())
+                                     : nlohmann::json::object();
+      const std::string name(stage_names[st]);
+      by += (st ? " / " : "") + (b.contains(name) ? ns_at(b[name], "ns_per_case") : "-");
+    }
+    row.push_back(x.staged ? by : "-");
+    t.rows.push_back(std::move(row));
   }
   s.blocks.push_back(t);
   return s;
@@ -1007,10 +1057,14 @@ void validate_results(const nlohmann::json& r) {
   for (const auto& o : r["oracle"]) {
     const std::string where = "oracle[" + std::to_string(i++) + "]";
     if (!o.is_object()) throw ResultsFormatError(where + " is not an object");
-    const std::uint64_t cases = count_at(o, "cases", where);
-    for (const char* key : {"filter_decided", "exact_fallbacks"})
-      if (count_at(o, key, where) > cases)
-        throw ResultsFormatError(where + ": \"" + key + "\" exceeds \"cases\"");
+    count_at(o, "cases", where);
+    try {
+      OracleStats::from_results_json(o);
+    } catch (const std::invalid_argument& e) {
+      throw ResultsFormatError(where + ": " + e.what());
+    } catch (const nlohmann::json::exception& e) {
+      throw ResultsFormatError(where + ": " + e.what());
+    }
   }
   i = 0;
   for (const auto& c : r["claims"]) {

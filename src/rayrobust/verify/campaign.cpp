@@ -586,11 +586,7 @@ nlohmann::json timings_json(const CampaignConfig& cfg, const CampaignResult& r) 
   timings["ulp_maps_seconds"] = r.ulp_map_seconds;
   timings["threads"] = cfg.threads ? cfg.threads : std::thread::hardware_concurrency();
   nlohmann::json ot = nlohmann::json::array();
-  for (const auto& o : r.oracle)
-    ot.push_back({{"family", o.family},
-                  {"scalar", o.scalar},
-                  {"class", o.cls},
-                  {"ns_per_case", o.cases ? 1e9 * o.seconds / double(o.cases) : 0.0}});
+  for (const auto& o : r.oracle) ot.push_back(o.timings_json());
   timings["oracle"] = ot;
   nlohmann::json kt = nlohmann::json::array();
   for (const auto& k : r.kernel_timings)
@@ -716,13 +712,7 @@ nlohmann::json results_json(const CampaignConfig& cfg, const CampaignResult& r) 
   }
   j["tallies"] = tallies;
   nlohmann::json oracle = nlohmann::json::array();
-  for (const auto& o : r.oracle)
-    oracle.push_back({{"family", o.family},
-                      {"scalar", o.scalar},
-                      {"class", o.cls},
-                      {"cases", o.cases},
-                      {"filter_decided", o.filter_decided},
-                      {"exact_fallbacks", o.cases - o.filter_decided}});
+  for (const auto& o : r.oracle) oracle.push_back(o.results_json());
   j["oracle"] = oracle;
   j["claims"] = claims_json(r.claims);
   nlohmann::json maps = nlohmann::json::array();

@@ -20,10 +20,12 @@ namespace rayrobust::verify {
 
 // The schema of the results.json this version writes (reports/results.schema.json); the
 // report reads only this version.
-// Schema 3 leaves zero counts out and writes counts by margin bucket, ULP bin and stratum as
+// Schema 3 left zero counts out and wrote counts by margin bucket, ULP bin and stratum as
 // runs (Tally::to_json), ULP maps run-length encoded, at most Tally::crash_examples crashed
-// cases per tally beside their count, and the worst cases the report shows (results_json).
-inline constexpr int results_schema_version = 3;
+// cases per tally beside their count, and the worst cases the report shows (results_json);
+// schema 4 counts the oracle's cases by the stage that settled their decision and their t
+// (OracleStats, verify/oracle_stats.hpp) instead of by "filter_decided".
+inline constexpr int results_schema_version = 4;
 
 // Per kernel and scalar, the most severe cases the report lists, over its tallies without a
 // policy and those of the secondary class (any policy): the worst cases results.json keeps.

@@ -19,9 +19,7 @@ void absorb(std::optional<UnitResult>& acc, UnitResult&& r) {
     acc = std::move(r);
     return;
   }
-  acc->oracle.cases += r.oracle.cases;
-  acc->oracle.filter_decided += r.oracle.filter_decided;
-  acc->oracle.seconds += r.oracle.seconds;
+  acc->oracle.merge(r.oracle);
   for (std::size_t k = 0; k < r.tallies.size(); ++k) {
     acc->tallies[k].merge(r.tallies[k]);
     acc->kernel_seconds[k] += r.kernel_seconds[k];
@@ -31,28 +29,15 @@ void absorb(std::optional<UnitResult>& acc, UnitResult&& r) {
 json unit_json(const UnitResult& r) {
   json tallies = json::array();
   for (const auto& t : r.tallies) tallies.push_back(t.to_json());
-  const auto& o = r.oracle;
   return {{"tallies", tallies},
-          {"oracle",
-           {{"family", o.family},
-            {"scalar", o.scalar},
-            {"class", o.cls},
-            {"cases", o.cases},
-            {"filter_decided", o.filter_decided},
-            {"seconds", o.seconds}}},
+          {"oracle", r.oracle.checkpoint_json()},
           {"kernel_seconds", r.kernel_seconds}};
 }
 
 UnitResult unit_from(const json& j) {
   UnitResult r;
   for (const auto& t : j.at("tallies")) r.tallies.push_back(Tally::from_json(t));
-  const auto& o = j.at("oracle");
-  r.oracle = {o.at("family").get<std::string>(),
-              o.at("scalar").get<std::string>(),
-              o.at("class").get<std::string>(),
-              whole_at<std::uint64_t>(o, "cases"),
-              whole_at<std::uint64_t>(o, "filter_decided"),
-              o.at("seconds").get<double>()};
+  r.oracle = OracleStats::from_checkpoint(j.at("oracle"));
   r.kernel_seconds = j.at("kernel_seconds").get<std::vector<double>>();
   return r;
 }

@@ -16,6 +16,7 @@
 
 #include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/policy/policy.hpp"
+#include "rayrobust/verify/oracle_stats.hpp"
 #include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::verify {
@@ -23,12 +24,6 @@ namespace rayrobust::verify {
 namespace secondary {
 struct Counters;
 }
-
-struct OracleStats {
-  std::string family, scalar, cls;
-  std::uint64_t cases = 0, filter_decided = 0;
-  double seconds = 0;  // timing: kept out of the results proper
-};
 
 struct UnitResult {
   std::vector<Tally> tallies;  // one per selected variant, in the order asked

@@ -330,15 +330,27 @@ class FamilyImpl final : public Family {
                  std::uint64_t policy_cases) const {
     const std::size_t n = end - begin;
     UnitResult r;
-    r.oracle = {std::string(Spec::name), std::string(fp::scalar_name<T>), cls, n, 0, 0};
+    r.oracle.family = Spec::name;
+    r.oracle.scalar = fp::scalar_name<T>;
+    r.oracle.cls = cls;
     std::vector<typename Spec::template Case<T>> cases(n);
     for (std::size_t i = 0; i < n; ++i) cases[i] = Spec::template generate<T>(seed, cls, begin + i);
 
+    // Each case's oracle call timed by the stage that settled it: one clock reading per
+    // call, the run's CPU time shared out in proportion (OracleStats::add_time).
     std::vector<typename Spec::Truth> truths(n);
-    const auto t0 = Clock::now();
-    for (std::size_t i = 0; i < n; ++i) truths[i] = Spec::judge(cases[i], false);
-    r.oracle.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    for (const auto& t : truths) r.oracle.filter_decided += t.filter_decided;
+    std::array<double, stage_count> wall{};
+    const double cpu0 = thread_cpu_seconds();
+    auto before = Clock::now();
+    for (std::size_t i = 0; i < n; ++i) {
+      truths[i] = Spec::judge(cases[i], false);
+      const auto after = Clock::now();
+      wall[stage_index(truths[i].stages.settled)] +=
+          std::chrono::duration<double>(after - before).count();
+      before = after;
+      r.oracle.count(truths[i].stages);
+    }
+    r.oracle.add_time(thread_cpu_seconds() - cpu0, wall);
 
     std::vector<typename Spec::template Answer<T>> answers(n);
     for (const auto& name : names) {

@@ -39,6 +39,7 @@
 #include "rayrobust/kernels/claim.hpp"
 #include "rayrobust/kernels/variant.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/oracle_stats.hpp"
 #include "rayrobust/verify/outcome.hpp"
 
 namespace rayrobust::verify {
@@ -102,9 +103,9 @@ concept FamilySpec = requires(const nlohmann::json& j) {
     S::case_from_json(j)
     } -> std::same_as<
         std::variant<typename S::template Case<float>, typename S::template Case<double>>>;
-  // The truth's scale-free margin bucket and the oracle's filter counter.
+  // The truth's scale-free margin bucket and the stages of the oracle that settled it.
   requires std::same_as<decltype(std::declval<typename S::Truth>().margin_bucket), int>;
-  requires std::same_as<decltype(std::declval<typename S::Truth>().filter_decided), bool>;
+  requires std::same_as<decltype(std::declval<typename S::Truth>().stages), CaseStages>;
   requires std::same_as<decltype(std::declval<typename S::Truth>().input_finite), bool>;
 }
 &&FamilySpecIn<S, float>&& FamilySpecIn<S, double>;

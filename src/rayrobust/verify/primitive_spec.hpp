@@ -39,6 +39,7 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/oracle_stats.hpp"
 #include "rayrobust/verify/outcome.hpp"
 #include "rayrobust/verify/tally.hpp"
 
@@ -52,7 +53,7 @@ struct PrimitiveTruth {
   // A non-finite input keeps the zero bucket (no exact answer, so below every claim's
   // margin), as its verdict's; 0 would count it among the best-conditioned cases.
   int margin_bucket = oracle::zero_margin_bucket;
-  bool filter_decided = false;
+  CaseStages stages;         // the verdict's (none of them for a non-finite input)
   bool input_finite = true;  // false: non-finite input, no exact answer exists
 
   template <class T>
@@ -153,7 +154,7 @@ struct PrimitiveSpec {
     truth.verdict = Spec::oracle(convert<double>(c.ray), convert<double>(Spec::primitive(c)),
                                  request_for<T>(exact_strings));
     truth.margin_bucket = truth.verdict.margin_bucket;
-    truth.filter_decided = truth.verdict.filter_decided;
+    truth.stages.add(truth.verdict, !std::isnan(truth.template t<T>()));
     return truth;
   }
 

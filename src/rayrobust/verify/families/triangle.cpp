@@ -55,7 +55,7 @@ TriangleTruth TriangleSpec::judge(const TriangleCase<T>& c, bool exact_strings) 
   for (std::size_t i = 0; i < c.count; ++i) {
     auto& v = truth.verdicts[i];
     v = oracle::judge_triangle(ray, geom::convert<double>(c.triangles[i]), request);
-    truth.filter_decided = truth.filter_decided && v.filter_decided;
+    truth.stages.add(v, !std::isnan(std::is_same_v<T, float> ? double(v.t_float) : v.t_double));
     any_hit = any_hit || v.decision == oracle::Decision::hit;
     truth.may_hit = truth.may_hit || v.decision == oracle::Decision::boundary;
     if (v.decision == oracle::Decision::boundary && has_point(v) &&

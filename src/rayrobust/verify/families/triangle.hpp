@@ -23,6 +23,7 @@
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/family_spec.hpp"
 #include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/oracle_stats.hpp"
 #include "rayrobust/verify/outcome.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 #include "rayrobust/verify/tally.hpp"
@@ -85,8 +86,10 @@ struct TriangleTruth {
   int margin_sign = 0;
   int margin_bucket = oracle::zero_margin_bucket;
   double margin = 0;
-  bool filter_decided = true;  // every verdict decided by the interval filter
-  bool input_finite = true;    // false: non-finite input, no exact answer exists
+  // The latest stage over the verdicts, for the decision, for t (over the verdicts with a
+  // point) and for everything asked (verify/oracle_stats.hpp).
+  CaseStages stages;
+  bool input_finite = true;  // false: non-finite input, no exact answer exists
 
   template <class T>
   T t() const {

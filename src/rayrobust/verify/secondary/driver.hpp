@@ -337,7 +337,10 @@ UnitResult run_scalar(std::uint64_t seed, std::uint64_t begin, std::uint64_t end
   };
   UnitResult r;
   const std::size_t n = end - begin;
-  r.oracle = {std::string(Surface::name), std::string(fp::scalar_name<T>), "secondary", 0, 0, 0};
+  r.oracle.family = Surface::name;
+  r.oracle.scalar = fp::scalar_name<T>;
+  r.oracle.cls = "secondary";
+  r.oracle.staged = false;  // its exact checks are no one verdict's stages
   std::vector<Case<Surface, T>> cases(n);
   for (std::size_t i = 0; i < n; ++i) cases[i] = generate<Surface, T>(seed, begin + i);
   for (const auto& name : names) {
@@ -346,7 +349,7 @@ UnitResult run_scalar(std::uint64_t seed, std::uint64_t begin, std::uint64_t end
     // A case on which the kernel failed (verify/progress.hpp) goes into the crashes of the
     // first point's tally when spawning, else of the point's.
     std::map<std::size_t, std::string> failed;
-    const auto t0 = Clock::now();
+    const double cpu0 = thread_cpu_seconds();
     for (std::size_t i = 0; i < n; ++i) {
       progress::at_case(begin + i);
       try {
@@ -360,7 +363,7 @@ UnitResult run_scalar(std::uint64_t seed, std::uint64_t begin, std::uint64_t end
                         plugin_of<Surface>(name), failure);
     };
     bool first = true;
-    r.oracle.seconds += since(t0);
+    r.oracle.seconds += thread_cpu_seconds() - cpu0;
     r.oracle.cases += n;
     for (const auto& p : points) {
       if (!runs_under<Surface>(name, p)) continue;

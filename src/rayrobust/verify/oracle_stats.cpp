@@ -1,0 +1,174 @@
+#include "rayrobust/verify/oracle_stats.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "rayrobust/verify/json_util.hpp"
+
+namespace rayrobust::verify {
+
+namespace {
+
+void take_latest(std::optional<oracle::Stage>& at, oracle::Stage s) {
+  if (!at || *at < s) at = s;
+}
+
+nlohmann::json counts_json(const StageCounts& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t s = 0; s < stage_count; ++s)
+    if (c[s]) j[std::string(stage_names[s])] = c[s];
+  return j;
+}
+
+StageCounts counts_from(const nlohmann::json& j, const std::string& what) {
+  if (!j.is_object()) throw std::invalid_argument("\"" + what + "\" is not an object");
+  StageCounts c{};
+  for (const auto& [name, n] : j.items()) {
+    const auto* it = std::find(stage_names.begin(), stage_names.end(), name);
+    if (it == stage_names.end())
+      throw std::invalid_argument("\"" + what + "\": no stage \"" + name + "\"");
+    c[std::size_t(it - stage_names.begin())] = whole<std::uint64_t>(n, what + "." + name);
+  }
+  return c;
+}
+
+// The counts of results.json: no zeros, adding up to `cases` (checked without wrapping).
+StageCounts results_counts_from(const nlohmann::json& j, const char* key, std::uint64_t cases) {
+  const std::string what(key);
+  if (!j.contains(key)) throw std::invalid_argument("\"" + what + "\" is missing");
+  const StageCounts c = counts_from(j.at(key), what);
+  for (const auto& [name, n] : j.at(key).items())
+    if (n == 0)
+      throw std::invalid_argument("\"" + what + "." + name +
+                                  "\": a count of 0 (zeros are left out)");
+  std::uint64_t sum = 0;
+  for (const auto n : c) {
+    if (n > cases - sum)
+      throw std::invalid_argument("the \"" + what + "\" counts add up to more than \"cases\" (" +
+                                  std::to_string(cases) + ")");
+    sum += n;
+  }
+  if (sum != cases)
+    throw std::invalid_argument("the \"" + what + "\" counts add up to " + std::to_string(sum) +
+                                ", not to \"cases\" (" + std::to_string(cases) + ")");
+  return c;
+}
+
+}  // namespace
+
+void CaseStages::add(const oracle::VerdictCore& v, bool has_t) {
+  take_latest(decided, v.decided_by);
+  take_latest(settled, v.rounded_by);
+  if (has_t) take_latest(rounded, v.rounded_by);
+}
+
+std::size_t stage_index(std::optional<oracle::Stage> s) {
+  return s ? static_cast<std::size_t>(*s) : stage_count - 1;
+}
+
+void OracleStats::count(const CaseStages& s) {
+  ++cases;
+  ++decided[stage_index(s.decided)];
+  ++rounded[stage_index(s.rounded)];
+  ++settled[stage_index(s.settled)];
+}
+
+void OracleStats::add_time(double cpu_seconds, const std::array<double, stage_count>& wall) {
+  seconds += cpu_seconds;
+  const double total = std::accumulate(wall.begin(), wall.end(), 0.0);
+  if (!(total > 0)) return;
+  for (std::size_t s = 0; s < stage_count; ++s) settled_seconds[s] += cpu_seconds * wall[s] / total;
+}
+
+void OracleStats::merge(const OracleStats& o) {
+  if (family != o.family || scalar != o.scalar || cls != o.cls || staged != o.staged)
+    throw std::logic_error("merging the oracle statistics of " + family + " " + scalar + " " + cls +
+                           " with those of " + o.family + " " + o.scalar + " " + o.cls);
+  cases += o.cases;
+  seconds += o.seconds;
+  for (std::size_t s = 0; s < stage_count; ++s) {
+    decided[s] += o.decided[s];
+    rounded[s] += o.rounded[s];
+    settled[s] += o.settled[s];
+    settled_seconds[s] += o.settled_seconds[s];
+  }
+}
+
+nlohmann::json OracleStats::results_json() const {
+  nlohmann::json j = {{"family", family}, {"scalar", scalar}, {"class", cls}, {"cases", cases}};
+  if (staged) {
+    j["decided"] = counts_json(decided);
+    j["rounded"] = counts_json(rounded);
+  }
+  return j;
+}
+
+OracleStats OracleStats::from_results_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::invalid_argument("not an object");
+  OracleStats o;
+  o.family = j.at("family").get<std::string>();
+  o.scalar = j.at("scalar").get<std::string>();
+  o.cls = j.at("class").get<std::string>();
+  o.cases = whole_at<std::uint64_t>(j, "cases");
+  o.staged = j.contains("decided") || j.contains("rounded");
+  if (o.staged) {
+    o.decided = results_counts_from(j, "decided", o.cases);
+    o.rounded = results_counts_from(j, "rounded", o.cases);
+  }
+  return o;
+}
+
+nlohmann::json OracleStats::timings_json() const {
+  nlohmann::json j = {{"family", family},
+                      {"scalar", scalar},
+                      {"class", cls},
+                      {"ns_per_case", cases ? 1e9 * seconds / double(cases) : 0.0}};
+  if (staged) {
+    nlohmann::json by = nlohmann::json::object();
+    for (std::size_t s = 0; s < stage_count; ++s)
+      if (settled[s])
+        by[std::string(stage_names[s])] = {
+            {"cases", settled[s]}, {"ns_per_case", 1e9 * settled_seconds[s] / double(settled[s])}};
+    j["by_stage"] = by;
+  }
+  return j;
+}
+
+nlohmann::json OracleStats::checkpoint_json() const {
+  return {{"family", family},
+          {"scalar", scalar},
+          {"class", cls},
+          {"cases", cases},
+          {"staged", staged},
+          {"decided", counts_json(decided)},
+          {"rounded", counts_json(rounded)},
+          {"settled", counts_json(settled)},
+          {"seconds", seconds},
+          {"settled_seconds", settled_seconds}};
+}
+
+OracleStats OracleStats::from_checkpoint(const nlohmann::json& j) {
+  OracleStats o;
+  o.family = j.at("family").get<std::string>();
+  o.scalar = j.at("scalar").get<std::string>();
+  o.cls = j.at("class").get<std::string>();
+  o.cases = whole_at<std::uint64_t>(j, "cases");
+  o.staged = j.at("staged").get<bool>();
+  o.decided = counts_from(j.at("decided"), "decided");
+  o.rounded = counts_from(j.at("rounded"), "rounded");
+  o.settled = counts_from(j.at("settled"), "settled");
+  o.seconds = j.at("seconds").get<double>();
+  o.settled_seconds = j.at("settled_seconds").get<std::array<double, stage_count>>();
+  return o;
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+}  // namespace rayrobust::verify
