@@ -31,6 +31,7 @@ if(GIT_FOUND)
                   RESULT_VARIABLE have_commit OUTPUT_QUIET ERROR_QUIET)
   if(have_commit EQUAL 0)
     set(before_ok TRUE)
+    file(MAKE_DIRECTORY ${before_dir} ${CMAKE_CURRENT_BINARY_DIR}/before.new)
     foreach(file ${before_sources} ${before_headers})
       execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} show
                               ${RAYROBUST_BEFORE_COMMIT}:oracle/${file}
