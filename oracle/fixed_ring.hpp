@@ -50,6 +50,9 @@ struct Int {
 };
 
 namespace detail {
+// The double limb for the inline carries (a GCC/Clang extension: __extension__ keeps
+// -Wpedantic quiet about it).
+__extension__ using Wide = unsigned __int128;
 inline void trim(Int& x, int n, bool negative) {
   while (n > 0 && x.d[n - 1] == 0) --n;
   x.size = negative ? -n : n;
@@ -65,7 +68,7 @@ inline void add_magnitudes(const Int& a, const Int& b, Int& r, bool negative) {
   unsigned char carry = 0;
   int i = 0;
   for (; i < ns; ++i) {
-    const unsigned __int128 sum = (unsigned __int128)l.d[i] + s.d[i] + carry;
+    const Wide sum = Wide(l.d[i]) + s.d[i] + carry;
     r.d[i] = mp_limb_t(sum);
     carry = (unsigned char)(sum >> 64);
   }
@@ -146,7 +149,7 @@ inline Int operator*(const Int& a, const Int& b) {
   for (int i = 0; i < na; ++i) {
     mp_limb_t carry = 0;
     for (int j = 0; j < nb; ++j) {
-      const unsigned __int128 t = (unsigned __int128)a.d[i] * b.d[j] + r.d[i + j] + carry;
+      const detail::Wide t = detail::Wide(a.d[i]) * b.d[j] + r.d[i + j] + carry;
       r.d[i + j] = mp_limb_t(t);
       carry = mp_limb_t(t >> 64);
     }

@@ -38,7 +38,6 @@ Rational max_of(const Rational& a, const Rational& b) { return a < b ? b : a; }
 Ring max_of(const Ring& a, const Ring& b) { return a < b ? b : a; }
 fixed::Int max_of(const fixed::Int& a, const fixed::Int& b) { return a < b ? b : a; }
 RingFraction min_of(const RingFraction& a, const RingFraction& b) { return a < b ? a : b; }
-RingFraction max_of(const RingFraction& a, const RingFraction& b) { return a < b ? b : a; }
 Interval max_of(const Interval& a, const Interval& b) {
   return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
 }
