@@ -1,8 +1,9 @@
-// The interval filter every primary oracle runs, after CGAL's Filtered_predicate: a
-// family writes its decision procedure once over a number type N; `filtered` runs it on
-// CGAL::Interval_nt first and, only where an interval cannot settle a sign, a bucket or
-// a rounding, again on the exact type, and records in `filter_decided` whether the
-// intervals were enough (that rate is a figure of the report).
+// The filter every primary oracle runs, after CGAL's Filtered_predicate: a family writes
+// its decision procedure once over a number type N; `filtered` runs it on
+// CGAL::Interval_nt first, then on the ring's exact quantities enclosed an ulp wide, and
+// only where those cannot settle a sign, a bucket or a rounding, on the exact type; each
+// verdict records the stage that decided it and the one that finished its roundings
+// (decided_by, rounded_by: figures of the report).
 //
 // Below, the questions a decision procedure asks of N, answered for intervals (nullopt:
 // cannot tell) and for GMP rationals (always). An interval with an infinite
@@ -354,28 +355,11 @@ struct Margin {
   }
 };
 
-// The filter. `on_intervals(v)` decides the case on intervals (it opens the directed
-// rounding scope itself: rounding a t wants to-nearest again) and returns nullopt when
-// they cannot settle it, else whether finishing v (rounding t) needed exact arithmetic.
-// `exactly(v)` redoes the whole case on the exact type; it alone fills exact strings.
-template <class Verdict, class OnIntervals, class Exactly>
-Verdict filtered(const Request& request, OnIntervals&& on_intervals, Exactly&& exactly) {
-  if (!request.exact_strings && request.from == Stage::interval) {
-    Verdict v = fresh<Verdict>();
-    if (const std::optional<bool> used_exact = on_intervals(v)) {
-      v.filter_decided = !*used_exact;
-      v.decided_by = Stage::interval;
-      v.rounded_by = *used_exact ? Stage::rational : Stage::interval;
-      return v;
-    }
-  }
-  Verdict v = fresh<Verdict>();
-  exactly(v);
-  return v;
-}
-
-// The three stages: `on_intervals(v)` and `on_ring(v)` return nullopt when their stage
-// cannot settle the decision, else the stage that finished the roundings.
+// The filter: `on_intervals(v)` decides the case on intervals (it opens the directed
+// rounding scope itself: rounding a t wants to-nearest again), `on_ring(v)` on the ring's
+// exact quantities, and `exactly(v)` redoes the whole case on the exact type; it alone
+// fills exact strings. on_intervals and on_ring return nullopt when their stage cannot
+// settle the decision, else the stage that finished the roundings.
 template <class Verdict, class OnIntervals, class OnRing, class Exactly>
 Verdict filtered(const Request& request, OnIntervals&& on_intervals, OnRing&& on_ring,
                  Exactly&& exactly) {

@@ -53,7 +53,11 @@ RC_GTEST_PROP(Campaign, ResultsDoNotDependOnThreadsOrChunks, ()) {
             without_timings(rv::results_json(b, rv::run_campaign(b))));
 }
 
-RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
+// A small campaign over a random index range, whole and split in two at a random index.
+struct SplitRuns {
+  rv::CampaignResult whole, first, second;
+};
+SplitRuns split_runs() {
   const auto seed = *rc::gen::arbitrary<std::uint64_t>();
   const auto cases = *rc::gen::inRange<std::uint64_t>(2, 300);
   const auto split = *rc::gen::inRange<std::uint64_t>(1, cases);
@@ -62,9 +66,11 @@ RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
   first.cases_per_class = split;
   second.first_case = split;
   second.cases_per_class = cases - split;
-  const auto w = rv::run_campaign(whole);
-  const auto f = rv::run_campaign(first);
-  const auto s = rv::run_campaign(second);
+  return {rv::run_campaign(whole), rv::run_campaign(first), rv::run_campaign(second)};
+}
+
+RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
+  const auto [w, f, s] = split_runs();
   RC_ASSERT(w.tallies.size() == f.tallies.size());
   for (std::size_t i = 0; i < w.tallies.size(); ++i) {
     auto merged = f.tallies[i];
@@ -78,17 +84,7 @@ RC_GTEST_PROP(Campaign, TalliesMergeOverAnySplitOfTheIndexRange, ()) {
 // add up to the cases, and merge over any split of the index range; the secondary class
 // names no stage.
 RC_GTEST_PROP(Campaign, OracleStagesAddUpAndMergeOverAnySplit, ()) {
-  const auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  const auto cases = *rc::gen::inRange<std::uint64_t>(2, 300);
-  const auto split = *rc::gen::inRange<std::uint64_t>(1, cases);
-  auto whole = small_config(seed, cases);
-  auto first = whole, second = whole;
-  first.cases_per_class = split;
-  second.first_case = split;
-  second.cases_per_class = cases - split;
-  const auto w = rv::run_campaign(whole);
-  const auto f = rv::run_campaign(first);
-  const auto s = rv::run_campaign(second);
+  const auto [w, f, s] = split_runs();
   RC_ASSERT(!w.oracle.empty());
   RC_ASSERT(w.oracle.size() == f.oracle.size());
   const auto sum = [](const rv::StageCounts& c) {

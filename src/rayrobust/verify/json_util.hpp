@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -37,6 +39,31 @@ I whole(const nlohmann::json& v, std::string_view what) {
 template <class I>
 I whole_at(const nlohmann::json& j, const char* key) {
   return whole<I>(j.at(key), key);
+}
+
+// Counts named by `names` (an array of string_view, index for index) as {"name": count},
+// zeros left out; and back, refusing a name that is not one (`kind` says what a name
+// names: "outcome", "stage") or a count that is not whole.
+template <std::size_t N, class Names>
+nlohmann::json named_counts_json(const std::array<std::uint64_t, N>& c, const Names& names) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < N; ++i)
+    if (c[i]) j[std::string(names[i])] = c[i];
+  return j;
+}
+template <std::size_t N, class Names>
+std::array<std::uint64_t, N> named_counts_from(const nlohmann::json& j, const Names& names,
+                                               const std::string& what, const char* kind) {
+  if (!j.is_object()) throw std::invalid_argument("\"" + what + "\" is not an object");
+  std::array<std::uint64_t, N> c{};
+  for (const auto& [name, n] : j.items()) {
+    const auto it = std::find(std::begin(names), std::end(names), name);
+    if (it == std::end(names))
+      throw std::invalid_argument("\"" + what + "\": no " + kind + " \"" + name + "\"");
+    c[static_cast<std::size_t>(it - std::begin(names))] =
+        whole<std::uint64_t>(n, what + "." + name);
+  }
+  return c;
 }
 
 }  // namespace rayrobust::verify

@@ -16,23 +16,9 @@ void take_latest(std::optional<oracle::Stage>& at, oracle::Stage s) {
   if (!at || *at < s) at = s;
 }
 
-nlohmann::json counts_json(const StageCounts& c) {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t s = 0; s < stage_count; ++s)
-    if (c[s]) j[std::string(stage_names[s])] = c[s];
-  return j;
-}
-
+nlohmann::json counts_json(const StageCounts& c) { return named_counts_json(c, stage_names); }
 StageCounts counts_from(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_object()) throw std::invalid_argument("\"" + what + "\" is not an object");
-  StageCounts c{};
-  for (const auto& [name, n] : j.items()) {
-    const auto* it = std::find(stage_names.begin(), stage_names.end(), name);
-    if (it == stage_names.end())
-      throw std::invalid_argument("\"" + what + "\": no stage \"" + name + "\"");
-    c[std::size_t(it - stage_names.begin())] = whole<std::uint64_t>(n, what + "." + name);
-  }
-  return c;
+  return named_counts_from<stage_count>(j, stage_names, what, "stage");
 }
 
 // The counts of results.json: no zeros, adding up to `cases` (checked without wrapping).

@@ -191,23 +191,9 @@ std::map<int, std::uint64_t> count_runs_from(const nlohmann::json& runs, const s
 }
 
 namespace {
-// Outcome counts as {"name": count}, zeros left out.
-nlohmann::json counts_json(const OutcomeCounts& c) {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < outcome_count; ++i)
-    if (c[i]) j[std::string(outcome_names[i])] = c[i];
-  return j;
-}
+nlohmann::json counts_json(const OutcomeCounts& c) { return named_counts_json(c, outcome_names); }
 OutcomeCounts counts_from(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_object()) throw std::invalid_argument("\"" + what + "\" is not an object");
-  OutcomeCounts c{};
-  for (const auto& [key, n] : j.items()) {
-    const auto* it = std::find(std::begin(outcome_names), std::end(outcome_names), key);
-    if (it == std::end(outcome_names))
-      throw std::invalid_argument("\"" + what + "\": no outcome \"" + key + "\"");
-    c[static_cast<std::size_t>(it - std::begin(outcome_names))] = whole<std::uint64_t>(n, key);
-  }
-  return c;
+  return named_counts_from<outcome_count>(j, outcome_names, what, "outcome");
 }
 // One count per key of `counts` and outcome: per outcome (zero everywhere: left out), the
 // runs of its counts over the keys.
