@@ -24,6 +24,8 @@
 #include <optional>
 #include <type_traits>
 
+#include "rayrobust/geom/vec3.hpp"
+
 namespace rayrobust::oracle::fixed {
 
 // The buffer: inputs of at most 2 limbs, degree-3 values of at most 6, a degree-4 value
@@ -160,6 +162,165 @@ inline Int operator*(const Int& a, const Int& b) {
 }
 inline bool operator<(const Int& a, const Int& b) { return (a - b).sign() < 0; }
 
+// --- Fixed-width integers, for computing the quantities -------------------------------
+// Exact<B>: an integer of magnitude below 2^B, in two's complement over the fewest 64-bit
+// limbs that hold B bits and a sign. The bound is part of the type and grows by the rules
+// of exact arithmetic (a sum gains a bit, a product adds the bounds), so no operation can
+// overflow and none needs a branch, a length or a trim: the loops have constant trip
+// counts the compiler unrolls. Int (above) stays the type the roundings read, since their
+// shifts and remainders vary in size; `to_int` converts once per quantity.
+template <int B>
+struct Exact {
+  static_assert(B > 0);
+  static constexpr int bits = B;
+  static constexpr int n = B / 64 + 1;  // B magnitude bits and a sign bit
+  mp_limb_t d[n];
+  bool negative() const { return static_cast<std::int64_t>(d[n - 1]) < 0; }
+};
+
+// The limb loops have constant trip counts; unrolled, they become straight code (5.7 ns
+// against 12.9 for a 2 by 2 limb product, rolled).
+#define RR_UNROLL _Pragma("GCC unroll 16")
+
+namespace detail {
+// Limb i of x sign-extended past its width.
+template <int B>
+mp_limb_t limb(const Exact<B>& x, int i) {
+  return i < Exact<B>::n ? x.d[i] : (x.negative() ? ~mp_limb_t{0} : mp_limb_t{0});
+}
+// |x| into m (n limbs: |x| < 2^B fits them unsigned), branch-free; returns x < 0.
+template <int B>
+bool magnitude(const Exact<B>& x, mp_limb_t (&m)[Exact<B>::n]) {
+  const bool neg = x.negative();
+  const mp_limb_t mask = neg ? ~mp_limb_t{0} : mp_limb_t{0};
+  mp_limb_t carry = neg;
+  RR_UNROLL for (int i = 0; i < Exact<B>::n; ++i) {
+    const Wide s = Wide(x.d[i] ^ mask) + carry;
+    m[i] = mp_limb_t(s);
+    carry = mp_limb_t(s >> 64);
+  }
+  return neg;
+}
+// p[at..nr) -= (x & mask) (x's limbs from its first), modulo 2^(64 nr).
+template <int at, int nr, std::size_t nx>
+void subtract_at(mp_limb_t* p, const mp_limb_t (&x)[nx], mp_limb_t mask) {
+  mp_limb_t borrow = 0;
+  RR_UNROLL for (int i = at; i < nr; ++i) {
+    const mp_limb_t y = i - at < int(nx) ? x[i - at] & mask : 0;
+    const Wide s = Wide(p[i]) - y - borrow;
+    p[i] = mp_limb_t(s);
+    borrow = mp_limb_t(s >> 64) & 1;
+  }
+}
+// x = -x where `neg`, branch-free.
+template <int N>
+void negate_if(mp_limb_t (&x)[N], bool neg) {
+  const mp_limb_t mask = neg ? ~mp_limb_t{0} : mp_limb_t{0};
+  mp_limb_t carry = neg;
+  RR_UNROLL for (int i = 0; i < N; ++i) {
+    const Wide s = Wide(x[i] ^ mask) + carry;
+    x[i] = mp_limb_t(s);
+    carry = mp_limb_t(s >> 64);
+  }
+}
+}  // namespace detail
+
+template <int A, int B>
+Exact<std::max(A, B) + 1> operator+(const Exact<A>& a, const Exact<B>& b) {
+  Exact<std::max(A, B) + 1> r;
+  mp_limb_t carry = 0;
+  RR_UNROLL for (int i = 0; i < r.n; ++i) {
+    const detail::Wide s = detail::Wide(detail::limb(a, i)) + detail::limb(b, i) + carry;
+    r.d[i] = mp_limb_t(s);
+    carry = mp_limb_t(s >> 64);
+  }
+  return r;
+}
+template <int A, int B>
+Exact<std::max(A, B) + 1> operator-(const Exact<A>& a, const Exact<B>& b) {
+  Exact<std::max(A, B) + 1> r;
+  mp_limb_t borrow = 0;
+  RR_UNROLL for (int i = 0; i < r.n; ++i) {
+    const detail::Wide s = detail::Wide(detail::limb(a, i)) - detail::limb(b, i) - borrow;
+    r.d[i] = mp_limb_t(s);
+    borrow = mp_limb_t(s >> 64) & 1;  // the high half is all ones after a wrap
+  }
+  return r;
+}
+template <int B>
+Exact<B> operator-(const Exact<B>& x) {
+  Exact<B> r;
+  mp_limb_t carry = 1;
+  RR_UNROLL for (int i = 0; i < x.n; ++i) {
+    const detail::Wide s = detail::Wide(~x.d[i]) + carry;
+    r.d[i] = mp_limb_t(s);
+    carry = mp_limb_t(s >> 64);
+  }
+  return r;
+}
+// Schoolbook on the limbs as unsigned, then the signs: with a's limbs read as the
+// unsigned U_a, a = U_a - 2^(64 n_a) [a < 0], so modulo 2^(64 n_r) (n_r <= n_a + n_b)
+// a b = U_a U_b - 2^(64 n_a) U_b [a < 0] - 2^(64 n_b) U_a [b < 0].
+template <int A, int B>
+Exact<A + B> operator*(const Exact<A>& a, const Exact<B>& b) {
+  constexpr int na = Exact<A>::n, nb = Exact<B>::n, nr = Exact<A + B>::n;
+  static_assert(nr <= na + nb);
+  mp_limb_t p[na + nb] = {};
+  RR_UNROLL for (int i = 0; i < na; ++i) {
+    mp_limb_t carry = 0;
+    RR_UNROLL for (int j = 0; j < nb; ++j) {
+      const detail::Wide t = detail::Wide(a.d[i]) * b.d[j] + p[i + j] + carry;
+      p[i + j] = mp_limb_t(t);
+      carry = mp_limb_t(t >> 64);
+    }
+    p[i + nb] = carry;
+  }
+  const mp_limb_t mask_a = a.negative() ? ~mp_limb_t{0} : 0,
+                  mask_b = b.negative() ? ~mp_limb_t{0} : 0;
+  detail::subtract_at<na, nr>(p, b.d, mask_a);
+  detail::subtract_at<nb, nr>(p, a.d, mask_b);
+  Exact<A + B> r;
+  RR_UNROLL for (int i = 0; i < nr; ++i) r.d[i] = p[i];
+  return r;
+}
+template <int A, int B>
+bool operator<(const Exact<A>& a, const Exact<B>& b) {
+  return (a - b).negative();
+}
+
+// The same integer as an Int (sign and magnitude, trimmed).
+template <int B>
+Int to_int(const Exact<B>& x) {
+  static_assert(Exact<B>::n <= limbs, "the value would not fit the rounding's buffer");
+  Int r;
+  const bool neg = detail::magnitude(x, reinterpret_cast<mp_limb_t(&)[Exact<B>::n]>(r.d));
+  detail::trim(r, Exact<B>::n, neg);
+  return r;
+}
+
+// Vectors of them, with each product's own bound (called by their qualified names:
+// geom's operators would keep the operands' type).
+template <int A, int B>
+Exact<A + B + 2> dot(const geom::Vec3<Exact<A>>& a, const geom::Vec3<Exact<B>>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <int A, int B>
+geom::Vec3<Exact<A + B + 1>> cross(const geom::Vec3<Exact<A>>& a, const geom::Vec3<Exact<B>>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+template <int A, int B>
+geom::Vec3<Exact<std::max(A, B) + 1>> difference(const geom::Vec3<Exact<A>>& a,
+                                                 const geom::Vec3<Exact<B>>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <int A, int B>
+geom::Vec3<Exact<std::max(A, B) + 1>> sum(const geom::Vec3<Exact<A>>& a,
+                                          const geom::Vec3<Exact<B>>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+
+#undef RR_UNROLL
+
 // A finite double as m 2^e: |m| < 2^53 an integer, read from the bits (no libm).
 struct Parts {
   std::uint64_t magnitude;  // |m|
@@ -195,23 +356,29 @@ class Scale {
   bool fits() const { return top_ == std::numeric_limits<int>::min() || top_ - least_ <= max_span; }
   int exponent() const { return least_ == std::numeric_limits<int>::max() ? 0 : least_; }
 
-  // x / 2^E as an exact integer (fits() must hold).
-  Int lift(double x) const {
-    Int r;
+  // x / 2^E as an exact integer, below 2^max_span in magnitude (fits() must hold).
+  Exact<max_span> lift(double x) const {
+    Exact<max_span> r{};
     if (x == 0) return r;
     const Parts p = parts(x);
     std::uint64_t m = p.magnitude;
     int shift = p.e - exponent();
-    if (shift < 0) {  // m has at least -shift trailing zeros (E is x's last bit or lower)
+    if (shift < 0) {
       m >>= -shift;
       shift = 0;
     }
-    const int whole = shift / 64, part = shift % 64;
-    std::fill_n(r.d, whole + 2, mp_limb_t{0});
-    r.d[whole] = m << part;
-    if (part) r.d[whole + 1] = m >> (64 - part);
-    detail::trim(r, whole + 2, p.negative);
+    // m < 2^53 and m 2^shift < 2^max_span: shift < 120, so the limbs are 0 and 1.
+    if (shift >= 64) {
+      r.d[1] = m << (shift - 64);
+    } else {
+      r.d[0] = m << shift;
+      r.d[1] = shift ? m >> (64 - shift) : 0;
+    }
+    if (p.negative) r = -r;
     return r;
+  }
+  geom::Vec3<Exact<max_span>> lift(const geom::Vec3<double>& v) const {
+    return {lift(v.x), lift(v.y), lift(v.z)};
   }
 
  private:

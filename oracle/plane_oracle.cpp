@@ -136,13 +136,11 @@ PlaneVerdict judge_plane(const geom::Ray<double>& ray, const geom::Plane<double>
       scale.add(plane.offset);
       scale.add(1.0);  // d is of degree 1, p.n of 2: d 1 on the scale of p.n (E <= 0 now)
       if (scale.fits()) {
-        const auto lift = [&](const Vec3<double>& x) {
-          return Vec3<fixed::Int>{scale.lift(x.x), scale.lift(x.y), scale.lift(x.z)};
-        };
-        const Vec3<fixed::Int> n = lift(plane.normal);
+        const auto n = scale.lift(plane.normal);
         if (const std::optional<T> r = fixed::rounded_quotient<T>(
-                scale.lift(plane.offset) * scale.lift(1.0) - dot(lift(ray.origin), n),
-                dot(lift(ray.direction), n))) {
+                fixed::to_int(scale.lift(plane.offset) * scale.lift(1.0) -
+                              fixed::dot(scale.lift(ray.origin), n)),
+                fixed::to_int(fixed::dot(scale.lift(ray.direction), n)))) {
           stage = std::max(stage, Stage::ring);
           return *r;
         }

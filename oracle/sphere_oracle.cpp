@@ -283,17 +283,15 @@ std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
     for (std::size_t i = 0; i < 3; ++i) scale.add((*v)[i]);
   scale.add(sphere.radius);
   if (!scale.fits()) return std::nullopt;
-  const auto lift = [&](const Vec3<double>& v) {
-    return Vec3<fixed::Int>{scale.lift(v.x), scale.lift(v.y), scale.lift(v.z)};
-  };
-  const Vec3<fixed::Int> u = lift(ray.direction), f = lift(ray.origin) - lift(sphere.centre);
-  const fixed::Int r = scale.lift(sphere.radius);
-  FixedQuantities q;
-  q.a = dot(u, u);
-  q.h = dot(u, f);
-  q.k = dot(f, f) - r * r;
-  q.delta = q.h * q.h - q.a * q.k;
-  return q;
+  // On fixed-width integers (fixed::Exact), then as Ints.
+  const auto u = scale.lift(ray.direction);
+  const auto f = fixed::difference(scale.lift(ray.origin), scale.lift(sphere.centre));
+  const auto r = scale.lift(sphere.radius);
+  const auto a = fixed::dot(u, u);
+  const auto h = fixed::dot(u, f);
+  const auto k = fixed::dot(f, f) - r * r;
+  return FixedQuantities{fixed::to_int(a), fixed::to_int(h), fixed::to_int(k),
+                         fixed::to_int(h * h - a * k)};
 }
 // X + s sqrt(Z) = (-h + s sqrt(delta)) / a, with (-h)^2 - delta = a k.
 template <class T>

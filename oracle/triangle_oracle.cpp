@@ -36,7 +36,6 @@ Interval min_of(const Interval& a, const Interval& b) {
 }
 Rational max_of(const Rational& a, const Rational& b) { return a < b ? b : a; }
 Ring max_of(const Ring& a, const Ring& b) { return a < b ? b : a; }
-fixed::Int max_of(const fixed::Int& a, const fixed::Int& b) { return a < b ? b : a; }
 RingFraction min_of(const RingFraction& a, const RingFraction& b) { return a < b ? a : b; }
 Interval max_of(const Interval& a, const Interval& b) {
   return Interval(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup()));
@@ -100,12 +99,30 @@ std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
   for (const Vec3<double>* w : {&ray.origin, &ray.direction, &tri.v0, &tri.v1, &tri.v2})
     for (int i = 0; i < 3; ++i) scale.add((*w)[i]);
   if (!scale.fits()) return std::nullopt;
-  const auto lift_fixed = [&](const Vec3<double>& w) {
-    return Vec3<fixed::Int>{scale.lift(w.x), scale.lift(w.y), scale.lift(w.z)};
-  };
-  const Vec3<fixed::Int> v[3] = {lift_fixed(tri.v0), lift_fixed(tri.v1), lift_fixed(tri.v2)};
-  return FixedQuantities{quantities_of(lift_fixed(ray.origin), lift_fixed(ray.direction), v, full),
-                         scale.exponent()};
+  // As quantities_of on a ring, on fixed-width integers (fixed::Exact), then as Ints.
+  const auto p = scale.lift(ray.origin), u = scale.lift(ray.direction);
+  const decltype(p) v[3] = {scale.lift(tri.v0), scale.lift(tri.v1), scale.lift(tri.v2)};
+  const auto a0 = fixed::difference(v[0], p), a1 = fixed::difference(v[1], p),
+             a2 = fixed::difference(v[2], p);
+  const auto c0 = fixed::cross(a1, a2), c1 = fixed::cross(a2, a0), c2 = fixed::cross(a0, a1);
+  const auto w0 = fixed::dot(u, c0), w1 = fixed::dot(u, c1), w2 = fixed::dot(u, c2);
+  FixedQuantities f{{}, scale.exponent()};
+  Quantities<fixed::Int>& q = f.q;
+  q.volume[0] = fixed::to_int(w0);
+  q.volume[1] = fixed::to_int(w1);
+  q.volume[2] = fixed::to_int(w2);
+  q.sum = fixed::to_int(w0 + w1 + w2);
+  q.num = fixed::to_int(fixed::dot(a0, c0));
+  if (!full) return f;
+  const auto n = fixed::sum(fixed::sum(c0, c1), c2);
+  q.n = {fixed::to_int(n.x), fixed::to_int(n.y), fixed::to_int(n.z)};
+  q.u2 = fixed::to_int(fixed::dot(u, u));
+  q.n2 = fixed::to_int(fixed::dot(n, n));
+  const auto e0 = fixed::difference(v[1], v[0]), e1 = fixed::difference(v[2], v[1]),
+             e2 = fixed::difference(v[0], v[2]);
+  const auto l0 = fixed::dot(e0, e0), l1 = fixed::dot(e1, e1), l2 = fixed::dot(e2, e2);
+  q.longest_edge2 = fixed::to_int(l0 < l1 ? (l1 < l2 ? l2 : l1) : (l0 < l2 ? l2 : l0));
+  return f;
 }
 
 // The ring's exact quantities enclosed in intervals an ulp wide.

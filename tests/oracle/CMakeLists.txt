@@ -16,3 +16,6 @@ foreach(f ${RAYROBUST_FAMILIES})
     rayrobust_add_test(${f}_oracle_mp_test SOURCES ${f}_oracle_mp_test.cpp LIBS rayrobust_oracle_mp)
   endif()
 endforeach()
+
+# The fixed-point ring's integers against GMP.
+rayrobust_add_test(fixed_ring_test SOURCES fixed_ring_test.cpp LIBS rayrobust_oracle)
