@@ -43,6 +43,17 @@ geom::Vec3<N> lift(const geom::Vec3<double>& v) {
   return {N(v.x), N(v.y), N(v.z)};
 }
 
+// a - b for two inputs: N's own subtraction; an error-bounded type (bounded.hpp) gives the
+// rounded difference its own magnitude.
+template <class N>
+N input_difference(const N& a, const N& b) {
+  return a - b;
+}
+template <class N>
+geom::Vec3<N> input_difference(const geom::Vec3<N>& a, const geom::Vec3<N>& b) {
+  return {input_difference(a.x, b.x), input_difference(a.y, b.y), input_difference(a.z, b.z)};
+}
+
 inline bool finite(const Interval& x) { return std::isfinite(x.inf()) && std::isfinite(x.sup()); }
 
 inline std::optional<int> sign_of(const mpq_class& x) { return sgn(x); }

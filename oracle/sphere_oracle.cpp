@@ -1,12 +1,12 @@
 // The primary ray-sphere oracle. One decision procedure, `resolve`, is written once
-// over a number type N and run in three stages (filter.hpp): on CGAL::Interval_nt (the
-// filter); where an interval cannot settle a sign or a margin bucket, on the quantities
-// a, h, k, r^2 and h^2 - a k computed exactly on the ring (CGAL::Mpzf) and enclosed an
-// ulp wide; and only where those leave it open, exactly on dyadic rationals m 2^e (GMP
-// integers: every input is one, and the quantities are sums of their products, so no gcd
-// is ever needed; the quotients D, O, X, Z are kept as pairs of integers). The roots
-// X -+ sqrt(Z) = (-h -+ sqrt(h^2 - a k)) / a are rounded from the intervals when both
-// ends agree (floats, or exact point intervals), else on the ring by exact signs at the
+// over a number type N and run in three stages (filter.hpp): on floating-point filters
+// (first error-bounded doubles and long doubles, bounded.hpp, then CGAL::Interval_nt); where an
+// interval cannot settle a sign or a margin bucket, on the quantities a, h, k, r^2 and h^2 - a k
+// computed exactly on the ring (CGAL::Mpzf) and enclosed an ulp wide; and only where those leave it
+// open, exactly on dyadic rationals m 2^e (GMP integers: every input is one, and the quantities are
+// sums of their products, so no gcd is ever needed; the quotients D, O, X, Z are kept as pairs of
+// integers). The roots X -+ sqrt(Z) = (-h -+ sqrt(h^2 - a k)) / a are rounded from the intervals
+// when both ends agree (floats, or exact point intervals), else on the ring by exact signs at the
 // rounding midpoints (filter::rounded_surd), else, for subnormal or huge roots, by
 // QuadraticSurd (an MPFR candidate fixed up by exact comparisons with midpoints).
 // Contract in oracle/sphere_verdict.hpp.
@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "oracle/bounded.hpp"
 #include "oracle/exact_rounding.hpp"
 #include "oracle/filter.hpp"
 #include "oracle/fixed_ring.hpp"
@@ -120,7 +121,7 @@ struct Quantities {
 template <class N>
 Quantities<N> quantities(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere) {
   const Vec3<N> u = lift<N>(ray.direction);
-  const Vec3<N> f = lift<N>(ray.origin) - lift<N>(sphere.centre);
+  const Vec3<N> f = input_difference(lift<N>(ray.origin), lift<N>(sphere.centre));
   Quantities<N> q;
   q.a = dot(u, u);
   q.h = dot(u, f);
@@ -209,22 +210,25 @@ bool resolve(const Quantities<N>& q, SphereVerdict& out, Plan& plan) {
   return true;
 }
 
-// --- Roots from the intervals ---------------------------------------------------------
-// Under directed rounding. The cancelling root (sign(X) = -s) as
-// (X^2 - Z) / (X - s sqrt(Z)), with X^2 - Z = k / a: no cancellation left.
-Interval root_interval(const Quantities<Interval>& q, Root which) {
-  const Interval x = -q.h / q.a;
+// --- Roots from the enclosures --------------------------------------------------------
+// On intervals (under directed rounding) or error-bounded long doubles (to nearest). The
+// cancelling root (sign(X) = -s) as (X^2 - Z) / (X - s sqrt(Z)), with X^2 - Z = k / a: no
+// cancellation left.
+template <class N>
+N root_enclosure(const Quantities<N>& q, Root which) {
+  const N x = -q.h / q.a;
   switch (which) {
     case Root::none:
-    case Root::zero: return Interval(0);
+    case Root::zero: return N(0.0);
     case Root::x: return x;
     case Root::twice_x: return 2 * x;
     case Root::near:
     case Root::far: break;
   }
   const int s = which == Root::far ? 1 : -1;
-  const Interval sqrt_z = CGAL::sqrt(q.delta) / q.a;
-  const int sx = x.inf() > 0 ? 1 : (x.sup() < 0 ? -1 : 0);
+  using CGAL::sqrt;
+  const N sqrt_z = sqrt(q.delta) / q.a;
+  const int sx = sign_of(x).value_or(0);
   if (sx == 0 || sx == s) return x + s * sqrt_z;
   return (q.k / q.a) / (x - s * sqrt_z);
 }
@@ -345,8 +349,8 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     const bool want_t = request.t_double || request.t_float;
     {
       CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
-      if (want_t && plan.t != Root::none) t_enclosure = root_interval(qi, plan.t);
-      if (plan.other != Root::none) other_enclosure = root_interval(qi, plan.other);
+      if (want_t && plan.t != Root::none) t_enclosure = root_enclosure(qi, plan.t);
+      if (plan.other != Root::none) other_enclosure = root_enclosure(qi, plan.other);
     }
     Stage stage = Stage::interval;
     std::optional<ExactRoots> exact;
@@ -384,7 +388,59 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     return stage;
   };
 
+  // The first filter (bounded.hpp): the decision on doubles with their magnitudes, float
+  // roots on error-bounded doubles, double roots on error-bounded long doubles; it
+  // settles everything asked for, or nothing.
+  const auto on_bounded = [&](SphereVerdict& v) {
+    using bounded::Bounded;
+    using bounded::Static;
+    const auto &o = ray.origin, &c = sphere.centre;
+    for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})
+      if (!bounded::liftable(x)) return false;
+    Plan plan;
+    const auto q = quantities<Static<double>>(ray, sphere);
+    if (!resolve(q, v, plan)) return false;
+    const auto as_bounded = [](const Quantities<Static<double>>& s) {
+      return Quantities<Bounded<double>>{bounded::bounded(s.a), bounded::bounded(s.h),
+                                         bounded::bounded(s.k), bounded::bounded(s.r2),
+                                         bounded::bounded(s.delta)};
+    };
+    // The same polynomials in long double, bounded by the magnitudes and depths above
+    // (the double magnitude is within 2^-45 of the exact one).
+    const auto as_long = [&](const Quantities<Static<double>>& s) {
+      const Quantities<long double> l = quantities<long double>(ray, sphere);
+      const auto at = [](long double x, const Static<double>& t) {
+        constexpr long double slack = bounded::up<long double> * bounded::up<long double>;
+        return Bounded<long double>{
+            x, t.d == 0 ? 0.0L : t.m * (t.d * bounded::unit<long double> * slack)};
+      };
+      return Quantities<Bounded<long double>>{at(l.a, s.a), at(l.h, s.h), at(l.k, s.k),
+                                              at(l.r2, s.r2), at(l.delta, s.delta)};
+    };
+    const auto round = [&]<class T>(const auto& quantities, Root which, T& out) {
+      const std::optional<T> r = bounded::rounded<T>(root_enclosure(quantities, which));
+      if (r) out = *r;
+      return r.has_value();
+    };
+    const bool want_t = plan.t != Root::none, want_other = plan.other != Root::none;
+    if (request.t_float) {
+      const auto qf = as_bounded(q);
+      if ((want_t && !round(qf, plan.t, v.t_float)) ||
+          (want_other && !round(qf, plan.other, v.other_float)))
+        return false;
+    }
+    if (request.t_double && (want_t || want_other)) {
+      const auto qd = as_long(q);
+      if ((want_t && !round(qd, plan.t, v.t_double)) ||
+          (want_other && !round(qd, plan.other, v.other_double)))
+        return false;
+    }
+    return true;
+  };
+
   const auto on_intervals = [&](SphereVerdict& v) -> std::optional<Stage> {
+    if (on_bounded(v)) return Stage::interval;
+    v = fresh<SphereVerdict>();
     Plan plan;
     Quantities<Interval> q;
     {

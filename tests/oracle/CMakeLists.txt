@@ -19,3 +19,5 @@ endforeach()
 
 # The fixed-point ring's integers against GMP.
 rayrobust_add_test(fixed_ring_test SOURCES fixed_ring_test.cpp LIBS rayrobust_oracle)
+# The first filter's error bounds against exact rationals.
+rayrobust_add_test(bounded_test SOURCES bounded_test.cpp LIBS rayrobust_oracle)

@@ -204,7 +204,9 @@ TEST_P(SphereOracle, IrrationalRootIsCorrectlyRounded) {
   EXPECT_TRUE(nearer_than_neighbours(v.t_float, x, -1, z));
   EXPECT_TRUE(nearer_than_neighbours(v.other_double, x, 1, z));
   EXPECT_TRUE(nearer_than_neighbours(v.other_float, x, 1, z));
-  EXPECT_FALSE(v.filter_decided);  // a double needs the exact fix-up
+  // Double intervals cannot pin a double rounding; the error-bounded long doubles of the
+  // first filter (bounded.hpp) can, here without exact arithmetic.
+  EXPECT_EQ(v.filter_decided, !GetParam());
   if (GetParam()) {
     EXPECT_EQ(v.z_exact, "3/4");
   }
