@@ -50,7 +50,7 @@ inline constexpr F down = 1 - F(0x1p-40);
 namespace detail {
 // floor(log2 x) for a normal x > 0: from the bits for double (no libm call).
 template <class F>
-int binade(F x) {
+[[gnu::always_inline]] inline int binade(F x) {
   if constexpr (std::is_same_v<F, double>) {
     return int((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff) - 1023;
   } else {
@@ -59,7 +59,7 @@ int binade(F x) {
 }
 // 2^k in F, exact for |k| <= 2044, from the bits of two normal doubles.
 template <class F>
-F pow2(int k) {
+[[gnu::always_inline]] inline F pow2(int k) {
   const auto p = [](int j) { return std::bit_cast<double>(std::uint64_t(j + 1023) << 52); };
   return F(p(k / 2)) * F(p(k - k / 2));
 }
@@ -75,52 +75,52 @@ struct Bounded {
 };
 
 template <class F>
-Bounded<F> operator-(const Bounded<F>& a) {
+[[gnu::always_inline]] inline Bounded<F> operator-(const Bounded<F>& a) {
   return {-a.v, a.e};
 }
 template <class F>
-Bounded<F> operator+(const Bounded<F>& a, const Bounded<F>& b) {
+[[gnu::always_inline]] inline Bounded<F> operator+(const Bounded<F>& a, const Bounded<F>& b) {
   const F v = a.v + b.v;
   return {v, (a.e + b.e + unit<F> * std::abs(v)) * up<F>};
 }
 template <class F>
-Bounded<F> operator-(const Bounded<F>& a, const Bounded<F>& b) {
+[[gnu::always_inline]] inline Bounded<F> operator-(const Bounded<F>& a, const Bounded<F>& b) {
   return a + (-b);
 }
 template <class F>
-Bounded<F> operator*(const Bounded<F>& a, const Bounded<F>& b) {
+[[gnu::always_inline]] inline Bounded<F> operator*(const Bounded<F>& a, const Bounded<F>& b) {
   const F v = a.v * b.v;
   return {v,
           (std::abs(a.v) * b.e + std::abs(b.v) * a.e + a.e * b.e + unit<F> * std::abs(v)) * up<F>};
 }
 // By a small integer (1, 2, -1): exact.
 template <class F>
-Bounded<F> operator*(int s, const Bounded<F>& a) {
+[[gnu::always_inline]] inline Bounded<F> operator*(int s, const Bounded<F>& a) {
   return {F(s) * a.v, F(std::abs(s)) * a.e};
 }
 template <class F>
-Bounded<F> operator/(const Bounded<F>& a, const Bounded<F>& b) {
+[[gnu::always_inline]] inline Bounded<F> operator/(const Bounded<F>& a, const Bounded<F>& b) {
   const F v = a.v / b.v;
   const F gap = (std::abs(b.v) - b.e) * down<F>;  // below |B| for every B allowed
   if (!(gap > 0)) return {v, std::numeric_limits<F>::infinity()};
   return {v, ((a.e + std::abs(v) * b.e) / gap + unit<F> * std::abs(v)) * up<F>};
 }
 template <class F>
-Bounded<F> sqrt(const Bounded<F>& a) {
+[[gnu::always_inline]] inline Bounded<F> sqrt(const Bounded<F>& a) {
   if (!(a.v > 0)) return {F(0), std::sqrt(a.e + std::abs(a.v)) * up<F>};  // 0 <= x <= e + |v|
   const F s = std::sqrt(a.v);
   return {s, (std::min(a.e / s, std::sqrt(a.e)) + unit<F> * s) * up<F>};
 }
 
 template <class F>
-std::optional<int> sign_of(const Bounded<F>& x) {
+[[gnu::always_inline]] inline std::optional<int> sign_of(const Bounded<F>& x) {
   if (x.e == 0) return (x.v > 0) - (x.v < 0);  // exact
   if (std::abs(x.v) > x.e) return x.v > 0 ? 1 : -1;
   return std::nullopt;  // also for a NaN or infinite bound
 }
 // floor(log2 |x|) where every value within the bound has it.
 template <class F>
-std::optional<int> bucket_of(const Bounded<F>& x) {
+[[gnu::always_inline]] inline std::optional<int> bucket_of(const Bounded<F>& x) {
   const F lo = (std::abs(x.v) - x.e) * down<F>, hi = (std::abs(x.v) + x.e) * up<F>;
   if (!(lo > 0) || !std::isfinite(hi) || !std::isnormal(lo)) return std::nullopt;
   const int b = detail::binade(lo);
@@ -133,7 +133,7 @@ std::optional<int> bucket_of(const Bounded<F>& x) {
 // beside c; nullopt otherwise, or where c is not a normal T well inside the range. F must
 // hold the midpoints of T exactly (long double for double, double or wider for float).
 template <class T, class F>
-std::optional<T> rounded(const Bounded<F>& x) {
+[[gnu::always_inline]] inline std::optional<T> rounded(const Bounded<F>& x) {
   static_assert(std::numeric_limits<F>::digits > std::numeric_limits<T>::digits);
   if (x.e == 0 && x.v == 0) return T(0);  // an exact zero is +0
   constexpr T big = std::numeric_limits<T>::max() / 4;
@@ -175,49 +175,50 @@ struct Static {
   F error() const { return d == 0 ? F(0) : m * (F(d) * unit<F> * up<F>); }
 };
 template <class F>
-Static<F> operator-(const Static<F>& a) {
+[[gnu::always_inline]] inline Static<F> operator-(const Static<F>& a) {
   return {-a.v, a.m, a.d};
 }
 template <class F>
-Static<F> operator+(const Static<F>& a, const Static<F>& b) {
+[[gnu::always_inline]] inline Static<F> operator+(const Static<F>& a, const Static<F>& b) {
   return {a.v + b.v, a.m + b.m, std::max(a.d, b.d) + 1};
 }
 template <class F>
-Static<F> operator-(const Static<F>& a, const Static<F>& b) {
+[[gnu::always_inline]] inline Static<F> operator-(const Static<F>& a, const Static<F>& b) {
   return {a.v - b.v, a.m + b.m, std::max(a.d, b.d) + 1};
 }
 template <class F>
-Static<F> operator*(const Static<F>& a, const Static<F>& b) {
+[[gnu::always_inline]] inline Static<F> operator*(const Static<F>& a, const Static<F>& b) {
   return {a.v * b.v, a.m * b.m, a.d + b.d + 1};
 }
 // a - b for inputs a and b (depth 0): the rounded difference is within u of itself, so
 // it gets its own magnitude, |a - b| (1 + 2u), rather than |a| + |b| (a far centre or
 // origin would otherwise widen every bound after it).
 template <class F>
-Static<F> input_difference(const Static<F>& a, const Static<F>& b) {
+[[gnu::always_inline]] inline Static<F> input_difference(const Static<F>& a, const Static<F>& b) {
   if (a.d != 0 || b.d != 0) return a - b;
   const F v = a.v - b.v;
   return {v, std::abs(v) * (1 + 2 * unit<F>), 1};
 }
 template <class F>
-Bounded<F> bounded(const Static<F>& x) {
+[[gnu::always_inline]] inline Bounded<F> bounded(const Static<F>& x) {
   return {x.v, x.error()};
 }
 template <class F>
-std::optional<int> sign_of(const Static<F>& x) {
+[[gnu::always_inline]] inline std::optional<int> sign_of(const Static<F>& x) {
   return sign_of(bounded(x));
 }
 template <class F>
-std::optional<int> bucket_of(const Static<F>& num, const Static<F>& den) {
+[[gnu::always_inline]] inline std::optional<int> bucket_of(const Static<F>& num,
+                                                           const Static<F>& den) {
   return bucket_of(bounded(num) / bounded(den));
 }
 // For display only.
 template <class F>
-double approx(const Static<F>& num, const Static<F>& den) {
+[[gnu::always_inline]] inline double approx(const Static<F>& num, const Static<F>& den) {
   return static_cast<double>(num.v / den.v);
 }
 // Whether x may be lifted into Static<double>.
-inline bool liftable(double x) {
+[[gnu::always_inline]] inline bool liftable(double x) {
   const double a = std::abs(x);
   return a == 0 || (a >= 0x1p-100 && a <= 0x1p100);
 }

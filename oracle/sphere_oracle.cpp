@@ -161,6 +161,17 @@ bool resolve(const Quantities<N>& q, SphereVerdict& out, Plan& plan) {
     plan = {Root::zero, Root::twice_x};  // roots 0 and -2h/a = 2X
     return true;
   }
+  if (*s_k < 0) {  // inside: the far root (D > 0 here, since h^2 - a k > 0)
+    const auto b = bucket_of(q.k, q.r2);
+    if (!b) return false;
+    out.decision = Decision::hit;
+    out.root = 2;
+    out.margin_bucket = *b;
+    out.margin = std::abs(approx(q.k, q.r2));
+    plan = {Root::far, Root::near};
+    return true;
+  }
+  // h's sign matters only outside.
   const auto s_h = sign_of(q.h);
   if (!s_h) return false;
   if (*s_delta == 0) {
@@ -176,16 +187,6 @@ bool resolve(const Quantities<N>& q, SphereVerdict& out, Plan& plan) {
     out.decision = Decision::miss;  // tangent behind the origin
     out.margin_bucket = *b;
     out.margin = -std::abs(approx(q.k, q.r2));
-    return true;
-  }
-  if (*s_k < 0) {  // inside: the far root
-    const auto b = bucket_of(q.k, q.r2);
-    if (!b) return false;
-    out.decision = Decision::hit;
-    out.root = 2;
-    out.margin_bucket = *b;
-    out.margin = std::abs(approx(q.k, q.r2));
-    plan = {Root::far, Root::near};
     return true;
   }
   if (*s_h < 0) {  // outside, approaching: the near root; min(D, O) has the min bucket
@@ -341,32 +342,27 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
                           {rescaled(c, k), std::ldexp(sphere.radius, -k)}, request);
   }
 
-  // Rounds the roots `plan` names: from their enclosures when those settle it, else on the
-  // ring (made once, on first need), else from the dyadics. Returns the last stage used.
-  const auto finish = [&](SphereVerdict& v, const Plan& plan, const Quantities<Interval>& qi,
-                          std::optional<Quantities<Ring>>& ring) {
-    std::optional<Interval> t_enclosure, other_enclosure;
-    const bool want_t = request.t_double || request.t_float;
-    {
-      CGAL::Protect_FPU_rounding<true> protect;  // directed rounding for the intervals
-      if (want_t && plan.t != Root::none) t_enclosure = root_enclosure(qi, plan.t);
-      if (plan.other != Root::none) other_enclosure = root_enclosure(qi, plan.other);
-    }
-    Stage stage = Stage::interval;
+  // Rounds what `quick` left of the roots `plan` names (`missing`: t double, t float, other
+  // double, other float) on the ring (`known`, or made once, on first need), else from the
+  // dyadics. Returns the last stage used. Apart from `finish` below so that its lazily made
+  // state (GCC zero-fills an empty std::optional's storage, PR 86173) costs nothing when
+  // the filter has rounded everything.
+  const auto finish_exactly = [&](SphereVerdict& v, const Plan& plan, const bool(&missing)[4],
+                                  const Quantities<Ring>* known) {
+    Stage stage = Stage::ring;
+    std::optional<Quantities<Ring>> made;
     std::optional<ExactRoots> exact;
-    std::optional<std::optional<FixedQuantities>> fixed_q;  // outer: made yet
+    std::optional<FixedQuantities> fixed_q;
+    bool fixed_tried = false;
     const auto exactly = [&]<class T>(Root which) -> T {
-      if (!fixed_q) fixed_q.emplace(fixed_quantities(ray, sphere));
-      if (*fixed_q)
-        if (const std::optional<T> r = quick_root<T>(**fixed_q, which)) {
-          stage = std::max(stage, Stage::ring);
-          return *r;
-        }
-      if (!ring) ring.emplace(quantities<Ring>(ray, sphere));
-      if (const std::optional<T> r = ring_root<T>(*ring, which)) {
-        stage = std::max(stage, Stage::ring);
-        return *r;
+      if (!fixed_tried) {
+        fixed_tried = true;
+        if (auto f = fixed_quantities(ray, sphere)) fixed_q.emplace(*f);
       }
+      if (fixed_q)
+        if (const std::optional<T> r = quick_root<T>(*fixed_q, which)) return *r;
+      if (!known) known = &made.emplace(quantities<Ring>(ray, sphere));
+      if (const std::optional<T> r = ring_root<T>(*known, which)) return *r;
       stage = Stage::rational;
       if (!exact) exact.emplace(quantities<Dyadic>(ray, sphere));
       if constexpr (std::is_same_v<T, float>) {
@@ -375,71 +371,96 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
         return exact->to_double(which);
       }
     };
-    const auto rounded = [&]<class T>(const std::optional<Interval>& enclosure, Root which) {
-      return rounded_from<T>(enclosure, [&] { return exactly.template operator()<T>(which); });
-    };
-    if (t_enclosure && request.t_double)
-      v.t_double = rounded.operator()<double>(t_enclosure, plan.t);
-    if (t_enclosure && request.t_float) v.t_float = rounded.operator()<float>(t_enclosure, plan.t);
-    if (other_enclosure && request.t_double)
-      v.other_double = rounded.operator()<double>(other_enclosure, plan.other);
-    if (other_enclosure && request.t_float)
-      v.other_float = rounded.operator()<float>(other_enclosure, plan.other);
+    if (missing[0]) v.t_double = exactly.template operator()<double>(plan.t);
+    if (missing[1]) v.t_float = exactly.template operator()<float>(plan.t);
+    if (missing[2]) v.other_double = exactly.template operator()<double>(plan.other);
+    if (missing[3]) v.other_float = exactly.template operator()<float>(plan.other);
     return stage;
+  };
+  // Rounds the roots `plan` names: by quick.operator()<T>(root) where that settles it (a
+  // filter's enclosure), else exactly. Returns the last stage used.
+  const auto finish = [&](SphereVerdict& v, const Plan& plan, auto&& quick,
+                          const Quantities<Ring>* known = nullptr) {
+    bool missing[4] = {};
+    bool any = false;
+    const auto rounded = [&]<class T>(Root which, T& out, bool& miss) {
+      if (const std::optional<T> r = quick.template operator()<T>(which))
+        out = *r;
+      else
+        any = miss = true;
+    };
+    if (plan.t != Root::none) {
+      if (request.t_double) rounded(plan.t, v.t_double, missing[0]);
+      if (request.t_float) rounded(plan.t, v.t_float, missing[1]);
+    }
+    if (plan.other != Root::none) {
+      if (request.t_double) rounded(plan.other, v.other_double, missing[2]);
+      if (request.t_float) rounded(plan.other, v.other_float, missing[3]);
+    }
+    return any ? finish_exactly(v, plan, missing, known) : Stage::interval;
+  };
+  // The roots from the intervals' enclosures (made under directed rounding, read after).
+  const auto finish_on_intervals = [&](SphereVerdict& v, const Plan& plan,
+                                       const Quantities<Interval>& qi,
+                                       const Quantities<Ring>* known = nullptr) {
+    Interval enclosure[2];  // of plan.t and plan.other
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      if (plan.t != Root::none) enclosure[0] = root_enclosure(qi, plan.t);
+      if (plan.other != Root::none) enclosure[1] = root_enclosure(qi, plan.other);
+    }
+    const auto quick = [&]<class T>(Root which) -> std::optional<T> {
+      const Interval& i = enclosure[which == plan.t ? 0 : 1];
+      if constexpr (std::is_same_v<T, float>) {
+        return as_float(i);
+      } else {
+        return as_double(i);
+      }
+    };
+    return finish(v, plan, quick, known);
   };
 
   // The first filter (bounded.hpp): the decision on doubles with their magnitudes, float
-  // roots on error-bounded doubles, double roots on error-bounded long doubles; it
-  // settles everything asked for, or nothing.
-  const auto on_bounded = [&](SphereVerdict& v) {
+  // roots on error-bounded doubles, double roots on error-bounded long doubles; the roots
+  // they leave go straight to the ring (intervals would not round them either).
+  const auto on_bounded = [&](SphereVerdict& v) -> std::optional<Stage> {
     using bounded::Bounded;
     using bounded::Static;
     const auto &o = ray.origin, &c = sphere.centre;
     for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})
-      if (!bounded::liftable(x)) return false;
+      if (!bounded::liftable(x)) return std::nullopt;
     Plan plan;
     const auto q = quantities<Static<double>>(ray, sphere);
-    if (!resolve(q, v, plan)) return false;
-    const auto as_bounded = [](const Quantities<Static<double>>& s) {
-      return Quantities<Bounded<double>>{bounded::bounded(s.a), bounded::bounded(s.h),
-                                         bounded::bounded(s.k), bounded::bounded(s.r2),
-                                         bounded::bounded(s.delta)};
+    if (!resolve(q, v, plan)) return std::nullopt;
+    std::optional<Quantities<Bounded<double>>> qf;
+    std::optional<Quantities<Bounded<long double>>> qd;
+    const auto quick = [&]<class T>(Root which) -> std::optional<T> {
+      if constexpr (std::is_same_v<T, float>) {
+        if (!qf)
+          qf.emplace(bounded::bounded(q.a), bounded::bounded(q.h), bounded::bounded(q.k),
+                     bounded::bounded(q.r2), bounded::bounded(q.delta));
+        return bounded::rounded<float>(root_enclosure(*qf, which));
+      } else {
+        // The same polynomials in long double, bounded by the magnitudes and depths above
+        // (the double magnitude is within 2^-45 of the exact one).
+        if (!qd) {
+          const Quantities<long double> l = quantities<long double>(ray, sphere);
+          const auto at = [](long double x, const Static<double>& t) {
+            constexpr long double slack = bounded::up<long double> * bounded::up<long double>;
+            return Bounded<long double>{
+                x, t.d == 0 ? 0.0L : t.m * (t.d * bounded::unit<long double> * slack)};
+          };
+          qd.emplace(at(l.a, q.a), at(l.h, q.h), at(l.k, q.k), at(l.r2, q.r2),
+                     at(l.delta, q.delta));
+        }
+        return bounded::rounded<double>(root_enclosure(*qd, which));
+      }
     };
-    // The same polynomials in long double, bounded by the magnitudes and depths above
-    // (the double magnitude is within 2^-45 of the exact one).
-    const auto as_long = [&](const Quantities<Static<double>>& s) {
-      const Quantities<long double> l = quantities<long double>(ray, sphere);
-      const auto at = [](long double x, const Static<double>& t) {
-        constexpr long double slack = bounded::up<long double> * bounded::up<long double>;
-        return Bounded<long double>{
-            x, t.d == 0 ? 0.0L : t.m * (t.d * bounded::unit<long double> * slack)};
-      };
-      return Quantities<Bounded<long double>>{at(l.a, s.a), at(l.h, s.h), at(l.k, s.k),
-                                              at(l.r2, s.r2), at(l.delta, s.delta)};
-    };
-    const auto round = [&]<class T>(const auto& quantities, Root which, T& out) {
-      const std::optional<T> r = bounded::rounded<T>(root_enclosure(quantities, which));
-      if (r) out = *r;
-      return r.has_value();
-    };
-    const bool want_t = plan.t != Root::none, want_other = plan.other != Root::none;
-    if (request.t_float) {
-      const auto qf = as_bounded(q);
-      if ((want_t && !round(qf, plan.t, v.t_float)) ||
-          (want_other && !round(qf, plan.other, v.other_float)))
-        return false;
-    }
-    if (request.t_double && (want_t || want_other)) {
-      const auto qd = as_long(q);
-      if ((want_t && !round(qd, plan.t, v.t_double)) ||
-          (want_other && !round(qd, plan.other, v.other_double)))
-        return false;
-    }
-    return true;
+    return finish(v, plan, quick);
   };
 
   const auto on_intervals = [&](SphereVerdict& v) -> std::optional<Stage> {
-    if (on_bounded(v)) return Stage::interval;
+    if (const std::optional<Stage> stage = on_bounded(v)) return stage;
     v = fresh<SphereVerdict>();
     Plan plan;
     Quantities<Interval> q;
@@ -448,21 +469,20 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
       q = quantities<Interval>(ray, sphere);
       if (!resolve(q, v, plan)) return std::nullopt;
     }
-    std::optional<Quantities<Ring>> ring;
-    return finish(v, plan, q, ring);
+    return finish_on_intervals(v, plan, q);
   };
 
   // The quantities exact on the ring, enclosed an ulp wide, decided again.
   const auto on_ring = [&](SphereVerdict& v) -> std::optional<Stage> {
-    std::optional<Quantities<Ring>> ring = quantities<Ring>(ray, sphere);
-    const Quantities<Interval> q{enclosure(ring->a), enclosure(ring->h), enclosure(ring->k),
-                                 enclosure(ring->r2), enclosure(ring->delta)};
+    const Quantities<Ring> ring = quantities<Ring>(ray, sphere);
+    const Quantities<Interval> q{enclosure(ring.a), enclosure(ring.h), enclosure(ring.k),
+                                 enclosure(ring.r2), enclosure(ring.delta)};
     Plan plan;
     {
       CGAL::Protect_FPU_rounding<true> protect;
       if (!resolve(q, v, plan)) return std::nullopt;
     }
-    return std::max(Stage::ring, finish(v, plan, q, ring));
+    return std::max(Stage::ring, finish_on_intervals(v, plan, q, &ring));
   };
 
   const auto exactly = [&](SphereVerdict& v) {
