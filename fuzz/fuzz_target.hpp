@@ -217,6 +217,12 @@ bool check_spec(const Case& c, std::string_view cls) {
                             {"claim", kernels::claims::t_positive.name},
                             {"t", verify::hex(answer.t)},
                             {"case", case_json}});
+    if (verify::states_claim(v.claims, kernels::claims::conservative.counter, cls, Spec::name) &&
+        verify::conservative_verdict(truth, answer, result.outcome).value_or(false))
+      fail("claim broken", {{"kernel", v.name},
+                            {"claim", kernels::claims::conservative.name},
+                            {"outcome", to_string(result.outcome)},
+                            {"case", case_json}});
   }
   return true;
 }

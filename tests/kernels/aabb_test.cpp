@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <tuple>
 
 #include "rayrobust/kernels/aabb_variants.hpp"
@@ -154,6 +155,80 @@ TYPED_TEST(AabbKernelTest, ConservativeAcceptsAFarParameterWithinIzesFactor) {
   Bounds<T> b;
   b.conservative = true;
   EXPECT_TRUE(hits_at(aabb_slab<T>(ray, box, b), T(2)));
+}
+
+// ---------------------------------------------------------------------------
+// The published forms (issue 14), each on the cases that tell them apart.
+
+// Every form agrees with the exact answer on the box's ordinary rays (exact arithmetic).
+TYPED_TEST(AabbKernelTest, PublishedFormsAgreeOnOrdinaryRays) {
+  using T = TypeParam;
+  for (const auto& v : aabb_variants) {
+    const auto k = v.template kernel<T>();
+    SCOPED_TRACE(std::string(v.name));
+    EXPECT_TRUE(hits_at(k({vec<T>(-3, 0.25, 0.5), vec<T>(1, 0, 0)}, unit_box<T>), T(2)));
+    // From inside, the exit; pbrt reports it as compared, scaled by 1 + 2 gamma(3).
+    const bool pbrt = v.name.starts_with("aabb.pbrt");
+    const T exit = pbrt ? T(1) + T(2) * fp::gamma<T>(3) : T(1);
+    EXPECT_TRUE(hits_at(k({vec<T>(0, 0, 0), vec<T>(0, 0, 1)}, unit_box<T>), exit));
+    EXPECT_TRUE(misses(k({vec<T>(-3, 0, 0), vec<T>(1, 2, 0)}, unit_box<T>)));  // beside
+    EXPECT_TRUE(misses(k({vec<T>(3, 0, 0), vec<T>(1, 0, 0)}, unit_box<T>)));   // behind
+  }
+}
+
+// A ray in the face plane y = 1 with u_y = -0 meets the closed box from t = 2.
+TYPED_TEST(AabbKernelTest, FacePlaneWithNegativeZero) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(-3, 1, 0), Vec3<T>{T(1), -T(0), T(0)}};
+  // A swap by t0 > t1 keeps t0 = 0 / -0 (or 0 * -inf) = NaN and takes -inf as t_far:
+  // lost, by the textbook form and by pbrt-v4's hitt0/hitt1 IntersectP alike.
+  EXPECT_TRUE(misses(aabb_textbook<T>(ray, unit_box<T>)));
+  EXPECT_TRUE(misses(aabb_pbrt<T>(ray, unit_box<T>)));
+  // Deciding by the sign (aabb.slab, aabb.robust), or reading the bounds by the sign of
+  // 1 / u (Williams, pbrt's invDir form), keeps it.
+  EXPECT_TRUE(hits_at(aabb_slab<T>(ray, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(aabb_robust<T>(ray, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(aabb_williams<T>(ray, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(aabb_pbrt_invdir<T>(ray, unit_box<T>), T(2)));
+  // With +0 the textbook form keeps it too: the NaN is skipped, +inf is t_far.
+  EXPECT_TRUE(hits_at(aabb_textbook<T>({vec<T>(-3, 1, 0), vec<T>(1, 0, 0)}, unit_box<T>), T(2)));
+}
+
+// In the plane x = 1 with u_x = +0, the x slab's far parameter is 0 * inf = NaN. Williams'
+// form and pbrt's invDir form read x first, into t_max, and no later comparison replaces
+// a NaN: t_max > 0 is false, lost. The division form keeps it.
+TYPED_TEST(AabbKernelTest, FacePlaneOfTheFirstAxis) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(1, -3, 0), vec<T>(0, 1, 0)};  // meets the face x = 1 from t = 2
+  EXPECT_TRUE(misses(aabb_williams<T>(ray, unit_box<T>)));
+  EXPECT_TRUE(misses(aabb_pbrt_invdir<T>(ray, unit_box<T>)));
+  EXPECT_TRUE(hits_at(aabb_slab<T>(ray, unit_box<T>), T(2)));
+  EXPECT_TRUE(hits_at(aabb_robust<T>(ray, unit_box<T>), T(2)));
+}
+
+// The branchless form's NaN behaviour: in the plane y = -1 with u_y = +0, the y slab's
+// parameters are 0 * inf = NaN (the lower plane) and +inf. fmin/fmax drop the NaN, so both
+// become +inf and t_near = +inf: lost. std::min(NaN, inf) returns its first argument, the
+// NaN, which std::max(t_near, NaN) then drops (its second argument): kept.
+TYPED_TEST(AabbKernelTest, MinMaxNaNBehaviours) {
+  using T = TypeParam;
+  const Ray<T> ray{vec<T>(-3, -1, 0), vec<T>(1, 0, 0)};
+  EXPECT_TRUE(misses(aabb_minmax_fmin<T>(ray, unit_box<T>)));
+  EXPECT_TRUE(hits_at(aabb_minmax_std<T>(ray, unit_box<T>), T(2)));
+}
+
+// Ize's factor at work: a ray through an edge of a box whose slab parameters round apart
+// (the campaign's counterexample, grazing index 176, double): the robust form hits, the
+// same without 1 + 2 gamma(3) (aabb.slab, and the wrong variant) misses; the exact answer
+// is a hit.
+TEST(AabbPublished, FarCorrectionKeepsAnEdgeRay) {
+  const Aabb<double> box{{-0x1.fe39796891439p-1, -0x1.8c8f69f00736ap-3, -0x1.853a90de547aep-2},
+                         {-0x1.4b88501c445f9p-1, 0x1.7d061b3f57184p-4, 0x1.65c1f04f09fb6p-4}};
+  const Ray<double> ray{{-0x1.0a9ce48a2ec0bp+0, 0x1.cf238775dc27cp-2, 0x1.7308a76bf28d5p+0},
+                        {0x1.c4f3f85bdc344p-1, -0x1.5d1c328bd8738p+0, -0x1.878481acb3f3cp+1}};
+  EXPECT_TRUE(aabb_robust<double>(ray, box).hit);
+  EXPECT_FALSE(aabb_robust_uncorrected<double>(ray, box).hit);
+  EXPECT_FALSE(aabb_slab<double>(ray, box).hit);
 }
 
 // ---------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 
 #include <rapidcheck.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -37,8 +38,12 @@ auto campaign_case(const Classes& classes, Generate generate) {
 template <class T, class Variants, class Shape>
 void default_bounds_is_plain(const Variants& variants, const geom::Ray<T>& ray,
                              const Shape& shape) {
+  // The published forms a family measures as written (aabb.textbook, aabb.pbrt, ...) take
+  // no Bounds and are left out; the family's own kernel always has the bounded form.
+  RC_ASSERT(std::any_of(std::begin(variants), std::end(variants),
+                        [](const auto& v) { return v.has_bounded(); }));
   for (const auto& v : variants) {
-    RC_ASSERT(v.has_bounded());
+    if (!v.has_bounded()) continue;
     RC_ASSERT(same_bits(v.template kernel<T>()(ray, shape),
                         v.template bounded<T>()(ray, shape, kernels::Bounds<T>{})));
   }
@@ -73,6 +78,7 @@ struct BoundsProperties {
   static void conservative_only_adds_hits() {
     const auto [ray, shape] = Family::template generate<T>();
     for (const auto& v : Family::variants) {
+      if (!v.has_bounded()) continue;
       const auto kernel = v.template bounded<T>();
       const auto plain = v.template kernel<T>()(ray, shape);
       kernels::Bounds<T> b;
@@ -89,6 +95,7 @@ struct BoundsProperties {
     const auto [ray, shape] = Family::template generate<T>();
     const T eps = T(std::pow(10.0, -*rc::gen::inRange(2, 16)));
     for (const auto& v : Family::variants) {
+      if (!v.has_bounded()) continue;
       const auto kernel = v.template bounded<T>();
       const auto plain = v.template kernel<T>()(ray, shape);
       const auto h = kernel(ray, shape, kernels::Bounds<T>{T(0), eps});
@@ -107,6 +114,7 @@ struct BoundsProperties {
     const auto [ray, shape] = Family::template generate<T>();
     const double fraction = *rc::gen::element(0.25, 0.5, 1.0, 2.0);
     for (const auto& v : Family::variants) {
+      if (!v.has_bounded()) continue;
       const auto kernel = v.template bounded<T>();
       const auto plain = v.template kernel<T>()(ray, shape);
       const T scale = plain.hit ? plain.t : T(1);

@@ -47,6 +47,7 @@
 //    the plane (t_near = 0 is not ahead: the far side is reported).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -123,6 +124,184 @@ constexpr AabbHit<T> aabb_slab(const geom::Ray<T>& ray, const geom::Aabb<T>& box
   return {true, t};
 }
 
+// ---------------------------------------------------------------------------
+// The slab test as it is written elsewhere, each faithful to its source, for the campaign
+// to measure (issue 14). All report the contract's t: the entry t_near when it is ahead,
+// else the exit t_far (the origin inside); a non-finite t is a miss.
+namespace detail {
+template <class T>
+constexpr AabbHit<T> slab_answer(T t_near, T t_far) {
+  const T t = t_near > 0 ? t_near : t_far;
+  using std::isfinite;
+  if (!isfinite(t)) return {};
+  return {true, t};
+}
+}  // namespace detail
+
+// The textbook form (Kay and Kajiya 1986 as textbooks give it): divide per axis, order the
+// pair by comparing them (if t0 > t1, swap), keep the largest near and smallest far, hit
+// when t_near <= t_far and t_far > 0. A ray in a face's plane with u_k == -0 gives
+// t0 = 0 / -0 = NaN, t1 = +-inf: NaN > -inf is false, the pair stays unswapped, and -inf
+// becomes t_far: a false miss (the case aabb.slab decides by the sign bit).
+template <class T>
+constexpr AabbHit<T> aabb_textbook(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  constexpr T infinity = std::numeric_limits<T>::infinity();
+  T t_near = -infinity, t_far = infinity;
+  for (std::size_t k = 0; k < 3; ++k) {
+    T t0 = (box.lo[k] - ray.origin[k]) / ray.direction[k];
+    T t1 = (box.hi[k] - ray.origin[k]) / ray.direction[k];
+    if (t0 > t1) {
+      const T swap = t0;
+      t0 = t1;
+      t1 = swap;
+    }
+    if (t0 > t_near) t_near = t0;
+    if (t1 < t_far) t_far = t1;
+  }
+  if (!(t_near <= t_far && t_far > 0)) return {};
+  return detail::slab_answer(t_near, t_far);
+}
+
+// A. Williams, S. Barrus, R. K. Morley, P. Shirley, "An Efficient and Robust Ray-Box
+// Intersection Algorithm", JGT 10(1), 2005, their final form: the inverse direction and
+// its signs precomputed (here per call), the box as bounds[2], each slab's near and far
+// read by the sign, early rejections between axes, and the ray's interval (0, inf). An
+// origin in a slab plane with u_k == 0 makes 0 * inf = NaN, which every comparison skips.
+template <class T>
+constexpr AabbHit<T> aabb_williams(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  const geom::Vec3<T> bounds[2] = {box.lo, box.hi};
+  const geom::Vec3<T> inv{T(1) / ray.direction.x, T(1) / ray.direction.y, T(1) / ray.direction.z};
+  const int sign[3] = {inv.x < 0, inv.y < 0, inv.z < 0};
+  const auto& o = ray.origin;
+  T t_min = (bounds[sign[0]].x - o.x) * inv.x;
+  T t_max = (bounds[1 - sign[0]].x - o.x) * inv.x;
+  const T ty_min = (bounds[sign[1]].y - o.y) * inv.y;
+  const T ty_max = (bounds[1 - sign[1]].y - o.y) * inv.y;
+  if (t_min > ty_max || ty_min > t_max) return {};
+  if (ty_min > t_min) t_min = ty_min;
+  if (ty_max < t_max) t_max = ty_max;
+  const T tz_min = (bounds[sign[2]].z - o.z) * inv.z;
+  const T tz_max = (bounds[1 - sign[2]].z - o.z) * inv.z;
+  if (t_min > tz_max || tz_min > t_max) return {};
+  if (tz_min > t_min) t_min = tz_min;
+  if (tz_max < t_max) t_max = tz_max;
+  if (!(t_min < std::numeric_limits<T>::infinity() && t_max > 0)) return {};  // (0, inf)
+  return detail::slab_answer(t_min, t_max);
+}
+
+// The branchless form (T. Barnes, "Fast, Branchless Ray/Bounding Box Intersections",
+// 2011, and part 2, 2015): t_near = max(t_near, min(t1, t2)), t_far = min(t_far,
+// max(t1, t2)) over the inverse direction, hit when t_far >= max(t_near, 0). Its NaN
+// behaviour is that of min and max: `std_minmax` true uses std::min and std::max (the
+// first argument returned unless the second is less: a NaN first argument propagates, a
+// NaN second one is dropped), false uses std::fmin and std::fmax (IEEE minNum: a NaN is
+// always dropped).
+template <class T, bool std_minmax>
+constexpr AabbHit<T> aabb_minmax(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  constexpr T infinity = std::numeric_limits<T>::infinity();
+  const auto lesser = [](T a, T b) {
+    if constexpr (std_minmax) {
+      return std::min(a, b);
+    } else {
+      return std::fmin(a, b);
+    }
+  };
+  const auto greater = [](T a, T b) {
+    if constexpr (std_minmax) {
+      return std::max(a, b);
+    } else {
+      return std::fmax(a, b);
+    }
+  };
+  T t_near = -infinity, t_far = infinity;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const T inv = T(1) / ray.direction[k];
+    const T t1 = (box.lo[k] - ray.origin[k]) * inv;
+    const T t2 = (box.hi[k] - ray.origin[k]) * inv;
+    t_near = greater(t_near, lesser(t1, t2));
+    t_far = lesser(t_far, greater(t1, t2));
+  }
+  if (!(t_far >= greater(t_near, T(0)) && t_far > 0)) return {};
+  return detail::slab_answer(t_near, t_far);
+}
+template <class T>
+constexpr AabbHit<T> aabb_minmax_std(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  return aabb_minmax<T, true>(ray, box);
+}
+template <class T>
+constexpr AabbHit<T> aabb_minmax_fmin(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  return aabb_minmax<T, false>(ray, box);
+}
+
+// pbrt-v4's two Bounds3::IntersectP (M. Pharr, W. Jakob, G. Humphreys, "Physically Based
+// Rendering", 4th ed., 2023, sec. 6.1.2; pbrt-v4 src/pbrt/util/vecmath.h), both with
+// Ize's factor 1 + 2 gamma(3) on every far parameter (Ize 2013):
+//  - pbrt: the one returning hitt0 and hitt1: per axis 1 / d, the pair swapped when
+//    tNear > tFar, tFar scaled, the interval [t0, t1] starting at [0, inf) and narrowed
+//    by comparisons that skip a NaN; the hit is t0, or t1 from inside (scaled, as
+//    compared).
+//  - pbrt_invdir: the one taking invDir and dirIsNeg (the BVH's): each slab's bounds read
+//    by the sign of 1 / d, the far ones scaled, Williams' early rejections, and
+//    (tMin < tMax of the ray) && (tMax > 0) at the end, tMin starting from the x slab.
+template <class T>
+constexpr AabbHit<T> aabb_pbrt(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  const T scale = T(1) + T(2) * fp::gamma<T>(3);
+  T t0 = 0, t1 = std::numeric_limits<T>::infinity();
+  for (std::size_t k = 0; k < 3; ++k) {
+    const T inv = T(1) / ray.direction[k];
+    T t_near = (box.lo[k] - ray.origin[k]) * inv;
+    T t_far = (box.hi[k] - ray.origin[k]) * inv;
+    if (t_near > t_far) {
+      const T swap = t_near;
+      t_near = t_far;
+      t_far = swap;
+    }
+    t_far *= scale;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+    if (t0 > t1) return {};
+  }
+  return detail::slab_answer(t0, t1);
+}
+template <class T>
+constexpr AabbHit<T> aabb_pbrt_invdir(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  const geom::Vec3<T> bounds[2] = {box.lo, box.hi};
+  const geom::Vec3<T> inv{T(1) / ray.direction.x, T(1) / ray.direction.y, T(1) / ray.direction.z};
+  const int neg[3] = {inv.x < 0, inv.y < 0, inv.z < 0};
+  const T scale = T(1) + T(2) * fp::gamma<T>(3);
+  const auto& o = ray.origin;
+  T t_min = (bounds[neg[0]].x - o.x) * inv.x;
+  T t_max = (bounds[1 - neg[0]].x - o.x) * inv.x * scale;
+  const T ty_min = (bounds[neg[1]].y - o.y) * inv.y;
+  const T ty_max = (bounds[1 - neg[1]].y - o.y) * inv.y * scale;
+  if (t_min > ty_max || ty_min > t_max) return {};
+  if (ty_min > t_min) t_min = ty_min;
+  if (ty_max < t_max) t_max = ty_max;
+  const T tz_min = (bounds[neg[2]].z - o.z) * inv.z;
+  const T tz_max = (bounds[1 - neg[2]].z - o.z) * inv.z * scale;
+  if (t_min > tz_max || tz_min > t_max) return {};
+  if (tz_min > t_min) t_min = tz_min;
+  if (tz_max < t_max) t_max = tz_max;
+  if (!(t_min < std::numeric_limits<T>::infinity() && t_max > 0)) return {};
+  return detail::slab_answer(t_min, t_max);
+}
+
+// Robust by construction: aabb.slab (division, no 0 * inf; the swap by the sign bit, so
+// -0 is safe; a NaN skipped) with Ize's factor always on: a touch is never lost to
+// rounding where the slab parameters are normal (outside extreme_scale and
+// near_overflow). With `corrected` false, the same without the factor (a deliberately
+// wrong variant that claims what the robust one does).
+template <class T, bool corrected = true>
+constexpr AabbHit<T> aabb_robust(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  Bounds<T> bounds;
+  bounds.conservative = corrected;
+  return aabb_slab<T>(ray, box, bounds);
+}
+template <class T>
+constexpr AabbHit<T> aabb_robust_uncorrected(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
+  return aabb_robust<T, false>(ray, box);
+}
+
 // Claims, checked by property tests, fuzz targets and every campaign.
 // aabb_slab's t error, derived (the claim t_accuracy), in ULPs of T from the exact t
 // correctly rounded. Standard model of T: each slab parameter t_k' = fl(fl(b_k - p_k) / u_k)
@@ -145,5 +324,20 @@ inline constexpr Claim aabb_slab_claims[] = {claims::finite_output,      claims:
                                              claims::parallel_decisions, claims::t_positive,
                                              claims::grid_decisions,     claims::grid_values,
                                              claims::grid_boundaries,    claims::t_accuracy};
+
+// The published forms: decisions on generic cases, from inside, the nearest end, t > 0.
+// Not claimed: t_accuracy (the reciprocal forms carry three roundings, the family's bound
+// is aabb.slab's two) nor the grid claims (a grid ray in a face plane with u_k == -0 is
+// where the textbook form fails; the campaign measures it).
+inline constexpr Claim aabb_published_claims[] = {claims::generic_decisions, claims::inside_origin,
+                                                  claims::nearest_root, claims::t_positive};
+// pbrt's forms start the interval at t = 0 and report a box touched there at t = 0 (a
+// BVH's test, not a ray's): t_positive is not theirs.
+inline constexpr Claim aabb_pbrt_claims[] = {claims::generic_decisions, claims::inside_origin,
+                                             claims::nearest_root};
+// The robust form adds the claim it is written for.
+inline constexpr Claim aabb_conservative_claims[] = {claims::generic_decisions,
+                                                     claims::inside_origin, claims::nearest_root,
+                                                     claims::t_positive, claims::conservative};
 
 }  // namespace rayrobust::kernels

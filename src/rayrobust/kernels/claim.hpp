@@ -243,6 +243,22 @@ inline constexpr Claim grid_boundaries{"grid_boundaries",
                                        "grid",
                                        INT_MIN,
                                        "grid_boundaries"};
+// Bounding-volume kernels meant for culling (issue 14): a false hit costs a node visit, a
+// false miss loses the ray. Conservative: every ray that meets the closed volume ahead is
+// a hit, at every margin, exact boundaries included: a hit, a touch at an edge, a vertex
+// or a flat box ahead, and an origin on the surface heading in (the truth's boundary_hit).
+// Counted over those cases (counters conservative.checked / .exceeded). Not claimed on
+// extreme_scale and near_overflow, where slab parameters underflow or overflow and
+// Ize's bound, which assumes normal numbers, does not hold.
+inline constexpr Claim conservative{
+    "conservative",
+    "no false miss: a ray that meets the closed box ahead is a hit, at every margin, exact "
+    "touches included (not on extreme_scale and near_overflow)",
+    0,
+    "generic,grazing,parallel_plane,inside_origin,far_origin,grid,face_plane,edge_corner,"
+    "flat_box",
+    INT_MIN,
+    "conservative"};
 // On near_overflow (the case scaled so that products of its coordinates overflow, or come
 // near it), an overflowed intermediate makes a miss, never a hit: every hit with |margin|
 // >= 2^-10 is a true hit. Claimed by kernels whose every infinite or NaN intermediate
@@ -274,14 +290,27 @@ constexpr bool needs_derived_bound(const Claim& c) {
 
 // Every kernel claim, by which a claim is named from outside (a plugin's kernel,
 // plugin/plugin.hpp).
-inline constexpr const Claim* catalogue[] = {
-    &finite_output,         &generic_decisions,    &watertight,
-    &axis_decisions,        &inside_origin,        &nearest_root,
-    &plane_decisions,       &plane_point,          &parallel_decisions,
-    &scaled_decisions,      &t_accuracy,           &b_accuracy,
-    &t_accuracy_running,    &b_accuracy_running,   &t_positive,
-    &grid_decisions,        &grid_values,          &grid_boundaries,
-    &overflow_no_false_hit, &degenerate_directions};
+inline constexpr const Claim* catalogue[] = {&finite_output,
+                                             &generic_decisions,
+                                             &watertight,
+                                             &axis_decisions,
+                                             &inside_origin,
+                                             &nearest_root,
+                                             &plane_decisions,
+                                             &plane_point,
+                                             &parallel_decisions,
+                                             &scaled_decisions,
+                                             &t_accuracy,
+                                             &b_accuracy,
+                                             &t_accuracy_running,
+                                             &b_accuracy_running,
+                                             &t_positive,
+                                             &grid_decisions,
+                                             &grid_values,
+                                             &grid_boundaries,
+                                             &overflow_no_false_hit,
+                                             &degenerate_directions,
+                                             &conservative};
 }  // namespace claims
 
 }  // namespace rayrobust::kernels

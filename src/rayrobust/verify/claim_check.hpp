@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 
+#include "oracle/verdict.hpp"
 #include "rayrobust/kernels/claim.hpp"
 #include "rayrobust/verify/outcome.hpp"
 
@@ -45,6 +47,21 @@ constexpr bool breaks_claim(const kernels::Claim& claim, std::string_view cls, O
 template <class T>
 constexpr bool breaks_t_positive(bool hit, T t, Outcome outcome, T exact_t) {
   return hit && !(t > T(0)) && !(outcome == Outcome::correct_hit && exact_t == T(0));
+}
+// The culling claim conservative (kernels/claim.hpp) on one answer: counted where the ray
+// meets the closed primitive ahead (the exact answer a hit, or a boundary the kernels'
+// convention hits: the truth's boundary_hit), broken there by a miss; nullopt elsewhere.
+template <class Truth, class Answer>
+std::optional<bool> conservative_verdict(const Truth& truth, const Answer& a, Outcome outcome) {
+  using T = decltype(a.t);
+  if (outcome == Outcome::boundary) {
+    if (std::isnan(truth.template boundary_hit<T>())) return std::nullopt;
+    return !a.hit;
+  }
+  if constexpr (requires { truth.verdict.decision; }) {
+    if (truth.verdict.decision == oracle::Decision::hit) return !a.hit;
+  }
+  return std::nullopt;
 }
 // Whether `claims` state the claim counted as `counter` for class `cls`.
 inline bool states_claim(std::span<const kernels::Claim> claims, std::string_view counter,

@@ -372,6 +372,7 @@ class FamilyImpl final : public Family {
       AccuracyChecks<T> accuracy(*v, cls);
       CaseClaim contract(kernels::claims::t_positive, *v, cls);
       CaseClaim convention(kernels::claims::grid_boundaries, *v, cls);
+      CaseClaim culling(kernels::claims::conservative, *v, cls);
       for (const auto& [i, failure] : failed)
         tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i}, fp::scalar_name<T>,
                                           v->plugin, failure));
@@ -385,11 +386,12 @@ class FamilyImpl final : public Family {
         const bool behind = contract.check(t_positive_verdict(answers[i], truths[i], res));
         const bool unconventional =
             convention.check(convention_verdict(answers[i], truths[i], res));
+        const bool lost = culling.check(conservative_verdict(truths[i], answers[i], res.outcome));
         // A case that breaks a claim counted here (a hit past an accuracy bound, outside
         // (0, inf) whatever its outcome, or against the boundary convention) ranks above
         // every outcome, so the claim's counterexample is kept; among them the largest t
         // errors first.
-        const bool breach = accuracy.past_bound || behind || unconventional;
+        const bool breach = accuracy.past_bound || behind || unconventional || lost;
         const int rank = breach ? claim_breach_rank : severity_rank(res.outcome);
         if (rank == 0 || (rank == 1 && res.ulp_error == 0)) continue;
         const std::int64_t subkey = rank == 1 || breach
@@ -404,6 +406,7 @@ class FamilyImpl final : public Family {
           accuracy.annotate(j);
           if (behind) contract.annotate(j);
           if (unconventional) convention.annotate(j);
+          if (lost) culling.annotate(j);
           j["kernel"] = name;
           return j;
         });
@@ -411,6 +414,7 @@ class FamilyImpl final : public Family {
       accuracy.record(tally);
       contract.record(tally);
       convention.record(tally);
+      culling.record(tally);
       r.tallies.push_back(std::move(tally));
     }
     if constexpr (VariantT::boundable)

@@ -29,6 +29,11 @@ inline constexpr std::string_view aabb_classes[] = {
     "near_overflow",   // scaled so that products of degree 1, 2 or 3 of its coordinates
                        // come within a few binades of overflow, or past it
     "grid",            // a lattice box and ray: every slab parameter one exact division
+    "face_plane",      // every ray exactly in a face's plane (u_k == +-0): across, beside,
+                       // or from the face itself
+    "edge_corner",     // every ray exactly through an edge or a vertex: grazing there, or
+                       // entering through it
+    "flat_box",        // boxes flat in 1 to 3 axes (lo_k == hi_k), rays aimed at them
 };
 
 struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels::AabbHit> {
@@ -42,7 +47,9 @@ struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels
   // surface (a t_min skips the contact at the origin, and must still find the exit).
   static bool policy_applies(policy::Kind k, std::string_view cls) {
     using policy::Kind;
-    if (k == Kind::conservative) return cls == "grazing" || cls == "parallel_plane";
+    if (k == Kind::conservative)
+      return cls == "grazing" || cls == "parallel_plane" || cls == "face_plane" ||
+             cls == "edge_corner";
     if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "inside_origin";
     return false;
   }

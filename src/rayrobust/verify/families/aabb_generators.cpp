@@ -6,7 +6,8 @@
 // under exact symmetries (axis permutations and sign flips, which also turn zero
 // direction components into -0), so that exact touches, the 0 * inf case and origins on
 // the surface occur. Away from that stratum a knife-edge offset is 2^-k sizes, k
-// uniform in 0 .. 60.
+// uniform in 0 .. 60. face_plane, edge_corner and flat_box (issue 14) are wholly exact
+// touches of those kinds, on boxes with short coordinates.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -185,6 +186,90 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   return {sample::towards(rng, origin, aim), b.box};
 }
 
+// A box whose coordinates have at most 16 significant bits (within 2^-12 sizes of a
+// random one), so that the lattice points and directions below stay exact in float.
+Placed short_box(CounterRng& rng) {
+  Placed b = random_box(rng);
+  const int e = std::ilogb(b.size) - 12;
+  const auto round = [&](double x) { return std::ldexp(std::nearbyint(std::ldexp(x, -e)), e); };
+  for (std::size_t k = 0; k < 3; ++k) {
+    b.box.lo[k] = round(b.box.lo[k]);
+    b.box.hi[k] = std::max(round(b.box.hi[k]), b.box.lo[k] + std::ldexp(1.0, e));
+  }
+  return b;
+}
+
+// face_plane: every ray lies exactly in the plane of a face (u_j == +0 or -0, the
+// origin's x_j that face's), in any direction within the plane from anywhere in it:
+// across the face (a hit at margin 0: the 0 * inf, or 0 / 0, case of every slab
+// kernel), beside it (a miss), or from a point of the face itself (the origin on the
+// surface).
+Blueprint face_plane(CounterRng& rng) {
+  const Axes ax = two_axes(rng);  // in the plane x_j = lo_j or hi_j
+  const Placed b = short_box(rng);
+  V origin = b.at(V{rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)});
+  if (rng.chance(0.2)) origin = b.at(V{rng.uniform(-1, 1), rng.uniform(-1, 1), 0});
+  origin[ax.j] = rng.chance(0.5) ? b.box.lo[ax.j] : b.box.hi[ax.j];
+  V aim = b.at(1.3 * V{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  V d = aim - origin;
+  d[ax.j] = rng.chance(0.5) ? 0.0 : -0.0;
+  if (d[ax.i] == 0 && d[ax.m] == 0) d[ax.i] = 1;
+  return {{origin, speed(rng) * d}, b.box};
+}
+
+// edge_corner: every ray passes exactly through a point of an edge, or through a
+// vertex, of a box with short coordinates: along a direction of 8-bit components, from
+// the point 2^m of them back (exact in float too). Half graze (the closed box is met there only: an
+// edge or vertex boundary), half enter the interior through it (a hit whose near parameters tie).
+Blueprint edge_corner(CounterRng& rng) {
+  const Placed b = short_box(rng);
+  const Axes ax = two_axes(rng);
+  const bool vertex = rng.chance(0.3), graze = rng.chance(0.5);
+  V point = b.box.hi;
+  if (!vertex) {  // a short point of the edge's open span
+    const double f = double(rng.integer(1, 15)) / 16;
+    point[ax.m] = b.box.lo[ax.m] + f * (b.box.hi[ax.m] - b.box.lo[ax.m]);
+    const int e = std::ilogb(b.size) - 12;
+    point[ax.m] = std::ldexp(std::nearbyint(std::ldexp(point[ax.m], -e)), e);
+  }
+  // Components of 8 significant bits (their reciprocals, which the reciprocal forms use,
+  // are not exact), within a factor 4 of 1.
+  const auto small = [&] {
+    return std::ldexp(double(rng.integer(128, 255)), int(rng.integer(-2, 1)) - 7);
+  };
+  V d;
+  if (graze) {  // away from the box in x_j, into it in x_i: only the edge (vertex) meets it
+    d[ax.i] = -small();
+    d[ax.j] = small();
+    d[ax.m] = vertex ? small() : rng.sign() * small() * double(rng.integer(0, 1));
+  } else {  // inwards on every axis that the point bounds
+    d[ax.i] = -small();
+    d[ax.j] = -small();
+    d[ax.m] = vertex ? -small() : rng.sign() * small() * double(rng.integer(0, 1));
+  }
+  const double back = std::ldexp(1.0, std::ilogb(b.size) - 2 + int(rng.integer(0, 3)));
+  Blueprint bp{{point - back * d, d}, b.box};
+  symmetry(rng, bp);
+  bp.ray.direction = speed(rng) * bp.ray.direction;
+  return bp;
+}
+
+// flat_box: boxes flat in one, two or three axes (lo_k == hi_k: a rectangle, a segment,
+// a point), and rays aimed at them from a few sizes away: at a random point of the flat
+// box's span (crossing it: lo == hi, a boundary the kernels hit) or near it.
+Blueprint flat_box(CounterRng& rng) {
+  Placed b = random_box(rng);
+  const auto flat = rng.integer(1, 3);
+  const auto first = rng.integer(0, 2);
+  for (std::int64_t f = 0; f < flat; ++f) {
+    const auto k = static_cast<std::size_t>((first + f) % 3);
+    b.box.lo[k] = b.box.hi[k] = b.centre()[k];
+  }
+  const V origin = b.centre() + (b.size * rng.uniform(2, 6)) * unit_vector(rng);
+  const V aim = b.at(1.2 * V{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  return {sample::towards(rng, origin, aim), b.box};
+}
+
 // grid (sample/grid.hpp): a lattice box (extents 1 to 4), a lattice origin outside, on or
 // inside it, and a ray towards a lattice point of the box's surface (a corner, an edge, a
 // face) or near it, or along a small integer direction with zero components (in a face's
@@ -220,7 +305,7 @@ Blueprint grid(CounterRng& rng) {
 }
 
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 11> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"parallel_plane", sample::any_index<parallel_plane>},
@@ -229,6 +314,9 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 8> class_generators{{
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<AabbSpec, T, generic>>},
     {"near_overflow", sample::any_index<sample::scaled_near_overflow<AabbSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
+    {"face_plane", sample::any_index<face_plane>},
+    {"edge_corner", sample::any_index<edge_corner>},
+    {"flat_box", sample::any_index<flat_box>},
 }};
 
 }  // namespace
