@@ -198,7 +198,7 @@ cp "$(dirname "$0")/../data/schema2_results.json" "$old/results.json"
 "$RR" report --no-plots "$WORK/good" >/dev/null 2>&1
 cp "$WORK/good/report.md" "$WORK/good/index.html" "$old/"
 ( cd "$old" && find . -type f ! -name .rayrobust.lock | sort | xargs sha256sum ) >"$WORK/old_schema.before"
-again='results.json: results file of schema version 2, older than this rayrobust \(4\): run the campaign again with `rayrobust run`'
+again='results.json: results file of schema version 2, older than this rayrobust \(5\): run the campaign again with `rayrobust run`'
 refused report_old_schema "$again" report "$old"
 refused report_old_schema_no_plots "$again" report --no-plots "$old"
 refused recommend_old_schema "$again" recommend "$old"

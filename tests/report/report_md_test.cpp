@@ -1,5 +1,5 @@
 // The Markdown report against a committed results file (tests/data/small_results.json,
-// schema 3, from `rayrobust run --seed 3 --cases 150 --policy-cases 60 --include-wrong
+// schema 5, from `rayrobust run --seed 3 --cases 150 --policy-cases 60 --include-wrong
 // --kernels 'triangle.moller_trumbore,triangle.wrong.woop_strict_edge,sphere.naive,
 // sphere.wrong.press_far_root' --classes 'generic,near_edge,far_origin,shared_edge,secondary,
 // grazing,inside_origin' --policies 'none,tmin_abs,edge_tolerance,offset_error_bound,
@@ -267,7 +267,7 @@ TEST(ReportMarkdown, IsAFunctionOfTheFile) {
   auto other = r;
   other["timings"]["date"] = "2000-01-01T00:00:00Z";
   other["timings"]["wall_seconds"] = 12345.0;
-  for (auto& k : other["timings"]["kernels"]) k["ns_per_case"] = 1.5;
+  for (auto& k : other["timings"]["kernels"]["ns_per_case"]) k = 1.5;
   for (auto& o : other["timings"]["oracle"]) {
     o["ns_per_case"] = 7.0;
     if (o.contains("by_stage"))

@@ -28,6 +28,8 @@ for path in sys.argv[2:]:
     for what, mutate in [
         ("schema version 2", lambda r: r.update(schema_version=2)),
         ("schema version 3", lambda r: r.update(schema_version=3)),
+        ("schema version 4", lambda r: r.update(schema_version=4)),
+        ("schema 4's kernel timings", lambda r: r["timings"].update(kernels=[{"kernel": "k", "ns_per_case": 1.0}])),
         ("schema 3's filter_decided", lambda r: r["oracle"][0].update(filter_decided=1)),
         ("an oracle stage that does not exist", lambda r: r["oracle"][0]["decided"].update(double_double=1)),
         ("an oracle stage count of zero", lambda r: r["oracle"][0]["rounded"].update(rational=0)),

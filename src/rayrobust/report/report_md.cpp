@@ -131,21 +131,21 @@ std::string policy_label(const Tally& t) {
 // ns per test of (kernel, scalar) under no policy, from the file's timings.
 std::map<std::pair<std::string, std::string>, double> kernel_ns(const nlohmann::json& r,
                                                                 const std::vector<Tally>& tallies) {
-  std::map<std::tuple<std::string, std::string, std::string>, std::uint64_t> cases;
-  for (const auto& t : tallies)
-    if (t.policy == "none") cases[{t.kernel, t.scalar, t.cls}] = t.cases;
   std::map<std::pair<std::string, std::string>, std::pair<double, std::uint64_t>> acc;
-  if (r.contains("timings") && r["timings"].contains("kernels"))
-    for (const auto& k : r["timings"]["kernels"]) {
-      if (k.value("policy", std::string("none")) != "none") continue;
-      const auto key = std::make_tuple(str(k, "kernel"), str(k, "scalar"), str(k, "class"));
-      const auto it = cases.find(key);
-      if (it == cases.end() || !k.contains("ns_per_case") || !k["ns_per_case"].is_number())
-        continue;
-      auto& a = acc[{std::get<0>(key), std::get<1>(key)}];
-      a.first += k["ns_per_case"].get<double>() * double(it->second);
-      a.second += it->second;
-    }
+  // timings.kernels.ns_per_case: one per tally, in the tallies' order (schema 5).
+  const nlohmann::json* ns = nullptr;
+  if (r.contains("timings") && r["timings"].contains("kernels") &&
+      r["timings"]["kernels"].is_object() && r["timings"]["kernels"].contains("ns_per_case") &&
+      r["timings"]["kernels"]["ns_per_case"].is_array() &&
+      r["timings"]["kernels"]["ns_per_case"].size() == tallies.size())
+    ns = &r["timings"]["kernels"]["ns_per_case"];
+  for (std::size_t i = 0; ns && i < tallies.size(); ++i) {
+    const auto& t = tallies[i];
+    if (t.policy != "none" || !(*ns)[i].is_number()) continue;
+    auto& a = acc[{t.kernel, t.scalar}];
+    a.first += (*ns)[i].get<double>() * double(t.cases);
+    a.second += t.cases;
+  }
   std::map<std::pair<std::string, std::string>, double> out;
   for (const auto& [key, a] : acc)
     if (a.second) out[key] = a.first / double(a.second);

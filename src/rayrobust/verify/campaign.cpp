@@ -4,12 +4,15 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "rayrobust/fma/fma_twins.hpp"
@@ -588,15 +591,22 @@ nlohmann::json timings_json(const CampaignConfig& cfg, const CampaignResult& r) 
   nlohmann::json ot = nlohmann::json::array();
   for (const auto& o : r.oracle) ot.push_back(o.timings_json());
   timings["oracle"] = ot;
-  nlohmann::json kt = nlohmann::json::array();
-  for (const auto& k : r.kernel_timings)
-    kt.push_back({{"kernel", k.kernel},
-                  {"scalar", k.scalar},
-                  {"class", k.cls},
-                  {"policy", k.policy},
-                  {"param", k.param},
-                  {"ns_per_case", k.cases ? 1e9 * k.seconds / double(k.cases) : 0.0}});
-  timings["kernels"] = kt;
+  // The kernels' ns per case, one per tally in the tallies' order (schema 5: the tally names
+  // the kernel, scalar, class and policy), to 4 significant digits.
+  if (r.kernel_timings.size() != r.tallies.size())
+    throw std::logic_error("kernel timings and tallies differ in number");
+  nlohmann::json ns = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.tallies.size(); ++i) {
+    const auto& k = r.kernel_timings[i];
+    const auto& t = r.tallies[i];
+    if (k.kernel != t.kernel || k.scalar != t.scalar || k.cls != t.cls || k.policy != t.policy)
+      throw std::logic_error("kernel timing " + std::to_string(i) + " is not its tally's");
+    const double v = k.cases ? 1e9 * k.seconds / double(k.cases) : 0.0;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", v);
+    ns.push_back(std::strtod(text, nullptr));
+  }
+  timings["kernels"] = {{"ns_per_case", ns}};
   return timings;
 }
 

@@ -25,7 +25,7 @@ namespace rayrobust::verify {
 // cases per tally beside their count, and the worst cases the report shows (results_json);
 // schema 4 counts the oracle's cases by the stage that settled their decision and their t
 // (OracleStats, verify/oracle_stats.hpp) instead of by "filter_decided".
-inline constexpr int results_schema_version = 4;
+inline constexpr int results_schema_version = 5;
 
 // Per kernel and scalar, the most severe cases the report lists, over its tallies without a
 // policy and those of the secondary class (any policy): the worst cases results.json keeps.

@@ -245,13 +245,15 @@ nlohmann::json Tally::to_json() const {
     j["param_ulp_max"] = param_max;
   }
   // Strata as columns: per outcome its runs over the strata; the t error of the strata
-  // with correct hits by stratum key.
+  // with correct hits by stratum key, for the kernel's own run (policy "none": what the
+  // report plots by stratum); a policy's sweep keeps its strata's outcomes and its whole
+  // ULP histogram (schema 5).
   if (!strata.empty()) {
     std::map<int, OutcomeCounts> counts;
     nlohmann::json hist = nlohmann::json::object(), most = nlohmann::json::object();
     for (const auto& [key, s] : strata) {
       counts[key] = s.outcomes;
-      if (s.ulp_histogram.empty()) continue;
+      if (s.ulp_histogram.empty() || policy != "none") continue;
       hist[std::to_string(key)] = count_runs_json(s.ulp_histogram);
       most[std::to_string(key)] = s.ulp_max;
     }
