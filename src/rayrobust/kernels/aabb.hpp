@@ -166,22 +166,26 @@ constexpr AabbHit<T> aabb_textbook(const geom::Ray<T>& ray, const geom::Aabb<T>&
 // Intersection Algorithm", JGT 10(1), 2005, their final form: the inverse direction and
 // its signs precomputed (here per call), the box as bounds[2], each slab's near and far
 // read by the sign, early rejections between axes, and the ray's interval (0, inf). An
-// origin in a slab plane with u_k == 0 makes 0 * inf = NaN, which every comparison skips.
-template <class T>
+// origin in a slab plane with u_k == 0 makes 0 * inf = NaN, which every comparison skips
+// except that it stays in t_min or t_max when the x slab gives it (no later comparison
+// replaces a NaN). With `ize`, every far parameter multiplied by 1 + 2 gamma(3) before it
+// is compared: pbrt-v4's invDir/dirIsNeg IntersectP (below), which is this form.
+template <class T, bool ize = false>
 constexpr AabbHit<T> aabb_williams(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
   const geom::Vec3<T> bounds[2] = {box.lo, box.hi};
   const geom::Vec3<T> inv{T(1) / ray.direction.x, T(1) / ray.direction.y, T(1) / ray.direction.z};
   const int sign[3] = {inv.x < 0, inv.y < 0, inv.z < 0};
+  const T scale = ize ? T(1) + T(2) * fp::gamma<T>(3) : T(1);  // times 1 is exact
   const auto& o = ray.origin;
   T t_min = (bounds[sign[0]].x - o.x) * inv.x;
-  T t_max = (bounds[1 - sign[0]].x - o.x) * inv.x;
+  T t_max = (bounds[1 - sign[0]].x - o.x) * inv.x * scale;
   const T ty_min = (bounds[sign[1]].y - o.y) * inv.y;
-  const T ty_max = (bounds[1 - sign[1]].y - o.y) * inv.y;
+  const T ty_max = (bounds[1 - sign[1]].y - o.y) * inv.y * scale;
   if (t_min > ty_max || ty_min > t_max) return {};
   if (ty_min > t_min) t_min = ty_min;
   if (ty_max < t_max) t_max = ty_max;
   const T tz_min = (bounds[sign[2]].z - o.z) * inv.z;
-  const T tz_max = (bounds[1 - sign[2]].z - o.z) * inv.z;
+  const T tz_max = (bounds[1 - sign[2]].z - o.z) * inv.z * scale;
   if (t_min > tz_max || tz_min > t_max) return {};
   if (tz_min > t_min) t_min = tz_min;
   if (tz_max < t_max) t_max = tz_max;
@@ -240,9 +244,8 @@ constexpr AabbHit<T> aabb_minmax_fmin(const geom::Ray<T>& ray, const geom::Aabb<
 //    tNear > tFar, tFar scaled, the interval [t0, t1] starting at [0, inf) and narrowed
 //    by comparisons that skip a NaN; the hit is t0, or t1 from inside (scaled, as
 //    compared).
-//  - pbrt_invdir: the one taking invDir and dirIsNeg (the BVH's): each slab's bounds read
-//    by the sign of 1 / d, the far ones scaled, Williams' early rejections, and
-//    (tMin < tMax of the ray) && (tMax > 0) at the end, tMin starting from the x slab.
+//  - pbrt_invdir: the one taking invDir and dirIsNeg (the BVH's): Williams' form (above)
+//    with the far parameters scaled, (tMin < tMax of the ray) && (tMax > 0) at the end.
 template <class T>
 constexpr AabbHit<T> aabb_pbrt(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
   const T scale = T(1) + T(2) * fp::gamma<T>(3);
@@ -265,25 +268,7 @@ constexpr AabbHit<T> aabb_pbrt(const geom::Ray<T>& ray, const geom::Aabb<T>& box
 }
 template <class T>
 constexpr AabbHit<T> aabb_pbrt_invdir(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
-  const geom::Vec3<T> bounds[2] = {box.lo, box.hi};
-  const geom::Vec3<T> inv{T(1) / ray.direction.x, T(1) / ray.direction.y, T(1) / ray.direction.z};
-  const int neg[3] = {inv.x < 0, inv.y < 0, inv.z < 0};
-  const T scale = T(1) + T(2) * fp::gamma<T>(3);
-  const auto& o = ray.origin;
-  T t_min = (bounds[neg[0]].x - o.x) * inv.x;
-  T t_max = (bounds[1 - neg[0]].x - o.x) * inv.x * scale;
-  const T ty_min = (bounds[neg[1]].y - o.y) * inv.y;
-  const T ty_max = (bounds[1 - neg[1]].y - o.y) * inv.y * scale;
-  if (t_min > ty_max || ty_min > t_max) return {};
-  if (ty_min > t_min) t_min = ty_min;
-  if (ty_max < t_max) t_max = ty_max;
-  const T tz_min = (bounds[neg[2]].z - o.z) * inv.z;
-  const T tz_max = (bounds[1 - neg[2]].z - o.z) * inv.z * scale;
-  if (t_min > tz_max || tz_min > t_max) return {};
-  if (tz_min > t_min) t_min = tz_min;
-  if (tz_max < t_max) t_max = tz_max;
-  if (!(t_min < std::numeric_limits<T>::infinity() && t_max > 0)) return {};
-  return detail::slab_answer(t_min, t_max);
+  return aabb_williams<T, true>(ray, box);
 }
 
 // Robust by construction: aabb.slab (division, no 0 * inf; the swap by the sign bit, so
