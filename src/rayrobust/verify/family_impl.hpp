@@ -373,6 +373,10 @@ class FamilyImpl final : public Family {
       CaseClaim contract(kernels::claims::t_positive, *v, cls);
       CaseClaim convention(kernels::claims::grid_boundaries, *v, cls);
       CaseClaim culling(kernels::claims::conservative, *v, cls);
+      // A bounding-volume family measures, for every kernel, what conservative claims
+      // (counters culling.checked, culling.exceeded): rays that meet the closed primitive
+      // ahead, and those of them the kernel misses. A measure, not a claim.
+      std::uint64_t meets = 0, lost_meets = 0;
       for (const auto& [i, failure] : failed)
         tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i}, fp::scalar_name<T>,
                                           v->plugin, failure));
@@ -386,7 +390,14 @@ class FamilyImpl final : public Family {
         const bool behind = contract.check(t_positive_verdict(answers[i], truths[i], res));
         const bool unconventional =
             convention.check(convention_verdict(answers[i], truths[i], res));
-        const bool lost = culling.check(conservative_verdict(truths[i], answers[i], res.outcome));
+        const auto meets_ahead = conservative_verdict(truths[i], answers[i], res.outcome);
+        const bool lost = culling.check(meets_ahead);
+        if constexpr (requires { Spec::measures_culling; }) {
+          if (Spec::measures_culling && meets_ahead) {
+            ++meets;
+            lost_meets += *meets_ahead;
+          }
+        }
         // A case that breaks a claim counted here (a hit past an accuracy bound, outside
         // (0, inf) whatever its outcome, or against the boundary convention) ranks above
         // every outcome, so the claim's counterexample is kept; among them the largest t
@@ -415,6 +426,7 @@ class FamilyImpl final : public Family {
       contract.record(tally);
       convention.record(tally);
       culling.record(tally);
+      if (meets) tally.count_claim("culling", meets, lost_meets);
       r.tallies.push_back(std::move(tally));
     }
     if constexpr (VariantT::boundable)
