@@ -1,6 +1,7 @@
 // The filter every primary oracle runs, after CGAL's Filtered_predicate: a family writes
 // its decision procedure once over a number type N; `filtered` runs it on
-// CGAL::Interval_nt first, then on the ring's exact quantities enclosed an ulp wide, and
+// CGAL::Interval_nt first (the sphere before that on bounded.hpp's error-bounded types),
+// then on the ring's exact quantities enclosed an ulp wide, and
 // only where those cannot settle a sign, a bucket or a rounding, on the exact type; each
 // verdict records the stage that decided it and the one that finished its roundings
 // (decided_by, rounded_by: figures of the report).

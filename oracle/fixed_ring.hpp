@@ -178,8 +178,8 @@ struct Exact {
   bool negative() const { return static_cast<std::int64_t>(d[n - 1]) < 0; }
 };
 
-// The limb loops have constant trip counts; unrolled, they become straight code (5.7 ns
-// against 12.9 for a 2 by 2 limb product, rolled).
+// The limb loops have constant trip counts; unrolled, they become straight code (rolled,
+// GCC -O2 keeps them as loops, several times slower for products of a few limbs).
 #define RR_UNROLL _Pragma("GCC unroll 16")
 
 namespace detail {
@@ -188,9 +188,9 @@ template <int B>
 mp_limb_t limb(const Exact<B>& x, int i) {
   return i < Exact<B>::n ? x.d[i] : (x.negative() ? ~mp_limb_t{0} : mp_limb_t{0});
 }
-// |x| into m (n limbs: |x| < 2^B fits them unsigned), branch-free; returns x < 0.
+// |x| into m[0..n) (|x| < 2^B fits n limbs unsigned), branch-free; returns x < 0.
 template <int B>
-bool magnitude(const Exact<B>& x, mp_limb_t (&m)[Exact<B>::n]) {
+bool magnitude(const Exact<B>& x, mp_limb_t* m) {
   const bool neg = x.negative();
   const mp_limb_t mask = neg ? ~mp_limb_t{0} : mp_limb_t{0};
   mp_limb_t carry = neg;
@@ -210,17 +210,6 @@ void subtract_at(mp_limb_t* p, const mp_limb_t (&x)[nx], mp_limb_t mask) {
     const Wide s = Wide(p[i]) - y - borrow;
     p[i] = mp_limb_t(s);
     borrow = mp_limb_t(s >> 64) & 1;
-  }
-}
-// x = -x where `neg`, branch-free.
-template <int N>
-void negate_if(mp_limb_t (&x)[N], bool neg) {
-  const mp_limb_t mask = neg ? ~mp_limb_t{0} : mp_limb_t{0};
-  mp_limb_t carry = neg;
-  RR_UNROLL for (int i = 0; i < N; ++i) {
-    const Wide s = Wide(x[i] ^ mask) + carry;
-    x[i] = mp_limb_t(s);
-    carry = mp_limb_t(s >> 64);
   }
 }
 }  // namespace detail
@@ -293,7 +282,7 @@ template <int B>
 Int to_int(const Exact<B>& x) {
   static_assert(Exact<B>::n <= limbs, "the value would not fit the rounding's buffer");
   Int r;
-  const bool neg = detail::magnitude(x, reinterpret_cast<mp_limb_t(&)[Exact<B>::n]>(r.d));
+  const bool neg = detail::magnitude(x, r.d);
   detail::trim(r, Exact<B>::n, neg);
   return r;
 }

@@ -212,7 +212,8 @@ bool resolve(const Quantities<N>& q, SphereVerdict& out, Plan& plan) {
 }
 
 // --- Roots from the enclosures --------------------------------------------------------
-// On intervals (under directed rounding) or error-bounded long doubles (to nearest). The
+// On intervals (under directed rounding) or error-bounded doubles and long doubles (to
+// nearest, bounded.hpp). The
 // cancelling root (sign(X) = -s) as (X^2 - Z) / (X - s sqrt(Z)), with X^2 - Z = k / a: no
 // cancellation left.
 template <class N>

@@ -175,7 +175,7 @@ constexpr AabbHit<T> aabb_williams(const geom::Ray<T>& ray, const geom::Aabb<T>&
   const geom::Vec3<T> bounds[2] = {box.lo, box.hi};
   const geom::Vec3<T> inv{T(1) / ray.direction.x, T(1) / ray.direction.y, T(1) / ray.direction.z};
   const int sign[3] = {inv.x < 0, inv.y < 0, inv.z < 0};
-  const T scale = ize ? T(1) + T(2) * fp::gamma<T>(3) : T(1);  // times 1 is exact
+  const T scale = ize ? ize_factor<T>() : T(1);  // times 1 is exact
   const auto& o = ray.origin;
   T t_min = (bounds[sign[0]].x - o.x) * inv.x;
   T t_max = (bounds[1 - sign[0]].x - o.x) * inv.x * scale;
@@ -248,7 +248,7 @@ constexpr AabbHit<T> aabb_minmax_fmin(const geom::Ray<T>& ray, const geom::Aabb<
 //    with the far parameters scaled, (tMin < tMax of the ray) && (tMax > 0) at the end.
 template <class T>
 constexpr AabbHit<T> aabb_pbrt(const geom::Ray<T>& ray, const geom::Aabb<T>& box) {
-  const T scale = T(1) + T(2) * fp::gamma<T>(3);
+  const T scale = ize_factor<T>();
   T t0 = 0, t1 = std::numeric_limits<T>::infinity();
   for (std::size_t k = 0; k < 3; ++k) {
     const T inv = T(1) / ray.direction[k];

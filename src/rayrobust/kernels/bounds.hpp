@@ -28,8 +28,12 @@ struct Bounds {
 // far parameter is at least the exact near one whenever the exact far one is (for far
 // >= 0; a negative far is rejected as behind the ray before it is scaled).
 template <fp::Scalar T>
+constexpr T ize_factor() {
+  return T(1) + T(2) * fp::gamma<T>(3);
+}
+template <fp::Scalar T>
 constexpr T far_scale(const Bounds<T>& bounds) {
-  return bounds.conservative ? T(1) + T(2) * fp::gamma<T>(3) : T(1);
+  return bounds.conservative ? ize_factor<T>() : T(1);
 }
 
 }  // namespace rayrobust::kernels

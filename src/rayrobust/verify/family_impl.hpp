@@ -273,20 +273,24 @@ class FamilyImpl final : public Family {
   // A claim checked case by case on what the kernel answered, whatever the outcome
   // (t_positive, grid_boundaries; kernels/claim.hpp), for a variant that states it for
   // class `cls`: each case's verdict is none (not a case the claim speaks of), or whether
-  // the answer breaks it.
+  // the answer breaks it. With `measure_all`, the counters are kept for every variant and
+  // class (a measure), and only a stated claim is broken.
   struct CaseClaim {
     const kernels::Claim& claim;
-    bool stated = false;
+    bool stated = false, measured = false;
     std::uint64_t checked = 0, exceeded = 0;
     template <class Variant>
-    CaseClaim(const kernels::Claim& c, const Variant& v, const std::string& cls)
-        : claim(c), stated(states_claim(v.claims, c.counter, cls, Spec::name)) {}
+    CaseClaim(const kernels::Claim& c, const Variant& v, const std::string& cls,
+              bool measure_all = false)
+        : claim(c),
+          stated(states_claim(v.claims, c.counter, cls, Spec::name)),
+          measured(stated || measure_all) {}
     // Counts one verdict; whether the answer breaks the claim.
     bool check(std::optional<bool> breaks) {
-      if (!stated || !breaks) return false;
+      if (!measured || !breaks) return false;
       ++checked;
       exceeded += *breaks;
-      return *breaks;
+      return stated && *breaks;
     }
     // A broken case's record names the claim: <counter>_error 1 against _bound 0.
     void annotate(nlohmann::json& j) const {
@@ -295,6 +299,13 @@ class FamilyImpl final : public Family {
     }
     void record(Tally& tally) const { tally.count_claim(claim.counter, checked, exceeded); }
   };
+  static constexpr bool measures_culling() {
+    if constexpr (requires { Spec::measures_culling; }) {
+      return Spec::measures_culling;
+    } else {
+      return false;
+    }
+  }
   // t_positive: every hit's t > 0, whatever the exact answer (verify::breaks_t_positive).
   template <class Answer>
   static std::optional<bool> t_positive_verdict(const Answer& a, const typename Spec::Truth& truth,
@@ -372,11 +383,10 @@ class FamilyImpl final : public Family {
       AccuracyChecks<T> accuracy(*v, cls);
       CaseClaim contract(kernels::claims::t_positive, *v, cls);
       CaseClaim convention(kernels::claims::grid_boundaries, *v, cls);
-      CaseClaim culling(kernels::claims::conservative, *v, cls);
-      // A bounding-volume family measures, for every kernel, what conservative claims
-      // (counters culling.checked, culling.exceeded): rays that meet the closed primitive
-      // ahead, and those of them the kernel misses. A measure, not a claim.
-      std::uint64_t meets = 0, lost_meets = 0;
+      // A bounding-volume family (Spec::measures_culling) counts conservative's cases for
+      // every kernel and class (conservative.checked / .exceeded: the rays that meet the
+      // closed primitive ahead, those of them missed), a measure where it is not claimed.
+      CaseClaim culling(kernels::claims::conservative, *v, cls, measures_culling());
       for (const auto& [i, failure] : failed)
         tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i}, fp::scalar_name<T>,
                                           v->plugin, failure));
@@ -390,14 +400,7 @@ class FamilyImpl final : public Family {
         const bool behind = contract.check(t_positive_verdict(answers[i], truths[i], res));
         const bool unconventional =
             convention.check(convention_verdict(answers[i], truths[i], res));
-        const auto meets_ahead = conservative_verdict(truths[i], answers[i], res.outcome);
-        const bool lost = culling.check(meets_ahead);
-        if constexpr (requires { Spec::measures_culling; }) {
-          if (Spec::measures_culling && meets_ahead) {
-            ++meets;
-            lost_meets += *meets_ahead;
-          }
-        }
+        const bool lost = culling.check(conservative_verdict(truths[i], answers[i], res.outcome));
         // A case that breaks a claim counted here (a hit past an accuracy bound, outside
         // (0, inf) whatever its outcome, or against the boundary convention) ranks above
         // every outcome, so the claim's counterexample is kept; among them the largest t
@@ -426,7 +429,6 @@ class FamilyImpl final : public Family {
       contract.record(tally);
       convention.record(tally);
       culling.record(tally);
-      if (meets) tally.count_claim("culling", meets, lost_meets);
       r.tallies.push_back(std::move(tally));
     }
     if constexpr (VariantT::boundable)

@@ -76,7 +76,9 @@ void Tally::add(Outcome o, int margin_bucket, std::uint64_t ulp_error, int strat
   if (stratum != 0) {
     auto& s = strata[stratum];
     ++s.outcomes[k];
-    if (o == Outcome::correct_hit) {
+    // t errors by stratum for the kernel's own run only (what the report plots by stratum;
+    // a policy's sweep keeps its strata's outcomes and its whole histogram, schema 5).
+    if (o == Outcome::correct_hit && policy == "none") {
       ++s.ulp_histogram[bin];
       s.ulp_max = std::max(s.ulp_max, ulp_error);
     }
@@ -245,15 +247,13 @@ nlohmann::json Tally::to_json() const {
     j["param_ulp_max"] = param_max;
   }
   // Strata as columns: per outcome its runs over the strata; the t error of the strata
-  // with correct hits by stratum key, for the kernel's own run (policy "none": what the
-  // report plots by stratum); a policy's sweep keeps its strata's outcomes and its whole
-  // ULP histogram (schema 5).
+  // with correct hits by stratum key (kept for policy "none" only, by add).
   if (!strata.empty()) {
     std::map<int, OutcomeCounts> counts;
     nlohmann::json hist = nlohmann::json::object(), most = nlohmann::json::object();
     for (const auto& [key, s] : strata) {
       counts[key] = s.outcomes;
-      if (s.ulp_histogram.empty() || policy != "none") continue;
+      if (s.ulp_histogram.empty()) continue;
       hist[std::to_string(key)] = count_runs_json(s.ulp_histogram);
       most[std::to_string(key)] = s.ulp_max;
     }

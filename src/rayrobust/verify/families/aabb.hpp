@@ -62,8 +62,8 @@ struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels
   // A hit whose exact t rounds to infinity in T (a tiny u) has no finite answer; the
   // slab kernel reports a miss (finite_output), which is accepted.
   static constexpr bool unrepresentable_t_is_boundary = true;
-  // Every kernel's culling measure (family_impl.hpp: culling.checked / .exceeded), claimed
-  // or not: the face-plane and edge touches each published form loses.
+  // The counters of conservative for every kernel and class, claimed or not
+  // (family_impl.hpp): the face-plane and edge touches each published form loses.
   static constexpr bool measures_culling = true;
   static constexpr std::string_view primitive_key = "box";
   static constexpr std::string_view other_key = "other_end";

@@ -6,8 +6,9 @@
 // under exact symmetries (axis permutations and sign flips, which also turn zero
 // direction components into -0), so that exact touches, the 0 * inf case and origins on
 // the surface occur. Away from that stratum a knife-edge offset is 2^-k sizes, k
-// uniform in 0 .. 60. face_plane, edge_corner and flat_box (issue 14) are wholly exact
-// touches of those kinds, on boxes with short coordinates.
+// uniform in 0 .. 60. face_plane and edge_corner (issue 14) are wholly exact: every ray
+// exactly in a face's plane, or exactly through an edge or a vertex of a box with short
+// coordinates; flat_box aims at boxes flat in 1 to 3 axes.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -186,15 +187,19 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   return {sample::towards(rng, origin, aim), b.box};
 }
 
-// A box whose coordinates have at most 16 significant bits (within 2^-12 sizes of a
-// random one), so that the lattice points and directions below stay exact in float.
+// x rounded to the grid of 2^-12 sizes (the short coordinates below).
+double on_short_grid(double x, double size) {
+  const int e = std::ilogb(size) - 12;
+  return std::ldexp(std::nearbyint(std::ldexp(x, -e)), e);
+}
+// A box whose coordinates have at most 16 significant bits (on the grid of 2^-12 sizes),
+// so that the lattice points and directions below stay exact in float.
 Placed short_box(CounterRng& rng) {
   Placed b = random_box(rng);
-  const int e = std::ilogb(b.size) - 12;
-  const auto round = [&](double x) { return std::ldexp(std::nearbyint(std::ldexp(x, -e)), e); };
+  const double step = std::ldexp(1.0, std::ilogb(b.size) - 12);
   for (std::size_t k = 0; k < 3; ++k) {
-    b.box.lo[k] = round(b.box.lo[k]);
-    b.box.hi[k] = std::max(round(b.box.hi[k]), b.box.lo[k] + std::ldexp(1.0, e));
+    b.box.lo[k] = on_short_grid(b.box.lo[k], b.size);
+    b.box.hi[k] = std::max(on_short_grid(b.box.hi[k], b.size), b.box.lo[k] + step);
   }
   return b;
 }
@@ -228,9 +233,7 @@ Blueprint edge_corner(CounterRng& rng) {
   V point = b.box.hi;
   if (!vertex) {  // a short point of the edge's open span
     const double f = double(rng.integer(1, 15)) / 16;
-    point[ax.m] = b.box.lo[ax.m] + f * (b.box.hi[ax.m] - b.box.lo[ax.m]);
-    const int e = std::ilogb(b.size) - 12;
-    point[ax.m] = std::ldexp(std::nearbyint(std::ldexp(point[ax.m], -e)), e);
+    point[ax.m] = on_short_grid(b.box.lo[ax.m] + f * (b.box.hi[ax.m] - b.box.lo[ax.m]), b.size);
   }
   // Components of 8 significant bits (their reciprocals, which the reciprocal forms use,
   // are not exact), within a factor 4 of 1.
