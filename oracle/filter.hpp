@@ -29,6 +29,7 @@
 
 #include "oracle/exact_rounding.hpp"
 #include "oracle/verdict.hpp"
+#include "oracle/ziv.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle::filter {
@@ -135,43 +136,9 @@ namespace detail {
 inline int side_of_midpoint(const Ring& two_x, const Ring& y, double a, double b) {
   return int((two_x - (Ring(a) + Ring(b)) * y).sign()) * int(y.sign());
 }
-template <class T>
-bool even(T x) {
-  using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
-  return (std::bit_cast<Bits>(x) & 1) == 0;
-}
 }  // namespace detail
 
-// Correct rounding (to nearest, ties to even) of an exact value v to T, after Ziv: from a
-// candidate c within an ulp or two, the exact sign of v against the midpoints beside it
-// moves c one step at a time. side(a, b) is sign(v - (a + b) / 2) for adjacent a < b.
-// nullopt when c is not a normal T well inside the range (subnormals, overflow): the
-// caller rounds the rational then, as MPFR does with T's exponent range.
-template <class T, class Side>
-std::optional<T> ziv_round(T c, Side&& side) {
-  constexpr T big = std::numeric_limits<T>::max() / 4;
-  for (int step = 0; step < 8; ++step) {
-    if (!std::isnormal(c) || std::abs(c) > big || !std::isnormal(c / 4)) return std::nullopt;
-    const T up = std::nextafter(c, std::numeric_limits<T>::infinity());
-    const int above = side(c, up);
-    if (above > 0) {
-      c = up;
-      continue;
-    }
-    if (above == 0) return detail::even(c) ? c : up;
-    const T down = std::nextafter(c, -std::numeric_limits<T>::infinity());
-    const int below = side(down, c);
-    if (below < 0) {
-      c = down;
-      continue;
-    }
-    if (below == 0) return detail::even(c) ? c : down;
-    return c;
-  }
-  return std::nullopt;
-}
-
-// x / y correctly rounded to T for exact x and y != 0 (ziv_round; the candidate from the
+// x / y correctly rounded to T for exact x and y != 0 (ziv::round; the candidate from the
 // enclosures).
 template <class T>
 std::optional<T> rounded_quotient(const Ring& x, const Ring& y) {
@@ -184,8 +151,8 @@ std::optional<T> rounded_quotient(const Ring& x, const Ring& y) {
   }
   if (!finite(q)) return std::nullopt;
   const Ring two_x = x + x;
-  return ziv_round<T>(static_cast<T>(approx(q)),
-                      [&](T a, T b) { return detail::side_of_midpoint(two_x, y, a, b); });
+  return ziv::round<T>(static_cast<T>(approx(q)),
+                       [&](T a, T b) { return detail::side_of_midpoint(two_x, y, a, b); });
 }
 
 // The sign of P + s sqrt(D) for exact P and D >= 0.
@@ -222,7 +189,7 @@ std::optional<T> rounded_surd(const Ring& p, int sigma, const Ring& d, const Rin
   if (!finite(q)) return std::nullopt;
   const Ring two_p = p + p, four_d = d * Ring(4.0);
   const int s_den = int(den.sign());
-  return ziv_round<T>(static_cast<T>(approx(q)), [&](T a, T b) {
+  return ziv::round<T>(static_cast<T>(approx(q)), [&](T a, T b) {
     return s_den * surd_sign(two_p - (Ring(a) + Ring(b)) * den, sigma, four_d);
   });
 }

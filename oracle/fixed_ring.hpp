@@ -24,6 +24,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "oracle/ziv.hpp"
 #include "rayrobust/geom/vec3.hpp"
 
 namespace rayrobust::oracle::fixed {
@@ -429,11 +430,6 @@ inline bool times_limb(const Int& a, mp_limb_t m, Int& r) {
   trim(r, n + 1, a.size < 0);
   return true;
 }
-template <class T>
-bool even(T x) {
-  using Bits = std::conditional_t<std::is_same_v<T, float>, std::uint32_t, std::uint64_t>;
-  return (std::bit_cast<Bits>(x) & 1) == 0;
-}
 }  // namespace detail
 
 // The leading 64 bits of |x| and the weight of their last bit: |x| = (t + r) 2^w with
@@ -472,6 +468,26 @@ inline long double approx(const Int& x) {
   const Leading l = leading(x);
   const long double v = static_cast<long double>(l.t) * pow2l(l.w);
   return x.sign() < 0 ? -v : v;
+}
+
+// What an Int can tell, exactly, for a decision procedure run on the ring (filter.hpp
+// answers the same for intervals): its sign, and floor(log2 |num / den|) of two Ints on
+// one scale (num, den != 0), from their bit lengths and one shifted comparison; nullopt
+// where the shift would not fit.
+inline std::optional<int> sign_of(const Int& x) { return x.sign(); }
+inline std::optional<int> bucket_of(const Int& num, const Int& den) {
+  const Leading ln = leading(num), ld = leading(den);
+  // |num| in [2^(bn - 1), 2^bn) and |den| likewise: log2 |num / den| is in (b - 1, b + 1).
+  const int b = (ln.w + 64 - std::countl_zero(ln.t)) - (ld.w + 64 - std::countl_zero(ld.t));
+  const std::optional<int> c =
+      b >= 0 ? detail::compare_shifted(num, den, b) : detail::compare_shifted(den, num, -b);
+  if (!c) return std::nullopt;
+  const bool below = b >= 0 ? *c < 0 : *c > 0;  // |num| < |den| 2^b
+  return below ? b - 1 : b;
+}
+// num / den for display (two Ints on one scale, den != 0).
+inline double approx(const Int& num, const Int& den) {
+  return static_cast<double>(approx(num) / approx(den));
 }
 
 // The quick half of Ziv's test: c = RN(q) to T when q, an estimate of the exact value
@@ -556,21 +572,27 @@ std::optional<T> rounded_quotient(const Int& x, const Int& y) {
     const auto cmp = detail::compare_shifted(r2, y, std::max(f, 0));
     if (!cmp) return std::nullopt;
     if (*cmp < 0) return c;
-    if (*cmp == 0) return detail::even(c) ? c : next;
+    if (*cmp == 0) return ziv::even(c) ? c : next;
     c = next;
   }
   return std::nullopt;
 }
 
-// (p + sigma sqrt(d)) / den correctly rounded to T where the quick test settles it (p, d
-// >= 0, den != 0 and p2_minus_d = p^2 - d exact on consistent scales: a quadratic's
-// root), else nullopt (the caller rounds it exactly). In long double from the leading 64
-// bits of each, the cancelling form as p2_minus_d / (den (p - sigma sqrt(d))): every
-// operation adds no cancellation, so the estimate is within about 8 roundings of 2^-63,
-// below the 2^-58 |q| the test allows.
+// (p + sigma sqrt(d)) / den correctly rounded to T (d >= 0, den != 0, and p2_minus_d =
+// p^2 - d exact, on consistent scales: a quadratic's root), after Ziv.
+// 1. In long double from the leading 64 bits of each, the cancelling form as
+//    p2_minus_d / (den (p - sigma sqrt(d))): every operation adds no cancellation, so the
+//    estimate is within about 8 roundings of 2^-63, below the 2^-58 |q| the quick test
+//    allows (settled).
+// 2. Else exactly (ziv::round): against a midpoint m = S 2^g of the target format,
+//    sign(v - m) = sign(den) sign(W + sigma sqrt(D')), with W = p 2^-g - S den and
+//    D' = d 2^-2g for g < 0 (W = p - S den 2^g and D' = d else), whose sign is W's or
+//    sigma's, or W^2 - D''s where they differ.
+// nullopt where the answer is not a normal T well inside the range, or a product would
+// not fit the buffer: the caller goes on to the next stage.
 template <class T>
-std::optional<T> quick_surd(const Int& p, int sigma, const Int& d, const Int& den,
-                            const Int& p2_minus_d) {
+std::optional<T> rounded_surd(const Int& p, int sigma, const Int& d, const Int& den,
+                              const Int& p2_minus_d) {
   const int sp = p.sign();
   if (d.sign() == 0 && sp == 0) return T(0);
   if (sp == -sigma && p2_minus_d.sign() == 0) return T(0);  // p = -sigma sqrt(d)
@@ -579,7 +601,48 @@ std::optional<T> quick_surd(const Int& p, int sigma, const Int& d, const Int& de
                             ? (lp + sigma * root) / lden
                             : approx(p2_minus_d) / (lden * (lp - sigma * root));
   if (!std::isfinite(q)) return std::nullopt;
-  return settled<T>(q, -58);
+  if (const std::optional<T> quick = settled<T>(q, -58)) return quick;
+  // A sum may carry into one more limb: both operands must leave room for it.
+  const auto room = [](const Int& x, const Int& y) {
+    return std::max(x.length(), y.length()) + 1 <= limbs;
+  };
+  const auto side = [&](T a, T b) -> std::optional<int> {
+    // (a + b) / 2 = S 2^g exactly: a and b are adjacent normals of one sign, so their
+    // exponents differ by at most one and S has at most 55 bits.
+    const Parts pa = parts(static_cast<double>(a)), pb = parts(static_cast<double>(b));
+    const int low = std::min(pa.e, pb.e);
+    const std::uint64_t big_s = (pa.magnitude << (pa.e - low)) + (pb.magnitude << (pb.e - low));
+    const int g = low - 1;
+    Int s_den;  // S den, with the midpoint's sign
+    if (!detail::times_limb(den, mp_limb_t(big_s), s_den)) return std::nullopt;
+    if (pa.negative) s_den.size = -s_den.size;
+    Int w, d_scaled;
+    if (g >= 0) {
+      Int shifted_s_den;
+      if (!detail::shifted(s_den, g, shifted_s_den) || !room(p, shifted_s_den)) return std::nullopt;
+      w = p - shifted_s_den;
+      d_scaled = d;
+    } else {
+      Int shifted_p;
+      if (!detail::shifted(p, -g, shifted_p) || !detail::shifted(d, -2 * g, d_scaled) ||
+          !room(shifted_p, s_den))
+        return std::nullopt;
+      w = shifted_p - s_den;
+    }
+    const int sw = w.sign();
+    int surd;  // sign(W + sigma sqrt(D'))
+    if (d_scaled.sign() == 0) {
+      surd = sw;
+    } else if (sw == 0 || sw == sigma) {
+      surd = sigma;
+    } else {
+      if (2 * w.length() + 1 > limbs || !room(d_scaled, d_scaled)) return std::nullopt;
+      const int c = (w * w - d_scaled).sign();
+      surd = c > 0 ? sw : (c < 0 ? sigma : 0);
+    }
+    return den.sign() * surd;
+  };
+  return ziv::round<T>(static_cast<T>(q), side);
 }
 
 // x / y exactly, for what the ring cannot round.

@@ -2,14 +2,15 @@
 // over a number type N and run in three stages (filter.hpp): on floating-point filters
 // (first error-bounded doubles and long doubles, bounded.hpp, then CGAL::Interval_nt); where an
 // interval cannot settle a sign or a margin bucket, on the quantities a, h, k, r^2 and h^2 - a k
-// computed exactly on the ring (CGAL::Mpzf) and enclosed an ulp wide; and only where those leave it
-// open, exactly on dyadic rationals m 2^e (GMP integers: every input is one, and the quantities are
-// sums of their products, so no gcd is ever needed; the quotients D, O, X, Z are kept as pairs of
-// integers). The roots X -+ sqrt(Z) = (-h -+ sqrt(h^2 - a k)) / a are rounded from the intervals
-// when both ends agree (floats, or exact point intervals), else on the ring by exact signs at the
-// rounding midpoints (filter::rounded_surd), else, for subnormal or huge roots, by
-// QuadraticSurd (an MPFR candidate fixed up by exact comparisons with midpoints).
-// Contract in oracle/sphere_verdict.hpp.
+// computed exactly on a ring: decided exactly on the fixed-point integers of fixed_ring.hpp
+// where the case's inputs span at most 120 bits, else on CGAL::Mpzf's values enclosed an ulp
+// wide; and only where those leave it open, exactly on dyadic rationals m 2^e (GMP integers: every
+// input is one, and the quantities are sums of their products, so no gcd is ever needed; the
+// quotients D, O, X, Z are kept as pairs of integers). The roots X -+ sqrt(Z) = (-h -+ sqrt(h^2 - a
+// k)) / a are rounded from the filters' enclosures when they settle it, else on the ring by exact
+// signs at the rounding midpoints (fixed::rounded_surd, or filter::rounded_surd on Mpzf), else, for
+// subnormal or huge roots, by QuadraticSurd (an MPFR candidate fixed up by exact comparisons with
+// midpoints). Contract in oracle/sphere_verdict.hpp.
 #include "oracle/sphere_oracle.hpp"
 
 #include <gmpxx.h>
@@ -274,13 +275,15 @@ class ExactRoots {
   QuadraticSurd surd_;
 };
 
-// --- Roots on the fixed-point ring --------------------------------------------------
-// Where the inputs span at most fixed::max_span bits, a, h, k and h^2 - a k are exact
-// integers on one scale (fixed_ring.hpp: 2 limbs in, 9 at most for the discriminant), and
-// a root is settled by the quick test in long double from their leading bits; the rare
-// root that test leaves open goes to Mpzf (ring_root).
+// --- The fixed-point ring ------------------------------------------------------------
+// Where the inputs span at most fixed::max_span bits, a, h, k, r^2 and h^2 - a k are exact
+// integers on one scale 2^E (fixed_ring.hpp: 2 limbs in, 9 at most for the discriminant):
+// they decide what the double filters left open, exactly (every quotient the procedure
+// reads is of two quantities of one degree, so the scale cancels), and they round the
+// roots exactly. Mpzf takes only the cases that do not fit.
 struct FixedQuantities {
-  fixed::Int a, h, k, delta;
+  Quantities<fixed::Int> q;
+  int e;  // the inputs' exponent E: a degree-k quantity is the integer times 2^(k E)
 };
 std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
                                                 const geom::Sphere<double>& sphere) {
@@ -295,20 +298,24 @@ std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
   const auto r = scale.lift(sphere.radius);
   const auto a = fixed::dot(u, u);
   const auto h = fixed::dot(u, f);
-  const auto k = fixed::dot(f, f) - r * r;
-  return FixedQuantities{fixed::to_int(a), fixed::to_int(h), fixed::to_int(k),
-                         fixed::to_int(h * h - a * k)};
+  const auto r2 = r * r;
+  const auto k = fixed::dot(f, f) - r2;
+  return FixedQuantities{{fixed::to_int(a), fixed::to_int(h), fixed::to_int(k), fixed::to_int(r2),
+                          fixed::to_int(h * h - a * k)},
+                         scale.exponent()};
 }
-// X + s sqrt(Z) = (-h + s sqrt(delta)) / a, with (-h)^2 - delta = a k.
+// A root correctly rounded, exactly: X + s sqrt(Z) = (-h + s sqrt(delta)) / a, with
+// (-h)^2 - delta = a k. nullopt only where the result is not a normal T well inside the
+// range (or a product would not fit): Mpzf and the dyadics take it then.
 template <class T>
-std::optional<T> quick_root(const FixedQuantities& q, Root which) {
+std::optional<T> fixed_root(const Quantities<fixed::Int>& q, Root which) {
   switch (which) {
     case Root::none: return std::nullopt;
     case Root::zero: return T(0);
     case Root::x: return fixed::rounded_quotient<T>(-q.h, q.a);
     case Root::twice_x: return fixed::rounded_quotient<T>(-(q.h + q.h), q.a);
-    case Root::near: return fixed::quick_surd<T>(-q.h, -1, q.delta, q.a, q.a * q.k);
-    case Root::far: return fixed::quick_surd<T>(-q.h, 1, q.delta, q.a, q.a * q.k);
+    case Root::near: return fixed::rounded_surd<T>(-q.h, -1, q.delta, q.a, q.a * q.k);
+    case Root::far: return fixed::rounded_surd<T>(-q.h, 1, q.delta, q.a, q.a * q.k);
   }
   return std::nullopt;
 }
@@ -349,19 +356,19 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
   // state (GCC zero-fills an empty std::optional's storage, PR 86173) costs nothing when
   // the filter has rounded everything.
   const auto finish_exactly = [&](SphereVerdict& v, const Plan& plan, const bool(&missing)[4],
-                                  const Quantities<Ring>* known) {
+                                  const Quantities<Ring>* known, const FixedQuantities* fixed_q) {
     Stage stage = Stage::ring;
     std::optional<Quantities<Ring>> made;
     std::optional<ExactRoots> exact;
-    std::optional<FixedQuantities> fixed_q;
-    bool fixed_tried = false;
+    std::optional<FixedQuantities> fixed_made;
+    bool fixed_tried = fixed_q != nullptr;
     const auto exactly = [&]<class T>(Root which) -> T {
       if (!fixed_tried) {
         fixed_tried = true;
-        if (auto f = fixed_quantities(ray, sphere)) fixed_q.emplace(*f);
+        if (auto f = fixed_quantities(ray, sphere)) fixed_q = &fixed_made.emplace(*f);
       }
       if (fixed_q)
-        if (const std::optional<T> r = quick_root<T>(*fixed_q, which)) return *r;
+        if (const std::optional<T> r = fixed_root<T>(fixed_q->q, which)) return *r;
       if (!known) known = &made.emplace(quantities<Ring>(ray, sphere));
       if (const std::optional<T> r = ring_root<T>(*known, which)) return *r;
       stage = Stage::rational;
@@ -381,7 +388,8 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
   // Rounds the roots `plan` names: by quick.operator()<T>(root) where that settles it (a
   // filter's enclosure), else exactly. Returns the last stage used.
   const auto finish = [&](SphereVerdict& v, const Plan& plan, auto&& quick,
-                          const Quantities<Ring>* known = nullptr) {
+                          const Quantities<Ring>* known = nullptr,
+                          const FixedQuantities* fixed_q = nullptr) {
     bool missing[4] = {};
     bool any = false;
     const auto rounded = [&]<class T>(Root which, T& out, bool& miss) {
@@ -398,28 +406,28 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
       if (request.t_double) rounded(plan.other, v.other_double, missing[2]);
       if (request.t_float) rounded(plan.other, v.other_float, missing[3]);
     }
-    return any ? finish_exactly(v, plan, missing, known) : Stage::interval;
+    return any ? finish_exactly(v, plan, missing, known, fixed_q) : Stage::interval;
   };
   // The roots from the intervals' enclosures (made under directed rounding, read after).
-  const auto finish_on_intervals = [&](SphereVerdict& v, const Plan& plan,
-                                       const Quantities<Interval>& qi,
-                                       const Quantities<Ring>* known = nullptr) {
-    Interval enclosure[2];  // of plan.t and plan.other
-    {
-      CGAL::Protect_FPU_rounding<true> protect;
-      if (plan.t != Root::none) enclosure[0] = root_enclosure(qi, plan.t);
-      if (plan.other != Root::none) enclosure[1] = root_enclosure(qi, plan.other);
-    }
-    const auto quick = [&]<class T>(Root which) -> std::optional<T> {
-      const Interval& i = enclosure[which == plan.t ? 0 : 1];
-      if constexpr (std::is_same_v<T, float>) {
-        return as_float(i);
-      } else {
-        return as_double(i);
-      }
-    };
-    return finish(v, plan, quick, known);
-  };
+  const auto finish_on_intervals =
+      [&](SphereVerdict& v, const Plan& plan, const Quantities<Interval>& qi,
+          const Quantities<Ring>* known = nullptr, const FixedQuantities* fixed_q = nullptr) {
+        Interval enclosure[2];  // of plan.t and plan.other
+        {
+          CGAL::Protect_FPU_rounding<true> protect;
+          if (plan.t != Root::none) enclosure[0] = root_enclosure(qi, plan.t);
+          if (plan.other != Root::none) enclosure[1] = root_enclosure(qi, plan.other);
+        }
+        const auto quick = [&]<class T>(Root which) -> std::optional<T> {
+          const Interval& i = enclosure[which == plan.t ? 0 : 1];
+          if constexpr (std::is_same_v<T, float>) {
+            return as_float(i);
+          } else {
+            return as_double(i);
+          }
+        };
+        return finish(v, plan, quick, known, fixed_q);
+      };
 
   // The first filter (bounded.hpp): the decision on doubles with their magnitudes, float
   // roots on error-bounded doubles, double roots on error-bounded long doubles; the roots
@@ -473,8 +481,17 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     return finish_on_intervals(v, plan, q);
   };
 
-  // The quantities exact on the ring, enclosed an ulp wide, decided again.
+  // The quantities exact on the ring, enclosed an ulp wide, decided again: on the
+  // fixed-point ring where the case fits, else on Mpzf.
   const auto on_ring = [&](SphereVerdict& v) -> std::optional<Stage> {
+    if (const std::optional<FixedQuantities> f = fixed_quantities(ray, sphere)) {
+      Plan plan;
+      if (resolve(f->q, v, plan)) {
+        const auto quick = [&]<class T>(Root which) { return fixed_root<T>(f->q, which); };
+        return std::max(Stage::ring, finish(v, plan, quick, nullptr, &*f));
+      }
+      v = fresh<SphereVerdict>();
+    }
     const Quantities<Ring> ring = quantities<Ring>(ray, sphere);
     const Quantities<Interval> q{enclosure(ring.a), enclosure(ring.h), enclosure(ring.k),
                                  enclosure(ring.r2), enclosure(ring.delta)};
