@@ -283,7 +283,7 @@ class ExactRoots {
 // roots exactly. Mpzf takes only the cases that do not fit.
 struct FixedQuantities {
   Quantities<fixed::Int> q;
-  int e;  // the inputs' exponent E: a degree-k quantity is the integer times 2^(k E)
+  fixed::Int ak;  // a k = h^2 - delta, which the roots' quick test reads (made once here)
 };
 std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
                                                 const geom::Sphere<double>& sphere) {
@@ -300,22 +300,24 @@ std::optional<FixedQuantities> fixed_quantities(const geom::Ray<double>& ray,
   const auto h = fixed::dot(u, f);
   const auto r2 = r * r;
   const auto k = fixed::dot(f, f) - r2;
+  const auto ak = a * k;
   return FixedQuantities{{fixed::to_int(a), fixed::to_int(h), fixed::to_int(k), fixed::to_int(r2),
-                          fixed::to_int(h * h - a * k)},
-                         scale.exponent()};
+                          fixed::to_int(h * h - ak)},
+                         fixed::to_int(ak)};
 }
 // A root correctly rounded, exactly: X + s sqrt(Z) = (-h + s sqrt(delta)) / a, with
 // (-h)^2 - delta = a k. nullopt only where the result is not a normal T well inside the
 // range (or a product would not fit): Mpzf and the dyadics take it then.
 template <class T>
-std::optional<T> fixed_root(const Quantities<fixed::Int>& q, Root which) {
+std::optional<T> fixed_root(const FixedQuantities& f, Root which) {
+  const Quantities<fixed::Int>& q = f.q;
   switch (which) {
     case Root::none: return std::nullopt;
     case Root::zero: return T(0);
     case Root::x: return fixed::rounded_quotient<T>(-q.h, q.a);
     case Root::twice_x: return fixed::rounded_quotient<T>(-(q.h + q.h), q.a);
-    case Root::near: return fixed::rounded_surd<T>(-q.h, -1, q.delta, q.a, q.a * q.k);
-    case Root::far: return fixed::rounded_surd<T>(-q.h, 1, q.delta, q.a, q.a * q.k);
+    case Root::near: return fixed::rounded_surd<T>(-q.h, -1, q.delta, q.a, f.ak);
+    case Root::far: return fixed::rounded_surd<T>(-q.h, 1, q.delta, q.a, f.ak);
   }
   return std::nullopt;
 }
@@ -368,7 +370,7 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
         if (auto f = fixed_quantities(ray, sphere)) fixed_q = &fixed_made.emplace(*f);
       }
       if (fixed_q)
-        if (const std::optional<T> r = fixed_root<T>(fixed_q->q, which)) return *r;
+        if (const std::optional<T> r = fixed_root<T>(*fixed_q, which)) return *r;
       if (!known) known = &made.emplace(quantities<Ring>(ray, sphere));
       if (const std::optional<T> r = ring_root<T>(*known, which)) return *r;
       stage = Stage::rational;
@@ -409,25 +411,25 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     return any ? finish_exactly(v, plan, missing, known, fixed_q) : Stage::interval;
   };
   // The roots from the intervals' enclosures (made under directed rounding, read after).
-  const auto finish_on_intervals =
-      [&](SphereVerdict& v, const Plan& plan, const Quantities<Interval>& qi,
-          const Quantities<Ring>* known = nullptr, const FixedQuantities* fixed_q = nullptr) {
-        Interval enclosure[2];  // of plan.t and plan.other
-        {
-          CGAL::Protect_FPU_rounding<true> protect;
-          if (plan.t != Root::none) enclosure[0] = root_enclosure(qi, plan.t);
-          if (plan.other != Root::none) enclosure[1] = root_enclosure(qi, plan.other);
-        }
-        const auto quick = [&]<class T>(Root which) -> std::optional<T> {
-          const Interval& i = enclosure[which == plan.t ? 0 : 1];
-          if constexpr (std::is_same_v<T, float>) {
-            return as_float(i);
-          } else {
-            return as_double(i);
-          }
-        };
-        return finish(v, plan, quick, known, fixed_q);
-      };
+  const auto finish_on_intervals = [&](SphereVerdict& v, const Plan& plan,
+                                       const Quantities<Interval>& qi,
+                                       const Quantities<Ring>* known = nullptr) {
+    Interval enclosure[2];  // of plan.t and plan.other
+    {
+      CGAL::Protect_FPU_rounding<true> protect;
+      if (plan.t != Root::none) enclosure[0] = root_enclosure(qi, plan.t);
+      if (plan.other != Root::none) enclosure[1] = root_enclosure(qi, plan.other);
+    }
+    const auto quick = [&]<class T>(Root which) -> std::optional<T> {
+      const Interval& i = enclosure[which == plan.t ? 0 : 1];
+      if constexpr (std::is_same_v<T, float>) {
+        return as_float(i);
+      } else {
+        return as_double(i);
+      }
+    };
+    return finish(v, plan, quick, known);
+  };
 
   // The first filter (bounded.hpp): the decision on doubles with their magnitudes, float
   // roots on error-bounded doubles, double roots on error-bounded long doubles; the roots
@@ -487,7 +489,7 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     if (const std::optional<FixedQuantities> f = fixed_quantities(ray, sphere)) {
       Plan plan;
       if (resolve(f->q, v, plan)) {
-        const auto quick = [&]<class T>(Root which) { return fixed_root<T>(f->q, which); };
+        const auto quick = [&]<class T>(Root which) { return fixed_root<T>(*f, which); };
         return std::max(Stage::ring, finish(v, plan, quick, nullptr, &*f));
       }
       v = fresh<SphereVerdict>();

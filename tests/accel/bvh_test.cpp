@@ -89,14 +89,13 @@ std::vector<rg::Ray<double>> rays(const std::vector<rg::Triangle<double>>& mesh,
   return out;
 }
 
-template <class T>
 struct Counts {
   int rays = 0, structure_differs = 0, false_cull = 0, wrong_nearest = 0, exact_hits = 0, leaks = 0;
 };
 
 template <class T>
-Counts<T> measure(double r, V c, ra::Split split, std::string_view box, ra::Traversal traversal,
-                  bool nested = false) {
+Counts measure(double r, V c, ra::Split split, std::string_view box, ra::Traversal traversal,
+               bool nested = false) {
   auto mesh_d = sphere_mesh(4, r, c);
   if (nested) {  // a second closed sphere inside: rays meet four surfaces
     const auto inner = sphere_mesh(4, r / 2, c);
@@ -120,7 +119,7 @@ Counts<T> measure(double r, V c, ra::Split split, std::string_view box, ra::Trav
   std::vector<rg::Triangle<double>> exact_input;
   for (const auto& t : mesh) exact_input.push_back(rg::convert<double>(t));
   const ro::ExactMesh exact(exact_input);
-  Counts<T> n;
+  Counts n;
   for (const auto& ray_d : rays(mesh_d, r, c, 4000)) {
     const auto ray = rg::Ray<T>{rg::convert<T>(ray_d.origin), rg::convert<T>(ray_d.direction)};
     ra::Work w;

@@ -72,11 +72,13 @@ constexpr std::string_view to_string(Split s) { return s == Split::sah_binned ? 
 // several triangles it reports farther hits than the brute force (wrong_nearest).
 enum class Traversal : std::uint8_t { nearest, tight_pruning, first_leaf_hit };
 
-// A hit replaces the nearest so far only at a strictly smaller t, so equal t keep the first
-// triangle met: the brute force meets them in index order.
+// A hit replaces the nearest so far at a smaller t, or at an equal t with a smaller input
+// index: the brute force and a structure name the same triangle whatever their order.
 template <class T>
 void keep_nearest(MeshHit<T>& best, const kernels::TriangleHit<T>& h, std::size_t index) {
-  if (h.hit && (!best.hit || h.t < best.t)) best = {true, h.t, static_cast<std::int32_t>(index)};
+  const auto i = static_cast<std::int32_t>(index);
+  if (h.hit && (!best.hit || h.t < best.t || (h.t == best.t && i < best.triangle)))
+    best = {true, h.t, i};
 }
 
 // The triangle kernel over every triangle.
@@ -136,12 +138,8 @@ class Bvh {
       if (node.count > 0) {
         for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
           ++work.triangle_tests;
-          const kernels::TriangleHit<T> h = triangle_test(ray, triangles_[i]);
-          // Reported by the input's index, so that the brute force and the hierarchy name
-          // a triangle alike; equal t keep the smaller index, as the brute force does.
-          if (h.hit &&
-              (!best.hit || h.t < best.t || (h.t == best.t && order_[i] < unsigned(best.triangle))))
-            best = {true, h.t, static_cast<std::int32_t>(order_[i])};
+          // By the input's index, so that the brute force and the hierarchy name a triangle alike.
+          keep_nearest(best, triangle_test(ray, triangles_[i]), order_[i]);
         }
         if (traversal == Traversal::first_leaf_hit && best.hit) return best;
         continue;
