@@ -432,19 +432,21 @@ inline int lowest_bit(double x) {
 // The k for which every x of `xs` times 2^-k is exact and the largest |x| is brought
 // towards [1, 2), when it lies beyond 2^+-rescale_beyond; 0 otherwise (also for
 // non-finite inputs, which no rescaling helps).
+// The lowest bits are read only where the largest lies beyond 2^+rescale_beyond: the common
+// case costs one pass of comparisons.
 inline int rescaling(std::span<const double> xs) {
   double largest = 0;
-  int least = std::numeric_limits<int>::max();
   for (const double x : xs) {
     if (!std::isfinite(x)) return 0;
-    if (x == 0) continue;
     largest = std::max(largest, std::abs(x));
-    least = std::min(least, lowest_bit(x));
   }
   if (largest == 0) return 0;
   const int e = std::ilogb(largest);
   if (e < -rescale_beyond) return e;  // scaling up to [1, 2): always exact
   if (e <= rescale_beyond) return 0;
+  int least = std::numeric_limits<int>::max();
+  for (const double x : xs)
+    if (x != 0) least = std::min(least, lowest_bit(x));
   const int k = std::min(e, least + 1074);  // no bit below the subnormals' last
   return k > rescale_beyond ? k : 0;
 }

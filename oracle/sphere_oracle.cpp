@@ -472,19 +472,48 @@ enum class Quick { done, undecided, open_roots };
   return open ? Quick::open_roots : Quick::done;
 }
 
+// The double roots on error-bounded long doubles, made on first need, for the stages
+// after quick_verdict: an interval's enclosure of a root is a few ulps of a double wide
+// and so rounds a double only where the root is exact, where long doubles settle all but
+// about one in a thousand. `lagrange`: delta also in Lagrange's form (far origins).
+// nullopt where an input is not liftable or the bound leaves the rounding open.
+class LongDoubleRoots {
+ public:
+  LongDoubleRoots(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere, bool lagrange)
+      : ray_(ray), sphere_(sphere), lagrange_(lagrange) {}
+
+  template <class T>
+  std::optional<T> operator()(Root which) {
+    if (!roots_) {
+      const auto &o = ray_.origin, &u = ray_.direction, &c = sphere_.centre;
+      for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere_.radius})
+        if (!bounded::liftable(x)) return std::nullopt;
+      q_ =
+          long_double_quantities(ray_, sphere_, quantities<bounded::Static<double>>(ray_, sphere_));
+      if (lagrange_) q_.delta = narrower(q_.delta, lagrange_delta<long double>(ray_, sphere_));
+      roots_.emplace(q_);
+    }
+    return bounded::rounded<T>((*roots_)(which));
+  }
+
+ private:
+  const geom::Ray<double>& ray_;
+  const geom::Sphere<double>& sphere_;
+  bool lagrange_;
+  Quantities<bounded::Bounded<long double>> q_;
+  std::optional<RootEnclosures<bounded::Bounded<long double>>> roots_;
+};
+
 // What quick_verdict left of the roots, from long doubles with delta in Lagrange's form
 // (lagrange_delta): their flags are cleared where they settle it. Out of line, off the
 // common path.
 [[gnu::noinline]] void round_on_lagrange(const geom::Ray<double>& ray,
                                          const geom::Sphere<double>& sphere, const Plan& plan,
                                          SphereVerdict& out, bool (&missing)[4]) {
-  const auto q = quantities<bounded::Static<double>>(ray, sphere);
-  Quantities<bounded::Bounded<long double>> l = long_double_quantities(ray, sphere, q);
-  l.delta = narrower(l.delta, lagrange_delta<long double>(ray, sphere));
-  RootEnclosures<bounded::Bounded<long double>> roots(l);
+  LongDoubleRoots roots(ray, sphere, true);
   const auto round = [&]<class T>(Root which, T& value, bool& miss) {
     if (!miss) return;
-    if (const std::optional<T> r = bounded::rounded<T>(roots(which))) {
+    if (const std::optional<T> r = roots.template operator()<T>(which)) {
       value = *r;
       miss = false;
     }
@@ -495,18 +524,23 @@ enum class Quick { done, undecided, open_roots };
   round(plan.other, out.other_float, missing[3]);
 }
 
-}  // namespace
-
-SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
-                           const Request& request) {
+// judge_sphere into `out` (freshly made): the common case (quick_verdict) writes the
+// caller's return value in place; a verdict made and then moved costs the common case a
+// fifth of its time (the move's stores and loads of the verdict's strings stall).
+void judge_into(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
+                const Request& request, SphereVerdict& out) {
   const auto& u = ray.direction;
-  if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0))
-    return degenerate<SphereVerdict>(request);
+  if (sphere.radius == 0 || (u.x == 0 && u.y == 0 && u.z == 0)) {
+    out = degenerate<SphereVerdict>(request);
+    return;
+  }
   if (!request.exact_strings) {
     const auto &o = ray.origin, &c = sphere.centre;
-    if (const int k = rescaling({o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius}))
-      return judge_sphere({rescaled(o, k), rescaled(u, k)},
-                          {rescaled(c, k), std::ldexp(sphere.radius, -k)}, request);
+    if (const int k = rescaling({o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})) {
+      judge_into({rescaled(o, k), rescaled(u, k)}, {rescaled(c, k), std::ldexp(sphere.radius, -k)},
+                 request, out);
+      return;
+    }
   }
 
   // Rounds what `quick` left of the roots `plan` names (`missing`: t double, t float, other
@@ -548,7 +582,7 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
   // doubles, then exactly. Only a decision it leaves open goes to the staged filter below.
   bool far[2] = {};  // is_far for the roots and for the decision, as quick_verdict found
   if (!request.exact_strings && request.from == Stage::interval) {
-    SphereVerdict v = fresh<SphereVerdict>();
+    SphereVerdict& v = out;
     Plan plan;
     bool missing[4] = {};
     const Quick quick = quick_verdict(ray, sphere, request, v, plan, missing, far);
@@ -562,7 +596,7 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
       v.filter_decided = stage == Stage::interval;
       v.decided_by = Stage::interval;
       v.rounded_by = stage;
-      return v;
+      return;
     }
   }
 
@@ -600,12 +634,14 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
       if (plan.t != Root::none) enclosure[0] = roots(plan.t);
       if (plan.other != Root::none) enclosure[1] = roots(plan.other);
     }
+    LongDoubleRoots long_doubles(ray, sphere, far[0]);
     const auto quick = [&]<class T>(Root which) -> std::optional<T> {
       const Interval& i = enclosure[which == plan.t ? 0 : 1];
       if constexpr (std::is_same_v<T, float>) {
         return as_float(i);
       } else {
-        return as_double(i);
+        if (const std::optional<double> r = as_double(i)) return r;
+        return long_doubles.template operator()<double>(which);
       }
     };
     return finish(v, plan, quick, known);
@@ -623,20 +659,14 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
     const auto q = quantities<Static<double>>(ray, sphere);
     std::optional<Quantities<Bounded<double>>> qf;
     if (!resolve_far(ray, sphere, q, v, plan, qf)) return std::nullopt;
-    std::optional<Quantities<Bounded<long double>>> ql;
     std::optional<RootEnclosures<Bounded<double>>> rf;
-    std::optional<RootEnclosures<Bounded<long double>>> rl;
+    LongDoubleRoots long_doubles(ray, sphere, true);
     const auto quick = [&]<class T>(Root which) -> std::optional<T> {
       if constexpr (std::is_same_v<T, float>) {
         if (!rf) rf.emplace(*qf);
         if (const auto r = bounded::rounded<float>((*rf)(which))) return r;
       }
-      if (!rl) {
-        ql.emplace(long_double_quantities(ray, sphere, q));
-        ql->delta = narrower(ql->delta, lagrange_delta<long double>(ray, sphere));
-        rl.emplace(*ql);
-      }
-      return bounded::rounded<T>((*rl)(which));
+      return long_doubles.template operator()<T>(which);
     };
     return finish(v, plan, quick);
   };
@@ -691,7 +721,16 @@ SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<doub
       v.z_exact = roots.surd().z().get_str();
     }
   };
-  return filtered<SphereVerdict>(request, on_intervals, on_ring, exactly);
+  out = filtered<SphereVerdict>(request, on_intervals, on_ring, exactly);
+}
+
+}  // namespace
+
+SphereVerdict judge_sphere(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere,
+                           const Request& request) {
+  SphereVerdict v = fresh<SphereVerdict>();
+  judge_into(ray, sphere, request, v);
+  return v;
 }
 
 }  // namespace rayrobust::oracle
