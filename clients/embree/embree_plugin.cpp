@@ -368,6 +368,12 @@ const char* cpu_isa() {
 }
 
 const rayrobust_plugin& plugin() {
+  // The device is made here, when rayrobust loads the plugin, rather than at the first call:
+  // rayrobust calls plugin kernels in forked workers (one per unit of cases), and a device
+  // made there is made again in every worker (rtcNewDevice: a few milliseconds, measured as
+  // most of a one-triangle kernel's time per case). A worker inherits this one; with
+  // threads=1 Embree has started no threads that a fork would leave behind.
+  (void)device();
   static const std::string version = std::string("Embree ") + RTC_VERSION_STRING +
                                      " (headers), Debian libembree-dev " +
                                      RAYROBUST_EMBREE_DEBIAN_VERSION + ", ISA " + cpu_isa() +
