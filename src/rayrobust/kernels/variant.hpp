@@ -68,15 +68,17 @@ struct KernelTypes {
 template <class T>
 using NoBounds = std::nullptr_t;
 
-// The scene form of a family's kernel type Hit (*)(const Ray<T>&, const Primitive&): the
-// ray against all of `primitives` at once under `bounds`, the nearest hit, and in *index
-// the primitive it hit. Only plugins' scene kernels have it.
+// The scene form of a family's kernel type Hit (*)(const Ray<T>&, const Primitive&): each of
+// `rays` against all of `primitives` at once under `bounds`, over one scene built once for
+// them all: its nearest hit in hits[i] and the primitive it hit in indices[i] (both
+// rays.size() long). A mesh case is one ray; the mesh level asks a unit's rays. Only plugins'
+// scene kernels have it.
 template <class Kernel>
 struct SceneKernelOf;
 template <class Hit, class T, class Primitive>
 struct SceneKernelOf<Hit (*)(const geom::Ray<T>&, const Primitive&)> {
-  using type = Hit (*)(const geom::Ray<T>&, std::span<const Primitive>, const Bounds<T>&,
-                       int* index);
+  using type = void (*)(std::span<const geom::Ray<T>> rays, std::span<const Primitive>,
+                        const Bounds<T>&, Hit* hits, int* indices);
 };
 
 // The plain form of a kernel written with Bounds (its last parameter, defaulted to

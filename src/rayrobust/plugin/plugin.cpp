@@ -111,46 +111,82 @@ std::array<Slot, slots_per_family>& slots() {
   throw verify::progress::KernelFailure("the kernel " + what);
 }
 
-// The slot's kernel on the ray {t : t_min < t} against `primitives` (one, but for a scene
-// kernel on a mesh): the family's hit, and in *index the primitive hit.
-template <class Hit, class T, class Primitive>
-Hit call(const Slot& slot, const geom::Ray<T>& ray, std::span<const Primitive> primitives,
-         const kernels::Bounds<T>& bounds, int* index) {
-  using CPrim = typename CPrimitive<Primitive>::type;
-  static_assert(sizeof(CPrim) == sizeof(Primitive));
-  // ABI 1 carries t_min and t_max only: the variant is t_min_only, so no policy asks more.
+// The C ray of {t : t_min < t} (ABI 1 carries t_min and t_max only: the variant is
+// t_min_only, so no policy asks more).
+template <class T>
+CRay<T> c_ray(const geom::Ray<T>& ray, const kernels::Bounds<T>& bounds) {
   if (bounds.edge != T(0) || bounds.conservative)
     throw std::logic_error("a plugin kernel was asked for an edge tolerance or slab scaling");
-  const CRay<T> r{{ray.origin.x, ray.origin.y, ray.origin.z},
-                  {ray.direction.x, ray.direction.y, ray.direction.z},
-                  bounds.t_min,
-                  std::numeric_limits<T>::infinity()};
-  CHit<T> h{};
-  const rayrobust_kernel& k = *slot.kernel;
-  int status = 0;
-  if (k.intersect) {
-    if (primitives.size() != 1) throw std::logic_error("a plugin's intersect given a scene");
-    CPrim p;
-    std::memcpy(&p, primitives.data(), sizeof p);
-    status = verify::progress::guarded([&] { return k.intersect(k.user, &r, &p, &h); });
-  } else {
-    std::vector<CPrim> p(primitives.size());
-    std::memcpy(p.data(), primitives.data(), primitives.size() * sizeof(CPrim));
-    void* scene =
-        verify::progress::guarded([&] { return k.scene_build(k.user, p.data(), p.size()); });
-    if (!scene) kernel_failed(slot, "could not build a scene (scene_build returned NULL)");
-    status = verify::progress::guarded([&] {
-      const int s = k.scene_intersect(k.user, scene, &r, &h);
-      k.scene_release(k.user, scene);
-      return s;
-    });
-  }
+  return {{ray.origin.x, ray.origin.y, ray.origin.z},
+          {ray.direction.x, ray.direction.y, ray.direction.z},
+          bounds.t_min,
+          std::numeric_limits<T>::infinity()};
+}
+
+// The family's hit from the kernel's status and C hit, checking both; in *index the primitive
+// hit, of `count`.
+template <class Hit, class C>
+Hit checked_hit(const Slot& slot, int status, const C& h, std::size_t count, int* index) {
   if (status != 0) kernel_failed(slot, "returned the error status " + std::to_string(status));
   *index = h.hit ? h.primitive : -1;
-  if (h.hit && (h.primitive < 0 || std::size_t(h.primitive) >= primitives.size()))
+  if (h.hit && (h.primitive < 0 || std::size_t(h.primitive) >= count))
     kernel_failed(slot, "reported a hit on primitive " + std::to_string(h.primitive) + " of " +
-                            std::to_string(primitives.size()));
+                            std::to_string(count));
   return to_hit<Hit>(h);
+}
+
+// The slot's scene kernel: one scene built over `primitives`, each of `rays` against it, the
+// scene released (also when the kernel fails on a ray: that ray's failure is thrown).
+template <class Hit, class T, class Primitive>
+void call_scene(const Slot& slot, std::span<const geom::Ray<T>> rays,
+                std::span<const Primitive> primitives, const kernels::Bounds<T>& bounds, Hit* hits,
+                int* indices) {
+  using CPrim = typename CPrimitive<Primitive>::type;
+  static_assert(sizeof(CPrim) == sizeof(Primitive));
+  const rayrobust_kernel& k = *slot.kernel;
+  std::vector<CPrim> p(primitives.size());
+  std::memcpy(p.data(), primitives.data(), primitives.size() * sizeof(CPrim));
+  void* scene =
+      verify::progress::guarded([&] { return k.scene_build(k.user, p.data(), p.size()); });
+  if (!scene) kernel_failed(slot, "could not build a scene (scene_build returned NULL)");
+  try {
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const CRay<T> r = c_ray(rays[i], bounds);
+      CHit<T> h{};
+      const int status =
+          verify::progress::guarded([&] { return k.scene_intersect(k.user, scene, &r, &h); });
+      hits[i] = checked_hit<Hit>(slot, status, h, primitives.size(), &indices[i]);
+    }
+  } catch (...) {
+    k.scene_release(k.user, scene);
+    throw;
+  }
+  verify::progress::guarded([&] {
+    k.scene_release(k.user, scene);
+    return 0;
+  });
+}
+
+// The slot's kernel on the ray {t : t_min < t} against one primitive.
+template <class Hit, class T, class Primitive>
+Hit call(const Slot& slot, const geom::Ray<T>& ray, const Primitive& primitive,
+         const kernels::Bounds<T>& bounds) {
+  using CPrim = typename CPrimitive<Primitive>::type;
+  static_assert(sizeof(CPrim) == sizeof(Primitive));
+  const CRay<T> r = c_ray(ray, bounds);
+  CHit<T> h{};
+  const rayrobust_kernel& k = *slot.kernel;
+  if (!k.intersect) {  // a scene kernel, on a scene of one (the secondary class's surfaces)
+    Hit hit;
+    int index;
+    call_scene(slot, std::span(&ray, 1), std::span(&primitive, 1), bounds, &hit, &index);
+    return hit;
+  }
+  CPrim p;
+  std::memcpy(&p, &primitive, sizeof p);
+  const int status = verify::progress::guarded([&] { return k.intersect(k.user, &r, &p, &h); });
+  int index;
+  return checked_hit<Hit>(slot, status, h, 1, &index);
 }
 
 template <class VariantT, class T>
@@ -162,21 +198,17 @@ using PrimitiveOf = typename KernelSignature<VariantT, T>::PrimitiveT;
 
 template <class VariantT, class T, std::size_t I>
 HitOf<VariantT, T> plain(const geom::Ray<T>& ray, const PrimitiveOf<VariantT, T>& primitive) {
-  int index;
-  return call<HitOf<VariantT, T>>(slots<VariantT, T>()[I], ray, std::span(&primitive, 1),
-                                  kernels::Bounds<T>{}, &index);
+  return call<HitOf<VariantT, T>>(slots<VariantT, T>()[I], ray, primitive, kernels::Bounds<T>{});
 }
 template <class VariantT, class T, std::size_t I>
 HitOf<VariantT, T> bounded(const geom::Ray<T>& ray, const PrimitiveOf<VariantT, T>& primitive,
                            const kernels::Bounds<T>& bounds) {
-  int index;
-  return call<HitOf<VariantT, T>>(slots<VariantT, T>()[I], ray, std::span(&primitive, 1), bounds,
-                                  &index);
+  return call<HitOf<VariantT, T>>(slots<VariantT, T>()[I], ray, primitive, bounds);
 }
 template <class VariantT, class T, std::size_t I>
-HitOf<VariantT, T> scene(const geom::Ray<T>& ray, std::span<const PrimitiveOf<VariantT, T>> mesh,
-                         const kernels::Bounds<T>& bounds, int* index) {
-  return call<HitOf<VariantT, T>>(slots<VariantT, T>()[I], ray, mesh, bounds, index);
+void scene(std::span<const geom::Ray<T>> rays, std::span<const PrimitiveOf<VariantT, T>> mesh,
+           const kernels::Bounds<T>& bounds, HitOf<VariantT, T>* hits, int* indices) {
+  call_scene(slots<VariantT, T>()[I], rays, mesh, bounds, hits, indices);
 }
 
 // The three trampolines of every slot.

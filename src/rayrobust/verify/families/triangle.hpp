@@ -168,7 +168,8 @@ template <fp::Scalar T>
 KernelAnswer<T> run_scene(typename kernels::SceneKernelOf<kernels::TriangleKernel<T>>::type scene,
                           const TriangleCase<T>& c, const kernels::Bounds<T>& bounds) {
   int index = -1;
-  const auto h = scene(c.ray, c.mesh(), bounds, &index);
+  kernels::TriangleHit<T> h;
+  scene(std::span(&c.ray, 1), c.mesh(), bounds, &h, &index);
   if (!h.hit) return {};
   return {true, h.t, h.b0, h.b1, h.b2, index};
 }
