@@ -259,3 +259,38 @@ for double in (False, True):
         for index in (0, 1, 2):
             aabb_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         aabb_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, 1, 0, -1, 0, 1, 0))
+
+# Bounding sphere (the closed ball): ray origin, direction, centre, radius (see
+# fuzz/bsphere_fuzz.cpp).
+bsphere_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "bsphere")
+os.makedirs(bsphere_dir, exist_ok=True)
+
+def bsphere_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(bsphere_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def bsphere_structured(name, double, cls, seed, index, steps=(0,) * 10):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<10b", *steps)
+    open(os.path.join(bsphere_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+for double in (False, True):
+    s = "double" if double else "float"
+    bsphere_raw(f"raw_ahead_{s}", double, [0, 0, -2, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_inside_leaving_{s}", double, [0, 0, 0.5, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_tangent_{s}", double, [0, 1, -2, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_tangent_behind_{s}", double, [0, 1, 2, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_on_surface_leaving_{s}", double, [3, 4, 0, 3, 4, 0, 0, 0, 0, 5])
+    bsphere_raw(f"raw_behind_{s}", double, [0, 0, 2, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_point_through_{s}", double, [1, 2, 3, -1, -2, -3, 0, 0, 0, 0])
+    bsphere_raw(f"raw_point_behind_{s}", double, [1, 2, 3, 1, 2, 3, 0, 0, 0, 0])
+    bsphere_raw(f"raw_point_origin_{s}", double, [0, 0, 0, 0, 0, 1, 0, 0, 0, -0.0])
+    bsphere_raw(f"raw_zero_direction_{s}", double, [0, 0, -2, 0, 0, 0, 0, 0, 0, 1])
+    bsphere_raw(f"raw_far_{s}", double, [0, 0, -1e7, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_huge_{s}", double, [0, 0, -1e300 if double else -1e38, 0, 0, 1, 0, 0, 0, 1])
+    bsphere_raw(f"raw_subnormal_{s}", double, [0, 0, -2e-310 if double else -2e-40, 0, 0, 1, 0, 0, 0, 1e-310 if double else 1e-40])
+    bsphere_raw(f"raw_nan_{s}", double, [nan, 0, -2, 0, 0, 1, 0, 0, 0, 1])
+    for cls in range(8):
+        for index in (0, 1, 2):
+            bsphere_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        bsphere_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, -1, 1, 2, -1))

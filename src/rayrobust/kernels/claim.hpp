@@ -248,15 +248,17 @@ inline constexpr Claim grid_boundaries{"grid_boundaries",
 // a hit, at every margin, exact boundaries included: a hit, a touch at an edge, a vertex
 // or a flat box ahead, and an origin on the surface heading in (the truth's boundary_hit).
 // Counted over those cases (counters conservative.checked / .exceeded). Not claimed on
-// extreme_scale and near_overflow, where slab parameters underflow or overflow and
-// Ize's bound, which assumes normal numbers, does not hold.
+// extreme_scale and near_overflow, where slab parameters (a ball's squared distances)
+// underflow or overflow and Ize's bound (the ball's, kernels/bsphere.hpp), which assumes
+// normal numbers, does not hold. The ball's zero radius (bsphere:degenerate) is a point:
+// a ray exactly through it meets it.
 inline constexpr Claim conservative{
     "conservative",
-    "no false miss: a ray that meets the closed box ahead is a hit, at every margin, exact "
-    "touches included (not on extreme_scale and near_overflow)",
+    "no false miss: a ray that meets the closed volume (box, ball) ahead is a hit, at every "
+    "margin, exact touches included (not on extreme_scale and near_overflow)",
     0,
     "generic,grazing,parallel_plane,inside_origin,far_origin,grid,face_plane,edge_corner,"
-    "flat_box",
+    "flat_box,bsphere:degenerate",
     INT_MIN,
     "conservative"};
 // On near_overflow (the case scaled so that products of its coordinates overflow, or come
