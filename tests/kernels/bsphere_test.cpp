@@ -99,27 +99,23 @@ TYPED_TEST(BsphereKernelTest, TheDefectsMisbehave) {
                    .hit));
 }
 
-// A rounded tangent: the ball of radius 5 at the origin and the axis ray through (3, 4, z)
-// (the sphere's grazing stratum), its direction of length 3 / 2^k... here u_z = 0.1 rounded,
-// whose H^2 and A K round apart: the plain test culls where the exact discriminant is zero
-// or the robust test keeps it. Found by searching the grazing stratum's scales; pinned.
+// Rounded exact tangents: the ball of radius 5 at the origin and the axis ray from
+// (3, 4, -20) (the sphere's grazing stratum) with u_z = 0.7 i / 4096 rounded to T. With
+// f = (3, 4, -20), K = 400 and H = -20 u_z exactly, so A K - H^2 = 0 for every u_z: each
+// case is an exact tangent, a meet. fl(u_z^2) 400 and fl(-20 u_z)^2 round apart, and the
+// plain test culls some; the robust one keeps every one.
 TYPED_TEST(BsphereKernelTest, TheBoundsKeepWhatRoundingLoses) {
   using T = TypeParam;
   const Sphere<T> ball{vec<T>(0, 0, 0), T(5)};
-  int lost = 0, kept_by_bounds = 0;
+  int lost = 0;
   for (int i = 1; i <= 4096; ++i) {
-    // u_z = i / 4096 * 0.7 rounded: A = u_z^2 and H = -20 u_z round; A K - H^2 = 0 exactly
-    // for the rounded u_z too (K = 400, H = -20 u_z), so every case is an exact tangent.
     const T uz = T(0.7) * T(i) / T(4096);
     const Ray<T> ray{vec<T>(3, 4, -20), vec<T>(0, 0, uz)};
     const bool plain = bsphere_discriminant<T>(ray, ball).hit;
     lost += !plain;
-    kept_by_bounds += !plain && bsphere_robust<T>(ray, ball).hit;
     EXPECT_TRUE(bsphere_robust<T>(ray, ball).hit) << "u_z = " << uz;
   }
-  // Rounding loses some of these exact tangents; the bounds keep every one.
-  EXPECT_GT(lost, 0);
-  EXPECT_EQ(kept_by_bounds, lost);
+  EXPECT_GT(lost, 0);  // rounding loses some of these exact tangents
 }
 
 // ---------------------------------------------------------------------------
