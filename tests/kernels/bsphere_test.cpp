@@ -68,7 +68,7 @@ TYPED_TEST(BsphereKernelTest, OriginsInsideOrOnTheBallMeetIt) {
   expect_all<T>(vec<T>(0, 0, 0.5), vec<T>(0, 0, 1), unit_ball<T>, true);  // leaving
   expect_all<T>(vec<T>(0, 0, 0.5), vec<T>(0, 0, -1), unit_ball<T>, true);
   expect_all<T>(vec<T>(0, 0, 1), vec<T>(0, 0, 1), unit_ball<T>, true);  // on it, leaving
-  expect_all<T>(vec<T>(0.6, 0.8, 0), vec<T>(0, 1, 0), unit_ball<T>, true);
+  expect_all<T>(vec<T>(3, 4, 0), vec<T>(0, 1, 0), Sphere<T>{vec<T>(0, 0, 0), T(5)}, true);
 }
 
 TYPED_TEST(BsphereKernelTest, AZeroRadiusIsThePoint) {

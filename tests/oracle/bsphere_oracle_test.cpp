@@ -68,7 +68,7 @@ TEST(BsphereOracle, TheSphereVerdictReadForTheBall) {
   expect_on_both({0, 1, 2}, {0, 0, 1}, unit_ball, {Decision::miss, 2});
   // The origin on the surface, leaving or entering: a meet at t = 0.
   expect_on_both({0, 0, 1}, {0, 0, 1}, unit_ball, {Decision::hit, zero, 0});
-  expect_on_both({0.6, 0.8, 0}, {-3, -4, 0}, {{0, 0, 0}, 1}, {Decision::hit, zero});
+  expect_on_both({3, 4, 0}, {-3, -4, 0}, {{0, 0, 0}, 5}, {Decision::hit, zero, 0});
 }
 
 TEST(BsphereOracle, AZeroRadiusIsThePoint) {
