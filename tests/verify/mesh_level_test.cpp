@@ -76,6 +76,19 @@ TEST(MeshLevel, WrongBoxTestAndWrongTraversalBreakTheirClaim) {
             .broken,
         0u);
   }
+  // The k-d tree, the octree, the BSP tree and the grid of BVHs: the robust traversal keeps the
+  // brute force's answer (the grid of BVHs outside far_origin, as the grid), stopping at the
+  // first leaf with a hit does not.
+  for (const char* structure : {"kd.sah", "octree", "bsp", "grid_of_bvhs"})
+    for (const char* scalar : {"float", "double"}) {
+      SCOPED_TRACE(std::string(structure) + " " + scalar);
+      const std::string config =
+          std::string(structure) + " / aabb.robust / triangle.woop_watertight / ";
+      const auto& good = claim(r, config + "nearest", scalar);
+      EXPECT_GT(good.tried, 0u);
+      EXPECT_EQ(good.broken, 0u) << good.counterexample.dump();
+      EXPECT_GT(claim(r, config + "wrong.first_leaf_hit", scalar).broken, 0u);
+    }
   // Ize's correction left out: rays touching node boxes' edges are lost in float.
   const auto& wrong_box = claim(
       r, "bvh.sah / aabb.wrong.uncorrected_far / triangle.woop_watertight / nearest", "float");

@@ -2,7 +2,7 @@
 // mesh level (issue 14): built in T (float or double) by binned SAH or by median split,
 // traversed with any box-test kernel and any triangle kernel of kernels/ (their function
 // pointers, as the variant lists hold them). What a structure loses is kept apart from
-// what its triangle kernel loses: `brute_force` below runs the same triangle kernel over
+// what its triangle kernel loses: `brute_force` (structure.hpp) runs the same triangle kernel over
 // every triangle, so a ray the brute force hits and the hierarchy misses is the structure's
 // false cull, whatever the exact answer (oracle/mesh_oracle.hpp) says.
 //
@@ -11,12 +11,12 @@
 // Node boxes are the componentwise min and max of their triangles' vertices in T, exact
 // (min and max do not round), so every box holds its triangles exactly: a box test that
 // is conservative (kernels::claims::conservative) never culls a node whose triangles the
-// kernel would hit. The traversal is the usual nearest-hit loop: a stack, children pushed
-// far first (by the sign of the ray's direction on the node's split axis), a node skipped
-// when its box test misses or when its entry parameter exceeds the nearest hit so far (not
-// when the origin is inside the box, where the box test reports its exit). The build's
-// choices (bins, leaf size, the SAH's costs) are fixed constants, so a hierarchy is a
-// function of its triangles alone: deterministic.
+// kernel would hit. The traversal is the usual nearest-hit loop (nearest_in_boxes,
+// structure.hpp): a stack, children pushed far first (by the sign of the ray's direction on the
+// node's split axis), a node skipped when its box test misses or when its entry parameter exceeds
+// the nearest hit so far (not when the origin is inside the box, where the box test reports its
+// exit). The build's choices (bins, leaf size, the SAH's costs) are fixed constants, so a hierarchy
+// is a function of its triangles alone: deterministic.
 #pragma once
 
 #include <algorithm>
@@ -30,94 +30,12 @@
 #include <string_view>
 #include <vector>
 
-#include "rayrobust/geom/aabb.hpp"
-#include "rayrobust/geom/ray.hpp"
-#include "rayrobust/geom/triangle.hpp"
-#include "rayrobust/kernels/aabb.hpp"
-#include "rayrobust/kernels/triangle.hpp"
+#include "rayrobust/accel/structure.hpp"
 
 namespace rayrobust::accel {
 
-template <class T>
-using BoxTest = kernels::AabbHit<T> (*)(const geom::Ray<T>&, const geom::Aabb<T>&);
-template <class T>
-using TriangleTest = kernels::TriangleHit<T> (*)(const geom::Ray<T>&, const geom::Triangle<T>&);
-
-// The nearest hit a structure (or the brute force) reports: its t and the triangle's index
-// in the input soup; triangle -1 for a miss.
-template <class T>
-struct MeshHit {
-  bool hit = false;
-  T t = std::numeric_limits<T>::infinity();
-  std::int32_t triangle = -1;
-};
-
-// What a ray cost: boxes tested and triangles tested.
-struct Work {
-  std::uint64_t nodes = 0, triangle_tests = 0;
-};
-
 enum class Split : std::uint8_t { sah_binned, median };
 constexpr std::string_view to_string(Split s) { return s == Split::sah_binned ? "sah" : "median"; }
-
-// nearest: the traversal above, a node skipped when its box's entry parameter exceeds the
-// nearest hit so far by more than a slack of 2^-(digits - 8) of it (256 ulps): the box's
-// t_near and the triangle kernel's t are each rounded, so a triangle on a box's face can
-// have a computed t below the box's computed entry.
-// tight_pruning compares them as they are (t_near > t_best), as many traversals do; in
-// float it reports a farther hit than the brute force on rays whose nearest triangle lies
-// where its box is entered (tests/accel/bvh_test.cpp pins one).
-// first_leaf_hit is deliberately wrong: it returns the nearest hit of the first leaf that
-// has one, as a traversal that forgets to keep going does; on a mesh where a ray meets
-// several triangles it reports farther hits than the brute force (wrong_nearest).
-enum class Traversal : std::uint8_t { nearest, tight_pruning, first_leaf_hit };
-
-// A hit replaces the nearest so far at a smaller t, or at an equal t with a smaller input
-// index: the brute force and a structure name the same triangle whatever their order.
-template <class T>
-void keep_nearest(MeshHit<T>& best, const kernels::TriangleHit<T>& h, std::size_t index) {
-  const auto i = static_cast<std::int32_t>(index);
-  if (h.hit && (!best.hit || h.t < best.t || (h.t == best.t && i < best.triangle)))
-    best = {true, h.t, i};
-}
-
-// A triangle's box (exact: min and max do not round), a box grown by another, and whether a
-// point is in a box (its faces included): the structures' shared geometry.
-template <class T>
-geom::Aabb<T> box_of(const geom::Triangle<T>& t) {
-  geom::Aabb<T> b{t.v0, t.v0};
-  for (const auto* v : {&t.v1, &t.v2})
-    for (std::size_t k = 0; k < 3; ++k) {
-      b.lo[k] = std::min(b.lo[k], (*v)[k]);
-      b.hi[k] = std::max(b.hi[k], (*v)[k]);
-    }
-  return b;
-}
-template <class T>
-void grow(geom::Aabb<T>& b, const geom::Aabb<T>& o) {
-  for (std::size_t k = 0; k < 3; ++k) {
-    b.lo[k] = std::min(b.lo[k], o.lo[k]);
-    b.hi[k] = std::max(b.hi[k], o.hi[k]);
-  }
-}
-template <class T>
-bool contains(const geom::Aabb<T>& b, const geom::Vec3<T>& p) {
-  for (std::size_t k = 0; k < 3; ++k)
-    if (!(b.lo[k] <= p[k] && p[k] <= b.hi[k])) return false;
-  return true;
-}
-
-// The triangle kernel over every triangle.
-template <class T>
-MeshHit<T> brute_force(const geom::Ray<T>& ray, std::span<const geom::Triangle<T>> triangles,
-                       TriangleTest<T> test, Work& work) {
-  MeshHit<T> best;
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    ++work.triangle_tests;
-    keep_nearest(best, test(ray, triangles[i]), i);
-  }
-  return best;
-}
 
 template <class T>
 class Bvh {
@@ -129,18 +47,28 @@ class Bvh {
   // so that the traversal's fixed stack (max_depth + 1 entries deep at most) cannot overflow.
   static constexpr int max_depth = 100;
 
-  Bvh(std::span<const geom::Triangle<T>> triangles, Split split) : split_(split) {
-    order_.resize(triangles.size());
+  // Over triangles, named by their index there; or over triangles[ids[i]], named ids[i].
+  Bvh(std::span<const geom::Triangle<T>> triangles, Split split)
+      : Bvh(triangles, all_of(triangles.size()), split) {}
+  Bvh(std::span<const geom::Triangle<T>> triangles, std::span<const std::uint32_t> ids, Split split)
+      : split_(split) {
+    const std::size_t n = ids.size();
+    order_.resize(n);
     std::iota(order_.begin(), order_.end(), std::uint32_t{0});
-    centroids_.reserve(triangles.size());
-    for (const auto& t : triangles) centroids_.push_back(centroid(box_of(t)));
-    triangles_.assign(triangles.begin(), triangles.end());
-    nodes_.reserve(2 * triangles.size() + 1);
-    if (!triangles.empty()) build(0, triangles.size(), 0);
-    // The leaves' triangles in leaf order, for the traversal's locality.
+    triangles_.reserve(n);
+    for (const std::uint32_t i : ids) triangles_.push_back(triangles[i]);
+    centroids_.reserve(n);
+    for (const auto& t : triangles_) centroids_.push_back(centroid(box_of(t)));
+    nodes_.reserve(2 * n + 1);
+    if (n > 0) build(0, n, 0);
+    // The leaves' triangles in leaf order, for the traversal's locality; order_ then names
+    // each by its index in the input.
     std::vector<geom::Triangle<T>> ordered;
-    ordered.reserve(triangles.size());
-    for (const std::uint32_t i : order_) ordered.push_back(triangles[i]);
+    ordered.reserve(n);
+    for (std::uint32_t& i : order_) {
+      ordered.push_back(triangles_[i]);
+      i = ids[i];
+    }
     triangles_ = std::move(ordered);
     centroids_ = {};
     centroids_.shrink_to_fit();
@@ -149,34 +77,36 @@ class Bvh {
   MeshHit<T> nearest(const geom::Ray<T>& ray, BoxTest<T> box_test, TriangleTest<T> triangle_test,
                      Work& work, Traversal traversal = Traversal::nearest) const {
     MeshHit<T> best;
-    if (nodes_.empty()) return best;
-    std::array<std::uint32_t, max_depth + 2> stack;
-    std::size_t top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      ++work.nodes;
-      const kernels::AabbHit<T> b = box_test(ray, node.box);
-      if (!b.hit) continue;
-      constexpr T slack = T(1) + T(1) / T(std::uint64_t{1} << (std::numeric_limits<T>::digits - 8));
-      const T bound = traversal == Traversal::tight_pruning ? best.t : best.t * slack;
-      if (best.hit && b.t > bound && !contains(node.box, ray.origin)) continue;
-      if (node.count > 0) {
-        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-          ++work.triangle_tests;
-          // By the input's index, so that the brute force and the hierarchy name a triangle alike.
-          keep_nearest(best, triangle_test(ray, triangles_[i]), order_[i]);
-        }
-        if (traversal == Traversal::first_leaf_hit && best.hit) return best;
-        continue;
-      }
-      // Children: the near one last on the stack, so it is taken first.
-      const std::uint32_t left = stack_index(node) + 1, right = node.first;
-      const bool negative = std::signbit(ray.direction[node.axis]);
-      stack[top++] = negative ? left : right;
-      stack[top++] = negative ? right : left;
-    }
+    nearest(ray, box_test, triangle_test, work, traversal, best);
     return best;
+  }
+  // The same from the nearest hit so far, best (the grid of BVHs' cells).
+  void nearest(const geom::Ray<T>& ray, BoxTest<T> box_test, TriangleTest<T> triangle_test,
+               Work& work, Traversal traversal, MeshHit<T>& best) const {
+    if (!nodes_.empty())
+      nearest_in_boxes<max_depth + 2>(*this, ray, box_test, triangle_test, work, traversal, best);
+  }
+
+  // The tree, as nearest_in_boxes reads it.
+  const geom::Aabb<T>& box(std::uint32_t n) const { return nodes_[n].box; }
+  bool is_leaf(std::uint32_t n) const { return nodes_[n].count > 0; }
+  void test_leaf(std::uint32_t n, const geom::Ray<T>& ray, TriangleTest<T> test, MeshHit<T>& best,
+                 Work& work) const {
+    const Node& node = nodes_[n];
+    // By the input's index, so that the brute force and the hierarchy name a triangle alike.
+    test_triangles(
+        ray, test, std::span<const std::uint32_t>(order_.data() + node.first, node.count),
+        [&](std::size_t j) -> const geom::Triangle<T>& { return triangles_[node.first + j]; }, best,
+        work);
+  }
+  // Children: the near one last on the stack, so it is taken first.
+  template <class Push>
+  void push_children(std::uint32_t n, const geom::Ray<T>& ray, Push&& push) const {
+    const Node& node = nodes_[n];
+    const std::uint32_t left = n + 1, right = node.first;
+    const bool negative = std::signbit(ray.direction[node.axis]);
+    push(negative ? left : right);
+    push(negative ? right : left);
   }
 
   std::size_t node_count() const { return nodes_.size(); }
@@ -198,20 +128,16 @@ class Bvh {
     std::uint8_t axis = 0;
   };
 
-  // Centroids and areas only steer the build: in double, whatever T.
+  static std::vector<std::uint32_t> all_of(std::size_t n) {
+    std::vector<std::uint32_t> ids(n);
+    std::iota(ids.begin(), ids.end(), std::uint32_t{0});
+    return ids;
+  }
+  // Centroids only steer the build: in double, whatever T.
   static geom::Vec3<double> centroid(const geom::Aabb<T>& b) {
     return {0.5 * (double(b.lo.x) + double(b.hi.x)), 0.5 * (double(b.lo.y) + double(b.hi.y)),
             0.5 * (double(b.lo.z) + double(b.hi.z))};
   }
-  static double half_area(const geom::Aabb<T>& b) {
-    const double x = double(b.hi.x) - double(b.lo.x), y = double(b.hi.y) - double(b.lo.y),
-                 z = double(b.hi.z) - double(b.lo.z);
-    return x * y + y * z + z * x;
-  }
-  std::uint32_t stack_index(const Node& node) const {
-    return static_cast<std::uint32_t>(&node - nodes_.data());
-  }
-
   // Builds the node for order_[begin, end) and returns its index.
   std::uint32_t build(std::size_t begin, std::size_t end, int depth) {
     const auto index = static_cast<std::uint32_t>(nodes_.size());
@@ -277,7 +203,7 @@ class Bvh {
           ns += n[uj];
         }
         if (nl == 0 || nr == 0) continue;
-        const double cost = double(nl) * half_area(bl) + double(nr) * half_area(br);
+        const double cost = sah_weight(half_area(bl), nl, half_area(br), nr);
         if (cost < best_cost) {
           best_cost = cost;
           best_split = s;

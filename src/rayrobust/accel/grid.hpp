@@ -15,8 +15,8 @@
 //     without that thought is;
 //   - a hit found in a cell can lie beyond it (a triangle spans several cells): the nearest
 //     traversal stops only once the hit is within the current cell, with a slack of
-//     2^-(digits - 8) of t as the BVH's pruning; tight_pruning compares them as rounded;
-//     first_leaf_hit stops at the first cell with any hit, deliberately wrong: a nearer
+//     2^-(digits - 8) of t as the BVH's pruning (prune_slack); tight_pruning compares them as
+//     rounded; first_leaf_hit stops at the first cell with any hit, deliberately wrong: a nearer
 //     triangle in a later cell is missed (wrong_nearest).
 // Like bvh.hpp: header-only, CGAL-free, deterministic (the build is a function of the
 // triangles alone).
@@ -30,7 +30,7 @@
 #include <span>
 #include <vector>
 
-#include "rayrobust/accel/bvh.hpp"
+#include "rayrobust/accel/structure.hpp"
 
 namespace rayrobust::accel {
 
@@ -40,19 +40,20 @@ class Grid {
   // At most 128 cells a side: 2^21 cells in all.
   static constexpr int max_side = 128;
 
-  Grid(std::span<const geom::Triangle<T>> triangles, bool margin)
+  // About cells_per_triangle cells per triangle: 2 for the grid (a triangle's box overlaps
+  // about two cells, so about two triangles are listed per cell), fewer for the grid of BVHs.
+  Grid(std::span<const geom::Triangle<T>> triangles, bool margin, double cells_per_triangle = 2)
       : triangles_(triangles.begin(), triangles.end()) {
     if (triangles.empty()) return;
-    bounds_ = box_of(triangles[0]);
-    for (const auto& t : triangles) grow(bounds_, box_of(t));
-    // About two triangles per cell: n_a proportional to the extent, the product near 2 N.
+    bounds_ = bounds_of(triangles);
+    // n_a proportional to the extent, the product near cells_per_triangle N.
     std::array<double, 3> extent{};
     double longest = 0;
     for (int a = 0; a < 3; ++a) {
       extent[std::size_t(a)] = double(bounds_.hi[a]) - double(bounds_.lo[a]);
       longest = std::max(longest, extent[std::size_t(a)]);
     }
-    const double target = 2.0 * double(triangles.size());
+    const double target = std::max(1.0, cells_per_triangle * double(triangles.size()));
     double volume = 1;
     for (const double e : extent) volume *= std::max(e, longest * 1e-3);
     const double per_length = std::cbrt(target / volume);
@@ -84,21 +85,28 @@ class Grid {
           for (int x = lo[0]; x <= hi[0]; ++x)
             lists[index_of({x, y, z})].push_back(std::uint32_t(i));
     }
-    start_.reserve(total + 1);
-    for (const auto& l : lists) {
-      start_.push_back(std::uint32_t(items_.size()));
-      items_.insert(items_.end(), l.begin(), l.end());
-    }
-    start_.push_back(std::uint32_t(items_.size()));
+    for (const auto& l : lists) lists_.add(l);
   }
 
   MeshHit<T> nearest(const geom::Ray<T>& ray, BoxTest<T> box_test, TriangleTest<T> triangle_test,
                      Work& work, Traversal traversal = Traversal::nearest) const {
     MeshHit<T> best;
-    if (triangles_.empty()) return best;
+    walk(ray, box_test, work, traversal, best, [&](std::size_t c) {
+      lists_.test(c, std::span<const geom::Triangle<T>>(triangles_), ray, triangle_test, best,
+                  work);
+    });
+    return best;
+  }
+
+  // The 3D-DDA walk, cell_test(c) run on each cell c crossed, in order, until the nearest hit
+  // so far (best, which cell_test updates) lies within the current cell.
+  template <class CellTest>
+  void walk(const geom::Ray<T>& ray, BoxTest<T> box_test, Work& work, Traversal traversal,
+            MeshHit<T>& best, CellTest&& cell_test) const {
+    if (triangles_.empty()) return;
     ++work.nodes;
     const kernels::AabbHit<T> entry = box_test(ray, bounds_);
-    if (!entry.hit) return best;
+    if (!entry.hit) return;
     const bool inside = contains(bounds_, ray.origin);
     const T t0 = inside ? T(0) : std::max(T(0), entry.t);
     std::array<int, 3> cell{}, step{};
@@ -118,34 +126,41 @@ class Grid {
       t_max[k] = (boundary - ray.origin[a]) / d;
       t_delta[k] = size_[k] / std::abs(d);
     }
-    constexpr T slack = T(1) + T(1) / T(std::uint64_t{1} << (std::numeric_limits<T>::digits - 8));
     // A walk crosses at most the sum of the sides' cells (plus one for each corner step).
     const int limit = n_[0] + n_[1] + n_[2] + 3;
     for (int visited = 0; visited < limit; ++visited) {
       ++work.nodes;
-      const std::size_t c = index_of(cell);
-      for (std::uint32_t j = start_[c]; j < start_[c + 1]; ++j) {
-        ++work.triangle_tests;
-        keep_nearest(best, triangle_test(ray, triangles_[items_[j]]), items_[j]);
-      }
+      cell_test(index_of(cell));
       const int axis =
           t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
       const T t_exit = t_max[std::size_t(axis)];
-      const T bound = traversal == Traversal::tight_pruning ? t_exit : t_exit * slack;
-      if (best.hit && (traversal == Traversal::first_leaf_hit || best.t <= bound)) return best;
-      if (step[std::size_t(axis)] == 0) return best;  // every t_max infinite: the last cell
+      if (best.hit &&
+          (traversal == Traversal::first_leaf_hit || best.t <= pruning_bound(t_exit, traversal)))
+        return;
+      if (step[std::size_t(axis)] == 0) return;  // every t_max infinite: the last cell
       cell[std::size_t(axis)] += step[std::size_t(axis)];
-      if (cell[std::size_t(axis)] < 0 || cell[std::size_t(axis)] >= n_[std::size_t(axis)])
-        return best;
+      if (cell[std::size_t(axis)] < 0 || cell[std::size_t(axis)] >= n_[std::size_t(axis)]) return;
       t_max[std::size_t(axis)] += t_delta[std::size_t(axis)];
     }
-    return best;
   }
 
-  std::size_t cell_count() const { return start_.empty() ? 0 : start_.size() - 1; }
+  std::size_t node_count() const { return lists_.size(); }  // its cells
+  // Cell c's triangles (input indices), and its box: what structure-aware rays aim at.
+  std::span<const std::uint32_t> cell_triangles(std::size_t c) const { return lists_.list(c); }
+  geom::Aabb<T> cell_box(std::size_t c) const {
+    const std::size_t x = c % std::size_t(n_[0]), y = c / std::size_t(n_[0]) % std::size_t(n_[1]),
+                      z = c / std::size_t(n_[0]) / std::size_t(n_[1]);
+    const std::array<std::size_t, 3> at{x, y, z};
+    geom::Aabb<T> b;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t k = std::size_t(a);
+      b.lo[a] = bounds_.lo[a] + T(at[k]) * size_[k];
+      b.hi[a] = bounds_.lo[a] + T(at[k] + 1) * size_[k];  // the walk's boundaries
+    }
+    return b;
+  }
   std::size_t bytes() const {
-    return start_.size() * sizeof(std::uint32_t) + items_.size() * sizeof(std::uint32_t) +
-           triangles_.size() * sizeof(geom::Triangle<T>);
+    return lists_.bytes() + triangles_.size() * sizeof(geom::Triangle<T>);
   }
 
  private:
@@ -164,8 +179,7 @@ class Grid {
   geom::Aabb<T> bounds_{};
   std::array<int, 3> n_{1, 1, 1};
   std::array<T, 3> size_{};
-  std::vector<std::uint32_t> start_,
-      items_;  // cell c's triangles: items_[start_[c] .. start_[c+1])
+  TriangleLists lists_;  // cell c's triangles: lists_.list(c)
 };
 
 }  // namespace rayrobust::accel

@@ -432,9 +432,13 @@ Section meshes_section(const nlohmann::json& r) {
       "such a pair, never one crossing alone). The structure's errors are against the brute force: "
       "a *false cull* is a brute-force "
       "hit the structure misses, a *wrong nearest* a farther (or other) hit. Counts are given "
-      "with their rate per 10^6 rays. The structures: a BVH (binned SAH, median split) and a "
+      "with their rate per 10^6 rays. The structures: a BVH (binned SAH, median split), a "
       "uniform grid walked by 3D-DDA, with one cell of margin round each triangle's cells and "
-      "without (`grid.tight`); a grid's nodes per ray are its cells walked."});
+      "without (`grid.tight`), a k-d tree by SAH (`kd.sah`), an octree, a BSP tree by "
+      "auto-partition over the triangles' planes (`bsp`), and a coarse grid whose cells hold "
+      "BVHs (`grid_of_bvhs`); a grid's nodes per ray are its cells walked. For the k-d and BSP "
+      "trees, `tight_pruning` is the classic front-to-back traversal (t_split compared as "
+      "rounded, a ray in a split plane kept on one side), `nearest` the robust one."});
   // ns per ray by (scene, scalar, what) and build seconds by (scene, scalar, structure), from
   // the timings (which vary run to run; everything else here does not).
   std::map<std::vector<std::string>, double> ns, build_seconds;
@@ -581,6 +585,54 @@ Section meshes_section(const nlohmann::json& r) {
       pc.rows.push_back(std::move(row));
     }
     s.blocks.push_back(pc);
+  }
+  // Per class, for every structure and traversal with the box test and kernel the level runs
+  // its other traversals with (the first conservative box, the first watertight kernel): where
+  // each structure's traversals lose rays.
+  {
+    std::string box, kernel;
+    for (const auto& t : m.at("structures"))
+      if (str(t, "traversal") == "tight_pruning") {
+        box = str(t, "box"), kernel = str(t, "kernel");
+        break;
+      }
+    const auto& classes = m.at("classes");
+    std::map<std::vector<std::string>, std::vector<std::array<std::uint64_t, 3>>> per;
+    std::vector<std::vector<std::string>> order;
+    for (const auto& t : m.at("structures")) {
+      if (box.empty() || str(t, "box") != box || str(t, "kernel") != kernel) continue;
+      const std::vector<std::string> key{str(t, "structure"), str(t, "traversal"),
+                                         str(t, "scalar")};
+      auto& rows = per[key];
+      if (rows.empty()) order.push_back(key), rows.assign(classes.size(), {});
+      for (std::size_t c = 0; c < rows.size() && c < t.at("by_class").size(); ++c)
+        for (std::size_t i = 0; i < 3; ++i)
+          rows[c][i] += t.at("by_class")[c].at(i).get<std::uint64_t>();
+    }
+    if (!order.empty()) {
+      s.blocks.push_back(
+          Heading{"Where structures lose rays: false culls + wrong nearest per 10^6 "
+                  "rays, by class (`" +
+                  box + "`, `" + kernel + "`)"});
+      Table pc{{"structure", "traversal", "scalar"}, {false, false, false}, {}};
+      for (const auto& c : classes)
+        pc.header.push_back(c.get<std::string>()), pc.numeric.push_back(true);
+      for (const auto& key : order) {
+        std::vector<std::string> row{key[0], key[1], key[2]};
+        for (const auto& n : per[key]) {
+          char b[32];
+          if (n[0] == 0)
+            std::snprintf(b, sizeof b, "-");
+          else if (n[1] + n[2] == 0)
+            std::snprintf(b, sizeof b, "0");
+          else
+            std::snprintf(b, sizeof b, "%.4g", 1e6 * double(n[1] + n[2]) / double(n[0]));
+          row.push_back(b);
+        }
+        pc.rows.push_back(std::move(row));
+      }
+      s.blocks.push_back(pc);
+    }
   }
   Table builds{{"scene", "scalar", "structure", "triangles", "nodes", "bytes", "build ms"},
                {false, false, false, true, true, true, true},

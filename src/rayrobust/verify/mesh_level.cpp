@@ -14,10 +14,15 @@
 #include <thread>
 #include <tuple>
 #include <utility>
+#include <variant>
 
 #include "oracle/mesh_oracle.hpp"
+#include "rayrobust/accel/bsp_tree.hpp"
 #include "rayrobust/accel/bvh.hpp"
 #include "rayrobust/accel/grid.hpp"
+#include "rayrobust/accel/grid_of_bvhs.hpp"
+#include "rayrobust/accel/kd_tree.hpp"
+#include "rayrobust/accel/octree.hpp"
 #include "rayrobust/kernels/aabb_variants.hpp"
 #include "rayrobust/kernels/triangle_variants.hpp"
 #include "rayrobust/verify/case_io.hpp"
@@ -99,6 +104,62 @@ struct Edge {
   std::int32_t t0, t1;  // the triangles on either side (-1 where none)
 };
 
+// One scene's structures in T, in mesh_structures order.
+template <class T>
+using Structure = std::variant<accel::Bvh<T>, accel::Grid<T>, accel::KdTree<T>, accel::Octree<T>,
+                               accel::BspTree<T>, accel::GridOfBvhs<T>>;
+
+template <class T>
+Structure<T> build_structure(std::string_view name, const std::vector<Triangle<T>>& tris) {
+  if (name == "bvh.sah" || name == "bvh.median")
+    return Structure<T>(std::in_place_type<accel::Bvh<T>>, tris,
+                        name == "bvh.sah" ? accel::Split::sah_binned : accel::Split::median);
+  if (name == "grid" || name == "grid.tight")
+    return Structure<T>(std::in_place_type<accel::Grid<T>>, tris, name == "grid");
+  if (name == "kd.sah") return Structure<T>(std::in_place_type<accel::KdTree<T>>, tris);
+  if (name == "octree") return Structure<T>(std::in_place_type<accel::Octree<T>>, tris);
+  if (name == "bsp") return Structure<T>(std::in_place_type<accel::BspTree<T>>, tris);
+  if (name == "grid_of_bvhs") return Structure<T>(std::in_place_type<accel::GridOfBvhs<T>>, tris);
+  throw std::logic_error("mesh level: no structure " + std::string(name));
+}
+
+std::size_t structure_index(std::string_view name) {
+  return std::size_t(std::find(std::begin(mesh_structures), std::end(mesh_structures), name) -
+                     std::begin(mesh_structures));
+}
+
+// The boxes whose edges, corners and face planes the node_box and in_plane rays are aimed at:
+// the BVH's node boxes, the grid's and the octree's cells, the k-d tree's split rectangles,
+// the grid of BVHs' cells and its BVHs' node boxes. The BSP tree's planes are not axis-aligned:
+// its splitting triangles are aimed at apart (Prepared::splitters).
+std::vector<geom::Aabb<double>> own_boxes(const Structure<double>& structure) {
+  std::vector<geom::Aabb<double>> out;
+  std::visit(
+      [&](const auto& s) {
+        using S = std::remove_cvref_t<decltype(s)>;
+        const auto bvh = [&](const accel::Bvh<double>& b) {
+          for (std::size_t i = 0; i < b.node_count(); ++i) out.push_back(b.node_box(i));
+        };
+        const auto grid = [&](const accel::Grid<double>& g) {
+          for (std::size_t c = 0; c < g.node_count(); ++c) out.push_back(g.cell_box(c));
+        };
+        if constexpr (std::is_same_v<S, accel::Bvh<double>>) {
+          bvh(s);
+        } else if constexpr (std::is_same_v<S, accel::Grid<double>>) {
+          grid(s);
+        } else if constexpr (std::is_same_v<S, accel::KdTree<double>>) {
+          out = s.split_rectangles();
+        } else if constexpr (std::is_same_v<S, accel::Octree<double>>) {
+          for (std::size_t n = 0; n < s.node_count(); ++n) out.push_back(s.cell_box(n));
+        } else if constexpr (std::is_same_v<S, accel::GridOfBvhs<double>>) {
+          grid(s.grid());
+          for (std::size_t c = 0; c < s.grid().node_count(); ++c) bvh(s.cell_bvh(c));
+        }
+      },
+      structure);
+  return out;
+}
+
 struct Prepared {
   const Scene* scene = nullptr;
   std::vector<V> vertices;
@@ -106,7 +167,9 @@ struct Prepared {
   std::vector<Edge> edges;
   V lo, hi, centre;
   double radius = 0;
-  std::vector<geom::Aabb<double>> node_boxes;  // of the double SAH BVH
+  // Per structure (but the tight grid, whose cells are the grid's), its own boxes in double.
+  std::vector<std::vector<geom::Aabb<double>>> own_boxes;
+  std::vector<std::uint32_t> splitters;  // the double BSP tree's splitting triangles
   std::array<V, 8> viewpoints;
   std::array<std::vector<std::uint32_t>, 8> silhouettes;  // edge indices per viewpoint
   // Per scalar (0 float, 1 double): the triangles as the kernels see them, the exact oracle
@@ -114,10 +177,8 @@ struct Prepared {
   std::vector<Triangle<float>> tf;
   std::vector<Triangle<double>> td;
   std::unique_ptr<oracle::ExactMesh> exact[2];
-  std::unique_ptr<accel::Bvh<float>> bvh_f[2];  // sah, median
-  std::unique_ptr<accel::Bvh<double>> bvh_d[2];
-  std::unique_ptr<accel::Grid<float>> grid_f[2];  // with a margin, tight
-  std::unique_ptr<accel::Grid<double>> grid_d[2];
+  std::vector<Structure<float>> sf;
+  std::vector<Structure<double>> sd;
 
   // Whether triangles a and b share a vertex.
   bool neighbours(int a, int b) const {
@@ -183,6 +244,19 @@ void prepare_geometry(Prepared& p) {
 }
 
 // --- Rays ----------------------------------------------------------------------------------
+// Which structure's boundaries a node_box or in_plane ray is aimed at: one of own_boxes, or
+// (own_boxes.size()) the BSP tree's planes.
+std::size_t pick_structure(CounterRng& rng, const Prepared& p) {
+  return std::size_t(
+      rng.integer(0, std::int64_t(p.own_boxes.size()) - (p.splitters.empty() ? 1 : 0)));
+}
+// A point of triangle i's plane near it: v0 + a (v1 - v0) + b (v2 - v0), a and b in [-1/2, 3/2].
+V on_plane(CounterRng& rng, const Prepared& p, std::uint32_t i) {
+  const auto& t = p.scene->triangles[i];
+  const double a = rng.uniform(-0.5, 1.5);
+  const double b = rng.uniform(-0.5, 1.5);
+  return t.v0 + a * (t.v1 - t.v0) + b * (t.v2 - t.v0);
+}
 V on_sphere(CounterRng& rng, const Prepared& p, double lo, double hi) {
   return p.centre + (p.radius * rng.uniform(lo, hi)) * sample::unit_vector(rng);
 }
@@ -223,8 +297,13 @@ Ray<double> generate(const Prepared& p, std::uint64_t seed, std::size_t cls, std
     case 0: return toward(on_sphere(rng, p, 2, 4), in_box(rng, p));
     case 1: return toward(on_sphere(rng, p, 2, 4), p.vertices[pick(rng, p.vertices)]);
     case 2: return toward(on_sphere(rng, p, 2, 4), on_edge(rng, p, p.edges[pick(rng, p.edges)]));
-    case 3: {  // a corner or a point of an edge of a node box
-      const auto& b = p.node_boxes[pick(rng, p.node_boxes)];
+    case 3: {  // a corner or a point of an edge of a structure's own box, or of a BSP plane
+      const std::size_t s = pick_structure(rng, p);
+      if (s == p.own_boxes.size())
+        return toward(on_sphere(rng, p, 2, 4),
+                      on_plane(rng, p, p.splitters[pick(rng, p.splitters)]));
+      const auto& boxes = p.own_boxes[s];
+      const auto& b = boxes[pick(rng, boxes)];
       V target;
       const int free_axis = int(rng.integer(-1, 2));  // -1: a corner
       for (int a = 0; a < 3; ++a)
@@ -232,8 +311,18 @@ Ray<double> generate(const Prepared& p, std::uint64_t seed, std::size_t cls, std
             a == free_axis ? rng.uniform(b.lo[a], b.hi[a]) : (rng.chance(0.5) ? b.lo[a] : b.hi[a]);
       return toward(on_sphere(rng, p, 2, 4), target);
     }
-    case 4: {  // in a face plane of a node box, along another axis
-      const auto& b = p.node_boxes[pick(rng, p.node_boxes)];
+    case 4: {  // in a face plane of a structure's own box, along another axis, or in a BSP plane
+      const std::size_t which = pick_structure(rng, p);
+      if (which == p.own_boxes.size()) {
+        const std::uint32_t i = p.splitters[pick(rng, p.splitters)];
+        const V target = on_plane(rng, p, i);
+        const V n = normal_of(p.scene->triangles[i]);
+        V w = cross(n, sample::unit_vector(rng));
+        w = (1 / std::sqrt(dot(w, w))) * w;
+        return {target - (2 * p.radius) * w, w};
+      }
+      const auto& boxes = p.own_boxes[which];
+      const auto& b = boxes[pick(rng, boxes)];
       const int a = int(rng.integer(0, 2));
       const int d = (a + 1 + int(rng.integer(0, 1))) % 3, e = 3 - a - d;
       const double s = rng.sign();
@@ -418,7 +507,7 @@ std::vector<StructureConfig> structure_configs(const MeshLevelConfig& c) {
       for (const auto& k : c.triangle_kernels)
         out.push_back({std::string(structure), b, k, "nearest"});
   if (!conservative.empty() && !watertight.empty())
-    for (const char* structure : {"bvh.sah", "grid"}) {
+    for (const char* structure : {"bvh.sah", "grid", "kd.sah", "octree", "bsp", "grid_of_bvhs"}) {
       out.push_back({structure, conservative, watertight, "tight_pruning"});
       if (c.include_wrong)
         out.push_back({structure, conservative, watertight, "wrong.first_leaf_hit"});
@@ -490,35 +579,29 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
       p.exact[0] = std::make_unique<oracle::ExactMesh>(widened_f);
       p.exact[1] = std::make_unique<oracle::ExactMesh>(p.td);
     }
-    for (int k = 0; k < 2; ++k) {
-      const auto split = k == 0 ? accel::Split::sah_binned : accel::Split::median;
-      const std::string structure = k == 0 ? "bvh.sah" : "bvh.median";
+    for (const auto name : mesh_structures) {
       auto t0 = Clock::now();
-      p.bvh_f[k] = std::make_unique<accel::Bvh<float>>(p.tf, split);
+      p.sf.push_back(build_structure<float>(name, p.tf));
       const double sf = std::chrono::duration<double>(Clock::now() - t0).count();
       t0 = Clock::now();
-      p.bvh_d[k] = std::make_unique<accel::Bvh<double>>(p.td, split);
+      p.sd.push_back(build_structure<double>(name, p.td));
       const double sd = std::chrono::duration<double>(Clock::now() - t0).count();
-      result.builds.push_back({scenes[s].name, "float", structure, p.tf.size(),
-                               p.bvh_f[k]->node_count(), p.bvh_f[k]->bytes(), sf});
-      result.builds.push_back({scenes[s].name, "double", structure, p.td.size(),
-                               p.bvh_d[k]->node_count(), p.bvh_d[k]->bytes(), sd});
+      const auto size = [](const auto& structure) {
+        return std::visit([](const auto& x) { return std::make_pair(x.node_count(), x.bytes()); },
+                          structure);
+      };
+      const auto [nf, bf] = size(p.sf.back());
+      const auto [nd, bd] = size(p.sd.back());
+      result.builds.push_back(
+          {scenes[s].name, "float", std::string(name), p.tf.size(), nf, bf, sf});
+      result.builds.push_back(
+          {scenes[s].name, "double", std::string(name), p.td.size(), nd, bd, sd});
+      if (name != "grid.tight")
+        if (auto boxes = own_boxes(p.sd.back()); !boxes.empty())
+          p.own_boxes.push_back(std::move(boxes));
+      if (const auto* bsp = std::get_if<accel::BspTree<double>>(&p.sd.back()))
+        p.splitters = bsp->splitting_triangles();
     }
-    for (int k = 0; k < 2; ++k) {
-      const std::string structure = k == 0 ? "grid" : "grid.tight";
-      auto t0 = Clock::now();
-      p.grid_f[k] = std::make_unique<accel::Grid<float>>(p.tf, k == 0);
-      const double sf = std::chrono::duration<double>(Clock::now() - t0).count();
-      t0 = Clock::now();
-      p.grid_d[k] = std::make_unique<accel::Grid<double>>(p.td, k == 0);
-      const double sd = std::chrono::duration<double>(Clock::now() - t0).count();
-      result.builds.push_back({scenes[s].name, "float", structure, p.tf.size(),
-                               p.grid_f[k]->cell_count(), p.grid_f[k]->bytes(), sf});
-      result.builds.push_back({scenes[s].name, "double", structure, p.td.size(),
-                               p.grid_d[k]->cell_count(), p.grid_d[k]->bytes(), sd});
-    }
-    for (std::size_t i = 0; i < p.bvh_d[0]->node_count(); ++i)
-      p.node_boxes.push_back(p.bvh_d[0]->node_box(i));
     result.scene_info.push_back({{"name", scenes[s].name},
                                  {"source", scenes[s].source},
                                  {"triangles", scenes[s].triangles.size()},
@@ -573,8 +656,7 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
       }
       out.exact_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       const auto run = [&]<class T>(const std::vector<Triangle<T>>& tris,
-                                    const std::unique_ptr<accel::Bvh<T>>(&bvh)[2],
-                                    const std::unique_ptr<accel::Grid<T>>(&grid)[2]) {
+                                    const std::vector<Structure<T>>& structures) {
         std::vector<Ray<T>> rt;
         for (const auto& r : rays) rt.push_back(geom::convert<T>(r));
         for (std::size_t k = 0; k < nk; ++k) {
@@ -596,19 +678,16 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
             for (std::size_t i = 0; i < rt.size(); ++i)
               rr[i].structure[c] = widened(structure.nearest(rt[i], box, test, w, traversal));
           };
-          if (cfg.structure == "bvh.sah" || cfg.structure == "bvh.median")
-            over(*bvh[cfg.structure == "bvh.sah" ? 0 : 1]);
-          else
-            over(*grid[cfg.structure == "grid" ? 0 : 1]);
+          std::visit(over, structures[structure_index(cfg.structure)]);
           out.structure_seconds[c] = std::chrono::duration<double>(Clock::now() - c0).count();
           out.structures[c].nodes = w.nodes;
           out.structures[c].triangle_tests = w.triangle_tests;
         }
       };
       if (unit.scalar == 0)
-        run(p.tf, p.bvh_f, p.grid_f);
+        run(p.tf, p.sf);
       else
-        run(p.td, p.bvh_d, p.grid_d);
+        run(p.td, p.sd);
       // Judged, in index order (the first example is the one with the smallest index).
       out.image_codes.assign(image_configs.size(), std::string());
       for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -753,7 +832,7 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
       // The grid's walk starts from the rounded entry point o + t0 d, off by about |o| u: from
       // a far origin that is cells away, beyond its one cell of margin (measured in float,
       // not claimed there).
-      const bool grid = cfg.structure == "grid";
+      const bool grid = cfg.structure == "grid" || cfg.structure == "grid_of_bvhs";
       MeshClaim claim{cfg.label(),
                       scalar,
                       "no_false_cull",

@@ -33,9 +33,14 @@
 //   generic     from 2 to 4 bounding radii away, aimed at a random point of the scene's box;
 //   vertex      aimed at a vertex, edge at a point of an edge (the direction, target minus
 //               origin, is rounded: the ray passes within about an ulp of it);
-//   node_box    aimed at an edge or corner of a node box of the scene's BVH (SAH, double):
-//               the structure's own boundaries;
-//   in_plane    axis-aligned rays lying in a face plane of such a node box;
+//   node_box    aimed at an edge or corner of a box a structure (built in double) gives as its
+//               own boundaries, the structure drawn first: the BVHs' node boxes, the grids' and
+//               the octree's cells, the k-d tree's split rectangles (its cells cut by their
+//               planes), the grid of BVHs' cells and node boxes; or, for the BSP tree, at a point
+//               of a splitting triangle's plane near it;
+//   in_plane    axis-aligned rays lying in a face plane of such a box (for the k-d tree, in its
+//               split planes: exactly, in float too where the float tree splits there), or rays
+//               lying in a BSP splitting plane (to within the rounding of their direction);
 //   silhouette  from one of 8 fixed viewpoints, aimed at a point of an edge whose two
 //               triangles face it on opposite sides;
 //   far_origin  from 2^10 .. 2^20 bounding radii away, aimed at a vertex;
@@ -61,9 +66,10 @@ inline constexpr std::string_view mesh_classes[] = {
 
 // The structures (src/rayrobust/accel/): the BVH by binned SAH and by median split, the
 // uniform grid walked by 3D-DDA with a cell of margin round each triangle's cells, and the
-// same grid without it.
-inline constexpr std::string_view mesh_structures[] = {"bvh.sah", "bvh.median", "grid",
-                                                       "grid.tight"};
+// same grid without it; the k-d tree by SAH, the octree, the BSP tree by auto-partition, and
+// a composite, a coarse grid of BVHs.
+inline constexpr std::string_view mesh_structures[] = {
+    "bvh.sah", "bvh.median", "grid", "grid.tight", "kd.sah", "octree", "bsp", "grid_of_bvhs"};
 
 struct Scene {
   std::string name;
@@ -182,9 +188,10 @@ struct MeshLevelResult {
 };
 
 // Every structure configuration the level runs for these selections: every structure x box
-// test x triangle kernel with the nearest traversal, and, for the SAH BVH and the grid with
-// the first conservative box and the first watertight kernel, the tight-pruning traversal
-// and (with include_wrong) the first-leaf (first-cell) one.
+// test x triangle kernel with the nearest traversal, and, for the SAH BVH, the grid and the
+// k-d tree with the first conservative box and the first watertight kernel, the tight-pruning
+// traversal (the k-d tree's classic one) and (with include_wrong) the first-leaf (first-cell)
+// one.
 std::vector<StructureConfig> structure_configs(const MeshLevelConfig& config);
 
 MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<Scene>& scenes);
