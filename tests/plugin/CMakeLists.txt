@@ -17,6 +17,8 @@ rayrobust_test_plugin(no_entry_plugin RAYROBUST_TEST_NO_ENTRY=1)
 rayrobust_test_plugin(scene_plugin RAYROBUST_TEST_SCENE=1 RAYROBUST_TEST_NAME="scn")
 rayrobust_test_plugin(half_scene_plugin RAYROBUST_TEST_HALF_SCENE=1)
 rayrobust_test_plugin(crash_plugin RAYROBUST_TEST_CRASH=1 RAYROBUST_TEST_NAME="crash")
+rayrobust_test_plugin(crash_scene_plugin RAYROBUST_TEST_SCENE=1 RAYROBUST_TEST_CRASH=1
+                      RAYROBUST_TEST_NAME="crs")
 rayrobust_test_plugin(hang_plugin RAYROBUST_TEST_HANG=1 RAYROBUST_TEST_NAME="hang")
 rayrobust_test_plugin(status_plugin RAYROBUST_TEST_STATUS=7 RAYROBUST_TEST_NAME="status")
 add_test(NAME plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_test.sh $<TARGET_FILE:rayrobust>

@@ -115,6 +115,38 @@ else
   fail "scene kernel" "$(head -c 400 "$WORK/scene.err")"
 fi
 
+# At the mesh level a library's scene kernel is asked every ray of a scene over one scene built
+# for them: scn:mesh (Moller-Trumbore over the whole mesh) must give what the built-in brute
+# force of the same kernel gives, row for row; crs:mesh, the same crashing on about one ray in a
+# thousand, keeps every other ray's answer and counts the rays it crashed on as failures.
+if "$RR" run --plugin "$DIR/scene_plugin.so" --plugin "$DIR/crash_scene_plugin.so" \
+  --kernels 'aabb.robust,triangle.moller_trumbore,scn:mesh,crs:mesh' --classes generic --cases 1 \
+  --policies none --no-maps --mesh-rays 64 --mesh-image 16 -q -o "$WORK/mesh" \
+  2>"$WORK/mesh.err" && "$PY" - "$WORK/mesh/results.json" <<'PYEOF'; then
+import json, sys
+m = json.load(open(sys.argv[1]))["meshes"]
+assert m["kernel_columns"][-1] == "failures", m["kernel_columns"]
+rows = {(k["scene"], k["scalar"], k["kernel"]): k for k in m["kernels"]}
+scenes = {s["name"] for s in m["scenes"]}
+assert len(scenes) >= 4, scenes
+failed = 0
+for s in scenes:
+    mt, scn, crs = (rows[(s, "float", k)] for k in ("triangle.moller_trumbore", "scn:mesh", "crs:mesh"))
+    assert scn.get("library") and crs.get("library") and not mt.get("library")
+    assert scn["by_class"] == mt["by_class"], (s, scn["by_class"], mt["by_class"])
+    assert (s, "double", "scn:mesh") not in rows  # it has no double kernel
+    for a, b in zip(crs["by_class"], mt["by_class"]):
+        assert a[0] == b[0], (s, a, b)  # every ray counted, answered or failed
+        failed += a[-1]
+    if crs["failure_example"] is not None:
+        assert crs["failure_example"]["failure"].startswith("signal 11"), crs["failure_example"]
+assert failed > 0, "no ray of crs:mesh failed"
+PYEOF
+  pass "the mesh level asks a library's scene of every ray: the same answers as its brute force, crashes counted per ray"
+else
+  fail "mesh level library" "$(head -c 400 "$WORK/mesh.err")"
+fi
+
 # --- a kernel that crashes or hangs: the run goes on, the case is named ----------------
 CRASH="$DIR/crash_plugin.so"
 # With the policies, whose tallies the kernels' own runs must put back in place.

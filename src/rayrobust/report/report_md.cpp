@@ -475,14 +475,18 @@ Section meshes_section(const nlohmann::json& r) {
   s.blocks.push_back(scenes);
   // Kernels, over every scene and class.
   {
-    std::map<std::pair<std::string, std::string>, std::array<std::uint64_t, 6>> sum;
+    std::map<std::pair<std::string, std::string>, std::array<std::uint64_t, 7>> sum;
     std::map<std::pair<std::string, std::string>, Mean> brute, exact;
     std::vector<std::pair<std::string, std::string>> order;
+    std::set<std::string> libraries;
     for (const auto& t : m.at("kernels")) {
       const auto key = std::make_pair(str(t, "kernel"), str(t, "scalar"));
       if (!sum.count(key)) order.push_back(key);
+      const bool library = t.value("library", false);
+      if (library) libraries.insert(key.first);
       const std::vector<std::string> at{str(t, "scene"), str(t, "scalar")};
-      if (const auto it = ns.find({at[0], at[1], "brute force " + key.first}); it != ns.end())
+      const std::string what = (library ? "library " : "brute force ") + key.first;
+      if (const auto it = ns.find({at[0], at[1], what}); it != ns.end())
         brute[key].add(it->second, rays_of(t));
       if (const auto it = ns.find({at[0], at[1], "exact"}); it != ns.end())
         exact[key].add(it->second, rays_of(t));
@@ -492,15 +496,23 @@ Section meshes_section(const nlohmann::json& r) {
           a[i] += row[i].get<std::uint64_t>();
     }
     s.blocks.push_back(Heading{"Triangle kernels: brute force against the exact answer"});
+    if (!libraries.empty())
+      s.blocks.push_back(Paragraph{
+          "The libraries' scene kernels (marked *library*) answer each ray through their own "
+          "structure over the whole mesh, built once per scene and scalar (its build in the ns "
+          "per ray); their leaks are the kernel's and the structure's together. Failed rays: the "
+          "library crashed, hung or returned an error (per 10^6 rays)."});
     Table k{{"kernel", "scalar", "rays", "exact crossings", "leaks", "sliver losses", "false hits",
-             "brute force ns / ray", "exact ns / ray"},
-            {false, false, true, true, true, true, true, true, true},
+             "failed rays", "kernel ns / ray", "exact ns / ray"},
+            {false, false, true, true, true, true, true, true, true, true},
             {}};
     for (const auto& key : order) {
       const auto& a = sum[key];
-      k.rows.push_back({"`" + key.first + "`", key.second, std::to_string(a[0]),
-                        std::to_string(a[1]), per_million(a[3], a[0]), per_million(a[5], a[0]),
-                        per_million(a[4], a[0]), brute[key].text(), exact[key].text()});
+      const std::string name =
+          "`" + key.first + "`" + (libraries.count(key.first) ? " (*library*)" : "");
+      k.rows.push_back({name, key.second, std::to_string(a[0]), std::to_string(a[1]),
+                        per_million(a[3], a[0]), per_million(a[5], a[0]), per_million(a[4], a[0]),
+                        per_million(a[6], a[0]), brute[key].text(), exact[key].text()});
     }
     s.blocks.push_back(k);
   }

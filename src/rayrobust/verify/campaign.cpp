@@ -273,6 +273,9 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     m.scalars = cfg.scalars;
     m.threads = threads;
     for (const auto& k : cfg.kernels) {
+      if (k.find(':') != std::string::npos && k.find('@') == std::string::npos)
+        if (const auto* v = find_variant(k); v && v->scene && v->family() == "triangle")
+          m.library_kernels.push_back(k);
       if (k.find('@') != std::string::npos || k.find(':') != std::string::npos) continue;
       if (family_of(k) == "aabb") m.box_tests.push_back(k);
       if (family_of(k) == "triangle" && k.find(".wrong.") == std::string::npos)

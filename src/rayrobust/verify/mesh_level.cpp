@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -24,11 +25,14 @@
 #include "rayrobust/accel/kd_tree.hpp"
 #include "rayrobust/accel/octree.hpp"
 #include "rayrobust/kernels/aabb_variants.hpp"
+#include "rayrobust/kernels/extra_variants.hpp"
 #include "rayrobust/kernels/triangle_variants.hpp"
 #include "rayrobust/verify/case_io.hpp"
 #include "rayrobust/verify/counter_rng.hpp"
+#include "rayrobust/verify/isolation.hpp"
 #include "rayrobust/verify/json_util.hpp"
 #include "rayrobust/verify/parallel.hpp"
+#include "rayrobust/verify/progress.hpp"
 #include "rayrobust/verify/sample/sample.hpp"
 #include "rayrobust/verify/ulp_maps.hpp"
 
@@ -363,6 +367,12 @@ const TriangleVariant* triangle_variant(std::string_view name) {
     if (v.name == name) return &v;
   return nullptr;
 }
+// A plugin's scene kernel of the triangle family (MeshLevelConfig::library_kernels).
+const TriangleVariant* library_variant(std::string_view name) {
+  for (const auto& v : kernels::extra_variants<TriangleVariant>())
+    if (v.name == name && (v.scene_float || v.scene_double)) return &v;
+  return nullptr;
+}
 bool claims(std::span<const kernels::Claim> list, std::string_view name) {
   return std::any_of(list.begin(), list.end(), [&](const auto& c) { return c.name == name; });
 }
@@ -385,6 +395,105 @@ accel::MeshHit<double> widened(const accel::MeshHit<T>& h) {
   return {h.hit, double(h.t), h.triangle};
 }
 
+// A kernel's answer b (a brute force's, or a library's) to a ray against the exact verdict
+// ex, counted into n; returns the ray's image code (mesh_image_legend). The first leak and
+// the first false hit are kept, made by `example`.
+template <class Example>
+int judge_kernel(const Prepared& p, const oracle::MeshVerdict& ex, const accel::MeshHit<double>& b,
+                 KernelCounts& n, nlohmann::json& leak_example, nlohmann::json& false_hit_example,
+                 Example&& example) {
+  ++n.rays;
+  if (ex.decision == oracle::Decision::boundary) {
+    ++n.boundaries;
+    return 2;
+  }
+  if (ex.decision == oracle::Decision::hit) {
+    ++n.exact_hits;
+    if (b.hit || !p.scene->closed) return 1;
+    if (ex.next_triangle >= 0 && p.neighbours(ex.triangle, ex.next_triangle)) {
+      ++n.sliver_losses;
+      return 7;
+    }
+    ++n.leaks;
+    if (leak_example.is_null()) leak_example = example();
+    return 3;
+  }
+  if (!b.hit) return 0;
+  ++n.false_hits;
+  if (false_hit_example.is_null()) false_hit_example = example();
+  return 4;
+}
+
+// A library's answers to rays [lo, hi) of `rays` over one scene of `triangles` (the variant's
+// scene kernel in T), asked in worker processes: the range at once, and where that fails,
+// its halves, down to the single rays that fail, whose failure is kept (their answer a
+// miss). `seconds`: the workers' own time in the kernel, its scene builds included.
+struct LibraryAnswers {
+  std::vector<accel::MeshHit<double>> hits;
+  std::map<std::size_t, std::string> failures;
+  double seconds = 0;
+};
+template <class T>
+void library_answers(const TriangleVariant& v, const std::vector<Triangle<T>>& triangles,
+                     const std::vector<Ray<T>>& rays, std::size_t lo, std::size_t hi,
+                     LibraryAnswers& out) {
+  if (lo >= hi) return;
+  constexpr std::size_t record = 1 + sizeof(T) + sizeof(std::int32_t);
+  const auto scene = v.template scene<T>();
+  // A hang is found within 10 s and 0.1 ms per ray (a scene of the largest default mesh is
+  // built and asked 10^4 rays in well under a second).
+  const ChildOutcome child = run_in_child(
+      [&] {
+        const std::size_t n = hi - lo;
+        std::vector<kernels::TriangleHit<T>> hits(n);
+        std::vector<int> index(n, -1);
+        const auto t0 = Clock::now();
+        try {
+          scene(std::span<const Ray<T>>(rays).subspan(lo, n),
+                std::span<const Triangle<T>>(triangles), kernels::Bounds<T>{}, hits.data(),
+                index.data());
+        } catch (const progress::KernelFailure& e) {  // a crash or an error status, its words
+          return std::string("F") + e.what();
+        }
+        const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        std::string bytes(1 + sizeof seconds + n * record, 'A');
+        std::memcpy(bytes.data() + 1, &seconds, sizeof seconds);
+        for (std::size_t i = 0; i < n; ++i) {
+          char* at = bytes.data() + 1 + sizeof seconds + i * record;
+          const T t = hits[i].t;
+          const std::int32_t tri = index[i];
+          at[0] = hits[i].hit ? 1 : 0;
+          std::memcpy(at + 1, &t, sizeof t);
+          std::memcpy(at + 1 + sizeof t, &tri, sizeof tri);
+        }
+        return bytes;
+      },
+      10.0 + 1e-4 * double(hi - lo));
+  const std::string* o = child.output ? &*child.output : nullptr;
+  if (o && o->size() == 1 + sizeof(double) + (hi - lo) * record && (*o)[0] == 'A') {
+    double seconds;
+    std::memcpy(&seconds, o->data() + 1, sizeof seconds);
+    out.seconds += seconds;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const char* at = o->data() + 1 + sizeof seconds + (i - lo) * record;
+      T t;
+      std::int32_t tri;
+      std::memcpy(&t, at + 1, sizeof t);
+      std::memcpy(&tri, at + 1 + sizeof t, sizeof tri);
+      out.hits[i] = at[0] ? accel::MeshHit<double>{true, double(t), tri} : accel::MeshHit<double>{};
+    }
+    return;
+  }
+  if (hi - lo == 1) {
+    out.failures[lo] =
+        !o ? child.failure : (!o->empty() && (*o)[0] == 'F' ? o->substr(1) : "a malformed answer");
+    return;
+  }
+  const std::size_t mid = lo + (hi - lo) / 2;
+  library_answers(v, triangles, rays, lo, mid, out);
+  library_answers(v, triangles, rays, mid, hi, out);
+}
+
 // A ray as results.json keeps it (replay_mesh_ray reads it back), in the scalar's own digits.
 nlohmann::json ray_json(const Ray<double>& r, const Scene& scene, std::string_view cls,
                         std::uint64_t index, std::string_view scalar) {
@@ -404,13 +513,17 @@ struct Unit {
   std::uint64_t first, count;
 };
 
-struct UnitResult {
+struct UnitOutcome {
   std::vector<KernelCounts> kernels;        // per kernel
   std::vector<StructureCounts> structures;  // per config
   std::vector<nlohmann::json> leak_example, false_hit_example, structure_example;
   std::vector<double> kernel_seconds, structure_seconds;
   double exact_seconds = 0;
   std::vector<std::string> image_codes;  // per image config: this chunk's pixels
+  // With library kernels: the rays (as the kernels see them) and their exact verdicts, for
+  // the libraries' pass after the units.
+  std::vector<Ray<double>> rays;
+  std::vector<oracle::MeshVerdict> exact;
 };
 
 }  // namespace
@@ -522,10 +635,15 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
     if (!box_variant(b)) throw std::invalid_argument("mesh level: no box test " + b);
   for (const auto& k : config.triangle_kernels)
     if (!triangle_variant(k)) throw std::invalid_argument("mesh level: no triangle kernel " + k);
+  for (const auto& k : config.library_kernels)
+    if (!library_variant(k))
+      throw std::invalid_argument("mesh level: no plugin scene kernel " + k +
+                                  " of the triangle family");
   if (config.image < 1 || config.image > 4096)
     throw std::invalid_argument("mesh level: the image is 1 to 4096 pixels a side");
   const std::vector<StructureConfig> configs = structure_configs(config);
   const std::size_t nk = config.triangle_kernels.size(), nc = configs.size();
+  const std::size_t nl = config.library_kernels.size();
   if (scenes.empty() || nk == 0 || config.box_tests.empty()) return result;
   std::vector<std::size_t> scalars;  // 0 float, 1 double
   for (const auto& s : config.scalars) scalars.push_back(s == "float" ? 0 : 1);
@@ -621,14 +739,14 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
           units.push_back({s, sc, cls, first, std::min(chunk_rays, n - first)});
       }
 
-  std::vector<UnitResult> done(units.size());
+  std::vector<UnitOutcome> done(units.size());
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   const auto work = [&](unsigned) {
     for (std::size_t u; !stop && (u = next++) < units.size();) {
       const Unit& unit = units[u];
       const Prepared& p = prepared[unit.scene];
-      UnitResult& out = done[u];
+      UnitOutcome& out = done[u];
       out.kernels.assign(nk, {});
       out.structures.assign(nc, {});
       out.leak_example.assign(nk, nullptr);
@@ -655,6 +773,10 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
         rr[i].structure.resize(nc);
       }
       out.exact_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (nl > 0) {
+        out.rays = rays;
+        for (const auto& r : rr) out.exact.push_back(r.exact);
+      }
       const auto run = [&]<class T>(const std::vector<Triangle<T>>& tris,
                                     const std::vector<Structure<T>>& structures) {
         std::vector<Ray<T>> rt;
@@ -696,32 +818,9 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
           return ray_json(rays[i], *p.scene, mesh_classes[unit.cls], unit.first + i, scalar);
         };
         std::vector<int> kernel_code(nk, 0);
-        for (std::size_t k = 0; k < nk; ++k) {
-          auto& n = out.kernels[k];
-          const auto& b = rr[i].brute[k];
-          ++n.rays;
-          if (ex.decision == oracle::Decision::boundary) {
-            ++n.boundaries;
-            kernel_code[k] = 2;
-          } else if (ex.decision == oracle::Decision::hit) {
-            ++n.exact_hits;
-            kernel_code[k] = 1;
-            if (!b.hit && p.scene->closed) {
-              if (ex.next_triangle >= 0 && p.neighbours(ex.triangle, ex.next_triangle)) {
-                ++n.sliver_losses;
-                kernel_code[k] = 7;
-              } else {
-                ++n.leaks;
-                kernel_code[k] = 3;
-                if (out.leak_example[k].is_null()) out.leak_example[k] = example();
-              }
-            }
-          } else if (b.hit) {
-            ++n.false_hits;
-            kernel_code[k] = 4;
-            if (out.false_hit_example[k].is_null()) out.false_hit_example[k] = example();
-          }
-        }
+        for (std::size_t k = 0; k < nk; ++k)
+          kernel_code[k] = judge_kernel(p, ex, rr[i].brute[k], out.kernels[k], out.leak_example[k],
+                                        out.false_hit_example[k], example);
         std::vector<int> structure_code(nc, -1);
         for (std::size_t c = 0; c < nc; ++c) {
           auto& n = out.structures[c];
@@ -749,6 +848,79 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
                                 : std::max(1u, std::thread::hardware_concurrency()),
                  work, [&] { stop = true; });
 
+  // The libraries' scene kernels: per scene, scalar and kernel (in that order), one scene
+  // built and asked every ray the units generated for them, in unit order (library_answers),
+  // judged against the units' exact verdicts.
+  struct LibraryJob {
+    std::size_t scene, scalar, kernel;
+    std::vector<KernelCounts> by_class;
+    nlohmann::json leak_example, false_hit_example, failure_example;
+    double seconds = 0;
+    std::uint64_t rays = 0;
+  };
+  std::vector<LibraryJob> library_jobs;
+  for (std::size_t s = 0; s < scenes.size(); ++s)
+    for (const std::size_t sc : scalars)
+      for (std::size_t l = 0; l < nl; ++l) {
+        const TriangleVariant& v = *library_variant(config.library_kernels[l]);
+        if (sc == 0 ? v.scene_float != nullptr : v.scene_double != nullptr)
+          library_jobs.push_back(
+              {s, sc, l, std::vector<KernelCounts>(class_count), nullptr, nullptr, nullptr, 0, 0});
+      }
+  std::atomic<std::size_t> next_job{0};
+  const auto library_work = [&](unsigned) {
+    for (std::size_t j; !stop && (j = next_job++) < library_jobs.size();) {
+      LibraryJob& job = library_jobs[j];
+      const Prepared& p = prepared[job.scene];
+      const TriangleVariant& v = *library_variant(config.library_kernels[job.kernel]);
+      std::vector<std::size_t> of;  // the job's units, in order
+      std::vector<Ray<double>> rays;
+      for (std::size_t u = 0; u < units.size(); ++u)
+        if (units[u].scene == job.scene && units[u].scalar == job.scalar) {
+          of.push_back(u);
+          rays.insert(rays.end(), done[u].rays.begin(), done[u].rays.end());
+        }
+      LibraryAnswers answers;
+      answers.hits.resize(rays.size());
+      const auto ask = [&]<class T>(const std::vector<Triangle<T>>& triangles) {
+        std::vector<Ray<T>> rt;
+        for (const auto& r : rays) rt.push_back(geom::convert<T>(r));
+        library_answers(v, triangles, rt, 0, rt.size(), answers);
+      };
+      if (job.scalar == 0)
+        ask(p.tf);
+      else
+        ask(p.td);
+      job.seconds = answers.seconds;
+      job.rays = rays.size();
+      const std::string scalar = job.scalar == 0 ? "float" : "double";
+      std::size_t i = 0;
+      for (const std::size_t u : of)
+        for (std::size_t r = 0; r < done[u].rays.size(); ++r, ++i) {
+          const Unit& unit = units[u];
+          const auto example = [&] {
+            return ray_json(rays[i], *p.scene, mesh_classes[unit.cls], unit.first + r, scalar);
+          };
+          KernelCounts& n = job.by_class[unit.cls];
+          if (const auto f = answers.failures.find(i); f != answers.failures.end()) {
+            ++n.rays;
+            ++n.failures;
+            if (job.failure_example.is_null()) {
+              job.failure_example = example();
+              job.failure_example["failure"] = f->second;
+            }
+            continue;
+          }
+          judge_kernel(p, done[u].exact[r], answers.hits[i], n, job.leak_example,
+                       job.false_hit_example, example);
+        }
+    }
+  };
+  if (!library_jobs.empty())
+    run_on_threads(config.threads ? std::min(config.threads, max_threads)
+                                  : std::max(1u, std::thread::hardware_concurrency()),
+                   library_work, [&] { stop = true; });
+
   // Merged in unit order.
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> kernel_at, structure_at;
   std::map<std::tuple<std::size_t, std::size_t, std::string>, MeshTiming> timing;
@@ -763,7 +935,7 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
   };
   for (std::size_t u = 0; u < units.size(); ++u) {
     const Unit& unit = units[u];
-    const UnitResult& r = done[u];
+    const UnitOutcome& r = done[u];
     const std::string scalar = unit.scalar == 0 ? "float" : "double";
     const std::string& scene = scenes[unit.scene].name;
     const std::size_t at = unit.scene * 2 + unit.scalar;
@@ -775,6 +947,8 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
                            scenes[unit.scene].closed,
                            std::vector<KernelCounts>(class_count),
                            nullptr,
+                           nullptr,
+                           false,
                            nullptr};
       });
       t.by_class[unit.cls] += r.kernels[k];
@@ -803,6 +977,22 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
       codes.resize(image_configs.size());
       for (std::size_t m = 0; m < image_configs.size(); ++m) codes[m] += r.image_codes[m];
     }
+  }
+  for (const LibraryJob& job : library_jobs) {
+    const std::string& name = config.library_kernels[job.kernel];
+    KernelTally t{scenes[job.scene].name,
+                  job.scalar == 0 ? "float" : "double",
+                  name,
+                  scenes[job.scene].closed,
+                  job.by_class,
+                  job.leak_example,
+                  job.false_hit_example,
+                  true,
+                  job.failure_example};
+    result.kernels.push_back(std::move(t));
+    auto& tm = timing[{job.scene * 2 + job.scalar, 0, "library " + name}];
+    tm.seconds += job.seconds;
+    tm.rays += job.rays;
   }
   for (auto& [key, t] : timing) {
     const std::size_t s = std::get<0>(key) / 2;
@@ -856,27 +1046,38 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
         }
       result.claims.push_back(std::move(claim));
     }
-    for (const auto& k : config.triangle_kernels) {
-      if (!claims(triangle_variant(k)->claims, "watertight")) continue;
+    std::vector<std::pair<std::string, const TriangleVariant*>> watertight;
+    for (const auto& k : config.triangle_kernels) watertight.emplace_back(k, triangle_variant(k));
+    for (const auto& k : config.library_kernels) watertight.emplace_back(k, library_variant(k));
+    for (const auto& [k, v] : watertight) {
+      if (!claims(v->claims, "watertight") || !v->info().has_scalar(scalar)) continue;
+      const bool library = !v->plugin.empty();
       // Not from far origins: there the kernel translates the vertices by the origin and
       // rounds them onto a coarse grid (2^-3 at 2^20 in float), another closed surface than
-      // the exact one; what that loses is measured (far_origin's leaks), not claimed.
-      MeshClaim claim{k,
-                      scalar,
-                      "no_leak",
-                      "on a closed mesh, every ray the exact oracle finds going through the volume "
-                      "(crossing a triangle, the next event not on a neighbour of it) is hit by "
-                      "the brute force, in every class but far_origin",
-                      0,
-                      0,
-                      nullptr};
+      // the exact one; what that loses is measured (far_origin's leaks), not claimed. A
+      // library's ray without an answer (a crash) breaks it too.
+      MeshClaim claim{
+          k,
+          scalar,
+          "no_leak",
+          std::string("on a closed mesh, every ray the exact oracle finds going through "
+                      "the volume (crossing a triangle, the next event not on a "
+                      "neighbour of it) is hit by ") +
+              (library ? "the library's query of the whole mesh" : "the brute force") +
+              ", in every class but far_origin",
+          0,
+          0,
+          nullptr};
       for (const auto& t : result.kernels)
         if (t.scalar == scalar && t.kernel == k && t.closed) {
           for (std::size_t c = 0; c < class_count; ++c) {
             if (mesh_classes[c] == "far_origin") continue;
-            claim.tried += t.by_class[c].exact_hits;
-            claim.broken += t.by_class[c].leaks;
+            claim.tried += t.by_class[c].exact_hits + t.by_class[c].failures;
+            claim.broken += t.by_class[c].leaks + t.by_class[c].failures;
           }
+          if (claim.counterexample.is_null() && !t.failure_example.is_null() &&
+              t.failure_example.at("class") != "far_origin")
+            claim.counterexample = t.failure_example;
           if (claim.counterexample.is_null() && !t.leak_example.is_null() &&
               t.leak_example.at("class") != "far_origin")
             claim.counterexample = t.leak_example;
@@ -992,14 +1193,20 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
   for (const auto& t : r.kernels) {
     nlohmann::json by = nlohmann::json::array();
     for (const auto& n : t.by_class)
-      by.push_back({n.rays, n.exact_hits, n.boundaries, n.leaks, n.false_hits, n.sliver_losses});
-    kernels.push_back({{"scene", t.scene},
-                       {"scalar", t.scalar},
-                       {"kernel", t.kernel},
-                       {"closed", t.closed},
-                       {"by_class", by},
-                       {"leak_example", t.leak_example},
-                       {"false_hit_example", t.false_hit_example}});
+      by.push_back(
+          {n.rays, n.exact_hits, n.boundaries, n.leaks, n.false_hits, n.sliver_losses, n.failures});
+    nlohmann::json k = {{"scene", t.scene},
+                        {"scalar", t.scalar},
+                        {"kernel", t.kernel},
+                        {"closed", t.closed},
+                        {"by_class", by},
+                        {"leak_example", t.leak_example},
+                        {"false_hit_example", t.false_hit_example}};
+    if (t.library) {
+      k["library"] = true;
+      k["failure_example"] = t.failure_example;
+    }
+    kernels.push_back(std::move(k));
   }
   nlohmann::json structures = nlohmann::json::array();
   for (const auto& t : r.structures) {
@@ -1034,7 +1241,7 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
   return {
       {"classes", classes},
       {"kernel_columns",
-       {"rays", "exact_hits", "boundaries", "leaks", "false_hits", "sliver_losses"}},
+       {"rays", "exact_hits", "boundaries", "leaks", "false_hits", "sliver_losses", "failures"}},
       {"structure_columns", {"rays", "false_culls", "wrong_nearest", "nodes", "triangle_tests"}},
       {"scenes", r.scene_info},
       {"kernels", kernels},

@@ -104,6 +104,11 @@ struct MeshLevelConfig {
   std::vector<std::string> scalars = {"float", "double"};
   bool include_wrong = false;  // the deliberately wrong traversal too
   unsigned threads = 0;
+  // Plugins' scene kernels of the triangle family (kernels::VariantInfo::scene): a library's
+  // own structure over the whole mesh, built once per scene and scalar and asked every ray
+  // in a worker process (verify/isolation.hpp), judged against the exact answer as a brute
+  // force is (its kernel and its structure together: the library keeps them as one).
+  std::vector<std::string> library_kernels;
 };
 
 // A structure configuration: the structure and its build rule, the box test, the triangle
@@ -117,9 +122,13 @@ struct StructureConfig {
 struct KernelCounts {
   std::uint64_t rays = 0, exact_hits = 0, boundaries = 0, leaks = 0, false_hits = 0;
   std::uint64_t sliver_losses = 0;
+  // Rays with no answer: the library crashed, hung or returned an error on them (only a
+  // library's scene kernel can fail; the built-in kernels are called in process).
+  std::uint64_t failures = 0;
   KernelCounts& operator+=(const KernelCounts& o) {
     rays += o.rays, exact_hits += o.exact_hits, boundaries += o.boundaries;
     leaks += o.leaks, false_hits += o.false_hits, sliver_losses += o.sliver_losses;
+    failures += o.failures;
     return *this;
   }
 };
@@ -129,6 +138,8 @@ struct KernelTally {
   std::vector<KernelCounts> by_class;  // one per mesh class
   nlohmann::json leak_example;         // the first ray (in class, then index order) that leaked
   nlohmann::json false_hit_example;
+  bool library = false;            // a plugin's scene kernel (MeshLevelConfig::library_kernels)
+  nlohmann::json failure_example;  // the first ray without an answer, with "failure"
 };
 
 struct StructureCounts {
