@@ -108,6 +108,33 @@ TEST(MeshLevel, WoopWatertightLeaksNothingOutsideFarOrigins) {
   }
 }
 
+// A ray grazing a silhouette within rounding is a sliver loss, not a leak: fandisk's in_plane
+// ray 224 in double crosses a triangle 2^-53 inside its edge, whose neighbour across it is 2^-58
+// from containing the ray (edge-on), and runs along that face to an exact exit far away;
+// woop_watertight misses it (measured; grazes_silhouette in mesh_level.cpp). Without the graze
+// rule it is a leak and breaks no_leak. Skipped where CGAL's demo meshes are not installed.
+TEST(MeshLevel, AGrazeOfAnEdgeOnFaceIsNoLeak) {
+  const std::string dir = rv::mesh_directory();
+  if (dir.empty()) GTEST_SKIP() << "CGAL's demo meshes (libcgal-demo) are not installed";
+  std::vector<rv::Scene> fandisk;
+  for (auto& s : rv::default_scenes())
+    if (s.name == "fandisk") fandisk.push_back(std::move(s));
+  if (fandisk.empty()) GTEST_SKIP() << "fandisk is not among the default scenes";
+  rv::MeshLevelConfig c;
+  c.rays = 225;  // in_plane ray 224 is the graze
+  c.image = 1;
+  c.scalars = {"double"};
+  c.box_tests = {"aabb.robust"};
+  c.triangle_kernels = {"triangle.woop_watertight"};
+  const auto r = rv::run_mesh_level(c, fandisk);
+  const auto& woop = claim(r, "triangle.woop_watertight", "double");
+  EXPECT_EQ(woop.broken, 0u) << woop.counterexample.dump();
+  std::uint64_t slivers = 0;
+  for (const auto& t : r.kernels)
+    if (t.kernel == "triangle.woop_watertight") slivers += t.by_class[4].sliver_losses;  // in_plane
+  EXPECT_GE(slivers, 1u);
+}
+
 TEST(MeshLevel, RefusesWhatItCannotRun) {
   auto c = small_config(1);
   c.box_tests = {"aabb.nosuch"};

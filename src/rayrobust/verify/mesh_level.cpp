@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 #include <variant>
 
 #include "oracle/mesh_oracle.hpp"
+#include "oracle/triangle_oracle.hpp"
 #include "rayrobust/accel/bsp_tree.hpp"
 #include "rayrobust/accel/bvh.hpp"
 #include "rayrobust/accel/grid.hpp"
@@ -169,6 +171,7 @@ struct Prepared {
   std::vector<V> vertices;
   std::vector<std::array<std::uint32_t, 3>> faces;  // per triangle, its vertex indices
   std::vector<Edge> edges;
+  std::vector<std::array<std::int32_t, 3>> across;  // per triangle, the one across each edge
   V lo, hi, centre;
   double radius = 0;
   // Per structure (but the tight grid, whose cells are the grid's), its own boxes in double.
@@ -223,6 +226,16 @@ void prepare_geometry(Prepared& p) {
       else
         p.edges[it->second].t1 = std::int32_t(i);
     }
+  p.across.assign(faces.size(), {-1, -1, -1});
+  for (const Edge& e : p.edges) {
+    if (e.t1 < 0) continue;
+    for (const auto& [a, b] : {std::pair{e.t0, e.t1}, std::pair{e.t1, e.t0}})
+      for (auto& slot : p.across[std::size_t(a)])
+        if (slot < 0) {
+          slot = b;
+          break;
+        }
+  }
   p.lo = p.hi = p.vertices.at(0);
   for (const V& v : p.vertices)
     for (int a = 0; a < 3; ++a) {
@@ -398,9 +411,41 @@ accel::MeshHit<double> widened(const accel::MeshHit<T>& h) {
 // A kernel's answer b (a brute force's, or a library's) to a ray against the exact verdict
 // ex, counted into n; returns the ray's image code (mesh_image_legend). The first leak and
 // the first false hit are kept, made by `example`.
+// Whether a ray that crosses triangle x exactly grazes a silhouette there: it passes within
+// 2^(6 - digits) (64 units of the scalar's rounding) of x's boundary (x's exact margin, a
+// scale-free distance) and lies as near the plane of a triangle across one of x's edges (the
+// sine of the angle between the ray and that plane, in double: its error, about 2^-52, is far
+// below the bound). The ray then runs along the surface within the kernel's rounding at an edge
+// whose other face is edge-on, where no second triangle covers the edge's far side: a
+// watertight kernel may see it pass on either side (measured: woop_watertight in double, a
+// fandisk ray 2^-53 inside a triangle whose neighbour is 2^-58 from containing it, the next
+// exact event far along the neighbour's plane).
+bool grazes_silhouette(const Prepared& p, std::size_t scalar, const Ray<double>& ray, int x) {
+  const int digits =
+      scalar == 0 ? std::numeric_limits<float>::digits : std::numeric_limits<double>::digits;
+  const int limit = 6 - digits;
+  const auto triangle = [&](int i) {
+    return scalar == 0 ? geom::convert<double>(p.tf[std::size_t(i)]) : p.td[std::size_t(i)];
+  };
+  oracle::Request request;
+  request.t_double = request.t_float = false;
+  const auto verdict = oracle::judge_triangle(ray, triangle(x), request);
+  if (verdict.margin_bucket > limit) return false;
+  const double u = std::sqrt(dot(ray.direction, ray.direction));
+  for (const std::int32_t other : p.across[std::size_t(x)]) {
+    if (other < 0) continue;
+    const auto t = triangle(other);
+    const V n = normal_of(t);
+    const double sine = std::abs(dot(ray.direction, n)) / (u * std::sqrt(dot(n, n)));
+    if (sine <= std::ldexp(1.0, limit)) return true;
+  }
+  return false;
+}
+
 template <class Example>
-int judge_kernel(const Prepared& p, const oracle::MeshVerdict& ex, const accel::MeshHit<double>& b,
-                 KernelCounts& n, nlohmann::json& leak_example, nlohmann::json& false_hit_example,
+int judge_kernel(const Prepared& p, std::size_t scalar, const Ray<double>& ray,
+                 const oracle::MeshVerdict& ex, const accel::MeshHit<double>& b, KernelCounts& n,
+                 nlohmann::json& leak_example, nlohmann::json& false_hit_example,
                  Example&& example) {
   ++n.rays;
   if (ex.decision == oracle::Decision::boundary) {
@@ -410,7 +455,8 @@ int judge_kernel(const Prepared& p, const oracle::MeshVerdict& ex, const accel::
   if (ex.decision == oracle::Decision::hit) {
     ++n.exact_hits;
     if (b.hit || !p.scene->closed) return 1;
-    if (ex.next_triangle >= 0 && p.neighbours(ex.triangle, ex.next_triangle)) {
+    if ((ex.next_triangle >= 0 && p.neighbours(ex.triangle, ex.next_triangle)) ||
+        grazes_silhouette(p, scalar, ray, ex.triangle)) {
       ++n.sliver_losses;
       return 7;
     }
@@ -819,8 +865,8 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
         };
         std::vector<int> kernel_code(nk, 0);
         for (std::size_t k = 0; k < nk; ++k)
-          kernel_code[k] = judge_kernel(p, ex, rr[i].brute[k], out.kernels[k], out.leak_example[k],
-                                        out.false_hit_example[k], example);
+          kernel_code[k] = judge_kernel(p, unit.scalar, rays[i], ex, rr[i].brute[k], out.kernels[k],
+                                        out.leak_example[k], out.false_hit_example[k], example);
         std::vector<int> structure_code(nc, -1);
         for (std::size_t c = 0; c < nc; ++c) {
           auto& n = out.structures[c];
@@ -911,8 +957,8 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
             }
             continue;
           }
-          judge_kernel(p, done[u].exact[r], answers.hits[i], n, job.leak_example,
-                       job.false_hit_example, example);
+          judge_kernel(p, job.scalar, rays[i], done[u].exact[r], answers.hits[i], n,
+                       job.leak_example, job.false_hit_example, example);
         }
     }
   };

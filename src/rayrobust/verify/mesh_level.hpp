@@ -14,7 +14,11 @@
 //                 volume in and out across a silhouette's fold. A watertight kernel keeps
 //                 the winding number of the projected surface, so it may lose both
 //                 crossings of such a pair (a ray nearly in both triangles' planes, their
-//                 edge functions ill-conditioned) but never one alone;
+//                 edge functions ill-conditioned) but never one alone. Also where the ray
+//                 grazes a silhouette: it crosses within 64 units of the scalar's rounding of
+//                 the triangle's boundary and lies as near the plane of a triangle across one
+//                 of its edges (that face edge-on), running along the surface within the
+//                 kernel's rounding where no second triangle covers the edge's far side;
 //   false_hit     the exact ray meets nothing and the brute force hits;
 //   false_cull    the brute force hits and the structure misses;
 //   wrong_nearest the structure's hit is farther than the brute force's (or another
