@@ -1,7 +1,8 @@
 // The rayrobust plugin (include/rayrobust/plugin.h) that judges ODE 0.16, the Open Dynamics
 // Engine (Debian's libode-dev, built dDOUBLE: dReal is double), through its public API only:
 // each kernel is dCollide of a dGeomRay with one ODE geom (sphere, box, cylinder, plane,
-// trimesh), in double. Built by clients/ode/CMakeLists.txt.
+// trimesh: of one triangle, or, the scene kernel `mesh`, of the whole mesh), in double. Built by
+// clients/ode/CMakeLists.txt.
 //
 // What ODE computes is read from its 0.16 sources (ode/src/ray.cpp, plane.cpp, odemath.cpp,
 // collision_trimesh_ray.cpp, OPCODE/OPC_RayTriOverlap.h); the adapter below maps rayrobust's
@@ -58,6 +59,7 @@
 #include <mutex>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #ifndef RAYROBUST_ODE_PKG_VERSION
 #define RAYROBUST_ODE_PKG_VERSION "unknown"
@@ -399,14 +401,16 @@ int ode_line(void*, const void* ray_, const void* primitive, void* hit_) {
   return kOk;
 }
 
-// What the trimesh's ray callback saw: the face and OPCODE's barycentrics.
+// What the trimesh's ray callback saw: each face the ray stabs and OPCODE's barycentrics of it
+// (with closest hit on, ODE calls it for every stabbed face and keeps the nearest as the
+// contact, whose side1 names the face: trace looks that one up).
 struct StabbedFace {
   int index = -1;
   dReal u = 0, v = 0;
 };
+using StabbedFaces = std::vector<StabbedFace>;
 int record_face(dGeomID mesh, dGeomID, int index, dReal u, dReal v) {
-  auto* face = static_cast<StabbedFace*>(dGeomGetData(mesh));
-  *face = {index, u, v};
+  static_cast<StabbedFaces*>(dGeomGetData(mesh))->push_back({index, u, v});
   return 1;  // every face the ray stabs is a contact
 }
 
@@ -443,32 +447,84 @@ class TriMeshData {
 // v2, so b = (1 - u - v, u, v), the first computed in double: exact unless u or v is below
 // 2^-30. (dCollide(mesh, ray) is the order ODE registers: side1 and the normal as dCollideRTL
 // sets them.)
+// A trimesh over `count` triangles (the one-triangle kernel's, or a scene kernel's whole mesh),
+// each triangle with its own three vertices (a shared edge is then the same doubles in both, as
+// in the case), its data kept with it: the geom is destroyed before the data it refers to.
+struct TriMesh {
+  std::vector<double> vertices;
+  std::vector<dTriIndex> indices;
+  TriMeshData data;
+  StabbedFaces faces;
+  Geom geom;
+  TriMesh(const rayrobust_triangle_d* triangles, size_t count)
+      : vertices(9 * count), indices(3 * count) {
+    for (size_t i = 0; i < count; ++i) {
+      const rayrobust_triangle_d& t = triangles[i];
+      for (int k = 0; k < 3; ++k) {
+        vertices[9 * i + size_t(k)] = t.v0[k];
+        vertices[9 * i + 3 + size_t(k)] = t.v1[k];
+        vertices[9 * i + 6 + size_t(k)] = t.v2[k];
+      }
+      for (size_t k = 0; k < 3; ++k) indices[3 * i + k] = dTriIndex(3 * i + k);
+    }
+    dGeomTriMeshDataBuildDouble(data.get(), vertices.data(), 3 * sizeof(double), int(3 * count),
+                                indices.data(), int(3 * count), 3 * sizeof(dTriIndex));
+    geom.reset(dCreateTriMesh(nullptr, data.get(), nullptr, nullptr, &record_face));
+    dGeomSetData(geom.get(), &faces);
+  }
+  TriMesh(const TriMesh&) = delete;
+  TriMesh& operator=(const TriMesh&) = delete;
+};
+
+// ODE's nearest contact of ray r with `mesh` (closest hit on), into h, under trimesh_mutex:
+// the face it names (contact.side1, and the ray callback's), OPCODE's barycentrics of it.
+int trace(TriMesh& mesh, const rayrobust_ray_d& r, rayrobust_hit_d& h) {
+  h = rayrobust_hit_d{};
+  OdeRay ray;
+  if (const int status = make_ray(r, 1, FLT_MAX, ray)) return status;
+  mesh.faces.clear();
+  dContactGeom contact;
+  if (!collide(mesh.geom.get(), ray.geom.get(), contact)) return kOk;
+  const auto face = std::find_if(mesh.faces.begin(), mesh.faces.end(),
+                                 [&](const StabbedFace& f) { return f.index == contact.side1; });
+  if (face != mesh.faces.end() && answer(ray, contact.depth, h)) {
+    h.primitive = contact.side1;
+    h.b[0] = 1 - face->u - face->v;
+    h.b[1] = face->u;
+    h.b[2] = face->v;
+  }
+  return kOk;
+}
+
 int ode_trimesh(void*, const void* ray_, const void* primitive, void* hit_) {
-  const auto& r = *static_cast<const rayrobust_ray_d*>(ray_);
-  const auto& t = *static_cast<const rayrobust_triangle_d*>(primitive);
   auto& h = *static_cast<rayrobust_hit_d*>(hit_);
   h = rayrobust_hit_d{};
   if (!ode_ready()) return kNoThreadData;
   const std::lock_guard<std::mutex> lock(trimesh_mutex());
-  OdeRay ray;
-  if (const int status = make_ray(r, 1, FLT_MAX, ray)) return status;
-  const double vertices[9] = {t.v0[0], t.v0[1], t.v0[2], t.v1[0], t.v1[1],
-                              t.v1[2], t.v2[0], t.v2[1], t.v2[2]};
-  const dTriIndex indices[3] = {0, 1, 2};
-  TriMeshData data;  // refers to vertices and indices: declared after them, destroyed before
-  dGeomTriMeshDataBuildDouble(data.get(), vertices, 3 * sizeof(double), 3, indices, 3,
-                              3 * sizeof(dTriIndex));
-  Geom mesh(dCreateTriMesh(nullptr, data.get(), nullptr, nullptr, &record_face));
-  StabbedFace face;
-  dGeomSetData(mesh.get(), &face);
-  dContactGeom contact;
-  if (collide(mesh.get(), ray.geom.get(), contact) && contact.side1 == 0 && face.index == 0 &&
-      answer(ray, contact.depth, h)) {
-    h.b[0] = 1 - face.u - face.v;
-    h.b[1] = face.u;
-    h.b[2] = face.v;
-  }
-  return kOk;
+  TriMesh mesh(static_cast<const rayrobust_triangle_d*>(primitive), 1);
+  const int status = trace(mesh, *static_cast<const rayrobust_ray_d*>(ray_), h);
+  h.primitive = 0;  // reserved (0) for a one-primitive kernel
+  return status;
+}
+
+// The scene kernel: the whole mesh as one trimesh (ODE's own structure over it, OPCODE's
+// AABB tree), built once and asked each ray; the contact names the face. Built and asked
+// under trimesh_mutex, as the one-triangle kernel is (ODE's shared collider).
+void* ode_mesh_build(void*, const void* primitives, size_t count) {
+  if (!ode_ready() || count == 0 || count > size_t(INT32_MAX) / 3) return nullptr;
+  const std::lock_guard<std::mutex> lock(trimesh_mutex());
+  return new TriMesh(static_cast<const rayrobust_triangle_d*>(primitives), count);
+}
+int ode_mesh_intersect(void*, void* scene, const void* ray, void* hit) {
+  if (!scene) return kNoThreadData;
+  if (!ode_ready()) return kNoThreadData;
+  const std::lock_guard<std::mutex> lock(trimesh_mutex());
+  return trace(*static_cast<TriMesh*>(scene), *static_cast<const rayrobust_ray_d*>(ray),
+               *static_cast<rayrobust_hit_d*>(hit));
+}
+void ode_mesh_release(void*, void* scene) {
+  const std::lock_guard<std::mutex> lock(trimesh_mutex());
+  delete static_cast<TriMesh*>(scene);
 }
 
 // The claims, with why each is ODE's to hold. Common to all: finite_output (a hit from finite
@@ -534,14 +590,24 @@ rayrobust_kernel kernel(const char* name, const char* family, const char* const*
   return k;
 }
 
+// The trimesh as a scene kernel (the case's, or the mesh level's, whole mesh).
+rayrobust_kernel scene_kernel(const char* name, const char* const* claims) {
+  rayrobust_kernel k = kernel(name, "triangle", claims, nullptr, true);
+  k.scene_build = ode_mesh_build;
+  k.scene_intersect = ode_mesh_intersect;
+  k.scene_release = ode_mesh_release;
+  return k;
+}
+
 struct Plugin {
-  const rayrobust_kernel kernels[6] = {
+  const rayrobust_kernel kernels[7] = {
       kernel("sphere", "sphere", kSolidClaims, ode_sphere, false),
       kernel("box", "aabb", kBoxClaims, ode_box, false),
       kernel("cylinder", "cylinder", kSolidClaims, ode_cylinder, true),
       kernel("plane", "plane", kPlaneClaims, ode_plane, false),
       kernel("line", "line", kLineClaims, ode_line, false),
       kernel("trimesh", "triangle", kTriangleClaims, ode_trimesh, true),
+      scene_kernel("mesh", kTriangleClaims),
   };
   // ODE's version (its header's, and pkg-config's), Debian's package version and ODE's
   // build configuration (dGetConfiguration: double precision, OPCODE, ...).
