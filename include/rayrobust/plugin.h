@@ -144,7 +144,9 @@ typedef struct rayrobust_kernel {
    * family's struct; a triangle case's whole mesh, one primitive in the other families),
    * intersect one ray with it (the hit's primitive is the index of the primitive hit), and
    * release it. rayrobust builds one scene per case and call, in the thread that intersects
-   * it and releases it; other threads build their own at the same time. scene_build returns
+   * it and releases it; other threads build their own at the same time. At the mesh level
+   * (a triangle scene kernel) it builds one scene per mesh and scalar, in a worker process,
+   * and intersects every ray of that mesh with it before releasing it. scene_build returns
    * NULL on an error. */
   void* (*scene_build)(void* user, const void* primitives, size_t count);
   int (*scene_intersect)(void* user, void* scene, const void* ray, void* hit);
