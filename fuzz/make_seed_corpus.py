@@ -259,3 +259,77 @@ for double in (False, True):
         for index in (0, 1, 2):
             aabb_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         aabb_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0, 1, 0, -1, 0, 1, 0))
+
+# Oriented box: ray origin, direction, centre, three axes, half extents (fuzz/obb_fuzz.cpp).
+obb_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "obb")
+os.makedirs(obb_dir, exist_ok=True)
+
+def obb_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(obb_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def obb_structured(name, double, cls, seed, index, steps=(0,) * 21):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<6b", *steps[:6]) + struct.pack("<15b", *steps[6:21])
+    open(os.path.join(obb_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+# A box rotated by 45 degrees about z (axes rounded), centre (1, 0, 0), half extents 1.
+r = 0.7071067811865476
+rot = [1, 0, 0, r, r, 0, -r, r, 0, 0, 0, 1, 1, 1, 1]
+ident = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]
+for double in (False, True):
+    s = "double" if double else "float"
+    obb_raw(f"raw_enter_{s}", double, [-3, 0.25, 0.5, 1, 0, 0] + rot)
+    obb_raw(f"raw_inside_{s}", double, [1, 0, 0, 0, 0, 1] + rot)
+    obb_raw(f"raw_behind_{s}", double, [5, 0, 0, 1, 0, 0] + rot)
+    obb_raw(f"raw_face_plane_{s}", double, [-3, 1, 0, 1, 0, 0] + ident)
+    obb_raw(f"raw_face_plane_negative_zero_{s}", double, [-3, 1, 0, 1, -0.0, 0] + ident)
+    obb_raw(f"raw_edge_touch_{s}", double, [-2, 0, 1, 1, 0, -1] + ident)
+    obb_raw(f"raw_flat_{s}", double, [0, 0, -1, 0, 0, 1] + ident[:12] + [1, 1, 0])
+    obb_raw(f"raw_negative_half_{s}", double, [-3, 0, 0, 1, 0, 0] + ident[:12] + [-1, 1, 1])
+    obb_raw(f"raw_dependent_axes_{s}", double, [-3, 0, 0, 1, 0, 0] + [0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 1, 1])
+    obb_raw(f"raw_zero_direction_{s}", double, [-3, 0, 0, 0, 0, 0] + rot)
+    obb_raw(f"raw_nan_{s}", double, [nan, 0, 0, 1, 0, 0] + rot)
+    obb_raw(f"raw_huge_{s}", double, [-1e300 if double else -1e38, 0, 0, 1, 0, 0] + rot)
+    for cls in range(12):
+        for index in (0, 1):
+            obb_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        obb_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0) + (1, 0, -1) * 5)
+
+# k-DOP: head bits 2-3 choose k (14, 18, 26, 26); ray origin, direction, then k / 2 (lo, hi)
+# pairs (fuzz/kdop_fuzz.cpp).
+kdop_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "kdop")
+os.makedirs(kdop_dir, exist_ok=True)
+
+def kdop_raw(name, double, k, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    head = (1 if double else 0) | ({14: 0, 18: 1, 26: 2}[k] << 2)
+    open(os.path.join(kdop_dir, name), "wb").write(bytes([head]) + body)
+
+def kdop_structured(name, double, cls, seed, index, steps=(0,) * 32):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<32b", *steps)
+    open(os.path.join(kdop_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+# The tight k-DOP of the cube [-1, 1]^3: |x|, |y|, |z| <= 1, corner diagonals within 3,
+# edge diagonals within 2.
+def cube_dop(k):
+    pairs = {14: [1, 1, 1, 3, 3, 3, 3], 18: [1, 1, 1, 2, 2, 2, 2, 2, 2], 26: [1, 1, 1] + [3] * 4 + [2] * 6}[k]
+    out = []
+    for h in pairs:
+        out += [-h, h]
+    return out
+for double in (False, True):
+    s = "double" if double else "float"
+    for k in (14, 18, 26):
+        kdop_raw(f"raw_enter_k{k}_{s}", double, k, [-3, 0.25, 0.5, 1, 0, 0] + cube_dop(k))
+        kdop_raw(f"raw_inside_k{k}_{s}", double, k, [0, 0, 0, 0, 0, 1] + cube_dop(k))
+        kdop_raw(f"raw_face_plane_k{k}_{s}", double, k, [-3, 1, 0, 1, 0, 0] + cube_dop(k))
+        kdop_raw(f"raw_corner_k{k}_{s}", double, k, [-2, 2, 2, 1, -1, -1] + cube_dop(k))
+        kdop_raw(f"raw_empty_k{k}_{s}", double, k, [-3, 0, 0, 1, 0, 0] + [1, -1] + cube_dop(k)[2:])
+    kdop_raw(f"raw_nan_{s}", double, 26, [nan, 0, 0, 1, 0, 0] + cube_dop(26))
+    kdop_raw(f"raw_zero_direction_{s}", double, 14, [-3, 0, 0, 0, 0, 0] + cube_dop(14))
+    for cls in range(13):
+        for index in (0, 1):
+            kdop_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
+        kdop_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0) + (1, 0) * 13)

@@ -16,5 +16,8 @@ foreach(f ${RAYROBUST_FAMILIES})
   target_sources(rayrobust_oracle PRIVATE ${f}_oracle.cpp)
   target_sources(rayrobust_oracle_mp PRIVATE ${f}_oracle_mp.cpp)
 endforeach()
+# The slab-set judges the obb and kdop families' oracles share (oracle/slab_set.hpp).
+target_sources(rayrobust_oracle PRIVATE slab_set_oracle.cpp)
+target_sources(rayrobust_oracle_mp PRIVATE slab_set_oracle_mp.cpp)
 target_sources(rayrobust_oracle PRIVATE secondary_oracle.cpp)
 target_sources(rayrobust_oracle PRIVATE mesh_oracle.cpp)

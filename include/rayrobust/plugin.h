@@ -107,6 +107,25 @@ typedef struct rayrobust_aabb_f {
 typedef struct rayrobust_aabb_d {
   double lo[3], hi[3];
 } rayrobust_aabb_d;
+/* "obb": the box |axis[i] . (x - centre)| <= half[i], i < 3. */
+typedef struct rayrobust_obb_f {
+  float centre[3], axis[3][3], half[3];
+} rayrobust_obb_f;
+typedef struct rayrobust_obb_d {
+  double centre[3], axis[3][3], half[3];
+} rayrobust_obb_d;
+/* "kdop": lo[j] <= n_j . x <= hi[j] for j < k / 2, k 14, 18 or 26, over rayrobust's fixed
+ * normals (the axes, then the corner diagonals (1, 1, 1), (1, 1, -1), (1, -1, 1),
+ * (-1, 1, 1) for k 14 and 26, then the edge diagonals (1, 1, 0), (1, -1, 0), (1, 0, 1),
+ * (1, 0, -1), (0, 1, 1), (0, 1, -1) for k 18 and 26); entries past k / 2 are unused. */
+typedef struct rayrobust_kdop_f {
+  int32_t k;
+  float lo[13], hi[13];
+} rayrobust_kdop_f;
+typedef struct rayrobust_kdop_d {
+  int32_t k;
+  double lo[13], hi[13];
+} rayrobust_kdop_d;
 
 /* What a kernel answers. hit: 1 for a hit, 0 for a miss (then nothing else is read).
  * t: the hit's parameter. b: a triangle's barycentrics, b[i] the weight of v_i. part: the
@@ -132,7 +151,7 @@ typedef int (*rayrobust_intersect_fn)(void* user, const void* ray, const void* p
 typedef struct rayrobust_kernel {
   const char* name;   /* unique in the plugin: letters, digits, '_', '.', '-' */
   const char* family; /* "triangle", "sphere", "plane", "line", "quadric", "convex",
-                         "cylinder", "aabb" */
+                         "cylinder", "aabb", "obb", "kdop" */
   rayrobust_scalar scalar;
   /* The claims the kernel makes, by name, from rayrobust's catalogue (`rayrobust list
    * --claims`); NULL-terminated; NULL for none. */

@@ -256,7 +256,7 @@ inline constexpr Claim conservative{
     "touches included (not on extreme_scale and near_overflow)",
     0,
     "generic,grazing,parallel_plane,inside_origin,far_origin,grid,face_plane,edge_corner,"
-    "flat_box",
+    "flat_box,far_box,kdop:diagonal_edge",
     INT_MIN,
     "conservative"};
 // On near_overflow (the case scaled so that products of its coordinates overflow, or come

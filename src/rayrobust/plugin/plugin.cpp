@@ -48,6 +48,8 @@ RAYROBUST_C_PRIMITIVE(Quadric, quadric)
 RAYROBUST_C_PRIMITIVE(ConvexPolyhedron, convex)
 RAYROBUST_C_PRIMITIVE(Cylinder, cylinder)
 RAYROBUST_C_PRIMITIVE(Aabb, aabb)
+RAYROBUST_C_PRIMITIVE(Obb, obb)
+RAYROBUST_C_PRIMITIVE(Kdop, kdop)
 #undef RAYROBUST_C_PRIMITIVE
 
 template <class T>
@@ -58,6 +60,14 @@ constexpr bool same_layout() {
          P::max_faces == RAYROBUST_MAX_FACES;
 }
 static_assert(same_layout<float>() && same_layout<double>());
+template <class T>
+constexpr bool same_kdop_layout() {
+  using P = geom::Kdop<T>;
+  using C = typename CPrimitive<P>::type;
+  return offsetof(P, lo) == offsetof(C, lo) && offsetof(P, hi) == offsetof(C, hi) &&
+         P::max_slabs == 13;
+}
+static_assert(same_kdop_layout<float>() && same_kdop_layout<double>());
 
 template <class T>
 using CRay = std::conditional_t<std::is_same_v<T, float>, rayrobust_ray_f, rayrobust_ray_d>;

@@ -6,7 +6,7 @@
 
 #include "oracle/aabb_verdict.hpp"
 #include "rayrobust/geom/aabb.hpp"
-#include "rayrobust/verify/primitive_spec.hpp"
+#include "rayrobust/verify/bounding_volume_spec.hpp"
 
 namespace rayrobust::verify {
 
@@ -36,37 +36,21 @@ inline constexpr std::string_view aabb_classes[] = {
     "flat_box",        // boxes flat in 1 to 3 axes (lo_k == hi_k), rays aimed at them
 };
 
-struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels::AabbHit> {
+// Policies, culling counters, the overflowing t and the exact interval's words:
+// BoundingVolumeSpec's.
+struct AabbSpec : BoundingVolumeSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels::AabbHit> {
   static constexpr std::string_view name = "aabb";
   static constexpr auto& classes = aabb_classes;
   static constexpr auto& variants = kernels::aabb_variants;
   static constexpr auto& wrong_variants = kernels::aabb_wrong_variants;
 
-  // The conservative far parameter where t_near and t_far nearly meet (rays grazing an
-  // edge or a face, and parallel to a face); t_min where origins sit on or near the
-  // surface (a t_min skips the contact at the origin, and must still find the exit).
-  static bool policy_applies(policy::Kind k, std::string_view cls) {
-    using policy::Kind;
-    if (k == Kind::conservative)
-      return cls == "grazing" || cls == "parallel_plane" || cls == "face_plane" ||
-             cls == "edge_corner";
-    if (k == Kind::tmin_abs || k == Kind::tmin_rel) return cls == "inside_origin";
-    return false;
-  }
   template <fp::Scalar T>  // aabb_generators.cpp
   static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
     return c.box;
   }
-  // A hit whose exact t rounds to infinity in T (a tiny u) has no finite answer; the
-  // slab kernel reports a miss (finite_output), which is accepted.
-  static constexpr bool unrepresentable_t_is_boundary = true;
-  // The counters of conservative for every kernel and class, claimed or not
-  // (family_impl.hpp): the face-plane and edge touches each published form loses.
-  static constexpr bool measures_culling = true;
   static constexpr std::string_view primitive_key = "box";
-  static constexpr std::string_view other_key = "other_end";
   template <class P, class F>
   static void fields(P& b, F&& f) {
     f("lo", b.lo);
@@ -88,10 +72,6 @@ struct AabbSpec : PrimitiveSpec<AabbSpec, AabbCase, oracle::AabbVerdict, kernels
     if (v.decision == oracle::Decision::hit)
       out << (v.entering ? ", entering" : ", leaving (origin inside)") << " through a "
           << axes[v.axis] << " face";
-  }
-  static void describe_exact(const Verdict& v, std::ostream& out) {
-    if (!v.lo_exact.empty())
-      out << "; the line is inside on [" << v.lo_exact << ", " << v.hi_exact << "]";
   }
 };
 

@@ -23,8 +23,10 @@ namespace {
 
 using sample::V;
 using Blueprint = AabbCase<double>;
+using sample::Axes;
 using sample::in_cube;
 using sample::speed;
+using sample::two_axes;
 using sample::unit_vector;
 
 double p2(int k) { return std::ldexp(1.0, k); }
@@ -73,16 +75,6 @@ Blueprint generic(CounterRng& rng) {
   const V origin = b.centre() + (b.size * rng.uniform(2, 6)) * unit_vector(rng);
   const V aim = b.centre() + 1.3 * times(b.half(), in_cube(rng));
   return {sample::towards_or_away(rng, origin, aim), b.box};
-}
-
-// Two distinct axes i, j and the third one m.
-struct Axes {
-  std::size_t i, j, m;
-};
-Axes two_axes(CounterRng& rng) {
-  const auto i = static_cast<std::size_t>(rng.integer(0, 2));
-  const auto j = (i + 1 + static_cast<std::size_t>(rng.integer(0, 1))) % 3;
-  return {i, j, 3 - i - j};
 }
 
 // Past the edge {x_i = hi_i, x_j = hi_j} (the vertex when x_m = hi_m too) along

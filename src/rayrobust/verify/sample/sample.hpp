@@ -150,6 +150,17 @@ inline AxisSymmetry axis_symmetry(CounterRng& rng) {
   return {p, s};
 }
 
+// Two distinct axes i, j and the third one m (of a box's edges: the faces i and j meet
+// along axis m). Draws: two integers.
+struct Axes {
+  std::size_t i, j, m;
+};
+inline Axes two_axes(CounterRng& rng) {
+  const auto i = static_cast<std::size_t>(rng.integer(0, 2));
+  const auto j = (i + 1 + static_cast<std::size_t>(rng.integer(0, 1))) % 3;
+  return {i, j, 3 - i - j};
+}
+
 // An offset 2^m (odd / 16), m uniform in [-60, 0] and odd in 1 .. 15: the knife-edge
 // sampled as densely, per binade, as the bulk, and exactly representable in float.
 // Draws: one integer (m), then one integer (odd).
