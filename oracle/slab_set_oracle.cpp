@@ -42,6 +42,7 @@ struct Lifted {
   std::size_t count = 0;
   std::array<Vec3<N>, max_slabs> n;
   std::array<N, max_slabs> q, s, q_sum, s_sum, lo, hi;
+  Vec3<N> w, u;  // p - a and u
 };
 
 template <class N>
@@ -51,6 +52,8 @@ Lifted<N> lifted(const geom::Ray<double>& ray, const SlabSet& set) {
   const Vec3<N> w{N(N(ray.origin.x) - N(set.anchor.x)), N(N(ray.origin.y) - N(set.anchor.y)),
                   N(N(ray.origin.z) - N(set.anchor.z))};
   const Vec3<N> u = lift<N>(ray.direction);
+  l.w = w;
+  l.u = u;
   for (std::size_t j = 0; j < set.count; ++j) {
     const Vec3<N> n = lift<N>(set.normal[j]);
     l.n[j] = n;
@@ -144,19 +147,46 @@ struct Terms {
   const Lifted<N>& l;
   Margin m;
 
-  static bool ratio(const N& num, const N& den, Margin& into, bool larger) {
-    if (sign_of(num) == std::optional<int>(0)) {
-      larger ? into.max_with(zero_margin_bucket, 0) : into.min_with(zero_margin_bucket, 0);
+  // |num| / den for a ratio of at most 1 (a sum's magnitude over the sum of its terms'),
+  // which is exactly 1 when every nonzero term has one sign (`aligned`): then an interval
+  // about 1 cannot settle the bucket, but the signs do; below 1, an interval reaching past
+  // it still gives bucket -1 from its lower end.
+  static bool ratio(const N& num, const N& den, bool aligned, Margin& into, bool larger) {
+    const auto take = [&](int bucket, double v) {
+      larger ? into.max_with(bucket, v) : into.min_with(bucket, v);
       return true;
-    }
+    };
+    if (sign_of(num) == std::optional<int>(0)) return take(zero_margin_bucket, 0);
+    if (aligned) return take(0, 1);
     const N a = magnitude(num);
-    RAYROBUST_TRY(bucket, bucket_of(a, den));
-    const double v = approx(a, den);
-    larger ? into.max_with(*bucket, v) : into.min_with(*bucket, v);
-    return true;
+    if (const auto bucket = bucket_of(a, den)) return take(*bucket, approx(a, den));
+    if constexpr (std::is_same_v<N, Interval>) {
+      const Interval r = a / den;
+      if (finite(r) && r.inf() >= 0.5) return take(-1, r.inf());
+    }
+    return false;
+  }
+  // Whether every nonzero one of `first` and -sign * the terms x_k y_k has one sign; nullopt
+  // if N cannot tell.
+  static std::optional<bool> aligned(const N& first, int sign, const Vec3<N>& x, const Vec3<N>& y) {
+    int seen = 0;
+    const auto see = [&](std::optional<int> s) {
+      if (!s) return false;
+      if (*s != 0 && seen != 0 && *s != seen) seen = 2;
+      if (*s != 0 && seen == 0) seen = *s;
+      return true;
+    };
+    if (!see(sign_of(first))) return std::nullopt;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto t = sign_of(N(x[k] * y[k]));
+      if (!see(t ? std::optional<int>(-sign * *t) : std::nullopt)) return std::nullopt;
+    }
+    return seen != 2;
   }
   bool slack(std::size_t j, const N& c, Margin& into, bool larger = false) const {
-    return ratio(N(c - l.q[j]), N(magnitude(c) + l.q_sum[j]), into, larger);
+    // c - q = c - sum n_k w_k, over |c| + sum |n_k w_k|.
+    RAYROBUST_TRY(all, aligned(c, 1, l.n[j], l.w));
+    return ratio(N(c - l.q[j]), N(magnitude(c) + l.q_sum[j]), *all, into, larger);
   }
   bool depth(std::size_t j, Margin& into, bool larger = false) const {
     Margin d;
@@ -165,7 +195,9 @@ struct Terms {
     return true;
   }
   bool cond(std::size_t j, Margin& into, bool larger = false) const {
-    return ratio(l.s[j], l.s_sum[j], into, larger);
+    // s = sum n_k u_k over sum |n_k u_k|.
+    RAYROBUST_TRY(all, aligned(N(0), -1, l.n[j], l.u));
+    return ratio(l.s[j], l.s_sum[j], *all, into, larger);
   }
   // slack of the plane a parameter comes from, and cond: min into m.
   bool plane(std::size_t j, int ss, bool near) {
@@ -175,8 +207,12 @@ struct Terms {
   bool gap(const Param<N>& lo, const Param<N>& hi) {
     // |hi - lo| / (|lo| + |hi|) = |hi.num lo.den - lo.num hi.den| / (|lo.num| hi.den + |hi.num|
     // lo.den)
+    // Aligned (gap 1) when lo and hi have opposite signs or one is 0.
+    RAYROBUST_TRY(sl, sign_of(lo.num));
+    RAYROBUST_TRY(sh, sign_of(hi.num));
     return ratio(N(hi.num * lo.den - lo.num * hi.den),
-                 N(magnitude(lo.num) * hi.den + magnitude(hi.num) * lo.den), m, false);
+                 N(magnitude(lo.num) * hi.den + magnitude(hi.num) * lo.den), *sl * *sh <= 0, m,
+                 false);
   }
 };
 
