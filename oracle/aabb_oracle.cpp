@@ -262,10 +262,7 @@ AabbVerdict judge_aabb(const geom::Ray<double>& ray, const geom::Aabb<double>& b
           return round_to_double(x);
         }
       };
-      if (want_d)
-        d = rounded_from<double>(enclosure, [&] { return exactly.template operator()<double>(); });
-      if (want_f)
-        fl = rounded_from<float>(enclosure, [&] { return exactly.template operator()<float>(); });
+      round_end(enclosure, exactly, d, fl, want_d, want_f);
     };
     round(plan.t, v.t_double, v.t_float, request.t_double, request.t_float);
     round(plan.other, v.other_double, v.other_float, true, true);

@@ -58,11 +58,6 @@ struct Axis {
   bool in_plane() const { return su == 0 && (compare(p, lo) == 0 || compare(p, hi) == 0); }
 };
 
-template <class T>
-T rounded(const Fraction& a) {
-  return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
-}
-
 // gap = |hi - lo| / (|lo| + |hi|)
 Term gap(const Fraction& lo, const Fraction& hi) {
   return term(hi - lo, Fraction{abs(lo.n) * hi.d + abs(hi.n) * lo.d, lo.d * hi.d});

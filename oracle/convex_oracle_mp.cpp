@@ -41,11 +41,6 @@ double value(const Fraction& a, const Fraction& b) {
   const Fraction r = absolute(a) / b;
   return round_quotient<double>(false, r.n, r.d);
 }
-template <class T>
-T rounded(const Fraction& a) {
-  return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
-}
-
 // A margin: the min (or max) of terms, as an exact bucket and a display value.
 struct Margin {
   bool set = false;

@@ -315,6 +315,18 @@ T rounded_from(const std::optional<Interval>& enclosure, Exactly&& exactly) {
   return exactly();
 }
 
+// An end of a slab oracle's interval rounded to double (when want_d) and float (when
+// want_f): from `enclosure` when it settles the rounding, else
+// exactly.template operator()<T>(), which does the exact work.
+template <class Exactly>
+void round_end(const std::optional<Interval>& enclosure, Exactly&& exactly, double& d, float& f,
+               bool want_d, bool want_f) {
+  if (want_d)
+    d = rounded_from<double>(enclosure, [&] { return exactly.template operator()<double>(); });
+  if (want_f)
+    f = rounded_from<float>(enclosure, [&] { return exactly.template operator()<float>(); });
+}
+
 // A margin that is the minimum (or maximum) of terms, kept as an exact bucket and a
 // display value; a zero term has the zero bucket. Folding buckets with min and max is
 // exact because floor and log2 are monotone.

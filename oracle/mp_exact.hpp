@@ -191,6 +191,12 @@ T round_ratio(const Int& a, const Int& b) {
   return round_quotient<T>(a.sign() * b.sign() < 0, abs(a), abs(b));
 }
 
+// An exact fraction rounded to T (the slab oracles' ends of I).
+template <class T>
+T rounded(const Fraction& a) {
+  return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
+}
+
 // sqrt(a / b) for display, a, b > 0: a / b = r * 4^k with r in [1, 4) rounded to double,
 // then sqrt(r) * 2^k. Equals sqrt(double(a / b)) whenever a / b is a normal double, and
 // stays accurate beyond the double range.

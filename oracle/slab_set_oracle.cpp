@@ -400,10 +400,7 @@ SlabSetVerdict judge_slab_set(const geom::Ray<double>& ray, const SlabSet& set,
         stage = std::max(stage, Stage::ring);
         return round_quotient<T>(r.num, r.den, stage);
       };
-      if (want_d)
-        d = rounded_from<double>(enclosure, [&] { return exactly.template operator()<double>(); });
-      if (want_f)
-        fl = rounded_from<float>(enclosure, [&] { return exactly.template operator()<float>(); });
+      round_end(enclosure, exactly, d, fl, want_d, want_f);
     };
     round(plan.t, v.t_double, v.t_float, request.t_double, request.t_float);
     round(plan.other, v.other_double, v.other_float, true, true);

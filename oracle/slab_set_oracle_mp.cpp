@@ -51,11 +51,6 @@ Term most(const Term& a, const Term& b) {
   return {std::max(a.bucket, b.bucket), std::max(a.value, b.value)};
 }
 
-template <class T>
-T rounded(const Fraction& a) {
-  return round_quotient<T>(a.n.sign() < 0, BigInt(abs(a.n)), a.d);
-}
-
 // One slab of the case, exactly.
 struct Slab {
   FVec n;
