@@ -15,6 +15,7 @@
 #include "rayrobust/verify/families/kdop.hpp"
 #include "tests/oracle/agreement.hpp"
 #include "tests/oracle/hand_cases.hpp"
+#include "tests/oracle/slab_set_hand_cases.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace ro = rayrobust::oracle;
@@ -44,11 +45,7 @@ Dop cube(int k, double edge = 2) {
   return d;
 }
 
-struct Slab {
-  int slab;
-  bool entering;
-};
-std::vector<HandCase<Dop, Slab>> hand_cases() {
+std::vector<HandCase<Dop, SlabHit>> hand_cases() {
   Dop bad = cube(26);
   bad.k = 12;
   Dop empty = cube(14);
@@ -112,18 +109,7 @@ std::vector<HandCase<Dop, Slab>> hand_cases() {
 }
 
 TEST(KdopOracle, HandCasesOnBothOracles) {
-  const auto on = [](auto judge) {
-    return [=](const auto& c, const ro::Request& r) { return judge(c.ray, c.shape, r); };
-  };
-  const auto check = [](const auto& c, const ro::KdopVerdict& v, bool) {
-    expect_core(c.expected, v);
-    if (v.decision == Decision::hit) {
-      EXPECT_EQ(v.slab, c.extra.slab);
-      EXPECT_EQ(v.entering, c.extra.entering);
-    }
-  };
-  for_each_hand_case(hand_cases(), both_paths, on(ro::judge_kdop), check);
-  for_each_hand_case(hand_cases(), {true}, on(ro::mp::judge_kdop), check);
+  check_slab_hand_cases(hand_cases(), ro::judge_kdop, ro::mp::judge_kdop);
 }
 
 const auto expect_agreement = agreement_check<rv::KdopSpec>(

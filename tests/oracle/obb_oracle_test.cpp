@@ -19,6 +19,7 @@
 #include "rayrobust/verify/families/obb.hpp"
 #include "tests/oracle/agreement.hpp"
 #include "tests/oracle/hand_cases.hpp"
+#include "tests/oracle/slab_set_hand_cases.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace ro = rayrobust::oracle;
@@ -36,11 +37,7 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 const Box diamond{{0, 0, 0}, {V{1, 1, 0}, V{-1, 1, 0}, V{0, 0, 1}}, {1, 1, 1}};
 
-struct Slab {
-  int slab;
-  bool entering;
-};
-std::vector<HandCase<Box, Slab>> hand_cases() {
+std::vector<HandCase<Box, SlabHit>> hand_cases() {
   return {
       // Along x at y = 1/4: into y - x <= 1 at t = 9/4 (slab 1), out of x + y <= 1 at 15/4;
       // the gap 1.5 / 6: bucket -2 (the slacks 2.25 / 4.25 and 3.75 / 4.25 are above it).
@@ -101,18 +98,7 @@ std::vector<HandCase<Box, Slab>> hand_cases() {
 }
 
 TEST(ObbOracle, HandCasesOnBothOracles) {
-  const auto on = [](auto judge) {
-    return [=](const auto& c, const ro::Request& r) { return judge(c.ray, c.shape, r); };
-  };
-  const auto check = [](const auto& c, const ro::ObbVerdict& v, bool) {
-    expect_core(c.expected, v);
-    if (v.decision == Decision::hit) {
-      EXPECT_EQ(v.slab, c.extra.slab);
-      EXPECT_EQ(v.entering, c.extra.entering);
-    }
-  };
-  for_each_hand_case(hand_cases(), both_paths, on(ro::judge_obb), check);
-  for_each_hand_case(hand_cases(), {true}, on(ro::mp::judge_obb), check);
+  check_slab_hand_cases(hand_cases(), ro::judge_obb, ro::mp::judge_obb);
 }
 
 // The slab set of the coordinate axes, anchored at the coordinate origin, is the

@@ -144,10 +144,8 @@ Blueprint extreme_scale(CounterRng& rng) {
 template <fp::Scalar T>
 Blueprint near_overflow(CounterRng& rng) {
   Blueprint bp = generic(rng);
-  double largest =
-      std::max({std::abs(bp.ray.origin.x), std::abs(bp.ray.origin.y), std::abs(bp.ray.origin.z)});
-  for (std::size_t k = 0; k < 3; ++k)
-    largest = std::max({largest, std::abs(bp.box.centre[k]), std::abs(bp.box.half[k])});
+  // The largest |coordinate| of the origin and the box (its axes' components, at most 1, too).
+  const double largest = sample::largest_length<ObbSpec>(bp);
   scale_lengths(bp, sample::near_overflow_exponent<T>(rng, sample::magnitude_exponent(largest)));
   return bp;
 }
