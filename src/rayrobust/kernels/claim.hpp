@@ -254,11 +254,11 @@ inline constexpr Claim grid_boundaries{"grid_boundaries",
 // a ray exactly through it meets it.
 inline constexpr Claim conservative{
     "conservative",
-    "no false miss: a ray that meets the closed volume (box, ball) ahead is a hit, at every "
+    "no false miss: a ray that meets the closed volume (box, ball, k-DOP) ahead is a hit, at every "
     "margin, exact touches included (not on extreme_scale and near_overflow)",
     0,
     "generic,grazing,parallel_plane,inside_origin,far_origin,grid,face_plane,edge_corner,"
-    "flat_box,bsphere:degenerate",
+    "flat_box,far_box,bsphere:degenerate,kdop:diagonal_edge",
     INT_MIN,
     "conservative"};
 // On near_overflow (the case scaled so that products of its coordinates overflow, or come
