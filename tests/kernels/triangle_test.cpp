@@ -830,8 +830,31 @@ TYPED_TEST(TriangleKernelTest, BarycentricBoundsCoverTheKernelsErrors) {
   EXPECT_GT(std::abs(double(wrong.b0) - double(right.b0)), bound[0]);
 }
 
+// A shared_edge case of each scalar (seed 1; float index 1586, double 3357) that
+// woop_edge_from_vertex leaks: on this triangle of the pair woop_watertight hits and the
+// wrong variant, its shared edge rounded from the other vertex, misses.
 template <class T>
-std::array<Witness<T>, 10> witnesses() {
+Witness<T> edge_from_vertex_witness() {
+  const auto v = [](double x, double y, double z) { return vec<T>(T(x), T(y), T(z)); };
+  if constexpr (std::is_same_v<T, float>) {
+    return {"triangle.wrong.woop_edge_from_vertex",
+            {v(0x1.9d4c46p+2, 0x1.aebe7cp+3, 0x1.f99dd4p+2),
+             v(-0x1.1ffb14p+0, -0x1.96f814p+0, 0x1.270998p-2)},
+            {v(0x1.08651ep+3, 0x1.8e4a04p+2, 0x1.0aa32cp+2),
+             v(-0x1.08eec2p-2, 0x1.da4aa2p+2, 0x1.58ac48p+3),
+             v(0x1.a2d62ep+1, 0x1.941a12p+3, 0x1.c56d9ap+2)}};
+  } else {
+    return {"triangle.wrong.woop_edge_from_vertex",
+            {v(-0x1.8e5ad64f8fab5p+3, -0x1.6d115a34f570cp+2, -0x1.ce1c59b65923bp+1),
+             v(0x1.0ea488d705268p+1, 0x1.e828a4387c57ap-1, 0x1.345eefa2877ep-1)},
+            {v(0x1.f7cb7915f614cp+2, 0x1.7539b9582bbdap+1, -0x1.1e7b725f4db1dp+0),
+             v(0x1.ac6cd29fef9f2p+2, -0x1.1507c6ae73398p-2, 0x1.4202962ebb28p-3),
+             v(0x1.2504a382cec8p-2, 0x1.82966fec772d1p+2, 0x1.970e18a607d12p+1)}};
+  }
+}
+
+template <class T>
+std::array<Witness<T>, 11> witnesses() {
   const SharedEdge<T> mesh;
   const SharedEdgeOppositeV0<T> rotated;
   const SmallTriangle<T> small;
@@ -857,6 +880,7 @@ std::array<Witness<T>, 10> witnesses() {
       {"triangle.wrong.moller_trumbore_b_order",
        {vec<T>(0.125, 0.375, 1), vec<T>(0, 0, -1)},
        axis_triangle<T>},
+      edge_from_vertex_witness<T>(),
   }};
 }
 

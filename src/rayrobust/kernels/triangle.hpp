@@ -313,12 +313,15 @@ std::array<double, 3> moller_trumbore_b_error_bounds(const geom::Ray<T>& ray,
 // on shared edges in float (measured; README, "Comparing with the FMA build").
 // `strict_edge` (the index i of one edge function e_i, tested with <= 0 instead of < 0)
 // exists only for the deliberately wrong variants woop_strict_edge and
-// woop_strict_edge_v0.
+// woop_strict_edge_v0; `from_vertex` (each edge function as the orientation of the origin
+// against the edge from its first vertex, (b - a) x (0 - a): equal in exact arithmetic,
+// but a shared edge is then computed from a different vertex in each of its triangles, and
+// the two roundings differ) only for woop_edge_from_vertex.
 //
 // Bounds: with an edge tolerance the sign test becomes e_i / det >= -edge for all i
 // (the barycentric form; watertightness is kept, since it only accepts more); t > 0 is
 // tested without dividing, as before, and t > t_min on the t returned.
-template <class T, int strict_edge = -1>
+template <class T, int strict_edge = -1, bool from_vertex = false>
 constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Triangle<T>& tri,
                                          const Bounds<T>& bounds = {}) {
   using geom::Vec3;
@@ -346,9 +349,16 @@ constexpr TriangleHit<T> woop_watertight(const geom::Ray<T>& ray, const geom::Tr
   }
 
   // Edge functions; e_i is the edge opposite vertex i.
-  T e0 = p1.x * p2.y - p1.y * p2.x;
-  T e1 = p2.x * p0.y - p2.y * p0.x;
-  T e2 = p0.x * p1.y - p0.y * p1.x;
+  const auto edge = [](const Vec3<T>& a, const Vec3<T>& b) {
+    if constexpr (from_vertex) {
+      return (b.x - a.x) * -a.y - (b.y - a.y) * -a.x;
+    } else {
+      return a.x * b.y - a.y * b.x;
+    }
+  };
+  T e0 = edge(p1, p2);
+  T e1 = edge(p2, p0);
+  T e2 = edge(p0, p1);
   // A zero edge function may be a lost sign: recompute with the sign exact.
   if (e0 == T(0) || e1 == T(0) || e2 == T(0)) {
     e0 = fp::difference_of_products_exact(p1.x, p2.y, p1.y, p2.x);

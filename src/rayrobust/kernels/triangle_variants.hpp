@@ -34,6 +34,11 @@ inline constexpr TriangleVariant triangle_wrong_variants[] = {
      "strict <= 0 instead of < 0 on the edge opposite v0, where no shared edge sat before the "
      "vertex order was drawn",
      "watertight"},
+    {"triangle.wrong.woop_edge_from_vertex", RAYROBUST_PLAIN(wrong::woop_edge_from_vertex),
+     woop_watertight_claims, "triangle.woop_watertight",
+     "each edge function as (b - a) x (0 - a) from the edge's first vertex: a shared edge rounds "
+     "differently in its two triangles",
+     "watertight"},
     {"triangle.wrong.moller_trumbore_det_epsilon",
      RAYROBUST_DEFECT(moller_trumbore, MollerTrumboreDefect::det_epsilon), moller_trumbore_claims,
      "triangle.moller_trumbore", "the published absolute epsilon 1e-6 on the determinant",

@@ -64,4 +64,15 @@ constexpr TriangleHit<T> woop_strict_edge_v0(const geom::Ray<T>& ray,
   return woop_watertight<T, /*strict_edge=*/0>(ray, tri);
 }
 
+// The edge functions written as the textbook orientation test of the origin against each
+// edge from its first vertex, (b - a) x (0 - a), equal to a x b in exact arithmetic: a shared
+// edge is walked from a different vertex in each of its two triangles, so its two computed
+// edge functions are no longer exact negatives, and a ray passing within rounding of the edge
+// can be outside both (a crack: the mesh leaks).
+template <class T>
+constexpr TriangleHit<T> woop_edge_from_vertex(const geom::Ray<T>& ray,
+                                               const geom::Triangle<T>& tri) {
+  return woop_watertight<T, /*strict_edge=*/-1, /*from_vertex=*/true>(ray, tri);
+}
+
 }  // namespace rayrobust::kernels::wrong
