@@ -661,10 +661,24 @@ std::vector<StructureConfig> structure_configs(const MeshLevelConfig& c) {
     if (const auto* v = triangle_variant(k);
         v && claims(v->claims, "watertight") && watertight.empty())
       watertight = k;
+  // Every box test on the BVHs and the grids, whose boxes are nodes or the walk's entry (the
+  // report's per-class table shows what each box test loses there); on the other structures
+  // (the k-d and BSP trees test a box at the root only; the octree, the grid of BVHs) the first
+  // conservative box test (else the first) and the deliberately wrong ones. Measured on the
+  // default campaign, every box test on every structure made the mesh level 87 s of a 404 s
+  // run and 1.44 MB of a 5.3 MB results.json.
+  const auto every_box = [](std::string_view s) {
+    return s == "bvh.sah" || s == "bvh.median" || s == "grid" || s == "grid.tight";
+  };
+  const std::string first_box =
+      !conservative.empty() ? conservative : (c.box_tests.empty() ? "" : c.box_tests.front());
   for (const auto structure : mesh_structures)
-    for (const auto& b : c.box_tests)
+    for (const auto& b : c.box_tests) {
+      const auto* v = box_variant(b);
+      if (!every_box(structure) && b != first_box && !(v && v->deliberately_wrong())) continue;
       for (const auto& k : c.triangle_kernels)
         out.push_back({std::string(structure), b, k, "nearest"});
+    }
   if (!conservative.empty() && !watertight.empty())
     for (const char* structure : {"bvh.sah", "grid", "kd.sah", "octree", "bsp", "grid_of_bvhs"}) {
       out.push_back({structure, conservative, watertight, "tight_pruning"});

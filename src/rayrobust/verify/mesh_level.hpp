@@ -202,11 +202,13 @@ struct MeshLevelResult {
   double seconds = 0;
 };
 
-// Every structure configuration the level runs for these selections: every structure x box
-// test x triangle kernel with the nearest traversal, and, for the SAH BVH, the grid and the
-// k-d tree with the first conservative box and the first watertight kernel, the tight-pruning
-// traversal (the k-d tree's classic one) and (with include_wrong) the first-leaf (first-cell)
-// one.
+// Every structure configuration the level runs for these selections: with the nearest
+// traversal, the BVHs and the grids with every box test x triangle kernel, the k-d tree, the
+// octree, the BSP tree and the grid of BVHs with the first conservative box test (else the
+// first) and the deliberately wrong ones x every kernel; and, for the SAH BVH, the grid and the
+// four others with the first conservative box and the first watertight kernel, the
+// tight-pruning traversal (the split-plane trees' classic one) and (with include_wrong) the
+// first-leaf (first-cell) one.
 std::vector<StructureConfig> structure_configs(const MeshLevelConfig& config);
 
 MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<Scene>& scenes);
