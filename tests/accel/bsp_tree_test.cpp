@@ -54,12 +54,8 @@ void keeps_the_brute_force(const std::string& name) {
   SCOPED_TRACE(name);
   const auto tris = rt::mesh_scene<T>(name);
   const ra::BspTree<T> tree(tris);
-  for (const auto& rays : {rt::rays_at_box(tris, 1000, 32), rays_on_planes(tree, tris, 1000)}) {
-    const auto n = rt::against_brute_force(tree, tris, rays, "aabb.robust",
-                                           "triangle.woop_watertight", ra::Traversal::nearest);
-    EXPECT_EQ(n.differ, 0);
-    EXPECT_GT(n.hits, n.rays / 4);  // the rays do meet the mesh
-  }
+  rt::expect_brute_forces_answer(
+      tree, tris, {rt::rays_at_box(tris, 1000, 32), rays_on_planes(tree, tris, 1000)});
 }
 
 TEST(BspTree, RobustTraversalKeepsTheBruteForcesAnswer) {

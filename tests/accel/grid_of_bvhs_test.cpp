@@ -25,13 +25,9 @@ void keeps_the_brute_force(const std::string& name) {
   std::vector<rayrobust::geom::Aabb<T>> cells;
   for (std::size_t c = 0; c < composite.grid().node_count(); ++c)
     cells.push_back(composite.grid().cell_box(c));
-  for (const auto& rays : {rt::rays_at_box(tris, 1000, 41),
-                           rt::rays_in_planes(cells, ra::bounds_of<T>(tris), 1000, 42)}) {
-    const auto n = rt::against_brute_force(composite, tris, rays, "aabb.robust",
-                                           "triangle.woop_watertight", ra::Traversal::nearest);
-    EXPECT_EQ(n.differ, 0);
-    EXPECT_GT(n.hits, n.rays / 4);  // the rays do meet the mesh
-  }
+  rt::expect_brute_forces_answer(composite, tris,
+                                 {rt::rays_at_box(tris, 1000, 41),
+                                  rt::rays_in_planes(cells, ra::bounds_of<T>(tris), 1000, 42)});
 }
 
 TEST(GridOfBvhs, KeepsTheBruteForcesAnswer) {

@@ -25,13 +25,9 @@ void keeps_the_brute_force(const std::string& name) {
   const ra::Octree<T> tree(tris);
   std::vector<rayrobust::geom::Aabb<T>> cells;
   for (std::size_t n = 0; n < tree.node_count(); ++n) cells.push_back(tree.cell_box(n));
-  for (const auto& rays : {rt::rays_at_box(tris, 1000, 21),
-                           rt::rays_in_planes(cells, ra::bounds_of<T>(tris), 1000, 22)}) {
-    const auto n = rt::against_brute_force(tree, tris, rays, "aabb.robust",
-                                           "triangle.woop_watertight", ra::Traversal::nearest);
-    EXPECT_EQ(n.differ, 0);
-    EXPECT_GT(n.hits, n.rays / 4);  // the rays do meet the mesh
-  }
+  rt::expect_brute_forces_answer(tree, tris,
+                                 {rt::rays_at_box(tris, 1000, 21),
+                                  rt::rays_in_planes(cells, ra::bounds_of<T>(tris), 1000, 22)});
 }
 
 TEST(Octree, KeepsTheBruteForcesAnswer) {

@@ -1,7 +1,10 @@
 // What the structures' tests (tests/accel/) share: the mesh level's scenes, rays aimed at a
 // scene's box and rays lying in given axis-aligned planes, and the comparison of a structure's
-// answers with the brute force of the same triangle kernel, ray by ray.
+// answers with the brute force of the same triangle kernel, ray by ray (and the expectation
+// that the robust configuration keeps it).
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
@@ -109,6 +112,19 @@ StructureCounts against_brute_force(const Structure& s, const std::vector<geom::
     if (brute.hit && h.hit && h.t > brute.t) ++n.farther;
   }
   return n;
+}
+
+// The robust box test and woop_watertight through `s`, nearest traversal: the brute force's
+// answer on every ray of each set, and each set does meet the mesh (a quarter of its rays).
+template <class T, class Structure>
+void expect_brute_forces_answer(const Structure& s, const std::vector<geom::Triangle<T>>& tris,
+                                const std::vector<std::vector<geom::Ray<T>>>& ray_sets) {
+  for (const auto& rays : ray_sets) {
+    const auto n = against_brute_force(s, tris, rays, "aabb.robust", "triangle.woop_watertight",
+                                       accel::Traversal::nearest);
+    EXPECT_EQ(n.differ, 0);
+    EXPECT_GT(n.hits, n.rays / 4);  // the rays do meet the mesh
+  }
 }
 
 }  // namespace rayrobust::test
