@@ -549,6 +549,18 @@ Section meshes_section(const nlohmann::json& r) {
     }
     s.blocks.push_back(st);
   }
+  // A per-class cell of rays, false culls and wrong nearest hits: their sum per 10^6 rays ("-"
+  // for no ray).
+  const auto losses_per_million = [](const std::array<std::uint64_t, 3>& n) {
+    char b[32];
+    if (n[0] == 0)
+      std::snprintf(b, sizeof b, "-");
+    else if (n[1] + n[2] == 0)
+      std::snprintf(b, sizeof b, "0");
+    else
+      std::snprintf(b, sizeof b, "%.4g", 1e6 * double(n[1] + n[2]) / double(n[0]));
+    return std::string(b);
+  };
   // Per class, for the SAH BVH with the nearest traversal and the first kernel claiming
   // watertightness (else the first kernel): where each box test loses rays.
   {
@@ -584,16 +596,7 @@ Section meshes_section(const nlohmann::json& r) {
       pc.header.push_back(c.get<std::string>()), pc.numeric.push_back(true);
     for (const auto& key : order) {
       std::vector<std::string> row{"`" + key.first + "`", key.second};
-      for (const auto& n : per[key]) {
-        char b[32];
-        if (n[0] == 0)
-          std::snprintf(b, sizeof b, "-");
-        else if (n[1] + n[2] == 0)
-          std::snprintf(b, sizeof b, "0");
-        else
-          std::snprintf(b, sizeof b, "%.4g", 1e6 * double(n[1] + n[2]) / double(n[0]));
-        row.push_back(b);
-      }
+      for (const auto& n : per[key]) row.push_back(losses_per_million(n));
       pc.rows.push_back(std::move(row));
     }
     s.blocks.push_back(pc);
@@ -631,16 +634,7 @@ Section meshes_section(const nlohmann::json& r) {
         pc.header.push_back(c.get<std::string>()), pc.numeric.push_back(true);
       for (const auto& key : order) {
         std::vector<std::string> row{key[0], key[1], key[2]};
-        for (const auto& n : per[key]) {
-          char b[32];
-          if (n[0] == 0)
-            std::snprintf(b, sizeof b, "-");
-          else if (n[1] + n[2] == 0)
-            std::snprintf(b, sizeof b, "0");
-          else
-            std::snprintf(b, sizeof b, "%.4g", 1e6 * double(n[1] + n[2]) / double(n[0]));
-          row.push_back(b);
-        }
+        for (const auto& n : per[key]) row.push_back(losses_per_million(n));
         pc.rows.push_back(std::move(row));
       }
       s.blocks.push_back(pc);
