@@ -21,6 +21,7 @@ try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import numpy
     from matplotlib.colors import ListedColormap
     from matplotlib.ticker import NullLocator
 except ImportError:
@@ -30,6 +31,10 @@ except ImportError:
 # Byte-identical output for identical input: no dates, fixed SVG ids.
 plt.rcParams["svg.hashsalt"] = "rayrobust"
 plt.rcParams["font.size"] = 9
+# Titles at a fixed height above their plot: placed automatically, matplotlib measures every
+# tick label of the axes to lift the title clear of them, a fifth of a margin figure's time,
+# and no plot here has tick labels above it.
+plt.rcParams["axes.titley"] = 1.0
 PNG_META = {"Software": None}
 SVG_META = {"Date": None, "Creator": None}
 
@@ -39,7 +44,7 @@ def save(fig, outdir, name, svg):
     # canvas, and cropping it to its tight bounding box costs a fifth of its time; but that
     # layout (matplotlib 3.6) leaves figure legends out (the ULP maps' hangs below the
     # plots), so those are cropped, as are the other figures.
-    fits = (fig.get_layout_engine() is not None or getattr(fig, "laid_out", False)) and not fig.legends
+    fits = getattr(fig, "laid_out", False) or (fig.get_layout_engine() is not None and not fig.legends)
     tight = {} if fits else {"bbox_inches": "tight"}
     fig.savefig(f"{outdir}/{name}.png", dpi=110, metadata=PNG_META, **tight)
     if svg:
@@ -47,22 +52,49 @@ def save(fig, outdir, name, svg):
     plt.close(fig)
 
 
-def plot_grid(rows, cols, width, height, title):
+def plot_grid(rows, cols, width, height, title, legend=0.0, above=0.3):
     """A figure of rows x cols plots of width x height inches each, with a title, laid out
     by hand: constrained layout measures every label in a drawing pass of its own, which
     took 40% of the time of the margin figures, the report's largest. The margins are in
     inches: tick labels and the y label on the left, each plot's title above, the x label
-    below, the figure's title on top."""
-    left, right, above, below, top = 0.75, 0.15, 0.3, 0.5, 0.3
+    below, the figure's title on top, and `legend` inches at the bottom for a legend that
+    the plots share (shared_legend)."""
+    left, right, below, top = 0.75, 0.15, 0.5, 0.3
     fig_w = cols * (left + width + right)
-    fig_h = top + rows * (above + height + below)
+    fig_h = top + rows * (above + height + below) + legend
     fig, axes = plt.subplots(rows, cols, figsize=(fig_w, fig_h), squeeze=False)
-    fig.subplots_adjust(left=left / fig_w, right=1 - right / fig_w, bottom=below / fig_h,
+    fig.subplots_adjust(left=left / fig_w, right=1 - right / fig_w, bottom=(below + legend) / fig_h,
                         top=1 - (top + above) / fig_h, wspace=(left + right) / width,
                         hspace=(above + below) / height)
     fig.suptitle(title, y=1 - 0.05 / fig_h, va="top")
     fig.laid_out = True
     return fig, axes
+
+
+def legend_height(entries, ncol, line=0.13):
+    """Inches for a legend of `entries` in `ncol` columns, in 6-point type."""
+    return 0.2 + line * ((entries + ncol - 1) // ncol)
+
+
+def series_styles(labels):
+    """A colour and line style per label, the same in every plot of a figure, so that one
+    legend serves them all (a plot's own colour cycle would shift where a series is absent)."""
+    cycle = plt.get_cmap("tab10")
+    return {label: {"color": cycle(i % 10), "linestyle": ("-", "--", ":", "-.")[i // 10 % 4]}
+            for i, label in enumerate(labels)}
+
+
+def shared_legend(fig, axes, ncol):
+    """One legend for every plot of the figure, at its bottom, of the series they draw (each
+    label once): a legend per plot was a third of the time of the margin figures, which
+    draw the same kernels in every plot."""
+    handles = {}
+    for ax in (a for row in axes for a in row):
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    if handles:
+        fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=ncol,
+                   fontsize=6, frameon=False, bbox_to_anchor=(0.5, 0.0))
 
 
 def log_scale(ax, x=False, y=True, minor=True):
@@ -78,7 +110,8 @@ def log_scale(ax, x=False, y=True, minor=True):
 
 
 def pareto(spec):
-    fig, ax = plt.subplots(figsize=(8, 5))
+    fig, axes = plot_grid(1, 1, 7.1, 4.2, "Robustness against speed (circles float, squares double; ringed: Pareto front)")
+    ax = axes[0][0]
     families = sorted({p["family"] for p in spec["points"]})
     cmap = plt.get_cmap("tab10")
     for k, fam in enumerate(families):
@@ -102,7 +135,6 @@ def pareto(spec):
     log_scale(ax, x=True)
     ax.set_xlabel("ns per test (kernel alone)")
     ax.set_ylabel("wrong answers per case (1e-7 = none)")
-    ax.set_title("Robustness against speed (circles float, squares double; ringed: Pareto front)")
     ax.legend(fontsize=7)
     return fig
 
@@ -112,35 +144,43 @@ def margin(spec):
     names = list(classes.keys())
     cols = min(3, len(names)) or 1
     rows = (len(names) + cols - 1) // cols
-    fig, axes = plot_grid(rows, cols, 4.1, 2.4, f"{spec['family']}: error rate against margin")
+    labels = list(dict.fromkeys(s["label"] for series in classes.values() for s in series if s["buckets"]))
+    style = series_styles(labels)
+    ncol = 2 * cols
+    fig, axes = plot_grid(rows, cols, 4.1, 2.4, f"{spec['family']}: error rate against margin",
+                          legend_height(len(labels), ncol))
     for i, cls in enumerate(names):
         ax = axes[i // cols][i % cols]
         for s in classes[cls]:
             if s["buckets"]:
-                ax.plot(s["buckets"], [max(r, 1e-6) for r in s["rates"]], marker=".", lw=1, label=s["label"])
+                ax.plot(s["buckets"], [max(r, 1e-6) for r in s["rates"]], marker=".", lw=1, label=s["label"],
+                        **style[s["label"]])
         log_scale(ax, minor=False)
         ax.set_ylim(5e-7, 1.5)
         ax.set_title(cls)
         ax.set_xlabel("margin bucket log2|margin|")
         ax.set_ylabel("error rate (1e-6 = none)")
-        ax.legend(fontsize=5)
     for j in range(len(names), rows * cols):
         axes[j // cols][j % cols].axis("off")
+    shared_legend(fig, axes, ncol)
     return fig
 
 
 def code_grids(panels, legend, colours, size_of, title_of, title_size, legend_columns, suptitle):
     """Panels of cells coloured by their code (an index into legend), row 0 at the bottom:
-    the ULP maps' and the mesh level's camera images."""
+    the ULP maps' and the mesh level's camera images, laid out by hand (plot_grid) with the
+    legend below them."""
     cols = min(3, len(panels)) or 1
     rows = (len(panels) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.4 * rows), squeeze=False, constrained_layout=True)
+    lines = max(title_of(m).count("\n") + 1 for m in panels)
+    fig, axes = plot_grid(rows, cols, 3.6, 3.6, suptitle, legend_height(len(legend), legend_columns, 0.17),
+                          above=0.1 + 0.13 * lines)
     cmap = ListedColormap([colours.get(name, "#777777") for name in legend])
     for i, m in enumerate(panels):
         ax = axes[i // cols][i % cols]
         w, h = size_of(m)
-        codes = m["codes"]
-        grid = [[int(codes[j * w + k]) for k in range(w)] for j in range(h)]
+        # One code per cell, a digit each: the string's bytes less "0", row by row.
+        grid = (numpy.frombuffer(m["codes"].encode("ascii"), dtype=numpy.uint8) - ord("0")).reshape(h, w)
         ax.imshow(grid, cmap=cmap, vmin=-0.5, vmax=len(legend) - 0.5, interpolation="nearest", origin="lower")
         ax.set_title(title_of(m), fontsize=title_size)
         ax.set_xticks([])
@@ -148,8 +188,8 @@ def code_grids(panels, legend, colours, size_of, title_of, title_size, legend_co
     for j in range(len(panels), rows * cols):
         axes[j // cols][j % cols].axis("off")
     handles = [matplotlib.patches.Patch(color=colours.get(n, "#777777"), label=n) for n in legend]
-    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=legend_columns, fontsize=7)
-    fig.suptitle(suptitle)
+    fig.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=legend_columns, fontsize=7,
+               frameon=False)
     return fig
 
 
@@ -174,27 +214,27 @@ def mesh_image(spec):
 
 
 def distance(spec):
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, axes = plot_grid(1, 1, 7.1, 3.7, f"{spec['family']}: t error against distance (far_origin)")
+    ax = axes[0][0]
     for s in spec["series"]:
         if s["decades"]:
             ax.plot(s["decades"], [max(v, 0.5) for v in s["p99"]], marker="o", lw=1, label=s["label"])
     log_scale(ax)
     ax.set_xlabel("distance from the origin: 10^k sizes of the primitive")
     ax.set_ylabel("t error p99 (ULPs)")
-    ax.set_title(f"{spec['family']}: t error against distance (far_origin)")
     ax.legend(fontsize=6, ncol=2)
     return fig
 
 
 def policy_primary(spec):
-    fig, ax = plt.subplots(figsize=(8, 5))
+    fig, axes = plot_grid(1, 1, 7.1, 4.2, "Primary rays: what each policy parameter buys and costs")
+    ax = axes[0][0]
     for s in spec["series"]:
         ax.plot([max(v, 1e-6) for v in s["false_hit"]], [max(v, 1e-6) for v in s["false_miss"]],
                 marker=".", lw=1, label=s["label"])
     log_scale(ax, x=True, minor=False)
     ax.set_xlabel("false hit rate (1e-6 = none)")
     ax.set_ylabel("false miss + leak rate (1e-6 = none)")
-    ax.set_title("Primary rays: what each policy parameter buys and costs")
     ax.legend(fontsize=5, ncol=2)
     return fig
 
