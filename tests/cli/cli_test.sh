@@ -358,8 +358,8 @@ import json, sys
 m = json.load(open(sys.argv[1]))["meshes"]
 for t in m["kernels"] + m["structures"]:
     for key in ("leak_example", "false_hit_example", "example"):
-        if t.get(key):
-            json.dump(t[key], open(sys.argv[2], "w"))
+        if t.get(key) is not None:
+            json.dump(m["examples"][t[key]], open(sys.argv[2], "w"))
             sys.exit(0)
 sys.exit(1)' "$WORK/A/results.json" "$WORK/mesh_case.json"
 found=$?

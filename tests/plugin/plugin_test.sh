@@ -139,7 +139,8 @@ for s in scenes:
         assert a[0] == b[0], (s, a, b)  # every ray counted, answered or failed
         failed += a[-1]
     if crs["failure_example"] is not None:
-        assert crs["failure_example"]["failure"].startswith("signal 11"), crs["failure_example"]
+        example = m["examples"][crs["failure_example"]]
+        assert example["failure"].startswith("signal 11"), example
 assert failed > 0, "no ray of crs:mesh failed"
 PYEOF
   pass "the mesh level asks a library's scene of every ray: the same answers as its brute force, crashes counted per ray"

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <tuple>
 #include <utility>
@@ -1246,7 +1247,29 @@ nlohmann::json with_config(nlohmann::json j, const StructureConfig& c) {
 }
 }  // namespace
 
+namespace {
+// The example rays of the mesh level, each written once (JSON "examples") and named by its
+// index where it is an example: the same ray is the first loss of many configurations of a
+// scene (every structure over a kernel that leaks it), and written in each of them the
+// examples were a fifth of the default campaign's mesh level in results.json.
+class ExampleTable {
+ public:
+  nlohmann::json ref(const nlohmann::json& example) {
+    if (example.is_null()) return nullptr;
+    const auto [it, added] = index_.emplace(example.dump(), examples_.size());
+    if (added) examples_.push_back(example);
+    return it->second;
+  }
+  nlohmann::json take() { return std::move(examples_); }
+
+ private:
+  std::map<std::string, std::size_t> index_;
+  nlohmann::json examples_ = nlohmann::json::array();
+};
+}  // namespace
+
 nlohmann::json mesh_level_json(const MeshLevelResult& r) {
+  ExampleTable examples;
   nlohmann::json classes = nlohmann::json::array();
   for (const auto c : mesh_classes) classes.push_back(c);
   nlohmann::json kernels = nlohmann::json::array();
@@ -1260,11 +1283,11 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
                         {"kernel", t.kernel},
                         {"closed", t.closed},
                         {"by_class", by},
-                        {"leak_example", t.leak_example},
-                        {"false_hit_example", t.false_hit_example}};
+                        {"leak_example", examples.ref(t.leak_example)},
+                        {"false_hit_example", examples.ref(t.false_hit_example)}};
     if (t.library) {
       k["library"] = true;
-      k["failure_example"] = t.failure_example;
+      k["failure_example"] = examples.ref(t.failure_example);
     }
     kernels.push_back(std::move(k));
   }
@@ -1273,9 +1296,11 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
     nlohmann::json by = nlohmann::json::array();
     for (const auto& n : t.by_class)
       by.push_back({n.rays, n.false_culls, n.wrong_nearest, n.nodes, n.triangle_tests});
-    structures.push_back(with_config(
-        {{"scene", t.scene}, {"scalar", t.scalar}, {"by_class", by}, {"example", t.example}},
-        t.config));
+    structures.push_back(with_config({{"scene", t.scene},
+                                      {"scalar", t.scalar},
+                                      {"by_class", by},
+                                      {"example", examples.ref(t.example)}},
+                                     t.config));
   }
   nlohmann::json builds = nlohmann::json::array();
   for (const auto& b : r.builds)
@@ -1309,7 +1334,8 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
       {"builds", builds},
       {"image_legend", legend},
       {"images", images},
-      {"claims", claims_out}};
+      {"claims", claims_out},
+      {"examples", examples.take()}};
 }
 
 nlohmann::json mesh_level_timings_json(const MeshLevelResult& r) {
