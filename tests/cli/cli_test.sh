@@ -366,7 +366,8 @@ found=$?
 run_rr mesh_replay replay "$WORK/mesh_case.json"
 if [ "$found" -eq 0 ] && [ "$rc" -eq 0 ] && grep -q '^exact: ' "$WORK/mesh_replay.out" &&
    grep -q '^brute force triangle.woop_watertight ' "$WORK/mesh_replay.out" &&
-   grep -q '^bvh.sah aabb.robust ' "$WORK/mesh_replay.out"; then
+   grep -Eq '^bvh.sah +aabb.robust ' "$WORK/mesh_replay.out" &&
+   grep -Eq '^bsp +aabb.robust +triangle.woop_watertight +\[wrong.first_leaf_hit\] ' "$WORK/mesh_replay.out"; then
   pass "a mesh-level example of results.json replays"
 else
   fail "a mesh-level example of results.json replays" "found $found, exit $rc" \

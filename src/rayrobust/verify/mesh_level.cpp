@@ -1219,16 +1219,28 @@ void replay_mesh_ray(const nlohmann::json& c, std::ostream& out) {
       const auto b = accel::brute_force<T>(rt, tt, k.template kernel<T>(), w);
       print("brute force %-26s %s\n", std::string(k.name).c_str(), hit_text(b).c_str());
     }
-    const accel::Bvh<T> bvh(tt, accel::Split::sah_binned);
-    for (const auto& box : kernels::aabb_variants)
-      for (const auto& k : kernels::triangle_variants) {
-        accel::Work w;
-        const auto h = bvh.nearest(rt, box.template kernel<T>(), k.template kernel<T>(), w);
-        print("bvh.sah %-22s %-26s %s (%llu boxes, %llu triangles)\n",
-              std::string(box.name).c_str(), std::string(k.name).c_str(), hit_text(h).c_str(),
-              static_cast<unsigned long long>(w.nodes),
-              static_cast<unsigned long long>(w.triangle_tests));
-      }
+    // Every structure configuration a campaign with every box test, every kernel and the
+    // wrong traversal judges (structure_configs), each structure built once.
+    MeshLevelConfig all;
+    for (const auto& box : kernels::aabb_variants) all.box_tests.emplace_back(box.name);
+    for (const auto& k : kernels::triangle_variants) all.triangle_kernels.emplace_back(k.name);
+    all.include_wrong = true;
+    std::vector<std::optional<Structure<T>>> built(std::size(mesh_structures));
+    for (const auto& cfg : structure_configs(all)) {
+      auto& structure = built[structure_index(cfg.structure)];
+      if (!structure) structure.emplace(build_structure<T>(cfg.structure, tt));
+      const auto box = box_variant(cfg.box)->template kernel<T>();
+      const auto test = triangle_variant(cfg.kernel)->template kernel<T>();
+      accel::Work w;
+      const auto h = std::visit(
+          [&](const auto& s) { return s.nearest(rt, box, test, w, traversal_of(cfg.traversal)); },
+          *structure);
+      print("%-12s %-22s %-26s %s%s%s (%llu nodes, %llu triangles)\n", cfg.structure.c_str(),
+            cfg.box.c_str(), cfg.kernel.c_str(), cfg.traversal == "nearest" ? "" : "[",
+            cfg.traversal == "nearest" ? "" : (cfg.traversal + "] ").c_str(), hit_text(h).c_str(),
+            static_cast<unsigned long long>(w.nodes),
+            static_cast<unsigned long long>(w.triangle_tests));
+    }
   };
   if (scalar == "float")
     run.template operator()<float>();

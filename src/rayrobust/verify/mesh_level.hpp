@@ -215,8 +215,9 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
 
 // One mesh-level ray again (an example of results.json's "meshes": {"family": "mesh",
 // "scene", "source", "class", "index", "scalar", "origin", "direction"}, coordinates in hex):
-// the exact nearest and next events, each correct triangle kernel's brute force and the SAH
-// BVH with each box test and kernel, as text. The scene is found among default_scenes() by
+// the exact nearest and next events, each triangle kernel's brute force and every structure
+// configuration that a campaign with every box test and kernel and the wrong traversal
+// judges (structure_configs), as text. The scene is found among default_scenes() by
 // name, else read from "source". Throws CaseFormatError (malformed case, unknown scene) or
 // oracle::MeshError (the source cannot be read).
 void replay_mesh_ray(const nlohmann::json& example, std::ostream& out);
