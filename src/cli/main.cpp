@@ -34,6 +34,7 @@
 #include "rayrobust/verify/family.hpp"
 #include "rayrobust/verify/gate.hpp"
 #include "rayrobust/verify/parallel.hpp"
+#include "rayrobust/verify/shard.hpp"
 #include "rayrobust_build_info.hpp"
 
 namespace fs = std::filesystem;
@@ -176,7 +177,29 @@ struct RunOptions {
   int mesh_image = verify::default_mesh_image;
   std::vector<std::string> mesh_files;
   std::string resume;  // a directory whose checkpoint the run finishes
+  std::string shard;   // "I/N": run shard I of N, write DIR/shard.json
 };
+
+// FNV-1a (64 bits) of a file's bytes, in hex: which build of a plugin a shard ran.
+std::string file_digest(const fs::path& path) {
+  const std::string bytes = read_text(path);
+  std::uint64_t h = 0xcbf29ce484222325u;
+  for (const unsigned char c : bytes) h = (h ^ c) * 0x100000001b3u;
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// The loaded plugins, for a shard file: merge refuses shards of other plugins or builds.
+nlohmann::json plugins_json() {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : plugin::loaded())
+    out.push_back({{"path", p.path},
+                   {"name", p.name},
+                   {"version", p.version},
+                   {"digest", file_digest(p.path)}});
+  return out;
+}
 
 // SIGINT or SIGTERM asks the campaign to stop between units, its checkpoint kept; a
 // second one is the default action (the checkpoint stays consistent either way).
@@ -290,6 +313,16 @@ std::optional<nlohmann::json> run_into(verify::CampaignConfig& cfg, const cli::O
                        "resume with rayrobust run --resume " + out.path().string());
     throw;
   }
+  if (cfg.sharded) {
+    // A shard: its groups whole, for rayrobust merge (verify/shard.hpp).
+    out.write({{"shard.json", verify::shard_json(cfg, result, plugins_json()).dump() + "\n"}});
+    std::error_code ec;
+    fs::remove_all(cfg.checkpoint, ec);
+    std::cerr << "rayrobust: shard " << cfg.shard_index + 1 << " of " << cfg.shard_count << ", "
+              << result.wall_seconds << " s; wrote " << (out.path() / "shard.json").string()
+              << "\n";
+    return nlohmann::json();
+  }
   const fs::path path = out.path() / "results.json";
   auto results = verify::results_json(cfg, result);
   out.write({{"results.json", verify::results_text(results)}});
@@ -311,6 +344,11 @@ std::optional<nlohmann::json> run_into(verify::CampaignConfig& cfg, const cli::O
 int cmd_run(const RunOptions& o) {
   verify::CampaignConfig cfg =
       o.resume.empty() ? campaign_from_flags(o) : campaign_from_checkpoint(o.resume);
+  if (!o.shard.empty()) try {
+      verify::parse_shard(o.shard, cfg);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--shard: ") + e.what());
+    }
   cfg.threads = o.threads;
   // The output directory is taken (created, checked writable, locked) before the
   // campaign runs, not after. Finished work is checkpointed in it as the run goes.
@@ -319,6 +357,44 @@ int cmd_run(const RunOptions& o) {
   int status = 0;
   run_into(cfg, out, o.quiet, o.checkpoint_seconds, &status);
   return status;
+}
+
+// rayrobust merge DIR... -o OUT: the shards (rayrobust run --shard I/N) added into the
+// results.json of the unsharded run (verify/shard.hpp). The shards are read one at a time;
+// nothing is written unless all of them belong together and none is missing.
+int cmd_merge(const std::vector<std::string>& inputs, const std::string& out_dir) {
+  const cli::OutputDir out(out_dir);
+  verify::ShardMerger merger;
+  bool first = true;
+  for (const auto& in : inputs) {
+    std::error_code ec;
+    const fs::path file = fs::is_directory(in, ec) ? fs::path(in) / "shard.json" : fs::path(in);
+    if (!fs::exists(file, ec))
+      throw UsageError("merge: " + in +
+                       " has no shard.json (write shards with rayrobust run --shard I/N)");
+    auto shard = read_json(file);
+    if (first) {
+      verify::check_shard_header(shard, file.string());
+      // The plugins the shards ran, loaded from where they ran, if they are the same build.
+      const auto plugins = shard.value("plugins", nlohmann::json::array());
+      for (const auto& p : plugins) {
+        const std::string path = p.is_object() ? p.value("path", std::string()) : "";
+        if (path.empty() || !fs::exists(path, ec))
+          throw UsageError("merge: the shards ran the plugin \"" + path + "\", which is not here");
+        if (file_digest(path) != p.value("digest", std::string()))
+          throw UsageError("merge: the plugin " + path +
+                           " is not the build the shards ran (its digest differs)");
+        plugin::load(path);
+      }
+      first = false;
+    }
+    merger.add(std::move(shard), file.string());
+  }
+  const auto results = merger.results();
+  out.write({{"results.json", verify::results_text(results)}});
+  std::cerr << "rayrobust: merged " << inputs.size() << " shards; wrote "
+            << (out.path() / "results.json").string() << "\n";
+  return 0;
 }
 
 struct CheckArgs {
@@ -695,6 +771,9 @@ CLI::App* add_run(CLI::App& app, RunOptions& run) {
                   "finish the interrupted run whose output directory is DIR (its campaign "
                   "comes from DIR's checkpoint; only --threads, --checkpoint-seconds and -q "
                   "may be given with it)");
+  cmd->add_option("--shard", run.shard,
+                  "I/N: run shard I of N of the campaign (1 <= I <= N) and write DIR/shard.json "
+                  "for rayrobust merge");
   cmd->add_option("--checkpoint-seconds", run.checkpoint_seconds,
                   "the least time between two checkpoints of a thread's finished work")
       ->capture_default_str()
@@ -819,6 +898,15 @@ int main(int argc, char** argv) {
   auto* histogram_cmd = add_histogram(app, histogram);
   CheckArgs check;
   auto* check_cmd = add_check(app, check);
+  std::vector<std::string> merge_inputs;
+  std::string merge_out;
+  auto* merge_cmd = app.add_subcommand(
+      "merge", "add the shards of a campaign (rayrobust run --shard I/N) into one results.json");
+  merge_cmd
+      ->add_option("shards", merge_inputs, "the shards' output directories (or shard.json files)")
+      ->required();
+  merge_cmd->add_option("-o,--out", merge_out, "output directory of the merged results.json")
+      ->required();
   for (auto* cmd : {list_cmd, run_cmd, replay_cmd, check_cmd})
     cmd->add_option("--plugin", plugins,
                     "a plugin (include/rayrobust/plugin.h) whose kernels join the built-in ones; "
@@ -844,15 +932,17 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return list_claims ? cmd_list_claims() : cmd_list();
     if (run_cmd->parsed()) {
       if (!run.resume.empty())
-        for (const char* flag : {"--kernels", "--classes", "--cases", "--seed", "--policies",
-                                 "--policy-cases", "--include-wrong", "--fma", "--no-maps",
-                                 "--no-meshes", "--mesh-rays", "--mesh-image", "--mesh", "--out"})
+        for (const char* flag :
+             {"--kernels", "--classes", "--cases", "--seed", "--policies", "--policy-cases",
+              "--include-wrong", "--fma", "--no-maps", "--no-meshes", "--mesh-rays", "--mesh-image",
+              "--mesh", "--out", "--shard"})
           if (run_cmd->count(flag) > 0)
             throw UsageError(std::string("--resume takes the campaign from its checkpoint: ") +
                              flag + " cannot be given with it");
       return cmd_run(run);
     }
     if (check_cmd->parsed()) return cmd_check(check);
+    if (merge_cmd->parsed()) return cmd_merge(merge_inputs, merge_out);
     if (report_cmd->parsed())
       return cmd_report(report.dir, !report.no_plots, report.svg, report.python);
     if (recommend_cmd->parsed())

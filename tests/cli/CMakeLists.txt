@@ -16,3 +16,8 @@ set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 300)
 add_test(NAME cli_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh
                                       $<TARGET_FILE:rayrobust> ${CMAKE_CURRENT_BINARY_DIR}/resume)
 set_tests_properties(cli_resume PROPERTIES TIMEOUT 300)
+# Shards and merge (issue 16): sharded-then-merged equals unsharded for N = 1, 2, 7, 64;
+# merge refuses shards that do not belong together.
+add_test(NAME cli_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.sh $<TARGET_FILE:rayrobust>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/shards)
+set_tests_properties(cli_shards PROPERTIES TIMEOUT 600)

@@ -2,7 +2,7 @@
 # judge) and the header-only kernels (the judged).
 add_library(rayrobust_verify STATIC family.cpp tally.cpp case_io.cpp campaign.cpp ulp_maps.cpp
                                      files.cpp checkpoint.cpp isolation.cpp gate.cpp oracle_stats.cpp
-                                     mesh_level.cpp)
+                                     mesh_level.cpp shard.cpp)
 target_include_directories(rayrobust_verify PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rayrobust_verify PUBLIC rayrobust::kernels rayrobust_fma rayrobust_oracle

@@ -144,6 +144,12 @@ std::vector<Group> campaign_groups(const CampaignConfig& cfg,
   return group_list;
 }
 
+// Policy points run on the case indices below policy_cases (absolute, so shards of the
+// index range split them as they split everything else); the secondary class has only those.
+std::uint64_t policy_end_of(const CampaignConfig& cfg) {
+  return std::max(cfg.first_case, std::min(cfg.policy_cases, cfg.first_case + cfg.cases_per_class));
+}
+
 // Units: each group's chunks, group after group (unit i is a function of i alone).
 struct Units {
   const std::vector<Group>& groups;
@@ -185,6 +191,7 @@ std::vector<Accumulator> run_units(const CampaignConfig& cfg, const Units& units
     std::vector<std::uint64_t> mine;  // the units merged into per_thread[t]
     for (std::uint64_t i; (i = next.fetch_add(1)) < unit_count;) {
       const Unit u = units[i];
+      if (i % cfg.shard_count != cfg.shard_index) continue;  // another shard's
       if (!checkpoint || !checkpoint->done()[i]) {
         const auto& g = units.groups[u.group];
         // Kernels from plugins run in worker processes (isolation.hpp).
@@ -215,12 +222,18 @@ std::vector<Accumulator> run_units(const CampaignConfig& cfg, const Units& units
   return per_thread;
 }
 
-// The threads' accumulators merged group by group into the result's lists.
-void collect(std::vector<Accumulator>& per_thread, std::size_t groups, CampaignResult& out) {
-  for (std::size_t g = 0; g < groups; ++g) {
-    std::optional<UnitResult> acc;
+// The threads' accumulators merged group by group.
+Accumulator merged(std::vector<Accumulator>& per_thread, std::size_t groups) {
+  Accumulator out(groups);
+  for (std::size_t g = 0; g < groups; ++g)
     for (auto& thread_acc : per_thread)
-      if (thread_acc[g]) absorb(acc, std::move(*thread_acc[g]));
+      if (thread_acc[g]) absorb(out[g], std::move(*thread_acc[g]));
+  return out;
+}
+
+// The groups' results into the result's lists, in group order.
+void collect(Accumulator&& groups, CampaignResult& out) {
+  for (auto& acc : groups) {
     if (!acc) continue;
     out.oracle.push_back(acc->oracle);
     for (std::size_t k = 0; k < acc->tallies.size(); ++k) {
@@ -243,11 +256,7 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
   // associative (counts add; the worst lists keep a total order), so the result does
   // not depend on which thread ran which unit, and memory does not grow with N.
   const std::vector<policy::Kind> kinds = policy_kinds(cfg.policies);
-  // Policy points run on the case indices below policy_cases (absolute, so shards of the
-  // index range split them as they split everything else); the secondary class has
-  // only those.
-  const std::uint64_t policy_end =
-      std::max(cfg.first_case, std::min(cfg.policy_cases, cfg.first_case + cfg.cases_per_class));
+  const std::uint64_t policy_end = policy_end_of(cfg);
   const std::vector<Group> group_list = campaign_groups(cfg, kinds, policy_end);
   const Units units(group_list, cfg.first_case, std::max<std::uint64_t>(1, cfg.chunk));
   if (cfg.threads > max_threads)
@@ -255,17 +264,21 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
                                 std::to_string(cfg.threads));
   const unsigned threads =
       cfg.threads ? cfg.threads : std::max(1u, std::thread::hardware_concurrency());
+  if (cfg.shard_count == 0 || cfg.shard_index >= cfg.shard_count)
+    throw std::invalid_argument("shard " + std::to_string(cfg.shard_index + 1) + " of " +
+                                std::to_string(cfg.shard_count) + " does not exist");
   std::vector<Accumulator> per_thread = run_units(cfg, units, kinds, policy_end, threads);
 
-  CampaignResult out;
-  collect(per_thread, group_list.size(), out);
-  out.claims = evaluate_claims(out.tallies, cfg.kernels);
-  if (cfg.ulp_maps) {
+  Accumulator groups = merged(per_thread, group_list.size());
+  const bool sharded = cfg.sharded;
+  CampaignResult out = result_from_groups(cfg, sharded ? Accumulator(groups) : std::move(groups));
+  if (sharded) out.groups = std::move(groups);
+  if (cfg.ulp_maps && cfg.shard_index == 0) {
     const auto m0 = Clock::now();
     out.ulp_maps = compute_ulp_maps(cfg.kernels, cfg.scalars, threads, &out.ulp_map_failures);
     out.ulp_map_seconds = std::chrono::duration<double>(Clock::now() - m0).count();
   }
-  if (cfg.meshes) {
+  if (cfg.meshes && cfg.shard_index + 1 == cfg.shard_count) {
     MeshLevelConfig m;
     m.seed = cfg.seed;
     m.rays = cfg.mesh_rays;
@@ -289,6 +302,17 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
     }
   }
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+std::size_t campaign_group_count(const CampaignConfig& cfg) {
+  return campaign_groups(cfg, policy_kinds(cfg.policies), policy_end_of(cfg)).size();
+}
+
+CampaignResult result_from_groups(const CampaignConfig& cfg, Accumulator&& groups) {
+  CampaignResult out;
+  collect(std::move(groups), out);
+  out.claims = evaluate_claims(out.tallies, cfg.kernels);
   return out;
 }
 
@@ -631,22 +655,24 @@ nlohmann::json timings_json(const CampaignConfig& cfg, const CampaignResult& r) 
 }  // namespace
 
 nlohmann::json campaign_identity(const CampaignConfig& cfg) {
-  return {{"schema_version", results_schema_version},
-          {"seed", cfg.seed},
-          {"cases_per_class", cfg.cases_per_class},
-          {"first_case", cfg.first_case},
-          {"chunk", cfg.chunk},
-          {"kernels", cfg.kernels},
-          {"classes", cfg.classes},
-          {"scalars", cfg.scalars},
-          {"policies", cfg.policies},
-          {"policy_cases", cfg.policy_cases},
-          {"ulp_maps", cfg.ulp_maps},
-          {"meshes", cfg.meshes},
-          {"mesh_rays", cfg.mesh_rays},
-          {"mesh_image", cfg.mesh_image},
-          {"mesh_files", cfg.mesh_files},
-          {"environment", environment_json()}};
+  nlohmann::json j = {{"schema_version", results_schema_version},
+                      {"seed", cfg.seed},
+                      {"cases_per_class", cfg.cases_per_class},
+                      {"first_case", cfg.first_case},
+                      {"chunk", cfg.chunk},
+                      {"kernels", cfg.kernels},
+                      {"classes", cfg.classes},
+                      {"scalars", cfg.scalars},
+                      {"policies", cfg.policies},
+                      {"policy_cases", cfg.policy_cases},
+                      {"ulp_maps", cfg.ulp_maps},
+                      {"meshes", cfg.meshes},
+                      {"mesh_rays", cfg.mesh_rays},
+                      {"mesh_image", cfg.mesh_image},
+                      {"mesh_files", cfg.mesh_files},
+                      {"environment", environment_json()}};
+  if (cfg.sharded) j["shard"] = {{"index", cfg.shard_index + 1}, {"count", cfg.shard_count}};
+  return j;
 }
 
 CampaignConfig campaign_from_identity(const nlohmann::json& j) {
@@ -665,6 +691,11 @@ CampaignConfig campaign_from_identity(const nlohmann::json& j) {
   cfg.mesh_rays = whole_at<std::uint64_t>(j, "mesh_rays");
   cfg.mesh_image = whole_at<int>(j, "mesh_image");
   cfg.mesh_files = j.at("mesh_files").get<std::vector<std::string>>();
+  if (j.contains("shard")) {
+    cfg.sharded = true;
+    cfg.shard_count = whole_at<std::uint64_t>(j.at("shard"), "count");
+    cfg.shard_index = whole_at<std::uint64_t>(j.at("shard"), "index") - 1;
+  }
   return cfg;
 }
 

@@ -53,9 +53,15 @@ struct CampaignConfig {
   // Policy kinds swept (policy::name); empty: none, and no `secondary` class.
   std::vector<std::string> policies;
   std::uint64_t policy_cases = default_policy_cases;
-  // Index range [first_case, first_case + cases_per_class): shards split this.
+  // Index range [first_case, first_case + cases_per_class).
   std::uint64_t first_case = 0;
   std::uint64_t chunk = 1024;
+  // Shard shard_index (from 0) of shard_count: the units whose number is shard_index modulo
+  // shard_count, the ULP maps in shard 0 and the mesh level in the last (verify/shard.hpp).
+  // `sharded`: the run is a shard (rayrobust run --shard I/N, N = 1 included), and keeps its
+  // groups whole for merge (CampaignResult::groups).
+  std::uint64_t shard_index = 0, shard_count = 1;
+  bool sharded = false;
   // ULP-grid maps (ulp_maps.hpp) of the selected triangle and sphere kernels.
   bool ulp_maps = true;
   // The mesh level (mesh_level.hpp): the selected aabb box tests and correct triangle kernels
@@ -141,9 +147,20 @@ struct CampaignResult {
   double wall_seconds = 0;
   double ulp_map_seconds = 0;             // included in wall_seconds
   std::optional<MeshLevelResult> meshes;  // when run
+  // A shard's (CampaignConfig::sharded) merged units per (scalar, class) group,
+  // whole: what verify/shard.hpp writes and merges. Empty for an unsharded run.
+  std::vector<std::optional<UnitResult>> groups;
 };
 
 CampaignResult run_campaign(const CampaignConfig& config);
+
+// The number of (scalar, class) groups the campaign has: the size of CampaignResult::groups.
+std::size_t campaign_group_count(const CampaignConfig& config);
+// The result of a campaign whose units are merged into `groups` (one per group, in group
+// order): its tallies, oracle statistics, kernel timings and claims, as run_campaign gives
+// them (no ULP maps, no mesh level).
+CampaignResult result_from_groups(const CampaignConfig& config,
+                                  std::vector<std::optional<UnitResult>>&& groups);
 
 // Claims of each variant, evaluated on the tallies.
 // Policy claims are evaluated for every kernel run under the policy.
