@@ -29,6 +29,7 @@ add_subdirectory(cli)
 add_subdirectory(report)
 add_subdirectory(mutation)
 add_subdirectory(plugin)
+add_subdirectory(dist)
 
 # The tracked C++ sources match .clang-format (the habit CI enforces).
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/.ci/format-check)
