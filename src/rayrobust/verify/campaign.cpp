@@ -642,10 +642,7 @@ nlohmann::json timings_json(const CampaignConfig& cfg, const CampaignResult& r) 
     const auto& t = r.tallies[i];
     if (k.kernel != t.kernel || k.scalar != t.scalar || k.cls != t.cls || k.policy != t.policy)
       throw std::logic_error("kernel timing " + std::to_string(i) + " is not its tally's");
-    const double v = k.cases ? 1e9 * k.seconds / double(k.cases) : 0.0;
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", v);
-    ns.push_back(std::strtod(text, nullptr));
+    ns.push_back(timing_digits(k.cases ? 1e9 * k.seconds / double(k.cases) : 0.0));
   }
   timings["kernels"] = {{"ns_per_case", ns}};
   if (r.meshes) timings["meshes"] = mesh_level_timings_json(*r.meshes);

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -11,6 +13,14 @@
 #include <utility>
 
 namespace rayrobust::verify {
+
+// A measured time as results.json's timings write it: 4 significant digits, which is more
+// than runs on a shared machine repeat, and keeps the file short.
+inline double timing_digits(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return std::strtod(text, nullptr);
+}
 
 // A claim's outcome as results.json writes it (its "claims" and the mesh level's), added to
 // `subject`, the fields that name what made the claim.

@@ -1356,13 +1356,13 @@ nlohmann::json mesh_level_timings_json(const MeshLevelResult& r) {
     per.push_back({{"scene", t.scene},
                    {"scalar", t.scalar},
                    {"what", t.what},
-                   {"ns_per_ray", t.rays ? 1e9 * t.seconds / double(t.rays) : 0.0}});
+                   {"ns_per_ray", timing_digits(t.rays ? 1e9 * t.seconds / double(t.rays) : 0.0)}});
   nlohmann::json builds = nlohmann::json::array();
   for (const auto& b : r.builds)
     builds.push_back({{"scene", b.scene},
                       {"scalar", b.scalar},
                       {"structure", b.structure},
-                      {"seconds", b.seconds}});
+                      {"seconds", timing_digits(b.seconds)}});
   return {{"seconds", r.seconds}, {"per_ray", per}, {"builds", builds}};
 }
 
