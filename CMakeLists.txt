@@ -13,6 +13,17 @@ option(RAYROBUST_WERROR "Treat warnings as errors" OFF)
 option(RAYROBUST_TESTS "Build the test suite" ON)
 option(RAYROBUST_CLIENTS "Build the plugins that judge Embree, Bullet and ODE (clients/)" ON)
 option(RAYROBUST_LIBFUZZER "Build fuzz targets against libFuzzer (clang only)" OFF)
+# How the libFuzzer targets are linked: OSS-Fuzz's $LIB_FUZZING_ENGINE (.clusterfuzzlite/build.sh).
+set(RAYROBUST_FUZZING_ENGINE "-fsanitize=fuzzer" CACHE STRING
+    "Link flags of the fuzz targets' engine (OSS-Fuzz's LIB_FUZZING_ENGINE)")
+# Only the fuzz targets and the libraries they link (oracles, verifier, report): no CLI,
+# plugins, clients, tests, benchmarks or install, so none of their packages either. The
+# OSS-Fuzz build (.clusterfuzzlite/build.sh) and its test use it.
+option(RAYROBUST_FUZZ_ONLY "Build only the fuzz targets and the libraries they need" OFF)
+if(RAYROBUST_FUZZ_ONLY)
+  set(RAYROBUST_TESTS OFF CACHE BOOL "" FORCE)
+  set(RAYROBUST_CLIENTS OFF CACHE BOOL "" FORCE)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FloatingPointModel)  # rayrobust::fp_model, the kernels' floating-point contract
@@ -25,7 +36,9 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
+if(NOT RAYROBUST_FUZZ_ONLY)
+  find_package(CLI11 REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 include(Families)   # the one list of families
 include(BuildInfo)  # rayrobust_build_info.hpp: compiler, flags, versions, git commit (after the packages)
@@ -39,10 +52,13 @@ add_subdirectory(src/rayrobust/fma)
 add_subdirectory(oracle)
 add_subdirectory(src/rayrobust/verify)
 add_subdirectory(src/rayrobust/report)
+add_subdirectory(fuzz)
+if(RAYROBUST_FUZZ_ONLY)
+  return()
+endif()
 add_subdirectory(src/rayrobust/plugin)
 add_subdirectory(src/rayrobust/judge)
 add_subdirectory(src/cli)
-add_subdirectory(fuzz)
 if(RAYROBUST_CLIENTS)
   add_subdirectory(clients)
 endif()

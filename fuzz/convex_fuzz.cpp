@@ -9,6 +9,10 @@
 namespace rayrobust::fuzz {
 
 struct ConvexFuzz : PrimitiveFuzz<verify::ConvexSpec, ConvexFuzz> {
+  // The head byte, the face count, the ray and every face's normal and offset, in double.
+  static std::size_t max_input_size() {
+    return 2 + sizeof(double) * (6 + 4 * geom::ConvexPolyhedron<double>::max_faces);
+  }
   template <class T>
   static verify::ConvexCase<T> decode_raw(Bytes& in, std::uint8_t) {
     verify::ConvexCase<T> c;

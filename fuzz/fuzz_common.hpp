@@ -14,7 +14,8 @@
 
 namespace rayrobust::fuzz {
 
-// Reads little-endian values; past the end, zeros.
+// Reads little-endian values; past the end, zeros. `requested()` counts every byte asked
+// for, past the end too: what an input must hold for nothing to be read as a zero.
 class Bytes {
  public:
   Bytes(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
@@ -23,13 +24,15 @@ class Bytes {
     U v{};
     std::uint8_t buf[sizeof(U)] = {};
     for (std::size_t i = 0; i < sizeof(U) && pos_ < n_; ++i) buf[i] = d_[pos_++];
+    requested_ += sizeof(U);
     std::memcpy(&v, buf, sizeof(U));
     return v;
   }
+  std::size_t requested() const { return requested_; }
 
  private:
   const std::uint8_t* d_;
-  std::size_t n_, pos_ = 0;
+  std::size_t n_, pos_ = 0, requested_ = 0;
 };
 
 [[noreturn]] inline void fail(const char* what, const nlohmann::json& detail) {

@@ -22,6 +22,9 @@
 //   decode_raw<T>, generate<T>(head, seed, cls, index), nudge_primitive(case, bytes, cls)
 //   origin_is_a_class_premise (optional)    true: a nudged origin leaves the class
 //   cross_check<Spec>(case, case_json)        the two oracles, on everything both state
+//   max_input_size()      the longest input the decoder reads (a raw double case; a
+//                         structured one is shorter): libFuzzer's max_len in the target's
+//                         .options (fuzz_dictionary.hpp). Every input is checked against it.
 #pragma once
 
 #include <cmath>
@@ -34,6 +37,7 @@
 #include <tuple>
 
 #include "fuzz/fuzz_common.hpp"
+#include "fuzz/fuzz_dictionary.hpp"
 #include "oracle/verdict.hpp"
 #include "rayrobust/fp/fp.hpp"
 #include "rayrobust/geom/ray.hpp"
@@ -127,6 +131,14 @@ struct PrimitiveFuzz {
     std::ostringstream out;
     Spec::describe_exact(v, out);
     return out.str();
+  }
+
+  // The head byte, then the ray and the primitive's scalars, in double.
+  static std::size_t max_input_size() {
+    Case<double> c{};
+    std::size_t scalars = 6;
+    Spec::for_each_scalar(Spec::primitive(c), [&](double&) { ++scalars; });
+    return 1 + scalars * sizeof(double);
   }
 
   template <class T>
@@ -239,23 +251,38 @@ void check(const Case& c, std::string_view cls) {
   if (!judged) ++counters.nonfinite_input;
 }
 
+template <class Hooks, class T>
+void decode_and_check(Bytes& in, std::uint8_t head) {
+  std::string_view cls;
+  const auto c = decode<Hooks, T>(in, head, cls);
+  // Bytes past the options' max_len would never be fuzzed: they would always read as zeros.
+  static const std::size_t max_len = Hooks::max_input_size();
+  if (1 + in.requested() > max_len)
+    fail("the decoder reads past max_input_size()",
+         {{"requested", 1 + in.requested()}, {"max_input_size", max_len}});
+  check<Hooks>(c, cls);
+}
+
 template <class Hooks>
 int test_one_input(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   Bytes in(data + 1, size - 1);
-  std::string_view cls;
   if (data[0] & 1) {
-    check<Hooks>(decode<Hooks, double>(in, data[0], cls), cls);
+    decode_and_check<Hooks, double>(in, data[0]);
   } else {
-    check<Hooks>(decode<Hooks, float>(in, data[0], cls), cls);
+    decode_and_check<Hooks, float>(in, data[0]);
   }
   return 0;
 }
 
 }  // namespace rayrobust::fuzz
 
-// The target's entry point for the hooks `Hooks`.
+// The target's entry point for the hooks `Hooks`, and its description (its max_len and the
+// dictionary of the scalars' magic values).
 #define RAYROBUST_FUZZ_TARGET(Hooks)                                                  \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
     return ::rayrobust::fuzz::test_one_input<Hooks>(data, size);                      \
+  }                                                                                   \
+  ::rayrobust::fuzz::Description rayrobust::fuzz::describe() {                        \
+    return {Hooks::max_input_size(), ::rayrobust::fuzz::scalar_dictionary()};         \
   }

@@ -10,9 +10,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 #include <string>
 
+#include "fuzz/fuzz_dictionary.hpp"
 #include "nlohmann/json.hpp"
 #include "rayrobust/report/recommend.hpp"
 #include "rayrobust/report/report_md.hpp"
@@ -108,7 +110,48 @@ void fuzz_results(const std::string& text) {
   accepted([&] { (void)report::recommend(r, {}); });
 }
 
+// Every key of a JSON document, into `keys`.
+void collect_keys(const json& j, std::set<std::string>& keys) {
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      keys.insert(it.key());
+      collect_keys(it.value(), keys);
+    }
+  if (j.is_array())
+    for (const auto& e : j) collect_keys(e, keys);
+}
+
 }  // namespace
+
+// The readers' input is text: the dictionary holds the scalars' magic values as a case file
+// writes them (hexadecimal, as JSON strings), and every family's names, classes and case
+// keys (from a generated case file of each class), so a new family's come with it. The
+// longest seed is a results file of 5.6 kB.
+rayrobust::fuzz::Description rayrobust::fuzz::describe() {
+  std::string dict = "# The readers' tokens (fuzz/readers_fuzz.cpp).\n";
+  const auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
+  const auto add = [&](const char* scalar, const auto& values) {
+    for (const auto& m : values)
+      dict +=
+          dictionary_entry(std::string(scalar) + "_" + m.name, quoted(verify::hex(m.value)), true);
+  };
+  add("float", magic_values<float>());
+  add("double", magic_values<double>());
+  std::set<std::string> words = {"float", "double"}, keys;
+  for (const auto* family : verify::families()) {
+    words.insert(std::string(family->name()));
+    for (const auto cls : family->classes()) {
+      words.insert(std::string(cls));
+      if (cls != "secondary")
+        collect_keys(family->case_json(1, std::string(cls), 0, "double"), keys);
+    }
+  }
+  for (const auto& w : words) dict += dictionary_entry("word_" + w, quoted(w), true);
+  for (const auto& k : keys) dict += dictionary_entry("key_" + k, quoted(k) + ":", true);
+  for (const char* literal : {"true", "false", "null"})
+    dict += dictionary_entry(literal, literal, true);
+  return {8192, dict};
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

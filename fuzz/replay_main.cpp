@@ -1,20 +1,43 @@
 // Replays fuzz inputs without libFuzzer (any compiler): each argument is a file or
 // a directory of files, fed to LLVMFuzzerTestOneInput. ctest runs it on the corpus
 // so every committed input, every crash once found, is rechecked on every run.
+// `--describe DIR NAME` writes the target's DIR/NAME.dict and DIR/NAME.options instead
+// (fuzz_dictionary.hpp), which the build puts beside the libFuzzer binary.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 #include "fuzz/fuzz_counters.hpp"
+#include "fuzz/fuzz_dictionary.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
+namespace {
+
+int write_description(const std::filesystem::path& dir, const std::string& name) {
+  const auto d = rayrobust::fuzz::describe();
+  std::ofstream dict(dir / (name + ".dict"));
+  dict << d.dictionary;
+  std::ofstream options(dir / (name + ".options"));
+  options << "[libfuzzer]\ndict = " << name << ".dict\nmax_len = " << d.max_len << "\n";
+  if (!dict || !options) {
+    std::fprintf(stderr, "replay: cannot write %s.dict and %s.options in %s\n", name.c_str(),
+                 name.c_str(), dir.c_str());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
+  if (argc == 4 && std::string(argv[1]) == "--describe") return write_description(argv[2], argv[3]);
   std::vector<fs::path> files;
   for (int i = 1; i < argc; ++i) {
     const fs::path p(argv[i]);

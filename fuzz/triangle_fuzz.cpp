@@ -14,6 +14,8 @@ namespace rayrobust::fuzz {
 struct TriangleFuzz {
   using Specs = std::tuple<verify::TriangleSpec>;
   static constexpr auto& classes = verify::triangle_classes;
+  // The head byte, the ray and two triangles, in double.
+  static std::size_t max_input_size() { return 1 + sizeof(double) * (6 + 2 * 9); }
   template <class T>
   static verify::TriangleCase<T> decode_raw(Bytes& in, std::uint8_t head) {
     verify::TriangleCase<T> c;

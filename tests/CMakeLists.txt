@@ -33,3 +33,4 @@ add_subdirectory(plugin)
 # The tracked C++ sources match .clang-format (the habit CI enforces).
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/.ci/format-check)
 add_subdirectory(examples)
+add_subdirectory(fuzz)
