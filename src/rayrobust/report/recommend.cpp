@@ -83,8 +83,9 @@ Secondary secondary_counts(const nlohmann::json& results, const RecommendOptions
         throw ResultsFormatError("secondary stratum " + std::to_string(stratum) + " has no legend");
       if (opt.scale_log2 && *opt.scale_log2 != it->second) continue;
       auto& c = per_scale[it->second];
-      const auto get = [&](Outcome o) { return st.outcomes[static_cast<std::size_t>(o)]; };
-      for (const auto n : st.outcomes) c.cases += n;
+      const auto& counts = st.outcomes;  // clang-14 captures no structured binding
+      const auto get = [&](Outcome o) { return counts[static_cast<std::size_t>(o)]; };
+      for (const auto n : counts) c.cases += n;
       c.self_hit += get(Outcome::self_hit);
       c.lost += get(Outcome::lost_contact);
       c.contact += get(Outcome::lost_contact) + get(Outcome::correct_hit);
