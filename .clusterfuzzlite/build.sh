@@ -39,6 +39,6 @@ while IFS=$'\t' read -r name binary corpus dict options; do
   cp "$dict" "$OUT/$name.dict"
   cp "$options" "$OUT/$name.options"
   rm -f "$OUT/${name}_seed_corpus.zip"
-  (cd "$corpus" && zip -q -r "$OUT/${name}_seed_corpus.zip" .)
+  (cd "$corpus" && zip -q -r -X "$OUT/${name}_seed_corpus.zip" .)
   echo "build.sh: $OUT/$name ($(find "$corpus" -type f | wc -l) seeds)"
 done <"$manifest"

@@ -40,19 +40,20 @@ for t in $targets; do
     -max_len="$max_len" -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$findings/$t/" \
     "$corpus" "$seeds" >"$findings/$t.log" 2>&1 || true
   rm -rf "$seeds"
-  # Fork mode's last status line: #EXECS: cov: C ft: F corp: ... exec/s: E oom/timeout/crash: ...
+  # Fork mode's last status line: #EXECS: cov: C ft: F corp: N exec/s E ... time: Ts ...
+  # (E is the last job's rate; the run's is EXECS / T).
   status=$(grep -E '^#[0-9]+: cov: ' "$findings/$t.log" | tail -1)
   crashes=$(find "$findings/$t" -type f | wc -l)
   [ "$crashes" -eq 0 ] || crashed=1
-  summary+=("$(awk -v t="$t" -v s="$seconds" -v c="$crashes" '{
+  summary+=("$(awk -v t="$t" -v c="$crashes" '{
       execs = substr($1, 2, length($1) - 2)
       for (i = 2; i < NF; ++i) {
         if ($i == "cov:") cov = $(i + 1)
         if ($i == "ft:") ft = $(i + 1)
-        if ($i == "exec/s:") eps = $(i + 1)
+        if ($i == "time:") time = $(i + 1) + 0
       }
-      printf "%s\t%d s\t%s executions\t%s exec/s\tcov %s\tft %s\t%d crash inputs\n",
-        t, s, execs, eps, cov, ft, c }' <<<"${status:-#0: cov: - ft: - exec/s: -}")")
+      printf "%s\t%d s\t%d executions\t%.0f exec/s\tcov %s\tft %s\t%d crash inputs\n",
+        t, time, execs, time ? execs / time : 0, cov, ft, c }' <<<"${status:-#0: cov: - ft: - time: 0s}")")
 done
 printf '%s\n' "${summary[@]}"
 exit "$crashed"

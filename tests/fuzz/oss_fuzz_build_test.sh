@@ -4,7 +4,7 @@
 # seconds each from its zipped seed corpus with its dictionary and options. The targets
 # expected are the sources that define one (fuzz/*_fuzz.cpp), not the build's own list, so
 # a target the build forgets fails here. Skipped (exit 77) only when clang-14 is absent.
-# Usage: oss_fuzz_build_test.sh SOURCE_DIR WORKDIR SECONDS_PER_TARGET
+# Usage: oss_fuzz_build_test.sh SOURCE_DIR WORKDIR SECONDS_PER_TARGET (BUILD_JOBS: default 2)
 set -u
 . "$(dirname "$0")/../support/checks.sh"  # need_args, pass, fail, $failures, $checks
 need_args 3 "SOURCE_DIR WORKDIR SECONDS_PER_TARGET" "$@"
@@ -21,8 +21,9 @@ rm -rf "$TMP" && mkdir -p "$TMP/out" "$TMP/work" "$TMP/run"
 
 start=$(date +%s)
 if (cd "$SRC_DIR" && . .clusterfuzzlite/local-env.sh && SRC="$(dirname "$SRC_DIR")" OUT="$TMP/out" \
-  WORK="$TMP/work" BUILD_JOBS=2 bash .clusterfuzzlite/build.sh) >"$TMP/build.log" 2>&1; then
-  pass "build.sh builds (in $(($(date +%s) - start)) s)"
+  WORK="$TMP/work" BUILD_JOBS="${BUILD_JOBS:-2}" bash .clusterfuzzlite/build.sh) >"$TMP/build.log" 2>&1; then
+  times >"$TMP/times"  # in this shell: its children's user and system time, the build's CPU
+  pass "build.sh builds (in $(($(date +%s) - start)) s; CPU user, system: $(tail -1 "$TMP/times"))"
 else
   fail "build.sh" "$(tail -c 2000 "$TMP/build.log")"
 fi
