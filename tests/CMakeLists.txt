@@ -34,3 +34,4 @@ add_subdirectory(dist)
 # The tracked C++ sources match .clang-format (the habit CI enforces).
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/.ci/format-check)
 add_subdirectory(examples)
+add_subdirectory(fuzz)
