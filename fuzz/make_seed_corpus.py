@@ -368,3 +368,33 @@ for double in (False, True):
         for index in (0, 1):
             kdop_structured(f"structured_c{cls}_i{index}_{s}", double, cls, 1, index)
         kdop_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0) + (1, 0) * 13)
+
+# Bezier patch: ray origin, direction, then the 16 control points row by row
+# (fuzz/bezier_fuzz.cpp). The dome: z = 1 on the four inner points.
+bezier_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "bezier")
+os.makedirs(bezier_dir, exist_ok=True)
+
+def bezier_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(bezier_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def bezier_structured(name, double, cls, seed, index):
+    body = struct.pack("<BIH", cls, seed, index) + bytes(54)
+    open(os.path.join(bezier_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+dome = []
+for i in range(4):
+    for j in range(4):
+        dome += [i, j, 1.0 if i in (1, 2) and j in (1, 2) else 0.0]
+for double in (False, True):
+    s = "double" if double else "float"
+    bezier_raw(f"raw_dome_top_{s}", double, [1.5, 1.5, 5, 0, 0, -1] + dome)
+    bezier_raw(f"raw_dome_edge_{s}", double, [3, 1.5, 5, 0, 0, -1] + dome)
+    bezier_raw(f"raw_dome_beyond_{s}", double, [3.25, 1.5, 5, 0, 0, -1] + dome)
+    bezier_raw(f"raw_ridge_twice_{s}", double, [-1, 1.5, 0.25, 1, 0, 0] + dome)
+    bezier_raw(f"raw_zero_direction_{s}", double, [1.5, 1.5, 5, 0, 0, 0] + dome)
+    bezier_raw(f"raw_nan_{s}", double, [nan, 1.5, 5, 0, 0, -1] + dome)
+    bezier_raw(f"raw_short_{s}", double, [1.5, 1.5, 5, 0, 0, -1])
+    for cls in range(9):
+        bezier_structured(f"structured_c{cls}_{s}", double, cls, 1, cls)

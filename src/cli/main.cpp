@@ -172,6 +172,7 @@ struct RunOptions {
   unsigned threads = 0, checkpoint_seconds = 5;
   bool include_wrong = false, include_fma = false, quiet = false, no_maps = false;
   bool no_meshes = false;
+  bool cases_given = false;  // --cases on the command line (else family_case_limits)
   std::uint64_t mesh_rays = verify::default_mesh_rays;
   int mesh_image = verify::default_mesh_image;
   std::vector<std::string> mesh_files;
@@ -219,6 +220,7 @@ verify::CampaignConfig campaign_from_flags(const RunOptions& o) {
   verify::CampaignConfig cfg;
   cfg.seed = o.seed;
   cfg.cases_per_class = o.cases;
+  cfg.family_case_limits = !o.cases_given;
   cfg.ulp_maps = !o.no_maps;
   cfg.meshes = !o.no_meshes;
   cfg.mesh_rays = o.mesh_rays;
@@ -850,6 +852,7 @@ int main(int argc, char** argv) {
           if (run_cmd->count(flag) > 0)
             throw UsageError(std::string("--resume takes the campaign from its checkpoint: ") +
                              flag + " cannot be given with it");
+      run.cases_given = run_cmd->count("--cases") > 0;
       return cmd_run(run);
     }
     if (check_cmd->parsed()) return cmd_check(check);

@@ -304,6 +304,13 @@ constexpr T size_of(const geom::BezierPatch<T>& b) {
   return extent;
 }
 
+// A quad's two triangles are (c00, c10, c11) and (c00, c11, c01); a hit on triangle k with
+// barycentrics b1, b2 (of its second and third vertices) is at the quad's (u, v).
+template <class T>
+constexpr std::array<T, 2> quad_parameters(int k, const TriangleHit<T>& h) {
+  return k == 0 ? std::array<T, 2>{h.b1 + h.b2, h.b2} : std::array<T, 2>{h.b1, h.b1 + h.b2};
+}
+
 // The final step on a flat sub-patch: its corners' two triangles with woop_watertight, the
 // hit's (u, v) mapped into the sub-patch's square, then polished by Newton on the whole
 // patch, the polish kept when it converged inside the sub-patch's square with t > 0.
@@ -317,9 +324,7 @@ constexpr BezierHit<T> final_step(const geom::Ray<T>& ray, const geom::BezierPat
   for (int k = 0; k < 2; ++k) {
     const auto h = woop_watertight(ray, tris[k]);
     if (!h.hit || (best.hit && h.t >= best.t)) continue;
-    // Barycentrics b1, b2 of the second and third vertices: (u, v) of the corners' square.
-    const T lu = k == 0 ? h.b1 + h.b2 : h.b1;
-    const T lv = k == 0 ? h.b2 : h.b1 + h.b2;
+    const auto [lu, lv] = quad_parameters(k, h);
     best = {true, h.t, s.u0 + s.w * lu, s.v0 + s.w * lv};
   }
   if (!best.hit) return best;
@@ -416,8 +421,7 @@ constexpr BezierHit<T> bezier_tessellate(const geom::Ray<T>& ray, const geom::Be
       for (int k = 0; k < 2; ++k) {
         const auto h = woop_watertight(ray, tris[k]);
         if (!h.hit || (best.hit && h.t >= best.t)) continue;
-        const T lu = k == 0 ? h.b1 + h.b2 : h.b1;
-        const T lv = k == 0 ? h.b2 : h.b1 + h.b2;
+        const auto [lu, lv] = bezier_detail::quad_parameters(k, h);
         best.hit = true;
         best.t = h.t;
         best.u = (T(i) + lu) / T(N);

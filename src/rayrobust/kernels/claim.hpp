@@ -16,6 +16,7 @@ enum Artefact : unsigned {
   wrong_root = 1u << 4,
   self_hit = 1u << 5,      // a secondary ray hits the surface it left
   lost_contact = 1u << 6,  // a genuine nearby hit skipped by a policy
+  no_convergence = 1u << 7,  // an iterative kernel gave up on a hit
 };
 
 struct Claim {

@@ -135,7 +135,10 @@ std::vector<Group> campaign_groups(const CampaignConfig& cfg,
           group_list.push_back({family, scalar, cls, in_scalar, policy_end - cfg.first_case,
                                 has_isolated_kernel(*family, in_scalar)});
         } else {
-          group_list.push_back({family, scalar, cls, in_scalar, cfg.cases_per_class,
+          const std::uint64_t cases = cfg.family_case_limits && family->default_cases()
+                                          ? std::min(cfg.cases_per_class, family->default_cases())
+                                          : cfg.cases_per_class;
+          group_list.push_back({family, scalar, cls, in_scalar, cases,
                                 has_isolated_kernel(*family, in_scalar)});
         }
       }
@@ -634,6 +637,7 @@ nlohmann::json campaign_identity(const CampaignConfig& cfg) {
   return {{"schema_version", results_schema_version},
           {"seed", cfg.seed},
           {"cases_per_class", cfg.cases_per_class},
+          {"family_case_limits", cfg.family_case_limits},
           {"first_case", cfg.first_case},
           {"chunk", cfg.chunk},
           {"kernels", cfg.kernels},
@@ -653,6 +657,7 @@ CampaignConfig campaign_from_identity(const nlohmann::json& j) {
   CampaignConfig cfg;
   cfg.seed = whole_at<std::uint64_t>(j, "seed");
   cfg.cases_per_class = whole_at<std::uint64_t>(j, "cases_per_class");
+  cfg.family_case_limits = j.value("family_case_limits", false);
   cfg.first_case = whole_at<std::uint64_t>(j, "first_case");
   cfg.chunk = whole_at<std::uint64_t>(j, "chunk");
   cfg.kernels = j.at("kernels").get<std::vector<std::string>>();

@@ -46,6 +46,10 @@ inline constexpr std::uint64_t default_policy_cases = 6000;
 struct CampaignConfig {
   std::uint64_t seed = default_seed;
   std::uint64_t cases_per_class = default_cases_per_class;
+  // Whether a family whose spec states default_cases (a slow oracle's: the bezier family's)
+  // runs at most that many cases per class and scalar: the default campaign's rule, off
+  // when cases_per_class was asked for (rayrobust run --cases).
+  bool family_case_limits = false;
   unsigned threads = 0;              // 0: hardware concurrency
   std::vector<std::string> kernels;  // variant names, any families
   std::vector<std::string> classes;  // each family runs those it has

@@ -77,6 +77,9 @@ class Family {
   virtual const secondary::Counters* secondary_counters() const = 0;
 
   bool has_class(std::string_view cls) const;
+  // The most cases per class and scalar the default campaign gives the family (its spec's
+  // default_cases: a slow oracle's), 0 for no limit (CampaignConfig::family_case_limits).
+  virtual std::uint64_t default_cases() const = 0;
 };
 
 // Every family, in report order.

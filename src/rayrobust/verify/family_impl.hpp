@@ -104,6 +104,13 @@ class FamilyImpl final : public Family {
                              : histograms<double>(seed, cls, cases);
   }
 
+  std::uint64_t default_cases() const override {
+    if constexpr (requires { Spec::default_cases; }) {
+      return Spec::default_cases;
+    } else {
+      return 0;
+    }
+  }
   const secondary::Counters* secondary_counters() const override {
     if constexpr (has_secondary) {
       return &Spec::Surface::counters;
@@ -397,6 +404,10 @@ class FamilyImpl final : public Family {
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i),
                   res.param_error);
         accuracy.check(cases[i], truths[i], answers[i], res);
+        // An iterative family's kernels report their work (Newton steps, subdivision depth):
+        // its distribution, as counters work.<n>.
+        if constexpr (requires { Spec::work(answers[i]); })
+          ++tally.counters["work." + std::to_string(Spec::work(answers[i]))];
         const bool behind = contract.check(t_positive_verdict(answers[i], truths[i], res));
         const bool unconventional =
             convention.check(convention_verdict(answers[i], truths[i], res));

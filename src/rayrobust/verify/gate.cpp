@@ -18,7 +18,7 @@ namespace {
 // and boundary are not faults).
 constexpr Outcome budgetable_outcomes[] = {
     Outcome::false_hit, Outcome::false_miss, Outcome::leak,        Outcome::wrong_root,
-    Outcome::nonfinite, Outcome::self_hit,   Outcome::lost_contact};
+    Outcome::nonfinite, Outcome::self_hit,   Outcome::lost_contact, Outcome::no_convergence};
 bool budgetable(std::string_view outcome) {
   return outcome == "crashed" ||
          std::any_of(std::begin(budgetable_outcomes), std::end(budgetable_outcomes),

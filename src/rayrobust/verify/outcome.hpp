@@ -20,12 +20,15 @@ enum class Outcome : std::uint8_t {
   wrong_root,    // a hit at the wrong intersection (e.g. the far side of a sphere)
   self_hit,      // a secondary ray: the nearest hit reported is the surface it left
   lost_contact,  // a secondary ray: a genuine hit on nearby geometry not reported
+  // An iterative kernel gave up (its iteration or box budget ran out) where the exact
+  // answer is a hit: a false miss the kernel knows of (the bezier family's Newton).
+  no_convergence,
 };
 
-inline constexpr std::size_t outcome_count = 10;
+inline constexpr std::size_t outcome_count = 11;
 inline constexpr std::array<std::string_view, outcome_count> outcome_names = {
     "correct_hit", "correct_miss", "false_hit",  "false_miss", "boundary",
-    "nonfinite",   "leak",         "wrong_root", "self_hit",   "lost_contact"};
+    "nonfinite",   "leak",         "wrong_root", "self_hit",   "lost_contact", "no_convergence"};
 
 constexpr std::string_view to_string(Outcome o) {
   return outcome_names[static_cast<std::size_t>(o)];
@@ -41,6 +44,7 @@ constexpr unsigned artefact_of(Outcome o) {
     case Outcome::wrong_root: return kernels::wrong_root;
     case Outcome::self_hit: return kernels::self_hit;
     case Outcome::lost_contact: return kernels::lost_contact;
+    case Outcome::no_convergence: return kernels::no_convergence;
     default: return 0;
   }
 }
@@ -54,7 +58,8 @@ constexpr int severity_rank(Outcome o) {
     case Outcome::false_miss:
     case Outcome::wrong_root:
     case Outcome::self_hit:
-    case Outcome::lost_contact: return 2;
+    case Outcome::lost_contact:
+    case Outcome::no_convergence: return 2;
     case Outcome::correct_hit: return 1;  // ranked by t error
     default: return 0;
   }

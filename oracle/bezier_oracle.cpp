@@ -1,0 +1,644 @@
+// The primary ray-Bezier patch oracle: exact Bernstein subdivision on integers, exclusion by
+// exact signs, Krawczyk's operator for existence and uniqueness, exact refinement by
+// blossoming. The decision procedure and the margin are defined in bezier_verdict.hpp.
+#include <CGAL/Interval_nt.h>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "oracle/bezier_verdict.hpp"
+#include "oracle/exact_rounding.hpp"
+
+namespace rayrobust::oracle {
+namespace {
+
+using Int = mpz_class;
+using Interval = CGAL::Interval_nt<false>;
+using Coefs = std::array<Int, 16>;  // Bernstein coefficients, index 4 i + j (i along u)
+constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
+constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
+constexpr int width_limit = 62;   // boxes narrower than 2^-62 are left undecided
+constexpr int refine_limit = 64;  // a root's box narrower than 2^-64 stops refining its side
+constexpr int rounding_limit = 400;  // ... and its t's rounding (a t at a midpoint)
+
+// A double as m 2^e with an integer m.
+struct Dyadic {
+  Int m;
+  long e;
+};
+Dyadic dyadic(double x) {
+  if (x == 0) return {Int(0), 0};
+  int e = 0;
+  const double f = std::frexp(x, &e);
+  return {Int(std::ldexp(f, 53)), long(e) - 53};
+}
+Int scaled(const Dyadic& d, long e_min) {
+  Int out = d.m;
+  if (d.m != 0) mpz_mul_2exp(out.get_mpz_t(), out.get_mpz_t(), static_cast<mp_bitcnt_t>(d.e - e_min));
+  return out;
+}
+
+// The case on integers: f, g, h's coefficients, d.d, and the power of two t carries:
+// t = (h / dd) 2^t_exponent.
+struct Setup {
+  Coefs f, g, h;
+  Int dd;
+  long t_exponent = 0;
+  long double n1_over_d = 0, n2_over_d = 0;  // |n1| / |d|, |n2| / |d| (for s)
+};
+
+std::optional<Setup> setup(const geom::Ray<double>& ray, const geom::BezierPatch<double>& b) {
+  std::array<Dyadic, 51> pos;
+  std::array<Dyadic, 3> dir;
+  for (int k = 0; k < 3; ++k) {
+    pos[std::size_t(k)] = dyadic(ray.origin[std::size_t(k)]);
+    dir[std::size_t(k)] = dyadic(ray.direction[std::size_t(k)]);
+    for (std::size_t i = 0; i < 16; ++i) pos[3 + 3 * i + std::size_t(k)] = dyadic(b.points[i][std::size_t(k)]);
+  }
+  auto least = [](const auto& v) {
+    long e = std::numeric_limits<long>::max();
+    for (const auto& d : v)
+      if (d.m != 0) e = std::min(e, d.e);
+    return e == std::numeric_limits<long>::max() ? 0 : e;
+  };
+  const long ep = least(pos), ed = least(dir);
+  std::array<Int, 3> D{scaled(dir[0], ed), scaled(dir[1], ed), scaled(dir[2], ed)};
+  if (D[0] == 0 && D[1] == 0 && D[2] == 0) return std::nullopt;
+  // n1 = D x e_k, e_k the axis least along D; n2 = D x n1.
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (abs(D[std::size_t(i)]) < abs(D[std::size_t(k)])) k = i;
+  std::array<Int, 3> e{0, 0, 0};
+  e[std::size_t(k)] = 1;
+  auto cross = [](const std::array<Int, 3>& a, const std::array<Int, 3>& c) {
+    return std::array<Int, 3>{a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2],
+                              a[0] * c[1] - a[1] * c[0]};
+  };
+  auto dot = [](const std::array<Int, 3>& a, const std::array<Int, 3>& c) {
+    return Int(a[0] * c[0] + a[1] * c[1] + a[2] * c[2]);
+  };
+  const auto n1 = cross(D, e), n2 = cross(D, n1);
+  Setup s;
+  const std::array<Int, 3> P{scaled(pos[0], ep), scaled(pos[1], ep), scaled(pos[2], ep)};
+  for (std::size_t i = 0; i < 16; ++i) {
+    const std::array<Int, 3> R{scaled(pos[3 + 3 * i], ep) - P[0], scaled(pos[4 + 3 * i], ep) - P[1],
+                               scaled(pos[5 + 3 * i], ep) - P[2]};
+    s.f[i] = dot(n1, R);
+    s.g[i] = dot(n2, R);
+    s.h[i] = dot(D, R);
+  }
+  s.dd = dot(D, D);
+  s.t_exponent = ep - ed;
+  auto as_long_double = [](const Int& x) {
+    long exp = 0;
+    const double m = mpz_get_d_2exp(&exp, x.get_mpz_t());
+    return std::ldexp(static_cast<long double>(m), static_cast<int>(exp));
+  };
+  const long double dd = as_long_double(s.dd);
+  s.n1_over_d = std::sqrt(as_long_double(dot(n1, n1)) / dd);
+  s.n2_over_d = std::sqrt(as_long_double(dot(n2, n2)) / dd);
+  return s;
+}
+
+int sign_of(const Coefs& c) {  // +1 or -1 if every coefficient has that strict sign, else 0
+  const int s = sgn(c[0]);
+  if (s == 0) return 0;
+  for (const auto& x : c)
+    if (sgn(x) != s) return 0;
+  return s;
+}
+bool all_zero(const Coefs& c) {
+  return std::all_of(c.begin(), c.end(), [](const Int& x) { return x == 0; });
+}
+Coefs combined(const Coefs& a, const Coefs& b, int sign) {
+  Coefs out;
+  for (std::size_t i = 0; i < 16; ++i) out[i] = sign > 0 ? Int(a[i] + b[i]) : Int(a[i] - b[i]);
+  return out;
+}
+// No zero of (f, g), or h < 0, anywhere on the box.
+bool excluded(const Coefs& f, const Coefs& g, const Coefs& h) {
+  if (sign_of(f) != 0 || sign_of(g) != 0 || sign_of(h) < 0) return true;
+  return sign_of(combined(f, g, 1)) != 0 || sign_of(combined(f, g, -1)) != 0;
+}
+
+// de Casteljau at 1/2 of one row (stride 1, along v) or column (stride 4, along u), with
+// sums for halvings: both halves carry the factor 2^3.
+void split_line(const Int* in, std::size_t stride, Int* lo, Int* hi) {
+  const Int a0 = 8 * in[0], a1 = in[stride], a2 = in[2 * stride], a3 = 8 * in[3 * stride];
+  const Int b0 = in[0] + a1, b1 = a1 + a2, b2 = a2 + in[3 * stride];
+  const Int c0 = b0 + b1, c1 = b1 + b2;
+  const Int d0 = c0 + c1;
+  lo[0] = a0, lo[stride] = 4 * b0, lo[2 * stride] = 2 * c0, lo[3 * stride] = d0;
+  hi[0] = d0, hi[stride] = 2 * c1, hi[2 * stride] = 4 * b2, hi[3 * stride] = a3;
+}
+void split(const Coefs& c, bool along_u, Coefs& lo, Coefs& hi) {
+  for (std::size_t r = 0; r < 4; ++r) {
+    const std::size_t first = along_u ? r : 4 * r, stride = along_u ? 4 : 1;
+    split_line(&c[first], stride, &lo[first], &hi[first]);
+  }
+}
+
+// The restriction of one line to the parameter interval [a, a + w] / 2^q, by blossoming:
+// output k is the blossom at (a, ..) (3 - k times) and (a + w, ..) (k times), each
+// de Casteljau level ((2^q - t) x + t y) on integers (a common factor 2^(3 q)).
+void restrict_line(const Int* in, std::size_t stride, const Int& a, const Int& w, long q,
+                   Int* out) {
+  Int one;
+  mpz_ui_pow_ui(one.get_mpz_t(), 2, static_cast<unsigned long>(q));
+  const Int b = a + w;
+  for (int k = 0; k < 4; ++k) {
+    Int x[4] = {in[0], in[stride], in[2 * stride], in[3 * stride]};
+    for (int level = 0; level < 3; ++level) {
+      const Int& t = level < 3 - k ? a : b;
+      for (int i = 0; i + level < 3; ++i) x[i] = (one - t) * x[i] + t * x[i + 1];
+    }
+    out[std::size_t(k) * stride] = x[0];
+  }
+}
+Coefs restrict_to(const Coefs& c, const Int& au, const Int& wu, const Int& av, const Int& wv,
+                  long q) {
+  Coefs mid, out;
+  for (std::size_t r = 0; r < 4; ++r) restrict_line(&c[r], 4, au, wu, q, &mid[r]);
+  for (std::size_t r = 0; r < 4; ++r) restrict_line(&mid[4 * r], 1, av, wv, q, &out[4 * r]);
+  return out;
+}
+
+// The coefficients as double intervals, scaled by one power of two (2^-shift) so that the
+// largest has at most 52 bits: exact below that, floor and floor + 1 above.
+long shift_for(std::initializer_list<const Coefs*> cs) {
+  size_t bits = 0;
+  for (const auto* c : cs)
+    for (const auto& x : *c) bits = std::max(bits, mpz_sizeinbase(x.get_mpz_t(), 2));
+  return long(bits) - 52;
+}
+std::array<Interval, 16> intervals(const Coefs& c, long shift) {
+  std::array<Interval, 16> out;
+  for (std::size_t i = 0; i < 16; ++i) {
+    if (shift <= 0) {
+      out[i] = Interval(c[i].get_d());
+      continue;
+    }
+    Int y;
+    mpz_fdiv_q_2exp(y.get_mpz_t(), c[i].get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+    const double lo = y.get_d();
+    out[i] = Interval(lo, lo + 1);
+  }
+  return out;
+}
+
+// de Casteljau in intervals at a point parameter s: an enclosure of the polynomial's value.
+Interval casteljau(std::array<Interval, 4> x, double s) {
+  for (int level = 1; level < 4; ++level)
+    for (int i = 0; i + level < 4; ++i)
+      x[std::size_t(i)] = (1 - s) * x[std::size_t(i)] + s * x[std::size_t(i) + 1];
+  return x[0];
+}
+Interval value_at(const std::array<Interval, 16>& c, double u, double v) {
+  std::array<Interval, 4> rows{};
+  for (std::size_t i = 0; i < 4; ++i)
+    rows[i] = casteljau({c[4 * i], c[4 * i + 1], c[4 * i + 2], c[4 * i + 3]}, v);
+  return casteljau(rows, u);
+}
+// The range of a partial derivative over the box: the hull of its Bernstein coefficients,
+// 3 (c_{i+1, j} - c_{i, j}) along u (the convex hull property).
+Interval derivative_range(const std::array<Interval, 16>& c, bool along_u) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const std::size_t a = along_u ? std::size_t(4 * (i + 1) + j) : std::size_t(4 * j + i + 1);
+      const std::size_t b = along_u ? std::size_t(4 * i + j) : std::size_t(4 * j + i);
+      const Interval d = 3 * (c[a] - c[b]);
+      lo = std::min(lo, d.inf());
+      hi = std::max(hi, d.sup());
+    }
+  return Interval(lo, hi);
+}
+
+// Krawczyk's operator over the coefficients' own box X = [0, 1]^2:
+// K = m - Y F(m) + (I - Y J(X)) (X - m), m the middle, Y an approximate inverse of J there.
+// Every root in X lies in K; K inside X's interior proves that X holds exactly one.
+struct Krawczyk {
+  bool unique = false, finite = false;
+  std::array<Interval, 2> k;
+};
+Krawczyk krawczyk(const std::array<Interval, 16>& f, const std::array<Interval, 16>& g) {
+  Krawczyk out;
+  const Interval F0 = value_at(f, 0.5, 0.5), F1 = value_at(g, 0.5, 0.5);
+  const Interval J[4] = {derivative_range(f, true), derivative_range(f, false),
+                         derivative_range(g, true), derivative_range(g, false)};
+  auto mid = [](const Interval& x) { return 0.5 * (x.inf() + x.sup()); };
+  const double a = mid(J[0]), b = mid(J[1]), c = mid(J[2]), d = mid(J[3]);
+  const double det = a * d - b * c;
+  if (!(std::abs(det) > 0) || !std::isfinite(det)) return out;
+  const double Y[4] = {d / det, -b / det, -c / det, a / det};
+  const Interval dx(-0.5, 0.5);
+  out.finite = out.unique = true;
+  for (int r = 0; r < 2; ++r) {
+    const Interval yf = Y[2 * r] * F0 + Y[2 * r + 1] * F1;
+    // Row r of I - Y J.
+    const Interval c0 = (r == 0 ? 1.0 : 0.0) - (Y[2 * r] * J[0] + Y[2 * r + 1] * J[2]);
+    const Interval c1 = (r == 1 ? 1.0 : 0.0) - (Y[2 * r] * J[1] + Y[2 * r + 1] * J[3]);
+    const Interval K = 0.5 - yf + c0 * dx + c1 * dx;
+    out.k[std::size_t(r)] = K;
+    out.finite = out.finite && std::isfinite(K.inf()) && std::isfinite(K.sup());
+    out.unique = out.unique && out.finite && K.inf() > 0 && K.sup() < 1;
+  }
+  return out;
+}
+
+// A box of the subdivision: [a, a + 1] x [b, b + 1] / 2^k with its coefficients.
+struct Box {
+  Coefs f, g, h;
+  Int a, b;
+  long k;
+};
+
+// A dyadic box [au, au + wu] x [av, av + wv] / 2^q, with q >= 0.
+struct Dbox {
+  Int au, wu, av, wv;
+  long q;
+};
+
+// A certified root: a dyadic box that holds it, and the widened box (global, as a Dbox of
+// the same grain) in which it is the only root.
+struct Root {
+  Dbox at, only;
+  bool refined = false;
+  // Decisions (undecided: nullopt).
+  std::optional<int> side;  // +1 inside (open square), -1 outside, 0 never (boundary kept apart)
+  bool on_boundary_u = false, on_boundary_v = false;
+  std::optional<int> t_sign;
+  mpq_class t_lo, t_hi;
+  double t_double = nan_double;
+  float t_float = nan_float;
+  bool t_rounded = false;
+  std::optional<int> delta_bucket;  // of min(u, 1 - u, v, 1 - v) (inside) or the distance out
+  double u = nan_double, v = nan_double;
+  long double sine = 0;
+  int steps = 0;
+};
+
+Int pow2(long q) {
+  Int x;
+  mpz_ui_pow_ui(x.get_mpz_t(), 2, static_cast<unsigned long>(q));
+  return x;
+}
+mpq_class ratio(const Int& n, long q) {
+  mpq_class x(n, pow2(q));
+  x.canonicalize();
+  return x;
+}
+// A local interval [lo, hi] of the dyadic interval [a, a + w] / 2^q as a dyadic interval of
+// about 2^20 units, outward.
+void narrow(const Int& a, const Int& w, long q, double lo, double hi, long r, Int& a2, Int& w2) {
+  // a2 = a 2^r + floor(lo w 2^r), w2 = ceil(hi w 2^r) - floor(lo w 2^r).
+  const mpq_class W(w * pow2(r));
+  mpq_class L = W * mpq_class(lo), H = W * mpq_class(hi);
+  Int fl, ce;
+  mpz_fdiv_q(fl.get_mpz_t(), L.get_num_mpz_t(), L.get_den_mpz_t());
+  mpz_cdiv_q(ce.get_mpz_t(), H.get_num_mpz_t(), H.get_den_mpz_t());
+  a2 = a * pow2(r) + fl;
+  w2 = ce - fl;
+  (void)q;
+}
+double to_double(const Int& n, long q) {
+  long exp = 0;
+  const double m = mpz_get_d_2exp(&exp, n.get_mpz_t());
+  return std::ldexp(m, static_cast<int>(exp - q));
+}
+
+// The range of min(x, 1 - x) over [a, a + w] / 2^q inside (0, 1) or the distance outside.
+int side_of(const Int& a, const Int& w, long q) {  // +1 inside (0, 1), -1 outside [0, 1], 0 unsure
+  const Int one = pow2(q);
+  if (a > 0 && a + w < one) return 1;
+  if (a + w < 0 || a > one) return -1;
+  return 0;
+}
+
+class Judge {
+ public:
+  Judge(const Setup& s, const Request& r) : s_(s), request_(r) {}
+
+  BezierVerdict run() {
+    BezierVerdict v = fresh<BezierVerdict>();
+    v.decided_by = Stage::ring;
+    v.rounded_by = Stage::rational;
+    subdivide();
+    for (auto& r : roots_) refine(r);
+    v.boxes = boxes_;
+    v.depth = int(deepest_);
+    v.roots = int(roots_.size());
+    v.u = v.v = nan_double;
+    for (const auto& r : roots_) v.refinements += r.steps;
+    decide(v);
+    return v;
+  }
+
+ private:
+  const Setup& s_;
+  Request request_;
+  std::vector<Root> roots_;
+  std::vector<Box> undecided_;
+  bool coplanar_ = false;
+  int boxes_ = 0;
+  long deepest_ = 0;
+  long narrowest_excluded_ = 0;
+
+  void subdivide() {
+    std::vector<Box> stack;
+    stack.push_back({s_.f, s_.g, s_.h, 0, 0, 0});
+    while (!stack.empty()) {
+      Box box = std::move(stack.back());
+      stack.pop_back();
+      ++boxes_;
+      deepest_ = std::max(deepest_, box.k);
+      if (excluded(box.f, box.g, box.h)) {
+        narrowest_excluded_ = std::max(narrowest_excluded_, box.k);
+        continue;
+      }
+      if (all_zero(box.f) || all_zero(box.g)) {
+        coplanar_ = true;
+        continue;
+      }
+      if (certify(box)) continue;
+      if (box.k >= width_limit || boxes_ + long(stack.size()) >= bezier_box_budget) {
+        undecided_.push_back(std::move(box));
+        continue;
+      }
+      Coefs flo, fhi, glo, ghi, hlo, hhi;
+      split(box.f, true, flo, fhi);
+      split(box.g, true, glo, ghi);
+      split(box.h, true, hlo, hhi);
+      for (int half = 0; half < 2; ++half) {
+        Coefs f2[2], g2[2], h2[2];
+        split(half ? fhi : flo, false, f2[0], f2[1]);
+        split(half ? ghi : glo, false, g2[0], g2[1]);
+        split(half ? hhi : hlo, false, h2[0], h2[1]);
+        for (int q = 0; q < 2; ++q)
+          stack.push_back({f2[q], g2[q], h2[q], 2 * box.a + half, 2 * box.b + q, box.k + 1});
+      }
+    }
+  }
+
+  // Krawczyk on the box widened by a quarter each side, [4a - 1, 4a + 5] / 2^(k + 2) (its
+  // coefficients restricted there exactly); a new root is kept unless one kept already lies
+  // in its widened box (the same root: each widened box holds only one).
+  bool certify(const Box& box) {
+    const Int wa = 4 * box.a - 1, wb = 4 * box.b - 1, six(6);
+    const long wq = box.k + 2;
+    const Coefs wf = restrict_to(box.f, Int(-1), six, Int(-1), six, 2);
+    const Coefs wg = restrict_to(box.g, Int(-1), six, Int(-1), six, 2);
+    CGAL::Protect_FPU_rounding<true> protect;
+    // Each equation scaled apart (Krawczyk's operator does not change under that).
+    const auto kr = krawczyk(intervals(wf, shift_for({&wf})), intervals(wg, shift_for({&wg})));
+    if (!kr.unique) return false;
+    constexpr long r = 20;
+    Root root;
+    narrow(wa, six, wq, kr.k[0].inf(), kr.k[0].sup(), r, root.at.au, root.at.wu);
+    narrow(wb, six, wq, kr.k[1].inf(), kr.k[1].sup(), r, root.at.av, root.at.wv);
+    root.at.q = wq + r;
+    root.only = {wa, six, wb, six, wq};
+    for (const auto& kept : roots_)
+      if (inside(kept.at, root.only) || inside(root.at, kept.only)) return true;
+    roots_.push_back(std::move(root));
+    return true;
+  }
+  // Whether dyadic box x lies within y.
+  static bool inside(const Dbox& x, const Dbox& y) {
+    const long q = std::max(x.q, y.q);
+    auto up = [&](const Int& n, long from) { return Int(n * pow2(q - from)); };
+    return up(x.au, x.q) >= up(y.au, y.q) && up(x.au + x.wu, x.q) <= up(y.au + y.wu, y.q) &&
+           up(x.av, x.q) >= up(y.av, y.q) && up(x.av + x.wv, x.q) <= up(y.av + y.wv, y.q);
+  }
+
+  bool wants_t() const { return request_.t_double || request_.t_float || request_.exact_strings; }
+
+  // Refines a root's box until what the verdict needs of it is decided, or the box is
+  // narrower than 2^-refine_limit.
+  void refine(Root& r) {
+    for (;;) {
+      Dbox& B = r.at;
+      const Coefs f = restrict_to(s_.f, B.au, B.wu, B.av, B.wv, B.q);
+      const Coefs g = restrict_to(s_.g, B.au, B.wu, B.av, B.wv, B.q);
+      const Coefs h = restrict_to(s_.h, B.au, B.wu, B.av, B.wv, B.q);
+      const int su = side_of(B.au, B.wu, B.q), sv = side_of(B.av, B.wv, B.q);
+      if (su > 0 && sv > 0) r.side = 1;
+      else if (su < 0 || sv < 0) r.side = -1;
+      else r.side.reset();
+      r.on_boundary_u = su == 0;
+      r.on_boundary_v = sv == 0;
+      const auto [hmin, hmax] = std::minmax_element(h.begin(), h.end(), [](const Int& a, const Int& b) { return a < b; });
+      r.t_sign = sgn(*hmin) > 0 ? std::optional<int>(1) : sgn(*hmax) < 0 ? std::optional<int>(-1) : std::nullopt;
+      // t's enclosure over B: h's coefficient hull / dd, times 2^t_exponent, over the
+      // restriction's factor 2^(6 q).
+      const long e = s_.t_exponent - 6 * B.q;
+      auto t_of = [&](const Int& hv) {
+        mpq_class x(hv, s_.dd);
+        if (e > 0) mpq_mul_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+        if (e < 0) mpq_div_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+        x.canonicalize();
+        return x;
+      };
+      r.t_lo = t_of(*hmin);
+      r.t_hi = t_of(*hmax);
+      bool t_done = true;
+      if (r.t_sign && *r.t_sign > 0 && r.side && *r.side > 0 && wants_t()) {
+        if (request_.t_double) {
+          const double lo = round_to_double(r.t_lo), hi = round_to_double(r.t_hi);
+          t_done = t_done && lo == hi;
+          r.t_double = lo;
+        }
+        if (request_.t_float) {
+          const float lo = round_to_float(r.t_lo), hi = round_to_float(r.t_hi);
+          t_done = t_done && lo == hi;
+          r.t_float = lo;
+        }
+      }
+      if (!(request_.t_double || request_.t_float)) {
+        r.t_double = round_to_double(r.t_lo);
+        r.t_float = round_to_float(r.t_lo);
+      }
+      r.t_rounded = t_done;
+      // The distance to the boundary: inside, min(u, 1 - u, v, 1 - v); outside, the
+      // larger overshoot of u or v. Its bucket, decided when both ends of B agree.
+      r.delta_bucket = delta_bucket(B, r.side);
+      r.u = to_double(B.au, B.q);
+      r.v = to_double(B.av, B.q);
+      // What the verdict needs of this root: its side and t's sign; inside and ahead, t
+      // rounded; ahead, its distance's bucket.
+      const bool ahead = r.t_sign && *r.t_sign > 0;
+      const bool done = r.side && r.t_sign && (!ahead || r.delta_bucket) &&
+                        (*r.side < 0 || !ahead || r.t_rounded);
+      const long width_log2 = long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)) - B.q;
+      const bool at_boundary = !r.side || !r.t_sign || !r.delta_bucket;
+      if (done || (at_boundary && width_log2 < -refine_limit) || width_log2 < -rounding_limit) {
+        r.sine = sine(f, g, h);
+        return;
+      }
+      // Krawczyk in B's coordinates: B holds the root, so K does.
+      CGAL::Protect_FPU_rounding<true> protect;
+      const auto kr = krawczyk(intervals(f, shift_for({&f})), intervals(g, shift_for({&g})));
+      ++r.steps;
+      const double klu = kr.finite ? std::max(0.0, kr.k[0].inf()) : 0.0;
+      const double khu = kr.finite ? std::min(1.0, kr.k[0].sup()) : 1.0;
+      const double klv = kr.finite ? std::max(0.0, kr.k[1].inf()) : 0.0;
+      const double khv = kr.finite ? std::min(1.0, kr.k[1].sup()) : 1.0;
+      if (!kr.finite || std::max(khu - klu, khv - klv) > 0.75) {
+        // No contraction in double intervals (a near-singular root): stop undecided.
+        r.sine = sine(f, g, h);
+        return;
+      }
+      constexpr long grain = 20;
+      const double wl = std::max({khu - klu, khv - klv, 0x1p-60});
+      const long rbits = std::max<long>(1, grain - std::ilogb(wl) - long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)));
+      Dbox next;
+      narrow(B.au, B.wu, B.q, klu, khu, rbits, next.au, next.wu);
+      narrow(B.av, B.wv, B.q, klv, khv, rbits, next.av, next.wv);
+      next.q = B.q + rbits;
+      B = next;
+    }
+  }
+
+  static std::optional<int> delta_bucket(const Dbox& B, const std::optional<int>& side) {
+    if (!side) return std::nullopt;
+    const Int one = pow2(B.q);
+    // Each coordinate's distance range [lo, hi] to the nearer end (inside) or its overshoot.
+    std::optional<int> bucket;
+    if (*side > 0) {
+      // min over the four of the lower ends, and of the upper ends.
+      const Int lo = std::min<Int>({B.au, one - B.au - B.wu, B.av, one - B.av - B.wv});
+      const Int hi = std::min<Int>({B.au + B.wu, one - B.au, B.av + B.wv, one - B.av});
+      const int a = floor_log2(ratio(lo, B.q)), b = floor_log2(ratio(hi, B.q));
+      if (a == b) bucket = a;
+      return bucket;
+    }
+    auto over = [&](const Int& a, const Int& w, Int& lo, Int& hi) {
+      if (a + w < 0) lo = -(a + w), hi = -a;
+      else if (a > one) lo = a - one, hi = a + w - one;
+      else lo = hi = 0;
+    };
+    Int lu, hu, lv, hv;
+    over(B.au, B.wu, lu, hu);
+    over(B.av, B.wv, lv, hv);
+    const Int lo = std::max(lu, lv), hi = std::max(hu, hv);
+    if (lo <= 0) return std::nullopt;
+    const int a = floor_log2(ratio(lo, B.q)), b = floor_log2(ratio(hi, B.q));
+    if (a == b) bucket = a;
+    return bucket;
+  }
+
+  // s = |d.(q_u x q_v)| / (|d| |q_u| |q_v|) at B's middle, in long double, from the
+  // derivatives in the ray's orthogonal frame (n1, n2, d): q_u = (f_u / |n1|, g_u / |n2|,
+  // h_u / |d|), the common scale cancelling.
+  long double sine(const Coefs& f, const Coefs& g, const Coefs& h) const {
+    const long shift = shift_for({&f, &g, &h});
+    auto ld = [&](const Int& x) {
+      long exp = 0;
+      const double m = mpz_get_d_2exp(&exp, x.get_mpz_t());
+      return std::ldexp(static_cast<long double>(m), static_cast<int>(exp - std::max(0L, shift)));
+    };
+    auto derivative = [&](const Coefs& c, bool along_u) {
+      // At the middle: 3 sum of the differences' Bernstein weights at 1/2 (1, 2, 1) / 4 and
+      // (1, 3, 3, 1) / 8 across.
+      long double out = 0;
+      const long double w3[3] = {0.25L, 0.5L, 0.25L}, w4[4] = {0.125L, 0.375L, 0.375L, 0.125L};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const Int& a = along_u ? c[std::size_t(4 * (i + 1) + j)] : c[std::size_t(4 * j + i + 1)];
+          const Int& b = along_u ? c[std::size_t(4 * i + j)] : c[std::size_t(4 * j + i)];
+          out += w3[i] * w4[j] * ld(Int(a - b));
+        }
+      return 3 * out;
+    };
+    const long double fu = derivative(f, true) / s_.n1_over_d, fv = derivative(f, false) / s_.n1_over_d;
+    const long double gu = derivative(g, true) / s_.n2_over_d, gv = derivative(g, false) / s_.n2_over_d;
+    const long double hu = derivative(h, true), hv = derivative(h, false);
+    const long double qu = std::sqrt(fu * fu + gu * gu + hu * hu), qv = std::sqrt(fv * fv + gv * gv + hv * hv);
+    if (!(qu > 0 && qv > 0)) return 0;
+    return std::abs(fu * gv - fv * gu) / (qu * qv);
+  }
+
+  void decide(BezierVerdict& v) {
+    auto boundary = [&](BoundaryKind k) {
+      v.decision = Decision::boundary;
+      v.boundary = k;
+      v.margin = 0;
+      v.margin_bucket = zero_margin_bucket;
+      v.t_double = nan_double;
+      v.t_float = nan_float;
+      v.other_double = nan_double;
+      v.other_float = nan_float;
+    };
+    if (coplanar_) return boundary(BoundaryKind::coplanar);
+    // The hits, nearest first by t's enclosure.
+    std::vector<const Root*> hits;
+    for (const auto& r : roots_)
+      if (r.side && *r.side > 0 && r.t_sign && *r.t_sign > 0) hits.push_back(&r);
+    std::sort(hits.begin(), hits.end(), [](const Root* a, const Root* b) { return a->t_lo < b->t_lo; });
+    const Root* nearest = hits.empty() ? nullptr : hits.front();
+    // Anything undecided that could come before the nearest hit makes a boundary.
+    auto before = [&](const mpq_class& t_lo) { return !nearest || t_lo < nearest->t_hi; };
+    if (!undecided_.empty()) return boundary(BoundaryKind::tangent);
+    for (const auto& r : roots_) {
+      if (!r.side && (!r.t_sign || *r.t_sign > 0) && before(r.t_lo))
+        return boundary(r.on_boundary_u && r.on_boundary_v ? BoundaryKind::vertex : BoundaryKind::edge);
+      if (r.side && *r.side > 0 && !r.t_sign) return boundary(BoundaryKind::origin);
+    }
+    if (hits.size() > 1 && !(hits[0]->t_hi < hits[1]->t_lo)) return boundary(BoundaryKind::vertex);
+    if (nearest && (!nearest->t_rounded || !nearest->delta_bucket)) return boundary(BoundaryKind::edge);
+    // Roots just outside the square ahead, and nearer than the hit: their distance.
+    std::optional<int> outside;
+    for (const auto& r : roots_)
+      if (r.side && *r.side < 0 && r.t_sign && *r.t_sign > 0 && before(r.t_lo) && r.delta_bucket)
+        outside = outside ? std::min(*outside, *r.delta_bucket) : *r.delta_bucket;
+    if (nearest) {
+      v.decision = Decision::hit;
+      v.t_double = nearest->t_double;
+      v.t_float = nearest->t_float;
+      v.u = nearest->u;
+      v.v = nearest->v;
+      int bucket = *nearest->delta_bucket;
+      const long double s = nearest->sine;
+      const int sine_bucket = s > 0 ? std::ilogb(s) : zero_margin_bucket;
+      bucket = std::min(bucket, sine_bucket);
+      if (outside) bucket = std::min(bucket, *outside);
+      v.margin_bucket = bucket;
+      v.margin = bucket == zero_margin_bucket ? 0 : std::ldexp(1.0, bucket);
+      if (hits.size() > 1) {
+        v.other_double = hits[1]->t_double;
+        v.other_float = hits[1]->t_float;
+      }
+      if (request_.exact_strings)
+        v.t_exact = "[" + nearest->t_lo.get_str() + ", " + nearest->t_hi.get_str() + "]";
+      return;
+    }
+    v.decision = Decision::miss;
+    int bucket = -int(narrowest_excluded_);
+    if (outside) bucket = std::min(bucket, *outside);
+    v.margin_bucket = bucket;
+    v.margin = -std::ldexp(1.0, bucket);
+  }
+};
+
+}  // namespace
+
+BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch<double>& patch,
+                           const Request& request) {
+  const auto s = setup(ray, patch);
+  if (!s) {
+    BezierVerdict v = fresh<BezierVerdict>();
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    v.u = v.v = nan_double;
+    return v;
+  }
+  return Judge(*s, request).run();
+}
+
+}  // namespace rayrobust::oracle

@@ -1,0 +1,267 @@
+// The independent ray-Bezier patch check: Boost.Multiprecision only, sharing nothing with
+// the primary (no subdivision, no intervals, no integers). Newton's method on
+// q(u, v) - p - t d = 0 (long double to settle, then 200-bit binary floating point), from a 10 x 10 grid of starts over
+// [-1/16, 17/16]^2, and each converged point certified by the Newton-Kantorovich theorem
+// (L. V. Kantorovich 1948; J. M. Ortega, "The Newton-Kantorovich theorem", Amer. Math.
+// Monthly 75, 1968): with beta = |J(x)^-1|, eta = |J(x)^-1 F(x)| and L a Lipschitz constant
+// of J (max norms), beta L eta <= 1/2 proves a unique root within 2 eta of x. The nearest
+// certified root in the square with t > 0 is the hit; t rounded from x's t, decided when
+// t -+ 2 eta round alike. It cannot prove a miss (a start grid can miss roots) nor decide a
+// root within 2 eta of the square's boundary, a tangent or a double root: those verdicts
+// are `decided = false` (boundary). The agreement tests compare the decided verdicts of
+// both oracles: decision and t, bit for bit.
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
+#include <array>
+#include <type_traits>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "oracle/bezier_verdict.hpp"
+
+namespace rayrobust::oracle::mp {
+namespace {
+
+using Real = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<200, boost::multiprecision::digit_base_2>,
+                                           boost::multiprecision::et_off>;
+template <class N>
+struct V3T {
+  N x, y, z;
+};
+using V3 = V3T<Real>;
+template <class N>
+V3T<N> operator-(const V3T<N>& a, const V3T<N>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+V3 lift(const geom::Vec3<double>& v) { return {Real(v.x), Real(v.y), Real(v.z)}; }
+Real norm_max(const V3& a) { return std::max({abs(a.x), abs(a.y), abs(a.z)}); }
+using std::abs;
+
+// Bernstein weights and derivatives of degree 3 at s.
+template <class N>
+void weights(const N& s, N w[4], N dw[4]) {
+  const N r = 1 - s;
+  w[0] = r * r * r, w[1] = 3 * s * r * r, w[2] = 3 * s * s * r, w[3] = s * s * s;
+  dw[0] = -3 * r * r, dw[1] = 3 * r * (r - 2 * s), dw[2] = 3 * s * (2 * r - s), dw[3] = 3 * s * s;
+}
+
+struct Root {
+  Real u, v, t, radius;
+};
+
+class Check {
+ public:
+  Check(const geom::Ray<double>& ray, const geom::BezierPatch<double>& b)
+      : p_(lift(ray.origin)), d_(lift(ray.direction)) {
+    for (std::size_t i = 0; i < 16; ++i) q_[i] = lift(b.points[i]);
+    auto lift_long = [](const geom::Vec3<double>& x) {
+      return V3T<long double>{x.x, x.y, x.z};
+    };
+    pl_ = lift_long(ray.origin), dl_ = lift_long(ray.direction);
+    for (std::size_t i = 0; i < 16; ++i) ql_[i] = lift_long(b.points[i]);
+    // L: a Lipschitz constant of J = [q_u q_v -d] in the max norm over the box
+    // [-1, 2]^2: the second derivatives of q there are bounded by 3 * 2 * 3^2 = 54 times the
+    // largest control point difference from P_00 (each second-derivative weight of the
+    // cubic Bernstein basis over [-1, 2] is below 2 * 3^2 in magnitude, summed over the
+    // pairs), times 2 for the two columns that move.
+    Real spread = 0;
+    for (const auto& x : q_) spread = std::max(spread, norm_max(x - q_[0]));
+    lipschitz_ = 2 * 16 * 54 * spread;
+  }
+
+  std::vector<Root> roots() const {
+    std::vector<Root> out;
+    constexpr int n = 10;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        Real u = Real(-1) / 16 + (Real(9) / 8) * (Real(i) + Real(1) / 2) / n;
+        Real v = Real(-1) / 16 + (Real(9) / 8) * (Real(j) + Real(1) / 2) / n;
+        // Settled in long double near a root already certified: the same root.
+        long double lu = static_cast<long double>(u), lv = static_cast<long double>(v), lt = 0;
+        if (!rough(lu, lv, lt)) continue;
+        bool known = false;
+        for (const auto& o : out)
+          known = known || (std::abs(static_cast<long double>(o.u) - lu) < 0x1p-30L &&
+                            std::abs(static_cast<long double>(o.v) - lv) < 0x1p-30L);
+        if (known) continue;
+        Root r;
+        if (!newton(u, v, r)) continue;
+        bool seen = false;
+        for (const auto& o : out)
+          if (abs(o.u - r.u) <= o.radius + r.radius && abs(o.v - r.v) <= o.radius + r.radius &&
+              abs(o.t - r.t) <= o.radius + r.radius)
+            seen = true;
+        if (!seen) out.push_back(r);
+      }
+    return out;
+  }
+
+ private:
+  V3 p_, d_;
+  std::array<V3, 16> q_;
+  V3T<long double> pl_, dl_;
+  std::array<V3T<long double>, 16> ql_;
+  Real lipschitz_;
+
+  // F = q - p - t d and J = [q_u q_v -d] at (u, v, t), in N (long double for the first
+  // iterations, Real for the last).
+  template <class N>
+  void eval(const N& u, const N& v, const N& t, N F[3], N J[3][3]) const {
+    N wu[4], dwu[4], wv[4], dwv[4];
+    weights(u, wu, dwu);
+    weights(v, wv, dwv);
+    V3T<N> q{0, 0, 0}, qu{0, 0, 0}, qv{0, 0, 0};
+    const auto& points = points_in<N>();
+    const V3T<N>& p_ = point_in<N>(0), &d_ = point_in<N>(1);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const V3T<N>& c = points[std::size_t(4 * i + j)];
+        const N a = wu[i] * wv[j], b = dwu[i] * wv[j], e = wu[i] * dwv[j];
+        q = {q.x + a * c.x, q.y + a * c.y, q.z + a * c.z};
+        qu = {qu.x + b * c.x, qu.y + b * c.y, qu.z + b * c.z};
+        qv = {qv.x + e * c.x, qv.y + e * c.y, qv.z + e * c.z};
+      }
+    F[0] = q.x - p_.x - t * d_.x, F[1] = q.y - p_.y - t * d_.y, F[2] = q.z - p_.z - t * d_.z;
+    const N* cols[3][3] = {{&qu.x, &qv.x, &d_.x}, {&qu.y, &qv.y, &d_.y}, {&qu.z, &qv.z, &d_.z}};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) J[r][c] = c == 2 ? -*cols[r][c] : *cols[r][c];
+  }
+  template <class N>
+  const std::array<V3T<N>, 16>& points_in() const {
+    if constexpr (std::is_same_v<N, Real>) {
+      return q_;
+    } else {
+      return ql_;
+    }
+  }
+  template <class N>
+  const V3T<N>& point_in(int which) const {
+    if constexpr (std::is_same_v<N, Real>) {
+      return which == 0 ? p_ : d_;
+    } else {
+      return which == 0 ? pl_ : dl_;
+    }
+  }
+  // The inverse of J (false if singular).
+  template <class N>
+  static bool invert(const N J[3][3], N I[3][3]) {
+    const N det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+                     J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+                     J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+    if (det == 0) return false;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        const int r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+        I[r][c] = (J[r1][c1] * J[r2][c2] - J[r1][c2] * J[r2][c1]) / det;
+      }
+    return true;
+  }
+  // Newton's iterations in long double from (u, v), t from the projection of q there on
+  // the ray: where they settle (steps below 2^-40), the point, else false.
+  bool rough(long double& u, long double& v, long double& t) const {
+    long double F[3], J[3][3], I[3][3];
+    t = 0;
+    eval(u, v, t, F, J);
+    const long double dd = dl_.x * dl_.x + dl_.y * dl_.y + dl_.z * dl_.z;
+    t = (F[0] * dl_.x + F[1] * dl_.y + F[2] * dl_.z) / dd;
+    for (int k = 0; k < 40; ++k) {
+      eval(u, v, t, F, J);
+      if (!invert(J, I)) return false;
+      long double step[3];
+      for (int r = 0; r < 3; ++r) step[r] = I[r][0] * F[0] + I[r][1] * F[1] + I[r][2] * F[2];
+      u -= step[0], v -= step[1], t -= step[2];
+      if (!(std::abs(u) < 8 && std::abs(v) < 8) || !std::isfinite(t)) return false;
+      const long double size = std::max(1.0L, std::abs(t));
+      if (std::max({std::abs(step[0]), std::abs(step[1]), std::abs(step[2]) / size}) < 0x1p-40L)
+        return true;
+    }
+    return false;
+  }
+  bool newton(Real u0, Real v0, Root& out) const {
+    long double lu = static_cast<long double>(u0), lv = static_cast<long double>(v0), lt = 0;
+    if (!rough(lu, lv, lt)) return false;
+    Real F[3], J[3][3], I[3][3];
+    Real u = lu, v = lv, t = lt;
+    for (int k = 0; k < 12; ++k) {
+      eval(u, v, t, F, J);
+      if (!invert(J, I)) return false;
+      Real step[3];
+      for (int r = 0; r < 3; ++r) step[r] = I[r][0] * F[0] + I[r][1] * F[1] + I[r][2] * F[2];
+      u -= step[0], v -= step[1], t -= step[2];
+      if (abs(u) > 8 || abs(v) > 8) return false;
+      const Real size = std::max({Real(1), abs(t)});
+      if (std::max({abs(step[0]), abs(step[1]), abs(step[2]) / size}) < Real("1e-50")) {
+        // Kantorovich at the converged point.
+        eval(u, v, t, F, J);
+        if (!invert(J, I)) return false;
+        Real beta = 0, eta = 0;
+        for (int r = 0; r < 3; ++r) {
+          beta = std::max(beta, abs(I[r][0]) + abs(I[r][1]) + abs(I[r][2]));
+          eta = std::max(eta, abs(I[r][0] * F[0] + I[r][1] * F[1] + I[r][2] * F[2]));
+        }
+        if (!(beta * lipschitz_ * eta <= Real(1) / 2)) return false;
+        out = {u, v, t, 2 * eta};
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch<double>& patch,
+                           const Request& request) {
+  auto finite = [](const geom::Vec3<double>& x) {
+    return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z);
+  };
+  bool ok = finite(ray.origin) && finite(ray.direction);
+  for (const auto& x : patch.points) ok = ok && finite(x);
+  if (!ok) throw std::invalid_argument("bezier mp oracle: non-finite input");
+  BezierVerdict v = fresh<BezierVerdict>();
+  v.u = v.v = std::numeric_limits<double>::quiet_NaN();
+  v.decided_by = v.rounded_by = Stage::rational;
+  auto undecided = [&] {
+    v.decision = Decision::boundary;
+    v.decided = false;
+    return v;
+  };
+  if (ray.direction.x == 0 && ray.direction.y == 0 && ray.direction.z == 0) {
+    v.decision = Decision::boundary;
+    v.boundary = BoundaryKind::degenerate;
+    return v;
+  }
+  const auto roots = Check(ray, patch).roots();
+  v.roots = int(roots.size());
+  const Root* nearest = nullptr;
+  for (const auto& r : roots) {
+    const bool near_edge = abs(r.u) <= r.radius || abs(1 - r.u) <= r.radius ||
+                           abs(r.v) <= r.radius || abs(1 - r.v) <= r.radius;
+    const bool inside = r.u > 0 && r.u < 1 && r.v > 0 && r.v < 1;
+    if (near_edge || abs(r.t) <= r.radius) return undecided();
+    if (!inside || r.t < 0) continue;
+    if (nearest && abs(nearest->t - r.t) <= nearest->radius + r.radius) return undecided();
+    if (!nearest || r.t < nearest->t) nearest = &r;
+  }
+  if (!nearest) {
+    v.decision = Decision::miss;
+    return v;
+  }
+  v.decision = Decision::hit;
+  v.u = static_cast<double>(nearest->u);
+  v.v = static_cast<double>(nearest->v);
+  const Real lo = nearest->t - nearest->radius, hi = nearest->t + nearest->radius;
+  if (request.t_double) {
+    if (static_cast<double>(lo) != static_cast<double>(hi)) return undecided();
+    v.t_double = static_cast<double>(lo);
+  }
+  if (request.t_float) {
+    if (static_cast<float>(lo) != static_cast<float>(hi)) return undecided();
+    v.t_float = static_cast<float>(lo);
+  }
+  return v;
+}
+
+}  // namespace rayrobust::oracle::mp

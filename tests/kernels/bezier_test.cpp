@@ -1,0 +1,91 @@
+// Ray-Bezier patch kernels (kernels/bezier.hpp): hand cases with exact answers, the two
+// deliberate defects each shown on a case that exposes it, and non-finite input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "rayrobust/kernels/bezier_variants.hpp"
+
+namespace {
+
+using namespace rayrobust;
+using kernels::BezierHit;
+
+// The dome: control grid (i, j, z), z = 1 on the four inner points, 0 elsewhere. Its top
+// q(1/2, 1/2) = (1.5, 1.5, 9/16) (the inner weights 3/8 + 3/8 squared), every boundary
+// curve in z = 0.
+template <class T>
+geom::BezierPatch<T> dome() {
+  geom::BezierPatch<T> b;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      b.point(i, j) = {T(i), T(j), (i == 1 || i == 2) && (j == 1 || j == 2) ? T(1) : T(0)};
+  return b;
+}
+
+template <class T>
+class BezierKernels : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(BezierKernels, Scalars);
+
+TYPED_TEST(BezierKernels, EveryKernelHitsTheDomeTopAtItsExactT) {
+  using T = TypeParam;
+  const geom::Ray<T> down{{T(1.5), T(1.5), T(5)}, {T(0), T(0), T(-1)}};
+  for (const auto& v : kernels::bezier_variants) {
+    const BezierHit<T> h = v.template kernel<T>()(down, dome<T>());
+    ASSERT_TRUE(h.hit) << v.name;
+    // t = 5 - 9/16, exact in both scalars; Newton and the polish reach it within 4 ULPs,
+    // the tessellations' grid contains the top exactly (N even).
+    EXPECT_NEAR(double(h.t), 5 - 9.0 / 16, 4 * 5 * std::numeric_limits<T>::epsilon()) << v.name;
+    EXPECT_NEAR(double(h.u), 0.5, 1e-3) << v.name;
+    EXPECT_NEAR(double(h.v), 0.5, 1e-3) << v.name;
+    EXPECT_GT(h.work, 0) << v.name;
+  }
+}
+
+TYPED_TEST(BezierKernels, NoKernelHitsBeyondTheSquare) {
+  using T = TypeParam;
+  // The dome's surface continued beyond u = 1 (x > 3) is not the patch: a ray down at
+  // x = 3.25 meets the polynomial surface (near z = 0 there) but not the patch.
+  const geom::Ray<T> down{{T(3.25), T(1.5), T(5)}, {T(0), T(0), T(-1)}};
+  for (const auto& v : kernels::bezier_variants)
+    EXPECT_FALSE(v.template kernel<T>()(down, dome<T>()).hit) << v.name;
+}
+
+TYPED_TEST(BezierKernels, NewtonOutsideDomainKeepsTheRootBeyondTheSquare) {
+  using T = TypeParam;
+  const geom::Ray<T> down{{T(3.25), T(1.5), T(5)}, {T(0), T(0), T(-1)}};
+  const auto h = kernels::bezier_newton_outside_domain(down, dome<T>());
+  ASSERT_TRUE(h.hit);
+  EXPECT_GT(double(h.u), 1.0);  // the root of the continued surface, x = 3.25 at u > 1
+}
+
+TYPED_TEST(BezierKernels, CornerBoxCullsTheBulge) {
+  using T = TypeParam;
+  // The bulge: the four corners at z = 0, the inner points at z = 4; a ray grazing along
+  // x at height z = 1 crosses the bulge (q(1/2, v) reaches 9/4 at v = 1/2) but passes
+  // above the corners' box (flat at z = 0): the corner box culls the whole patch.
+  auto b = dome<T>();
+  for (int i = 1; i < 3; ++i)
+    for (int j = 1; j < 3; ++j) b.point(i, j).z = T(4);
+  const geom::Ray<T> along{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
+  EXPECT_TRUE(kernels::bezier_subdivision(along, b).hit);
+  EXPECT_FALSE(kernels::bezier_subdivision_corner_bbox(along, b).hit);
+}
+
+TYPED_TEST(BezierKernels, NonFiniteInputIsAMissNeverACrash) {
+  using T = TypeParam;
+  auto b = dome<T>();
+  b.point(1, 1).z = std::numeric_limits<T>::quiet_NaN();
+  const geom::Ray<T> down{{T(1.5), T(1.5), T(5)}, {T(0), T(0), T(-1)}};
+  for (const auto& v : kernels::bezier_variants) {
+    const auto h = v.template kernel<T>()(down, b);
+    EXPECT_TRUE(!h.hit || (std::isfinite(h.t) && std::isfinite(h.u))) << v.name;
+  }
+  const geom::Ray<T> nowhere{{T(1.5), T(1.5), T(5)}, {T(0), T(0), T(0)}};
+  for (const auto& v : kernels::bezier_variants)
+    EXPECT_FALSE(v.template kernel<T>()(nowhere, dome<T>()).hit) << v.name;
+}
+
+}  // namespace

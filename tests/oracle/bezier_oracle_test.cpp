@@ -1,0 +1,124 @@
+// The ray-Bezier patch oracles (oracle/bezier_verdict.hpp): hand cases with exact answers on
+// the primary (and the independent check where it decides), then the two oracles' agreement
+// on the first cases of every campaign class: wherever both decided, the same decision and
+// the same correctly rounded t, bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "oracle/bezier_verdict.hpp"
+#include "rayrobust/verify/families/bezier.hpp"
+
+namespace {
+
+using namespace rayrobust;
+using oracle::BoundaryKind;
+using oracle::Decision;
+using V = geom::Vec3<double>;
+
+geom::BezierPatch<double> dome() {
+  geom::BezierPatch<double> b;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      b.point(i, j) = {double(i), double(j), (i == 1 || i == 2) && (j == 1 || j == 2) ? 1.0 : 0.0};
+  return b;
+}
+
+TEST(BezierOracle, DomeTopIsAHitAtTheExactT) {
+  const geom::Ray<double> down{{1.5, 1.5, 5}, {0, 0, -1}};
+  for (const auto& v : {oracle::judge_bezier(down, dome()), oracle::mp::judge_bezier(down, dome())}) {
+    EXPECT_EQ(v.decision, Decision::hit);
+    EXPECT_EQ(v.t_double, 5 - 9.0 / 16);
+    EXPECT_EQ(v.t_float, float(5 - 9.0 / 16));
+  }
+  // The root (1/2, 1/2) is at distance 1/2 from the boundary: bucket -1 unless the sine of
+  // the angle (1 here: the ray along the normal) is smaller.
+  EXPECT_EQ(oracle::judge_bezier(down, dome()).margin_bucket, -1);
+}
+
+TEST(BezierOracle, BeyondTheSquareIsAMissWithTheRootsDistance) {
+  // x = 3 + 2^-20 is u slightly above 1 (q_u = 3 at the edge): a root 2^-20 / 3 outside.
+  const geom::Ray<double> down{{3 + std::ldexp(1.0, -20), 1.5, 5}, {0, 0, -1}};
+  const auto v = oracle::judge_bezier(down, dome());
+  EXPECT_EQ(v.decision, Decision::miss);
+  EXPECT_EQ(v.margin_bucket, -22);  // floor(log2(2^-20 / 3))
+  EXPECT_GE(v.roots, 1);
+}
+
+TEST(BezierOracle, ARayThroughTheBoundaryCurveIsABoundary) {
+  // x = 3 exactly is the edge u = 1 (q(1, v) = (3, 3v, 0)).
+  const geom::Ray<double> down{{3, 1.5, 5}, {0, 0, -1}};
+  const auto v = oracle::judge_bezier(down, dome());
+  EXPECT_EQ(v.decision, Decision::boundary);
+  EXPECT_EQ(v.boundary, BoundaryKind::edge);
+}
+
+TEST(BezierOracle, RayInThePlaneOfAPlanarPatchIsCoplanar) {
+  auto flat = dome();
+  for (auto& p : flat.points) p.z = 0;
+  const geom::Ray<double> in_plane{{-1, 1.5, 0}, {1, 0, 0}};
+  EXPECT_EQ(oracle::judge_bezier(in_plane, flat).boundary, BoundaryKind::coplanar);
+  const geom::Ray<double> still{{-1, 1.5, 0}, {0, 0, 0}};
+  EXPECT_EQ(oracle::judge_bezier(still, flat).boundary, BoundaryKind::degenerate);
+}
+
+TEST(BezierOracle, FarAwayIsAMissAtFullMargin) {
+  const geom::Ray<double> away{{1.5, 1.5, 5}, {0, 0, 1}};
+  const auto v = oracle::judge_bezier(away, dome());
+  EXPECT_EQ(v.decision, Decision::miss);
+  EXPECT_EQ(v.margin_bucket, 0);
+}
+
+TEST(BezierOracle, TheNearestOfTwoCrossingsIsTheHit) {
+  // A ray along x at z = 0.25 crosses the dome's ridge twice (rising near u ~ 0.2, falling
+  // near 0.8): the hit is the first, the other root is the second.
+  const geom::Ray<double> along{{-1, 1.5, 0.25}, {1, 0, 0}};
+  const auto v = oracle::judge_bezier(along, dome());
+  ASSERT_EQ(v.decision, Decision::hit);
+  EXPECT_LT(v.t_double, 2.0);
+  EXPECT_GT(v.other_double, 2.0);
+  const auto w = oracle::mp::judge_bezier(along, dome());
+  if (w.decided) EXPECT_EQ(w.t_double, v.t_double);
+}
+
+TEST(BezierOracle, NonFiniteInputIsRefusedByTheIndependentCheck) {
+  auto b = dome();
+  b.point(2, 2).x = std::nan("");
+  EXPECT_THROW(oracle::mp::judge_bezier({{1.5, 1.5, 5}, {0, 0, -1}}, b), std::invalid_argument);
+  // The spec's guard keeps non-finite cases from the primary: no exact answer.
+  verify::BezierCase<double> c{{{1.5, 1.5, 5}, {0, 0, -1}}, b};
+  EXPECT_FALSE(verify::BezierSpec::judge(c, false).input_finite);
+}
+
+// Agreement on the first cases of every class, in both scalars.
+TEST(BezierOracleAgreement, WhereBothDecideTheyAgreeOnEveryClass) {
+  int compared = 0;
+  for (const auto cls : verify::bezier_classes)
+    for (int scalar = 0; scalar < 2; ++scalar)
+      for (std::uint64_t i = 0; i < 12; ++i) {
+        oracle::Request q;
+        q.t_double = scalar == 1;
+        q.t_float = scalar == 0;
+        geom::Ray<double> ray;
+        geom::BezierPatch<double> patch;
+        if (scalar == 0) {
+          const auto c = verify::BezierSpec::generate<float>(1, cls, i);
+          ray = geom::convert<double>(c.ray), patch = geom::convert<double>(c.patch);
+        } else {
+          const auto c = verify::BezierSpec::generate<double>(1, cls, i);
+          ray = c.ray, patch = c.patch;
+        }
+        if (!verify::BezierSpec::finite(verify::BezierCase<double>{ray, patch})) continue;
+        const auto a = oracle::judge_bezier(ray, patch, q);
+        const auto b = oracle::mp::judge_bezier(ray, patch, q);
+        if (a.decision == Decision::boundary || !b.decided) continue;
+        ++compared;
+        EXPECT_EQ(a.decision, b.decision) << cls << " " << scalar << " " << i;
+        if (scalar == 1) EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
+        if (scalar == 0) EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
+      }
+  EXPECT_GT(compared, 100);  // most cases are decided by both
+}
+
+}  // namespace
