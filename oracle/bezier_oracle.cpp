@@ -116,15 +116,63 @@ int sign_of(const Coefs& c) {  // +1 or -1 if every coefficient has that strict 
 bool all_zero(const Coefs& c) {
   return std::all_of(c.begin(), c.end(), [](const Int& x) { return x == 0; });
 }
-Coefs combined(const Coefs& a, const Coefs& b, int sign) {
-  Coefs out;
-  for (std::size_t i = 0; i < 16; ++i) out[i] = sign > 0 ? Int(a[i] + b[i]) : Int(a[i] - b[i]);
-  return out;
+long double approximate(const Int& x, long shift) {
+  long exp = 0;
+  const double m = mpz_get_d_2exp(&exp, x.get_mpz_t());
+  return std::ldexp(static_cast<long double>(m), static_cast<int>(exp - shift));
+}
+// Whether the origin lies outside the convex hull of the points (f_ij, g_ij), proved by a
+// direction w with w . (f_ij, g_ij) > 0 for every point, checked exactly on the integers.
+// The direction is found in floating point (the hull of the points scaled to about 1, by
+// Andrew's monotone chain; the outward normal of an edge that the origin lies beyond):
+// a wrong guess only fails the exact check.
+bool hull_misses_origin(const Coefs& f, const Coefs& g) {
+  const long sf = long(mpz_sizeinbase(std::max_element(f.begin(), f.end(), [](const Int& a, const Int& b) { return abs(a) < abs(b); })->get_mpz_t(), 2));
+  const long sg = long(mpz_sizeinbase(std::max_element(g.begin(), g.end(), [](const Int& a, const Int& b) { return abs(a) < abs(b); })->get_mpz_t(), 2));
+  struct P {
+    long double x, y;
+  };
+  std::array<P, 16> pts;
+  for (std::size_t i = 0; i < 16; ++i) pts[i] = {approximate(f[i], sf), approximate(g[i], sg)};
+  std::sort(pts.begin(), pts.end(), [](const P& a, const P& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto turn = [](const P& o, const P& a, const P& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
+  std::array<P, 33> hull;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < 16; ++i) {
+    while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = 15, lower = k + 1; i-- > 0;) {
+    while (k >= lower && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  // Counterclockwise edges a -> b: the origin beyond one has turn(a, b, 0) < 0; w is that
+  // edge's inward normal (-(b - a).y, (b - a).x), on which every point is >= w . a.
+  for (std::size_t i = 0; i + 1 < k; ++i) {
+    const P& a = hull[i];
+    const P& b = hull[i + 1];
+    if (!(turn(a, b, P{0, 0}) < 0)) continue;
+    long double wx = -(b.y - a.y), wy = b.x - a.x;
+    const long double scale = std::max(std::abs(wx), std::abs(wy));
+    if (!(scale > 0)) continue;
+    // w in integers of about 40 bits, then undone the points' scaling: w . (f 2^-sf, g 2^-sg)
+    // has the sign of (wx 2^sg) f + (wy 2^sf) g.
+    const Int ix(std::ldexp(static_cast<double>(wx / scale), 40) ), iy(std::ldexp(static_cast<double>(wy / scale), 40));
+    Int wxf = ix, wyg = iy;
+    if (sg > sf) mpz_mul_2exp(wxf.get_mpz_t(), wxf.get_mpz_t(), static_cast<mp_bitcnt_t>(sg - sf));
+    if (sf > sg) mpz_mul_2exp(wyg.get_mpz_t(), wyg.get_mpz_t(), static_cast<mp_bitcnt_t>(sf - sg));
+    bool all = true;
+    for (std::size_t j = 0; j < 16 && all; ++j) all = sgn(Int(wxf * f[j] + wyg * g[j])) < 0;
+    if (all) return true;
+  }
+  return false;
 }
 // No zero of (f, g), or h < 0, anywhere on the box.
 bool excluded(const Coefs& f, const Coefs& g, const Coefs& h) {
   if (sign_of(f) != 0 || sign_of(g) != 0 || sign_of(h) < 0) return true;
-  return sign_of(combined(f, g, 1)) != 0 || sign_of(combined(f, g, -1)) != 0;
+  return hull_misses_origin(f, g);
 }
 
 // de Casteljau at 1/2 of one row (stride 1, along v) or column (stride 4, along u), with
@@ -346,6 +394,7 @@ class Judge {
   std::vector<Root> roots_;
   std::vector<Box> undecided_;
   bool coplanar_ = false;
+  bool over_budget_ = false;
   int boxes_ = 0;
   long deepest_ = 0;
   long narrowest_excluded_ = 0;
@@ -368,6 +417,7 @@ class Judge {
       }
       if (certify(box)) continue;
       if (box.k >= width_limit || boxes_ + long(stack.size()) >= bezier_box_budget) {
+        over_budget_ = over_budget_ || box.k < width_limit;
         undecided_.push_back(std::move(box));
         continue;
       }
@@ -448,7 +498,8 @@ class Judge {
       r.t_lo = t_of(*hmin);
       r.t_hi = t_of(*hmax);
       bool t_done = true;
-      if (r.t_sign && *r.t_sign > 0 && r.side && *r.side > 0 && wants_t()) {
+      // Inside or undecided (a boundary's t is reported), ahead: t rounded.
+      if (r.t_sign && *r.t_sign > 0 && (!r.side || *r.side > 0) && wants_t()) {
         if (request_.t_double) {
           const double lo = round_to_double(r.t_lo), hi = round_to_double(r.t_hi);
           t_done = t_done && lo == hi;
@@ -584,10 +635,23 @@ class Judge {
     const Root* nearest = hits.empty() ? nullptr : hits.front();
     // Anything undecided that could come before the nearest hit makes a boundary.
     auto before = [&](const mpq_class& t_lo) { return !nearest || t_lo < nearest->t_hi; };
-    if (!undecided_.empty()) return boundary(BoundaryKind::tangent);
+    if (!undecided_.empty()) {
+      v.unresolved = over_budget_;
+      return boundary(BoundaryKind::tangent);
+    }
     for (const auto& r : roots_) {
-      if (!r.side && (!r.t_sign || *r.t_sign > 0) && before(r.t_lo))
-        return boundary(r.on_boundary_u && r.on_boundary_v ? BoundaryKind::vertex : BoundaryKind::edge);
+      if (!r.side && (!r.t_sign || *r.t_sign > 0) && before(r.t_lo)) {
+        boundary(r.on_boundary_u && r.on_boundary_v ? BoundaryKind::vertex : BoundaryKind::edge);
+        // The point on the boundary curve, where its t was rounded (a surface of two patches
+        // joins there: verify/families/bezier.hpp).
+        if (r.t_rounded && r.t_sign) {
+          v.t_double = r.t_double;
+          v.t_float = r.t_float;
+          v.u = r.u;
+          v.v = r.v;
+        }
+        return;
+      }
       if (r.side && *r.side > 0 && !r.t_sign) return boundary(BoundaryKind::origin);
     }
     if (hits.size() > 1 && !(hits[0]->t_hi < hits[1]->t_lo)) return boundary(BoundaryKind::vertex);

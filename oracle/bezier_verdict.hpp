@@ -12,8 +12,10 @@
 //  1. f, g and h in the Bernstein basis, exactly, as integers with one power of two per
 //     case (every input is a dyadic rational).
 //  2. Exact de Casteljau subdivision at 1/2 (sums of integers: the halving is a common
-//     power of two); a box is excluded when every Bernstein coefficient of f, of g, of
-//     f + g, of f - g has one strict sign (the convex hull property: no zero there), or
+//     power of two); a box is excluded when every Bernstein coefficient of f or of g has
+//     one strict sign, or the origin is outside the convex hull of the points
+//     (f_ij, g_ij) (a separating direction found in floating point, checked exactly: the
+//     convex hull property, no zero there), or
 //     every coefficient of h is negative (the patch is behind the origin there).
 //  3. A box not excluded is tested by Krawczyk's operator (R. Krawczyk 1969; R. E. Moore,
 //     "A test for existence of solutions to nonlinear systems", SIAM J. Numer. Anal. 1977)
@@ -31,10 +33,11 @@
 //       d == 0, or f or g identically 0 on a box left (the ray lies in the surface, or the
 //       patch is planar with the ray in its plane) -> boundary, degenerate / coplanar;
 //       a box left undecided at the width limit or the budget (a tangent, a double root,
-//       a singular point) that could hold a root nearer than the nearest hit
+//       a singular point; with the budget spent, `unresolved`)
 //                                                 -> boundary, tangent; margin 0;
 //       a root whose side of the boundary is undecided at 2^-64, t > 0, nearer than the
-//       nearest hit                               -> boundary, edge (vertex: both u and v);
+//       nearest hit                               -> boundary, edge (vertex: both u and v),
+//                                                    with its t where it was rounded;
 //       a root inside with t undecided at 0       -> boundary, origin;
 //       roots inside with t > 0                   -> hit, the nearest (two roots whose t
 //                                                    cannot be told apart: boundary, vertex);
@@ -65,7 +68,7 @@
 
 namespace rayrobust::oracle {
 
-inline constexpr int bezier_box_budget = 3000;
+inline constexpr int bezier_box_budget = 600;
 
 struct BezierVerdict : VerdictCore {
   // The nearest hit's (u, v) (display; NaN without a hit), the number of roots of (f, g)
@@ -77,6 +80,13 @@ struct BezierVerdict : VerdictCore {
   // Whether the answer was decided (false: the independent check could not decide; the
   // primary then says boundary).
   bool decided = true;
+  // The primary's boundary came from its box budget (bezier_box_budget), not the width
+  // limit: a case it could not decide (most are rays within about 2^-20 of tangency, whose
+  // near-roots fill a thin region of the square, about 2^(k / 2) boxes at level k), counted
+  // apart from the exact boundaries and the width limit's tangents.
+  bool unresolved = false;
+  // A pair's hit within 2^-20 of its shared curve (verify/families/bezier.hpp).
+  bool through_seam = false;
   std::string t_exact;  // the exact t's enclosure, when asked for (display)
 };
 

@@ -127,8 +127,18 @@ typedef struct rayrobust_kdop_d {
   double lo[13], hi[13];
 } rayrobust_kdop_d;
 
+/* "bezier": the bicubic Bezier patch sum_ij B_i(u) B_j(v) p[4 i + j] over (u, v) in [0, 1]^2
+ * (rayrobust/geom/bezier.hpp). */
+typedef struct rayrobust_bezier_f {
+  float p[16][3];
+} rayrobust_bezier_f;
+typedef struct rayrobust_bezier_d {
+  double p[16][3];
+} rayrobust_bezier_d;
+
 /* What a kernel answers. hit: 1 for a hit, 0 for a miss (then nothing else is read).
- * t: the hit's parameter. b: a triangle's barycentrics, b[i] the weight of v_i. part: the
+ * t: the hit's parameter. b: a triangle's barycentrics, b[i] the weight of v_i (a Bezier
+ * patch's hit: b[0], b[1] its (u, v)). part: the
  * cylinder's part (0 the side, 1 the base cap, 2 the top cap) or the convex face entered
  * (or left, from inside). primitive: reserved for scene kernels (the index of the primitive
  * hit); 0. */
@@ -151,7 +161,7 @@ typedef int (*rayrobust_intersect_fn)(void* user, const void* ray, const void* p
 typedef struct rayrobust_kernel {
   const char* name;   /* unique in the plugin: letters, digits, '_', '.', '-' */
   const char* family; /* "triangle", "sphere", "plane", "line", "quadric", "convex",
-                         "cylinder", "aabb", "obb", "kdop" */
+                         "cylinder", "aabb", "obb", "kdop", "bezier" */
   rayrobust_scalar scalar;
   /* The claims the kernel makes, by name, from rayrobust's catalogue (`rayrobust list
    * --claims`); NULL-terminated; NULL for none. */

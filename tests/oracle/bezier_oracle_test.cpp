@@ -87,7 +87,7 @@ TEST(BezierOracle, NonFiniteInputIsRefusedByTheIndependentCheck) {
   b.point(2, 2).x = std::nan("");
   EXPECT_THROW(oracle::mp::judge_bezier({{1.5, 1.5, 5}, {0, 0, -1}}, b), std::invalid_argument);
   // The spec's guard keeps non-finite cases from the primary: no exact answer.
-  verify::BezierCase<double> c{{{1.5, 1.5, 5}, {0, 0, -1}}, b};
+  verify::BezierCase<double> c{{{1.5, 1.5, 5}, {0, 0, -1}}, {b, {}, false}};
   EXPECT_FALSE(verify::BezierSpec::judge(c, false).input_finite);
 }
 
@@ -101,15 +101,18 @@ TEST(BezierOracleAgreement, WhereBothDecideTheyAgreeOnEveryClass) {
         q.t_double = scalar == 1;
         q.t_float = scalar == 0;
         geom::Ray<double> ray;
-        geom::BezierPatch<double> patch;
+        verify::BezierSurface<double> surface;
         if (scalar == 0) {
           const auto c = verify::BezierSpec::generate<float>(1, cls, i);
-          ray = geom::convert<double>(c.ray), patch = geom::convert<double>(c.patch);
+          ray = geom::convert<double>(c.ray), surface = convert<double>(c.surface);
         } else {
           const auto c = verify::BezierSpec::generate<double>(1, cls, i);
-          ray = c.ray, patch = c.patch;
+          ray = c.ray, surface = c.surface;
         }
-        if (!verify::BezierSpec::finite(verify::BezierCase<double>{ray, patch})) continue;
+        if (!verify::BezierSpec::finite(verify::BezierCase<double>{ray, surface})) continue;
+        // Each patch of a pair on its own: the union is the same function of both.
+        for (int k = 0; k < (surface.pair ? 2 : 1); ++k) {
+        const auto& patch = k == 0 ? surface.first : surface.second;
         const auto a = oracle::judge_bezier(ray, patch, q);
         const auto b = oracle::mp::judge_bezier(ray, patch, q);
         if (a.decision == Decision::boundary || !b.decided) continue;
@@ -117,6 +120,7 @@ TEST(BezierOracleAgreement, WhereBothDecideTheyAgreeOnEveryClass) {
         EXPECT_EQ(a.decision, b.decision) << cls << " " << scalar << " " << i;
         if (scalar == 1) EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
         if (scalar == 0) EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
+        }
       }
   EXPECT_GT(compared, 100);  // most cases are decided by both
 }

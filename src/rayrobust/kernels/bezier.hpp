@@ -451,6 +451,15 @@ inline constexpr Claim bezier_no_cull_miss{
     "no false miss on generic and multiple_roots cases with |margin| >= 2^-10 (no sub-patch "
     "holding a root is culled)",
     false_miss, "generic,multiple_roots", -10};
+// Tessellation is watertight across a pair sharing a boundary curve: the curve's grid
+// points are q(1, j / N) of one and q(0, j / N) of the other, evaluated from the same four
+// control points with the weights (0, 0, 0, 1) and (1, 0, 0, 0) (exact), the same sums in
+// the same order (x + 0 = x), so both patches' triangles share their edges bit for bit and
+// woop_watertight lets no ray through (Woop, Benthin, Wald 2013).
+inline constexpr Claim bezier_watertight{
+    "bezier_watertight",
+    "no ray through or near the shared boundary curve of two patches passes between them",
+    leak, "shared_boundary"};
 }  // namespace claims
 
 inline constexpr Claim bezier_newton_claims[] = {claims::finite_output, claims::t_positive,
@@ -459,6 +468,7 @@ inline constexpr Claim bezier_subdivision_claims[] = {
     claims::finite_output, claims::t_positive, claims::bezier_domain,
     claims::bezier_no_cull_miss};
 // Tessellation: its hits are on the chords, not the patch: only the contract is claimed.
-inline constexpr Claim bezier_tessellate_claims[] = {claims::finite_output, claims::t_positive};
+inline constexpr Claim bezier_tessellate_claims[] = {claims::finite_output, claims::t_positive,
+                                                     claims::bezier_watertight};
 
 }  // namespace rayrobust::kernels

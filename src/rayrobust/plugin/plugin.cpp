@@ -50,6 +50,7 @@ RAYROBUST_C_PRIMITIVE(Cylinder, cylinder)
 RAYROBUST_C_PRIMITIVE(Aabb, aabb)
 RAYROBUST_C_PRIMITIVE(Obb, obb)
 RAYROBUST_C_PRIMITIVE(Kdop, kdop)
+RAYROBUST_C_PRIMITIVE(BezierPatch, bezier)
 #undef RAYROBUST_C_PRIMITIVE
 
 template <class T>
@@ -95,6 +96,10 @@ Hit to_hit(const C& h) {
     out.b0 = h.b[0];
     out.b1 = h.b[1];
     out.b2 = h.b[2];
+  }
+  if constexpr (requires { out.u; }) {
+    out.u = h.b[0];
+    out.v = h.b[1];
   }
   if constexpr (requires { out.part; }) out.part = h.part;
   if constexpr (requires { out.face; }) out.face = h.part;

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -19,12 +21,79 @@ namespace rayrobust::verify {
 
 struct BezierSpec;
 
+// A case's surface: one patch, or (shared_boundary) two that share a boundary curve, the
+// second's edge u = 0 the first's u = 1, the same four control points, bit for bit. The
+// pair is the union of the two closed patches: a ray through the shared curve meets it.
+template <class T>
+struct BezierSurface {
+  geom::BezierPatch<T> first, second;
+  bool pair = false;
+};
+template <class U, class T>
+BezierSurface<U> convert(const BezierSurface<T>& s) {
+  return {geom::convert<U>(s.first), geom::convert<U>(s.second), s.pair};
+}
+
 template <fp::Scalar T>
 struct BezierCase {
   using Spec = BezierSpec;
   geom::Ray<T> ray;
-  geom::BezierPatch<T> patch;
+  BezierSurface<T> surface;
 };
+
+// The union's verdict from its patches' (the primary's, or the independent check's): the
+// nearest of their hits and boundary points ahead; a point of the shared curve, a boundary
+// of both patches at one t, is a hit of the union (margin 0: the ray through the seam, a
+// meet that a watertight pair of kernels must hit, the claim bezier_watertight); a boundary
+// of one patch alone stays one. `through_seam` is set for the union's hits within 2^-20 (in
+// the margin) of the seam, where a miss is a leak.
+inline oracle::BezierVerdict union_verdict(const oracle::BezierVerdict& a,
+                                           const oracle::BezierVerdict& b, bool float_t) {
+  using oracle::BoundaryKind;
+  using oracle::Decision;
+  auto t_of = [&](const oracle::BezierVerdict& v) {
+    return float_t ? double(v.t_float) : v.t_double;
+  };
+  // A point ahead: a hit, or an edge or vertex boundary whose t the primary rounded.
+  auto has_point = [&](const oracle::BezierVerdict& v) {
+    return (v.decision == Decision::hit ||
+            (v.decision == Decision::boundary &&
+             (v.boundary == BoundaryKind::edge || v.boundary == BoundaryKind::vertex))) &&
+           std::isfinite(t_of(v));
+  };
+  // A boundary without a point (tangent, coplanar, origin, degenerate, or an edge whose t
+  // was not rounded) decides the union.
+  for (const auto* v : {&a, &b})
+    if (v->decision == Decision::boundary && !has_point(*v)) return *v;
+  if (!has_point(a) && !has_point(b)) {
+    auto out = a.margin_bucket <= b.margin_bucket ? a : b;  // two misses: the nearer
+    out.roots = a.roots + b.roots;
+    return out;
+  }
+  const bool a_first = has_point(a) && (!has_point(b) || t_of(a) <= t_of(b));
+  oracle::BezierVerdict out = a_first ? a : b;
+  const auto& other = a_first ? b : a;
+  out.roots = a.roots + b.roots;
+  if (has_point(other)) {
+    out.other_double = other.t_double;
+    out.other_float = other.t_float;
+  }
+  if (out.decision == Decision::boundary) {
+    // The seam: both patches' boundary at one t is the union's hit, at margin 0.
+    if (other.decision == Decision::boundary && t_of(other) == t_of(out)) {
+      out.decision = Decision::hit;
+      out.boundary = BoundaryKind::none;
+      out.margin_bucket = oracle::zero_margin_bucket;
+      out.margin = 0;
+      out.through_seam = true;
+      out.other_double = std::numeric_limits<double>::quiet_NaN();
+      out.other_float = std::numeric_limits<float>::quiet_NaN();
+    }
+    return out;
+  }
+  out.through_seam = out.margin_bucket <= -20;
+  return out;
+}
 
 inline constexpr std::string_view bezier_classes[] = {
     "generic",         // a wavy patch, the ray aimed at a point of it from 3 to 6 sizes away
@@ -36,6 +105,7 @@ inline constexpr std::string_view bezier_classes[] = {
     "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
     "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
     "grid",            // lattice control points and lattice rays
+    "shared_boundary", // two patches sharing a boundary curve, the ray at or near it
 };
 
 struct BezierSpec
@@ -45,30 +115,81 @@ struct BezierSpec
   static constexpr auto& variants = kernels::bezier_variants;
   static constexpr auto& wrong_variants = kernels::bezier_wrong_variants;
   // The default campaign's cases per class and scalar (campaign.hpp: family_default_cases).
-  static constexpr std::uint64_t default_cases = 1500;
+  static constexpr std::uint64_t default_cases = 2000;
 
   template <fp::Scalar T>  // bezier_generators.cpp
   static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
   template <class C>
   static auto& primitive(C& c) {
-    return c.patch;
+    return c.surface;
   }
   static constexpr std::string_view primitive_key = "patch";
+  static constexpr std::string_view second_key = "neighbour";
   static constexpr std::string_view other_key = "other_root";
   static constexpr std::array<const char*, 16> point_names = {
       "p00", "p01", "p02", "p03", "p10", "p11", "p12", "p13",
       "p20", "p21", "p22", "p23", "p30", "p31", "p32", "p33"};
+  static constexpr std::array<const char*, 16> second_names = {
+      "q00", "q01", "q02", "q03", "q10", "q11", "q12", "q13",
+      "q20", "q21", "q22", "q23", "q30", "q31", "q32", "q33"};
+  // The first patch's points, then the second's where there is one.
   template <class P, class F>
-  static void fields(P& b, F&& f) {
-    for (std::size_t k = 0; k < 16; ++k) f(point_names[k], b.points[k]);
+  static void fields(P& s, F&& f) {
+    for (std::size_t k = 0; k < 16; ++k) f(point_names[k], s.first.points[k]);
+    if (s.pair)
+      for (std::size_t k = 0; k < 16; ++k) f(second_names[k], s.second.points[k]);
   }
-  static constexpr auto oracle = &oracle::judge_bezier;
+  // The case file: "patch" (p00 .. p33) and, for a pair, "neighbour" (q00 .. q33).
+  template <fp::Scalar T, class P>
+  static void primitive_to_json(const P& s, nlohmann::json& j) {
+    auto patch = [](const auto& b, const auto& names) {
+      nlohmann::json o = nlohmann::json::object();
+      for (std::size_t k = 0; k < 16; ++k) o[names[k]] = vec_json(b.points[k]);
+      return o;
+    };
+    j[std::string(primitive_key)] = patch(s.first, point_names);
+    if (s.pair) j[std::string(second_key)] = patch(s.second, second_names);
+  }
+  template <fp::Scalar T, class P>
+  static void primitive_from_json(const nlohmann::json& j, P& s) {
+    auto patch = [&](std::string_view key, const auto& names, auto& b) {
+      const std::string k(key);
+      if (!j[k].is_object()) throw CaseFormatError("\"" + k + "\" is not an object");
+      for (std::size_t i = 0; i < 16; ++i)
+        b.points[i] = vec_from<T>(j[k].value(names[i], nlohmann::json()), k + "." + names[i]);
+    };
+    patch(primitive_key, point_names, s.first);
+    s.pair = j.contains(std::string(second_key));
+    if (s.pair) patch(second_key, second_names, s.second);
+  }
+  // Each patch judged by the primary, and their union (union_verdict).
+  static oracle::BezierVerdict judge_surface(const geom::Ray<double>& ray,
+                                             const BezierSurface<double>& s,
+                                             const oracle::Request& request) {
+    const auto a = oracle::judge_bezier(ray, s.first, request);
+    if (!s.pair) return a;
+    return union_verdict(a, oracle::judge_bezier(ray, s.second, request), !request.t_double);
+  }
+  static constexpr auto oracle = &judge_surface;
+  // A kernel runs on each patch; the nearest hit is its answer.
+  template <class V, class C, class T = scalar_of<C>>
+  static kernels::BezierHit<T> run(const V& v, const C& c) {
+    const auto a = v.template kernel<T>()(c.ray, c.surface.first);
+    if (!c.surface.pair) return a;
+    const auto b = v.template kernel<T>()(c.ray, c.surface.second);
+    auto h = b.hit && (!a.hit || b.t < a.t) ? b : a;
+    h.work = a.work + b.work;
+    h.gave_up = !h.hit && (a.gave_up || b.gave_up);
+    return h;
+  }
 
   // A kernel that gave up on a hit: no_convergence (a false miss the kernel knows of).
+  // A miss through the seam of a pair: a leak.
   template <class Truth, class Answer>
   static CaseResult classify(const Truth& truth, const Answer& a) {
     auto r = PrimitiveSpec::classify(truth, a);
-    if (r.outcome == Outcome::false_miss && a.gave_up) r.outcome = Outcome::no_convergence;
+    if (r.outcome == Outcome::false_miss && truth.verdict.through_seam) r.outcome = Outcome::leak;
+    else if (r.outcome == Outcome::false_miss && a.gave_up) r.outcome = Outcome::no_convergence;
     return r;
   }
   // The kernel's work on a case (Newton steps, subdivision depth, triangles tested): the
@@ -95,10 +216,12 @@ struct BezierSpec
     j["roots"] = v.roots;
     j["boxes"] = v.boxes;
     j["depth"] = v.depth;
+    if (v.unresolved) j["unresolved"] = true;
   }
   static void describe_decision(const Verdict& v, std::ostream& out) {
     if (v.decision == oracle::Decision::hit) out << " at (u, v) = (" << v.u << ", " << v.v << ")";
     out << "; " << v.roots << " roots certified, " << v.boxes << " boxes, depth " << v.depth;
+    if (v.unresolved) out << " (box budget spent: unresolved)";
   }
   static void describe_exact(const Verdict& v, std::ostream& out) {
     if (!v.t_exact.empty()) out << "; t in " << v.t_exact;

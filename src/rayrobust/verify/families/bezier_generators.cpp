@@ -47,6 +47,7 @@ Placed place(CounterRng& rng, Height&& height) {
 Placed wavy(CounterRng& rng) {
   return place(rng, [&](int, int) { return rng.uniform(-1, 1); });
 }
+BezierSurface<double> single(const Patch& b) { return {b, {}, false}; }
 kernels::bezier_detail::Evaluation<double> at(const Patch& b, double u, double v) {
   return kernels::bezier_detail::evaluate(b, u, v);
 }
@@ -63,7 +64,7 @@ geom::Ray<double> aimed(CounterRng& rng, const V& aim, double size) {
 Blueprint generic(CounterRng& rng) {
   const auto p = wavy(rng);
   const double u = rng.uniform(-0.1, 1.1), v = rng.uniform(-0.1, 1.1);
-  return {aimed(rng, at(p.patch, u, v).q, p.size), p.patch};
+  return {aimed(rng, at(p.patch, u, v).q, p.size), single(p.patch)};
 }
 
 // grazing: along the tangent plane at q(u, v), (u, v) in [0.05, 0.95]^2, tilted towards
@@ -80,7 +81,7 @@ Blueprint grazing(CounterRng& rng) {
   const double tilt = sample::knife_edge_offset(rng) * rng.sign();
   const V d = tangent + tilt * n;
   const V origin = e.q - (p.size * rng.uniform(2, 5)) * d;
-  return {{origin, sample::speed(rng) * d}, p.patch};
+  return {{origin, sample::speed(rng) * d}, single(p.patch)};
 }
 
 // The parameter 2^-k (k = 1 .. 60) inside or outside an end of [0, 1]. Draws: two
@@ -97,13 +98,13 @@ Blueprint near_boundary(CounterRng& rng) {
   const auto p = wavy(rng);
   const bool along_u = rng.chance(0.5);
   const double a = near_end(rng), b = rng.uniform(0.05, 0.95);
-  return {aimed(rng, at(p.patch, along_u ? a : b, along_u ? b : a).q, p.size), p.patch};
+  return {aimed(rng, at(p.patch, along_u ? a : b, along_u ? b : a).q, p.size), single(p.patch)};
 }
 // near_corner: both at an end. Draws: wavy, two near_ends, aimed.
 Blueprint near_corner(CounterRng& rng) {
   const auto p = wavy(rng);
   const double a = near_end(rng), b = near_end(rng);
-  return {aimed(rng, at(p.patch, a, b).q, p.size), p.patch};
+  return {aimed(rng, at(p.patch, a, b).q, p.size), single(p.patch)};
 }
 
 // multiple_roots: heights folded along u (z_i = A (1, -1, 1, -1) times 1 + a uniform in
@@ -124,7 +125,7 @@ Blueprint multiple_roots(CounterRng& rng) {
   const double tilt = rng.uniform(-0.3, 0.3);
   const V origin = start.q - 0.5 * across + (height * p.size) * n;
   const V d = across + (tilt * p.size) * n;
-  return {{origin, sample::speed(rng) * d}, p.patch};
+  return {{origin, sample::speed(rng) * d}, single(p.patch)};
 }
 
 // degenerate: a collapsed edge (the row u = 0 all one point, as a triangular patch), with
@@ -138,7 +139,7 @@ Blueprint degenerate(CounterRng& rng) {
     auto p = wavy(rng);
     for (int j = 1; j < 4; ++j) p.patch.point(0, j) = p.patch.point(0, 0);
     const double u = rng.uniform(0, 0.2), v = rng.uniform(0, 1);
-    return {aimed(rng, at(p.patch, u, v).q, p.size), p.patch};
+    return {aimed(rng, at(p.patch, u, v).q, p.size), single(p.patch)};
   }
   const auto p = place(rng, [](int, int) { return 0.0; });
   const auto e = at(p.patch, 0.5, 0.5);
@@ -148,7 +149,7 @@ Blueprint degenerate(CounterRng& rng) {
   V d = in_plane;
   if (mode >= 0.75) d = in_plane + sample::knife_edge_offset(rng) * n;
   const V origin = e.q - (2 * p.size) * d;
-  return {{origin, sample::speed(rng) * d}, p.patch};
+  return {{origin, sample::speed(rng) * d}, single(p.patch)};
 }
 
 // far_origin: a wavy patch seen from 10^1 .. 10^8 sizes (strata), aimed at q(u, v).
@@ -158,7 +159,7 @@ Blueprint far_origin(CounterRng& rng, std::uint64_t index) {
   const double u = rng.uniform(-0.1, 1.1), v = rng.uniform(-0.1, 1.1);
   const V aim = at(p.patch, u, v).q;
   const V origin = sample::far_origin_point(rng, aim, p.size, index);
-  return {sample::towards(rng, origin, aim), p.patch};
+  return {sample::towards(rng, origin, aim), single(p.patch)};
 }
 
 // grid: control points on the integer lattice (heights -2 .. 2 on the unit grid) and a
@@ -176,14 +177,40 @@ Blueprint grid(CounterRng& rng) {
     for (int j = 0; j < 4; ++j) b.point(i, j) = {double(i), double(j), double(rng.integer(-2, 2))};
   const V origin = sample::lattice_point(rng, 1) + V{1.5, 1.5, 6};
   V d{double(rng.integer(-1, 1)), double(rng.integer(-1, 1)), -double(rng.integer(1, 2))};
-  Blueprint bp{{origin, d}, b};
+  Blueprint bp{{origin, d}, single(b)};
   bp.ray = frame.ray(bp.ray);
-  for (auto& x : bp.patch.points) x = frame.point(x);
+  for (auto& x : bp.surface.first.points) x = frame.point(x);
   return bp;
 }
 
+// shared_boundary: a wavy patch and its neighbour across u = 1: the neighbour's row i = 0
+// is the first's row i = 3 (the same doubles, so the same floats), its rows i = 1 .. 3
+// continue the first's last step P_3j - P_2j with heights moved by a uniform in
+// [-0.5, 0.5]; the ray is aimed at the first's q(1 - s 2^-k, v) (k = 1 .. 60, one case in
+// four k = infinity: at the shared curve itself, rounded), v in [0.1, 0.9], s a sign (the
+// second's side for s < 0). Draws: wavy, 12 uniforms (the neighbour's heights), one
+// uniform (v), one chance (on the curve), then (if not) two integers and a sign, aimed.
+Blueprint shared_boundary(CounterRng& rng) {
+  const auto p = wavy(rng);
+  Patch second;
+  for (int j = 0; j < 4; ++j) second.point(0, j) = p.patch.point(3, j);
+  const V up = cross(p.patch.point(3, 3) - p.patch.point(3, 0), p.patch.point(3, 0) - p.patch.point(2, 0));
+  const V lift = (1 / std::sqrt(dot(up, up))) * up;
+  for (int i = 1; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const V step = p.patch.point(3, j) - p.patch.point(2, j);
+      second.point(i, j) = p.patch.point(3, j) + double(i) * step + (0.5 * p.size / 3 * rng.uniform(-1, 1)) * lift;
+    }
+  const double v = rng.uniform(0.1, 0.9);
+  double u = 1;
+  if (!rng.chance(0.25)) u = 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60))) * rng.sign();
+  // Beyond u = 1 the first patch's surface is not the second's: aim at the second there.
+  const V aim = u <= 1 ? at(p.patch, u, v).q : at(second, u - 1, v).q;
+  return {aimed(rng, aim, p.size), {p.patch, second, true}};
+}
+
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 10> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"near_boundary", sample::any_index<near_boundary>},
@@ -193,6 +220,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 9> class_generators{{
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<BezierSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
+    {"shared_boundary", sample::any_index<shared_boundary>},
 }};
 
 }  // namespace
