@@ -401,7 +401,12 @@ class Judge {
 
   void subdivide() {
     std::vector<Box> stack;
-    stack.push_back({s_.f, s_.g, s_.h, 0, 0, 0});
+    // The search square: [0, 1]^2 widened by a quarter on each side, so that the roots just
+    // outside the patch are found (their distance is a miss's margin).
+    const Int six(6), less(-1);
+    stack.push_back({restrict_to(s_.f, less, six, less, six, 2),
+                     restrict_to(s_.g, less, six, less, six, 2),
+                     restrict_to(s_.h, less, six, less, six, 2), 0, 0, 0});
     while (!stack.empty()) {
       Box box = std::move(stack.back());
       stack.pop_back();
@@ -415,8 +420,21 @@ class Judge {
         coplanar_ = true;
         continue;
       }
-      if (certify(box)) continue;
+      // Krawczyk on the box itself first (no restriction): K outside it proves no root;
+      // only a K well inside the widened box is worth the widened test.
+      // (Certified first: a root just outside the square, found in the widened box, is a
+      // margin of the verdict.)
+      const auto own = own_krawczyk(box);
+      const bool promising = own.finite && own.k[0].inf() > -0.25 && own.k[0].sup() < 1.25 &&
+                             own.k[1].inf() > -0.25 && own.k[1].sup() < 1.25;
+      if (promising && certify(box)) continue;
+      if (own.finite && (own.k[0].sup() < 0 || own.k[0].inf() > 1 || own.k[1].sup() < 0 ||
+                         own.k[1].inf() > 1)) {
+        narrowest_excluded_ = std::max(narrowest_excluded_, box.k);
+        continue;
+      }
       if (box.k >= width_limit || boxes_ + long(stack.size()) >= bezier_box_budget) {
+        if (!meets_square(box)) continue;  // only roots outside the patch: no decision there
         over_budget_ = over_budget_ || box.k < width_limit;
         undecided_.push_back(std::move(box));
         continue;
@@ -440,8 +458,11 @@ class Judge {
   // coefficients restricted there exactly); a new root is kept unless one kept already lies
   // in its widened box (the same root: each widened box holds only one).
   bool certify(const Box& box) {
-    const Int wa = 4 * box.a - 1, wb = 4 * box.b - 1, six(6);
-    const long wq = box.k + 2;
+    // The box [a, a + 1] / 2^k of the search square is u in [6 a - 2^k, 6 a + 6 - 2^k] /
+    // 2^(k + 2); widened by a quarter, [12 a - 3 - 2^(k + 1), + 18] / 2^(k + 3).
+    const Int six(6), eighteen(18);
+    const Int wa = 12 * box.a - 3 - pow2(box.k + 1), wb = 12 * box.b - 3 - pow2(box.k + 1);
+    const long wq = box.k + 3;
     const Coefs wf = restrict_to(box.f, Int(-1), six, Int(-1), six, 2);
     const Coefs wg = restrict_to(box.g, Int(-1), six, Int(-1), six, 2);
     CGAL::Protect_FPU_rounding<true> protect;
@@ -450,14 +471,26 @@ class Judge {
     if (!kr.unique) return false;
     constexpr long r = 20;
     Root root;
-    narrow(wa, six, wq, kr.k[0].inf(), kr.k[0].sup(), r, root.at.au, root.at.wu);
-    narrow(wb, six, wq, kr.k[1].inf(), kr.k[1].sup(), r, root.at.av, root.at.wv);
+    narrow(wa, eighteen, wq, kr.k[0].inf(), kr.k[0].sup(), r, root.at.au, root.at.wu);
+    narrow(wb, eighteen, wq, kr.k[1].inf(), kr.k[1].sup(), r, root.at.av, root.at.wv);
     root.at.q = wq + r;
-    root.only = {wa, six, wb, six, wq};
+    root.only = {wa, eighteen, wb, eighteen, wq};
     for (const auto& kept : roots_)
       if (inside(kept.at, root.only) || inside(root.at, kept.only)) return true;
     roots_.push_back(std::move(root));
     return true;
+  }
+  // Whether the box (of the search square) meets the closed square [0, 1]^2.
+  static bool meets_square(const Box& box) {
+    const Int one = pow2(box.k);
+    auto meets = [&](const Int& a) { return 6 * (a + 1) - one >= 0 && 6 * a - one <= 4 * one; };
+    return meets(box.a) && meets(box.b);
+  }
+  // Krawczyk's operator on the box itself: every root in it lies in K, so K outside the box
+  // (in u or in v) proves it holds none (interval Newton's exclusion).
+  static Krawczyk own_krawczyk(const Box& box) {
+    CGAL::Protect_FPU_rounding<true> protect;
+    return krawczyk(intervals(box.f, shift_for({&box.f})), intervals(box.g, shift_for({&box.g})));
   }
   // Whether dyadic box x lies within y.
   static bool inside(const Dbox& x, const Dbox& y) {
@@ -471,9 +504,33 @@ class Judge {
 
   // Refines a root's box until what the verdict needs of it is decided, or the box is
   // narrower than 2^-refine_limit.
+  // The dyadic with the fewest bits in [a, a + w] (as a numerator over 2^q).
+  static Int simplest(const Int& a, const Int& w, long q) {
+    for (long s = q; s > 0; --s) {
+      Int step = pow2(s), c;
+      mpz_cdiv_q(c.get_mpz_t(), a.get_mpz_t(), step.get_mpz_t());
+      c *= step;
+      if (c <= a + w) return c;
+    }
+    return a;
+  }
+  // Whether the root is exactly the simplest dyadic point of B (f and g vanish there,
+  // exactly: B's coefficients restricted to the point are its values): then B becomes it.
+  bool snap(Dbox& B) const {
+    const Int cu = simplest(B.au, B.wu, B.q), cv = simplest(B.av, B.wv, B.q), zero(0);
+    const Coefs f = restrict_to(s_.f, cu, zero, cv, zero, B.q);
+    if (f[0] != 0) return false;
+    if (restrict_to(s_.g, cu, zero, cv, zero, B.q)[0] != 0) return false;
+    B = {cu, zero, cv, zero, B.q};
+    return true;
+  }
+
   void refine(Root& r) {
+    bool snapped = false;
     for (;;) {
       Dbox& B = r.at;
+      if (!snapped && long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)) - B.q < -refine_limit)
+        snapped = snap(B);
       const Coefs f = restrict_to(s_.f, B.au, B.wu, B.av, B.wv, B.q);
       const Coefs g = restrict_to(s_.g, B.au, B.wu, B.av, B.wv, B.q);
       const Coefs h = restrict_to(s_.h, B.au, B.wu, B.av, B.wv, B.q);
@@ -518,7 +575,10 @@ class Judge {
       r.t_rounded = t_done;
       // The distance to the boundary: inside, min(u, 1 - u, v, 1 - v); outside, the
       // larger overshoot of u or v. Its bucket, decided when both ends of B agree.
-      r.delta_bucket = delta_bucket(B, r.side);
+      const long width_log2 = long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)) - B.q;
+      // A distance within 2^-64 of a power of two (an exact dyadic root, as 1/2) keeps the
+      // bucket of B's lower end.
+      r.delta_bucket = delta_bucket(B, r.side, width_log2 < -refine_limit && !snapped);
       r.u = to_double(B.au, B.q);
       r.v = to_double(B.av, B.q);
       // What the verdict needs of this root: its side and t's sign; inside and ahead, t
@@ -526,10 +586,10 @@ class Judge {
       const bool ahead = r.t_sign && *r.t_sign > 0;
       const bool done = r.side && r.t_sign && (!ahead || r.delta_bucket) &&
                         (*r.side < 0 || !ahead || r.t_rounded);
-      const long width_log2 = long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)) - B.q;
-      const bool at_boundary = !r.side || !r.t_sign || !r.delta_bucket;
-      if (done || (at_boundary && width_log2 < -refine_limit) || width_log2 < -rounding_limit) {
-        r.sine = sine(f, g, h);
+      const bool at_boundary = !r.side || !r.t_sign;
+      if (done || snapped || (at_boundary && width_log2 < -refine_limit) ||
+          width_log2 < -rounding_limit) {
+        r.sine = sine(r.u, r.v);
         return;
       }
       // Krawczyk in B's coordinates: B holds the root, so K does.
@@ -542,7 +602,7 @@ class Judge {
       const double khv = kr.finite ? std::min(1.0, kr.k[1].sup()) : 1.0;
       if (!kr.finite || std::max(khu - klu, khv - klv) > 0.75) {
         // No contraction in double intervals (a near-singular root): stop undecided.
-        r.sine = sine(f, g, h);
+        r.sine = sine(r.u, r.v);
         return;
       }
       constexpr long grain = 20;
@@ -556,7 +616,8 @@ class Judge {
     }
   }
 
-  static std::optional<int> delta_bucket(const Dbox& B, const std::optional<int>& side) {
+  static std::optional<int> delta_bucket(const Dbox& B, const std::optional<int>& side,
+                                         bool lower_end) {
     if (!side) return std::nullopt;
     const Int one = pow2(B.q);
     // Each coordinate's distance range [lo, hi] to the nearer end (inside) or its overshoot.
@@ -566,7 +627,7 @@ class Judge {
       const Int lo = std::min<Int>({B.au, one - B.au - B.wu, B.av, one - B.av - B.wv});
       const Int hi = std::min<Int>({B.au + B.wu, one - B.au, B.av + B.wv, one - B.av});
       const int a = floor_log2(ratio(lo, B.q)), b = floor_log2(ratio(hi, B.q));
-      if (a == b) bucket = a;
+      if (a == b || lower_end) bucket = a;
       return bucket;
     }
     auto over = [&](const Int& a, const Int& w, Int& lo, Int& hi) {
@@ -580,37 +641,34 @@ class Judge {
     const Int lo = std::max(lu, lv), hi = std::max(hu, hv);
     if (lo <= 0) return std::nullopt;
     const int a = floor_log2(ratio(lo, B.q)), b = floor_log2(ratio(hi, B.q));
-    if (a == b) bucket = a;
+    if (a == b || lower_end) bucket = a;
     return bucket;
   }
 
-  // s = |d.(q_u x q_v)| / (|d| |q_u| |q_v|) at B's middle, in long double, from the
+  // s = |d.(q_u x q_v)| / (|d| |q_u| |q_v|) at the root's (u, v), in long double, from the
   // derivatives in the ray's orthogonal frame (n1, n2, d): q_u = (f_u / |n1|, g_u / |n2|,
-  // h_u / |d|), the common scale cancelling.
-  long double sine(const Coefs& f, const Coefs& g, const Coefs& h) const {
-    const long shift = shift_for({&f, &g, &h});
-    auto ld = [&](const Int& x) {
-      long exp = 0;
-      const double m = mpz_get_d_2exp(&exp, x.get_mpz_t());
-      return std::ldexp(static_cast<long double>(m), static_cast<int>(exp - std::max(0L, shift)));
+  // h_u / |d|) times one common scale, which cancels.
+  long double sine(double u, double v) const {
+    const long shift = std::max(0L, shift_for({&s_.f, &s_.g, &s_.h}));
+    auto weights = [](long double x, bool derivative) {
+      const long double y = 1 - x;
+      return derivative ? std::array<long double, 4>{-3 * y * y, 3 * y * (y - 2 * x),
+                                                     3 * x * (2 * y - x), 3 * x * x}
+                        : std::array<long double, 4>{y * y * y, 3 * x * y * y, 3 * x * x * y,
+                                                     x * x * x};
     };
-    auto derivative = [&](const Coefs& c, bool along_u) {
-      // At the middle: 3 sum of the differences' Bernstein weights at 1/2 (1, 2, 1) / 4 and
-      // (1, 3, 3, 1) / 8 across.
+    auto partial = [&](const Coefs& c, bool along_u) {
+      const auto wu = weights(u, along_u), wv = weights(v, !along_u);
       long double out = 0;
-      const long double w3[3] = {0.25L, 0.5L, 0.25L}, w4[4] = {0.125L, 0.375L, 0.375L, 0.125L};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 4; ++j) {
-          const Int& a = along_u ? c[std::size_t(4 * (i + 1) + j)] : c[std::size_t(4 * j + i + 1)];
-          const Int& b = along_u ? c[std::size_t(4 * i + j)] : c[std::size_t(4 * j + i)];
-          out += w3[i] * w4[j] * ld(Int(a - b));
-        }
-      return 3 * out;
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = 0; j < 4; ++j) out += wu[i] * wv[j] * approximate(c[4 * i + j], shift);
+      return out;
     };
-    const long double fu = derivative(f, true) / s_.n1_over_d, fv = derivative(f, false) / s_.n1_over_d;
-    const long double gu = derivative(g, true) / s_.n2_over_d, gv = derivative(g, false) / s_.n2_over_d;
-    const long double hu = derivative(h, true), hv = derivative(h, false);
-    const long double qu = std::sqrt(fu * fu + gu * gu + hu * hu), qv = std::sqrt(fv * fv + gv * gv + hv * hv);
+    const long double fu = partial(s_.f, true) / s_.n1_over_d, fv = partial(s_.f, false) / s_.n1_over_d;
+    const long double gu = partial(s_.g, true) / s_.n2_over_d, gv = partial(s_.g, false) / s_.n2_over_d;
+    const long double hu = partial(s_.h, true), hv = partial(s_.h, false);
+    const long double qu = std::sqrt(fu * fu + gu * gu + hu * hu);
+    const long double qv = std::sqrt(fv * fv + gv * gv + hv * hv);
     if (!(qu > 0 && qv > 0)) return 0;
     return std::abs(fu * gv - fv * gu) / (qu * qv);
   }

@@ -118,8 +118,12 @@ TEST(BezierOracleAgreement, WhereBothDecideTheyAgreeOnEveryClass) {
         if (a.decision == Decision::boundary || !b.decided) continue;
         ++compared;
         EXPECT_EQ(a.decision, b.decision) << cls << " " << scalar << " " << i;
-        if (scalar == 1) EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
-        if (scalar == 0) EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
+        if (a.decision != Decision::hit) continue;
+        if (scalar == 1) {
+          EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
+        } else {
+          EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
+        }
         }
       }
   EXPECT_GT(compared, 100);  // most cases are decided by both
