@@ -728,6 +728,8 @@ class Judge {
       int bucket = *nearest->delta_bucket;
       const long double s = nearest->sine;
       const int sine_bucket = s > 0 ? std::ilogb(s) : zero_margin_bucket;
+      v.delta_bucket = bucket;
+      v.sine_bucket = sine_bucket;
       bucket = std::min(bucket, sine_bucket);
       if (outside) bucket = std::min(bucket, *outside);
       v.margin_bucket = bucket;

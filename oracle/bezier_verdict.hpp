@@ -85,8 +85,12 @@ struct BezierVerdict : VerdictCore {
   // near-roots fill a thin region of the square, about 2^(k / 2) boxes at level k), counted
   // apart from the exact boundaries and the width limit's tangents.
   bool unresolved = false;
-  // A pair's hit within 2^-20 of its shared curve (verify/families/bezier.hpp).
+  // A pair's hit within 2^-20 of its shared curve, well conditioned
+  // (verify/families/bezier.hpp).
   bool through_seam = false;
+  // The hit margin's terms (buckets): the root's distance to the boundary (delta) and the
+  // sine of the ray's angle to the surface (s); zero_margin_bucket without a hit.
+  int delta_bucket = zero_margin_bucket, sine_bucket = zero_margin_bucket;
   std::string t_exact;  // the exact t's enclosure, when asked for (display)
 };
 

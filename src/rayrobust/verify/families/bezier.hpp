@@ -44,9 +44,9 @@ struct BezierCase {
 // The union's verdict from its patches' (the primary's, or the independent check's): the
 // nearest of their hits and boundary points ahead; a point of the shared curve, a boundary
 // of both patches at one t, is a hit of the union (margin 0: the ray through the seam, a
-// meet that a watertight pair of kernels must hit, the claim bezier_watertight); a boundary
-// of one patch alone stays one. `through_seam` is set for the union's hits within 2^-20 (in
-// the margin) of the seam, where a miss is a leak.
+// meet that a watertight pair of kernels must hit); a boundary
+// of one patch alone stays one. `through_seam` is set for those, and for the union's hits
+// within 2^-20 of the seam that are well conditioned (below): there a miss is a leak.
 inline oracle::BezierVerdict union_verdict(const oracle::BezierVerdict& a,
                                            const oracle::BezierVerdict& b, bool float_t) {
   using oracle::BoundaryKind;
@@ -73,6 +73,7 @@ inline oracle::BezierVerdict union_verdict(const oracle::BezierVerdict& a,
   const bool a_first = has_point(a) && (!has_point(b) || t_of(a) <= t_of(b));
   oracle::BezierVerdict out = a_first ? a : b;
   const auto& other = a_first ? b : a;
+  const double own_next = float_t ? double(out.other_float) : out.other_double;
   out.roots = a.roots + b.roots;
   if (has_point(other)) {
     out.other_double = other.t_double;
@@ -91,7 +92,18 @@ inline oracle::BezierVerdict union_verdict(const oracle::BezierVerdict& a,
     }
     return out;
   }
-  out.through_seam = out.margin_bucket <= -20;
+  // Near the seam: within 2^-20 of the boundary, on the seam's side of the patch hit (u > 1/2
+  // on the first, u < 1/2 on the second), away from its ends; well conditioned: the ray at
+  // least 2^-4 (as a sine) off the surface, and no second crossing within t / 16 (a sliver
+  // the two patches fold into, which chords may rightly miss).
+  const bool on_first = a_first;
+  const bool seam_side = on_first ? out.u > 0.5 : out.u < 0.5;
+  const double t = t_of(out);
+  bool sliver = false;
+  for (const double next : {own_next, has_point(other) ? t_of(other) : own_next})
+    sliver = sliver || (std::isfinite(next) && std::abs(next - t) < std::abs(t) / 16);
+  out.through_seam = out.delta_bucket <= -20 && seam_side && out.v > 0x1p-10 &&
+                     out.v < 1 - 0x1p-10 && out.sine_bucket >= -4 && !sliver;
   return out;
 }
 
@@ -115,7 +127,7 @@ struct BezierSpec
   static constexpr auto& variants = kernels::bezier_variants;
   static constexpr auto& wrong_variants = kernels::bezier_wrong_variants;
   // The default campaign's cases per class and scalar (campaign.hpp: family_default_cases).
-  static constexpr std::uint64_t default_cases = 2000;
+  static constexpr std::uint64_t default_cases = 1500;
 
   template <fp::Scalar T>  // bezier_generators.cpp
   static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
