@@ -1,7 +1,8 @@
 // libFuzzer target for ray-Bezier patch: fuzz/fuzz_target.hpp decodes, runs, judges and
 // checks; this file gives only what is the family's own. Structured cases also move every
-// control point of the first patch (a pair's shared curve moves with it). The independent check decides fewer cases than the certified primary
-// (bezier_oracle_mp.cpp): the two are compared where both decided, on decision and t.
+// control point of the first patch (a pair's shared curve moves with it). The independent check
+// decides fewer cases than the certified primary (bezier_oracle_mp.cpp): the two are compared where
+// both decided, on decision and t.
 #include "fuzz/fuzz_target.hpp"
 #include "oracle/bezier_verdict.hpp"
 #include "rayrobust/verify/families/bezier.hpp"
@@ -27,9 +28,10 @@ struct BezierFuzz : PrimitiveFuzz<verify::BezierSpec, BezierFuzz> {
       const auto b = oracle::mp::judge_bezier(ray, patch);
       if (a.decision == oracle::Decision::boundary || !b.decided) continue;
       if (a.decision != b.decision || !same(a.t_double, b.t_double) || !same(a.t_float, b.t_float))
-        fail("the two oracles disagree",
-             {{"family", "bezier"}, {"case", case_json}, {"primary", core_json(a)},
-              {"independent", core_json(b)}});
+        fail("the two oracles disagree", {{"family", "bezier"},
+                                          {"case", case_json},
+                                          {"primary", core_json(a)},
+                                          {"independent", core_json(b)}});
     }
   }
 };

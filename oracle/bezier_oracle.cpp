@@ -23,8 +23,8 @@ using Interval = CGAL::Interval_nt<false>;
 using Coefs = std::array<Int, 16>;  // Bernstein coefficients, index 4 i + j (i along u)
 constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
 constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
-constexpr int width_limit = 62;   // boxes narrower than 2^-62 are left undecided
-constexpr int refine_limit = 64;  // a root's box narrower than 2^-64 stops refining its side
+constexpr int width_limit = 62;      // boxes narrower than 2^-62 are left undecided
+constexpr int refine_limit = 64;     // a root's box narrower than 2^-64 stops refining its side
 constexpr int rounding_limit = 400;  // ... and its t's rounding (a t at a midpoint)
 
 // A double as m 2^e with an integer m.
@@ -40,7 +40,8 @@ Dyadic dyadic(double x) {
 }
 Int scaled(const Dyadic& d, long e_min) {
   Int out = d.m;
-  if (d.m != 0) mpz_mul_2exp(out.get_mpz_t(), out.get_mpz_t(), static_cast<mp_bitcnt_t>(d.e - e_min));
+  if (d.m != 0)
+    mpz_mul_2exp(out.get_mpz_t(), out.get_mpz_t(), static_cast<mp_bitcnt_t>(d.e - e_min));
   return out;
 }
 
@@ -59,7 +60,8 @@ std::optional<Setup> setup(const geom::Ray<double>& ray, const geom::BezierPatch
   for (int k = 0; k < 3; ++k) {
     pos[std::size_t(k)] = dyadic(ray.origin[std::size_t(k)]);
     dir[std::size_t(k)] = dyadic(ray.direction[std::size_t(k)]);
-    for (std::size_t i = 0; i < 16; ++i) pos[3 + 3 * i + std::size_t(k)] = dyadic(b.points[i][std::size_t(k)]);
+    for (std::size_t i = 0; i < 16; ++i)
+      pos[3 + 3 * i + std::size_t(k)] = dyadic(b.points[i][std::size_t(k)]);
   }
   auto least = [](const auto& v) {
     long e = std::numeric_limits<long>::max();
@@ -127,14 +129,23 @@ long double approximate(const Int& x, long shift) {
 // Andrew's monotone chain; the outward normal of an edge that the origin lies beyond):
 // a wrong guess only fails the exact check.
 bool hull_misses_origin(const Coefs& f, const Coefs& g) {
-  const long sf = long(mpz_sizeinbase(std::max_element(f.begin(), f.end(), [](const Int& a, const Int& b) { return abs(a) < abs(b); })->get_mpz_t(), 2));
-  const long sg = long(mpz_sizeinbase(std::max_element(g.begin(), g.end(), [](const Int& a, const Int& b) { return abs(a) < abs(b); })->get_mpz_t(), 2));
+  const long sf = long(
+      mpz_sizeinbase(std::max_element(f.begin(), f.end(),
+                                      [](const Int& a, const Int& b) { return abs(a) < abs(b); })
+                         ->get_mpz_t(),
+                     2));
+  const long sg = long(
+      mpz_sizeinbase(std::max_element(g.begin(), g.end(),
+                                      [](const Int& a, const Int& b) { return abs(a) < abs(b); })
+                         ->get_mpz_t(),
+                     2));
   struct P {
     long double x, y;
   };
   std::array<P, 16> pts;
   for (std::size_t i = 0; i < 16; ++i) pts[i] = {approximate(f[i], sf), approximate(g[i], sg)};
-  std::sort(pts.begin(), pts.end(), [](const P& a, const P& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(pts.begin(), pts.end(),
+            [](const P& a, const P& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   auto turn = [](const P& o, const P& a, const P& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
   };
@@ -159,7 +170,8 @@ bool hull_misses_origin(const Coefs& f, const Coefs& g) {
     if (!(scale > 0)) continue;
     // w in integers of about 40 bits, then undone the points' scaling: w . (f 2^-sf, g 2^-sg)
     // has the sign of (wx 2^sg) f + (wy 2^sf) g.
-    const Int ix(std::ldexp(static_cast<double>(wx / scale), 40) ), iy(std::ldexp(static_cast<double>(wy / scale), 40));
+    const Int ix(std::ldexp(static_cast<double>(wx / scale), 40)),
+        iy(std::ldexp(static_cast<double>(wy / scale), 40));
     Int wxf = ix, wyg = iy;
     if (sg > sf) mpz_mul_2exp(wxf.get_mpz_t(), wxf.get_mpz_t(), static_cast<mp_bitcnt_t>(sg - sf));
     if (sf > sg) mpz_mul_2exp(wyg.get_mpz_t(), wyg.get_mpz_t(), static_cast<mp_bitcnt_t>(sf - sg));
@@ -428,8 +440,8 @@ class Judge {
       const bool promising = own.finite && own.k[0].inf() > -0.25 && own.k[0].sup() < 1.25 &&
                              own.k[1].inf() > -0.25 && own.k[1].sup() < 1.25;
       if (promising && certify(box)) continue;
-      if (own.finite && (own.k[0].sup() < 0 || own.k[0].inf() > 1 || own.k[1].sup() < 0 ||
-                         own.k[1].inf() > 1)) {
+      if (own.finite &&
+          (own.k[0].sup() < 0 || own.k[0].inf() > 1 || own.k[1].sup() < 0 || own.k[1].inf() > 1)) {
         narrowest_excluded_ = std::max(narrowest_excluded_, box.k);
         continue;
       }
@@ -529,19 +541,26 @@ class Judge {
     bool snapped = false;
     for (;;) {
       Dbox& B = r.at;
-      if (!snapped && long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)) - B.q < -refine_limit)
+      if (!snapped &&
+          long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)) - B.q < -refine_limit)
         snapped = snap(B);
       const Coefs f = restrict_to(s_.f, B.au, B.wu, B.av, B.wv, B.q);
       const Coefs g = restrict_to(s_.g, B.au, B.wu, B.av, B.wv, B.q);
       const Coefs h = restrict_to(s_.h, B.au, B.wu, B.av, B.wv, B.q);
       const int su = side_of(B.au, B.wu, B.q), sv = side_of(B.av, B.wv, B.q);
-      if (su > 0 && sv > 0) r.side = 1;
-      else if (su < 0 || sv < 0) r.side = -1;
-      else r.side.reset();
+      if (su > 0 && sv > 0)
+        r.side = 1;
+      else if (su < 0 || sv < 0)
+        r.side = -1;
+      else
+        r.side.reset();
       r.on_boundary_u = su == 0;
       r.on_boundary_v = sv == 0;
-      const auto [hmin, hmax] = std::minmax_element(h.begin(), h.end(), [](const Int& a, const Int& b) { return a < b; });
-      r.t_sign = sgn(*hmin) > 0 ? std::optional<int>(1) : sgn(*hmax) < 0 ? std::optional<int>(-1) : std::nullopt;
+      const auto [hmin, hmax] =
+          std::minmax_element(h.begin(), h.end(), [](const Int& a, const Int& b) { return a < b; });
+      r.t_sign = sgn(*hmin) > 0   ? std::optional<int>(1)
+                 : sgn(*hmax) < 0 ? std::optional<int>(-1)
+                                  : std::nullopt;
       // t's enclosure over B: h's coefficient hull / dd, times 2^t_exponent, over the
       // restriction's factor 2^(6 q).
       const long e = s_.t_exponent - 6 * B.q;
@@ -607,7 +626,8 @@ class Judge {
       }
       constexpr long grain = 20;
       const double wl = std::max({khu - klu, khv - klv, 0x1p-60});
-      const long rbits = std::max<long>(1, grain - std::ilogb(wl) - long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)));
+      const long rbits = std::max<long>(
+          1, grain - std::ilogb(wl) - long(mpz_sizeinbase(std::max(B.wu, B.wv).get_mpz_t(), 2)));
       Dbox next;
       narrow(B.au, B.wu, B.q, klu, khu, rbits, next.au, next.wu);
       narrow(B.av, B.wv, B.q, klv, khv, rbits, next.av, next.wv);
@@ -631,9 +651,12 @@ class Judge {
       return bucket;
     }
     auto over = [&](const Int& a, const Int& w, Int& lo, Int& hi) {
-      if (a + w < 0) lo = -(a + w), hi = -a;
-      else if (a > one) lo = a - one, hi = a + w - one;
-      else lo = hi = 0;
+      if (a + w < 0)
+        lo = -(a + w), hi = -a;
+      else if (a > one)
+        lo = a - one, hi = a + w - one;
+      else
+        lo = hi = 0;
     };
     Int lu, hu, lv, hv;
     over(B.au, B.wu, lu, hu);
@@ -652,10 +675,10 @@ class Judge {
     const long shift = std::max(0L, shift_for({&s_.f, &s_.g, &s_.h}));
     auto weights = [](long double x, bool derivative) {
       const long double y = 1 - x;
-      return derivative ? std::array<long double, 4>{-3 * y * y, 3 * y * (y - 2 * x),
-                                                     3 * x * (2 * y - x), 3 * x * x}
-                        : std::array<long double, 4>{y * y * y, 3 * x * y * y, 3 * x * x * y,
-                                                     x * x * x};
+      return derivative
+                 ? std::array<long double, 4>{-3 * y * y, 3 * y * (y - 2 * x), 3 * x * (2 * y - x),
+                                              3 * x * x}
+                 : std::array<long double, 4>{y * y * y, 3 * x * y * y, 3 * x * x * y, x * x * x};
     };
     auto partial = [&](const Coefs& c, bool along_u) {
       const auto wu = weights(u, along_u), wv = weights(v, !along_u);
@@ -664,8 +687,10 @@ class Judge {
         for (std::size_t j = 0; j < 4; ++j) out += wu[i] * wv[j] * approximate(c[4 * i + j], shift);
       return out;
     };
-    const long double fu = partial(s_.f, true) / s_.n1_over_d, fv = partial(s_.f, false) / s_.n1_over_d;
-    const long double gu = partial(s_.g, true) / s_.n2_over_d, gv = partial(s_.g, false) / s_.n2_over_d;
+    const long double fu = partial(s_.f, true) / s_.n1_over_d,
+                      fv = partial(s_.f, false) / s_.n1_over_d;
+    const long double gu = partial(s_.g, true) / s_.n2_over_d,
+                      gv = partial(s_.g, false) / s_.n2_over_d;
     const long double hu = partial(s_.h, true), hv = partial(s_.h, false);
     const long double qu = std::sqrt(fu * fu + gu * gu + hu * hu);
     const long double qv = std::sqrt(fv * fv + gv * gv + hv * hv);
@@ -689,7 +714,8 @@ class Judge {
     std::vector<const Root*> hits;
     for (const auto& r : roots_)
       if (r.side && *r.side > 0 && r.t_sign && *r.t_sign > 0) hits.push_back(&r);
-    std::sort(hits.begin(), hits.end(), [](const Root* a, const Root* b) { return a->t_lo < b->t_lo; });
+    std::sort(hits.begin(), hits.end(),
+              [](const Root* a, const Root* b) { return a->t_lo < b->t_lo; });
     const Root* nearest = hits.empty() ? nullptr : hits.front();
     // Anything undecided that could come before the nearest hit makes a boundary.
     auto before = [&](const mpq_class& t_lo) { return !nearest || t_lo < nearest->t_hi; };
@@ -713,7 +739,8 @@ class Judge {
       if (r.side && *r.side > 0 && !r.t_sign) return boundary(BoundaryKind::origin);
     }
     if (hits.size() > 1 && !(hits[0]->t_hi < hits[1]->t_lo)) return boundary(BoundaryKind::vertex);
-    if (nearest && (!nearest->t_rounded || !nearest->delta_bucket)) return boundary(BoundaryKind::edge);
+    if (nearest && (!nearest->t_rounded || !nearest->delta_bucket))
+      return boundary(BoundaryKind::edge);
     // Roots just outside the square ahead, and nearer than the hit: their distance.
     std::optional<int> outside;
     for (const auto& r : roots_)

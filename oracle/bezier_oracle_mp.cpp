@@ -1,6 +1,7 @@
 // The independent ray-Bezier patch check: Boost.Multiprecision only, sharing nothing with
 // the primary (no subdivision, no intervals, no integers). Newton's method on
-// q(u, v) - p - t d = 0 (long double to settle, then 200-bit binary floating point), from a 10 x 10 grid of starts over
+// q(u, v) - p - t d = 0 (long double to settle, then 200-bit binary floating point), from a 10 x 10
+// grid of starts over
 // [-1/16, 17/16]^2, and each converged point certified by the Newton-Kantorovich theorem
 // (L. V. Kantorovich 1948; J. M. Ortega, "The Newton-Kantorovich theorem", Amer. Math.
 // Monthly 75, 1968): with beta = |J(x)^-1|, eta = |J(x)^-1 F(x)| and L a Lipschitz constant
@@ -10,13 +11,12 @@
 // root within 2 eta of the square's boundary, a tangent or a double root: those verdicts
 // are `decided = false` (boundary). The agreement tests compare the decided verdicts of
 // both oracles: decision and t, bit for bit.
-#include <boost/multiprecision/cpp_bin_float.hpp>
-
 #include <array>
-#include <type_traits>
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "oracle/bezier_verdict.hpp"
@@ -24,8 +24,9 @@
 namespace rayrobust::oracle::mp {
 namespace {
 
-using Real = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<200, boost::multiprecision::digit_base_2>,
-                                           boost::multiprecision::et_off>;
+using Real = boost::multiprecision::number<
+    boost::multiprecision::cpp_bin_float<200, boost::multiprecision::digit_base_2>,
+    boost::multiprecision::et_off>;
 template <class N>
 struct V3T {
   N x, y, z;
@@ -56,9 +57,7 @@ class Check {
   Check(const geom::Ray<double>& ray, const geom::BezierPatch<double>& b)
       : p_(lift(ray.origin)), d_(lift(ray.direction)) {
     for (std::size_t i = 0; i < 16; ++i) q_[i] = lift(b.points[i]);
-    auto lift_long = [](const geom::Vec3<double>& x) {
-      return V3T<long double>{x.x, x.y, x.z};
-    };
+    auto lift_long = [](const geom::Vec3<double>& x) { return V3T<long double>{x.x, x.y, x.z}; };
     pl_ = lift_long(ray.origin), dl_ = lift_long(ray.direction);
     for (std::size_t i = 0; i < 16; ++i) ql_[i] = lift_long(b.points[i]);
     // L: a Lipschitz constant of J = [q_u q_v -d] in the max norm over the box
@@ -114,7 +113,7 @@ class Check {
     weights(v, wv, dwv);
     V3T<N> q{0, 0, 0}, qu{0, 0, 0}, qv{0, 0, 0};
     const auto& points = points_in<N>();
-    const V3T<N>& p_ = point_in<N>(0), &d_ = point_in<N>(1);
+    const V3T<N>&p_ = point_in<N>(0), &d_ = point_in<N>(1);
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         const V3T<N>& c = points[std::size_t(4 * i + j)];
@@ -148,8 +147,8 @@ class Check {
   template <class N>
   static bool invert(const N J[3][3], N I[3][3]) {
     const N det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-                     J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-                     J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+                  J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+                  J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
     if (det == 0) return false;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {

@@ -27,7 +27,8 @@ geom::BezierPatch<double> dome() {
 
 TEST(BezierOracle, DomeTopIsAHitAtTheExactT) {
   const geom::Ray<double> down{{1.5, 1.5, 5}, {0, 0, -1}};
-  for (const auto& v : {oracle::judge_bezier(down, dome()), oracle::mp::judge_bezier(down, dome())}) {
+  for (const auto& v :
+       {oracle::judge_bezier(down, dome()), oracle::mp::judge_bezier(down, dome())}) {
     EXPECT_EQ(v.decision, Decision::hit);
     EXPECT_EQ(v.t_double, 5 - 9.0 / 16);
     EXPECT_EQ(v.t_float, float(5 - 9.0 / 16));
@@ -112,18 +113,18 @@ TEST(BezierOracleAgreement, WhereBothDecideTheyAgreeOnEveryClass) {
         if (!verify::BezierSpec::finite(verify::BezierCase<double>{ray, surface})) continue;
         // Each patch of a pair on its own: the union is the same function of both.
         for (int k = 0; k < (surface.pair ? 2 : 1); ++k) {
-        const auto& patch = k == 0 ? surface.first : surface.second;
-        const auto a = oracle::judge_bezier(ray, patch, q);
-        const auto b = oracle::mp::judge_bezier(ray, patch, q);
-        if (a.decision == Decision::boundary || !b.decided) continue;
-        ++compared;
-        EXPECT_EQ(a.decision, b.decision) << cls << " " << scalar << " " << i;
-        if (a.decision != Decision::hit) continue;
-        if (scalar == 1) {
-          EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
-        } else {
-          EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
-        }
+          const auto& patch = k == 0 ? surface.first : surface.second;
+          const auto a = oracle::judge_bezier(ray, patch, q);
+          const auto b = oracle::mp::judge_bezier(ray, patch, q);
+          if (a.decision == Decision::boundary || !b.decided) continue;
+          ++compared;
+          EXPECT_EQ(a.decision, b.decision) << cls << " " << scalar << " " << i;
+          if (a.decision != Decision::hit) continue;
+          if (scalar == 1) {
+            EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
+          } else {
+            EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
+          }
         }
       }
   EXPECT_GT(compared, 100);  // most cases are decided by both

@@ -26,6 +26,9 @@ rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases) {
   rv::CampaignConfig cfg;
   cfg.seed = seed;
   cfg.cases_per_class = cases;
+  // The default campaign's rule: a family with a slow oracle (bezier) runs at most its
+  // default cases per class.
+  cfg.family_case_limits = true;
   for (const auto& v : rv::all_variants(true)) cfg.kernels.emplace_back(v.name);
   cfg.policies = rv::all_policies(true);
   cfg.policy_cases = cases;

@@ -124,8 +124,8 @@ constexpr Evaluation<T> evaluate(const geom::BezierPatch<T>& b, T u, T v) {
 // One Newton step on q(u, v) - p - t d = 0: the 3 x 3 system [qu qv -d] (du dv dt)^T = -F,
 // by Cramer's rule. False where the Jacobian's determinant is zero or not finite.
 template <class T>
-constexpr bool newton_step(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b, T& u, T& v,
-                           T& t, T& du, T& dv, T& dt) {
+constexpr bool newton_step(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b, T& u, T& v, T& t,
+                           T& du, T& dv, T& dt) {
   const auto e = evaluate(b, u, v);
   const Vec3<T> f = e.q - (ray.origin + t * ray.direction);
   const Vec3<T> m = -ray.direction;
@@ -162,8 +162,7 @@ constexpr NewtonResult newton_from(const geom::Ray<T>& ray, const geom::BezierPa
     const T tol = newton_tolerance<T>;
     if (std::abs(du) <= tol && std::abs(dv) <= tol && std::abs(dt) <= tol * std::abs(t)) {
       const bool in_square = u >= T(0) && u <= T(1) && v >= T(0) && v <= T(1);
-      return t > T(0) && (in_square || keep_outside) ? NewtonResult::inside
-                                                     : NewtonResult::outside;
+      return t > T(0) && (in_square || keep_outside) ? NewtonResult::inside : NewtonResult::outside;
     }
   }
   return NewtonResult::none;
@@ -323,8 +322,11 @@ constexpr std::array<T, 2> quad_parameters(int k, const TriangleHit<T>& h) {
 template <class T>
 constexpr BezierHit<T> final_step(const geom::Ray<T>& ray, const geom::BezierPatch<T>& whole,
                                   const SubPatch<T>& s, int& work) {
-  const T starts[5][2] = {{s.u0 + s.w / T(2), s.v0 + s.w / T(2)}, {s.u0, s.v0},
-                          {s.u0 + s.w, s.v0}, {s.u0, s.v0 + s.w}, {s.u0 + s.w, s.v0 + s.w}};
+  const T starts[5][2] = {{s.u0 + s.w / T(2), s.v0 + s.w / T(2)},
+                          {s.u0, s.v0},
+                          {s.u0 + s.w, s.v0},
+                          {s.u0, s.v0 + s.w},
+                          {s.u0 + s.w, s.v0 + s.w}};
   const T slack = s.w / T(4);
   BezierHit<T> elsewhere;
   for (const auto& start : starts) {
@@ -393,7 +395,8 @@ constexpr BezierHit<T> bezier_subdivision(const geom::Ray<T>& ray, const geom::B
     T key[4];
     for (int k = 0; k < 4; ++k) {
       key[k] = std::numeric_limits<T>::infinity();
-      for (const auto& p : kids[k].b.points) key[k] = std::min(key[k], dot(ray.direction, p - ray.origin));
+      for (const auto& p : kids[k].b.points)
+        key[k] = std::min(key[k], dot(ray.direction, p - ray.origin));
     }
     int order[4] = {0, 1, 2, 3};
     std::sort(order, order + 4, [&](int x, int y) { return key[x] > key[y]; });
@@ -461,8 +464,7 @@ inline constexpr Claim bezier_no_cull_miss{
 inline constexpr Claim bezier_newton_claims[] = {claims::finite_output, claims::t_positive,
                                                  claims::bezier_domain};
 inline constexpr Claim bezier_subdivision_claims[] = {
-    claims::finite_output, claims::t_positive, claims::bezier_domain,
-    claims::bezier_no_cull_miss};
+    claims::finite_output, claims::t_positive, claims::bezier_domain, claims::bezier_no_cull_miss};
 // Tessellation: its hits are on the chords, not the patch: only the contract is claimed.
 // Its triangles are crack-free across a pair sharing a boundary curve (the curve's grid
 // points q(1, j / N) and q(0, j / N) come from the same four control points with the

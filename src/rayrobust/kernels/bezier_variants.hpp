@@ -14,8 +14,7 @@ constexpr BezierHit<T> bezier_tessellate4(const geom::Ray<T>& ray, const geom::B
   return bezier_tessellate<T, 4>(ray, b);
 }
 template <class T>
-constexpr BezierHit<T> bezier_tessellate16(const geom::Ray<T>& ray,
-                                           const geom::BezierPatch<T>& b) {
+constexpr BezierHit<T> bezier_tessellate16(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
   return bezier_tessellate<T, 16>(ray, b);
 }
 // The deliberately wrong forms (their defects are documented at the enums).

@@ -14,8 +14,8 @@ enum Artefact : unsigned {
   leak = 1u << 2,
   nonfinite = 1u << 3,
   wrong_root = 1u << 4,
-  self_hit = 1u << 5,      // a secondary ray hits the surface it left
-  lost_contact = 1u << 6,  // a genuine nearby hit skipped by a policy
+  self_hit = 1u << 5,        // a secondary ray hits the surface it left
+  lost_contact = 1u << 6,    // a genuine nearby hit skipped by a policy
   no_convergence = 1u << 7,  // an iterative kernel gave up on a hit
 };
 

@@ -138,8 +138,8 @@ std::vector<Group> campaign_groups(const CampaignConfig& cfg,
           const std::uint64_t cases = cfg.family_case_limits && family->default_cases()
                                           ? std::min(cfg.cases_per_class, family->default_cases())
                                           : cfg.cases_per_class;
-          group_list.push_back({family, scalar, cls, in_scalar, cases,
-                                has_isolated_kernel(*family, in_scalar)});
+          group_list.push_back(
+              {family, scalar, cls, in_scalar, cases, has_isolated_kernel(*family, in_scalar)});
         }
       }
     }

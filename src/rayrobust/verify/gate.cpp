@@ -17,7 +17,7 @@ namespace {
 // The outcomes a budget may bound: the wrong ones, and "crashed" (correct_hit, correct_miss
 // and boundary are not faults).
 constexpr Outcome budgetable_outcomes[] = {
-    Outcome::false_hit, Outcome::false_miss, Outcome::leak,        Outcome::wrong_root,
+    Outcome::false_hit, Outcome::false_miss, Outcome::leak,         Outcome::wrong_root,
     Outcome::nonfinite, Outcome::self_hit,   Outcome::lost_contact, Outcome::no_convergence};
 bool budgetable(std::string_view outcome) {
   return outcome == "crashed" ||

@@ -27,8 +27,8 @@ enum class Outcome : std::uint8_t {
 
 inline constexpr std::size_t outcome_count = 11;
 inline constexpr std::array<std::string_view, outcome_count> outcome_names = {
-    "correct_hit", "correct_miss", "false_hit",  "false_miss", "boundary",
-    "nonfinite",   "leak",         "wrong_root", "self_hit",   "lost_contact", "no_convergence"};
+    "correct_hit", "correct_miss", "false_hit", "false_miss",   "boundary",      "nonfinite",
+    "leak",        "wrong_root",   "self_hit",  "lost_contact", "no_convergence"};
 
 constexpr std::string_view to_string(Outcome o) {
   return outcome_names[static_cast<std::size_t>(o)];

@@ -7,8 +7,8 @@
 
 #include <array>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -108,16 +108,16 @@ inline oracle::BezierVerdict union_verdict(const oracle::BezierVerdict& a,
 }
 
 inline constexpr std::string_view bezier_classes[] = {
-    "generic",         // a wavy patch, the ray aimed at a point of it from 3 to 6 sizes away
-    "grazing",         // along the tangent plane, tilted by 2^-60 .. 2^0 (silhouettes)
-    "near_boundary",   // aimed at q(u, v) with u or v at 0 or 1 -+ 2^-60 .. 2^-1
-    "near_corner",     // ... with both
-    "multiple_roots",  // an S-folded patch, the ray nearly along the fold: 2 to 4 crossings
-    "degenerate",      // a collapsed edge; a planar patch with rays in or near its plane
-    "far_origin",      // the origin 10^1 .. 10^8 sizes away (strata)
-    "extreme_scale",   // the case scaled by 2^-60 .. 2^60, and into the subnormals
-    "grid",            // lattice control points and lattice rays
-    "shared_boundary", // two patches sharing a boundary curve, the ray at or near it
+    "generic",          // a wavy patch, the ray aimed at a point of it from 3 to 6 sizes away
+    "grazing",          // along the tangent plane, tilted by 2^-60 .. 2^0 (silhouettes)
+    "near_boundary",    // aimed at q(u, v) with u or v at 0 or 1 -+ 2^-60 .. 2^-1
+    "near_corner",      // ... with both
+    "multiple_roots",   // an S-folded patch, the ray nearly along the fold: 2 to 4 crossings
+    "degenerate",       // a collapsed edge; a planar patch with rays in or near its plane
+    "far_origin",       // the origin 10^1 .. 10^8 sizes away (strata)
+    "extreme_scale",    // the case scaled by 2^-60 .. 2^60, and into the subnormals
+    "grid",             // lattice control points and lattice rays
+    "shared_boundary",  // two patches sharing a boundary curve, the ray at or near it
 };
 
 struct BezierSpec
@@ -200,8 +200,10 @@ struct BezierSpec
   template <class Truth, class Answer>
   static CaseResult classify(const Truth& truth, const Answer& a) {
     auto r = PrimitiveSpec::classify(truth, a);
-    if (r.outcome == Outcome::false_miss && truth.verdict.through_seam) r.outcome = Outcome::leak;
-    else if (r.outcome == Outcome::false_miss && a.gave_up) r.outcome = Outcome::no_convergence;
+    if (r.outcome == Outcome::false_miss && truth.verdict.through_seam)
+      r.outcome = Outcome::leak;
+    else if (r.outcome == Outcome::false_miss && a.gave_up)
+      r.outcome = Outcome::no_convergence;
     return r;
   }
   // The kernel's work on a case (Newton steps, subdivision depth, triangles tested): the

@@ -194,16 +194,19 @@ Blueprint shared_boundary(CounterRng& rng) {
   const auto p = wavy(rng);
   Patch second;
   for (int j = 0; j < 4; ++j) second.point(0, j) = p.patch.point(3, j);
-  const V up = cross(p.patch.point(3, 3) - p.patch.point(3, 0), p.patch.point(3, 0) - p.patch.point(2, 0));
+  const V up =
+      cross(p.patch.point(3, 3) - p.patch.point(3, 0), p.patch.point(3, 0) - p.patch.point(2, 0));
   const V lift = (1 / std::sqrt(dot(up, up))) * up;
   for (int i = 1; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
       const V step = p.patch.point(3, j) - p.patch.point(2, j);
-      second.point(i, j) = p.patch.point(3, j) + double(i) * step + (0.5 * p.size / 3 * rng.uniform(-1, 1)) * lift;
+      second.point(i, j) =
+          p.patch.point(3, j) + double(i) * step + (0.5 * p.size / 3 * rng.uniform(-1, 1)) * lift;
     }
   const double v = rng.uniform(0.1, 0.9);
   double u = 1;
-  if (!rng.chance(0.25)) u = 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60))) * rng.sign();
+  if (!rng.chance(0.25))
+    u = 1 - std::ldexp(1.0, -static_cast<int>(rng.integer(1, 60))) * rng.sign();
   // Beyond u = 1 the first patch's surface is not the second's: aim at the second there.
   const V aim = u <= 1 ? at(p.patch, u, v).q : at(second, u - 1, v).q;
   return {aimed(rng, aim, p.size), {p.patch, second, true}};
