@@ -8,8 +8,9 @@
 // of J (max norms), beta L eta <= 1/2 proves a unique root within 2 eta of x. The nearest
 // certified root in the square with t > 0 is the hit; t rounded from x's t, decided when
 // t -+ 2 eta round alike. It cannot prove a miss (a start grid can miss roots) nor decide a
-// root within 2 eta of the square's boundary, a tangent or a double root: those verdicts
-// are `decided = false` (boundary). The agreement tests compare the decided verdicts of
+// root within 2 eta of the square's boundary, a tangent or a double root, nor a point where
+// Newton converged but the theorem failed (near-singular): those verdicts are
+// `decided = false` (boundary). The agreement tests compare the decided verdicts of
 // both oracles: decision and t, bit for bit.
 #include <array>
 #include <boost/multiprecision/cpp_bin_float.hpp>
@@ -70,6 +71,8 @@ class Check {
     lipschitz_ = 2 * 16 * 54 * spread;
   }
 
+  // Whether a start converged, near the square, to a point the theorem could not certify.
+  bool uncertified() const { return uncertified_; }
   std::vector<Root> roots() const {
     std::vector<Root> out;
     constexpr int n = 10;
@@ -79,12 +82,12 @@ class Check {
         Real v = Real(-1) / 16 + (Real(9) / 8) * (Real(j) + Real(1) / 2) / n;
         // Settled in long double near a root already certified: the same root.
         long double lu = static_cast<long double>(u), lv = static_cast<long double>(v), lt = 0;
-        if (!rough(lu, lv, lt)) continue;
+        const bool settled = rough(lu, lv, lt);
         bool known = false;
         for (const auto& o : out)
-          known = known || (std::abs(static_cast<long double>(o.u) - lu) < 0x1p-30L &&
-                            std::abs(static_cast<long double>(o.v) - lv) < 0x1p-30L);
-        if (known) continue;
+          known = known || (std::abs(static_cast<long double>(o.u) - lu) < 0x1p-24L &&
+                            std::abs(static_cast<long double>(o.v) - lv) < 0x1p-24L);
+        if (settled && known) continue;
         Root r;
         if (!newton(u, v, r)) continue;
         bool seen = false;
@@ -98,6 +101,7 @@ class Check {
   }
 
  private:
+  mutable bool uncertified_ = false;
   V3 p_, d_;
   std::array<V3, 16> q_;
   V3T<long double> pl_, dl_;
@@ -158,14 +162,14 @@ class Check {
     return true;
   }
   // Newton's iterations in long double from (u, v), t from the projection of q there on
-  // the ray: where they settle (steps below 2^-40), the point, else false.
+  // the ray: where they settle (steps below 2^-28, at most 64), the point, else false.
   bool rough(long double& u, long double& v, long double& t) const {
     long double F[3], J[3][3], I[3][3];
     t = 0;
     eval(u, v, t, F, J);
     const long double dd = dl_.x * dl_.x + dl_.y * dl_.y + dl_.z * dl_.z;
     t = (F[0] * dl_.x + F[1] * dl_.y + F[2] * dl_.z) / dd;
-    for (int k = 0; k < 40; ++k) {
+    for (int k = 0; k < 64; ++k) {
       eval(u, v, t, F, J);
       if (!invert(J, I)) return false;
       long double step[3];
@@ -173,17 +177,29 @@ class Check {
       u -= step[0], v -= step[1], t -= step[2];
       if (!(std::abs(u) < 8 && std::abs(v) < 8) || !std::isfinite(t)) return false;
       const long double size = std::max(1.0L, std::abs(t));
-      if (std::max({std::abs(step[0]), std::abs(step[1]), std::abs(step[2]) / size}) < 0x1p-40L)
+      // Settled to about 2^-28 (a far origin leaves long double no more), the rest is the
+      // 200-bit iterations'.
+      if (std::max({std::abs(step[0]), std::abs(step[1]), std::abs(step[2]) / size}) < 0x1p-28L)
         return true;
     }
     return false;
   }
   bool newton(Real u0, Real v0, Root& out) const {
+    // Settled in long double, then 24 steps in 200 bits; not settled there (an
+    // ill-conditioned root, a ray nearly in a planar patch's plane: long double's rounding
+    // times the condition exceeds 2^-28), 60 steps in 200 bits from the start itself.
     long double lu = static_cast<long double>(u0), lv = static_cast<long double>(v0), lt = 0;
-    if (!rough(lu, lv, lt)) return false;
+    const bool settled = rough(lu, lv, lt);
     Real F[3], J[3][3], I[3][3];
-    Real u = lu, v = lv, t = lt;
-    for (int k = 0; k < 12; ++k) {
+    Real u = u0, v = v0, t = 0;
+    if (settled) {
+      u = lu, v = lv, t = lt;
+    } else {
+      eval(u, v, t, F, J);  // F = q - p at t = 0: t from its projection on d
+      const Real dd = d_.x * d_.x + d_.y * d_.y + d_.z * d_.z;
+      t = (F[0] * d_.x + F[1] * d_.y + F[2] * d_.z) / dd;
+    }
+    for (int k = 0; k < (settled ? 24 : 60); ++k) {
       eval(u, v, t, F, J);
       if (!invert(J, I)) return false;
       Real step[3];
@@ -200,7 +216,11 @@ class Check {
           beta = std::max(beta, abs(I[r][0]) + abs(I[r][1]) + abs(I[r][2]));
           eta = std::max(eta, abs(I[r][0] * F[0] + I[r][1] * F[1] + I[r][2] * F[2]));
         }
-        if (!(beta * lipschitz_ * eta <= Real(1) / 2)) return false;
+        if (!(beta * lipschitz_ * eta <= Real(1) / 2)) {
+          // Converged in 200 bits but not proved (a near-singular root): undecidable here.
+          uncertified_ = uncertified_ || (abs(u - Real(1) / 2) <= 1 && abs(v - Real(1) / 2) <= 1);
+          return false;
+        }
         out = {u, v, t, 2 * eta};
         return true;
       }
@@ -232,8 +252,10 @@ BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch
     v.boundary = BoundaryKind::degenerate;
     return v;
   }
-  const auto roots = Check(ray, patch).roots();
+  const Check check(ray, patch);
+  const auto roots = check.roots();
   v.roots = int(roots.size());
+  if (check.uncertified()) return undecided();
   const Root* nearest = nullptr;
   for (const auto& r : roots) {
     const bool near_edge = abs(r.u) <= r.radius || abs(1 - r.u) <= r.radius ||
