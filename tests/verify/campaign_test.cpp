@@ -22,14 +22,19 @@ nlohmann::json without_timings(nlohmann::json j) {
   return j;
 }
 
-rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases) {
+// Every kernel of every family; the families whose oracle is slow (bezier: their spec's
+// default_cases) only `with_slow_families`, and then at most their default cases per class
+// (the default campaign's rule): the property tests below run many campaigns, and a slow
+// family's determinism has a test of its own.
+rv::CampaignConfig small_config(std::uint64_t seed, std::uint64_t cases,
+                                bool with_slow_families = false) {
   rv::CampaignConfig cfg;
   cfg.seed = seed;
   cfg.cases_per_class = cases;
-  // The default campaign's rule: a family with a slow oracle (bezier) runs at most its
-  // default cases per class.
   cfg.family_case_limits = true;
-  for (const auto& v : rv::all_variants(true)) cfg.kernels.emplace_back(v.name);
+  for (const auto& v : rv::all_variants(true))
+    if (with_slow_families || rv::find_family(v.family())->default_cases() == 0)
+      cfg.kernels.emplace_back(v.name);
   cfg.policies = rv::all_policies(true);
   cfg.policy_cases = cases;
   // The maps do not depend on the cases; ulp_maps_test checks them, once.
@@ -53,6 +58,23 @@ RC_GTEST_PROP(Campaign, ResultsDoNotDependOnThreadsOrChunks, ()) {
   b.threads = *rc::gen::inRange(2u, 5u);
   b.chunk = *rc::gen::inRange<std::uint64_t>(1, 500);
   RC_ASSERT(without_timings(rv::results_json(a, rv::run_campaign(a))) ==
+            without_timings(rv::results_json(b, rv::run_campaign(b))));
+}
+
+// The slow families (bezier) left out above: one campaign of each on 1 thread and on 3,
+// chunked differently, gives the same results.
+TEST(Campaign, SlowFamiliesResultsDoNotDependOnThreadsOrChunks) {
+  auto a = small_config(11, 40, true);
+  a.kernels.clear();
+  for (const auto& v : rv::all_variants(true))
+    if (rv::find_family(v.family())->default_cases() != 0) a.kernels.emplace_back(v.name);
+  ASSERT_FALSE(a.kernels.empty());
+  a.threads = 1;
+  a.chunk = 40;
+  auto b = a;
+  b.threads = 3;
+  b.chunk = 7;
+  EXPECT_EQ(without_timings(rv::results_json(a, rv::run_campaign(a))),
             without_timings(rv::results_json(b, rv::run_campaign(b))));
 }
 
@@ -156,7 +178,7 @@ RC_GTEST_PROP(Campaign, WoopIsWatertightOnSharedEdgesAndVertices, ()) {
 // campaign (default seed, every class, both scalars; fewer cases per class than the
 // default run so the suite stays quick), while the variant it imitates keeps it.
 TEST(Campaign, DefaultCampaignFlagsEveryDeliberatelyWrongVariant) {
-  auto cfg = small_config(rv::default_seed, 20000);
+  auto cfg = small_config(rv::default_seed, 20000, true);
   cfg.policy_cases = 2000;
   const auto r = rv::run_campaign(cfg);
   for (const auto& wrong : rv::all_variants(true)) {
