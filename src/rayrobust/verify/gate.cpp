@@ -17,8 +17,8 @@ namespace {
 // The outcomes a budget may bound: the wrong ones, and "crashed" (correct_hit, correct_miss
 // and boundary are not faults).
 constexpr Outcome budgetable_outcomes[] = {
-    Outcome::false_hit, Outcome::false_miss, Outcome::leak,        Outcome::wrong_root,
-    Outcome::nonfinite, Outcome::self_hit,   Outcome::lost_contact};
+    Outcome::false_hit, Outcome::false_miss, Outcome::leak,         Outcome::wrong_root,
+    Outcome::nonfinite, Outcome::self_hit,   Outcome::lost_contact, Outcome::no_convergence};
 bool budgetable(std::string_view outcome) {
   return outcome == "crashed" ||
          std::any_of(std::begin(budgetable_outcomes), std::end(budgetable_outcomes),
