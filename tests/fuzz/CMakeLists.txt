@@ -4,4 +4,8 @@
 add_test(NAME oss_fuzz_build
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oss_fuzz_build_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/oss_fuzz 5)
-set_tests_properties(oss_fuzz_build PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77 PROCESSORS 2)
+# Labelled slow: its clang ASan build of every target took 711 s on the 2-core machine (load 5
+# to 7), more than the rest of the suite; the test presets leave it out, and
+# `ctest --test-dir build/default -L slow` runs it.
+set_tests_properties(oss_fuzz_build PROPERTIES TIMEOUT 1500 SKIP_RETURN_CODE 77 PROCESSORS 2
+                                               LABELS slow)
