@@ -49,8 +49,10 @@ void weights(const N& s, N w[4], N dw[4]) {
   dw[0] = -3 * r * r, dw[1] = 3 * r * (r - 2 * s), dw[2] = 3 * s * (2 * r - s), dw[3] = 3 * s * s;
 }
 
+// A certified root: within `radius` of (u, v, t), and the only root within `alone` of it
+// (the theorem's uniqueness radius, taken as 1 / (beta L)).
 struct Root {
-  Real u, v, t, radius;
+  Real u, v, t, radius, alone;
 };
 
 class Check {
@@ -61,14 +63,17 @@ class Check {
     auto lift_long = [](const geom::Vec3<double>& x) { return V3T<long double>{x.x, x.y, x.z}; };
     pl_ = lift_long(ray.origin), dl_ = lift_long(ray.direction);
     for (std::size_t i = 0; i < 16; ++i) ql_[i] = lift_long(b.points[i]);
-    // L: a Lipschitz constant of J = [q_u q_v -d] in the max norm over the box
-    // [-1, 2]^2: the second derivatives of q there are bounded by 3 * 2 * 3^2 = 54 times the
-    // largest control point difference from P_00 (each second-derivative weight of the
-    // cubic Bernstein basis over [-1, 2] is below 2 * 3^2 in magnitude, summed over the
-    // pairs), times 2 for the two columns that move.
+    // L: a Lipschitz constant of J = [q_u q_v -d] in the max (row-sum) norm over the box
+    // [-1, 2]^2. For s there, with m = |1 - s| + |s| <= 3, the cubic Bernstein weights sum
+    // in magnitude to m^3 <= 27, their derivatives (3 (B^2_{i-1} - B^2_i)) to at most
+    // 6 m^2 <= 54 and their second derivatives (6 (B^1_{i-2} - 2 B^1_{i-1} + B^1_i)) to at
+    // most 24 m <= 72. With the weights' derivatives summing to zero, q's second derivatives
+    // are sums over (P_ij - P_00): |q_uu|, |q_vv| <= 72 * 27 S = 1944 S and
+    // |q_uv| <= 54^2 S = 2916 S per coordinate, S the largest |P_ij - P_00|. A row of
+    // J(x) - J(y) is then at most (|q_uu| + 2 |q_uv| + |q_vv|) |x - y| <= 9720 S |x - y|.
     Real spread = 0;
     for (const auto& x : q_) spread = std::max(spread, norm_max(x - q_[0]));
-    lipschitz_ = 2 * 16 * 54 * spread;
+    lipschitz_ = 9720 * spread;
   }
 
   // Whether a start converged, near the square, to a point the theorem could not certify.
@@ -76,18 +81,33 @@ class Check {
   std::vector<Root> roots() const {
     std::vector<Root> out;
     constexpr int n = 10;
+    // Starts that settle in long double first; only if none does (a ray nearly in a planar
+    // patch's plane), every start in 200 bits.
+    std::vector<std::array<Real, 2>> starts;
+    std::vector<bool> settles;
+    bool any = false;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        Real u = Real(-1) / 16 + (Real(9) / 8) * (Real(i) + Real(1) / 2) / n;
-        Real v = Real(-1) / 16 + (Real(9) / 8) * (Real(j) + Real(1) / 2) / n;
-        // Settled in long double near a root already certified: the same root.
+        starts.push_back({Real(-1) / 16 + (Real(9) / 8) * (Real(i) + Real(1) / 2) / n,
+                          Real(-1) / 16 + (Real(9) / 8) * (Real(j) + Real(1) / 2) / n});
+        long double lu = static_cast<long double>(starts.back()[0]);
+        long double lv = static_cast<long double>(starts.back()[1]), lt = 0;
+        settles.push_back(rough(lu, lv, lt));
+        any = any || settles.back();
+      }
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      if (any && !settles[k]) continue;
+      const Real u = starts[k][0], v = starts[k][1];
+      {
+        // Settled in long double well within a certified root's uniqueness radius: that root.
         long double lu = static_cast<long double>(u), lv = static_cast<long double>(v), lt = 0;
-        const bool settled = rough(lu, lv, lt);
         bool known = false;
-        for (const auto& o : out)
-          known = known || (std::abs(static_cast<long double>(o.u) - lu) < 0x1p-24L &&
-                            std::abs(static_cast<long double>(o.v) - lv) < 0x1p-24L);
-        if (settled && known) continue;
+        if (rough(lu, lv, lt))
+          for (const auto& o : out)
+            known =
+                known || (abs(o.u - Real(lu)) < o.alone / 4 && abs(o.v - Real(lv)) < o.alone / 4 &&
+                          abs(o.t - Real(lt)) < o.alone / 4);
+        if (known) continue;
         Root r;
         if (!newton(u, v, r)) continue;
         bool seen = false;
@@ -97,6 +117,7 @@ class Check {
             seen = true;
         if (!seen) out.push_back(r);
       }
+    }
     return out;
   }
 
@@ -221,7 +242,7 @@ class Check {
           uncertified_ = uncertified_ || (abs(u - Real(1) / 2) <= 1 && abs(v - Real(1) / 2) <= 1);
           return false;
         }
-        out = {u, v, t, 2 * eta};
+        out = {u, v, t, 2 * eta, 1 / (beta * lipschitz_)};
         return true;
       }
     }
