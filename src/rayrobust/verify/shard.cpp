@@ -49,8 +49,8 @@ std::string first_difference(const json& a, const json& b, const std::string& pa
     std::string s = v.dump();
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
   };
-  return (path.empty() ? std::string("it") : "\"" + path + "\"") + " is " + shown(a) +
-         " there, " + shown(b);
+  return (path.empty() ? std::string("it") : "\"" + path + "\"") + " is " + shown(a) + " there, " +
+         shown(b);
 }
 
 const json& field(const json& j, const char* key, const std::string& name) {
@@ -107,9 +107,8 @@ void check_shard_header(const json& shard, const std::string& name) {
                      " is not a rayrobust shard (no \"rayrobust_shard\"; write shards with "
                      "rayrobust run --shard I/N)");
   if (shard["rayrobust_shard"] != shard_format_version)
-    throw MergeError("merge: " + name + " is a shard of format " +
-                     shard["rayrobust_shard"].dump() + "; this rayrobust merges format " +
-                     std::to_string(shard_format_version));
+    throw MergeError("merge: " + name + " is a shard of format " + shard["rayrobust_shard"].dump() +
+                     "; this rayrobust merges format " + std::to_string(shard_format_version));
 }
 
 void ShardMerger::add(json&& shard, const std::string& name) {
@@ -135,8 +134,8 @@ void ShardMerger::add(json&& shard, const std::string& name) {
                        first_difference(there, here) + " here)");
     if (identity_.value("schema_version", json()) != results_schema_version)
       throw MergeError("merge: " + name + " is of results schema " +
-                       identity_.value("schema_version", json()).dump() + ", this rayrobust writes " +
-                       std::to_string(results_schema_version));
+                       identity_.value("schema_version", json()).dump() +
+                       ", this rayrobust writes " + std::to_string(results_schema_version));
     try {
       cfg_ = campaign_from_identity(identity);
     } catch (const std::exception& e) {
@@ -157,11 +156,12 @@ void ShardMerger::add(json&& shard, const std::string& name) {
   } else {
     const json mine = comparable(identity);
     if (mine != identity_) {
-      const bool build = mine.value("environment", json()) != identity_.value("environment", json());
-      throw MergeError("merge: " + name + " is " +
-                       (build ? "from another build of rayrobust than " : "of another campaign than ") +
-                       first_name_ + " (" + first_difference(mine, identity_) + " in " +
-                       first_name_ + ")");
+      const bool build =
+          mine.value("environment", json()) != identity_.value("environment", json());
+      throw MergeError(
+          "merge: " + name + " is " +
+          (build ? "from another build of rayrobust than " : "of another campaign than ") +
+          first_name_ + " (" + first_difference(mine, identity_) + " in " + first_name_ + ")");
     }
     if (count != count_)
       throw MergeError("merge: " + name + " is a shard of " + std::to_string(count) + ", " +
@@ -207,8 +207,7 @@ json ShardMerger::results() {
     if (names_[i].empty()) missing.push_back(std::to_string(i + 1));
   if (!missing.empty()) {
     std::string list;
-    for (std::size_t i = 0; i < missing.size() && i < 8; ++i)
-      list += (i ? ", " : "") + missing[i];
+    for (std::size_t i = 0; i < missing.size() && i < 8; ++i) list += (i ? ", " : "") + missing[i];
     if (missing.size() > 8) list += ", ... (" + std::to_string(missing.size()) + " in all)";
     throw MergeError("merge: " + std::string(missing.size() == 1 ? "shard " : "shards ") + list +
                      " of " + std::to_string(count_) + (missing.size() == 1 ? " is" : " are") +
@@ -226,7 +225,8 @@ json ShardMerger::results() {
   }
   // The machine is the merge's; where shards ran on others, their CPUs too.
   const std::string here = j["environment"].value("cpu", std::string());
-  if (cpus_.size() > 1 || (cpus_.size() == 1 && cpus_[0] != here)) j["environment"]["shard_cpus"] = cpus_;
+  if (cpus_.size() > 1 || (cpus_.size() == 1 && cpus_[0] != here))
+    j["environment"]["shard_cpus"] = cpus_;
   j["timings"]["shards"] = count_;
   j["timings"]["wall_seconds_summed_over_shards"] = wall_seconds_;
   return j;
