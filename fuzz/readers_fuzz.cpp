@@ -125,9 +125,9 @@ void collect_keys(const json& j, std::set<std::string>& keys) {
 
 // The readers' input is text: the dictionary holds the scalars' magic values as a case file
 // writes them (hexadecimal, as JSON strings), and every family's names, classes and case
-// keys (from a generated case file of each class), so a new family's come with it. The
-// longest seed is a results file of 5.6 kB.
+// keys (from a generated case file of each class), so a new family's come with it.
 rayrobust::fuzz::Description rayrobust::fuzz::describe() {
+  constexpr std::size_t max_len = 8192;  // room for a small results file (the seeds' are 5.6 kB)
   std::string dict = "# The readers' tokens (fuzz/readers_fuzz.cpp).\n";
   const auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
   const auto add = [&](const char* scalar, const auto& values) {
@@ -150,7 +150,7 @@ rayrobust::fuzz::Description rayrobust::fuzz::describe() {
   for (const auto& k : keys) dict += dictionary_entry("key_" + k, quoted(k) + ":", true);
   for (const char* literal : {"true", "false", "null"})
     dict += dictionary_entry(literal, literal, true);
-  return {8192, dict};
+  return {max_len, dict};
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -91,14 +91,27 @@ TYPED_TEST(PlaneKernelTest, NaNAndOverflowAreMisses) {
 }
 
 // g / s below the smallest subnormal: the seed's t > 0 test turns a sure hit into a
-// miss; the sign test keeps it (at t = 0 rounded).
+// miss; the sign test keeps it, at the smallest t > 0 (never at 0, the origin).
 TYPED_TEST(PlaneKernelTest, UnderflowingTIsKeptOnlyByTheSignTest) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;
   const Ray<T> ray{vec<T>(0, 0, 0), {T(0), T(0), std::ldexp(T(1), L::digits + 4)}};
   const Plane<T> plane{vec<T>(0, 0, 1), L::min()};
   EXPECT_TRUE(misses(plane_ray(ray, plane)));
-  EXPECT_TRUE(hits_at(plane_ray_signs(ray, plane), T(0)));
+  EXPECT_TRUE(hits_at(plane_ray_signs(ray, plane), L::denorm_min()));
+}
+
+// Found by plane_fuzz (fuzz/corpus/plane/structured_nudged_false_hit_at_t_zero_underflow_double):
+// the plane is just behind the origin (g = d - p . n is 2^-102 - 2^-1074 exactly, s < 0), but
+// p . n rounds to 0 and g = d = -2^-1074 takes s's sign: a false hit (a measured failure
+// mode), whose quotient underflows. It was reported at t = 0, breaking the claim t_positive.
+TEST(PlaneKernel, FalseHitWithUnderflowingTIsNotAtZero) {
+  using L = std::numeric_limits<double>;
+  const Ray<double> ray{{-0x1.8p-48, -0x1.fffffffffffffp-50, 0x1p-48},
+                        {0x1.8p+64, -0x1p+64, 0x1p+64}};
+  const Plane<double> plane{{-1.0, -1.0, -2.0}, -L::denorm_min()};
+  EXPECT_TRUE(misses(plane_ray(ray, plane)));
+  EXPECT_TRUE(hits_at(plane_ray_signs(ray, plane), L::denorm_min()));
 }
 
 // s = u . n past the largest float (2^140): g / s would be 0 for an exact t of 2^-140, a hit

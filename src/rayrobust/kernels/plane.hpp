@@ -15,7 +15,7 @@
 //  - plane_ray (plane.ray): the seed: t = g / s, then t > 0.
 //  - plane_ray_signs (plane.signs): the decision from the signs of g and s before
 //    dividing, so a quotient that underflows to zero (g tiny, s huge) is still a hit
-//    (at t = 0 rounded, the nearest float to a positive t below the smallest one).
+//    (at the smallest positive t, denorm_min: never at t = 0, the origin).
 //  - line_plane (line.plane): t = g / s for any t.
 //
 // Claims (at the end): finite_output, generic_decisions, plane_decisions, plane_point,
@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "rayrobust/geom/plane.hpp"
 #include "rayrobust/geom/ray.hpp"
@@ -66,9 +67,13 @@ constexpr PlaneHit<T> plane_ray(const geom::Ray<T>& ray, const geom::Plane<T>& p
 
 // The decision from the signs: t* > 0 iff g and s have the same strict sign. Rounding
 // can still give g the wrong sign, but never turns a sure hit into a zero quotient: a t
-// below the subnormals is kept at t = 0, its rounding. An overflowed s is no sign to go
-// by (g / inf = 0 for an exact t of 2^-40: found by the claim t_positive on extreme_scale,
-// float): a miss, as every overflow is (finite_output).
+// below the subnormals is kept at denorm_min, the smallest t > 0. Not at 0, its rounding:
+// g's sign may be wrong there (p.n, exactly -2^-102, rounded to 0, and g = d = -2^-1074
+// took s's sign for a plane just behind the origin: a false hit at t = 0, found by
+// plane_fuzz through the claim t_positive, pinned as
+// fuzz/corpus/plane/structured_nudged_false_hit_at_t_zero_underflow_double). An
+// overflowed s is no sign to go by (g / inf = 0 for an exact t of 2^-40: found by the claim
+// t_positive on extreme_scale, float): a miss, as every overflow is (finite_output).
 template <class T>
 constexpr PlaneHit<T> plane_ray_signs(const geom::Ray<T>& ray, const geom::Plane<T>& plane) {
   const T s = dot(ray.direction, plane.normal);
@@ -76,7 +81,8 @@ constexpr PlaneHit<T> plane_ray_signs(const geom::Ray<T>& ray, const geom::Plane
   if (!std::isfinite(s)) return {};
   const bool ahead = (g > T(0) && s > T(0)) || (g < T(0) && s < T(0));
   if (!ahead) return {};  // parallel, behind, at the origin, or NaN
-  return finite_or_miss(PlaneHit<T>{true, g / s});
+  const T t = g / s;
+  return finite_or_miss(PlaneHit<T>{true, t > T(0) ? t : std::numeric_limits<T>::denorm_min()});
 }
 
 // The line version (slide 11): any alpha is a hit.
