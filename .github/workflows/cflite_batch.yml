@@ -29,4 +29,3 @@ jobs:
           fuzz-seconds: 3600
           mode: 'batch'
           sanitizer: ${{ matrix.sanitizer }}
-          output-sarif: true

@@ -34,4 +34,3 @@ jobs:
           fuzz-seconds: 600
           mode: 'code-change'
           sanitizer: ${{ matrix.sanitizer }}
-          output-sarif: true
