@@ -358,15 +358,16 @@ import json, sys
 m = json.load(open(sys.argv[1]))["meshes"]
 for t in m["kernels"] + m["structures"]:
     for key in ("leak_example", "false_hit_example", "example"):
-        if t.get(key):
-            json.dump(t[key], open(sys.argv[2], "w"))
+        if t.get(key) is not None:
+            json.dump(m["examples"][t[key]], open(sys.argv[2], "w"))
             sys.exit(0)
 sys.exit(1)' "$WORK/A/results.json" "$WORK/mesh_case.json"
 found=$?
 run_rr mesh_replay replay "$WORK/mesh_case.json"
 if [ "$found" -eq 0 ] && [ "$rc" -eq 0 ] && grep -q '^exact: ' "$WORK/mesh_replay.out" &&
    grep -q '^brute force triangle.woop_watertight ' "$WORK/mesh_replay.out" &&
-   grep -q '^bvh.sah aabb.robust ' "$WORK/mesh_replay.out"; then
+   grep -Eq '^bvh.sah +aabb.robust ' "$WORK/mesh_replay.out" &&
+   grep -Eq '^bsp +aabb.robust +triangle.woop_watertight +\[wrong.first_leaf_hit\] ' "$WORK/mesh_replay.out"; then
   pass "a mesh-level example of results.json replays"
 else
   fail "a mesh-level example of results.json replays" "found $found, exit $rc" \

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <tuple>
 #include <utility>
@@ -1218,16 +1219,28 @@ void replay_mesh_ray(const nlohmann::json& c, std::ostream& out) {
       const auto b = accel::brute_force<T>(rt, tt, k.template kernel<T>(), w);
       print("brute force %-26s %s\n", std::string(k.name).c_str(), hit_text(b).c_str());
     }
-    const accel::Bvh<T> bvh(tt, accel::Split::sah_binned);
-    for (const auto& box : kernels::aabb_variants)
-      for (const auto& k : kernels::triangle_variants) {
-        accel::Work w;
-        const auto h = bvh.nearest(rt, box.template kernel<T>(), k.template kernel<T>(), w);
-        print("bvh.sah %-22s %-26s %s (%llu boxes, %llu triangles)\n",
-              std::string(box.name).c_str(), std::string(k.name).c_str(), hit_text(h).c_str(),
-              static_cast<unsigned long long>(w.nodes),
-              static_cast<unsigned long long>(w.triangle_tests));
-      }
+    // Every structure configuration a campaign with every box test, every kernel and the
+    // wrong traversal judges (structure_configs), each structure built once.
+    MeshLevelConfig all;
+    for (const auto& box : kernels::aabb_variants) all.box_tests.emplace_back(box.name);
+    for (const auto& k : kernels::triangle_variants) all.triangle_kernels.emplace_back(k.name);
+    all.include_wrong = true;
+    std::vector<std::optional<Structure<T>>> built(std::size(mesh_structures));
+    for (const auto& cfg : structure_configs(all)) {
+      auto& structure = built[structure_index(cfg.structure)];
+      if (!structure) structure.emplace(build_structure<T>(cfg.structure, tt));
+      const auto box = box_variant(cfg.box)->template kernel<T>();
+      const auto test = triangle_variant(cfg.kernel)->template kernel<T>();
+      accel::Work w;
+      const auto h = std::visit(
+          [&](const auto& s) { return s.nearest(rt, box, test, w, traversal_of(cfg.traversal)); },
+          *structure);
+      print("%-12s %-22s %-26s %s%s%s (%llu nodes, %llu triangles)\n", cfg.structure.c_str(),
+            cfg.box.c_str(), cfg.kernel.c_str(), cfg.traversal == "nearest" ? "" : "[",
+            cfg.traversal == "nearest" ? "" : (cfg.traversal + "] ").c_str(), hit_text(h).c_str(),
+            static_cast<unsigned long long>(w.nodes),
+            static_cast<unsigned long long>(w.triangle_tests));
+    }
   };
   if (scalar == "float")
     run.template operator()<float>();
@@ -1246,7 +1259,29 @@ nlohmann::json with_config(nlohmann::json j, const StructureConfig& c) {
 }
 }  // namespace
 
+namespace {
+// The example rays of the mesh level, each written once (JSON "examples") and named by its
+// index where it is an example: the same ray is the first loss of many configurations of a
+// scene (every structure over a kernel that leaks it), and written in each of them the
+// examples were a fifth of the default campaign's mesh level in results.json.
+class ExampleTable {
+ public:
+  nlohmann::json ref(const nlohmann::json& example) {
+    if (example.is_null()) return nullptr;
+    const auto [it, added] = index_.emplace(example.dump(), examples_.size());
+    if (added) examples_.push_back(example);
+    return it->second;
+  }
+  nlohmann::json take() { return std::move(examples_); }
+
+ private:
+  std::map<std::string, std::size_t> index_;
+  nlohmann::json examples_ = nlohmann::json::array();
+};
+}  // namespace
+
 nlohmann::json mesh_level_json(const MeshLevelResult& r) {
+  ExampleTable examples;
   nlohmann::json classes = nlohmann::json::array();
   for (const auto c : mesh_classes) classes.push_back(c);
   nlohmann::json kernels = nlohmann::json::array();
@@ -1260,11 +1295,11 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
                         {"kernel", t.kernel},
                         {"closed", t.closed},
                         {"by_class", by},
-                        {"leak_example", t.leak_example},
-                        {"false_hit_example", t.false_hit_example}};
+                        {"leak_example", examples.ref(t.leak_example)},
+                        {"false_hit_example", examples.ref(t.false_hit_example)}};
     if (t.library) {
       k["library"] = true;
-      k["failure_example"] = t.failure_example;
+      k["failure_example"] = examples.ref(t.failure_example);
     }
     kernels.push_back(std::move(k));
   }
@@ -1273,9 +1308,11 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
     nlohmann::json by = nlohmann::json::array();
     for (const auto& n : t.by_class)
       by.push_back({n.rays, n.false_culls, n.wrong_nearest, n.nodes, n.triangle_tests});
-    structures.push_back(with_config(
-        {{"scene", t.scene}, {"scalar", t.scalar}, {"by_class", by}, {"example", t.example}},
-        t.config));
+    structures.push_back(with_config({{"scene", t.scene},
+                                      {"scalar", t.scalar},
+                                      {"by_class", by},
+                                      {"example", examples.ref(t.example)}},
+                                     t.config));
   }
   nlohmann::json builds = nlohmann::json::array();
   for (const auto& b : r.builds)
@@ -1309,7 +1346,8 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
       {"builds", builds},
       {"image_legend", legend},
       {"images", images},
-      {"claims", claims_out}};
+      {"claims", claims_out},
+      {"examples", examples.take()}};
 }
 
 nlohmann::json mesh_level_timings_json(const MeshLevelResult& r) {
@@ -1318,13 +1356,13 @@ nlohmann::json mesh_level_timings_json(const MeshLevelResult& r) {
     per.push_back({{"scene", t.scene},
                    {"scalar", t.scalar},
                    {"what", t.what},
-                   {"ns_per_ray", t.rays ? 1e9 * t.seconds / double(t.rays) : 0.0}});
+                   {"ns_per_ray", timing_digits(t.rays ? 1e9 * t.seconds / double(t.rays) : 0.0)}});
   nlohmann::json builds = nlohmann::json::array();
   for (const auto& b : r.builds)
     builds.push_back({{"scene", b.scene},
                       {"scalar", b.scalar},
                       {"structure", b.structure},
-                      {"seconds", b.seconds}});
+                      {"seconds", timing_digits(b.seconds)}});
   return {{"seconds", r.seconds}, {"per_ray", per}, {"builds", builds}};
 }
 
