@@ -80,7 +80,9 @@ TEST(BezierOracle, TheNearestOfTwoCrossingsIsTheHit) {
   EXPECT_LT(v.t_double, 2.0);
   EXPECT_GT(v.other_double, 2.0);
   const auto w = oracle::mp::judge_bezier(along, dome());
-  if (w.decided) EXPECT_EQ(w.t_double, v.t_double);
+  if (w.decided) {
+    EXPECT_EQ(w.t_double, v.t_double);
+  }
 }
 
 TEST(BezierOracle, NonFiniteInputIsRefusedByTheIndependentCheck) {
