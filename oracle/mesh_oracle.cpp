@@ -13,6 +13,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iterator>
 
@@ -60,6 +61,15 @@ MeshVerdict ExactMesh::nearest(const geom::Ray<double>& ray) const {
   for (const auto id : ids) order.push_back(int(id - impl_->triangles.cbegin()));
   std::sort(order.begin(), order.end());
   Request request;  // t in double and float, correctly rounded
+  // Every event, for the edge crossing and the event beyond (after the loop).
+  struct Event {
+    double t;
+    int triangle;
+    bool edge;   // an edge contact (one barycentric exactly zero)
+    int facing;  // sign of u . n
+    int zero;    // the vertex opposite the edge (its barycentric is 0), or -1
+  };
+  std::vector<Event> events;
   for (const int i : order) {
     const K::Triangle_3& k = impl_->triangles[std::size_t(i)];
     const geom::Triangle<double> tri{{k[0].x(), k[0].y(), k[0].z()},
@@ -74,6 +84,13 @@ MeshVerdict ExactMesh::nearest(const geom::Ray<double>& ray) const {
     // A coplanar ray's contact has no single t: it is taken at its rounded t when it has
     // one, else as an event at t = 0+ (before every crossing).
     const double t = std::isnan(v.t_double) ? 0.0 : v.t_double;
+    {
+      int zero = -1, zeros = 0;
+      for (int j = 0; j < 3; ++j)
+        if (v.b_double[std::size_t(j)] == 0) zero = j, ++zeros;
+      const bool edge = contact && v.boundary == BoundaryKind::edge && zeros == 1;
+      events.push_back({t, i, edge, v.facing, edge ? zero : -1});
+    }
     const bool nearer = out.triangle < 0 || t < out.t_double ||
                         (t == out.t_double && contact && out.decision == Decision::hit);
     const auto next = [&](double t_other, int triangle) {
@@ -88,6 +105,31 @@ MeshVerdict ExactMesh::nearest(const geom::Ray<double>& ray) const {
     out.t_double = t;
     out.t_float = std::isnan(v.t_double) ? 0.0f : v.t_float;
     out.triangle = i;
+  }
+  if (out.triangle < 0) return out;
+  const Event* at[2] = {};
+  int tied = 0;
+  for (const Event& e : events) {
+    if (e.t == out.t_double) {
+      if (tied < 2) at[tied] = &e;
+      ++tied;
+    } else if (e.t > out.t_double && e.t < out.t_beyond) {
+      out.t_beyond = e.t, out.beyond_triangle = e.triangle;
+    }
+  }
+  // Two edge contacts at one rounded t on an edge both triangles have: the ray is not in
+  // the edge's line (that would be a coplanar contact), so it meets the line once, and the
+  // two contacts are one point. The edge of each is the two vertices but the zero one's.
+  if (out.decision == Decision::boundary && tied == 2 && at[0]->edge && at[1]->edge &&
+      at[0]->facing != 0 && at[0]->facing == at[1]->facing) {
+    const auto edge_of = [&](const Event& e) {
+      const K::Triangle_3& k = impl_->triangles[std::size_t(e.triangle)];
+      std::array<K::Point_3, 2> ends{k[(e.zero + 1) % 3], k[(e.zero + 2) % 3]};
+      if (ends[1] < ends[0]) std::swap(ends[0], ends[1]);
+      return ends;
+    };
+    if (edge_of(*at[0]) == edge_of(*at[1]))
+      out.edge_partner = at[0]->triangle == out.triangle ? at[1]->triangle : at[0]->triangle;
   }
   return out;
 }

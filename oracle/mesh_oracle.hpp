@@ -39,7 +39,18 @@ struct MeshVerdict {
   // t_double where two events tie); infinity where there is none. A ray through a
   // silhouette's fold crosses in and out within an ulp or so of t.
   double t_next = std::numeric_limits<double>::infinity();
-  int next_triangle = -1;      // its triangle (the first in index order at a tie)
+  int next_triangle = -1;  // its triangle (the first in index order at a tie)
+  // Where the nearest event is a ray through the inside of an edge that exactly two
+  // triangles have (no other event at its t), crossing both their planes from the same side
+  // (u . n of the same sign, n outward on a closed mesh): the ray goes through the surface
+  // there, as through a triangle's inside, and a watertight kernel hits one of the two. The
+  // other of the two (`triangle` is the first); -1 otherwise (a vertex, a coplanar contact,
+  // a silhouette's fold: the kernel's convention, not judged).
+  int edge_partner = -1;
+  // The nearest event strictly after t (after both triangles of an edge crossing): its t
+  // rounded to double and its triangle; infinity and -1 where there is none.
+  double t_beyond = std::numeric_limits<double>::infinity();
+  int beyond_triangle = -1;
   std::size_t candidates = 0;  // triangles the exact culling left to judge
 };
 

@@ -21,3 +21,5 @@ endforeach()
 rayrobust_add_test(fixed_ring_test SOURCES fixed_ring_test.cpp LIBS rayrobust_oracle)
 # The first filter's error bounds against exact rationals.
 rayrobust_add_test(bounded_test SOURCES bounded_test.cpp LIBS rayrobust_oracle)
+# The exact mesh oracle's events: edge crossings told from folds.
+rayrobust_add_test(mesh_oracle_test SOURCES mesh_oracle_test.cpp LIBS rayrobust_oracle)

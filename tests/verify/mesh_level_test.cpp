@@ -135,12 +135,49 @@ TEST(MeshLevel, AGrazeOfAnEdgeOnFaceIsNoLeak) {
   EXPECT_GE(slivers, 1u);
 }
 
+// The no_leak check can fail: woop_strict_edge (the edge opposite v2 rejected at 0, in both
+// triangles of a shared edge where it is that edge in both) leaks on the closed generated
+// meshes through the rays aimed exactly at their edges (edge crossings: a boundary for the
+// exact oracle, judged as crossings) and breaks no_leak in both scalars, while
+// woop_watertight, judged on the same rays, holds it. A wrong kernel judges no structure.
+// (woop_strict_edge_v0 and woop_edge_from_vertex, which break watertight on the triangle
+// family's shared-edge classes, leak on none of these rays: measured, not claimed.)
+TEST(MeshLevel, AWrongWatertightKernelBreaksNoLeak) {
+  auto c = small_config(0);
+  c.box_tests = {"aabb.robust"};
+  c.include_wrong = false;
+  c.triangle_kernels = {"triangle.woop_watertight", "triangle.wrong.woop_strict_edge"};
+  const auto r = rv::run_mesh_level(c, generated_scenes());
+  for (const char* scalar : {"float", "double"}) {
+    SCOPED_TRACE(scalar);
+    const auto& wrong = claim(r, "triangle.wrong.woop_strict_edge", scalar);
+    EXPECT_GT(wrong.broken, 0u);
+    EXPECT_FALSE(wrong.counterexample.is_null());
+    const auto& woop = claim(r, "triangle.woop_watertight", scalar);
+    EXPECT_EQ(woop.tried, wrong.tried);
+    EXPECT_EQ(woop.broken, 0u) << woop.counterexample.dump();
+  }
+  // The edge crossings are judged: both kernels see the same ones, and there are some.
+  std::uint64_t edge_crossings = 0;
+  for (const auto& t : r.kernels)
+    if (t.kernel == "triangle.woop_watertight")
+      for (const auto& n : t.by_class) edge_crossings += n.edge_crossings;
+  EXPECT_GT(edge_crossings, 20u);
+  for (const auto& cfg : rv::structure_configs(c))
+    EXPECT_EQ(cfg.kernel, "triangle.woop_watertight");
+  EXPECT_TRUE(rv::mesh_level_judges("triangle.wrong.woop_strict_edge"));
+  EXPECT_FALSE(rv::mesh_level_judges("triangle.wrong.moller_trumbore_no_t_check"));
+}
+
 TEST(MeshLevel, RefusesWhatItCannotRun) {
   auto c = small_config(1);
   c.box_tests = {"aabb.nosuch"};
   EXPECT_THROW(rv::run_mesh_level(c, generated_scenes()), std::invalid_argument);
   c = small_config(1);
   c.image = 0;
+  EXPECT_THROW(rv::run_mesh_level(c, generated_scenes()), std::invalid_argument);
+  c = small_config(1);
+  c.triangle_kernels = {"triangle.wrong.woop_strict_edge"};  // no correct kernel for structures
   EXPECT_THROW(rv::run_mesh_level(c, generated_scenes()), std::invalid_argument);
   rv::Scene empty{"empty", "generated", {}, true};
   EXPECT_THROW(rv::run_mesh_level(small_config(1), {empty}), std::invalid_argument);

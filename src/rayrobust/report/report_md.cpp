@@ -475,7 +475,7 @@ Section meshes_section(const nlohmann::json& r) {
   s.blocks.push_back(scenes);
   // Kernels, over every scene and class.
   {
-    std::map<std::pair<std::string, std::string>, std::array<std::uint64_t, 7>> sum;
+    std::map<std::pair<std::string, std::string>, std::array<std::uint64_t, 8>> sum;
     std::map<std::pair<std::string, std::string>, Mean> brute, exact;
     std::vector<std::pair<std::string, std::string>> order;
     std::set<std::string> libraries;
@@ -510,7 +510,8 @@ Section meshes_section(const nlohmann::json& r) {
       const auto& a = sum[key];
       const std::string name =
           "`" + key.first + "`" + (libraries.count(key.first) ? " (*library*)" : "");
-      k.rows.push_back({name, key.second, std::to_string(a[0]), std::to_string(a[1]),
+      // Crossings: inside a triangle, and through a shared edge (kernel_columns' last).
+      k.rows.push_back({name, key.second, std::to_string(a[0]), std::to_string(a[1] + a[7]),
                         per_million(a[3], a[0]), per_million(a[5], a[0]), per_million(a[4], a[0]),
                         per_million(a[6], a[0]), brute[key].text(), exact[key].text()});
     }

@@ -2,6 +2,7 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -294,11 +295,13 @@ CampaignResult run_campaign(const CampaignConfig& cfg) {
           m.library_kernels.push_back(k);
       if (k.find('@') != std::string::npos || k.find(':') != std::string::npos) continue;
       if (family_of(k) == "aabb") m.box_tests.push_back(k);
-      if (family_of(k) == "triangle" && k.find(".wrong.") == std::string::npos)
-        m.triangle_kernels.push_back(k);
+      if (family_of(k) == "triangle" && mesh_level_judges(k)) m.triangle_kernels.push_back(k);
       if (k.find(".wrong.") != std::string::npos) m.include_wrong = true;
     }
-    if (!m.box_tests.empty() && !m.triangle_kernels.empty()) {
+    const bool correct_kernel =
+        std::any_of(m.triangle_kernels.begin(), m.triangle_kernels.end(),
+                    [](const std::string& k) { return k.find(".wrong.") == std::string::npos; });
+    if (!m.box_tests.empty() && correct_kernel) {
       std::vector<Scene> scenes = default_scenes();
       for (const auto& f : cfg.mesh_files) scenes.push_back(scene_from_file(f));
       out.meshes = run_mesh_level(m, scenes);

@@ -375,12 +375,17 @@ const BoxVariant* box_variant(std::string_view name) {
     if (v.name == name) return &v;
   return nullptr;
 }
-// The correct triangle kernels only: the mesh level judges structures, not wrong kernels.
+// A triangle kernel, correct or deliberately wrong. A wrong one is judged by its brute force
+// alone (the kernel pass and its no_leak claim, which it must break); the structures are
+// built and judged with the correct ones only (structure_configs).
 const TriangleVariant* triangle_variant(std::string_view name) {
   for (const auto& v : kernels::triangle_variants)
     if (v.name == name) return &v;
+  for (const auto& v : kernels::triangle_wrong_variants)
+    if (v.name == name) return &v;
   return nullptr;
 }
+bool wrong_kernel(std::string_view name) { return triangle_variant(name)->deliberately_wrong(); }
 // A plugin's scene kernel of the triangle family (MeshLevelConfig::library_kernels).
 const TriangleVariant* library_variant(std::string_view name) {
   for (const auto& v : kernels::extra_variants<TriangleVariant>())
@@ -449,21 +454,30 @@ int judge_kernel(const Prepared& p, std::size_t scalar, const Ray<double>& ray,
                  nlohmann::json& leak_example, nlohmann::json& false_hit_example,
                  Example&& example) {
   ++n.rays;
+  // A crossing of the volume missed: a leak, or a sliver loss where the next event beyond is
+  // on a neighbour of a crossed triangle (in and out across a fold) or the ray grazes a
+  // silhouette of one.
+  const auto lost = [&](int beyond, std::initializer_list<int> crossed) {
+    for (const int x : crossed)
+      if ((beyond >= 0 && p.neighbours(x, beyond)) || grazes_silhouette(p, scalar, ray, x)) {
+        ++n.sliver_losses;
+        return 7;
+      }
+    ++n.leaks;
+    if (leak_example.is_null()) leak_example = example();
+    return 3;
+  };
   if (ex.decision == oracle::Decision::boundary) {
     ++n.boundaries;
-    return 2;
+    if (ex.edge_partner < 0) return 2;
+    ++n.edge_crossings;  // through a shared edge: judged as a crossing
+    if (b.hit || !p.scene->closed) return 1;
+    return lost(ex.beyond_triangle, {ex.triangle, ex.edge_partner});
   }
   if (ex.decision == oracle::Decision::hit) {
     ++n.exact_hits;
     if (b.hit || !p.scene->closed) return 1;
-    if ((ex.next_triangle >= 0 && p.neighbours(ex.triangle, ex.next_triangle)) ||
-        grazes_silhouette(p, scalar, ray, ex.triangle)) {
-      ++n.sliver_losses;
-      return 7;
-    }
-    ++n.leaks;
-    if (leak_example.is_null()) leak_example = example();
-    return 3;
+    return lost(ex.next_triangle, {ex.triangle});
   }
   if (!b.hit) return 0;
   ++n.false_hits;
@@ -658,10 +672,11 @@ std::vector<StructureConfig> structure_configs(const MeshLevelConfig& c) {
     if (const auto* v = box_variant(b);
         v && !v->deliberately_wrong() && claims(v->claims, "conservative") && conservative.empty())
       conservative = b;
+  std::vector<std::string> kernels;  // the correct ones: a wrong kernel judges no structure
   for (const auto& k : c.triangle_kernels)
-    if (const auto* v = triangle_variant(k);
-        v && claims(v->claims, "watertight") && watertight.empty())
-      watertight = k;
+    if (const auto* v = triangle_variant(k); v && !v->deliberately_wrong()) kernels.push_back(k);
+  for (const auto& k : kernels)
+    if (claims(triangle_variant(k)->claims, "watertight") && watertight.empty()) watertight = k;
   // Every box test on the BVHs and the grids, whose boxes are nodes or the walk's entry (the
   // report's per-class table shows what each box test loses there); on the other structures
   // (the k-d and BSP trees test a box at the root only; the octree, the grid of BVHs) the first
@@ -677,8 +692,7 @@ std::vector<StructureConfig> structure_configs(const MeshLevelConfig& c) {
     for (const auto& b : c.box_tests) {
       const auto* v = box_variant(b);
       if (!every_box(structure) && b != first_box && !(v && v->deliberately_wrong())) continue;
-      for (const auto& k : c.triangle_kernels)
-        out.push_back({std::string(structure), b, k, "nearest"});
+      for (const auto& k : kernels) out.push_back({std::string(structure), b, k, "nearest"});
     }
   if (!conservative.empty() && !watertight.empty())
     for (const char* structure : {"bvh.sah", "grid", "kd.sah", "octree", "bsp", "grid_of_bvhs"}) {
@@ -689,6 +703,11 @@ std::vector<StructureConfig> structure_configs(const MeshLevelConfig& c) {
   return out;
 }
 
+bool mesh_level_judges(std::string_view triangle_kernel) {
+  const auto* v = triangle_variant(triangle_kernel);
+  return v && (!v->deliberately_wrong() || claims(v->claims, "watertight"));
+}
+
 MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<Scene>& scenes) {
   const auto start = Clock::now();
   MeshLevelResult result;
@@ -696,6 +715,10 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
     if (!box_variant(b)) throw std::invalid_argument("mesh level: no box test " + b);
   for (const auto& k : config.triangle_kernels)
     if (!triangle_variant(k)) throw std::invalid_argument("mesh level: no triangle kernel " + k);
+  if (!config.triangle_kernels.empty() &&
+      std::all_of(config.triangle_kernels.begin(), config.triangle_kernels.end(), wrong_kernel))
+    throw std::invalid_argument(
+        "mesh level: the structures need a correct triangle kernel beside the wrong ones");
   for (const auto& k : config.library_kernels)
     if (!library_variant(k))
       throw std::invalid_argument("mesh level: no plugin scene kernel " + k +
@@ -718,8 +741,9 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
   // wrong traversal, with the first watertight kernel (else the first kernel).
   std::vector<std::size_t> image_configs;
   {
-    std::string image_box = config.box_tests.front(),
-                image_kernel = config.triangle_kernels.front();
+    std::string image_box = config.box_tests.front(), image_kernel;
+    for (const auto& k : config.triangle_kernels)
+      if (!wrong_kernel(k) && image_kernel.empty()) image_kernel = k;
     for (const auto& b : config.box_tests)
       if (const auto* v = box_variant(b);
           !v->deliberately_wrong() && claims(v->claims, "conservative")) {
@@ -727,7 +751,7 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
         break;
       }
     for (const auto& k : config.triangle_kernels)
-      if (claims(triangle_variant(k)->claims, "watertight")) {
+      if (!wrong_kernel(k) && claims(triangle_variant(k)->claims, "watertight")) {
         image_kernel = k;
         break;
       }
@@ -1122,8 +1146,8 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
           scalar,
           "no_leak",
           std::string("on a closed mesh, every ray the exact oracle finds going through "
-                      "the volume (crossing a triangle, the next event not on a "
-                      "neighbour of it) is hit by ") +
+                      "the volume (crossing a triangle, or a shared edge from the same side of "
+                      "both, the next event not on a neighbour) is hit by ") +
               (library ? "the library's query of the whole mesh" : "the brute force") +
               ", in every class but far_origin",
           0,
@@ -1133,7 +1157,8 @@ MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<
         if (t.scalar == scalar && t.kernel == k && t.closed) {
           for (std::size_t c = 0; c < class_count; ++c) {
             if (mesh_classes[c] == "far_origin") continue;
-            claim.tried += t.by_class[c].exact_hits + t.by_class[c].failures;
+            claim.tried +=
+                t.by_class[c].exact_hits + t.by_class[c].edge_crossings + t.by_class[c].failures;
             claim.broken += t.by_class[c].leaks + t.by_class[c].failures;
           }
           if (claim.counterexample.is_null() && !t.failure_example.is_null() &&
@@ -1214,11 +1239,16 @@ void replay_mesh_ray(const nlohmann::json& c, std::ostream& out) {
                     int(h.triangle));
       return std::string(b);
     };
-    for (const auto& k : kernels::triangle_variants) {
-      accel::Work w;
-      const auto b = accel::brute_force<T>(rt, tt, k.template kernel<T>(), w);
-      print("brute force %-26s %s\n", std::string(k.name).c_str(), hit_text(b).c_str());
-    }
+    const auto brute = [&](const auto& list) {
+      for (const auto& k : list) {
+        if (!mesh_level_judges(k.name)) continue;
+        accel::Work w;
+        const auto b = accel::brute_force<T>(rt, tt, k.template kernel<T>(), w);
+        print("brute force %-26s %s\n", std::string(k.name).c_str(), hit_text(b).c_str());
+      }
+    };
+    brute(kernels::triangle_variants);
+    brute(kernels::triangle_wrong_variants);
     // Every structure configuration a campaign with every box test, every kernel and the
     // wrong traversal judges (structure_configs), each structure built once.
     MeshLevelConfig all;
@@ -1288,8 +1318,8 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
   for (const auto& t : r.kernels) {
     nlohmann::json by = nlohmann::json::array();
     for (const auto& n : t.by_class)
-      by.push_back(
-          {n.rays, n.exact_hits, n.boundaries, n.leaks, n.false_hits, n.sliver_losses, n.failures});
+      by.push_back({n.rays, n.exact_hits, n.boundaries, n.leaks, n.false_hits, n.sliver_losses,
+                    n.failures, n.edge_crossings});
     nlohmann::json k = {{"scene", t.scene},
                         {"scalar", t.scalar},
                         {"kernel", t.kernel},
@@ -1338,7 +1368,8 @@ nlohmann::json mesh_level_json(const MeshLevelResult& r) {
   return {
       {"classes", classes},
       {"kernel_columns",
-       {"rays", "exact_hits", "boundaries", "leaks", "false_hits", "sliver_losses", "failures"}},
+       {"rays", "exact_hits", "boundaries", "leaks", "false_hits", "sliver_losses", "failures",
+        "edge_crossings"}},
       {"structure_columns", {"rays", "false_culls", "wrong_nearest", "nodes", "triangle_tests"}},
       {"scenes", r.scene_info},
       {"kernels", kernels},

@@ -9,7 +9,11 @@
 //   leak          the exact ray crosses a triangle of a closed mesh strictly inside it (it
 //                 enters or leaves the volume there) and the brute force hits nothing,
 //                 where the next exact event along the ray is not on a triangle sharing a
-//                 vertex with it (the ray goes through the volume);
+//                 vertex with it (the ray goes through the volume); also where the exact
+//                 ray goes through the inside of an edge two triangles share, crossing both
+//                 planes from the same side (through the surface, not along a fold), and
+//                 the brute force hits neither (an edge_crossing: a watertight kernel hits
+//                 one of the two, so a strict edge test's hole at shared edges is a leak);
 //   sliver_loss   the same where the next event is on such a neighbour: the ray nicks the
 //                 volume in and out across a silhouette's fold. A watertight kernel keeps
 //                 the winding number of the projected surface, so it may lose both
@@ -104,6 +108,9 @@ struct MeshLevelConfig {
   std::uint64_t rays = default_mesh_rays;  // per scene, class (but camera) and scalar
   int image = default_mesh_image;          // the camera class: image x image rays
   std::vector<std::string> box_tests;      // aabb variant names (correct and wrong)
+  // Triangle kernels, correct or deliberately wrong (at least one correct): a wrong one is
+  // judged by its brute force alone (its leaks and its no_leak claim, which it must break);
+  // the structures are built and traversed with the correct ones.
   std::vector<std::string> triangle_kernels;
   std::vector<std::string> scalars = {"float", "double"};
   bool include_wrong = false;  // the deliberately wrong traversal too
@@ -129,10 +136,13 @@ struct KernelCounts {
   // Rays with no answer: the library crashed, hung or returned an error on them (only a
   // library's scene kernel can fail; the built-in kernels are called in process).
   std::uint64_t failures = 0;
+  // Of the boundaries, the rays through an edge two triangles share, crossing both planes
+  // from the same side (oracle::MeshVerdict::edge_partner): judged as crossings, a miss a leak.
+  std::uint64_t edge_crossings = 0;
   KernelCounts& operator+=(const KernelCounts& o) {
     rays += o.rays, exact_hits += o.exact_hits, boundaries += o.boundaries;
     leaks += o.leaks, false_hits += o.false_hits, sliver_losses += o.sliver_losses;
-    failures += o.failures;
+    failures += o.failures, edge_crossings += o.edge_crossings;
     return *this;
   }
 };
@@ -210,6 +220,12 @@ struct MeshLevelResult {
 // tight-pruning traversal (the split-plane trees' classic one) and (with include_wrong) the
 // first-leaf (first-cell) one.
 std::vector<StructureConfig> structure_configs(const MeshLevelConfig& config);
+
+// Whether a campaign's mesh level takes this triangle kernel: every correct one, and the
+// deliberately wrong ones that claim watertight (what the mesh level checks of a kernel is
+// no_leak; a wrong kernel's brute force costs as much as a correct one's, about 50 s of CPU
+// on the default scenes, so those whose claim it cannot break are left out).
+bool mesh_level_judges(std::string_view triangle_kernel);
 
 MeshLevelResult run_mesh_level(const MeshLevelConfig& config, const std::vector<Scene>& scenes);
 
