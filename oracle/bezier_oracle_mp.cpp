@@ -7,10 +7,15 @@
 // Monthly 75, 1968): with beta = |J(x)^-1|, eta = |J(x)^-1 F(x)| and L a Lipschitz constant
 // of J (max norms), beta L eta <= 1/2 proves a unique root within 2 eta of x. The nearest
 // certified root in the square with t > 0 is the hit; t rounded from x's t, decided when
-// t -+ 2 eta round alike. It cannot prove a miss (a start grid can miss roots) nor decide a
-// root within 2 eta of the square's boundary, a tangent or a double root, nor a point where
-// Newton converged but the theorem failed (near-singular): those verdicts are
-// `decided = false` (boundary). The agreement tests compare the decided verdicts of
+// t -+ 2 eta round alike. A start grid can miss roots, so a miss, and a hit as the nearest,
+// stand only where the square's cells clear every other root (Check::only_found: the ray's
+// plane functions or t bounded over each cell by Lipschitz constants); before that check the
+// grid's miss was taken as decided, and on 9 of 600 degenerate double cases (rays nearly in a
+// planar patch's plane) it missed a root that Newton from the primary's (u, v, t) converges to
+// in 300 bits (residual 1e-89, a simple root well inside the square): the primary was right.
+// It cannot decide a root within 2 eta of the square's boundary, a tangent or a double root,
+// nor a point where Newton converged but the theorem failed (near-singular), nor what its
+// cells cannot clear: those verdicts are `decided = false` (boundary). The agreement tests compare the decided verdicts of
 // both oracles: decision and t, bit for bit.
 #include <array>
 #include <boost/multiprecision/cpp_bin_float.hpp>
@@ -78,6 +83,94 @@ class Check {
 
   // Whether a start converged, near the square, to a point the theorem could not certify.
   bool uncertified() const { return uncertified_; }
+
+  // Whether every root (u, v, t) with (u, v) in the closed square and t >= 0 is either one of
+  // `found` or has t > t_beyond: what a miss (t_beyond infinite) or a nearest hit (t_beyond
+  // its t plus its radius) needs, since a start grid can miss roots. Cells of the square,
+  // halved from the whole, are cleared where f = n1 . (q - p) or g = n2 . (q - p) (n1, n2
+  // perpendicular to d) has no zero; where every point on the ray's line has t < 0 or
+  // t > t_beyond (t = h / |d|^2 there, h = d . (q - p)); or where the cell lies within a
+  // found root's uniqueness radius in u, v and t (its only root is that one). Each function's
+  // range over a cell is its value at the centre -+ its Lipschitz constants times the
+  // half-width (the Bernstein differences' largest, times 3) -+ the long double evaluation's
+  // error. false when 2^16 cells do not clear the square.
+  bool only_found(const std::vector<Root>& found, const Real& t_beyond) const {
+    const std::size_t m = abs(d_.x) >= abs(d_.y) && abs(d_.x) >= abs(d_.z)
+                              ? 0
+                              : (abs(d_.y) >= abs(d_.z) ? 1 : 2);
+    const Real d[3] = {d_.x, d_.y, d_.z};
+    const std::size_t a = m == 0 ? 1 : 0, b = m == 2 ? 1 : 2;
+    Real n[2][3] = {};  // d_m e_a - d_a e_m and d_m e_b - d_b e_m: d . n = 0
+    n[0][a] = d[m], n[0][m] = -d[a];
+    n[1][b] = d[m], n[1][m] = -d[b];
+    // The coefficients of f, g and h (functions 0, 1, 2), in Real, then long double.
+    std::array<std::array<long double, 16>, 3> c{};
+    long double lu[3] = {}, lv[3] = {}, err[3] = {};
+    for (std::size_t k = 0; k < 16; ++k) {
+      const V3 e = q_[k] - p_;
+      const Real x[3] = {e.x, e.y, e.z};
+      const Real f[3] = {n[0][0] * x[0] + n[0][1] * x[1] + n[0][2] * x[2],
+                         n[1][0] * x[0] + n[1][1] * x[1] + n[1][2] * x[2],
+                         d[0] * x[0] + d[1] * x[1] + d[2] * x[2]};
+      for (int w = 0; w < 3; ++w) c[w][k] = static_cast<long double>(f[w]);
+    }
+    for (int w = 0; w < 3; ++w) {
+      long double big = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          big = std::max(big, std::abs(c[w][4 * i + j]));
+          if (i < 3) lu[w] = std::max(lu[w], 3 * std::abs(c[w][4 * i + 4 + j] - c[w][4 * i + j]));
+          if (j < 3) lv[w] = std::max(lv[w], 3 * std::abs(c[w][4 * i + j + 1] - c[w][4 * i + j]));
+        }
+      // The coefficients' rounding to long double and the evaluation's (weights summing to
+      // 1, a few dozen roundings of 2^-64 each), generously; the Lipschitz constants' own
+      // rounding by as much.
+      err[w] = big * 0x1p-52L;
+      lu[w] *= 1 + 0x1p-52L, lv[w] *= 1 + 0x1p-52L;
+    }
+    const long double dd = static_cast<long double>(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const auto scaled = [&](const Real& t, long double slack) {  // t |d|^2, moved by slack
+      const long double x = static_cast<long double>(t) * dd;
+      return x + slack * std::abs(x) * 0x1p-52L;
+    };
+    const bool bounded = boost::multiprecision::isfinite(t_beyond);
+    const long double h_beyond = bounded ? scaled(t_beyond, 1) : 0;
+    struct Cell {
+      long double u, v, r;  // centre and half-width
+    };
+    std::vector<Cell> open{{0.5L, 0.5L, 0.5L}};
+    for (int cells = 0; !open.empty(); ++cells) {
+      if (cells == 1 << 16) return false;
+      const Cell cell = open.back();
+      open.pop_back();
+      long double wu[4], dwu[4], wv[4], dwv[4];
+      weights(cell.u, wu, dwu);
+      weights(cell.v, wv, dwv);
+      long double lo[3], hi[3];
+      for (int w = 0; w < 3; ++w) {
+        long double x = 0;
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) x += wu[i] * wv[j] * c[w][4 * i + j];
+        const long double spread = (lu[w] + lv[w]) * cell.r + err[w];
+        lo[w] = x - spread, hi[w] = x + spread;
+      }
+      bool clear = lo[0] > 0 || hi[0] < 0 || lo[1] > 0 || hi[1] < 0 || hi[2] < 0 ||
+                   (bounded && lo[2] > h_beyond);
+      for (const Root& r : found) {
+        if (clear) break;
+        const long double ru = static_cast<long double>(r.u), rv = static_cast<long double>(r.v);
+        const long double alone = static_cast<long double>(r.alone) * (1 - 0x1p-50L);
+        clear = std::abs(cell.u - ru) + cell.r < alone && std::abs(cell.v - rv) + cell.r < alone &&
+                lo[2] > scaled(r.t - r.alone, 1) && hi[2] < scaled(r.t + r.alone, -1);
+      }
+      if (clear) continue;
+      const long double h = cell.r / 2;
+      if (h < 0x1p-40L) return false;
+      for (const long double du : {-h, h})
+        for (const long double dv : {-h, h}) open.push_back({cell.u + du, cell.v + dv, h});
+    }
+    return true;
+  }
   std::vector<Root> roots() const {
     std::vector<Root> out;
     constexpr int n = 10;
@@ -287,10 +380,13 @@ BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch
     if (nearest && abs(nearest->t - r.t) <= nearest->radius + r.radius) return undecided();
     if (!nearest || r.t < nearest->t) nearest = &r;
   }
+  // What the start grid found must be all there is (only_found): else the check cannot tell.
   if (!nearest) {
+    if (!check.only_found(roots, std::numeric_limits<Real>::infinity())) return undecided();
     v.decision = Decision::miss;
     return v;
   }
+  if (!check.only_found(roots, nearest->t + nearest->radius)) return undecided();
   v.decision = Decision::hit;
   v.u = static_cast<double>(nearest->u);
   v.v = static_cast<double>(nearest->v);
