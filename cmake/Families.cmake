@@ -40,6 +40,7 @@ rayrobust_family(bsphere KERNEL_RC "max_success=5000" AGREEMENT_RC "max_success=
 rayrobust_family(obb KERNEL_RC "max_success=2000" AGREEMENT_RC "max_success=1000")
 rayrobust_family(kdop KERNEL_RC "max_success=2000" AGREEMENT_RC "max_success=1000")
 rayrobust_family(bezier KERNEL_RC "max_success=300" AGREEMENT_RC "max_success=60")
+rayrobust_family(bilinear KERNEL_RC "max_success=2000" AGREEMENT_RC "max_success=300")
 
 # The two generated registries (build/<preset>/generated/): the kernels' (every variants
 # header and the lists of correct variants, for the FMA build) and the verifier's (every

@@ -136,9 +136,18 @@ typedef struct rayrobust_bezier_d {
   double p[16][3];
 } rayrobust_bezier_d;
 
+/* "bilinear": the bilinear patch (1 - v)((1 - u) q[0] + u q[1]) + v((1 - u) q[2] + u q[3]) over
+ * (u, v) in [0, 1]^2, corners q00, q10, q01, q11 (rayrobust/geom/bilinear.hpp). */
+typedef struct rayrobust_bilinear_f {
+  float q[4][3];
+} rayrobust_bilinear_f;
+typedef struct rayrobust_bilinear_d {
+  double q[4][3];
+} rayrobust_bilinear_d;
+
 /* What a kernel answers. hit: 1 for a hit, 0 for a miss (then nothing else is read).
  * t: the hit's parameter. b: a triangle's barycentrics, b[i] the weight of v_i (a Bezier
- * patch's hit: b[0], b[1] its (u, v)). part: the
+ * patch's or a bilinear patch's hit: b[0], b[1] its (u, v)). part: the
  * cylinder's part (0 the side, 1 the base cap, 2 the top cap) or the convex face entered
  * (or left, from inside). primitive: reserved for scene kernels (the index of the primitive
  * hit); 0. */
@@ -161,7 +170,7 @@ typedef int (*rayrobust_intersect_fn)(void* user, const void* ray, const void* p
 typedef struct rayrobust_kernel {
   const char* name;   /* unique in the plugin: letters, digits, '_', '.', '-' */
   const char* family; /* "triangle", "sphere", "plane", "line", "quadric", "convex",
-                         "cylinder", "aabb", "obb", "kdop", "bezier" */
+                         "cylinder", "aabb", "obb", "kdop", "bezier", "bilinear" */
   rayrobust_scalar scalar;
   /* The claims the kernel makes, by name, from rayrobust's catalogue (`rayrobust list
    * --claims`); NULL-terminated; NULL for none. */

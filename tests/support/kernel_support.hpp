@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "rayrobust/kernels/bilinear.hpp"
 #include "rayrobust/kernels/convex.hpp"
 #include "rayrobust/kernels/cylinder.hpp"
 #include "rayrobust/kernels/plane.hpp"
@@ -34,6 +35,10 @@ std::string describe(const geom::Ray<T>& ray, const geom::Sphere<T>& sphere) {
 template <class T>
 auto answer_bits(const kernels::TriangleHit<T>& h) {
   return std::tuple{h.hit, bits(h.t), bits(h.b0), bits(h.b1), bits(h.b2)};
+}
+template <class T>
+auto answer_bits(const kernels::BilinearHit<T>& h) {
+  return std::tuple{h.hit, bits(h.t), bits(h.u), bits(h.v)};
 }
 template <class T>
 auto answer_bits(const kernels::ParameterHit<T>& h) {  // sphere, plane, quadric, box

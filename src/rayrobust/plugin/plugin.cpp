@@ -51,6 +51,7 @@ RAYROBUST_C_PRIMITIVE(Aabb, aabb)
 RAYROBUST_C_PRIMITIVE(Obb, obb)
 RAYROBUST_C_PRIMITIVE(Kdop, kdop)
 RAYROBUST_C_PRIMITIVE(BezierPatch, bezier)
+RAYROBUST_C_PRIMITIVE(BilinearPatch, bilinear)
 #undef RAYROBUST_C_PRIMITIVE
 
 template <class T>

@@ -1,0 +1,241 @@
+// The bilinear family: a ray and a bilinear patch (issue 15's degree-(1, 1) case). Its
+// cases, classes, generators (bilinear_generators.cpp) and spec. The oracle is exact on
+// rationals and Q(sqrt D) throughout, tens of microseconds a case, so the default campaign
+// gives this family default_cases cases per class and scalar (an explicit --cases gives it
+// as many as the others).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include "oracle/bilinear_verdict.hpp"
+#include "rayrobust/geom/bilinear.hpp"
+#include "rayrobust/kernels/bilinear_variants.hpp"
+#include "rayrobust/verify/primitive_spec.hpp"
+
+namespace rayrobust::verify {
+
+struct BilinearSpec;
+
+// A case's surface: one patch, or (shared_boundary) two that share an edge, the second's
+// edge u = 0 the first's u = 1 (q00, q01 of the second are q10, q11 of the first, bit for
+// bit), as the bezier family's pair (families/bezier.hpp). The pair is the union of the two
+// closed patches: a ray through the shared edge meets it.
+template <class T>
+struct BilinearSurface {
+  geom::BilinearPatch<T> first, second;
+  bool pair = false;
+};
+template <class U, class T>
+BilinearSurface<U> convert(const BilinearSurface<T>& s) {
+  return {geom::convert<U>(s.first), geom::convert<U>(s.second), s.pair};
+}
+
+template <fp::Scalar T>
+struct BilinearCase {
+  using Spec = BilinearSpec;
+  geom::Ray<T> ray;
+  BilinearSurface<T> surface;
+};
+
+// The sine of the angle between d and the surface at (u, v) (display precision: it only
+// scopes which misses near a seam are leaks).
+inline double bilinear_sine(const geom::Ray<double>& ray, const geom::BilinearPatch<double>& q,
+                            double u, double v) {
+  const auto qu = (1 - v) * (q.q10 - q.q00) + v * (q.q11 - q.q01);
+  const auto qv = (1 - u) * (q.q01 - q.q00) + u * (q.q11 - q.q10);
+  const auto n = cross(qu, qv);
+  const double nn = std::sqrt(dot(n, n)), dd = std::sqrt(dot(ray.direction, ray.direction));
+  return nn > 0 && dd > 0 ? std::abs(dot(n, ray.direction)) / (nn * dd) : 0;
+}
+
+// The union's verdict from its patches' (the primary's, or the independent oracle's): the
+// nearest of their hits and boundary points ahead; a point of the shared edge, a boundary of
+// both patches at one t, is a hit of the union (margin 0: the ray through the seam, which a
+// watertight pair of kernels must hit); a boundary of one patch alone stays one.
+// `through_seam` is set for those, and for the union's hits within 2^-20 of the seam that
+// are well conditioned (the ray at least 2^-4, as a sine, off the surface, and no second
+// crossing within t / 16): there a miss is a leak. The rule is bezier's (union_verdict in
+// families/bezier.hpp), over this family's verdict.
+inline oracle::BilinearVerdict bilinear_union(const geom::Ray<double>& ray,
+                                              const BilinearSurface<double>& s,
+                                              const oracle::BilinearVerdict& a,
+                                              const oracle::BilinearVerdict& b, bool float_t) {
+  using oracle::BoundaryKind;
+  using oracle::Decision;
+  const auto t_of = [&](const oracle::BilinearVerdict& v) {
+    return float_t ? double(v.t_float) : v.t_double;
+  };
+  const auto has_point = [&](const oracle::BilinearVerdict& v) {
+    return (v.decision == Decision::hit ||
+            (v.decision == Decision::boundary &&
+             (v.boundary == BoundaryKind::edge || v.boundary == BoundaryKind::vertex))) &&
+           std::isfinite(t_of(v));
+  };
+  for (const auto* v : {&a, &b})
+    if (v->decision == Decision::boundary && !has_point(*v)) return *v;
+  if (!has_point(a) && !has_point(b)) {
+    auto out = a.margin_bucket <= b.margin_bucket ? a : b;  // two misses: the nearer
+    out.points = a.points + b.points;
+    return out;
+  }
+  const bool a_first = has_point(a) && (!has_point(b) || t_of(a) <= t_of(b));
+  oracle::BilinearVerdict out = a_first ? a : b;
+  const auto& other = a_first ? b : a;
+  const double own_next = float_t ? double(out.other_float) : out.other_double;
+  out.points = a.points + b.points;
+  if (has_point(other)) {
+    out.other_double = other.t_double;
+    out.other_float = other.t_float;
+  }
+  if (out.decision == Decision::boundary) {
+    if (other.decision == Decision::boundary && t_of(other) == t_of(out)) {
+      out.decision = Decision::hit;
+      out.boundary = BoundaryKind::none;
+      out.margin_bucket = oracle::zero_margin_bucket;
+      out.margin = 0;
+      out.through_seam = true;
+      out.other_double = std::numeric_limits<double>::quiet_NaN();
+      out.other_float = std::numeric_limits<float>::quiet_NaN();
+    }
+    return out;
+  }
+  const bool seam_side = a_first ? out.u > 0.5 : out.u < 0.5;
+  const double t = t_of(out);
+  bool sliver = false;
+  for (const double next : {own_next, has_point(other) ? t_of(other) : own_next})
+    sliver = sliver || (std::isfinite(next) && std::abs(next - t) < std::abs(t) / 16);
+  const double sine = bilinear_sine(ray, a_first ? s.first : s.second, out.u, out.v);
+  out.through_seam = out.delta_bucket <= -20 && seam_side && out.v > 0x1p-10 &&
+                     out.v < 1 - 0x1p-10 && sine >= 0x1p-4 && !sliver;
+  return out;
+}
+
+inline constexpr std::string_view bilinear_classes[] = {
+    "generic",          // a twisted patch, the ray aimed at q(u, v), (u, v) in [-0.1, 1.1]^2
+    "grazing",          // along the tangent plane, tilted by 2^-60 .. 2^0; exact tangents
+    "near_boundary",    // aimed at q(u, v) with u or v at 0 or 1 -+ 2^-60 .. 2^-1; exact edges
+    "near_corner",      // ... with both; exact corners
+    "multiple_roots",   // a saddle crossed twice along its diagonal: the nearer must be found
+    "degenerate",       // a collapsed edge (a triangle); a planar patch, rays in or near its plane
+    "far_origin",       // the origin 10^1 .. 10^8 sizes away (strata)
+    "extreme_scale",    // the case scaled by 2^-60 .. 2^60, and into the subnormals
+    "near_overflow",    // scaled so that products of degree 1 to 3 come near overflow, or past
+    "grid",             // lattice corners and lattice rays: exact inputs
+    "shared_boundary",  // two patches sharing an edge, the ray at or near it
+};
+
+struct BilinearSpec
+    : PrimitiveSpec<BilinearSpec, BilinearCase, oracle::BilinearVerdict, kernels::BilinearHit> {
+  static constexpr std::string_view name = "bilinear";
+  static constexpr auto& classes = bilinear_classes;
+  static constexpr auto& variants = kernels::bilinear_variants;
+  static constexpr auto& wrong_variants = kernels::bilinear_wrong_variants;
+  // The default campaign's cases per class and scalar (campaign.hpp: family_default_cases).
+  static constexpr std::uint64_t default_cases = 4000;
+
+  template <fp::Scalar T>  // bilinear_generators.cpp
+  static Case<T> generate(std::uint64_t seed, std::string_view cls, std::uint64_t index);
+  template <class C>
+  static auto& primitive(C& c) {
+    return c.surface;
+  }
+  static constexpr std::string_view primitive_key = "patch";
+  static constexpr std::string_view second_key = "neighbour";
+  static constexpr std::string_view other_key = "other_root";
+  static constexpr std::array<const char*, 4> corner_names = {"q00", "q10", "q01", "q11"};
+  static constexpr std::array<const char*, 4> second_names = {"r00", "r10", "r01", "r11"};
+  template <class B, class F>
+  static void corners(B& b, const std::array<const char*, 4>& names, F&& f) {
+    f(names[0], b.q00);
+    f(names[1], b.q10);
+    f(names[2], b.q01);
+    f(names[3], b.q11);
+  }
+  // The first patch's corners, then the second's where there is one.
+  template <class P, class F>
+  static void fields(P& s, F&& f) {
+    corners(s.first, corner_names, f);
+    if (s.pair) corners(s.second, second_names, f);
+  }
+  // The case file: "patch" (q00 .. q11) and, for a pair, "neighbour" (r00 .. r11).
+  template <fp::Scalar T, class P>
+  static void primitive_to_json(const P& s, nlohmann::json& j) {
+    const auto patch = [](const auto& b, const auto& names) {
+      nlohmann::json o = nlohmann::json::object();
+      corners(b, names, [&](const char* n, const auto& x) { o[n] = vec_json(x); });
+      return o;
+    };
+    j[std::string(primitive_key)] = patch(s.first, corner_names);
+    if (s.pair) j[std::string(second_key)] = patch(s.second, second_names);
+  }
+  template <fp::Scalar T, class P>
+  static void primitive_from_json(const nlohmann::json& j, P& s) {
+    const auto patch = [&](std::string_view key, const auto& names, auto& b) {
+      const std::string k(key);
+      if (!j[k].is_object()) throw CaseFormatError("\"" + k + "\" is not an object");
+      corners(b, names, [&](const char* n, auto& x) {
+        x = vec_from<T>(j[k].value(n, nlohmann::json()), k + "." + n);
+      });
+    };
+    patch(primitive_key, corner_names, s.first);
+    s.pair = j.contains(std::string(second_key));
+    if (s.pair) patch(second_key, second_names, s.second);
+  }
+  // Each patch judged by the primary, and their union (bilinear_union).
+  static oracle::BilinearVerdict judge_surface(const geom::Ray<double>& ray,
+                                               const BilinearSurface<double>& s,
+                                               const oracle::Request& request) {
+    const auto a = oracle::judge_bilinear(ray, s.first, request);
+    if (!s.pair) return a;
+    return bilinear_union(ray, s, a, oracle::judge_bilinear(ray, s.second, request),
+                          !request.t_double);
+  }
+  static constexpr auto oracle = &judge_surface;
+  // A kernel runs on each patch; the nearest hit is its answer.
+  template <class V, class C, class T = scalar_of<C>>
+  static kernels::BilinearHit<T> run(const V& v, const C& c) {
+    const auto a = v.template kernel<T>()(c.ray, c.surface.first);
+    if (!c.surface.pair) return a;
+    const auto b = v.template kernel<T>()(c.ray, c.surface.second);
+    return b.hit && (!a.hit || b.t < a.t) ? b : a;
+  }
+  template <class V, class C, class T = scalar_of<C>>
+  static kernels::BilinearHit<T> run_bounded(const V& v, const C& c, const policy::Policy& p) {
+    const auto bounds = policy::bounds_for<T>(p, [&] { return magnitude(c); });
+    const auto a = v.template bounded<T>()(c.ray, c.surface.first, bounds);
+    if (!c.surface.pair) return a;
+    const auto b = v.template bounded<T>()(c.ray, c.surface.second, bounds);
+    return b.hit && (!a.hit || b.t < a.t) ? b : a;
+  }
+
+  // A miss through the seam of a pair: a leak.
+  template <class Truth, class Answer>
+  static CaseResult classify(const Truth& truth, const Answer& a) {
+    auto r = PrimitiveSpec::classify(truth, a);
+    if (r.outcome == Outcome::false_miss && truth.verdict.through_seam) r.outcome = Outcome::leak;
+    return r;
+  }
+  template <class Answer>
+  static void answer_extras_json(const Answer& a, nlohmann::json& j) {
+    j["u"] = hex(a.u);
+    j["v"] = hex(a.v);
+  }
+
+  static void verdict_json(const Verdict& v, nlohmann::json& j) {
+    j["points"] = v.points;
+    if (v.through_seam) j["through_seam"] = true;
+  }
+  static void describe_decision(const Verdict& v, std::ostream& out) {
+    if (v.decision == oracle::Decision::hit) out << " at (u, v) = (" << v.u << ", " << v.v << ")";
+    out << "; " << v.points << " intersection points of the line and the surface";
+    if (v.through_seam) out << " (through the shared edge)";
+  }
+  static void describe_exact(const Verdict&, std::ostream&) {}
+};
+
+}  // namespace rayrobust::verify
