@@ -398,3 +398,38 @@ for double in (False, True):
     bezier_raw(f"raw_short_{s}", double, [1.5, 1.5, 5, 0, 0, -1])
     for cls in range(9):
         bezier_structured(f"structured_c{cls}_{s}", double, cls, 1, cls)
+
+# Bilinear patch: ray origin, direction, then the corners q00, q10, q01, q11
+# (fuzz/bilinear_fuzz.cpp). The saddle z = u v and the twisted patch z = (1 - 2u)(1 - 2v).
+bilinear_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "bilinear")
+os.makedirs(bilinear_dir, exist_ok=True)
+
+def bilinear_raw(name, double, coords):
+    fmt = "<d" if double else "<f"
+    body = b"".join(struct.pack(fmt, c) for c in coords)
+    open(os.path.join(bilinear_dir, name), "wb").write(bytes([1 if double else 0]) + body)
+
+def bilinear_structured(name, double, cls, seed, index, steps=(0,) * 18):
+    body = struct.pack("<BIH", cls, seed, index) + struct.pack("<18b", *steps)
+    open(os.path.join(bilinear_dir, name), "wb").write(bytes([(1 if double else 0) | 2]) + body)
+
+saddle = [0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 1]
+twisted = [0, 0, 1, 1, 0, -1, 0, 1, -1, 1, 1, 1]
+for double in (False, True):
+    s = "double" if double else "float"
+    bilinear_raw(f"raw_saddle_centre_{s}", double, [0.5, 0.5, 5, 0, 0, -1] + saddle)
+    bilinear_raw(f"raw_saddle_edge_{s}", double, [1, 0.5, 5, 0, 0, -1] + saddle)
+    bilinear_raw(f"raw_saddle_corner_{s}", double, [1, 1, 5, 0, 0, -1] + saddle)
+    bilinear_raw(f"raw_saddle_beyond_{s}", double, [0.5, 1.5, 5, 0, 0, -1] + saddle)
+    bilinear_raw(f"raw_saddle_tangent_{s}", double, [-0.5, 1.5, 0.25, 1, -1, 0] + saddle)
+    bilinear_raw(f"raw_saddle_rule_line_{s}", double, [0.5, -1, -0.5, 0, 1, 0.5] + saddle)
+    bilinear_raw(f"raw_origin_on_patch_{s}", double, [0.5, 0.5, 0.25, 0, 0, 1] + saddle)
+    bilinear_raw(f"raw_twisted_twice_{s}", double, [-0.5, -0.5, 0.25, 1, 1, 0] + twisted)
+    bilinear_raw(f"raw_collapsed_edge_{s}", double, [0, 0, 5, 0, 0, -1] + saddle[:3] + saddle[:3] + saddle[6:])
+    bilinear_raw(f"raw_zero_direction_{s}", double, [0.5, 0.5, 5, 0, 0, 0] + saddle)
+    bilinear_raw(f"raw_nan_{s}", double, [nan, 0.5, 5, 0, 0, -1] + saddle)
+    bilinear_raw(f"raw_huge_{s}", double, [0.5, 0.5, 1e300 if double else 1e38, 0, 0, -1] + saddle)
+    bilinear_raw(f"raw_short_{s}", double, [0.5, 0.5, 5, 0, 0, -1])
+    for cls in range(11):
+        bilinear_structured(f"structured_c{cls}_{s}", double, cls, 1, cls)
+        bilinear_structured(f"structured_c{cls}_nudged_{s}", double, cls, 7, 3, (1, -1, 2, -2, 1, 0) + (1, 0) * 6)

@@ -290,9 +290,11 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
   if (points.size() == 2 && !tangent) {
     const Surd dt = F.sub(points[0].t, points[1].t);
     const Surd delta2 = F.mul(F.mul(dt, dt), F.rational(Q(d2 / L2)));
-    separation = Term{half_floor(F.floor_log2(F.absolute(delta2))),
-                      std::sqrt(std::abs(F.approx(delta2)))};
-  } else if (complex_t) {
+    // Two parameter points of one space point (a planar patch's two preimages): no term.
+    if (!F.zero(delta2))
+      separation = Term{half_floor(F.floor_log2(F.absolute(delta2))),
+                        std::sqrt(std::abs(F.approx(delta2)))};
+  } else if (complex_t && sgn(complex_t->y) != 0) {  // a real t: a planar patch's plane hit
     const Q delta2 = 4 * complex_t->y * complex_t->y * F.D * d2 / L2;  // < 0
     separation = Term{half_floor(oracle::floor_log2(Q(-delta2))), std::sqrt(-delta2.get_d())};
   }
@@ -323,8 +325,9 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     verdict.margin = -m.value;
     return verdict;
   }
-  verdict.u = F.approx(nearest->u);
-  verdict.v = F.approx(nearest->v);
+  // Correctly rounded (the union's seam rule reads them: both oracles give the same bits).
+  verdict.u = F.rounded<double>(nearest->u);
+  verdict.v = F.rounded<double>(nearest->v);
   if (F.sign(nearest->t) == 0) {
     boundary(BoundaryKind::origin);
     if (request.t_double) verdict.t_double = 0;

@@ -254,9 +254,11 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
   if (xs.size() == 2 && !double_point) {
     const Elem dt = R.minus(xs[0].t, xs[1].t);
     const Elem sq = R.times(R.times(dt, dt), R.of(scale));
-    const Part q = part_of_abs(sq);
-    apart = Part{floor_div2(q.bucket), std::sqrt(q.value)};
-  } else if (complex_t) {
+    if (!R.is_zero(sq)) {  // else one space point, two (u, v): a planar patch folded
+      const Part q = part_of_abs(sq);
+      apart = Part{floor_div2(q.bucket), std::sqrt(q.value)};
+    }
+  } else if (complex_t && !complex_t->y.is_zero()) {  // else a real t (a planar patch)
     const Rational sq = -(4 * complex_t->y * complex_t->y * R.D * scale);  // |Delta|
     const BigInt n = numerator(sq), d = denominator(sq);
     apart = Part{floor_div2(floor_log2(n, d)), std::sqrt(round_quotient<double>(false, n, d))};

@@ -28,12 +28,16 @@
 //                                                          of u, v are 0 or 1); its t;
 //     otherwise                                         -> hit; its t;
 //   no such point                                       -> miss.
+// (The "points" are parameter pairs (u, v): a planar patch's map to its plane is two to
+// one, so the ray's one point of the plane has two (u, v), at one t.)
 // Margin (scale-free, signed, positive on the hit side; every term capped at 1), with
 // Delta = (t1 - t2)^2 |d|^2 / L^2 for two points (their distance apart, relative, squared;
 // negative for a conjugate pair of complex points, which a ray that misses the surface
-// has) and, per point, its distance to becoming a hit
+// has; no term where Delta == 0: one space point) and, per point, its distance to becoming
+// a hit
 //   rho = max(-delta if delta < 0, tau if t < 0)  (0 otherwise):
-//   hit:   +min(1, delta_h, tau_h, sqrt|Delta|, rho of the other point if its t < t_h);
+//   hit:   +min(1, delta_h, tau_h, sqrt|Delta| where Delta != 0, rho of the other point if
+//          its t < t_h);
 //   miss:  -min(1, rho of each point, sqrt|Delta| where Delta != 0);
 //   boundary: 0.
 // The bucket floor(log2 |margin|) is exact: the minimum of the terms' exact buckets (a
@@ -53,7 +57,8 @@
 namespace rayrobust::oracle {
 
 struct BilinearVerdict : VerdictCore {
-  // The answer's (u, v) (display; NaN without a point) and the number of intersection
+  // The answer's (u, v) correctly rounded to double (NaN without a point; the shared_boundary
+  // union's seam rule reads them) and the number of intersection
   // points of the ray's line with the surface (0, 1 or 2; a double point counts twice).
   double u = 0, v = 0;
   int points = 0;
