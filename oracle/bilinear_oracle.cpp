@@ -222,6 +222,13 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
   const bool h_zero = sgn(h0) == 0 && sgn(h1) == 0 && sgn(h2) == 0;
   if (g_zero || h_zero) return boundary(BoundaryKind::coplanar);
 
+  // gamma^2: how near the ray is to meeting every rule of a ruling (g or h identically 0).
+  const auto largest_square = [](const Q& a, const Q& b, const Q& c) {
+    return std::max({Q(a * a), Q(b * b), Q(c * c)});
+  };
+  const Q gamma2 = std::min(largest_square(g0, g1, g2), largest_square(h0, h1, h2)) /
+                   ((dot(cross(A, in.d), cross(A, in.d)) + dot(in.d, in.d) * L2) * L2);
+
   // The roots, in their field, and the points they give.
   Field F;
   std::vector<Point> points;
@@ -299,6 +306,8 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     separation = Term{half_floor(oracle::floor_log2(Q(-delta2))), std::sqrt(-delta2.get_d())};
   }
 
+  const Term coplanarity{half_floor(oracle::floor_log2(gamma2)), std::sqrt(gamma2.get_d())};
+
   // The nearest point on the patch with t >= 0.
   const Point* nearest = nullptr;
   for (const Point& pt : points)
@@ -311,7 +320,9 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     if (request.t_float) out_f = F.rounded<float>(t);
   };
   if (nearest == nullptr) {  // miss
-    Term m{0, 1};
+    Term m = coplanarity;
+    m.bucket = std::min(m.bucket, 0);
+    m.value = std::min(m.value, 1.0);
     for (const Point& pt : points) {
       const Term r = rho(pt);
       if (r.bucket < m.bucket) m.bucket = r.bucket;
@@ -353,6 +364,7 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
   verdict.delta_bucket = std::min(0, bucket(dl));
   take({bucket(dl), F.approx(dl)});
   take({tau_bucket(nearest->t), tau_value(nearest->t)});
+  take(coplanarity);
   if (separation) take(*separation);
   set_t(nearest->t, verdict.t_double, verdict.t_float);
   for (const Point& pt : points) {

@@ -185,6 +185,13 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     return out;
   }
 
+  // gamma^2 = min(max g_i^2, max h_i^2) / ((|(q00 - p) x d|^2 + |d|^2 L^2) L^2).
+  const auto peak = [](const Rational& a, const Rational& b, const Rational& c) {
+    return std::max({Rational(a * a), Rational(b * b), Rational(c * c)});
+  };
+  const Rational g_near = std::min(peak(h0, h1, h2), peak(g0, g1, g2)) /
+                          ((inner(outer(P0, c.d), outer(P0, c.d)) + dd * size2) * size2);
+
   Ring R;
   std::vector<Crossing> xs;
   bool double_point = false;
@@ -272,7 +279,9 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     if (request.t_double) td = R.round<double>(t);
     if (request.t_float) tf = R.round<float>(t);
   };
-  Part m{0, 1};
+  const BigInt gn = numerator(g_near), gd = denominator(g_near);
+  Part m{std::min(0L, floor_div2(floor_log2(gn, gd))),
+         std::min(1.0, std::sqrt(round_quotient<double>(false, gn, gd)))};
   const auto keep = [&](const Part& p) {
     m.bucket = std::min(m.bucket, p.bucket);
     m.value = std::min(m.value, p.value);

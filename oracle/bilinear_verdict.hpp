@@ -36,9 +36,13 @@
 // has; no term where Delta == 0: one space point) and, per point, its distance to becoming
 // a hit
 //   rho = max(-delta if delta < 0, tau if t < 0)  (0 otherwise):
-//   hit:   +min(1, delta_h, tau_h, sqrt|Delta| where Delta != 0, rho of the other point if
-//          its t < t_h);
-//   miss:  -min(1, rho of each point, sqrt|Delta| where Delta != 0);
+// and gamma, the ray's distance to meeting every rule of a ruling (the coplanar boundary;
+// g_i, h_i the quadratics' coefficients, of degree 3: |d| and two lengths across the ray;
+// r the distance of q00 from the ray's line),
+//   gamma = min(max |g_i|, max |h_i|) / (|d| sqrt(r^2 + L^2) L):
+//   hit:   +min(1, delta_h, tau_h, gamma, sqrt|Delta| where Delta != 0, rho of the other
+//          point if its t < t_h);
+//   miss:  -min(1, gamma, rho of each point, sqrt|Delta| where Delta != 0);
 //   boundary: 0.
 // The bucket floor(log2 |margin|) is exact: the minimum of the terms' exact buckets (a
 // square root's from its square's, floor(b / 2)).

@@ -49,8 +49,9 @@ TEST(BilinearOracle, TheSaddleIsHitAtTheExactT) {
     EXPECT_EQ(v.decision, Decision::hit);
     EXPECT_EQ(v.t_double, 4.75);
     EXPECT_EQ(v.t_float, 4.75f);
-    // delta = 1/2 (tau = 4.75 / sqrt(6) is capped at 1): bucket -1.
-    EXPECT_EQ(v.margin_bucket, -1);
+    // delta = 1/2 (tau = 4.75 / sqrt(6) is capped at 1); gamma = max |g_i| / (|d| sqrt(r^2 +
+    // L^2) L) = 1 / sqrt(6.5 * 6) = 0.160: bucket -3.
+    EXPECT_EQ(v.margin_bucket, -3);
     EXPECT_EQ(v.points, 1);  // a == 0: the other point at infinity
   }
 }
@@ -85,9 +86,9 @@ TEST(BilinearOracle, BeyondTheEdgeIsAMissWithItsDistance) {
     EXPECT_EQ(v.decision, Decision::miss);
     EXPECT_EQ(v.margin_bucket, -20);
   }
-  for (const auto& v : both({{0.5, 0.5, 5}, {0, 0, 1}}, saddle)) {  // behind: tau
+  for (const auto& v : both({{0.5, 0.5, 5}, {0, 0, 1}}, saddle)) {  // behind: tau capped, gamma
     EXPECT_EQ(v.decision, Decision::miss);
-    EXPECT_EQ(v.margin_bucket, 0);
+    EXPECT_EQ(v.margin_bucket, -3);
   }
 }
 
@@ -99,7 +100,7 @@ TEST(BilinearOracle, TheNearerOfTwoCrossingsIsTheHit) {
     EXPECT_EQ(v.other_double, 1.25);
     EXPECT_EQ(v.points, 2);
     // Terms: delta 1/4 (bucket -2), the crossings' distance sqrt(2) / 2 / L, L = sqrt(12):
-    // 0.204 (bucket -3).
+    // 0.204 (bucket -3), gamma 0.139 (bucket -3).
     EXPECT_EQ(v.margin_bucket, -3);
   }
 }
@@ -147,6 +148,17 @@ TEST(BilinearOracle, DegenerateAndCoplanarCases) {
   for (const auto& v : both(down(0.25, 0.75), triangle)) EXPECT_EQ(v.decision, Decision::hit);
   for (const auto& v : both({{0.5, 0.5, 5}, {0, 0, 0}}, saddle)) {
     EXPECT_EQ(v.boundary, BoundaryKind::degenerate);
+  }
+}
+
+// A planar patch's map to its plane is two to one: this ray meets the plane y = -1 at
+// t = 4 (found by the campaign), at a point with two (u, v) preimages outside the square,
+// both at t = 4 (no separation term: they are one space point). A miss.
+TEST(BilinearOracle, APlanarPatchsTwoPreimagesAreOnePoint) {
+  const P planar{{0, -1, 0}, {0, -1, 3}, {4, -1, 0}, {3, -1, 2}};
+  for (const auto& v : both({{1, -0.99951171875, 6}, {-3, -0.0001220703125, 2}}, planar)) {
+    EXPECT_EQ(v.decision, Decision::miss);
+    EXPECT_EQ(v.points, 2);
   }
 }
 
