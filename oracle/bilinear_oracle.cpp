@@ -79,11 +79,12 @@ struct Field {
     } else if (sgn(a.x) == sgn(a.y)) {
       e = std::max(oracle::floor_log2(a.x), root);
     } else {  // |x + y sqrt D| = |x^2 - y^2 D| / (|x| + |y| sqrt D)
-      e = oracle::floor_log2(Q(a.x * a.x - a.y * a.y * D)) - std::max(oracle::floor_log2(a.x), root);
+      e = oracle::floor_log2(Q(a.x * a.x - a.y * a.y * D)) -
+          std::max(oracle::floor_log2(a.x), root);
     }
     const auto at_least = [&](int k) {
       const Q p = k >= 0 ? Q(mpz_class(1) << static_cast<mp_bitcnt_t>(k))
-                 : Q(mpz_class(1), mpz_class(1) << static_cast<mp_bitcnt_t>(-k));
+                         : Q(mpz_class(1), mpz_class(1) << static_cast<mp_bitcnt_t>(-k));
       return sign(sub(a, rational(p))) >= 0;
     };
     while (!at_least(e)) --e;
@@ -193,8 +194,7 @@ int half_floor(int b) { return b >> 1; }  // floor(b / 2), b of either sign
 }  // namespace
 
 BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
-                               const geom::BilinearPatch<double>& patch,
-                               const Request& request) {
+                               const geom::BilinearPatch<double>& patch, const Request& request) {
   BilinearVerdict verdict = fresh<BilinearVerdict>();
   verdict.u = verdict.v = std::numeric_limits<double>::quiet_NaN();
   verdict.decided_by = verdict.rounded_by = Stage::rational;
@@ -216,8 +216,7 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
   const QVec A = in.q00 - in.p, B = in.q10 - in.q00, C = in.q01 - in.p, E = in.q11 - in.q01;
   const QVec Cv = in.q01 - in.q00, Av = in.q10 - in.p, Ev = in.q11 - in.q10;
   const Q g0 = det(A, C, in.d), g1 = det(A, E, in.d) + det(B, C, in.d), g2 = det(B, E, in.d);
-  const Q h0 = det(A, Av, in.d), h1 = det(A, Ev, in.d) + det(Cv, Av, in.d),
-          h2 = det(Cv, Ev, in.d);
+  const Q h0 = det(A, Av, in.d), h1 = det(A, Ev, in.d) + det(Cv, Av, in.d), h2 = det(Cv, Ev, in.d);
   const bool g_zero = sgn(g0) == 0 && sgn(g1) == 0 && sgn(g2) == 0;
   const bool h_zero = sgn(h0) == 0 && sgn(h1) == 0 && sgn(h2) == 0;
   if (g_zero || h_zero) return boundary(BoundaryKind::coplanar);
@@ -232,7 +231,7 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
   // The roots, in their field, and the points they give.
   Field F;
   std::vector<Point> points;
-  bool tangent = false;  // a double point
+  bool tangent = false;           // a double point
   std::optional<Surd> complex_t;  // a complex root's t (formal, D < 0)
   if (sgn(g2) == 0) {
     if (sgn(g1) != 0) {
@@ -299,8 +298,8 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     const Surd delta2 = F.mul(F.mul(dt, dt), F.rational(Q(d2 / L2)));
     // Two parameter points of one space point (a planar patch's two preimages): no term.
     if (!F.zero(delta2))
-      separation = Term{half_floor(F.floor_log2(F.absolute(delta2))),
-                        std::sqrt(std::abs(F.approx(delta2)))};
+      separation =
+          Term{half_floor(F.floor_log2(F.absolute(delta2))), std::sqrt(std::abs(F.approx(delta2)))};
   } else if (complex_t && sgn(complex_t->y) != 0) {  // a real t: a planar patch's plane hit
     const Q delta2 = 4 * complex_t->y * complex_t->y * F.D * d2 / L2;  // < 0
     separation = Term{half_floor(oracle::floor_log2(Q(-delta2))), std::sqrt(-delta2.get_d())};
@@ -350,7 +349,8 @@ BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
     int ends = 0;
     for (const Surd& x : {nearest->u, F.sub(one, nearest->u), nearest->v, F.sub(one, nearest->v)})
       ends += F.zero(x) ? 1 : 0;
-    boundary(tangent ? BoundaryKind::tangent : (ends >= 2 ? BoundaryKind::vertex : BoundaryKind::edge));
+    boundary(tangent ? BoundaryKind::tangent
+                     : (ends >= 2 ? BoundaryKind::vertex : BoundaryKind::edge));
     set_t(nearest->t, verdict.t_double, verdict.t_float);
     return verdict;
   }

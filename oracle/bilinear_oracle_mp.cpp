@@ -79,9 +79,7 @@ struct Ring {
     const IntegerForm f = integers(e);
     return round_root<T>(f.A, f.s, f.W, f.a);
   }
-  double approx(const Elem& e) const {
-    return round<double>(e);
-  }
+  double approx(const Elem& e) const { return round<double>(e); }
 };
 
 struct RVec {
@@ -143,10 +141,9 @@ long floor_div2(long b) { return b >= 0 ? b / 2 : -((-b + 1) / 2); }
 }  // namespace
 
 BilinearVerdict judge_bilinear(const geom::Ray<double>& ray,
-                               const geom::BilinearPatch<double>& patch,
-                               const Request& request) {
-  for (const auto* v : {&ray.origin, &ray.direction, &patch.q00, &patch.q10, &patch.q01,
-                        &patch.q11})
+                               const geom::BilinearPatch<double>& patch, const Request& request) {
+  for (const auto* v :
+       {&ray.origin, &ray.direction, &patch.q00, &patch.q10, &patch.q01, &patch.q11})
     if (!geom::all_finite(*v))
       throw std::invalid_argument("rayrobust::oracle::mp::judge_bilinear: non-finite input");
   BilinearVerdict out = fresh<BilinearVerdict>();

@@ -327,9 +327,10 @@ done
 # determinism: the thread count changes nothing outside "timings"; the seed does
 # (the mesh level too, small: its results must not depend on the threads either)
 # Every family but bezier, whose certified oracle takes milliseconds a case (3000 cases of
-# each of its classes made this test 3.5 times longer); its results' independence of the
-# threads and the chunks is Campaign.SlowFamiliesResultsDoNotDependOnThreadsOrChunks'.
-FAST_FAMILIES=$("$RR" list | awk '/^family / && $2 != "bezier" {printf "%s%s.*", sep, $2; sep = ","}')
+# each of its classes made this test 3.5 times longer), and bilinear, whose exact rational
+# oracle takes about 0.3 ms a case (about 18 s a run here); their results' independence of
+# the threads and the chunks is Campaign.SlowFamiliesResultsDoNotDependOnThreadsOrChunks'.
+FAST_FAMILIES=$("$RR" list | awk '/^family / && $2 != "bezier" && $2 != "bilinear" {printf "%s%s.*", sep, $2; sep = ","}')
 MESH_SMALL=(--kernels "$FAST_FAMILIES" --mesh-rays 48 --mesh-image 8)
 run_rr det1 run --seed 7 --cases 3000 --threads 1 "${MESH_SMALL[@]}" -q -o "$WORK/A"
 rc1=$rc

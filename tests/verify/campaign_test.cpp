@@ -22,7 +22,7 @@ nlohmann::json without_timings(nlohmann::json j) {
   return j;
 }
 
-// Every kernel of every family; the families whose oracle is slow (bezier: their spec's
+// Every kernel of every family; the families whose oracle is slow (bezier, bilinear: their spec's
 // default_cases) only `with_slow_families`, and then at most their default cases per class
 // (the default campaign's rule): the property tests below run many campaigns, and a slow
 // family's determinism has a test of its own.
@@ -61,7 +61,7 @@ RC_GTEST_PROP(Campaign, ResultsDoNotDependOnThreadsOrChunks, ()) {
             without_timings(rv::results_json(b, rv::run_campaign(b))));
 }
 
-// The slow families (bezier) left out above: one campaign of each on 1 thread and on 3,
+// The slow families (bezier, bilinear) left out above: one campaign of each on 1 thread and on 3,
 // chunked differently, gives the same results.
 TEST(Campaign, SlowFamiliesResultsDoNotDependOnThreadsOrChunks) {
   auto a = small_config(11, 40, true);

@@ -34,7 +34,10 @@
 // rule line through the root, so an error in u moves the point along the surface rather
 // than off it.
 //
-// Claims (at the end, after measuring; the reasons beside them).
+// Claims (at the end, after measuring; the reasons beside them): reshetov states the contract
+// (finite_output, t_positive), generic_decisions, bilinear_nearest_root and
+// bilinear_decisions; two_triangles the contract only (its chords are not the patch: a
+// twisted patch crossed twice along its fold is missed whole, multiple_roots).
 //
 // Known failure modes (measured, not claimed): at a tangency (grazing rays along the
 // saddle's silhouette) b^2 - 4ac cancels and rounds to either sign: false hits and false
@@ -82,8 +85,7 @@ constexpr BilinearHit<T> finite_or_miss(const BilinearHit<T>& h) {
 enum class BilinearDefect { none, no_v_test, first_root };
 
 template <class T, BilinearDefect defect = BilinearDefect::none>
-constexpr BilinearHit<T> bilinear_reshetov(const geom::Ray<T>& ray,
-                                           const geom::BilinearPatch<T>& q,
+constexpr BilinearHit<T> bilinear_reshetov(const geom::Ray<T>& ray, const geom::BilinearPatch<T>& q,
                                            const Bounds<T>& bounds = {}) {
   using geom::Vec3;
   using std::copysign;
@@ -143,7 +145,8 @@ constexpr BilinearHit<T> bilinear_two_triangles(const geom::Ray<T>& ray,
   only_t_min.t_min = bounds.t_min;
   const auto a = woop_watertight(ray, geom::Triangle<T>{q.q00, q.q10, q.q11}, only_t_min);
   const auto b = woop_watertight(ray, geom::Triangle<T>{q.q00, q.q11, q.q01}, only_t_min);
-  if (a.hit && (!b.hit || !(b.t < a.t))) return finite_or_miss(BilinearHit<T>{true, a.t, a.b1 + a.b2, a.b2});
+  if (a.hit && (!b.hit || !(b.t < a.t)))
+    return finite_or_miss(BilinearHit<T>{true, a.t, a.b1 + a.b2, a.b2});
   if (b.hit) return finite_or_miss(BilinearHit<T>{true, b.t, b.b1, b.b1 + b.b2});
   return {};
 }
@@ -158,11 +161,31 @@ inline constexpr Claim bilinear_nearest_root{
     "never the farther crossing when the nearer is a hit, on multiple_roots cases with "
     "|margin| >= 2^-10",
     wrong_root, "bilinear:multiple_roots", -10};
+// Bilinear kernels: decisions on the classes where the inputs stay near the patch and every
+// product normal, at |margin| >= 2^-6 (the margin, oracle/bilinear_verdict.hpp, includes the
+// roots' separation, the ray's distance to the coplanar case and each crossing's distance to
+// the square's edges). Measured before stating (20000 cases a class, both scalars and the
+// FMA build): float grazing errs up to margin 2^-9 (the discriminant b^2 - 4ac of a
+// near-tangent ray cancels: its rounding is relative to b^2, the margin's term to its square
+// root), near_boundary and near_corner up to 2^-16, degenerate up to 2^-23; double at most
+// 2^-20. Not claimed: far_origin (float: the differences q - p lose the patch's digits, errors
+// up to margin 2^-2), extreme_scale and near_overflow (the triple products of the
+// coefficients underflow or overflow: false misses at any margin, and a few false hits in
+// float), shared_boundary (a ray through the seam may pass between the patches: leaks,
+// measured).
+inline constexpr Claim bilinear_decisions{
+    "bilinear_decisions",
+    "no false hit, false miss or wrong root on generic, grazing, near_boundary, near_corner, "
+    "multiple_roots, degenerate and grid cases with |margin| >= 2^-6",
+    false_hit | false_miss | wrong_root,
+    "bilinear:generic,bilinear:grazing,bilinear:near_boundary,bilinear:near_corner,"
+    "bilinear:multiple_roots,bilinear:degenerate,bilinear:grid",
+    -6};
 }  // namespace claims
 
-inline constexpr Claim bilinear_reshetov_claims[] = {claims::finite_output, claims::t_positive,
-                                                     claims::generic_decisions,
-                                                     claims::bilinear_nearest_root};
+inline constexpr Claim bilinear_reshetov_claims[] = {
+    claims::finite_output, claims::t_positive, claims::generic_decisions,
+    claims::bilinear_nearest_root, claims::bilinear_decisions};
 // The chords are not the patch: only the contract.
 inline constexpr Claim bilinear_two_triangles_claims[] = {claims::finite_output,
                                                           claims::t_positive};

@@ -195,7 +195,9 @@ Blueprint multiple_roots(CounterRng& rng) {
   // frame's normal = (q00 + q11 - q10 - q01) / 4.
   const Patch& q = p.patch;
   const V H = 0.25 * ((q.q00 + q.q11) - (q.q10 + q.q01));
-  const auto base = [&](double u, double v) { return at(q, u, v) - ((1 - 2 * u) * (1 - 2 * v)) * H; };
+  const auto base = [&](double u, double v) {
+    return at(q, u, v) - ((1 - 2 * u) * (1 - 2 * v)) * H;
+  };
   const V origin = base(-0.25, -0.25 + tilt) + c * H;
   const V direction = (base(1.25, 1.25 - tilt) + c * H) - origin;
   return {{origin, sample::speed(rng) * direction}, single(p.patch)};
@@ -283,8 +285,8 @@ Blueprint grid(CounterRng& rng) {
   V d{double(rng.integer(-1, 1)), double(rng.integer(-1, 1)), -double(rng.integer(1, 2))};
   Blueprint bp{{origin, d}, single(q)};
   bp.ray = frame.ray(bp.ray);
-  for (V* x : {&bp.surface.first.q00, &bp.surface.first.q10, &bp.surface.first.q01,
-               &bp.surface.first.q11})
+  for (V* x :
+       {&bp.surface.first.q00, &bp.surface.first.q10, &bp.surface.first.q01, &bp.surface.first.q11})
     *x = frame.point(*x);
   return bp;
 }
@@ -311,7 +313,8 @@ Blueprint shared_boundary(CounterRng& rng) {
     const Patch second{first.q10, pt(8, 0, z2), first.q11, pt(8, 4, z3)};
     const double v = double(rng.integer(1, 3)) / 4;
     const auto which = rng.integer(0, 2);
-    const V aim = which == 0 ? at(first, 1, v) : (which == 1 ? at(first, 0.75, v) : at(second, 0.25, v));
+    const V aim =
+        which == 0 ? at(first, 1, v) : (which == 1 ? at(first, 0.75, v) : at(second, 0.25, v));
     return {exact_ray(rng, aim), {first, second, true}};
   }
   const auto p = twisted(rng);
@@ -337,8 +340,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 11> class_generators{{
     {"degenerate", sample::any_index<degenerate>},
     {"far_origin", far_origin},
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<BilinearSpec, T, generic>>},
-    {"near_overflow",
-     sample::any_index<sample::scaled_near_overflow<BilinearSpec, T, generic>>},
+    {"near_overflow", sample::any_index<sample::scaled_near_overflow<BilinearSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
     {"shared_boundary", sample::any_index<shared_boundary>},
 }};
