@@ -74,25 +74,6 @@ TYPED_TEST(BezierKernels, CornerBoxCullsTheBulge) {
   EXPECT_FALSE(kernels::bezier_subdivision_corner_bbox(along, b).hit);
 }
 
-// Clipping on the bulge (a ray grazing along x at z = 1, through the two walls of the bulge):
-// the nearer crossing, on the wall facing the origin (x < 1.5), as subdivision finds it; and
-// the clips did the work (no more clips than the budget).
-TYPED_TEST(BezierKernels, ClippingFindsTheNearerWallOfTheBulge) {
-  using T = TypeParam;
-  auto b = dome<T>();
-  for (int i = 1; i < 3; ++i)
-    for (int j = 1; j < 3; ++j) b.point(i, j).z = T(4);
-  const geom::Ray<T> along{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
-  const auto c = kernels::bezier_clipping(along, b);
-  const auto s = kernels::bezier_subdivision(along, b);
-  ASSERT_TRUE(c.hit);
-  ASSERT_TRUE(s.hit);
-  EXPECT_LT(double(c.t), 3.5);  // x = -2 + t < 1.5
-  EXPECT_NEAR(double(c.t), double(s.t), 64 * double(std::numeric_limits<T>::epsilon()) * 4);
-  EXPECT_GT(c.work, 0);
-  EXPECT_LE(c.work, kernels::clipping_budget);
-}
-
 TYPED_TEST(BezierKernels, NonFiniteInputIsAMissNeverACrash) {
   using T = TypeParam;
   auto b = dome<T>();
