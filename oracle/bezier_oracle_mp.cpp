@@ -15,8 +15,8 @@
 // in 300 bits (residual 1e-89, a simple root well inside the square): the primary was right.
 // It cannot decide a root within 2 eta of the square's boundary, a tangent or a double root,
 // nor a point where Newton converged but the theorem failed (near-singular), nor what its
-// cells cannot clear: those verdicts are `decided = false` (boundary). The agreement tests compare the decided verdicts of
-// both oracles: decision and t, bit for bit.
+// cells cannot clear: those verdicts are `decided = false` (boundary). The agreement tests compare
+// the decided verdicts of both oracles: decision and t, bit for bit.
 #include <array>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <cmath>
@@ -95,9 +95,8 @@ class Check {
   // half-width (the Bernstein differences' largest, times 3) -+ the long double evaluation's
   // error. false when 2^16 cells do not clear the square.
   bool only_found(const std::vector<Root>& found, const Real& t_beyond) const {
-    const std::size_t m = abs(d_.x) >= abs(d_.y) && abs(d_.x) >= abs(d_.z)
-                              ? 0
-                              : (abs(d_.y) >= abs(d_.z) ? 1 : 2);
+    const std::size_t m =
+        abs(d_.x) >= abs(d_.y) && abs(d_.x) >= abs(d_.z) ? 0 : (abs(d_.y) >= abs(d_.z) ? 1 : 2);
     const Real d[3] = {d_.x, d_.y, d_.z};
     const std::size_t a = m == 0 ? 1 : 0, b = m == 2 ? 1 : 2;
     Real n[2][3] = {};  // d_m e_a - d_a e_m and d_m e_b - d_b e_m: d . n = 0

@@ -125,7 +125,7 @@ if "$RR" run --plugin "$DIR/scene_plugin.so" --plugin "$DIR/crash_scene_plugin.s
   2>"$WORK/mesh.err" && "$PY" - "$WORK/mesh/results.json" <<'PYEOF'; then
 import json, sys
 m = json.load(open(sys.argv[1]))["meshes"]
-assert m["kernel_columns"][-1] == "failures", m["kernel_columns"]
+failures = m["kernel_columns"].index("failures")  # by name, not position
 rows = {(k["scene"], k["scalar"], k["kernel"]): k for k in m["kernels"]}
 scenes = {s["name"] for s in m["scenes"]}
 assert len(scenes) >= 4, scenes
@@ -137,7 +137,7 @@ for s in scenes:
     assert (s, "double", "scn:mesh") not in rows  # it has no double kernel
     for a, b in zip(crs["by_class"], mt["by_class"]):
         assert a[0] == b[0], (s, a, b)  # every ray counted, answered or failed
-        failed += a[-1]
+        failed += a[failures]
     if crs["failure_example"] is not None:
         example = m["examples"][crs["failure_example"]]
         assert example["failure"].startswith("signal 11"), example
