@@ -15,6 +15,7 @@
 #include "oracle/bezier_verdict.hpp"
 #include "rayrobust/geom/bezier.hpp"
 #include "rayrobust/kernels/bezier_variants.hpp"
+#include "rayrobust/verify/patch_union.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -41,70 +42,15 @@ struct BezierCase {
   BezierSurface<T> surface;
 };
 
-// The union's verdict from its patches' (the primary's, or the independent check's): the
-// nearest of their hits and boundary points ahead; a point of the shared curve, a boundary
-// of both patches at one t, is a hit of the union (margin 0: the ray through the seam, a
-// meet that a watertight pair of kernels must hit); a boundary
-// of one patch alone stays one. `through_seam` is set for those, and for the union's hits
-// within 2^-20 of the seam that are well conditioned (below): there a miss is a leak.
+// The union of a pair (patch_union.hpp): the roots summed; steep where the hit's sine bucket
+// is at least -4.
 inline oracle::BezierVerdict union_verdict(const oracle::BezierVerdict& a,
                                            const oracle::BezierVerdict& b, bool float_t) {
-  using oracle::BoundaryKind;
-  using oracle::Decision;
-  auto t_of = [&](const oracle::BezierVerdict& v) {
-    return float_t ? double(v.t_float) : v.t_double;
-  };
-  // A point ahead: a hit, or an edge or vertex boundary whose t the primary rounded.
-  auto has_point = [&](const oracle::BezierVerdict& v) {
-    return (v.decision == Decision::hit ||
-            (v.decision == Decision::boundary &&
-             (v.boundary == BoundaryKind::edge || v.boundary == BoundaryKind::vertex))) &&
-           std::isfinite(t_of(v));
-  };
-  // A boundary without a point (tangent, coplanar, origin, degenerate, or an edge whose t
-  // was not rounded) decides the union.
-  for (const auto* v : {&a, &b})
-    if (v->decision == Decision::boundary && !has_point(*v)) return *v;
-  if (!has_point(a) && !has_point(b)) {
-    auto out = a.margin_bucket <= b.margin_bucket ? a : b;  // two misses: the nearer
-    out.roots = a.roots + b.roots;
-    return out;
-  }
-  const bool a_first = has_point(a) && (!has_point(b) || t_of(a) <= t_of(b));
-  oracle::BezierVerdict out = a_first ? a : b;
-  const auto& other = a_first ? b : a;
-  const double own_next = float_t ? double(out.other_float) : out.other_double;
-  out.roots = a.roots + b.roots;
-  if (has_point(other)) {
-    out.other_double = other.t_double;
-    out.other_float = other.t_float;
-  }
-  if (out.decision == Decision::boundary) {
-    // The seam: both patches' boundary at one t is the union's hit, at margin 0.
-    if (other.decision == Decision::boundary && t_of(other) == t_of(out)) {
-      out.decision = Decision::hit;
-      out.boundary = BoundaryKind::none;
-      out.margin_bucket = oracle::zero_margin_bucket;
-      out.margin = 0;
-      out.through_seam = true;
-      out.other_double = std::numeric_limits<double>::quiet_NaN();
-      out.other_float = std::numeric_limits<float>::quiet_NaN();
-    }
-    return out;
-  }
-  // Near the seam: within 2^-20 of the boundary, on the seam's side of the patch hit (u > 1/2
-  // on the first, u < 1/2 on the second), away from its ends; well conditioned: the ray at
-  // least 2^-4 (as a sine) off the surface, and no second crossing within t / 16 (a sliver
-  // the two patches fold into, which chords may rightly miss).
-  const bool on_first = a_first;
-  const bool seam_side = on_first ? out.u > 0.5 : out.u < 0.5;
-  const double t = t_of(out);
-  bool sliver = false;
-  for (const double next : {own_next, has_point(other) ? t_of(other) : own_next})
-    sliver = sliver || (std::isfinite(next) && std::abs(next - t) < std::abs(t) / 16);
-  out.through_seam = out.delta_bucket <= -20 && seam_side && out.v > 0x1p-10 &&
-                     out.v < 1 - 0x1p-10 && out.sine_bucket >= -4 && !sliver;
-  return out;
+  return patch_union(
+      a, b, float_t,
+      [](oracle::BezierVerdict& out, const oracle::BezierVerdict& x,
+         const oracle::BezierVerdict& y) { out.roots = x.roots + y.roots; },
+      [](const oracle::BezierVerdict& out, bool) { return out.sine_bucket >= -4; });
 }
 
 inline constexpr std::string_view bezier_classes[] = {

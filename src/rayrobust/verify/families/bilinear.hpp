@@ -15,6 +15,7 @@
 #include "oracle/bilinear_verdict.hpp"
 #include "rayrobust/geom/bilinear.hpp"
 #include "rayrobust/kernels/bilinear_variants.hpp"
+#include "rayrobust/verify/patch_union.hpp"
 #include "rayrobust/verify/primitive_spec.hpp"
 
 namespace rayrobust::verify {
@@ -53,66 +54,19 @@ inline double bilinear_sine(const geom::Ray<double>& ray, const geom::BilinearPa
   return nn > 0 && dd > 0 ? std::abs(dot(n, ray.direction)) / (nn * dd) : 0;
 }
 
-// The union's verdict from its patches' (the primary's, or the independent oracle's): the
-// nearest of their hits and boundary points ahead; a point of the shared edge, a boundary of
-// both patches at one t, is a hit of the union (margin 0: the ray through the seam, which a
-// watertight pair of kernels must hit); a boundary of one patch alone stays one.
-// `through_seam` is set for those, and for the union's hits within 2^-20 of the seam that
-// are well conditioned (the ray at least 2^-4, as a sine, off the surface, and no second
-// crossing within t / 16): there a miss is a leak. The rule is bezier's (union_verdict in
-// families/bezier.hpp), over this family's verdict.
+// The union of a pair (patch_union.hpp, the rule bezier's pairs follow): the (u, v) preimages
+// summed; steep where the ray's sine to the patch hit at (u, v) is at least 2^-4.
 inline oracle::BilinearVerdict bilinear_union(const geom::Ray<double>& ray,
                                               const BilinearSurface<double>& s,
                                               const oracle::BilinearVerdict& a,
                                               const oracle::BilinearVerdict& b, bool float_t) {
-  using oracle::BoundaryKind;
-  using oracle::Decision;
-  const auto t_of = [&](const oracle::BilinearVerdict& v) {
-    return float_t ? double(v.t_float) : v.t_double;
-  };
-  const auto has_point = [&](const oracle::BilinearVerdict& v) {
-    return (v.decision == Decision::hit ||
-            (v.decision == Decision::boundary &&
-             (v.boundary == BoundaryKind::edge || v.boundary == BoundaryKind::vertex))) &&
-           std::isfinite(t_of(v));
-  };
-  for (const auto* v : {&a, &b})
-    if (v->decision == Decision::boundary && !has_point(*v)) return *v;
-  if (!has_point(a) && !has_point(b)) {
-    auto out = a.margin_bucket <= b.margin_bucket ? a : b;  // two misses: the nearer
-    out.points = a.points + b.points;
-    return out;
-  }
-  const bool a_first = has_point(a) && (!has_point(b) || t_of(a) <= t_of(b));
-  oracle::BilinearVerdict out = a_first ? a : b;
-  const auto& other = a_first ? b : a;
-  const double own_next = float_t ? double(out.other_float) : out.other_double;
-  out.points = a.points + b.points;
-  if (has_point(other)) {
-    out.other_double = other.t_double;
-    out.other_float = other.t_float;
-  }
-  if (out.decision == Decision::boundary) {
-    if (other.decision == Decision::boundary && t_of(other) == t_of(out)) {
-      out.decision = Decision::hit;
-      out.boundary = BoundaryKind::none;
-      out.margin_bucket = oracle::zero_margin_bucket;
-      out.margin = 0;
-      out.through_seam = true;
-      out.other_double = std::numeric_limits<double>::quiet_NaN();
-      out.other_float = std::numeric_limits<float>::quiet_NaN();
-    }
-    return out;
-  }
-  const bool seam_side = a_first ? out.u > 0.5 : out.u < 0.5;
-  const double t = t_of(out);
-  bool sliver = false;
-  for (const double next : {own_next, has_point(other) ? t_of(other) : own_next})
-    sliver = sliver || (std::isfinite(next) && std::abs(next - t) < std::abs(t) / 16);
-  const double sine = bilinear_sine(ray, a_first ? s.first : s.second, out.u, out.v);
-  out.through_seam = out.delta_bucket <= -20 && seam_side && out.v > 0x1p-10 &&
-                     out.v < 1 - 0x1p-10 && sine >= 0x1p-4 && !sliver;
-  return out;
+  return patch_union(
+      a, b, float_t,
+      [](oracle::BilinearVerdict& out, const oracle::BilinearVerdict& x,
+         const oracle::BilinearVerdict& y) { out.points = x.points + y.points; },
+      [&](const oracle::BilinearVerdict& out, bool on_first) {
+        return bilinear_sine(ray, on_first ? s.first : s.second, out.u, out.v) >= 0x1p-4;
+      });
 }
 
 inline constexpr std::string_view bilinear_classes[] = {
