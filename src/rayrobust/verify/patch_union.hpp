@@ -7,8 +7,25 @@
 #include <limits>
 
 #include "oracle/verdict.hpp"
+#include "rayrobust/geom/ray.hpp"
 
 namespace rayrobust::verify {
+
+// A case's surface in a patch family: one patch, or (shared_boundary) two that share a
+// boundary curve, the second's edge u = 0 the first's u = 1, the same control points bit for
+// bit. The pair is the union of the two closed patches: a ray through the shared curve meets
+// it.
+template <template <class> class Patch, class T>
+struct PatchPair {
+  Patch<T> first, second;
+  bool pair = false;
+};
+template <class U, template <class> class Patch, class T>
+PatchPair<Patch, U> convert(const PatchPair<Patch, T>& s) {
+  // Unqualified: the patch's own convert (namespace geom) is found by argument-dependent
+  // lookup where the pair is converted, whichever patch header came first.
+  return {convert<U>(s.first), convert<U>(s.second), s.pair};
+}
 
 // The union's verdict from its patches' (the primary's, or the independent check's): the
 // nearest of their hits and boundary points ahead; a point of the shared curve, a boundary of

@@ -22,18 +22,9 @@ namespace rayrobust::verify {
 
 struct BezierSpec;
 
-// A case's surface: one patch, or (shared_boundary) two that share a boundary curve, the
-// second's edge u = 0 the first's u = 1, the same four control points, bit for bit. The
-// pair is the union of the two closed patches: a ray through the shared curve meets it.
+// A case's surface: one patch, or a pair sharing a boundary curve (patch_union.hpp).
 template <class T>
-struct BezierSurface {
-  geom::BezierPatch<T> first, second;
-  bool pair = false;
-};
-template <class U, class T>
-BezierSurface<U> convert(const BezierSurface<T>& s) {
-  return {geom::convert<U>(s.first), geom::convert<U>(s.second), s.pair};
-}
+using BezierSurface = PatchPair<geom::BezierPatch, T>;
 
 template <fp::Scalar T>
 struct BezierCase {

@@ -22,19 +22,9 @@ namespace rayrobust::verify {
 
 struct BilinearSpec;
 
-// A case's surface: one patch, or (shared_boundary) two that share an edge, the second's
-// edge u = 0 the first's u = 1 (q00, q01 of the second are q10, q11 of the first, bit for
-// bit), as the bezier family's pair (families/bezier.hpp). The pair is the union of the two
-// closed patches: a ray through the shared edge meets it.
+// A case's surface: one patch, or a pair sharing a boundary curve (patch_union.hpp).
 template <class T>
-struct BilinearSurface {
-  geom::BilinearPatch<T> first, second;
-  bool pair = false;
-};
-template <class U, class T>
-BilinearSurface<U> convert(const BilinearSurface<T>& s) {
-  return {geom::convert<U>(s.first), geom::convert<U>(s.second), s.pair};
-}
+using BilinearSurface = PatchPair<geom::BilinearPatch, T>;
 
 template <fp::Scalar T>
 struct BilinearCase {
