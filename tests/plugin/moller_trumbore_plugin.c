@@ -3,6 +3,9 @@
  * 1997), in float and double, the way a user would hand it to rayrobust, and a ray-sphere
  * test in double only. Built by tests/plugin/CMakeLists.txt; the plugin test runs it. With
  * -DRAYROBUST_TEST_DEFECT=... it is one of the broken plugins that test must refuse. */
+#if defined(RAYROBUST_TEST_SLEEP)
+#define _POSIX_C_SOURCE 199309L /* nanosleep */
+#endif
 #include <math.h>
 #include <rayrobust/plugin.h>
 #include <stddef.h>
@@ -41,9 +44,15 @@
   h->b[2] = b2;                                                                         \
   return 0;
 
-/* With -DRAYROBUST_TEST_CRASH (or _HANG, or _STATUS=n), the float kernel crashes (or hangs, or
- * returns the error status n) on about one case in a thousand, chosen by the bits of the ray's origin: the same cases every run. */
-#if defined(RAYROBUST_TEST_CRASH) || defined(RAYROBUST_TEST_HANG) || defined(RAYROBUST_TEST_STATUS)
+/* With -DRAYROBUST_TEST_CRASH (or _HANG, or _STATUS=n, or _SLEEP), the float kernel crashes
+ * (or hangs, or returns the error status n, or sleeps 4 s) on about one case in a thousand,
+ * chosen by the bits of the ray's origin: the same cases every run. With -DRAYROBUST_TEST_SLOW it
+ * works 10 ms of processor time on every case: slow, never a hang. */
+#if defined(RAYROBUST_TEST_SLEEP) || defined(RAYROBUST_TEST_SLOW)
+#include <time.h>
+#endif
+#if defined(RAYROBUST_TEST_CRASH) || defined(RAYROBUST_TEST_HANG) || \
+    defined(RAYROBUST_TEST_STATUS) || defined(RAYROBUST_TEST_SLEEP)
 #include <string.h>
 static int unlucky(const rayrobust_ray_f* r) {
   unsigned int bits[3];
@@ -61,6 +70,18 @@ static int mt_float(void* user, const void* ray_, const void* tri_, void* hit_) 
   if (unlucky((const rayrobust_ray_f*)ray_))
     for (volatile int spin = 0;; spin = spin + 1) {
     }
+#elif defined(RAYROBUST_TEST_SLEEP)
+  if (unlucky((const rayrobust_ray_f*)ray_)) {
+    struct timespec nap = {4, 0};
+    while (nanosleep(&nap, &nap) != 0) {
+    }
+  }
+#elif defined(RAYROBUST_TEST_SLOW)
+  {
+    const clock_t start = clock();
+    while (clock() - start < CLOCKS_PER_SEC / 100) {
+    }
+  }
 #endif
   MT_BODY(float, rayrobust_ray_f, rayrobust_triangle_f, rayrobust_hit_f)
 }

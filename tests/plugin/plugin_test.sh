@@ -230,6 +230,32 @@ else
   fail "hanging plugin" "$(head -c 400 "$WORK/hang.err")"
 fi
 
+# A hang is work past the limit, not time: a case that sleeps (as a worker does on a loaded
+# machine, where it gets part of a core) past the unit's limit is not a hang, and a unit of many
+# slow cases, none a hang alone, records none; either kernel's results are those of the plain
+# plugin (cmt) in the same run. (300 cases, two kernels: the unit's limit is 2.8 s of processor
+# time; the sleeper sleeps 4 s on one case, the slow one works 3 s.)
+for k in sleep slow; do
+  if "$RR" run --plugin "$DIR/${k}_plugin.so" --plugin "$DIR/cmt_plugin.so" \
+    --kernels "$k:moller_trumbore,cmt:moller_trumbore" --classes generic --cases 300 --no-maps \
+    --policies none -q -o "$WORK/$k" 2>"$WORK/$k.err" &&
+    "$PY" - "$WORK/$k/results.json" "$k" <<'PYEOF'; then
+import json, sys
+r = json.load(open(sys.argv[1]))
+def tallies(prefix):  # in the words of cmt (its kernel names and replay commands)
+    t = [x for x in r["tallies"] if x["kernel"].startswith(prefix + ":")]
+    return json.loads(json.dumps(t).replace(prefix + ":", "cmt:").replace(prefix + "_plugin", "cmt_plugin"))
+cmt = tallies("cmt")
+assert cmt and all(x["cases"] == 300 and not x.get("crashed") for x in cmt), cmt
+mine = tallies(sys.argv[2])
+assert mine == cmt, [x.get("crashes") for x in mine]
+PYEOF
+    pass "a kernel that is $k records no hang: the results of the plain kernel"
+  else
+    fail "$k plugin: a hang recorded, or results differ" "$(head -c 400 "$WORK/$k.err")"
+  fi
+done
+
 # A kernel's error status is a failure of that case, recorded as a crash is, in a worker and
 # out of one alike (the crash plugin's cases, with the same indices).
 if "$RR" run --plugin "$DIR/status_plugin.so" --plugin "$CRASH" --kernels 'status:*,crash:*' \

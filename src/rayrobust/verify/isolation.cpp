@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,10 +29,11 @@
 namespace rayrobust::verify {
 namespace {
 
-// How long a child may take: 1 s and 2 ms per case and kernel (the oracle counted as one).
-// A unit of 1000 cases, oracle and kernels, takes well under a second in the default build
-// (the slowest oracle, the cylinder's, about 0.1 s); a hanging kernel costs two such limits
-// (the run that hangs, the run of the cases before it).
+// How much processor time a child may take: 1 s and 2 ms per case and kernel (the oracle
+// counted as one). A unit of 1000 cases, oracle and kernels, takes well under a second in the
+// default build (the slowest oracles, the cylinder's and the Bezier patch's on grazing rays,
+// some tenths); a hanging kernel costs three limits (the run that hangs, the run of the cases
+// before it, the case alone).
 double time_limit(std::uint64_t cases, std::size_t kernels) {
   return 1.0 + 0.002 * double(cases) * double(kernels + 1);
 }
@@ -84,21 +86,23 @@ void recover_from_signals() {
 struct Attempt {
   std::optional<UnitResult> result;
   std::string failure;
+  bool hang = false;                       // stopped at its time limit
   std::optional<std::uint64_t> last_case;  // where it failed, if it got to a case
 };
 
 Attempt attempt(const Family& family, std::uint64_t seed, const std::string& scalar,
                 const std::string& cls, std::uint64_t begin, std::uint64_t end,
                 const std::vector<std::string>& names, const std::vector<policy::Kind>& kinds,
-                std::uint64_t policy_cases) {
+                std::uint64_t policy_cases, double scale = 1.0) {
   auto child = run_in_child(
       [&] {
         return unit_json(family.run_unit(seed, scalar, cls, begin, end, names, kinds, policy_cases))
             .dump();
       },
-      time_limit(end - begin, names.size()));
+      scale * time_limit(end - begin, names.size()));
   Attempt a;
   a.failure = std::move(child.failure);
+  a.hang = child.hang;
   a.last_case = child.last_case;
   if (child.output) {
     try {
@@ -151,26 +155,61 @@ KernelPart isolated_part(const Family& family, std::uint64_t seed, const std::st
   // before it run again without it. Where the child names none in [lo, end) (it failed
   // before its first case), or the cases before it fail again, the case is found by
   // bisection instead.
+  //
+  // A case is a hang only by its own time: a unit stopped at its limit may be many slow cases,
+  // none past the limit alone, so the case is run alone, within the limit of one case, and is
+  // recorded only if it fails there too (with that run's failure, which names its limit, so the
+  // record depends on the case and not on the unit it was found in). A crash is recorded as
+  // found (it crashes alone too). A kernel stopped on a case that is no hang alone is slow: the
+  // unit's rest runs again with four times the time (which changes the path to the cases, never
+  // what is recorded of them), up to 4^5 times; past that, a kernel that hangs only after
+  // other cases (state it keeps between calls) has its case recorded with the unit's failure.
+  double scale = 1.0;
+  constexpr double max_scale = 1024.0;
+  // Whether `failed` stands for case `index` alone (its failure then in the case's own
+  // words); if not, the case's result alone is absorbed into `alone`.
+  const auto confirmed = [&](std::uint64_t index, Attempt& failed,
+                             std::optional<UnitResult>& alone) {
+    if (!failed.hang) return true;
+    auto a = attempt(family, seed, scalar, cls, index, index + 1, {name}, kinds, policy_cases);
+    if (a.result) {
+      alone = std::move(a.result);
+      return false;
+    }
+    failed.failure = std::move(a.failure);
+    return true;
+  };
   const auto record = [&](std::uint64_t index, const std::string& failure) {
     crashes[index] = crash_json(family.name(), {seed, cls, index}, scalar, info->plugin, failure);
   };
   for (std::uint64_t lo = begin; lo < end;) {
-    auto whole = attempt(family, seed, scalar, cls, lo, end, {name}, kinds, policy_cases);
+    auto whole = attempt(family, seed, scalar, cls, lo, end, {name}, kinds, policy_cases, scale);
     if (whole.result) {
       absorb(*whole.result);
       break;
     }
     if (whole.last_case && *whole.last_case >= lo && *whole.last_case < end) {
       const std::uint64_t at = *whole.last_case;
+      std::optional<UnitResult> alone;
+      if (!confirmed(at, whole, alone) && scale < max_scale) {
+        scale *= 4.0;  // slow, not a hang: again, with more time
+        continue;
+      }
       if (at == lo) {
-        record(at, whole.failure);
+        if (alone)
+          absorb(*alone);
+        else
+          record(at, whole.failure);
         lo = at + 1;
         continue;
       }
-      auto before = attempt(family, seed, scalar, cls, lo, at, {name}, kinds, policy_cases);
+      auto before = attempt(family, seed, scalar, cls, lo, at, {name}, kinds, policy_cases, scale);
       if (before.result) {
         absorb(*before.result);
-        record(at, whole.failure);
+        if (alone)
+          absorb(*alone);
+        else
+          record(at, whole.failure);
         lo = at + 1;
         continue;
       }
@@ -178,20 +217,24 @@ KernelPart isolated_part(const Family& family, std::uint64_t seed, const std::st
     // [lo, good) succeeds, [lo, bad) fails: the case bad - 1 fails.
     std::uint64_t good = lo, bad = end;
     std::optional<UnitResult> good_result;
-    std::string failure = whole.failure;
+    Attempt failed = std::move(whole);
     while (bad - good > 1) {
       const std::uint64_t mid = good + (bad - good) / 2;
-      auto a = attempt(family, seed, scalar, cls, lo, mid, {name}, kinds, policy_cases);
+      auto a = attempt(family, seed, scalar, cls, lo, mid, {name}, kinds, policy_cases, scale);
       if (a.result) {
         good = mid;
         good_result = std::move(a.result);
       } else {
         bad = mid;
-        failure = a.failure;
+        failed = std::move(a);
       }
     }
     if (good_result) absorb(*good_result);
-    record(bad - 1, failure);
+    std::optional<UnitResult> alone;
+    if (confirmed(bad - 1, failed, alone))
+      record(bad - 1, failed.failure);
+    else
+      absorb(*alone);
     lo = bad;
   }
   if (!total) {
@@ -248,20 +291,38 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, double secon
     _exit(code);
   }
   close(fd[1]);
+  // The limit is the child's processor time (its CPU clock, all its threads), so that a
+  // loaded machine, where a child gets a fraction of a core, records no hang that an idle one
+  // does not: a case is a hang by the work it takes, whatever else runs. A child that waits
+  // without working (a deadlock, a sleep) is stopped by the wall clock, at 20 times the limit
+  // and at least 60 s.
+  clockid_t cpu_clock{};
+  const bool has_cpu_clock = clock_getcpuclockid(pid, &cpu_clock) == 0;
+  const auto cpu_seconds = [&]() -> double {
+    timespec ts{};
+    if (!has_cpu_clock || clock_gettime(cpu_clock, &ts) != 0) return 0.0;
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  };
+  const double wall_seconds = std::max(60.0, 20.0 * seconds);
+  const auto wall_deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(wall_seconds);
+  enum class Stop { none, work, wait } stop = Stop::none;
   std::string data;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  bool timed_out = false;
   char buffer[1 << 16];
   for (;;) {
+    if (cpu_seconds() > seconds) {
+      stop = Stop::work;
+      break;
+    }
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                          deadline - std::chrono::steady_clock::now())
+                          wall_deadline - std::chrono::steady_clock::now())
                           .count();
     if (left <= 0) {
-      timed_out = true;
+      stop = Stop::wait;
       break;
     }
     pollfd p{fd[0], POLLIN, 0};
-    const int ready = poll(&p, 1, int(std::min<long long>(left, 1000)));
+    const int ready = poll(&p, 1, int(std::min<long long>(left, 100)));
     if (ready < 0 && errno == EINTR) continue;
     if (ready <= 0) continue;
     const ssize_t n = read(fd[0], buffer, sizeof buffer);
@@ -270,16 +331,20 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, double secon
     data.append(buffer, std::size_t(n));
   }
   close(fd[0]);
-  if (timed_out) kill(pid, SIGKILL);
+  if (stop != Stop::none) kill(pid, SIGKILL);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   ChildOutcome out;
   if (const std::uint64_t at = word->load(); at > 0) out.last_case = at - 1;
-  if (timed_out) {
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%.1f", seconds);
-    out.failure = std::string("no answer within ") + limit + " s (a hang)";
+  if (stop != Stop::none) {
+    char limit[96];
+    if (stop == Stop::work)
+      std::snprintf(limit, sizeof limit, "%.1f s of processor time", seconds);
+    else
+      std::snprintf(limit, sizeof limit, "%.1f s, waiting", wall_seconds);
+    out.hang = true;
+    out.failure = std::string("no answer within ") + limit + " (a hang)";
   } else if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     out.failure = progress::signal_text(sig);

@@ -9,7 +9,8 @@
 // before it does not). The tallies of the cases before and after are
 // merged (tallies add over any split), and each failing case goes into the kernel's
 // Tally::crashes with its replay command. A kernel that crashes on a case always crashes on
-// it, so the results do not depend on the thread count.
+// it, and a hang is judged by processor time and confirmed on the case alone, so the results
+// depend neither on the thread count nor on the machine's load.
 #pragma once
 
 #include <cstdint>
@@ -23,12 +24,14 @@
 
 namespace rayrobust::verify {
 
-// What `work` returned, computed in a forked child within `seconds`, or why the child
-// failed: "signal 11 (Segmentation fault)", "no answer within 12.0 s (a hang)", "an
-// exception (...)". The one place that forks: units here, ULP maps (ulp_maps.cpp).
+// What `work` returned, computed in a forked child within `seconds` of its processor time,
+// or why the child failed: "signal 11 (Segmentation fault)", "no answer within 12.0 s of
+// processor time (a hang)", "an exception (...)". The one place that forks: units here, ULP
+// maps (ulp_maps.cpp), the mesh level's libraries (mesh_level.cpp).
 struct ChildOutcome {
   std::optional<std::string> output;
   std::string failure;
+  bool hang = false;                       // stopped at the limit (failure says which)
   std::optional<std::uint64_t> last_case;  // the case it last said it ran (verify/progress.hpp)
 };
 ChildOutcome run_in_child(const std::function<std::string()>& work, double seconds);
