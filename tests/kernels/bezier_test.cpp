@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "rayrobust/kernels/bezier_variants.hpp"
@@ -72,6 +73,77 @@ TYPED_TEST(BezierKernels, CornerBoxCullsTheBulge) {
   const geom::Ray<T> along{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
   EXPECT_TRUE(kernels::bezier_subdivision(along, b).hit);
   EXPECT_FALSE(kernels::bezier_subdivision_corner_bbox(along, b).hit);
+}
+
+// Clipping on the bulge (a ray grazing along x at z = 1, through the two walls of the bulge):
+// the nearer crossing, on the wall facing the origin (x < 1.5), as subdivision finds it; and
+// the clips did the work (no more clips than the budget).
+TYPED_TEST(BezierKernels, ClippingFindsTheNearerWallOfTheBulge) {
+  using T = TypeParam;
+  auto b = dome<T>();
+  for (int i = 1; i < 3; ++i)
+    for (int j = 1; j < 3; ++j) b.point(i, j).z = T(4);
+  const geom::Ray<T> along{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
+  const auto c = kernels::bezier_clipping(along, b);
+  const auto s = kernels::bezier_subdivision(along, b);
+  ASSERT_TRUE(c.hit);
+  ASSERT_TRUE(s.hit);
+  EXPECT_LT(double(c.t), 3.5);  // x = -2 + t < 1.5
+  EXPECT_NEAR(double(c.t), double(s.t), 64 * double(std::numeric_limits<T>::epsilon()) * 4);
+  EXPECT_GT(c.work, 0);
+  EXPECT_LE(c.work, kernels::clipping_budget);
+}
+
+// Clipping with a huge direction (float, |d| = 2^46, t about 2^-44): the ray-space frame is
+// made from the direction scaled to unit size, so the clips' products of distances stay in
+// range (unscaled, n2 = d x (d x e) is 2^92 and the clips overflow: a false miss).
+TEST(BezierClipping, AHugeDirectionStillHits) {
+  const auto b = dome<float>();
+  const geom::Ray<float> down{{1.25f, 1.75f, 5.0f}, {0.0f, 0.0f, -0x1p46f}};
+  const auto c = kernels::bezier_clipping(down, b);
+  const auto s = kernels::bezier_subdivision(down, b);
+  ASSERT_TRUE(s.hit);
+  ASSERT_TRUE(c.hit);
+  EXPECT_NEAR(double(c.t) / double(s.t), 1.0, 1e-5);
+}
+
+// Clipping on a patch at 2^28 to 2^29 from the origin, a few units wide (double; the grid
+// class's case 660 of seed 1, whose exact answer is a hit at (1/2, 1/2), t = 327/128, margin
+// 1/2): Newton's step test (2^6 unit roundoffs of u and v) is below what q(u, v) can be
+// evaluated to at such coordinates, so the final step's Newton never converges by it; the
+// root is accepted by its residual instead (a false miss before, as 17 of the grid class's
+// 1500 were).
+TEST(BezierClipping, APatchAtLargeCoordinatesStillHits) {
+  const char* grid[16][3] = {
+      {"0x1.812b168p+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
+      {"0x1.812b168p+28", "-0x1.85b59a7p+29", "0x1.99826c5p+29"},
+      {"0x1.812b168p+28", "-0x1.85b59a68p+29", "0x1.99826c5p+29"},
+      {"0x1.812b168p+28", "-0x1.85b59a6p+29", "0x1.99826c68p+29"},
+      {"0x1.812b169p+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
+      {"0x1.812b169p+28", "-0x1.85b59a7p+29", "0x1.99826c5p+29"},
+      {"0x1.812b169p+28", "-0x1.85b59a68p+29", "0x1.99826c6p+29"},
+      {"0x1.812b169p+28", "-0x1.85b59a6p+29", "0x1.99826c6p+29"},
+      {"0x1.812b16ap+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
+      {"0x1.812b16ap+28", "-0x1.85b59a7p+29", "0x1.99826c7p+29"},
+      {"0x1.812b16ap+28", "-0x1.85b59a68p+29", "0x1.99826c68p+29"},
+      {"0x1.812b16ap+28", "-0x1.85b59a6p+29", "0x1.99826c68p+29"},
+      {"0x1.812b16bp+28", "-0x1.85b59a78p+29", "0x1.99826c5p+29"},
+      {"0x1.812b16bp+28", "-0x1.85b59a7p+29", "0x1.99826c58p+29"},
+      {"0x1.812b16bp+28", "-0x1.85b59a68p+29", "0x1.99826c58p+29"},
+      {"0x1.812b16bp+28", "-0x1.85b59a6p+29", "0x1.99826c6p+29"}};
+  geom::BezierPatch<double> b;
+  for (int k = 0; k < 16; ++k)
+    b.points[std::size_t(k)] = {std::strtod(grid[k][0], nullptr), std::strtod(grid[k][1], nullptr),
+                                std::strtod(grid[k][2], nullptr)};
+  const geom::Ray<double> down{{std::strtod("0x1.812b1698p+28", nullptr),
+                                std::strtod("-0x1.85b59a6cp+29", nullptr),
+                                std::strtod("0x1.99826c88p+29", nullptr)},
+                               {0.0, 0.0, -2.0}};
+  const auto c = kernels::bezier_clipping(down, b);
+  ASSERT_TRUE(c.hit);
+  EXPECT_NEAR(c.t, 327.0 / 128.0, 1e-6);
+  EXPECT_NEAR(c.u, 0.5, 1e-6);
+  EXPECT_NEAR(c.v, 0.5, 1e-6);
 }
 
 TYPED_TEST(BezierKernels, NonFiniteInputIsAMissNeverACrash) {

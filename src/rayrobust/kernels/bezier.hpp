@@ -28,6 +28,10 @@
 //    (final_step). `work` is the depth of the
 //    deepest sub-patch visited;
 //    `gave_up` is set when subdivision_box_budget sub-patches were visited.
+//  - bezier_clipping: Bezier clipping (Nishita, Sederberg, Kakimoto 1990), below at the
+//    kernel: the parameter square clipped along u and v in ray space, split where a clip
+//    keeps over 80% of a side, final at clipping_width<T> with subdivision's final step (and,
+//    where its Newton does not converge by the step test, a root accepted by its residual).
 //  - bezier_tessellate<N>: what many renderers do: the patch evaluated on an (N + 1)^2
 //    grid, each of the N^2 quads two triangles, tested with woop_watertight (watertight
 //    between the quads: neighbours share bit-identical grid points). Judged against the
@@ -405,6 +409,307 @@ constexpr BezierHit<T> bezier_subdivision(const geom::Ray<T>& ray, const geom::B
   return finite_or_miss(best);
 }
 
+// Bezier clipping's parameters: a sub-patch is final when its parameter square is at most
+// clipping_width<T> wide in both directions (2^-12 float, 2^-24 double: Newton from there
+// converges in a step or two); a clip that keeps over 80% of a side splits the sub-patch in
+// two along it (Nishita, Sederberg, Kakimoto 1990, sec. 4); at most clipping_budget clips.
+template <class T>
+inline constexpr T clipping_width = std::is_same_v<T, float> ? T(0x1p-12) : T(0x1p-24);
+inline constexpr int clipping_budget = 4096;
+
+namespace bezier_detail {
+
+// The sub-patch of b over [s0, s1] along u (along_u) or v, s0 < s1 in [0, 1]: de Casteljau
+// at s1, then at s0 / s1 of the lower part.
+template <class T>
+constexpr geom::BezierPatch<T> restrict_to(const geom::BezierPatch<T>& b, bool along_u, T s0,
+                                           T s1) {
+  const auto at_param = [&](const geom::BezierPatch<T>& x, T s, bool lower) {
+    geom::BezierPatch<T> out = x;
+    for (int r = 0; r < 4; ++r) {
+      auto at = [&](int k) -> const Vec3<T>& { return along_u ? x.point(k, r) : x.point(r, k); };
+      auto set = [&](int k, const Vec3<T>& q) {
+        (along_u ? out.point(k, r) : out.point(r, k)) = q;
+      };
+      const T a = T(1) - s;
+      const Vec3<T> b0 = a * at(0) + s * at(1), b1 = a * at(1) + s * at(2),
+                    b2 = a * at(2) + s * at(3);
+      const Vec3<T> c0 = a * b0 + s * b1, c1 = a * b1 + s * b2;
+      const Vec3<T> d0 = a * c0 + s * c1;
+      if (lower) {
+        set(0, at(0)), set(1, b0), set(2, c0), set(3, d0);
+      } else {
+        set(0, d0), set(1, c1), set(2, b2), set(3, at(3));
+      }
+    }
+    return out;
+  };
+  geom::BezierPatch<T> lo = s1 < T(1) ? at_param(b, s1, true) : b;
+  return s0 > T(0) ? at_param(lo, s0 / s1, false) : lo;
+}
+
+// The clip along u (along_u) or v of a patch given in ray space by its control points'
+// (n1.(x - p), n2.(x - p)): the distances e_ij of the points from the line through the
+// origin along the patch's other direction (the sum of its two boundary chords that way),
+// and the part [lo, hi] of [0, 1] where the convex hull of the points (i / 3, e_ij) meets
+// e = 0 (the hull of the graphs of e over every fixed other parameter). The hull's meet with
+// the axis is spanned by the points on it and the crossings of segments between points of
+// opposite signs; per abscissa only the least and the greatest e count. False where every
+// e has one strict sign (no root) or a distance is not finite.
+// `error`: a bound on the error of each ray-space coordinate (one per coordinate: the
+// frame's two normals differ in length by a factor |d|); each distance
+// is widened by its own (its products and sum, and the coordinates' error), so a root within
+// rounding of the hull's edge is kept (after Efremov, Havran, Seidel 2005, who widen the
+// clip for the same reason).
+template <class T>
+constexpr bool clip(const std::array<std::array<T, 2>, 16>& ray_space, bool along_u,
+                    const std::array<T, 2>& error, T& lo, T& hi) {
+  const auto pt = [&](int i, int j) -> const std::array<T, 2>& {
+    return ray_space[std::size_t(along_u ? 4 * i + j : 4 * j + i)];
+  };
+  // The other direction: from the first to the last control point across, on both borders;
+  // and the clipped one, the same way.
+  const T lx = pt(0, 3)[0] - pt(0, 0)[0] + pt(3, 3)[0] - pt(3, 0)[0];
+  const T ly = pt(0, 3)[1] - pt(0, 0)[1] + pt(3, 3)[1] - pt(3, 0)[1];
+  const T ax = pt(3, 0)[0] - pt(0, 0)[0] + pt(3, 3)[0] - pt(0, 3)[0];
+  const T ay = pt(3, 0)[1] - pt(0, 0)[1] + pt(3, 3)[1] - pt(0, 3)[1];
+  // The line's normal (-ly, lx). Where the other direction is short beside the clipped one
+  // (a strip, narrow across: its chords are mostly rounding), the clipped direction itself,
+  // so the distance still follows the clipped parameter; where both are zero, the first axis.
+  const T ll = std::abs(lx) + std::abs(ly), la = std::abs(ax) + std::abs(ay);
+  const bool strip = ll <= T(0x1p-8) * la;
+  T nx = strip ? ax : -ly, ny = strip ? ay : lx;
+  if (nx == T(0) && ny == T(0)) nx = T(1);
+  T emin[4], emax[4];
+  for (int i = 0; i < 4; ++i) {
+    emin[i] = std::numeric_limits<T>::infinity(), emax[i] = -emin[i];
+    for (int j = 0; j < 4; ++j) {
+      const T a = nx * pt(i, j)[0], b = ny * pt(i, j)[1];
+      const T e = a + b;
+      if (!std::isfinite(e)) return false;
+      constexpr T u = std::numeric_limits<T>::epsilon() / 2;
+      const T widen = std::abs(nx) * error[0] + std::abs(ny) * error[1] +
+                      T(4) * u * (std::abs(a) + std::abs(b));
+      emin[i] = std::min(emin[i], e - widen), emax[i] = std::max(emax[i], e + widen);
+    }
+  }
+  lo = std::numeric_limits<T>::infinity(), hi = -lo;
+  const auto take = [&](T s) { lo = std::min(lo, s), hi = std::max(hi, s); };
+  for (int i = 0; i < 4; ++i)
+    if (emin[i] <= T(0) && emax[i] >= T(0)) take(T(i) / T(3));
+  for (int i = 0; i < 4; ++i)
+    for (int k = i + 1; k < 4; ++k)
+      for (const T a : {emin[i], emax[i]})
+        for (const T b : {emin[k], emax[k]})
+          if ((a < T(0) && b > T(0)) || (a > T(0) && b < T(0))) {
+            const T s = (T(i) + T(k - i) * (a / (a - b))) / T(3);
+            take(std::clamp(s, T(i) / T(3), T(k) / T(3)));
+          }
+  if (!(lo <= hi)) return false;
+  // The hull's crossings are rounded: widened by a few ulps of 1, inside [0, 1].
+  const T slack = T(8) * std::numeric_limits<T>::epsilon();
+  lo = std::max(T(0), lo - slack), hi = std::min(T(1), hi + slack);
+  return true;
+}
+
+}  // namespace bezier_detail
+
+// Bezier clipping (T. Nishita, T. W. Sederberg, M. Kakimoto, "Ray tracing trimmed rational
+// surface patches", SIGGRAPH 1990): the patch is taken into ray space (its control points'
+// distances from two planes through the ray, RayFrame), where a hit is a zero of both
+// coordinates; each step clips the parameter square along u, then along v, to the part
+// where the convex hull of the control points' distances from a line through the origin
+// (along the patch's other direction) meets zero (clip), and a clip that keeps over 80% of
+// a side splits the sub-patch in two instead (several roots, or a silhouette; along the
+// side that keeps more of the square). Nearest
+// first (by the least d.(x - p) of a sub-patch's control points); a sub-patch whose every
+// control point is behind the origin or beyond the best hit is dropped. A sub-patch at most
+// clipping_width<T> wide both ways, or within rounding of the ray everywhere, is final:
+// subdivision's final_step on the square holding it (Newton on the whole patch from its
+// centre, then its corners), and where that does not converge by its step test, Newton from
+// the rectangle's centre with the root accepted by its residual (within rounding, in the
+// square). Rounding is absorbed by widening each distance by its error bound, in the spirit
+// of Efremov, Havran and Seidel 2005 (not their scheme). `work` is the number of clips;
+// `gave_up` when the budget ran out with no hit.
+template <class T>
+constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
+  using namespace bezier_detail;
+  // The frame from the direction scaled by a power of two (exact) to a largest component in
+  // [1, 2): n2 = d x (d x e) grows as |d|^2, and the clips' products of distances square that
+  // again, past a float's range from |d| = 2^32 on (a false miss, as measured: generic float,
+  // |d| = 2^46). The scale changes no sign and no clip (every distance is scaled alike).
+  const RayFrame<T> frame = [&] {
+    Vec3<T> d = ray.direction;
+    const T m = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    if (m > T(0) && std::isfinite(m)) {
+      const int e = std::ilogb(m);
+      d = {std::ldexp(d.x, -e), std::ldexp(d.y, -e), std::ldexp(d.z, -e)};
+    }
+    return RayFrame<T>(d);
+  }();
+  const T dd = dot(ray.direction, ray.direction);
+  BezierHit<T> best;
+  T best_h = std::numeric_limits<T>::infinity();
+  struct Part {
+    geom::BezierPatch<T> b;
+    T u0, u1, v0, v1;
+    int steps;  // de Casteljau restrictions and halvings that made b from the patch
+  };
+  // The patch's largest coordinate, and the frame's normals' sizes (1-norms).
+  T pmax = 0;
+  for (const auto& q : b.points)
+    pmax = std::max({pmax, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  const auto norm1 = [](const Vec3<T>& n) { return std::abs(n.x) + std::abs(n.y) + std::abs(n.z); };
+  const T n_size[2] = {norm1(frame.n1), norm1(frame.n2)};
+  // What the final step's residual q(u, v) - (p + t d) can be rounded to (below).
+  const T dmax = std::max({std::abs(ray.direction.x), std::abs(ray.direction.y),
+                           std::abs(ray.direction.z)});
+  const T pomax = std::max({std::abs(ray.origin.x), std::abs(ray.origin.y),
+                            std::abs(ray.origin.z)});
+  // Depth first; each split pushes two.
+  std::array<Part, 2 * 64 + 4> stack;
+  std::size_t top = 0;
+  stack[top++] = {b, T(0), T(1), T(0), T(1), 0};
+  while (top > 0) {
+    Part s = stack[--top];
+    bool dropped = false, split_it = false;
+    bool split_u = false;
+    for (int pass = 0; pass < 64 && !dropped && !split_it; ++pass) {
+      if (best.work >= clipping_budget) {
+        best.gave_up = !best.hit;
+        return finite_or_miss(best);
+      }
+      // Ray space, and the cull by t.
+      // The coordinates' error: each control point off its exact value by about 4 unit
+      // roundoffs of pmax per step that made it (de Casteljau's convex combinations), the
+      // difference from the origin and the dot product by 4 of their magnitude.
+      constexpr T unit = std::numeric_limits<T>::epsilon() / 2;
+      std::array<std::array<T, 2>, 16> rs{};
+      T magnitude = 0;
+      T hmin = std::numeric_limits<T>::infinity(), hmax = -hmin;
+      for (std::size_t k = 0; k < 16; ++k) {
+        const Vec3<T> r = s.b.points[k] - ray.origin;
+        magnitude = std::max({magnitude, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+        rs[k] = {dot(frame.n1, r), dot(frame.n2, r)};
+        const T h = dot(ray.direction, r);
+        hmin = std::min(hmin, h), hmax = std::max(hmax, h);
+      }
+      if (hmax <= T(0) || hmin >= best_h) {
+        dropped = true;
+        break;
+      }
+      if (s.u1 - s.u0 <= clipping_width<T> && s.v1 - s.v0 <= clipping_width<T>) break;
+      std::array<T, 2> error{};
+      for (int k = 0; k < 2; ++k)
+        error[k] = n_size[k] * unit * (T(4) * T(s.steps + 1) * pmax + T(4) * (magnitude + pmax));
+      // A sub-patch within 64 times that of the ray everywhere is as small as clipping can
+      // tell (far origins): final.
+      bool within = true;
+      for (const auto& x : rs)
+        within = within && std::abs(x[0]) <= T(64) * error[0] && std::abs(x[1]) <= T(64) * error[1];
+      if (within) break;
+      // The ray-space box first: a sub-patch off to one side of the ray in either
+      // coordinate (beyond the error) is dropped whatever the clips' lines.
+      {
+        T lo0 = rs[0][0], hi0 = lo0, lo1 = rs[0][1], hi1 = lo1;
+        for (const auto& x : rs)
+          lo0 = std::min(lo0, x[0]), hi0 = std::max(hi0, x[0]), lo1 = std::min(lo1, x[1]),
+          hi1 = std::max(hi1, x[1]);
+        if (lo0 > error[0] || hi0 < -error[0] || lo1 > error[1] || hi1 < -error[1]) {
+          dropped = true;
+          break;
+        }
+      }
+      ++best.work;
+      // Along u, then v; a side already narrow enough is not clipped. Where neither clip
+      // keeps under 80% of its side, the split is along the side that keeps more of the
+      // parameter square (a clip across a narrow strip says little: the strip's curvature
+      // along its length swamps it).
+      T kept_most = 0;
+      for (const bool along_u : {true, false}) {
+        const T width = along_u ? s.u1 - s.u0 : s.v1 - s.v0;
+        if (width <= clipping_width<T>) continue;
+        T lo{}, hi{};
+        if (!clip(rs, along_u, error, lo, hi)) {
+          dropped = true;
+          break;
+        }
+        if (hi - lo > T(0.8)) {
+          if ((hi - lo) * width > kept_most) kept_most = (hi - lo) * width, split_u = along_u;
+          split_it = true;
+          continue;
+        }
+        s.b = restrict_to(s.b, along_u, lo, hi);
+        s.steps += 2;
+        T& a = along_u ? s.u0 : s.v0;
+        T& z = along_u ? s.u1 : s.v1;
+        const T a0 = a;
+        a = a0 + lo * width, z = a0 + hi * width;
+        split_it = false;
+        // The other side's distances move with the restriction: recomputed next pass.
+        break;
+      }
+    }
+    if (dropped) continue;
+    if (split_it) {
+      geom::BezierPatch<T> lo, hi;
+      split(s.b, split_u, lo, hi);
+      Part a = s, z = s;
+      a.b = lo, z.b = hi;
+      ++a.steps, ++z.steps;
+      if (split_u) {
+        a.u1 = z.u0 = (s.u0 + s.u1) / T(2);
+      } else {
+        a.v1 = z.v0 = (s.v0 + s.v1) / T(2);
+      }
+      if (top + 2 > stack.size()) {  // deeper than the stack: given up
+        best.gave_up = !best.hit;
+        return finite_or_miss(best);
+      }
+      // The nearer half (by its control points' least d.(x - p)) taken first.
+      const auto key = [&](const Part& x) {
+        T k = std::numeric_limits<T>::infinity();
+        for (const auto& q : x.b.points) k = std::min(k, dot(ray.direction, q - ray.origin));
+        return k;
+      };
+      if (key(a) <= key(z)) std::swap(a, z);
+      stack[top++] = a;
+      stack[top++] = z;
+      continue;
+    }
+    // Final: subdivision's final step (Newton on the whole patch from the centre, then the
+    // corners) on the square that holds the sub-patch's rectangle.
+    int polish = 0;
+    const SubPatch<T> square{s.b, s.u0, s.v0, std::max(s.u1 - s.u0, s.v1 - s.v0), 0};
+    BezierHit<T> h = final_step(ray, b, square, polish);
+    if (!h.hit) {
+      // Newton did not converge from there by its test (steps of 2^6 unit roundoffs, finer
+      // than a patch far from the origin, or at large coordinates, can be evaluated to): Newton
+      // from the rectangle's centre again, its root taken where it stays in the square and
+      // its residual q(u, v) - (p + t d) is within rounding (16 unit roundoffs of the
+      // coordinates' magnitudes), as a root there is.
+      T u = (s.u0 + s.u1) / T(2), v = (s.v0 + s.v1) / T(2);
+      T t = dot(ray.direction, evaluate(b, u, v).q - ray.origin) / dd;
+      bool ok = true;
+      for (int k = 0; k < polish_iterations && ok; ++k) {
+        T du{}, dv{}, dt{};
+        ok = newton_step(ray, b, u, v, t, du, dv, dt);
+      }
+      if (ok && u >= T(0) && u <= T(1) && v >= T(0) && v <= T(1) && t > T(0)) {
+        const Vec3<T> f = evaluate(b, u, v).q - (ray.origin + t * ray.direction);
+        constexpr T unit = std::numeric_limits<T>::epsilon() / 2;
+        const T floor = T(16) * unit * (pmax + pomax + std::abs(t) * dmax);
+        if (std::max({std::abs(f.x), std::abs(f.y), std::abs(f.z)}) <= floor) h = {true, t, u, v};
+      }
+    }
+    if (h.hit && (!best.hit || h.t < best.t)) {
+      best.hit = true, best.t = h.t, best.u = h.u, best.v = h.v;
+      best_h = h.t * dd;
+    }
+  }
+  return finite_or_miss(best);
+}
+
 // Tessellation into N x N quads, two triangles each, tested with woop_watertight.
 template <class T, int N>
 constexpr BezierHit<T> bezier_tessellate(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
@@ -473,5 +778,15 @@ inline constexpr Claim bezier_subdivision_claims[] = {
 // (measured: 2 leaks in 2000 shared_boundary cases at N = 4, float and double): no
 // watertightness is claimed against the patch.
 inline constexpr Claim bezier_tessellate_claims[] = {claims::finite_output, claims::t_positive};
+// Clipping: the contract, bezier_domain (its hits are final_step's Newton, tested against
+// the square, as subdivision's) and bezier_no_cull_miss (no clip drops the part holding a
+// root: the hull is widened by the distances' rounding). Measured (`rayrobust run --kernels
+// 'bezier.clipping,bezier.subdivision' --policies none --cases 1500 --no-maps`, seed 1):
+// no false miss on generic, multiple_roots, grid and shared_boundary in float or double, and
+// none on far_origin in double (subdivision: 83); the nearest root on multiple_roots holds in
+// double (no false miss, no wrong root), in float 2 wrong roots in 1500: not claimed. Seed 7,
+// 6000 cases per class: no false miss on generic and multiple_roots either.
+inline constexpr Claim bezier_clipping_claims[] = {
+    claims::finite_output, claims::t_positive, claims::bezier_domain, claims::bezier_no_cull_miss};
 
 }  // namespace rayrobust::kernels

@@ -32,6 +32,7 @@ constexpr BezierHit<T> bezier_subdivision_corner_bbox(const geom::Ray<T>& ray,
 inline constexpr PlainVariant<BezierHit, geom::BezierPatch> bezier_variants[] = {
     {"bezier.newton", RAYROBUST_PLAIN(bezier_newton), bezier_newton_claims},
     {"bezier.subdivision", RAYROBUST_PLAIN(bezier_subdivision), bezier_subdivision_claims},
+    {"bezier.clipping", RAYROBUST_PLAIN(bezier_clipping), bezier_clipping_claims},
     {"bezier.tessellate4", RAYROBUST_PLAIN(bezier_tessellate4), bezier_tessellate_claims},
     {"bezier.tessellate16", RAYROBUST_PLAIN(bezier_tessellate16), bezier_tessellate_claims},
 };
