@@ -114,31 +114,30 @@ TEST(BezierClipping, AHugeDirectionStillHits) {
 // root is accepted by its residual instead (a false miss before, as 17 of the grid class's
 // 1500 were).
 TEST(BezierClipping, APatchAtLargeCoordinatesStillHits) {
-  const char* grid[16][3] = {
-      {"0x1.812b168p+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
-      {"0x1.812b168p+28", "-0x1.85b59a7p+29", "0x1.99826c5p+29"},
-      {"0x1.812b168p+28", "-0x1.85b59a68p+29", "0x1.99826c5p+29"},
-      {"0x1.812b168p+28", "-0x1.85b59a6p+29", "0x1.99826c68p+29"},
-      {"0x1.812b169p+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
-      {"0x1.812b169p+28", "-0x1.85b59a7p+29", "0x1.99826c5p+29"},
-      {"0x1.812b169p+28", "-0x1.85b59a68p+29", "0x1.99826c6p+29"},
-      {"0x1.812b169p+28", "-0x1.85b59a6p+29", "0x1.99826c6p+29"},
-      {"0x1.812b16ap+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
-      {"0x1.812b16ap+28", "-0x1.85b59a7p+29", "0x1.99826c7p+29"},
-      {"0x1.812b16ap+28", "-0x1.85b59a68p+29", "0x1.99826c68p+29"},
-      {"0x1.812b16ap+28", "-0x1.85b59a6p+29", "0x1.99826c68p+29"},
-      {"0x1.812b16bp+28", "-0x1.85b59a78p+29", "0x1.99826c5p+29"},
-      {"0x1.812b16bp+28", "-0x1.85b59a7p+29", "0x1.99826c58p+29"},
-      {"0x1.812b16bp+28", "-0x1.85b59a68p+29", "0x1.99826c58p+29"},
-      {"0x1.812b16bp+28", "-0x1.85b59a6p+29", "0x1.99826c6p+29"}};
+  const char* grid[16][3] = {{"0x1.812b168p+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
+                             {"0x1.812b168p+28", "-0x1.85b59a7p+29", "0x1.99826c5p+29"},
+                             {"0x1.812b168p+28", "-0x1.85b59a68p+29", "0x1.99826c5p+29"},
+                             {"0x1.812b168p+28", "-0x1.85b59a6p+29", "0x1.99826c68p+29"},
+                             {"0x1.812b169p+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
+                             {"0x1.812b169p+28", "-0x1.85b59a7p+29", "0x1.99826c5p+29"},
+                             {"0x1.812b169p+28", "-0x1.85b59a68p+29", "0x1.99826c6p+29"},
+                             {"0x1.812b169p+28", "-0x1.85b59a6p+29", "0x1.99826c6p+29"},
+                             {"0x1.812b16ap+28", "-0x1.85b59a78p+29", "0x1.99826c6p+29"},
+                             {"0x1.812b16ap+28", "-0x1.85b59a7p+29", "0x1.99826c7p+29"},
+                             {"0x1.812b16ap+28", "-0x1.85b59a68p+29", "0x1.99826c68p+29"},
+                             {"0x1.812b16ap+28", "-0x1.85b59a6p+29", "0x1.99826c68p+29"},
+                             {"0x1.812b16bp+28", "-0x1.85b59a78p+29", "0x1.99826c5p+29"},
+                             {"0x1.812b16bp+28", "-0x1.85b59a7p+29", "0x1.99826c58p+29"},
+                             {"0x1.812b16bp+28", "-0x1.85b59a68p+29", "0x1.99826c58p+29"},
+                             {"0x1.812b16bp+28", "-0x1.85b59a6p+29", "0x1.99826c6p+29"}};
   geom::BezierPatch<double> b;
   for (int k = 0; k < 16; ++k)
     b.points[std::size_t(k)] = {std::strtod(grid[k][0], nullptr), std::strtod(grid[k][1], nullptr),
                                 std::strtod(grid[k][2], nullptr)};
-  const geom::Ray<double> down{{std::strtod("0x1.812b1698p+28", nullptr),
-                                std::strtod("-0x1.85b59a6cp+29", nullptr),
-                                std::strtod("0x1.99826c88p+29", nullptr)},
-                               {0.0, 0.0, -2.0}};
+  const geom::Ray<double> down{
+      {std::strtod("0x1.812b1698p+28", nullptr), std::strtod("-0x1.85b59a6cp+29", nullptr),
+       std::strtod("0x1.99826c88p+29", nullptr)},
+      {0.0, 0.0, -2.0}};
   const auto c = kernels::bezier_clipping(down, b);
   ASSERT_TRUE(c.hit);
   EXPECT_NEAR(c.t, 327.0 / 128.0, 1e-6);

@@ -562,10 +562,10 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
   const auto norm1 = [](const Vec3<T>& n) { return std::abs(n.x) + std::abs(n.y) + std::abs(n.z); };
   const T n_size[2] = {norm1(frame.n1), norm1(frame.n2)};
   // What the final step's residual q(u, v) - (p + t d) can be rounded to (below).
-  const T dmax = std::max({std::abs(ray.direction.x), std::abs(ray.direction.y),
-                           std::abs(ray.direction.z)});
-  const T pomax = std::max({std::abs(ray.origin.x), std::abs(ray.origin.y),
-                            std::abs(ray.origin.z)});
+  const T dmax =
+      std::max({std::abs(ray.direction.x), std::abs(ray.direction.y), std::abs(ray.direction.z)});
+  const T pomax =
+      std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)});
   // Depth first; each split pushes two.
   std::array<Part, 2 * 64 + 4> stack;
   std::size_t top = 0;
