@@ -198,9 +198,9 @@ def ulp_map(spec):
     legend = maps[0]["legend"]
     colours = {"correct_miss": "#e8e8e8", "correct_hit": "#8ab6d6", "false_hit": "#d62728",
                "false_miss": "#ff9f1c", "boundary": "#2ca02c", "wrong_root": "#9467bd",
-               "nonfinite": "#000000"}
+               "nonfinite": "#000000", "no_convergence": "#8c564b"}
     return code_grids(maps, legend, colours, lambda m: (m["width"], m["height"]), lambda m: m["kernel"], 8,
-                      len(legend), f"{maps[0]['map']}, {maps[0]['scalar']}: 256 x 256 one-ULP steps of the direction")
+                      len(legend), f"{maps[0]['map']}, {maps[0]['scalar']}: {maps[0]['width']} x {maps[0]['height']} one-ULP steps of the direction")
 
 
 def mesh_image(spec):

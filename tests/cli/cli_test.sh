@@ -191,23 +191,25 @@ if [ "$rc" -eq 0 ] && [ -s "$small/results.json" ]; then
 else
   fail "run writes results.json" "exit status: $rc" "stderr: $(head -c 400 "$WORK/small_run.err")"
 fi
-# ULP maps: every correct triangle and sphere kernel, both scalars; none with --no-maps.
+# ULP maps: every correct triangle, sphere and bezier kernel, both scalars; none with
+# --no-maps. 256 x 256 cells, 64 x 64 for the patch's silhouette.
 ulp_map_count() {
   "$PY" -c '
 import json, re, sys
 maps = json.load(open(sys.argv[1]))["ulp_maps"]
 # The cells run-length encoded (results schema 3): runs of a length and a code letter.
 def cells(runs):
-    assert re.fullmatch(r"([1-9][0-9]*[a-g])*", runs), runs[:80]
+    assert re.fullmatch(r"([1-9][0-9]*[a-h])*", runs), runs[:80]
     return sum(int(n) for n in re.findall(r"[0-9]+", runs))
-assert all(cells(m["runs"]) == m["width"] * m["height"] == 65536 for m in maps)
+size = lambda m: 4096 if m["map"] == "bezier_silhouette" else 65536
+assert all(cells(m["runs"]) == m["width"] * m["height"] == size(m) for m in maps)
 print(len(maps))
 ' "$1"
 }
-if [ "$(ulp_map_count "$small/results.json" 2>&1)" = 22 ]; then
-  pass "results.json holds 22 complete ULP maps"
+if [ "$(ulp_map_count "$small/results.json" 2>&1)" = 32 ]; then
+  pass "results.json holds 32 complete ULP maps"
 else
-  fail "results.json holds 22 complete ULP maps" "$(ulp_map_count "$small/results.json" 2>&1 | tail -n 1)"
+  fail "results.json holds 32 complete ULP maps" "$(ulp_map_count "$small/results.json" 2>&1 | tail -n 1)"
 fi
 run_rr no_maps run --seed 3 --cases 1 --classes generic --policies none --no-maps --no-meshes -q \
   -o "$WORK/no_maps"

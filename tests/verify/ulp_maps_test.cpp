@@ -15,10 +15,12 @@ namespace rv = rayrobust::verify;
 
 namespace {
 
-// The correct kernels, as the default campaign selects them.
+// The correct kernels, as the default campaign selects them, but the Bezier patch's: its map
+// (whose certified oracle takes milliseconds a cell) has a test of its own, below.
 std::vector<std::string> default_kernels() {
   std::vector<std::string> out;
-  for (const auto& v : rv::all_variants(false)) out.emplace_back(v.name);
+  for (const auto& v : rv::all_variants(false))
+    if (!std::string_view(v.name).starts_with("bezier.")) out.emplace_back(v.name);
   return out;
 }
 
@@ -79,14 +81,14 @@ TEST(UlpMaps, DoNotDependOnTheThreadCount) {
 
 // The recorded centre case, replayed through its family's checker, gives the outcome
 // the map recorded at cell (128, 128).
-TEST(UlpMaps, CentreCaseReplaysToTheRecordedOutcome) {
-  for (const auto& m : default_maps()) {
+void expect_centre_replays(const std::vector<rv::UlpMap>& maps) {
+  for (const auto& m : maps) {
     const auto* family = rv::find_family(m.base_case.at("family").get<std::string>());
     ASSERT_NE(family, nullptr) << label(m);
     std::ostringstream out;
     family->replay(m.base_case, out);
-    const char code =
-        m.codes[std::size_t(rv::ulp_map_centre) * rv::ulp_map_size + rv::ulp_map_centre];
+    const std::size_t centre = std::size_t(m.size / 2);
+    const char code = m.codes[centre * std::size_t(m.size) + centre];
     const std::string expected(rv::to_string(rv::ulp_map_legend[std::size_t(code - '0')]));
     std::istringstream lines(out.str());
     std::string outcome;
@@ -98,6 +100,47 @@ TEST(UlpMaps, CentreCaseReplaysToTheRecordedOutcome) {
     }
     EXPECT_EQ(outcome, expected) << label(m) << "\n" << out.str();
   }
+}
+TEST(UlpMaps, CentreCaseReplaysToTheRecordedOutcome) { expect_centre_replays(default_maps()); }
+
+// The Bezier patch's silhouette map, 64 x 64 (its oracle takes some milliseconds a cell at a
+// silhouette): complete, crossed by the exact boundary (a region of exact hits, where the ray
+// dips into the dome, and one of exact misses, over it), the same at 1 and 2 threads, its
+// centre replayable, and some kernel wrong somewhere in float.
+TEST(UlpMaps, BezierSilhouetteMap) {
+  const std::vector<std::string> kernels = {"bezier.newton", "bezier.subdivision",
+                                            "bezier.clipping"};
+  const auto maps = rv::compute_ulp_maps(kernels, {"float", "double"}, 2);
+  ASSERT_EQ(maps.size(), 6u);
+  EXPECT_EQ(label(maps[0]), "bezier_silhouette bezier.newton float");
+  EXPECT_EQ(label(maps[5]), "bezier_silhouette bezier.clipping double");
+  constexpr std::size_t region = 60;  // cells of 4096
+  std::size_t wrong_in_float = 0;
+  for (const auto& m : maps) {
+    ASSERT_EQ(m.size, 64) << label(m);
+    ASSERT_EQ(m.codes.size(), 64u * 64u) << label(m);
+    EXPECT_EQ(rv::ulp_map_json(m).at("width"), 64) << label(m);
+    // By the exact answer (at a silhouette a kernel may miss, or hit, every cell: in double
+    // subdivision misses every hit and clipping hits every miss).
+    const std::size_t hits =
+        count_code(m, rv::Outcome::correct_hit) + count_code(m, rv::Outcome::false_miss) +
+        count_code(m, rv::Outcome::wrong_root) + count_code(m, rv::Outcome::no_convergence);
+    const std::size_t misses =
+        count_code(m, rv::Outcome::correct_miss) + count_code(m, rv::Outcome::false_hit);
+    EXPECT_GE(hits, region) << label(m);
+    EXPECT_GE(misses, region) << label(m);
+    EXPECT_EQ(rv::ulp_map_json(rv::ulp_map_from_json(rv::ulp_map_json(m))), rv::ulp_map_json(m));
+    if (m.scalar == "float")
+      for (const auto o :
+           {rv::Outcome::false_hit, rv::Outcome::false_miss, rv::Outcome::wrong_root})
+        wrong_in_float += count_code(m, o);
+  }
+  EXPECT_GT(wrong_in_float, 0u);
+  expect_centre_replays(maps);
+  const auto one = rv::compute_ulp_maps(kernels, {"float"}, 1);
+  ASSERT_EQ(one.size(), 3u);
+  for (std::size_t k = 0; k < one.size(); ++k)
+    EXPECT_EQ(rv::ulp_map_json(one[k]), rv::ulp_map_json(maps[2 * k])) << label(one[k]);
 }
 
 // In float the maps show something: some kernel decides some cell wrongly.

@@ -367,15 +367,14 @@ Section maps_section(const nlohmann::json& r) {
   Section s{"ulp-maps", "ULP-grid maps", {}};
   s.blocks.push_back(Paragraph{
       "After Kettner, Mehlhorn, Pion, Schirra and Yap, \"Classroom Examples of Robustness Problems "
-      "in Geometric Computations\" (2004/2008): a ray aimed near an edge, a vertex or tangent to a "
-      "sphere, its direction moved over a 256 x 256 grid of one-ULP steps; each cell is coloured "
-      "by "
-      "the kernel's answer against the exact one, so the shape of each kernel's failure region "
-      "shows."});
+      "in Geometric Computations\" (2004/2008): a ray aimed near an edge, a vertex, tangent to a "
+      "sphere or along a Bezier patch's silhouette, its direction moved over a 256 x 256 grid "
+      "(64 x 64 for the patch) of one-ULP steps; each cell is coloured by the kernel's answer "
+      "against the exact one, so the shape of each kernel's failure region shows."});
   if (!r.contains("ulp_maps") || !r["ulp_maps"].is_array() || r["ulp_maps"].empty()) {
     s.blocks.push_back(
         Paragraph{"This results file has no ULP-grid maps (the campaign ran with `--no-maps`, "
-                  "or without a triangle or sphere kernel)."});
+                  "or without a triangle, sphere or bezier kernel)."});
     return s;
   }
   std::map<std::pair<std::string, std::string>, nlohmann::json> groups;

@@ -9,10 +9,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "rayrobust/kernels/bezier.hpp"
 #include "rayrobust/kernels/extra_variants.hpp"
 #include "rayrobust/kernels/registry.hpp"
 #include "rayrobust/policy/offset.hpp"
 #include "rayrobust/verify/case_io.hpp"
+#include "rayrobust/verify/families/bezier.hpp"
 #include "rayrobust/verify/families/sphere.hpp"
 #include "rayrobust/verify/families/triangle.hpp"
 #include "rayrobust/verify/family.hpp"
@@ -90,6 +92,33 @@ SphereCase<T> sphere_base(std::string_view) {
   return c;
 }
 
+// A Bezier patch, the dome of tests/kernels/bezier_test.cpp (control points 0.5 apart, the
+// four inner ones raised by 1) with its corner about ten sizes from the origin, and the ray
+// tangent to it at q(0.4, 0.55), along qu + 0.3 qv (both in long double), from 5 back: a
+// silhouette, the ray over the dome's shoulder. Stepped, the ray dips into the dome (two
+// crossings, close together) or passes over it.
+constexpr Vec3<double> bezier_corner{10.1, -6.3, 12.7};
+constexpr Wide bezier_u = 0.4L, bezier_v = 0.55L, bezier_along_v = 0.3L, bezier_back = 5;
+
+template <fp::Scalar T>
+BezierCase<T> bezier_base(std::string_view) {
+  BezierCase<T> c;
+  geom::BezierPatch<Wide> wide;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const bool inner = (i == 1 || i == 2) && (j == 1 || j == 2);
+      const Vec3<T> p = to<T>(bezier_corner + Vec3<double>{0.5 * i, 0.5 * j, inner ? 1.0 : 0.0});
+      c.surface.first.point(i, j) = p;
+      wide.point(i, j) = to<Wide>(p);
+    }
+  const auto e = kernels::bezier_detail::evaluate(wide, bezier_u, bezier_v);
+  Vec3<Wide> along = e.qu + bezier_along_v * e.qv;
+  along = (1 / length(along)) * along;
+  c.ray.direction = round_to<T>(along);
+  c.ray.origin = round_to<T>(e.q - bezier_back * along);
+  return c;
+}
+
 // The two components stepped: the other than the largest, in index order.
 struct Axes {
   std::size_t i, j;
@@ -102,9 +131,9 @@ Axes axes_of(const Vec3<T>& d) {
 }
 
 template <class T>
-Vec3<T> stepped(Vec3<T> d, Axes a, int i, int j) {
-  d[a.i] = policy::step_ulps_fast(d[a.i], i - ulp_map_centre);
-  d[a.j] = policy::step_ulps_fast(d[a.j], j - ulp_map_centre);
+Vec3<T> stepped(Vec3<T> d, Axes a, int i, int j, int size) {
+  d[a.i] = policy::step_ulps_fast(d[a.i], i - size / 2);
+  d[a.j] = policy::step_ulps_fast(d[a.j], j - size / 2);
   return d;
 }
 
@@ -120,15 +149,15 @@ constexpr const char* axis_name(std::size_t k) { return k == 0 ? "x" : (k == 1 ?
 // Row j of one map in one scalar, for every kernel: the cell judged once, each kernel
 // classified against that truth.
 template <class Spec, class Case, class V>
-void map_row(const Case& base, Axes axes, const std::vector<const V*>& variants,
+void map_row(const Case& base, Axes axes, int size, const std::vector<const V*>& variants,
              const std::vector<UlpMap*>& out, int j) {
-  for (int i = 0; i < ulp_map_size; ++i) {
+  for (int i = 0; i < size; ++i) {
     Case c = base;
-    c.ray.direction = stepped(base.ray.direction, axes, i, j);
+    c.ray.direction = stepped(base.ray.direction, axes, i, j, size);
     const auto truth = Spec::judge(c, false);
     for (std::size_t k = 0; k < variants.size(); ++k)
       if (out[k])  // a plugin's kernel in the other scalar only has no map
-        out[k]->codes[std::size_t(j) * ulp_map_size + std::size_t(i)] =
+        out[k]->codes[std::size_t(j) * std::size_t(size) + std::size_t(i)] =
             code_of(Spec::classify(truth, Spec::run(*variants[k], c)).outcome);
   }
 }
@@ -148,8 +177,11 @@ auto selected(const std::vector<std::string>& kernels) {
   return out;
 }
 
-// One (map, scalar): computes row j of every kernel's map.
-using Job = std::function<void(int j)>;
+// One (map, scalar): computes row j of every kernel's map; `rows` of them.
+struct Job {
+  std::function<void(int j)> row;
+  int rows = 0;
+};
 
 // Fills in the maps' descriptions (maps[first + k * stride] for kernel k); the job fills
 // in their codes.
@@ -157,8 +189,9 @@ template <class Spec, fp::Scalar T, class Case, class V>
 Job make_job(std::string_view map, const Case& base, const std::vector<const V*>& variants,
              std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
   const Axes axes = axes_of(base.ray.direction);
+  const int size = ulp_map_size_of(map), centre = size / 2;
   const CaseOrigin origin{0, "ulp_map." + std::string(map),
-                          std::uint64_t(ulp_map_centre) * ulp_map_size + ulp_map_centre};
+                          std::uint64_t(centre) * std::uint64_t(size) + std::uint64_t(centre)};
   const auto ulp = [&](std::size_t k) {
     const T d = base.ray.direction[k];
     return hex(std::abs(fp::next_up(d) - d));
@@ -173,16 +206,21 @@ Job make_job(std::string_view map, const Case& base, const std::vector<const V*>
     m.map = std::string(map);
     m.kernel = std::string(variants[k]->name);
     m.scalar = fp::scalar_name<T>;
-    m.codes.assign(std::size_t(ulp_map_size) * ulp_map_size, '?');
+    m.size = size;
+    m.codes.assign(std::size_t(size) * std::size_t(size), '?');
     m.i_axis = axis_name(axes.i);
     m.j_axis = axis_name(axes.j);
     m.base_case = Spec::case_to_json(base, origin);
-    m.step = "cell (i, j): the ray direction's " + m.i_axis + " moved by i - 128 ULPs (one is " +
-             ulp(axes.i) + " at the base) and its " + m.j_axis + " by j - 128 ULPs (" +
-             ulp(axes.j) + "); the largest component fixed";
+    const std::string c = std::to_string(centre);
+    m.step = "cell (i, j): the ray direction's " + m.i_axis + " moved by i - " + c +
+             " ULPs (one is " + ulp(axes.i) + " at the base) and its " + m.j_axis + " by j - " + c +
+             " ULPs (" + ulp(axes.j) + "); the largest component fixed";
     out.push_back(&m);
   }
-  return [base, axes, variants, out](int j) { map_row<Spec>(base, axes, variants, out, j); };
+  return {[base, axes, size, variants, out](int j) {
+            map_row<Spec>(base, axes, size, variants, out, j);
+          },
+          size};
 }
 
 // A map: its family and its base case (a function of the map's name and the scalar).
@@ -211,6 +249,7 @@ constexpr MapKind map_kinds[] = {
     map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_edge"),
     map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_vertex"),
     map_kind<SphereSpec, sphere_base<float>, sphere_base<double>>("sphere_grazing"),
+    map_kind<BezierSpec, bezier_base<float>, bezier_base<double>>("bezier_silhouette"),
 };
 static_assert(std::ranges::equal(map_kinds, ulp_map_names, {}, &MapKind::name),
               "map_kinds lists ulp_map_names, in order");
@@ -236,19 +275,26 @@ std::vector<UlpMap> in_process(const std::vector<std::string>& kernels,
   }
 
   // Units are (job, row); each writes its own cells, so no merge is needed.
-  const std::uint64_t units = jobs.size() * std::uint64_t(ulp_map_size);
+  std::vector<std::pair<std::size_t, int>> units;
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    for (int j = 0; j < jobs[k].rows; ++j) units.emplace_back(k, j);
   const unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::uint64_t> next{0};
+  std::atomic<std::size_t> next{0};
   const auto worker = [&](unsigned) {
-    for (std::uint64_t u; (u = next.fetch_add(1)) < units;)
-      jobs[u / ulp_map_size](static_cast<int>(u % ulp_map_size));
+    for (std::size_t u; (u = next.fetch_add(1)) < units.size();)
+      jobs[units[u].first].row(units[u].second);
   };
-  run_on_threads(n, worker, [&] { next = units; });
+  run_on_threads(n, worker, [&] { next = units.size(); });
   std::erase_if(maps, [](const UlpMap& m) { return m.codes.empty(); });
   return maps;
 }
 
 }  // namespace
+
+int ulp_map_size_of(std::string_view map) {
+  if (map == "bezier_silhouette") return 64;
+  return std::ranges::find(ulp_map_names, map) != std::end(ulp_map_names) ? ulp_map_size : 0;
+}
 
 // Built-in kernels here; each plugin's kernel in a child process (verify/isolation.hpp),
 // whose maps join the others in (map, kernel, scalar) order.
@@ -265,8 +311,14 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
     std::size_t count = 0;
     for (const auto& kind : map_kinds) count += kind.count({k}) * scalars.size();
     if (count == 0) continue;
-    // A hang's limit: 10 s and 100 us per cell (a cell takes some microseconds).
-    const double limit = 10.0 + 1e-4 * double(count) * ulp_map_size * ulp_map_size;
+    // A hang's limit: 10 s of processor time and 100 us per cell (a cell takes some
+    // microseconds), and 20 ms per cell of the patch's map (whose oracle takes about one).
+    double limit = 10.0;
+    for (const auto& kind : map_kinds) {
+      const double cells = double(ulp_map_size_of(kind.name)) * ulp_map_size_of(kind.name);
+      limit += double(kind.count({k}) * scalars.size()) * cells *
+               (kind.name == "bezier_silhouette" ? 2e-2 : 1e-4);
+    }
     auto child = run_in_child(
         [&] {
           nlohmann::json j = nlohmann::json::array();
@@ -329,11 +381,13 @@ UlpMap ulp_map_from_json(const nlohmann::json& j) {
   m.map = j.at("map");
   m.kernel = j.at("kernel");
   m.scalar = j.at("scalar");
-  if (whole_at<int>(j, "width") != ulp_map_size || whole_at<int>(j, "height") != ulp_map_size)
-    throw std::invalid_argument("a ULP map is " + std::to_string(ulp_map_size) + " x " +
-                                std::to_string(ulp_map_size) + " cells");
-  m.codes = ulp_map_codes(j.at("runs").get<std::string>(),
-                          std::size_t(ulp_map_size) * std::size_t(ulp_map_size));
+  m.size = ulp_map_size_of(m.map);
+  if (m.size == 0) throw std::invalid_argument("\"map\": no ULP map is named " + m.map);
+  if (whole_at<int>(j, "width") != m.size || whole_at<int>(j, "height") != m.size)
+    throw std::invalid_argument("ULP map " + m.map + " is " + std::to_string(m.size) + " x " +
+                                std::to_string(m.size) + " cells");
+  m.codes =
+      ulp_map_codes(j.at("runs").get<std::string>(), std::size_t(m.size) * std::size_t(m.size));
   m.i_axis = j.at("i_axis");
   m.j_axis = j.at("j_axis");
   m.base_case = j.at("base_case");
@@ -352,8 +406,8 @@ nlohmann::json ulp_map_json(const UlpMap& m) {
   return {{"map", m.map},
           {"kernel", m.kernel},
           {"scalar", m.scalar},
-          {"width", ulp_map_size},
-          {"height", ulp_map_size},
+          {"width", m.size},
+          {"height", m.size},
           {"legend", legend},
           {"runs", ulp_map_runs(m.codes)},
           {"counts", counts},

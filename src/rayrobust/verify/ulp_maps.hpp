@@ -7,12 +7,12 @@
 //
 // The configurations are fixed constants (ulp_maps.cpp), not drawn from the campaign
 // seed: every campaign shows the same maps, and each was checked to have the exact
-// boundary cross its grid. Cell (i, j), i, j in [0, 256), is the base direction with
-// its two components other than the largest moved by i - 128 and j - 128 ULPs of
-// themselves (in index order: the first of the two is `i_axis`). Each cell is judged
-// once per scalar by the family's spec (judge / classify of verify/families/, on a
-// one-triangle or one-sphere case), and that truth is shared by
-// every kernel mapped.
+// boundary cross its grid. Cell (i, j), i, j in [0, n) (n = 256; 64 for the Bezier patch's
+// silhouette), is the base direction with its two components other than the largest moved
+// by i - n/2 and j - n/2 ULPs of themselves (in index order: the first of the two is
+// `i_axis`). Each cell is judged once per scalar by the family's spec (judge / classify of
+// verify/families/, on a one-triangle, one-sphere or one-patch case), and that truth is
+// shared by every kernel mapped.
 #pragma once
 
 #include <array>
@@ -26,28 +26,33 @@
 
 namespace rayrobust::verify {
 
-inline constexpr int ulp_map_size = 256;  // cells per side
+inline constexpr int ulp_map_size = 256;  // cells per side, of every map but the patch's
 inline constexpr int ulp_map_centre = ulp_map_size / 2;
 
 // The maps, in the order results.json lists them.
 inline constexpr std::string_view ulp_map_names[] = {"triangle_edge", "triangle_vertex",
-                                                     "sphere_grazing"};
+                                                     "sphere_grazing", "bezier_silhouette"};
+// Cells per side of a map (0 for a name that is none): 256, and 64 for bezier_silhouette,
+// whose certified oracle takes about a millisecond a cell at a silhouette (the 64 x 64 map of
+// five kernels in float and double: 10 s on 2 threads; 256 x 256 would be 16 times that).
+int ulp_map_size_of(std::string_view map);
 
 // One digit per cell: the outcome's index in this legend.
-inline constexpr std::array<Outcome, 7> ulp_map_legend = {
+inline constexpr std::array<Outcome, 8> ulp_map_legend = {
     Outcome::correct_miss, Outcome::correct_hit, Outcome::false_hit, Outcome::false_miss,
-    Outcome::boundary,     Outcome::wrong_root,  Outcome::nonfinite};
+    Outcome::boundary,     Outcome::wrong_root,  Outcome::nonfinite, Outcome::no_convergence};
 
 struct UlpMap {
   std::string map, kernel, scalar;
-  // ulp_map_size^2 digits, row-major: codes[j * size + i], row j = step j - 128.
+  int size = ulp_map_size;  // cells per side (ulp_map_size_of(map))
+  // size^2 digits, row-major: codes[j * size + i], row j = step j - size / 2.
   std::string codes;
   std::string i_axis, j_axis;  // "x", "y" or "z"
   nlohmann::json base_case;    // cell (128, 128), a replayable case file
   std::string step;            // what one step changes, in words
 };
 
-// Every map for the selected kernels of the triangle and sphere families (in the
+// Every map for the selected kernels of the triangle, sphere and bezier families (in the
 // order of their variant lists, correct then wrong, then the plugins') and each scalar it has,
 // ordered by (map, kernel, scalar). Rows are computed on `threads` threads (0: all cores); each row
 // is a pure function of its position, so the maps do not depend on the count. A plugin's kernel is
