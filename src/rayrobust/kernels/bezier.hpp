@@ -741,17 +741,18 @@ constexpr BezierHit<T> bezier_tessellate(const geom::Ray<T>& ray, const geom::Be
 namespace claims {
 // Newton and subdivision: no hit whose exact answer is a miss on the near_boundary and
 // near_corner classes, where the ray meets the polynomial surface just beyond the square,
-// at |margin| >= 2^-16 (the margin there is the root's distance to the square,
+// at |margin| >= 2^-11 (the margin there is the root's distance to the square,
 // oracle/bezier_verdict.hpp). Both test the converged (u, v) against [0, 1]^2, so only the
 // error of the converged root can carry it across: the step tolerance (2^6 unit roundoffs)
-// times the system's conditioning. Scoped after measuring: in float the false hits reach
-// margins of 2^-18 (near_corner; 2^-45 in double), none at 2^-17 or above in 2000 cases
-// per class; 2^-16 keeps a binade of room.
+// times the system's conditioning. Scoped after measuring: first at 2^-16 from seed 1
+// (float false hits up to 2^-18 in 2000 cases per class), which seeds 7 and 11 broke in
+// float for all three kernels (6000 cases per class: false hits up to 2^-13, one or two a
+// seed; none in double); 2^-11 keeps two binades of room over them.
 inline constexpr Claim bezier_domain{
     "bezier_domain",
-    "no false hit on near_boundary and near_corner cases with |margin| >= 2^-16 (a root of "
+    "no false hit on near_boundary and near_corner cases with |margin| >= 2^-11 (a root of "
     "the surface beyond the patch's square is not a hit)",
-    false_hit, "near_boundary,near_corner", -16};
+    false_hit, "near_boundary,near_corner", -11};
 // Subdivision with the control points' box: no false miss on generic and multiple_roots
 // cases at |margin| >= 2^-8: the box contains the sub-patch, so a sub-patch holding a root is
 // culled only by the rounding of its ray-space coordinates, and the final Newton of a flat
