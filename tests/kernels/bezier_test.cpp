@@ -25,6 +25,18 @@ geom::BezierPatch<T> dome() {
   return b;
 }
 
+// The bulge: the dome with its inner points at z = 4 (q(1/2, v) reaches 9/4 at v = 1/2), and
+// a ray grazing along x at height z = 1, through its two walls.
+template <class T>
+geom::BezierPatch<T> bulge() {
+  auto b = dome<T>();
+  for (int i = 1; i < 3; ++i)
+    for (int j = 1; j < 3; ++j) b.point(i, j).z = T(4);
+  return b;
+}
+template <class T>
+const geom::Ray<T> along_the_bulge{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
+
 template <class T>
 class BezierKernels : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
@@ -64,13 +76,10 @@ TYPED_TEST(BezierKernels, NewtonOutsideDomainKeepsTheRootBeyondTheSquare) {
 
 TYPED_TEST(BezierKernels, CornerBoxCullsTheBulge) {
   using T = TypeParam;
-  // The bulge: the four corners at z = 0, the inner points at z = 4; a ray grazing along
-  // x at height z = 1 crosses the bulge (q(1/2, v) reaches 9/4 at v = 1/2) but passes
-  // above the corners' box (flat at z = 0): the corner box culls the whole patch.
-  auto b = dome<T>();
-  for (int i = 1; i < 3; ++i)
-    for (int j = 1; j < 3; ++j) b.point(i, j).z = T(4);
-  const geom::Ray<T> along{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
+  // The bulge's four corners are at z = 0: the ray crosses the bulge but passes above the
+  // corners' box (flat at z = 0), which culls the whole patch.
+  const auto b = bulge<T>();
+  const auto& along = along_the_bulge<T>;
   EXPECT_TRUE(kernels::bezier_subdivision(along, b).hit);
   EXPECT_FALSE(kernels::bezier_subdivision_corner_bbox(along, b).hit);
 }
@@ -80,10 +89,8 @@ TYPED_TEST(BezierKernels, CornerBoxCullsTheBulge) {
 // the clips did the work (no more clips than the budget).
 TYPED_TEST(BezierKernels, ClippingFindsTheNearerWallOfTheBulge) {
   using T = TypeParam;
-  auto b = dome<T>();
-  for (int i = 1; i < 3; ++i)
-    for (int j = 1; j < 3; ++j) b.point(i, j).z = T(4);
-  const geom::Ray<T> along{{T(-2), T(1.5), T(1)}, {T(1), T(0), T(0)}};
+  const auto b = bulge<T>();
+  const auto& along = along_the_bulge<T>;
   const auto c = kernels::bezier_clipping(along, b);
   const auto s = kernels::bezier_subdivision(along, b);
   ASSERT_TRUE(c.hit);

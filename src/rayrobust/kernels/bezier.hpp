@@ -226,10 +226,11 @@ struct SubPatch {
   int depth;
 };
 
-// de Casteljau at s = 1/2 along u (along_u) or v: the two halves.
+// de Casteljau at s along u (along_u) or v: the parts over [0, s] and [s, 1].
 template <class T>
-constexpr void split(const geom::BezierPatch<T>& b, bool along_u, geom::BezierPatch<T>& lo,
-                     geom::BezierPatch<T>& hi) {
+constexpr void split_at(const geom::BezierPatch<T>& b, bool along_u, T s, geom::BezierPatch<T>& lo,
+                        geom::BezierPatch<T>& hi) {
+  const T a = T(1) - s;
   for (int r = 0; r < 4; ++r) {
     auto at = [&](const geom::BezierPatch<T>& x, int k) -> const Vec3<T>& {
       return along_u ? x.point(k, r) : x.point(r, k);
@@ -237,22 +238,36 @@ constexpr void split(const geom::BezierPatch<T>& b, bool along_u, geom::BezierPa
     auto set = [&](geom::BezierPatch<T>& x, int k, const Vec3<T>& p) {
       (along_u ? x.point(k, r) : x.point(r, k)) = p;
     };
-    const T h = T(0.5);
     const Vec3<T> a0 = at(b, 0), a1 = at(b, 1), a2 = at(b, 2), a3 = at(b, 3);
-    const Vec3<T> b0 = h * (a0 + a1), b1 = h * (a1 + a2), b2 = h * (a2 + a3);
-    const Vec3<T> c0 = h * (b0 + b1), c1 = h * (b1 + b2);
-    const Vec3<T> d0 = h * (c0 + c1);
+    const Vec3<T> b0 = a * a0 + s * a1, b1 = a * a1 + s * a2, b2 = a * a2 + s * a3;
+    const Vec3<T> c0 = a * b0 + s * b1, c1 = a * b1 + s * b2;
+    const Vec3<T> d0 = a * c0 + s * c1;
     set(lo, 0, a0), set(lo, 1, b0), set(lo, 2, c0), set(lo, 3, d0);
     set(hi, 0, d0), set(hi, 1, c1), set(hi, 2, b2), set(hi, 3, a3);
   }
 }
+// The two halves.
+template <class T>
+constexpr void split(const geom::BezierPatch<T>& b, bool along_u, geom::BezierPatch<T>& lo,
+                     geom::BezierPatch<T>& hi) {
+  split_at(b, along_u, T(0.5), lo, hi);
+}
 
 // The ray's frame: two vectors across d (n1 = d x e_k for the axis e_k least along d, and
-// n2 = d x n1), so that a point x is on the ray's line iff n1.(x - p) = n2.(x - p) = 0.
+// n2 = d x n1), so that a point x is on the ray's line iff n1.(x - p) = n2.(x - p) = 0. Made
+// from d scaled by a power of two (exact) to a largest component in [1, 2): n2 grows as
+// |d|^2, and products of distances (clipping's) square that again, past a float's range
+// from |d| = 2^32 on (measured: clipping's false misses on generic float, |d| = 2^46). The
+// scale changes no sign of a distance (every one is scaled alike).
 template <class T>
 struct RayFrame {
   Vec3<T> n1, n2;
-  explicit constexpr RayFrame(const Vec3<T>& d) {
+  explicit constexpr RayFrame(Vec3<T> d) {
+    if (const T m = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+        m > T(0) && std::isfinite(m)) {
+      const int k = std::ilogb(m);
+      d = {std::ldexp(d.x, -k), std::ldexp(d.y, -k), std::ldexp(d.z, -k)};
+    }
     const T ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
     const Vec3<T> e = ax <= ay && ax <= az ? Vec3<T>{1, 0, 0}
                       : ay <= az           ? Vec3<T>{0, 1, 0}
@@ -424,28 +439,11 @@ namespace bezier_detail {
 template <class T>
 constexpr geom::BezierPatch<T> restrict_to(const geom::BezierPatch<T>& b, bool along_u, T s0,
                                            T s1) {
-  const auto at_param = [&](const geom::BezierPatch<T>& x, T s, bool lower) {
-    geom::BezierPatch<T> out = x;
-    for (int r = 0; r < 4; ++r) {
-      auto at = [&](int k) -> const Vec3<T>& { return along_u ? x.point(k, r) : x.point(r, k); };
-      auto set = [&](int k, const Vec3<T>& q) {
-        (along_u ? out.point(k, r) : out.point(r, k)) = q;
-      };
-      const T a = T(1) - s;
-      const Vec3<T> b0 = a * at(0) + s * at(1), b1 = a * at(1) + s * at(2),
-                    b2 = a * at(2) + s * at(3);
-      const Vec3<T> c0 = a * b0 + s * b1, c1 = a * b1 + s * b2;
-      const Vec3<T> d0 = a * c0 + s * c1;
-      if (lower) {
-        set(0, at(0)), set(1, b0), set(2, c0), set(3, d0);
-      } else {
-        set(0, d0), set(1, c1), set(2, b2), set(3, at(3));
-      }
-    }
-    return out;
-  };
-  geom::BezierPatch<T> lo = s1 < T(1) ? at_param(b, s1, true) : b;
-  return s0 > T(0) ? at_param(lo, s0 / s1, false) : lo;
+  geom::BezierPatch<T> lo = b, hi = b, rest = b;
+  if (s1 < T(1)) split_at(b, along_u, s1, lo, rest);
+  if (!(s0 > T(0))) return lo;
+  split_at(lo, along_u, s0 / s1, rest, hi);
+  return hi;
 }
 
 // The clip along u (along_u) or v of a patch given in ray space by its control points'
@@ -512,6 +510,25 @@ constexpr bool clip(const std::array<std::array<T, 2>, 16>& ray_space, bool alon
   return true;
 }
 
+// Whether (u, v, t), finite, is in [0, 1]^2 with t > 0 and its residual q(u, v) - (p + t d) is
+// within rounding: each coordinate at most 16 unit roundoffs of the magnitudes that make it
+// (the patch's largest coordinate, the origin's, and |t| times the direction's).
+template <class T>
+constexpr bool within_rounding(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b, T u, T v,
+                               T t) {
+  if (!(u >= T(0) && u <= T(1) && v >= T(0) && v <= T(1) && t > T(0) && std::isfinite(t)))
+    return false;
+  const auto largest = [](const Vec3<T>& x) {
+    return std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z)});
+  };
+  T pmax = 0;
+  for (const auto& q : b.points) pmax = std::max(pmax, largest(q));
+  constexpr T unit = std::numeric_limits<T>::epsilon() / 2;
+  const T floor =
+      T(16) * unit * (pmax + largest(ray.origin) + std::abs(t) * largest(ray.direction));
+  return largest(evaluate(b, u, v).q - (ray.origin + t * ray.direction)) <= floor;
+}
+
 }  // namespace bezier_detail
 
 // Bezier clipping (T. Nishita, T. W. Sederberg, M. Kakimoto, "Ray tracing trimmed rational
@@ -534,19 +551,7 @@ constexpr bool clip(const std::array<std::array<T, 2>, 16>& ray_space, bool alon
 template <class T>
 constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
   using namespace bezier_detail;
-  // The frame from the direction scaled by a power of two (exact) to a largest component in
-  // [1, 2): n2 = d x (d x e) grows as |d|^2, and the clips' products of distances square that
-  // again, past a float's range from |d| = 2^32 on (a false miss, as measured: generic float,
-  // |d| = 2^46). The scale changes no sign and no clip (every distance is scaled alike).
-  const RayFrame<T> frame = [&] {
-    Vec3<T> d = ray.direction;
-    const T m = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
-    if (m > T(0) && std::isfinite(m)) {
-      const int e = std::ilogb(m);
-      d = {std::ldexp(d.x, -e), std::ldexp(d.y, -e), std::ldexp(d.z, -e)};
-    }
-    return RayFrame<T>(d);
-  }();
+  const RayFrame<T> frame(ray.direction);
   const T dd = dot(ray.direction, ray.direction);
   BezierHit<T> best;
   T best_h = std::numeric_limits<T>::infinity();
@@ -561,11 +566,6 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
     pmax = std::max({pmax, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
   const auto norm1 = [](const Vec3<T>& n) { return std::abs(n.x) + std::abs(n.y) + std::abs(n.z); };
   const T n_size[2] = {norm1(frame.n1), norm1(frame.n2)};
-  // What the final step's residual q(u, v) - (p + t d) can be rounded to (below).
-  const T dmax =
-      std::max({std::abs(ray.direction.x), std::abs(ray.direction.y), std::abs(ray.direction.z)});
-  const T pomax =
-      std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)});
   // Depth first; each split pushes two.
   std::array<Part, 2 * 64 + 4> stack;
   std::size_t top = 0;
@@ -685,22 +685,13 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
     if (!h.hit) {
       // Newton did not converge from there by its test (steps of 2^6 unit roundoffs, finer
       // than a patch far from the origin, or at large coordinates, can be evaluated to): Newton
-      // from the rectangle's centre again, its root taken where it stays in the square and
-      // its residual q(u, v) - (p + t d) is within rounding (16 unit roundoffs of the
-      // coordinates' magnitudes), as a root there is.
-      T u = (s.u0 + s.u1) / T(2), v = (s.v0 + s.v1) / T(2);
-      T t = dot(ray.direction, evaluate(b, u, v).q - ray.origin) / dd;
-      bool ok = true;
-      for (int k = 0; k < polish_iterations && ok; ++k) {
-        T du{}, dv{}, dt{};
-        ok = newton_step(ray, b, u, v, t, du, dv, dt);
-      }
-      if (ok && u >= T(0) && u <= T(1) && v >= T(0) && v <= T(1) && t > T(0)) {
-        const Vec3<T> f = evaluate(b, u, v).q - (ray.origin + t * ray.direction);
-        constexpr T unit = std::numeric_limits<T>::epsilon() / 2;
-        const T floor = T(16) * unit * (pmax + pomax + std::abs(t) * dmax);
-        if (std::max({std::abs(f.x), std::abs(f.y), std::abs(f.z)}) <= floor) h = {true, t, u, v};
-      }
+      // from the rectangle's centre again, its last iterate taken where it is in the square
+      // and within rounding of the ray (within_rounding), as a root there is.
+      T u = (s.u0 + s.u1) / T(2), v = (s.v0 + s.v1) / T(2), t{};
+      const NewtonResult r = newton_from(ray, b, u, v, t, polish_iterations, polish, false);
+      if (r == NewtonResult::inside ||
+          (r == NewtonResult::none && within_rounding(ray, b, u, v, t)))
+        h = {true, t, u, v};
     }
     if (h.hit && (!best.hit || h.t < best.t)) {
       best.hit = true, best.t = h.t, best.u = h.u, best.v = h.v;

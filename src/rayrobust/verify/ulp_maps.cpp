@@ -223,33 +223,42 @@ Job make_job(std::string_view map, const Case& base, const std::vector<const V*>
           size};
 }
 
-// A map: its family and its base case (a function of the map's name and the scalar).
+// A map: its family and its base case (a function of the map's name and the scalar), its
+// cells per side, and a plugin kernel's time limit per cell (processor seconds) in a worker.
 struct MapKind {
   std::string_view name;
+  int size;
+  double cell_limit;
   std::size_t (*count)(const std::vector<std::string>& kernels);
   Job (*make)(std::string_view map, bool is_float, const std::vector<std::string>& kernels,
               std::vector<UlpMap>& maps, std::size_t first, std::size_t stride);
 };
 
 template <class Spec, auto& base_float, auto& base_double>
-constexpr MapKind map_kind(std::string_view name) {
-  return {
-      name, [](const std::vector<std::string>& kernels) { return selected<Spec>(kernels).size(); },
-      [](std::string_view map, bool is_float, const std::vector<std::string>& kernels,
-         std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
-        const auto variants = selected<Spec>(kernels);
-        return is_float
-                   ? make_job<Spec, float>(map, base_float(map), variants, maps, first, stride)
-                   : make_job<Spec, double>(map, base_double(map), variants, maps, first, stride);
-      }};
+constexpr MapKind map_kind(std::string_view name, int size, double cell_limit) {
+  return {name, size, cell_limit,
+          [](const std::vector<std::string>& kernels) { return selected<Spec>(kernels).size(); },
+          [](std::string_view map, bool is_float, const std::vector<std::string>& kernels,
+             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
+            const auto variants = selected<Spec>(kernels);
+            return is_float
+                       ? make_job<Spec, float>(map, base_float(map), variants, maps, first, stride)
+                       : make_job<Spec, double>(map, base_double(map), variants, maps, first,
+                                                stride);
+          }};
 }
 
-// In the order of ulp_map_names.
+// In the order of ulp_map_names. A cell takes some microseconds, the patch's about a
+// millisecond (its certified oracle at a silhouette; hence its smaller map): the limits are
+// 100 us and 20 ms a cell.
 constexpr MapKind map_kinds[] = {
-    map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_edge"),
-    map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_vertex"),
-    map_kind<SphereSpec, sphere_base<float>, sphere_base<double>>("sphere_grazing"),
-    map_kind<BezierSpec, bezier_base<float>, bezier_base<double>>("bezier_silhouette"),
+    map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_edge",
+                                                                        ulp_map_size, 1e-4),
+    map_kind<TriangleSpec, triangle_base<float>, triangle_base<double>>("triangle_vertex",
+                                                                        ulp_map_size, 1e-4),
+    map_kind<SphereSpec, sphere_base<float>, sphere_base<double>>("sphere_grazing", ulp_map_size,
+                                                                  1e-4),
+    map_kind<BezierSpec, bezier_base<float>, bezier_base<double>>("bezier_silhouette", 64, 2e-2),
 };
 static_assert(std::ranges::equal(map_kinds, ulp_map_names, {}, &MapKind::name),
               "map_kinds lists ulp_map_names, in order");
@@ -292,8 +301,8 @@ std::vector<UlpMap> in_process(const std::vector<std::string>& kernels,
 }  // namespace
 
 int ulp_map_size_of(std::string_view map) {
-  if (map == "bezier_silhouette") return 64;
-  return std::ranges::find(ulp_map_names, map) != std::end(ulp_map_names) ? ulp_map_size : 0;
+  const auto it = std::ranges::find(map_kinds, map, &MapKind::name);
+  return it == std::end(map_kinds) ? 0 : it->size;
 }
 
 // Built-in kernels here; each plugin's kernel in a child process (verify/isolation.hpp),
@@ -308,17 +317,15 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
   }
   std::vector<UlpMap> maps = in_process(builtin, scalars, threads);
   for (const auto& k : from_plugin) {
+    // A hang's limit: 10 s of processor time and each map's limit per cell.
     std::size_t count = 0;
-    for (const auto& kind : map_kinds) count += kind.count({k}) * scalars.size();
-    if (count == 0) continue;
-    // A hang's limit: 10 s of processor time and 100 us per cell (a cell takes some
-    // microseconds), and 20 ms per cell of the patch's map (whose oracle takes about one).
     double limit = 10.0;
     for (const auto& kind : map_kinds) {
-      const double cells = double(ulp_map_size_of(kind.name)) * ulp_map_size_of(kind.name);
-      limit += double(kind.count({k}) * scalars.size()) * cells *
-               (kind.name == "bezier_silhouette" ? 2e-2 : 1e-4);
+      const std::size_t n = kind.count({k}) * scalars.size();
+      count += n;
+      limit += double(n) * double(kind.size) * double(kind.size) * kind.cell_limit;
     }
+    if (count == 0) continue;
     auto child = run_in_child(
         [&] {
           nlohmann::json j = nlohmann::json::array();
