@@ -4,6 +4,10 @@ add_library(rayrobust_oracle STATIC verdict.cpp exact_rounding.cpp)
 target_include_directories(rayrobust_oracle PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rayrobust_oracle PUBLIC CGAL::CGAL PkgConfig::MPFR PkgConfig::GMPXX PkgConfig::GMP
                       PRIVATE rayrobust::warnings)
+# Error-free transformations (double_word.hpp: TwoSum, Dekker's product) and the error bounds
+# of bounded.hpp hold only if no a * b + c is contracted into one FMA: g++ in ISO mode does
+# not contract, clang does by default where the target has FMA.
+target_compile_options(rayrobust_oracle PRIVATE -ffp-contract=off)
 
 # rayrobust_oracle_mp: written independently, Boost.Multiprecision rationals, no CGAL,
 # no GMP; it cross-checks the primary.

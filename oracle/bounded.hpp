@@ -48,11 +48,22 @@ template <class F>
 inline constexpr F down = 1 - F(0x1p-40);
 
 namespace detail {
-// floor(log2 x) for a normal x > 0: from the bits for double (no libm call).
+// floor(log2 x) for a normal x > 0: from the bits (no libm call), for double and for x86-64's
+// 80-bit long double (its sign and 15-bit exponent in the 16 bits above the 64-bit
+// significand, biased by 16383).
 template <class F>
 [[gnu::always_inline]] inline int binade(F x) {
   if constexpr (std::is_same_v<F, double>) {
     return int((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff) - 1023;
+  } else if constexpr (std::is_same_v<F, long double> &&
+                       std::numeric_limits<long double>::digits == 64 &&
+                       sizeof(long double) == 16) {
+    struct Bits {
+      std::uint64_t significand;
+      std::uint16_t sign_exponent;
+      unsigned char padding[6];  // unspecified bits: read as bytes only, never
+    };
+    return int(std::bit_cast<Bits>(x).sign_exponent & 0x7fff) - 16383;
   } else {
     return std::ilogb(x);
   }

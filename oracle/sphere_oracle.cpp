@@ -3,9 +3,13 @@
 // the decision on doubles with their magnitudes (bounded.hpp), float roots on error-bounded
 // doubles, double roots on error-bounded long doubles; a root left open there is tried
 // again on long doubles with delta in Lagrange's form a r^2 - |u x f|^2 (lagrange_delta),
-// whose error does not grow with the origin's distance as h^2 - a k's does. A decision left
-// open goes to the staged filter: Lagrange's delta on error-bounded doubles (far origins),
-// then CGAL::Interval_nt; where an interval cannot settle a sign or a margin bucket, the
+// whose error does not grow with the origin's distance as h^2 - a k's does, then on the
+// quantities made on double words (double_word.hpp, about 106 bits: word_quantities), which
+// keep k where an origin near the surface cancels it and delta where a grazing ray does. A
+// decision left open goes to the staged filter: Lagrange's delta on error-bounded doubles
+// (far origins), the double words, then CGAL::Interval_nt (which settles what is exactly
+// zero when every operation happens to be exact, where a bound cannot); where an interval
+// cannot settle a sign or a margin bucket, the
 // quantities a, h, k, r^2 and h^2 - a k computed exactly on a ring: decided exactly on the
 // fixed-point integers of fixed_ring.hpp where the case's inputs span at most 120 bits, else on
 // CGAL::Mpzf's values enclosed an ulp wide; and only where those leave it open, exactly on
@@ -29,6 +33,7 @@
 #include <utility>
 
 #include "oracle/bounded.hpp"
+#include "oracle/double_word.hpp"
 #include "oracle/exact_rounding.hpp"
 #include "oracle/filter.hpp"
 #include "oracle/fixed_ring.hpp"
@@ -444,53 +449,118 @@ enum class Quick { done, undecided, open_roots };
   far[1] = is_far(q, 8);  // for the decision
   if (!resolve(q, out, plan)) return Quick::undecided;
   bool open = false;
-  const auto round = [&]<class T>(auto& roots, T& t, T& other, bool& t_missing,
+  // `surds`: whether the roots X -+ sqrt(Z) are tried here. Where k or delta has cancelled to
+  // below 2^-c of its magnitude, F's enclosure of them (an error near u_F of the magnitude) is
+  // wider than 2^(c - 64) or 2^(c - 53) of the value and rounds almost none: they are left
+  // to the later stages at once (c = 8 for double roots on long doubles, 20 for float roots
+  // on doubles; the other roots, 0, X and 2X, read neither).
+  const auto cancelled = [&](double c) {
+    return std::abs(q.k.v) * c < q.k.m || std::abs(q.delta.v) * c < q.delta.m;
+  };
+  const auto round = [&]<class T>(auto& roots, bool surds, T& t, T& other, bool& t_missing,
                                   bool& other_missing) {
-    if (plan.t != Root::none) {
-      if (const std::optional<T> r = bounded::rounded<T>(roots(plan.t)))
-        t = *r;
+    const auto one = [&](Root which, T& value, bool& miss) {
+      if (which == Root::none) return;
+      const std::optional<T> r = surds || (which != Root::near && which != Root::far)
+                                     ? bounded::rounded<T>(roots(which))
+                                     : std::nullopt;
+      if (r)
+        value = *r;
       else
-        open = t_missing = true;
-    }
-    if (plan.other != Root::none) {
-      if (const std::optional<T> r = bounded::rounded<T>(roots(plan.other)))
-        other = *r;
-      else
-        open = other_missing = true;
-    }
+        open = miss = true;
+    };
+    one(plan.t, t, t_missing);
+    one(plan.other, other, other_missing);
   };
   if (request.t_float) {
     const Quantities<bounded::Bounded<double>> b = bounded_quantities(q);
     RootEnclosures<bounded::Bounded<double>> roots(b);
-    round(roots, out.t_float, out.other_float, missing[1], missing[3]);
+    round(roots, !cancelled(0x1p20), out.t_float, out.other_float, missing[1], missing[3]);
   }
   if (request.t_double) {
     const Quantities<bounded::Bounded<long double>> l = long_double_quantities(ray, sphere, q);
     RootEnclosures<bounded::Bounded<long double>> roots(l);
-    round(roots, out.t_double, out.other_double, missing[0], missing[2]);
+    round(roots, !cancelled(0x1p8), out.t_double, out.other_double, missing[0], missing[2]);
   }
   return open ? Quick::open_roots : Quick::done;
 }
 
-// The double roots on error-bounded long doubles, made on first need, for the stages
-// after quick_verdict: an interval's enclosure of a root is a few ulps of a double wide
-// and so rounds a double only where the root is exact, where long doubles settle all but
-// about one in a thousand. `lagrange`: delta also in Lagrange's form (far origins).
-// nullopt where an input is not liftable or the bound leaves the rounding open.
+// The quantities on double words (double_word.hpp), carried to long doubles: a, h, r^2 and k
+// exact but for 2^-100 or so of their magnitudes, delta of h^2's and a k's. Where k cancels
+// (an origin on or near the surface: the near root ~ k / 2h, and the decision's sign and
+// bucket of O) or delta does (a grazing ray: sqrt(Z), and D), the long doubles of
+// long_double_quantities keep 64 bits of the magnitude and so none or few of the value;
+// these keep about 100 of the magnitude. `lagrange`: delta also in Lagrange's form (far
+// origins, where h^2 and a k are huge beside it). Inputs liftable.
+// Where k is left wider than 2^-60 of itself (an origin within about 2^-40 of the surface,
+// whose near root ~ k / 2h needs k to that), k is taken exactly instead (exact_k).
+std::optional<bounded::Bounded<long double>> exact_k(const geom::Ray<double>& ray,
+                                                     const geom::Sphere<double>& sphere);
+Quantities<bounded::Bounded<long double>> word_quantities(const geom::Ray<double>& ray,
+                                                          const geom::Sphere<double>& sphere,
+                                                          bool lagrange) {
+  using bounded::to_long_double;
+  const Quantities<bounded::BoundedWord> w = quantities<bounded::BoundedWord>(ray, sphere);
+  Quantities<bounded::Bounded<long double>> q{to_long_double(w.a), to_long_double(w.h),
+                                              to_long_double(w.k), to_long_double(w.r2),
+                                              to_long_double(w.delta)};
+  if (!(q.k.e <= 0x1p-60L * std::abs(q.k.v)))
+    if (const std::optional<bounded::Bounded<long double>> k = exact_k(ray, sphere)) q.k = *k;
+  if (lagrange) q.delta = narrower(q.delta, lagrange_delta<long double>(ray, sphere));
+  return q;
+}
+
+// k = |o - c|^2 - r^2 exactly on the fixed-point ring (fixed_ring.hpp), over the scale of o,
+// c and r alone, carried to a long double within 2^-63 of itself (exactly 0 where k is);
+// nullopt where those inputs span more than fixed::max_span bits. Inputs liftable.
+std::optional<bounded::Bounded<long double>> exact_k(const geom::Ray<double>& ray,
+                                                     const geom::Sphere<double>& sphere) {
+  fixed::Scale scale;
+  for (const auto* v : {&ray.origin, &sphere.centre})
+    for (std::size_t i = 0; i < 3; ++i) scale.add((*v)[i]);
+  scale.add(sphere.radius);
+  if (!scale.fits()) return std::nullopt;
+  const auto f = fixed::difference(scale.lift(ray.origin), scale.lift(sphere.centre));
+  const auto r = scale.lift(sphere.radius);
+  const fixed::Int k = fixed::to_int(fixed::dot(f, f) - r * r);
+  // k is an integer times 2^(2E); the inputs are liftable (in [2^-100, 2^100] or zero), so
+  // -153 <= E <= 100 and 2^(2E) is within pow2l's exact range.
+  const long double v = fixed::approx(k) * fixed::pow2l(2 * scale.exponent());
+  return bounded::Bounded<long double>{v, std::abs(v) * 0x1p-62L};
+}
+
+// Whether every input may be lifted into the error-bounded types (bounded::liftable).
+bool liftable_case(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere) {
+  const auto &o = ray.origin, &u = ray.direction, &c = sphere.centre;
+  for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})
+    if (!bounded::liftable(x)) return false;
+  return true;
+}
+
+// The roots on error-bounded long doubles, made on first need, for the stages after
+// quick_verdict: an interval's enclosure of a root is a few ulps of a double wide and so
+// rounds a double only where the root is exact, where long doubles settle all but about one
+// in a thousand. Their quantities: `plain` as long_double_quantities makes them,
+// `lagrange` with delta also in Lagrange's form (far origins), `words` from double words
+// (word_quantities, with Lagrange's delta too where `lagrange`). nullopt where an input is
+// not liftable or the bound leaves the rounding open.
 class LongDoubleRoots {
  public:
-  LongDoubleRoots(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere, bool lagrange)
-      : ray_(ray), sphere_(sphere), lagrange_(lagrange) {}
+  LongDoubleRoots(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere, bool lagrange,
+                  bool words = false)
+      : ray_(ray), sphere_(sphere), lagrange_(lagrange), words_(words) {}
 
   template <class T>
   std::optional<T> operator()(Root which) {
     if (!roots_) {
-      const auto &o = ray_.origin, &u = ray_.direction, &c = sphere_.centre;
-      for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere_.radius})
-        if (!bounded::liftable(x)) return std::nullopt;
-      q_ =
-          long_double_quantities(ray_, sphere_, quantities<bounded::Static<double>>(ray_, sphere_));
-      if (lagrange_) q_.delta = narrower(q_.delta, lagrange_delta<long double>(ray_, sphere_));
+      if (!liftable_case(ray_, sphere_)) return std::nullopt;
+      if (words_) {
+        q_ = word_quantities(ray_, sphere_, lagrange_);
+      } else {
+        q_ = long_double_quantities(ray_, sphere_,
+                                    quantities<bounded::Static<double>>(ray_, sphere_));
+        if (lagrange_) q_.delta = narrower(q_.delta, lagrange_delta<long double>(ray_, sphere_));
+      }
       roots_.emplace(q_);
     }
     return bounded::rounded<T>((*roots_)(which));
@@ -499,18 +569,15 @@ class LongDoubleRoots {
  private:
   const geom::Ray<double>& ray_;
   const geom::Sphere<double>& sphere_;
-  bool lagrange_;
+  bool lagrange_, words_;
   Quantities<bounded::Bounded<long double>> q_;
   std::optional<RootEnclosures<bounded::Bounded<long double>>> roots_;
 };
 
-// What quick_verdict left of the roots, from long doubles with delta in Lagrange's form
-// (lagrange_delta): their flags are cleared where they settle it. Out of line, off the
-// common path.
-[[gnu::noinline]] void round_on_lagrange(const geom::Ray<double>& ray,
-                                         const geom::Sphere<double>& sphere, const Plan& plan,
-                                         SphereVerdict& out, bool (&missing)[4]) {
-  LongDoubleRoots roots(ray, sphere, true);
+// What quick_verdict left of the roots (`missing`: t double, t float, other double, other
+// float), from `roots`: their flags are cleared where it settles them.
+void round_missing(LongDoubleRoots& roots, const Plan& plan, SphereVerdict& out,
+                   bool (&missing)[4]) {
   const auto round = [&]<class T>(Root which, T& value, bool& miss) {
     if (!miss) return;
     if (const std::optional<T> r = roots.template operator()<T>(which)) {
@@ -522,6 +589,37 @@ class LongDoubleRoots {
   round(plan.t, out.t_float, missing[1]);
   round(plan.other, out.other_double, missing[2]);
   round(plan.other, out.other_float, missing[3]);
+}
+
+// What quick_verdict left of the roots, from long doubles with delta in Lagrange's form
+// where the origin is far (lagrange_delta), then from double words (word_quantities). Out
+// of line, off the common path.
+[[gnu::noinline]] void round_beyond_quick(const geom::Ray<double>& ray,
+                                          const geom::Sphere<double>& sphere, const Plan& plan,
+                                          bool far, SphereVerdict& out, bool (&missing)[4]) {
+  const auto any = [&] { return missing[0] || missing[1] || missing[2] || missing[3]; };
+  if (far) {
+    LongDoubleRoots roots(ray, sphere, true);
+    round_missing(roots, plan, out, missing);
+  }
+  if (any()) {
+    LongDoubleRoots roots(ray, sphere, far, true);
+    round_missing(roots, plan, out, missing);
+  }
+}
+
+// The decision and the roots on double words (word_quantities), for what quick_verdict and
+// the far-origin stage left open; false where they leave the decision open. Out of line.
+[[gnu::noinline]] bool resolve_on_words(const geom::Ray<double>& ray,
+                                        const geom::Sphere<double>& sphere, bool far,
+                                        Quantities<bounded::Bounded<long double>>& q,
+                                        SphereVerdict& out, Plan& plan) {
+  out = fresh<SphereVerdict>();
+  plan = {};
+  q = word_quantities(ray, sphere, far);
+  if (resolve(q, out, plan)) return true;
+  out = fresh<SphereVerdict>();
+  return false;
 }
 
 // judge_sphere into `out` (freshly made): the common case (quick_verdict) writes the
@@ -589,7 +687,7 @@ void judge_into(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere
     if (quick != Quick::undecided) {
       Stage stage = Stage::interval;
       if (quick == Quick::open_roots) {
-        if (far[0]) round_on_lagrange(ray, sphere, plan, v, missing);
+        round_beyond_quick(ray, sphere, plan, far[0], v, missing);
         if (missing[0] || missing[1] || missing[2] || missing[3])
           stage = finish_exactly(v, plan, missing, nullptr, nullptr);
       }
@@ -634,15 +732,18 @@ void judge_into(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere
       if (plan.t != Root::none) enclosure[0] = roots(plan.t);
       if (plan.other != Root::none) enclosure[1] = roots(plan.other);
     }
-    LongDoubleRoots long_doubles(ray, sphere, far[0]);
+    // Then, for what the enclosure leaves, long doubles (double roots) and double words.
+    LongDoubleRoots long_doubles(ray, sphere, far[0]), words(ray, sphere, far[0], true);
     const auto quick = [&]<class T>(Root which) -> std::optional<T> {
       const Interval& i = enclosure[which == plan.t ? 0 : 1];
       if constexpr (std::is_same_v<T, float>) {
-        return as_float(i);
+        if (const std::optional<float> r = as_float(i)) return r;
       } else {
         if (const std::optional<double> r = as_double(i)) return r;
-        return long_doubles.template operator()<double>(which);
+        if (const std::optional<double> r = long_doubles.template operator()<double>(which))
+          return r;
       }
+      return words.template operator()<T>(which);
     };
     return finish(v, plan, quick, known);
   };
@@ -671,17 +772,33 @@ void judge_into(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere
     return finish(v, plan, quick);
   };
 
+  // Reached where quick_verdict and on_bounded could not decide (never for a request that
+  // starts later, where quick_verdict did not run): the decision and the roots on double
+  // words; the roots they leave go straight to the ring.
+  const auto on_words = [&](SphereVerdict& v) -> std::optional<Stage> {
+    if (request.exact_strings || request.from != Stage::interval || !liftable_case(ray, sphere))
+      return std::nullopt;
+    Plan plan;
+    Quantities<bounded::Bounded<long double>> q;
+    if (!resolve_on_words(ray, sphere, far[0], q, v, plan)) return std::nullopt;
+    RootEnclosures<bounded::Bounded<long double>> roots(q);
+    const auto quick = [&]<class T>(Root which) { return bounded::rounded<T>(roots(which)); };
+    return finish(v, plan, quick);
+  };
+
   const auto on_intervals = [&](SphereVerdict& v) -> std::optional<Stage> {
     if (const std::optional<Stage> stage = on_bounded(v)) return stage;
     v = fresh<SphereVerdict>();
     Plan plan;
     Quantities<Interval> q;
+    bool decided;
     {
       CGAL::Protect_FPU_rounding<true> protect;
       q = quantities<Interval>(ray, sphere);
-      if (!resolve(q, v, plan)) return std::nullopt;
+      decided = resolve(q, v, plan);
     }
-    return finish_on_intervals(v, plan, q);
+    if (decided) return finish_on_intervals(v, plan, q);
+    return on_words(v);
   };
 
   // The quantities exact on the ring, enclosed an ulp wide, decided again: on the
