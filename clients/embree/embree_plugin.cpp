@@ -5,9 +5,13 @@
 //   mesh, mesh_robust          scene kernels over the case's whole mesh, the same two modes
 //                              (only with RAYROBUST_EMBREE_SCENE_KERNELS)
 //   sphere, sphere_robust      RTC_GEOMETRY_TYPE_SPHERE_POINT: one point with its radius
-// The adapter maps rayrobust's structs to Embree's and back, nothing more: Embree's answer is
-// reported as Embree gives it, for rayrobust to judge. Built by clients/embree/CMakeLists.txt,
-// tested by clients/embree/scene_test.cpp.
+//   subdiv2, subdiv8, subdiv32 a Bezier patch as the Catmull-Clark limit surface of its
+//                              B-spline control mesh (RTC_GEOMETRY_TYPE_SUBDIVISION),
+//                              tessellated at 2, 8 and 32 quads per edge
+// The adapter maps rayrobust's structs to Embree's and back, nothing more (but the
+// subdivision kernels' basis change, bspline_from_bezier.hpp, in float as a user would make
+// it): Embree's answer is reported as Embree gives it, for rayrobust to judge. Built by
+// clients/embree/CMakeLists.txt, tested by clients/embree/scene_test.cpp.
 #include <embree3/rtcore.h>
 #include <rayrobust/plugin.h>
 
@@ -18,6 +22,8 @@
 #include <cstring>
 #include <limits>
 #include <string>
+
+#include "bspline_from_bezier.hpp"
 
 #ifndef RAYROBUST_EMBREE_SCENE_KERNELS
 #define RAYROBUST_EMBREE_SCENE_KERNELS 1
@@ -76,14 +82,20 @@ const Device& device() {
   return d;
 }
 
-// The scene flags of a kernel, its user pointer. Only read.
+// The scene flags of a kernel and, for the subdivision kernels, the tessellation rate: its
+// user pointer. Only read.
 struct Mode {
   RTCSceneFlags flags;
+  float tessellation_rate = 0;  // quads along each edge (rtcSetGeometryTessellationRate(3))
 };
 constexpr Mode default_mode{RTC_SCENE_FLAG_NONE};
 constexpr Mode robust_mode{RTC_SCENE_FLAG_ROBUST};
+constexpr Mode subdivision_rate2{RTC_SCENE_FLAG_NONE, 2};
+constexpr Mode subdivision_rate8{RTC_SCENE_FLAG_NONE, 8};
+constexpr Mode subdivision_rate32{RTC_SCENE_FLAG_NONE, 32};
 constexpr void* user_of(const Mode& m) { return const_cast<Mode*>(&m); }
-RTCSceneFlags flags_of(const void* user) { return static_cast<const Mode*>(user)->flags; }
+const Mode& mode_of(const void* user) { return *static_cast<const Mode*>(user); }
+RTCSceneFlags flags_of(const void* user) { return mode_of(user).flags; }
 
 // A scene released at the end of its scope.
 class ScopedScene {
@@ -156,6 +168,59 @@ RTCScene new_sphere_scene(RTCDevice dev, const rayrobust_sphere_f& sphere, RTCSc
   return thread_error == RTC_ERROR_NONE ? scene.release() : nullptr;
 }
 
+// A committed scene of the Catmull-Clark surface whose limit is the bicubic Bezier patch
+// `patch`, or nullptr. The control mesh is the patch's 16 B-spline points
+// (bspline_from_bezier, in float), 4 x 4 vertices (vertex 4 i + j the point b[4 i + j]) and
+// 3 x 3 quads (face 3 i + j over the vertices (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)).
+// The central face's four vertices are interior and of valence 4: a regular face, whose limit
+// surface is the uniform bicubic B-spline patch over the 4 x 4 points around it (Catmull and
+// Clark 1978), that is `patch` but for the basis change's rounding. The eight outer faces
+// have boundary edges; in RTC_SUBDIVISION_MODE_NO_BOUNDARY Embree drops their patches
+// ("boundary patches are ignored. This way each rendered patch has a full set of control
+// vertices", rtcSetGeometrySubdivisionMode(3)), so the central face is the whole surface.
+// Holes would not do it: a hole face is "considered non-existing in all topologies"
+// (RTC_GEOMETRY_TYPE_SUBDIVISION(3)), so with the outer faces as holes the central face's
+// edges are boundary edges; measured (Embree 3.13.5): in the default SMOOTH_BOUNDARY mode it
+// is then another surface (on patches 3 units across, hits up to 2 off along the ray, and a
+// third of the rays aimed at the patch missing it) and in NO_BOUNDARY it is dropped (every
+// ray misses).
+// scene_test.cpp checks that the hits lie on the patch within the tessellation's chord error
+// and that nothing outside the central face is hit. The tessellation rate is the number of
+// quads along each edge: the central face becomes a rate x rate grid.
+RTCScene new_subdivision_scene(RTCDevice dev, const rayrobust_bezier_f& patch, const Mode& mode) {
+  ScopedScene scene(rtcNewScene(dev));
+  if (!scene.get()) return nullptr;
+  rtcSetSceneFlags(scene.get(), mode.flags);
+  RTCGeometry geometry = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SUBDIVISION);
+  if (!geometry) return nullptr;
+  constexpr unsigned side = 4, faces = (side - 1) * (side - 1);
+  auto* vertices = static_cast<float(*)[3]>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), side * side));
+  auto* face_sizes = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_FACE, 0, RTC_FORMAT_UINT, sizeof(unsigned), faces));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), 4 * faces));
+  if (vertices && face_sizes && indices) {
+    float b[16][3];
+    rayrobust::embree_client::bspline_from_bezier(patch.p, b);
+    std::memcpy(vertices, b, sizeof b);
+    for (unsigned i = 0; i + 1 < side; ++i)
+      for (unsigned j = 0; j + 1 < side; ++j) {
+        const unsigned f = (side - 1) * i + j, v = side * i + j;
+        face_sizes[f] = 4;
+        const unsigned corners[4] = {v, v + side, v + side + 1, v + 1};
+        std::memcpy(indices + 4 * f, corners, sizeof corners);
+      }
+    rtcSetGeometrySubdivisionMode(geometry, 0, RTC_SUBDIVISION_MODE_NO_BOUNDARY);
+    rtcSetGeometryTessellationRate(geometry, mode.tessellation_rate);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene.get(), geometry);
+  }
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene.get());
+  return thread_error == RTC_ERROR_NONE ? scene.release() : nullptr;
+}
+
 // The ray. rayrobust's is open, {t_min < t < t_max}. Embree's segment is [tnear, tfar], and
 // rtcIntersect1(3) guarantees nothing for a hit exactly at (or very close to) either end: to
 // exclude hits at tnear it says to pass "a slightly enlarged tnear". Measured (Embree 3.13.5,
@@ -195,10 +260,8 @@ RTCRayHit embree_ray(const rayrobust_ray_f& r) {
   return rh;
 }
 
-// Embree's closest hit of `ray` in `scene`, into rayrobust's hit. Embree's u and v are the
-// weights of v1 and v2 (RTCHit(3): p = (1 - u - v) p0 + u p1 + v p2; scene_test checks it), so
-// b = {1 - u - v, u, v}. A sphere point's u and v are 0 (RTC_GEOMETRY_TYPE_*_POINT(3)) and
-// not read by rayrobust.
+// Embree's closest hit of `ray` in `scene`, into rayrobust's hit: hit, t, primitive, and
+// Embree's u and v as b[0] and b[1]; the kernels make their family's b of them.
 void trace(RTCScene scene, const rayrobust_ray_f& ray, rayrobust_hit_f& hit) {
   RTCRayHit rh = embree_ray(ray);
   RTCIntersectContext context;
@@ -209,9 +272,18 @@ void trace(RTCScene scene, const rayrobust_ray_f& ray, rayrobust_hit_f& hit) {
   hit.hit = 1;
   hit.primitive = int32_t(rh.hit.primID);
   hit.t = rh.ray.tfar;
-  hit.b[0] = 1.0f - rh.hit.u - rh.hit.v;
-  hit.b[1] = rh.hit.u;
-  hit.b[2] = rh.hit.v;
+  hit.b[0] = rh.hit.u;
+  hit.b[1] = rh.hit.v;
+}
+
+// A triangle hit's b from Embree's u and v (trace): they are the weights of v1 and v2
+// (RTCHit(3): p = (1 - u - v) p0 + u p1 + v p2; scene_test checks it), so b = {1 - u - v, u, v}.
+void triangle_barycentrics(rayrobust_hit_f& hit) {
+  if (!hit.hit) return;
+  const float u = hit.b[0], v = hit.b[1];
+  hit.b[0] = 1.0f - u - v;
+  hit.b[1] = u;
+  hit.b[2] = v;
 }
 
 // --- the kernels -------------------------------------------------------------------------
@@ -223,9 +295,10 @@ int triangle_kernel(void* user, const void* ray, const void* primitive, void* hi
   ScopedScene scene(new_triangle_scene(
       d.device, static_cast<const rayrobust_triangle_f*>(primitive), 1, flags_of(user)));
   if (!scene.get()) return thread_error != RTC_ERROR_NONE ? take_error() : int(RTC_ERROR_UNKNOWN);
-  trace(scene.get(), *static_cast<const rayrobust_ray_f*>(ray),
-        *static_cast<rayrobust_hit_f*>(hit));
-  static_cast<rayrobust_hit_f*>(hit)->primitive = 0;  // reserved (0) for a one-primitive kernel
+  auto& h = *static_cast<rayrobust_hit_f*>(hit);
+  trace(scene.get(), *static_cast<const rayrobust_ray_f*>(ray), h);
+  triangle_barycentrics(h);
+  h.primitive = 0;  // reserved (0) for a one-primitive kernel
   return take_error();
 }
 
@@ -246,6 +319,27 @@ int sphere_kernel(void* user, const void* ray, const void* primitive, void* hit)
   return take_error();
 }
 
+// The subdivision kernels: the case's Bezier patch as a subdivision surface
+// (new_subdivision_scene), at the kernel's tessellation rate. Embree parametrizes a quad face
+// from its first vertex, u along the edge to the second and v along the edge to the fourth
+// (RTC_GEOMETRY_TYPE_SUBDIVISION(3)): for the central face, (1, 1), (2, 1) and (1, 2), so
+// Embree's u runs with i and v with j, the patch's own (u, v) (scene_test checks it). A hit's
+// u and v are interpolated on the tessellation's triangle, so they are the patch's parameters
+// up to the chord error, as its t is.
+int subdivision_kernel(void* user, const void* ray, const void* primitive, void* hit) {
+  const Device& d = device();
+  if (!d.device) return no_device_status + int(d.creation_error);
+  thread_error = RTC_ERROR_NONE;
+  ScopedScene scene(new_subdivision_scene(
+      d.device, *static_cast<const rayrobust_bezier_f*>(primitive), mode_of(user)));
+  if (!scene.get()) return thread_error != RTC_ERROR_NONE ? take_error() : int(RTC_ERROR_UNKNOWN);
+  auto& h = *static_cast<rayrobust_hit_f*>(hit);
+  trace(scene.get(), *static_cast<const rayrobust_ray_f*>(ray), h);
+  h.primitive = 0;
+  h.b[2] = 0.0f;
+  return take_error();
+}
+
 #if RAYROBUST_EMBREE_SCENE_KERNELS
 // The scene kernels: the case's mesh behind Embree's BVH. rayrobust builds, intersects and
 // releases each scene in one thread while other threads do the same with theirs (plugin.h);
@@ -263,8 +357,9 @@ void* mesh_build(void* user, const void* primitives, size_t count) {
 int mesh_intersect(void*, void* scene, const void* ray, void* hit) {
   if (!scene) return int(RTC_ERROR_INVALID_ARGUMENT);
   thread_error = RTC_ERROR_NONE;
-  trace(static_cast<RTCScene>(scene), *static_cast<const rayrobust_ray_f*>(ray),
-        *static_cast<rayrobust_hit_f*>(hit));
+  auto& h = *static_cast<rayrobust_hit_f*>(hit);
+  trace(static_cast<RTCScene>(scene), *static_cast<const rayrobust_ray_f*>(ray), h);
+  triangle_barycentrics(h);
   return take_error();
 }
 
@@ -304,6 +399,18 @@ const char* const triangle_robust_claims[] = {"finite_output", "generic_decision
 const char* const sphere_claims[] = {"finite_output", "generic_decisions", "inside_origin",
                                      "nearest_root",  "t_positive",        nullptr};
 
+// The subdivision kernels: finite_output and t_positive, the contract any ray query must hold
+// (as above), and nothing else: Embree documents a tessellation at the given rate
+// (rtcSetGeometryTessellationRate(3)), so its hits are on the chords, not the limit surface,
+// and it decides wrongly wherever the ray passes between the two (bezier.tessellate4 and 16
+// claim the same). Measured (seed 1, 1500 cases per class): no decision claim would hold, not
+// even generic_decisions at rate 32 (a false miss at margin 2^-6). Both stated claims break
+// on extreme_scale and far_origin, where rtcIntersect1 aborts on rays beyond 1.844e18 (above,
+// embree_ray: 21 crashes of each kernel, 15 and 6), and finite_output also on extreme_scale
+// patches of coordinates near 2^44 .. 2^56, hit at t = inf where the exact t is a finite
+// 2^32 .. 2^39 (6, 4 and 3 cases at rates 2, 8 and 32).
+const char* const subdivision_claims[] = {"finite_output", "t_positive", nullptr};
+
 constexpr rayrobust_kernel kernel(const char* name, const char* family, const char* const* claims,
                                   rayrobust_intersect_fn intersect, const Mode& mode) {
   rayrobust_kernel k{};
@@ -327,7 +434,8 @@ constexpr rayrobust_kernel scene_kernel(const char* name, const char* const* cla
 }
 #endif
 
-// The triangle kernels fill b (from Embree's u and v), so rayrobust judges it.
+// The triangle kernels fill b (from Embree's u and v), the subdivision kernels the patch's
+// (u, v), so rayrobust judges them.
 constexpr rayrobust_kernel with_parameters(rayrobust_kernel k) {
   k.reports = RAYROBUST_REPORTS_PARAMETERS;
   return k;
@@ -343,6 +451,12 @@ constexpr rayrobust_kernel kernel_table[] = {
 #endif
     kernel("sphere", "sphere", sphere_claims, sphere_kernel, default_mode),
     kernel("sphere_robust", "sphere", sphere_claims, sphere_kernel, robust_mode),
+    with_parameters(
+        kernel("subdiv2", "bezier", subdivision_claims, subdivision_kernel, subdivision_rate2)),
+    with_parameters(
+        kernel("subdiv8", "bezier", subdivision_claims, subdivision_kernel, subdivision_rate8)),
+    with_parameters(
+        kernel("subdiv32", "bezier", subdivision_claims, subdivision_kernel, subdivision_rate32)),
 };
 
 // The ISA Embree runs here decides its arithmetic (FMA from AVX2 on, the rcp estimate's
