@@ -39,8 +39,9 @@ if(_rayrobust_embree_dpkg_list)
 endif()
 
 # One plugin module. rayrobust's floating-point model for code it judges (no contraction into
-# FMA, no fast-math; cmake/FloatingPointModel.cmake), though the adapter computes only
-# 1 - u - v; only the entry point is exported.
+# FMA, no fast-math; cmake/FloatingPointModel.cmake): the adapter computes 1 - u - v and the
+# subdivision kernels' basis change (bspline_from_bezier.hpp), whose rounding is judged with
+# Embree's; only the entry point is exported.
 function(rayrobust_embree_plugin name scene_kernels)
   add_library(${name} MODULE embree_plugin.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
