@@ -449,13 +449,15 @@ enum class Quick { done, undecided, open_roots };
   far[1] = is_far(q, 8);  // for the decision
   if (!resolve(q, out, plan)) return Quick::undecided;
   bool open = false;
-  // `surds`: whether the roots X -+ sqrt(Z) are tried here. Where k or delta has cancelled to
-  // below 2^-c of its magnitude, F's enclosure of them (an error near u_F of the magnitude) is
-  // wider than 2^(c - 64) or 2^(c - 53) of the value and rounds almost none: they are left
-  // to the later stages at once (c = 8 for double roots on long doubles, 20 for float roots
-  // on doubles; the other roots, 0, X and 2X, read neither).
+  // `surds`: whether the roots X -+ sqrt(Z) are tried here. Where k or delta has cancelled,
+  // F's enclosure of them (errors near u_F of the magnitudes m) is too wide to round most:
+  // the cancelling root reads k / a, off by about u_F m_k / |k| of itself, and both read
+  // sqrt(delta), which makes a relative error about u_F sqrt(m_delta / |delta|) of the root.
+  // They are left to the later stages at once where that passes 2^(c - 64) (double roots on
+  // long doubles, c = 10) or 2^(c - 53) (float roots on doubles, c = 27), beyond which about
+  // half would still round; the other roots, 0, X and 2X, read neither.
   const auto cancelled = [&](double c) {
-    return std::abs(q.k.v) * c < q.k.m || std::abs(q.delta.v) * c < q.delta.m;
+    return std::abs(q.k.v) * c < q.k.m || std::abs(q.delta.v) * (c * c) < q.delta.m;
   };
   const auto round = [&]<class T>(auto& roots, bool surds, T& t, T& other, bool& t_missing,
                                   bool& other_missing) {
@@ -475,12 +477,12 @@ enum class Quick { done, undecided, open_roots };
   if (request.t_float) {
     const Quantities<bounded::Bounded<double>> b = bounded_quantities(q);
     RootEnclosures<bounded::Bounded<double>> roots(b);
-    round(roots, !cancelled(0x1p20), out.t_float, out.other_float, missing[1], missing[3]);
+    round(roots, !cancelled(0x1p27), out.t_float, out.other_float, missing[1], missing[3]);
   }
   if (request.t_double) {
     const Quantities<bounded::Bounded<long double>> l = long_double_quantities(ray, sphere, q);
     RootEnclosures<bounded::Bounded<long double>> roots(l);
-    round(roots, !cancelled(0x1p8), out.t_double, out.other_double, missing[0], missing[2]);
+    round(roots, !cancelled(0x1p10), out.t_double, out.other_double, missing[0], missing[2]);
   }
   return open ? Quick::open_roots : Quick::done;
 }
