@@ -96,9 +96,9 @@ struct BoundedWord {
   const DoubleWord p = detail::two_product(a.v.hi, b.v.hi);
   const double c = a.v.hi * b.v.lo + a.v.lo * b.v.hi;
   const DoubleWord r = detail::two_sum(p.hi, p.lo + c);
-  return {r, (std::abs(a.v.hi) * b.e + std::abs(b.v.hi) * a.e + a.e * b.e +
-              0x1p-102 * std::abs(p.hi)) *
-                 up<double>};
+  return {
+      r, (std::abs(a.v.hi) * b.e + std::abs(b.v.hi) * a.e + a.e * b.e + 0x1p-102 * std::abs(p.hi)) *
+             up<double>};
 }
 // a - b for two inputs, exactly (TwoSum): the difference of an origin and a centre costs no
 // error here, however far apart their magnitudes.
