@@ -699,9 +699,12 @@ class Judge {
   }
 
   void decide(BezierVerdict& v) {
+    // Every boundary here but the coplanar one is one the refinement stopped at: its width
+    // limit, or its budget where an undecided box was left for want of it.
     auto boundary = [&](BoundaryKind k) {
       v.decision = Decision::boundary;
       v.boundary = k;
+      v.limit = k == BoundaryKind::coplanar ? Limit::none : Limit::width;
       v.margin = 0;
       v.margin_bucket = zero_margin_bucket;
       v.t_double = nan_double;
@@ -721,7 +724,9 @@ class Judge {
     auto before = [&](const mpq_class& t_lo) { return !nearest || t_lo < nearest->t_hi; };
     if (!undecided_.empty()) {
       v.unresolved = over_budget_;
-      return boundary(BoundaryKind::tangent);
+      boundary(BoundaryKind::tangent);
+      if (over_budget_) v.limit = Limit::budget;
+      return;
     }
     for (const auto& r : roots_) {
       if (!r.side && (!r.t_sign || *r.t_sign > 0) && before(r.t_lo)) {

@@ -37,6 +37,14 @@ inline constexpr int zero_margin_bucket = INT_MIN;
 enum class Stage : unsigned char { interval, ring, rational };
 const char* to_string(Stage s);
 
+// Why an oracle that refines without end (the bezier family's certified subdivision) answered
+// boundary without deciding: none (it decided, an exact boundary included), width (it reached
+// its precision limit: a root within 2^-60 of the domain's boundary, a box at the width
+// limit) or budget (it spent its work budget: an unresolved case). The campaign counts them
+// per class (verify/oracle_stats.hpp), so a report says how often the oracle's limits, not
+// the geometry, made a boundary.
+enum class Limit : unsigned char { none, width, budget };
+
 // What every family's verdict holds (the family headers state what each field means
 // for that family, and add their own fields).
 struct VerdictCore {
@@ -59,6 +67,8 @@ struct VerdictCore {
   // asked for (the roundings of t and the rest); rounded_by is never earlier.
   Stage decided_by = Stage::rational;
   Stage rounded_by = Stage::rational;
+  // Where the answer is a boundary the oracle could not refine past (Limit).
+  Limit limit = Limit::none;
 };
 
 // The verdict of an oracle that clips the ray's line to the interval I = [lo, hi] of t

@@ -53,6 +53,11 @@ TEST(BezierOracle, ARayThroughTheBoundaryCurveIsABoundary) {
   const auto v = oracle::judge_bezier(down, dome());
   EXPECT_EQ(v.decision, Decision::boundary);
   EXPECT_EQ(v.boundary, BoundaryKind::edge);
+  // Its side of the edge is undecided at the width limit: a boundary the oracle stopped at,
+  // which the campaign counts apart (oracle::Limit).
+  EXPECT_EQ(v.limit, oracle::Limit::width);
+  // A decided answer is at no limit.
+  EXPECT_EQ(oracle::judge_bezier({{1.5, 1.5, 5}, {0, 0, -1}}, dome()).limit, oracle::Limit::none);
 }
 
 TEST(BezierOracle, RayInThePlaneOfAPlanarPatchIsCoplanar) {
@@ -62,6 +67,9 @@ TEST(BezierOracle, RayInThePlaneOfAPlanarPatchIsCoplanar) {
   EXPECT_EQ(oracle::judge_bezier(in_plane, flat).boundary, BoundaryKind::coplanar);
   const geom::Ray<double> still{{-1, 1.5, 0}, {0, 0, 0}};
   EXPECT_EQ(oracle::judge_bezier(still, flat).boundary, BoundaryKind::degenerate);
+  // Both exact boundaries, at no limit of the oracle.
+  EXPECT_EQ(oracle::judge_bezier(in_plane, flat).limit, oracle::Limit::none);
+  EXPECT_EQ(oracle::judge_bezier(still, flat).limit, oracle::Limit::none);
 }
 
 TEST(BezierOracle, FarAwayIsAMissAtFullMargin) {

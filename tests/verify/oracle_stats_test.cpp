@@ -141,3 +141,59 @@ TEST(OracleStats, JsonRoundTripsAndRefusesCountsThatDoNotAddUp) {
   EXPECT_FALSE(rv::OracleStats::from_results_json(secondary.results_json()).staged);
   EXPECT_FALSE(secondary.timings_json().contains("by_stage"));
 }
+
+// The oracle's limits (oracle::Limit): a case counts at most once, budget over width among
+// its verdicts; written only where some case reached one, read back, merged, and refused when
+// they name no limit, are zero or exceed the cases.
+TEST(OracleStats, LimitsAreCountedWrittenAndRefusedWhenWrong) {
+  using rayrobust::oracle::Limit;
+  const auto at = [](Limit l) {
+    VerdictCore v = verdict(Stage::ring, Stage::rational);
+    v.limit = l;
+    return v;
+  };
+  rv::CaseStages width, budget, both, decided;
+  width.add(at(Limit::width), false);
+  budget.add(at(Limit::budget), false);
+  both.add(at(Limit::width), false);
+  both.add(at(Limit::budget), false);
+  both.add(at(Limit::none), true);
+  decided.add(at(Limit::none), true);
+  EXPECT_EQ(width.limit, Limit::width);
+  EXPECT_EQ(both.limit, Limit::budget);
+  EXPECT_EQ(decided.limit, Limit::none);
+
+  rv::OracleStats o;
+  o.family = "bezier";
+  o.scalar = "double";
+  o.cls = "grazing";
+  EXPECT_FALSE(o.results_json().contains("limits"));
+  for (const auto* s : {&width, &width, &budget, &both, &decided}) o.count(*s);
+  EXPECT_EQ(o.limits[0], 2u);
+  EXPECT_EQ(o.limits[1], 2u);
+  const auto j = o.results_json();
+  EXPECT_EQ(j.at("limits").dump(), R"({"budget":2,"width":2})");
+  EXPECT_EQ(rv::OracleStats::from_results_json(j).results_json(), j);
+  EXPECT_EQ(rv::OracleStats::from_checkpoint(o.checkpoint_json()).limits, o.limits);
+  rv::OracleStats twice = o;
+  twice.merge(o);
+  EXPECT_EQ(twice.limits[0], 4u);
+  EXPECT_EQ(twice.limits[1], 4u);
+  // A family without limits writes none.
+  rv::OracleStats plain;
+  plain.family = "sphere";
+  plain.scalar = "double";
+  plain.cls = "generic";
+  plain.count(decided);
+  EXPECT_FALSE(plain.results_json().contains("limits"));
+  for (const auto& [what, edit] : std::vector<std::pair<const char*, void (*)(nlohmann::json&)>>{
+           {"no such limit", [](nlohmann::json& x) { x["limits"]["depth"] = 1; }},
+           {"a zero", [](nlohmann::json& x) { x["limits"]["width"] = 0; }},
+           {"more than cases", [](nlohmann::json& x) { x["limits"]["width"] = 4; }},
+           {"a fraction", [](nlohmann::json& x) { x["limits"]["budget"] = 0.5; }},
+           {"not an object", [](nlohmann::json& x) { x["limits"] = 3; }}}) {
+    auto bad = j;
+    edit(bad);
+    EXPECT_THROW(rv::OracleStats::from_results_json(bad), std::invalid_argument) << what;
+  }
+}

@@ -1145,7 +1145,10 @@ Section oracle_section(const nlohmann::json& r) {
       "case of several triangles counts the latest stage over its triangles. Times are "
       "the oracle calls' CPU time per case (a timing), in all and by the stage that settled "
       "everything asked of the case. The secondary class times its spawning and exact contact "
-      "checks, which name no stage."});
+      "checks, which name no stage. Where the oracle refines without end (the Bezier patch's "
+      "certified subdivision), \"at the oracle's limit\" counts the boundary answers it gave "
+      "because it stopped, at its width (a root within 2^-60 of the boundary, a box at the "
+      "width limit) or at its work budget (unresolved), rather than on exact geometry."});
   // (family, scalar, class) -> its timings: ns per case, in all and by settling stage.
   std::map<std::tuple<std::string, std::string, std::string>, nlohmann::json> timing;
   if (r.contains("timings") && r["timings"].contains("oracle"))
@@ -1157,8 +1160,9 @@ Section oracle_section(const nlohmann::json& r) {
   };
   Table t{{"family", "scalar", "class", "cases", "decided by: interval / ring / rational",
            "non-finite input", "t rounded by: interval / ring / rational", "no t", "ns per case",
-           "ns per case by settling stage: interval / ring / rational"},
-          {false, false, false, true, true, true, true, true, true, true},
+           "ns per case by settling stage: interval / ring / rational",
+           "at the oracle's limit: width / budget"},
+          {false, false, false, true, true, true, true, true, true, true, true},
           {}};
   for (const auto& o : r.at("oracle")) {
     const auto x = OracleStats::from_results_json(o);
@@ -1183,6 +1187,9 @@ Section oracle_section(const nlohmann::json& r) {
       by += (st ? " / " : "") + (b.contains(name) ? ns_at(b[name], "ns_per_case") : "-");
     }
     row.push_back(x.staged ? by : "-");
+    row.push_back(x.limits[0] || x.limits[1]
+                      ? share(x.limits[0], x.cases) + " / " + share(x.limits[1], x.cases)
+                      : "-");
     t.rows.push_back(std::move(row));
   }
   s.blocks.push_back(t);

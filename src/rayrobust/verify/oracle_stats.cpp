@@ -21,6 +21,23 @@ StageCounts counts_from(const nlohmann::json& j, const std::string& what) {
   return named_counts_from<stage_count>(j, stage_names, what, "stage");
 }
 
+// The oracle's limits as results.json names them (oracle::Limit, none left out).
+constexpr std::array<std::string_view, 2> limit_names = {"width", "budget"};
+nlohmann::json limits_json(const std::array<std::uint64_t, 2>& c) {
+  return named_counts_json(c, limit_names);
+}
+// No more cases at a limit than cases (a case reaches at most one).
+std::array<std::uint64_t, 2> limits_from(const nlohmann::json& j, std::uint64_t cases) {
+  const auto c = named_counts_from<2>(j, limit_names, "limits", "limit");
+  for (const auto& [name, n] : j.items())
+    if (n == 0)
+      throw std::invalid_argument("\"limits." + name + "\": a count of 0 (zeros are left out)");
+  if (c[0] > cases || c[1] > cases - c[0])
+    throw std::invalid_argument("the \"limits\" counts add up to more than \"cases\" (" +
+                                std::to_string(cases) + ")");
+  return c;
+}
+
 // The counts of results.json: no zeros, adding up to `cases` (checked without wrapping).
 StageCounts results_counts_from(const nlohmann::json& j, const char* key, std::uint64_t cases) {
   const std::string what(key);
@@ -49,6 +66,7 @@ void CaseStages::add(const oracle::VerdictCore& v, bool has_t) {
   take_latest(decided, v.decided_by);
   take_latest(settled, v.rounded_by);
   if (has_t) take_latest(rounded, v.rounded_by);
+  limit = std::max(limit, v.limit);
 }
 
 std::size_t stage_index(std::optional<oracle::Stage> s) {
@@ -60,6 +78,7 @@ void OracleStats::count(const CaseStages& s) {
   ++decided[stage_index(s.decided)];
   ++rounded[stage_index(s.rounded)];
   ++settled[stage_index(s.settled)];
+  if (s.limit != oracle::Limit::none) ++limits[static_cast<std::size_t>(s.limit) - 1];
 }
 
 void OracleStats::add_time(double cpu_seconds, const std::array<double, stage_count>& wall) {
@@ -81,6 +100,7 @@ void OracleStats::merge(const OracleStats& o) {
     settled[s] += o.settled[s];
     settled_seconds[s] += o.settled_seconds[s];
   }
+  for (std::size_t l = 0; l < limits.size(); ++l) limits[l] += o.limits[l];
 }
 
 nlohmann::json OracleStats::results_json() const {
@@ -89,6 +109,7 @@ nlohmann::json OracleStats::results_json() const {
     j["decided"] = counts_json(decided);
     j["rounded"] = counts_json(rounded);
   }
+  if (limits[0] || limits[1]) j["limits"] = limits_json(limits);
   return j;
 }
 
@@ -104,6 +125,7 @@ OracleStats OracleStats::from_results_json(const nlohmann::json& j) {
     o.decided = results_counts_from(j, "decided", o.cases);
     o.rounded = results_counts_from(j, "rounded", o.cases);
   }
+  if (j.contains("limits")) o.limits = limits_from(j["limits"], o.cases);
   return o;
 }
 
@@ -132,6 +154,7 @@ nlohmann::json OracleStats::checkpoint_json() const {
           {"decided", counts_json(decided)},
           {"rounded", counts_json(rounded)},
           {"settled", counts_json(settled)},
+          {"limits", limits_json(limits)},
           {"seconds", seconds},
           {"settled_seconds", settled_seconds}};
 }
@@ -146,6 +169,7 @@ OracleStats OracleStats::from_checkpoint(const nlohmann::json& j) {
   o.decided = counts_from(j.at("decided"), "decided");
   o.rounded = counts_from(j.at("rounded"), "rounded");
   o.settled = counts_from(j.at("settled"), "settled");
+  if (j.contains("limits")) o.limits = limits_from(j["limits"], o.cases);
   o.seconds = j.at("seconds").get<double>();
   o.settled_seconds = j.at("settled_seconds").get<std::array<double, stage_count>>();
   return o;

@@ -35,6 +35,8 @@ struct CaseStages {
   // Everything the campaign asked for, t or not (every verdict's rounded_by): the stage
   // whose time the case's oracle call counts in.
   std::optional<oracle::Stage> settled;
+  // The oracle's limit, where a verdict stopped at one (oracle::Limit; budget over width).
+  oracle::Limit limit = oracle::Limit::none;
 
   // Folds in one verdict; `has_t`: it holds a t in the case's scalar (not NaN).
   void add(const oracle::VerdictCore& v, bool has_t);
@@ -51,6 +53,8 @@ struct OracleStats {
   // times its spawning and exact contact checks as the oracle's), and these stay zero.
   bool staged = true;
   StageCounts decided{}, rounded{};
+  // Cases whose answer the oracle left at a limit (oracle::Limit): its width, its budget.
+  std::array<std::uint64_t, 2> limits{};
   // Timings, kept out of the results proper: the CPU time of the oracle calls, in all and
   // per stage that settled the case (settled: how many cases that is).
   double seconds = 0;
@@ -66,10 +70,12 @@ struct OracleStats {
   void merge(const OracleStats& o);
 
   // results.json "oracle": {"family", "scalar", "class", "cases", "decided", "rounded"}, the
-  // last two {"<stage>": count} with zeros left out, and absent where not staged.
+  // last two {"<stage>": count} with zeros left out, and absent where not staged; and
+  // "limits": {"width", "budget"} where a case reached one (zeros left out).
   nlohmann::json results_json() const;
   // Its inverse (the timings left zero); std::invalid_argument naming the field for a count
-  // that is not a whole number, zero or of no stage, or stages that do not add up to cases.
+  // that is not a whole number, zero or of no stage, or stages that do not add up to cases,
+  // or limits of another name or more than the cases.
   static OracleStats from_results_json(const nlohmann::json& j);
   // results.json "timings.oracle": {"family", "scalar", "class", "ns_per_case", and where
   // staged "by_stage": {"<stage>": {"cases", "ns_per_case"}} over the settling stages}.
