@@ -6,7 +6,8 @@ ULPs at p50, p99 and its maximum (from the tally's ULP histogram, whose log-line
 any quantile within 12.5%: a quantile is printed as the bin's upper end, "<=N"); the median of
 the kernel's work counter (Newton steps, subdivision depth, triangles tested: tally counters
 work.<n>), where it keeps one; and its time per ray (timings.kernels.ns_per_case). Then the
-oracle per class: its mean time per case (timings.oracle) and, where the family's verdicts
+oracle per class: its mean, median and p99 time per case (timings.oracle; the quantiles are
+a call's steady-clock time, the upper end of a bin within 12.5%) and, where the family's verdicts
 say it, how many cases it left on the boundary at its width limit and how many unresolved at
 its budget (results.json "oracle" limits).
 
@@ -109,18 +110,18 @@ def main(argv):
     timing = {(x["scalar"], x["class"]): x for x in
               results.get("timings", {}).get("oracle", []) if x.get("family") == family}
     print()
-    print("| oracle: scalar | class | cases | mean us/case | boundary at the width limit |"
-          " unresolved (budget) |")
-    print("|---|---|---|---|---|---|")
+    print("| oracle: scalar | class | cases | mean us/case | p50 us | p99 us |"
+          " boundary at the width limit | unresolved (budget) |")
+    print("|---|---|---|---|---|---|---|---|")
     for x in results.get("oracle", []):
         if x.get("family") != family:
             continue
         t = timing.get((x["scalar"], x["class"]), {})
         limits = x.get("limits", {})
-        print("| %s | %s | %d | %s | %s | %s |" % (
-            x["scalar"], x["class"], x["cases"],
-            ("%.0f" % (t["ns_per_case"] / 1000)) if "ns_per_case" in t else "-",
-            limits.get("width", "-"), limits.get("budget", "-")))
+        us = lambda key: ("%.0f" % (t[key] / 1000)) if key in t else "-"
+        print("| %s | %s | %d | %s | %s | %s | %s | %s |" % (
+            x["scalar"], x["class"], x["cases"], us("ns_per_case"), us("ns_p50"),
+            us("ns_p99"), limits.get("width", "-"), limits.get("budget", "-")))
     return 0
 
 

@@ -197,3 +197,30 @@ TEST(OracleStats, LimitsAreCountedWrittenAndRefusedWhenWrong) {
     EXPECT_THROW(rv::OracleStats::from_results_json(bad), std::invalid_argument) << what;
   }
 }
+
+// The calls' own times: binned within 12.5% (tally.hpp's log-linear bins), their median and
+// p99 in timings_json, merged and carried by checkpoints; none counted, none written.
+TEST(OracleStats, CallTimesGiveTheMedianAndP99) {
+  rv::OracleStats o;
+  o.family = "bezier";
+  o.scalar = "double";
+  o.cls = "generic";
+  EXPECT_FALSE(o.timings_json().contains("ns_p50"));
+  for (int i = 0; i < 98; ++i) o.add_call(1000e-9);  // 1 us
+  o.add_call(1e-3);                                  // 1 ms
+  o.add_call(1e-3);
+  const auto t = o.timings_json();
+  const double p50 = t.at("ns_p50").get<double>(), p99 = t.at("ns_p99").get<double>();
+  EXPECT_GE(p50, 1000);
+  EXPECT_LE(p50, 1000 * 1.125);
+  EXPECT_GE(p99, 1e6);
+  EXPECT_LE(p99, 1e6 * 1.125);
+  const auto c = rv::OracleStats::from_checkpoint(o.checkpoint_json());
+  EXPECT_EQ(c.call_ns, o.call_ns);
+  rv::OracleStats twice = o;
+  twice.merge(o);
+  std::uint64_t calls = 0;
+  for (const auto& [bin, n] : twice.call_ns) calls += n;
+  EXPECT_EQ(calls, 200u);
+  EXPECT_EQ(twice.timings_json().at("ns_p50"), t.at("ns_p50"));
+}

@@ -363,8 +363,9 @@ class FamilyImpl final : public Family {
     for (std::size_t i = 0; i < n; ++i) {
       truths[i] = Spec::judge(cases[i], false);
       const auto after = Clock::now();
-      wall[stage_index(truths[i].stages.settled)] +=
-          std::chrono::duration<double>(after - before).count();
+      const double call = std::chrono::duration<double>(after - before).count();
+      wall[stage_index(truths[i].stages.settled)] += call;
+      r.oracle.add_call(call);
       before = after;
       r.oracle.count(truths[i].stages);
     }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "rayrobust/verify/json_util.hpp"
+#include "rayrobust/verify/tally.hpp"
 
 namespace rayrobust::verify {
 
@@ -88,6 +89,11 @@ void OracleStats::add_time(double cpu_seconds, const std::array<double, stage_co
   for (std::size_t s = 0; s < stage_count; ++s) settled_seconds[s] += cpu_seconds * wall[s] / total;
 }
 
+void OracleStats::add_call(double wall_seconds) {
+  const double ns = std::max(0.0, wall_seconds * 1e9);
+  ++call_ns[ulp_bin(ns < 1.8e19 ? static_cast<std::uint64_t>(ns) : ~std::uint64_t(0))];
+}
+
 void OracleStats::merge(const OracleStats& o) {
   if (family != o.family || scalar != o.scalar || cls != o.cls || staged != o.staged)
     throw std::logic_error("merging the oracle statistics of " + family + " " + scalar + " " + cls +
@@ -101,6 +107,7 @@ void OracleStats::merge(const OracleStats& o) {
     settled_seconds[s] += o.settled_seconds[s];
   }
   for (std::size_t l = 0; l < limits.size(); ++l) limits[l] += o.limits[l];
+  for (const auto& [bin, n] : o.call_ns) call_ns[bin] += n;
 }
 
 nlohmann::json OracleStats::results_json() const {
@@ -134,6 +141,19 @@ nlohmann::json OracleStats::timings_json() const {
                       {"scalar", scalar},
                       {"class", cls},
                       {"ns_per_case", cases ? 1e9 * seconds / double(cases) : 0.0}};
+  std::uint64_t calls = 0;
+  for (const auto& [bin, n] : call_ns) calls += n;
+  // The least bin whose running count reaches q of the calls, as its upper end.
+  const auto quantile = [&](double q) {
+    std::uint64_t seen = 0;
+    for (const auto& [bin, n] : call_ns)
+      if ((seen += n) >= q * double(calls)) return ulp_bin_high(bin);
+    return ulp_bin_high(call_ns.rbegin()->first);
+  };
+  if (calls) {
+    j["ns_p50"] = quantile(0.5);
+    j["ns_p99"] = quantile(0.99);
+  }
   if (staged) {
     nlohmann::json by = nlohmann::json::object();
     for (std::size_t s = 0; s < stage_count; ++s)
@@ -155,6 +175,7 @@ nlohmann::json OracleStats::checkpoint_json() const {
           {"rounded", counts_json(rounded)},
           {"settled", counts_json(settled)},
           {"limits", limits_json(limits)},
+          {"call_ns", count_runs_json(call_ns)},
           {"seconds", seconds},
           {"settled_seconds", settled_seconds}};
 }
@@ -170,6 +191,7 @@ OracleStats OracleStats::from_checkpoint(const nlohmann::json& j) {
   o.rounded = counts_from(j.at("rounded"), "rounded");
   o.settled = counts_from(j.at("settled"), "settled");
   if (j.contains("limits")) o.limits = limits_from(j["limits"], o.cases);
+  if (j.contains("call_ns")) o.call_ns = count_runs_from(j["call_ns"], "call_ns");
   o.seconds = j.at("seconds").get<double>();
   o.settled_seconds = j.at("settled_seconds").get<std::array<double, stage_count>>();
   return o;

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -60,6 +61,9 @@ struct OracleStats {
   double seconds = 0;
   StageCounts settled{};
   std::array<double, stage_count> settled_seconds{};
+  // The calls' own times (steady clock, ns), in the log-linear bins of the ULP histograms
+  // (tally.hpp: ulp_bin, within 12.5%), for the per-case median and p99 of timings_json.
+  std::map<int, std::uint64_t> call_ns;
 
   // Counts one case.
   void count(const CaseStages& s);
@@ -67,6 +71,8 @@ struct OracleStats {
   // proportion to `wall_seconds` (each stage's sum of the calls' steady-clock times, which
   // one clock reading per call gives; the thread's CPU clock costs 0.5 us a reading).
   void add_time(double cpu_seconds, const std::array<double, stage_count>& wall_seconds);
+  // Counts one call's steady-clock time.
+  void add_call(double wall_seconds);
   void merge(const OracleStats& o);
 
   // results.json "oracle": {"family", "scalar", "class", "cases", "decided", "rounded"}, the
@@ -77,8 +83,10 @@ struct OracleStats {
   // that is not a whole number, zero or of no stage, or stages that do not add up to cases,
   // or limits of another name or more than the cases.
   static OracleStats from_results_json(const nlohmann::json& j);
-  // results.json "timings.oracle": {"family", "scalar", "class", "ns_per_case", and where
-  // staged "by_stage": {"<stage>": {"cases", "ns_per_case"}} over the settling stages}.
+  // results.json "timings.oracle": {"family", "scalar", "class", "ns_per_case", where calls
+  // were counted "ns_p50" and "ns_p99" (a call's steady-clock time, the upper end of its bin),
+  // and where staged "by_stage": {"<stage>": {"cases", "ns_per_case"}} over the settling
+  // stages}.
   nlohmann::json timings_json() const;
   // A checkpoint's (and a worker process's) copy: every field; from_checkpoint reads it.
   nlohmann::json checkpoint_json() const;

@@ -5,9 +5,13 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "rayrobust/kernels/bezier.hpp"
 #include "rayrobust/kernels/extra_variants.hpp"
@@ -146,15 +150,36 @@ char code_of(Outcome o) {
 
 constexpr const char* axis_name(std::size_t k) { return k == 0 ? "x" : (k == 1 ? "y" : "z"); }
 
-// Row j of one map in one scalar, for every kernel: the cell judged once, each kernel
-// classified against that truth.
-template <class Spec, class Case, class V>
+// The exact answers of one (map, scalar)'s cells, kept for the process where the map's kind
+// asks for it (MapKind::keep_truths: an oracle of milliseconds a cell). Each plugin kernel's
+// maps are made in a child process forked after the built-in kernels' maps and after
+// `warm_truths`, so every child reads the parent's truths instead of judging each cell again
+// (what a child adds dies with it). Each cell is written by the one thread that computes its
+// row; the vectors are made, single-threaded, before the rows run.
+template <class Truth>
+std::vector<std::optional<Truth>>* kept_truths(std::string_view map, bool is_float,
+                                               std::size_t cells) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, bool>, std::shared_ptr<void>> kept;
+  const std::lock_guard lock(mutex);
+  auto& slot = kept[{std::string(map), is_float}];
+  if (!slot) slot = std::make_shared<std::vector<std::optional<Truth>>>(cells);
+  return static_cast<std::vector<std::optional<Truth>>*>(slot.get());
+}
+
+// Row j of one map in one scalar, for every kernel: the cell judged once (or read from
+// `truths`, where the map keeps them), each kernel classified against that truth.
+template <class Spec, class Case, class V, class Truth>
 void map_row(const Case& base, Axes axes, int size, const std::vector<const V*>& variants,
-             const std::vector<UlpMap*>& out, int j) {
+             const std::vector<UlpMap*>& out, std::vector<std::optional<Truth>>* truths, int j) {
   for (int i = 0; i < size; ++i) {
     Case c = base;
     c.ray.direction = stepped(base.ray.direction, axes, i, j, size);
-    const auto truth = Spec::judge(c, false);
+    std::optional<Truth> made;
+    std::optional<Truth>& slot =
+        truths ? (*truths)[std::size_t(j) * std::size_t(size) + std::size_t(i)] : made;
+    if (!slot) slot = Spec::judge(c, false);
+    const Truth& truth = *slot;
     for (std::size_t k = 0; k < variants.size(); ++k)
       if (out[k])  // a plugin's kernel in the other scalar only has no map
         out[k]->codes[std::size_t(j) * std::size_t(size) + std::size_t(i)] =
@@ -187,9 +212,14 @@ struct Job {
 // in their codes.
 template <class Spec, fp::Scalar T, class Case, class V>
 Job make_job(std::string_view map, const Case& base, const std::vector<const V*>& variants,
-             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
+             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride, bool keep_truths) {
   const Axes axes = axes_of(base.ray.direction);
   const int size = ulp_map_size_of(map), centre = size / 2;
+  using Truth = decltype(Spec::judge(base, false));
+  std::vector<std::optional<Truth>>* truths =
+      keep_truths
+          ? kept_truths<Truth>(map, std::is_same_v<T, float>, std::size_t(size) * std::size_t(size))
+          : nullptr;
   const CaseOrigin origin{0, "ulp_map." + std::string(map),
                           std::uint64_t(centre) * std::uint64_t(size) + std::uint64_t(centre)};
   const auto ulp = [&](std::size_t k) {
@@ -217,34 +247,40 @@ Job make_job(std::string_view map, const Case& base, const std::vector<const V*>
              " ULPs (" + ulp(axes.j) + "); the largest component fixed";
     out.push_back(&m);
   }
-  return {[base, axes, size, variants, out](int j) {
-            map_row<Spec>(base, axes, size, variants, out, j);
+  return {[base, axes, size, variants, out, truths](int j) {
+            map_row<Spec>(base, axes, size, variants, out, truths, j);
           },
           size};
 }
 
 // A map: its family and its base case (a function of the map's name and the scalar), its
-// cells per side, and a plugin kernel's time limit per cell (processor seconds) in a worker.
+// cells per side, a plugin kernel's time limit per cell (processor seconds) in a worker, and
+// whether its cells' truths are kept for the plugins' children (kept_truths).
 struct MapKind {
   std::string_view name;
   int size;
   double cell_limit;
+  bool keep_truths;
   std::size_t (*count)(const std::vector<std::string>& kernels);
   Job (*make)(std::string_view map, bool is_float, const std::vector<std::string>& kernels,
-              std::vector<UlpMap>& maps, std::size_t first, std::size_t stride);
+              std::vector<UlpMap>& maps, std::size_t first, std::size_t stride, bool keep);
 };
 
 template <class Spec, auto& base_float, auto& base_double>
-constexpr MapKind map_kind(std::string_view name, int size, double cell_limit) {
-  return {name, size, cell_limit,
+constexpr MapKind map_kind(std::string_view name, int size, double cell_limit,
+                           bool keep_truths = false) {
+  return {name,
+          size,
+          cell_limit,
+          keep_truths,
           [](const std::vector<std::string>& kernels) { return selected<Spec>(kernels).size(); },
           [](std::string_view map, bool is_float, const std::vector<std::string>& kernels,
-             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride) {
+             std::vector<UlpMap>& maps, std::size_t first, std::size_t stride, bool keep) {
             const auto variants = selected<Spec>(kernels);
-            return is_float
-                       ? make_job<Spec, float>(map, base_float(map), variants, maps, first, stride)
-                       : make_job<Spec, double>(map, base_double(map), variants, maps, first,
-                                                stride);
+            return is_float ? make_job<Spec, float>(map, base_float(map), variants, maps, first,
+                                                    stride, keep)
+                            : make_job<Spec, double>(map, base_double(map), variants, maps, first,
+                                                     stride, keep);
           }};
 }
 
@@ -258,10 +294,40 @@ constexpr MapKind map_kinds[] = {
                                                                         ulp_map_size, 1e-4),
     map_kind<SphereSpec, sphere_base<float>, sphere_base<double>>("sphere_grazing", ulp_map_size,
                                                                   1e-4),
-    map_kind<BezierSpec, bezier_base<float>, bezier_base<double>>("bezier_silhouette", 64, 2e-2),
+    map_kind<BezierSpec, bezier_base<float>, bezier_base<double>>("bezier_silhouette", 64, 2e-2,
+                                                                  true),
 };
 static_assert(std::ranges::equal(map_kinds, ulp_map_names, {}, &MapKind::name),
               "map_kinds lists ulp_map_names, in order");
+
+// Runs the jobs' rows on `threads` threads (0: one per core). Units are (job, row); each
+// writes its own cells, so no merge is needed.
+void run_jobs(const std::vector<Job>& jobs, unsigned threads) {
+  std::vector<std::pair<std::size_t, int>> units;
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    for (int j = 0; j < jobs[k].rows; ++j) units.emplace_back(k, j);
+  const unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&](unsigned) {
+    for (std::size_t u; (u = next.fetch_add(1)) < units.size();)
+      jobs[units[u].first].row(units[u].second);
+  };
+  run_on_threads(n, worker, [&] { next = units.size(); });
+}
+
+// The kept truths (kept_truths) of every map that one of `kernels` (the plugins') has, made
+// here before their children fork; where the built-in kernels' maps made them, nothing is
+// judged again.
+void warm_truths(const std::vector<std::string>& kernels, const std::vector<std::string>& scalars,
+                 unsigned threads) {
+  std::vector<Job> jobs;
+  std::vector<UlpMap> none;
+  for (const auto& kind : map_kinds)
+    if (kind.keep_truths && kind.count(kernels) > 0)
+      for (const auto& s : scalars)
+        jobs.push_back(kind.make(kind.name, s == "float", {}, none, 0, 1, true));
+  run_jobs(jobs, threads);
+}
 
 std::vector<UlpMap> in_process(const std::vector<std::string>& kernels,
                                const std::vector<std::string>& scalars, unsigned threads) {
@@ -278,22 +344,12 @@ std::vector<UlpMap> in_process(const std::vector<std::string>& kernels,
     const std::size_t count = kind.count(kernels);
     if (count == 0) continue;
     for (std::size_t s = 0; s < scalars.size(); ++s)
-      jobs.push_back(
-          kind.make(kind.name, scalars[s] == "float", kernels, maps, block + s, scalars.size()));
+      jobs.push_back(kind.make(kind.name, scalars[s] == "float", kernels, maps, block + s,
+                               scalars.size(), kind.keep_truths));
     block += count * scalars.size();
   }
 
-  // Units are (job, row); each writes its own cells, so no merge is needed.
-  std::vector<std::pair<std::size_t, int>> units;
-  for (std::size_t k = 0; k < jobs.size(); ++k)
-    for (int j = 0; j < jobs[k].rows; ++j) units.emplace_back(k, j);
-  const unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&](unsigned) {
-    for (std::size_t u; (u = next.fetch_add(1)) < units.size();)
-      jobs[units[u].first].row(units[u].second);
-  };
-  run_on_threads(n, worker, [&] { next = units.size(); });
+  run_jobs(jobs, threads);
   std::erase_if(maps, [](const UlpMap& m) { return m.codes.empty(); });
   return maps;
 }
@@ -316,6 +372,7 @@ std::vector<UlpMap> compute_ulp_maps(const std::vector<std::string>& kernels,
     (v && !v->plugin.empty() ? from_plugin : builtin).push_back(k);
   }
   std::vector<UlpMap> maps = in_process(builtin, scalars, threads);
+  warm_truths(from_plugin, scalars, threads);
   for (const auto& k : from_plugin) {
     // A hang's limit: 10 s of processor time and each map's limit per cell.
     std::size_t count = 0;
