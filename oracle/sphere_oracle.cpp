@@ -431,6 +431,14 @@ Quantities<bounded::Bounded<long double>> long_double_quantities(
   return {at(l.a, q.a), at(l.h, q.h), at(l.k, q.k), at(l.r2, q.r2), at(l.delta, q.delta)};
 }
 
+// Whether every input may be lifted into the error-bounded types (bounded::liftable).
+bool liftable_case(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere) {
+  const auto &o = ray.origin, &u = ray.direction, &c = sphere.centre;
+  for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})
+    if (!bounded::liftable(x)) return false;
+  return true;
+}
+
 // The common case in one straight pass, before the staged filter: decided on doubles with
 // their magnitudes, float roots from error-bounded doubles, double roots from error-bounded
 // long doubles. `undecided`: the decision is left open (out is to be made afresh);
@@ -441,9 +449,7 @@ enum class Quick { done, undecided, open_roots };
                                       const geom::Sphere<double>& sphere, const Request& request,
                                       SphereVerdict& out, Plan& plan, bool (&missing)[4],
                                       bool (&far)[2]) {
-  const auto &o = ray.origin, &u = ray.direction, &c = sphere.centre;
-  for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})
-    if (!bounded::liftable(x)) return Quick::undecided;
+  if (!liftable_case(ray, sphere)) return Quick::undecided;
   const auto q = quantities<bounded::Static<double>>(ray, sphere);
   far[0] = is_far(q, 2);  // for the roots
   far[1] = is_far(q, 8);  // for the decision
@@ -487,31 +493,6 @@ enum class Quick { done, undecided, open_roots };
   return open ? Quick::open_roots : Quick::done;
 }
 
-// The quantities on double words (double_word.hpp), carried to long doubles: a, h, r^2 and k
-// exact but for 2^-100 or so of their magnitudes, delta of h^2's and a k's. Where k cancels
-// (an origin on or near the surface: the near root ~ k / 2h, and the decision's sign and
-// bucket of O) or delta does (a grazing ray: sqrt(Z), and D), the long doubles of
-// long_double_quantities keep 64 bits of the magnitude and so none or few of the value;
-// these keep about 100 of the magnitude. `lagrange`: delta also in Lagrange's form (far
-// origins, where h^2 and a k are huge beside it). Inputs liftable.
-// Where k is left wider than 2^-60 of itself (an origin within about 2^-40 of the surface,
-// whose near root ~ k / 2h needs k to that), k is taken exactly instead (exact_k).
-std::optional<bounded::Bounded<long double>> exact_k(const geom::Ray<double>& ray,
-                                                     const geom::Sphere<double>& sphere);
-Quantities<bounded::Bounded<long double>> word_quantities(const geom::Ray<double>& ray,
-                                                          const geom::Sphere<double>& sphere,
-                                                          bool lagrange) {
-  using bounded::to_long_double;
-  const Quantities<bounded::BoundedWord> w = quantities<bounded::BoundedWord>(ray, sphere);
-  Quantities<bounded::Bounded<long double>> q{to_long_double(w.a), to_long_double(w.h),
-                                              to_long_double(w.k), to_long_double(w.r2),
-                                              to_long_double(w.delta)};
-  if (!(q.k.e <= 0x1p-60L * std::abs(q.k.v)))
-    if (const std::optional<bounded::Bounded<long double>> k = exact_k(ray, sphere)) q.k = *k;
-  if (lagrange) q.delta = narrower(q.delta, lagrange_delta<long double>(ray, sphere));
-  return q;
-}
-
 // k = |o - c|^2 - r^2 exactly on the fixed-point ring (fixed_ring.hpp), over the scale of o,
 // c and r alone, carried to a long double within 2^-63 of itself (exactly 0 where k is);
 // nullopt where those inputs span more than fixed::max_span bits. Inputs liftable.
@@ -531,12 +512,27 @@ std::optional<bounded::Bounded<long double>> exact_k(const geom::Ray<double>& ra
   return bounded::Bounded<long double>{v, std::abs(v) * 0x1p-62L};
 }
 
-// Whether every input may be lifted into the error-bounded types (bounded::liftable).
-bool liftable_case(const geom::Ray<double>& ray, const geom::Sphere<double>& sphere) {
-  const auto &o = ray.origin, &u = ray.direction, &c = sphere.centre;
-  for (const double x : {o.x, o.y, o.z, u.x, u.y, u.z, c.x, c.y, c.z, sphere.radius})
-    if (!bounded::liftable(x)) return false;
-  return true;
+// The quantities on double words (double_word.hpp), carried to long doubles: a, h, r^2 and k
+// exact but for 2^-100 or so of their magnitudes, delta of h^2's and a k's. Where k cancels
+// (an origin on or near the surface: the near root ~ k / 2h, and the decision's sign and
+// bucket of O) or delta does (a grazing ray: sqrt(Z), and D), the long doubles of
+// long_double_quantities keep 64 bits of the magnitude and so none or few of the value;
+// these keep about 100 of the magnitude. `lagrange`: delta also in Lagrange's form (far
+// origins, where h^2 and a k are huge beside it). Where k is left wider than 2^-60 of itself
+// (an origin within about 2^-40 of the surface, whose near root ~ k / 2h needs k to that), k
+// is taken exactly instead (exact_k). Inputs liftable.
+Quantities<bounded::Bounded<long double>> word_quantities(const geom::Ray<double>& ray,
+                                                          const geom::Sphere<double>& sphere,
+                                                          bool lagrange) {
+  using bounded::to_long_double;
+  const Quantities<bounded::BoundedWord> w = quantities<bounded::BoundedWord>(ray, sphere);
+  Quantities<bounded::Bounded<long double>> q{to_long_double(w.a), to_long_double(w.h),
+                                              to_long_double(w.k), to_long_double(w.r2),
+                                              to_long_double(w.delta)};
+  if (!(q.k.e <= 0x1p-60L * std::abs(q.k.v)))
+    if (const std::optional<bounded::Bounded<long double>> k = exact_k(ray, sphere)) q.k = *k;
+  if (lagrange) q.delta = narrower(q.delta, lagrange_delta<long double>(ray, sphere));
+  return q;
 }
 
 // The roots on error-bounded long doubles, made on first need, for the stages after
