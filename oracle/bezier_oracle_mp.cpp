@@ -9,7 +9,9 @@
 // certified root in the square with t > 0 is the hit; t rounded from x's t, decided when
 // t -+ 2 eta round alike. A start grid can miss roots, so a miss, and a hit as the nearest,
 // stand only where the square's cells clear every other root (Check::only_found: the ray's
-// plane functions or t bounded over each cell by Lipschitz constants); before that check the
+// plane functions, a combination of the two, or t bounded over each cell by Lipschitz
+// constants or Taylor's second-order form; with Lipschitz bounds alone it decided 5 of 40
+// grazing cases in float, with both and the combination 36); before that check the
 // grid's miss was taken as decided, and on 9 of 600 degenerate double cases (rays nearly in a
 // planar patch's plane) it missed a root that Newton from the primary's (u, v, t) converges to
 // in 300 bits (residual 1e-89, a simple root well inside the square): the primary was right.
@@ -60,6 +62,76 @@ struct Root {
   Real u, v, t, radius, alone;
 };
 
+// A bicubic's Bernstein coefficients over [0, 1]^2, row u = i, column v = j at 4 i + j.
+using Coefficients = std::array<long double, 16>;
+
+// The cubic Bernstein weights and their derivatives at a cell's centre (u, v).
+struct Weights {
+  long double wu[4], dwu[4], wv[4], dwv[4];
+  Weights(long double u, long double v) {
+    weights(u, wu, dwu);
+    weights(v, wv, dwv);
+  }
+};
+
+// A function's range over a cell, and its derivatives at the centre.
+struct Range {
+  long double lo, hi, du, dv;
+  bool clear() const { return lo > 0 || hi < 0; }  // no zero there
+};
+
+// The range of a bicubic b over the cells of the square, rigorously for the polynomial whose
+// coefficients are within `carried` (in value over the square) of b's: b's value at the
+// centre -+ the lesser of two bounds -+ the long double evaluation's error. The bounds:
+// b's Lipschitz constants times the half-width r (the first Bernstein differences' largest,
+// times 3), or Taylor's second-order form (|b_u| + |b_v|) r at the centre
+// + (M_uu + 2 M_uv + M_vv) r^2 / 2, with M the second derivatives' bounds over the square
+// (the second Bernstein differences' largest, times 6 for b_uu and b_vv, the mixed
+// differences' times 9 for b_uv), which shrinks as r^2 where the gradient is small.
+class Enclosure {
+ public:
+  long double big = 0, err = 0;  // the largest |coefficient|; the value's error
+  Enclosure(const Coefficients& b, long double carried) {
+    long double muu = 0, mvv = 0, muv = 0;
+    const auto at = [&](int i, int j) { return b[std::size_t(4 * i + j)]; };
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        big = std::max(big, std::abs(at(i, j)));
+        if (i < 3) lu_ = std::max(lu_, 3 * std::abs(at(i + 1, j) - at(i, j)));
+        if (j < 3) lv_ = std::max(lv_, 3 * std::abs(at(i, j + 1) - at(i, j)));
+        if (i < 2) muu = std::max(muu, std::abs(at(i + 2, j) - 2 * at(i + 1, j) + at(i, j)));
+        if (j < 2) mvv = std::max(mvv, std::abs(at(i, j + 2) - 2 * at(i, j + 1) + at(i, j)));
+        if (i < 3 && j < 3)
+          muv = std::max(muv, std::abs(at(i + 1, j + 1) - at(i + 1, j) - at(i, j + 1) + at(i, j)));
+      }
+    // The coefficients' rounding to long double and the evaluation's (weights summing to 1,
+    // a few dozen roundings of 2^-64 each), generously, beside what is carried; for the
+    // derivatives at the centre (their weights sum to at most 6 in magnitude), six times
+    // that. A difference of two long doubles is within 2^-64 of itself, a second difference
+    // within 2^-63 of its operands (an absolute term); both widened generously.
+    err = big * 0x1p-52L + carried;
+    derr_ = 6 * err;
+    lu_ *= 1 + 0x1p-52L, lv_ *= 1 + 0x1p-52L;
+    curve_ = (6 * muu + 18 * muv + 6 * mvv) / 2 * (1 + 0x1p-50L) + big * 0x1p-52L;
+  }
+  Range over(const Coefficients& b, const Weights& w, long double r) const {
+    long double x = 0, xu = 0, xv = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const long double k = b[std::size_t(4 * i + j)];
+        x += w.wu[i] * w.wv[j] * k, xu += w.dwu[i] * w.wv[j] * k, xv += w.wu[i] * w.dwv[j] * k;
+      }
+    const long double lipschitz = (lu_ + lv_) * r;
+    const long double taylor =
+        ((std::abs(xu) + std::abs(xv) + 2 * derr_) * r + curve_ * r * r) * (1 + 0x1p-50L);
+    const long double spread = std::min(lipschitz, taylor) + err;
+    return {x - spread, x + spread, xu, xv};
+  }
+
+ private:
+  long double lu_ = 0, lv_ = 0, curve_ = 0, derr_ = 0;
+};
+
 class Check {
  public:
   Check(const geom::Ray<double>& ray, const geom::BezierPatch<double>& b)
@@ -88,12 +160,15 @@ class Check {
   // `found` or has t > t_beyond: what a miss (t_beyond infinite) or a nearest hit (t_beyond
   // its t plus its radius) needs, since a start grid can miss roots. Cells of the square,
   // halved from the whole, are cleared where f = n1 . (q - p) or g = n2 . (q - p) (n1, n2
-  // perpendicular to d) has no zero; where every point on the ray's line has t < 0 or
-  // t > t_beyond (t = h / |d|^2 there, h = d . (q - p)); or where the cell lies within a
-  // found root's uniqueness radius in u, v and t (its only root is that one). Each function's
-  // range over a cell is its value at the centre -+ its Lipschitz constants times the
-  // half-width (the Bernstein differences' largest, times 3) -+ the long double evaluation's
-  // error. false when 2^16 cells do not clear the square.
+  // perpendicular to d) has no zero, or a combination of the two has none (below); where
+  // every point on the ray's line has t < 0 or t > t_beyond (t = h / |d|^2 there,
+  // h = d . (q - p)); or where the cell lies within a found root's uniqueness radius in u, v
+  // and t (its only root is that one). Ranges over cells: Enclosure. Near a tangent, and for
+  // a ray near a planar patch's plane, f and g vanish along nearly the same curve, which no
+  // cell of a feasible size separates; but with (f_u, f_v) and (g_u, g_v) nearly parallel at
+  // the cell's centre, k = g_u f - f_u g (or g_v f - f_v g, the larger pair) has a gradient
+  // near zero there and keeps the sign of the curves' gap. false when 2^16 cells do not
+  // clear the square.
   bool only_found(const std::vector<Root>& found, const Real& t_beyond) const {
     const std::size_t m =
         abs(d_.x) >= abs(d_.y) && abs(d_.x) >= abs(d_.z) ? 0 : (abs(d_.y) >= abs(d_.z) ? 1 : 2);
@@ -102,9 +177,9 @@ class Check {
     Real n[2][3] = {};  // d_m e_a - d_a e_m and d_m e_b - d_b e_m: d . n = 0
     n[0][a] = d[m], n[0][m] = -d[a];
     n[1][b] = d[m], n[1][m] = -d[b];
-    // The coefficients of f, g and h (functions 0, 1, 2), in Real, then long double.
-    std::array<std::array<long double, 16>, 3> c{};
-    long double lu[3] = {}, lv[3] = {}, err[3] = {};
+    // The coefficients of f, g and h (functions 0, 1, 2), in Real, then long double, whose
+    // rounding each function's enclosure takes as its error.
+    Coefficients c[3];
     for (std::size_t k = 0; k < 16; ++k) {
       const V3 e = q_[k] - p_;
       const Real x[3] = {e.x, e.y, e.z};
@@ -113,20 +188,7 @@ class Check {
                          d[0] * x[0] + d[1] * x[1] + d[2] * x[2]};
       for (int w = 0; w < 3; ++w) c[w][k] = static_cast<long double>(f[w]);
     }
-    for (int w = 0; w < 3; ++w) {
-      long double big = 0;
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-          big = std::max(big, std::abs(c[w][4 * i + j]));
-          if (i < 3) lu[w] = std::max(lu[w], 3 * std::abs(c[w][4 * i + 4 + j] - c[w][4 * i + j]));
-          if (j < 3) lv[w] = std::max(lv[w], 3 * std::abs(c[w][4 * i + j + 1] - c[w][4 * i + j]));
-        }
-      // The coefficients' rounding to long double and the evaluation's (weights summing to
-      // 1, a few dozen roundings of 2^-64 each), generously; the Lipschitz constants' own
-      // rounding by as much.
-      err[w] = big * 0x1p-52L;
-      lu[w] *= 1 + 0x1p-52L, lv[w] *= 1 + 0x1p-52L;
-    }
+    const Enclosure e[3] = {Enclosure(c[0], 0), Enclosure(c[1], 0), Enclosure(c[2], 0)};
     const long double dd = static_cast<long double>(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const auto scaled = [&](const Real& t, long double slack) {  // t |d|^2, moved by slack
       const long double x = static_cast<long double>(t) * dd;
@@ -142,25 +204,32 @@ class Check {
       if (cells == 1 << 16) return false;
       const Cell cell = open.back();
       open.pop_back();
-      long double wu[4], dwu[4], wv[4], dwv[4];
-      weights(cell.u, wu, dwu);
-      weights(cell.v, wv, dwv);
-      long double lo[3], hi[3];
-      for (int w = 0; w < 3; ++w) {
-        long double x = 0;
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 4; ++j) x += wu[i] * wv[j] * c[w][4 * i + j];
-        const long double spread = (lu[w] + lv[w]) * cell.r + err[w];
-        lo[w] = x - spread, hi[w] = x + spread;
-      }
-      bool clear = lo[0] > 0 || hi[0] < 0 || lo[1] > 0 || hi[1] < 0 || hi[2] < 0 ||
-                   (bounded && lo[2] > h_beyond);
+      const Weights at(cell.u, cell.v);
+      Range x[3];
+      for (int w = 0; w < 3; ++w) x[w] = e[w].over(c[w], at, cell.r);
+      bool clear = x[0].clear() || x[1].clear() || x[2].hi < 0 || (bounded && x[2].lo > h_beyond);
       for (const Root& r : found) {
         if (clear) break;
         const long double ru = static_cast<long double>(r.u), rv = static_cast<long double>(r.v);
         const long double alone = static_cast<long double>(r.alone) * (1 - 0x1p-50L);
         clear = std::abs(cell.u - ru) + cell.r < alone && std::abs(cell.v - rv) + cell.r < alone &&
-                lo[2] > scaled(r.t - r.alone, 1) && hi[2] < scaled(r.t + r.alone, -1);
+                x[2].lo > scaled(r.t - r.alone, 1) && x[2].hi < scaled(r.t + r.alone, -1);
+      }
+      if (!clear) {
+        const bool by_u = std::max(std::abs(x[0].du), std::abs(x[1].du)) >=
+                          std::max(std::abs(x[0].dv), std::abs(x[1].dv));
+        const long double l0 = by_u ? x[1].du : x[1].dv, l1 = -(by_u ? x[0].du : x[0].dv);
+        const long double scale = std::max(std::abs(l0), std::abs(l1));
+        if (scale > 0 && std::isfinite(scale)) {
+          Coefficients k;
+          for (std::size_t i = 0; i < 16; ++i) k[i] = l0 / scale * c[0][i] + l1 / scale * c[1][i];
+          // k's coefficients against those of (l0 f + l1 g) / scale: the two roundings of each,
+          // and the error f's and g's own enclosures carry.
+          const long double carried =
+              (std::abs(l0 / scale) * e[0].big + std::abs(l1 / scale) * e[1].big) * 0x1p-62L +
+              std::abs(l0 / scale) * e[0].err + std::abs(l1 / scale) * e[1].err;
+          clear = Enclosure(k, carried).over(k, at, cell.r).clear();
+        }
       }
       if (clear) continue;
       const long double h = cell.r / 2;

@@ -1,7 +1,6 @@
 // The ray-Bezier patch oracles (oracle/bezier_verdict.hpp): hand cases with exact answers on
-// the primary (and the independent check where it decides), then the two oracles' agreement
-// on the first cases of every campaign class: wherever both decided, the same decision and
-// the same correctly rounded t, bit for bit.
+// the primary (and the independent check where it decides). Their agreement on generated
+// cases: bezier_oracle_agreement_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -100,44 +99,6 @@ TEST(BezierOracle, NonFiniteInputIsRefusedByTheIndependentCheck) {
   // The spec's guard keeps non-finite cases from the primary: no exact answer.
   verify::BezierCase<double> c{{{1.5, 1.5, 5}, {0, 0, -1}}, {b, {}, false}};
   EXPECT_FALSE(verify::BezierSpec::judge(c, false).input_finite);
-}
-
-// Agreement on the first cases of every class, in both scalars.
-TEST(BezierOracleAgreement, WhereBothDecideTheyAgreeOnEveryClass) {
-  int compared = 0;
-  for (const auto cls : verify::bezier_classes)
-    for (int scalar = 0; scalar < 2; ++scalar)
-      for (std::uint64_t i = 0; i < 12; ++i) {
-        oracle::Request q;
-        q.t_double = scalar == 1;
-        q.t_float = scalar == 0;
-        geom::Ray<double> ray;
-        verify::BezierSurface<double> surface;
-        if (scalar == 0) {
-          const auto c = verify::BezierSpec::generate<float>(1, cls, i);
-          ray = geom::convert<double>(c.ray), surface = convert<double>(c.surface);
-        } else {
-          const auto c = verify::BezierSpec::generate<double>(1, cls, i);
-          ray = c.ray, surface = c.surface;
-        }
-        if (!verify::BezierSpec::finite(verify::BezierCase<double>{ray, surface})) continue;
-        // Each patch of a pair on its own: the union is the same function of both.
-        for (int k = 0; k < (surface.pair ? 2 : 1); ++k) {
-          const auto& patch = k == 0 ? surface.first : surface.second;
-          const auto a = oracle::judge_bezier(ray, patch, q);
-          const auto b = oracle::mp::judge_bezier(ray, patch, q);
-          if (a.decision == Decision::boundary || !b.decided) continue;
-          ++compared;
-          EXPECT_EQ(a.decision, b.decision) << cls << " " << scalar << " " << i;
-          if (a.decision != Decision::hit) continue;
-          if (scalar == 1) {
-            EXPECT_EQ(a.t_double, b.t_double) << cls << " " << i;
-          } else {
-            EXPECT_EQ(a.t_float, b.t_float) << cls << " " << i;
-          }
-        }
-      }
-  EXPECT_GT(compared, 100);  // most cases are decided by both
 }
 
 }  // namespace
