@@ -12,10 +12,11 @@ namespace rayrobust::fuzz {
 struct BezierFuzz : PrimitiveFuzz<verify::BezierSpec, BezierFuzz> {
   template <class T>
   static void nudge_primitive(verify::BezierCase<T>& c, Bytes& in, std::string_view&) {
-    for (auto& p : c.surface.first.points) nudge(p, in);
-    // A pair keeps its shared curve: the second patch's row 0 is the first's row 3.
+    for (auto& p : c.surface.first.used()) nudge(p, in);
+    // A pair keeps its shared curve: the second patch's row 0 is the first's last row.
     if (c.surface.pair)
-      for (int j = 0; j < 4; ++j) c.surface.second.point(0, j) = c.surface.first.point(3, j);
+      for (int j = 0; j <= c.surface.first.degree_v; ++j)
+        c.surface.second.point(0, j) = c.surface.first.point(c.surface.first.degree_u, j);
   }
   static constexpr auto independent_oracle = &oracle::mp::judge_bezier;
   template <class S, class C>

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/container/small_vector.hpp>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -20,7 +21,23 @@ namespace {
 
 using Int = mpz_class;
 using Interval = CGAL::Interval_nt<false>;
-using Coefs = std::array<Int, 16>;  // Bernstein coefficients, index 4 i + j (i along u)
+// A polynomial of degree m x n in the Bernstein basis over a box: coefficient (i, j) at
+// (n + 1) i + j, i along u (the patch's layout, geom/bezier.hpp); a bicubic's 16 kept
+// without a heap allocation.
+struct Coefs {
+  int m = 3, n = 3;
+  boost::container::small_vector<Int, 16> c;
+  Coefs() = default;
+  Coefs(int m_, int n_) : m(m_), n(n_), c(std::size_t((m_ + 1) * (n_ + 1))) {}
+  std::size_t size() const { return c.size(); }
+  std::size_t stride() const { return std::size_t(n + 1); }  // from (i, j) to (i + 1, j)
+  Int& operator[](std::size_t k) { return c[k]; }
+  const Int& operator[](std::size_t k) const { return c[k]; }
+  auto begin() const { return c.begin(); }
+  auto end() const { return c.end(); }
+};
+// The largest degree of the patch, and so the longest line of coefficients.
+constexpr int max_degree = geom::BezierPatch<double>::max_degree;
 constexpr double nan_double = std::numeric_limits<double>::quiet_NaN();
 constexpr float nan_float = std::numeric_limits<float>::quiet_NaN();
 constexpr int width_limit = 62;      // boxes narrower than 2^-62 are left undecided
@@ -55,13 +72,14 @@ struct Setup {
 };
 
 std::optional<Setup> setup(const geom::Ray<double>& ray, const geom::BezierPatch<double>& b) {
-  std::array<Dyadic, 51> pos;
+  const std::size_t count = b.count();
+  std::vector<Dyadic> pos(3 + 3 * count);
   std::array<Dyadic, 3> dir;
   for (int k = 0; k < 3; ++k) {
     pos[std::size_t(k)] = dyadic(ray.origin[std::size_t(k)]);
     dir[std::size_t(k)] = dyadic(ray.direction[std::size_t(k)]);
-    for (std::size_t i = 0; i < 16; ++i)
-      pos[3 + 3 * i + std::size_t(k)] = dyadic(b.points[i][std::size_t(k)]);
+    for (std::size_t i = 0; i < count; ++i)
+      pos[3 + 3 * i + std::size_t(k)] = dyadic(b.net[i][std::size_t(k)]);
   }
   auto least = [](const auto& v) {
     long e = std::numeric_limits<long>::max();
@@ -87,8 +105,9 @@ std::optional<Setup> setup(const geom::Ray<double>& ray, const geom::BezierPatch
   };
   const auto n1 = cross(D, e), n2 = cross(D, n1);
   Setup s;
+  s.f = s.g = s.h = Coefs(b.degree_u, b.degree_v);
   const std::array<Int, 3> P{scaled(pos[0], ep), scaled(pos[1], ep), scaled(pos[2], ep)};
-  for (std::size_t i = 0; i < 16; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const std::array<Int, 3> R{scaled(pos[3 + 3 * i], ep) - P[0], scaled(pos[4 + 3 * i], ep) - P[1],
                                scaled(pos[5 + 3 * i], ep) - P[2]};
     s.f[i] = dot(n1, R);
@@ -142,20 +161,21 @@ bool hull_misses_origin(const Coefs& f, const Coefs& g) {
   struct P {
     long double x, y;
   };
-  std::array<P, 16> pts;
-  for (std::size_t i = 0; i < 16; ++i) pts[i] = {approximate(f[i], sf), approximate(g[i], sg)};
+  const std::size_t count = f.size();
+  boost::container::small_vector<P, 16> pts(count);
+  for (std::size_t i = 0; i < count; ++i) pts[i] = {approximate(f[i], sf), approximate(g[i], sg)};
   std::sort(pts.begin(), pts.end(),
             [](const P& a, const P& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   auto turn = [](const P& o, const P& a, const P& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
   };
-  std::array<P, 33> hull;
+  boost::container::small_vector<P, 33> hull(2 * count + 1);
   std::size_t k = 0;
-  for (std::size_t i = 0; i < 16; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     while (k >= 2 && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
     hull[k++] = pts[i];
   }
-  for (std::size_t i = 15, lower = k + 1; i-- > 0;) {
+  for (std::size_t i = count - 1, lower = k + 1; i-- > 0;) {
     while (k >= lower && turn(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
     hull[k++] = pts[i];
   }
@@ -176,7 +196,7 @@ bool hull_misses_origin(const Coefs& f, const Coefs& g) {
     if (sg > sf) mpz_mul_2exp(wxf.get_mpz_t(), wxf.get_mpz_t(), static_cast<mp_bitcnt_t>(sg - sf));
     if (sf > sg) mpz_mul_2exp(wyg.get_mpz_t(), wyg.get_mpz_t(), static_cast<mp_bitcnt_t>(sf - sg));
     bool all = true;
-    for (std::size_t j = 0; j < 16 && all; ++j) all = sgn(Int(wxf * f[j] + wyg * g[j])) < 0;
+    for (std::size_t j = 0; j < count && all; ++j) all = sgn(Int(wxf * f[j] + wyg * g[j])) < 0;
     if (all) return true;
   }
   return false;
@@ -187,45 +207,58 @@ bool excluded(const Coefs& f, const Coefs& g, const Coefs& h) {
   return hull_misses_origin(f, g);
 }
 
-// de Casteljau at 1/2 of one row (stride 1, along v) or column (stride 4, along u), with
-// sums for halvings: both halves carry the factor 2^3.
-void split_line(const Int* in, std::size_t stride, Int* lo, Int* hi) {
-  const Int a0 = 8 * in[0], a1 = in[stride], a2 = in[2 * stride], a3 = 8 * in[3 * stride];
-  const Int b0 = in[0] + a1, b1 = a1 + a2, b2 = a2 + in[3 * stride];
-  const Int c0 = b0 + b1, c1 = b1 + b2;
-  const Int d0 = c0 + c1;
-  lo[0] = a0, lo[stride] = 4 * b0, lo[2 * stride] = 2 * c0, lo[3 * stride] = d0;
-  hi[0] = d0, hi[stride] = 2 * c1, hi[2 * stride] = 4 * b2, hi[3 * stride] = a3;
+// de Casteljau at 1/2 of one line of degree d (a row, stride 1, along v, or a column,
+// stride n + 1, along u), with sums for halvings: with L_0 = the line and
+// L_k[i] = L_(k-1)[i] + L_(k-1)[i + 1], the halves are lo[k] = 2^(d - k) L_k[0] and
+// hi[k] = 2^k L_(d - k)[k], both carrying the factor 2^d.
+void split_line(const Int* in, std::size_t stride, int d, Int* lo, Int* hi) {
+  std::array<Int, max_degree + 1> x;
+  for (int i = 0; i <= d; ++i) x[std::size_t(i)] = in[std::size_t(i) * stride];
+  lo[0] = x[0] << static_cast<mp_bitcnt_t>(d);
+  hi[std::size_t(d) * stride] = x[std::size_t(d)] << static_cast<mp_bitcnt_t>(d);
+  for (int k = 1; k <= d; ++k) {
+    for (int i = 0; i + k <= d; ++i) x[std::size_t(i)] += x[std::size_t(i) + 1];
+    lo[std::size_t(k) * stride] = x[0] << static_cast<mp_bitcnt_t>(d - k);
+    hi[std::size_t(d - k) * stride] = x[std::size_t(d - k)] << static_cast<mp_bitcnt_t>(d - k);
+  }
 }
 void split(const Coefs& c, bool along_u, Coefs& lo, Coefs& hi) {
-  for (std::size_t r = 0; r < 4; ++r) {
-    const std::size_t first = along_u ? r : 4 * r, stride = along_u ? 4 : 1;
-    split_line(&c[first], stride, &lo[first], &hi[first]);
+  for (Coefs* x : {&lo, &hi}) x->m = c.m, x->n = c.n, x->c.resize(c.size());
+  const std::size_t lines = std::size_t(along_u ? c.n + 1 : c.m + 1);
+  for (std::size_t r = 0; r < lines; ++r) {
+    const std::size_t first = along_u ? r : c.stride() * r, stride = along_u ? c.stride() : 1;
+    split_line(&c[first], stride, along_u ? c.m : c.n, &lo[first], &hi[first]);
   }
 }
 
-// The restriction of one line to the parameter interval [a, a + w] / 2^q, by blossoming:
-// output k is the blossom at (a, ..) (3 - k times) and (a + w, ..) (k times), each
-// de Casteljau level ((2^q - t) x + t y) on integers (a common factor 2^(3 q)).
-void restrict_line(const Int* in, std::size_t stride, const Int& a, const Int& w, long q,
+// The restriction of one line of degree d to the parameter interval [a, a + w] / 2^q, by
+// blossoming: output k is the blossom at (a, ..) (d - k times) and (a + w, ..) (k times),
+// each de Casteljau level ((2^q - t) x + t y) on integers (a common factor 2^(d q)).
+void restrict_line(const Int* in, std::size_t stride, int d, const Int& a, const Int& w, long q,
                    Int* out) {
   Int one;
   mpz_ui_pow_ui(one.get_mpz_t(), 2, static_cast<unsigned long>(q));
   const Int b = a + w;
-  for (int k = 0; k < 4; ++k) {
-    Int x[4] = {in[0], in[stride], in[2 * stride], in[3 * stride]};
-    for (int level = 0; level < 3; ++level) {
-      const Int& t = level < 3 - k ? a : b;
-      for (int i = 0; i + level < 3; ++i) x[i] = (one - t) * x[i] + t * x[i + 1];
+  std::array<Int, max_degree + 1> x;  // reused: each assignment keeps its limbs
+  for (int k = 0; k <= d; ++k) {
+    for (int i = 0; i <= d; ++i) x[std::size_t(i)] = in[std::size_t(i) * stride];
+    for (int level = 0; level < d; ++level) {
+      const Int& t = level < d - k ? a : b;
+      for (int i = 0; i + level < d; ++i)
+        x[std::size_t(i)] = (one - t) * x[std::size_t(i)] + t * x[std::size_t(i) + 1];
     }
     out[std::size_t(k) * stride] = x[0];
   }
 }
+// The restriction to [au, au + wu] x [av, av + wv] / 2^q: a factor 2^((m + n) q).
 Coefs restrict_to(const Coefs& c, const Int& au, const Int& wu, const Int& av, const Int& wv,
                   long q) {
-  Coefs mid, out;
-  for (std::size_t r = 0; r < 4; ++r) restrict_line(&c[r], 4, au, wu, q, &mid[r]);
-  for (std::size_t r = 0; r < 4; ++r) restrict_line(&mid[4 * r], 1, av, wv, q, &out[4 * r]);
+  Coefs mid(c.m, c.n), out(c.m, c.n);
+  const std::size_t stride = c.stride();
+  for (std::size_t r = 0; r <= std::size_t(c.n); ++r)
+    restrict_line(&c[r], stride, c.m, au, wu, q, &mid[r]);
+  for (std::size_t r = 0; r <= std::size_t(c.m); ++r)
+    restrict_line(&mid[stride * r], 1, c.n, av, wv, q, &out[stride * r]);
   return out;
 }
 
@@ -237,9 +270,15 @@ long shift_for(std::initializer_list<const Coefs*> cs) {
     for (const auto& x : *c) bits = std::max(bits, mpz_sizeinbase(x.get_mpz_t(), 2));
   return long(bits) - 52;
 }
-std::array<Interval, 16> intervals(const Coefs& c, long shift) {
-  std::array<Interval, 16> out;
-  for (std::size_t i = 0; i < 16; ++i) {
+// In the layout of Coefs, with its degrees.
+struct Intervals {
+  int m = 3, n = 3;
+  boost::container::small_vector<Interval, 16> c;
+};
+Intervals intervals(const Coefs& c, long shift) {
+  Intervals iv{c.m, c.n, boost::container::small_vector<Interval, 16>(c.size())};
+  auto& out = iv.c;
+  for (std::size_t i = 0; i < c.size(); ++i) {
     if (shift <= 0) {
       out[i] = Interval(c[i].get_d());
       continue;
@@ -249,31 +288,41 @@ std::array<Interval, 16> intervals(const Coefs& c, long shift) {
     const double lo = y.get_d();
     out[i] = Interval(lo, lo + 1);
   }
-  return out;
+  return iv;
 }
 
-// de Casteljau in intervals at a point parameter s: an enclosure of the polynomial's value.
-Interval casteljau(std::array<Interval, 4> x, double s) {
-  for (int level = 1; level < 4; ++level)
-    for (int i = 0; i + level < 4; ++i)
+// de Casteljau in intervals at a point parameter s over the d + 1 values x: an enclosure of
+// the polynomial's value.
+Interval casteljau(std::array<Interval, max_degree + 1> x, int d, double s) {
+  for (int level = 1; level <= d; ++level)
+    for (int i = 0; i + level <= d; ++i)
       x[std::size_t(i)] = (1 - s) * x[std::size_t(i)] + s * x[std::size_t(i) + 1];
   return x[0];
 }
-Interval value_at(const std::array<Interval, 16>& c, double u, double v) {
-  std::array<Interval, 4> rows{};
-  for (std::size_t i = 0; i < 4; ++i)
-    rows[i] = casteljau({c[4 * i], c[4 * i + 1], c[4 * i + 2], c[4 * i + 3]}, v);
-  return casteljau(rows, u);
+Interval value_at(const Intervals& iv, double u, double v) {
+  const auto& c = iv.c;
+  const std::size_t stride = std::size_t(iv.n + 1);
+  std::array<Interval, max_degree + 1> rows{}, row{};
+  for (std::size_t i = 0; i <= std::size_t(iv.m); ++i) {
+    for (std::size_t j = 0; j < stride; ++j) row[j] = c[stride * i + j];
+    rows[i] = casteljau(row, iv.n, v);
+  }
+  return casteljau(rows, iv.m, u);
 }
 // The range of a partial derivative over the box: the hull of its Bernstein coefficients,
-// 3 (c_{i+1, j} - c_{i, j}) along u (the convex hull property).
-Interval derivative_range(const std::array<Interval, 16>& c, bool along_u) {
+// m (c_{i+1, j} - c_{i, j}) along u, n (c_{i, j+1} - c_{i, j}) along v (the convex hull
+// property).
+Interval derivative_range(const Intervals& iv, bool along_u) {
+  const auto& c = iv.c;
+  const int stride = iv.n + 1;
+  const int along = along_u ? iv.m : iv.n, across = along_u ? iv.n : iv.m;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const std::size_t a = along_u ? std::size_t(4 * (i + 1) + j) : std::size_t(4 * j + i + 1);
-      const std::size_t b = along_u ? std::size_t(4 * i + j) : std::size_t(4 * j + i);
-      const Interval d = 3 * (c[a] - c[b]);
+  for (int i = 0; i < along; ++i)
+    for (int j = 0; j <= across; ++j) {
+      const std::size_t a =
+          along_u ? std::size_t(stride * (i + 1) + j) : std::size_t(stride * j + i + 1);
+      const std::size_t b = along_u ? std::size_t(stride * i + j) : std::size_t(stride * j + i);
+      const Interval d = along * (c[a] - c[b]);
       lo = std::min(lo, d.inf());
       hi = std::max(hi, d.sup());
     }
@@ -287,7 +336,7 @@ struct Krawczyk {
   bool unique = false, finite = false;
   std::array<Interval, 2> k;
 };
-Krawczyk krawczyk(const std::array<Interval, 16>& f, const std::array<Interval, 16>& g) {
+Krawczyk krawczyk(const Intervals& f, const Intervals& g) {
   Krawczyk out;
   const Interval F0 = value_at(f, 0.5, 0.5), F1 = value_at(g, 0.5, 0.5);
   const Interval J[4] = {derivative_range(f, true), derivative_range(f, false),
@@ -379,6 +428,33 @@ int side_of(const Int& a, const Int& w, long q) {  // +1 inside (0, 1), -1 outsi
   if (a > 0 && a + w < one) return 1;
   if (a + w < 0 || a > one) return -1;
   return 0;
+}
+
+// The Bernstein weights of degree d at x, or their derivatives, in long double (for the
+// sine, a display bucket); the cubic's closed forms kept as they were.
+std::array<long double, max_degree + 1> bernstein_weights(long double x, int d, bool derivative) {
+  std::array<long double, max_degree + 1> w{};
+  const long double y = 1 - x;
+  if (d == 3) {
+    if (derivative)
+      w = {-3 * y * y, 3 * y * (y - 2 * x), 3 * x * (2 * y - x), 3 * x * x};
+    else
+      w = {y * y * y, 3 * x * y * y, 3 * x * x * y, x * x * x};
+    return w;
+  }
+  // B^k_i(x) by the recurrence B^k_i = y B^(k-1)_i + x B^(k-1)_(i-1), up to k = d (or d - 1
+  // for the derivative, d (B^(d-1)_(i-1) - B^(d-1)_i)).
+  const int k_end = derivative ? d - 1 : d;
+  std::array<long double, max_degree + 1> b{};
+  b[0] = 1;
+  for (int k = 1; k <= k_end; ++k)
+    for (int i = k; i >= 0; --i)
+      b[std::size_t(i)] =
+          (i < k ? y * b[std::size_t(i)] : 0) + (i > 0 ? x * b[std::size_t(i) - 1] : 0);
+  if (!derivative) return b;
+  for (int i = 0; i <= d; ++i)
+    w[std::size_t(i)] = d * ((i > 0 ? b[std::size_t(i) - 1] : 0) - (i < d ? b[std::size_t(i)] : 0));
+  return w;
 }
 
 class Judge {
@@ -562,8 +638,8 @@ class Judge {
                  : sgn(*hmax) < 0 ? std::optional<int>(-1)
                                   : std::nullopt;
       // t's enclosure over B: h's coefficient hull / dd, times 2^t_exponent, over the
-      // restriction's factor 2^(6 q).
-      const long e = s_.t_exponent - 6 * B.q;
+      // restriction's factor 2^((m + n) q).
+      const long e = s_.t_exponent - long(h.m + h.n) * B.q;
       auto t_of = [&](const Int& hv) {
         mpq_class x(hv, s_.dd);
         if (e > 0) mpq_mul_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
@@ -673,18 +749,12 @@ class Judge {
   // h_u / |d|) times one common scale, which cancels.
   long double sine(double u, double v) const {
     const long shift = std::max(0L, shift_for({&s_.f, &s_.g, &s_.h}));
-    auto weights = [](long double x, bool derivative) {
-      const long double y = 1 - x;
-      return derivative
-                 ? std::array<long double, 4>{-3 * y * y, 3 * y * (y - 2 * x), 3 * x * (2 * y - x),
-                                              3 * x * x}
-                 : std::array<long double, 4>{y * y * y, 3 * x * y * y, 3 * x * x * y, x * x * x};
-    };
     auto partial = [&](const Coefs& c, bool along_u) {
-      const auto wu = weights(u, along_u), wv = weights(v, !along_u);
+      const auto wu = bernstein_weights(u, c.m, along_u), wv = bernstein_weights(v, c.n, !along_u);
       long double out = 0;
-      for (std::size_t i = 0; i < 4; ++i)
-        for (std::size_t j = 0; j < 4; ++j) out += wu[i] * wv[j] * approximate(c[4 * i + j], shift);
+      for (std::size_t i = 0; i <= std::size_t(c.m); ++i)
+        for (std::size_t j = 0; j <= std::size_t(c.n); ++j)
+          out += wu[i] * wv[j] * approximate(c[c.stride() * i + j], shift);
       return out;
     };
     const long double fu = partial(s_.f, true) / s_.n1_over_d,
@@ -786,6 +856,9 @@ class Judge {
 
 BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch<double>& patch,
                            const Request& request) {
+  if (!patch.valid_degree(patch.degree_u) || !patch.valid_degree(patch.degree_v))
+    throw std::invalid_argument("bezier oracle: a degree outside 1 .. " +
+                                std::to_string(patch.max_degree));
   const auto s = setup(ray, patch);
   if (!s) {
     BezierVerdict v = fresh<BezierVerdict>();

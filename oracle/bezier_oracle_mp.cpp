@@ -1,4 +1,5 @@
-// The independent ray-Bezier patch check: Boost.Multiprecision only, sharing nothing with
+// The independent ray-Bezier patch check, for a patch of any degree m x n (geom/bezier.hpp;
+// 1 <= m, n <= max_degree): Boost.Multiprecision only, sharing nothing with
 // the primary (no subdivision, no intervals, no integers). Newton's method on
 // q(u, v) - p - t d = 0 (long double to settle, then 200-bit binary floating point), from a 10 x 10
 // grid of starts over
@@ -48,12 +49,34 @@ V3 lift(const geom::Vec3<double>& v) { return {Real(v.x), Real(v.y), Real(v.z)};
 Real norm_max(const V3& a) { return std::max({abs(a.x), abs(a.y), abs(a.z)}); }
 using std::abs;
 
-// Bernstein weights and derivatives of degree 3 at s.
+using Patch = geom::BezierPatch<double>;
+constexpr int max_degree = Patch::max_degree;
+constexpr std::size_t max_count = Patch::capacity;  // (max_degree + 1)^2
+
+// Bernstein weights B^k_i(s) and their derivatives of degree k (1 <= k <= max_degree) at s,
+// i = 0..k. Cubic: the closed forms. Otherwise B^{k-1} by the recurrence
+// B^j_i = s B^{j-1}_{i-1} + (1 - s) B^{j-1}_i (from B^0_0 = 1), then
+// B^k_i = s B^{k-1}_{i-1} + (1 - s) B^{k-1}_i and B^k_i' = k (B^{k-1}_{i-1} - B^{k-1}_i)
+// (B^{k-1}_{-1} = B^{k-1}_k = 0). For s in [0, 1] every term is nonnegative: each weight
+// is within about 2k roundings (relative) of itself.
 template <class N>
-void weights(const N& s, N w[4], N dw[4]) {
+void weights(int k, const N& s, N w[max_degree + 1], N dw[max_degree + 1]) {
   const N r = 1 - s;
-  w[0] = r * r * r, w[1] = 3 * s * r * r, w[2] = 3 * s * s * r, w[3] = s * s * s;
-  dw[0] = -3 * r * r, dw[1] = 3 * r * (r - 2 * s), dw[2] = 3 * s * (2 * r - s), dw[3] = 3 * s * s;
+  if (k == 3) {
+    w[0] = r * r * r, w[1] = 3 * s * r * r, w[2] = 3 * s * s * r, w[3] = s * s * s;
+    dw[0] = -3 * r * r, dw[1] = 3 * r * (r - 2 * s), dw[2] = 3 * s * (2 * r - s), dw[3] = 3 * s * s;
+    return;
+  }
+  N b[max_degree];  // B^{k-1}_0..k-1
+  b[0] = N(1);
+  for (int j = 1; j < k; ++j) {
+    b[j] = s * b[j - 1];
+    for (int i = j - 1; i > 0; --i) b[i] = s * b[i - 1] + r * b[i];
+    b[0] = r * b[0];
+  }
+  w[0] = r * b[0], dw[0] = -(k * b[0]);
+  for (int i = 1; i < k; ++i) w[i] = s * b[i - 1] + r * b[i], dw[i] = k * (b[i - 1] - b[i]);
+  w[k] = s * b[k - 1], dw[k] = k * b[k - 1];
 }
 
 // A certified root: within `radius` of (u, v, t), and the only root within `alone` of it
@@ -62,15 +85,25 @@ struct Root {
   Real u, v, t, radius, alone;
 };
 
-// A bicubic's Bernstein coefficients over [0, 1]^2, row u = i, column v = j at 4 i + j.
-using Coefficients = std::array<long double, 16>;
+// A polynomial's Bernstein coefficients of degree m x n over [0, 1]^2 (the patch's), row
+// u = i, column v = j at (n + 1) i + j (the patch's stride; 4 i + j for a bicubic).
+struct Coefficients {
+  int m = 3, n = 3;
+  std::array<long double, max_count> c{};
+  long double& operator[](std::size_t k) { return c[k]; }
+  const long double& operator[](std::size_t k) const { return c[k]; }
+  long double at(int i, int j) const {
+    return c[std::size_t(i) * std::size_t(n + 1) + std::size_t(j)];
+  }
+};
 
-// The cubic Bernstein weights and their derivatives at a cell's centre (u, v).
+// The Bernstein weights of degrees m (in u) and n (in v) and their derivatives at a cell's
+// centre (u, v).
 struct Weights {
-  long double wu[4], dwu[4], wv[4], dwv[4];
-  Weights(long double u, long double v) {
-    weights(u, wu, dwu);
-    weights(v, wv, dwv);
+  long double wu[max_degree + 1], dwu[max_degree + 1], wv[max_degree + 1], dwv[max_degree + 1];
+  Weights(int m, int n, long double u, long double v) {
+    weights(m, u, wu, dwu);
+    weights(n, v, wv, dwv);
   }
 };
 
@@ -80,77 +113,113 @@ struct Range {
   bool clear() const { return lo > 0 || hi < 0; }  // no zero there
 };
 
-// The range of a bicubic b over the cells of the square, rigorously for the polynomial whose
-// coefficients are within `carried` (in value over the square) of b's: b's value at the
-// centre -+ the lesser of two bounds -+ the long double evaluation's error. The bounds:
-// b's Lipschitz constants times the half-width r (the first Bernstein differences' largest,
-// times 3), or Taylor's second-order form (|b_u| + |b_v|) r at the centre
-// + (M_uu + 2 M_uv + M_vv) r^2 / 2, with M the second derivatives' bounds over the square
-// (the second Bernstein differences' largest, times 6 for b_uu and b_vv, the mixed
-// differences' times 9 for b_uv), which shrinks as r^2 where the gradient is small.
+// The range of a polynomial b of degree m x n over the cells of the square, rigorously for
+// the polynomial whose coefficients are within `carried` (in value over the square) of b's:
+// b's value at the centre -+ the lesser of two bounds -+ the long double evaluation's error.
+// The bounds: b's Lipschitz constants times the half-width r (the first Bernstein
+// differences' largest, times m along u, times n along v: b_u = m sum_ij
+// (b_{i+1,j} - b_ij) B^{m-1}_i B^n_j), or Taylor's second-order form (|b_u| + |b_v|) r at the
+// centre + (M_uu + 2 M_uv + M_vv) r^2 / 2, with M the second derivatives' bounds over the
+// square (the second Bernstein differences' largest, times m (m - 1) for b_uu and
+// n (n - 1) for b_vv, the mixed differences' times m n for b_uv; for a bicubic 6, 6 and 9),
+// which shrinks as r^2 where the gradient is small. Degree 1 along u has no second
+// difference there: M_uu = 0.
 class Enclosure {
  public:
   long double big = 0, err = 0;  // the largest |coefficient|; the value's error
   Enclosure(const Coefficients& b, long double carried) {
+    const int m = b.m, n = b.n;
     long double muu = 0, mvv = 0, muv = 0;
-    const auto at = [&](int i, int j) { return b[std::size_t(4 * i + j)]; };
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
+    const auto at = [&](int i, int j) { return b.at(i, j); };
+    for (int i = 0; i <= m; ++i)
+      for (int j = 0; j <= n; ++j) {
         big = std::max(big, std::abs(at(i, j)));
-        if (i < 3) lu_ = std::max(lu_, 3 * std::abs(at(i + 1, j) - at(i, j)));
-        if (j < 3) lv_ = std::max(lv_, 3 * std::abs(at(i, j + 1) - at(i, j)));
-        if (i < 2) muu = std::max(muu, std::abs(at(i + 2, j) - 2 * at(i + 1, j) + at(i, j)));
-        if (j < 2) mvv = std::max(mvv, std::abs(at(i, j + 2) - 2 * at(i, j + 1) + at(i, j)));
-        if (i < 3 && j < 3)
+        if (i < m) lu_ = std::max(lu_, m * std::abs(at(i + 1, j) - at(i, j)));
+        if (j < n) lv_ = std::max(lv_, n * std::abs(at(i, j + 1) - at(i, j)));
+        if (i < m - 1) muu = std::max(muu, std::abs(at(i + 2, j) - 2 * at(i + 1, j) + at(i, j)));
+        if (j < n - 1) mvv = std::max(mvv, std::abs(at(i, j + 2) - 2 * at(i, j + 1) + at(i, j)));
+        if (i < m && j < n)
           muv = std::max(muv, std::abs(at(i + 1, j + 1) - at(i + 1, j) - at(i, j + 1) + at(i, j)));
       }
     // The coefficients' rounding to long double and the evaluation's (weights summing to 1,
-    // a few dozen roundings of 2^-64 each), generously, beside what is carried; for the
-    // derivatives at the centre (their weights sum to at most 6 in magnitude), six times
-    // that. A difference of two long doubles is within 2^-64 of itself, a second difference
-    // within 2^-63 of its operands (an absolute term); both widened generously.
+    // at most (max_degree + 1)^2 = 64 terms, each weight within about 2k roundings of itself:
+    // about a hundred roundings of 2^-64 each, against the 2^12 allowed), generously, beside
+    // what is carried; for the derivatives at the centre (the weights' derivatives of degree
+    // k sum to at most 2k in magnitude: 2m along u, 2n along v), 2m and 2n times that. A
+    // difference of two long doubles is within 2^-64 of itself, a second difference within
+    // 2^-63 of its operands (an absolute term); both widened generously.
     err = big * 0x1p-52L + carried;
-    derr_ = 6 * err;
+    derr_u_ = 2 * m * err, derr_v_ = 2 * n * err;
     lu_ *= 1 + 0x1p-52L, lv_ *= 1 + 0x1p-52L;
-    curve_ = (6 * muu + 18 * muv + 6 * mvv) / 2 * (1 + 0x1p-50L) + big * 0x1p-52L;
+    curve_ = (m * (m - 1) * muu + 2 * m * n * muv + n * (n - 1) * mvv) / 2 * (1 + 0x1p-50L) +
+             big * 0x1p-52L;
   }
   Range over(const Coefficients& b, const Weights& w, long double r) const {
     long double x = 0, xu = 0, xv = 0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const long double k = b[std::size_t(4 * i + j)];
+    for (int i = 0; i <= b.m; ++i)
+      for (int j = 0; j <= b.n; ++j) {
+        const long double k = b.at(i, j);
         x += w.wu[i] * w.wv[j] * k, xu += w.dwu[i] * w.wv[j] * k, xv += w.wu[i] * w.dwv[j] * k;
       }
     const long double lipschitz = (lu_ + lv_) * r;
     const long double taylor =
-        ((std::abs(xu) + std::abs(xv) + 2 * derr_) * r + curve_ * r * r) * (1 + 0x1p-50L);
+        ((std::abs(xu) + std::abs(xv) + (derr_u_ + derr_v_)) * r + curve_ * r * r) * (1 + 0x1p-50L);
     const long double spread = std::min(lipschitz, taylor) + err;
     return {x - spread, x + spread, xu, xv};
   }
 
  private:
-  long double lu_ = 0, lv_ = 0, curve_ = 0, derr_ = 0;
+  long double lu_ = 0, lv_ = 0, curve_ = 0, derr_u_ = 0, derr_v_ = 0;
 };
+
+// A Lipschitz constant of J = [q_u q_v -d] over [-1, 2]^2, in units of S (Check), for a
+// patch of degree m x n (the derivation: Check's constructor). Exact in double: integers
+// below 2^53.
+double lipschitz_units(int m, int n) {
+  const auto pow3 = [](int e) {
+    double x = 1;
+    for (int k = 0; k < e; ++k) x *= 3;
+    return x;
+  };
+  // Bounds on the sums of |B^k_i|, |B^k_i'| and |B^k_i''| over [-1, 2].
+  const auto sum0 = [&](int k) { return pow3(k); };
+  const auto sum1 = [&](int k) { return 2.0 * k * pow3(k - 1); };
+  const auto sum2 = [&](int k) { return k >= 2 ? 4.0 * k * (k - 1) * pow3(k - 2) : 0.0; };
+  const double quu = sum2(m) * sum0(n), quv = sum1(m) * sum1(n), qvv = sum0(m) * sum2(n);
+  return quu + 2 * quv + qvv;
+}
 
 class Check {
  public:
-  Check(const geom::Ray<double>& ray, const geom::BezierPatch<double>& b)
-      : p_(lift(ray.origin)), d_(lift(ray.direction)) {
-    for (std::size_t i = 0; i < 16; ++i) q_[i] = lift(b.points[i]);
+  Check(const geom::Ray<double>& ray, const Patch& b)
+      : m_(b.degree_u),
+        n_(b.degree_v),
+        count_(b.count()),
+        p_(lift(ray.origin)),
+        d_(lift(ray.direction)) {
+    for (std::size_t i = 0; i < count_; ++i) q_[i] = lift(b.net[i]);
     auto lift_long = [](const geom::Vec3<double>& x) { return V3T<long double>{x.x, x.y, x.z}; };
     pl_ = lift_long(ray.origin), dl_ = lift_long(ray.direction);
-    for (std::size_t i = 0; i < 16; ++i) ql_[i] = lift_long(b.points[i]);
+    for (std::size_t i = 0; i < count_; ++i) ql_[i] = lift_long(b.net[i]);
     // L: a Lipschitz constant of J = [q_u q_v -d] in the max (row-sum) norm over the box
-    // [-1, 2]^2. For s there, with m = |1 - s| + |s| <= 3, the cubic Bernstein weights sum
-    // in magnitude to m^3 <= 27, their derivatives (3 (B^2_{i-1} - B^2_i)) to at most
-    // 6 m^2 <= 54 and their second derivatives (6 (B^1_{i-2} - 2 B^1_{i-1} + B^1_i)) to at
-    // most 24 m <= 72. With the weights' derivatives summing to zero, q's second derivatives
-    // are sums over (P_ij - P_00): |q_uu|, |q_vv| <= 72 * 27 S = 1944 S and
-    // |q_uv| <= 54^2 S = 2916 S per coordinate, S the largest |P_ij - P_00|. A row of
-    // J(x) - J(y) is then at most (|q_uu| + 2 |q_uv| + |q_vv|) |x - y| <= 9720 S |x - y|.
+    // [-1, 2]^2, for degrees m (in u) and n (in v). For s there, with
+    // mu = |1 - s| + |s| <= 3, the Bernstein weights of degree k sum in magnitude to
+    // (|s| + |1 - s|)^k = mu^k <= 3^k, their derivatives (k (B^{k-1}_{i-1} - B^{k-1}_i)) to
+    // at most 2k mu^(k-1) <= 2k 3^(k-1) and their second derivatives
+    // (k (k - 1) (B^{k-2}_{i-2} - 2 B^{k-2}_{i-1} + B^{k-2}_i), zero for k = 1) to at most
+    // 4k (k - 1) mu^(k-2) <= 4k (k - 1) 3^(k-2). With the weights' derivatives summing to
+    // zero, q's second derivatives are sums over (P_ij - P_00), S the largest |P_ij - P_00|,
+    // per coordinate:
+    //   |q_uu| <= 4m (m - 1) 3^(m-2) 3^n S,  |q_uv| <= 2m 3^(m-1) 2n 3^(n-1) S,
+    //   |q_vv| <= 3^m 4n (n - 1) 3^(n-2) S.
+    // A row of J(x) - J(y) is then at most (|q_uu| + 2 |q_uv| + |q_vv|) |x - y|:
+    //   L = (4m (m - 1) 3^(m+n-2) + 8 m n 3^(m+n-2) + 4n (n - 1) 3^(m+n-2)) S
+    //     = 4 (m (m - 1) + 2 m n + n (n - 1)) 3^(m+n-2) S = 4 ((m + n)^2 - m - n) 3^(m+n-2) S
+    // (lipschitz_units): 9720 S for the bicubic (1944 + 2 * 2916 + 1944), 8 S for the
+    // bilinear (q_uu = q_vv = 0, |q_uv| <= 4 S), 728 * 3^12 S for 7 x 7.
     Real spread = 0;
-    for (const auto& x : q_) spread = std::max(spread, norm_max(x - q_[0]));
-    lipschitz_ = 9720 * spread;
+    for (std::size_t i = 0; i < count_; ++i) spread = std::max(spread, norm_max(q_[i] - q_[0]));
+    lipschitz_ = lipschitz_units(m_, n_) * spread;
   }
 
   // Whether a start converged, near the square, to a point the theorem could not certify.
@@ -180,7 +249,8 @@ class Check {
     // The coefficients of f, g and h (functions 0, 1, 2), in Real, then long double, whose
     // rounding each function's enclosure takes as its error.
     Coefficients c[3];
-    for (std::size_t k = 0; k < 16; ++k) {
+    for (auto& x : c) x.m = m_, x.n = n_;
+    for (std::size_t k = 0; k < count_; ++k) {
       const V3 e = q_[k] - p_;
       const Real x[3] = {e.x, e.y, e.z};
       const Real f[3] = {n[0][0] * x[0] + n[0][1] * x[1] + n[0][2] * x[2],
@@ -204,7 +274,7 @@ class Check {
       if (cells == 1 << 16) return false;
       const Cell cell = open.back();
       open.pop_back();
-      const Weights at(cell.u, cell.v);
+      const Weights at(m_, n_, cell.u, cell.v);
       Range x[3];
       for (int w = 0; w < 3; ++w) x[w] = e[w].over(c[w], at, cell.r);
       bool clear = x[0].clear() || x[1].clear() || x[2].hi < 0 || (bounded && x[2].lo > h_beyond);
@@ -222,7 +292,9 @@ class Check {
         const long double scale = std::max(std::abs(l0), std::abs(l1));
         if (scale > 0 && std::isfinite(scale)) {
           Coefficients k;
-          for (std::size_t i = 0; i < 16; ++i) k[i] = l0 / scale * c[0][i] + l1 / scale * c[1][i];
+          k.m = m_, k.n = n_;
+          for (std::size_t i = 0; i < count_; ++i)
+            k[i] = l0 / scale * c[0][i] + l1 / scale * c[1][i];
           // k's coefficients against those of (l0 f + l1 g) / scale: the two roundings of each,
           // and the error f's and g's own enclosures carry.
           const long double carried =
@@ -284,25 +356,27 @@ class Check {
 
  private:
   mutable bool uncertified_ = false;
+  int m_, n_;          // the degrees in u and v
+  std::size_t count_;  // (m + 1)(n + 1) points, row by row at (n + 1) i + j
   V3 p_, d_;
-  std::array<V3, 16> q_;
+  std::array<V3, max_count> q_;
   V3T<long double> pl_, dl_;
-  std::array<V3T<long double>, 16> ql_;
+  std::array<V3T<long double>, max_count> ql_;
   Real lipschitz_;
 
   // F = q - p - t d and J = [q_u q_v -d] at (u, v, t), in N (long double for the first
   // iterations, Real for the last).
   template <class N>
   void eval(const N& u, const N& v, const N& t, N F[3], N J[3][3]) const {
-    N wu[4], dwu[4], wv[4], dwv[4];
-    weights(u, wu, dwu);
-    weights(v, wv, dwv);
+    N wu[max_degree + 1], dwu[max_degree + 1], wv[max_degree + 1], dwv[max_degree + 1];
+    weights(m_, u, wu, dwu);
+    weights(n_, v, wv, dwv);
     V3T<N> q{0, 0, 0}, qu{0, 0, 0}, qv{0, 0, 0};
     const auto& points = points_in<N>();
     const V3T<N>&p_ = point_in<N>(0), &d_ = point_in<N>(1);
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const V3T<N>& c = points[std::size_t(4 * i + j)];
+    for (int i = 0; i <= m_; ++i)
+      for (int j = 0; j <= n_; ++j) {
+        const V3T<N>& c = points[std::size_t(i) * std::size_t(n_ + 1) + std::size_t(j)];
         const N a = wu[i] * wv[j], b = dwu[i] * wv[j], e = wu[i] * dwv[j];
         q = {q.x + a * c.x, q.y + a * c.y, q.z + a * c.z};
         qu = {qu.x + b * c.x, qu.y + b * c.y, qu.z + b * c.z};
@@ -314,7 +388,7 @@ class Check {
       for (int c = 0; c < 3; ++c) J[r][c] = c == 2 ? -*cols[r][c] : *cols[r][c];
   }
   template <class N>
-  const std::array<V3T<N>, 16>& points_in() const {
+  const std::array<V3T<N>, max_count>& points_in() const {
     if constexpr (std::is_same_v<N, Real>) {
       return q_;
     } else {
@@ -418,8 +492,10 @@ BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch
   auto finite = [](const geom::Vec3<double>& x) {
     return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z);
   };
+  if (!Patch::valid_degree(patch.degree_u) || !Patch::valid_degree(patch.degree_v))
+    throw std::invalid_argument("bezier mp oracle: degree outside 1..max_degree");
   bool ok = finite(ray.origin) && finite(ray.direction);
-  for (const auto& x : patch.points) ok = ok && finite(x);
+  for (const auto& x : patch.used()) ok = ok && finite(x);
   if (!ok) throw std::invalid_argument("bezier mp oracle: non-finite input");
   BezierVerdict v = fresh<BezierVerdict>();
   v.u = v.v = std::numeric_limits<double>::quiet_NaN();

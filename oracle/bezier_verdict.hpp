@@ -1,22 +1,22 @@
-// What an oracle says about one ray and one bicubic Bezier patch (geom/bezier.hpp), and the
+// What an oracle says about one ray and one Bezier patch of degree m x n (geom/bezier.hpp:
+// 1 <= m, n <= 7; bicubic by default), and the
 // two oracles that say it: the certified primary (oracle/bezier_oracle.cpp) and the
 // independent check (oracle/bezier_oracle_mp.cpp).
 //
 // Inputs are doubles read exactly (float cases widened losslessly). Ray p + t d, t > 0;
 // the patch q([0, 1]^2), closed. The hits are the (u, v) in [0, 1]^2 with q(u, v) on the
 // ray: with two vectors n1, n2 across d (n1 = d x e_k, e_k the axis least along d, and
-// n2 = d x n1), the common zeros of the bicubic polynomials f = n1.(q - p) and
+// n2 = d x n1), the common zeros of the degree m x n polynomials f = n1.(q - p) and
 // g = n2.(q - p), with t = h / d.d, h = d.(q - p).
 //
 // Decision procedure of the primary (certified: every step is exact or rigorous):
 //  1. f, g and h in the Bernstein basis, exactly, as integers with one power of two per
 //     case (every input is a dyadic rational).
 //  2. Exact de Casteljau subdivision at 1/2 (sums of integers: the halving is a common
-//     power of two); a box is excluded when every Bernstein coefficient of f or of g has
-//     one strict sign, or the origin is outside the convex hull of the points
-//     (f_ij, g_ij) (a separating direction found in floating point, checked exactly: the
-//     convex hull property, no zero there), or
-//     every coefficient of h is negative (the patch is behind the origin there).
+//     power of two, 2^m or 2^n a split); a box is excluded when every Bernstein coefficient of f or
+//     of g has one strict sign, or the origin is outside the convex hull of the points (f_ij, g_ij)
+//     (a separating direction found in floating point, checked exactly: the convex hull property,
+//     no zero there), or every coefficient of h is negative (the patch is behind the origin there).
 //  3. A box not excluded is tested by Krawczyk's operator (R. Krawczyk 1969; R. E. Moore,
 //     "A test for existence of solutions to nonlinear systems", SIAM J. Numer. Anal. 1977)
 //     on the box widened by a quarter of its width on each side, in outward-rounded double
@@ -94,13 +94,14 @@ struct BezierVerdict : VerdictCore {
   std::string t_exact;  // the exact t's enclosure, when asked for (display)
 };
 
-// The primary oracle. Precondition: every coordinate is finite.
+// The primary oracle. Precondition: every coordinate is finite. Throws std::invalid_argument
+// for a degree outside 1 .. geom::BezierPatch::max_degree.
 BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch<double>& patch,
                            const Request& request = {});
 
 namespace mp {
 // The independent check. Precondition: every coordinate is finite (throws
-// std::invalid_argument otherwise).
+// std::invalid_argument otherwise, and for a degree outside 1 .. max_degree).
 BezierVerdict judge_bezier(const geom::Ray<double>& ray, const geom::BezierPatch<double>& patch,
                            const Request& request = {});
 }  // namespace mp

@@ -20,12 +20,45 @@
 
 namespace rayrobust::embree_client {
 
+// A Bezier patch of degree m x n <= 3 x 3 (points p[(n + 1) i + j]) as the bicubic one it is,
+// by degree elevation (Farin, "Curves and Surfaces for CAGD", 5.1: from degree d to d + 1,
+// P'_i = (i / (d + 1)) P_(i - 1) + (1 - i / (d + 1)) P_i), one direction, then the other,
+// each coordinate in T (the weights i / 2, i / 3 round in T: part of what is judged). A
+// bicubic patch is copied as it is.
+template <class T>
+void bicubic_from_bezier(int m, int n, const T (*p)[3], T (&out)[16][3]) {
+  T grid[4][4][3] = {};
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k < 3; ++k) grid[i][j][k] = p[(n + 1) * i + j][k];
+  // Elevates line `line` (points grid[..][line] along u, or grid[line][..] along v) from
+  // degree d to d + 1.
+  const auto elevate = [&](bool along_u, int line, int d) {
+    T next[4][3];
+    auto at = [&](int i) -> T(&)[3] { return along_u ? grid[i][line] : grid[line][i]; };
+    for (int i = 0; i <= d + 1; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const T a = T(i) / T(d + 1);
+        next[i][k] = (i > 0 ? a * at(i - 1)[k] : T(0)) + (i <= d ? (T(1) - a) * at(i)[k] : T(0));
+      }
+    for (int i = 0; i <= d + 1; ++i)
+      for (int k = 0; k < 3; ++k) at(i)[k] = next[i][k];
+  };
+  for (int d = m; d < 3; ++d)
+    for (int j = 0; j <= n; ++j) elevate(true, j, d);
+  for (int d = n; d < 3; ++d)
+    for (int i = 0; i < 4; ++i) elevate(false, i, d);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) out[4 * i + j][k] = grid[i][j][k];
+}
+
 // B-spline points b[4 i + j] (i along u, j along v, like the Bezier points p[4 i + j] of
 // sum_ij B_i(u) B_j(v) p[4 i + j]), each coordinate computed in T.
 template <class T>
-void bspline_from_bezier(const T (&p)[16][3], T (&b)[16][3]) {
+void bspline_from_bezier(const T (*p)[3], T (&b)[16][3]) {
   // The inverse above on four points at stride `step` of `in`, into `out` at the same places.
-  const auto invert = [](const T(&in)[16][3], T(&out)[16][3], std::size_t first, std::size_t step,
+  const auto invert = [](const T(*in)[3], T(&out)[16][3], std::size_t first, std::size_t step,
                          std::size_t k) {
     const T p0 = in[first][k], p1 = in[first + step][k], p2 = in[first + 2 * step][k],
             p3 = in[first + 3 * step][k];

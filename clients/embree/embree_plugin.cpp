@@ -201,8 +201,9 @@ RTCScene new_subdivision_scene(RTCDevice dev, const rayrobust_bezier_f& patch, c
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), 4 * faces));
   if (vertices && face_sizes && indices) {
-    float b[16][3];
-    rayrobust::embree_client::bspline_from_bezier(patch.p, b);
+    float bezier[16][3], b[16][3];
+    rayrobust::embree_client::bicubic_from_bezier(patch.degree_u, patch.degree_v, patch.p, bezier);
+    rayrobust::embree_client::bspline_from_bezier(bezier, b);
     std::memcpy(vertices, b, sizeof b);
     for (unsigned i = 0; i + 1 < side; ++i)
       for (unsigned j = 0; j + 1 < side; ++j) {
@@ -326,12 +327,16 @@ int sphere_kernel(void* user, const void* ray, const void* primitive, void* hit)
 // Embree's u runs with i and v with j, the patch's own (u, v) (scene_test checks it). A hit's
 // u and v are interpolated on the tessellation's triangle, so they are the patch's parameters
 // up to the chord error, as its t is.
+// A patch of a degree above 3 has no bicubic form: Catmull-Clark surfaces are bicubic, so the
+// kernels do not take it (RAYROBUST_UNSUPPORTED); lower degrees are elevated to bicubic
+// (bicubic_from_bezier).
 int subdivision_kernel(void* user, const void* ray, const void* primitive, void* hit) {
+  const auto& patch = *static_cast<const rayrobust_bezier_f*>(primitive);
+  if (patch.degree_u > 3 || patch.degree_v > 3) return RAYROBUST_UNSUPPORTED;
   const Device& d = device();
   if (!d.device) return no_device_status + int(d.creation_error);
   thread_error = RTC_ERROR_NONE;
-  ScopedScene scene(new_subdivision_scene(
-      d.device, *static_cast<const rayrobust_bezier_f*>(primitive), mode_of(user)));
+  ScopedScene scene(new_subdivision_scene(d.device, patch, mode_of(user)));
   if (!scene.get()) return thread_error != RTC_ERROR_NONE ? take_error() : int(RTC_ERROR_UNKNOWN);
   auto& h = *static_cast<rayrobust_hit_f*>(hit);
   trace(scene.get(), *static_cast<const rayrobust_ray_f*>(ray), h);

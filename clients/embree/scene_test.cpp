@@ -266,6 +266,7 @@ Vec bspline_at(const T (&c)[16][3], double u, double v) {
 // `offset` in every coordinate. Its points are floats, as a case's are.
 rayrobust_bezier_f wavy_patch(double offset) {
   rayrobust_bezier_f b{};
+  b.degree_u = b.degree_v = 3;
   const double c = std::cos(0.4), s = std::sin(0.4);
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
@@ -484,6 +485,56 @@ void check_subdivision_kernels(const rayrobust_plugin& p) {
   }
 }
 
+// Degrees other than 3 x 3: a patch of degree 2 x 1 raised to bicubic (bicubic_from_bezier,
+// in double: exact here up to the weights' roundings) is the same surface at every point of
+// a grid; the subdivision kernels hit it along its normal (a flat-sided ruled patch: q(u, v)
+// from the plane z = 0 up by 2 u (1 - u)), and do not take a patch of degree 4
+// (RAYROBUST_UNSUPPORTED), writing nothing.
+void check_other_degrees(const rayrobust_plugin& p) {
+  double low[6][3] = {{0, 0, 0}, {0, 3, 0}, {1.5, 0, 1}, {1.5, 3, 1}, {3, 0, 0}, {3, 3, 0}};
+  double raised[16][3];
+  rayrobust::embree_client::bicubic_from_bezier(2, 1, low, raised);
+  double worst = 0;
+  for (int a = 0; a <= 8; ++a)
+    for (int c = 0; c <= 8; ++c) {
+      const double u = a / 8.0, v = c / 8.0;
+      // The 2 x 1 patch's point, by its own Bernstein weights, against the raised one's.
+      const double w2[3] = {(1 - u) * (1 - u), 2 * u * (1 - u), u * u}, w1[2] = {1 - v, v};
+      Vec q{};
+      for (int i = 0; i <= 2; ++i)
+        for (int j = 0; j <= 1; ++j)
+          q = q + (w2[i] * w1[j]) * Vec{low[2 * i + j][0], low[2 * i + j][1], low[2 * i + j][2]};
+      Vec r{};
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          r = r + (bernstein(i, u) * bernstein(j, v)) *
+                      Vec{raised[4 * i + j][0], raised[4 * i + j][1], raised[4 * i + j][2]};
+      worst = std::max(worst, length(q - r));
+    }
+  check(worst <= 1e-14,
+        "degree 2 x 1 raised to bicubic is the same surface (error " + std::to_string(worst) + ")");
+  rayrobust_bezier_f b{};
+  b.degree_u = 2, b.degree_v = 1;
+  for (int k = 0; k < 6; ++k)
+    for (int c = 0; c < 3; ++c) b.p[k][c] = float(low[k][c]);
+  rayrobust_bezier_f quartic{};
+  quartic.degree_u = 4, quartic.degree_v = 3;
+  for (const char* name : {"subdiv2", "subdiv8", "subdiv32"}) {
+    const rayrobust_kernel* k = find(p, name);
+    if (!k || !k->intersect) continue;  // reported by check_table
+    // Down onto (u, v) = (1/2, 1/2): q = (1.5, 1.5, 1/2).
+    const rayrobust_ray_f down{{1.5f, 1.5f, 4}, {0, 0, -1}, 0, INFINITY};
+    rayrobust_hit_f h{};
+    check(k->intersect(k->user, &down, &b, &h) == 0 && h.hit == 1 && near(h.t, 3.5, 0.02),
+          std::string(name) + ": a degree 2 x 1 patch is hit at t " + std::to_string(h.t));
+    rayrobust_hit_f untouched{};
+    untouched.t = 7;
+    check(k->intersect(k->user, &down, &quartic, &untouched) == RAYROBUST_UNSUPPORTED &&
+              untouched.t == 7,
+          std::string(name) + ": a degree 4 x 3 patch is not taken");
+  }
+}
+
 // One scene kernel on a mesh: build, intersect each ray, release.
 struct MeshRay {
   rayrobust_ray_f ray;
@@ -616,6 +667,7 @@ int main(int argc, char** argv) {
         check_sphere_kernel(k);
     }
     check_subdivision_kernels(*p);
+    check_other_degrees(*p);
   }
   std::printf("embree_scene_test: %d checks, %d failed\n", checks, failures);
   return failures == 0 ? 0 : 1;

@@ -10,7 +10,10 @@
  *
  * A kernel is a function of (user, ray, primitive, hit): the ray and the primitive in the
  * kernel's scalar (float or double), as the structs below for its family; it fills the hit
- * and returns 0 (any other value is an error of the kernel, which rayrobust reports). It is
+ * and returns 0, or RAYROBUST_UNSUPPORTED for a primitive outside what it takes (a Bezier
+ * patch of a degree it has no form for): rayrobust then leaves the case out of the kernel's
+ * outcomes and counts it (the tally's counter "unsupported"). Any other value is an error
+ * of the kernel, which rayrobust reports. It is
  * called from several threads at once, with the same user pointer: it must not keep state
  * between calls. The ray is {origin + t direction : t_min < t < t_max}: direction has any
  * length, nothing assumes it is a unit vector.
@@ -29,7 +32,10 @@ extern "C" {
 #endif
 
 /* Incremented on any change of the structs or functions below. */
-#define RAYROBUST_PLUGIN_ABI_VERSION 1
+#define RAYROBUST_PLUGIN_ABI_VERSION 2
+
+/* What a kernel returns for a primitive it does not take (see above). */
+#define RAYROBUST_UNSUPPORTED 2
 
 /* The entry point's name, and how a plugin declares it. */
 #define RAYROBUST_PLUGIN_ENTRY rayrobust_plugin_entry
@@ -127,13 +133,18 @@ typedef struct rayrobust_kdop_d {
   double lo[13], hi[13];
 } rayrobust_kdop_d;
 
-/* "bezier": the bicubic Bezier patch sum_ij B_i(u) B_j(v) p[4 i + j] over (u, v) in [0, 1]^2
- * (rayrobust/geom/bezier.hpp). */
+/* "bezier": the Bezier patch of degree m x n, sum_ij B^m_i(u) B^n_j(v) p[(n + 1) i + j] over
+ * (u, v) in [0, 1]^2, m = degree_u and n = degree_v in 1 .. RAYROBUST_MAX_BEZIER_DEGREE
+ * (bicubic: p[4 i + j]); the entries past (m + 1)(n + 1) are zero
+ * (rayrobust/geom/bezier.hpp). (ABI 1 carried bicubic patches only, as p[16][3].) */
+#define RAYROBUST_MAX_BEZIER_DEGREE 7
 typedef struct rayrobust_bezier_f {
-  float p[16][3];
+  int32_t degree_u, degree_v;
+  float p[(RAYROBUST_MAX_BEZIER_DEGREE + 1) * (RAYROBUST_MAX_BEZIER_DEGREE + 1)][3];
 } rayrobust_bezier_f;
 typedef struct rayrobust_bezier_d {
-  double p[16][3];
+  int32_t degree_u, degree_v;
+  double p[(RAYROBUST_MAX_BEZIER_DEGREE + 1) * (RAYROBUST_MAX_BEZIER_DEGREE + 1)][3];
 } rayrobust_bezier_d;
 
 /* "bilinear": the bilinear patch (1 - v)((1 - u) q[0] + u q[1]) + v((1 - u) q[2] + u q[3]) over

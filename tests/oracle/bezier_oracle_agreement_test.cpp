@@ -71,15 +71,15 @@ TEST_P(BezierOracleAgreementOnClass, GeneratedCases) {
   });
   EXPECT_TRUE(ok);
   // A patch counts once in `compared` and the others; a pair's two patches twice.
-  std::printf("bezier agreement on %s: %ld cases judged, %ld patches compared, %ld left to "
-              "boundary by the primary, %ld undecided by the check\n",
-              cls.c_str(), counts.judged, counts.compared, counts.primary_boundary,
-              counts.check_undecided);
+  std::printf(
+      "bezier agreement on %s: %ld cases judged, %ld patches compared, %ld left to "
+      "boundary by the primary, %ld undecided by the check\n",
+      cls.c_str(), counts.judged, counts.compared, counts.primary_boundary, counts.check_undecided);
   // Most cases of every class are decided by both (the check's weakest class, grazing in
   // double, near tangent rays: about a third).
   EXPECT_GT(counts.compared, counts.judged / 4) << cls;
 }
-INSTANTIATE_TEST_SUITE_P(, BezierOracleAgreementOnClass, ::testing::ValuesIn(rv::BezierSpec::classes),
-                         campaign_class_name);
+INSTANTIATE_TEST_SUITE_P(, BezierOracleAgreementOnClass,
+                         ::testing::ValuesIn(rv::BezierSpec::classes), campaign_class_name);
 
 }  // namespace

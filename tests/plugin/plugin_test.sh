@@ -280,7 +280,7 @@ fi
 refused missing_file "plugin $WORK/none.so: cannot load it: " list --plugin "$WORK/none.so"
 refused not_a_library "cannot load it: " list --plugin "$WORK/list.out"
 refused no_entry "exports no rayrobust_plugin_entry" list --plugin "$DIR/no_entry_plugin.so"
-refused wrong_version "built for plugin ABI version 99; this rayrobust reads version 1" \
+refused wrong_version "built for plugin ABI version 99; this rayrobust reads version 2" \
   list --plugin "$DIR/bad_version_plugin.so"
 refused unknown_family 'kernel moller_trumbore: unknown family "torus" \(there are: triangle, ' \
   run --plugin "$DIR/bad_family_plugin.so" -o "$WORK/never"

@@ -1,37 +1,51 @@
-// Ray-bicubic Bezier patch kernels, for any scalar T (float and double are registered).
+// Ray-Bezier patch kernels, for patches of any degree m x n (geom/bezier.hpp: 1 <= m, n <= 7,
+// bicubic by default) and any scalar T (float and double are registered).
 //
 // Contract: the ray is {p + t u : t > 0}, u of any length; the patch is the closed set
 // q([0, 1]^2) of geom/bezier.hpp. The result is the nearest t > 0 with q(u, v) = p + t d
-// for some (u, v) in [0, 1]^2, with that (u, v). No epsilon is applied. A ray and a bicubic
-// patch meet at the roots of a polynomial system of degree 18; no kernel here is exact, and
-// none claims to find every root. The exact semantics every kernel is judged by are in
+// for some (u, v) in [0, 1]^2, with that (u, v). No epsilon is applied. A ray and a patch of
+// degree m x n meet at the common roots of two polynomials of bidegree (m, n) (the patch in
+// two planes through the ray), up to 2mn of them (the bihomogeneous Bezout number: 18 for a
+// bicubic patch, Kajiya 1982; 2 for a bilinear one, a quadratic); no kernel here is exact, and
+// none claims to find every root. A patch whose degrees are out of range is a miss (its net
+// would be read past its storage). The exact semantics every kernel is judged by are in
 // oracle/bezier_verdict.hpp.
+//
+// Bicubic patches are the reference: every kernel gives them, bit for bit, the results it
+// gave before other degrees existed, in the normal build and the @fma one (the cubic
+// Bernstein weights keep their closed forms, evaluate and de Casteljau their cubic code, and
+// the loops over the net run in the same order). A direction of degree 1 is a straight line
+// between its two rows of control points: de Casteljau halves it exactly in exact arithmetic,
+// and clipping's hull along it is the segment between its two columns.
 //
 // Kernels:
 //  - bezier_newton: the seed's method (slide 25), Newton's method on
-//    F(u, v, t) = q(u, v) - (p + t d) = 0, a 3 x 3 system solved by Cramer's rule at each
-//    step. Started from each of the 3 x 3 parameter points (1/6, 1/2, 5/6)^2, t from the
-//    projection of q there on the ray (the coarse-grid guess); at most newton_iterations
-//    steps; converged when a step moves u and v by at most newton_tolerance<T> (2^6 unit
-//    roundoffs) and t by at most that relative to |t|. A converged root is kept when it lies
-//    in [0, 1]^2 (closed) with t > 0; the nearest kept root is the answer. `work` is the
-//    number of Newton steps over all starts; `gave_up` is set when no start converged at
-//    all (the outcome no_convergence where the exact answer is a hit).
+//    F(u, v, t) = q(u, v) - (p + t d) = 0, the same 3 x 3 system at every degree, solved by
+//    Cramer's rule at each step. Started from each of the 3 x 3 parameter points
+//    (1/6, 1/2, 5/6)^2 whatever the degree (a patch of high degree can have more roots than
+//    starts), t from the projection of q there on the ray (the coarse-grid guess); at most
+//    newton_iterations steps; converged when a step moves u and v by at most
+//    newton_tolerance<T> (2^6 unit roundoffs) and t by at most that relative to |t|. A
+//    converged root is kept when it lies in [0, 1]^2 (closed) with t > 0; the nearest kept
+//    root is the answer. `work` is the number of Newton steps over all starts; `gave_up` is
+//    set when no start converged at all (the outcome no_convergence where the exact answer
+//    is a hit).
 //  - bezier_subdivision: recursive subdivision at u = v = 1/2 (de Casteljau), after the
-//    seed; each sub-patch is culled by the bounding box of its 16 control points in ray
-//    space (the two coordinates across the ray, through two planes containing it, and the
-//    one along it), which contains the sub-patch (convex hull property); nearest first, a
+//    seed; each sub-patch is culled by the bounding box of its (m + 1)(n + 1) control points
+//    in ray space (the two coordinates across the ray, through two planes containing it, and
+//    the one along it), which contains the sub-patch (convex hull property); nearest first, a
 //    box whose least t is beyond the best hit is dropped. A sub-patch is final when its
 //    control net is flat (every control point within subdivision_flatness<T> of the
-//    bilinear interpolation of its corners, relative to the patch's size) or at
-//    subdivision_depth<T>; its final step is Newton from its centre, then its corners
-//    (final_step). `work` is the depth of the
-//    deepest sub-patch visited;
-//    `gave_up` is set when subdivision_box_budget sub-patches were visited.
+//    bilinear interpolation of its corners, relative to the patch's size; a bilinear patch's
+//    net is its corners, flat at once) or at subdivision_depth<T>; its final step is Newton
+//    from its centre, then its corners (final_step). Both directions are halved at every
+//    level, a straight one (degree 1) too. `work` is the depth of the deepest sub-patch
+//    visited; `gave_up` is set when subdivision_box_budget sub-patches were visited.
 //  - bezier_clipping: Bezier clipping (Nishita, Sederberg, Kakimoto 1990), below at the
-//    kernel: the parameter square clipped along u and v in ray space, split where a clip
-//    keeps over 80% of a side, final at clipping_width<T> with subdivision's final step (and,
-//    where its Newton does not converge by the step test, a root accepted by its residual).
+//    kernel: the parameter square clipped along u and v in ray space (the hull of the points
+//    (i / m, e_ij) along u, (j / n, e_ij) along v), split where a clip keeps over 80% of a
+//    side, final at clipping_width<T> with subdivision's final step (and, where its Newton
+//    does not converge by the step test, a root accepted by its residual).
 //  - bezier_tessellate<N>: what many renderers do: the patch evaluated on an (N + 1)^2
 //    grid, each of the N^2 quads two triangles, tested with woop_watertight (watertight
 //    between the quads: neighbours share bit-identical grid points). Judged against the
@@ -40,7 +54,7 @@
 // Claims (at the end): finite_output, t_positive everywhere; bezier_domain for Newton and
 // subdivision (no hit outside the square); the rest measured, with reasons beside the lists.
 //
-// Known failure modes (measured, not claimed):
+// Known failure modes (measured on bicubic patches, not claimed):
 //  - Newton converges to a root outside the square, or to none, near silhouettes (grazing)
 //    and where the Jacobian is singular (collapsed edges, degenerate); from 9 starts it can
 //    miss the nearest of several roots (multiple_roots).
@@ -56,6 +70,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <span>
 #include <type_traits>
 
 #include "rayrobust/fp/fp.hpp"
@@ -92,37 +107,105 @@ namespace bezier_detail {
 
 using geom::Vec3;
 
-// The cubic Bernstein weights at s.
+inline constexpr int max_degree = geom::BezierPatch<float>::max_degree;
+// Weights per control point along one direction: B^k_0 .. B^k_k, zero past k.
 template <class T>
-constexpr std::array<T, 4> bernstein(T s) {
+using Weights = std::array<T, max_degree + 1>;
+
+// Whether both degrees are in 1 .. max_degree: the kernels read the net through them.
+template <class T>
+constexpr bool valid_degrees(const geom::BezierPatch<T>& b) {
+  return geom::BezierPatch<T>::valid_degree(b.degree_u) &&
+         geom::BezierPatch<T>::valid_degree(b.degree_v);
+}
+
+// The cubic Bernstein weights at s, (1 - s)^3, 3 s (1 - s)^2, 3 s^2 (1 - s), s^3, and their
+// derivatives 3 (B^2_(i-1) - B^2_i) expanded: the closed forms the bicubic results are
+// pinned to, bit for bit.
+template <class T>
+constexpr std::array<T, 4> cubic_bernstein(T s) {
   const T r = T(1) - s;
   return {r * r * r, T(3) * s * r * r, T(3) * s * s * r, s * s * s};
 }
-// Their derivatives: 3 (B^2_{k-1} - B^2_k).
 template <class T>
-constexpr std::array<T, 4> bernstein_derivative(T s) {
+constexpr std::array<T, 4> cubic_bernstein_derivative(T s) {
   const T r = T(1) - s;
   return {T(-3) * r * r, T(3) * r * (r - T(2) * s), T(3) * s * (T(2) * r - s), T(3) * s * s};
 }
 
-// q(u, v) and its partial derivatives.
+// The Bernstein weights of degree k (0 .. max_degree) at s: cubic, the closed forms; other
+// degrees, the triangle of the recurrence B^d_i = (1 - s) B^(d-1)_i + s B^(d-1)_(i-1) from
+// B^0_0 = 1 (de Casteljau's, Farin, "Curves and Surfaces for CAGD", ch. 5), in place from
+// the top. For s in [0, 1] every step is a convex combination of nonnegative terms (no
+// cancellation), and at s = 0 or 1 the weights are exactly a unit vector, at every degree:
+// a boundary curve evaluates from its own row or column alone.
+template <class T>
+constexpr Weights<T> bernstein(int k, T s) {
+  Weights<T> w{};
+  if (k == 3) {
+    const auto c = cubic_bernstein(s);
+    std::copy(c.begin(), c.end(), w.begin());
+    return w;
+  }
+  const T r = T(1) - s;
+  w[0] = T(1);
+  for (int d = 1; d <= k; ++d) {
+    w[std::size_t(d)] = s * w[std::size_t(d - 1)];
+    for (int i = d - 1; i >= 1; --i)
+      w[std::size_t(i)] = r * w[std::size_t(i)] + s * w[std::size_t(i - 1)];
+    w[0] = r * w[0];
+  }
+  return w;
+}
+// Their derivatives, k (B^(k-1)_(i-1) - B^(k-1)_i) (B^(k-1)_(-1) = B^(k-1)_k = 0); cubic, the
+// closed forms.
+template <class T>
+constexpr Weights<T> bernstein_derivative(int k, T s) {
+  Weights<T> w{};
+  if (k == 3) {
+    const auto c = cubic_bernstein_derivative(s);
+    std::copy(c.begin(), c.end(), w.begin());
+    return w;
+  }
+  const Weights<T> b = bernstein(k - 1, s);
+  w[0] = T(-k) * b[0];
+  for (int i = 1; i < k; ++i)
+    w[std::size_t(i)] = T(k) * (b[std::size_t(i - 1)] - b[std::size_t(i)]);
+  w[std::size_t(k)] = T(k) * b[std::size_t(k - 1)];
+  return w;
+}
+
+// q(u, v) and its partial derivatives. The degrees must be valid (valid_degrees).
 template <class T>
 struct Evaluation {
   Vec3<T> q, qu, qv;
 };
-template <class T>
-constexpr Evaluation<T> evaluate(const geom::BezierPatch<T>& b, T u, T v) {
-  const auto bu = bernstein(u), bv = bernstein(v);
-  const auto du = bernstein_derivative(u), dv = bernstein_derivative(v);
+// The sums over the net, i = 0 .. m (weights bu, du along u) by j = 0 .. n (bv, dv along
+// v), row by row.
+template <class T, class W>
+constexpr Evaluation<T> weigh(const geom::BezierPatch<T>& b, int m, int n, const W& bu, const W& du,
+                              const W& bv, const W& dv) {
   Evaluation<T> e{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= n; ++j) {
       const Vec3<T>& p = b.point(i, j);
-      e.q = e.q + (bu[i] * bv[j]) * p;
-      e.qu = e.qu + (du[i] * bv[j]) * p;
-      e.qv = e.qv + (bu[i] * dv[j]) * p;
+      e.q = e.q + (bu[std::size_t(i)] * bv[std::size_t(j)]) * p;
+      e.qu = e.qu + (du[std::size_t(i)] * bv[std::size_t(j)]) * p;
+      e.qv = e.qv + (bu[std::size_t(i)] * dv[std::size_t(j)]) * p;
     }
   return e;
+}
+template <class T>
+constexpr Evaluation<T> evaluate(const geom::BezierPatch<T>& b, T u, T v) {
+  // Bicubic: fixed bounds and the closed forms' own arrays, the code the bicubic results
+  // were made with. Under contraction (the @fma build) the compiler's choice of which
+  // product to fuse follows the code's shape, so only that shape keeps those results too.
+  if (b.bicubic())
+    return weigh(b, 3, 3, cubic_bernstein(u), cubic_bernstein_derivative(u), cubic_bernstein(v),
+                 cubic_bernstein_derivative(v));
+  const int m = b.degree_u, n = b.degree_v;
+  return weigh(b, m, n, bernstein(m, u), bernstein_derivative(m, u), bernstein(n, v),
+               bernstein_derivative(n, v));
 }
 
 // One Newton step on q(u, v) - p - t d = 0: the 3 x 3 system [qu qv -d] (du dv dt)^T = -F,
@@ -181,6 +264,7 @@ enum class BezierNewtonDefect { none, outside_domain };
 template <class T, BezierNewtonDefect defect = BezierNewtonDefect::none>
 constexpr BezierHit<T> bezier_newton(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
   using namespace bezier_detail;
+  if (!valid_degrees(b)) return {};
   constexpr T starts[3] = {T(1) / T(6), T(0.5), T(5) / T(6)};
   BezierHit<T> best;
   bool converged = false;
@@ -226,24 +310,42 @@ struct SubPatch {
   int depth;
 };
 
-// de Casteljau at s along u (along_u) or v: the parts over [0, s] and [s, 1].
+// de Casteljau at s along u (along_u) or v: the parts over [0, s] and [s, 1], of b's degrees.
+// Each row across is a curve of degree k along the split; level l of its triangle,
+// x^l_i = (1 - s) x^(l-1)_i + s x^(l-1)_(i+1), gives lo its l-th point (x^l_0) and hi its
+// (k - l)-th (x^l_(k-l)). Cubic: the triangle unrolled (b0 .. d0), as the bicubic results
+// were made (the same operations as the loop; kept for the @fma build, as evaluate's). lo
+// and hi must be zero past b's points (default or copies of b): they stay so.
 template <class T>
 constexpr void split_at(const geom::BezierPatch<T>& b, bool along_u, T s, geom::BezierPatch<T>& lo,
                         geom::BezierPatch<T>& hi) {
   const T a = T(1) - s;
-  for (int r = 0; r < 4; ++r) {
-    auto at = [&](const geom::BezierPatch<T>& x, int k) -> const Vec3<T>& {
-      return along_u ? x.point(k, r) : x.point(r, k);
+  const int k = along_u ? b.degree_u : b.degree_v, across = along_u ? b.degree_v : b.degree_u;
+  lo.degree_u = hi.degree_u = b.degree_u, lo.degree_v = hi.degree_v = b.degree_v;
+  for (int r = 0; r <= across; ++r) {
+    auto at = [&](const geom::BezierPatch<T>& x, int i) -> const Vec3<T>& {
+      return along_u ? x.point(i, r) : x.point(r, i);
     };
-    auto set = [&](geom::BezierPatch<T>& x, int k, const Vec3<T>& p) {
-      (along_u ? x.point(k, r) : x.point(r, k)) = p;
+    auto set = [&](geom::BezierPatch<T>& x, int i, const Vec3<T>& p) {
+      (along_u ? x.point(i, r) : x.point(r, i)) = p;
     };
-    const Vec3<T> a0 = at(b, 0), a1 = at(b, 1), a2 = at(b, 2), a3 = at(b, 3);
-    const Vec3<T> b0 = a * a0 + s * a1, b1 = a * a1 + s * a2, b2 = a * a2 + s * a3;
-    const Vec3<T> c0 = a * b0 + s * b1, c1 = a * b1 + s * b2;
-    const Vec3<T> d0 = a * c0 + s * c1;
-    set(lo, 0, a0), set(lo, 1, b0), set(lo, 2, c0), set(lo, 3, d0);
-    set(hi, 0, d0), set(hi, 1, c1), set(hi, 2, b2), set(hi, 3, a3);
+    if (k == 3) {
+      const Vec3<T> a0 = at(b, 0), a1 = at(b, 1), a2 = at(b, 2), a3 = at(b, 3);
+      const Vec3<T> b0 = a * a0 + s * a1, b1 = a * a1 + s * a2, b2 = a * a2 + s * a3;
+      const Vec3<T> c0 = a * b0 + s * b1, c1 = a * b1 + s * b2;
+      const Vec3<T> d0 = a * c0 + s * c1;
+      set(lo, 0, a0), set(lo, 1, b0), set(lo, 2, c0), set(lo, 3, d0);
+      set(hi, 0, d0), set(hi, 1, c1), set(hi, 2, b2), set(hi, 3, a3);
+      continue;
+    }
+    std::array<Vec3<T>, max_degree + 1> x;
+    for (int i = 0; i <= k; ++i) x[std::size_t(i)] = at(b, i);
+    set(lo, 0, x[0]), set(hi, k, x[std::size_t(k)]);
+    for (int l = 1; l <= k; ++l) {
+      for (int i = 0; i + l <= k; ++i)
+        x[std::size_t(i)] = a * x[std::size_t(i)] + s * x[std::size_t(i + 1)];
+      set(lo, l, x[0]), set(hi, k - l, x[std::size_t(k - l)]);
+    }
   }
 }
 // The two halves.
@@ -279,9 +381,9 @@ struct RayFrame {
 
 // Whether the box in ray space of `points` (each as n1.(x - p), n2.(x - p), d.(x - p))
 // contains a point of the ray's line with d.(x - p) in (0, best_h): the cull test.
-template <class T, std::size_t N>
+template <class T>
 constexpr bool ray_box_meets(const geom::Ray<T>& ray, const RayFrame<T>& f,
-                             const std::array<Vec3<T>, N>& points, T best_h) {
+                             std::span<const Vec3<T>> points, T best_h) {
   T lo[3], hi[3];
   for (int k = 0; k < 3; ++k) lo[k] = std::numeric_limits<T>::infinity(), hi[k] = -lo[k];
   for (const auto& x : points) {
@@ -294,16 +396,18 @@ constexpr bool ray_box_meets(const geom::Ray<T>& ray, const RayFrame<T>& f,
            lo[2] >= best_h);
 }
 
-// Whether every control point is within `tolerance` (per coordinate) of the bilinear
-// interpolation of the corners.
+// Whether every control point P_ij is within `tolerance` (per coordinate) of the bilinear
+// interpolation of the corners at its parameter point (i / m, j / n), where a degree-1 net
+// with those corners would put it (a bilinear patch is flat at once).
 template <class T>
 constexpr bool flat(const geom::BezierPatch<T>& b, T tolerance) {
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const T s = T(i) / T(3), r = T(j) / T(3);
+  const int m = b.degree_u, n = b.degree_v;
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const T s = T(i) / T(m), r = T(j) / T(n);
       const Vec3<T> bilinear = ((T(1) - s) * (T(1) - r)) * b.point(0, 0) +
-                               (s * (T(1) - r)) * b.point(3, 0) + ((T(1) - s) * r) * b.point(0, 3) +
-                               (s * r) * b.point(3, 3);
+                               (s * (T(1) - r)) * b.point(m, 0) + ((T(1) - s) * r) * b.point(0, n) +
+                               (s * r) * b.point(m, n);
       const Vec3<T> e = b.point(i, j) - bilinear;
       if (!(std::max({std::abs(e.x), std::abs(e.y), std::abs(e.z)}) <= tolerance)) return false;
     }
@@ -315,8 +419,8 @@ template <class T>
 constexpr T size_of(const geom::BezierPatch<T>& b) {
   T extent = 0;
   for (int k = 0; k < 3; ++k) {
-    T lo = b.points[0][k], hi = lo;
-    for (const auto& p : b.points) lo = std::min(lo, p[k]), hi = std::max(hi, p[k]);
+    T lo = b.net[0][k], hi = lo;
+    for (const auto& p : b.used()) lo = std::min(lo, p[k]), hi = std::max(hi, p[k]);
     extent = std::max(extent, hi - lo);
   }
   return extent;
@@ -365,6 +469,7 @@ constexpr BezierHit<T> final_step(const geom::Ray<T>& ray, const geom::BezierPat
 template <class T, BezierSubdivisionDefect defect = BezierSubdivisionDefect::none>
 constexpr BezierHit<T> bezier_subdivision(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
   using namespace bezier_detail;
+  if (!valid_degrees(b)) return {};
   const RayFrame<T> frame(ray.direction);
   const T tolerance = subdivision_flatness<T> * size_of(b);
   const T dd = dot(ray.direction, ray.direction);
@@ -376,19 +481,20 @@ constexpr BezierHit<T> bezier_subdivision(const geom::Ray<T>& ray, const geom::B
   stack[top++] = {b, T(0), T(0), T(1), 0};
   int visited = 0;
   while (top > 0) {
-    const SubPatch<T> s = stack[--top];
+    // Read in place (a sub-patch of degree 7 is 64 points): the children below are made
+    // from s before the first of them is pushed over its slot.
+    const SubPatch<T>& s = stack[--top];
     if (++visited > subdivision_box_budget) {
       best.gave_up = !best.hit;
       break;
     }
     best.work = std::max(best.work, s.depth);
-    const bool culled =
-        defect == BezierSubdivisionDefect::corner_bbox
-            ? !ray_box_meets(ray, frame,
-                             std::array<Vec3<T>, 4>{s.b.point(0, 0), s.b.point(3, 0),
-                                                    s.b.point(0, 3), s.b.point(3, 3)},
-                             best_h)
-            : !ray_box_meets(ray, frame, s.b.points, best_h);
+    const int m = s.b.degree_u, n = s.b.degree_v;
+    const std::array<Vec3<T>, 4> corners{s.b.point(0, 0), s.b.point(m, 0), s.b.point(0, n),
+                                         s.b.point(m, n)};
+    const bool culled = defect == BezierSubdivisionDefect::corner_bbox
+                            ? !ray_box_meets<T>(ray, frame, corners, best_h)
+                            : !ray_box_meets(ray, frame, s.b.used(), best_h);
     if (culled) continue;
     if (s.depth >= subdivision_depth<T> || flat(s.b, tolerance)) {
       int polish = 0;
@@ -400,21 +506,23 @@ constexpr BezierHit<T> bezier_subdivision(const geom::Ray<T>& ray, const geom::B
       continue;
     }
     // Four children: split along u, then each half along v.
-    geom::BezierPatch<T> lo, hi, c[4];
-    split(s.b, true, lo, hi);
-    split(lo, false, c[0], c[1]);
-    split(hi, false, c[2], c[3]);
     const T w = s.w * T(0.5);
-    const SubPatch<T> kids[4] = {{c[0], s.u0, s.v0, w, s.depth + 1},
-                                 {c[1], s.u0, s.v0 + w, w, s.depth + 1},
-                                 {c[2], s.u0 + w, s.v0, w, s.depth + 1},
-                                 {c[3], s.u0 + w, s.v0 + w, w, s.depth + 1}};
-    // Pushed farthest first (by the least d.(x - p) of each child's corners), so the
+    SubPatch<T> kids[4] = {{{}, s.u0, s.v0, w, s.depth + 1},
+                           {{}, s.u0, s.v0 + w, w, s.depth + 1},
+                           {{}, s.u0 + w, s.v0, w, s.depth + 1},
+                           {{}, s.u0 + w, s.v0 + w, w, s.depth + 1}};
+    {
+      geom::BezierPatch<T> lo, hi;
+      split(s.b, true, lo, hi);
+      split(lo, false, kids[0].b, kids[1].b);
+      split(hi, false, kids[2].b, kids[3].b);
+    }
+    // Pushed farthest first (by the least d.(x - p) of each child's control points), so the
     // nearest is taken next.
     T key[4];
     for (int k = 0; k < 4; ++k) {
       key[k] = std::numeric_limits<T>::infinity();
-      for (const auto& p : kids[k].b.points)
+      for (const auto& p : kids[k].b.used())
         key[k] = std::min(key[k], dot(ray.direction, p - ray.origin));
     }
     int order[4] = {0, 1, 2, 3};
@@ -446,11 +554,13 @@ constexpr geom::BezierPatch<T> restrict_to(const geom::BezierPatch<T>& b, bool a
   return hi;
 }
 
-// The clip along u (along_u) or v of a patch given in ray space by its control points'
-// (n1.(x - p), n2.(x - p)): the distances e_ij of the points from the line through the
-// origin along the patch's other direction (the sum of its two boundary chords that way),
-// and the part [lo, hi] of [0, 1] where the convex hull of the points (i / 3, e_ij) meets
-// e = 0 (the hull of the graphs of e over every fixed other parameter). The hull's meet with
+// The clip along u (along_u) or v of a patch of degrees m x n given in ray space by its
+// control points' (n1.(x - p), n2.(x - p)) (row by row, as the net): the distances e_ij of
+// the points from the line through the origin along the patch's other direction (the sum of
+// its two boundary chords that way), and the part [lo, hi] of [0, 1] where the convex hull
+// of the points (i / k, e_ij) meets e = 0, i = 0 .. k the index along the clip, k its degree
+// (the hull of the graphs of e over every fixed other parameter: e along the clip is a
+// polynomial of degree k with Bernstein coefficients e_ij). The hull's meet with
 // the axis is spanned by the points on it and the crossings of segments between points of
 // opposite signs; per abscissa only the least and the greatest e count. False where every
 // e has one strict sign (no root) or a distance is not finite.
@@ -460,17 +570,19 @@ constexpr geom::BezierPatch<T> restrict_to(const geom::BezierPatch<T>& b, bool a
 // rounding of the hull's edge is kept (after Efremov, Havran, Seidel 2005, who widen the
 // clip for the same reason).
 template <class T>
-constexpr bool clip(const std::array<std::array<T, 2>, 16>& ray_space, bool along_u,
+constexpr bool clip(std::span<const std::array<T, 2>> ray_space, int m, int n, bool along_u,
                     const std::array<T, 2>& error, T& lo, T& hi) {
+  // pt(i, j): i along the clip (0 .. k), j across it (0 .. c).
+  const int k = along_u ? m : n, c = along_u ? n : m;
   const auto pt = [&](int i, int j) -> const std::array<T, 2>& {
-    return ray_space[std::size_t(along_u ? 4 * i + j : 4 * j + i)];
+    return ray_space[std::size_t(along_u ? (n + 1) * i + j : (n + 1) * j + i)];
   };
   // The other direction: from the first to the last control point across, on both borders;
   // and the clipped one, the same way.
-  const T lx = pt(0, 3)[0] - pt(0, 0)[0] + pt(3, 3)[0] - pt(3, 0)[0];
-  const T ly = pt(0, 3)[1] - pt(0, 0)[1] + pt(3, 3)[1] - pt(3, 0)[1];
-  const T ax = pt(3, 0)[0] - pt(0, 0)[0] + pt(3, 3)[0] - pt(0, 3)[0];
-  const T ay = pt(3, 0)[1] - pt(0, 0)[1] + pt(3, 3)[1] - pt(0, 3)[1];
+  const T lx = pt(0, c)[0] - pt(0, 0)[0] + pt(k, c)[0] - pt(k, 0)[0];
+  const T ly = pt(0, c)[1] - pt(0, 0)[1] + pt(k, c)[1] - pt(k, 0)[1];
+  const T ax = pt(k, 0)[0] - pt(0, 0)[0] + pt(k, c)[0] - pt(0, c)[0];
+  const T ay = pt(k, 0)[1] - pt(0, 0)[1] + pt(k, c)[1] - pt(0, c)[1];
   // The line's normal (-ly, lx). Where the other direction is short beside the clipped one
   // (a strip, narrow across: its chords are mostly rounding), the clipped direction itself,
   // so the distance still follows the clipped parameter; where both are zero, the first axis.
@@ -478,10 +590,10 @@ constexpr bool clip(const std::array<std::array<T, 2>, 16>& ray_space, bool alon
   const bool strip = ll <= T(0x1p-8) * la;
   T nx = strip ? ax : -ly, ny = strip ? ay : lx;
   if (nx == T(0) && ny == T(0)) nx = T(1);
-  T emin[4], emax[4];
-  for (int i = 0; i < 4; ++i) {
+  T emin[max_degree + 1], emax[max_degree + 1];
+  for (int i = 0; i <= k; ++i) {
     emin[i] = std::numeric_limits<T>::infinity(), emax[i] = -emin[i];
-    for (int j = 0; j < 4; ++j) {
+    for (int j = 0; j <= c; ++j) {
       const T a = nx * pt(i, j)[0], b = ny * pt(i, j)[1];
       const T e = a + b;
       if (!std::isfinite(e)) return false;
@@ -493,15 +605,15 @@ constexpr bool clip(const std::array<std::array<T, 2>, 16>& ray_space, bool alon
   }
   lo = std::numeric_limits<T>::infinity(), hi = -lo;
   const auto take = [&](T s) { lo = std::min(lo, s), hi = std::max(hi, s); };
-  for (int i = 0; i < 4; ++i)
-    if (emin[i] <= T(0) && emax[i] >= T(0)) take(T(i) / T(3));
-  for (int i = 0; i < 4; ++i)
-    for (int k = i + 1; k < 4; ++k)
+  for (int i = 0; i <= k; ++i)
+    if (emin[i] <= T(0) && emax[i] >= T(0)) take(T(i) / T(k));
+  for (int i = 0; i <= k; ++i)
+    for (int l = i + 1; l <= k; ++l)
       for (const T a : {emin[i], emax[i]})
-        for (const T b : {emin[k], emax[k]})
+        for (const T b : {emin[l], emax[l]})
           if ((a < T(0) && b > T(0)) || (a > T(0) && b < T(0))) {
-            const T s = (T(i) + T(k - i) * (a / (a - b))) / T(3);
-            take(std::clamp(s, T(i) / T(3), T(k) / T(3)));
+            const T s = (T(i) + T(l - i) * (a / (a - b))) / T(k);
+            take(std::clamp(s, T(i) / T(k), T(l) / T(k)));
           }
   if (!(lo <= hi)) return false;
   // The hull's crossings are rounded: widened by a few ulps of 1, inside [0, 1].
@@ -522,7 +634,7 @@ constexpr bool within_rounding(const geom::Ray<T>& ray, const geom::BezierPatch<
     return std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z)});
   };
   T pmax = 0;
-  for (const auto& q : b.points) pmax = std::max(pmax, largest(q));
+  for (const auto& q : b.used()) pmax = std::max(pmax, largest(q));
   constexpr T unit = std::numeric_limits<T>::epsilon() / 2;
   const T floor =
       T(16) * unit * (pmax + largest(ray.origin) + std::abs(t) * largest(ray.direction));
@@ -551,6 +663,7 @@ constexpr bool within_rounding(const geom::Ray<T>& ray, const geom::BezierPatch<
 template <class T>
 constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
   using namespace bezier_detail;
+  if (!valid_degrees(b)) return {};
   const RayFrame<T> frame(ray.direction);
   const T dd = dot(ray.direction, ray.direction);
   BezierHit<T> best;
@@ -562,7 +675,7 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
   };
   // The patch's largest coordinate, and the frame's normals' sizes (1-norms).
   T pmax = 0;
-  for (const auto& q : b.points)
+  for (const auto& q : b.used())
     pmax = std::max({pmax, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
   const auto norm1 = [](const Vec3<T>& n) { return std::abs(n.x) + std::abs(n.y) + std::abs(n.z); };
   const T n_size[2] = {norm1(frame.n1), norm1(frame.n2)};
@@ -584,11 +697,13 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
       // roundoffs of pmax per step that made it (de Casteljau's convex combinations), the
       // difference from the origin and the dot product by 4 of their magnitude.
       constexpr T unit = std::numeric_limits<T>::epsilon() / 2;
-      std::array<std::array<T, 2>, 16> rs{};
+      // (Every sub-patch has the patch's degrees: rs holds its (m + 1)(n + 1) points.)
+      std::array<std::array<T, 2>, geom::BezierPatch<T>::capacity> storage{};
+      const std::span<std::array<T, 2>> rs(storage.data(), b.count());
       T magnitude = 0;
       T hmin = std::numeric_limits<T>::infinity(), hmax = -hmin;
-      for (std::size_t k = 0; k < 16; ++k) {
-        const Vec3<T> r = s.b.points[k] - ray.origin;
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        const Vec3<T> r = s.b.net[k] - ray.origin;
         magnitude = std::max({magnitude, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
         rs[k] = {dot(frame.n1, r), dot(frame.n2, r)};
         const T h = dot(ray.direction, r);
@@ -630,7 +745,7 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
         const T width = along_u ? s.u1 - s.u0 : s.v1 - s.v0;
         if (width <= clipping_width<T>) continue;
         T lo{}, hi{};
-        if (!clip(rs, along_u, error, lo, hi)) {
+        if (!clip<T>(rs, b.degree_u, b.degree_v, along_u, error, lo, hi)) {
           dropped = true;
           break;
         }
@@ -669,7 +784,7 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
       // The nearer half (by its control points' least d.(x - p)) taken first.
       const auto key = [&](const Part& x) {
         T k = std::numeric_limits<T>::infinity();
-        for (const auto& q : x.b.points) k = std::min(k, dot(ray.direction, q - ray.origin));
+        for (const auto& q : x.b.used()) k = std::min(k, dot(ray.direction, q - ray.origin));
         return k;
       };
       if (key(a) <= key(z)) std::swap(a, z);
@@ -705,6 +820,7 @@ constexpr BezierHit<T> bezier_clipping(const geom::Ray<T>& ray, const geom::Bezi
 template <class T, int N>
 constexpr BezierHit<T> bezier_tessellate(const geom::Ray<T>& ray, const geom::BezierPatch<T>& b) {
   using bezier_detail::evaluate;
+  if (!bezier_detail::valid_degrees(b)) return {};
   std::array<geom::Vec3<T>, std::size_t((N + 1) * (N + 1))> grid;
   for (int i = 0; i <= N; ++i)
     for (int j = 0; j <= N; ++j)
@@ -763,9 +879,10 @@ inline constexpr Claim bezier_newton_claims[] = {claims::finite_output, claims::
 inline constexpr Claim bezier_subdivision_claims[] = {
     claims::finite_output, claims::t_positive, claims::bezier_domain, claims::bezier_no_cull_miss};
 // Tessellation: its hits are on the chords, not the patch: only the contract is claimed.
-// Its triangles are crack-free across a pair sharing a boundary curve (the curve's grid
-// points q(1, j / N) and q(0, j / N) come from the same four control points with the
-// weights (0, 0, 0, 1) and (1, 0, 0, 0), the same sums in the same order, bit for bit), but
+// Its triangles are crack-free across a pair sharing a boundary curve, of one degree n along
+// it (the curve's grid points q(1, j / N) and q(0, j / N) come from the same n + 1 control
+// points with the weights (0, .., 0, 1) and (1, 0, .., 0), exact at any degree (bernstein),
+// the same sums in the same order, bit for bit), but
 // against the true surface a ray through the seam can still pass beyond the chords
 // (measured: 2 leaks in 2000 shared_boundary cases at N = 4, float and double): no
 // watertightness is claimed against the patch.

@@ -70,6 +70,15 @@ constexpr bool same_kdop_layout() {
          P::max_slabs == 13;
 }
 static_assert(same_kdop_layout<float>() && same_kdop_layout<double>());
+template <class T>
+constexpr bool same_bezier_layout() {
+  using P = geom::BezierPatch<T>;
+  using C = typename CPrimitive<P>::type;
+  return offsetof(P, degree_u) == offsetof(C, degree_u) &&
+         offsetof(P, degree_v) == offsetof(C, degree_v) && offsetof(P, net) == offsetof(C, p) &&
+         P::max_degree == RAYROBUST_MAX_BEZIER_DEGREE;
+}
+static_assert(same_bezier_layout<float>() && same_bezier_layout<double>());
 
 template <class T>
 using CRay = std::conditional_t<std::is_same_v<T, float>, rayrobust_ray_f, rayrobust_ray_d>;
@@ -143,6 +152,8 @@ CRay<T> c_ray(const geom::Ray<T>& ray, const kernels::Bounds<T>& bounds) {
 // hit, of `count`.
 template <class Hit, class C>
 Hit checked_hit(const Slot& slot, int status, const C& h, std::size_t count, int* index) {
+  if (status == RAYROBUST_UNSUPPORTED)
+    throw verify::progress::Unsupported("the kernel does not take this primitive");
   if (status != 0) kernel_failed(slot, "returned the error status " + std::to_string(status));
   *index = h.hit ? h.primitive : -1;
   if (h.hit && (h.primitive < 0 || std::size_t(h.primitive) >= count))

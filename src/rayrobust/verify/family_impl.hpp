@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -375,12 +376,17 @@ class FamilyImpl final : public Family {
     for (const auto& name : names) {
       const auto* v = variant(name);
       const auto k0 = Clock::now();
-      // A case on which the kernel failed (verify/progress.hpp) goes into the tally's crashes.
+      // A case on which the kernel failed (verify/progress.hpp) goes into the tally's crashes;
+      // one it does not take (a plugin's RAYROBUST_UNSUPPORTED), into none of its outcomes,
+      // counted as "unsupported".
       std::map<std::size_t, std::string> failed;
+      std::set<std::size_t> unsupported;
       for (std::size_t i = 0; i < n; ++i) {
         progress::at_case(begin + i);
         try {
           answers[i] = Spec::run(*v, cases[i]);
+        } catch (const progress::Unsupported&) {
+          unsupported.insert(i);
         } catch (const progress::KernelFailure& e) {
           failed[i] = e.what();
         }
@@ -398,8 +404,10 @@ class FamilyImpl final : public Family {
       for (const auto& [i, failure] : failed)
         tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i}, fp::scalar_name<T>,
                                           v->plugin, failure));
+      if (!unsupported.empty()) tally.counters["unsupported"] += unsupported.size();
       for (std::size_t i = 0; i < n; ++i) {
         if (!failed.empty() && failed.count(i)) continue;
+        if (!unsupported.empty() && unsupported.count(i)) continue;
         auto res = Spec::classify(truths[i], answers[i]);
         if (!v->reports_parameters) res.param_error = no_param_error;  // not the kernel's
         tally.add(res.outcome, truths[i].margin_bucket, res.ulp_error, stratum_of(cls, begin + i),
@@ -506,6 +514,9 @@ class FamilyImpl final : public Family {
           typename Spec::template Answer<T> a;
           try {
             a = Spec::run_bounded(*bv, cases[i], p);
+          } catch (const progress::Unsupported&) {
+            ++tally.counters["unsupported"];
+            continue;
           } catch (const progress::KernelFailure& e) {
             tally.crash(begin + i, crash_json(Spec::name, {seed, cls, begin + i},
                                               fp::scalar_name<T>, bv->plugin, e.what()));
@@ -558,7 +569,14 @@ class FamilyImpl final : public Family {
     Spec::describe(c, truth, out);
     for (const auto& v : entries_) {
       if (!v.template kernel<T>()) continue;  // a plugin's kernel in the other scalar only
-      const auto a = Spec::run(v, c);
+      typename Spec::template Answer<T> a;
+      try {
+        a = Spec::run(v, c);
+      } catch (const progress::Unsupported& e) {
+        out << (v.deliberately_wrong() ? "  " : "") << v.name << ": unsupported (" << e.what()
+            << ")\n";
+        continue;
+      }
       out << (v.deliberately_wrong() ? "  " : "") << v.name << ": " << Spec::answer_json(a).dump();
       if (truth.input_finite) {
         const auto r = Spec::classify(truth, a);

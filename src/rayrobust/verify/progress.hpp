@@ -29,9 +29,14 @@ inline void at_case(std::uint64_t index) {
   if (current) current->store(index + 1, std::memory_order_relaxed);
 }
 
-// what(): "signal 11 (Segmentation fault)", "the kernel returned the error status 2", ...
+// what(): "signal 11 (Segmentation fault)", "the kernel returned the error status 3", ...
 struct KernelFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+// A kernel that said it does not take the case's primitive (a plugin's
+// RAYROBUST_UNSUPPORTED): not a failure; the case is left out of its outcomes and counted.
+struct Unsupported : KernelFailure {
+  using KernelFailure::KernelFailure;
 };
 
 // In a worker, where a signal in a kernel's code jumps back to (set around each call of a

@@ -1,4 +1,5 @@
-// The bezier family: a ray and a bicubic Bezier patch. Its cases, classes, generators
+// The bezier family: a ray and a Bezier patch of degree m x n (bicubic but in the class
+// `degrees`). Its cases, classes, generators
 // (bezier_generators.cpp) and spec. The oracle is certified (oracle/bezier_verdict.hpp) and
 // slow beside the others' (a few hundred microseconds a case), so the default campaign
 // gives this family default_cases cases per class and scalar (an explicit --cases gives it
@@ -55,7 +56,18 @@ inline constexpr std::string_view bezier_classes[] = {
     "extreme_scale",    // the case scaled by 2^-60 .. 2^60, and into the subnormals
     "grid",             // lattice control points and lattice rays
     "shared_boundary",  // two patches sharing a boundary curve, the ray at or near it
+    "degrees",          // a wavy patch of degree m x n, m and n in 1 .. 7, aimed as generic
 };
+
+// The names of a patch's control points, prefix i j at 8 i + j (degrees up to 7).
+constexpr std::size_t bezier_name_stride = geom::BezierPatch<double>::max_degree + 1;
+constexpr auto bezier_point_names(char prefix) {
+  std::array<std::array<char, 4>, bezier_name_stride * bezier_name_stride> out{};
+  for (std::size_t i = 0; i < bezier_name_stride; ++i)
+    for (std::size_t j = 0; j < bezier_name_stride; ++j)
+      out[bezier_name_stride * i + j] = {prefix, char('0' + i), char('0' + j), '\0'};
+  return out;
+}
 
 struct BezierSpec
     : PrimitiveSpec<BezierSpec, BezierCase, oracle::BezierVerdict, kernels::BezierHit> {
@@ -75,25 +87,35 @@ struct BezierSpec
   static constexpr std::string_view primitive_key = "patch";
   static constexpr std::string_view second_key = "neighbour";
   static constexpr std::string_view other_key = "other_root";
-  static constexpr std::array<const char*, 16> point_names = {
-      "p00", "p01", "p02", "p03", "p10", "p11", "p12", "p13",
-      "p20", "p21", "p22", "p23", "p30", "p31", "p32", "p33"};
-  static constexpr std::array<const char*, 16> second_names = {
-      "q00", "q01", "q02", "q03", "q10", "q11", "q12", "q13",
-      "q20", "q21", "q22", "q23", "q30", "q31", "q32", "q33"};
+  // The control points' names, "p" i j for point (i, j) (i along u), and the second
+  // patch's, "q" i j, at name_stride i + j (bezier_point_names).
+  static constexpr std::size_t name_stride = bezier_name_stride;
+  static constexpr auto point_names = bezier_point_names('p');
+  static constexpr auto second_names = bezier_point_names('q');
+  // Each point of a patch with its name.
+  template <class B, class Names, class F>
+  static void for_each_point(B& b, const Names& names, F&& f) {
+    for (int i = 0; i <= b.degree_u; ++i)
+      for (int j = 0; j <= b.degree_v; ++j)
+        f(static_cast<const char*>(names[name_stride * std::size_t(i) + std::size_t(j)].data()),
+          b.point(i, j));
+  }
   // The first patch's points, then the second's where there is one.
   template <class P, class F>
   static void fields(P& s, F&& f) {
-    for (std::size_t k = 0; k < 16; ++k) f(point_names[k], s.first.points[k]);
-    if (s.pair)
-      for (std::size_t k = 0; k < 16; ++k) f(second_names[k], s.second.points[k]);
+    for_each_point(s.first, point_names, f);
+    if (s.pair) for_each_point(s.second, second_names, f);
   }
-  // The case file: "patch" (p00 .. p33) and, for a pair, "neighbour" (q00 .. q33).
+  // The case file: "patch" (p00 .. p33 for a bicubic patch, p00 .. pmn for degree m x n,
+  // with "degree": [m, n] where it is not 3 x 3) and, for a pair, "neighbour" (q00 ..).
   template <fp::Scalar T, class P>
   static void primitive_to_json(const P& s, nlohmann::json& j) {
     auto patch = [](const auto& b, const auto& names) {
       nlohmann::json o = nlohmann::json::object();
-      for (std::size_t k = 0; k < 16; ++k) o[names[k]] = vec_json(b.points[k]);
+      if (!b.bicubic()) o["degree"] = {b.degree_u, b.degree_v};
+      for_each_point(b, names, [&](std::string_view name, const auto& x) {
+        o[std::string(name)] = vec_json(x);
+      });
       return o;
     };
     j[std::string(primitive_key)] = patch(s.first, point_names);
@@ -104,8 +126,22 @@ struct BezierSpec
     auto patch = [&](std::string_view key, const auto& names, auto& b) {
       const std::string k(key);
       if (!j[k].is_object()) throw CaseFormatError("\"" + k + "\" is not an object");
-      for (std::size_t i = 0; i < 16; ++i)
-        b.points[i] = vec_from<T>(j[k].value(names[i], nlohmann::json()), k + "." + names[i]);
+      b = {};
+      if (j[k].contains("degree")) {
+        const auto& d = j[k]["degree"];
+        auto degree = [&](std::size_t i) {
+          if (!d.is_array() || d.size() != 2 || !d[i].is_number_integer() ||
+              !geom::BezierPatch<T>::valid_degree(d[i].template get<int>()))
+            throw CaseFormatError("\"" + k + ".degree\" is not [m, n] with m and n in 1 .. " +
+                                  std::to_string(geom::BezierPatch<T>::max_degree));
+          return d[i].template get<int>();
+        };
+        b.degree_u = degree(0), b.degree_v = degree(1);
+      }
+      for_each_point(b, names, [&](std::string_view name, auto& x) {
+        x = vec_from<T>(j[k].value(std::string(name), nlohmann::json()),
+                        k + "." + std::string(name));
+      });
     };
     patch(primitive_key, point_names, s.first);
     s.pair = j.contains(std::string(second_key));

@@ -1,5 +1,6 @@
-// Generators of ray-bicubic patch cases. A patch is a 4 x 4 control grid (i, j, z_ij) of
-// unit spacing, z drawn per class, in a random frame, scaled by 2^s (s = -3 .. 3) and moved
+// Generators of ray-Bezier patch cases. A patch is a 4 x 4 control grid (i, j, z_ij) of
+// unit spacing (bicubic; in the class `degrees` an (m + 1) x (n + 1) grid over the same
+// extent), z drawn per class, in a random frame, scaled by 2^s (s = -3 .. 3) and moved
 // to a random centre; rays are aimed at q(u*, v*) of it (kernels::bezier_detail::evaluate,
 // in double, so the aim is rounded: the oracle says where the ray goes). Draws are
 // documented per function, in order (sample.hpp's contract).
@@ -29,17 +30,21 @@ struct Placed {
   Patch patch;
   double size;
 };
-// Draws: random_frame, one integer (scale), in_cube (centre), then 16 heights by `height`.
+// Of degree m x n, the grid's points (3 i / m - 1.5, 3 j / n - 1.5, z_ij) (for a bicubic
+// patch (i - 1.5, j - 1.5, z_ij)). Draws: random_frame, one integer (scale), in_cube
+// (centre), then (m + 1)(n + 1) heights by `height`.
 template <class Height>
-Placed place(CounterRng& rng, Height&& height) {
+Placed place(CounterRng& rng, Height&& height, int m = 3, int n = 3) {
   const auto frame = sample::random_frame(rng);
   const double scale = std::ldexp(1.0, static_cast<int>(rng.integer(-3, 3)));
   const V centre = 4.0 * sample::in_cube(rng);
   Placed p{{}, 3 * scale};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
+  p.patch.degree_u = m, p.patch.degree_v = n;
+  for (int i = 0; i <= m; ++i)
+    for (int j = 0; j <= n; ++j) {
       const double z = height(i, j);
-      p.patch.point(i, j) = centre + scale * sample::in_frame(frame, i - 1.5, j - 1.5, z);
+      const double x = 3.0 * i / m - 1.5, y = 3.0 * j / n - 1.5;  // exact: i - 1.5 at m = 3
+      p.patch.point(i, j) = centre + scale * sample::in_frame(frame, x, y, z);
     }
   return p;
 }
@@ -179,7 +184,7 @@ Blueprint grid(CounterRng& rng) {
   V d{double(rng.integer(-1, 1)), double(rng.integer(-1, 1)), -double(rng.integer(1, 2))};
   Blueprint bp{{origin, d}, single(b)};
   bp.ray = frame.ray(bp.ray);
-  for (auto& x : bp.surface.first.points) x = frame.point(x);
+  for (auto& x : bp.surface.first.used()) x = frame.point(x);
   return bp;
 }
 
@@ -212,8 +217,20 @@ Blueprint shared_boundary(CounterRng& rng) {
   return {aimed(rng, aim, p.size), {p.patch, second, true}};
 }
 
+// degrees: a wavy patch of degree m x n, m and n uniform in 1 .. 7 (each direction a line,
+// a parabola, .. up to degree 7; one case in 49 bicubic), aimed as in generic. Draws: two
+// integers, place with wavy heights, two uniforms, aimed.
+Blueprint degrees(CounterRng& rng) {
+  const int m = static_cast<int>(rng.integer(1, Patch::max_degree));
+  const int n = static_cast<int>(rng.integer(1, Patch::max_degree));
+  const auto p = place(
+      rng, [&](int, int) { return rng.uniform(-1, 1); }, m, n);
+  const double u = rng.uniform(-0.1, 1.1), v = rng.uniform(-0.1, 1.1);
+  return {aimed(rng, at(p.patch, u, v).q, p.size), single(p.patch)};
+}
+
 template <fp::Scalar T>
-constexpr std::array<sample::ClassGenerator<Blueprint>, 10> class_generators{{
+constexpr std::array<sample::ClassGenerator<Blueprint>, 11> class_generators{{
     {"generic", sample::any_index<generic>},
     {"grazing", sample::any_index<grazing>},
     {"near_boundary", sample::any_index<near_boundary>},
@@ -224,6 +241,7 @@ constexpr std::array<sample::ClassGenerator<Blueprint>, 10> class_generators{{
     {"extreme_scale", sample::any_index<sample::uniformly_scaled<BezierSpec, T, generic>>},
     {"grid", sample::any_index<grid<T>>},
     {"shared_boundary", sample::any_index<shared_boundary>},
+    {"degrees", sample::any_index<degrees>},
 }};
 
 }  // namespace
