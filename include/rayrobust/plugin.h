@@ -34,8 +34,10 @@ extern "C" {
 /* Incremented on any change of the structs or functions below. */
 #define RAYROBUST_PLUGIN_ABI_VERSION 2
 
-/* What a kernel returns for a primitive it does not take (see above). */
-#define RAYROBUST_UNSUPPORTED 2
+/* What a kernel returns for a primitive it does not take (see above): a value no kernel's own
+ * error statuses use by accident (ABI 1 kernels return small error numbers, 2 among them:
+ * ODE's client refuses a zero direction with 2, an error that counts against it). */
+#define RAYROBUST_UNSUPPORTED 0x52525553
 
 /* The entry point's name, and how a plugin declares it. */
 #define RAYROBUST_PLUGIN_ENTRY rayrobust_plugin_entry

@@ -23,6 +23,8 @@ rayrobust_test_plugin(hang_plugin RAYROBUST_TEST_HANG=1 RAYROBUST_TEST_NAME="han
 rayrobust_test_plugin(sleep_plugin RAYROBUST_TEST_SLEEP=1 RAYROBUST_TEST_NAME="sleep")
 rayrobust_test_plugin(slow_plugin RAYROBUST_TEST_SLOW=1 RAYROBUST_TEST_NAME="slow")
 rayrobust_test_plugin(status_plugin RAYROBUST_TEST_STATUS=7 RAYROBUST_TEST_NAME="status")
+rayrobust_test_plugin(unsupported_plugin RAYROBUST_TEST_STATUS=RAYROBUST_UNSUPPORTED
+                      RAYROBUST_TEST_NAME="unsup")
 add_test(NAME plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_test.sh $<TARGET_FILE:rayrobust>
                              $<TARGET_FILE_DIR:cmt_plugin> ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(plugin PROPERTIES TIMEOUT 600)

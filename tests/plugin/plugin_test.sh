@@ -276,6 +276,26 @@ else
   fail "error status" "$(head -c 400 "$WORK/status.err")"
 fi
 
+# RAYROBUST_UNSUPPORTED is no failure: those cases (the crash plugin's, the same indices) are
+# left out of the kernel's outcomes and counted as "unsupported", none recorded as a crash.
+if "$RR" run --plugin "$DIR/unsupported_plugin.so" --plugin "$CRASH" \
+  --kernels 'unsup:*,crash:*' --classes generic --cases 3000 --no-maps --policies none -q \
+  -o "$WORK/unsup" 2>"$WORK/unsup.err" && "$PY" - "$WORK/unsup/results.json" <<'PYEOF'; then
+import json, sys
+r = json.load(open(sys.argv[1]))
+def tally(kernel):
+    return [t for t in r["tallies"] if t["kernel"] == kernel and t["scalar"] == "float"][0]
+u, c = tally("unsup:moller_trumbore"), tally("crash:moller_trumbore")
+crashed = c.get("crashed", 0)
+assert crashed > 0 and not u.get("crashes"), (u.get("crashes"), crashed)
+assert u["counters"].get("unsupported") == crashed, (u["counters"], crashed)
+assert sum(u["outcomes"].values()) == 3000 - crashed, u["outcomes"]
+PYEOF
+  pass "an unsupported primitive is counted apart, not as a crash"
+else
+  fail "unsupported status" "$(head -c 400 "$WORK/unsup.err")"
+fi
+
 # --- refused ----------------------------------------------------------------------------
 refused missing_file "plugin $WORK/none.so: cannot load it: " list --plugin "$WORK/none.so"
 refused not_a_library "cannot load it: " list --plugin "$WORK/list.out"
