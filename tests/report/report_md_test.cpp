@@ -385,6 +385,25 @@ TEST(ReportMarkdown, NamesTheFmaBuildWhenTheFileHasTwins) {
             std::string::npos);
 }
 
+// A tally whose kernel did not take some cases (counter "unsupported") is listed with their
+// number in the crashes section, apart from the crashes; a file without any lists none.
+TEST(ReportMarkdown, ListsTheCasesAKernelDidNotTake) {
+  auto j = small_results();
+  const std::string title = "Cases a plugin's kernel does not take";
+  EXPECT_EQ(rp::report_markdown(j).find(title), std::string::npos);
+  auto& t = j["tallies"][0];
+  t["counters"]["unsupported"] = 1234;
+  const std::string md = rp::report_markdown(j);
+  const auto at = md.find(title);
+  ASSERT_NE(at, std::string::npos);
+  const std::string row = "| `" + t["kernel"].get<std::string>() + "` | " +
+                          t["scalar"].get<std::string>() + " | " + t["class"].get<std::string>() +
+                          " |";
+  const auto r = md.find(row, at);
+  ASSERT_NE(r, std::string::npos);
+  EXPECT_NE(md.substr(r, md.find('\n', r) - r).find("| 1234 |"), std::string::npos);
+}
+
 TEST(ReportMarkdown, RefusesAFileWithoutSchemaVersion) {
   auto j = small_results();
   j.erase("schema_version");

@@ -1097,8 +1097,26 @@ Section crashes_section(const nlohmann::json& r, const std::vector<Tally>& talli
   for (const auto& f : r.value("ulp_map_failures", nlohmann::json::array()))
     t.rows.push_back(
         {"`" + str(f, "kernel") + "`", "", "ULP maps", "", "", "", str(f, "failure"), ""});
+  // Cases a plugin's kernel said it does not take (RAYROBUST_UNSUPPORTED): no failure, but
+  // left out of its tallies, so they are shown here.
+  Table u{{"kernel", "scalar", "class", "policy", "cases not taken"},
+          {false, false, false, false, true},
+          {}};
+  for (const auto& x : tallies)
+    if (const auto it = x.counters.find("unsupported"); it != x.counters.end() && it->second > 0)
+      u.rows.push_back(
+          {"`" + x.kernel + "`", x.scalar, x.cls, policy_label(x), std::to_string(it->second)});
+  const auto add_unsupported = [&] {
+    if (u.rows.empty()) return;
+    s.blocks.push_back(Paragraph{
+        "Cases a plugin's kernel does not take (it returned RAYROBUST_UNSUPPORTED: for example a "
+        "Bezier patch of a degree the library has no form for) are no failure: they are left "
+        "out of its tallies and its claims, and counted here."});
+    s.blocks.push_back(u);
+  };
   if (t.rows.empty()) {
     s.blocks.push_back(Paragraph{"No kernel crashed or hung."});
+    add_unsupported();
     return s;
   }
   s.blocks.push_back(Paragraph{
@@ -1109,6 +1127,7 @@ Section crashes_section(const nlohmann::json& r, const std::vector<Tally>& talli
       "the count and the first " +
       std::to_string(Tally::crash_examples) + " cases by index)."});
   s.blocks.push_back(t);
+  add_unsupported();
   return s;
 }
 
