@@ -133,6 +133,14 @@ constexpr std::array<T, 4> cubic_bernstein_derivative(T s) {
   return {T(-3) * r * r, T(3) * r * (r - T(2) * s), T(3) * s * (T(2) * r - s), T(3) * s * s};
 }
 
+// The cubic's four weights as Weights, zero past them.
+template <class T>
+constexpr Weights<T> padded(const std::array<T, 4>& c) {
+  Weights<T> w{};
+  std::copy(c.begin(), c.end(), w.begin());
+  return w;
+}
+
 // The Bernstein weights of degree k (0 .. max_degree) at s: cubic, the closed forms; other
 // degrees, the triangle of the recurrence B^d_i = (1 - s) B^(d-1)_i + s B^(d-1)_(i-1) from
 // B^0_0 = 1 (de Casteljau's, Farin, "Curves and Surfaces for CAGD", ch. 5), in place from
@@ -141,12 +149,8 @@ constexpr std::array<T, 4> cubic_bernstein_derivative(T s) {
 // a boundary curve evaluates from its own row or column alone.
 template <class T>
 constexpr Weights<T> bernstein(int k, T s) {
+  if (k == 3) return padded(cubic_bernstein(s));
   Weights<T> w{};
-  if (k == 3) {
-    const auto c = cubic_bernstein(s);
-    std::copy(c.begin(), c.end(), w.begin());
-    return w;
-  }
   const T r = T(1) - s;
   w[0] = T(1);
   for (int d = 1; d <= k; ++d) {
@@ -161,12 +165,8 @@ constexpr Weights<T> bernstein(int k, T s) {
 // closed forms.
 template <class T>
 constexpr Weights<T> bernstein_derivative(int k, T s) {
+  if (k == 3) return padded(cubic_bernstein_derivative(s));
   Weights<T> w{};
-  if (k == 3) {
-    const auto c = cubic_bernstein_derivative(s);
-    std::copy(c.begin(), c.end(), w.begin());
-    return w;
-  }
   const Weights<T> b = bernstein(k - 1, s);
   w[0] = T(-k) * b[0];
   for (int i = 1; i < k; ++i)
